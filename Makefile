@@ -1,0 +1,135 @@
+# libhair — build, test, bench, install. `make help` lists the targets.
+
+CC       ?= cc
+CXX      ?= c++
+AR       ?= ar
+PREFIX   ?= /usr/local
+DESTDIR  ?=
+BUILD    ?= build
+# Optimisation and target for the library. The default is the portable
+# x86-64 baseline; ARCH=-march=native builds for this machine only.
+OPT      ?= -O2
+ARCH     ?=
+
+VERSION  := 0.1.0
+SONAME   := libhair.so.0
+
+WARN     := -Wall -Wextra -pedantic -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+# -ffp-contract=off: no FMA contraction, so results do not change between
+# compilers and targets; -fno-math-errno lets sqrtf compile to one
+# instruction (libhair calls no libm function).
+LIB_CFLAGS := -std=c99 $(OPT) $(ARCH) $(WARN) -fPIC -fvisibility=hidden -ffp-contract=off -fno-math-errno \
+              -Ilibhair/include
+TEST_CFLAGS := -std=c99 -O2 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -Ilibhair/src -D_DEFAULT_SOURCE
+SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+LIB_SRC  := $(wildcard libhair/src/*.c)
+LIB_OBJ  := $(patsubst libhair/src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
+LIB_HDR  := libhair/include/hair/hair.h libhair/src/internal.h libhair/src/trig_tables.inc
+TEST_SRC := $(wildcard tests/test_*.c) tests/main.c
+TEST_HDR := tests/test.h tests/suites.h
+
+# Debian packages the build and tests need; installed when missing (as root).
+DEB_PACKAGES := gcc g++ make libc6-dev binutils
+
+.PHONY: all lib test bench install uninstall run help clean tables deps check-tables
+
+all: lib
+
+help:
+	@echo "libhair $(VERSION) — targets:"
+	@echo "  make lib        build $(BUILD)/libhair.a and $(BUILD)/libhair.so"
+	@echo "  make test       build and run every test, then the C tests under ASan+UBSan"
+	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
+	@echo "  make run        build and run the example: builds the Table 1 model, prints its counts"
+	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
+	@echo "  make uninstall  remove what install put there"
+	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
+	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
+	@echo "  make clean      remove $(BUILD)/"
+	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC)"
+
+# ---- Debian packages -------------------------------------------------------
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:$$missing"; apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	  else \
+	    echo "missing Debian packages; run: sudo apt-get install -y$$missing"; exit 1; \
+	  fi; \
+	fi
+
+# ---- library --------------------------------------------------------------
+
+lib: $(BUILD)/libhair.a $(BUILD)/libhair.so
+
+$(BUILD)/obj/%.o: libhair/src/%.c $(LIB_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(LIB_CFLAGS) -c $< -o $@
+
+$(BUILD)/libhair.a: $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/libhair.so: $(LIB_OBJ)
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined -o $@ $^ -lc
+
+$(BUILD)/hair.pc: Makefile
+	@mkdir -p $(BUILD)
+	@printf 'prefix=%s\nexec_prefix=$${prefix}\nlibdir=$${exec_prefix}/lib\nincludedir=$${prefix}/include\n\nName: hair\nDescription: multiresolution hair modeling (Kim & Neumann 2002)\nVersion: %s\nLibs: -L$${libdir} -lhair\nCflags: -I$${includedir}\n' \
+	  '$(PREFIX)' '$(VERSION)' > $@
+
+tables:
+	@mkdir -p $(BUILD)
+	$(CC) -O2 -o $(BUILD)/gen-trig-tables tools/gen/gen_trig_tables.c -lm
+	$(BUILD)/gen-trig-tables > libhair/src/trig_tables.inc
+
+install: lib $(BUILD)/hair.pc
+	install -d $(DESTDIR)$(PREFIX)/include/hair $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 libhair/include/hair/hair.h $(DESTDIR)$(PREFIX)/include/hair/hair.h
+	install -m 644 $(BUILD)/libhair.a $(DESTDIR)$(PREFIX)/lib/libhair.a
+	install -m 755 $(BUILD)/libhair.so $(DESTDIR)$(PREFIX)/lib/libhair.so.$(VERSION)
+	ln -sf libhair.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libhair.so
+	install -m 644 $(BUILD)/hair.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/hair.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/include/hair/hair.h $(DESTDIR)$(PREFIX)/lib/libhair.a \
+	      $(DESTDIR)$(PREFIX)/lib/libhair.so $(DESTDIR)$(PREFIX)/lib/$(SONAME) \
+	      $(DESTDIR)$(PREFIX)/lib/libhair.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/pkgconfig/hair.pc
+	-rmdir $(DESTDIR)$(PREFIX)/include/hair
+
+# ---- tests ----------------------------------------------------------------
+
+$(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
+	$(CC) $(TEST_CFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
+
+# The same tests against the library sources, under ASan+UBSan.
+$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(TEST_CFLAGS) -O1 -ffp-contract=off -fno-math-errno $(SAN_FLAGS) -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
+
+$(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -o $@ $< $(BUILD)/libhair.a
+
+test: deps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic
+	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" sh tests/run-all.sh
+
+# ---- bench and example ---------------------------------------------------
+
+$(BUILD)/hair-bench: bench/bench.c $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -Wno-missing-prototypes -Ilibhair/include -Ilibhair/src -D_DEFAULT_SOURCE \
+	  -o $@ $< $(BUILD)/libhair.a -lpthread
+
+bench: $(BUILD)/hair-bench
+	$(BUILD)/hair-bench
+
+run: deps $(BUILD)/example-basic
+	$(BUILD)/example-basic
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,454 @@
+/*
+ * libhair — multiresolution hair modeling (Kim & Neumann, SIGGRAPH 2002).
+ *
+ * The one public header. C99, C standard library only. Sections: core, trig,
+ * scalp, tree, strands, example.
+ *
+ * Conventions (see DESIGN.md §3):
+ *  - libhair never allocates: hair_ctx_size() says how many bytes a
+ *    configuration needs, hair_ctx_init() carves everything from that block.
+ *  - Every fallible call returns hair_result: 0 (HAIR_OK) or a negative code.
+ *    The context keeps the last error message (hair_ctx_message), naming the
+ *    field and value. A failed call leaves the model exactly as it was.
+ *  - Clusters are 32-bit handles: slot index + generation. Handle id 0 is
+ *    never valid; a stale handle is detected and reported, never followed.
+ *  - No globals, no threads: two contexts never share state. One context may
+ *    be used from one thread at a time, except hair_update_range(), which may
+ *    run on disjoint ranges from several threads between hair_update_prepare()
+ *    and hair_update_finish().
+ *  - Determinism: the same calls with the same seed give bit-identical strand
+ *    buffers on one build. The library is compiled with -ffp-contract=off so
+ *    that FMA contraction cannot change the bits between compilers/targets.
+ *  - Units: world space in centimetres, y up, head centred near the origin,
+ *    facing +z. Scalp space (u, v) in [0,1]^2. Angles in radians.
+ *  - Public structs hold fixed-width integers, floats and pointers only.
+ *    Versioned structs start with uint32_t struct_size; initialise them with
+ *    their *_init() function (zero = default for every other field).
+ */
+#ifndef HAIR_HAIR_H
+#define HAIR_HAIR_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32) && defined(HAIR_BUILD_SHARED)
+#define HAIR_API __declspec(dllexport)
+#elif defined(__GNUC__)
+#define HAIR_API __attribute__((visibility("default")))
+#else
+#define HAIR_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ====================================================================== */
+/* core                                                                   */
+/* ====================================================================== */
+
+/* Library version, and the ABI version of the structs below. hair_version()
+ * returns HAIR_VERSION of the library actually linked; compare with the
+ * macro to detect a header/library mismatch. */
+#define HAIR_VERSION_MAJOR 0
+#define HAIR_VERSION_MINOR 1
+#define HAIR_VERSION_PATCH 0
+#define HAIR_VERSION ((HAIR_VERSION_MAJOR << 16) | (HAIR_VERSION_MINOR << 8) | HAIR_VERSION_PATCH)
+#define HAIR_ABI_VERSION 1
+
+/* Fixed sizes of the model (paper §4.1: N = 32 contour samples). */
+#define HAIR_CONTOUR_SAMPLES 32
+#define HAIR_MIN_CONTROL_POINTS 4
+#define HAIR_MAX_CONTROL_POINTS 16
+#define HAIR_MAX_SEGMENTS 256
+#define HAIR_MAX_SCALP_GRID 32
+#define HAIR_MAX_DEPTH 32
+#define HAIR_MAX_CHILDREN 256
+
+/* Result codes: 0 is success, errors are negative. */
+#define HAIR_RESULTS(X)                                                        \
+    X(HAIR_OK, 0, "ok")                                                        \
+    X(HAIR_E_ARGUMENT, -1, "invalid argument")                                 \
+    X(HAIR_E_CAPACITY, -2, "capacity exceeded")                                \
+    X(HAIR_E_HANDLE, -3, "stale or invalid handle")                            \
+    X(HAIR_E_STATE, -4, "call not allowed in the current state")               \
+    X(HAIR_E_MEMORY, -5, "memory block too small")                             \
+    X(HAIR_E_NOT_FOUND, -6, "not found")
+
+typedef int32_t hair_result;
+#define HAIR__RESULT_ENUM(name, value, text) name = value,
+enum { HAIR_RESULTS(HAIR__RESULT_ENUM) HAIR__RESULT_END };
+#undef HAIR__RESULT_ENUM
+
+/* A static string naming the code ("capacity exceeded"); never NULL. */
+HAIR_API const char *hair_result_str(hair_result r);
+
+/* HAIR_VERSION of the linked library. */
+HAIR_API uint32_t hair_version(void);
+
+/* HAIR_ABI_VERSION of the linked library. */
+HAIR_API uint32_t hair_abi_version(void);
+
+/* Sizes of the public structs as the library was compiled, for binding
+ * generators to check their layouts (HAIR_STRUCT_* ids; 0 for an unknown id). */
+#define HAIR_STRUCT_CTX_DESC 1
+#define HAIR_STRUCT_GC 2
+#define HAIR_STRUCT_SCALP_CONTOUR 3
+#define HAIR_STRUCT_ROOT_DESC 4
+#define HAIR_STRUCT_SUBDIVIDE_DESC 5
+#define HAIR_STRUCT_CLUSTER_INFO 6
+#define HAIR_STRUCT_STRAND_DESC 7
+#define HAIR_STRUCT_STRANDS_VIEW 8
+#define HAIR_STRUCT_STRAND_INFO 9
+#define HAIR_STRUCT_EXAMPLE_DESC 10
+#define HAIR_STRUCT_MODEL_STATS 11
+HAIR_API uint32_t hair_abi_struct_size(int32_t struct_id);
+
+/* Opaque context: the whole model lives in caller memory. */
+typedef struct hair_ctx hair_ctx;
+
+/* Capacities of a context. Zero means the default given beside the field. */
+typedef struct hair_ctx_desc {
+    uint32_t struct_size;    /* set by hair_ctx_desc_init */
+    uint32_t max_clusters;   /* GC nodes in the hair tree; default 4096, 1..65535 */
+    uint32_t max_strands;    /* sampled strands; default 20000, 1..1<<22 */
+    uint32_t max_segments;   /* segments per strand; default 64, 1..HAIR_MAX_SEGMENTS */
+    uint32_t control_points; /* skeleton control points of every cluster; default 8, 4..16 */
+    uint32_t undo_bytes;     /* reserved for the editing module's undo journal:
+                                range-checked (<= 1 GiB), no memory yet */
+    uint64_t seed;           /* seed of the context's random generator; default 1 */
+} hair_ctx_desc;
+
+/* Zeroes *desc and sets desc->struct_size. */
+HAIR_API void hair_ctx_desc_init(hair_ctx_desc *desc);
+
+/* Bytes hair_ctx_init needs for this configuration, or 0 if the
+ * configuration is invalid (NULL, a bad struct_size or a value out of range). */
+HAIR_API size_t hair_ctx_size(const hair_ctx_desc *desc);
+
+/* Builds an empty model in mem (any alignment; bytes >= hair_ctx_size(desc)).
+ * The default scalp is installed. mem must stay valid and untouched by the
+ * caller until the context is no longer used; there is nothing to free.
+ * Errors: HAIR_E_ARGUMENT (bad desc or NULL), HAIR_E_MEMORY (bytes too small). */
+HAIR_API hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, hair_ctx **out);
+
+/* The resolved configuration (defaults filled in). */
+HAIR_API void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out);
+
+/* The message of the last failed call on ctx ("" when none). Valid until the
+ * next call on ctx. */
+HAIR_API const char *hair_ctx_message(const hair_ctx *ctx);
+
+/* Removes every cluster (strands become bald); the scalp, strand settings
+ * and random generator state are kept. */
+HAIR_API void hair_model_clear(hair_ctx *ctx);
+
+/* 64-bit FNV-1a hash of the model: scalp, hair tree (topology and every GC
+ * parameter), strand settings and random state. Caches, strand buffers and
+ * handle generations are not included. Equal models hash equal. */
+HAIR_API uint64_t hair_model_hash(const hair_ctx *ctx);
+
+typedef struct hair_model_stats {
+    uint32_t struct_size;
+    uint32_t clusters;       /* live clusters */
+    uint32_t roots;          /* root clusters */
+    uint32_t leaves;         /* leaf clusters */
+    uint32_t max_depth;      /* deepest cluster; roots have depth 0 */
+    uint32_t strands;        /* sampled strand roots */
+    uint32_t owned_strands;  /* strands with an owner (output strands) */
+    uint32_t segments;       /* segments per strand */
+    uint32_t dirty_clusters; /* leaves whose strands the next update regenerates */
+} hair_model_stats;
+
+HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
+
+/* ====================================================================== */
+/* trig: tabulated functions (paper §8), no libm                          */
+/* ====================================================================== */
+
+/* Maximum absolute error against double-precision libm, measured by
+ * tests/test_trig.c: sin/cos for |x| <= 2^24 (where consecutive floats are
+ * 1 radian apart; beyond it results stay in [-1,1] but lose accuracy), acos
+ * over its whole domain [-1,1], atan2 over all finite inputs. Linear
+ * interpolation in tables of 4096 (sin) and 1024 (atan) intervals. */
+#define HAIR_TRIG_SINCOS_MAX_ERROR 5e-7f
+#define HAIR_TRIG_ACOS_MAX_ERROR 5e-7f
+#define HAIR_TRIG_ATAN2_MAX_ERROR 5e-7f
+
+HAIR_API float hair_sinf(float x);
+HAIR_API float hair_cosf(float x);
+/* Both at once (one table lookup). */
+HAIR_API void hair_sincosf(float x, float *s, float *c);
+/* x is clamped to [-1,1]; result in [0, pi]. */
+HAIR_API float hair_acosf(float x);
+/* Result in [-pi, pi], as atan2. */
+HAIR_API float hair_atan2f(float y, float x);
+
+/* ====================================================================== */
+/* scalp (paper §4.2)                                                     */
+/* ====================================================================== */
+
+/* The scalp is a tensor-product uniform Catmull-Rom patch S(u,v) over a grid
+ * of cols x rows control points (3..HAIR_MAX_SCALP_GRID each), stored row by
+ * row: point (i, j) at points[3 * (j * cols + i)], u along i, v along j. The
+ * patch interpolates the grid: S(i/(cols-1), j/(rows-1)) = point (i, j).
+ * Beyond the border rows the spline continues quadratically (phantom points
+ * 3P0 - 3P1 + P2), so a grid on a sphere stays on it to the edge.
+ * The normal is normalize(dS/du x dS/dv): order the grid so it points out of
+ * the head.
+ *
+ * Setting the scalp moves every sampled strand root (they stay at their
+ * (u,v)) and regenerates every strand; cluster skeletons are not moved.
+ * Errors: HAIR_E_ARGUMENT for a bad size or a non-finite coordinate. */
+HAIR_API hair_result hair_scalp_set_grid(hair_ctx *ctx, uint32_t cols, uint32_t rows, const float *points);
+
+/* The default scalp: 9 x 9 control points on a sphere of 9 cm radius centred
+ * at the origin, covering the top and back of the head from the forehead
+ * hairline to the nape (u from the left ear, -x, to the right ear, +x; v from
+ * the front hairline over the crown to the nape). */
+HAIR_API hair_result hair_scalp_set_default(hair_ctx *ctx);
+
+/* Copies the grid into points (capacity in floats); *cols and *rows receive the
+ * size. HAIR_E_CAPACITY when cap < 3*cols*rows (the sizes are still set). */
+HAIR_API hair_result hair_scalp_get_grid(const hair_ctx *ctx, uint32_t *cols, uint32_t *rows, float *points, uint32_t cap);
+
+/* S(u,v) and the unit outward normal; u, v are clamped to [0,1]. Either
+ * output may be NULL. */
+HAIR_API hair_result hair_scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float normal[3]);
+
+/* ====================================================================== */
+/* tree (paper §3, §4.1, §4.4, appendix A)                                */
+/* ====================================================================== */
+
+typedef struct hair_cluster {
+    uint32_t id; /* 0 = none */
+} hair_cluster;
+
+/* A star-shaped contour (paper §4.1): R(theta) = radius + offset(theta), with
+ * offsets[i] at theta_i = 2*pi*i/32, linear in between. In scalp space the
+ * centre and radius are in (u,v) units; world contours are in cm. */
+typedef struct hair_scalp_contour {
+    uint32_t struct_size;
+    float center[2]; /* (u_c, v_c) */
+    float radius;    /* global radius s > 0 */
+    float offsets[HAIR_CONTOUR_SAMPLES];
+} hair_scalp_contour;
+
+HAIR_API void hair_scalp_contour_init(hair_scalp_contour *c);
+
+/* Every parameter of one generalized cylinder (paper eq. 4). Arrays are
+ * indexed by control point k = 0..control_points-1; the parameter t of the
+ * skeleton is k/(control_points-1) at control point k. Between control
+ * points the skeleton is a uniform Catmull-Rom curve; contours, scale and
+ * twist are linear in t. */
+typedef struct hair_gc {
+    uint32_t struct_size;
+    uint32_t control_points;                 /* K of the context (read-only) */
+    float points[HAIR_MAX_CONTROL_POINTS][3]; /* skeleton C(t_k), cm */
+    float radius[HAIR_MAX_CONTROL_POINTS];    /* global contour radius s_k > 0, cm */
+    float offsets[HAIR_MAX_CONTROL_POINTS][HAIR_CONTOUR_SAMPLES]; /* contour offsets, cm */
+    float scale_n[HAIR_MAX_CONTROL_POINTS];   /* S_N(t_k) > 0 */
+    float scale_b[HAIR_MAX_CONTROL_POINTS];   /* S_B(t_k) > 0 */
+    float twist[HAIR_MAX_CONTROL_POINTS];     /* W(t_k), radians */
+    float normal0[3]; /* reference normal at t = 0; the frame's N(0) is its
+                         component perpendicular to the tangent */
+} hair_gc;
+
+HAIR_API void hair_gc_init(hair_gc *gc);
+
+/* A root cluster made from a scalp contour, exactly as appendix A. */
+typedef struct hair_root_desc {
+    uint32_t struct_size;
+    hair_scalp_contour contour; /* centre and shape on the scalp */
+    float length;               /* skeleton length L in cm; default 20 */
+} hair_root_desc;
+
+HAIR_API void hair_root_desc_init(hair_root_desc *d);
+
+/* Creates a root cluster: skeleton P_k = S(u_c,v_c) + k L/(K-1) N_0, world
+ * contour from the scalp contour projected on the plane through P_0
+ * perpendicular to N_0, copied to every control point. Roots are siblings,
+ * appended after the existing ones. Errors: HAIR_E_ARGUMENT (non-finite
+ * values, radius <= 0, R(theta) <= 0, centre outside [0,1]^2, length <= 0),
+ * HAIR_E_CAPACITY (no free cluster). */
+HAIR_API hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, hair_cluster *out);
+
+typedef struct hair_subdivide_desc {
+    uint32_t struct_size;
+    uint32_t count;             /* N children, 1..HAIR_MAX_CHILDREN; default 4 */
+    float rho_scalp;            /* overlap of scalp contours, rho/sqrt(N); default 1.4, (0,4] */
+    float rho_world;            /* world contours; default 1.0, (0,4] */
+    uint32_t relax_iterations;  /* Turk repulsion steps; default 40, 0..1000 */
+} hair_subdivide_desc;
+
+HAIR_API void hair_subdivide_desc_init(hair_subdivide_desc *d);
+
+/* Subdivides a leaf cluster into N children (paper §4.4): centres sampled
+ * inside the parent's scalp contour with the context's random generator and
+ * relaxed by Turk's repulsion (kept inside the parent), scalp contours the
+ * parent's scaled by rho_scalp/sqrt(N), world contours scaled by
+ * rho_world/sqrt(N), skeletons following the parent's GC from each child's
+ * (r, theta) with the root on the scalp (eq. 5); scale and twist inherited.
+ * The handles of the children are written to children (if not NULL) up to
+ * cap. Errors: HAIR_E_HANDLE, HAIR_E_ARGUMENT, HAIR_E_STATE (the cluster
+ * already has children or is at depth HAIR_MAX_DEPTH-1), HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_subdivide_desc *desc, hair_cluster *children, uint32_t cap);
+
+/* Deletes a cluster and its whole sub-tree. Their handles become stale. */
+HAIR_API hair_result hair_cluster_delete(hair_ctx *ctx, hair_cluster c);
+
+/* Deletes the sub-tree below c (undoes a subdivision); c becomes a leaf. */
+HAIR_API hair_result hair_cluster_delete_children(hair_ctx *ctx, hair_cluster c);
+
+/* 1 if c names a live cluster of ctx, else 0. */
+HAIR_API int32_t hair_cluster_valid(const hair_ctx *ctx, hair_cluster c);
+
+typedef struct hair_cluster_info {
+    uint32_t struct_size;
+    hair_cluster parent;       /* id 0 for a root */
+    hair_cluster first_child;
+    hair_cluster next_sibling; /* roots are siblings of each other */
+    hair_cluster prev_sibling;
+    uint32_t depth;            /* 0 for roots */
+    uint32_t children;         /* number of children */
+    uint32_t first_strand;     /* owned strands [first, first+count) of the */
+    uint32_t strand_count;     /* strand buffer, as of the last update */
+} hair_cluster_info;
+
+HAIR_API hair_result hair_cluster_get_info(const hair_ctx *ctx, hair_cluster c, hair_cluster_info *out);
+
+/* Traversal; each returns id 0 when there is none or c is not valid. */
+HAIR_API hair_cluster hair_cluster_first_root(const hair_ctx *ctx);
+HAIR_API hair_cluster hair_cluster_parent(const hair_ctx *ctx, hair_cluster c);
+HAIR_API hair_cluster hair_cluster_first_child(const hair_ctx *ctx, hair_cluster c);
+HAIR_API hair_cluster hair_cluster_next_sibling(const hair_ctx *ctx, hair_cluster c);
+HAIR_API hair_cluster hair_cluster_prev_sibling(const hair_ctx *ctx, hair_cluster c);
+
+/* Reads / writes every GC parameter. Writing validates everything first
+ * (finite values, radius > 0, R(theta) > 0 at every sample, scales > 0,
+ * a normal0 not parallel to the first tangent) and marks the strands of the
+ * leaves at or below c for regeneration; descendants are not moved (editing
+ * with bind/update does that). */
+HAIR_API hair_result hair_cluster_get_gc(const hair_ctx *ctx, hair_cluster c, hair_gc *out);
+HAIR_API hair_result hair_cluster_set_gc(hair_ctx *ctx, hair_cluster c, const hair_gc *gc);
+
+HAIR_API hair_result hair_cluster_get_scalp_contour(const hair_ctx *ctx, hair_cluster c, hair_scalp_contour *out);
+
+/* Equation 4 exactly: V(r,theta,t) = C(t) + r R(theta,t) {cos(th) S_N(t) N(t)
+ * + sin(th) S_B(t) B(t)}, th = theta + W(t), t clamped to [0,1]. */
+HAIR_API hair_result hair_cluster_eval(const hair_ctx *ctx, hair_cluster c, float r, float theta, float t, float out[3]);
+
+/* The skeleton and its frame at t: frame[0..2] = C(t), [3..5] = T(t),
+ * [6..8] = N(t), [9..11] = B(t) (orthonormal, B = T x N). The frame is
+ * rotation-minimizing (double reflection, 16 steps per control interval),
+ * stored at the control points and carried smoothly between them. */
+HAIR_API hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t, float frame[12]);
+
+/* Closest point on the skeleton to p: *t in [0,1] and the distance in cm
+ * (a tabulated search refined by Newton steps; appendix C). */
+HAIR_API hair_result hair_cluster_closest_point(const hair_ctx *ctx, hair_cluster c, const float p[3], float *t, float *distance);
+
+/* ====================================================================== */
+/* strands (paper §4.3, §4.4, appendix B)                                 */
+/* ====================================================================== */
+
+#define HAIR_SAMPLING_UV 0   /* uniform in (u,v), the paper's */
+#define HAIR_SAMPLING_AREA 1 /* uniform per cm^2 of scalp surface */
+
+typedef struct hair_strand_desc {
+    uint32_t struct_size;
+    uint32_t count;       /* sampled strand roots; default 10000, 0..max_strands */
+    uint32_t segments;    /* segments per strand S; default 40, 1..max_segments */
+    float tip_variation;  /* k: eta ~ U[1-k, 1]; default 0.2, [0,1] */
+    int32_t sampling;     /* HAIR_SAMPLING_*; default HAIR_SAMPLING_UV */
+} hair_strand_desc;
+
+HAIR_API void hair_strand_desc_init(hair_strand_desc *d);
+
+/* Sets the strand count and shape. Roots come from a low-discrepancy
+ * sequence with a seed-dependent offset, so the first n strands of any
+ * count are an even subset of the scalp, and raising the count keeps the
+ * existing roots. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc);
+HAIR_API void hair_strands_get_desc(const hair_ctx *ctx, hair_strand_desc *out);
+
+/* Marks every strand for regeneration. */
+HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
+
+/* Update in three steps so an engine's job system can spread the work:
+ *   hair_update_prepare   one thread: reassigns owners when the tree or the
+ *                         strands changed (FINDOWNEROFHAIRSTRAND) and
+ *                         re-sorts the strand buffer by owner;
+ *                         *strand_count receives the number of output
+ *                         strands. Cheap when nothing but GCs changed.
+ *   hair_update_range     any threads, disjoint ranges of [0, strand_count):
+ *                         for each dirty leaf with strands in the range,
+ *                         tabulates its GC (on the calling thread's stack,
+ *                         under 8 KiB) and regenerates its strands in the
+ *                         range. It writes only that range of the buffer and
+ *                         never the context's message.
+ *   hair_update_finish    one thread: marks everything clean.
+ * hair_update() does all three. Between prepare and finish only
+ * hair_update_range may be called. */
+HAIR_API hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count);
+HAIR_API hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count);
+HAIR_API hair_result hair_update_finish(hair_ctx *ctx);
+HAIR_API hair_result hair_update(hair_ctx *ctx);
+
+/* The strand buffer: strand_count polylines of vertices_per_strand = S+1
+ * vertices, xyz float triples, strand i at positions + 3*i*vertices_per_strand,
+ * sorted by owner cluster. Vertex 0 is the root on the scalp. Valid until the
+ * next update or configuration change. */
+typedef struct hair_strands_view {
+    uint32_t struct_size;
+    uint32_t strand_count;
+    uint32_t vertices_per_strand;
+    uint32_t reserved;
+    const float *positions;
+} hair_strands_view;
+
+HAIR_API void hair_strands_get_view(const hair_ctx *ctx, hair_strands_view *out);
+
+typedef struct hair_strand_info {
+    uint32_t struct_size;
+    uint32_t sample;     /* index in the sampled root sequence */
+    hair_cluster owner;  /* owning leaf */
+    float root_uv[2];    /* (u_h, v_h) */
+    float r, theta;      /* (r_h, theta_h) in the owner's scalp contour */
+    float eta;           /* tip length factor */
+} hair_strand_info;
+
+/* Information on output strand index (0..strand_count-1). */
+HAIR_API hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, hair_strand_info *out);
+
+/* FINDOWNEROFHAIRSTRAND for a scalp point: the owning leaf and (r, theta)
+ * relative to its scalp contour. HAIR_E_NOT_FOUND when the point is bald. */
+HAIR_API hair_result hair_strands_find_owner(const hair_ctx *ctx, float u, float v, hair_cluster *owner, float *r, float *theta);
+
+/* ====================================================================== */
+/* example: the paper's Table 1 load                                      */
+/* ====================================================================== */
+
+typedef struct hair_example_desc {
+    uint32_t struct_size;
+    uint64_t seed;        /* default 1 */
+    uint32_t roots;       /* root clusters; default 30 */
+    uint32_t children;    /* children per subdivision, two levels; default 6 */
+    uint32_t strands;     /* default 10000 */
+    uint32_t segments;    /* default 40 */
+} hair_example_desc;
+
+HAIR_API void hair_example_desc_init(hair_example_desc *d);
+
+/* Replaces the model with the built-in style: the default scalp, `roots`
+ * root clusters tiling it, hanging under gravity, each subdivided twice into
+ * `children` (30 x 6 x 6 = 1080 leaves by default), and the strands. The
+ * random generator is reseeded with desc->seed. The capacity is checked
+ * before anything changes. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HAIR_HAIR_H */

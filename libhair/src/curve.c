@@ -1,0 +1,252 @@
+/*
+ * Uniform Catmull-Rom curves through n control points (paper §4.1: skeleton
+ * curves; §4.3: strand splines), rotation-minimizing reference frames by
+ * double reflection (Wang, Jüttler, Zheng & Liu 2008, an exact-in-the-limit
+ * refinement of Bloomenthal 1990) stored at the control points and carried
+ * from the nearest one to any t by the same reflections (so frames vary
+ * smoothly and stay rotation-minimizing between control points), and the
+ * closest point on a curve (appendix C: tabulated search refined by Newton
+ * steps).
+ *
+ * A curve is parameterised by t in [0,1]; control point k sits at
+ * t = k/(n-1). The end tangents come from phantom points 2P0-P1 and
+ * 2P[n-1]-P[n-2], so the curve interpolates every control point.
+ */
+#include "internal.h"
+
+/* Segment index and local parameter of t. */
+static uint32_t locate(uint32_t n, float t, float *s)
+{
+    float u;
+    uint32_t i;
+    if (!(t > 0)) t = 0; /* also catches NaN */
+    if (t > 1) t = 1;
+    u = t * (float)(n - 1);
+    i = (uint32_t)u;
+    if (i > n - 2) i = n - 2;
+    *s = u - (float)i;
+    return i;
+}
+
+void hair__catmull_dense(uint32_t n, float u, int quadratic_ends, float *w, float *dw)
+{
+    uint32_t i, j;
+    float s, s2, s3, a[4], d[4];
+    int32_t k;
+    if (u != u) u = 0;
+    i = u <= 0 ? 0 : (u >= (float)(n - 1) ? n - 2 : (uint32_t)u);
+    if (i > n - 2) i = n - 2;
+    s = u - (float)i; /* outside [0,1] only when extrapolating past an end */
+    s2 = s * s;
+    s3 = s2 * s;
+    a[0] = 0.5f * (-s3 + 2 * s2 - s);
+    a[1] = 0.5f * (3 * s3 - 5 * s2 + 2);
+    a[2] = 0.5f * (-3 * s3 + 4 * s2 + s);
+    a[3] = 0.5f * (s3 - s2);
+    d[0] = 0.5f * (-3 * s2 + 4 * s - 1);
+    d[1] = 0.5f * (9 * s2 - 10 * s);
+    d[2] = 0.5f * (-9 * s2 + 8 * s + 1);
+    d[3] = 0.5f * (3 * s2 - 2 * s);
+    for (j = 0; j < n; j++) {
+        w[j] = 0;
+        if (dw) dw[j] = 0;
+    }
+    for (k = 0; k < 4; k++) {
+        int32_t idx = (int32_t)i - 1 + k;
+        /* phantom points 2P0 - P1 and 2P[n-1] - P[n-2], or with
+         * quadratic_ends 3P0 - 3P1 + P2 (exact on quadratics, so a patch
+         * over a sphere keeps its accuracy up to the border) */
+        if (idx < 0 || idx >= (int32_t)n) {
+            uint32_t e0 = idx < 0 ? 0 : n - 1, e1 = idx < 0 ? 1 : n - 2, e2 = idx < 0 ? 2 : n - 3;
+            if (quadratic_ends && n >= 3) {
+                w[e0] += 3 * a[k]; w[e1] -= 3 * a[k]; w[e2] += a[k];
+                if (dw) { dw[e0] += 3 * d[k]; dw[e1] -= 3 * d[k]; dw[e2] += d[k]; }
+            } else {
+                w[e0] += 2 * a[k]; w[e1] -= a[k];
+                if (dw) { dw[e0] += 2 * d[k]; dw[e1] -= d[k]; }
+            }
+        } else {
+            w[idx] += a[k];
+            if (dw) dw[idx] += d[k];
+        }
+    }
+}
+
+/* The 4 points around segment i, phantoms built at the ends. */
+static void neighbours(const float *pts, uint32_t n, uint32_t i, float q[4][3])
+{
+    int c;
+    for (c = 0; c < 3; c++) {
+        float p1 = pts[3 * i + c], p2 = pts[3 * (i + 1) + c];
+        q[1][c] = p1;
+        q[2][c] = p2;
+        q[0][c] = i > 0 ? pts[3 * (i - 1) + c] : 2 * p1 - p2;
+        q[3][c] = i + 2 < n ? pts[3 * (i + 2) + c] : 2 * p2 - p1;
+    }
+}
+
+void hair__curve_eval(const float *pts, uint32_t n, float t, float pos[3], float deriv[3])
+{
+    float s, q[4][3];
+    uint32_t i = locate(n, t, &s), c;
+    float s2 = s * s, s3 = s2 * s;
+    float w0 = 0.5f * (-s3 + 2 * s2 - s), w1 = 0.5f * (3 * s3 - 5 * s2 + 2);
+    float w2 = 0.5f * (-3 * s3 + 4 * s2 + s), w3 = 0.5f * (s3 - s2);
+    float d0 = 0.5f * (-3 * s2 + 4 * s - 1), d1 = 0.5f * (9 * s2 - 10 * s);
+    float d2 = 0.5f * (-9 * s2 + 8 * s + 1), d3 = 0.5f * (3 * s2 - 2 * s);
+    float scale = (float)(n - 1);
+    neighbours(pts, n, i, q);
+    for (c = 0; c < 3; c++) {
+        if (pos) pos[c] = w0 * q[0][c] + w1 * q[1][c] + w2 * q[2][c] + w3 * q[3][c];
+        if (deriv) deriv[c] = scale * (d0 * q[0][c] + d1 * q[1][c] + d2 * q[2][c] + d3 * q[3][c]);
+    }
+}
+
+/* A unit vector perpendicular to T, as close to v as possible. */
+void hair__perpendicular(const float T[3], const float v[3], float out[3])
+{
+    float d = hair__dot3(v, T);
+    out[0] = v[0] - d * T[0];
+    out[1] = v[1] - d * T[1];
+    out[2] = v[2] - d * T[2];
+    if (hair__normalize3(out) < 1e-6f) {
+        /* v is parallel to T: take the axis least aligned with T */
+        float ax[3] = {0, 0, 0};
+        float x = T[0] < 0 ? -T[0] : T[0], y = T[1] < 0 ? -T[1] : T[1], z = T[2] < 0 ? -T[2] : T[2];
+        ax[(x <= y && x <= z) ? 0 : (y <= z ? 1 : 2)] = 1;
+        d = hair__dot3(ax, T);
+        out[0] = ax[0] - d * T[0];
+        out[1] = ax[1] - d * T[1];
+        out[2] = ax[2] - d * T[2];
+        hair__normalize3(out);
+    }
+}
+
+static void unit_tangent(const float *pts, uint32_t n, float t, float pos[3], float T[3])
+{
+    float d[3];
+    hair__curve_eval(pts, n, t, pos, d);
+    if (hair__normalize3(d) < 1e-12f) {
+        /* a stationary point: look a little further along the curve */
+        float a[3], b[3];
+        hair__curve_eval(pts, n, t < 0.5f ? t + 1e-3f : t - 1e-3f, a, 0);
+        hair__curve_eval(pts, n, t, b, 0);
+        d[0] = t < 0.5f ? a[0] - b[0] : b[0] - a[0];
+        d[1] = t < 0.5f ? a[1] - b[1] : b[1] - a[1];
+        d[2] = t < 0.5f ? a[2] - b[2] : b[2] - a[2];
+        if (hair__normalize3(d) < 1e-12f) { d[0] = 0; d[1] = 1; d[2] = 0; }
+    }
+    T[0] = d[0]; T[1] = d[1]; T[2] = d[2];
+}
+
+#define HAIR__RMF_SUBSTEPS 16
+
+/* One double-reflection step carrying normal r from (x0,t0) to (x1,t1). */
+void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3], const float t1[3], float r[3])
+{
+    float v1[3], tl[3], v2[3], c1, c2, k;
+    int c;
+    for (c = 0; c < 3; c++) v1[c] = x1[c] - x0[c];
+    c1 = hair__dot3(v1, v1);
+    if (c1 > 1e-20f) {
+        k = 2.0f * hair__dot3(v1, r) / c1;
+        for (c = 0; c < 3; c++) r[c] -= k * v1[c];
+        k = 2.0f * hair__dot3(v1, t0) / c1;
+        for (c = 0; c < 3; c++) tl[c] = t0[c] - k * v1[c];
+    } else {
+        for (c = 0; c < 3; c++) tl[c] = t0[c];
+    }
+    for (c = 0; c < 3; c++) v2[c] = t1[c] - tl[c];
+    c2 = hair__dot3(v2, v2);
+    if (c2 > 1e-20f) {
+        k = 2.0f * hair__dot3(v2, r) / c2;
+        for (c = 0; c < 3; c++) r[c] -= k * v2[c];
+    }
+}
+
+void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *normals)
+{
+    float x0[3], t0[3], r[3];
+    uint32_t k, s;
+    unit_tangent(pts, n, 0, x0, t0);
+    hair__perpendicular(t0, n0, r);
+    normals[0] = r[0]; normals[1] = r[1]; normals[2] = r[2];
+    for (k = 0; k + 1 < n; k++) {
+        for (s = 1; s <= HAIR__RMF_SUBSTEPS; s++) {
+            float t = ((float)k + (float)s / HAIR__RMF_SUBSTEPS) / (float)(n - 1), x1[3], t1[3];
+            unit_tangent(pts, n, t, x1, t1);
+            hair__double_reflect(x0, t0, x1, t1, r);
+            /* keep r exactly perpendicular and unit against rounding drift */
+            hair__perpendicular(t1, r, r);
+            memcpy(x0, x1, sizeof x0);
+            memcpy(t0, t1, sizeof t0);
+        }
+        memcpy(normals + 3 * (k + 1), r, sizeof r);
+    }
+}
+
+void hair__curve_frame(const float *pts, const float *normals, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3])
+{
+    /* Exact rotation-minimizing frame between control points: carry the
+     * control point's normal to t by the same double-reflection substeps
+     * hair__curve_rmf takes, so the frame is continuous and equals the
+     * stored normal at every control point. */
+    float s, x0[3], t0[3], r[3], x1[3], t1[3];
+    uint32_t i = locate(n, t, &s), q, full;
+    float ti = (float)i / (float)(n - 1);
+    memcpy(r, normals + 3 * i, sizeof r);
+    unit_tangent(pts, n, ti, x0, t0);
+    full = (uint32_t)(s * HAIR__RMF_SUBSTEPS);
+    if (full > HAIR__RMF_SUBSTEPS) full = HAIR__RMF_SUBSTEPS;
+    for (q = 1; q <= full; q++) {
+        float tq = ((float)i + (float)q / HAIR__RMF_SUBSTEPS) / (float)(n - 1);
+        unit_tangent(pts, n, tq, x1, t1);
+        hair__double_reflect(x0, t0, x1, t1, r);
+        hair__perpendicular(t1, r, r);
+        memcpy(x0, x1, sizeof x0);
+        memcpy(t0, t1, sizeof t0);
+    }
+    unit_tangent(pts, n, t < 0 ? 0 : (t > 1 ? 1 : t), pos, T);
+    if ((float)full < s * HAIR__RMF_SUBSTEPS) hair__double_reflect(x0, t0, pos, T, r);
+    hair__perpendicular(T, r, N);
+    hair__cross3(T, N, B);
+}
+
+float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist)
+{
+    /* Tabulated search: the nearest of 8 samples per interval. */
+    const uint32_t per = 8, m = per * (n - 1);
+    uint32_t j, best = 0, it;
+    float bestd = 3.4e38f, t, h = 1.0f / (float)m;
+    for (j = 0; j <= m; j++) {
+        float q[3], d[3];
+        hair__curve_eval(pts, n, (float)j * h, q, 0);
+        d[0] = q[0] - p[0]; d[1] = q[1] - p[1]; d[2] = q[2] - p[2];
+        if (hair__dot3(d, d) < bestd) { bestd = hair__dot3(d, d); best = j; }
+    }
+    /* Refinement: Gauss-Newton steps on (C(t)-p).C'(t) = 0, kept within the
+     * neighbouring samples of the tabulated minimum. */
+    t = (float)best * h;
+    {
+        float lo = t - h < 0 ? 0 : t - h, hi = t + h > 1 ? 1 : t + h;
+        for (it = 0; it < 8; it++) {
+            float q[3], d[3], e[3], step, dd;
+            hair__curve_eval(pts, n, t, q, d);
+            e[0] = p[0] - q[0]; e[1] = p[1] - q[1]; e[2] = p[2] - q[2];
+            dd = hair__dot3(d, d);
+            if (dd < 1e-20f) break;
+            step = hair__dot3(e, d) / dd;
+            t += step;
+            if (t < lo) t = lo;
+            if (t > hi) t = hi;
+            if (step < 1e-7f && step > -1e-7f) break;
+        }
+    }
+    if (dist) {
+        float q[3], e[3];
+        hair__curve_eval(pts, n, t, q, 0);
+        e[0] = p[0] - q[0]; e[1] = p[1] - q[1]; e[2] = p[2] - q[2];
+        *dist = sqrtf(hair__dot3(e, e));
+    }
+    return t;
+}

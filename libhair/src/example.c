@@ -1,0 +1,162 @@
+/*
+ * The built-in example style: the load of the paper's Table 1 (10,000
+ * strands of 40 segments, about 30 root clusters subdivided to roughly
+ * 1,000 leaves; §8), built from a seed by one call. The bench, the tests,
+ * the demo's default style and `builtin:default` all use it.
+ *
+ * Roots tile the default scalp in a jittered grid of overlapping contours
+ * (as a user lays out 10 to 30 root clusters first, §7); their skeletons
+ * leave the scalp along its normal and bend down under a simple gravity
+ * rule while staying outside a 9 cm head sphere; then every root is
+ * subdivided twice.
+ */
+#include "internal.h"
+
+#define HAIR__HEAD_RADIUS 9.0f /* the default scalp's sphere */
+
+void hair_example_desc_init(hair_example_desc *d)
+{
+    if (!d) return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->seed = 1;
+    d->roots = 30;
+    d->children = 6;
+    d->strands = 10000;
+    d->segments = 40;
+}
+
+/* Skeleton hanging under gravity: the direction turns, step by step, toward
+ * gravity projected on the sphere around the head (so hair lies along the
+ * head and falls back, not straight down through it), and points are kept
+ * at `clearance` from the head centre. */
+static void hang(hair_ctx *ctx, hair_gc *g, float length, float droop, float clearance)
+{
+    const uint32_t K = ctx->K;
+    const float gravity[3] = {0.0f, -1.0f, -0.35f};
+    float d[3], step = length / (float)(K - 1);
+    uint32_t k;
+    d[0] = g->points[1][0] - g->points[0][0];
+    d[1] = g->points[1][1] - g->points[0][1];
+    d[2] = g->points[1][2] - g->points[0][2];
+    hair__normalize3(d);
+    for (k = 1; k < K; k++) {
+        float *p = g->points[k], *q = g->points[k - 1], n[3], gp[3], h, len;
+        int c;
+        /* gravity in the tangent plane of the sphere through q */
+        memcpy(n, q, sizeof n);
+        hair__normalize3(n);
+        h = hair__dot3(gravity, n);
+        for (c = 0; c < 3; c++) gp[c] = gravity[c] - (h > 0 ? 0.0f : h) * n[c];
+        for (c = 0; c < 3; c++) d[c] += droop * gp[c];
+        hair__normalize3(d);
+        for (c = 0; c < 3; c++) p[c] = q[c] + step * d[c];
+        len = sqrtf(hair__dot3(p, p));
+        if (len < clearance && len > 0) {
+            float s = clearance / len;
+            p[0] *= s; p[1] *= s; p[2] *= s;
+        }
+    }
+}
+
+static hair_result add_root(hair_ctx *ctx, float u, float v, float radius, float length)
+{
+    hair_root_desc rd;
+    hair_cluster c;
+    hair_gc g;
+    hair_result r;
+    uint32_t i;
+    hair_root_desc_init(&rd);
+    rd.contour.center[0] = u;
+    rd.contour.center[1] = v;
+    rd.contour.radius = radius;
+    /* a gently irregular star, smooth around the contour */
+    {
+        float a1 = 0.12f * (hair__rng_unit(&ctx->rng) - 0.5f), a2 = 0.12f * (hair__rng_unit(&ctx->rng) - 0.5f);
+        float ph = HAIR__TWO_PI * hair__rng_unit(&ctx->rng);
+        for (i = 0; i < HAIR__CS; i++) {
+            float th = HAIR__TWO_PI * (float)i / HAIR__CS;
+            rd.contour.offsets[i] = radius * (a1 * hair_cosf(2 * th + ph) + a2 * hair_sinf(3 * th - ph));
+        }
+    }
+    rd.length = length;
+    r = hair_cluster_create_root(ctx, &rd, &c);
+    if (r) return r;
+    hair_cluster_get_gc(ctx, c, &g);
+    /* the skeleton keeps most of its contour's radius off the head, so the
+     * strands on its inner side lie on the head rather than in it */
+    hang(ctx, &g, length, 0.9f + 0.4f * hair__rng_unit(&ctx->rng),
+         HAIR__HEAD_RADIUS + (0.8f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0]);
+    return hair_cluster_set_gc(ctx, c, &g);
+}
+
+hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
+{
+    hair_example_desc d;
+    hair_strand_desc sd;
+    hair_subdivide_desc sub;
+    hair_result r;
+    uint32_t cols, rows, i, j, made = 0, need;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_example_build: an update is open");
+    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: desc is NULL or not initialised");
+    hair_example_desc_init(&d);
+    memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
+    if (d.roots < 1 || d.roots > 400) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: roots = %u must be in 1..400", d.roots);
+    if (d.children > 64) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: children = %u must be in 0..64", d.children);
+    if (d.segments < 1) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: segments must be >= 1");
+    need = d.roots * (1 + d.children + d.children * d.children);
+    if (need > ctx->desc.max_clusters)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: %u clusters needed, max_clusters = %u", need, ctx->desc.max_clusters);
+    if (d.strands > ctx->desc.max_strands)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: strands = %u exceeds max_strands = %u", d.strands, ctx->desc.max_strands);
+    if (d.segments > ctx->desc.max_segments)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: segments = %u exceeds max_segments = %u", d.segments, ctx->desc.max_segments);
+
+    hair__tree_reset(ctx);
+    hair__scalp_default(ctx);
+    ctx->seed = d.seed;
+    hair__rng_seed(&ctx->rng, d.seed);
+    hair_strand_desc_init(&sd);
+    sd.count = d.strands;
+    sd.segments = d.segments;
+    r = hair_strands_configure(ctx, &sd);
+    if (r) return r;
+
+    /* a grid of about 6:5 cells over the scalp, jittered */
+    cols = 1;
+    while ((cols + 1) * (cols + 1) * 5 <= d.roots * 6 + 5) cols++;
+    rows = (d.roots + cols - 1) / cols;
+    for (j = 0; j < rows && made < d.roots; j++) {
+        for (i = 0; i < cols && made < d.roots; i++, made++) {
+            float du = 1.0f / (float)cols, dv = 1.0f / (float)rows;
+            float u = ((float)i + 0.5f + 0.3f * (hair__rng_unit(&ctx->rng) - 0.5f)) * du;
+            float v = ((float)j + 0.5f + 0.3f * (hair__rng_unit(&ctx->rng) - 0.5f)) * dv;
+            float radius = 0.58f * sqrtf(du * du + dv * dv);
+            /* bangs short at the front hairline, longest at the nape */
+            float length = 12.0f + 16.0f * v + 3.0f * hair__rng_unit(&ctx->rng);
+            if (radius > 0.5f) radius = 0.5f;
+            r = add_root(ctx, u, v, radius, length);
+            if (r) return r;
+        }
+    }
+
+    hair_subdivide_desc_init(&sub);
+    sub.count = d.children;
+    if (d.children) {
+        uint32_t level;
+        for (level = 0; level < 2; level++) {
+            uint32_t s;
+            /* subdivide every leaf present now, in slot order */
+            uint32_t n = ctx->desc.max_clusters;
+            for (s = 0; s < n; s++) {
+                const hair__node *nd = &ctx->nodes[s];
+                if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE && nd->depth == level) {
+                    r = hair_cluster_subdivide(ctx, hair__handle_of(ctx, s), &sub, 0, 0);
+                    if (r) return r;
+                }
+            }
+        }
+    }
+    return HAIR_OK;
+}

@@ -1,0 +1,257 @@
+/*
+ * Generalized cylinders (paper §4.1): a skeleton C(t), star-shaped contours
+ * R(theta,t) = s + R^(theta) with N = 32 offsets, scale terms S_N, S_B and a
+ * twist W, giving equation 4:
+ *
+ *   V(r,theta,t) = C(t) + r R(theta,t) {cos(th) S_N(t) N(t) + sin(th) S_B(t) B(t)},
+ *   th = theta + W(t).
+ *
+ * Contours are linear in theta between samples and linear in t between
+ * control points (§4.1); S_N, S_B and W are linear in t as well. The frame
+ * (T,N,B) is rotation-minimizing (curve.c).
+ *
+ * For strand generation the GC of a leaf is tabulated once per change (§8:
+ * "caching schemes"): at HAIR__TABLE_PER_INTERVAL samples per control
+ * interval we store C(t), U(t) = cos W S_N N + sin W S_B B and
+ * V(t) = -sin W S_N N + cos W S_B B (each padded to 4 floats), so that eq. 4 becomes
+ * C + r R (cos(theta) U + sin(theta) V) with one lerp of the table.
+ */
+#include "internal.h"
+
+float hair__contour_radius(float radius, const float *offsets, float theta)
+{
+    float u = theta * (HAIR__CS / HAIR__TWO_PI), f;
+    int32_t j;
+    /* wrap into [0, 32) without libm */
+    if (!(u >= 0 && u < HAIR__CS)) {
+        float turns = u / HAIR__CS;
+        int32_t k = (int32_t)turns;
+        if ((float)k > turns) k--;
+        u -= (float)k * HAIR__CS;
+        if (!(u >= 0 && u < HAIR__CS)) u = 0; /* NaN or rounding at the edge */
+    }
+    j = (int32_t)u;
+    if (j >= HAIR__CS) j = HAIR__CS - 1;
+    f = u - (float)j;
+    return radius + offsets[j] + f * (offsets[(j + 1) & (HAIR__CS - 1)] - offsets[j]);
+}
+
+/* Linear interpolation of a per-control-point scalar at t. */
+static float along(const float *v, uint32_t K, float t)
+{
+    float u, a;
+    uint32_t i;
+    if (!(t > 0)) t = 0;
+    if (t > 1) t = 1;
+    u = t * (float)(K - 1);
+    i = (uint32_t)u;
+    if (i > K - 2) i = K - 2;
+    a = u - (float)i;
+    return v[i] + a * (v[i + 1] - v[i]);
+}
+
+void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
+{
+    const hair_gc *g = &ctx->gcs[slot];
+    hair__curve_rmf(&g->points[0][0], ctx->K, g->normal0, ctx->frames + (size_t)slot * ctx->K * 3);
+}
+
+void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float out[3])
+{
+    const hair_gc *g = &ctx->gcs[slot];
+    const uint32_t K = ctx->K;
+    float C[3], T[3], N[3], B[3], u, a, R, sn, sb, th, s, c;
+    uint32_t i;
+    int k;
+    if (!(t > 0)) t = 0;
+    if (t > 1) t = 1;
+    hair__curve_frame(&g->points[0][0], ctx->frames + (size_t)slot * K * 3, K, t, C, T, N, B);
+    u = t * (float)(K - 1);
+    i = (uint32_t)u;
+    if (i > K - 2) i = K - 2;
+    a = u - (float)i;
+    R = (1 - a) * hair__contour_radius(g->radius[i], g->offsets[i], theta) +
+        a * hair__contour_radius(g->radius[i + 1], g->offsets[i + 1], theta);
+    sn = along(g->scale_n, K, t);
+    sb = along(g->scale_b, K, t);
+    th = theta + along(g->twist, K, t);
+    hair__sincos(th, &s, &c);
+    for (k = 0; k < 3; k++) out[k] = C[k] + r * R * (c * sn * N[k] + s * sb * B[k]);
+}
+
+/* The Catmull-Rom weights of every table sample are the same for all
+ * clusters (uniform t), so they are computed once per context. */
+void hair__gc_table_weights(hair_ctx *ctx)
+{
+    const uint32_t K = ctx->K, n = ctx->table_samples;
+    float w[HAIR_MAX_CONTROL_POINTS], dw[HAIR_MAX_CONTROL_POINTS];
+    uint32_t j, m;
+    for (j = 0; j < n; j++) {
+        float u = (float)(K - 1) * (float)j / (float)(n - 1), *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
+        uint32_t seg = (uint32_t)u, first;
+        if (seg > K - 2) seg = K - 2;
+        first = seg == 0 ? 0 : (seg - 1 > K - 4 ? K - 4 : seg - 1);
+        hair__catmull_dense(K, u, 0, w, dw);
+        row[0] = (float)first;
+        for (m = 0; m < 4; m++) {
+            row[1 + m] = w[first + m];
+            row[5 + m] = dw[first + m] * (float)(K - 1); /* per unit of t */
+        }
+        row[9] = (float)seg;
+        row[10] = u - (float)seg;
+        row[11] = 0;
+    }
+}
+
+static float dot4(const float a[4], const float b[4])
+{
+    return (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
+}
+
+/* Tabulates C, U, V at every sample in passes over 4-float vectors (the
+ * fourth lane is 0) that compilers map to SIMD registers:
+ *  1. positions and unit tangents from the shared Catmull-Rom weights;
+ *  2. the frame: the rotation-minimizing normal stored at the control point
+ *     that starts the sample's interval (hair__gc_frames, 16 reflections
+ *     per interval) carried to the sample by one double reflection. Every
+ *     sample is independent of the others, so there is no serial chain;
+ *  3. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab)
+{
+    const hair_gc *g = &ctx->gcs[slot];
+    const uint32_t n = ctx->table_samples, K = ctx->K;
+    const float *normals = ctx->frames + (size_t)slot * K * 3;
+    float P[HAIR_MAX_CONTROL_POINTS][4], len;
+    uint32_t j;
+    int k;
+    for (j = 0; j < K; j++) {
+        P[j][0] = g->points[j][0];
+        P[j][1] = g->points[j][1];
+        P[j][2] = g->points[j][2];
+        P[j][3] = 0;
+    }
+    for (j = 0; j < n; j++) {
+        const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
+        float(*p)[4] = P + (uint32_t)row[0];
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, T[4];
+        for (k = 0; k < 4; k++) {
+            e[k] = (row[1] * p[0][k] + row[2] * p[1][k]) + (row[3] * p[2][k] + row[4] * p[3][k]);
+            T[k] = (row[5] * p[0][k] + row[6] * p[1][k]) + (row[7] * p[2][k] + row[8] * p[3][k]);
+        }
+        len = sqrtf(dot4(T, T));
+        if (len > 1e-12f) {
+            float inv = 1.0f / len;
+            for (k = 0; k < 4; k++) e[4 + k] = T[k] * inv;
+        } else if (j) {
+            for (k = 0; k < 4; k++) e[4 + k] = e[4 + k - HAIR__TABLE_STRIDE];
+        } else {
+            e[4] = g->normal0[0]; e[5] = g->normal0[1]; e[6] = g->normal0[2]; e[7] = 0;
+        }
+    }
+    for (j = 0; j < n; j++) {
+        const uint32_t ci = j / HAIR__TABLE_PER_INTERVAL, base = ci * HAIR__TABLE_PER_INTERVAL;
+        const float *e0 = tab + (size_t)base * HAIR__TABLE_STRIDE;
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, r[4];
+        r[0] = normals[3 * ci];
+        r[1] = normals[3 * ci + 1];
+        r[2] = normals[3 * ci + 2];
+        r[3] = 0;
+        if (j != base) {
+            float v1[4], v2[4], c, d;
+            for (k = 0; k < 4; k++) v1[k] = e[k] - e0[k];
+            c = dot4(v1, v1);
+            c = c > 1e-20f ? 2.0f / c : 0.0f;
+            d = c * dot4(v1, r);
+            for (k = 0; k < 4; k++) r[k] -= d * v1[k];
+            d = c * dot4(v1, e0 + 4);
+            for (k = 0; k < 4; k++) v2[k] = e[4 + k] - (e0[4 + k] - d * v1[k]);
+            c = dot4(v2, v2);
+            c = c > 1e-20f ? 2.0f / c : 0.0f;
+            d = c * dot4(v2, r);
+            for (k = 0; k < 4; k++) r[k] -= d * v2[k];
+        }
+        for (k = 0; k < 4; k++) e[8 + k] = r[k];
+    }
+    for (j = 0; j < n; j++) {
+        const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, N[4], B[4], sn, sb, sw, cw, w, a = row[10];
+        uint32_t ci = (uint32_t)row[9];
+        for (k = 0; k < 4; k++) N[k] = e[8 + k];
+        B[0] = e[5] * N[2] - e[6] * N[1];
+        B[1] = e[6] * N[0] - e[4] * N[2];
+        B[2] = e[4] * N[1] - e[5] * N[0];
+        B[3] = 0;
+        sn = g->scale_n[ci] + a * (g->scale_n[ci + 1] - g->scale_n[ci]);
+        sb = g->scale_b[ci] + a * (g->scale_b[ci + 1] - g->scale_b[ci]);
+        w = g->twist[ci] + a * (g->twist[ci + 1] - g->twist[ci]);
+        if (w == 0) { sw = 0; cw = 1; }
+        else hair__sincos(w, &sw, &cw);
+        for (k = 0; k < 4; k++) {
+            e[4 + k] = (cw * sn) * N[k] + (sw * sb) * B[k];
+            e[8 + k] = (-sw * sn) * N[k] + (cw * sb) * B[k];
+        }
+    }
+}
+
+hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, const char *what)
+{
+    uint32_t k, j;
+    float T[3], P[3], n0[3];
+    if (!hair__finite_n(gc->normal0, 3)) return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: normal0 is not finite", what);
+    for (k = 0; k < K; k++) {
+        if (!hair__finite_n(gc->points[k], 3))
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: points[%u] is not finite", what, k);
+        if (!hair__finite(gc->radius[k]) || !(gc->radius[k] > 0))
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: radius[%u] = %g must be finite and > 0", what, k, (double)gc->radius[k]);
+        if (!hair__finite(gc->scale_n[k]) || !(gc->scale_n[k] > 0))
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: scale_n[%u] = %g must be finite and > 0", what, k, (double)gc->scale_n[k]);
+        if (!hair__finite(gc->scale_b[k]) || !(gc->scale_b[k] > 0))
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: scale_b[%u] = %g must be finite and > 0", what, k, (double)gc->scale_b[k]);
+        if (!hair__finite(gc->twist[k]) || gc->twist[k] > 1e4f || gc->twist[k] < -1e4f)
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: twist[%u] = %g must be finite, |twist| <= 1e4", what, k, (double)gc->twist[k]);
+        for (j = 0; j < HAIR__CS; j++) {
+            float o = gc->offsets[k][j];
+            if (!hair__finite(o))
+                return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: offsets[%u][%u] is not finite", what, k, j);
+            if (!(gc->radius[k] + o > 0))
+                return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: contour %u radius %g + offsets[%u] %g must be > 0", what, k,
+                                  (double)gc->radius[k], j, (double)o);
+        }
+    }
+    for (k = 0; k + 1 < K; k++) {
+        float d[3];
+        d[0] = gc->points[k + 1][0] - gc->points[k][0];
+        d[1] = gc->points[k + 1][1] - gc->points[k][1];
+        d[2] = gc->points[k + 1][2] - gc->points[k][2];
+        if (!(hair__dot3(d, d) > 1e-12f))
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: points[%u] and points[%u] coincide", what, k, k + 1);
+    }
+    /* normal0 must fix a frame: not parallel to the first tangent */
+    hair__curve_eval(&gc->points[0][0], K, 0, P, T);
+    hair__normalize3(T);
+    memcpy(n0, gc->normal0, sizeof n0);
+    if (hair__normalize3(n0) < 1e-12f)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: normal0 is zero", what);
+    {
+        float c[3];
+        hair__cross3(T, n0, c);
+        if (hair__dot3(c, c) < 1e-6f)
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: normal0 is parallel to the skeleton's first tangent", what);
+    }
+    return HAIR_OK;
+}
+
+void hair_gc_init(hair_gc *gc)
+{
+    uint32_t k;
+    if (!gc) return;
+    memset(gc, 0, sizeof *gc);
+    gc->struct_size = (uint32_t)sizeof *gc;
+    for (k = 0; k < HAIR_MAX_CONTROL_POINTS; k++) {
+        gc->points[k][1] = (float)k; /* a straight skeleton along +y, 1 cm apart */
+        gc->radius[k] = 1.0f;
+        gc->scale_n[k] = 1.0f;
+        gc->scale_b[k] = 1.0f;
+    }
+    gc->normal0[0] = 1.0f;
+}

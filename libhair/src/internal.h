@@ -1,0 +1,233 @@
+/*
+ * Private declarations shared by libhair's source files. Never installed.
+ * Names are hair__ (two underscores); nothing here is part of the ABI.
+ */
+#ifndef HAIR_INTERNAL_H
+#define HAIR_INTERNAL_H
+
+#include "hair/hair.h"
+
+#include <stdarg.h>
+#include <string.h>
+#include <math.h> /* sqrtf, isfinite only: no transcendental function */
+
+#ifndef HAIR_ASSERT
+#define HAIR_ASSERT(c) ((void)0)
+#endif
+
+#define HAIR__NONE 0xFFFFFFFFu
+#define HAIR__MAGIC 0x52494148u /* "HAIR" */
+#define HAIR__PI 3.14159265358979323846f
+#define HAIR__TWO_PI 6.28318530717958647692f
+#define HAIR__ALIGN 64
+#define HAIR__MESSAGE_BYTES 256
+#define HAIR__CS HAIR_CONTOUR_SAMPLES
+
+/* Samples of a cluster's tabulated GC per control-point interval (§8).
+ * The table lives on the stack of hair_update_range: at most
+ * HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE floats. */
+#define HAIR__TABLE_PER_INTERVAL 8
+#define HAIR__TABLE_MAX_SAMPLES (HAIR__TABLE_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
+/* Per table sample: Catmull-Rom window start, 4 weights for C(t), 4 for
+ * C'(t), control interval and fraction for the linear terms (gc.c). */
+#define HAIR__TW_ROW 12
+/* Floats of one table sample: C(t), U(t), V(t), each padded to 4 so the
+ * strand loop works on 4-float vectors (see gc.c, strand.c). */
+#define HAIR__TABLE_STRIDE 12
+
+/* ---- small vector helpers --------------------------------------------- */
+
+static inline float hair__dot3(const float a[3], const float b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline void hair__cross3(const float a[3], const float b[3], float out[3])
+{
+    float x = a[1] * b[2] - a[2] * b[1];
+    float y = a[2] * b[0] - a[0] * b[2];
+    float z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+/* Normalises v in place; returns its former length (v unchanged if 0). */
+static inline float hair__normalize3(float v[3])
+{
+    float len = sqrtf(hair__dot3(v, v));
+    if (len > 0) { v[0] /= len; v[1] /= len; v[2] /= len; }
+    return len;
+}
+
+/* ---- core.c --------------------------------------------------------- */
+
+typedef struct hair__rng {
+    uint64_t state;
+    uint64_t inc;
+} hair__rng;
+
+void hair__rng_seed(hair__rng *rng, uint64_t seed);
+uint32_t hair__rng_u32(hair__rng *rng);
+float hair__rng_unit(hair__rng *rng); /* [0,1) */
+uint64_t hair__mix64(uint64_t x);     /* splitmix64 finaliser */
+float hair__hash_unit(uint64_t seed, uint64_t index); /* [0,1), stateless */
+
+/* Formats into ctx->message and returns code. Supports %s %d %u %g %x. */
+hair_result hair__fail(hair_ctx *ctx, hair_result code, const char *fmt, ...);
+void hair__format(char *out, size_t cap, const char *fmt, va_list ap);
+
+int hair__finite(float x);
+int hair__finite_n(const float *x, uint32_t n);
+
+/* ---- tree nodes ------------------------------------------------------ */
+
+#define HAIR__NODE_ALIVE 1u
+#define HAIR__NODE_DIRTY 2u  /* strands of this leaf must be regenerated */
+
+typedef struct hair__node {
+    uint32_t generation;
+    uint32_t flags;
+    uint32_t parent; /* slot indices, HAIR__NONE for none */
+    uint32_t first_child;
+    uint32_t next_sibling;
+    uint32_t prev_sibling;
+    uint32_t depth;
+    uint32_t children;
+    uint32_t first_strand; /* owned strands in the sorted buffer */
+    uint32_t strand_count;
+} hair__node;
+
+/* A scalp-space contour with its bounding box (appendix B). */
+typedef struct hair__scalp_contour {
+    float center[2];
+    float radius;
+    float offsets[HAIR__CS];
+    float box[4]; /* u0, v0, u1, v1 */
+} hair__scalp_contour;
+
+/* ---- the context ------------------------------------------------------ */
+
+struct hair_ctx {
+    uint32_t magic;
+    hair_ctx_desc desc; /* resolved */
+    uint32_t K;         /* control points per skeleton */
+    uint32_t table_samples;
+    hair__rng rng;
+    uint64_t seed; /* the model's seed: strand roots and tip lengths */
+
+    /* scalp (scalp.c) */
+    uint32_t scalp_cols, scalp_rows;
+    float scalp_points[HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID * 3];
+
+    /* hair tree (tree.c): pools of max_clusters slots */
+    hair__node *nodes;
+    hair_gc *gcs;
+    hair__scalp_contour *scalp_contours;
+    float *frames; /* K normals N(t_k) per slot, rotation-minimizing */
+    uint32_t *stack; /* max_clusters entries for tree walks */
+    uint32_t first_root;
+    uint32_t free_head; /* free slots linked through next_sibling */
+    uint32_t live;
+
+    /* strands (owner.c, strand.c) */
+    hair_strand_desc strands;
+    uint32_t sampled;    /* roots computed in the sample arrays */
+    uint32_t owned;      /* output strands */
+    float *sample_uv;    /* 2 per sample */
+    float *sample_root;  /* 3 per sample: S(u_h, v_h) */
+    float *sample_xi;    /* per sample: the U[0,1) draw behind eta */
+    uint32_t *tmp_owner; /* per sample, during assignment */
+    float *tmp_r, *tmp_theta;
+    /* per output strand, sorted by owner */
+    uint32_t *out_sample;
+    uint32_t *out_owner;
+    float *out_root;  /* 3 per strand: S(u_h, v_h) */
+    float *out_r, *out_cos, *out_sin, *out_theta, *out_eta;
+    float *positions; /* owned * (segments+1) * 3 */
+    float *resample;  /* (segments+1) rows of 4 broadcast Catmull-Rom weights */
+    uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
+    uint32_t resample_run_count;
+    float *table_weights; /* table_samples rows of HAIR__TW_ROW (gc.c) */
+
+    int32_t owners_dirty; /* tree or strand set changed: reassign */
+    int32_t roots_dirty;  /* scalp or count changed: resample roots */
+    int32_t update_open;  /* between prepare and finish */
+    char message[HAIR__MESSAGE_BYTES];
+};
+
+/* ---- trig.c ----------------------------------------------------------- */
+
+/* Fast paths for angles already reduced to [-4pi, 4pi] and similar. */
+void hair__sincos(float x, float *s, float *c);
+
+/* ---- curve.c: uniform Catmull-Rom curves and frames (§4.1) ------------ */
+
+/* Point and derivative (per unit of t in [0,1]) of the uniform Catmull-Rom
+ * curve through n points (stride 3), with phantom end points 2P0-P1 and
+ * 2Pn-1 - Pn-2. */
+void hair__curve_eval(const float *pts, uint32_t n, float t, float pos[3], float deriv[3]);
+/* Dense Catmull-Rom weights of all n points (phantoms folded in) at
+ * parameter u in index units [0, n-1] (a little beyond extrapolates the end
+ * segment), and their derivatives per unit of u (dw may be NULL). Phantom
+ * end points are linear (2P0 - P1) or, with quadratic_ends, quadratic. */
+void hair__catmull_dense(uint32_t n, float u, int quadratic_ends, float *w, float *dw);
+/* Rotation-minimizing normals at the control points by double reflection
+ * (Wang et al. 2008) with substeps; n0 is the reference normal at t=0. */
+void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *normals);
+/* Frame at t: the normal of the control point before t carried to t by
+ * double reflection (continuous, rotation-minimizing), orthonormal. */
+void hair__curve_frame(const float *pts, const float *normals, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3]);
+/* A unit vector perpendicular to unit T, as close to v as possible. */
+void hair__perpendicular(const float T[3], const float v[3], float out[3]);
+/* One double-reflection step carrying normal r from point x0 with unit
+ * tangent t0 to x1 with tangent t1. */
+void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3], const float t1[3], float r[3]);
+/* Closest point: returns t in [0,1] minimising |p - C(t)|. */
+float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist);
+
+/* ---- gc.c: generalized cylinders (§4.1, eq. 4) ------------------------ */
+
+/* R(theta) of one contour (radius + offsets linear in theta). */
+float hair__contour_radius(float radius, const float *offsets, float theta);
+void hair__gc_frames(hair_ctx *ctx, uint32_t slot);
+void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float out[3]);
+/* Tabulates the GC of slot for strand generation into tab
+ * (table_samples * HAIR__TABLE_STRIDE floats). Reads ctx only. */
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab);
+void hair__gc_table_weights(hair_ctx *ctx);
+hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, const char *what);
+
+/* ---- scalp.c (§4.2, appendix A) ---------------------------------------- */
+
+void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3]);
+void hair__scalp_default(hair_ctx *ctx);
+float hair__scalp_contour_radius(const hair__scalp_contour *c, float theta);
+void hair__scalp_contour_box(hair__scalp_contour *c);
+/* World GC of a root cluster from its scalp contour (appendix A). */
+void hair__gc_from_scalp(const hair_ctx *ctx, const hair__scalp_contour *sc, float length, hair_gc *gc);
+
+/* ---- tree.c ------------------------------------------------------------ */
+
+uint32_t hair__slot_of(const hair_ctx *ctx, hair_cluster c); /* HAIR__NONE if stale */
+hair_cluster hair__handle_of(const hair_ctx *ctx, uint32_t slot);
+hair_result hair__check_cluster(hair_ctx *ctx, hair_cluster c, uint32_t *slot);
+/* Marks the leaves at or below slot dirty. */
+void hair__mark_subtree_dirty(hair_ctx *ctx, uint32_t slot);
+void hair__tree_reset(hair_ctx *ctx);
+
+/* ---- owner.c (§4.3, §4.4, appendix B) ----------------------------------- */
+
+/* Distance and angle of (u,v) from the contour's centre (eq. B.1). */
+void hair__contour_polar(const hair__scalp_contour *c, float u, float v, float *dist, float *theta);
+/* Inclusion test of appendix B, bounding box first. */
+int hair__contour_contains(const hair__scalp_contour *c, float u, float v);
+/* FINDOWNEROFHAIRSTRAND; returns the slot or HAIR__NONE. */
+uint32_t hair__find_owner(const hair_ctx *ctx, float u, float v, float *r, float *theta);
+void hair__sample_roots(hair_ctx *ctx);
+void hair__assign_owners(hair_ctx *ctx);
+
+/* ---- strand.c (§4.3) ----------------------------------------------------- */
+
+void hair__strands_resample_weights(hair_ctx *ctx);
+void hair__strand_generate(const hair_ctx *ctx, uint32_t index, const float *tab, float *out);
+
+#endif /* HAIR_INTERNAL_H */

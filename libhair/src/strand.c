@@ -1,0 +1,257 @@
+/*
+ * Strand polylines (paper §4.3, §8). A strand owned by leaf V with scalp
+ * coordinates (r_h, theta_h) has K spline control points
+ *
+ *   P_0 = S(u_h, v_h)                       (eq. 5, the root on the scalp)
+ *   P_k = V(r_h, theta_h, eta t_k), k >= 1  (eq. 4, tip length factor eta)
+ *
+ * and its polyline is the uniform Catmull-Rom spline through them sampled
+ * at S+1 evenly spaced parameters. Every strand resamples at the same
+ * parameters, so the spline weights are one (S+1) x 4 table shared by all
+ * strands (DESIGN.md §7); eq. 4 is evaluated from the leaf's tabulated GC
+ * (gc.c) with one lerp. Only the strands of dirty leaves are regenerated.
+ *
+ * The inner loops work on 4-float vectors (x, y, z, pad) that compilers map
+ * to SIMD registers without reassociating any sum, so results stay
+ * bit-identical whatever the vector width.
+ */
+#include "internal.h"
+
+/* Per output vertex j, the 4 weights of its Catmull-Rom window, each
+ * repeated 4 times (a row of 16 floats, loaded straight into vector
+ * registers). Consecutive vertices with the same window form a run:
+ * (first control point, first vertex, end vertex). */
+void hair__strands_resample_weights(hair_ctx *ctx)
+{
+    const uint32_t K = ctx->K, S = ctx->strands.segments;
+    float dense[HAIR_MAX_CONTROL_POINTS];
+    uint32_t j, m, c, runs = 0;
+    for (j = 0; j <= S; j++) {
+        float u = (float)j * (float)(K - 1) / (float)S, *row = ctx->resample + (size_t)j * 16;
+        uint32_t seg = (uint32_t)u, first;
+        if (seg > K - 2) seg = K - 2;
+        /* nonzero weights lie in seg-1..seg+2, clamped into the curve */
+        first = seg == 0 ? 0 : (seg - 1 > K - 4 ? K - 4 : seg - 1);
+        hair__catmull_dense(K, u, 0, dense, 0);
+        for (m = 0; m < 4; m++)
+            for (c = 0; c < 4; c++) row[4 * m + c] = dense[first + m];
+        if (!runs || ctx->resample_runs[3 * (runs - 1)] != first) {
+            ctx->resample_runs[3 * runs] = first;
+            ctx->resample_runs[3 * runs + 1] = j;
+            runs++;
+        }
+        ctx->resample_runs[3 * (runs - 1) + 2] = j + 1;
+    }
+    ctx->resample_run_count = runs;
+}
+
+/* Generates output strand `index` into out (vertices_per_strand * 3 floats)
+ * from its owner's table. */
+void hair__strand_generate(const hair_ctx *ctx, uint32_t index, const float *tab, float *out)
+{
+    const uint32_t K = ctx->K, S = ctx->strands.segments, T = ctx->table_samples;
+    const uint32_t slot = ctx->out_owner[index];
+    const hair_gc *g = &ctx->gcs[slot];
+    const float r = ctx->out_r[index], cs = ctx->out_cos[index], sn = ctx->out_sin[index];
+    const float eta_scale = ctx->out_eta[index] * (float)(T - 1) / (float)(K - 1);
+    float P[HAIR_MAX_CONTROL_POINTS][4], Rk[HAIR_MAX_CONTROL_POINTS];
+    uint32_t k, j, c, seg, run;
+    float f;
+
+    /* r R_k(theta_h) of every contour: the same theta sample for all k */
+    {
+        float u = ctx->out_theta[index] * (HAIR__CS / HAIR__TWO_PI);
+        seg = (uint32_t)u;
+        if (seg >= HAIR__CS) seg = HAIR__CS - 1;
+        f = u - (float)seg;
+        for (k = 0; k < K; k++) {
+            const float *o = g->offsets[k];
+            Rk[k] = r * (g->radius[k] + o[seg] + f * (o[(seg + 1) & (HAIR__CS - 1)] - o[seg]));
+        }
+    }
+
+    P[0][0] = ctx->out_root[3 * index];
+    P[0][1] = ctx->out_root[3 * index + 1];
+    P[0][2] = ctx->out_root[3 * index + 2];
+    P[0][3] = 0;
+    for (k = 1; k < K; k++) {
+        /* table position of t = eta t_k */
+        float u = eta_scale * (float)k, a, b, rR;
+        uint32_t i = (uint32_t)u, ci;
+        const float *e0, *e1;
+        if (i > T - 2) i = T - 2;
+        a = u - (float)i;
+        e0 = tab + (size_t)i * HAIR__TABLE_STRIDE;
+        e1 = e0 + HAIR__TABLE_STRIDE;
+        /* r R(theta, t): linear in t between control points */
+        ci = i / HAIR__TABLE_PER_INTERVAL;
+        b = ((float)(i - ci * HAIR__TABLE_PER_INTERVAL) + a) * (1.0f / HAIR__TABLE_PER_INTERVAL);
+        rR = Rk[ci] + b * (Rk[ci + 1] - Rk[ci]);
+        for (c = 0; c < 4; c++) {
+            float C = e0[c] + a * (e1[c] - e0[c]);
+            float U = e0[4 + c] + a * (e1[4 + c] - e0[4 + c]);
+            float V = e0[8 + c] + a * (e1[8 + c] - e0[8 + c]);
+            P[k][c] = C + rR * (cs * U + sn * V);
+        }
+    }
+
+    /* Catmull-Rom resampling, one window of 4 control points at a time.
+     * Each vertex is stored as 4 floats, the last lane overwritten by the
+     * next vertex; the strand's last vertex as 3, so a strand never writes
+     * past its own end. */
+    for (run = 0; run < ctx->resample_run_count; run++) {
+        const float(*p)[4] = (const float(*)[4])P[ctx->resample_runs[3 * run]];
+        uint32_t end = ctx->resample_runs[3 * run + 2];
+        if (end > S) end = S;
+        for (j = ctx->resample_runs[3 * run + 1]; j < end; j++) {
+            const float *w = ctx->resample + (size_t)j * 16;
+            float v[4];
+            for (c = 0; c < 4; c++) v[c] = (w[c] * p[0][c] + w[4 + c] * p[1][c]) + (w[8 + c] * p[2][c] + w[12 + c] * p[3][c]);
+            memcpy(out + 3 * j, v, sizeof v);
+        }
+    }
+    /* the tip interpolates the last control point exactly */
+    memcpy(out + 3 * S, P[K - 1], 3 * sizeof(float));
+}
+
+/* ---- configuration ---------------------------------------------------------- */
+
+void hair_strand_desc_init(hair_strand_desc *d)
+{
+    if (!d) return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->count = 10000;
+    d->segments = 40;
+    d->tip_variation = 0.2f;
+    d->sampling = HAIR_SAMPLING_UV;
+}
+
+hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
+{
+    hair_strand_desc d;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_strands_configure: an update is open");
+    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: desc is NULL or not initialised");
+    hair_strand_desc_init(&d);
+    memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
+    d.struct_size = (uint32_t)sizeof d;
+    if (d.count > ctx->desc.max_strands)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_strands_configure: count = %u exceeds max_strands = %u", d.count, ctx->desc.max_strands);
+    if (d.segments < 1 || d.segments > ctx->desc.max_segments)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: segments = %u must be in 1..%u", d.segments, ctx->desc.max_segments);
+    if (!hair__finite(d.tip_variation) || d.tip_variation < 0 || d.tip_variation > 1)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: tip_variation = %g must be in [0, 1]", (double)d.tip_variation);
+    if (d.sampling != HAIR_SAMPLING_UV && d.sampling != HAIR_SAMPLING_AREA)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: sampling = %d is not a HAIR_SAMPLING_* value", (int)d.sampling);
+    if (d.count != ctx->strands.count || d.sampling != ctx->strands.sampling) ctx->roots_dirty = 1;
+    ctx->strands = d;
+    ctx->owners_dirty = 1; /* eta and the buffer layout depend on these */
+    hair__strands_resample_weights(ctx);
+    return HAIR_OK;
+}
+
+void hair_strands_get_desc(const hair_ctx *ctx, hair_strand_desc *out)
+{
+    if (ctx && out) *out = ctx->strands;
+}
+
+void hair_strands_invalidate(hair_ctx *ctx)
+{
+    uint32_t s;
+    if (!ctx || ctx->update_open) return;
+    for (s = 0; s < ctx->desc.max_clusters; s++)
+        if (ctx->nodes[s].flags & HAIR__NODE_ALIVE) ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
+}
+
+/* ---- update ---------------------------------------------------------------- */
+
+hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
+{
+    if (strand_count) *strand_count = 0;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_prepare: an update is already open");
+    if (ctx->roots_dirty) hair__sample_roots(ctx);
+    if (ctx->owners_dirty) hair__assign_owners(ctx);
+    ctx->update_open = 1;
+    if (strand_count) *strand_count = ctx->owned;
+    return HAIR_OK;
+}
+
+hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
+{
+    const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
+    float tab[HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
+    uint32_t i, end;
+    /* no message: concurrent calls must not write shared state */
+    if (!ctx || !ctx->update_open) return ctx ? HAIR_E_STATE : HAIR_E_ARGUMENT;
+    if (first > ctx->owned || count > ctx->owned - first) return HAIR_E_ARGUMENT;
+    end = first + count;
+    for (i = first; i < end;) {
+        /* strands are sorted by owner: walk one owner's run at a time and
+         * tabulate its GC on this thread's stack (a leaf cut by a range
+         * boundary is tabulated by both ranges: nothing is shared) */
+        const uint32_t owner = ctx->out_owner[i];
+        const hair__node *nd = &ctx->nodes[owner];
+        uint32_t run_end = nd->first_strand + nd->strand_count;
+        if (run_end > end) run_end = end;
+        if (nd->flags & HAIR__NODE_DIRTY) {
+            hair__gc_tabulate(ctx, owner, tab);
+            for (; i < run_end; i++) hair__strand_generate(ctx, i, tab, ctx->positions + (size_t)i * vps * 3);
+        }
+        i = run_end;
+    }
+    return HAIR_OK;
+}
+
+hair_result hair_update_finish(hair_ctx *ctx)
+{
+    uint32_t s;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (!ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_finish: no update is open");
+    for (s = 0; s < ctx->desc.max_clusters; s++) ctx->nodes[s].flags &= ~HAIR__NODE_DIRTY;
+    ctx->update_open = 0;
+    return HAIR_OK;
+}
+
+hair_result hair_update(hair_ctx *ctx)
+{
+    uint32_t n;
+    hair_result r = hair_update_prepare(ctx, &n);
+    if (r) return r;
+    r = hair_update_range(ctx, 0, n);
+    if (r) {
+        hair_update_finish(ctx);
+        return r;
+    }
+    return hair_update_finish(ctx);
+}
+
+void hair_strands_get_view(const hair_ctx *ctx, hair_strands_view *out)
+{
+    if (!out) return;
+    memset(out, 0, sizeof *out);
+    out->struct_size = (uint32_t)sizeof *out;
+    if (!ctx) return;
+    out->strand_count = ctx->owned;
+    out->vertices_per_strand = ctx->strands.segments + 1;
+    out->positions = ctx->positions;
+}
+
+hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, hair_strand_info *out)
+{
+    uint32_t j;
+    if (!ctx || !out) return HAIR_E_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    out->struct_size = (uint32_t)sizeof *out;
+    if (index >= ctx->owned) return HAIR_E_ARGUMENT;
+    j = ctx->out_sample[index];
+    out->sample = j;
+    out->owner = hair__handle_of(ctx, ctx->out_owner[index]);
+    out->root_uv[0] = ctx->sample_uv[2 * j];
+    out->root_uv[1] = ctx->sample_uv[2 * j + 1];
+    out->r = ctx->out_r[index];
+    out->theta = ctx->out_theta[index];
+    out->eta = ctx->out_eta[index];
+    return HAIR_OK;
+}
