@@ -1,0 +1,130 @@
+/*
+ * Runs every registered test, printing one line per failure and the closing
+ * line "N passed, N failed". An optional argument runs only the tests whose
+ * name contains it.
+ */
+#include "test.h"
+
+#include <stdarg.h>
+
+int test__failed;
+static const char *current;
+
+void test__fail(const char *file, int line, const char *fmt, ...)
+{
+    va_list ap;
+    test__failed = 1;
+    fprintf(stderr, "FAIL %s (%s:%d): ", current, file, line);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n");
+}
+
+/* Live contexts are tracked so a test that fails early leaks nothing. */
+#define MAX_LIVE 64
+static test_ctx live[MAX_LIVE];
+
+hair_ctx *test_ctx_new(const hair_ctx_desc *desc)
+{
+    hair_ctx_desc d;
+    size_t bytes;
+    int i;
+    if (!desc) {
+        hair_ctx_desc_init(&d);
+        desc = &d;
+    }
+    bytes = hair_ctx_size(desc);
+    if (!bytes) return NULL;
+    for (i = 0; i < MAX_LIVE; i++) {
+        if (live[i].mem) continue;
+        live[i].mem = malloc(bytes);
+        if (!live[i].mem) return NULL;
+        if (hair_ctx_init(desc, live[i].mem, bytes, &live[i].ctx) != HAIR_OK) {
+            free(live[i].mem);
+            live[i].mem = NULL;
+            return NULL;
+        }
+        return live[i].ctx;
+    }
+    return NULL;
+}
+
+void test_ctx_free(hair_ctx *ctx)
+{
+    int i;
+    for (i = 0; i < MAX_LIVE; i++)
+        if (live[i].mem && live[i].ctx == ctx) {
+            free(live[i].mem);
+            live[i].mem = NULL;
+            live[i].ctx = NULL;
+        }
+}
+
+static void free_all(void)
+{
+    int i;
+    for (i = 0; i < MAX_LIVE; i++)
+        if (live[i].mem) {
+            free(live[i].mem);
+            live[i].mem = NULL;
+        }
+}
+
+hair_ctx *test_ctx_example(uint64_t seed)
+{
+    hair_example_desc ex;
+    hair_ctx *ctx = test_ctx_new(NULL);
+    if (!ctx) return NULL;
+    hair_example_desc_init(&ex);
+    ex.seed = seed;
+    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+const char *test_data_dir(void)
+{
+    static const char *candidates[] = {"../shared/data", "../../shared/data", NULL};
+    const char *env = getenv("HAIR_DATA_DIR");
+    int i;
+    FILE *f;
+    char path[512];
+    if (env && *env) return env;
+    for (i = 0; candidates[i]; i++) {
+        snprintf(path, sizeof path, "%s/README.md", candidates[i]);
+        f = fopen(path, "rb");
+        if (f) {
+            fclose(f);
+            return candidates[i];
+        }
+    }
+    return NULL;
+}
+
+#define SUITE(name) extern const test_case name[];
+#include "suites.h"
+#undef SUITE
+
+int main(int argc, char **argv)
+{
+    const test_case *suites[] = {
+#define SUITE(name) name,
+#include "suites.h"
+#undef SUITE
+        NULL};
+    const char *filter = argc > 1 ? argv[1] : NULL;
+    int passed = 0, failed = 0, i, j;
+    for (i = 0; suites[i]; i++) {
+        for (j = 0; suites[i][j].name; j++) {
+            if (filter && !strstr(suites[i][j].name, filter)) continue;
+            current = suites[i][j].name;
+            test__failed = 0;
+            suites[i][j].fn();
+            free_all();
+            if (test__failed) failed++;
+            else passed++;
+        }
+    }
+    printf("%d passed, %d failed\n", passed, failed);
+    return failed ? 1 : 0;
+}

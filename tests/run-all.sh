@@ -1,0 +1,54 @@
+#!/bin/sh
+# Runs every test suite of `make test` and prints the total as the closing
+# line "N passed, N failed". Each suite prints its own "N passed, N failed".
+BUILD=${BUILD:-build}
+CC=${CC:-cc}
+CXX=${CXX:-c++}
+passed=0
+failed=0
+
+# count LINE: adds the "N passed, N failed" of a suite's last such line
+count() {
+    p=$(printf '%s\n' "$1" | sed -n 's/.*\b\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\1/p' | tail -n 1)
+    f=$(printf '%s\n' "$1" | sed -n 's/.*\b\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\2/p' | tail -n 1)
+    if [ -z "$p" ]; then p=0; f=1; fi
+    passed=$((passed + p))
+    failed=$((failed + f))
+}
+
+# check NAME COMMAND...: a shell-level test that passes when COMMAND succeeds
+check() {
+    name=$1
+    shift
+    if out=$("$@" 2>&1); then
+        passed=$((passed + 1))
+    else
+        failed=$((failed + 1))
+        echo "FAIL $name"
+        printf '%s\n' "$out" | sed 's/^/    /'
+    fi
+}
+
+echo "== checks"
+check "header compiles as C++" $CXX -std=c++11 -Wall -Wextra -pedantic -Werror -fsyntax-only -x c++ -Ilibhair/include tests/header_cxx.cpp
+check "header compiles alone as C99" $CC -std=c99 -Wall -Wextra -pedantic -Werror -fsyntax-only -x c libhair/include/hair/hair.h
+check "libhair.a calls no allocator, stdio or libm" sh tests/check-symbols.sh "$BUILD/libhair.a"
+check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/libhair.so"
+check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
+check "example program runs" "$BUILD/example-basic"
+echo "checks: $passed passed, $failed failed"
+
+echo "== C tests"
+out=$("$BUILD/hair-tests" 2>&1); rc=$?
+printf '%s\n' "$out"
+count "$out"
+[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+
+echo "== C tests under ASan+UBSan"
+out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$BUILD/asan/hair-tests" 2>&1); rc=$?
+printf '%s\n' "$out" | grep -v '^  '
+count "$out"
+[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+
+echo "total: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

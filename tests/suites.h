@@ -1,0 +1,10 @@
+/* Every test file's table of tests, in the order they run. */
+SUITE(trig_tests)
+SUITE(curve_tests)
+SUITE(gc_tests)
+SUITE(scalp_tests)
+SUITE(tree_tests)
+SUITE(owner_tests)
+SUITE(strand_tests)
+SUITE(error_tests)
+SUITE(example_tests)

@@ -1,0 +1,190 @@
+/* Uniform Catmull-Rom curves, rotation-minimizing frames, closest point (§4.1, App. C). */
+#include "test.h"
+#include "internal.h"
+
+static void helix(float *pts, uint32_t n, float radius, float pitch, float turns)
+{
+    uint32_t k;
+    for (k = 0; k < n; k++) {
+        double a = 2 * M_PI * turns * (double)k / (double)(n - 1);
+        pts[3 * k] = (float)(radius * cos(a));
+        pts[3 * k + 1] = (float)(pitch * (double)k);
+        pts[3 * k + 2] = (float)(radius * sin(a));
+    }
+}
+
+static void curve_interpolates_control_points(void)
+{
+    float pts[16 * 3], p[3], d[3];
+    uint32_t n, k;
+    for (n = 4; n <= 16; n++) {
+        helix(pts, n, 3.0f, 1.5f, 1.3f);
+        for (k = 0; k < n; k++) {
+            hair__curve_eval(pts, n, (float)k / (float)(n - 1), p, d);
+            CHECK_NEAR(p[0], pts[3 * k], 1e-5);
+            CHECK_NEAR(p[1], pts[3 * k + 1], 1e-5);
+            CHECK_NEAR(p[2], pts[3 * k + 2], 1e-5);
+        }
+    }
+}
+
+static void curve_derivative_matches_difference(void)
+{
+    float pts[8 * 3], a[3], b[3], d[3];
+    int i, c;
+    helix(pts, 8, 2.0f, 1.0f, 0.8f);
+    for (i = 1; i < 100; i++) {
+        float t = (float)i / 100.0f, h = 1e-3f;
+        hair__curve_eval(pts, 8, t, 0, d);
+        hair__curve_eval(pts, 8, t - h, a, 0);
+        hair__curve_eval(pts, 8, t + h, b, 0);
+        for (c = 0; c < 3; c++) CHECK_NEAR(d[c], (b[c] - a[c]) / (2 * h), 2e-2 * (1 + fabs(d[c])));
+    }
+}
+
+static void curve_dense_weights_sum_to_one(void)
+{
+    float w[16], dw[16];
+    uint32_t n, i, j;
+    for (n = 4; n <= 16; n++)
+        for (i = 0; i <= 100; i++) {
+            double sw = 0, sd = 0;
+            hair__catmull_dense(n, (float)(n - 1) * (float)i / 100.0f, (int)(i & 1), w, dw);
+            for (j = 0; j < n; j++) { sw += w[j]; sd += dw[j]; }
+            CHECK_NEAR(sw, 1.0, 1e-5);
+            CHECK_NEAR(sd, 0.0, 1e-4);
+        }
+}
+
+static void frame_at(const float *pts, const float *normals, uint32_t n, float t, float f[12])
+{
+    hair__curve_frame(pts, normals, n, t, f, f + 3, f + 6, f + 9);
+}
+
+static void curve_frames_orthonormal(void)
+{
+    float pts[12 * 3], normals[12 * 3], n0[3] = {0, 0, 1}, f[12];
+    int i;
+    helix(pts, 12, 3.0f, 0.7f, 2.0f);
+    hair__curve_rmf(pts, 12, n0, normals);
+    for (i = 0; i <= 200; i++) {
+        float *T = f + 3, *N = f + 6, *B = f + 9, x[3];
+        frame_at(pts, normals, 12, (float)i / 200.0f, f);
+        CHECK_NEAR(hair__dot3(T, T), 1, 1e-5);
+        CHECK_NEAR(hair__dot3(N, N), 1, 1e-5);
+        CHECK_NEAR(hair__dot3(B, B), 1, 1e-5);
+        CHECK_NEAR(hair__dot3(T, N), 0, 1e-5);
+        CHECK_NEAR(hair__dot3(T, B), 0, 1e-5);
+        CHECK_NEAR(hair__dot3(N, B), 0, 1e-5);
+        hair__cross3(N, B, x); /* right-handed: N x B = T */
+        CHECK_NEAR(hair__dot3(x, T), 1, 1e-5);
+    }
+}
+
+/* On a planar curve a rotation-minimizing frame that starts with N
+ * perpendicular to the plane keeps it so, and one that starts in the plane
+ * stays in the plane. */
+static void curve_rmf_planar(void)
+{
+    float pts[8 * 3], normals[8 * 3], up[3] = {0, 0, 1}, flat[3] = {1, 0, 0}, f[12];
+    int k, i;
+    for (k = 0; k < 8; k++) { /* an S curve in the xy-plane */
+        pts[3 * k] = (float)(4 * sin(1.3 * k));
+        pts[3 * k + 1] = (float)(2.0 * k);
+        pts[3 * k + 2] = 0;
+    }
+    hair__curve_rmf(pts, 8, up, normals);
+    for (i = 0; i <= 100; i++) {
+        frame_at(pts, normals, 8, (float)i / 100.0f, f);
+        CHECK_NEAR(f[8], 1.0, 1e-5); /* N = +z */
+        CHECK_NEAR(f[11], 0.0, 1e-5); /* B in the plane */
+    }
+    hair__curve_rmf(pts, 8, flat, normals);
+    for (i = 0; i <= 100; i++) {
+        frame_at(pts, normals, 8, (float)i / 100.0f, f);
+        CHECK_NEAR(f[8], 0.0, 1e-5);
+        CHECK_NEAR(fabs(f[11]), 1.0, 1e-5);
+    }
+}
+
+/* Against a reference rotation-minimizing frame integrated in double
+ * precision with 20,000 steps (parallel transport of the normal): the
+ * frame never turns away from it about the tangent, on a 3D helix whose
+ * Frenet frame spins 2.5 times. */
+static void curve_rmf_matches_parallel_transport(void)
+{
+    float pts[16 * 3], normals[16 * 3], n0[3] = {1, 0, 0}, f[12];
+    double r[3], prevT[3], worst = 0;
+    const int steps = 20000;
+    int i, c;
+    helix(pts, 16, 3.0f, 0.5f, 2.5f);
+    hair__curve_rmf(pts, 16, n0, normals);
+    frame_at(pts, normals, 16, 0, f);
+    for (c = 0; c < 3; c++) { r[c] = f[6 + c]; prevT[c] = f[3 + c]; }
+    for (i = 1; i <= steps; i++) {
+        double T[3], axis[3], s, co, d, ang;
+        frame_at(pts, normals, 16, (float)i / steps, f);
+        for (c = 0; c < 3; c++) T[c] = f[3 + c];
+        /* rotate r by the rotation taking prevT to T (parallel transport) */
+        axis[0] = prevT[1] * T[2] - prevT[2] * T[1];
+        axis[1] = prevT[2] * T[0] - prevT[0] * T[2];
+        axis[2] = prevT[0] * T[1] - prevT[1] * T[0];
+        s = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+        co = prevT[0] * T[0] + prevT[1] * T[1] + prevT[2] * T[2];
+        if (s > 1e-12) {
+            double k[3] = {axis[0] / s, axis[1] / s, axis[2] / s}, kr, kx[3];
+            kr = k[0] * r[0] + k[1] * r[1] + k[2] * r[2];
+            kx[0] = k[1] * r[2] - k[2] * r[1];
+            kx[1] = k[2] * r[0] - k[0] * r[2];
+            kx[2] = k[0] * r[1] - k[1] * r[0];
+            for (c = 0; c < 3; c++) r[c] = r[c] * co + kx[c] * s + k[c] * kr * (1 - co);
+        }
+        d = r[0] * T[0] + r[1] * T[1] + r[2] * T[2];
+        for (c = 0; c < 3; c++) r[c] -= d * T[c];
+        d = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+        for (c = 0; c < 3; c++) { r[c] /= d; prevT[c] = T[c]; }
+        ang = acos(fmin(1.0, r[0] * f[6] + r[1] * f[7] + r[2] * f[8]));
+        if (ang > worst) worst = ang;
+    }
+    printf("  curve: RMF differs from parallel transport by at most %.3g rad\n", worst);
+    CHECK_MSG(worst < 2e-3, "frame turned %.4g rad away from the rotation-minimizing frame", worst);
+}
+
+static void curve_closest_point_matches_brute_force(void)
+{
+    float pts[8 * 3];
+    uint32_t seed = 7;
+    int i, j;
+    helix(pts, 8, 3.0f, 1.0f, 0.9f);
+    for (i = 0; i < 200; i++) {
+        float p[3], t, d, best = 1e30f, q[3];
+        int c;
+        for (c = 0; c < 3; c++) {
+            seed = seed * 1664525u + 1013904223u;
+            p[c] = (float)((seed >> 8) % 1000) / 1000.0f * 2.0f - 1.0f;
+        }
+        /* a point within 1 cm of the curve */
+        hair__curve_eval(pts, 8, (float)i / 200.0f, q, 0);
+        for (c = 0; c < 3; c++) p[c] += q[c];
+        t = hair__curve_closest(pts, 8, p, &d);
+        CHECK(t >= 0 && t <= 1);
+        for (j = 0; j <= 5000; j++) {
+            float r[3], e[3];
+            hair__curve_eval(pts, 8, (float)j / 5000.0f, r, 0);
+            for (c = 0; c < 3; c++) e[c] = r[c] - p[c];
+            if (sqrtf(hair__dot3(e, e)) < best) best = sqrtf(hair__dot3(e, e));
+        }
+        CHECK_MSG(d <= best + 1e-4f, "point %d: closest %.6g, brute force %.6g", i, d, best);
+    }
+}
+
+const test_case curve_tests[] = {
+    {"curve_interpolates_control_points", curve_interpolates_control_points},
+    {"curve_derivative_matches_difference", curve_derivative_matches_difference},
+    {"curve_dense_weights_sum_to_one", curve_dense_weights_sum_to_one},
+    {"curve_frames_orthonormal", curve_frames_orthonormal},
+    {"curve_rmf_planar", curve_rmf_planar},
+    {"curve_rmf_matches_parallel_transport", curve_rmf_matches_parallel_transport},
+    {"curve_closest_point_matches_brute_force", curve_closest_point_matches_brute_force},
+    {NULL, NULL},
+};
