@@ -1,0 +1,292 @@
+/*
+ * libhair benchmarks. One JSON object per line, the paper's figure beside
+ * ours (Table 1: PIII 700 MHz, 10,000 strands x 40 segments) and the
+ * machine's own limit where one applies.
+ *
+ *   hair-bench [--runs N] [--quick]
+ *
+ * update          full regeneration of every strand of the Table 1 model
+ *                 (tabulate the GC of each leaf, then eq. 4 + Catmull-Rom
+ *                 resampling per strand), on 1 and 2 threads; the store
+ *                 bound is a memset of the same bytes in the same run
+ * update_one_leaf the incremental case of an edit: one leaf dirty
+ * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
+ * build_example   the whole Table 1 model from a seed
+ */
+#include <hair/hair.h>
+
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static double minimum(const double *v, int n)
+{
+    double m = v[0];
+    int i;
+    for (i = 1; i < n; i++)
+        if (v[i] < m) m = v[i];
+    return m;
+}
+
+static hair_ctx *new_ctx(void **mem)
+{
+    hair_ctx_desc d;
+    hair_ctx *ctx;
+    size_t bytes;
+    hair_ctx_desc_init(&d);
+    bytes = hair_ctx_size(&d);
+    *mem = malloc(bytes);
+    if (!*mem || hair_ctx_init(&d, *mem, bytes, &ctx) != HAIR_OK) {
+        fprintf(stderr, "hair-bench: cannot make a context\n");
+        exit(1);
+    }
+    return ctx;
+}
+
+static void must(hair_ctx *ctx, hair_result r, const char *what)
+{
+    if (r != HAIR_OK) {
+        fprintf(stderr, "hair-bench: %s: %s: %s\n", what, hair_result_str(r), hair_ctx_message(ctx));
+        exit(1);
+    }
+}
+
+/* ---- a persistent worker pool, as an engine's job system would have ---- */
+
+typedef struct pool {
+    hair_ctx *ctx;
+    int threads;
+    uint32_t count;
+    pthread_barrier_t start, done;
+    pthread_t th[16];
+    int quit;
+} pool;
+
+typedef struct worker_arg {
+    pool *p;
+    int index;
+} worker_arg;
+
+static worker_arg args[16];
+
+static void *worker(void *a)
+{
+    worker_arg *w = (worker_arg *)a;
+    pool *p = w->p;
+    for (;;) {
+        uint32_t first, end;
+        pthread_barrier_wait(&p->start);
+        if (p->quit) return NULL;
+        first = (uint32_t)((uint64_t)p->count * (uint64_t)w->index / (uint64_t)p->threads);
+        end = (uint32_t)((uint64_t)p->count * (uint64_t)(w->index + 1) / (uint64_t)p->threads);
+        if (hair_update_range(p->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
+        pthread_barrier_wait(&p->done);
+    }
+}
+
+static void pool_start(pool *p, hair_ctx *ctx, int threads)
+{
+    int i;
+    p->ctx = ctx;
+    p->threads = threads;
+    p->quit = 0;
+    pthread_barrier_init(&p->start, NULL, (unsigned)threads + 1);
+    pthread_barrier_init(&p->done, NULL, (unsigned)threads + 1);
+    for (i = 0; i < threads; i++) {
+        args[i].p = p;
+        args[i].index = i;
+        pthread_create(&p->th[i], NULL, worker, &args[i]);
+    }
+}
+
+static void pool_stop(pool *p)
+{
+    int i;
+    p->quit = 1;
+    pthread_barrier_wait(&p->start);
+    for (i = 0; i < p->threads; i++) pthread_join(p->th[i], NULL);
+    pthread_barrier_destroy(&p->start);
+    pthread_barrier_destroy(&p->done);
+}
+
+/* One full update; returns seconds, and the prepare part in *prep. */
+static double full_update(hair_ctx *ctx, pool *p, double *prep)
+{
+    double t0, t1, t2;
+    uint32_t n;
+    hair_strands_invalidate(ctx);
+    t0 = now();
+    must(ctx, hair_update_prepare(ctx, &n), "prepare");
+    t1 = now();
+    if (p) {
+        p->count = n;
+        pthread_barrier_wait(&p->start);
+        pthread_barrier_wait(&p->done);
+    } else {
+        must(ctx, hair_update_range(ctx, 0, n), "update_range");
+    }
+    must(ctx, hair_update_finish(ctx), "finish");
+    t2 = now();
+    if (prep) *prep = t1 - t0;
+    return t2 - t0;
+}
+
+static double memset_seconds(size_t bytes, int runs)
+{
+    unsigned char *buf = malloc(bytes);
+    double t[64], t0;
+    int i;
+    if (!buf) return 0;
+    memset(buf, 1, bytes);
+    for (i = 0; i < runs; i++) {
+        t0 = now();
+        memset(buf, i & 0xFF, bytes);
+        __asm__ __volatile__("" : : "r"(buf) : "memory");
+        t[i] = now() - t0;
+    }
+    free(buf);
+    return median(t, runs);
+}
+
+static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
+{
+    hair_strands_view v;
+    hair_model_stats st;
+    double t[64], prep[64], med, best, bytes;
+    pool p;
+    int i;
+    hair_model_get_stats(ctx, &st);
+    if (threads > 1) pool_start(&p, ctx, threads);
+    full_update(ctx, threads > 1 ? &p : NULL, NULL); /* warm caches */
+    for (i = 0; i < runs; i++) t[i] = full_update(ctx, threads > 1 ? &p : NULL, &prep[i]);
+    if (threads > 1) pool_stop(&p);
+    hair_strands_get_view(ctx, &v);
+    med = median(t, runs);
+    best = minimum(t, runs);
+    bytes = (double)v.strand_count * v.vertices_per_strand * 3 * sizeof(float);
+    printf("{\"bench\":\"update\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
+           "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"tabulate_ms\":%.3f,"
+           "\"strands_per_s\":%.0f,\"paper_strands_per_s\":5000,\"ratio_to_paper\":%.0f,"
+           "\"bytes_written\":%.0f,\"bytes_per_strand\":%.0f,\"spline_evals_per_strand\":%u,"
+           "\"resample_macs_per_strand\":%u,\"store_bound_strands_per_s\":%.0f,\"fraction_of_store_bound\":%.3f}\n",
+           v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * median(prep, runs),
+           v.strand_count / med, v.strand_count / med / 5000.0, bytes, bytes / v.strand_count, 8u,
+           v.vertices_per_strand * 4u * 3u, store_s > 0 ? v.strand_count / store_s : 0.0,
+           store_s > 0 ? store_s / med : 0.0);
+}
+
+static void bench_one_leaf(hair_ctx *ctx, int runs)
+{
+    hair_strand_info info;
+    hair_gc g;
+    double t[64];
+    uint32_t n = 0;
+    int i;
+    must(ctx, hair_strand_get_info(ctx, 0, &info), "strand info");
+    must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "get_gc");
+    for (i = 0; i < runs; i++) {
+        double t0;
+        hair_cluster_info ci;
+        g.points[g.control_points - 1][0] += (i & 1) ? 0.5f : -0.5f;
+        t0 = now();
+        must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "set_gc");
+        must(ctx, hair_update(ctx), "update");
+        t[i] = now() - t0;
+        hair_cluster_get_info(ctx, info.owner, &ci);
+        n = ci.strand_count;
+    }
+    printf("{\"bench\":\"update_one_leaf\",\"strands_regenerated\":%u,\"runs\":%d,\"median_us\":%.2f,\"min_us\":%.2f}\n", n, runs,
+           1e6 * median(t, runs), 1e6 * minimum(t, runs));
+}
+
+static void bench_owners(hair_ctx *ctx, int runs)
+{
+    hair_strand_desc sd;
+    hair_model_stats st;
+    double t[64];
+    int i;
+    hair_strands_get_desc(ctx, &sd);
+    for (i = 0; i < runs; i++) {
+        double t0;
+        /* tip variation changes eta only, but the call reassigns owners and
+         * regenerates, which is what a subdivision costs */
+        sd.tip_variation = (i & 1) ? 0.2f : 0.21f;
+        t0 = now();
+        must(ctx, hair_strands_configure(ctx, &sd), "configure");
+        must(ctx, hair_update(ctx), "update");
+        t[i] = now() - t0;
+    }
+    hair_model_get_stats(ctx, &st);
+    printf("{\"bench\":\"assign_owners_and_update\",\"strands\":%u,\"clusters\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
+           st.strands, st.clusters, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
+}
+
+static void bench_build(hair_ctx *ctx, int runs)
+{
+    hair_example_desc ex;
+    double t[64];
+    int i;
+    hair_example_desc_init(&ex);
+    for (i = 0; i < runs; i++) {
+        double t0 = now();
+        must(ctx, hair_example_build(ctx, &ex), "example_build");
+        must(ctx, hair_update(ctx), "update");
+        t[i] = now() - t0;
+    }
+    printf("{\"bench\":\"build_example\",\"roots\":30,\"leaves\":1080,\"strands\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
+           ex.strands, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
+}
+
+int main(int argc, char **argv)
+{
+    hair_example_desc ex;
+    hair_strands_view v;
+    void *mem;
+    hair_ctx *ctx;
+    int runs = 15, i;
+    double store;
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--quick")) runs = 5;
+        else {
+            fprintf(stderr, "usage: hair-bench [--runs N] [--quick]\n");
+            return 2;
+        }
+    }
+    if (runs < 5) runs = 5;
+    if (runs > 64) runs = 64;
+    ctx = new_ctx(&mem);
+    hair_example_desc_init(&ex);
+    must(ctx, hair_example_build(ctx, &ex), "example_build");
+    must(ctx, hair_update(ctx), "update");
+    hair_strands_get_view(ctx, &v);
+    store = memset_seconds((size_t)v.strand_count * v.vertices_per_strand * 3 * sizeof(float), runs);
+    bench_update(ctx, 1, runs, store);
+    bench_update(ctx, 2, runs, store);
+    bench_one_leaf(ctx, runs);
+    bench_owners(ctx, runs);
+    bench_build(ctx, runs < 9 ? runs : 9);
+    free(mem);
+    return 0;
+}
