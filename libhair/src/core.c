@@ -296,6 +296,12 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     return at;
 }
 
+const char *hair_ctx_desc_error(const hair_ctx_desc *desc)
+{
+    hair_ctx_desc d;
+    return resolve_desc(desc, &d);
+}
+
 size_t hair_ctx_size(const hair_ctx_desc *desc)
 {
     hair_ctx_desc d;

@@ -126,10 +126,15 @@ HAIR_API void hair_ctx_desc_init(hair_ctx_desc *desc);
  * configuration is invalid (NULL, a bad struct_size or a value out of range). */
 HAIR_API size_t hair_ctx_size(const hair_ctx_desc *desc);
 
+/* NULL when desc is valid, else a static string naming the bad field and
+ * its allowed range (there is no context yet to hold a message). */
+HAIR_API const char *hair_ctx_desc_error(const hair_ctx_desc *desc);
+
 /* Builds an empty model in mem (any alignment; bytes >= hair_ctx_size(desc)).
  * The default scalp is installed. mem must stay valid and untouched by the
  * caller until the context is no longer used; there is nothing to free.
- * Errors: HAIR_E_ARGUMENT (bad desc or NULL), HAIR_E_MEMORY (bytes too small). */
+ * Errors: HAIR_E_ARGUMENT (bad desc or NULL: hair_ctx_desc_error says
+ * why), HAIR_E_MEMORY (bytes < hair_ctx_size(desc)). */
 HAIR_API hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, hair_ctx **out);
 
 /* The resolved configuration (defaults filled in). */
