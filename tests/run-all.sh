@@ -36,6 +36,7 @@ check "libhair.a calls no allocator, stdio or libm" sh tests/check-symbols.sh "$
 check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/libhair.so"
 check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
 check "example program runs" "$BUILD/example-basic"
+check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
 echo "checks: $passed passed, $failed failed"
 
 echo "== C tests"
