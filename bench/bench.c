@@ -13,9 +13,12 @@
  * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
  * build_example   the whole Table 1 model from a seed
  */
+#define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
 
 #include <pthread.h>
+#include <sched.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -90,10 +93,22 @@ typedef struct worker_arg {
 
 static worker_arg args[16];
 
+/* Each worker on its own core, so figures do not depend on where the
+ * scheduler happens to put threads (seen to vary 2.1-3.2 ms unpinned). */
+static void pin_to_cpu(int cpu)
+{
+    cpu_set_t set;
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    CPU_ZERO(&set);
+    CPU_SET(n > 0 ? cpu % (int)n : 0, &set);
+    pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
+
 static void *worker(void *a)
 {
     worker_arg *w = (worker_arg *)a;
     pool *p = w->p;
+    pin_to_cpu(w->index);
     for (;;) {
         uint32_t first, end;
         pthread_barrier_wait(&p->start);
@@ -276,6 +291,7 @@ int main(int argc, char **argv)
     }
     if (runs < 5) runs = 5;
     if (runs > 64) runs = 64;
+    pin_to_cpu(0);
     ctx = new_ctx(&mem);
     hair_example_desc_init(&ex);
     must(ctx, hair_example_build(ctx, &ex), "example_build");
