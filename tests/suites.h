@@ -1,4 +1,5 @@
 /* Every test file's table of tests, in the order they run. */
+SUITE(abi_tests)
 SUITE(trig_tests)
 SUITE(curve_tests)
 SUITE(gc_tests)

@@ -45,6 +45,102 @@ uint32_t hair_abi_struct_size(int32_t id)
     }
 }
 
+typedef struct hair__field {
+    int32_t id;
+    const char *name;
+    uint32_t offset;
+} hair__field;
+
+#define HAIR__F(id, type, field) {id, #field, (uint32_t)offsetof(type, field)}
+static const hair__field hair__fields[] = {
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, max_clusters),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, max_strands),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, max_segments),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, control_points),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, undo_bytes),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, seed),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, struct_size),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, control_points),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, points),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, radius),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, offsets),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, scale_n),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, scale_b),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, twist),
+    HAIR__F(HAIR_STRUCT_GC, hair_gc, normal0),
+    HAIR__F(HAIR_STRUCT_SCALP_CONTOUR, hair_scalp_contour, struct_size),
+    HAIR__F(HAIR_STRUCT_SCALP_CONTOUR, hair_scalp_contour, center),
+    HAIR__F(HAIR_STRUCT_SCALP_CONTOUR, hair_scalp_contour, radius),
+    HAIR__F(HAIR_STRUCT_SCALP_CONTOUR, hair_scalp_contour, offsets),
+    HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, contour),
+    HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, contour.radius),
+    HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, length),
+    HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, count),
+    HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, rho_scalp),
+    HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, rho_world),
+    HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, relax_iterations),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, struct_size),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, parent),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, first_child),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, next_sibling),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, prev_sibling),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, depth),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, children),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, first_strand),
+    HAIR__F(HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info, strand_count),
+    HAIR__F(HAIR_STRUCT_STRAND_DESC, hair_strand_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_STRAND_DESC, hair_strand_desc, count),
+    HAIR__F(HAIR_STRUCT_STRAND_DESC, hair_strand_desc, segments),
+    HAIR__F(HAIR_STRUCT_STRAND_DESC, hair_strand_desc, tip_variation),
+    HAIR__F(HAIR_STRUCT_STRAND_DESC, hair_strand_desc, sampling),
+    HAIR__F(HAIR_STRUCT_STRANDS_VIEW, hair_strands_view, struct_size),
+    HAIR__F(HAIR_STRUCT_STRANDS_VIEW, hair_strands_view, strand_count),
+    HAIR__F(HAIR_STRUCT_STRANDS_VIEW, hair_strands_view, vertices_per_strand),
+    HAIR__F(HAIR_STRUCT_STRANDS_VIEW, hair_strands_view, reserved),
+    HAIR__F(HAIR_STRUCT_STRANDS_VIEW, hair_strands_view, positions),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, struct_size),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, sample),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, owner),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, root_uv),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, r),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, theta),
+    HAIR__F(HAIR_STRUCT_STRAND_INFO, hair_strand_info, eta),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, seed),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, roots),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, children),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, strands),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, segments),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, struct_size),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, clusters),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, roots),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, leaves),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, max_depth),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, strands),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, owned_strands),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, segments),
+    HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, dirty_clusters),
+};
+#undef HAIR__F
+
+static int same_name(const char *a, const char *b)
+{
+    while (*a && *a == *b) a++, b++;
+    return *a == *b;
+}
+
+uint32_t hair_abi_struct_offset(int32_t id, const char *field)
+{
+    size_t i;
+    if (!field) return 0xFFFFFFFFu;
+    for (i = 0; i < sizeof hair__fields / sizeof hair__fields[0]; i++)
+        if (hair__fields[i].id == id && same_name(hair__fields[i].name, field)) return hair__fields[i].offset;
+    return 0xFFFFFFFFu;
+}
+
 const char *hair_result_str(hair_result r)
 {
 #define HAIR__RESULT_CASE(name, value, text) \

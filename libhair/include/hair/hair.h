@@ -104,6 +104,11 @@ HAIR_API uint32_t hair_abi_version(void);
 #define HAIR_STRUCT_MODEL_STATS 11
 HAIR_API uint32_t hair_abi_struct_size(int32_t struct_id);
 
+/* Byte offset of a field of a public struct ("positions" of
+ * HAIR_STRUCT_STRANDS_VIEW), or UINT32_MAX for an unknown struct or field.
+ * Nested fields are named with a dot ("contour.radius"). */
+HAIR_API uint32_t hair_abi_struct_offset(int32_t struct_id, const char *field);
+
 /* Opaque context: the whole model lives in caller memory. */
 typedef struct hair_ctx hair_ctx;
 
