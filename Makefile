@@ -6,6 +6,8 @@ AR       ?= ar
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 BUILD    ?= build
+# The Python the bindings' tests and bench run with.
+PYTHON   ?= python3
 # Optimisation and target for the library. The default is the portable
 # x86-64 baseline; ARCH=-march=native builds for this machine only.
 OPT      ?= -O2
@@ -32,7 +34,7 @@ TEST_HDR := tests/test.h tests/suites.h
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils
 
-.PHONY: all lib test bench install uninstall run help clean tables deps check-tables
+.PHONY: all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables
 
 all: lib
 
@@ -41,13 +43,16 @@ help:
 	@echo "  make lib        build $(BUILD)/libhair.a and $(BUILD)/libhair.so"
 	@echo "  make test       build and run every test, then the C tests under ASan+UBSan"
 	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
+	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make run        build and run the example: builds the Table 1 model, prints its counts"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
+	@echo "  make pydeps     install numpy and pytest with pip for $(PYTHON) when they are missing"
+	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
 	@echo "  make clean      remove $(BUILD)/"
-	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC)"
+	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC) PYTHON=$(PYTHON)"
 
 # ---- Debian packages -------------------------------------------------------
 
@@ -62,6 +67,19 @@ deps:
 	    echo "missing Debian packages; run: sudo apt-get install -y$$missing"; exit 1; \
 	  fi; \
 	fi
+
+# Python modules the bindings' tests need, from PyPI, only when missing
+# (a Python that refuses pip for an externally managed environment is asked
+# again with --break-system-packages).
+PY_MODULES := numpy pytest
+
+pydeps:
+	@for m in $(PY_MODULES); do \
+	  $(PYTHON) -c "import $$m" 2>/dev/null && continue; \
+	  echo "installing $$m for $(PYTHON)"; \
+	  $(PYTHON) -m pip install -q --disable-pip-version-check $$m 2>/dev/null || \
+	  $(PYTHON) -m pip install -q --disable-pip-version-check --break-system-packages $$m || exit 1; \
+	done
 
 # ---- library --------------------------------------------------------------
 
@@ -116,8 +134,8 @@ $(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR)
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -o $@ $< $(BUILD)/libhair.a
 
-test: deps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic
-	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" sh tests/run-all.sh
+test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic $(BUILD)/hair-bench
+	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
 # ---- bench and example ---------------------------------------------------
 
@@ -127,6 +145,9 @@ $(BUILD)/hair-bench: bench/bench.c $(BUILD)/libhair.a
 
 bench: $(BUILD)/hair-bench
 	$(BUILD)/hair-bench
+
+bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
+	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
 
 run: deps $(BUILD)/example-basic
 	$(BUILD)/example-basic

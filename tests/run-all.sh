@@ -4,6 +4,7 @@
 BUILD=${BUILD:-build}
 CC=${CC:-cc}
 CXX=${CXX:-c++}
+PYTHON=${PYTHON:-python3}
 passed=0
 failed=0
 
@@ -12,6 +13,21 @@ count() {
     p=$(printf '%s\n' "$1" | sed -n 's/.*\b\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\1/p' | tail -n 1)
     f=$(printf '%s\n' "$1" | sed -n 's/.*\b\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\2/p' | tail -n 1)
     if [ -z "$p" ]; then p=0; f=1; fi
+    passed=$((passed + p))
+    failed=$((failed + f))
+}
+
+# count_pytest OUTPUT RC: adds pytest's closing summary ("3 failed, 80 passed,
+# 2 skipped in 1.2s"; errors count as failures); no summary, or a failing exit
+# status with nothing failed, counts as one failure
+count_pytest() {
+    last=$(printf '%s\n' "$1" | grep -E '[0-9]+ (passed|failed|errors?)\b' | tail -n 1)
+    p=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) passed.*/\1/p')
+    f=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) failed.*/\1/p')
+    e=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) errors\{0,1\}\b.*/\1/p')
+    p=${p:-0}
+    f=$((${f:-0} + ${e:-0}))
+    if [ -z "$last" ] || { [ "$2" -ne 0 ] && [ "$f" -eq 0 ]; }; then f=$((f + 1)); fi
     passed=$((passed + p))
     failed=$((failed + f))
 }
@@ -50,6 +66,12 @@ out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrac
 printf '%s\n' "$out" | grep -v '^  '
 count "$out"
 [ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+
+echo "== Python tests (bindings/python)"
+lib=$(cd "$BUILD" && pwd)/libhair.so
+out=$(LIBHAIR_LIBRARY="$lib" PYTHONDONTWRITEBYTECODE=1 "$PYTHON" -m pytest -q -rs bindings/python/tests 2>&1); rc=$?
+printf '%s\n' "$out"
+count_pytest "$out" $rc
 
 echo "total: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

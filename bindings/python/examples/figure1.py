@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""The first steps of the paper's Figure 1 sequence, scripted.
+
+Kim & Neumann 2002, Figure 1: "1. The user roughly designs a hairstyle with
+about 30 high-level clusters. 2. One hair cluster is subdivided and made
+curly." Here:
+
+  1. 30 root clusters tile the scalp (hair_cluster_create_root, appendix A);
+     their skeletons are bent to hang around the head under gravity by
+     writing their GC control points (Cluster.set_gc).
+  2. One cluster at the back is made curly through its twist W(t) (eq. 4),
+     then subdivided into 12 children: the children's skeletons follow the
+     parent's twisted GC (eq. 5), so they spiral around its axis, and they
+     inherit the twist, so their own strands spiral too.
+
+After each step the strands are regenerated (Model.update) and saved as a
+.npy file of shape (strands, segments + 1, 3), float32, in cm; with --png a
+small side view of each step is written too (there is no renderer yet).
+
+    python3 figure1.py [--out DIR] [--png]
+"""
+
+import argparse
+import math
+import os
+import struct
+import zlib
+
+import sys
+
+import numpy as np
+
+try:
+    import libhair
+except ImportError:  # run from the source tree: the package is one folder up
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    import libhair
+
+HEAD_RADIUS = 9.0  # the default scalp is a 9 cm sphere around the origin
+
+
+def hang(points, droop, clearance):
+    """Bends a straight skeleton (K, 3) down: each step turns toward gravity
+    projected on the sphere around the head, kept `clearance` cm from its centre."""
+    gravity = np.array([0.0, -1.0, -0.35])
+    p = points.astype(np.float64)
+    step = np.linalg.norm(p[1] - p[0])
+    d = (p[1] - p[0]) / step
+    for k in range(1, len(p)):
+        n = p[k - 1] / np.linalg.norm(p[k - 1])
+        h = gravity @ n
+        d = d + droop * (gravity - min(h, 0.0) * n)
+        d /= np.linalg.norm(d)
+        p[k] = p[k - 1] + step * d
+        r = np.linalg.norm(p[k])
+        if r < clearance:
+            p[k] *= clearance / r
+    return p.astype(np.float32)
+
+
+def step1_roots(model, rng):
+    """About 30 high-level clusters laid out on the scalp, hanging."""
+    cols, rows = 6, 5
+    for j in range(rows):
+        for i in range(cols):
+            u = (i + 0.5 + 0.25 * (rng.random() - 0.5)) / cols
+            v = (j + 0.5 + 0.25 * (rng.random() - 0.5)) / rows
+            root = model.create_root(center=(u, v), radius=0.11, length=24 + 6 * rng.random())
+            gc = root.gc
+            gc.points = hang(gc.points, droop=0.9 + 0.4 * rng.random(), clearance=HEAD_RADIUS + 1.0)
+            root.set_gc(gc)
+
+
+def step2_curly(model, turns=2.5, children=12):
+    """Makes one cluster at the back curly and subdivides it; returns it."""
+    # the root whose scalp centre is nearest the middle of the back of the head
+    target = min(model.roots, key=lambda c: np.linalg.norm(c.scalp_contour.center - (0.5, 0.85)))
+    gc = target.gc
+    K = gc.control_points
+    t = np.arange(K) / (K - 1)
+    gc.twist = (2 * math.pi * turns * t).astype(np.float32)  # W(t): the contour turns along the skeleton
+    gc.radius = gc.radius * np.float32(1.6)  # a wider cluster makes wider curls
+    gc.offsets = gc.offsets * np.float32(1.6)
+    target.set_gc(gc)
+    target.subdivide(count=children, rho_world=1.2)
+    return target
+
+
+def back_view_png(strands, path, highlight=(), size=360):
+    """The strands seen from behind (x right, y up) as a grey PNG: all of them
+    faint, the strands of index in `highlight` dark."""
+    # points along every segment, so the lines are continuous at this size
+    w = np.linspace(0, 1, 4, endpoint=False)[None, None, :, None]
+
+    def splat(p, weight, img):
+        seg = (p[:, :-1, None, :] * (1 - w) + p[:, 1:, None, :] * w).reshape(-1, 3)
+        ix = ((seg[:, 0] + 30.0) * size / 60.0).astype(int)
+        iy = (size - 1 - (seg[:, 1] + 38.0) * size / 60.0).astype(int)
+        ok = (ix >= 0) & (ix < size) & (iy >= 0) & (iy < size)
+        np.add.at(img, (iy[ok], ix[ok]), weight)
+
+    img = np.zeros((size, size))
+    splat(strands, 0.015, img)
+    splat(strands[np.asarray(highlight, dtype=np.intp)], 0.12, img)
+    grey = (255 * (1 - np.clip(img, 0, 1))).astype(np.uint8)
+    raw = b"".join(b"\x00" + grey[r].tobytes() for r in range(size))
+
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
+
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", size, size, 8, 0, 0, 0, 0)))
+        f.write(chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)), help="folder for the .npy (and .png) files")
+    ap.add_argument("--png", action="store_true", help="also write a view from behind of each step")
+    ap.add_argument("--strands", type=int, default=10000)
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+
+    # 16 control points per skeleton: enough to carry 2.5 turns of curl
+    model = libhair.Model(control_points=16, max_strands=max(args.strands, 1), seed=1)
+    model.configure_strands(count=args.strands, segments=40)
+    rng = np.random.default_rng(1)
+
+    step1_roots(model, rng)
+    model.update()
+    save(model, args, "figure1_step1")
+
+    curly = step2_curly(model)
+    model.update()
+    kids = curly.children
+    curly_strands = [i for k in kids for i in k.strand_range]  # each leaf owns a range of the buffer
+    owned = len(curly_strands)
+    save(model, args, "figure1_step2", curly_strands)
+
+    print(f"curly cluster {curly.id:#x}: {len(kids)} children, {owned} strands, twist W(1) = {curly.gc.twist[-1]:.2f} rad")
+
+
+def save(model, args, name, highlight=()):
+    st = model.stats
+    path = os.path.join(args.out, name + ".npy")
+    np.save(path, model.strands)  # the view is saved as is; np.save copies nothing either
+    print(f"{name}: {st.clusters} clusters ({st.roots} roots, {st.leaves} leaves), "
+          f"{model.strands.shape[0]} strands of {st.segments} segments -> {path}")
+    if args.png:
+        back_view_png(model.strands, os.path.join(args.out, name + ".png"), highlight)
+
+
+if __name__ == "__main__":
+    main()

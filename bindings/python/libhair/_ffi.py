@@ -1,0 +1,459 @@
+"""ctypes declarations of libhair's public header (hair.h), private to the package.
+
+Everything here mirrors ``libhair/include/hair/hair.h`` one to one: the
+constants, every public struct as a ``ctypes.Structure`` and every public
+function with its ``argtypes``/``restype``. At import the library is loaded and
+its ABI is checked against these declarations (:func:`check_abi`): the ABI
+version, the size of every struct and the offset of every field. A mismatch is
+an ``ImportError`` naming the struct and field, never a silent misread.
+
+The library is searched for, in order:
+
+1. the path in the ``LIBHAIR_LIBRARY`` environment variable (if set, nothing
+   else is tried);
+2. ``libhair.so`` next to this file (what ``pip install`` puts there);
+3. ``../../../build/libhair.so`` relative to this file, i.e. the repository's
+   own build, for use from a source checkout;
+4. ``ctypes.util.find_library("hair")`` (an installed ``libhair.so``).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import os
+from ctypes import (
+    POINTER,
+    Structure,
+    c_char_p,
+    c_float,
+    c_int32,
+    c_size_t,
+    c_uint32,
+    c_uint64,
+    c_void_p,
+)
+from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Type
+
+# The ABI version of hair.h these declarations were written for.
+ABI_VERSION = 1
+
+# ---- constants (hair.h "core") ---------------------------------------------
+
+CONTOUR_SAMPLES = 32
+MIN_CONTROL_POINTS = 4
+MAX_CONTROL_POINTS = 16
+MAX_SEGMENTS = 256
+MAX_SCALP_GRID = 32
+MAX_DEPTH = 32
+MAX_CHILDREN = 256
+
+HAIR_OK = 0
+HAIR_E_ARGUMENT = -1
+HAIR_E_CAPACITY = -2
+HAIR_E_HANDLE = -3
+HAIR_E_STATE = -4
+HAIR_E_MEMORY = -5
+HAIR_E_NOT_FOUND = -6
+
+RESULT_NAMES = {
+    HAIR_OK: "HAIR_OK",
+    HAIR_E_ARGUMENT: "HAIR_E_ARGUMENT",
+    HAIR_E_CAPACITY: "HAIR_E_CAPACITY",
+    HAIR_E_HANDLE: "HAIR_E_HANDLE",
+    HAIR_E_STATE: "HAIR_E_STATE",
+    HAIR_E_MEMORY: "HAIR_E_MEMORY",
+    HAIR_E_NOT_FOUND: "HAIR_E_NOT_FOUND",
+}
+
+SAMPLING_UV = 0
+SAMPLING_AREA = 1
+
+TRIG_SINCOS_MAX_ERROR = 5e-7
+TRIG_ACOS_MAX_ERROR = 5e-7
+TRIG_ATAN2_MAX_ERROR = 5e-7
+
+HAIR_STRUCT_CTX_DESC = 1
+HAIR_STRUCT_GC = 2
+HAIR_STRUCT_SCALP_CONTOUR = 3
+HAIR_STRUCT_ROOT_DESC = 4
+HAIR_STRUCT_SUBDIVIDE_DESC = 5
+HAIR_STRUCT_CLUSTER_INFO = 6
+HAIR_STRUCT_STRAND_DESC = 7
+HAIR_STRUCT_STRANDS_VIEW = 8
+HAIR_STRUCT_STRAND_INFO = 9
+HAIR_STRUCT_EXAMPLE_DESC = 10
+HAIR_STRUCT_MODEL_STATS = 11
+
+UINT32_MAX = 0xFFFFFFFF
+
+_K = MAX_CONTROL_POINTS
+_N = CONTOUR_SAMPLES
+
+# ---- structs ------------------------------------------------------------------
+
+
+class hair_ctx_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("max_clusters", c_uint32),
+        ("max_strands", c_uint32),
+        ("max_segments", c_uint32),
+        ("control_points", c_uint32),
+        ("undo_bytes", c_uint32),
+        ("seed", c_uint64),
+    ]
+
+
+class hair_model_stats(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("clusters", c_uint32),
+        ("roots", c_uint32),
+        ("leaves", c_uint32),
+        ("max_depth", c_uint32),
+        ("strands", c_uint32),
+        ("owned_strands", c_uint32),
+        ("segments", c_uint32),
+        ("dirty_clusters", c_uint32),
+    ]
+
+
+class hair_cluster(Structure):
+    _fields_ = [("id", c_uint32)]
+
+
+class hair_scalp_contour(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("center", c_float * 2),
+        ("radius", c_float),
+        ("offsets", c_float * _N),
+    ]
+
+
+class hair_gc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("control_points", c_uint32),
+        ("points", (c_float * 3) * _K),
+        ("radius", c_float * _K),
+        ("offsets", (c_float * _N) * _K),
+        ("scale_n", c_float * _K),
+        ("scale_b", c_float * _K),
+        ("twist", c_float * _K),
+        ("normal0", c_float * 3),
+    ]
+
+
+class hair_root_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("contour", hair_scalp_contour),
+        ("length", c_float),
+    ]
+
+
+class hair_subdivide_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("count", c_uint32),
+        ("rho_scalp", c_float),
+        ("rho_world", c_float),
+        ("relax_iterations", c_uint32),
+    ]
+
+
+class hair_cluster_info(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("parent", hair_cluster),
+        ("first_child", hair_cluster),
+        ("next_sibling", hair_cluster),
+        ("prev_sibling", hair_cluster),
+        ("depth", c_uint32),
+        ("children", c_uint32),
+        ("first_strand", c_uint32),
+        ("strand_count", c_uint32),
+    ]
+
+
+class hair_strand_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("count", c_uint32),
+        ("segments", c_uint32),
+        ("tip_variation", c_float),
+        ("sampling", c_int32),
+    ]
+
+
+class hair_strands_view(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("strand_count", c_uint32),
+        ("vertices_per_strand", c_uint32),
+        ("reserved", c_uint32),
+        ("positions", c_void_p),  # const float *
+    ]
+
+
+class hair_strand_info(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("sample", c_uint32),
+        ("owner", hair_cluster),
+        ("root_uv", c_float * 2),
+        ("r", c_float),
+        ("theta", c_float),
+        ("eta", c_float),
+    ]
+
+
+class hair_example_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("seed", c_uint64),
+        ("roots", c_uint32),
+        ("children", c_uint32),
+        ("strands", c_uint32),
+        ("segments", c_uint32),
+    ]
+
+
+# The struct table the ABI check walks: C name -> (HAIR_STRUCT_* id, class).
+STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
+    "hair_ctx_desc": (HAIR_STRUCT_CTX_DESC, hair_ctx_desc),
+    "hair_gc": (HAIR_STRUCT_GC, hair_gc),
+    "hair_scalp_contour": (HAIR_STRUCT_SCALP_CONTOUR, hair_scalp_contour),
+    "hair_root_desc": (HAIR_STRUCT_ROOT_DESC, hair_root_desc),
+    "hair_subdivide_desc": (HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc),
+    "hair_cluster_info": (HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info),
+    "hair_strand_desc": (HAIR_STRUCT_STRAND_DESC, hair_strand_desc),
+    "hair_strands_view": (HAIR_STRUCT_STRANDS_VIEW, hair_strands_view),
+    "hair_strand_info": (HAIR_STRUCT_STRAND_INFO, hair_strand_info),
+    "hair_example_desc": (HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc),
+    "hair_model_stats": (HAIR_STRUCT_MODEL_STATS, hair_model_stats),
+}
+
+# ---- functions --------------------------------------------------------------
+
+_ctx = c_void_p  # hair_ctx * (opaque)
+_P = POINTER
+
+# (name, restype, argtypes), in the order of hair.h. Every HAIR_API function
+# of the header is here; tests/test_abi.py checks that against the header.
+FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
+    # core
+    ("hair_result_str", c_char_p, [c_int32]),
+    ("hair_version", c_uint32, []),
+    ("hair_abi_version", c_uint32, []),
+    ("hair_abi_struct_size", c_uint32, [c_int32]),
+    ("hair_abi_struct_offset", c_uint32, [c_int32, c_char_p]),
+    ("hair_ctx_desc_init", None, [_P(hair_ctx_desc)]),
+    ("hair_ctx_size", c_size_t, [_P(hair_ctx_desc)]),
+    ("hair_ctx_desc_error", c_char_p, [_P(hair_ctx_desc)]),
+    ("hair_ctx_init", c_int32, [_P(hair_ctx_desc), c_void_p, c_size_t, _P(c_void_p)]),
+    ("hair_ctx_get_desc", None, [_ctx, _P(hair_ctx_desc)]),
+    ("hair_ctx_message", c_char_p, [_ctx]),
+    ("hair_model_clear", None, [_ctx]),
+    ("hair_model_hash", c_uint64, [_ctx]),
+    ("hair_model_get_stats", None, [_ctx, _P(hair_model_stats)]),
+    # trig
+    ("hair_sinf", c_float, [c_float]),
+    ("hair_cosf", c_float, [c_float]),
+    ("hair_sincosf", None, [c_float, _P(c_float), _P(c_float)]),
+    ("hair_acosf", c_float, [c_float]),
+    ("hair_atan2f", c_float, [c_float, c_float]),
+    # scalp
+    ("hair_scalp_set_grid", c_int32, [_ctx, c_uint32, c_uint32, _P(c_float)]),
+    ("hair_scalp_set_default", c_int32, [_ctx]),
+    ("hair_scalp_get_grid", c_int32, [_ctx, _P(c_uint32), _P(c_uint32), _P(c_float), c_uint32]),
+    ("hair_scalp_eval", c_int32, [_ctx, c_float, c_float, _P(c_float), _P(c_float)]),
+    # tree
+    ("hair_scalp_contour_init", None, [_P(hair_scalp_contour)]),
+    ("hair_gc_init", None, [_P(hair_gc)]),
+    ("hair_root_desc_init", None, [_P(hair_root_desc)]),
+    ("hair_cluster_create_root", c_int32, [_ctx, _P(hair_root_desc), _P(hair_cluster)]),
+    ("hair_subdivide_desc_init", None, [_P(hair_subdivide_desc)]),
+    ("hair_cluster_subdivide", c_int32, [_ctx, hair_cluster, _P(hair_subdivide_desc), _P(hair_cluster), c_uint32]),
+    ("hair_cluster_delete", c_int32, [_ctx, hair_cluster]),
+    ("hair_cluster_delete_children", c_int32, [_ctx, hair_cluster]),
+    ("hair_cluster_valid", c_int32, [_ctx, hair_cluster]),
+    ("hair_cluster_get_info", c_int32, [_ctx, hair_cluster, _P(hair_cluster_info)]),
+    ("hair_cluster_first_root", hair_cluster, [_ctx]),
+    ("hair_cluster_parent", hair_cluster, [_ctx, hair_cluster]),
+    ("hair_cluster_first_child", hair_cluster, [_ctx, hair_cluster]),
+    ("hair_cluster_next_sibling", hair_cluster, [_ctx, hair_cluster]),
+    ("hair_cluster_prev_sibling", hair_cluster, [_ctx, hair_cluster]),
+    ("hair_cluster_get_gc", c_int32, [_ctx, hair_cluster, _P(hair_gc)]),
+    ("hair_cluster_set_gc", c_int32, [_ctx, hair_cluster, _P(hair_gc)]),
+    ("hair_cluster_get_scalp_contour", c_int32, [_ctx, hair_cluster, _P(hair_scalp_contour)]),
+    ("hair_cluster_eval", c_int32, [_ctx, hair_cluster, c_float, c_float, c_float, _P(c_float)]),
+    ("hair_cluster_eval_frame", c_int32, [_ctx, hair_cluster, c_float, _P(c_float)]),
+    ("hair_cluster_closest_point", c_int32, [_ctx, hair_cluster, _P(c_float), _P(c_float), _P(c_float)]),
+    # strands
+    ("hair_strand_desc_init", None, [_P(hair_strand_desc)]),
+    ("hair_strands_configure", c_int32, [_ctx, _P(hair_strand_desc)]),
+    ("hair_strands_get_desc", None, [_ctx, _P(hair_strand_desc)]),
+    ("hair_strands_invalidate", None, [_ctx]),
+    ("hair_update_prepare", c_int32, [_ctx, _P(c_uint32)]),
+    ("hair_update_range", c_int32, [_ctx, c_uint32, c_uint32]),
+    ("hair_update_finish", c_int32, [_ctx]),
+    ("hair_update", c_int32, [_ctx]),
+    ("hair_strands_get_view", None, [_ctx, _P(hair_strands_view)]),
+    ("hair_strand_get_info", c_int32, [_ctx, c_uint32, _P(hair_strand_info)]),
+    ("hair_strands_find_owner", c_int32, [_ctx, c_float, c_float, _P(hair_cluster), _P(c_float), _P(c_float)]),
+    # example
+    ("hair_example_desc_init", None, [_P(hair_example_desc)]),
+    ("hair_example_build", c_int32, [_ctx, _P(hair_example_desc)]),
+]
+
+# Fallible functions that take a non-const context and so leave a message in
+# it (hair_ctx_message) when they fail. The others (queries on a const
+# context, hair_update_range) return a bare code; the bindings word the
+# message themselves.
+WRITES_MESSAGE = frozenset(
+    {
+        "hair_scalp_set_grid",
+        "hair_scalp_set_default",
+        "hair_cluster_create_root",
+        "hair_cluster_subdivide",
+        "hair_cluster_delete",
+        "hair_cluster_delete_children",
+        "hair_cluster_set_gc",
+        "hair_strands_configure",
+        "hair_update_prepare",
+        "hair_update_finish",
+        "hair_update",
+        "hair_example_build",
+    }
+)
+
+# ---- loading -------------------------------------------------------------------
+
+
+def library_candidates(environ: Optional[Mapping[str, str]] = None) -> List[str]:
+    """The paths tried to load libhair, in order (see the module docstring)."""
+    environ = os.environ if environ is None else environ
+    explicit = environ.get("LIBHAIR_LIBRARY")
+    if explicit:
+        return [explicit]
+    here = os.path.dirname(os.path.abspath(__file__))
+    names = [
+        os.path.join(here, "libhair.so"),
+        os.path.normpath(os.path.join(here, "..", "..", "..", "build", "libhair.so")),
+    ]
+    found = ctypes.util.find_library("hair")
+    if found:
+        names.append(found)
+    return names
+
+
+def load_library(environ: Optional[Mapping[str, str]] = None) -> ctypes.CDLL:
+    """Loads libhair (first candidate that exists and loads) and declares its functions."""
+    tried = []
+    candidates = library_candidates(environ)
+    explicit = bool((os.environ if environ is None else environ).get("LIBHAIR_LIBRARY"))
+    for path in candidates:
+        # find_library gives a bare soname; the others must exist as files
+        if os.sep in path and not os.path.exists(path):
+            tried.append(f"{path} (no such file)")
+            continue
+        try:
+            lib = ctypes.CDLL(path)
+        except OSError as e:
+            tried.append(f"{path} ({e})")
+            continue
+        declare(lib, path)
+        return lib
+    where = "LIBHAIR_LIBRARY" if explicit else "the package folder, the source tree's build/ and the system library path"
+    raise ImportError(
+        "libhair: cannot load libhair.so from " + where + "; tried: " + "; ".join(tried or ["nothing"])
+        + ". Build it with `make lib` or set LIBHAIR_LIBRARY to its path."
+    )
+
+
+def declare(lib: ctypes.CDLL, path: str = "libhair") -> None:
+    """Sets argtypes/restype of every function; ImportError if one is missing."""
+    missing = []
+    for name, restype, argtypes in FUNCTIONS:
+        try:
+            fn = getattr(lib, name)
+        except AttributeError:
+            missing.append(name)
+            continue
+        fn.restype = restype
+        fn.argtypes = list(argtypes)
+    if missing:
+        raise ImportError(f"libhair: {path} lacks {', '.join(missing)}: it is older than these bindings")
+
+
+# ---- ABI check -------------------------------------------------------------------
+
+
+def struct_fields(cls: Type[Structure], prefix: str = "") -> Iterable[Tuple[str, int, bool]]:
+    """(dotted name, offset, nested) of every field of cls, nested structs included."""
+    for name, ftype, *_ in cls._fields_:
+        offset = getattr(cls, name).offset
+        yield prefix + name, offset, bool(prefix)
+        if isinstance(ftype, type) and issubclass(ftype, Structure):
+            for sub, sub_offset, _nested in struct_fields(ftype, prefix + name + "."):
+                yield sub, offset + sub_offset, True
+
+
+def abi_mismatches(
+    lib: ctypes.CDLL,
+    structs: Optional[Mapping[str, Tuple[int, Type[Structure]]]] = None,
+    abi_version: int = ABI_VERSION,
+) -> List[str]:
+    """Every difference between the declarations and the loaded library, as text.
+
+    Checks the ABI version, each struct's size (hair_abi_struct_size) and each
+    field's offset (hair_abi_struct_offset). A top-level field the library does
+    not know is a mismatch; a nested field ("contour.center") is checked where
+    the library reports it (nested structs are checked on their own as well).
+    """
+    structs = STRUCTS if structs is None else structs
+    problems = []
+    lib_abi = lib.hair_abi_version()
+    if lib_abi != abi_version:
+        problems.append(f"ABI version: the library has {lib_abi}, the bindings were written for {abi_version}")
+    for cname, (sid, cls) in structs.items():
+        size = lib.hair_abi_struct_size(sid)
+        if size != ctypes.sizeof(cls):
+            problems.append(f"struct {cname}: size {ctypes.sizeof(cls)} in the bindings, {size} in the library")
+        for field, offset, nested in struct_fields(cls):
+            lib_offset = lib.hair_abi_struct_offset(sid, field.encode())
+            if lib_offset == UINT32_MAX:
+                if not nested:
+                    problems.append(f"struct {cname}: field {field} is unknown to the library")
+            elif lib_offset != offset:
+                problems.append(f"struct {cname}: field {field} at offset {offset} in the bindings, {lib_offset} in the library")
+    return problems
+
+
+def check_abi(
+    lib: ctypes.CDLL,
+    structs: Optional[Mapping[str, Tuple[int, Type[Structure]]]] = None,
+    abi_version: int = ABI_VERSION,
+) -> None:
+    """Raises ImportError naming every struct and field that does not match the library."""
+    problems = abi_mismatches(lib, structs, abi_version)
+    if problems:
+        raise ImportError(
+            "libhair: the loaded libhair.so does not match these bindings (rebuild one or the other): "
+            + "; ".join(problems)
+        )
+
+
+lib = load_library()
+check_abi(lib)
+
+# "hair_update" -> the function object, for code that wants the raw calls.
+functions = {name: getattr(lib, name) for name, _r, _a in FUNCTIONS}
+
+
+def result_str(code: int) -> str:
+    """hair_result_str: "HAIR_E_CAPACITY: capacity exceeded"."""
+    return lib.hair_result_str(code).decode("utf-8", "replace")

@@ -1,0 +1,794 @@
+"""Model, Cluster and Scalp: the Pythonic face of libhair.
+
+A :class:`Model` owns one libhair context and the memory it lives in (a ctypes
+buffer of ``hair_ctx_size`` bytes). Clusters are small objects naming a handle
+of their model; they hold only a weak reference to it, so a cluster that
+outlives its model raises :class:`StaleHandleError` instead of touching freed
+memory. The strand buffer is returned as a read-only numpy view of the
+context's memory (no copy), and that view keeps the memory alive by itself.
+
+Each Model has a lock: calls on one model from several threads are serialized
+(libhair allows one thread per context at a time); separate models run in
+parallel, since ctypes releases the GIL during every C call.
+
+Units: centimetres, y up, head near the origin facing +z; scalp (u, v) in
+[0, 1]^2; angles in radians.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import threading
+import weakref
+from ctypes import byref, c_float, c_uint32, c_void_p
+from typing import Any, Iterator, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _ffi
+from ._ffi import lib
+from .errors import ArgumentError, HairError, StaleHandleError, error_for
+from .values import (
+    GC,
+    Frame,
+    ModelConfig,
+    ModelStats,
+    ScalpContour,
+    StrandInfo,
+    StrandSettings,
+    as_array,
+    as_float,
+    as_u32,
+    config_from_struct,
+    settings_from_struct,
+    stats_from_struct,
+)
+
+_SAMPLING_NAMES = {"uv": _ffi.SAMPLING_UV, "area": _ffi.SAMPLING_AREA}
+
+
+class Model:
+    """A hairstyle: scalp, hair tree of generalized cylinders, strands.
+
+    Args (zero means the library's default, given in brackets):
+        max_clusters: GC nodes in the hair tree [4096], 1..65535.
+        max_strands: sampled strands [20000], 1..4194304.
+        max_segments: segments per strand [64], 1..256.
+        control_points: skeleton control points K of every cluster [8], 4..16.
+        seed: seed of the model's random generator [1].
+        undo_bytes: reserved for the editing module's undo journal [0].
+
+    Raises ArgumentError for an invalid configuration (the message names the
+    field and its range).
+    """
+
+    def __init__(
+        self,
+        max_clusters: int = 0,
+        max_strands: int = 0,
+        max_segments: int = 0,
+        control_points: int = 0,
+        seed: int = 1,
+        undo_bytes: int = 0,
+    ):
+        d = _ffi.hair_ctx_desc()
+        lib.hair_ctx_desc_init(byref(d))
+        d.max_clusters = as_u32("max_clusters", max_clusters)
+        d.max_strands = as_u32("max_strands", max_strands)
+        d.max_segments = as_u32("max_segments", max_segments)
+        d.control_points = as_u32("control_points", control_points)
+        d.undo_bytes = as_u32("undo_bytes", undo_bytes)
+        d.seed = as_u32("seed", seed, 0, 2**64 - 1)
+        size = lib.hair_ctx_size(byref(d))
+        if size == 0:
+            why = lib.hair_ctx_desc_error(byref(d))
+            raise ArgumentError("Model: " + (why.decode() if why else "invalid configuration"), function="hair_ctx_size")
+        # The whole model lives in this block; it is freed when the last of
+        # the Model and its strand views lets go of it.
+        buf = ctypes.create_string_buffer(size)
+        ctx = c_void_p()
+        rc = lib.hair_ctx_init(byref(d), buf, size, byref(ctx))
+        if rc != _ffi.HAIR_OK:
+            why = lib.hair_ctx_desc_error(byref(d))
+            raise error_for(rc, "hair_ctx_init: " + (why.decode() if why else _ffi.result_str(rc)), "hair_ctx_init")
+        self._buf = buf
+        self._base = ctypes.addressof(buf)
+        self._size = size
+        self._bytes = memoryview(buf).cast("B").toreadonly()
+        self._ctx = ctx
+        self._lock = threading.RLock()
+        self._ref = weakref.ref(self)
+        g = _ffi.hair_ctx_desc()
+        lib.hair_ctx_get_desc(ctx, byref(g))
+        self._K = g.control_points
+
+    # ---- construction -------------------------------------------------------
+
+    @classmethod
+    def example(
+        cls,
+        seed: int = 1,
+        roots: int = 30,
+        children: int = 6,
+        strands: int = 10000,
+        segments: int = 40,
+        update: bool = True,
+    ) -> "Model":
+        """A new model holding the built-in style (the paper's Table 1 load).
+
+        `roots` root clusters tiling the default scalp, hanging under gravity,
+        each subdivided twice into `children` (30 x 6 x 6 = 1080 leaves by
+        default), and `strands` strands of `segments` segments. Capacities
+        are the defaults, raised where the style needs more. The strands are
+        generated unless update is False.
+        """
+        roots = as_u32("roots", roots)
+        children = as_u32("children", children)
+        strands = as_u32("strands", strands)
+        segments = as_u32("segments", segments)
+        need = roots * (1 + children + children * children)
+        model = cls(
+            max_clusters=max(4096, need),
+            max_strands=max(20000, strands),
+            max_segments=max(64, segments),
+            seed=seed or 1,
+        )
+        model.build_example(seed=seed, roots=roots, children=children, strands=strands, segments=segments)
+        if update:
+            model.update()
+        return model
+
+    def build_example(
+        self, seed: int = 1, roots: int = 30, children: int = 6, strands: int = 10000, segments: int = 40
+    ) -> None:
+        """Replaces this model with the built-in style (hair_example_build); see example()."""
+        e = _ffi.hair_example_desc()
+        lib.hair_example_desc_init(byref(e))
+        e.seed = as_u32("seed", seed, 0, 2**64 - 1)
+        e.roots = as_u32("roots", roots)
+        e.children = as_u32("children", children)
+        e.strands = as_u32("strands", strands)
+        e.segments = as_u32("segments", segments)
+        self._call(lib.hair_example_build, byref(e))
+
+    # ---- plumbing --------------------------------------------------------------
+
+    def _error(self, rc: int, fn: str, detail: Optional[str] = None) -> HairError:
+        """The exception for a failed call; call with the lock held."""
+        msg = ""
+        if fn in _ffi.WRITES_MESSAGE:
+            raw = lib.hair_ctx_message(self._ctx)
+            msg = raw.decode("utf-8", "replace") if raw else ""
+        if not msg:
+            msg = f"{fn}: {detail}" if detail else f"{fn}: {_ffi.result_str(rc)}"
+        return error_for(rc, msg, fn)
+
+    def _call(self, fn: Any, *args: Any, detail: Optional[str] = None) -> None:
+        with self._lock:
+            rc = fn(self._ctx, *args)
+            if rc:
+                raise self._error(rc, fn.__name__, detail)
+
+    def _cluster(self, handle: _ffi.hair_cluster) -> Optional["Cluster"]:
+        return Cluster(self, handle.id) if handle.id else None
+
+    @property
+    def message(self) -> str:
+        """The message of the last failed call on this model ("" when none)."""
+        with self._lock:
+            raw = lib.hair_ctx_message(self._ctx)
+        return raw.decode("utf-8", "replace") if raw else ""
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes of the memory block the model lives in (hair_ctx_size)."""
+        return self._size
+
+    @property
+    def config(self) -> ModelConfig:
+        """The resolved capacities (defaults filled in)."""
+        d = _ffi.hair_ctx_desc()
+        with self._lock:
+            lib.hair_ctx_get_desc(self._ctx, byref(d))
+        return config_from_struct(d)
+
+    @property
+    def control_points(self) -> int:
+        """K, the number of skeleton control points of every cluster."""
+        return self._K
+
+    def __repr__(self) -> str:
+        s = self.stats
+        return (
+            f"<libhair.Model {s.clusters} clusters ({s.roots} roots, {s.leaves} leaves), "
+            f"{s.owned_strands} strands x {s.segments} segments, hash {self.hash:#018x}>"
+        )
+
+    # ---- model ---------------------------------------------------------------------
+
+    def clear(self) -> None:
+        """Removes every cluster (all handles go stale); scalp, strand settings and RNG are kept."""
+        with self._lock:
+            lib.hair_model_clear(self._ctx)
+
+    @property
+    def hash(self) -> int:
+        """64-bit FNV-1a hash of the model (scalp, tree, GCs, strand settings, RNG state)."""
+        with self._lock:
+            return int(lib.hair_model_hash(self._ctx))
+
+    @property
+    def stats(self) -> ModelStats:
+        """Counts of clusters, strands and dirty leaves."""
+        s = _ffi.hair_model_stats()
+        with self._lock:
+            lib.hair_model_get_stats(self._ctx, byref(s))
+        return stats_from_struct(s)
+
+    @property
+    def scalp(self) -> "Scalp":
+        """The scalp patch S(u, v): grid, eval."""
+        return Scalp(self)
+
+    # ---- tree ---------------------------------------------------------------------------
+
+    @property
+    def first_root(self) -> Optional["Cluster"]:
+        with self._lock:
+            return self._cluster(lib.hair_cluster_first_root(self._ctx))
+
+    @property
+    def roots(self) -> List["Cluster"]:
+        """The root clusters, in order."""
+        out = []
+        with self._lock:
+            h = lib.hair_cluster_first_root(self._ctx)
+            while h.id:
+                out.append(Cluster(self, h.id))
+                h = lib.hair_cluster_next_sibling(self._ctx, h)
+        return out
+
+    def clusters(self) -> Iterator["Cluster"]:
+        """Every cluster, depth first (a root, its sub-tree, the next root...)."""
+        for root in self.roots:
+            yield from root.walk()
+
+    def leaves(self) -> List["Cluster"]:
+        """Every leaf cluster (the clusters that own strands), depth first."""
+        return [c for c in self.clusters() if c.is_leaf]
+
+    def cluster(self, handle_id: int) -> "Cluster":
+        """The Cluster of a raw handle id; StaleHandleError if it names no live cluster."""
+        c = Cluster(self, as_u32("handle_id", handle_id))
+        if not c.valid:
+            raise StaleHandleError(f"cluster {handle_id:#x} is not a live cluster of this model", function="hair_cluster_valid")
+        return c
+
+    def create_root(
+        self,
+        center: Sequence[float],
+        radius: float,
+        offsets: Optional[Sequence[float]] = None,
+        length: float = 20.0,
+    ) -> "Cluster":
+        """Creates a root cluster from a scalp contour (paper appendix A).
+
+        Args:
+            center: (u_c, v_c) in [0, 1]^2 on the scalp.
+            radius: contour radius in scalp (u, v) units, (0, 1].
+            offsets: 32 star-shape offsets at theta_i = 2 pi i / 32 (zeros: a circle);
+                radius + offsets[i] must stay in (0, 1].
+            length: skeleton length L in cm, (0, 1e4].
+
+        The skeleton leaves the scalp along its normal; roots are appended after
+        the existing ones. Raises ArgumentError, CapacityError.
+        """
+        d = _ffi.hair_root_desc()
+        lib.hair_root_desc_init(byref(d))
+        contour = ScalpContour(
+            center=center, radius=radius, offsets=np.zeros(_ffi.CONTOUR_SAMPLES, np.float32) if offsets is None else offsets
+        )
+        contour.fill(d.contour)
+        d.length = as_float("length", length)
+        out = _ffi.hair_cluster()
+        self._call(lib.hair_cluster_create_root, byref(d), byref(out))
+        return Cluster(self, out.id)
+
+    # ---- strands -------------------------------------------------------------------------
+
+    @property
+    def strand_settings(self) -> StrandSettings:
+        """Strand count, segments per strand, tip variation and sampling."""
+        d = _ffi.hair_strand_desc()
+        with self._lock:
+            lib.hair_strands_get_desc(self._ctx, byref(d))
+        return settings_from_struct(d)
+
+    def configure_strands(
+        self,
+        count: Optional[int] = None,
+        segments: Optional[int] = None,
+        tip_variation: Optional[float] = None,
+        sampling: Union[int, str, None] = None,
+    ) -> None:
+        """Sets the strand count and shape; None keeps the current value.
+
+        Args:
+            count: sampled strand roots, 0..max_strands. The roots are a
+                low-discrepancy sequence: raising the count keeps the existing ones.
+            segments: segments per strand S, 1..max_segments (S + 1 vertices).
+            tip_variation: k in [0, 1]: each strand's length factor eta ~ U[1 - k, 1].
+            sampling: "uv" (uniform in (u, v), the paper's) or "area" (uniform per
+                cm^2 of scalp), or SAMPLING_UV / SAMPLING_AREA.
+        Raises ArgumentError, CapacityError.
+        """
+        d = _ffi.hair_strand_desc()
+        with self._lock:
+            lib.hair_strands_get_desc(self._ctx, byref(d))
+        if count is not None:
+            d.count = as_u32("count", count)
+        if segments is not None:
+            d.segments = as_u32("segments", segments)
+        if tip_variation is not None:
+            d.tip_variation = as_float("tip_variation", tip_variation)
+        if sampling is not None:
+            if isinstance(sampling, str):
+                if sampling not in _SAMPLING_NAMES:
+                    raise ArgumentError(f"sampling = {sampling!r} must be 'uv' or 'area'")
+                d.sampling = _SAMPLING_NAMES[sampling]
+            else:
+                d.sampling = as_u32("sampling", sampling, -(2**31), 2**31 - 1)
+        self._call(lib.hair_strands_configure, byref(d))
+
+    def invalidate(self) -> None:
+        """Marks every strand for regeneration by the next update."""
+        with self._lock:
+            lib.hair_strands_invalidate(self._ctx)
+
+    def update(self, threads: int = 1) -> int:
+        """Regenerates the strands of the dirty leaves; returns the strand count.
+
+        With threads > 1 the strands are split into that many disjoint ranges
+        regenerated in parallel (hair_update_prepare / _range / _finish). Views
+        of the strands read the new positions afterwards.
+        """
+        threads = as_u32("threads", threads, 1, 256)
+        if threads == 1:
+            self._call(lib.hair_update)
+            return self.strand_count
+        n = c_uint32()
+        with self._lock:
+            rc = lib.hair_update_prepare(self._ctx, byref(n))
+            if rc:
+                raise self._error(rc, "hair_update_prepare")
+            count = n.value
+            results = [0] * threads
+            try:
+
+                def work(i: int) -> None:
+                    first = count * i // threads
+                    end = count * (i + 1) // threads
+                    results[i] = lib.hair_update_range(self._ctx, first, end - first)
+
+                workers = [threading.Thread(target=work, args=(i,)) for i in range(1, threads)]
+                started = []
+                try:
+                    for w in workers:
+                        w.start()
+                        started.append(w)
+                    work(0)
+                finally:
+                    # every range must be done before finish, whatever happened
+                    for w in started:
+                        while w.is_alive():
+                            w.join(0.05)
+            finally:
+                rc_finish = lib.hair_update_finish(self._ctx)
+            for rc in results:
+                if rc:
+                    raise self._error(rc, "hair_update_range")
+            if rc_finish:
+                raise self._error(rc_finish, "hair_update_finish")
+        return count
+
+    def _view(self) -> _ffi.hair_strands_view:
+        v = _ffi.hair_strands_view()
+        with self._lock:
+            lib.hair_strands_get_view(self._ctx, byref(v))
+        return v
+
+    @property
+    def strand_count(self) -> int:
+        """Output strands (with an owner) as of the last update."""
+        return self._view().strand_count
+
+    @property
+    def vertices_per_strand(self) -> int:
+        """S + 1: vertex 0 is the root on the scalp."""
+        return self._view().vertices_per_strand
+
+    @property
+    def strands(self) -> np.ndarray:
+        """The strand buffer, without a copy: float32, shape (strands, segments + 1, 3), cm.
+
+        A read-only numpy view of the model's own memory, sorted by owner
+        cluster; vertex 0 of each strand is its root on the scalp. Its contents
+        are those of the latest update: the next update (or configuration
+        change) rewrites them, so take ``.copy()`` to keep them. The view holds
+        the model's memory alive: it stays safe to read after the Model is gone.
+        """
+        v = self._view()
+        shape = (v.strand_count, v.vertices_per_strand, 3)
+        if v.strand_count == 0:
+            return self._array(0, 0, shape)
+        offset = (v.positions or 0) - self._base
+        return self._array(offset, v.strand_count * v.vertices_per_strand * 3, shape)
+
+    def _array(self, offset: int, count: int, shape: Tuple[int, ...]) -> np.ndarray:
+        """float32 view of count floats at offset in the model's block (read-only, no copy)."""
+        nbytes = 4 * count
+        if offset < 0 or offset + nbytes > self._size:
+            raise HairError(f"strand buffer [{offset}, {offset + nbytes}) lies outside the model's block of {self._size} bytes")
+        # a read-only memoryview of the ctypes buffer: the array's base chain
+        # holds the buffer, and nobody can make the array writable again
+        return np.frombuffer(self._bytes[offset : offset + nbytes], dtype=np.float32).reshape(shape)
+
+    def strand_info(self, index: int) -> StrandInfo:
+        """Root, owner and (r, theta, eta) of output strand index (0..strand_count-1)."""
+        index = as_u32("index", index)
+        out = _ffi.hair_strand_info()
+        with self._lock:
+            rc = lib.hair_strand_get_info(self._ctx, index, byref(out))
+            if rc:
+                n = self._view().strand_count
+                raise self._error(rc, "hair_strand_get_info", f"strand index {index} is outside 0..{n - 1}" if n else "there are no strands (call update())")
+        return StrandInfo(
+            index=index,
+            sample=out.sample,
+            owner=Cluster(self, out.owner.id),
+            root_uv=(out.root_uv[0], out.root_uv[1]),
+            r=out.r,
+            theta=out.theta,
+            eta=out.eta,
+        )
+
+    def find_owner(self, u: float, v: float) -> Tuple["Cluster", float, float]:
+        """FINDOWNEROFHAIRSTRAND for scalp point (u, v): (owner leaf, r, theta).
+
+        r is relative to the owner's scalp contour (1 on the contour), theta in
+        radians. Raises NotFoundError when the point is bald.
+        """
+        u = as_float("u", u, finite=True)
+        v = as_float("v", v, finite=True)
+        owner = _ffi.hair_cluster()
+        r = c_float()
+        theta = c_float()
+        with self._lock:
+            rc = lib.hair_strands_find_owner(self._ctx, u, v, byref(owner), byref(r), byref(theta))
+            if rc:
+                raise self._error(rc, "hair_strands_find_owner", f"no cluster owns scalp point ({u:g}, {v:g})" if rc == _ffi.HAIR_E_NOT_FOUND else None)
+        return Cluster(self, owner.id), r.value, theta.value
+
+
+class Scalp:
+    """The scalp: a tensor-product Catmull-Rom patch S(u, v) over a cols x rows grid (paper §4.2)."""
+
+    __slots__ = ("_model",)
+
+    def __init__(self, model: Model):
+        self._model = model
+
+    def _size(self) -> Tuple[int, int]:
+        cols, rows = c_uint32(), c_uint32()
+        m = self._model
+        with m._lock:
+            lib.hair_scalp_get_grid(m._ctx, byref(cols), byref(rows), None, 0)
+        return cols.value, rows.value
+
+    @property
+    def cols(self) -> int:
+        return self._size()[0]
+
+    @property
+    def rows(self) -> int:
+        return self._size()[1]
+
+    @property
+    def grid(self) -> np.ndarray:
+        """A copy of the control points, shape (rows, cols, 3), cm: grid[j, i] is point (i, j).
+
+        u runs along i (columns), v along j (rows); the patch interpolates the
+        grid: S(i / (cols - 1), j / (rows - 1)) = grid[j, i].
+        """
+        m = self._model
+        pts = np.empty(_ffi.MAX_SCALP_GRID * _ffi.MAX_SCALP_GRID * 3, np.float32)
+        cols, rows = c_uint32(), c_uint32()
+        with m._lock:
+            rc = lib.hair_scalp_get_grid(m._ctx, byref(cols), byref(rows), pts.ctypes.data_as(ctypes.POINTER(c_float)), pts.size)
+            if rc:
+                raise m._error(rc, "hair_scalp_get_grid")
+        return pts[: rows.value * cols.value * 3].reshape(rows.value, cols.value, 3).copy()
+
+    @grid.setter
+    def grid(self, points: Any) -> None:
+        self.set_grid(points)
+
+    def set_grid(self, points: Any) -> None:
+        """Installs a grid of shape (rows, cols, 3), 3..32 each; order it so the normal points out.
+
+        Every sampled strand root moves with the scalp and every strand is
+        regenerated by the next update; cluster skeletons are not moved.
+        """
+        try:
+            a = np.asarray(points, dtype=np.float32)
+        except (TypeError, ValueError) as e:
+            raise ArgumentError(f"scalp grid must be an array of numbers: {e}") from None
+        if a.ndim != 3 or a.shape[2] != 3:
+            raise ArgumentError(f"scalp grid must have shape (rows, cols, 3), got {a.shape}")
+        a = np.ascontiguousarray(a)
+        rows, cols = a.shape[0], a.shape[1]
+        self._model._call(lib.hair_scalp_set_grid, cols, rows, a.ctypes.data_as(ctypes.POINTER(c_float)))
+
+    def set_default(self) -> None:
+        """The default scalp: 9 x 9 points on a 9 cm sphere over the top and back of the head."""
+        self._model._call(lib.hair_scalp_set_default)
+
+    def eval(self, u: float, v: float) -> Tuple[np.ndarray, np.ndarray]:
+        """(S(u, v), unit outward normal), cm; u and v are clamped to [0, 1]."""
+        u = as_float("u", u, finite=True)
+        v = as_float("v", v, finite=True)
+        pos = (c_float * 3)()
+        nrm = (c_float * 3)()
+        m = self._model
+        with m._lock:
+            rc = lib.hair_scalp_eval(m._ctx, u, v, pos, nrm)
+            if rc:
+                raise m._error(rc, "hair_scalp_eval")
+        return np.array(pos, np.float32), np.array(nrm, np.float32)
+
+
+class Cluster:
+    """One generalized cylinder of a model's hair tree, named by its handle.
+
+    Holds a weak reference to its Model: once the Model is gone, or the
+    cluster deleted, every call raises StaleHandleError. Two Cluster objects
+    are equal when they name the same handle of the same model.
+    """
+
+    __slots__ = ("_ref", "id", "__weakref__")
+
+    def __init__(self, model: Model, handle_id: int):
+        self._ref = model._ref
+        self.id = handle_id
+
+    # ---- plumbing --------------------------------------------------------------
+
+    def _model(self) -> Model:
+        m = self._ref()
+        if m is None:
+            raise StaleHandleError(f"cluster {self.id:#x}: its Model no longer exists", function=None)
+        return m
+
+    @property
+    def model(self) -> Model:
+        """The model this cluster belongs to (StaleHandleError if it is gone)."""
+        return self._model()
+
+    @property
+    def _h(self) -> _ffi.hair_cluster:
+        return _ffi.hair_cluster(self.id)
+
+    def _stale(self) -> str:
+        return f"cluster {self.id:#x} is stale (deleted, or not of this model)"
+
+    def _query(self, fn: Any, *args: Any) -> None:
+        """Runs a const query fn(ctx, handle, *args); raises with a worded message."""
+        m = self._model()
+        with m._lock:
+            rc = fn(m._ctx, self._h, *args)
+            if rc:
+                raise m._error(rc, fn.__name__, self._stale() if rc == _ffi.HAIR_E_HANDLE else None)
+
+    def _info(self) -> _ffi.hair_cluster_info:
+        info = _ffi.hair_cluster_info()
+        self._query(lib.hair_cluster_get_info, byref(info))
+        return info
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Cluster) and self.id == other.id and self._ref is other._ref
+
+    def __hash__(self) -> int:
+        return hash((id(self._ref), self.id))
+
+    def __repr__(self) -> str:
+        m = self._ref()
+        if m is None:
+            state = "model gone"
+        else:
+            with m._lock:
+                ok = lib.hair_cluster_valid(m._ctx, self._h)
+            state = "" if ok else "stale"
+            if ok:
+                i = self._info()
+                state = f"depth {i.depth}, {i.children} children, {i.strand_count} strands"
+        return f"<libhair.Cluster {self.id:#x} {state}>"
+
+    # ---- tree ---------------------------------------------------------------------
+
+    @property
+    def valid(self) -> bool:
+        """True while the cluster is live (never raises)."""
+        m = self._ref()
+        if m is None:
+            return False
+        with m._lock:
+            return bool(lib.hair_cluster_valid(m._ctx, self._h))
+
+    @property
+    def parent(self) -> Optional["Cluster"]:
+        """The parent cluster, None for a root."""
+        return self._model()._cluster(self._info().parent)
+
+    @property
+    def first_child(self) -> Optional["Cluster"]:
+        return self._model()._cluster(self._info().first_child)
+
+    @property
+    def next_sibling(self) -> Optional["Cluster"]:
+        """The next sibling (roots are siblings of each other), None for the last."""
+        return self._model()._cluster(self._info().next_sibling)
+
+    @property
+    def prev_sibling(self) -> Optional["Cluster"]:
+        return self._model()._cluster(self._info().prev_sibling)
+
+    @property
+    def children(self) -> List["Cluster"]:
+        """The children, in order."""
+        m = self._model()
+        out = []
+        info = self._info()
+        with m._lock:
+            h = info.first_child
+            while h.id:
+                out.append(Cluster(m, h.id))
+                h = lib.hair_cluster_next_sibling(m._ctx, h)
+        return out
+
+    @property
+    def child_count(self) -> int:
+        return self._info().children
+
+    @property
+    def depth(self) -> int:
+        """0 for a root."""
+        return self._info().depth
+
+    @property
+    def is_leaf(self) -> bool:
+        """True when the cluster has no children (only leaves own strands)."""
+        return self._info().children == 0
+
+    @property
+    def is_root(self) -> bool:
+        return self._info().parent.id == 0
+
+    def walk(self) -> Iterator["Cluster"]:
+        """This cluster and its whole sub-tree, depth first."""
+        stack = [self]
+        while stack:
+            c = stack.pop()
+            yield c
+            stack.extend(reversed(c.children))
+
+    @property
+    def strand_range(self) -> range:
+        """The output strands this leaf owns, indices into Model.strands, as of the last update."""
+        i = self._info()
+        return range(i.first_strand, i.first_strand + i.strand_count)
+
+    @property
+    def strands(self) -> np.ndarray:
+        """This leaf's strands: a view of Model.strands[strand_range] (no copy)."""
+        r = self.strand_range
+        return self._model().strands[r.start : r.stop]
+
+    # ---- shape -------------------------------------------------------------------------
+
+    @property
+    def gc(self) -> GC:
+        """A copy of every GC parameter (points, radius, offsets, scales, twist, normal0)."""
+        g = _ffi.hair_gc()
+        self._query(lib.hair_cluster_get_gc, byref(g))
+        return GC.from_struct(g)
+
+    @gc.setter
+    def gc(self, value: GC) -> None:
+        self.set_gc(value)
+
+    def set_gc(self, gc: GC) -> None:
+        """Writes every GC parameter; validated first, so a bad value changes nothing.
+
+        Marks the strands of the leaves at or below this cluster for
+        regeneration; descendants are not moved. Raises ArgumentError naming
+        the bad field ("radius[2] = nan must be finite and > 0").
+        """
+        m = self._model()
+        if not isinstance(gc, GC):
+            raise ArgumentError(f"set_gc takes a libhair.GC, got {type(gc).__name__}")
+        g = gc.to_struct(m._K)
+        m._call(lib.hair_cluster_set_gc, self._h, byref(g))
+
+    @property
+    def scalp_contour(self) -> ScalpContour:
+        """The cluster's contour on the scalp, in (u, v) units."""
+        c = _ffi.hair_scalp_contour()
+        self._query(lib.hair_cluster_get_scalp_contour, byref(c))
+        return ScalpContour.from_struct(c)
+
+    def eval(self, r: float, theta: float, t: float) -> np.ndarray:
+        """Equation 4: V(r, theta, t) = C(t) + r R(theta, t) (cos(th) S_N N + sin(th) S_B B), th = theta + W(t).
+
+        r = 1 is on the contour, theta in radians, t in [0, 1] (clamped); cm.
+        """
+        r = as_float("r", r, finite=True)
+        theta = as_float("theta", theta, finite=True)
+        t = as_float("t", t, finite=True)
+        out = (c_float * 3)()
+        self._query(lib.hair_cluster_eval, r, theta, t, out)
+        return np.array(out, np.float32)
+
+    def frame(self, t: float) -> Frame:
+        """C(t) and the rotation-minimizing frame T, N, B at t (clamped to [0, 1])."""
+        t = as_float("t", t, finite=True)
+        f = (c_float * 12)()
+        self._query(lib.hair_cluster_eval_frame, t, f)
+        a = np.array(f, np.float32).reshape(4, 3)
+        return Frame(a[0].copy(), a[1].copy(), a[2].copy(), a[3].copy())
+
+    def closest_point(self, p: Sequence[float]) -> Tuple[float, float]:
+        """(t, distance in cm) of the point of the skeleton closest to p (appendix C)."""
+        q = as_array("p", p, (3,), finite=True)
+        pc = (c_float * 3)(*q.tolist())
+        t = c_float()
+        d = c_float()
+        self._query(lib.hair_cluster_closest_point, pc, byref(t), byref(d))
+        return t.value, d.value
+
+    # ---- editing the tree ---------------------------------------------------------------
+
+    def subdivide(
+        self,
+        count: int = 4,
+        rho_scalp: float = 1.4,
+        rho_world: float = 1.0,
+        relax_iterations: int = 40,
+    ) -> List["Cluster"]:
+        """Subdivides this leaf into count children (paper §4.4); returns them.
+
+        Args:
+            count: N children, 1..256.
+            rho_scalp: overlap of the children's scalp contours (radius x rho / sqrt(N)), (0, 4].
+            rho_world: the same for the world contours, (0, 4].
+            relax_iterations: Turk repulsion steps placing the centres, 0..1000.
+        Raises StateError (already subdivided, or too deep), CapacityError, ArgumentError.
+        """
+        d = _ffi.hair_subdivide_desc()
+        lib.hair_subdivide_desc_init(byref(d))
+        d.count = as_u32("count", count)
+        d.rho_scalp = as_float("rho_scalp", rho_scalp)
+        d.rho_world = as_float("rho_world", rho_world)
+        d.relax_iterations = as_u32("relax_iterations", relax_iterations)
+        m = self._model()
+        cap = min(d.count, _ffi.MAX_CHILDREN)
+        kids = (_ffi.hair_cluster * max(cap, 1))()
+        m._call(lib.hair_cluster_subdivide, self._h, byref(d), kids, cap)
+        return [Cluster(m, k.id) for k in kids[:cap]]
+
+    def delete(self) -> None:
+        """Deletes this cluster and its whole sub-tree; their handles go stale."""
+        self._model()._call(lib.hair_cluster_delete, self._h)
+
+    def delete_children(self) -> None:
+        """Deletes the sub-tree below (undoes a subdivision); this cluster becomes a leaf."""
+        self._model()._call(lib.hair_cluster_delete_children, self._h)
