@@ -24,6 +24,11 @@ static void abi_struct_sizes(void)
     CHECK(hair_abi_struct_size(HAIR_STRUCT_STRAND_INFO) == sizeof(hair_strand_info));
     CHECK(hair_abi_struct_size(HAIR_STRUCT_EXAMPLE_DESC) == sizeof(hair_example_desc));
     CHECK(hair_abi_struct_size(HAIR_STRUCT_MODEL_STATS) == sizeof(hair_model_stats));
+    CHECK(hair_abi_struct_size(HAIR_STRUCT_EDIT_DESC) == sizeof(hair_edit_desc));
+    CHECK(hair_abi_struct_size(HAIR_STRUCT_EDIT_PARAMS) == sizeof(hair_edit_params));
+    CHECK(hair_abi_struct_size(HAIR_STRUCT_CURL_DESC) == sizeof(hair_curl_desc));
+    CHECK(hair_abi_struct_size(HAIR_STRUCT_UNDO_STATE) == sizeof(hair_undo_state));
+    CHECK(hair_abi_struct_size(HAIR_STRUCT_PICK) == sizeof(hair_pick));
     CHECK(hair_abi_struct_size(0) == 0);
     CHECK(hair_abi_struct_size(9999) == 0);
 }
@@ -37,6 +42,8 @@ static void abi_struct_offsets(void)
     CHECK(hair_abi_struct_offset(HAIR_STRUCT_STRANDS_VIEW, "positions") == offsetof(hair_strands_view, positions));
     CHECK(hair_abi_struct_offset(HAIR_STRUCT_STRAND_INFO, "eta") == offsetof(hair_strand_info, eta));
     CHECK(hair_abi_struct_offset(HAIR_STRUCT_MODEL_STATS, "dirty_clusters") == offsetof(hair_model_stats, dirty_clusters));
+    CHECK(hair_abi_struct_offset(HAIR_STRUCT_EDIT_PARAMS, "twist") == offsetof(hair_edit_params, twist));
+    CHECK(hair_abi_struct_offset(HAIR_STRUCT_PICK, "ray_t") == offsetof(hair_pick, ray_t));
     CHECK(hair_abi_struct_offset(HAIR_STRUCT_GC, "nonsense") == UINT32_MAX);
     CHECK(hair_abi_struct_offset(HAIR_STRUCT_GC, "twis") == UINT32_MAX);
     CHECK(hair_abi_struct_offset(HAIR_STRUCT_GC, NULL) == UINT32_MAX);

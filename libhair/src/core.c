@@ -23,6 +23,11 @@ HAIR__STATIC_ASSERT(strands_view_positions, offsetof(hair_strands_view, position
 HAIR__STATIC_ASSERT(strand_info_size, sizeof(hair_strand_info) == 32);
 HAIR__STATIC_ASSERT(example_desc_seed, offsetof(hair_example_desc, seed) == 8);
 HAIR__STATIC_ASSERT(model_stats_size, sizeof(hair_model_stats) == 36);
+HAIR__STATIC_ASSERT(edit_desc_size, sizeof(hair_edit_desc) == 20);
+HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
+HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
+HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
+HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
 
 uint32_t hair_version(void) { return HAIR_VERSION; }
 uint32_t hair_abi_version(void) { return HAIR_ABI_VERSION; }
@@ -41,6 +46,11 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_STRAND_INFO: return (uint32_t)sizeof(hair_strand_info);
     case HAIR_STRUCT_EXAMPLE_DESC: return (uint32_t)sizeof(hair_example_desc);
     case HAIR_STRUCT_MODEL_STATS: return (uint32_t)sizeof(hair_model_stats);
+    case HAIR_STRUCT_EDIT_DESC: return (uint32_t)sizeof(hair_edit_desc);
+    case HAIR_STRUCT_EDIT_PARAMS: return (uint32_t)sizeof(hair_edit_params);
+    case HAIR_STRUCT_CURL_DESC: return (uint32_t)sizeof(hair_curl_desc);
+    case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
+    case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
     default: return 0;
     }
 }
@@ -123,6 +133,33 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, owned_strands),
     HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, segments),
     HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, dirty_clusters),
+    HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, control_point),
+    HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, falloff),
+    HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, whole),
+    HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, move_root),
+    HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, struct_size),
+    HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, translate),
+    HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, scale_n),
+    HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, scale_b),
+    HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, radius_scale),
+    HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, twist),
+    HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, turns),
+    HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, phase),
+    HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, ramp),
+    HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, radius),
+    HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, struct_size),
+    HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, undo_steps),
+    HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, redo_steps),
+    HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, bytes_used),
+    HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, bytes_capacity),
+    HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, history_lost),
+    HAIR__F(HAIR_STRUCT_PICK, hair_pick, struct_size),
+    HAIR__F(HAIR_STRUCT_PICK, hair_pick, cluster),
+    HAIR__F(HAIR_STRUCT_PICK, hair_pick, control_point),
+    HAIR__F(HAIR_STRUCT_PICK, hair_pick, distance),
+    HAIR__F(HAIR_STRUCT_PICK, hair_pick, ray_t),
 };
 #undef HAIR__F
 
@@ -342,7 +379,8 @@ static const char *resolve_desc(const hair_ctx_desc *in, hair_ctx_desc *d)
     if (d->max_segments > HAIR_MAX_SEGMENTS) return "desc.max_segments is above 256";
     if (d->control_points < HAIR_MIN_CONTROL_POINTS || d->control_points > HAIR_MAX_CONTROL_POINTS)
         return "desc.control_points is outside 4..16";
-    if (d->undo_bytes > (1u << 30)) return "desc.undo_bytes is above 1 GiB";
+    if (!d->undo_bytes) d->undo_bytes = 4u << 20;
+    if (d->undo_bytes > (1u << 30) && d->undo_bytes != HAIR_UNDO_DISABLED) return "desc.undo_bytes is above 1 GiB";
     return 0;
 }
 
@@ -371,6 +409,10 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(scalp_contours, hair__scalp_contour, C);
     HAIR__CARVE(frames, float, C * K * 3);
     HAIR__CARVE(stack, uint32_t, C);
+    HAIR__CARVE(bound_slots, uint32_t, C);
+    HAIR__CARVE(slot_map, uint32_t, C);
+    HAIR__CARVE(bound, hair__bound, C * (K + 1));
+    HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);
     HAIR__CARVE(sample_xi, float, S);
@@ -425,6 +467,7 @@ hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, ha
     ctx->magic = HAIR__MAGIC;
     ctx->desc = d;
     ctx->K = d.control_points;
+    ctx->journal_bytes = d.undo_bytes == HAIR_UNDO_DISABLED ? 0 : d.undo_bytes;
     ctx->table_samples = table_samples(ctx->K);
     ctx->seed = d.seed;
     hair__rng_seed(&ctx->rng, d.seed);
@@ -452,8 +495,9 @@ void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out)
 
 void hair_model_clear(hair_ctx *ctx)
 {
-    if (!ctx || ctx->update_open) return;
+    if (!ctx || ctx->update_open || ctx->edit_open) return;
     hair__tree_reset(ctx);
+    hair__journal_reset(ctx);
     ctx->owners_dirty = 1;
     ctx->message[0] = '\0';
 }
@@ -488,10 +532,10 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         const hair__node *n = &ctx->nodes[i];
         const hair_gc *g = &ctx->gcs[i];
         const hair__scalp_contour *sc = &ctx->scalp_contours[i];
-        uint32_t topo[7];
+        uint32_t topo[8];
         if (!(n->flags & HAIR__NODE_ALIVE)) continue;
         topo[0] = i; topo[1] = n->parent; topo[2] = n->first_child; topo[3] = n->next_sibling;
-        topo[4] = n->prev_sibling; topo[5] = n->depth; topo[6] = n->children;
+        topo[4] = n->prev_sibling; topo[5] = n->depth; topo[6] = n->children; topo[7] = n->temp_binder;
         h = fnv(h, topo, sizeof topo);
         h = fnv(h, g->points, sizeof(float) * 3 * K);
         h = fnv(h, g->radius, sizeof(float) * K);

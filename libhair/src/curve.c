@@ -212,36 +212,84 @@ void hair__curve_frame(const float *pts, const float *normals, uint32_t n, float
     hair__cross3(T, N, B);
 }
 
+/* Point, first and second derivative (per unit of t) at t in [0,1]. */
+static void eval2(const float *pts, uint32_t n, float t, float pos[3], float d1[3], float d2[3])
+{
+    float s, q[4][3];
+    uint32_t i = locate(n, t, &s), c;
+    float s2 = s * s, s3 = s2 * s, sc = (float)(n - 1);
+    float w0 = 0.5f * (-s3 + 2 * s2 - s), w1 = 0.5f * (3 * s3 - 5 * s2 + 2);
+    float w2 = 0.5f * (-3 * s3 + 4 * s2 + s), w3 = 0.5f * (s3 - s2);
+    float a0 = 0.5f * (-3 * s2 + 4 * s - 1), a1 = 0.5f * (9 * s2 - 10 * s);
+    float a2 = 0.5f * (-9 * s2 + 8 * s + 1), a3 = 0.5f * (3 * s2 - 2 * s);
+    float b0 = 0.5f * (-6 * s + 4), b1 = 0.5f * (18 * s - 10), b2 = 0.5f * (-18 * s + 8), b3 = 0.5f * (6 * s - 2);
+    neighbours(pts, n, i, q);
+    for (c = 0; c < 3; c++) {
+        pos[c] = w0 * q[0][c] + w1 * q[1][c] + w2 * q[2][c] + w3 * q[3][c];
+        d1[c] = sc * (a0 * q[0][c] + a1 * q[1][c] + a2 * q[2][c] + a3 * q[3][c]);
+        d2[c] = sc * sc * (b0 * q[0][c] + b1 * q[1][c] + b2 * q[2][c] + b3 * q[3][c]);
+    }
+}
+
+/* f(t) = (C(t) - p).C'(t), zero where the distance is stationary. */
+static float stationarity(const float *pts, uint32_t n, const float p[3], float t, float *df)
+{
+    float C[3], D1[3], D2[3], e[3];
+    eval2(pts, n, t, C, D1, D2);
+    e[0] = C[0] - p[0];
+    e[1] = C[1] - p[1];
+    e[2] = C[2] - p[2];
+    if (df) *df = hair__dot3(D1, D1) + hair__dot3(e, D2);
+    return hair__dot3(e, D1);
+}
+
 float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist)
 {
     /* Tabulated search: the nearest of 8 samples per interval. */
     const uint32_t per = 8, m = per * (n - 1);
     uint32_t j, best = 0, it;
-    float bestd = 3.4e38f, t, h = 1.0f / (float)m;
+    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi;
     for (j = 0; j <= m; j++) {
         float q[3], d[3];
         hair__curve_eval(pts, n, (float)j * h, q, 0);
         d[0] = q[0] - p[0]; d[1] = q[1] - p[1]; d[2] = q[2] - p[2];
         if (hair__dot3(d, d) < bestd) { bestd = hair__dot3(d, d); best = j; }
     }
-    /* Refinement: Gauss-Newton steps on (C(t)-p).C'(t) = 0, kept within the
-     * neighbouring samples of the tabulated minimum. */
     t = (float)best * h;
+    /* Refinement: the distance is stationary where f(t) = (C-p).C' = 0,
+     * f < 0 before a minimum and f > 0 after. Newton steps on f (with C'',
+     * which matters far from a curved skeleton), kept inside a bracket
+     * that shrinks like bisection whenever Newton would leave it. */
+    lo = best ? t - h : 0.0f;
+    hi = best < m ? t + h : 1.0f;
+    flo = stationarity(pts, n, p, lo, 0);
+    fhi = stationarity(pts, n, p, hi, 0);
     {
-        float lo = t - h < 0 ? 0 : t - h, hi = t + h > 1 ? 1 : t + h;
-        for (it = 0; it < 8; it++) {
-            float q[3], d[3], e[3], step, dd;
-            hair__curve_eval(pts, n, t, q, d);
-            e[0] = p[0] - q[0]; e[1] = p[1] - q[1]; e[2] = p[2] - q[2];
-            dd = hair__dot3(d, d);
-            if (dd < 1e-20f) break;
-            step = hair__dot3(e, d) / dd;
-            t += step;
-            if (t < lo) t = lo;
-            if (t > hi) t = hi;
-            if (step < 1e-7f && step > -1e-7f) break;
+        float ft = stationarity(pts, n, p, t, 0);
+        if (flo < 0 && ft >= 0) {
+            hi = t;
+        } else if (ft <= 0 && fhi > 0) {
+            lo = t;
+        } else {
+            /* no minimum inside: the sample itself, or an end of the curve
+             * where the distance still falls toward the end */
+            if (lo == 0.0f && flo >= 0 && ft >= 0) t = 0.0f;
+            else if (hi == 1.0f && fhi <= 0 && ft <= 0) t = 1.0f;
+            goto done;
         }
     }
+    t = 0.5f * (lo + hi);
+    for (it = 0; it < 40; it++) {
+        float df, f = stationarity(pts, n, p, t, &df), next;
+        if (f == 0) break;
+        if (f < 0) lo = t;
+        else hi = t;
+        next = df > 0 ? t - f / df : 0.5f * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5f * (lo + hi);
+        if (next == t || hi - lo < 1e-7f) break;
+        t = next;
+    }
+done:
     if (dist) {
         float q[3], e[3];
         hair__curve_eval(pts, n, t, q, 0);

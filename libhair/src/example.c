@@ -90,15 +90,15 @@ static hair_result add_root(hair_ctx *ctx, float u, float v, float radius, float
     return hair_cluster_set_gc(ctx, c, &g);
 }
 
+static hair_result build(hair_ctx *ctx, const hair_example_desc *dp);
+
 hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
 {
     hair_example_desc d;
-    hair_strand_desc sd;
-    hair_subdivide_desc sub;
     hair_result r;
-    uint32_t cols, rows, i, j, made = 0, need;
+    uint32_t need;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_example_build: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_example_build")) != HAIR_OK) return r;
     if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: desc is NULL or not initialised");
     hair_example_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
@@ -114,6 +114,20 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
         return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: segments = %u exceeds max_segments = %u", d.segments, ctx->desc.max_segments);
 
     hair__tree_reset(ctx);
+    /* building is not a sequence of undo steps */
+    ctx->journal_suspended = 1;
+    r = build(ctx, &d);
+    ctx->journal_suspended = 0;
+    return r;
+}
+
+static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
+{
+    const hair_example_desc d = *dp;
+    hair_strand_desc sd;
+    hair_subdivide_desc sub;
+    hair_result r;
+    uint32_t cols, rows, i, j, made = 0;
     hair__scalp_default(ctx);
     ctx->seed = d.seed;
     hair__rng_seed(&ctx->rng, d.seed);

@@ -10,6 +10,8 @@
  * control points (§4.1); S_N, S_B and W are linear in t as well. The frame
  * (T,N,B) is rotation-minimizing (curve.c).
  *
+ * hair__bind_point is the inverse, appendix C.
+ *
  * For strand generation the GC of a leaf is tabulated once per change (§8:
  * "caching schemes"): at HAIR__TABLE_PER_INTERVAL samples per control
  * interval we store C(t), U(t) = cos W S_N N + sin W S_B B and
@@ -56,25 +58,43 @@ void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
     hair__curve_rmf(&g->points[0][0], ctx->K, g->normal0, ctx->frames + (size_t)slot * ctx->K * 3);
 }
 
+/* The skeleton's frame at t; beyond [0,1] the GC goes on straight along
+ * its end tangent (at the curve's end speed) with the end's frame, so that
+ * bind has an exact inverse for points past either end. */
+static void frame_at(const hair_ctx *ctx, uint32_t slot, float t, float C[3], float T[3], float N[3], float B[3])
+{
+    const hair_gc *g = &ctx->gcs[slot];
+    const float *normals = ctx->frames + (size_t)slot * ctx->K * 3;
+    float te = t < 0 ? 0.0f : (t > 1 ? 1.0f : t);
+    hair__curve_frame(&g->points[0][0], normals, ctx->K, te, C, T, N, B);
+    if (te != t) {
+        float P[3], D[3], speed;
+        hair__curve_eval(&g->points[0][0], ctx->K, te, P, D);
+        speed = sqrtf(hair__dot3(D, D)) * (t - te);
+        C[0] += speed * T[0];
+        C[1] += speed * T[1];
+        C[2] += speed * T[2];
+    }
+}
+
 void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float out[3])
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
-    float C[3], T[3], N[3], B[3], u, a, R, sn, sb, th, s, c;
+    float C[3], T[3], N[3], B[3], u, a, R, sn, sb, th, s, c, tc;
     uint32_t i;
     int k;
-    if (!(t > 0)) t = 0;
-    if (t > 1) t = 1;
-    hair__curve_frame(&g->points[0][0], ctx->frames + (size_t)slot * K * 3, K, t, C, T, N, B);
-    u = t * (float)(K - 1);
+    frame_at(ctx, slot, t, C, T, N, B);
+    tc = t < 0 ? 0.0f : (t > 1 ? 1.0f : t);
+    u = tc * (float)(K - 1);
     i = (uint32_t)u;
     if (i > K - 2) i = K - 2;
     a = u - (float)i;
     R = (1 - a) * hair__contour_radius(g->radius[i], g->offsets[i], theta) +
         a * hair__contour_radius(g->radius[i + 1], g->offsets[i + 1], theta);
-    sn = along(g->scale_n, K, t);
-    sb = along(g->scale_b, K, t);
-    th = theta + along(g->twist, K, t);
+    sn = along(g->scale_n, K, tc);
+    sb = along(g->scale_b, K, tc);
+    th = theta + along(g->twist, K, tc);
     hair__sincos(th, &s, &c);
     for (k = 0; k < 3; k++) out[k] = C[k] + r * R * (c * sn * N[k] + s * sb * B[k]);
 }
@@ -254,4 +274,54 @@ void hair_gc_init(hair_gc *gc)
         gc->scale_b[k] = 1.0f;
     }
     gc->normal0[0] = 1.0f;
+}
+
+/* Appendix C: t minimises |p - C(t)| (tabulated search plus Newton steps),
+ * theta is the angle of p - C(t) from N(t) after dividing its N and B
+ * components by S_N(t) and S_B(t) (eq. B.1), less W(t); r divides the
+ * scale-corrected distance by R(theta, t). The paper divides the plain
+ * distance, which is the inverse of eq. 4 only when S_N = S_B = 1; with the
+ * corrected distance V(r, theta, t) gives p back for any scale. */
+void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair__bound *out)
+{
+    const hair_gc *g = &ctx->gcs[slot];
+    const uint32_t K = ctx->K;
+    float C[3], T[3], N[3], B[3], d[3], du, dv, th, R, u, a, dist, along_t, tc;
+    uint32_t i;
+    float t = hair__curve_closest(&g->points[0][0], K, p, &dist);
+    hair__curve_frame(&g->points[0][0], ctx->frames + (size_t)slot * K * 3, K, t, C, T, N, B);
+    d[0] = p[0] - C[0];
+    d[1] = p[1] - C[1];
+    d[2] = p[2] - C[2];
+    /* past an end, t runs on along the extended axis (see frame_at) */
+    along_t = hair__dot3(d, T);
+    tc = t;
+    if ((t <= 0 && along_t < 0) || (t >= 1 && along_t > 0)) {
+        float P[3], D[3], speed;
+        hair__curve_eval(&g->points[0][0], K, t, P, D);
+        speed = sqrtf(hair__dot3(D, D));
+        if (speed > 0) t += along_t / speed;
+        d[0] -= along_t * T[0];
+        d[1] -= along_t * T[1];
+        d[2] -= along_t * T[2];
+    }
+    du = hair__dot3(d, N) / along(g->scale_n, K, tc);
+    dv = hair__dot3(d, B) / along(g->scale_b, K, tc);
+    th = hair_atan2f(dv, du) - along(g->twist, K, tc);
+    /* into [0, 2pi): the twist may be many turns */
+    {
+        float turns = th / HAIR__TWO_PI;
+        int32_t k = (int32_t)turns;
+        if ((float)k > turns) k--;
+        th -= (float)k * HAIR__TWO_PI;
+        if (!(th >= 0 && th < HAIR__TWO_PI)) th = 0;
+    }
+    u = tc * (float)(K - 1);
+    i = (uint32_t)u;
+    if (i > K - 2) i = K - 2;
+    a = u - (float)i;
+    R = (1 - a) * hair__contour_radius(g->radius[i], g->offsets[i], th) + a * hair__contour_radius(g->radius[i + 1], g->offsets[i + 1], th);
+    out->r = sqrtf(du * du + dv * dv) / R;
+    out->theta = th;
+    out->t = t;
 }

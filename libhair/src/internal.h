@@ -94,7 +94,25 @@ typedef struct hair__node {
     uint32_t children;
     uint32_t first_strand; /* owned strands in the sorted buffer */
     uint32_t strand_count;
+    uint32_t temp_binder;   /* handle id of a temporary binder (§5.1), 0 for none */
+    uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
+
+/* Context scalars an undo record restores with the slots. */
+typedef struct hair__scalars {
+    uint32_t first_root;
+    uint32_t free_head;
+    uint32_t live;
+    uint32_t pad;
+    hair__rng rng;
+} hair__scalars;
+
+#define HAIR__REC_TOPOLOGY 1u /* the tree changed: reassign owners after undo */
+
+/* One point bound to the edited cluster (appendix C). */
+typedef struct hair__bound {
+    float r, theta, t;
+} hair__bound;
 
 /* A scalp-space contour with its bounding box (appendix B). */
 typedef struct hair__scalp_contour {
@@ -142,11 +160,27 @@ struct hair_ctx {
     uint32_t *out_owner;
     float *out_root;  /* 3 per strand: S(u_h, v_h) */
     float *out_r, *out_cos, *out_sin, *out_theta, *out_eta;
+    uint32_t *slot_map; /* max_clusters: old slot -> new slot while pasting */
     float *positions; /* owned * (segments+1) * 3 */
     float *resample;  /* (segments+1) rows of 4 broadcast Catmull-Rom weights */
     uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
     uint32_t resample_run_count;
     float *table_weights; /* table_samples rows of HAIR__TW_ROW (gc.c) */
+
+    /* undo journal (journal.c) */
+    unsigned char *journal;
+    size_t journal_bytes, journal_used, journal_pos, journal_open_at;
+    uint32_t journal_serial, journal_undo_count, journal_redo_count;
+    int32_t journal_open, journal_overflow, journal_lost, journal_suspended;
+
+    /* the open edit (edit.c, bind.c) */
+    int32_t edit_open;
+    uint32_t edit_slot, edit_point;
+    hair_edit_desc edit_desc;
+    hair_gc edit_gc0;         /* the edited cluster at hair_edit_begin */
+    uint32_t bound_count;     /* clusters bound to it */
+    uint32_t *bound_slots;    /* max_clusters */
+    hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
 
     int32_t owners_dirty; /* tree or strand set changed: reassign */
     int32_t roots_dirty;  /* scalp or count changed: resample roots */
@@ -224,6 +258,42 @@ int hair__contour_contains(const hair__scalp_contour *c, float u, float v);
 uint32_t hair__find_owner(const hair_ctx *ctx, float u, float v, float *r, float *theta);
 void hair__sample_roots(hair_ctx *ctx);
 void hair__assign_owners(hair_ctx *ctx);
+
+/* ---- tree.c internals shared with edit.c ---------------------------------- */
+
+uint32_t hair__slot_alloc(hair_ctx *ctx);
+void hair__slot_release(hair_ctx *ctx, uint32_t s, int bump);
+void hair__link_child(hair_ctx *ctx, uint32_t parent, uint32_t s); /* parent NONE: a root */
+void hair__free_descendants(hair_ctx *ctx, uint32_t slot);
+int hair__is_ancestor(const hair_ctx *ctx, uint32_t a, uint32_t d); /* a strictly above d */
+
+/* ---- journal.c -------------------------------------------------------------- */
+
+size_t hair__journal_image_bytes(uint32_t K);
+/* HAIR_E_STATE with a message when an update or an edit is open. */
+hair_result hair__check_idle(hair_ctx *ctx, const char *what);
+void hair__journal_reset(hair_ctx *ctx);
+/* Opens a record (or adds flags to the open one). */
+void hair__journal_open(hair_ctx *ctx, uint32_t flags);
+/* Saves slot into the open record before it changes (once per record). */
+void hair__touch(hair_ctx *ctx, uint32_t slot);
+void hair__journal_close(hair_ctx *ctx);
+/* Drops the open record: the operation failed and restored itself. */
+void hair__journal_discard(hair_ctx *ctx);
+/* Restores the model from the open record and drops it; 0 if the record
+ * cannot (no journal, or it overflowed). */
+int hair__journal_revert(hair_ctx *ctx);
+
+/* ---- bind.c (appendix C, §5.1) ------------------------------------------------ */
+
+/* (r, theta, t) of p relative to the GC of slot. */
+void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair__bound *out);
+/* Binds every cluster that follows slot (descendants and temporarily bound
+ * clusters with their descendants) into ctx->bound. */
+void hair__bind_followers(hair_ctx *ctx, uint32_t slot);
+/* Moves the bound clusters to follow slot's current GC (update); their
+ * control point 0 too when move_roots. */
+void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots);
 
 /* ---- strand.c (§4.3) ----------------------------------------------------- */
 

@@ -69,9 +69,10 @@ static void scalp_changed(hair_ctx *ctx)
 
 hair_result hair_scalp_set_grid(hair_ctx *ctx, uint32_t cols, uint32_t rows, const float *points)
 {
+    hair_result r;
     uint32_t i;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_scalp_set_grid: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_scalp_set_grid")) != HAIR_OK) return r;
     if (!points) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_set_grid: points is NULL");
     if (cols < 3 || cols > HAIR_MAX_SCALP_GRID || rows < 3 || rows > HAIR_MAX_SCALP_GRID)
         return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_set_grid: grid %u x %u outside 3..32", cols, rows);
@@ -114,8 +115,9 @@ void hair__scalp_default(hair_ctx *ctx)
 
 hair_result hair_scalp_set_default(hair_ctx *ctx)
 {
+    hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_scalp_set_default: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_scalp_set_default")) != HAIR_OK) return r;
     hair__scalp_default(ctx);
     return HAIR_OK;
 }

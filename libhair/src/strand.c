@@ -131,7 +131,7 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
 {
     hair_strand_desc d;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_strands_configure: an update is open");
+    if (hair__check_idle(ctx, "hair_strands_configure") != HAIR_OK) return HAIR_E_STATE;
     if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: desc is NULL or not initialised");
     hair_strand_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);

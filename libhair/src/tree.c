@@ -52,43 +52,59 @@ void hair__tree_reset(hair_ctx *ctx)
     ctx->free_head = 0;
     ctx->first_root = HAIR__NONE;
     ctx->live = 0;
+    hair__journal_reset(ctx); /* the slots the history refers to are gone */
 }
 
 /* Takes the first free slot. The caller has checked capacity. */
-static uint32_t slot_alloc(hair_ctx *ctx)
+uint32_t hair__slot_alloc(hair_ctx *ctx)
 {
     uint32_t s = ctx->free_head;
     hair__node *nd = &ctx->nodes[s];
+    hair__touch(ctx, s);
     ctx->free_head = nd->next_sibling;
     nd->flags = HAIR__NODE_ALIVE | HAIR__NODE_DIRTY;
     nd->parent = nd->first_child = nd->next_sibling = nd->prev_sibling = HAIR__NONE;
     nd->depth = nd->children = nd->first_strand = nd->strand_count = 0;
+    nd->temp_binder = 0;
     ctx->live++;
     return s;
 }
 
 /* Returns a slot to the free list head; bump = 0 when rolling back an
  * allocation that was never handed out, so the pool is exactly as before. */
-static void slot_release(hair_ctx *ctx, uint32_t s, int bump)
+void hair__slot_release(hair_ctx *ctx, uint32_t s, int bump)
 {
     hair__node *nd = &ctx->nodes[s];
+    hair__touch(ctx, s);
     nd->flags = 0;
     if (bump) nd->generation = (nd->generation + 1) & 0xFFFFu;
     nd->parent = nd->first_child = nd->prev_sibling = HAIR__NONE;
     nd->next_sibling = ctx->free_head;
+    nd->temp_binder = 0;
     ctx->free_head = s;
     ctx->live--;
 }
 
-/* Appends s after the last of the siblings starting at *head. */
-static void link_last(hair_ctx *ctx, uint32_t *head, uint32_t s)
+/* Appends s as the last child of parent (HAIR__NONE: the last root). */
+void hair__link_child(hair_ctx *ctx, uint32_t parent, uint32_t s)
 {
+    uint32_t *head = parent == HAIR__NONE ? &ctx->first_root : &ctx->nodes[parent].first_child;
     uint32_t last = *head;
+    hair__touch(ctx, s);
+    if (parent != HAIR__NONE) {
+        hair__touch(ctx, parent);
+        ctx->nodes[parent].children++;
+        ctx->nodes[s].depth = ctx->nodes[parent].depth + 1;
+    } else {
+        ctx->nodes[s].depth = 0;
+    }
+    ctx->nodes[s].parent = parent;
     if (last == HAIR__NONE) {
         *head = s;
         return;
     }
     while (ctx->nodes[last].next_sibling != HAIR__NONE) last = ctx->nodes[last].next_sibling;
+    hair__touch(ctx, last);
     ctx->nodes[last].next_sibling = s;
     ctx->nodes[s].prev_sibling = last;
 }
@@ -96,12 +112,35 @@ static void link_last(hair_ctx *ctx, uint32_t *head, uint32_t s)
 static void unlink_node(hair_ctx *ctx, uint32_t s)
 {
     hair__node *nd = &ctx->nodes[s];
-    if (nd->prev_sibling != HAIR__NONE) ctx->nodes[nd->prev_sibling].next_sibling = nd->next_sibling;
-    else if (nd->parent != HAIR__NONE) ctx->nodes[nd->parent].first_child = nd->next_sibling;
-    else ctx->first_root = nd->next_sibling;
-    if (nd->next_sibling != HAIR__NONE) ctx->nodes[nd->next_sibling].prev_sibling = nd->prev_sibling;
-    if (nd->parent != HAIR__NONE) ctx->nodes[nd->parent].children--;
+    hair__touch(ctx, s);
+    if (nd->prev_sibling != HAIR__NONE) {
+        hair__touch(ctx, nd->prev_sibling);
+        ctx->nodes[nd->prev_sibling].next_sibling = nd->next_sibling;
+    } else if (nd->parent != HAIR__NONE) {
+        hair__touch(ctx, nd->parent);
+        ctx->nodes[nd->parent].first_child = nd->next_sibling;
+    } else {
+        ctx->first_root = nd->next_sibling;
+    }
+    if (nd->next_sibling != HAIR__NONE) {
+        hair__touch(ctx, nd->next_sibling);
+        ctx->nodes[nd->next_sibling].prev_sibling = nd->prev_sibling;
+    }
+    if (nd->parent != HAIR__NONE) {
+        hair__touch(ctx, nd->parent);
+        ctx->nodes[nd->parent].children--;
+    }
     nd->prev_sibling = nd->next_sibling = HAIR__NONE;
+}
+
+int hair__is_ancestor(const hair_ctx *ctx, uint32_t a, uint32_t d)
+{
+    uint32_t p = ctx->nodes[d].parent;
+    while (p != HAIR__NONE) {
+        if (p == a) return 1;
+        p = ctx->nodes[p].parent;
+    }
+    return 0;
 }
 
 void hair__mark_subtree_dirty(hair_ctx *ctx, uint32_t slot)
@@ -116,14 +155,15 @@ void hair__mark_subtree_dirty(hair_ctx *ctx, uint32_t slot)
 }
 
 /* Frees every node strictly below slot. */
-static void free_descendants(hair_ctx *ctx, uint32_t slot)
+void hair__free_descendants(hair_ctx *ctx, uint32_t slot)
 {
     uint32_t top = 0, c;
+    hair__touch(ctx, slot);
     for (c = ctx->nodes[slot].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
     while (top) {
         uint32_t s = ctx->stack[--top];
         for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
-        slot_release(ctx, s, 1);
+        hair__slot_release(ctx, s, 1);
     }
     ctx->nodes[slot].first_child = HAIR__NONE;
     ctx->nodes[slot].children = 0;
@@ -178,7 +218,7 @@ hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, 
     uint32_t s;
     if (out) out->id = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_cluster_create_root: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_cluster_create_root")) != HAIR_OK) return r;
     if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_create_root: desc is NULL or not initialised");
     hair_root_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
@@ -192,11 +232,13 @@ hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, 
     sc.radius = d.contour.radius;
     memcpy(sc.offsets, d.contour.offsets, sizeof sc.offsets);
     hair__scalp_contour_box(&sc);
-    s = slot_alloc(ctx);
+    hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
+    s = hair__slot_alloc(ctx);
     ctx->scalp_contours[s] = sc;
     hair__gc_from_scalp(ctx, &sc, d.length, &ctx->gcs[s]);
     hair__gc_frames(ctx, s);
-    link_last(ctx, &ctx->first_root, s);
+    hair__link_child(ctx, HAIR__NONE, s);
+    hair__journal_close(ctx);
     ctx->owners_dirty = 1;
     if (out) *out = hair__handle_of(ctx, s);
     return HAIR_OK;
@@ -332,7 +374,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
     float scalp_scale, world_scale;
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_cluster_subdivide: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_cluster_subdivide")) != HAIR_OK) return r;
     r = hair__check_cluster(ctx, c, &slot);
     if (r) return r;
     if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_subdivide: desc is NULL or not initialised");
@@ -356,6 +398,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
 
     saved_rng = ctx->rng;
     saved_free = ctx->free_head;
+    hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     pc = &ctx->scalp_contours[slot];
     sample_inside(ctx, pc, d.count, centers);
     relax(pc, d.count, d.relax_iterations, centers);
@@ -365,7 +408,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
     for (i = 0; i < d.count; i++) {
         hair__scalp_contour *sc;
         float dist, theta, R;
-        uint32_t s = slots[i] = slot_alloc(ctx), j;
+        uint32_t s = slots[i] = hair__slot_alloc(ctx), j;
         hair__contour_polar(pc, centers[i][0], centers[i][1], &dist, &theta);
         R = hair__scalp_contour_radius(pc, theta);
         sc = &ctx->scalp_contours[s];
@@ -379,21 +422,20 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
         if (r) {
             /* roll back exactly: slots, free list and random state */
             uint32_t k;
-            for (k = i + 1; k-- > 0;) slot_release(ctx, slots[k], 0);
+            for (k = i + 1; k-- > 0;) hair__slot_release(ctx, slots[k], 0);
             ctx->free_head = saved_free;
             ctx->rng = saved_rng;
+            hair__journal_discard(ctx);
             return r;
         }
     }
     for (i = 0; i < d.count; i++) {
         uint32_t s = slots[i];
-        ctx->nodes[s].parent = slot;
-        ctx->nodes[s].depth = ctx->nodes[slot].depth + 1;
-        link_last(ctx, &ctx->nodes[slot].first_child, s);
-        ctx->nodes[slot].children++;
+        hair__link_child(ctx, slot, s);
         hair__gc_frames(ctx, s);
         if (children && i < cap) children[i] = hair__handle_of(ctx, s);
     }
+    hair__journal_close(ctx);
     ctx->owners_dirty = 1;
     return HAIR_OK;
 }
@@ -405,11 +447,13 @@ hair_result hair_cluster_delete_children(hair_ctx *ctx, hair_cluster c)
     uint32_t slot;
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_cluster_delete_children: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_cluster_delete_children")) != HAIR_OK) return r;
     r = hair__check_cluster(ctx, c, &slot);
     if (r) return r;
     if (ctx->nodes[slot].first_child == HAIR__NONE) return HAIR_OK;
-    free_descendants(ctx, slot);
+    hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
+    hair__free_descendants(ctx, slot);
+    hair__journal_close(ctx);
     ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
     ctx->owners_dirty = 1;
     return HAIR_OK;
@@ -420,12 +464,14 @@ hair_result hair_cluster_delete(hair_ctx *ctx, hair_cluster c)
     uint32_t slot;
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_cluster_delete: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_cluster_delete")) != HAIR_OK) return r;
     r = hair__check_cluster(ctx, c, &slot);
     if (r) return r;
-    free_descendants(ctx, slot);
+    hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
+    hair__free_descendants(ctx, slot);
     unlink_node(ctx, slot);
-    slot_release(ctx, slot, 1);
+    hair__slot_release(ctx, slot, 1);
+    hair__journal_close(ctx);
     ctx->owners_dirty = 1;
     return HAIR_OK;
 }
@@ -487,15 +533,18 @@ hair_result hair_cluster_set_gc(hair_ctx *ctx, hair_cluster c, const hair_gc *gc
     uint32_t slot;
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_cluster_set_gc: an update is open");
+    if ((r = hair__check_idle(ctx, "hair_cluster_set_gc")) != HAIR_OK) return r;
     r = hair__check_cluster(ctx, c, &slot);
     if (r) return r;
     if (!gc || gc->struct_size != sizeof *gc)
         return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_gc: gc is NULL or its struct_size is not %u", (unsigned)sizeof *gc);
     r = hair__gc_validate(ctx, gc, ctx->K, "hair_cluster_set_gc");
     if (r) return r;
+    hair__journal_open(ctx, 0);
+    hair__touch(ctx, slot);
     ctx->gcs[slot] = *gc;
     ctx->gcs[slot].control_points = ctx->K;
+    hair__journal_close(ctx);
     hair__gc_frames(ctx, slot);
     hair__mark_subtree_dirty(ctx, slot);
     return HAIR_OK;

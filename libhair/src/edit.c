@@ -1,0 +1,401 @@
+/*
+ * Editing the hair tree at any level (paper §5.1, §5.2, appendix C):
+ * bind/update of every follower of the edited cluster, move/scale/twist of
+ * the region around a picked control point with a falloff, curl through
+ * the twist W(t), temporary/local binding to a binder cluster, and
+ * copy/paste of sub-tree styles. Every change is journaled (journal.c).
+ *
+ * Followers of a cluster V are all its descendants (not just its children,
+ * as the paper says) and any cluster temporarily bound to V, with all of
+ * theirs. At hair_edit_begin each follower's control points, and the tip
+ * of its reference normal, are bound to V: P = V(r, theta, t). At every
+ * step they move to V'(r, theta, t), V' being the begin state of V with the
+ * step's change applied, so a drag never accumulates error. Control point
+ * 0 of a follower stays on the scalp (hair grows from where it was placed)
+ * unless the edit moves roots too (hair_edit_desc.move_root).
+ */
+#include "internal.h"
+
+/* The tip of a follower's reference normal is bound as one more point,
+ * this far along the normal from control point 0. */
+#define HAIR__NORMAL_TIP 0.25f
+
+/* ---- followers ----------------------------------------------------------- */
+
+/* Adds slot and everything below it to the follower list. */
+static void add_subtree(hair_ctx *ctx, uint32_t slot, int include_self)
+{
+    uint32_t top = 0, c;
+    if (include_self) ctx->bound_slots[ctx->bound_count++] = slot;
+    for (c = ctx->nodes[slot].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
+    while (top) {
+        uint32_t s = ctx->stack[--top];
+        ctx->bound_slots[ctx->bound_count++] = s;
+        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
+    }
+}
+
+/* Binds one cluster's points to the GC of `to`, into bound entry i. */
+static void bind_cluster(hair_ctx *ctx, uint32_t to, uint32_t slot, uint32_t i)
+{
+    const hair_gc *g = &ctx->gcs[slot];
+    const uint32_t K = ctx->K;
+    hair__bound *b = ctx->bound + (size_t)i * (K + 1);
+    float tip[3], n0[3];
+    uint32_t k;
+    for (k = 0; k < K; k++) hair__bind_point(ctx, to, g->points[k], &b[k]);
+    memcpy(n0, g->normal0, sizeof n0);
+    hair__normalize3(n0);
+    tip[0] = g->points[0][0] + HAIR__NORMAL_TIP * n0[0];
+    tip[1] = g->points[0][1] + HAIR__NORMAL_TIP * n0[1];
+    tip[2] = g->points[0][2] + HAIR__NORMAL_TIP * n0[2];
+    hair__bind_point(ctx, to, tip, &b[K]);
+}
+
+void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
+{
+    const uint32_t id = hair__handle_of(ctx, slot).id;
+    uint32_t s, i;
+    ctx->bound_count = 0;
+    add_subtree(ctx, slot, 0);
+    /* clusters temporarily bound to this one follow with their sub-trees */
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        const hair__node *nd = &ctx->nodes[s];
+        if ((nd->flags & HAIR__NODE_ALIVE) && nd->temp_binder == id && s != slot && !hair__is_ancestor(ctx, s, slot) &&
+            !hair__is_ancestor(ctx, slot, s))
+            add_subtree(ctx, s, 1);
+    }
+    for (i = 0; i < ctx->bound_count; i++) bind_cluster(ctx, slot, ctx->bound_slots[i], i);
+}
+
+/* Moves one bound cluster to V'(r, theta, t) of `to`, writing into g. */
+static void follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, hair_gc *g)
+{
+    const uint32_t K = ctx->K;
+    float p0[3], tip[3], n[3];
+    uint32_t k;
+    for (k = move_root ? 0 : 1; k < K; k++) hair__gc_eval(ctx, to, b[k].r, b[k].theta, b[k].t, g->points[k]);
+    /* the reference normal turns with the binder (a twist turns the
+     * follower's own frame too) */
+    hair__gc_eval(ctx, to, b[0].r, b[0].theta, b[0].t, p0);
+    hair__gc_eval(ctx, to, b[K].r, b[K].theta, b[K].t, tip);
+    n[0] = tip[0] - p0[0];
+    n[1] = tip[1] - p0[1];
+    n[2] = tip[2] - p0[2];
+    if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
+}
+
+void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
+{
+    uint32_t i;
+    for (i = 0; i < ctx->bound_count; i++) {
+        uint32_t s = ctx->bound_slots[i];
+        hair__touch(ctx, s);
+        follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, &ctx->gcs[s]);
+        hair__gc_frames(ctx, s);
+        ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
+    }
+}
+
+/* ---- edits ---------------------------------------------------------------- */
+
+void hair_edit_desc_init(hair_edit_desc *d)
+{
+    if (!d) return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->falloff = 2.0f;
+}
+
+void hair_edit_params_init(hair_edit_params *p)
+{
+    if (!p) return;
+    memset(p, 0, sizeof *p);
+    p->struct_size = (uint32_t)sizeof *p;
+    p->scale_n = p->scale_b = p->radius_scale = 1.0f;
+}
+
+int32_t hair_edit_is_open(const hair_ctx *ctx)
+{
+    return ctx ? ctx->edit_open : 0;
+}
+
+hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc *desc)
+{
+    hair_edit_desc d;
+    uint32_t slot;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_edit_begin")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
+    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: desc is NULL or not initialised");
+    hair_edit_desc_init(&d);
+    memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
+    d.struct_size = (uint32_t)sizeof d;
+    if (d.control_point >= ctx->K)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: control_point = %u must be below %u", d.control_point, ctx->K);
+    if (!hair__finite(d.falloff) || d.falloff < 0 || d.falloff > 16)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: falloff = %g must be in [0, 16]", (double)d.falloff);
+    hair__journal_open(ctx, 0);
+    ctx->edit_open = 1;
+    ctx->edit_slot = slot;
+    ctx->edit_point = d.control_point;
+    ctx->edit_desc = d;
+    ctx->edit_gc0 = ctx->gcs[slot];
+    hair__bind_followers(ctx, slot);
+    return HAIR_OK;
+}
+
+/* Weight of control point j for an edit picked at k: 1 at k, falling to 0
+ * at falloff + 1 control points away along a smooth cosine. */
+static float falloff_weight(const hair_edit_desc *d, uint32_t j)
+{
+    float dist = (float)(j > d->control_point ? j - d->control_point : d->control_point - j), x, s, c;
+    if (d->whole) return 1.0f;
+    if (dist >= d->falloff + 1.0f) return 0.0f;
+    x = dist / (d->falloff + 1.0f);
+    hair__sincos(HAIR__PI * x, &s, &c);
+    return 0.5f * (1.0f + c);
+}
+
+static hair_result check_params(hair_ctx *ctx, const hair_edit_params *p)
+{
+    if (!hair__finite_n(p->translate, 3) || p->translate[0] > 1e4f || p->translate[0] < -1e4f || p->translate[1] > 1e4f ||
+        p->translate[1] < -1e4f || p->translate[2] > 1e4f || p->translate[2] < -1e4f)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: translate (%g, %g, %g) must be finite, |x| <= 1e4 cm",
+                          (double)p->translate[0], (double)p->translate[1], (double)p->translate[2]);
+    if (!hair__finite(p->scale_n) || !(p->scale_n > 0) || p->scale_n > 100)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: scale_n = %g must be in (0, 100]", (double)p->scale_n);
+    if (!hair__finite(p->scale_b) || !(p->scale_b > 0) || p->scale_b > 100)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: scale_b = %g must be in (0, 100]", (double)p->scale_b);
+    if (!hair__finite(p->radius_scale) || !(p->radius_scale > 0) || p->radius_scale > 100)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: radius_scale = %g must be in (0, 100]", (double)p->radius_scale);
+    if (!hair__finite(p->twist) || p->twist > 1e3f || p->twist < -1e3f)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: twist = %g must be finite, |twist| <= 1e3", (double)p->twist);
+    return HAIR_OK;
+}
+
+/* Writes a new GC for the edited (or curled) cluster and moves its
+ * followers (their roots too when move_roots). g has been validated. */
+static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_roots)
+{
+    hair__touch(ctx, slot);
+    ctx->gcs[slot] = *g;
+    hair__gc_frames(ctx, slot);
+    hair__update_followers(ctx, slot, move_roots);
+    hair__mark_subtree_dirty(ctx, slot);
+}
+
+hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
+{
+    hair_edit_params p;
+    hair_gc g;
+    hair_result r;
+    uint32_t j, i;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
+    if (!params || params->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: params is NULL or not initialised");
+    hair_edit_params_init(&p);
+    memcpy(&p, params, params->struct_size < sizeof p ? params->struct_size : sizeof p);
+    if ((r = check_params(ctx, &p)) != HAIR_OK) return r;
+    g = ctx->edit_gc0;
+    for (j = 0; j < ctx->K; j++) {
+        float w = falloff_weight(&ctx->edit_desc, j), rs = 1.0f + w * (p.radius_scale - 1.0f);
+        if (j > 0 || ctx->edit_desc.move_root) {
+            g.points[j][0] += w * p.translate[0];
+            g.points[j][1] += w * p.translate[1];
+            g.points[j][2] += w * p.translate[2];
+        }
+        g.scale_n[j] *= 1.0f + w * (p.scale_n - 1.0f);
+        g.scale_b[j] *= 1.0f + w * (p.scale_b - 1.0f);
+        g.radius[j] *= rs;
+        for (i = 0; i < HAIR__CS; i++) g.offsets[j][i] *= rs;
+        g.twist[j] += w * p.twist;
+    }
+    if ((r = hair__gc_validate(ctx, &g, ctx->K, "hair_edit_apply")) != HAIR_OK) return r;
+    commit(ctx, ctx->edit_slot, &g, ctx->edit_desc.move_root);
+    return HAIR_OK;
+}
+
+hair_result hair_edit_move(hair_ctx *ctx, float dx, float dy, float dz)
+{
+    hair_edit_params p;
+    hair_edit_params_init(&p);
+    p.translate[0] = dx;
+    p.translate[1] = dy;
+    p.translate[2] = dz;
+    return hair_edit_apply(ctx, &p);
+}
+
+hair_result hair_edit_scale(hair_ctx *ctx, float scale_n, float scale_b, float radius_scale)
+{
+    hair_edit_params p;
+    hair_edit_params_init(&p);
+    p.scale_n = scale_n;
+    p.scale_b = scale_b;
+    p.radius_scale = radius_scale;
+    return hair_edit_apply(ctx, &p);
+}
+
+hair_result hair_edit_twist(hair_ctx *ctx, float angle)
+{
+    hair_edit_params p;
+    hair_edit_params_init(&p);
+    p.twist = angle;
+    return hair_edit_apply(ctx, &p);
+}
+
+hair_result hair_edit_end(hair_ctx *ctx)
+{
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_end: no edit is open");
+    ctx->edit_open = 0;
+    hair__journal_close(ctx);
+    return HAIR_OK;
+}
+
+hair_result hair_edit_cancel(hair_ctx *ctx)
+{
+    hair_edit_params identity;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_cancel: no edit is open");
+    if (!hair__journal_revert(ctx)) {
+        /* no journal to restore from: step back to the begin state */
+        hair_edit_params_init(&identity);
+        hair_edit_apply(ctx, &identity);
+        hair__journal_discard(ctx);
+    }
+    ctx->edit_open = 0;
+    return HAIR_OK;
+}
+
+/* ---- bind (public) --------------------------------------------------------- */
+
+hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, const float p[3], float *r, float *theta, float *t)
+{
+    uint32_t s = hair__slot_of(ctx, c);
+    hair__bound b;
+    if (!p) return HAIR_E_ARGUMENT;
+    if (s == HAIR__NONE) return HAIR_E_HANDLE;
+    if (!hair__finite_n(p, 3)) return HAIR_E_ARGUMENT;
+    hair__bind_point(ctx, s, p, &b);
+    if (r) *r = b.r;
+    if (theta) *theta = b.theta;
+    if (t) *t = b.t;
+    return HAIR_OK;
+}
+
+/* ---- curl -------------------------------------------------------------------- */
+
+void hair_curl_desc_init(hair_curl_desc *d)
+{
+    if (!d) return;
+    memset(d, 0, sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    d->turns = 2.0f;
+}
+
+hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_desc *desc)
+{
+    hair_curl_desc d;
+    hair_gc g;
+    uint32_t slot, k;
+    hair_result r;
+    const uint32_t K = ctx ? ctx->K : 0;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_cluster_curl")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
+    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: desc is NULL or not initialised");
+    hair_curl_desc_init(&d);
+    memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
+    if (!hair__finite(d.turns) || d.turns > 100 || d.turns < -100)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: turns = %g must be finite, |turns| <= 100", (double)d.turns);
+    if (!hair__finite(d.phase) || d.phase > 1e3f || d.phase < -1e3f)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: phase = %g must be finite, |phase| <= 1e3", (double)d.phase);
+    if (!hair__finite(d.ramp) || d.ramp < 0 || !(d.ramp < 1))
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: ramp = %g must be in [0, 1)", (double)d.ramp);
+    if (!hair__finite(d.radius) || d.radius < 0 || d.radius > 1e3f)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: radius = %g must be in [0, 1e3] cm", (double)d.radius);
+    g = ctx->gcs[slot];
+    for (k = 0; k < K; k++) {
+        float t = (float)k / (float)(K - 1), s = (t - d.ramp) / (1.0f - d.ramp);
+        g.twist[k] = d.phase + HAIR__TWO_PI * d.turns * (s > 0 ? s : 0.0f);
+    }
+    if (d.radius > 0) {
+        /* a helix around the former skeleton, for clusters too thin to
+         * show a curl by their strands' twist alone */
+        for (k = 1; k < K; k++) {
+            float f[12], sw, cw;
+            int i;
+            hair__curve_frame(&ctx->gcs[slot].points[0][0], ctx->frames + (size_t)slot * K * 3, K, (float)k / (float)(K - 1), f,
+                              f + 3, f + 6, f + 9);
+            hair__sincos(g.twist[k], &sw, &cw);
+            for (i = 0; i < 3; i++) g.points[k][i] = f[i] + d.radius * (cw * f[6 + i] + sw * f[9 + i]);
+        }
+    }
+    if ((r = hair__gc_validate(ctx, &g, K, "hair_cluster_curl")) != HAIR_OK) return r;
+    hair__journal_open(ctx, 0);
+    hair__bind_followers(ctx, slot);
+    commit(ctx, slot, &g, 0);
+    hair__journal_close(ctx);
+    return HAIR_OK;
+}
+
+/* ---- temporary binding -------------------------------------------------------- */
+
+hair_result hair_cluster_bind_temporary(hair_ctx *ctx, hair_cluster binder, const hair_cluster *clusters, uint32_t count)
+{
+    uint32_t b, i, j;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_cluster_bind_temporary")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK) return r;
+    if (!clusters && count) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters is NULL");
+    if (count > ctx->desc.max_clusters)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: count = %u is more than there are clusters", count);
+    for (i = 0; i < count; i++) {
+        uint32_t s;
+        if ((r = hair__check_cluster(ctx, clusters[i], &s)) != HAIR_OK) return r;
+        if (s == b || hair__is_ancestor(ctx, s, b) || hair__is_ancestor(ctx, b, s))
+            return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] is the binder or above or below it", i);
+        for (j = 0; j < i; j++) {
+            uint32_t o = hair__slot_of(ctx, clusters[j]);
+            if (o == s || hair__is_ancestor(ctx, o, s) || hair__is_ancestor(ctx, s, o))
+                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] and clusters[%u] share a branch (they need no common ancestor among them)", j, i);
+        }
+    }
+    hair__journal_open(ctx, 0);
+    for (i = 0; i < count; i++) {
+        uint32_t s = hair__slot_of(ctx, clusters[i]);
+        hair__touch(ctx, s);
+        ctx->nodes[s].temp_binder = binder.id;
+    }
+    hair__journal_close(ctx);
+    return HAIR_OK;
+}
+
+hair_result hair_cluster_release_temporary(hair_ctx *ctx, hair_cluster binder)
+{
+    uint32_t b, s;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_cluster_release_temporary")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK) return r;
+    hair__journal_open(ctx, 0);
+    for (s = 0; s < ctx->desc.max_clusters; s++)
+        if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && ctx->nodes[s].temp_binder == binder.id) {
+            hair__touch(ctx, s);
+            ctx->nodes[s].temp_binder = 0;
+        }
+    hair__journal_close(ctx);
+    return HAIR_OK;
+}
+
+hair_cluster hair_cluster_temporary_binder(const hair_ctx *ctx, hair_cluster c)
+{
+    uint32_t s = hair__slot_of(ctx, c);
+    hair_cluster none = {0}, b;
+    if (s == HAIR__NONE) return none;
+    b.id = ctx->nodes[s].temp_binder;
+    return hair__slot_of(ctx, b) == HAIR__NONE ? none : b;
+}

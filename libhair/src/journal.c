@@ -1,0 +1,332 @@
+/*
+ * The undo/redo journal: a byte ring in the context's own memory, bounded
+ * by hair_ctx_desc.undo_bytes, the oldest record dropped when full.
+ *
+ * Every operation that changes the model opens a record and, before it
+ * changes a cluster slot, "touches" it: the slot's whole image (node, GC,
+ * scalp contour) is copied into the record once. The record also keeps the
+ * context's scalars (root list, free list, random state). Undo swaps every image with the slot's current content, in
+ * reverse order, which restores the model byte for byte and leaves the
+ * record holding the state to redo; redo swaps again. Handles come back to
+ * life too, since generations are part of the image.
+ *
+ * Layout of a record: header | count x (slot, image) | trailer of 8 bytes
+ * holding the record's total size, so undo can walk back from the end and
+ * every record starts 8-byte aligned.
+ */
+#include "internal.h"
+
+typedef struct hair__record {
+    uint32_t bytes;  /* whole record, header to trailer */
+    uint32_t flags;  /* HAIR__REC_* */
+    uint32_t count;  /* slot images */
+    uint32_t serial; /* stamps nodes touched in this record */
+    hair__scalars scalars;
+} hair__record;
+
+#define HAIR__REC_ALIGN 8
+#define HAIR__TRAILER 8
+
+static size_t gc_floats(uint32_t K)
+{
+    return (size_t)K * (3 + 1 + HAIR__CS + 3) + 3;
+}
+
+size_t hair__journal_image_bytes(uint32_t K)
+{
+    size_t b = 4 + sizeof(hair__node) + sizeof(float) * gc_floats(K) + sizeof(hair__scalp_contour);
+    return (b + HAIR__REC_ALIGN - 1) & ~(size_t)(HAIR__REC_ALIGN - 1);
+}
+
+static void pack_gc(const hair_gc *g, uint32_t K, float *buf)
+{
+    uint32_t k, n = 0;
+    for (k = 0; k < K; k++) {
+        buf[n++] = g->points[k][0];
+        buf[n++] = g->points[k][1];
+        buf[n++] = g->points[k][2];
+        buf[n++] = g->radius[k];
+        memcpy(buf + n, g->offsets[k], sizeof g->offsets[k]);
+        n += HAIR__CS;
+        buf[n++] = g->scale_n[k];
+        buf[n++] = g->scale_b[k];
+        buf[n++] = g->twist[k];
+    }
+    memcpy(buf + n, g->normal0, sizeof g->normal0);
+}
+
+static void unpack_gc(hair_gc *g, uint32_t K, const float *buf)
+{
+    uint32_t k, n = 0;
+    for (k = 0; k < K; k++) {
+        memcpy(g->points[k], buf + n, sizeof g->points[k]);
+        g->radius[k] = buf[n + 3];
+        memcpy(g->offsets[k], buf + n + 4, sizeof g->offsets[k]);
+        n += 4 + HAIR__CS;
+        g->scale_n[k] = buf[n];
+        g->scale_b[k] = buf[n + 1];
+        g->twist[k] = buf[n + 2];
+        n += 3;
+    }
+    memcpy(g->normal0, buf + n, sizeof g->normal0);
+    g->struct_size = (uint32_t)sizeof *g;
+    g->control_points = K;
+}
+
+/* Saves a slot into an image, or swaps slot and image. */
+static void image_io(hair_ctx *ctx, uint32_t slot, unsigned char *img, int swap)
+{
+    const uint32_t K = ctx->K;
+    const size_t gbytes = sizeof(float) * gc_floats(K);
+    float cur[HAIR_MAX_CONTROL_POINTS * (3 + 1 + HAIR__CS + 3) + 3];
+    float old[HAIR_MAX_CONTROL_POINTS * (3 + 1 + HAIR__CS + 3) + 3];
+    hair__node nd;
+    hair__scalp_contour sc;
+    memcpy(img, &slot, 4);
+    img += 4;
+    nd = ctx->nodes[slot];
+    if (swap) memcpy(&ctx->nodes[slot], img, sizeof nd);
+    memcpy(img, &nd, sizeof nd);
+    img += sizeof nd;
+    pack_gc(&ctx->gcs[slot], K, cur);
+    if (swap) {
+        memcpy(old, img, gbytes);
+        unpack_gc(&ctx->gcs[slot], K, old);
+    }
+    memcpy(img, cur, gbytes);
+    img += gbytes;
+    sc = ctx->scalp_contours[slot];
+    if (swap) memcpy(&ctx->scalp_contours[slot], img, sizeof sc);
+    memcpy(img, &sc, sizeof sc);
+}
+
+static void save_scalars(const hair_ctx *ctx, hair__scalars *s)
+{
+    memset(s, 0, sizeof *s);
+    s->first_root = ctx->first_root;
+    s->free_head = ctx->free_head;
+    s->live = ctx->live;
+    s->rng = ctx->rng;
+}
+
+static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
+{
+    hair__scalars cur;
+    save_scalars(ctx, &cur);
+    ctx->first_root = s->first_root;
+    ctx->free_head = s->free_head;
+    ctx->live = s->live;
+    ctx->rng = s->rng;
+    *s = cur;
+}
+
+static hair__record *record_at(hair_ctx *ctx, size_t offset)
+{
+    return (hair__record *)(void *)(ctx->journal + offset);
+}
+
+/* Drops the oldest record; returns 0 when there is none to drop (only the
+ * open record is left). */
+static int drop_oldest(hair_ctx *ctx)
+{
+    size_t first;
+    hair__record *r;
+    if (ctx->journal_pos == 0 || (ctx->journal_open && ctx->journal_open_at == 0)) return 0;
+    r = record_at(ctx, 0);
+    first = r->bytes;
+    memmove(ctx->journal, ctx->journal + first, ctx->journal_used - first);
+    ctx->journal_used -= first;
+    ctx->journal_pos -= first;
+    if (ctx->journal_open) ctx->journal_open_at -= first;
+    ctx->journal_undo_count--;
+    return 1;
+}
+
+/* Makes room for `need` more bytes at the end; 0 if impossible. */
+static int reserve(hair_ctx *ctx, size_t need)
+{
+    while (ctx->journal_used + need > ctx->journal_bytes)
+        if (!drop_oldest(ctx)) return 0;
+    return 1;
+}
+
+void hair__journal_reset(hair_ctx *ctx)
+{
+    ctx->journal_used = ctx->journal_pos = 0;
+    ctx->journal_undo_count = ctx->journal_redo_count = 0;
+    ctx->journal_open = 0;
+    ctx->journal_overflow = 0;
+}
+
+void hair__journal_open(hair_ctx *ctx, uint32_t flags)
+{
+    hair__record *r;
+    if (ctx->journal_suspended) return;
+    if (ctx->journal_open) {
+        record_at(ctx, ctx->journal_open_at)->flags |= flags;
+        return;
+    }
+    ctx->journal_serial++;
+    /* a new change makes the redo records meaningless */
+    ctx->journal_used = ctx->journal_pos;
+    ctx->journal_redo_count = 0;
+    ctx->journal_open = 1;
+    ctx->journal_overflow = 0;
+    if (!ctx->journal_bytes || !reserve(ctx, sizeof(hair__record) + HAIR__TRAILER)) {
+        ctx->journal_overflow = 1;
+        return;
+    }
+    ctx->journal_open_at = ctx->journal_used;
+    r = record_at(ctx, ctx->journal_used);
+    r->bytes = 0;
+    r->flags = flags;
+    r->count = 0;
+    r->serial = ctx->journal_serial;
+    save_scalars(ctx, &r->scalars);
+    ctx->journal_used += sizeof(hair__record);
+}
+
+void hair__touch(hair_ctx *ctx, uint32_t slot)
+{
+    size_t img = hair__journal_image_bytes(ctx->K);
+    hair__node *nd = &ctx->nodes[slot];
+    if (!ctx->journal_open || ctx->journal_overflow) return;
+    if (nd->journal_stamp == ctx->journal_serial) return;
+    nd->journal_stamp = ctx->journal_serial;
+    if (!reserve(ctx, img + HAIR__TRAILER)) {
+        ctx->journal_overflow = 1;
+        return;
+    }
+    image_io(ctx, slot, ctx->journal + ctx->journal_used, 0);
+    ctx->journal_used += img;
+    record_at(ctx, ctx->journal_open_at)->count++;
+}
+
+void hair__journal_close(hair_ctx *ctx)
+{
+    hair__record *r;
+    uint32_t total;
+    if (!ctx->journal_open) return;
+    ctx->journal_open = 0;
+    if (ctx->journal_overflow) {
+        /* the change was too large for the journal: it stands, but nothing
+         * before it can be undone any more (the slots' history is gone) */
+        hair__journal_reset(ctx);
+        ctx->journal_lost = 1;
+        return;
+    }
+    r = record_at(ctx, ctx->journal_open_at);
+    if (r->count == 0 && !(r->flags & HAIR__REC_TOPOLOGY)) {
+        ctx->journal_used = ctx->journal_open_at; /* nothing changed */
+        return;
+    }
+    total = (uint32_t)(ctx->journal_used + HAIR__TRAILER - ctx->journal_open_at);
+    memset(ctx->journal + ctx->journal_used, 0, HAIR__TRAILER);
+    memcpy(ctx->journal + ctx->journal_used, &total, 4);
+    ctx->journal_used += HAIR__TRAILER;
+    r->bytes = total;
+    ctx->journal_pos = ctx->journal_used;
+    ctx->journal_undo_count++;
+}
+
+void hair__journal_discard(hair_ctx *ctx)
+{
+    if (!ctx->journal_open) return;
+    ctx->journal_open = 0;
+    if (!ctx->journal_overflow) ctx->journal_used = ctx->journal_open_at;
+    else hair__journal_reset(ctx);
+}
+
+/* Swaps a record's images and scalars with the model (undo or redo). */
+static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
+{
+    const size_t img = hair__journal_image_bytes(ctx->K);
+    unsigned char *first = (unsigned char *)(r + 1);
+    uint32_t i;
+    for (i = 0; i < r->count; i++) {
+        /* undo restores in reverse order of touching; the order does not
+         * matter for correctness (each slot appears once) but keeps the
+         * swap symmetric */
+        uint32_t idx = undo ? r->count - 1 - i : i, slot;
+        unsigned char *p = first + (size_t)idx * img;
+        memcpy(&slot, p, 4);
+        image_io(ctx, slot, p, 1);
+    }
+    swap_scalars(ctx, &r->scalars);
+    for (i = 0; i < r->count; i++) {
+        uint32_t slot;
+        memcpy(&slot, first + (size_t)i * img, 4);
+        if (ctx->nodes[slot].flags & HAIR__NODE_ALIVE) {
+            ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
+            hair__gc_frames(ctx, slot);
+        }
+    }
+    if (r->flags & HAIR__REC_TOPOLOGY) ctx->owners_dirty = 1;
+}
+
+int hair__journal_revert(hair_ctx *ctx)
+{
+    if (!ctx->journal_open || ctx->journal_overflow) return 0;
+    apply_record(ctx, record_at(ctx, ctx->journal_open_at), 1);
+    ctx->journal_open = 0;
+    ctx->journal_used = ctx->journal_open_at;
+    return 1;
+}
+
+hair_result hair__check_idle(hair_ctx *ctx, const char *what)
+{
+    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "%s: an update is open", what);
+    if (ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "%s: an edit is open (hair_edit_end first)", what);
+    return HAIR_OK;
+}
+
+hair_result hair_undo(hair_ctx *ctx)
+{
+    uint32_t total;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    r = hair__check_idle(ctx, "hair_undo");
+    if (r) return r;
+    if (!ctx->journal_undo_count) return hair__fail(ctx, HAIR_E_STATE, "hair_undo: nothing to undo");
+    memcpy(&total, ctx->journal + ctx->journal_pos - HAIR__TRAILER, 4);
+    ctx->journal_pos -= total;
+    apply_record(ctx, record_at(ctx, ctx->journal_pos), 1);
+    ctx->journal_undo_count--;
+    ctx->journal_redo_count++;
+    return HAIR_OK;
+}
+
+hair_result hair_redo(hair_ctx *ctx)
+{
+    hair__record *rec;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    r = hair__check_idle(ctx, "hair_redo");
+    if (r) return r;
+    if (!ctx->journal_redo_count) return hair__fail(ctx, HAIR_E_STATE, "hair_redo: nothing to redo");
+    rec = record_at(ctx, ctx->journal_pos);
+    apply_record(ctx, rec, 0);
+    ctx->journal_pos += rec->bytes;
+    ctx->journal_undo_count++;
+    ctx->journal_redo_count--;
+    return HAIR_OK;
+}
+
+void hair_undo_get_state(const hair_ctx *ctx, hair_undo_state *out)
+{
+    if (!out) return;
+    memset(out, 0, sizeof *out);
+    out->struct_size = (uint32_t)sizeof *out;
+    if (!ctx) return;
+    out->undo_steps = ctx->journal_undo_count;
+    out->redo_steps = ctx->journal_redo_count;
+    out->bytes_used = (uint32_t)ctx->journal_pos;
+    out->bytes_capacity = (uint32_t)ctx->journal_bytes;
+    out->history_lost = ctx->journal_lost;
+}
+
+void hair_undo_clear(hair_ctx *ctx)
+{
+    if (!ctx || ctx->edit_open) return;
+    hair__journal_reset(ctx);
+}

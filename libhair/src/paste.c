@@ -1,0 +1,152 @@
+/*
+ * Copy/paste of sub-tree styles (paper §5.2, Figures 13-14). Pasting the
+ * style of A onto B: A's descendants are bound to A (appendix C) and
+ * re-created under B by updating them with B as their parent; they replace
+ * B's descendants. Contours are scaled by the ratio of B's contour size to
+ * A's, in world space and in scalp space; scale and twist are duplicated
+ * (B takes A's S_N, S_B and W too, so a curly style stays curly). Any node
+ * can be pasted onto any other regardless of depth, except onto itself,
+ * its own descendants or its ancestors (which would delete the source).
+ */
+#include "internal.h"
+
+#define HAIR__NORMAL_TIP 0.25f
+
+static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
+{
+    uint32_t top = 0, n = 0, c;
+    uint32_t *stack = ctx->stack;
+    for (c = ctx->nodes[slot].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) stack[top++] = c;
+    while (top) {
+        uint32_t s = stack[--top];
+        n++;
+        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) stack[top++] = c;
+    }
+    return n;
+}
+
+/* A's descendants in breadth-first order (parents before children) into
+ * ctx->bound_slots, each bound to A: control points, then normal tip. */
+static void bind_source(hair_ctx *ctx, uint32_t a)
+{
+    const uint32_t K = ctx->K;
+    uint32_t head = 0, c, i;
+    ctx->bound_count = 0;
+    for (c = ctx->nodes[a].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
+    while (head < ctx->bound_count) {
+        uint32_t s = ctx->bound_slots[head++];
+        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
+    }
+    for (i = 0; i < ctx->bound_count; i++) {
+        const hair_gc *g = &ctx->gcs[ctx->bound_slots[i]];
+        hair__bound *b = ctx->bound + (size_t)i * (K + 1);
+        float n0[3], tip[3];
+        uint32_t k;
+        for (k = 0; k < K; k++) hair__bind_point(ctx, a, g->points[k], &b[k]);
+        memcpy(n0, g->normal0, sizeof n0);
+        hair__normalize3(n0);
+        for (k = 0; k < 3; k++) tip[k] = g->points[0][k] + HAIR__NORMAL_TIP * n0[k];
+        hair__bind_point(ctx, a, tip, &b[K]);
+    }
+}
+
+static float mean_radius(const hair_gc *g, uint32_t K)
+{
+    float s = 0;
+    uint32_t k;
+    for (k = 0; k < K; k++) s += g->radius[k];
+    return s / (float)K;
+}
+
+static float clamp01(float x)
+{
+    return x < 0 ? 0 : (x > 1 ? 1 : x);
+}
+
+/* Re-creates the bound copy of source descendant i under its new parent. */
+static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float world_ratio, float scalp_ratio)
+{
+    const uint32_t K = ctx->K, src = ctx->bound_slots[i];
+    const hair__bound *bd = ctx->bound + (size_t)i * (K + 1);
+    const hair__scalp_contour *as = &ctx->scalp_contours[a], *bs = &ctx->scalp_contours[b], *ds = &ctx->scalp_contours[src];
+    uint32_t parent = ctx->nodes[src].parent == a ? b : ctx->slot_map[ctx->nodes[src].parent];
+    uint32_t s = hair__slot_alloc(ctx), k, j;
+    hair__scalp_contour *sc = &ctx->scalp_contours[s];
+    hair_gc *g = &ctx->gcs[s];
+    float dist, th, rr, sn, cs, p0[3], tip[3], n[3];
+    ctx->slot_map[src] = s;
+    /* scalp contour: the same polar place in B's contour as in A's */
+    hair__contour_polar(as, ds->center[0], ds->center[1], &dist, &th);
+    rr = dist / hair__scalp_contour_radius(as, th) * hair__scalp_contour_radius(bs, th);
+    hair__sincos(th, &sn, &cs);
+    sc->center[0] = clamp01(bs->center[0] + rr * cs);
+    sc->center[1] = clamp01(bs->center[1] + rr * sn);
+    sc->radius = ds->radius * scalp_ratio;
+    for (j = 0; j < HAIR__CS; j++) sc->offsets[j] = ds->offsets[j] * scalp_ratio;
+    hair__scalp_contour_box(sc);
+    /* GC: the source's, moved onto B by update, contours scaled */
+    *g = ctx->gcs[src];
+    for (k = 1; k < K; k++) hair__gc_eval(ctx, b, bd[k].r, bd[k].theta, bd[k].t, g->points[k]);
+    hair__scalp_eval(ctx, sc->center[0], sc->center[1], g->points[0], 0, 0);
+    hair__gc_eval(ctx, b, bd[0].r, bd[0].theta, bd[0].t, p0);
+    hair__gc_eval(ctx, b, bd[K].r, bd[K].theta, bd[K].t, tip);
+    for (j = 0; j < 3; j++) n[j] = tip[j] - p0[j];
+    if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
+    for (k = 0; k < K; k++) {
+        g->radius[k] *= world_ratio;
+        for (j = 0; j < HAIR__CS; j++) g->offsets[k][j] *= world_ratio;
+    }
+    hair__link_child(ctx, parent, s);
+    hair__gc_frames(ctx, s);
+}
+
+hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cluster *targets, uint32_t count)
+{
+    uint32_t a, i, j, below_a, freed = 0;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_cluster_paste")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, source, &a)) != HAIR_OK) return r;
+    if (!targets || !count) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: no targets");
+    if (count > ctx->desc.max_clusters) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: count = %u is too large", count);
+    for (i = 0; i < count; i++) {
+        uint32_t b;
+        if ((r = hair__check_cluster(ctx, targets[i], &b)) != HAIR_OK) return r;
+        if (b == a) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is the source", i);
+        if (hair__is_ancestor(ctx, a, b)) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is a descendant of the source", i);
+        if (hair__is_ancestor(ctx, b, a)) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is an ancestor of the source", i);
+        for (j = 0; j < i; j++) {
+            uint32_t o = hair__slot_of(ctx, targets[j]);
+            if (o == b || hair__is_ancestor(ctx, o, b) || hair__is_ancestor(ctx, b, o))
+                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] and targets[%u] are the same or on one branch", j, i);
+        }
+        freed += count_below(ctx, b);
+    }
+    below_a = count_below(ctx, a);
+    if ((uint64_t)ctx->live - freed + (uint64_t)below_a * count > ctx->desc.max_clusters)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_cluster_paste: %u copies of %u clusters do not fit (%u of %u in use, %u freed)", count,
+                          below_a, ctx->live, ctx->desc.max_clusters, freed);
+
+    hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
+    bind_source(ctx, a);
+    for (i = 0; i < count; i++) {
+        uint32_t b = hair__slot_of(ctx, targets[i]), k;
+        const hair_gc *ga = &ctx->gcs[a];
+        hair_gc *gb = &ctx->gcs[b];
+        float world_ratio = mean_radius(gb, ctx->K) / mean_radius(ga, ctx->K);
+        float scalp_ratio = ctx->scalp_contours[b].radius / ctx->scalp_contours[a].radius;
+        hair__touch(ctx, b);
+        for (k = 0; k < ctx->K; k++) {
+            gb->scale_n[k] = ga->scale_n[k];
+            gb->scale_b[k] = ga->scale_b[k];
+            gb->twist[k] = ga->twist[k];
+        }
+        hair__gc_frames(ctx, b);
+        hair__free_descendants(ctx, b);
+        for (j = 0; j < ctx->bound_count; j++) recreate(ctx, a, b, j, world_ratio, scalp_ratio);
+        hair__mark_subtree_dirty(ctx, b);
+    }
+    hair__journal_close(ctx);
+    ctx->owners_dirty = 1;
+    return HAIR_OK;
+}

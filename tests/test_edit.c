@@ -1,0 +1,534 @@
+/* Editing (§5.1, §5.2, appendix C): bind/update, move/scale/twist, curl,
+ * temporary binding, copy/paste. */
+#include "test.h"
+
+static hair_cluster root_at(hair_ctx *ctx, float u, float v, float radius, float length)
+{
+    hair_root_desc rd;
+    hair_cluster c = {0};
+    hair_root_desc_init(&rd);
+    rd.contour.center[0] = u;
+    rd.contour.center[1] = v;
+    rd.contour.radius = radius;
+    rd.length = length;
+    hair_cluster_create_root(ctx, &rd, &c);
+    return c;
+}
+
+static hair_cluster first_root_with_children(hair_ctx *ctx)
+{
+    hair_cluster c;
+    for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c))
+        if (hair_cluster_first_child(ctx, c).id) return c;
+    return c;
+}
+
+/* Every cluster strictly below c, depth first, into out (returns count). */
+static uint32_t below(hair_ctx *ctx, hair_cluster c, hair_cluster *out, uint32_t cap)
+{
+    hair_cluster stack[4096];
+    uint32_t top = 0, n = 0;
+    hair_cluster k;
+    for (k = hair_cluster_first_child(ctx, c); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k;
+    while (top) {
+        hair_cluster s = stack[--top];
+        if (n < cap) out[n] = s;
+        n++;
+        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
+            if (top < 4096) stack[top++] = k;
+    }
+    return n;
+}
+
+static double dist3(const float *a, const float *b)
+{
+    return sqrt((double)(a[0] - b[0]) * (a[0] - b[0]) + (double)(a[1] - b[1]) * (a[1] - b[1]) + (double)(a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/* V(bind(P)) = P for control points of descendants and for points around
+ * and past the ends of the skeleton. */
+static void edit_bind_round_trip(void)
+{
+    hair_ctx *ctx = test_ctx_example(1);
+    hair_cluster c, list[64];
+    double worst = 0;
+    uint32_t n, i, k;
+    int j;
+    CHECK(ctx);
+    c = first_root_with_children(ctx);
+    n = below(ctx, c, list, 64);
+    CHECK(n > 30 && n <= 64);
+    for (i = 0; i < n; i++) {
+        hair_gc g;
+        CHECK_OK(hair_cluster_get_gc(ctx, list[i], &g));
+        for (k = 0; k < g.control_points; k++) {
+            float r, th, t, q[3];
+            CHECK_OK(hair_cluster_bind(ctx, c, g.points[k], &r, &th, &t));
+            CHECK_OK(hair_cluster_eval(ctx, c, r, th, t, q));
+            if (dist3(q, g.points[k]) > worst) worst = dist3(q, g.points[k]);
+        }
+    }
+    /* points around the cluster, inside and out to 1.5 R, and past its ends */
+    for (j = 0; j < 400; j++) {
+        float p[3], r, th, t, q[3];
+        CHECK_OK(hair_cluster_eval(ctx, c, 1.5f * (float)(j % 7) / 6.0f, 0.37f * (float)j, -0.2f + 1.4f * (float)j / 399.0f, p));
+        CHECK_OK(hair_cluster_bind(ctx, c, p, &r, &th, &t));
+        CHECK_OK(hair_cluster_eval(ctx, c, r, th, t, q));
+        if (dist3(q, p) > worst) worst = dist3(q, p);
+    }
+    printf("  edit: bind/update round trip within %.3g cm\n", worst);
+    CHECK_MSG(worst < 1e-4, "round trip off by %.3g cm", worst);
+}
+
+/* Moving a root's whole skeleton, roots included, moves every descendant's
+ * control points and their strands (but for the strand roots, which stay on
+ * the scalp by eq. 5, and the first spline segment) by the same vector. */
+static void edit_translate_moves_descendants(void)
+{
+    hair_ctx *ctx = test_ctx_example(2);
+    hair_cluster c, list[64];
+    hair_gc before[64];
+    hair_edit_desc ed;
+    hair_strands_view v;
+    float *copy;
+    const float d[3] = {1.5f, -2.0f, 0.75f};
+    uint32_t n, i, k, j;
+    size_t fl;
+    CHECK(ctx);
+    c = first_root_with_children(ctx);
+    n = below(ctx, c, list, 64);
+    for (i = 0; i < n; i++) CHECK_OK(hair_cluster_get_gc(ctx, list[i], &before[i]));
+    hair_strands_get_view(ctx, &v);
+    fl = (size_t)v.strand_count * v.vertices_per_strand * 3;
+    copy = malloc(fl * sizeof(float));
+    CHECK(copy);
+    memcpy(copy, v.positions, fl * sizeof(float));
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    ed.move_root = 1; /* a pure translation of the root's skeleton */
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_move(ctx, 0.3f, 0.3f, 0.3f)); /* steps do not accumulate */
+    CHECK_OK(hair_edit_move(ctx, d[0], d[1], d[2]));
+    CHECK_OK(hair_edit_end(ctx));
+    for (i = 0; i < n; i++) {
+        hair_gc g;
+        CHECK_OK(hair_cluster_get_gc(ctx, list[i], &g));
+        for (k = 0; k < g.control_points; k++)
+            for (j = 0; j < 3; j++) CHECK_NEAR(g.points[k][j] - before[i].points[k][j], d[j], 2e-4);
+    }
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    for (i = 0; i < n; i++) {
+        hair_cluster_info info;
+        uint32_t s;
+        CHECK_OK(hair_cluster_get_info(ctx, list[i], &info));
+        for (s = info.first_strand; s < info.first_strand + info.strand_count; s++) {
+            const float *a = copy + (size_t)s * v.vertices_per_strand * 3, *b = v.positions + (size_t)s * v.vertices_per_strand * 3;
+            CHECK(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]); /* the root stays on the scalp */
+            /* vertices whose spline window no longer includes the root */
+            for (j = 12; j < v.vertices_per_strand; j++) {
+                CHECK_NEAR(b[3 * j] - a[3 * j], d[0], 5e-4);
+                CHECK_NEAR(b[3 * j + 1] - a[3 * j + 1], d[1], 5e-4);
+                CHECK_NEAR(b[3 * j + 2] - a[3 * j + 2], d[2], 5e-4);
+            }
+        }
+    }
+    free(copy);
+}
+
+/* A twist of pi/2 rotates the children's offsets from a straight parent's
+ * axis by pi/2 about it. */
+static void edit_twist_rotates_children(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster c, kids[6];
+    hair_subdivide_desc sd;
+    hair_edit_desc ed;
+    hair_gc before[6], pg;
+    uint32_t i, k;
+    CHECK(ctx);
+    c = root_at(ctx, 0.5f, 0.3f, 0.15f, 20.0f);
+    CHECK(c.id);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 6;
+    CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 6));
+    for (i = 0; i < 6; i++) CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &before[i]));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &pg));
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_twist(ctx, (float)M_PI_2));
+    CHECK_OK(hair_edit_end(ctx));
+    for (i = 0; i < 6; i++) {
+        hair_gc g;
+        CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &g));
+        for (k = 1; k < g.control_points; k++) {
+            float r, th, t, f[12], a[3], b[3], x[3];
+            int j;
+            /* the parent's frame where the child's point was bound */
+            CHECK_OK(hair_cluster_bind(ctx, c, g.points[k], &r, &th, &t));
+            CHECK_OK(hair_cluster_eval_frame(ctx, c, t, f));
+            for (j = 0; j < 3; j++) {
+                a[j] = before[i].points[k][j] - f[j];
+                b[j] = g.points[k][j] - f[j];
+            }
+            /* rotating a by +pi/2 about T: T x a (a is perpendicular to T) */
+            x[0] = f[4] * a[2] - f[5] * a[1];
+            x[1] = f[5] * a[0] - f[3] * a[2];
+            x[2] = f[3] * a[1] - f[4] * a[0];
+            for (j = 0; j < 3; j++) CHECK_NEAR(b[j], x[j], 2e-4);
+        }
+    }
+}
+
+/* Scaling S_N spreads the children along N only; the edited cluster's own
+ * contour radius scales. */
+static void edit_scale(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster c, kids[5];
+    hair_subdivide_desc sd;
+    hair_edit_desc ed;
+    hair_gc g0, g1, k0, k1;
+    float tk[16];
+    uint32_t k;
+    CHECK(ctx);
+    c = root_at(ctx, 0.4f, 0.5f, 0.12f, 15.0f);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 5;
+    CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 5));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
+    CHECK_OK(hair_cluster_get_gc(ctx, kids[2], &k0));
+    for (k = 1; k < k0.control_points; k++) {
+        float r, th;
+        CHECK_OK(hair_cluster_bind(ctx, c, k0.points[k], &r, &th, &tk[k]));
+    }
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_scale(ctx, 2.0f, 1.0f, 1.5f));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
+    CHECK_OK(hair_cluster_get_gc(ctx, kids[2], &k1));
+    for (k = 0; k < g1.control_points; k++) {
+        CHECK_NEAR(g1.scale_n[k], 2.0f * g0.scale_n[k], 1e-6);
+        CHECK_NEAR(g1.scale_b[k], g0.scale_b[k], 1e-6);
+        CHECK_NEAR(g1.radius[k], 1.5f * g0.radius[k], 1e-5);
+    }
+    for (k = 1; k < k1.control_points; k++) {
+        float f[12], a[3], b[3];
+        int j;
+        /* the skeleton did not move: the frame where the point was bound */
+        CHECK_OK(hair_cluster_eval_frame(ctx, c, tk[k], f));
+        for (j = 0; j < 3; j++) {
+            a[j] = k0.points[k][j] - f[j];
+            b[j] = k1.points[k][j] - f[j];
+        }
+        /* N component x 2 * 1.5, B component x 1.5 */
+        CHECK_NEAR(b[0] * f[6] + b[1] * f[7] + b[2] * f[8], 3.0 * (a[0] * f[6] + a[1] * f[7] + a[2] * f[8]), 5e-4);
+        CHECK_NEAR(b[0] * f[9] + b[1] * f[10] + b[2] * f[11], 1.5 * (a[0] * f[9] + a[1] * f[10] + a[2] * f[11]), 5e-4);
+    }
+}
+
+/* The falloff: the picked point moves fully, neighbours less, far points
+ * not at all; point 0 stays on the scalp. */
+static void edit_falloff(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster c;
+    hair_edit_desc ed;
+    hair_gc g0, g1;
+    float moved[16];
+    uint32_t k;
+    CHECK(ctx);
+    c = root_at(ctx, 0.5f, 0.5f, 0.1f, 20.0f);
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
+    hair_edit_desc_init(&ed);
+    ed.control_point = 4;
+    ed.falloff = 2;
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_move(ctx, 0, 0, 2.0f));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
+    for (k = 0; k < g1.control_points; k++) moved[k] = g1.points[k][2] - g0.points[k][2];
+    CHECK_NEAR(moved[4], 2.0, 1e-5);
+    CHECK(moved[3] > 0.5f && moved[3] < 2.0f && moved[5] > 0.5f && moved[5] < 2.0f);
+    CHECK(moved[2] > 0 && moved[2] < moved[3]);
+    CHECK(moved[1] == 0 && moved[7] == 0 && moved[0] == 0);
+}
+
+/* Curl: W(t) follows turns, phase and ramp; the children then spiral about
+ * the parent's axis by the same angle. */
+static void edit_curl_spirals_children(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster c, kids[8];
+    hair_subdivide_desc sd;
+    hair_curl_desc cd;
+    hair_gc g, k0[8];
+    uint32_t i, k;
+    CHECK(ctx);
+    c = root_at(ctx, 0.5f, 0.4f, 0.15f, 24.0f);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 8;
+    CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 8));
+    for (i = 0; i < 8; i++) CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &k0[i]));
+    hair_curl_desc_init(&cd);
+    cd.turns = 1.0f;
+    cd.phase = 0.0f;
+    cd.ramp = 0.25f;
+    CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
+    for (k = 0; k < g.control_points; k++) {
+        double t = (double)k / (g.control_points - 1), s = (t - 0.25) / 0.75;
+        CHECK_NEAR(g.twist[k], 2 * M_PI * (s > 0 ? s : 0), 1e-5);
+    }
+    for (i = 0; i < 8; i++) {
+        hair_gc kg;
+        CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &kg));
+        for (k = 1; k < kg.control_points; k++) {
+            float r0, th0, t0, r1, th1, t1;
+            double turn, expect;
+            /* bound before the curl (twist 0) and now (theta excludes W) */
+            CHECK_OK(hair_cluster_bind(ctx, c, kg.points[k], &r1, &th1, &t1));
+            (void)r0; (void)th0; (void)t0;
+            /* the child's angle about the axis, W included, turned by W(t) */
+            {
+                float f[12], a[3], b[3];
+                int j;
+                CHECK_OK(hair_cluster_eval_frame(ctx, c, t1, f));
+                for (j = 0; j < 3; j++) {
+                    a[j] = k0[i].points[k][j] - f[j];
+                    b[j] = kg.points[k][j] - f[j];
+                }
+                turn = atan2(f[3] * (a[1] * b[2] - a[2] * b[1]) + f[4] * (a[2] * b[0] - a[0] * b[2]) + f[5] * (a[0] * b[1] - a[1] * b[0]),
+                             a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+            }
+            {
+                double s = ((double)t1 - 0.25) / 0.75;
+                expect = fmod(2 * M_PI * (s > 0 ? s : 0) + M_PI, 2 * M_PI) - M_PI;
+            }
+            CHECK_MSG(fabs(fmod(turn - expect + 3 * M_PI, 2 * M_PI) - M_PI) < 2e-3, "child %u point %u turned %.4f, W = %.4f", i, k, turn, expect);
+        }
+    }
+}
+
+/* A leaf curled with a radius winds its skeleton into a helix around the old one. */
+static void edit_curl_leaf_helix(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster c;
+    hair_curl_desc cd;
+    hair_gc g0, g1;
+    uint32_t k;
+    CHECK(ctx);
+    c = root_at(ctx, 0.5f, 0.4f, 0.05f, 20.0f);
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
+    hair_curl_desc_init(&cd);
+    cd.turns = 1.5f;
+    cd.radius = 0.8f;
+    CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
+    CHECK(memcmp(g1.points[0], g0.points[0], sizeof g0.points[0]) == 0);
+    for (k = 1; k < g1.control_points; k++) CHECK_NEAR(dist3(g1.points[k], g0.points[k]), 0.8, 1e-4);
+}
+
+/* Temporary binding: two unrelated roots follow a binder's move together,
+ * and stop following when released. */
+static void edit_temporary_binding(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster binder, a, b, both[2], kids[4];
+    hair_subdivide_desc sd;
+    hair_edit_desc ed;
+    hair_gc ga0, gb0, gk0, ga1, gb1, gk1;
+    uint32_t k;
+    int j;
+    CHECK(ctx);
+    binder = root_at(ctx, 0.5f, 0.3f, 0.1f, 20.0f);
+    a = root_at(ctx, 0.2f, 0.6f, 0.1f, 20.0f);
+    b = root_at(ctx, 0.8f, 0.6f, 0.1f, 20.0f);
+    hair_subdivide_desc_init(&sd);
+    CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, kids, 4));
+    both[0] = a;
+    both[1] = b;
+    CHECK_OK(hair_cluster_bind_temporary(ctx, binder, both, 2));
+    CHECK(hair_cluster_temporary_binder(ctx, a).id == binder.id);
+    CHECK(hair_cluster_temporary_binder(ctx, kids[0]).id == 0);
+    CHECK_OK(hair_cluster_get_gc(ctx, a, &ga0));
+    CHECK_OK(hair_cluster_get_gc(ctx, b, &gb0));
+    CHECK_OK(hair_cluster_get_gc(ctx, kids[1], &gk0));
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    ed.move_root = 1;
+    CHECK_OK(hair_edit_begin(ctx, binder, &ed));
+    CHECK_OK(hair_edit_move(ctx, 2.0f, -1.0f, 0.5f));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, a, &ga1));
+    CHECK_OK(hair_cluster_get_gc(ctx, b, &gb1));
+    CHECK_OK(hair_cluster_get_gc(ctx, kids[1], &gk1));
+    for (k = 1; k < ga1.control_points; k++)
+        for (j = 0; j < 3; j++) {
+            const float d[3] = {2.0f, -1.0f, 0.5f};
+            CHECK_NEAR(ga1.points[k][j] - ga0.points[k][j], d[j], 3e-4);
+            CHECK_NEAR(gb1.points[k][j] - gb0.points[k][j], d[j], 3e-4);
+            CHECK_NEAR(gk1.points[k][j] - gk0.points[k][j], d[j], 3e-4);
+        }
+    CHECK_OK(hair_cluster_release_temporary(ctx, binder));
+    CHECK(hair_cluster_temporary_binder(ctx, a).id == 0);
+    CHECK_OK(hair_edit_begin(ctx, binder, &ed));
+    CHECK_OK(hair_edit_move(ctx, 1.0f, 0, 0));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, a, &ga0));
+    CHECK(memcmp(&ga0, &ga1, sizeof ga0) == 0);
+    /* bad groups: the binder itself, one inside another */
+    both[0] = a;
+    both[1] = kids[0];
+    CHECK(hair_cluster_bind_temporary(ctx, binder, both, 2) == HAIR_E_ARGUMENT);
+    CHECK(hair_cluster_bind_temporary(ctx, binder, &binder, 1) == HAIR_E_ARGUMENT);
+}
+
+/* Copy/paste of a 3-level sub-tree: same child counts, the same (r,theta,t)
+ * layout relative to the target, contours scaled by the size ratio, scale
+ * and twist duplicated. */
+static void edit_paste_three_levels(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster a, b, kids[3], src[64], dst[64];
+    hair_subdivide_desc sd;
+    hair_curl_desc cd;
+    hair_gc ga, gb;
+    hair_scalp_contour sa, sb;
+    uint32_t i, n, m, k;
+    float ratio, sratio;
+    CHECK(ctx);
+    a = root_at(ctx, 0.3f, 0.4f, 0.14f, 22.0f);
+    b = root_at(ctx, 0.7f, 0.5f, 0.10f, 18.0f);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 3;
+    CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, kids, 3));
+    sd.count = 4;
+    for (i = 0; i < 3; i++) CHECK_OK(hair_cluster_subdivide(ctx, kids[i], &sd, NULL, 0));
+    hair_curl_desc_init(&cd);
+    cd.turns = 0.75f;
+    CHECK_OK(hair_cluster_curl(ctx, a, &cd));
+    CHECK_OK(hair_cluster_paste(ctx, a, &b, 1));
+    n = below(ctx, a, src, 64);
+    m = below(ctx, b, dst, 64);
+    CHECK(n == 15 && m == 15);
+    CHECK_OK(hair_cluster_get_gc(ctx, a, &ga));
+    CHECK_OK(hair_cluster_get_gc(ctx, b, &gb));
+    for (k = 0; k < ga.control_points; k++) CHECK(gb.twist[k] == ga.twist[k] && gb.scale_n[k] == ga.scale_n[k]);
+    CHECK_OK(hair_cluster_get_scalp_contour(ctx, a, &sa));
+    CHECK_OK(hair_cluster_get_scalp_contour(ctx, b, &sb));
+    ratio = gb.radius[0] / ga.radius[0];
+    sratio = sb.radius / sa.radius;
+    /* depth-first order is the same in both trees */
+    for (i = 0; i < n; i++) {
+        hair_cluster_info ia, ib;
+        hair_gc gs, gd;
+        hair_scalp_contour cs, cdst;
+        CHECK_OK(hair_cluster_get_info(ctx, src[i], &ia));
+        CHECK_OK(hair_cluster_get_info(ctx, dst[i], &ib));
+        CHECK(ia.children == ib.children && ia.depth == ib.depth);
+        CHECK_OK(hair_cluster_get_gc(ctx, src[i], &gs));
+        CHECK_OK(hair_cluster_get_gc(ctx, dst[i], &gd));
+        CHECK_OK(hair_cluster_get_scalp_contour(ctx, src[i], &cs));
+        CHECK_OK(hair_cluster_get_scalp_contour(ctx, dst[i], &cdst));
+        CHECK_NEAR(cdst.radius, cs.radius * sratio, 1e-6);
+        for (k = 0; k < gs.control_points; k++) {
+            CHECK_NEAR(gd.radius[k], gs.radius[k] * ratio, 1e-4);
+            CHECK(gd.twist[k] == gs.twist[k]);
+        }
+        for (k = 1; k < gs.control_points; k++) {
+            float r0, t0, th0, r1, t1, th1;
+            CHECK_OK(hair_cluster_bind(ctx, a, gs.points[k], &r0, &th0, &t0));
+            CHECK_OK(hair_cluster_bind(ctx, b, gd.points[k], &r1, &th1, &t1));
+            CHECK_NEAR(r1, r0, 2e-3);
+            CHECK_NEAR(t1, t0, 2e-3);
+            CHECK_NEAR(fmod(th1 - th0 + 3 * M_PI, 2 * M_PI) - M_PI, 0.0, 2e-3);
+        }
+    }
+    /* paste onto several targets at once, then the errors */
+    {
+        hair_cluster c2 = root_at(ctx, 0.5f, 0.8f, 0.08f, 15.0f), c3 = root_at(ctx, 0.2f, 0.85f, 0.08f, 15.0f), two[2];
+        uint64_t h;
+        two[0] = c2;
+        two[1] = c3;
+        CHECK_OK(hair_cluster_paste(ctx, b, two, 2));
+        CHECK(below(ctx, c2, dst, 64) == 15 && below(ctx, c3, dst, 64) == 15);
+        h = hair_model_hash(ctx);
+        CHECK(hair_cluster_paste(ctx, a, &kids[0], 1) == HAIR_E_ARGUMENT); /* its own descendant */
+        CHECK(strstr(hair_ctx_message(ctx), "descendant") != NULL);
+        CHECK(hair_cluster_paste(ctx, kids[0], &a, 1) == HAIR_E_ARGUMENT); /* its own ancestor */
+        CHECK(hair_cluster_paste(ctx, a, &a, 1) == HAIR_E_ARGUMENT);
+        two[0] = c2;
+        two[1] = c2;
+        CHECK(hair_cluster_paste(ctx, a, two, 2) == HAIR_E_ARGUMENT);
+        CHECK(hair_model_hash(ctx) == h);
+    }
+    CHECK_OK(hair_update(ctx));
+}
+
+/* Bad input while editing: an error with a message and nothing changed. */
+static void edit_bad_input(void)
+{
+    hair_ctx *ctx = test_ctx_example(3);
+    hair_cluster c, other;
+    hair_edit_desc ed;
+    uint64_t h;
+    CHECK(ctx);
+    c = first_root_with_children(ctx);
+    other = hair_cluster_next_sibling(ctx, c);
+    h = hair_model_hash(ctx);
+    hair_edit_desc_init(&ed);
+    ed.control_point = 99;
+    CHECK(hair_edit_begin(ctx, c, &ed) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_ctx_message(ctx), "control_point") != NULL);
+    ed.control_point = 3;
+    ed.falloff = NAN;
+    CHECK(hair_edit_begin(ctx, c, &ed) == HAIR_E_ARGUMENT);
+    ed.falloff = 2;
+    CHECK(hair_edit_apply(ctx, NULL) == HAIR_E_STATE); /* no edit open */
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK(hair_edit_begin(ctx, other, &ed) == HAIR_E_STATE);
+    CHECK(strstr(hair_ctx_message(ctx), "edit is open") != NULL);
+    CHECK(hair_cluster_subdivide(ctx, other, &(hair_subdivide_desc){sizeof(hair_subdivide_desc), 2, 1.4f, 1, 10}, NULL, 0) == HAIR_E_STATE);
+    CHECK(hair_undo(ctx) == HAIR_E_STATE);
+    CHECK(hair_edit_move(ctx, NAN, 0, 0) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_ctx_message(ctx), "translate") != NULL);
+    CHECK(hair_edit_twist(ctx, INFINITY) == HAIR_E_ARGUMENT);
+    CHECK(hair_edit_scale(ctx, 0, 1, 1) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_ctx_message(ctx), "scale_n") != NULL);
+    CHECK(hair_model_hash(ctx) == h); /* nothing applied yet */
+    CHECK_OK(hair_edit_move(ctx, 1, 2, 3));
+    CHECK(hair_model_hash(ctx) != h);
+    CHECK_OK(hair_edit_cancel(ctx));
+    CHECK(hair_model_hash(ctx) == h); /* cancel puts everything back */
+    CHECK(!hair_edit_is_open(ctx));
+    {
+        hair_cluster stale = hair_cluster_first_child(ctx, c);
+        CHECK_OK(hair_cluster_delete(ctx, stale));
+        h = hair_model_hash(ctx);
+        CHECK(hair_edit_begin(ctx, stale, &ed) == HAIR_E_HANDLE);
+        CHECK(hair_cluster_curl(ctx, stale, &(hair_curl_desc){sizeof(hair_curl_desc), 1, 0, 0, 0}) == HAIR_E_HANDLE);
+        CHECK(hair_cluster_curl(ctx, c, &(hair_curl_desc){sizeof(hair_curl_desc), NAN, 0, 0, 0}) == HAIR_E_ARGUMENT);
+        CHECK(hair_cluster_curl(ctx, c, &(hair_curl_desc){sizeof(hair_curl_desc), 1, 0, 1.0f, 0}) == HAIR_E_ARGUMENT);
+        CHECK(hair_cluster_paste(ctx, stale, &other, 1) == HAIR_E_HANDLE);
+        CHECK(hair_model_hash(ctx) == h);
+    }
+}
+
+const test_case edit_tests[] = {
+    {"edit_bind_round_trip", edit_bind_round_trip},
+    {"edit_translate_moves_descendants", edit_translate_moves_descendants},
+    {"edit_twist_rotates_children", edit_twist_rotates_children},
+    {"edit_scale", edit_scale},
+    {"edit_falloff", edit_falloff},
+    {"edit_curl_spirals_children", edit_curl_spirals_children},
+    {"edit_curl_leaf_helix", edit_curl_leaf_helix},
+    {"edit_temporary_binding", edit_temporary_binding},
+    {"edit_paste_three_levels", edit_paste_three_levels},
+    {"edit_bad_input", edit_bad_input},
+    {NULL, NULL},
+};

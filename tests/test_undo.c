@@ -1,0 +1,285 @@
+/* Undo and redo: byte-exact over long random sequences of every kind of
+ * change; the journal's bounds. */
+#include "test.h"
+
+static uint32_t lcg(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return *s >> 8;
+}
+
+/* A random live cluster, or id 0. */
+static hair_cluster random_cluster(hair_ctx *ctx, uint32_t *seed)
+{
+    hair_cluster stack[512], all[512], k;
+    uint32_t top = 0, n = 0;
+    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k;
+    while (top && n < 512) {
+        hair_cluster s = stack[--top];
+        all[n++] = s;
+        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
+            if (top < 512) stack[top++] = k;
+    }
+    if (!n) {
+        hair_cluster none = {0};
+        return none;
+    }
+    return all[lcg(seed) % n];
+}
+
+static float frand(uint32_t *seed, float lo, float hi)
+{
+    return lo + (hi - lo) * (float)(lcg(seed) % 100000) / 100000.0f;
+}
+
+/* One random change; returns 1 if it was applied. */
+static int random_change(hair_ctx *ctx, uint32_t *seed)
+{
+    hair_cluster c = random_cluster(ctx, seed), o = random_cluster(ctx, seed);
+    uint32_t op = lcg(seed) % 10;
+    hair_result r = HAIR_E_ARGUMENT;
+    if (!c.id) op = 8;
+    switch (op) {
+    case 0: {
+        hair_subdivide_desc sd;
+        hair_subdivide_desc_init(&sd);
+        sd.count = 2 + lcg(seed) % 4;
+        r = hair_cluster_subdivide(ctx, c, &sd, NULL, 0);
+        break;
+    }
+    case 1: r = hair_cluster_first_child(ctx, c).id ? hair_cluster_delete_children(ctx, c) : HAIR_E_ARGUMENT; break;
+    case 2: r = hair_cluster_next_sibling(ctx, hair_cluster_first_root(ctx)).id ? hair_cluster_delete(ctx, c) : HAIR_E_ARGUMENT; break;
+    case 3: {
+        hair_gc g;
+        hair_cluster_get_gc(ctx, c, &g);
+        g.points[g.control_points - 1][lcg(seed) % 3] += frand(seed, -1, 1);
+        g.scale_b[lcg(seed) % g.control_points] *= frand(seed, 0.8f, 1.2f);
+        r = hair_cluster_set_gc(ctx, c, &g);
+        break;
+    }
+    case 4:
+    case 5: {
+        hair_edit_desc ed;
+        hair_edit_params p;
+        int steps = 1 + (int)(lcg(seed) % 3), i;
+        hair_edit_desc_init(&ed);
+        ed.control_point = lcg(seed) % 8;
+        ed.falloff = frand(seed, 0, 4);
+        ed.whole = lcg(seed) % 4 == 0;
+        ed.move_root = lcg(seed) % 8 == 0;
+        if (hair_edit_begin(ctx, c, &ed) != HAIR_OK) return 0;
+        for (i = 0; i < steps; i++) {
+            hair_edit_params_init(&p);
+            p.translate[0] = frand(seed, -2, 2);
+            p.translate[1] = frand(seed, -2, 2);
+            p.translate[2] = frand(seed, -2, 2);
+            p.twist = frand(seed, -2, 2);
+            p.scale_n = frand(seed, 0.7f, 1.4f);
+            p.radius_scale = frand(seed, 0.8f, 1.2f);
+            hair_edit_apply(ctx, &p);
+        }
+        r = hair_edit_end(ctx);
+        break;
+    }
+    case 6: {
+        hair_curl_desc cd;
+        hair_curl_desc_init(&cd);
+        cd.turns = frand(seed, -2, 2);
+        cd.ramp = frand(seed, 0, 0.5f);
+        cd.radius = lcg(seed) % 3 == 0 ? frand(seed, 0, 0.5f) : 0;
+        r = hair_cluster_curl(ctx, c, &cd);
+        break;
+    }
+    case 7: r = hair_cluster_paste(ctx, c, &o, 1); break;
+    case 8: {
+        hair_root_desc rd;
+        hair_root_desc_init(&rd);
+        rd.contour.center[0] = frand(seed, 0.1f, 0.9f);
+        rd.contour.center[1] = frand(seed, 0.1f, 0.9f);
+        rd.contour.radius = frand(seed, 0.05f, 0.15f);
+        rd.length = frand(seed, 8, 25);
+        r = hair_cluster_create_root(ctx, &rd, NULL);
+        break;
+    }
+    default:
+        if (lcg(seed) % 2) r = hair_cluster_bind_temporary(ctx, c, &o, 1);
+        else r = hair_cluster_release_temporary(ctx, c);
+        break;
+    }
+    return r == HAIR_OK;
+}
+
+static void undo_random_sequence_exact(void)
+{
+    hair_ctx_desc d;
+    hair_ctx *ctx;
+    hair_example_desc ex;
+    hair_undo_state us;
+    uint64_t hashes[301];
+    uint32_t seed = 20261212u, steps = 0, i, guard = 0;
+    hair_strands_view v;
+    float *start, *end;
+    size_t bytes;
+    hair_ctx_desc_init(&d);
+    d.max_clusters = 3000;
+    d.max_strands = 3000;
+    d.max_segments = 12;
+    d.undo_bytes = 256u << 20;
+    ctx = test_ctx_new(&d);
+    CHECK(ctx);
+    hair_example_desc_init(&ex);
+    ex.roots = 10;
+    ex.children = 3;
+    ex.strands = 3000;
+    ex.segments = 12;
+    CHECK_OK(hair_example_build(ctx, &ex));
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    bytes = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    start = malloc(bytes);
+    CHECK(start);
+    memcpy(start, v.positions, bytes);
+    hashes[0] = hair_model_hash(ctx);
+    printf("  undo: seed %u\n", seed);
+    while (steps < 300 && guard++ < 3000) {
+        hair_undo_get_state(ctx, &us);
+        if (!random_change(ctx, &seed)) {
+            hair_undo_state after;
+            hair_undo_get_state(ctx, &after);
+            CHECK_MSG(after.undo_steps == us.undo_steps, "a failed change left an undo step");
+            CHECK_MSG(hair_model_hash(ctx) == hashes[steps], "a failed change altered the model (step %u)", steps);
+            continue;
+        }
+        hair_undo_get_state(ctx, &us);
+        if (us.undo_steps == steps) {
+            /* a change that changed nothing (releasing an empty binding) */
+            CHECK(hair_model_hash(ctx) == hashes[steps]);
+            continue;
+        }
+        CHECK_MSG(us.undo_steps == steps + 1, "step %u: %u undo steps", steps, us.undo_steps);
+        hashes[++steps] = hair_model_hash(ctx);
+    }
+    CHECK(steps >= 200);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    end = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand + 1);
+    CHECK(end);
+    memcpy(end, v.positions, sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
+    bytes = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    for (i = steps; i > 0; i--) {
+        CHECK_OK(hair_undo(ctx));
+        CHECK_MSG(hair_model_hash(ctx) == hashes[i - 1], "undo to step %u: hash differs", i - 1);
+    }
+    CHECK(hair_undo(ctx) == HAIR_E_STATE);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK(memcmp(v.positions, start, sizeof(float) * 3 * v.strand_count * v.vertices_per_strand) == 0);
+    for (i = 1; i <= steps; i++) {
+        CHECK_OK(hair_redo(ctx));
+        CHECK_MSG(hair_model_hash(ctx) == hashes[i], "redo to step %u: hash differs", i);
+    }
+    CHECK(hair_redo(ctx) == HAIR_E_STATE);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand == bytes);
+    CHECK(memcmp(v.positions, end, bytes) == 0);
+    printf("  undo: %u random changes undone and redone exactly\n", steps);
+    free(start);
+    free(end);
+}
+
+/* A deleted cluster's handle is valid again after undo; a change after
+ * undoing drops the redo steps. */
+static void undo_handles_and_redo_branch(void)
+{
+    hair_ctx *ctx = test_ctx_example(4);
+    hair_cluster c;
+    hair_subdivide_desc sd;
+    hair_undo_state us;
+    uint64_t h0;
+    CHECK(ctx);
+    hair_undo_get_state(ctx, &us);
+    CHECK(us.undo_steps == 0); /* building the example is not undoable step by step */
+    c = hair_cluster_first_child(ctx, hair_cluster_first_root(ctx));
+    h0 = hair_model_hash(ctx);
+    CHECK_OK(hair_cluster_delete(ctx, c));
+    CHECK(!hair_cluster_valid(ctx, c));
+    CHECK_OK(hair_undo(ctx));
+    CHECK(hair_cluster_valid(ctx, c));
+    CHECK(hair_model_hash(ctx) == h0);
+    CHECK_OK(hair_redo(ctx));
+    CHECK(!hair_cluster_valid(ctx, c));
+    CHECK_OK(hair_undo(ctx));
+    hair_undo_get_state(ctx, &us);
+    CHECK(us.redo_steps == 1);
+    hair_subdivide_desc_init(&sd);
+    CHECK_OK(hair_cluster_delete_children(ctx, c));
+    hair_undo_get_state(ctx, &us);
+    CHECK(us.redo_steps == 0 && us.undo_steps == 1);
+    CHECK(hair_redo(ctx) == HAIR_E_STATE);
+    CHECK(strstr(hair_ctx_message(ctx), "nothing to redo") != NULL);
+}
+
+/* A small journal keeps the newest steps and drops the oldest; a change
+ * larger than the whole journal stands, and the history is cleared. */
+static void undo_journal_bounded(void)
+{
+    hair_ctx_desc d;
+    hair_ctx *ctx;
+    hair_undo_state us;
+    hair_cluster c;
+    hair_gc g;
+    uint64_t hashes[40];
+    int i;
+    hair_ctx_desc_init(&d);
+    d.undo_bytes = 16 * 1024;
+    ctx = test_ctx_new(&d);
+    CHECK(ctx);
+    {
+        hair_root_desc rd;
+        hair_root_desc_init(&rd);
+        CHECK_OK(hair_cluster_create_root(ctx, &rd, &c));
+    }
+    for (i = 0; i < 40; i++) {
+        hashes[i] = hair_model_hash(ctx);
+        CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
+        g.twist[3] += 0.1f;
+        CHECK_OK(hair_cluster_set_gc(ctx, c, &g));
+    }
+    hair_undo_get_state(ctx, &us);
+    CHECK(us.undo_steps > 3 && us.undo_steps < 40);
+    CHECK(us.bytes_used <= us.bytes_capacity);
+    for (i = 39; i >= 40 - (int)us.undo_steps; i--) {
+        CHECK_OK(hair_undo(ctx));
+        CHECK(hair_model_hash(ctx) == hashes[i]);
+    }
+    CHECK(hair_undo(ctx) == HAIR_E_STATE);
+    /* one subdivision into 40 children does not fit in 16 KiB */
+    {
+        hair_subdivide_desc sd;
+        hair_subdivide_desc_init(&sd);
+        sd.count = 40;
+        CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, NULL, 0));
+        hair_undo_get_state(ctx, &us);
+        CHECK(us.history_lost == 1 && us.undo_steps == 0);
+        CHECK(hair_cluster_first_child(ctx, c).id != 0);
+    }
+    /* no journal at all */
+    hair_ctx_desc_init(&d);
+    d.undo_bytes = HAIR_UNDO_DISABLED;
+    ctx = test_ctx_new(&d);
+    CHECK(ctx);
+    {
+        hair_root_desc rd;
+        hair_root_desc_init(&rd);
+        CHECK_OK(hair_cluster_create_root(ctx, &rd, &c));
+        CHECK(hair_undo(ctx) == HAIR_E_STATE);
+    }
+}
+
+const test_case undo_tests[] = {
+    {"undo_random_sequence_exact", undo_random_sequence_exact},
+    {"undo_handles_and_redo_branch", undo_handles_and_redo_branch},
+    {"undo_journal_bounded", undo_journal_bounded},
+    {NULL, NULL},
+};
