@@ -12,6 +12,10 @@
  * update_one_leaf the incremental case of an edit: one leaf dirty
  * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
  * build_example   the whole Table 1 model from a seed
+ * edit_step       one drag step (update of the bound followers, then
+ *                 regeneration of the dirty strands): a root cluster with
+ *                 its descendants, and all root clusters through one binder
+ * edit_begin      binding the followers when a drag starts
  */
 #define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
@@ -273,6 +277,68 @@ static void bench_build(hair_ctx *ctx, int runs)
            ex.strands, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
 }
 
+/* Drag steps of an edit on `c`: begin, then runs x (apply + update). */
+static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, int runs)
+{
+    hair_edit_desc ed;
+    hair_undo_state us;
+    hair_model_stats st;
+    double t[64], begin_t[64], t0;
+    uint32_t followers = 0;
+    int i;
+    hair_edit_desc_init(&ed);
+    ed.control_point = 4;
+    ed.falloff = 3;
+    for (i = 0; i < runs; i++) {
+        t0 = now();
+        must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
+        begin_t[i] = now() - t0;
+        must(ctx, hair_edit_cancel(ctx), "edit_cancel");
+    }
+    must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
+    for (i = 0; i < runs; i++) {
+        t0 = now();
+        must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
+        must(ctx, hair_update(ctx), "update");
+        t[i] = now() - t0;
+    }
+    hair_model_get_stats(ctx, &st);
+    must(ctx, hair_edit_end(ctx), "edit_end");
+    hair_undo_get_state(ctx, &us);
+    {
+        /* count the clusters that moved: the followers */
+        hair_cluster_info info;
+        hair_cluster k;
+        uint32_t stack[4096], top = 0;
+        for (k = hair_cluster_first_child(ctx, c); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
+        for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k))
+            if (hair_cluster_temporary_binder(ctx, k).id == c.id) stack[top++] = k.id;
+        while (top) {
+            hair_cluster s;
+            s.id = stack[--top];
+            followers++;
+            hair_cluster_get_info(ctx, s, &info);
+            for (k = info.first_child; k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
+        }
+    }
+    printf("{\"bench\":\"edit_step\",\"edit\":\"%s\",\"followers\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,"
+           "\"begin_median_ms\":%.3f,\"target_ms\":2,\"undo_record_bytes\":%u}\n",
+           what, followers, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs), 1e3 * median(begin_t, runs), us.bytes_used);
+    must(ctx, hair_undo(ctx), "undo");
+    must(ctx, hair_update(ctx), "update");
+}
+
+static void bench_edits(hair_ctx *ctx, int runs)
+{
+    hair_cluster binder = hair_cluster_first_root(ctx), roots[512], k;
+    uint32_t n = 0;
+    bench_edit(ctx, binder, "root_with_descendants", runs);
+    for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
+    must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
+    bench_edit(ctx, binder, "all_roots_through_binder", runs);
+    must(ctx, hair_undo(ctx), "undo");
+}
+
 int main(int argc, char **argv)
 {
     hair_example_desc ex;
@@ -302,6 +368,7 @@ int main(int argc, char **argv)
     bench_update(ctx, 2, runs, store);
     bench_one_leaf(ctx, runs);
     bench_owners(ctx, runs);
+    bench_edits(ctx, runs);
     bench_build(ctx, runs < 9 ? runs : 9);
     free(mem);
     return 0;

@@ -63,7 +63,7 @@ static void frame_at(const float *pts, const float *normals, uint32_t n, float t
 
 static void curve_frames_orthonormal(void)
 {
-    float pts[12 * 3], normals[12 * 3], n0[3] = {0, 0, 1}, f[12];
+    float pts[12 * 3], normals[HAIR__FRAME_FLOATS * ((12 - 1) * HAIR__RMF_SUBSTEPS + 1)], n0[3] = {0, 0, 1}, f[12];
     int i;
     helix(pts, 12, 3.0f, 0.7f, 2.0f);
     hair__curve_rmf(pts, 12, n0, normals);
@@ -86,7 +86,7 @@ static void curve_frames_orthonormal(void)
  * stays in the plane. */
 static void curve_rmf_planar(void)
 {
-    float pts[8 * 3], normals[8 * 3], up[3] = {0, 0, 1}, flat[3] = {1, 0, 0}, f[12];
+    float pts[8 * 3], normals[HAIR__FRAME_FLOATS * ((8 - 1) * HAIR__RMF_SUBSTEPS + 1)], up[3] = {0, 0, 1}, flat[3] = {1, 0, 0}, f[12];
     int k, i;
     for (k = 0; k < 8; k++) { /* an S curve in the xy-plane */
         pts[3 * k] = (float)(4 * sin(1.3 * k));
@@ -113,7 +113,7 @@ static void curve_rmf_planar(void)
  * Frenet frame spins 2.5 times. */
 static void curve_rmf_matches_parallel_transport(void)
 {
-    float pts[16 * 3], normals[16 * 3], n0[3] = {1, 0, 0}, f[12];
+    float pts[16 * 3], normals[HAIR__FRAME_FLOATS * ((16 - 1) * HAIR__RMF_SUBSTEPS + 1)], n0[3] = {1, 0, 0}, f[12];
     double r[3], prevT[3], worst = 0;
     const int steps = 20000;
     int i, c;

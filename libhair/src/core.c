@@ -407,7 +407,7 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(nodes, hair__node, C);
     HAIR__CARVE(gcs, hair_gc, C);
     HAIR__CARVE(scalp_contours, hair__scalp_contour, C);
-    HAIR__CARVE(frames, float, C * K * 3);
+    HAIR__CARVE(frames, float, C * ((K - 1) * HAIR__RMF_SUBSTEPS + 1) * HAIR__FRAME_FLOATS);
     HAIR__CARVE(stack, uint32_t, C);
     HAIR__CARVE(bound_slots, uint32_t, C);
     HAIR__CARVE(slot_map, uint32_t, C);

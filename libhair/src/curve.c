@@ -139,7 +139,6 @@ static void unit_tangent(const float *pts, uint32_t n, float t, float pos[3], fl
     T[0] = d[0]; T[1] = d[1]; T[2] = d[2];
 }
 
-#define HAIR__RMF_SUBSTEPS 16
 
 /* One double-reflection step carrying normal r from (x0,t0) to (x1,t1). */
 void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3], const float t1[3], float r[3])
@@ -164,16 +163,17 @@ void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3
     }
 }
 
-void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *normals)
+void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames)
 {
+    const uint32_t count = (n - 1) * HAIR__RMF_SUBSTEPS + 1;
     float x0[3], t0[3], r[3];
-    uint32_t k, s;
+    uint32_t q;
     unit_tangent(pts, n, 0, x0, t0);
     hair__perpendicular(t0, n0, r);
-    normals[0] = r[0]; normals[1] = r[1]; normals[2] = r[2];
-    for (k = 0; k + 1 < n; k++) {
-        for (s = 1; s <= HAIR__RMF_SUBSTEPS; s++) {
-            float t = ((float)k + (float)s / HAIR__RMF_SUBSTEPS) / (float)(n - 1), x1[3], t1[3];
+    for (q = 0; q < count; q++) {
+        float *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
+        if (q) {
+            float t = (float)q / (float)(count - 1), x1[3], t1[3];
             unit_tangent(pts, n, t, x1, t1);
             hair__double_reflect(x0, t0, x1, t1, r);
             /* keep r exactly perpendicular and unit against rounding drift */
@@ -181,34 +181,37 @@ void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *nor
             memcpy(x0, x1, sizeof x0);
             memcpy(t0, t1, sizeof t0);
         }
-        memcpy(normals + 3 * (k + 1), r, sizeof r);
+        memcpy(f, x0, sizeof x0);
+        memcpy(f + 3, t0, sizeof t0);
+        memcpy(f + 6, r, sizeof r);
     }
 }
 
-void hair__curve_frame(const float *pts, const float *normals, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3])
+void hair__curve_frame(const float *pts, const float *frames, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3])
 {
-    /* Exact rotation-minimizing frame between control points: carry the
-     * control point's normal to t by the same double-reflection substeps
-     * hair__curve_rmf takes, so the frame is continuous and equals the
-     * stored normal at every control point. */
-    float s, x0[3], t0[3], r[3], x1[3], t1[3];
-    uint32_t i = locate(n, t, &s), q, full;
-    float ti = (float)i / (float)(n - 1);
-    memcpy(r, normals + 3 * i, sizeof r);
-    unit_tangent(pts, n, ti, x0, t0);
-    full = (uint32_t)(s * HAIR__RMF_SUBSTEPS);
-    if (full > HAIR__RMF_SUBSTEPS) full = HAIR__RMF_SUBSTEPS;
-    for (q = 1; q <= full; q++) {
-        float tq = ((float)i + (float)q / HAIR__RMF_SUBSTEPS) / (float)(n - 1);
-        unit_tangent(pts, n, tq, x1, t1);
-        hair__double_reflect(x0, t0, x1, t1, r);
-        hair__perpendicular(t1, r, r);
-        memcpy(x0, x1, sizeof x0);
-        memcpy(t0, t1, sizeof t0);
+    /* Between stored substeps the frame is the one before carried by a
+     * single double reflection: continuous, equal to the stored frames at
+     * the substeps, rotation-minimizing to the accuracy of the sweep. */
+    const uint32_t count = (n - 1) * HAIR__RMF_SUBSTEPS + 1;
+    const float *f;
+    float u, r[3];
+    uint32_t q;
+    if (!(t > 0)) t = 0;
+    if (t > 1) t = 1;
+    u = t * (float)(count - 1);
+    q = (uint32_t)u;
+    if (q > count - 1) q = count - 1;
+    f = frames + (size_t)q * HAIR__FRAME_FLOATS;
+    if ((float)q == u) {
+        memcpy(pos, f, 3 * sizeof(float));
+        memcpy(T, f + 3, 3 * sizeof(float));
+        memcpy(N, f + 6, 3 * sizeof(float));
+    } else {
+        unit_tangent(pts, n, t, pos, T);
+        memcpy(r, f + 6, sizeof r);
+        hair__double_reflect(f, f + 3, pos, T, r);
+        hair__perpendicular(T, r, N);
     }
-    unit_tangent(pts, n, t < 0 ? 0 : (t > 1 ? 1 : t), pos, T);
-    if ((float)full < s * HAIR__RMF_SUBSTEPS) hair__double_reflect(x0, t0, pos, T, r);
-    hair__perpendicular(T, r, N);
     hair__cross3(T, N, B);
 }
 

@@ -327,7 +327,7 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
         for (k = 1; k < K; k++) {
             float f[12], sw, cw;
             int i;
-            hair__curve_frame(&ctx->gcs[slot].points[0][0], ctx->frames + (size_t)slot * K * 3, K, (float)k / (float)(K - 1), f,
+            hair__curve_frame(&ctx->gcs[slot].points[0][0], hair__frames_of(ctx, slot), K, (float)k / (float)(K - 1), f,
                               f + 3, f + 6, f + 9);
             hair__sincos(g.twist[k], &sw, &cw);
             for (i = 0; i < 3; i++) g.points[k][i] = f[i] + d.radius * (cw * f[6 + i] + sw * f[9 + i]);

@@ -55,7 +55,7 @@ static float along(const float *v, uint32_t K, float t)
 void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
 {
     const hair_gc *g = &ctx->gcs[slot];
-    hair__curve_rmf(&g->points[0][0], ctx->K, g->normal0, ctx->frames + (size_t)slot * ctx->K * 3);
+    hair__curve_rmf(&g->points[0][0], ctx->K, g->normal0, ctx->frames + (size_t)slot * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS);
 }
 
 /* The skeleton's frame at t; beyond [0,1] the GC goes on straight along
@@ -64,7 +64,7 @@ void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
 static void frame_at(const hair_ctx *ctx, uint32_t slot, float t, float C[3], float T[3], float N[3], float B[3])
 {
     const hair_gc *g = &ctx->gcs[slot];
-    const float *normals = ctx->frames + (size_t)slot * ctx->K * 3;
+    const float *normals = hair__frames_of(ctx, slot);
     float te = t < 0 ? 0.0f : (t > 1 ? 1.0f : t);
     hair__curve_frame(&g->points[0][0], normals, ctx->K, te, C, T, N, B);
     if (te != t) {
@@ -131,16 +131,16 @@ static float dot4(const float a[4], const float b[4])
 /* Tabulates C, U, V at every sample in passes over 4-float vectors (the
  * fourth lane is 0) that compilers map to SIMD registers:
  *  1. positions and unit tangents from the shared Catmull-Rom weights;
- *  2. the frame: the rotation-minimizing normal stored at the control point
- *     that starts the sample's interval (hair__gc_frames, 16 reflections
- *     per interval) carried to the sample by one double reflection. Every
- *     sample is independent of the others, so there is no serial chain;
+ *  2. the frame: the rotation-minimizing frame stored at the substep at or
+ *     before the sample (hair__gc_frames) carried to it by one double
+ *     reflection. Every sample is independent of the others, so there is
+ *     no serial chain;
  *  3. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
 void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t n = ctx->table_samples, K = ctx->K;
-    const float *normals = ctx->frames + (size_t)slot * K * 3;
+    const float *frames = hair__frames_of(ctx, slot);
     float P[HAIR_MAX_CONTROL_POINTS][4], len;
     uint32_t j;
     int k;
@@ -169,22 +169,27 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab)
         }
     }
     for (j = 0; j < n; j++) {
-        const uint32_t ci = j / HAIR__TABLE_PER_INTERVAL, base = ci * HAIR__TABLE_PER_INTERVAL;
-        const float *e0 = tab + (size_t)base * HAIR__TABLE_STRIDE;
+        /* the stored substep at or before the sample */
+        const uint32_t q = j * HAIR__RMF_SUBSTEPS / HAIR__TABLE_PER_INTERVAL;
+        const float *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
         float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, r[4];
-        r[0] = normals[3 * ci];
-        r[1] = normals[3 * ci + 1];
-        r[2] = normals[3 * ci + 2];
+        r[0] = f[6];
+        r[1] = f[7];
+        r[2] = f[8];
         r[3] = 0;
-        if (j != base) {
-            float v1[4], v2[4], c, d;
-            for (k = 0; k < 4; k++) v1[k] = e[k] - e0[k];
+        if (q * HAIR__TABLE_PER_INTERVAL != j * HAIR__RMF_SUBSTEPS) {
+            float v1[4], v2[4], t0[4], c, d;
+            for (k = 0; k < 3; k++) {
+                v1[k] = e[k] - f[k];
+                t0[k] = f[3 + k];
+            }
+            v1[3] = t0[3] = 0;
             c = dot4(v1, v1);
             c = c > 1e-20f ? 2.0f / c : 0.0f;
             d = c * dot4(v1, r);
             for (k = 0; k < 4; k++) r[k] -= d * v1[k];
-            d = c * dot4(v1, e0 + 4);
-            for (k = 0; k < 4; k++) v2[k] = e[4 + k] - (e0[4 + k] - d * v1[k]);
+            d = c * dot4(v1, t0);
+            for (k = 0; k < 4; k++) v2[k] = e[4 + k] - (t0[k] - d * v1[k]);
             c = dot4(v2, v2);
             c = c > 1e-20f ? 2.0f / c : 0.0f;
             d = c * dot4(v2, r);
@@ -289,7 +294,7 @@ void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair
     float C[3], T[3], N[3], B[3], d[3], du, dv, th, R, u, a, dist, along_t, tc;
     uint32_t i;
     float t = hair__curve_closest(&g->points[0][0], K, p, &dist);
-    hair__curve_frame(&g->points[0][0], ctx->frames + (size_t)slot * K * 3, K, t, C, T, N, B);
+    hair__curve_frame(&g->points[0][0], hair__frames_of(ctx, slot), K, t, C, T, N, B);
     d[0] = p[0] - C[0];
     d[1] = p[1] - C[1];
     d[2] = p[2] - C[2];

@@ -140,7 +140,7 @@ struct hair_ctx {
     hair__node *nodes;
     hair_gc *gcs;
     hair__scalp_contour *scalp_contours;
-    float *frames; /* K normals N(t_k) per slot, rotation-minimizing */
+    float *frames; /* per slot hair__frame_count(K) substeps of C, T, N (rotation-minimizing) */
     uint32_t *stack; /* max_clusters entries for tree walks */
     uint32_t first_root;
     uint32_t free_head; /* free slots linked through next_sibling */
@@ -195,6 +195,19 @@ void hair__sincos(float x, float *s, float *c);
 
 /* ---- curve.c: uniform Catmull-Rom curves and frames (§4.1) ------------ */
 
+/* Rotation-minimizing frames are stored at HAIR__RMF_SUBSTEPS substeps per
+ * control interval: position, unit tangent and normal (9 floats) each. */
+#define HAIR__RMF_SUBSTEPS 4
+#define HAIR__FRAME_FLOATS 9
+static inline uint32_t hair__frame_count(uint32_t K)
+{
+    return (K - 1) * HAIR__RMF_SUBSTEPS + 1;
+}
+static inline const float *hair__frames_of(const hair_ctx *ctx, uint32_t slot)
+{
+    return ctx->frames + (size_t)slot * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS;
+}
+
 /* Point and derivative (per unit of t in [0,1]) of the uniform Catmull-Rom
  * curve through n points (stride 3), with phantom end points 2P0-P1 and
  * 2Pn-1 - Pn-2. */
@@ -204,12 +217,12 @@ void hair__curve_eval(const float *pts, uint32_t n, float t, float pos[3], float
  * segment), and their derivatives per unit of u (dw may be NULL). Phantom
  * end points are linear (2P0 - P1) or, with quadratic_ends, quadratic. */
 void hair__catmull_dense(uint32_t n, float u, int quadratic_ends, float *w, float *dw);
-/* Rotation-minimizing normals at the control points by double reflection
- * (Wang et al. 2008) with substeps; n0 is the reference normal at t=0. */
-void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *normals);
-/* Frame at t: the normal of the control point before t carried to t by
- * double reflection (continuous, rotation-minimizing), orthonormal. */
-void hair__curve_frame(const float *pts, const float *normals, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3]);
+/* Rotation-minimizing frames at every substep by double reflection (Wang
+ * et al. 2008); n0 is the reference normal at t=0. */
+void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames);
+/* Frame at t: the stored substep before t carried to t by one double
+ * reflection (continuous, rotation-minimizing), orthonormal. */
+void hair__curve_frame(const float *pts, const float *frames, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3]);
 /* A unit vector perpendicular to unit T, as close to v as possible. */
 void hair__perpendicular(const float T[3], const float v[3], float out[3]);
 /* One double-reflection step carrying normal r from point x0 with unit

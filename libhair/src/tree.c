@@ -361,7 +361,7 @@ static void child_gc(hair_ctx *ctx, uint32_t parent, const float center[2], floa
         for (i = 0; i < HAIR__CS; i++) g->offsets[k][i] = pg->offsets[k][i] * world_scale;
     }
     /* the parent's frame at the root, so the children's theta agree with it */
-    memcpy(g->normal0, ctx->frames + (size_t)parent * K * 3, sizeof g->normal0);
+    memcpy(g->normal0, hair__frames_of(ctx, parent) + 6, sizeof g->normal0);
 }
 
 hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_subdivide_desc *desc, hair_cluster *children, uint32_t cap)
@@ -580,7 +580,7 @@ hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t
     if (!frame) return HAIR_E_ARGUMENT;
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite(t)) return HAIR_E_ARGUMENT;
-    hair__curve_frame(&ctx->gcs[s].points[0][0], ctx->frames + (size_t)s * ctx->K * 3, ctx->K, t, frame, frame + 3, frame + 6, frame + 9);
+    hair__curve_frame(&ctx->gcs[s].points[0][0], hair__frames_of(ctx, s), ctx->K, t, frame, frame + 3, frame + 6, frame + 9);
     return HAIR_OK;
 }
 
