@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The first steps of the paper's Figure 1 sequence, scripted.
+"""The paper's Figure 1 sequence, steps 1 to 4, scripted.
 
 Kim & Neumann 2002, Figure 1: "1. The user roughly designs a hairstyle with
 about 30 high-level clusters. 2. One hair cluster is subdivided and made
-curly." Here:
+curly. 3. The curly cluster is copied onto other clusters. 4. The bang hair
+cluster is subdivided and refined." Here:
 
   1. 30 root clusters tile the scalp (hair_cluster_create_root, appendix A);
      their skeletons are bent to hang around the head under gravity by
@@ -12,6 +13,11 @@ curly." Here:
      then subdivided into 12 children: the children's skeletons follow the
      parent's twisted GC (eq. 5), so they spiral around its axis, and they
      inherit the twist, so their own strands spiral too.
+  3. The curly cluster's style is pasted onto its two neighbours
+     (Cluster.paste_onto, paper §5.2): each gets a copy of its sub-tree.
+  4. The front cluster (the bangs) is subdivided into 8 and refined: each
+     child is picked at its tip and dragged forward and to the side in an
+     edit (Cluster.edit, paper §5.1), its strands thinned at the tip.
 
 After each step the strands are regenerated (Model.update) and saved as a
 .npy file of shape (strands, segments + 1, 3), float32, in cm; with --png a
@@ -86,6 +92,25 @@ def step2_curly(model, turns=2.5, children=12):
     return target
 
 
+def step3_paste(model, curly):
+    """Copies the curly cluster onto the two roots nearest to it; returns them."""
+    c0 = curly.scalp_contour.center
+    others = sorted((r for r in model.roots if r != curly), key=lambda r: np.linalg.norm(r.scalp_contour.center - c0))
+    targets = others[:2]
+    curly.paste_onto(targets)
+    return targets
+
+
+def step4_bangs(model, children=8):
+    """Subdivides the front root (the bangs) and drags each child's tip; returns the root."""
+    bangs = min(model.roots, key=lambda c: np.linalg.norm(c.scalp_contour.center - (0.5, 0.05)))
+    for i, kid in enumerate(bangs.subdivide(count=children)):
+        side = (i / (children - 1) - 0.5) * 6.0  # spread across the forehead, cm
+        with kid.edit(falloff=3) as e:  # picked at the tip; 3 control points each side follow
+            e.apply(translate=(side, 2.0, 4.0), radius_scale=0.7)
+    return bangs
+
+
 def back_view_png(strands, path, highlight=(), size=360):
     """The strands seen from behind (x right, y up) as a grey PNG: all of them
     faint, the strands of index in `highlight` dark."""
@@ -137,8 +162,16 @@ def main():
     curly_strands = [i for k in kids for i in k.strand_range]  # each leaf owns a range of the buffer
     owned = len(curly_strands)
     save(model, args, "figure1_step2", curly_strands)
+    print(f"  curly cluster {curly.id:#x}: {len(kids)} children, {owned} strands, twist W(1) = {curly.gc.twist[-1]:.2f} rad")
 
-    print(f"curly cluster {curly.id:#x}: {len(kids)} children, {owned} strands, twist W(1) = {curly.gc.twist[-1]:.2f} rad")
+    targets = step3_paste(model, curly)
+    model.update()
+    save(model, args, "figure1_step3", [i for t in targets for leaf in t.walk() for i in leaf.strand_range])
+
+    bangs = step4_bangs(model)
+    model.update()
+    save(model, args, "figure1_step4", [i for leaf in bangs.walk() for i in leaf.strand_range])
+    print(f"undo history: {model.undo_state.undo_steps} steps")
 
 
 def save(model, args, name, highlight=()):

@@ -8,6 +8,8 @@ leaves are regenerated from their GCs and read as a numpy array without a copy.
     model = libhair.Model.example(seed=1)        # the paper's Table 1 load
     root = model.roots[0]
     kids = root.children[0].children[0].subdivide(count=4)
+    with root.edit(control_point=7) as edit:     # bind/update: the whole sub-tree follows
+        edit.move(0.0, -2.0, 1.0)
     model.update()
     strands = model.strands                       # (10000, 41, 3) float32, read-only, cm
 
@@ -34,6 +36,7 @@ from ._ffi import (
     MIN_CONTROL_POINTS,
     SAMPLING_AREA,
     SAMPLING_UV,
+    UNDO_DISABLED,
 )
 from .errors import (
     ArgumentError,
@@ -44,8 +47,8 @@ from .errors import (
     StaleHandleError,
     StateError,
 )
-from .model import Cluster, Model, Scalp
-from .values import GC, Frame, ModelConfig, ModelStats, ScalpContour, StrandInfo, StrandSettings
+from .model import Cluster, Edit, Model, Scalp
+from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
 
 __version__ = "0.1.0"
 
@@ -53,6 +56,9 @@ __all__ = [
     "Model",
     "Cluster",
     "Scalp",
+    "Edit",
+    "Pick",
+    "UndoState",
     "GC",
     "ScalpContour",
     "Frame",
@@ -82,6 +88,7 @@ __all__ = [
     "MAX_CHILDREN",
     "SAMPLING_UV",
     "SAMPLING_AREA",
+    "UNDO_DISABLED",
 ]
 
 

@@ -84,6 +84,13 @@ HAIR_STRUCT_STRANDS_VIEW = 8
 HAIR_STRUCT_STRAND_INFO = 9
 HAIR_STRUCT_EXAMPLE_DESC = 10
 HAIR_STRUCT_MODEL_STATS = 11
+HAIR_STRUCT_EDIT_DESC = 12
+HAIR_STRUCT_EDIT_PARAMS = 13
+HAIR_STRUCT_CURL_DESC = 14
+HAIR_STRUCT_UNDO_STATE = 15
+HAIR_STRUCT_PICK = 16
+
+UNDO_DISABLED = 0xFFFFFFFF  # hair_ctx_desc.undo_bytes: no undo journal
 
 UINT32_MAX = 0xFFFFFFFF
 
@@ -221,6 +228,58 @@ class hair_example_desc(Structure):
     ]
 
 
+class hair_edit_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("control_point", c_uint32),
+        ("falloff", c_float),
+        ("whole", c_int32),
+        ("move_root", c_int32),
+    ]
+
+
+class hair_edit_params(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("translate", c_float * 3),
+        ("scale_n", c_float),
+        ("scale_b", c_float),
+        ("radius_scale", c_float),
+        ("twist", c_float),
+    ]
+
+
+class hair_curl_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("turns", c_float),
+        ("phase", c_float),
+        ("ramp", c_float),
+        ("radius", c_float),
+    ]
+
+
+class hair_undo_state(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("undo_steps", c_uint32),
+        ("redo_steps", c_uint32),
+        ("bytes_used", c_uint32),
+        ("bytes_capacity", c_uint32),
+        ("history_lost", c_int32),
+    ]
+
+
+class hair_pick(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("cluster", hair_cluster),
+        ("control_point", c_uint32),
+        ("distance", c_float),
+        ("ray_t", c_float),
+    ]
+
+
 # The struct table the ABI check walks: C name -> (HAIR_STRUCT_* id, class).
 STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_ctx_desc": (HAIR_STRUCT_CTX_DESC, hair_ctx_desc),
@@ -234,6 +293,11 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_strand_info": (HAIR_STRUCT_STRAND_INFO, hair_strand_info),
     "hair_example_desc": (HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc),
     "hair_model_stats": (HAIR_STRUCT_MODEL_STATS, hair_model_stats),
+    "hair_edit_desc": (HAIR_STRUCT_EDIT_DESC, hair_edit_desc),
+    "hair_edit_params": (HAIR_STRUCT_EDIT_PARAMS, hair_edit_params),
+    "hair_curl_desc": (HAIR_STRUCT_CURL_DESC, hair_curl_desc),
+    "hair_undo_state": (HAIR_STRUCT_UNDO_STATE, hair_undo_state),
+    "hair_pick": (HAIR_STRUCT_PICK, hair_pick),
 }
 
 # ---- functions --------------------------------------------------------------
@@ -304,6 +368,35 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_strands_get_view", None, [_ctx, _P(hair_strands_view)]),
     ("hair_strand_get_info", c_int32, [_ctx, c_uint32, _P(hair_strand_info)]),
     ("hair_strands_find_owner", c_int32, [_ctx, c_float, c_float, _P(hair_cluster), _P(c_float), _P(c_float)]),
+    # edit
+    ("hair_edit_desc_init", None, [_P(hair_edit_desc)]),
+    ("hair_edit_params_init", None, [_P(hair_edit_params)]),
+    ("hair_edit_begin", c_int32, [_ctx, hair_cluster, _P(hair_edit_desc)]),
+    ("hair_edit_apply", c_int32, [_ctx, _P(hair_edit_params)]),
+    ("hair_edit_move", c_int32, [_ctx, c_float, c_float, c_float]),
+    ("hair_edit_scale", c_int32, [_ctx, c_float, c_float, c_float]),
+    ("hair_edit_twist", c_int32, [_ctx, c_float]),
+    ("hair_edit_end", c_int32, [_ctx]),
+    ("hair_edit_cancel", c_int32, [_ctx]),
+    ("hair_edit_is_open", c_int32, [_ctx]),
+    ("hair_cluster_bind", c_int32, [_ctx, hair_cluster, _P(c_float), _P(c_float), _P(c_float), _P(c_float)]),
+    ("hair_curl_desc_init", None, [_P(hair_curl_desc)]),
+    ("hair_cluster_curl", c_int32, [_ctx, hair_cluster, _P(hair_curl_desc)]),
+    ("hair_cluster_bind_temporary", c_int32, [_ctx, hair_cluster, _P(hair_cluster), c_uint32]),
+    ("hair_cluster_release_temporary", c_int32, [_ctx, hair_cluster]),
+    ("hair_cluster_temporary_binder", hair_cluster, [_ctx, hair_cluster]),
+    ("hair_cluster_paste", c_int32, [_ctx, hair_cluster, _P(hair_cluster), c_uint32]),
+    # undo
+    ("hair_undo", c_int32, [_ctx]),
+    ("hair_redo", c_int32, [_ctx]),
+    ("hair_undo_get_state", None, [_ctx, _P(hair_undo_state)]),
+    ("hair_undo_clear", None, [_ctx]),
+    # select
+    ("hair_select_ray", c_int32, [_ctx, _P(c_float), _P(c_float), c_float, c_uint32, _P(hair_pick)]),
+    ("hair_select_sphere", c_int32, [_ctx, _P(c_float), c_float, c_uint32, _P(hair_cluster), c_uint32, _P(c_uint32)]),
+    ("hair_select_rect", c_int32, [_ctx, c_float, c_float, c_float, c_float, c_uint32, _P(hair_cluster), c_uint32, _P(c_uint32)]),
+    ("hair_select_lasso", c_int32, [_ctx, _P(c_float), c_uint32, c_uint32, _P(hair_cluster), c_uint32, _P(c_uint32)]),
+    ("hair_cluster_visible", c_int32, [_ctx, hair_cluster, c_uint32]),
     # example
     ("hair_example_desc_init", None, [_P(hair_example_desc)]),
     ("hair_example_build", c_int32, [_ctx, _P(hair_example_desc)]),
@@ -327,6 +420,19 @@ WRITES_MESSAGE = frozenset(
         "hair_update_finish",
         "hair_update",
         "hair_example_build",
+        "hair_edit_begin",
+        "hair_edit_apply",
+        "hair_edit_move",
+        "hair_edit_scale",
+        "hair_edit_twist",
+        "hair_edit_end",
+        "hair_edit_cancel",
+        "hair_cluster_curl",
+        "hair_cluster_bind_temporary",
+        "hair_cluster_release_temporary",
+        "hair_cluster_paste",
+        "hair_undo",
+        "hair_redo",
     }
 )
 

@@ -21,27 +21,30 @@ import ctypes
 import threading
 import weakref
 from ctypes import byref, c_float, c_uint32, c_void_p
-from typing import Any, Iterator, List, Optional, Sequence, Tuple, Union
+from typing import Any, Iterable, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _ffi
 from ._ffi import lib
-from .errors import ArgumentError, HairError, StaleHandleError, error_for
+from .errors import ArgumentError, HairError, StaleHandleError, StateError, error_for
 from .values import (
     GC,
     Frame,
     ModelConfig,
     ModelStats,
+    Pick,
     ScalpContour,
     StrandInfo,
     StrandSettings,
+    UndoState,
     as_array,
     as_float,
     as_u32,
     config_from_struct,
     settings_from_struct,
     stats_from_struct,
+    undo_from_struct,
 )
 
 _SAMPLING_NAMES = {"uv": _ffi.SAMPLING_UV, "area": _ffi.SAMPLING_AREA}
@@ -56,7 +59,8 @@ class Model:
         max_segments: segments per strand [64], 1..256.
         control_points: skeleton control points K of every cluster [8], 4..16.
         seed: seed of the model's random generator [1].
-        undo_bytes: reserved for the editing module's undo journal [0].
+        undo_bytes: bytes of the undo journal [4 MiB], at most 1 GiB;
+            UNDO_DISABLED for none.
 
     Raises ArgumentError for an invalid configuration (the message names the
     field and its range).
@@ -470,6 +474,207 @@ class Model:
         return Cluster(self, owner.id), r.value, theta.value
 
 
+    # ---- undo (every change of the model is one step) ---------------------------------
+
+    def undo(self) -> None:
+        """Undoes the last change, byte for byte (handles included); StateError if there is none."""
+        self._call(lib.hair_undo)
+
+    def redo(self) -> None:
+        """Re-applies the last undone change; StateError if there is none."""
+        self._call(lib.hair_redo)
+
+    @property
+    def undo_state(self) -> UndoState:
+        """Steps that can be undone and redone, and the journal's bytes."""
+        u = _ffi.hair_undo_state()
+        with self._lock:
+            lib.hair_undo_get_state(self._ctx, byref(u))
+        return undo_from_struct(u)
+
+    def undo_clear(self) -> None:
+        """Forgets the undo and redo history."""
+        with self._lock:
+            lib.hair_undo_clear(self._ctx)
+
+    @property
+    def edit_open(self) -> bool:
+        """True between Cluster.edit() and the end (or cancel) of that edit."""
+        with self._lock:
+            return bool(lib.hair_edit_is_open(self._ctx))
+
+    # ---- selection (paper §5.3); depth_limit: only depth < limit, 0 = every depth -------
+
+    def _handles(self, name: str, clusters: Iterable["Cluster"]) -> Any:
+        """A ctypes array of the handles of clusters of this model."""
+        items = list(clusters)
+        for i, c in enumerate(items):
+            if not isinstance(c, Cluster):
+                raise ArgumentError(f"{name}[{i}] must be a libhair.Cluster, got {type(c).__name__}")
+            if c._ref is not self._ref:
+                raise ArgumentError(f"{name}[{i}] (cluster {c.id:#x}) belongs to another model")
+        arr = (_ffi.hair_cluster * max(len(items), 1))()
+        for i, c in enumerate(items):
+            arr[i].id = c.id
+        return arr, len(items)
+
+    def _select(self, fn: Any, *args: Any) -> List["Cluster"]:
+        cap = self.config.max_clusters
+        out = (_ffi.hair_cluster * cap)()
+        n = c_uint32()
+        with self._lock:
+            rc = fn(self._ctx, *args, out, cap, byref(n))
+            if rc:
+                raise self._error(rc, fn.__name__)
+        return [Cluster(self, h.id) for h in out[: min(n.value, cap)]]
+
+    def select_ray(self, origin: Sequence[float], direction: Sequence[float], radius: float, depth_limit: int = 0) -> Pick:
+        """The control point nearest to the ray origin + s direction (s >= 0) within radius cm.
+
+        Ties go to the point nearer along the ray. Raises NotFoundError when no
+        control point is within radius.
+        """
+        o = as_array("origin", origin, (3,), finite=True)
+        d = as_array("direction", direction, (3,), finite=True)
+        if not np.any(d):
+            raise ArgumentError("direction must not be zero")
+        radius = as_float("radius", radius, finite=True)
+        if not radius > 0:
+            raise ArgumentError(f"radius = {radius} must be > 0")
+        depth_limit = as_u32("depth_limit", depth_limit)
+        pick = _ffi.hair_pick()
+        with self._lock:
+            rc = lib.hair_select_ray(self._ctx, (c_float * 3)(*o.tolist()), (c_float * 3)(*d.tolist()), radius, depth_limit, byref(pick))
+            if rc:
+                raise self._error(rc, "hair_select_ray", f"no control point within {radius:g} cm of the ray" if rc == _ffi.HAIR_E_NOT_FOUND else None)
+        return Pick(Cluster(self, pick.cluster.id), pick.control_point, pick.distance, pick.ray_t)
+
+    def select_sphere(self, center: Sequence[float], radius: float, depth_limit: int = 0) -> List["Cluster"]:
+        """Clusters with a control point inside the sphere (cm)."""
+        c = as_array("center", center, (3,), finite=True)
+        radius = as_float("radius", radius, finite=True)
+        if radius < 0:
+            raise ArgumentError(f"radius = {radius} must be >= 0")
+        return self._select(lib.hair_select_sphere, (c_float * 3)(*c.tolist()), radius, as_u32("depth_limit", depth_limit))
+
+    def select_rect(self, u0: float, v0: float, u1: float, v1: float, depth_limit: int = 0) -> List["Cluster"]:
+        """Clusters whose scalp contour centre lies in the (u, v) rectangle (corners in any order)."""
+        box = [as_float(n, x, finite=True) for n, x in (("u0", u0), ("v0", v0), ("u1", u1), ("v1", v1))]
+        return self._select(lib.hair_select_rect, *box, as_u32("depth_limit", depth_limit))
+
+    def select_lasso(self, uv: Any, depth_limit: int = 0) -> List["Cluster"]:
+        """Clusters whose scalp contour centre lies inside the polygon uv, shape (N, 2), 3..4096 points."""
+        try:
+            a = np.ascontiguousarray(np.asarray(uv, dtype=np.float32))
+        except (TypeError, ValueError) as e:
+            raise ArgumentError(f"uv must be an array of numbers: {e}") from None
+        if a.ndim != 2 or a.shape[1] != 2 or not 3 <= a.shape[0] <= 4096:
+            raise ArgumentError(f"uv must have shape (N, 2) with 3 <= N <= 4096, got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ArgumentError("uv has a value that is not finite")
+        return self._select(lib.hair_select_lasso, a.ctypes.data_as(ctypes.POINTER(c_float)), a.shape[0], as_u32("depth_limit", depth_limit))
+
+
+class Edit:
+    """An open edit of one cluster (paper §5.1): hair_edit_begin ... hair_edit_end.
+
+    Made by Cluster.edit(); use it as a context manager: the edit ends (one
+    undo step) when the block ends, and is cancelled (everything put back)
+    when the block raises. Each step sets the edited GC relative to its state
+    at the start of the edit, so steps do not accumulate: apply(translate=(0,
+    -2, 0)) twice moves 2 cm, not 4. Every descendant (and every cluster
+    temporarily bound to it) follows; their strands are regenerated by the
+    next Model.update(), which may be called during the edit.
+    """
+
+    __slots__ = ("_model", "cluster", "_open")
+
+    def __init__(self, cluster: "Cluster", control_point: int, falloff: float, whole: bool, move_root: bool):
+        m = cluster._model()
+        d = _ffi.hair_edit_desc()
+        lib.hair_edit_desc_init(byref(d))
+        d.control_point = as_u32("control_point", control_point)
+        d.falloff = as_float("falloff", falloff)
+        d.whole = 1 if whole else 0
+        d.move_root = 1 if move_root else 0
+        m._call(lib.hair_edit_begin, cluster._h, byref(d))
+        self._model = m  # strong: an open edit keeps its model
+        self.cluster = cluster
+        self._open = True
+
+    def _check(self) -> None:
+        if not self._open:
+            raise StateError("the edit is closed", function="hair_edit_apply")
+
+    def apply(
+        self,
+        translate: Sequence[float] = (0.0, 0.0, 0.0),
+        scale_n: float = 1.0,
+        scale_b: float = 1.0,
+        radius_scale: float = 1.0,
+        twist: float = 0.0,
+    ) -> None:
+        """Sets the edit's change, relative to the start of the edit, around the picked control point.
+
+        translate in cm; scale_n, scale_b (factors on S_N, S_B) and
+        radius_scale (factor on the contour) in (0, 100]; twist in radians
+        added to W. Raises ArgumentError (nothing moves) on a bad value.
+        """
+        self._check()
+        p = _ffi.hair_edit_params()
+        lib.hair_edit_params_init(byref(p))
+        t = as_array("translate", translate, (3,))
+        p.translate[0], p.translate[1], p.translate[2] = (float(x) for x in t)
+        p.scale_n = as_float("scale_n", scale_n)
+        p.scale_b = as_float("scale_b", scale_b)
+        p.radius_scale = as_float("radius_scale", radius_scale)
+        p.twist = as_float("twist", twist)
+        self._model._call(lib.hair_edit_apply, byref(p))
+
+    def move(self, dx: float, dy: float, dz: float) -> None:
+        """apply(translate=(dx, dy, dz)), cm."""
+        self._check()
+        self._model._call(lib.hair_edit_move, as_float("dx", dx), as_float("dy", dy), as_float("dz", dz))
+
+    def scale(self, scale_n: float = 1.0, scale_b: float = 1.0, radius_scale: float = 1.0) -> None:
+        """apply(scale_n=..., scale_b=..., radius_scale=...)."""
+        self._check()
+        self._model._call(
+            lib.hair_edit_scale, as_float("scale_n", scale_n), as_float("scale_b", scale_b), as_float("radius_scale", radius_scale)
+        )
+
+    def twist(self, angle: float) -> None:
+        """apply(twist=angle), radians."""
+        self._check()
+        self._model._call(lib.hair_edit_twist, as_float("angle", angle))
+
+    @property
+    def is_open(self) -> bool:
+        return self._open
+
+    def end(self) -> None:
+        """Closes the edit: one undo step."""
+        self._check()
+        self._open = False
+        self._model._call(lib.hair_edit_end)
+
+    def cancel(self) -> None:
+        """Puts everything back as it was at the start of the edit."""
+        self._check()
+        self._open = False
+        self._model._call(lib.hair_edit_cancel)
+
+    def __enter__(self) -> "Edit":
+        return self
+
+    def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
+        if self._open:
+            if exc_type is None:
+                self.end()
+            else:
+                self.cancel()
+
+
 class Scalp:
     """The scalp: a tensor-product Catmull-Rom patch S(u, v) over a cols x rows grid (paper §4.2)."""
 
@@ -754,6 +959,94 @@ class Cluster:
         d = c_float()
         self._query(lib.hair_cluster_closest_point, pc, byref(t), byref(d))
         return t.value, d.value
+
+    def visible(self, depth_limit: int) -> bool:
+        """True if live and of depth < depth_limit (0: any depth), the selection's filter."""
+        m = self._ref()
+        if m is None:
+            return False
+        with m._lock:
+            return bool(lib.hair_cluster_visible(m._ctx, self._h, as_u32("depth_limit", depth_limit)))
+
+    def bind(self, p: Sequence[float]) -> Tuple[float, float, float]:
+        """(r, theta, t) of world point p relative to this cluster (appendix C): eval(*bind(p)) == p.
+
+        theta is corrected for S_N, S_B and W, r for the scales, so the inverse
+        is exact; t < 0 or > 1 past the skeleton's ends.
+        """
+        q = as_array("p", p, (3,), finite=True)
+        r, theta, t = c_float(), c_float(), c_float()
+        self._query(lib.hair_cluster_bind, (c_float * 3)(*q.tolist()), byref(r), byref(theta), byref(t))
+        return r.value, theta.value, t.value
+
+    # ---- editing ---------------------------------------------------------------------------
+
+    def edit(self, control_point: Optional[int] = None, falloff: float = 2.0, whole: bool = False, move_root: bool = False) -> Edit:
+        """Opens an edit of this cluster picked at a control point (paper §5.1); see Edit.
+
+        Args:
+            control_point: the picked control point k (default the tip, K - 1).
+            falloff: control points each side of k that follow, their weight
+                falling smoothly to 0, [0, 16].
+            whole: the whole skeleton follows with weight 1.
+            move_root: control point 0 (of this cluster and its followers) may
+                leave the scalp.
+        Raises StateError if an edit is already open.
+
+            with cluster.edit() as e:
+                e.move(0, -3, 0)
+        """
+        m = self._model()
+        return Edit(self, m._K - 1 if control_point is None else control_point, falloff, whole, move_root)
+
+    def curl(self, turns: float = 2.0, phase: float = 0.0, ramp: float = 0.0, radius: float = 0.0) -> None:
+        """Makes this cluster curly through its twist (Figure 1, step 2): one undo step.
+
+        W(t) = phase + 2 pi turns max(0, (t - ramp) / (1 - ramp)), so its
+        children spiral around its axis. turns: |turns| <= 100; ramp in [0, 1):
+        where the curl starts; radius (cm): also wind a leaf's skeleton into a
+        helix of that radius.
+        """
+        d = _ffi.hair_curl_desc()
+        lib.hair_curl_desc_init(byref(d))
+        d.turns = as_float("turns", turns)
+        d.phase = as_float("phase", phase)
+        d.ramp = as_float("ramp", ramp)
+        d.radius = as_float("radius", radius)
+        self._model()._call(lib.hair_cluster_curl, self._h, byref(d))
+
+    def paste_onto(self, targets: Iterable["Cluster"]) -> None:
+        """Copies this cluster's sub-tree style onto each target (paper §5.2): one undo step.
+
+        Each target's descendants are replaced by copies of this cluster's,
+        scaled by the ratio of the contour sizes; this cluster's scale and twist
+        are duplicated onto the target. A target may not be this cluster or on
+        its branch. Raises ArgumentError, CapacityError (checked first).
+        """
+        m = self._model()
+        arr, n = m._handles("targets", targets)
+        m._call(lib.hair_cluster_paste, self._h, arr, n)
+
+    def bind_temporary(self, clusters: Iterable["Cluster"]) -> None:
+        """Binds clusters to this one (paper §5.1, Figure 12): they follow its edits, not their parents'.
+
+        None may be this cluster, above or below it, or on one branch with
+        another of them. One undo step.
+        """
+        m = self._model()
+        arr, n = m._handles("clusters", clusters)
+        m._call(lib.hair_cluster_bind_temporary, self._h, arr, n)
+
+    def release_temporary(self) -> None:
+        """Releases every cluster temporarily bound to this one."""
+        self._model()._call(lib.hair_cluster_release_temporary, self._h)
+
+    @property
+    def temporary_binder(self) -> Optional["Cluster"]:
+        """The binder this cluster is temporarily bound to, or None."""
+        m = self._model()
+        with m._lock:
+            return m._cluster(lib.hair_cluster_temporary_binder(m._ctx, self._h))
 
     # ---- editing the tree ---------------------------------------------------------------
 

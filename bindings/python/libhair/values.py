@@ -219,6 +219,26 @@ class ModelConfig:
     seed: int
 
 
+@dataclass(frozen=True)
+class UndoState:
+    """The undo journal: steps that can be undone and redone, and its bytes."""
+
+    undo_steps: int
+    redo_steps: int
+    bytes_used: int
+    bytes_capacity: int
+    history_lost: int  # 1 if a change too large for the journal cleared it
+
+
+class Pick(NamedTuple):
+    """The control point a ray picked (Model.select_ray)."""
+
+    cluster: "Cluster"
+    control_point: int  # k, 0..K-1
+    distance: float  # from the ray, cm
+    ray_t: float  # along the ray, in units of |direction|
+
+
 def _fields_of(struct: Any, cls: Any) -> dict:
     return {name: getattr(struct, name) for name in cls.__dataclass_fields__}
 
@@ -229,6 +249,10 @@ def stats_from_struct(s: _ffi.hair_model_stats) -> ModelStats:
 
 def settings_from_struct(s: _ffi.hair_strand_desc) -> StrandSettings:
     return StrandSettings(**_fields_of(s, StrandSettings))
+
+
+def undo_from_struct(s: _ffi.hair_undo_state) -> UndoState:
+    return UndoState(**_fields_of(s, UndoState))
 
 
 def config_from_struct(s: _ffi.hair_ctx_desc) -> ModelConfig:

@@ -26,11 +26,13 @@ def run(script, *args):
 def test_figure1(tmp_path):
     out = run("examples/figure1.py", "--out", str(tmp_path), "--strands", "3000", "--png")
     assert "figure1_step2: 42 clusters (30 roots, 41 leaves)" in out
-    a = np.load(tmp_path / "figure1_step1.npy")
-    b = np.load(tmp_path / "figure1_step2.npy")
-    assert a.dtype == np.float32 and a.ndim == 3 and a.shape[1:] == (41, 3) and a.shape == b.shape
-    assert not np.array_equal(a, b)
-    assert (tmp_path / "figure1_step2.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "figure1_step4: 74 clusters" in out
+    steps = [np.load(tmp_path / f"figure1_step{i}.npy") for i in (1, 2, 3, 4)]
+    a = steps[0]
+    assert a.dtype == np.float32 and a.ndim == 3 and a.shape[1:] == (41, 3)
+    for before, after in zip(steps, steps[1:]):
+        assert before.shape == after.shape and not np.array_equal(before, after)
+    assert (tmp_path / "figure1_step4.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_engine_embedding():

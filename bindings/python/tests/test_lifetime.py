@@ -88,10 +88,22 @@ def test_every_cluster_method_raises_after_the_model_is_gone():
         lambda: c.strands, lambda: c.gc, lambda: c.scalp_contour, lambda: c.eval(0, 0, 0),
         lambda: c.frame(0), lambda: c.closest_point((0, 0, 0)), lambda: c.subdivide(),
         lambda: c.delete(), lambda: c.delete_children(), lambda: list(c.walk()),
+        lambda: c.edit(), lambda: c.curl(), lambda: c.paste_onto([]), lambda: c.bind((0, 0, 0)),
+        lambda: c.bind_temporary([]), lambda: c.release_temporary(), lambda: c.temporary_binder,
     ]
     for call in calls:
         with pytest.raises(libhair.StaleHandleError):
             call()
+    assert not c.visible(0)
+
+
+def test_an_open_edit_keeps_its_model():
+    m = libhair.Model.example(seed=2, roots=2, children=2, strands=100, segments=4)
+    e = m.roots[0].edit()
+    del m
+    gc.collect()
+    e.move(0, -1, 0)  # the edit holds the model: still safe
+    e.end()
 
 
 def test_model_is_freed_when_nothing_holds_it():
