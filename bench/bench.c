@@ -205,7 +205,7 @@ static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
     best = minimum(t, runs);
     bytes = (double)v.strand_count * v.vertices_per_strand * 3 * sizeof(float);
     printf("{\"bench\":\"update\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
-           "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"tabulate_ms\":%.3f,"
+           "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"prepare_ms\":%.3f,"
            "\"strands_per_s\":%.0f,\"paper_strands_per_s\":5000,\"ratio_to_paper\":%.0f,"
            "\"bytes_written\":%.0f,\"bytes_per_strand\":%.0f,\"spline_evals_per_strand\":%u,"
            "\"resample_macs_per_strand\":%u,\"store_bound_strands_per_s\":%.0f,\"fraction_of_store_bound\":%.3f}\n",
@@ -290,6 +290,9 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, int runs
     ed.control_point = 4;
     ed.falloff = 3;
     for (i = 0; i < runs; i++) {
+        /* a fresh binding each time: an edit right after another edit of
+         * the same cluster reuses the binding and costs nothing here */
+        hair_undo_clear(ctx);
         t0 = now();
         must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
         begin_t[i] = now() - t0;
@@ -336,7 +339,7 @@ static void bench_edits(hair_ctx *ctx, int runs)
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
     must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
     bench_edit(ctx, binder, "all_roots_through_binder", runs);
-    must(ctx, hair_undo(ctx), "undo");
+    must(ctx, hair_cluster_release_temporary(ctx, binder), "release_temporary");
 }
 
 int main(int argc, char **argv)

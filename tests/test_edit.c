@@ -470,6 +470,73 @@ static void edit_paste_three_levels(void)
     CHECK_OK(hair_update(ctx));
 }
 
+/* §8: points far from a highly curved skeleton drift when they are bound
+ * again at every edit. A U-shaped root (curvature radius 4 cm) with a 4 cm
+ * contour, children near the centre of curvature; an edit and its inverse,
+ * five times. Reusing the binding while nothing else changed brings every
+ * child back; forcing a new binding each time (by touching another cluster
+ * between the edits) shows the drift the paper describes. */
+static double drift_after_pairs(int rebind)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster a, other, kids[12];
+    hair_subdivide_desc sd;
+    hair_edit_desc ed;
+    hair_gc g, before[12], og;
+    double worst = 0;
+    uint32_t k;
+    int i, rep;
+    if (!ctx) return 1e9;
+    a = root_at(ctx, 0.5f, 0.5f, 0.2f, 20.0f);
+    other = root_at(ctx, 0.2f, 0.2f, 0.05f, 10.0f);
+    hair_cluster_get_gc(ctx, a, &g);
+    for (k = 1; k < g.control_points; k++) {
+        double ang = M_PI * 1.4 * k / (g.control_points - 1);
+        g.points[k][0] = g.points[0][0] + (float)(4 * sin(ang));
+        g.points[k][1] = g.points[0][1] + (float)(4 - 4 * cos(ang));
+        g.points[k][2] = g.points[0][2] + 0.5f * (float)k;
+    }
+    for (k = 0; k < g.control_points; k++) {
+        g.radius[k] = 4.0f;
+        memset(g.offsets[k], 0, sizeof g.offsets[k]);
+    }
+    if (hair_cluster_set_gc(ctx, a, &g) != HAIR_OK) return 1e9;
+    hair_subdivide_desc_init(&sd);
+    sd.count = 12;
+    if (hair_cluster_subdivide(ctx, a, &sd, kids, 12) != HAIR_OK) return 1e9;
+    for (i = 0; i < 12; i++) hair_cluster_get_gc(ctx, kids[i], &before[i]);
+    hair_edit_desc_init(&ed);
+    ed.control_point = 4;
+    ed.falloff = 2;
+    for (rep = 0; rep < 10; rep++) {
+        if (rebind) { /* any change elsewhere forces a new binding */
+            hair_cluster_get_gc(ctx, other, &og);
+            og.twist[2] += 0.01f;
+            hair_cluster_set_gc(ctx, other, &og);
+        }
+        hair_edit_begin(ctx, a, &ed);
+        if (rep % 2 == 0) hair_edit_move(ctx, 3, 0, 2);
+        else hair_edit_move(ctx, -3, 0, -2);
+        hair_edit_end(ctx);
+    }
+    for (i = 0; i < 12; i++) {
+        hair_gc now;
+        hair_cluster_get_gc(ctx, kids[i], &now);
+        for (k = 0; k < now.control_points; k++)
+            if (dist3(now.points[k], before[i].points[k]) > worst) worst = dist3(now.points[k], before[i].points[k]);
+    }
+    return worst;
+}
+
+static void edit_drift(void)
+{
+    double kept = drift_after_pairs(0), rebound = drift_after_pairs(1);
+    printf("  edit: drift after 5 edit/inverse pairs near a curved skeleton: %.3g cm with the binding kept, %.3g cm bound anew each edit\n",
+           kept, rebound);
+    CHECK_MSG(kept < 1e-3, "children drifted %.4g cm although the binding was kept", kept);
+    CHECK(rebound < 1e8);
+}
+
 /* Bad input while editing: an error with a message and nothing changed. */
 static void edit_bad_input(void)
 {
@@ -529,6 +596,7 @@ const test_case edit_tests[] = {
     {"edit_curl_leaf_helix", edit_curl_leaf_helix},
     {"edit_temporary_binding", edit_temporary_binding},
     {"edit_paste_three_levels", edit_paste_three_levels},
+    {"edit_drift", edit_drift},
     {"edit_bad_input", edit_bad_input},
     {NULL, NULL},
 };

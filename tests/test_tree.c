@@ -664,10 +664,41 @@ static void tree_control_points_4(void)
     child_checks_for(4);
 }
 
+/* A root contour that reaches past the scalp's border: its children's
+ * centres stay on the scalp, [0,1]^2, and inside the parent. */
+static void tree_children_stay_on_scalp(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_root_desc rd;
+    hair_subdivide_desc sd;
+    hair_cluster c, kids[40];
+    uint32_t i;
+    CHECK(ctx);
+    hair_root_desc_init(&rd);
+    rd.contour.center[0] = 0.03f;
+    rd.contour.center[1] = 0.97f;
+    rd.contour.radius = 0.3f;
+    CHECK_OK(hair_cluster_create_root(ctx, &rd, &c));
+    hair_subdivide_desc_init(&sd);
+    sd.count = 40;
+    CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 40));
+    for (i = 0; i < 40; i++) {
+        hair_scalp_contour sc;
+        float du, dv;
+        CHECK_OK(hair_cluster_get_scalp_contour(ctx, kids[i], &sc));
+        CHECK_MSG(sc.center[0] >= 0 && sc.center[0] <= 1 && sc.center[1] >= 0 && sc.center[1] <= 1, "child %u at (%g, %g)", i,
+                  (double)sc.center[0], (double)sc.center[1]);
+        du = sc.center[0] - 0.03f;
+        dv = sc.center[1] - 0.97f;
+        CHECK(sqrtf(du * du + dv * dv) <= 0.3f + 1e-6f);
+    }
+}
+
 const test_case tree_tests[] = {
     {"tree_handles", tree_handles},
     {"tree_traversal", tree_traversal},
     {"tree_children_inside_parent", tree_children_inside_parent},
+    {"tree_children_stay_on_scalp", tree_children_stay_on_scalp},
     {"tree_child_contours_and_skeletons", tree_child_contours_and_skeletons},
     {"tree_relaxation_spreads_children", tree_relaxation_spreads_children},
     {"tree_delete_children_undoes_subdivision", tree_delete_children_undoes_subdivision},

@@ -136,13 +136,17 @@ hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc 
         return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: control_point = %u must be below %u", d.control_point, ctx->K);
     if (!hair__finite(d.falloff) || d.falloff < 0 || d.falloff > 16)
         return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: falloff = %g must be in [0, 16]", (double)d.falloff);
+    /* The followers' binding from the last edit of this cluster still
+     * holds if nothing changed since: reusing it makes an edit and its
+     * inverse return every follower exactly, where binding again could pick
+     * another closest point on a curved skeleton and drift (§8). */
+    if (!(ctx->bind_cache_id == c.id && ctx->bind_cache_serial == ctx->change_serial)) hair__bind_followers(ctx, slot);
     hair__journal_open(ctx, 0);
     ctx->edit_open = 1;
     ctx->edit_slot = slot;
     ctx->edit_point = d.control_point;
     ctx->edit_desc = d;
     ctx->edit_gc0 = ctx->gcs[slot];
-    hair__bind_followers(ctx, slot);
     return HAIR_OK;
 }
 
@@ -245,12 +249,21 @@ hair_result hair_edit_twist(hair_ctx *ctx, float angle)
     return hair_edit_apply(ctx, &p);
 }
 
+/* After an edit the followers sit exactly at V(bound): the binding stays
+ * good for the next edit of the same cluster until anything else changes. */
+static void remember_binding(hair_ctx *ctx)
+{
+    ctx->bind_cache_id = hair__handle_of(ctx, ctx->edit_slot).id;
+    ctx->bind_cache_serial = ctx->change_serial;
+}
+
 hair_result hair_edit_end(hair_ctx *ctx)
 {
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_end: no edit is open");
     ctx->edit_open = 0;
     hair__journal_close(ctx);
+    remember_binding(ctx);
     return HAIR_OK;
 }
 
@@ -266,6 +279,7 @@ hair_result hair_edit_cancel(hair_ctx *ctx)
         hair__journal_discard(ctx);
     }
     ctx->edit_open = 0;
+    remember_binding(ctx);
     return HAIR_OK;
 }
 

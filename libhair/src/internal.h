@@ -179,6 +179,9 @@ struct hair_ctx {
     hair_edit_desc edit_desc;
     hair_gc edit_gc0;         /* the edited cluster at hair_edit_begin */
     uint32_t bound_count;     /* clusters bound to it */
+    uint32_t change_serial;   /* bumped by every change of the model */
+    uint32_t bind_cache_id;   /* handle whose followers ctx->bound holds, valid */
+    uint32_t bind_cache_serial; /* while change_serial still equals this */
     uint32_t *bound_slots;    /* max_clusters */
     hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
 

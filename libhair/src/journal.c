@@ -152,6 +152,7 @@ static int reserve(hair_ctx *ctx, size_t need)
 
 void hair__journal_reset(hair_ctx *ctx)
 {
+    ctx->change_serial++;
     ctx->journal_used = ctx->journal_pos = 0;
     ctx->journal_undo_count = ctx->journal_redo_count = 0;
     ctx->journal_open = 0;
@@ -161,6 +162,7 @@ void hair__journal_reset(hair_ctx *ctx)
 void hair__journal_open(hair_ctx *ctx, uint32_t flags)
 {
     hair__record *r;
+    ctx->change_serial++; /* every change of the model comes through here */
     if (ctx->journal_suspended) return;
     if (ctx->journal_open) {
         record_at(ctx, ctx->journal_open_at)->flags |= flags;
@@ -253,6 +255,7 @@ static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
         image_io(ctx, slot, p, 1);
     }
     swap_scalars(ctx, &r->scalars);
+    ctx->change_serial++;
     for (i = 0; i < r->count; i++) {
         uint32_t slot;
         memcpy(&slot, first + (size_t)i * img, 4);

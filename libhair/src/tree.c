@@ -281,6 +281,27 @@ static void keep_inside(const hair__scalp_contour *c, float inside, float p[2])
     }
 }
 
+/* Pulls p toward the parent's centre until it lies on the scalp ([0,1]^2);
+ * the contour is star-shaped about its centre, so p stays inside it. */
+static void keep_on_scalp(const hair__scalp_contour *c, float p[2])
+{
+    float s = 1.0f;
+    int k;
+    for (k = 0; k < 2; k++) {
+        float d = p[k] - c->center[k];
+        if (p[k] > 1.0f && d > 0) s = s < (1.0f - c->center[k]) / d ? s : (1.0f - c->center[k]) / d;
+        if (p[k] < 0.0f && d < 0) s = s < -c->center[k] / d ? s : -c->center[k] / d;
+    }
+    if (s < 1.0f) {
+        p[0] = c->center[0] + s * (p[0] - c->center[0]);
+        p[1] = c->center[1] + s * (p[1] - c->center[1]);
+        if (p[0] < 0) p[0] = 0;
+        if (p[0] > 1) p[0] = 1;
+        if (p[1] < 0) p[1] = 0;
+        if (p[1] > 1) p[1] = 1;
+    }
+}
+
 /* Random positions inside the parent contour (rejection in its box). */
 static void sample_inside(hair_ctx *ctx, const hair__scalp_contour *c, uint32_t n, float (*p)[2])
 {
@@ -402,6 +423,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
     pc = &ctx->scalp_contours[slot];
     sample_inside(ctx, pc, d.count, centers);
     relax(pc, d.count, d.relax_iterations, centers);
+    for (i = 0; i < d.count; i++) keep_on_scalp(pc, centers[i]);
     scalp_scale = d.rho_scalp / sqrtf((float)d.count);
     world_scale = d.rho_world / sqrtf((float)d.count);
 

@@ -302,7 +302,8 @@ HAIR_API void hair_subdivide_desc_init(hair_subdivide_desc *d);
 
 /* Subdivides a leaf cluster into N children (paper §4.4): centres sampled
  * inside the parent's scalp contour with the context's random generator and
- * relaxed by Turk's repulsion (kept inside the parent), scalp contours the
+ * relaxed by Turk's repulsion (kept inside the parent and on the scalp,
+ * [0,1]^2), scalp contours the
  * parent's scaled by rho_scalp/sqrt(N), world contours scaled by
  * rho_world/sqrt(N), skeletons following the parent's GC from each child's
  * (r, theta) with the root on the scalp (eq. 5); scale and twist inherited.
