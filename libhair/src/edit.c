@@ -35,12 +35,10 @@ static void add_subtree(hair_ctx *ctx, uint32_t slot, int include_self)
     }
 }
 
-/* Binds one cluster's points to the GC of `to`, into bound entry i. */
-static void bind_cluster(hair_ctx *ctx, uint32_t to, uint32_t slot, uint32_t i)
+void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, uint32_t slot, hair__bound *b)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
-    hair__bound *b = ctx->bound + (size_t)i * (K + 1);
     float tip[3], n0[3];
     uint32_t k;
     for (k = 0; k < K; k++) hair__bind_point(ctx, to, g->points[k], &b[k]);
@@ -65,11 +63,10 @@ void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
             !hair__is_ancestor(ctx, slot, s))
             add_subtree(ctx, s, 1);
     }
-    for (i = 0; i < ctx->bound_count; i++) bind_cluster(ctx, slot, ctx->bound_slots[i], i);
+    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, slot, ctx->bound_slots[i], ctx->bound + (size_t)i * (ctx->K + 1));
 }
 
-/* Moves one bound cluster to V'(r, theta, t) of `to`, writing into g. */
-static void follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, hair_gc *g)
+void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, hair_gc *g)
 {
     const uint32_t K = ctx->K;
     float p0[3], tip[3], n[3];
@@ -91,7 +88,7 @@ void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
     for (i = 0; i < ctx->bound_count; i++) {
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
-        follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, &ctx->gcs[s]);
+        hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, &ctx->gcs[s]);
         hair__gc_frames(ctx, s);
         ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
     }

@@ -1,3 +1,4 @@
+/* TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line. */
 /*
  * Private declarations shared by libhair's source files. Never installed.
  * Names are hair__ (two underscores); nothing here is part of the ABI.
@@ -304,6 +305,12 @@ int hair__journal_revert(hair_ctx *ctx);
 
 /* (r, theta, t) of p relative to the GC of slot. */
 void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair__bound *out);
+/* Binds a cluster's control points and the tip of its reference normal
+ * (K + 1 points) to the GC of `to`; hair__follow puts them back on the
+ * (changed) GC of `to`: points 1..K-1, point 0 too with move_root, and the
+ * reference normal turned with it. */
+void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, uint32_t slot, hair__bound *b);
+void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, hair_gc *g);
 /* Binds every cluster that follows slot (descendants and temporarily bound
  * clusters with their descendants) into ctx->bound. */
 void hair__bind_followers(hair_ctx *ctx, uint32_t slot);

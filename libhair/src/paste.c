@@ -10,8 +10,6 @@
  */
 #include "internal.h"
 
-#define HAIR__NORMAL_TIP 0.25f
-
 static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
 {
     uint32_t top = 0, n = 0, c;
@@ -37,17 +35,7 @@ static void bind_source(hair_ctx *ctx, uint32_t a)
         uint32_t s = ctx->bound_slots[head++];
         for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
     }
-    for (i = 0; i < ctx->bound_count; i++) {
-        const hair_gc *g = &ctx->gcs[ctx->bound_slots[i]];
-        hair__bound *b = ctx->bound + (size_t)i * (K + 1);
-        float n0[3], tip[3];
-        uint32_t k;
-        for (k = 0; k < K; k++) hair__bind_point(ctx, a, g->points[k], &b[k]);
-        memcpy(n0, g->normal0, sizeof n0);
-        hair__normalize3(n0);
-        for (k = 0; k < 3; k++) tip[k] = g->points[0][k] + HAIR__NORMAL_TIP * n0[k];
-        hair__bind_point(ctx, a, tip, &b[K]);
-    }
+    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, a, ctx->bound_slots[i], ctx->bound + (size_t)i * (K + 1));
 }
 
 static float mean_radius(const hair_gc *g, uint32_t K)
@@ -73,7 +61,7 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     uint32_t s = hair__slot_alloc(ctx), k, j;
     hair__scalp_contour *sc = &ctx->scalp_contours[s];
     hair_gc *g = &ctx->gcs[s];
-    float dist, th, rr, sn, cs, p0[3], tip[3], n[3];
+    float dist, th, rr, sn, cs;
     ctx->slot_map[src] = s;
     /* scalp contour: the same polar place in B's contour as in A's */
     hair__contour_polar(as, ds->center[0], ds->center[1], &dist, &th);
@@ -84,14 +72,11 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     sc->radius = ds->radius * scalp_ratio;
     for (j = 0; j < HAIR__CS; j++) sc->offsets[j] = ds->offsets[j] * scalp_ratio;
     hair__scalp_contour_box(sc);
-    /* GC: the source's, moved onto B by update, contours scaled */
+    /* GC: the source's, moved onto B by update (root on the scalp, eq. 5),
+     * contours scaled */
     *g = ctx->gcs[src];
-    for (k = 1; k < K; k++) hair__gc_eval(ctx, b, bd[k].r, bd[k].theta, bd[k].t, g->points[k]);
+    hair__follow(ctx, b, bd, 0, g);
     hair__scalp_eval(ctx, sc->center[0], sc->center[1], g->points[0], 0, 0);
-    hair__gc_eval(ctx, b, bd[0].r, bd[0].theta, bd[0].t, p0);
-    hair__gc_eval(ctx, b, bd[K].r, bd[K].theta, bd[K].t, tip);
-    for (j = 0; j < 3; j++) n[j] = tip[j] - p0[j];
-    if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
     for (k = 0; k < K; k++) {
         g->radius[k] *= world_ratio;
         for (j = 0; j < HAIR__CS; j++) g->offsets[k][j] *= world_ratio;
