@@ -342,6 +342,80 @@ static void bench_edits(hair_ctx *ctx, int runs)
     must(ctx, hair_cluster_release_temporary(ctx, binder), "release_temporary");
 }
 
+/* ---- rendering passes (§6) on the Table 1 load ------------------------------ */
+
+static void bench_render(hair_ctx *ctx, int runs)
+{
+    hair_strands_view v;
+    hair_shade_desc sd;
+    hair_shadow_desc shd;
+    hair_shadow *sh;
+    hair_lod lod;
+    hair_camera cam;
+    hair_raster *r;
+    const float light[3] = {0.3f, 0.8f, 0.52f}, dir[3] = {0, 0, -1}, bg[4] = {0, 0, 0, 0};
+    double ts[64], to[64], tb[64], tt[64], tr[64];
+    void *shadow_mem, *scratch, *raster_mem;
+    float *rgb, *trans;
+    uint32_t *order, count;
+    size_t nv;
+    int i;
+    hair_strands_get_view(ctx, &v);
+    nv = (size_t)v.strand_count * v.vertices_per_strand;
+    rgb = malloc(sizeof(float) * 3 * nv);
+    trans = malloc(sizeof(float) * nv);
+    hair_shade_desc_init(&sd);
+    hair_shadow_desc_init(&shd); /* 40 maps of 200 x 200, as Table 1 */
+    shadow_mem = malloc(hair_shadow_size(&shd));
+    scratch = malloc(hair_order_scratch_size(1024));
+    hair_lod_init(&lod);
+    hair_camera_init(&cam);
+    raster_mem = malloc(hair_raster_size(512, 512));
+    if (!rgb || !trans || !shadow_mem || !scratch || !raster_mem) exit(1);
+    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &sh), "shadow_init");
+    must(ctx, hair_raster_init(raster_mem, hair_raster_size(512, 512), 512, 512, &r), "raster_init");
+    must(ctx, hair_order_segments(ctx, cam.eye, dir, 1024, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(1024)), "order");
+    order = malloc(sizeof(uint32_t) * count);
+    if (!order) exit(1);
+    for (i = 0; i < runs; i++) {
+        double t0 = now();
+        hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
+        must(ctx, hair_update(ctx), "update");
+        t0 = now();
+        must(ctx, hair_shadow_build(sh, ctx, light), "shadow_build");
+        tb[i] = now() - t0;
+        t0 = now();
+        must(ctx, hair_shadow_transmittance(sh, ctx, trans, (uint32_t)nv), "transmittance");
+        tt[i] = now() - t0;
+        t0 = now();
+        must(ctx, hair_shade(ctx, &sd, trans, rgb, (uint32_t)(3 * nv)), "shade");
+        ts[i] = now() - t0;
+        t0 = now();
+        must(ctx, hair_order_segments(ctx, cam.eye, dir, 1024, &lod, order, count, &count, scratch, hair_order_scratch_size(1024)), "order");
+        to[i] = now() - t0;
+        t0 = now();
+        hair_raster_clear(r, bg);
+        must(ctx, hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod), "raster");
+        tr[i] = now() - t0;
+    }
+    printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",
+           nv, runs, 1e3 * median(ts, runs), 1e3 * minimum(ts, runs), 1.2 / median(ts, runs));
+    printf("{\"bench\":\"visibility_order\",\"segments\":%u,\"bins\":1024,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":3,\"paper_ms\":430,\"ratio_to_paper\":%.0f}\n",
+           count, runs, 1e3 * median(to, runs), 1e3 * minimum(to, runs), 0.43 / median(to, runs));
+    printf("{\"bench\":\"opacity_shadow_maps\",\"maps\":40,\"size\":200,\"vertices\":%zu,\"runs\":%d,\"build_median_ms\":%.3f,\"lookup_median_ms\":%.3f,"
+           "\"total_median_ms\":%.3f,\"target_ms\":15,\"paper_ms\":5880,\"ratio_to_paper\":%.0f}\n",
+           nv, runs, 1e3 * median(tb, runs), 1e3 * median(tt, runs), 1e3 * (median(tb, runs) + median(tt, runs)),
+           5.88 / (median(tb, runs) + median(tt, runs)));
+    printf("{\"bench\":\"preview_render\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
+           count, (double)lod.alpha, runs, 1e3 * median(tr, runs), 1e3 * minimum(tr, runs));
+    free(rgb);
+    free(trans);
+    free(shadow_mem);
+    free(scratch);
+    free(raster_mem);
+    free(order);
+}
+
 int main(int argc, char **argv)
 {
     hair_example_desc ex;
@@ -372,6 +446,7 @@ int main(int argc, char **argv)
     bench_one_leaf(ctx, runs);
     bench_owners(ctx, runs);
     bench_edits(ctx, runs);
+    bench_render(ctx, runs);
     bench_build(ctx, runs < 9 ? runs : 9);
     free(mem);
     return 0;

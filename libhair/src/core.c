@@ -28,6 +28,9 @@ HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
+HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
+HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
+HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
 
 uint32_t hair_version(void) { return HAIR_VERSION; }
 uint32_t hair_abi_version(void) { return HAIR_ABI_VERSION; }
@@ -51,6 +54,10 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CURL_DESC: return (uint32_t)sizeof(hair_curl_desc);
     case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
     case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
+    case HAIR_STRUCT_LOD: return (uint32_t)sizeof(hair_lod);
+    case HAIR_STRUCT_SHADE_DESC: return (uint32_t)sizeof(hair_shade_desc);
+    case HAIR_STRUCT_SHADOW_DESC: return (uint32_t)sizeof(hair_shadow_desc);
+    case HAIR_STRUCT_CAMERA: return (uint32_t)sizeof(hair_camera);
     default: return 0;
     }
 }
@@ -160,6 +167,36 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, control_point),
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, distance),
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, ray_t),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, struct_size),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, max_strands),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, segment_step),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, alpha),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, eye),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_dir),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_color),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, ambient),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, diffuse),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, specular),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, shininess),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, base_color),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_width),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_height),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, maps),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, width),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, height),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, kappa),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, vertex_opacity),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, deep),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, layer_spacing),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, struct_size),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, eye),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, target),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, up),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, fov_y),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, znear),
 };
 #undef HAIR__F
 
@@ -532,11 +569,12 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         const hair__node *n = &ctx->nodes[i];
         const hair_gc *g = &ctx->gcs[i];
         const hair__scalp_contour *sc = &ctx->scalp_contours[i];
-        uint32_t topo[8];
+        uint32_t topo[9];
         if (!(n->flags & HAIR__NODE_ALIVE)) continue;
         topo[0] = i; topo[1] = n->parent; topo[2] = n->first_child; topo[3] = n->next_sibling;
-        topo[4] = n->prev_sibling; topo[5] = n->depth; topo[6] = n->children; topo[7] = n->temp_binder;
+        topo[4] = n->prev_sibling; topo[5] = n->depth; topo[6] = n->children; topo[7] = n->temp_binder; topo[8] = n->has_color;
         h = fnv(h, topo, sizeof topo);
+        if (n->has_color) h = fnv(h, n->color, sizeof n->color);
         h = fnv(h, g->points, sizeof(float) * 3 * K);
         h = fnv(h, g->radius, sizeof(float) * K);
         h = fnv(h, g->offsets, sizeof(float) * HAIR__CS * K);

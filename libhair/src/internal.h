@@ -96,6 +96,8 @@ typedef struct hair__node {
     uint32_t first_strand; /* owned strands in the sorted buffer */
     uint32_t strand_count;
     uint32_t temp_binder;   /* handle id of a temporary binder (§5.1), 0 for none */
+    uint32_t has_color;     /* color is set (else inherited) */
+    float color[3];
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
 
@@ -189,6 +191,8 @@ struct hair_ctx {
     int32_t owners_dirty; /* tree or strand set changed: reassign */
     int32_t roots_dirty;  /* scalp or count changed: resample roots */
     int32_t update_open;  /* between prepare and finish */
+    int32_t update_changes; /* the open update regenerates something */
+    uint32_t update_serial; /* updates that changed the strand buffer */
     char message[HAIR__MESSAGE_BYTES];
 };
 
@@ -317,6 +321,11 @@ void hair__bind_followers(hair_ctx *ctx, uint32_t slot);
 /* Moves the bound clusters to follow slot's current GC (update); their
  * control point 0 too when move_roots. */
 void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots);
+
+/* ---- order.c: level of detail shared by the render passes ------------------ */
+
+int hair__lod_keep(const hair_ctx *ctx, const hair_lod *lod, uint32_t strand);
+uint32_t hair__lod_step(const hair_lod *lod);
 
 /* ---- strand.c (§4.3) ----------------------------------------------------- */
 

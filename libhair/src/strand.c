@@ -168,11 +168,16 @@ void hair_strands_invalidate(hair_ctx *ctx)
 
 hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
 {
+    uint32_t s;
     if (strand_count) *strand_count = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_prepare: an update is already open");
     if (ctx->roots_dirty) hair__sample_roots(ctx);
+    ctx->update_changes = ctx->owners_dirty;
     if (ctx->owners_dirty) hair__assign_owners(ctx);
+    for (s = 0; s < ctx->desc.max_clusters && !ctx->update_changes; s++)
+        if ((ctx->nodes[s].flags & (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY)) == (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY) && ctx->nodes[s].strand_count)
+            ctx->update_changes = 1;
     ctx->update_open = 1;
     if (strand_count) *strand_count = ctx->owned;
     return HAIR_OK;
@@ -210,6 +215,7 @@ hair_result hair_update_finish(hair_ctx *ctx)
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_finish: no update is open");
     for (s = 0; s < ctx->desc.max_clusters; s++) ctx->nodes[s].flags &= ~HAIR__NODE_DIRTY;
+    if (ctx->update_changes) ctx->update_serial++;
     ctx->update_open = 0;
     return HAIR_OK;
 }
@@ -254,4 +260,9 @@ hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, hair_stran
     out->theta = ctx->out_theta[index];
     out->eta = ctx->out_eta[index];
     return HAIR_OK;
+}
+
+uint32_t hair_strands_serial(const hair_ctx *ctx)
+{
+    return ctx ? ctx->update_serial : 0;
 }

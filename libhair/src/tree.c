@@ -66,6 +66,8 @@ uint32_t hair__slot_alloc(hair_ctx *ctx)
     nd->parent = nd->first_child = nd->next_sibling = nd->prev_sibling = HAIR__NONE;
     nd->depth = nd->children = nd->first_strand = nd->strand_count = 0;
     nd->temp_binder = 0;
+    nd->has_color = 0;
+    memset(nd->color, 0, sizeof nd->color);
     ctx->live++;
     return s;
 }
@@ -617,4 +619,38 @@ hair_result hair_cluster_closest_point(const hair_ctx *ctx, hair_cluster c, cons
     if (t) *t = tt;
     if (distance) *distance = dd;
     return HAIR_OK;
+}
+
+/* ---- colour (used by shade.c) ---------------------------------------------------- */
+
+hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rgb[3])
+{
+    uint32_t slot;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_cluster_set_color")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
+    if (rgb && (!hair__finite_n(rgb, 3) || rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0))
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_color: rgb (%g, %g, %g) must be finite and >= 0", (double)rgb[0],
+                          (double)rgb[1], (double)rgb[2]);
+    hair__journal_open(ctx, 0);
+    hair__touch(ctx, slot);
+    ctx->nodes[slot].has_color = rgb != 0;
+    if (rgb) memcpy(ctx->nodes[slot].color, rgb, sizeof ctx->nodes[slot].color);
+    else memset(ctx->nodes[slot].color, 0, sizeof ctx->nodes[slot].color);
+    hair__journal_close(ctx);
+    return HAIR_OK;
+}
+
+hair_result hair_cluster_get_color(const hair_ctx *ctx, hair_cluster c, float rgb[3])
+{
+    uint32_t s = hair__slot_of(ctx, c);
+    if (!rgb) return HAIR_E_ARGUMENT;
+    if (s == HAIR__NONE) return HAIR_E_HANDLE;
+    for (; s != HAIR__NONE; s = ctx->nodes[s].parent)
+        if (ctx->nodes[s].has_color) {
+            memcpy(rgb, ctx->nodes[s].color, 3 * sizeof(float));
+            return HAIR_OK;
+        }
+    return HAIR_E_NOT_FOUND;
 }

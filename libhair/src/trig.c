@@ -100,3 +100,16 @@ float hair_acosf(float x)
     /* (1-x)(1+x) instead of 1-x*x keeps the precision near |x| = 1 */
     return hair_atan2f(sqrtf((1.0f - x) * (1.0f + x)), x);
 }
+
+float hair_expf_neg(float x)
+{
+    float u, f;
+    uint32_t k;
+    if (x != x) return x;
+    if (!(x > 0)) return 1.0f; /* exp(-x) for x <= 0 is clamped to 1: opacities are not negative */
+    u = x * ((float)HAIR__EXP_INTERVALS / (float)HAIR__EXP_RANGE);
+    if (u >= (float)HAIR__EXP_INTERVALS) return 0.0f;
+    k = (uint32_t)u;
+    f = u - (float)k;
+    return hair__exp_table[k] + f * (hair__exp_table[k + 1] - hair__exp_table[k]);
+}

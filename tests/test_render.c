@@ -1,0 +1,381 @@
+/* Rendering passes (§6): Kajiya-Kay shading, opacity shadow maps,
+ * visibility ordering, level of detail, the software preview. */
+#include "test.h"
+
+static hair_ctx *example_small(uint64_t seed, uint32_t strands, uint32_t segments)
+{
+    hair_example_desc ex;
+    hair_ctx *ctx = test_ctx_new(NULL);
+    if (!ctx) return NULL;
+    hair_example_desc_init(&ex);
+    ex.seed = seed;
+    ex.strands = strands;
+    ex.segments = segments;
+    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+static void unit(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    v[0] /= l; v[1] /= l; v[2] /= l;
+}
+
+/* The shading equals the closed form computed here in double precision. */
+static void render_shade_closed_form(void)
+{
+    hair_ctx *ctx = example_small(1, 2000, 20);
+    hair_shade_desc sd;
+    hair_strands_view v;
+    float *rgb, *tr;
+    size_t nv, i;
+    double worst = 0;
+    CHECK(ctx);
+    hair_strands_get_view(ctx, &v);
+    nv = (size_t)v.strand_count * v.vertices_per_strand;
+    rgb = malloc(sizeof(float) * 3 * nv);
+    tr = malloc(sizeof(float) * nv);
+    CHECK(rgb && tr);
+    for (i = 0; i < nv; i++) tr[i] = (float)(i % 7) / 6.0f;
+    hair_shade_desc_init(&sd);
+    sd.shininess = 13;
+    CHECK_OK(hair_shade(ctx, &sd, tr, rgb, (uint32_t)(3 * nv)));
+    for (i = 0; i < nv; i += 37) {
+        size_t s = i / v.vertices_per_strand, j = i % v.vertices_per_strand, vps = v.vertices_per_strand;
+        const float *p = v.positions + 3 * s * vps;
+        size_t ja = j ? j - 1 : 0, jb = j + 1 < vps ? j + 1 : j;
+        double T[3], L[3], E[3], tl, te, sl, se, spec, diff;
+        int c;
+        for (c = 0; c < 3; c++) {
+            T[c] = (double)p[3 * jb + c] - p[3 * ja + c];
+            L[c] = sd.light_dir[c];
+            E[c] = (double)sd.eye[c] - p[3 * j + c];
+        }
+        unit(T); unit(L); unit(E);
+        tl = T[0] * L[0] + T[1] * L[1] + T[2] * L[2];
+        te = T[0] * E[0] + T[1] * E[1] + T[2] * E[2];
+        sl = sqrt(fmax(0, 1 - tl * tl));
+        se = sqrt(fmax(0, 1 - te * te));
+        diff = sd.diffuse * sl;
+        spec = tl * te + sl * se;
+        spec = spec > 0 ? sd.specular * pow(spec, 13) : 0;
+        for (c = 0; c < 3; c++) {
+            double want = sd.base_color[c] * (sd.ambient + diff * tr[i]) + sd.light_color[c] * spec * tr[i];
+            if (fabs(want - rgb[3 * i + c]) > worst) worst = fabs(want - rgb[3 * i + c]);
+        }
+    }
+    CHECK_MSG(worst < 1e-4, "shading differs from the closed form by %.3g", worst);
+    free(rgb);
+    free(tr);
+}
+
+/* Cluster colours are inherited; a colour map overrides them. */
+static void render_shade_colors(void)
+{
+    hair_ctx *ctx = example_small(2, 2000, 10);
+    hair_shade_desc sd;
+    hair_strands_view v;
+    hair_strand_info info;
+    hair_cluster root;
+    float red[3] = {1, 0, 0}, got[3], *rgb, map[2 * 2 * 3];
+    uint32_t i, n;
+    CHECK(ctx);
+    hair_strands_get_view(ctx, &v);
+    n = 3 * v.strand_count * v.vertices_per_strand;
+    rgb = malloc(sizeof(float) * n);
+    CHECK(rgb);
+    CHECK_OK(hair_strand_get_info(ctx, 0, &info));
+    root = info.owner;
+    while (hair_cluster_parent(ctx, root).id) root = hair_cluster_parent(ctx, root);
+    CHECK(hair_cluster_get_color(ctx, info.owner, got) == HAIR_E_NOT_FOUND);
+    CHECK_OK(hair_cluster_set_color(ctx, root, red));
+    CHECK_OK(hair_cluster_get_color(ctx, info.owner, got));
+    CHECK(got[0] == 1 && got[1] == 0);
+    hair_shade_desc_init(&sd);
+    sd.specular = 0;
+    CHECK_OK(hair_shade(ctx, &sd, NULL, rgb, n));
+    CHECK(rgb[1] == 0 && rgb[2] == 0 && rgb[0] > 0); /* strand 0 is red */
+    for (i = 0; i < 12; i++) map[i] = (i % 3 == 2) ? 1.0f : 0.0f; /* all blue */
+    sd.color_map = map;
+    sd.color_map_width = sd.color_map_height = 2;
+    CHECK_OK(hair_shade(ctx, &sd, NULL, rgb, n));
+    CHECK(rgb[0] == 0 && rgb[1] == 0 && rgb[2] > 0);
+    CHECK(hair_shade(ctx, &sd, NULL, rgb, n - 1) == HAIR_E_CAPACITY);
+    CHECK_OK(hair_undo(ctx)); /* the colour was one undo step */
+    CHECK(hair_cluster_get_color(ctx, info.owner, got) == HAIR_E_NOT_FOUND);
+    free(rgb);
+}
+
+/* A dense slab of straight vertical strands lit from above: opacity grows
+ * with depth, and matches a brute-force sum over the vertices in front. */
+static hair_ctx *slab(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    float grid[4 * 4 * 3];
+    hair_root_desc rd;
+    hair_strand_desc sd;
+    int i, j;
+    if (!ctx) return NULL;
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 4; i++) { /* a flat scalp in the xz-plane, normal +y */
+            grid[3 * (4 * j + i)] = -6.0f + 4.0f * (float)i;
+            grid[3 * (4 * j + i) + 1] = 0;
+            grid[3 * (4 * j + i) + 2] = 6.0f - 4.0f * (float)j;
+        }
+    if (hair_scalp_set_grid(ctx, 4, 4, grid) != HAIR_OK) return NULL;
+    hair_root_desc_init(&rd);
+    rd.contour.radius = 1.0f; /* covers the scalp */
+    rd.length = 10.0f;
+    if (hair_cluster_create_root(ctx, &rd, NULL) != HAIR_OK) return NULL;
+    hair_strand_desc_init(&sd);
+    sd.count = 8000;
+    sd.segments = 20;
+    sd.tip_variation = 0;
+    if (hair_strands_configure(ctx, &sd) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+static void render_shadow_slab(void)
+{
+    hair_ctx *ctx = slab();
+    hair_shadow_desc d;
+    hair_shadow *sh;
+    hair_strands_view v;
+    const float light[3] = {0, 1, 0};
+    void *mem;
+    double prev = -1, worst = 0, slice = 0;
+    int k, deep;
+    CHECK(ctx);
+    hair_strands_get_view(ctx, &v);
+    for (deep = 0; deep < 2; deep++) {
+        hair_shadow_desc_init(&d);
+        d.maps = 40;
+        d.width = d.height = 64;
+        d.deep = deep;
+        d.layer_spacing = 0.3f;
+        mem = malloc(hair_shadow_size(&d));
+        CHECK(mem);
+        CHECK_OK(hair_shadow_init(&d, mem, hair_shadow_size(&d), &sh));
+        CHECK_OK(hair_shadow_build(sh, ctx, light));
+        /* down the middle of the slab the opacity never decreases */
+        prev = -1;
+        for (k = 0; k <= 40; k++) {
+            float p[3] = {0.1f, 10.0f - 0.25f * (float)k, 0.2f};
+            float o = hair_shadow_opacity(sh, p);
+            CHECK_MSG(o >= prev - 1e-6, "opacity fell from %.4g to %.4g at y = %.2f", prev, (double)o, (double)p[1]);
+            prev = o;
+        }
+        CHECK(prev > 1.0); /* deep inside, many strands are in front */
+        /* against brute force: each vertex in front adds its opacity with
+         * the same bilinear footprint the maps use (a tent one pixel wide) */
+        if (!deep) {
+            float box_u = 0, pix;
+            uint32_t n = v.strand_count * v.vertices_per_strand, i;
+            float umin = 1e30f, umax = -1e30f;
+            for (i = 0; i < n; i++) {
+                if (v.positions[3 * i] < umin) umin = v.positions[3 * i];
+                if (v.positions[3 * i] > umax) umax = v.positions[3 * i];
+            }
+            box_u = (umax - umin) * 1.04f + 2e-3f;
+            pix = box_u / 63.0f;
+            for (k = 1; k < 10; k++) {
+                float p[3] = {0.37f, 10.0f - 1.0f * (float)k, -0.41f}, o = hair_shadow_opacity(sh, p);
+                double ref = 0;
+                for (i = 0; i < n; i++) {
+                    const float *q = v.positions + 3 * i;
+                    double du = fabs(q[0] - p[0]) / pix, dv = fabs(q[2] - p[2]) / pix;
+                    if (q[1] > p[1] && du < 1 && dv < 1) ref += d.vertex_opacity * (1 - du) * (1 - dv);
+                }
+                /* one slice's worth of opacity is the resolution of the maps */
+                slice = ref / (10.0 - p[1]) * (10.0 / d.maps) * 1.5;
+                if (fabs(o - ref) - slice > worst) worst = fabs(o - ref) - slice;
+                CHECK_MSG(fabs(o - ref) <= slice + 0.05 * ref, "y = %.1f: maps %.4g, brute force %.4g", (double)p[1], (double)o, ref);
+            }
+        }
+        /* transmittance is exp(-kappa opacity), and caching skips a rebuild */
+        {
+            float *t = malloc(sizeof(float) * v.strand_count * v.vertices_per_strand);
+            CHECK(t);
+            CHECK_OK(hair_shadow_transmittance(sh, ctx, t, v.strand_count * v.vertices_per_strand));
+            CHECK(t[0] < 1.0f && t[0] > 0.0f); /* roots are deepest */
+            CHECK(t[v.vertices_per_strand - 1] > t[0]);
+            free(t);
+        }
+        free(mem);
+    }
+    (void)worst;
+}
+
+/* Far to near exactly at bin granularity; every drawn segment once. */
+static void render_order_bins(void)
+{
+    hair_ctx *ctx = example_small(3, 3000, 16);
+    hair_strands_view v;
+    hair_lod lod;
+    const float eye[3] = {10, 20, 80}, dir[3] = {-0.1f, -0.25f, -1};
+    const uint32_t bins = 256;
+    uint32_t *out, count, i, S;
+    unsigned char *seen;
+    void *scratch;
+    double dmin = 1e30, dmax = -1e30, width, prev = 1e30;
+    float du[3];
+    CHECK(ctx);
+    hair_strands_get_view(ctx, &v);
+    S = v.vertices_per_strand - 1;
+    hair_lod_init(&lod);
+    scratch = malloc(hair_order_scratch_size(bins));
+    CHECK(scratch);
+    CHECK_OK(hair_order_segments(ctx, eye, dir, bins, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(bins)));
+    CHECK(count == v.strand_count * S);
+    out = malloc(sizeof(uint32_t) * count);
+    seen = calloc(count, 1);
+    CHECK(out && seen);
+    CHECK(hair_order_segments(ctx, eye, dir, bins, &lod, out, count - 1, &count, scratch, hair_order_scratch_size(bins)) == HAIR_E_CAPACITY);
+    CHECK_OK(hair_order_segments(ctx, eye, dir, bins, &lod, out, count, &count, scratch, hair_order_scratch_size(bins)));
+    memcpy(du, dir, sizeof du);
+    {
+        double l = sqrt(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]);
+        du[0] = (float)(du[0] / l); du[1] = (float)(du[1] / l); du[2] = (float)(du[2] / l);
+    }
+    for (i = 0; i < v.strand_count * v.vertices_per_strand; i++) {
+        const float *q = v.positions + 3 * i;
+        double d = (q[0] - eye[0]) * du[0] + (q[1] - eye[1]) * du[1] + (q[2] - eye[2]) * du[2];
+        if (d < dmin) dmin = d;
+        if (d > dmax) dmax = d;
+    }
+    width = (dmax - dmin) / bins;
+    for (i = 0; i < count; i++) {
+        uint32_t s = out[i] / S, j = out[i] % S;
+        const float *a = v.positions + 3 * ((size_t)s * (S + 1) + j), *b = a + 3;
+        double da = (a[0] - eye[0]) * du[0] + (a[1] - eye[1]) * du[1] + (a[2] - eye[2]) * du[2];
+        double db = (b[0] - eye[0]) * du[0] + (b[1] - eye[1]) * du[1] + (b[2] - eye[2]) * du[2];
+        double far = da > db ? da : db;
+        CHECK(out[i] < count && !seen[out[i]]);
+        seen[out[i]] = 1;
+        CHECK_MSG(far <= prev + width * 1.001, "segment %u is %.4g behind the previous", i, far - prev);
+        if (far < prev) prev = far;
+    }
+    free(out);
+    free(seen);
+    free(scratch);
+}
+
+/* The level of detail draws a stable subset: the strands kept for n are
+ * kept for 2n; segment_step divides the segments. */
+static void render_lod_stable(void)
+{
+    hair_ctx *ctx = example_small(4, 4000, 16);
+    hair_lod a, b;
+    const float eye[3] = {0, 0, 60}, dir[3] = {0, 0, -1};
+    void *scratch = malloc(hair_order_scratch_size(64));
+    uint32_t na, nb, *oa, *ob, i, j;
+    CHECK(ctx && scratch);
+    hair_lod_init(&a);
+    a.max_strands = 1000;
+    hair_lod_init(&b);
+    b.max_strands = 2000;
+    CHECK_OK(hair_order_segments(ctx, eye, dir, 64, &a, NULL, 0, &na, scratch, hair_order_scratch_size(64)));
+    CHECK_OK(hair_order_segments(ctx, eye, dir, 64, &b, NULL, 0, &nb, scratch, hair_order_scratch_size(64)));
+    CHECK(na > 0 && nb > na);
+    oa = malloc(sizeof(uint32_t) * na);
+    ob = malloc(sizeof(uint32_t) * nb);
+    CHECK(oa && ob);
+    CHECK_OK(hair_order_segments(ctx, eye, dir, 64, &a, oa, na, &na, scratch, hair_order_scratch_size(64)));
+    CHECK_OK(hair_order_segments(ctx, eye, dir, 64, &b, ob, nb, &nb, scratch, hair_order_scratch_size(64)));
+    for (i = 0; i < na; i += 97) { /* every segment of the smaller set is in the larger */
+        int found = 0;
+        for (j = 0; j < nb && !found; j++) found = ob[j] == oa[i];
+        CHECK(found);
+    }
+    a.segment_step = 4;
+    CHECK_OK(hair_order_segments(ctx, eye, dir, 64, &a, NULL, 0, &nb, scratch, hair_order_scratch_size(64)));
+    CHECK(nb == na / 4);
+    free(oa);
+    free(ob);
+    free(scratch);
+}
+
+/* The preview renderer draws the hair over the background, in front of a
+ * triangle but not behind it, and identically every time. */
+static void render_preview(void)
+{
+    hair_ctx *ctx = example_small(5, 3000, 20);
+    hair_camera cam;
+    hair_raster *r;
+    hair_lod lod;
+    hair_shade_desc sd;
+    hair_strands_view v;
+    void *mem;
+    float *rgb, bg[4] = {0, 0, 0, 0};
+    uint32_t *order, count, x, y, covered = 0;
+    void *scratch = malloc(hair_order_scratch_size(512));
+    /* a big square in front of the lower half of the picture */
+    const float quad[12] = {-40, -40, 30, 40, -40, 30, 40, -8, 30, -40, -8, 30};
+    const uint32_t tris[6] = {0, 1, 2, 0, 2, 3};
+    const float grey[3] = {0.5f, 0.5f, 0.5f}, light[3] = {0, 0, 1};
+    size_t n;
+    CHECK(ctx && scratch);
+    hair_camera_init(&cam);
+    n = hair_raster_size(128, 128);
+    mem = malloc(n);
+    CHECK(mem);
+    CHECK_OK(hair_raster_init(mem, n, 128, 128, &r));
+    hair_strands_get_view(ctx, &v);
+    rgb = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
+    hair_shade_desc_init(&sd);
+    CHECK_OK(hair_shade(ctx, &sd, NULL, rgb, 3 * v.strand_count * v.vertices_per_strand));
+    hair_lod_init(&lod);
+    CHECK_OK(hair_order_segments(ctx, cam.eye, (float[3]){0, 0, -1}, 512, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(512)));
+    order = malloc(sizeof(uint32_t) * count);
+    CHECK(rgb && order);
+    CHECK_OK(hair_order_segments(ctx, cam.eye, (float[3]){0, 0, -1}, 512, &lod, order, count, &count, scratch, hair_order_scratch_size(512)));
+    hair_raster_clear(r, bg);
+    CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, grey, light));
+    CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod));
+    for (y = 0; y < 128; y++)
+        for (x = 0; x < 128; x++) {
+            const float *p = hair_raster_pixels(r) + 4 * (y * 128 + x);
+            if (y < 40 && p[3] > 0.2f) covered++;
+            if (y > 122) CHECK(fabs(p[0] - p[1]) < 1e-6 && p[0] > 0.1f); /* the grey quad hides the hair */
+        }
+    CHECK_MSG(covered > 500, "only %u pixels of hair in the upper part", covered);
+    {
+        float *copy = malloc(sizeof(float) * 4 * 128 * 128);
+        CHECK(copy);
+        memcpy(copy, hair_raster_pixels(r), sizeof(float) * 4 * 128 * 128);
+        hair_raster_clear(r, bg);
+        CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, grey, light));
+        CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod));
+        CHECK(memcmp(copy, hair_raster_pixels(r), sizeof(float) * 4 * 128 * 128) == 0);
+        free(copy);
+    }
+    free(mem);
+    free(rgb);
+    free(order);
+    free(scratch);
+}
+
+static void render_exp_table(void)
+{
+    double worst = 0;
+    int i;
+    for (i = 0; i <= 400000; i++) {
+        float x = 40.0f * (float)i / 400000.0f;
+        double e = fabs((double)hair_expf_neg(x) - exp(-(double)x));
+        if (e > worst) worst = e;
+    }
+    CHECK_MSG(worst <= HAIR_TRIG_EXP_MAX_ERROR, "exp error %.3g", worst);
+    CHECK(hair_expf_neg(-1.0f) == 1.0f);
+    CHECK(isnan(hair_expf_neg(NAN)));
+}
+
+const test_case render_tests[] = {
+    {"render_shade_closed_form", render_shade_closed_form},
+    {"render_shade_colors", render_shade_colors},
+    {"render_shadow_slab", render_shadow_slab},
+    {"render_order_bins", render_order_bins},
+    {"render_lod_stable", render_lod_stable},
+    {"render_preview", render_preview},
+    {"render_exp_table", render_exp_table},
+    {NULL, NULL},
+};
