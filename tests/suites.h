@@ -12,4 +12,5 @@ SUITE(example_tests)
 SUITE(edit_tests)
 SUITE(undo_tests)
 SUITE(select_tests)
+SUITE(mesh_tests) /* issue 4 */
 SUITE(render_tests)

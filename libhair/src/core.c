@@ -28,6 +28,12 @@ HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
+/* mesh, cpt, scalp fitting (issue 4) */
+HAIR__STATIC_ASSERT(mesh_load_desc_size, sizeof(hair_mesh_load_desc) == 64);
+HAIR__STATIC_ASSERT(mesh_info_positions, offsetof(hair_mesh_info, positions) == 56);
+HAIR__STATIC_ASSERT(cpt_desc_size, sizeof(hair_cpt_desc) == 48);
+HAIR__STATIC_ASSERT(cpt_stats_size, sizeof(hair_cpt_stats) == 64);
+HAIR__STATIC_ASSERT(scalp_fit_desc_points, offsetof(hair_scalp_fit_desc, points) == 40);
 HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
 HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
 HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
@@ -54,6 +60,12 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CURL_DESC: return (uint32_t)sizeof(hair_curl_desc);
     case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
     case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
+    /* mesh, cpt, scalp fitting (issue 4) */
+    case HAIR_STRUCT_MESH_LOAD_DESC: return (uint32_t)sizeof(hair_mesh_load_desc);
+    case HAIR_STRUCT_MESH_INFO: return (uint32_t)sizeof(hair_mesh_info);
+    case HAIR_STRUCT_CPT_DESC: return (uint32_t)sizeof(hair_cpt_desc);
+    case HAIR_STRUCT_CPT_STATS: return (uint32_t)sizeof(hair_cpt_stats);
+    case HAIR_STRUCT_SCALP_FIT_DESC: return (uint32_t)sizeof(hair_scalp_fit_desc);
     case HAIR_STRUCT_LOD: return (uint32_t)sizeof(hair_lod);
     case HAIR_STRUCT_SHADE_DESC: return (uint32_t)sizeof(hair_shade_desc);
     case HAIR_STRUCT_SHADOW_DESC: return (uint32_t)sizeof(hair_shadow_desc);
@@ -167,6 +179,53 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, control_point),
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, distance),
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, ray_t),
+    /* mesh, cpt, scalp fitting (issue 4) */
+    HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),
+    HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, scale),
+    HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, translate),
+    HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, matrix),
+    HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, flags),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, struct_size),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, vertex_count),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, triangle_count),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, boundary_edges),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, nonmanifold_edges),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, inconsistent_edges),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, welded_vertices),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, dropped_triangles),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, bounds_min),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, bounds_max),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, positions),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, normals),
+    HAIR__F(HAIR_STRUCT_MESH_INFO, hair_mesh_info, indices),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, nx),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, ny),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, nz),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, bounds_min),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, bounds_max),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, padding),
+    HAIR__F(HAIR_STRUCT_CPT_DESC, hair_cpt_desc, band),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, struct_size),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, nx),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, ny),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, nz),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, band_nodes),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, winding_nodes),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, inside_nodes),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, bounds_min),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, bounds_max),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, voxel),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, cols),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, rows),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, center),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, front),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, back),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, side),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, offset),
+    HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, points),
     HAIR__F(HAIR_STRUCT_LOD, hair_lod, struct_size),
     HAIR__F(HAIR_STRUCT_LOD, hair_lod, max_strands),
     HAIR__F(HAIR_STRUCT_LOD, hair_lod, segment_step),

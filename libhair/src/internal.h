@@ -193,6 +193,9 @@ struct hair_ctx {
     int32_t update_open;  /* between prepare and finish */
     int32_t update_changes; /* the open update regenerates something */
     uint32_t update_serial; /* updates that changed the strand buffer */
+    /* head collision (cpt.c, issue 4): caller-owned, read-only */
+    const struct hair_cpt *collider;
+    uint32_t collision_flags; /* HAIR_COLLIDE_* */
     char message[HAIR__MESSAGE_BYTES];
 };
 

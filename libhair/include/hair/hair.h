@@ -107,6 +107,12 @@ HAIR_API uint32_t hair_abi_version(void);
 #define HAIR_STRUCT_CURL_DESC 14
 #define HAIR_STRUCT_UNDO_STATE 15
 #define HAIR_STRUCT_PICK 16
+/* mesh, cpt, scalp fitting (issue 4): ids 40..49 */
+#define HAIR_STRUCT_MESH_LOAD_DESC 40
+#define HAIR_STRUCT_MESH_INFO 41
+#define HAIR_STRUCT_CPT_DESC 42
+#define HAIR_STRUCT_CPT_STATS 43
+#define HAIR_STRUCT_SCALP_FIT_DESC 44
 #define HAIR_STRUCT_LOD 17
 #define HAIR_STRUCT_SHADE_DESC 18
 #define HAIR_STRUCT_SHADOW_DESC 19
@@ -706,6 +712,242 @@ HAIR_API hair_result hair_raster_triangles(hair_raster *r, const hair_camera *ca
 HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, const uint32_t *order,
                                          uint32_t segment_count, const hair_lod *lod);
 HAIR_API const float *hair_raster_pixels(const hair_raster *r);
+
+/* ====================================================================== */
+/* mesh: head meshes in caller memory (paper §5.4)                        */
+/* ====================================================================== */
+
+/* A triangle mesh in caller memory: positions (cm, y up, facing +z after
+ * the load transform), triangles counter-clockwise seen from outside, and
+ * the adjacency the closest point transform needs. Vertices with exactly
+ * equal positions are welded (UV seams of exported meshes otherwise look
+ * like holes). A failed load leaves the mesh empty; hair_mesh_message()
+ * names the line, field or triangle at fault. A mesh may be read from many
+ * threads at once; loading into it needs exclusive use. */
+typedef struct hair_mesh hair_mesh;
+
+/* Hard limits: larger counts are rejected before any arithmetic can
+ * overflow, so a hostile file cannot exhaust memory or wrap a count. */
+#define HAIR_MESH_MAX_VERTICES (1u << 24)
+#define HAIR_MESH_MAX_TRIANGLES (1u << 25)
+
+/* Orientation of the source data (hair_mesh_load_desc.orientation); the
+ * result is always y up, facing +z. */
+#define HAIR_MESH_Y_UP 0        /* y up, facing +z: unchanged (default) */
+#define HAIR_MESH_Y_UP_FACE_NEG_Z 1 /* y up, facing -z: turned 180 degrees about y */
+#define HAIR_MESH_Z_UP 2        /* z up, facing -y (Blender): x stays, y <- z, z <- -y */
+#define HAIR_MESH_MATRIX 3      /* p <- matrix p (row-major 3x3) */
+
+/* hair_mesh_load_desc.flags */
+#define HAIR_MESH_DROP_DEGENERATE 1u /* skip zero-area triangles instead of failing */
+#define HAIR_MESH_NO_WELD 2u         /* keep vertices with equal positions apart */
+
+typedef struct hair_mesh_load_desc {
+    uint32_t struct_size;
+    int32_t orientation; /* HAIR_MESH_*; default HAIR_MESH_Y_UP */
+    float scale;         /* source units to cm, applied after the orientation;
+                            default 1, (0, 1e6] */
+    float translate[3];  /* cm, added last */
+    float matrix[9];     /* HAIR_MESH_MATRIX only; a matrix with negative
+                            determinant also flips the triangles' winding */
+    uint32_t flags;      /* HAIR_MESH_DROP_DEGENERATE | HAIR_MESH_NO_WELD */
+} hair_mesh_load_desc;
+
+HAIR_API void hair_mesh_load_desc_init(hair_mesh_load_desc *d);
+
+/* Bytes of a mesh for these capacities, or 0 when either is 0 or above its
+ * HAIR_MESH_MAX_* limit. */
+HAIR_API size_t hair_mesh_size(uint32_t max_vertices, uint32_t max_triangles);
+
+/* An empty mesh in mem (any alignment; bytes >= hair_mesh_size()). Errors:
+ * HAIR_E_ARGUMENT (bad capacities, NULL), HAIR_E_MEMORY (bytes too few). */
+HAIR_API hair_result hair_mesh_init(void *mem, size_t bytes, uint32_t max_vertices, uint32_t max_triangles, hair_mesh **out);
+
+/* Copies vertex_count xyz positions and triangle_count index triples into
+ * the mesh, applies desc (NULL = identity) and validates. Errors:
+ * HAIR_E_ARGUMENT (empty mesh, a non-finite coordinate, an index out of
+ * range, a degenerate triangle unless HAIR_MESH_DROP_DEGENERATE),
+ * HAIR_E_CAPACITY (more than the mesh holds). */
+HAIR_API hair_result hair_mesh_set(hair_mesh *mesh, const float *positions, uint32_t vertex_count, const uint32_t *indices, uint32_t triangle_count, const hair_mesh_load_desc *desc);
+
+/* Counts what a Wavefront OBJ buffer holds: vertices (v) and triangles
+ * after fanning its polygons, to size a mesh. Does not validate. */
+HAIR_API hair_result hair_mesh_obj_counts(const char *bytes, size_t len, uint32_t *vertices, uint32_t *triangles);
+
+/* Parses a Wavefront OBJ from a byte buffer (no terminating zero needed):
+ * v (x y z, further values ignored), vt and vn (checked, not kept), f with
+ * v, v/t, v//n and v/t/n corners and negative (relative) indices, polygons
+ * fanned into triangles; comments, g, o, s, usemtl, mtllib, l, p and
+ * unknown statements ignored; lines end in LF or CRLF. Then as
+ * hair_mesh_set. Errors name the line: HAIR_E_ARGUMENT (malformed number,
+ * index out of range, fewer than 3 corners, no faces ...), HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_mesh_parse_obj(hair_mesh *mesh, const char *bytes, size_t len, const hair_mesh_load_desc *desc);
+
+/* Capacities the built-in head needs. */
+#define HAIR_DEFAULT_HEAD_MAX_VERTICES 20000
+#define HAIR_DEFAULT_HEAD_MAX_TRIANGLES 40000
+
+/* The built-in procedural head: a smooth union of ellipsoids (cranium,
+ * face, jaw, nose, brows, ears, neck) polygonised by marching cubes, then
+ * desc applied (NULL = as built). Watertight (every edge shared by exactly
+ * two triangles), about 28k triangles, deterministic; y up, facing +z, in
+ * cm, its cranium near the default scalp's 9 cm sphere at the origin, the
+ * neck cut flat at y = -21 cm. Errors: HAIR_E_CAPACITY when the mesh is
+ * smaller than HAIR_DEFAULT_HEAD_MAX_*. */
+HAIR_API hair_result hair_mesh_build_default_head(hair_mesh *mesh, const hair_mesh_load_desc *desc);
+
+typedef struct hair_mesh_info {
+    uint32_t struct_size;
+    uint32_t vertex_count;
+    uint32_t triangle_count;
+    uint32_t boundary_edges;     /* edges with one triangle: 0 for a closed mesh */
+    uint32_t nonmanifold_edges;  /* edges with three or more triangles */
+    uint32_t inconsistent_edges; /* edges whose two triangles disagree on orientation */
+    uint32_t welded_vertices;    /* vertices merged into an equal earlier one */
+    uint32_t dropped_triangles;  /* degenerate triangles skipped */
+    float bounds_min[3];         /* cm */
+    float bounds_max[3];
+    const float *positions;      /* 3 per vertex */
+    const float *normals;        /* 3 per vertex: angle-weighted, unit */
+    const uint32_t *indices;     /* 3 per triangle */
+} hair_mesh_info;
+
+HAIR_API void hair_mesh_get_info(const hair_mesh *mesh, hair_mesh_info *out);
+
+/* The message of the last failed call on the mesh ("" when none). */
+HAIR_API const char *hair_mesh_message(const hair_mesh *mesh);
+
+/* The point of the mesh closest to p (brute force over the triangles) and
+ * the distance; normal (may be NULL) is the unit normal of that triangle.
+ * Errors: HAIR_E_ARGUMENT (NULL, non-finite p), HAIR_E_STATE (empty mesh). */
+HAIR_API hair_result hair_mesh_closest_point(const hair_mesh *mesh, const float p[3], float out[3], float normal[3], float *distance);
+
+/* The first hit of the ray origin + s dir (s > 0) with the mesh: *s in
+ * units of |dir| and the point. HAIR_E_NOT_FOUND when the ray misses. */
+HAIR_API hair_result hair_mesh_raycast(const hair_mesh *mesh, const float origin[3], const float dir[3], float *s, float out[3]);
+
+/* ====================================================================== */
+/* cpt: closest point transform and penetration avoidance (paper §5.4)    */
+/* ====================================================================== */
+
+/* A grid of signed distances D (negative inside the head) and their
+ * gradients to the closest points of a mesh (Mauch's CPT): exact within a
+ * band of `band` voxels around the surface (every triangle scans the nodes
+ * of its box), the closest points then carried to the rest of the grid by
+ * two raster sweeps (vector distance propagation). The sign comes from the
+ * angle-weighted pseudonormal of the closest feature (Baerentzen & Aanaes),
+ * and from the generalized winding number (> 1/2 inside; Jacobson et al.
+ * 2013) where that feature touches a hole's rim, so meshes open at the neck,
+ * mouth or eyes get the sign a capped mesh would. Memory from the caller
+ * (hair_cpt_size): 20 bytes per node. Queries are read-only: any number of
+ * threads may query one transform at once. */
+typedef struct hair_cpt hair_cpt;
+
+/* D of points outside the grid: far from the head. */
+#define HAIR_CPT_FAR 1e30f
+#define HAIR_CPT_MAX_NODES (1u << 28)
+
+typedef struct hair_cpt_desc {
+    uint32_t struct_size;
+    uint32_t nx, ny, nz;   /* grid nodes per axis; default 64, 2..2048, at most
+                              HAIR_CPT_MAX_NODES in all */
+    float bounds_min[3];   /* cm; when bounds_max <= bounds_min on any axis the */
+    float bounds_max[3];   /* mesh's box grown by `padding` is used */
+    float padding;         /* cm; default 2, [0, 1e4] */
+    float band;            /* exact band, voxels; default 2, [1, 16] */
+} hair_cpt_desc;
+
+HAIR_API void hair_cpt_desc_init(hair_cpt_desc *d);
+
+/* NULL when desc is valid, else a static string naming the bad field. */
+HAIR_API const char *hair_cpt_desc_error(const hair_cpt_desc *desc);
+
+/* Bytes hair_cpt_init needs, or 0 for an invalid desc. */
+HAIR_API size_t hair_cpt_size(const hair_cpt_desc *desc);
+
+/* An empty transform (every point far) in mem (any alignment). Errors:
+ * HAIR_E_ARGUMENT (bad desc: hair_cpt_desc_error says why), HAIR_E_MEMORY
+ * (bytes < hair_cpt_size: the grid is too large for the memory given). */
+HAIR_API hair_result hair_cpt_init(const hair_cpt_desc *desc, void *mem, size_t bytes, hair_cpt **out);
+
+/* Called during a build with the fraction done in [0, 1]; a nonzero return
+ * cancels the build (HAIR_E_STATE, the transform left empty). */
+typedef int32_t (*hair_progress_fn)(void *user, float fraction);
+
+/* Builds the transform of mesh (progress may be NULL). Deterministic.
+ * Errors: HAIR_E_ARGUMENT (NULL, empty mesh, a grid box of zero size),
+ * HAIR_E_STATE (cancelled). The message is in hair_cpt_message(). */
+HAIR_API hair_result hair_cpt_build(hair_cpt *cpt, const hair_mesh *mesh, hair_progress_fn progress, void *user);
+
+/* D(p) and its gradient by trilinear interpolation of the 8 nodes around p,
+ * in O(1); grad (may be NULL) is the interpolated gradient (unit at the
+ * nodes, shorter where the closest point jumps). Points outside the grid, or
+ * any point before a build, get D = HAIR_CPT_FAR and a zero gradient.
+ * Returns 1 when p is inside the grid, else 0. */
+HAIR_API int32_t hair_cpt_query(const hair_cpt *cpt, const float p[3], float *d, float grad[3]);
+
+/* Penetration avoidance, eq. 6: each point with D(p) < 0 moves to
+ * p - D(p) grad(p) (gradient normalised), repeated up to 4 times until D >= 0.
+ * points[i * stride_floats + 0..2] for i < count (stride_floats >= 3).
+ * Returns the number of points moved. Thread-safe on disjoint points. */
+HAIR_API uint32_t hair_cpt_push_out(const hair_cpt *cpt, float *points, uint32_t count, uint32_t stride_floats);
+
+typedef struct hair_cpt_stats {
+    uint32_t struct_size;
+    uint32_t nx, ny, nz;
+    uint32_t band_nodes;    /* nodes with exact distances */
+    uint32_t winding_nodes; /* band nodes signed by the winding number */
+    uint32_t inside_nodes;  /* nodes with D < 0 */
+    float bounds_min[3];    /* the grid's box, cm */
+    float bounds_max[3];
+    float voxel[3];         /* spacing, cm */
+} hair_cpt_stats;
+
+/* Figures of the last build (zeros before one). */
+HAIR_API void hair_cpt_get_stats(const hair_cpt *cpt, hair_cpt_stats *out);
+HAIR_API const char *hair_cpt_message(const hair_cpt *cpt);
+
+/* Attaches a head to the model (paper §5.4): with HAIR_COLLIDE_STRANDS,
+ * hair_update_range applies eq. 6 to strand vertices 1..S (vertex 0 is the
+ * root on the scalp); with HAIR_COLLIDE_SKELETONS, edits apply it to control
+ * points k >= 1 of the edited cluster and its followers. cpt stays owned by
+ * the caller and must outlive its use; NULL (or flags 0) detaches. The
+ * strands are regenerated by the next update. After an update no strand
+ * vertex lies deeper than HAIR_CPT_TOLERANCE voxels inside the head (as the
+ * trilinear D sees it: 0 when the pushes converge, as they do in tests). */
+#define HAIR_COLLIDE_STRANDS 1u
+#define HAIR_COLLIDE_SKELETONS 2u
+#define HAIR_CPT_TOLERANCE 0.05f
+HAIR_API hair_result hair_collision_set(hair_ctx *ctx, const hair_cpt *cpt, uint32_t flags);
+
+/* ====================================================================== */
+/* scalp fitting (paper §4.2)                                             */
+/* ====================================================================== */
+
+/* Wraps the scalp patch over a head mesh: control point (i, j) is cast from
+ * `center` along the direction of hair__scalp_default's grid,
+ * (sin a, cos a sin e, cos a cos e) with a from -side to +side across the
+ * head (u, -x to +x) and e from front (above the horizontal, at the
+ * forehead hairline) over the crown to pi + back (below the horizontal, at
+ * the nape) (v), and placed at the ray's first hit on the mesh, lifted by
+ * `offset` along the mesh normal. With `points`, cols x rows given points
+ * (row by row) are projected to their closest points on the mesh instead.
+ * A ray that misses (an open mesh) falls back to the closest point of the
+ * mesh to center + 9 cm along it. Every control point stays editable with
+ * hair_scalp_get_grid / hair_scalp_set_grid. Errors: HAIR_E_ARGUMENT, HAIR_E_STATE. */
+typedef struct hair_scalp_fit_desc {
+    uint32_t struct_size;
+    uint32_t cols, rows;  /* default 9 x 9, 3..HAIR_MAX_SCALP_GRID */
+    float center[3];      /* cm; default the origin */
+    float front;          /* radians; default 30 degrees, [-pi/2, pi/2] */
+    float back;           /* radians; default 35 degrees, [-pi/2, pi/2] */
+    float side;           /* radians; default 80 degrees, (0, pi/2) */
+    float offset;         /* cm; default 0, [0, 10] */
+    const float *points;  /* optional picked points, 3 * cols * rows floats */
+} hair_scalp_fit_desc;
+
+HAIR_API void hair_scalp_fit_desc_init(hair_scalp_fit_desc *d);
+HAIR_API hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const hair_scalp_fit_desc *desc);
 
 /* ====================================================================== */
 /* example: the paper's Table 1 load                                      */

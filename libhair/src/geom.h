@@ -1,0 +1,73 @@
+/*
+ * Private declarations of the head-mesh side of libhair: the triangle mesh
+ * (mesh.c, obj.c, head.c), the closest point transform (cpt.c) and the
+ * scalp fitting (scalp_fit.c). Never installed; names are hair__.
+ */
+#ifndef HAIR_GEOM_H
+#define HAIR_GEOM_H
+
+#include "internal.h"
+
+#define HAIR__MESH_MAGIC 0x4853454Du /* "MESH" */
+#define HAIR__CPT_MAGIC 0x20545043u  /* "CPT " */
+
+struct hair_mesh {
+    uint32_t magic;
+    uint32_t max_vertices, max_triangles;
+    uint32_t vertex_count, triangle_count;
+    uint32_t boundary_edges, nonmanifold_edges, inconsistent_edges;
+    uint32_t welded_vertices, dropped_triangles;
+    float bounds_min[3], bounds_max[3];
+    float *positions;     /* 3 per vertex, cm */
+    float *normals;       /* 3 per vertex: angle-weighted pseudonormal (unit) */
+    uint32_t *indices;    /* 3 per triangle, counter-clockwise seen from outside */
+    uint32_t *neighbors;  /* 3 per triangle: the triangle across edge (i, i+1);
+                             HAIR__NONE on a boundary, a non-manifold or an
+                             inconsistently oriented edge */
+    uint32_t *vert_first; /* per vertex: first incident corner (3 t + i) */
+    uint32_t *corner_next;/* per corner: next corner at the same vertex */
+    uint32_t *weld_hash;  /* 2^k >= 2 max_vertices slots while welding */
+    uint32_t weld_slots;
+    uint8_t *vert_flags;  /* per vertex: HAIR__VERT_BOUNDARY */
+    char message[HAIR__MESSAGE_BYTES];
+};
+
+#define HAIR__VERT_BOUNDARY 1u /* on an edge with no proper neighbour */
+
+/* Formats into the mesh's message and returns code. */
+hair_result hair__mesh_fail(hair_mesh *m, hair_result code, const char *fmt, ...);
+
+/* Applies the load transform to vertex_count positions already in
+ * m->positions, validates, welds, drops or rejects degenerate triangles
+ * and builds the adjacency (mesh.c). On failure the mesh is left empty. */
+hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *desc, const char *what);
+/* Resolves desc (NULL = defaults) into *out. */
+hair_result hair__mesh_load_desc(hair_mesh *m, const hair_mesh_load_desc *desc, hair_mesh_load_desc *out, const char *what);
+
+/* Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision
+ * Detection §5.1.5). Returns the squared distance; *feature receives 0 for
+ * the face, 1 + i for edge (i, i+1), 4 + i for vertex i. */
+float hair__closest_on_triangle(const float p[3], const float a[3], const float b[3], const float c[3], float out[3], int *feature);
+
+struct hair_cpt {
+    uint32_t magic;
+    hair_cpt_desc desc; /* resolved (bounds set at build) */
+    uint32_t n[3];
+    size_t node_count;
+    float origin[3], spacing[3], inv_spacing[3];
+    float hi[3]; /* the last cell's far corner in grid units, n - 1 */
+    float *nodes;   /* 4 per node: D, then the gradient (during the build: d^2, closest point) */
+    uint32_t *tri;  /* per node, build scratch: closest triangle + flags */
+    int32_t built;
+    hair_cpt_stats stats;
+    char message[HAIR__MESSAGE_BYTES];
+};
+
+/* ---- context side of collision (cpt.c) ---- */
+
+/* Eq. 6 on one point, iterated until D(p) >= 0 (at most
+ * HAIR__PUSH_ITERATIONS steps); returns 1 if the point moved. */
+int hair__cpt_push_point(const hair_cpt *cpt, float p[3]);
+#define HAIR__PUSH_ITERATIONS 4
+
+#endif /* HAIR_GEOM_H */
