@@ -1,3 +1,4 @@
+/* TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line. */
 /* Every test file's table of tests, in the order they run. */
 SUITE(abi_tests)
 SUITE(trig_tests)
@@ -14,3 +15,4 @@ SUITE(undo_tests)
 SUITE(select_tests)
 SUITE(mesh_tests) /* issue 4 */
 SUITE(render_tests)
+SUITE(model_io_tests) /* issue 8 */

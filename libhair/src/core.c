@@ -28,15 +28,18 @@ HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
+/* io (model_io.c) */
+HAIR__STATIC_ASSERT(model_file_info_size, sizeof(hair_model_file_info) == 56);
+HAIR__STATIC_ASSERT(model_file_info_seed, offsetof(hair_model_file_info, seed) == 40);
+HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
+HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
+HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
 /* mesh, cpt, scalp fitting (issue 4) */
 HAIR__STATIC_ASSERT(mesh_load_desc_size, sizeof(hair_mesh_load_desc) == 64);
 HAIR__STATIC_ASSERT(mesh_info_positions, offsetof(hair_mesh_info, positions) == 56);
 HAIR__STATIC_ASSERT(cpt_desc_size, sizeof(hair_cpt_desc) == 48);
 HAIR__STATIC_ASSERT(cpt_stats_size, sizeof(hair_cpt_stats) == 64);
 HAIR__STATIC_ASSERT(scalp_fit_desc_points, offsetof(hair_scalp_fit_desc, points) == 40);
-HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
-HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
-HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
 
 uint32_t hair_version(void) { return HAIR_VERSION; }
 uint32_t hair_abi_version(void) { return HAIR_ABI_VERSION; }
@@ -60,16 +63,17 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CURL_DESC: return (uint32_t)sizeof(hair_curl_desc);
     case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
     case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
+    case HAIR_STRUCT_MODEL_FILE_INFO: return (uint32_t)sizeof(hair_model_file_info);
+    case HAIR_STRUCT_LOD: return (uint32_t)sizeof(hair_lod);
+    case HAIR_STRUCT_SHADE_DESC: return (uint32_t)sizeof(hair_shade_desc);
+    case HAIR_STRUCT_SHADOW_DESC: return (uint32_t)sizeof(hair_shadow_desc);
+    case HAIR_STRUCT_CAMERA: return (uint32_t)sizeof(hair_camera);
     /* mesh, cpt, scalp fitting (issue 4) */
     case HAIR_STRUCT_MESH_LOAD_DESC: return (uint32_t)sizeof(hair_mesh_load_desc);
     case HAIR_STRUCT_MESH_INFO: return (uint32_t)sizeof(hair_mesh_info);
     case HAIR_STRUCT_CPT_DESC: return (uint32_t)sizeof(hair_cpt_desc);
     case HAIR_STRUCT_CPT_STATS: return (uint32_t)sizeof(hair_cpt_stats);
     case HAIR_STRUCT_SCALP_FIT_DESC: return (uint32_t)sizeof(hair_scalp_fit_desc);
-    case HAIR_STRUCT_LOD: return (uint32_t)sizeof(hair_lod);
-    case HAIR_STRUCT_SHADE_DESC: return (uint32_t)sizeof(hair_shade_desc);
-    case HAIR_STRUCT_SHADOW_DESC: return (uint32_t)sizeof(hair_shadow_desc);
-    case HAIR_STRUCT_CAMERA: return (uint32_t)sizeof(hair_camera);
     default: return 0;
     }
 }
@@ -179,6 +183,36 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, control_point),
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, distance),
     HAIR__F(HAIR_STRUCT_PICK, hair_pick, ray_t),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, struct_size),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, max_strands),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, segment_step),
+    HAIR__F(HAIR_STRUCT_LOD, hair_lod, alpha),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, eye),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_dir),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_color),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, ambient),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, diffuse),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, specular),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, shininess),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, base_color),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_width),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_height),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, maps),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, width),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, height),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, kappa),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, vertex_opacity),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, deep),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, layer_spacing),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, struct_size),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, eye),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, target),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, up),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, fov_y),
+    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, znear),
     /* mesh, cpt, scalp fitting (issue 4) */
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),
@@ -226,36 +260,19 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, side),
     HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, offset),
     HAIR__F(HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc, points),
-    HAIR__F(HAIR_STRUCT_LOD, hair_lod, struct_size),
-    HAIR__F(HAIR_STRUCT_LOD, hair_lod, max_strands),
-    HAIR__F(HAIR_STRUCT_LOD, hair_lod, segment_step),
-    HAIR__F(HAIR_STRUCT_LOD, hair_lod, alpha),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, struct_size),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, eye),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_dir),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_color),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, ambient),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, diffuse),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, specular),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, shininess),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, base_color),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_width),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_height),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, struct_size),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, maps),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, width),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, height),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, kappa),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, vertex_opacity),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, deep),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, layer_spacing),
-    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, struct_size),
-    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, eye),
-    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, target),
-    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, up),
-    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, fov_y),
-    HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, znear),
+    /* io (model_io.c) */
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, struct_size),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, version),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, control_points),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, clusters),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, roots),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, leaves),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, max_depth),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, min_max_clusters),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, strands),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, segments),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, seed),
+    HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, model_hash),
 };
 #undef HAIR__F
 

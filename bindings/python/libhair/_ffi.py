@@ -55,6 +55,7 @@ HAIR_E_HANDLE = -3
 HAIR_E_STATE = -4
 HAIR_E_MEMORY = -5
 HAIR_E_NOT_FOUND = -6
+HAIR_E_FORMAT = -7
 
 RESULT_NAMES = {
     HAIR_OK: "HAIR_OK",
@@ -64,6 +65,7 @@ RESULT_NAMES = {
     HAIR_E_STATE: "HAIR_E_STATE",
     HAIR_E_MEMORY: "HAIR_E_MEMORY",
     HAIR_E_NOT_FOUND: "HAIR_E_NOT_FOUND",
+    HAIR_E_FORMAT: "HAIR_E_FORMAT",
 }
 
 SAMPLING_UV = 0
@@ -89,6 +91,8 @@ HAIR_STRUCT_EDIT_PARAMS = 13
 HAIR_STRUCT_CURL_DESC = 14
 HAIR_STRUCT_UNDO_STATE = 15
 HAIR_STRUCT_PICK = 16
+HAIR_STRUCT_MODEL_FILE_INFO = 32  # 32..47: io
+MODEL_FORMAT_VERSION = 1
 
 UNDO_DISABLED = 0xFFFFFFFF  # hair_ctx_desc.undo_bytes: no undo journal
 
@@ -280,6 +284,29 @@ class hair_pick(Structure):
     ]
 
 
+# ---- io (model files; hair.h "io") ----
+
+
+class hair_model_file_info(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("version", c_uint32),
+        ("control_points", c_uint32),
+        ("clusters", c_uint32),
+        ("roots", c_uint32),
+        ("leaves", c_uint32),
+        ("max_depth", c_uint32),
+        ("min_max_clusters", c_uint32),
+        ("strands", c_uint32),
+        ("segments", c_uint32),
+        ("seed", c_uint64),
+        ("model_hash", c_uint64),
+    ]
+
+
+# ---- end io ----
+
+
 # The struct table the ABI check walks: C name -> (HAIR_STRUCT_* id, class).
 STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_ctx_desc": (HAIR_STRUCT_CTX_DESC, hair_ctx_desc),
@@ -298,6 +325,7 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_curl_desc": (HAIR_STRUCT_CURL_DESC, hair_curl_desc),
     "hair_undo_state": (HAIR_STRUCT_UNDO_STATE, hair_undo_state),
     "hair_pick": (HAIR_STRUCT_PICK, hair_pick),
+    "hair_model_file_info": (HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info),
 }
 
 # ---- functions --------------------------------------------------------------
@@ -400,6 +428,12 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     # example
     ("hair_example_desc_init", None, [_P(hair_example_desc)]),
     ("hair_example_build", c_int32, [_ctx, _P(hair_example_desc)]),
+    # io: model files
+    ("hair_model_file_info_init", None, [_P(hair_model_file_info)]),
+    ("hair_model_save_size", c_size_t, [_ctx]),
+    ("hair_model_save", c_int32, [_ctx, c_void_p, c_size_t, _P(c_size_t)]),
+    ("hair_model_probe", c_int32, [c_void_p, c_size_t, _P(hair_model_file_info), c_char_p, c_size_t]),
+    ("hair_model_load", c_int32, [_ctx, c_void_p, c_size_t]),
 ]
 
 # Fallible functions that take a non-const context and so leave a message in
@@ -433,6 +467,8 @@ WRITES_MESSAGE = frozenset(
         "hair_cluster_paste",
         "hair_undo",
         "hair_redo",
+        "hair_model_save",
+        "hair_model_load",
     }
 )
 

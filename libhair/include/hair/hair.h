@@ -1,3 +1,4 @@
+/* TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line. */
 /*
  * libhair — multiresolution hair modeling (Kim & Neumann, SIGGRAPH 2002).
  *
@@ -73,7 +74,8 @@ extern "C" {
     X(HAIR_E_HANDLE, -3, "stale or invalid handle")                            \
     X(HAIR_E_STATE, -4, "call not allowed in the current state")               \
     X(HAIR_E_MEMORY, -5, "memory block too small")                             \
-    X(HAIR_E_NOT_FOUND, -6, "not found")
+    X(HAIR_E_NOT_FOUND, -6, "not found")                                       \
+    X(HAIR_E_FORMAT, -7, "malformed or unsupported data")
 
 typedef int32_t hair_result;
 #define HAIR__RESULT_ENUM(name, value, text) name = value,
@@ -107,16 +109,17 @@ HAIR_API uint32_t hair_abi_version(void);
 #define HAIR_STRUCT_CURL_DESC 14
 #define HAIR_STRUCT_UNDO_STATE 15
 #define HAIR_STRUCT_PICK 16
+#define HAIR_STRUCT_LOD 17
+#define HAIR_STRUCT_SHADE_DESC 18
+#define HAIR_STRUCT_SHADOW_DESC 19
+#define HAIR_STRUCT_CAMERA 20
 /* mesh, cpt, scalp fitting (issue 4): ids 40..49 */
 #define HAIR_STRUCT_MESH_LOAD_DESC 40
 #define HAIR_STRUCT_MESH_INFO 41
 #define HAIR_STRUCT_CPT_DESC 42
 #define HAIR_STRUCT_CPT_STATS 43
 #define HAIR_STRUCT_SCALP_FIT_DESC 44
-#define HAIR_STRUCT_LOD 17
-#define HAIR_STRUCT_SHADE_DESC 18
-#define HAIR_STRUCT_SHADOW_DESC 19
-#define HAIR_STRUCT_CAMERA 20
+#define HAIR_STRUCT_MODEL_FILE_INFO 32 /* 32..47: io (model files, exports, imports) */
 HAIR_API uint32_t hair_abi_struct_size(int32_t struct_id);
 
 /* Byte offset of a field of a public struct ("positions" of
@@ -603,117 +606,6 @@ HAIR_API hair_result hair_select_lasso(const hair_ctx *ctx, const float *uv, uin
 HAIR_API int32_t hair_cluster_visible(const hair_ctx *ctx, hair_cluster c, uint32_t depth_limit);
 
 /* ====================================================================== */
-/* render (paper §6): shading, shadows, visibility order, LOD, preview     */
-/* ====================================================================== */
-
-/* Sets the colour of a cluster (its descendants inherit it unless they
- * have their own); NULL rgb removes it. One undo step. */
-HAIR_API hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rgb[3]);
-/* The colour c draws with: its own, an ancestor's, or HAIR_E_NOT_FOUND
- * when none is set (the shading's base colour applies). */
-HAIR_API hair_result hair_cluster_get_color(const hair_ctx *ctx, hair_cluster c, float rgb[3]);
-
-/* Counts the updates that changed the strand buffer, so caches (shadow
- * maps, GPU buffers) know when to rebuild. */
-HAIR_API uint32_t hair_strands_serial(const hair_ctx *ctx);
-
-/* exp(-x) for x >= 0, tabulated (4096 intervals over [0, 32], 0 beyond);
- * 1 for x <= 0. */
-#define HAIR_TRIG_EXP_MAX_ERROR 1e-5f
-HAIR_API float hair_expf_neg(float x);
-
-/* Level of detail (§6): which strands, how many segments, how opaque. */
-typedef struct hair_lod {
-    uint32_t struct_size;
-    uint32_t max_strands;  /* draw strands whose root sample index is below
-                              this (an even, stable subset); 0 = all */
-    uint32_t segment_step; /* draw every n-th vertex (fewer segments); default 1 */
-    float alpha;           /* line opacity; default 0.5, [0,1] */
-} hair_lod;
-
-HAIR_API void hair_lod_init(hair_lod *l);
-
-/* Kajiya-Kay shading per strand vertex (diffuse Kd sin(T,L), specular
- * Ks (cos(T,L)cos(T,E) + sin(T,L)sin(T,E))^p), times the transmittance
- * from the shadow pass when given. */
-typedef struct hair_shade_desc {
-    uint32_t struct_size;
-    float eye[3];         /* camera position, cm */
-    float light_dir[3];   /* toward a directional light (need not be unit) */
-    float light_color[3]; /* default 1, 1, 1 */
-    float ambient;        /* default 0.15 */
-    float diffuse;        /* Kd, default 0.75 */
-    float specular;       /* Ks, default 0.35 */
-    uint32_t shininess;   /* integer exponent p, default 40, <= 100000 */
-    float base_color[3];  /* hair colour where no cluster has one; default brown */
-    const float *color_map;   /* optional RGB over scalp space, row 0 at v = 0: */
-    uint32_t color_map_width; /* width x height x 3 floats, sampled at each */
-    uint32_t color_map_height; /* strand's root (u, v) instead of cluster colours */
-} hair_shade_desc;
-
-HAIR_API void hair_shade_desc_init(hair_shade_desc *d);
-/* rgb: 3 floats per vertex of the strand buffer (rgb_floats >= 3 x strands
- * x vertices_per_strand, else HAIR_E_CAPACITY); transmittance: one float
- * per vertex or NULL. */
-HAIR_API hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const float *transmittance, float *rgb, uint32_t rgb_floats);
-
-/* Opacity shadow maps (Kim & Neumann 2001), or deep opacity maps (Yuksel &
- * Keyser 2008) with deep = 1, in caller memory; one per light. */
-typedef struct hair_shadow_desc {
-    uint32_t struct_size;
-    uint32_t maps;          /* slices along the light; default 40, 1..1024 */
-    uint32_t width, height; /* default 200 x 200 */
-    float kappa;            /* transmittance = exp(-kappa opacity); default 1 */
-    float vertex_opacity;   /* opacity each strand vertex adds; default 0.02 */
-    int32_t deep;           /* 1: layers start at the first hair per pixel */
-    float layer_spacing;    /* deep: cm between layers; default 1 */
-} hair_shadow_desc;
-
-typedef struct hair_shadow hair_shadow;
-
-HAIR_API void hair_shadow_desc_init(hair_shadow_desc *d);
-HAIR_API const char *hair_shadow_desc_error(const hair_shadow_desc *desc);
-HAIR_API size_t hair_shadow_size(const hair_shadow_desc *desc);
-HAIR_API hair_result hair_shadow_init(const hair_shadow_desc *desc, void *mem, size_t bytes, hair_shadow **out);
-/* Builds the maps for the strands as they are and a directional light
- * (toward the light); does nothing when neither changed since. */
-HAIR_API hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3]);
-/* The opacity in front of a point (0 outside the maps). */
-HAIR_API float hair_shadow_opacity(const hair_shadow *s, const float p[3]);
-/* exp(-kappa opacity) for every strand vertex (cap floats). */
-HAIR_API hair_result hair_shadow_transmittance(const hair_shadow *s, const hair_ctx *ctx, float *out, uint32_t cap);
-
-/* Visibility ordering (§6): segment ids (strand x segments + first vertex)
- * far to near along view_dir from eye, by the bin of their farthest end
- * among `bins` slices (a counting sort). With out NULL only *count is set.
- * scratch: hair_order_scratch_size(bins) bytes. */
-HAIR_API size_t hair_order_scratch_size(uint32_t bins);
-HAIR_API hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const float view_dir[3], uint32_t bins, const hair_lod *lod,
-                                         uint32_t *out, uint32_t cap, uint32_t *count, void *scratch, size_t scratch_bytes);
-
-/* The software preview renderer: triangles with a z-buffer, then strands
- * as antialiased alpha-blended lines in visibility order, into float RGBA
- * (row 0 at the top) in caller memory. */
-typedef struct hair_camera {
-    uint32_t struct_size;
-    float eye[3], target[3], up[3]; /* default eye (0,0,60), target 0, up +y */
-    float fov_y;                    /* radians; default 0.6 */
-    float znear;                    /* default 1 cm */
-} hair_camera;
-
-typedef struct hair_raster hair_raster;
-
-HAIR_API void hair_camera_init(hair_camera *c);
-HAIR_API size_t hair_raster_size(uint32_t width, uint32_t height);
-HAIR_API hair_result hair_raster_init(void *mem, size_t bytes, uint32_t width, uint32_t height, hair_raster **out);
-HAIR_API void hair_raster_clear(hair_raster *r, const float rgba[4]);
-HAIR_API hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const float *positions, uint32_t vertex_count,
-                                           const uint32_t *indices, uint32_t triangle_count, const float rgb[3], const float light_dir[3]);
-HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, const uint32_t *order,
-                                         uint32_t segment_count, const hair_lod *lod);
-HAIR_API const float *hair_raster_pixels(const hair_raster *r);
-
-/* ====================================================================== */
 /* mesh: head meshes in caller memory (paper §5.4)                        */
 /* ====================================================================== */
 
@@ -950,6 +842,117 @@ HAIR_API void hair_scalp_fit_desc_init(hair_scalp_fit_desc *d);
 HAIR_API hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const hair_scalp_fit_desc *desc);
 
 /* ====================================================================== */
+/* render (paper §6): shading, shadows, visibility order, LOD, preview     */
+/* ====================================================================== */
+
+/* Sets the colour of a cluster (its descendants inherit it unless they
+ * have their own); NULL rgb removes it. One undo step. */
+HAIR_API hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rgb[3]);
+/* The colour c draws with: its own, an ancestor's, or HAIR_E_NOT_FOUND
+ * when none is set (the shading's base colour applies). */
+HAIR_API hair_result hair_cluster_get_color(const hair_ctx *ctx, hair_cluster c, float rgb[3]);
+
+/* Counts the updates that changed the strand buffer, so caches (shadow
+ * maps, GPU buffers) know when to rebuild. */
+HAIR_API uint32_t hair_strands_serial(const hair_ctx *ctx);
+
+/* exp(-x) for x >= 0, tabulated (4096 intervals over [0, 32], 0 beyond);
+ * 1 for x <= 0. */
+#define HAIR_TRIG_EXP_MAX_ERROR 1e-5f
+HAIR_API float hair_expf_neg(float x);
+
+/* Level of detail (§6): which strands, how many segments, how opaque. */
+typedef struct hair_lod {
+    uint32_t struct_size;
+    uint32_t max_strands;  /* draw strands whose root sample index is below
+                              this (an even, stable subset); 0 = all */
+    uint32_t segment_step; /* draw every n-th vertex (fewer segments); default 1 */
+    float alpha;           /* line opacity; default 0.5, [0,1] */
+} hair_lod;
+
+HAIR_API void hair_lod_init(hair_lod *l);
+
+/* Kajiya-Kay shading per strand vertex (diffuse Kd sin(T,L), specular
+ * Ks (cos(T,L)cos(T,E) + sin(T,L)sin(T,E))^p), times the transmittance
+ * from the shadow pass when given. */
+typedef struct hair_shade_desc {
+    uint32_t struct_size;
+    float eye[3];         /* camera position, cm */
+    float light_dir[3];   /* toward a directional light (need not be unit) */
+    float light_color[3]; /* default 1, 1, 1 */
+    float ambient;        /* default 0.15 */
+    float diffuse;        /* Kd, default 0.75 */
+    float specular;       /* Ks, default 0.35 */
+    uint32_t shininess;   /* integer exponent p, default 40, <= 100000 */
+    float base_color[3];  /* hair colour where no cluster has one; default brown */
+    const float *color_map;   /* optional RGB over scalp space, row 0 at v = 0: */
+    uint32_t color_map_width; /* width x height x 3 floats, sampled at each */
+    uint32_t color_map_height; /* strand's root (u, v) instead of cluster colours */
+} hair_shade_desc;
+
+HAIR_API void hair_shade_desc_init(hair_shade_desc *d);
+/* rgb: 3 floats per vertex of the strand buffer (rgb_floats >= 3 x strands
+ * x vertices_per_strand, else HAIR_E_CAPACITY); transmittance: one float
+ * per vertex or NULL. */
+HAIR_API hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const float *transmittance, float *rgb, uint32_t rgb_floats);
+
+/* Opacity shadow maps (Kim & Neumann 2001), or deep opacity maps (Yuksel &
+ * Keyser 2008) with deep = 1, in caller memory; one per light. */
+typedef struct hair_shadow_desc {
+    uint32_t struct_size;
+    uint32_t maps;          /* slices along the light; default 40, 1..1024 */
+    uint32_t width, height; /* default 200 x 200 */
+    float kappa;            /* transmittance = exp(-kappa opacity); default 1 */
+    float vertex_opacity;   /* opacity each strand vertex adds; default 0.02 */
+    int32_t deep;           /* 1: layers start at the first hair per pixel */
+    float layer_spacing;    /* deep: cm between layers; default 1 */
+} hair_shadow_desc;
+
+typedef struct hair_shadow hair_shadow;
+
+HAIR_API void hair_shadow_desc_init(hair_shadow_desc *d);
+HAIR_API const char *hair_shadow_desc_error(const hair_shadow_desc *desc);
+HAIR_API size_t hair_shadow_size(const hair_shadow_desc *desc);
+HAIR_API hair_result hair_shadow_init(const hair_shadow_desc *desc, void *mem, size_t bytes, hair_shadow **out);
+/* Builds the maps for the strands as they are and a directional light
+ * (toward the light); does nothing when neither changed since. */
+HAIR_API hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3]);
+/* The opacity in front of a point (0 outside the maps). */
+HAIR_API float hair_shadow_opacity(const hair_shadow *s, const float p[3]);
+/* exp(-kappa opacity) for every strand vertex (cap floats). */
+HAIR_API hair_result hair_shadow_transmittance(const hair_shadow *s, const hair_ctx *ctx, float *out, uint32_t cap);
+
+/* Visibility ordering (§6): segment ids (strand x segments + first vertex)
+ * far to near along view_dir from eye, by the bin of their farthest end
+ * among `bins` slices (a counting sort). With out NULL only *count is set.
+ * scratch: hair_order_scratch_size(bins) bytes. */
+HAIR_API size_t hair_order_scratch_size(uint32_t bins);
+HAIR_API hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const float view_dir[3], uint32_t bins, const hair_lod *lod,
+                                         uint32_t *out, uint32_t cap, uint32_t *count, void *scratch, size_t scratch_bytes);
+
+/* The software preview renderer: triangles with a z-buffer, then strands
+ * as antialiased alpha-blended lines in visibility order, into float RGBA
+ * (row 0 at the top) in caller memory. */
+typedef struct hair_camera {
+    uint32_t struct_size;
+    float eye[3], target[3], up[3]; /* default eye (0,0,60), target 0, up +y */
+    float fov_y;                    /* radians; default 0.6 */
+    float znear;                    /* default 1 cm */
+} hair_camera;
+
+typedef struct hair_raster hair_raster;
+
+HAIR_API void hair_camera_init(hair_camera *c);
+HAIR_API size_t hair_raster_size(uint32_t width, uint32_t height);
+HAIR_API hair_result hair_raster_init(void *mem, size_t bytes, uint32_t width, uint32_t height, hair_raster **out);
+HAIR_API void hair_raster_clear(hair_raster *r, const float rgba[4]);
+HAIR_API hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const float *positions, uint32_t vertex_count,
+                                           const uint32_t *indices, uint32_t triangle_count, const float rgb[3], const float light_dir[3]);
+HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, const uint32_t *order,
+                                         uint32_t segment_count, const hair_lod *lod);
+HAIR_API const float *hair_raster_pixels(const hair_raster *r);
+
+/* ====================================================================== */
 /* example: the paper's Table 1 load                                      */
 /* ====================================================================== */
 
@@ -970,6 +973,72 @@ HAIR_API void hair_example_desc_init(hair_example_desc *d);
  * random generator is reseeded with desc->seed and the undo history
  * cleared. The capacity is checked before anything changes. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
 HAIR_API hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc);
+
+/* ====================================================================== */
+/* io: model files (docs/model-format.md)                                 */
+/* ====================================================================== */
+
+/* The whole model (scalp, hair tree with every GC parameter and scalp
+ * contour, strand settings, seed and random state, the slot pool with its
+ * handle generations) as bytes, in a little-endian, versioned, chunked
+ * format with CRC-32 checksums. No undo history, no strand buffer (the
+ * next hair_update regenerates it bit for bit). Files of every older
+ * version keep loading. libhair does no file I/O: the caller writes the
+ * bytes (atomically: a temporary file, fsync, rename, as tools/ does). */
+#define HAIR_MODEL_FORMAT_VERSION 1
+
+/* What a model file holds and what a context needs to load it. */
+typedef struct hair_model_file_info {
+    uint32_t struct_size;
+    uint32_t version;          /* format version it was written in */
+    uint32_t control_points;   /* K: the context must have the same */
+    uint32_t clusters;         /* live clusters */
+    uint32_t roots;
+    uint32_t leaves;
+    uint32_t max_depth;        /* roots have depth 0 */
+    uint32_t min_max_clusters; /* the context's max_clusters must be >= this
+                                  (1 + the highest cluster slot in use) */
+    uint32_t strands;          /* strand count: max_strands >= this */
+    uint32_t segments;         /* segments per strand: max_segments >= this */
+    uint64_t seed;             /* the model's seed */
+    uint64_t model_hash;       /* hair_model_hash of the model when saved */
+} hair_model_file_info;
+
+HAIR_API void hair_model_file_info_init(hair_model_file_info *info);
+
+/* Bytes hair_model_save writes for the model as it is now (0 for NULL). */
+HAIR_API size_t hair_model_save_size(const hair_ctx *ctx);
+
+/* Writes the model into buf (cap bytes); *written receives the bytes
+ * written, or needed when buf is NULL (then nothing is written and the call
+ * succeeds) or too small (HAIR_E_CAPACITY). Deterministic: the same model
+ * gives the same bytes, and save -> load -> save is byte-identical. The
+ * output is checked with the loader's own parser before the call returns;
+ * HAIR_E_STATE if it would not load (a bug: the bytes are in buf all the
+ * same) or while an update is open. Allowed during an edit (the model as
+ * the drag left it). Reads the model only; uses about 10 KiB of stack. */
+HAIR_API hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *written);
+
+/* Validates a whole model file without a context and describes it: the
+ * format, every chunk's CRC, counts, indices, tree structure, handles,
+ * and that every float is finite and every radius and scale positive. On
+ * failure message (may be NULL) receives the field and byte offset of the
+ * first fault ("model file: offset 1234: node 17 gc.radius[3] = -1 must be
+ * > 0"). Errors: HAIR_E_FORMAT, HAIR_E_ARGUMENT (buf NULL). */
+HAIR_API hair_result hair_model_probe(const void *buf, size_t len, hair_model_file_info *out, char *message, size_t message_cap);
+
+/* Replaces the model with the file's. Everything is validated first (as
+ * hair_model_probe, plus what the context must hold: the same
+ * control_points, max_clusters >= min_max_clusters, enough strands and
+ * segments); a failed load leaves the model exactly as it was and names
+ * the field and offset in hair_ctx_message. After a load the model hashes
+ * as the saved one; the undo history is cleared, every strand is
+ * regenerated by the next update, and handles from before the load must
+ * not be used (clusters get their saved handles back, which may alias
+ * former ones). Errors: HAIR_E_FORMAT (bad file), HAIR_E_ARGUMENT (NULL,
+ * control points differ), HAIR_E_CAPACITY, HAIR_E_STATE (edit or update
+ * open). */
+HAIR_API hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,786 @@
+/*
+ * Model files: the whole model (scalp, hair tree with every GC parameter of
+ * eq. 4 and every scalp contour of §4.2, strand settings, seed and random
+ * state, the slot pool with its handle generations and free list, the
+ * clusters' colours) to and
+ * from a byte buffer, in the little-endian, versioned, chunked format of
+ * docs/model-format.md. No paper section: the paper's models are its
+ * authors' files; ours must survive every save, crash and bad file.
+ *
+ * Loading validates the whole buffer before it touches the model (a failed
+ * load leaves the model as it was), naming the field and byte offset of
+ * the first fault. Then the tree is rebuilt slot for slot, so the loaded
+ * model hashes (hair_model_hash) exactly as the saved one and later edits
+ * allocate the same slots and handles as they would have in the saved
+ * context. The saver validates its own output with the same parser.
+ */
+#include "internal.h"
+#include "bytes.h"
+
+#define TAG(a, b, c, d) ((uint32_t)(a) | ((uint32_t)(b) << 8) | ((uint32_t)(c) << 16) | ((uint32_t)(d) << 24))
+#define TAG_INFO TAG('I', 'N', 'F', 'O')
+#define TAG_RAND TAG('R', 'A', 'N', 'D')
+#define TAG_SCLP TAG('S', 'C', 'L', 'P')
+#define TAG_STRD TAG('S', 'T', 'R', 'D')
+#define TAG_NODE TAG('N', 'O', 'D', 'E')
+#define TAG_SLOT TAG('S', 'L', 'O', 'T')
+#define TAG_END TAG('E', 'N', 'D', ' ')
+
+enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
+static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
+static const char *const chunk_names[CH_COUNT] = {"INFO", "RAND", "SCLP", "STRD", "NODE", "SLOT"};
+
+#define MF_HEADER 24u   /* magic[8], version, header_bytes, flags, reserved */
+#define MF_CHUNK 12u    /* tag, size, crc32 of the payload */
+#define MF_INFO 16u     /* control_points, reserved, model_hash */
+#define MF_RAND 24u     /* seed, state, inc */
+#define MF_STRD 16u     /* count, segments, tip_variation, sampling */
+#define MF_SLOT 16u     /* gen_span, free_count, tail_start, reserved */
+#define MF_NODE_FIXED 16u /* slot, parent, temp_binder, flags */
+#define MF_NODE_COLOR 1u  /* flags: the cluster has its own colour */
+#define MF_CONTOUR_FLOATS (3u + HAIR__CS)
+#define MF_MAX_SLOT 65534u /* handles keep slot + 1 in 16 bits */
+
+static const unsigned char model_magic[8] = {0x89, 'H', 'M', 'D', '\r', '\n', 0x1A, '\n'};
+
+static uint32_t gc_floats(uint32_t K)
+{
+    return K * (3u + 1u + HAIR__CS + 3u) + 3u;
+}
+
+static uint32_t node_record_bytes(uint32_t K)
+{
+    return MF_NODE_FIXED + 4u * (MF_CONTOUR_FLOATS + gc_floats(K) + 3u);
+}
+
+/* ---- CRC-32 (IEEE 802.3, reflected, as zlib and PNG) ----------------------- */
+
+static const uint32_t crc_nibble[16] = {
+    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
+    0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu, 0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu,
+};
+
+static uint32_t crc32_of(const unsigned char *p, size_t n)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    while (n--) {
+        crc ^= *p++;
+        crc = (crc >> 4) ^ crc_nibble[crc & 15u];
+        crc = (crc >> 4) ^ crc_nibble[crc & 15u];
+    }
+    return ~crc;
+}
+
+/* ---- the parser: validates a whole file into a summary ---------------------- */
+
+typedef struct mf_parse {
+    const unsigned char *p;
+    size_t len;
+    char *msg;
+    size_t msg_cap;
+    size_t at[CH_COUNT];   /* payload offsets */
+    size_t size[CH_COUNT]; /* payload sizes */
+    uint32_t version;
+    uint32_t K;
+    uint32_t nodes, roots, leaves, max_depth, max_slot;
+    uint32_t record_bytes;
+    uint32_t gen_span, free_count, tail_start;
+    uint64_t model_hash, seed;
+    hair_strand_desc strands;
+    uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
+} mf_parse;
+
+static hair_result mf_fail(mf_parse *m, hair_result code, const char *fmt, ...)
+{
+    va_list ap;
+    if (!m->msg || !m->msg_cap) return code;
+    va_start(ap, fmt);
+    hair__format(m->msg, m->msg_cap, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+static float f32_at(const mf_parse *m, size_t off)
+{
+    return hair__get_f32(m->p + off);
+}
+
+/* Finite floats n at off; *bad receives the index of the first that is not. */
+static int finite_run(const mf_parse *m, size_t off, uint32_t n, uint32_t *bad)
+{
+    uint32_t i;
+    for (i = 0; i < n; i++)
+        if (!hair__finite(f32_at(m, off + 4u * i))) {
+            *bad = i;
+            return 0;
+        }
+    return 1;
+}
+
+static int bit_test_set(uint32_t *bits, uint32_t i)
+{
+    uint32_t w = i >> 5, b = 1u << (i & 31u);
+    int was = (bits[w] & b) != 0;
+    bits[w] |= b;
+    return was;
+}
+
+static int is_upper(unsigned char c)
+{
+    return c >= 'A' && c <= 'Z';
+}
+
+/* A chunk tag as text, non-printable bytes as '?'. */
+static void tag_text(const unsigned char *p, char out[5])
+{
+    int i;
+    for (i = 0; i < 4; i++) out[i] = p[i] >= 32 && p[i] < 127 ? (char)p[i] : '?';
+    out[4] = '\0';
+}
+
+/* Walks the chunk list: signature, version, every chunk's bounds and CRC,
+ * the END chunk's CRC of everything before it. */
+static hair_result mf_chunks(mf_parse *m)
+{
+    size_t at, hdr;
+    uint32_t flags, i;
+    if (m->len < MF_HEADER)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: %u bytes, shorter than the %u-byte header (truncated)", (unsigned)m->len, MF_HEADER);
+    if (memcmp(m->p, model_magic, 8) != 0) return mf_fail(m, HAIR_E_FORMAT, "model file: offset 0: not a libhair model file (signature)");
+    m->version = hair__get_u32(m->p + 8);
+    if (m->version < 1 || m->version > HAIR_MODEL_FORMAT_VERSION)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset 8: version = %u, this libhair reads versions 1..%u", m->version,
+                       (unsigned)HAIR_MODEL_FORMAT_VERSION);
+    hdr = hair__get_u32(m->p + 12);
+    if (hdr < MF_HEADER || hdr > m->len || (hdr & 3u))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset 12: header_bytes = %u must be a multiple of 4 in %u..%u", (unsigned)hdr,
+                       MF_HEADER, (unsigned)m->len);
+    flags = hair__get_u32(m->p + 16);
+    if (flags != 0) return mf_fail(m, HAIR_E_FORMAT, "model file: offset 16: flags = 0x%x, none are defined", flags);
+    for (i = 0; i < CH_COUNT; i++) m->at[i] = 0;
+    at = hdr;
+    for (;;) {
+        uint32_t tag, size, crc;
+        size_t pad;
+        char name[5];
+        int k;
+        if (m->len - at < MF_CHUNK)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: truncated (no END chunk)", (unsigned)at);
+        tag = hair__get_u32(m->p + at);
+        size = hair__get_u32(m->p + at + 4);
+        crc = hair__get_u32(m->p + at + 8);
+        if (size > m->len - at - MF_CHUNK)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: chunk size = %u runs past the end of the %u bytes (truncated)",
+                           (unsigned)(at + 4), size, (unsigned)m->len);
+        tag_text(m->p + at, name);
+        if (crc32_of(m->p + at + MF_CHUNK, size) != crc)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: chunk '%s' fails its CRC-32 (corrupted)", (unsigned)at, name);
+        pad = (4u - (size & 3u)) & 3u;
+        if (pad > m->len - at - MF_CHUNK - size)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: truncated in the padding of a chunk", (unsigned)(at + MF_CHUNK + size));
+        if (tag == TAG_END) {
+            size_t end = at + MF_CHUNK + size;
+            if (size != 4) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: END chunk size = %u must be 4", (unsigned)(at + 4), size);
+            if (crc32_of(m->p, at) != hair__get_u32(m->p + at + MF_CHUNK))
+                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: the file's CRC-32 does not match (corrupted headers)", (unsigned)(at + MF_CHUNK));
+            if (end != m->len)
+                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the END chunk", (unsigned)end, (unsigned)(m->len - end));
+            break;
+        }
+        for (k = 0; k < CH_COUNT && chunk_tags[k] != tag; k++) {}
+        if (k < CH_COUNT) {
+            if (m->at[k]) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
+            m->at[k] = at + MF_CHUNK;
+            m->size[k] = size;
+        } else if (is_upper(m->p[at])) {
+            /* an unknown critical chunk: a newer format's data this reader
+             * cannot ignore (ancillary chunks start with a lower-case letter) */
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: unknown required chunk '%s'", (unsigned)at, name);
+        }
+        {
+            size_t i2;
+            for (i2 = 0; i2 < pad; i2++)
+                if (m->p[at + MF_CHUNK + size + i2])
+                    return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: padding byte is not zero", (unsigned)(at + MF_CHUNK + size + i2));
+        }
+        at += MF_CHUNK + size + pad;
+    }
+    for (i = 0; i < CH_COUNT; i++)
+        if (!m->at[i]) return mf_fail(m, HAIR_E_FORMAT, "model file: the %s chunk is missing", chunk_names[i]);
+    return HAIR_OK;
+}
+
+static hair_result need_size(mf_parse *m, int ch, size_t need)
+{
+    if (m->size[ch] < need)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %s chunk of %u bytes, at least %u expected", (unsigned)(m->at[ch] - 8),
+                       chunk_names[ch], (unsigned)m->size[ch], (unsigned)need);
+    return HAIR_OK;
+}
+
+static hair_result mf_scalars(mf_parse *m)
+{
+    size_t o;
+    uint32_t cols, rows, bad;
+    float tv;
+    hair_result r;
+    if ((r = need_size(m, CH_INFO, MF_INFO)) != HAIR_OK) return r;
+    o = m->at[CH_INFO];
+    m->K = hair__get_u32(m->p + o);
+    if (m->K < HAIR_MIN_CONTROL_POINTS || m->K > HAIR_MAX_CONTROL_POINTS)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: INFO.control_points = %u must be in 4..16", (unsigned)o, m->K);
+    m->model_hash = hair__get_u64(m->p + o + 8);
+
+    if ((r = need_size(m, CH_RAND, MF_RAND)) != HAIR_OK) return r;
+    o = m->at[CH_RAND];
+    m->seed = hair__get_u64(m->p + o);
+    if (!(hair__get_u64(m->p + o + 16) & 1u))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: RAND.inc must be odd", (unsigned)(o + 16));
+
+    if ((r = need_size(m, CH_STRD, MF_STRD)) != HAIR_OK) return r;
+    o = m->at[CH_STRD];
+    hair_strand_desc_init(&m->strands);
+    m->strands.count = hair__get_u32(m->p + o);
+    m->strands.segments = hair__get_u32(m->p + o + 4);
+    m->strands.tip_variation = tv = f32_at(m, o + 8);
+    m->strands.sampling = (int32_t)hair__get_u32(m->p + o + 12);
+    if (m->strands.count > (1u << 22))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.count = %u must be <= 4194304", (unsigned)o, m->strands.count);
+    if (m->strands.segments < 1 || m->strands.segments > HAIR_MAX_SEGMENTS)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.segments = %u must be in 1..256", (unsigned)(o + 4), m->strands.segments);
+    if (!hair__finite(tv) || tv < 0 || tv > 1)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.tip_variation = %g must be in [0, 1]", (unsigned)(o + 8), (double)tv);
+    if (m->strands.sampling != HAIR_SAMPLING_UV && m->strands.sampling != HAIR_SAMPLING_AREA)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.sampling = %d is not a HAIR_SAMPLING_* value", (unsigned)(o + 12),
+                       (int)m->strands.sampling);
+
+    if ((r = need_size(m, CH_SCLP, 8)) != HAIR_OK) return r;
+    o = m->at[CH_SCLP];
+    cols = hair__get_u32(m->p + o);
+    rows = hair__get_u32(m->p + o + 4);
+    if (cols < 3 || cols > HAIR_MAX_SCALP_GRID || rows < 3 || rows > HAIR_MAX_SCALP_GRID)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP grid %u x %u must be 3..32 each", (unsigned)o, cols, rows);
+    if ((r = need_size(m, CH_SCLP, 8u + 12u * cols * rows)) != HAIR_OK) return r;
+    if (!finite_run(m, o + 8, 3u * cols * rows, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP point %u coordinate %u is not finite", (unsigned)(o + 8 + 4u * bad),
+                       bad / 3, bad % 3);
+    return HAIR_OK;
+}
+
+/* One node record: contour and GC values. */
+static hair_result mf_node_values(mf_parse *m, uint32_t i, size_t o)
+{
+    const uint32_t K = m->K;
+    size_t c = o + MF_NODE_FIXED, g = c + 4u * MF_CONTOUR_FLOATS;
+    size_t pts = g, rad = pts + 12u * K, off = rad + 4u * K, sn = off + 4u * HAIR__CS * K, sb = sn + 4u * K, tw = sb + 4u * K,
+           n0 = tw + 4u * K, col = n0 + 12u;
+    uint32_t k, j, bad, flags;
+    float radius, n[3];
+    if (!finite_run(m, c, MF_CONTOUR_FLOATS, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour value %u is not finite", (unsigned)(c + 4u * bad), i, bad);
+    radius = f32_at(m, c + 8);
+    if (!(radius > 0))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius = %g must be > 0", (unsigned)(c + 8), i, (double)radius);
+    for (j = 0; j < HAIR__CS; j++) {
+        float o2 = f32_at(m, c + 12 + 4u * j);
+        if (!(radius + o2 > 0))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius + offsets[%u] = %g must be > 0",
+                           (unsigned)(c + 12 + 4u * j), i, j, (double)(radius + o2));
+    }
+    if (!finite_run(m, g, gc_floats(K), &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc value %u is not finite", (unsigned)(g + 4u * bad), i, bad);
+    for (k = 0; k < K; k++) {
+        float rk = f32_at(m, rad + 4u * k), s;
+        if (!(rk > 0))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.radius[%u] = %g must be > 0", (unsigned)(rad + 4u * k), i, k,
+                           (double)rk);
+        for (j = 0; j < HAIR__CS; j++) {
+            float o2 = f32_at(m, off + 4u * (HAIR__CS * k + j));
+            if (!(rk + o2 > 0))
+                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.radius[%u] + offsets[%u][%u] = %g must be > 0",
+                               (unsigned)(off + 4u * (HAIR__CS * k + j)), i, k, k, j, (double)(rk + o2));
+        }
+        s = f32_at(m, sn + 4u * k);
+        if (!(s > 0))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.scale_n[%u] = %g must be > 0", (unsigned)(sn + 4u * k), i, k, (double)s);
+        s = f32_at(m, sb + 4u * k);
+        if (!(s > 0))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.scale_b[%u] = %g must be > 0", (unsigned)(sb + 4u * k), i, k, (double)s);
+    }
+    for (j = 0; j < 3; j++) n[j] = f32_at(m, n0 + 4u * j);
+    if (!(hair__dot3(n, n) > 0))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.normal0 is zero", (unsigned)n0, i);
+    flags = hair__get_u32(m->p + o + 12);
+    if (flags & ~MF_NODE_COLOR)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u flags = 0x%x, only 0x1 (colour) is defined", (unsigned)(o + 12), i, flags);
+    for (j = 0; j < 3; j++) {
+        float v = f32_at(m, col + 4u * j);
+        if (!hair__finite(v) || v < 0 || (!(flags & MF_NODE_COLOR) && v != 0))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u color[%u] = %g must be finite and >= 0 (0 without the colour flag)",
+                           (unsigned)(col + 4u * j), i, j, (double)v);
+    }
+    return HAIR_OK;
+}
+
+static hair_result mf_nodes(mf_parse *m)
+{
+    const uint32_t need_rec = node_record_bytes(m->K);
+    uint32_t path[HAIR_MAX_DEPTH], depth = 0, i;
+    size_t o;
+    hair_result r;
+    if ((r = need_size(m, CH_NODE, 8)) != HAIR_OK) return r;
+    o = m->at[CH_NODE];
+    m->nodes = hair__get_u32(m->p + o);
+    m->record_bytes = hair__get_u32(m->p + o + 4);
+    if (m->nodes > MF_MAX_SLOT + 1u)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: NODE.count = %u must be <= 65535", (unsigned)o, m->nodes);
+    if (m->record_bytes < need_rec || m->record_bytes > (1u << 20) || (m->record_bytes & 3u))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: NODE.record_bytes = %u must be a multiple of 4, >= %u for %u control points",
+                       (unsigned)(o + 4), m->record_bytes, need_rec, m->K);
+    if ((uint64_t)(m->size[CH_NODE] - 8) < (uint64_t)m->nodes * m->record_bytes)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: NODE.count = %u: the chunk of %u bytes is too small for %u records of %u bytes",
+                       (unsigned)o, m->nodes, (unsigned)m->size[CH_NODE], m->nodes, m->record_bytes);
+    m->roots = m->leaves = m->max_depth = m->max_slot = 0;
+    for (i = 0; i < m->nodes; i++) {
+        size_t ro = o + 8 + (size_t)i * m->record_bytes;
+        uint32_t slot = hair__get_u32(m->p + ro), parent = hair__get_u32(m->p + ro + 4), binder = hair__get_u32(m->p + ro + 8);
+        if (slot > MF_MAX_SLOT)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u must be <= 65534", (unsigned)ro, i, slot);
+        if (bit_test_set(m->bits, slot))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u is used twice", (unsigned)ro, i, slot);
+        if (slot > m->max_slot) m->max_slot = slot;
+        /* pre-order: the parent is on the path from the root to the node
+         * before; siblings follow each other in order */
+        if (parent == HAIR__NONE) {
+            depth = 0;
+            m->roots++;
+        } else {
+            while (depth && path[depth - 1] != parent) depth--;
+            if (!depth)
+                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u parent = %u is not an earlier node on its branch (tree out of order)",
+                               (unsigned)(ro + 4), i, parent);
+            if (depth >= HAIR_MAX_DEPTH)
+                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u is at depth %u, deeper than %u", (unsigned)(ro + 4), i, depth,
+                               (unsigned)HAIR_MAX_DEPTH - 1);
+        }
+        if (depth > m->max_depth) m->max_depth = depth;
+        path[depth++] = slot;
+        if (binder != 0 && (binder & 0xFFFFu) == 0)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u temp_binder = 0x%x is not a handle", (unsigned)(ro + 8), i, binder);
+        if ((r = mf_node_values(m, i, ro)) != HAIR_OK) return r;
+        /* a node is a leaf unless the next one is its child */
+        if (i + 1 == m->nodes || hair__get_u32(m->p + ro + m->record_bytes + 4) != slot) m->leaves++;
+    }
+    return HAIR_OK;
+}
+
+static hair_result mf_slots(mf_parse *m)
+{
+    size_t o;
+    uint32_t i;
+    hair_result r;
+    if ((r = need_size(m, CH_SLOT, MF_SLOT)) != HAIR_OK) return r;
+    o = m->at[CH_SLOT];
+    m->gen_span = hair__get_u32(m->p + o);
+    m->free_count = hair__get_u32(m->p + o + 4);
+    m->tail_start = hair__get_u32(m->p + o + 8);
+    if (m->gen_span > MF_MAX_SLOT + 1u)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.gen_span = %u must be <= 65535", (unsigned)o, m->gen_span);
+    if (m->tail_start > MF_MAX_SLOT + 1u)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.tail_start = %u must be <= 65535", (unsigned)(o + 8), m->tail_start);
+    if (m->free_count > m->tail_start)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.free_count = %u exceeds tail_start = %u", (unsigned)(o + 4),
+                       m->free_count, m->tail_start);
+    if ((r = need_size(m, CH_SLOT, MF_SLOT + 2u * ((size_t)m->gen_span + m->free_count))) != HAIR_OK) return r;
+    if (m->nodes && m->max_slot >= m->tail_start)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.tail_start = %u but slot %u is in use", (unsigned)(o + 8), m->tail_start,
+                       m->max_slot);
+    for (i = 0; i < m->free_count; i++) {
+        size_t fo = o + MF_SLOT + 2u * ((size_t)m->gen_span + i);
+        uint32_t s = hair__get_u16(m->p + fo);
+        if (s >= m->tail_start)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: free slot %u = %u must be below tail_start = %u", (unsigned)fo, i, s,
+                           m->tail_start);
+        if (bit_test_set(m->bits, s))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: free slot %u = %u is in use or listed twice", (unsigned)fo, i, s);
+    }
+    /* every slot below the never-used tail is either a node or free */
+    if (m->nodes + m->free_count != m->tail_start)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u nodes and %u free slots do not cover the %u slots below tail_start",
+                       (unsigned)(o + 8), m->nodes, m->free_count, m->tail_start);
+    return HAIR_OK;
+}
+
+static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *msg, size_t msg_cap)
+{
+    hair_result r;
+    memset(m, 0, sizeof *m);
+    m->p = (const unsigned char *)buf;
+    m->len = len;
+    m->msg = msg;
+    m->msg_cap = msg_cap;
+    if (!buf) return mf_fail(m, HAIR_E_ARGUMENT, "model file: buffer is NULL");
+    if ((r = mf_chunks(m)) != HAIR_OK) return r;
+    if ((r = mf_scalars(m)) != HAIR_OK) return r;
+    if ((r = mf_nodes(m)) != HAIR_OK) return r;
+    return mf_slots(m);
+}
+
+/* ---- probe and load ---------------------------------------------------------- */
+
+static void fill_info(const mf_parse *m, hair_model_file_info *out)
+{
+    memset(out, 0, sizeof *out);
+    out->struct_size = (uint32_t)sizeof *out;
+    out->version = m->version;
+    out->control_points = m->K;
+    out->clusters = m->nodes;
+    out->roots = m->roots;
+    out->leaves = m->leaves;
+    out->max_depth = m->max_depth;
+    out->min_max_clusters = m->nodes ? m->max_slot + 1u : 1u;
+    out->strands = m->strands.count;
+    out->segments = m->strands.segments;
+    out->seed = m->seed;
+    out->model_hash = m->model_hash;
+}
+
+void hair_model_file_info_init(hair_model_file_info *info)
+{
+    if (!info) return;
+    memset(info, 0, sizeof *info);
+    info->struct_size = (uint32_t)sizeof *info;
+}
+
+hair_result hair_model_probe(const void *buf, size_t len, hair_model_file_info *out, char *message, size_t message_cap)
+{
+    mf_parse m;
+    hair_result r;
+    if (message && message_cap) message[0] = '\0';
+    r = mf_parse_all(&m, buf, len, message, message_cap);
+    if (r == HAIR_OK && out) fill_info(&m, out);
+    return r;
+}
+
+/* Rebuilds the model from a validated file. */
+static void apply(hair_ctx *ctx, const mf_parse *m)
+{
+    const uint32_t K = ctx->K, C = ctx->desc.max_clusters;
+    const unsigned char *p = m->p;
+    size_t o;
+    uint32_t i, k, j, prev, last[HAIR_MAX_DEPTH];
+    uint32_t *listed = ctx->slot_map; /* scratch: 1 for slots in use or already in the free list */
+
+    /* the slot pool: generations, everything free and unlinked */
+    o = m->at[CH_SLOT];
+    for (i = 0; i < C; i++) {
+        hair__node *nd = &ctx->nodes[i];
+        memset(nd, 0, sizeof *nd);
+        nd->generation = i < m->gen_span ? hair__get_u16(p + o + MF_SLOT + 2u * i) : 0u;
+        nd->parent = nd->first_child = nd->next_sibling = nd->prev_sibling = HAIR__NONE;
+        listed[i] = 0;
+    }
+    ctx->first_root = HAIR__NONE;
+    ctx->live = 0;
+    for (i = 0; i < HAIR_MAX_DEPTH; i++) last[i] = HAIR__NONE;
+
+    /* nodes in pre-order: appending each to its parent keeps sibling order */
+    o = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes; i++, o += m->record_bytes) {
+        uint32_t s = hair__get_u32(p + o), parent = hair__get_u32(p + o + 4);
+        size_t c = o + MF_NODE_FIXED, g = c + 4u * MF_CONTOUR_FLOATS;
+        hair__node *nd = &ctx->nodes[s];
+        hair__scalp_contour *sc = &ctx->scalp_contours[s];
+        hair_gc *gc = &ctx->gcs[s];
+        nd->flags = HAIR__NODE_ALIVE | HAIR__NODE_DIRTY;
+        nd->temp_binder = hair__get_u32(p + o + 8);
+        nd->has_color = (hair__get_u32(p + o + 12) & MF_NODE_COLOR) ? 1u : 0u;
+        /* the last node linked at this depth is the previous sibling when
+         * it has the same parent: in pre-order a parent's children are the
+         * only nodes of their depth between it and its next sibling */
+        nd->parent = parent;
+        nd->depth = parent == HAIR__NONE ? 0u : ctx->nodes[parent].depth + 1u;
+        prev = last[nd->depth];
+        if (prev != HAIR__NONE && ctx->nodes[prev].parent == parent) {
+            ctx->nodes[prev].next_sibling = s;
+            nd->prev_sibling = prev;
+        } else if (parent == HAIR__NONE) {
+            ctx->first_root = s;
+        } else {
+            ctx->nodes[parent].first_child = s;
+        }
+        if (parent != HAIR__NONE) ctx->nodes[parent].children++;
+        last[nd->depth] = s;
+        ctx->live++;
+        listed[s] = 1;
+
+        memset(sc, 0, sizeof *sc);
+        sc->center[0] = hair__get_f32(p + c);
+        sc->center[1] = hair__get_f32(p + c + 4);
+        sc->radius = hair__get_f32(p + c + 8);
+        for (j = 0; j < HAIR__CS; j++) sc->offsets[j] = hair__get_f32(p + c + 12 + 4u * j);
+        hair__scalp_contour_box(sc);
+
+        memset(gc, 0, sizeof *gc);
+        gc->struct_size = (uint32_t)sizeof *gc;
+        gc->control_points = K;
+        for (k = 0; k < K; k++)
+            for (j = 0; j < 3; j++) gc->points[k][j] = hair__get_f32(p + g + 4u * (3u * k + j));
+        g += 12u * K;
+        for (k = 0; k < K; k++) gc->radius[k] = hair__get_f32(p + g + 4u * k);
+        g += 4u * K;
+        for (k = 0; k < K; k++)
+            for (j = 0; j < HAIR__CS; j++) gc->offsets[k][j] = hair__get_f32(p + g + 4u * (HAIR__CS * k + j));
+        g += 4u * HAIR__CS * K;
+        for (k = 0; k < K; k++) gc->scale_n[k] = hair__get_f32(p + g + 4u * k);
+        g += 4u * K;
+        for (k = 0; k < K; k++) gc->scale_b[k] = hair__get_f32(p + g + 4u * k);
+        g += 4u * K;
+        for (k = 0; k < K; k++) gc->twist[k] = hair__get_f32(p + g + 4u * k);
+        g += 4u * K;
+        for (j = 0; j < 3; j++) gc->normal0[j] = hair__get_f32(p + g + 4u * j);
+        g += 12u;
+        for (j = 0; j < 3; j++) nd->color[j] = hair__get_f32(p + g + 4u * j);
+        hair__gc_frames(ctx, s);
+    }
+
+    /* the free list: the saved order, then the never-used tail ascending;
+     * slots beyond this context's capacity do not exist here */
+    o = m->at[CH_SLOT] + MF_SLOT + 2u * (size_t)m->gen_span;
+    ctx->free_head = HAIR__NONE;
+    prev = HAIR__NONE;
+    for (i = 0; i < m->free_count + C; i++) {
+        uint32_t s = i < m->free_count ? hair__get_u16(p + o + 2u * i) : m->tail_start + (i - m->free_count);
+        if (i >= m->free_count && s >= C) break;
+        if (s >= C || listed[s]) continue;
+        listed[s] = 1;
+        if (prev == HAIR__NONE) ctx->free_head = s;
+        else ctx->nodes[prev].next_sibling = s;
+        prev = s;
+    }
+
+    /* scalp, strand settings, seed and random state */
+    o = m->at[CH_SCLP];
+    ctx->scalp_cols = hair__get_u32(p + o);
+    ctx->scalp_rows = hair__get_u32(p + o + 4);
+    memset(ctx->scalp_points, 0, sizeof ctx->scalp_points);
+    for (i = 0; i < 3u * ctx->scalp_cols * ctx->scalp_rows; i++) ctx->scalp_points[i] = hair__get_f32(p + o + 8 + 4u * i);
+    ctx->strands = m->strands;
+    o = m->at[CH_RAND];
+    ctx->seed = hair__get_u64(p + o);
+    ctx->rng.state = hair__get_u64(p + o + 8);
+    ctx->rng.inc = hair__get_u64(p + o + 16);
+    hair__strands_resample_weights(ctx);
+
+    /* everything derived is recomputed by the next update; the history of
+     * the former model means nothing for this one */
+    ctx->sampled = 0;
+    ctx->owned = 0;
+    ctx->roots_dirty = 1;
+    ctx->owners_dirty = 1;
+    hair__journal_reset(ctx);
+    ctx->journal_lost = 0;
+}
+
+hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
+{
+    mf_parse m;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_model_load")) != HAIR_OK) return r;
+    r = mf_parse_all(&m, buf, len, ctx->message, sizeof ctx->message);
+    if (r) return r;
+    if (m.K != ctx->K)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_model_load: the file's clusters have %u control points, the context's %u (create it with control_points = %u)",
+                          m.K, ctx->K, m.K);
+    if (m.nodes && m.max_slot >= ctx->desc.max_clusters)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_load: the file uses cluster slot %u, max_clusters = %u (needs >= %u)", m.max_slot,
+                          ctx->desc.max_clusters, m.max_slot + 1u);
+    if (m.strands.count > ctx->desc.max_strands)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_load: the file has %u strands, max_strands = %u", m.strands.count, ctx->desc.max_strands);
+    if (m.strands.segments > ctx->desc.max_segments)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_load: the file has %u segments per strand, max_segments = %u", m.strands.segments,
+                          ctx->desc.max_segments);
+    apply(ctx, &m);
+    ctx->message[0] = '\0';
+    return HAIR_OK;
+}
+
+/* ---- the writer ------------------------------------------------------------------ */
+
+/* Opens a chunk: returns the offset of its header. */
+static size_t chunk_begin(hair__wr *w, uint32_t tag)
+{
+    size_t at = w->at;
+    hair__wr_u32(w, tag);
+    hair__wr_u32(w, 0);
+    hair__wr_u32(w, 0);
+    return at;
+}
+
+static void chunk_end(hair__wr *w, size_t at)
+{
+    size_t size = w->at - at - MF_CHUNK;
+    hair__wr_patch_u32(w, at + 4, (uint32_t)size);
+    if (hair__wr_fits(w)) hair__wr_patch_u32(w, at + 8, crc32_of(w->buf + at + MF_CHUNK, size));
+    hair__wr_zeros(w, (4u - (size & 3u)) & 3u);
+}
+
+/* The slot after s in pre-order over the whole forest, HAIR__NONE at the end. */
+static uint32_t preorder_next(const hair_ctx *ctx, uint32_t s)
+{
+    if (ctx->nodes[s].first_child != HAIR__NONE) return ctx->nodes[s].first_child;
+    while (s != HAIR__NONE && ctx->nodes[s].next_sibling == HAIR__NONE) s = ctx->nodes[s].parent;
+    return s == HAIR__NONE ? HAIR__NONE : ctx->nodes[s].next_sibling;
+}
+
+static void write_model(const hair_ctx *ctx, hair__wr *w)
+{
+    const uint32_t K = ctx->K, C = ctx->desc.max_clusters;
+    uint32_t i, s, n, gen_span = 0, free_len = 0, tail, t;
+    size_t at, count_at;
+
+    hair__wr_bytes(w, model_magic, 8);
+    hair__wr_u32(w, HAIR_MODEL_FORMAT_VERSION);
+    hair__wr_u32(w, MF_HEADER);
+    hair__wr_u32(w, 0);
+    hair__wr_u32(w, 0);
+
+    at = chunk_begin(w, TAG_INFO);
+    hair__wr_u32(w, K);
+    hair__wr_u32(w, 0);
+    hair__wr_u64(w, hair_model_hash(ctx));
+    chunk_end(w, at);
+
+    at = chunk_begin(w, TAG_RAND);
+    hair__wr_u64(w, ctx->seed);
+    hair__wr_u64(w, ctx->rng.state);
+    hair__wr_u64(w, ctx->rng.inc);
+    chunk_end(w, at);
+
+    at = chunk_begin(w, TAG_SCLP);
+    hair__wr_u32(w, ctx->scalp_cols);
+    hair__wr_u32(w, ctx->scalp_rows);
+    hair__wr_f32s(w, ctx->scalp_points, 3u * ctx->scalp_cols * ctx->scalp_rows);
+    chunk_end(w, at);
+
+    at = chunk_begin(w, TAG_STRD);
+    hair__wr_u32(w, ctx->strands.count);
+    hair__wr_u32(w, ctx->strands.segments);
+    hair__wr_f32(w, ctx->strands.tip_variation);
+    hair__wr_u32(w, (uint32_t)ctx->strands.sampling);
+    chunk_end(w, at);
+
+    at = chunk_begin(w, TAG_NODE);
+    count_at = w->at;
+    hair__wr_u32(w, 0);
+    hair__wr_u32(w, node_record_bytes(K));
+    n = 0;
+    for (s = ctx->first_root; s != HAIR__NONE && n < C; s = preorder_next(ctx, s), n++) {
+        const hair__node *nd = &ctx->nodes[s];
+        const hair__scalp_contour *sc = &ctx->scalp_contours[s];
+        const hair_gc *g = &ctx->gcs[s];
+        uint32_t k;
+        hair__wr_u32(w, s);
+        hair__wr_u32(w, nd->parent);
+        hair__wr_u32(w, nd->temp_binder);
+        hair__wr_u32(w, nd->has_color ? MF_NODE_COLOR : 0u);
+        hair__wr_f32s(w, sc->center, 2);
+        hair__wr_f32(w, sc->radius);
+        hair__wr_f32s(w, sc->offsets, HAIR__CS);
+        for (k = 0; k < K; k++) hair__wr_f32s(w, g->points[k], 3);
+        hair__wr_f32s(w, g->radius, K);
+        for (k = 0; k < K; k++) hair__wr_f32s(w, g->offsets[k], HAIR__CS);
+        hair__wr_f32s(w, g->scale_n, K);
+        hair__wr_f32s(w, g->scale_b, K);
+        hair__wr_f32s(w, g->twist, K);
+        hair__wr_f32s(w, g->normal0, 3);
+        for (k = 0; k < 3; k++) hair__wr_f32(w, nd->has_color ? nd->color[k] : 0.0f);
+    }
+    hair__wr_patch_u32(w, count_at, n);
+    chunk_end(w, at);
+
+    /* the slot pool: generations up to the last nonzero one; the free list
+     * up to its never-used tail (consecutive slots ending at the last) */
+    for (i = 0; i < C; i++)
+        if (ctx->nodes[i].generation) gen_span = i + 1;
+    /* the free list's length and where its final run of consecutive
+     * ascending slots ending at C-1 (never used since the pool was reset)
+     * begins: that run is written as its first slot alone */
+    {
+        uint32_t expect = HAIR__NONE;
+        t = 0;
+        tail = C;
+        for (s = ctx->free_head; s != HAIR__NONE && free_len < C; s = ctx->nodes[s].next_sibling, free_len++) {
+            if (s != expect) {
+                t = free_len;
+                tail = s;
+            }
+            expect = s + 1;
+        }
+        if (!free_len || expect != C) {
+            t = free_len;
+            tail = C;
+        }
+    }
+    at = chunk_begin(w, TAG_SLOT);
+    hair__wr_u32(w, gen_span);
+    hair__wr_u32(w, t);
+    hair__wr_u32(w, tail);
+    hair__wr_u32(w, 0);
+    for (i = 0; i < gen_span; i++) hair__wr_u16(w, ctx->nodes[i].generation);
+    for (s = ctx->free_head, i = 0; i < t; s = ctx->nodes[s].next_sibling, i++) hair__wr_u16(w, s);
+    chunk_end(w, at);
+
+    at = w->at;
+    hair__wr_u32(w, TAG_END);
+    hair__wr_u32(w, 4);
+    {
+        uint32_t file_crc = hair__wr_fits(w) ? crc32_of(w->buf, at) : 0;
+        unsigned char b[4];
+        hair__put_u32(b, file_crc);
+        hair__wr_u32(w, hair__wr_fits(w) ? crc32_of(b, 4) : 0);
+        hair__wr_u32(w, file_crc);
+    }
+}
+
+size_t hair_model_save_size(const hair_ctx *ctx)
+{
+    hair__wr w;
+    if (!ctx) return 0;
+    w.buf = 0;
+    w.cap = 0;
+    w.at = 0;
+    write_model(ctx, &w);
+    return w.at;
+}
+
+hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *written)
+{
+    hair__wr w;
+    mf_parse m;
+    char why[HAIR__MESSAGE_BYTES];
+    hair_result r;
+    if (written) *written = 0;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_model_save: an update is open");
+    w.buf = (unsigned char *)buf;
+    w.cap = buf ? cap : 0;
+    w.at = 0;
+    if (!buf) {
+        write_model(ctx, &w);
+        if (written) *written = w.at;
+        return HAIR_OK;
+    }
+    write_model(ctx, &w);
+    if (written) *written = w.at;
+    if (w.at > cap)
+        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_save: the model needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
+    /* the saver checks its own output with the loader's parser: a file that
+     * would not load is reported now, not when the work is needed (the
+     * bytes are left in buf all the same) */
+    r = mf_parse_all(&m, buf, w.at, why, sizeof why);
+    if (r) return hair__fail(ctx, HAIR_E_STATE, "hair_model_save: the written file fails validation (a libhair bug): %s", why);
+    ctx->message[0] = '\0';
+    return HAIR_OK;
+}
