@@ -32,9 +32,9 @@ TEST_SRC := $(wildcard tests/test_*.c) tests/main.c
 TEST_HDR := tests/test.h tests/suites.h $(wildcard tests/*.h)
 
 # Debian packages the build and tests need; installed when missing (as root).
-DEB_PACKAGES := gcc g++ make libc6-dev binutils
+DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
 
-.PHONY: all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables
+.PHONY: all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables tools
 
 all: lib
 
@@ -48,6 +48,7 @@ help:
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
+	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render MODEL -o out.png|out.exr, ...)"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
 	@echo "  make pydeps     install numpy and pytest with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
@@ -134,7 +135,21 @@ $(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR)
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -o $@ $< $(BUILD)/libhair.a
 
-test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic $(BUILD)/hair-bench
+# ---- the command-line tool (outside libhair: it may use stdio, libpng, OpenEXR) ----
+
+TOOLS_SRC := $(wildcard tools/hair/*.c) $(wildcard tools/common/*.c)
+TOOLS_HDR := $(wildcard tools/hair/*.h) $(wildcard tools/common/*.h)
+TOOLS_LIBS := -lpng -lOpenEXRCore -lm
+
+tools: deps $(BUILD)/hair
+
+$(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -D_DEFAULT_SOURCE -Ilibhair/include -o $@ $(TOOLS_SRC) $(BUILD)/libhair.a $(TOOLS_LIBS)
+
+$(BUILD)/tools-tests: tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_HDR)
+	$(CC) -std=c99 -O1 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -o $@ tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_LIBS)
+
+test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair $(BUILD)/tools-tests
 	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
 # ---- bench and example ---------------------------------------------------

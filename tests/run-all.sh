@@ -55,6 +55,12 @@ check "example program runs" "$BUILD/example-basic"
 check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
 echo "checks: $passed passed, $failed failed"
 
+echo "== tool tests"
+out=$("$BUILD/tools-tests" "$BUILD/hair" 2>&1); rc=$?
+printf '%s\n' "$out"
+count "$out"
+[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+
 echo "== C tests"
 out=$("$BUILD/hair-tests" 2>&1); rc=$?
 printf '%s\n' "$out"

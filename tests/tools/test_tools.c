@@ -1,0 +1,170 @@
+/*
+ * Tests of the command-line tool's pure parts and of `hair render` end to
+ * end: EXR and PNG encoding, atomic writes, a rendered picture. Ends with
+ * "N passed, N failed".
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "../../tools/common/atomic_file.h"
+#include "../../tools/common/image.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static int passed, failed;
+
+#define CHECK(cond)                                                        \
+    do {                                                                   \
+        if (!(cond)) {                                                     \
+            fprintf(stderr, "FAIL %s:%d: %s\n", __FILE__, __LINE__, #cond);\
+            failed++;                                                      \
+            return;                                                        \
+        }                                                                  \
+    } while (0)
+
+static char dir[256];
+
+/* A picture whose channels all differ, so a swap of any two shows. */
+static float *pattern(int w, int h)
+{
+    float *p = malloc(sizeof(float) * 4 * w * h);
+    int i;
+    for (i = 0; p && i < w * h; i++) {
+        p[4 * i] = 0.1f + 0.8f * (float)(i % w) / (float)w;
+        p[4 * i + 1] = 0.25f;
+        p[4 * i + 2] = 0.9f - 0.5f * (float)(i / w) / (float)h;
+        p[4 * i + 3] = 0.6f;
+    }
+    return p;
+}
+
+static void exr_round_trip_keeps_channels(void)
+{
+    const int w = 67, h = 45; /* odd, with a partial last chunk */
+    float *p = pattern(w, h), *q = NULL;
+    unsigned char *b = NULL;
+    size_t n, i;
+    int W, H;
+    char err[256];
+    double worst = 0;
+    CHECK(p);
+    CHECK(image_encode_exr(p, w, h, &b, &n, err, sizeof err) == 0);
+    CHECK(n > 100 && !memcmp(b, "\x76\x2f\x31\x01", 4));
+    CHECK(image_decode_exr(b, n, &q, &W, &H, err, sizeof err) == 0);
+    CHECK(W == w && H == h);
+    for (i = 0; i < (size_t)(4 * w * h); i++)
+        if (fabs(q[i] - p[i]) > worst) worst = fabs(q[i] - p[i]);
+    CHECK(worst < 1e-3); /* half precision */
+    CHECK(fabs(q[1] - 0.25f) < 1e-3 && fabs(q[3] - 0.6f) < 1e-3); /* G and A where they belong */
+    CHECK(image_decode_exr(b, n / 2, &q, &W, &H, err, sizeof err) != 0); /* truncated */
+    free(p);
+    free(q);
+    free(b);
+    passed++;
+}
+
+static void png_encodes(void)
+{
+    float *p = pattern(31, 17);
+    unsigned char *b = NULL;
+    size_t n;
+    char err[256];
+    CHECK(p);
+    CHECK(image_encode_png(p, 31, 17, &b, &n, err, sizeof err) == 0);
+    CHECK(n > 50 && !memcmp(b, "\x89PNG\r\n\x1a\n", 8));
+    CHECK(image_encode_by_name("x.tga", p, 31, 17, &b, &n, err, sizeof err) != 0 && strstr(err, "unknown image type"));
+    free(p);
+    passed++;
+}
+
+static void atomic_write_replaces(void)
+{
+    char path[512], buf[64], err[256];
+    FILE *f;
+    size_t n;
+    snprintf(path, sizeof path, "%s/a.txt", dir);
+    CHECK(atomic_write_file(path, "first", 5, err, sizeof err) == 0);
+    CHECK(atomic_write_file(path, "second", 6, err, sizeof err) == 0);
+    f = fopen(path, "rb");
+    CHECK(f);
+    n = fread(buf, 1, sizeof buf, f);
+    fclose(f);
+    CHECK(n == 6 && !memcmp(buf, "second", 6));
+    snprintf(path, sizeof path, "%s/no/such/dir/a.txt", dir);
+    CHECK(atomic_write_file(path, "x", 1, err, sizeof err) != 0 && strstr(err, "cannot create"));
+    passed++;
+}
+
+static unsigned char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    unsigned char *b;
+    long n;
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    b = malloc((size_t)n + 1);
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) { free(b); b = NULL; }
+    fclose(f);
+    *len = (size_t)n;
+    return b;
+}
+
+/* hair render builtin:default: the hair covers a good part of the picture
+ * in hair colours, and a picture without shadows is lighter. */
+static void render_command(const char *tool)
+{
+    char cmd[1024], path[512], path2[512], err[256];
+    unsigned char *b;
+    float *px, *px2;
+    size_t n, i, hair = 0;
+    int W, H;
+    double sum = 0, sum2 = 0;
+    snprintf(path, sizeof path, "%s/r.exr", dir);
+    snprintf(path2, sizeof path2, "%s/r2.exr", dir);
+    snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s --size 128x128 > /dev/null", tool, path);
+    CHECK(system(cmd) == 0);
+    snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s --size 128x128 --no-shadows > /dev/null", tool, path2);
+    CHECK(system(cmd) == 0);
+    b = slurp(path, &n);
+    CHECK(b && image_decode_exr(b, n, &px, &W, &H, err, sizeof err) == 0);
+    free(b);
+    b = slurp(path2, &n);
+    CHECK(b && image_decode_exr(b, n, &px2, &W, &H, err, sizeof err) == 0);
+    free(b);
+    CHECK(W == 128 && H == 128);
+    for (i = 0; i < (size_t)W * H; i++) {
+        const float *p = px + 4 * i;
+        if (p[0] > p[2] + 0.05f) hair++; /* brown, not the grey-blue background */
+        sum += p[0] + p[1] + p[2];
+        sum2 += px2[4 * i] + px2[4 * i + 1] + px2[4 * i + 2];
+    }
+    CHECK(hair > (size_t)W * H / 10);
+    CHECK(sum < sum2); /* shadows darken */
+    snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s/x.tga 2> /dev/null", tool, dir);
+    CHECK(system(cmd) != 0);
+    snprintf(cmd, sizeof cmd, "%s render 2> /dev/null", tool);
+    CHECK(system(cmd) != 0);
+    free(px);
+    free(px2);
+    passed++;
+}
+
+int main(int argc, char **argv)
+{
+    char rm[300];
+    snprintf(dir, sizeof dir, "%s/hair-tools-test-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    if (!mkdtemp(dir)) return 1;
+    exr_round_trip_keeps_channels();
+    png_encodes();
+    atomic_write_replaces();
+    if (argc > 1) render_command(argv[1]);
+    snprintf(rm, sizeof rm, "rm -rf %s", dir);
+    if (system(rm) != 0) fprintf(stderr, "could not remove %s\n", dir);
+    printf("%d passed, %d failed\n", passed, failed);
+    return failed ? 1 : 0;
+}

@@ -1,0 +1,209 @@
+/*
+ * hair render MODEL -o OUT.png|OUT.exr: the software preview of libhair
+ * (paper §6): the head, then the strands shaded (Kajiya-Kay), shadowed
+ * (opacity shadow maps) and drawn as antialiased lines in visibility order.
+ */
+#include "commands.h"
+#include "../common/atomic_file.h"
+#include "../common/image.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct render_opts {
+    const char *model, *out;
+    int width, height, shadows, deep, head;
+    float eye[3], target[3], light[3], fov_deg, alpha;
+    uint32_t strands, step;
+} render_opts;
+
+static int parse3(const char *s, float v[3])
+{
+    return sscanf(s, "%f,%f,%f", &v[0], &v[1], &v[2]) == 3 && isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+static int parse_args(int argc, char **argv, render_opts *o)
+{
+    int i;
+    memset(o, 0, sizeof *o);
+    o->width = o->height = 512;
+    o->shadows = 1;
+    o->head = 1;
+    o->eye[0] = 28; o->eye[1] = 8; o->eye[2] = 48;
+    o->target[1] = -6;
+    o->light[0] = 0.3f; o->light[1] = 0.8f; o->light[2] = 0.52f;
+    o->fov_deg = 45;
+    o->alpha = 0.4f;
+    o->step = 1;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-o") && v) o->out = argv[++i];
+        else if (!strcmp(a, "--size") && v) {
+            if (sscanf(v, "%dx%d", &o->width, &o->height) != 2 || o->width < 1 || o->height < 1 || o->width > 16384 || o->height > 16384) {
+                fprintf(stderr, "hair render: --size %s: expected WxH, 1..16384\n", v);
+                return -1;
+            }
+            i++;
+        } else if ((!strcmp(a, "--eye") || !strcmp(a, "--target") || !strcmp(a, "--light")) && v) {
+            float *dst = a[2] == 'e' ? o->eye : (a[2] == 't' ? o->target : o->light);
+            if (!parse3(v, dst)) {
+                fprintf(stderr, "hair render: %s %s: expected X,Y,Z\n", a, v);
+                return -1;
+            }
+            i++;
+        } else if (!strcmp(a, "--fov") && v) {
+            o->fov_deg = (float)atof(argv[++i]);
+            if (!(o->fov_deg > 1 && o->fov_deg < 170)) { fprintf(stderr, "hair render: --fov %s: expected 1..170 degrees\n", v); return -1; }
+        } else if (!strcmp(a, "--alpha") && v) {
+            o->alpha = (float)atof(argv[++i]);
+            if (!(o->alpha > 0 && o->alpha <= 1)) { fprintf(stderr, "hair render: --alpha %s: expected (0, 1]\n", v); return -1; }
+        } else if (!strcmp(a, "--strands") && v) o->strands = (uint32_t)strtoul(argv[++i], NULL, 10);
+        else if (!strcmp(a, "--segment-step") && v) o->step = (uint32_t)strtoul(argv[++i], NULL, 10);
+        else if (!strcmp(a, "--no-shadows")) o->shadows = 0;
+        else if (!strcmp(a, "--deep")) o->deep = 1;
+        else if (!strcmp(a, "--no-head")) o->head = 0;
+        else if (a[0] != '-' && !o->model) o->model = a;
+        else {
+            fprintf(stderr, "hair render: unknown or incomplete option '%s'\n", a);
+            return -1;
+        }
+    }
+    if (!o->model || !o->out) {
+        fprintf(stderr, "hair render: MODEL and -o OUT are required\n");
+        return -1;
+    }
+    return 0;
+}
+
+/* A 9 cm sphere standing in for the head (the default scalp's). */
+static void sphere(float **v, uint32_t **t, uint32_t *nv, uint32_t *nt)
+{
+    const int NS = 48, NR = 96;
+    int i, j, k = 0;
+    *nv = (uint32_t)((NS + 1) * (NR + 1));
+    *nt = (uint32_t)(2 * NS * NR);
+    *v = malloc(sizeof(float) * 3 * *nv);
+    *t = malloc(sizeof(uint32_t) * 3 * *nt);
+    if (!*v || !*t) return;
+    for (i = 0; i <= NS; i++)
+        for (j = 0; j <= NR; j++) {
+            double th = M_PI * i / NS, ph = 2 * M_PI * j / NR;
+            (*v)[k++] = (float)(8.9 * sin(th) * cos(ph));
+            (*v)[k++] = (float)(8.9 * cos(th));
+            (*v)[k++] = (float)(8.9 * sin(th) * sin(ph));
+        }
+    k = 0;
+    for (i = 0; i < NS; i++)
+        for (j = 0; j < NR; j++) {
+            uint32_t a = (uint32_t)(i * (NR + 1) + j), b = a + 1, c = a + (uint32_t)NR + 1, d = c + 1;
+            (*t)[k++] = a; (*t)[k++] = c; (*t)[k++] = b;
+            (*t)[k++] = b; (*t)[k++] = c; (*t)[k++] = d;
+        }
+}
+
+int cmd_render(int argc, char **argv)
+{
+    render_opts o;
+    hair_ctx *ctx;
+    hair_strands_view v;
+    hair_shade_desc sd;
+    hair_lod lod;
+    hair_camera cam;
+    hair_raster *r = NULL;
+    hair_shadow *sh = NULL;
+    float *rgb = NULL, *trans = NULL, *hv = NULL, dir[3];
+    uint32_t *order = NULL, *ht = NULL, count = 0, nhv = 0, nht = 0;
+    void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL;
+    unsigned char *img = NULL;
+    size_t nvtx, img_len;
+    char err[512];
+    int status = 1;
+    const float bg[4] = {0.92f, 0.92f, 0.94f, 1.0f}, skin[3] = {0.86f, 0.66f, 0.55f};
+    if (parse_args(argc, argv, &o)) return 2;
+    ctx = tool_load_model(o.model, 0, 0);
+    if (!ctx) return 1;
+    if (hair_update(ctx) != HAIR_OK) {
+        fprintf(stderr, "hair render: %s\n", hair_ctx_message(ctx));
+        goto done;
+    }
+    hair_strands_get_view(ctx, &v);
+    nvtx = (size_t)v.strand_count * v.vertices_per_strand;
+    rgb = malloc(sizeof(float) * 3 * (nvtx ? nvtx : 1));
+    trans = malloc(sizeof(float) * (nvtx ? nvtx : 1));
+    raster_mem = malloc(hair_raster_size((uint32_t)o.width, (uint32_t)o.height));
+    scratch = malloc(hair_order_scratch_size(2048));
+    if (!rgb || !trans || !raster_mem || !scratch) {
+        fprintf(stderr, "hair render: out of memory\n");
+        goto done;
+    }
+    if (o.shadows) {
+        hair_shadow_desc shd;
+        hair_shadow_desc_init(&shd);
+        shd.deep = o.deep;
+        shadow_mem = malloc(hair_shadow_size(&shd));
+        if (!shadow_mem || hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &sh) != HAIR_OK ||
+            hair_shadow_build(sh, ctx, o.light) != HAIR_OK || hair_shadow_transmittance(sh, ctx, trans, (uint32_t)nvtx) != HAIR_OK) {
+            fprintf(stderr, "hair render: shadow maps failed\n");
+            goto done;
+        }
+    }
+    hair_shade_desc_init(&sd);
+    memcpy(sd.eye, o.eye, sizeof sd.eye);
+    memcpy(sd.light_dir, o.light, sizeof sd.light_dir);
+    if (hair_shade(ctx, &sd, o.shadows ? trans : NULL, rgb, (uint32_t)(3 * nvtx)) != HAIR_OK) {
+        fprintf(stderr, "hair render: shading failed\n");
+        goto done;
+    }
+    hair_lod_init(&lod);
+    lod.alpha = o.alpha;
+    lod.max_strands = o.strands;
+    lod.segment_step = o.step ? o.step : 1;
+    dir[0] = o.target[0] - o.eye[0];
+    dir[1] = o.target[1] - o.eye[1];
+    dir[2] = o.target[2] - o.eye[2];
+    if (hair_order_segments(ctx, o.eye, dir, 2048, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(2048)) != HAIR_OK ||
+        !(order = malloc(sizeof(uint32_t) * (count ? count : 1))) ||
+        hair_order_segments(ctx, o.eye, dir, 2048, &lod, order, count, &count, scratch, hair_order_scratch_size(2048)) != HAIR_OK) {
+        fprintf(stderr, "hair render: visibility ordering failed\n");
+        goto done;
+    }
+    hair_camera_init(&cam);
+    memcpy(cam.eye, o.eye, sizeof cam.eye);
+    memcpy(cam.target, o.target, sizeof cam.target);
+    cam.fov_y = o.fov_deg * (float)(M_PI / 180.0);
+    hair_raster_init(raster_mem, hair_raster_size((uint32_t)o.width, (uint32_t)o.height), (uint32_t)o.width, (uint32_t)o.height, &r);
+    hair_raster_clear(r, bg);
+    if (o.head) {
+        sphere(&hv, &ht, &nhv, &nht);
+        if (!hv || !ht || hair_raster_triangles(r, &cam, hv, nhv, ht, nht, skin, o.light) != HAIR_OK) {
+            fprintf(stderr, "hair render: drawing the head failed\n");
+            goto done;
+        }
+    }
+    if (hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod) != HAIR_OK) {
+        fprintf(stderr, "hair render: drawing the strands failed\n");
+        goto done;
+    }
+    if (image_encode_by_name(o.out, hair_raster_pixels(r), o.width, o.height, &img, &img_len, err, sizeof err) ||
+        atomic_write_file(o.out, img, img_len, err, sizeof err)) {
+        fprintf(stderr, "hair render: %s\n", err);
+        goto done;
+    }
+    printf("%s: %d x %d, %u strands, %u segments drawn%s\n", o.out, o.width, o.height, v.strand_count, count,
+           o.shadows ? (o.deep ? ", deep opacity maps" : ", opacity shadow maps") : "");
+    status = 0;
+done:
+    tool_free_model(ctx);
+    free(rgb);
+    free(trans);
+    free(order);
+    free(raster_mem);
+    free(shadow_mem);
+    free(scratch);
+    free(hv);
+    free(ht);
+    free(img);
+    return status;
+}

@@ -1,0 +1,32 @@
+/* hair: command-line access to libhair (render; more commands as they land). */
+#include "commands.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const hair_command commands[] = {
+    {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--no-shadows] "
+               "[--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head]",
+     cmd_render},
+};
+
+static void usage(FILE *f)
+{
+    size_t i;
+    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:default or a model file\n");
+    for (i = 0; i < sizeof commands / sizeof commands[0]; i++) fprintf(f, "  hair %s %s\n", commands[i].name, commands[i].usage);
+}
+
+int main(int argc, char **argv)
+{
+    size_t i;
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        usage(argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(argv[1], commands[i].name)) return commands[i].run(argc - 2, argv + 2);
+    fprintf(stderr, "hair: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return 2;
+}

@@ -1,0 +1,70 @@
+/* Loading MODEL for the commands: the built-in style or a model file. */
+#include "commands.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct loaded {
+    hair_ctx *ctx;
+    void *mem;
+} loaded;
+
+static loaded slots[4];
+
+hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments)
+{
+    hair_ctx_desc d;
+    hair_ctx *ctx;
+    size_t bytes;
+    void *mem;
+    int i;
+    hair_ctx_desc_init(&d);
+    if (strands > d.max_strands && strands) d.max_strands = strands;
+    if (segments > 64) d.max_segments = segments;
+    d.undo_bytes = HAIR_UNDO_DISABLED;
+    bytes = hair_ctx_size(&d);
+    if (!bytes) {
+        fprintf(stderr, "hair: %s\n", hair_ctx_desc_error(&d));
+        return NULL;
+    }
+    mem = malloc(bytes);
+    if (!mem || hair_ctx_init(&d, mem, bytes, &ctx) != HAIR_OK) {
+        fprintf(stderr, "hair: cannot make a context of %zu bytes\n", bytes);
+        free(mem);
+        return NULL;
+    }
+    if (!strcmp(model, "builtin:default")) {
+        hair_example_desc ex;
+        hair_example_desc_init(&ex);
+        if (strands) ex.strands = strands;
+        if (segments) ex.segments = segments;
+        if (hair_example_build(ctx, &ex) != HAIR_OK) {
+            fprintf(stderr, "hair: builtin:default: %s\n", hair_ctx_message(ctx));
+            free(mem);
+            return NULL;
+        }
+    } else {
+        fprintf(stderr, "hair: %s: model files are not supported by this build (use builtin:default)\n", model);
+        free(mem);
+        return NULL;
+    }
+    for (i = 0; i < 4; i++)
+        if (!slots[i].ctx) {
+            slots[i].ctx = ctx;
+            slots[i].mem = mem;
+            break;
+        }
+    return ctx;
+}
+
+void tool_free_model(hair_ctx *ctx)
+{
+    int i;
+    for (i = 0; i < 4; i++)
+        if (slots[i].ctx == ctx) {
+            free(slots[i].mem);
+            slots[i].ctx = NULL;
+            slots[i].mem = NULL;
+        }
+}
