@@ -369,6 +369,173 @@ static void render_exp_table(void)
     CHECK(isnan(hair_expf_neg(NAN)));
 }
 
+/* ---- regression pictures ---------------------------------------------------- */
+
+/* Renders a model at 256 x 256 (head sphere, shadows, shading, order) and
+ * averages 4 x 4 blocks into a 64 x 64 8-bit RGB picture. */
+static int render_small(hair_ctx *ctx, unsigned char *out)
+{
+    enum { W = 256, S = 64 };
+    hair_strands_view v;
+    hair_shade_desc sd;
+    hair_shadow_desc shd;
+    hair_shadow *sh;
+    hair_lod lod;
+    hair_camera cam;
+    hair_raster *r;
+    const float light[3] = {0.3f, 0.8f, 0.52f}, bg[4] = {0.9f, 0.9f, 0.9f, 1}, skin[3] = {0.8f, 0.62f, 0.5f};
+    float dir[3], *rgb, *tr, hv[3 * 17 * 33];
+    uint32_t ht[6 * 16 * 32], *order, count, i, j, k = 0;
+    void *shm, *rm, *scratch;
+    size_t nv;
+    int x, y, c;
+    hair_strands_get_view(ctx, &v);
+    nv = (size_t)v.strand_count * v.vertices_per_strand;
+    rgb = malloc(sizeof(float) * 3 * nv);
+    tr = malloc(sizeof(float) * nv);
+    hair_shadow_desc_init(&shd);
+    shd.width = shd.height = 96;
+    shm = malloc(hair_shadow_size(&shd));
+    rm = malloc(hair_raster_size(W, W));
+    scratch = malloc(hair_order_scratch_size(512));
+    if (!rgb || !tr || !shm || !rm || !scratch) return -1;
+    if (hair_shadow_init(&shd, shm, hair_shadow_size(&shd), &sh) || hair_shadow_build(sh, ctx, light) ||
+        hair_shadow_transmittance(sh, ctx, tr, (uint32_t)nv))
+        return -1;
+    hair_shade_desc_init(&sd);
+    hair_camera_init(&cam);
+    cam.eye[0] = 30; cam.eye[1] = 8; cam.eye[2] = 45;
+    cam.target[1] = -6;
+    cam.fov_y = 0.8f;
+    memcpy(sd.eye, cam.eye, sizeof sd.eye);
+    if (hair_shade(ctx, &sd, tr, rgb, (uint32_t)(3 * nv))) return -1;
+    hair_lod_init(&lod);
+    lod.alpha = 0.4f;
+    for (c = 0; c < 3; c++) dir[c] = cam.target[c] - cam.eye[c];
+    if (hair_order_segments(ctx, cam.eye, dir, 512, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(512))) return -1;
+    order = malloc(sizeof(uint32_t) * count);
+    if (!order || hair_order_segments(ctx, cam.eye, dir, 512, &lod, order, count, &count, scratch, hair_order_scratch_size(512))) return -1;
+    for (i = 0; i <= 16; i++) /* the head: a 9 cm sphere, 16 x 32 quads */
+        for (j = 0; j <= 32; j++) {
+            float th = (float)M_PI * (float)i / 16, ph = 2 * (float)M_PI * (float)j / 32;
+            hv[k++] = 8.9f * hair_sinf(th) * hair_cosf(ph);
+            hv[k++] = 8.9f * hair_cosf(th);
+            hv[k++] = 8.9f * hair_sinf(th) * hair_sinf(ph);
+        }
+    k = 0;
+    for (i = 0; i < 16; i++)
+        for (j = 0; j < 32; j++) {
+            uint32_t a = i * 33 + j, b = a + 1, cc = a + 33, d = cc + 1;
+            ht[k++] = a; ht[k++] = cc; ht[k++] = b;
+            ht[k++] = b; ht[k++] = cc; ht[k++] = d;
+        }
+    if (hair_raster_init(rm, hair_raster_size(W, W), W, W, &r)) return -1;
+    hair_raster_clear(r, bg);
+    if (hair_raster_triangles(r, &cam, hv, 17 * 33, ht, 2 * 16 * 32, skin, light)) return -1;
+    if (hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod)) return -1;
+    for (y = 0; y < S; y++)
+        for (x = 0; x < S; x++)
+            for (c = 0; c < 3; c++) {
+                float sum = 0;
+                int a, b;
+                for (a = 0; a < 4; a++)
+                    for (b = 0; b < 4; b++) sum += hair_raster_pixels(r)[4 * ((y * 4 + a) * W + x * 4 + b) + c];
+                sum /= 16;
+                out[3 * (y * S + x) + c] = (unsigned char)(sum <= 0 ? 0 : sum >= 1 ? 255 : sum * 255 + 0.5f);
+            }
+    free(rgb); free(tr); free(shm); free(rm); free(scratch); free(order);
+    return 0;
+}
+
+/* Three styles: the default, curls copied over the crown, short spikes. */
+static hair_ctx *style(int which)
+{
+    hair_example_desc ex;
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster c;
+    int n = 0;
+    if (!ctx) return NULL;
+    hair_example_desc_init(&ex);
+    ex.strands = 4000;
+    ex.segments = 24;
+    if (which == 2) { /* spikes: roots are the leaves, straight out from the head */
+        ex.seed = 3;
+        ex.children = 0;
+    }
+    if (hair_example_build(ctx, &ex)) return NULL;
+    for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c), n++) {
+        if (which == 1 && n % 2 == 0) {
+            hair_curl_desc cd;
+            hair_curl_desc_init(&cd);
+            cd.turns = 1.5f;
+            cd.ramp = 0.2f;
+            if (hair_cluster_curl(ctx, c, &cd)) return NULL;
+        }
+        if (which == 2) { /* spikes: every root scaled toward its root point */
+            hair_gc g;
+            uint32_t k;
+            hair_cluster_get_gc(ctx, c, &g);
+            for (k = 1; k < g.control_points; k++) {
+                float d[3] = {g.points[0][0], g.points[0][1], g.points[0][2]};
+                g.points[k][0] = d[0] * (1.0f + 0.12f * (float)k);
+                g.points[k][1] = d[1] * (1.0f + 0.12f * (float)k);
+                g.points[k][2] = d[2] * (1.0f + 0.12f * (float)k);
+                {
+                    float f = 1.0f - 0.12f * (float)k;
+                    int m;
+                    g.radius[k] = g.radius[0] * f;
+                    for (m = 0; m < HAIR_CONTOUR_SAMPLES; m++) g.offsets[k][m] = g.offsets[0][m] * f;
+                }
+            }
+            if (hair_cluster_set_gc(ctx, c, &g)) {
+                fprintf(stderr, "style: %s\n", hair_ctx_message(ctx));
+                return NULL;
+            }
+        }
+    }
+    if (hair_update(ctx)) return NULL;
+    return ctx;
+}
+
+static void render_regression_pictures(void)
+{
+    static const char *names[3] = {"default", "curly", "spikes"};
+    unsigned char pic[64 * 64 * 3], ref[64 * 64 * 3];
+    const char *update = getenv("HAIR_UPDATE_REFERENCES");
+    int i;
+    for (i = 0; i < 3; i++) {
+        hair_ctx *ctx = style(i);
+        char path[256];
+        FILE *f;
+        double se = 0, rms;
+        size_t k;
+        CHECK_MSG(ctx, "style %s did not build", names[i]);
+        CHECK(render_small(ctx, pic) == 0);
+        snprintf(path, sizeof path, "tests/data/render/%s.ppm", names[i]);
+        if (update && *update) {
+            f = fopen(path, "wb");
+            CHECK(f);
+            fprintf(f, "P6\n64 64\n255\n");
+            fwrite(pic, 1, sizeof pic, f);
+            fclose(f);
+        }
+        f = fopen(path, "rb");
+        CHECK_MSG(f, "%s: missing (HAIR_UPDATE_REFERENCES=1 build/hair-tests render_regression writes it)", path);
+        {
+            char magic[3] = {0};
+            int w = 0, h = 0, maxv = 0;
+            CHECK(fscanf(f, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 && !strcmp(magic, "P6") && w == 64 && h == 64 && maxv == 255);
+            fgetc(f);
+            CHECK(fread(ref, 1, sizeof ref, f) == sizeof ref);
+        }
+        fclose(f);
+        for (k = 0; k < sizeof pic; k++) se += ((double)pic[k] - ref[k]) * ((double)pic[k] - ref[k]);
+        rms = sqrt(se / sizeof pic) / 255.0;
+        printf("  render: %s picture differs from its reference by %.4f RMS\n", names[i], rms);
+        CHECK_MSG(rms < 0.02, "%s: RMS difference %.4f from the reference", names[i], rms);
+    }
+}
+
 const test_case render_tests[] = {
     {"render_shade_closed_form", render_shade_closed_form},
     {"render_shade_colors", render_shade_colors},
@@ -377,5 +544,6 @@ const test_case render_tests[] = {
     {"render_lod_stable", render_lod_stable},
     {"render_preview", render_preview},
     {"render_exp_table", render_exp_table},
+    {"render_regression_pictures", render_regression_pictures},
     {NULL, NULL},
 };
