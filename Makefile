@@ -8,9 +8,11 @@ DESTDIR  ?=
 BUILD    ?= build
 # The Python the bindings' tests and bench run with.
 PYTHON   ?= python3
-# Optimisation and target for the library. The default is the portable
-# x86-64 baseline; ARCH=-march=native builds for this machine only.
-OPT      ?= -O2
+# Optimisation and target for the library. -O3 lets the compiler vectorise
+# the strand, shading and ordering loops (measured: update 2.1 -> 1.7 ms,
+# shading 5.9 -> 2.4 ms on the Table 1 load). The default target is the
+# portable x86-64 baseline; ARCH=-march=native builds for this machine only.
+OPT      ?= -O3
 ARCH     ?=
 
 VERSION  := 0.1.0

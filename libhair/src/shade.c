@@ -35,17 +35,6 @@ void hair_shade_desc_init(hair_shade_desc *d)
     d->base_color[2] = 0.12f;
 }
 
-static float ipow(float x, uint32_t p)
-{
-    float r = 1.0f;
-    while (p) {
-        if (p & 1u) r *= x;
-        x *= x;
-        p >>= 1;
-    }
-    return r;
-}
-
 /* The colour of output strand i: the colour map at its root, else the
  * nearest coloured cluster on the way up from its owner, else base. */
 static void strand_color(const hair_ctx *ctx, const hair_shade_desc *d, uint32_t i, float rgb[3])
@@ -92,6 +81,11 @@ static hair_result check_desc(const hair_shade_desc *d)
 hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const float *transmittance, float *rgb, uint32_t rgb_floats)
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
+    /* one strand at a time in structure-of-arrays form, so the per-vertex
+     * arithmetic (square roots and divisions included) vectorises */
+    float px[HAIR_MAX_SEGMENTS + 1], py[HAIR_MAX_SEGMENTS + 1], pz[HAIR_MAX_SEGMENTS + 1];
+    float tl[HAIR_MAX_SEGMENTS + 1], te[HAIR_MAX_SEGMENTS + 1], sh[HAIR_MAX_SEGMENTS + 1]; /* scratch */
+    float dif[HAIR_MAX_SEGMENTS + 1], spc[HAIR_MAX_SEGMENTS + 1];
     float L[3];
     uint32_t i, j;
     if (!ctx || !rgb || check_desc(d)) return HAIR_E_ARGUMENT;
@@ -101,34 +95,53 @@ hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const floa
     for (i = 0; i < ctx->owned; i++) {
         const float *p = ctx->positions + (size_t)i * vps * 3;
         float *out = rgb + (size_t)i * vps * 3, base[3];
+        uint32_t bit;
         strand_color(ctx, d, i, base);
         for (j = 0; j < vps; j++) {
-            const float *a = p + 3 * (j ? j - 1 : 0), *b = p + 3 * (j + 1 < vps ? j + 1 : j), *q = p + 3 * j;
-            float T[3], E[3], tl, te, sl, se, spec, diff, s = transmittance ? transmittance[(size_t)i * vps + j] : 1.0f;
-            int c;
-            float inv;
-            /* the tangent by central differences along the polyline */
-            T[0] = b[0] - a[0];
-            T[1] = b[1] - a[1];
-            T[2] = b[2] - a[2];
-            E[0] = d->eye[0] - q[0];
-            E[1] = d->eye[1] - q[1];
-            E[2] = d->eye[2] - q[2];
-            /* cosines with unnormalised vectors: one division each */
-            inv = hair__dot3(T, T);
-            inv = inv > 0 ? 1.0f / sqrtf(inv) : 0.0f;
-            tl = hair__dot3(T, L) * inv;
-            te = hair__dot3(T, E) * inv;
-            inv = hair__dot3(E, E);
-            te *= inv > 0 ? 1.0f / sqrtf(inv) : 0.0f;
-            sl = 1.0f - tl * tl;
-            se = 1.0f - te * te;
-            sl = sl > 0 ? sqrtf(sl) : 0.0f;
-            se = se > 0 ? sqrtf(se) : 0.0f;
-            diff = d->diffuse * sl;
-            spec = tl * te + sl * se;
-            spec = spec > 0 ? d->specular * ipow(spec, d->shininess) : 0.0f;
-            for (c = 0; c < 3; c++) out[3 * j + c] = base[c] * (d->ambient + diff * s) + d->light_color[c] * spec * s;
+            px[j] = p[3 * j];
+            py[j] = p[3 * j + 1];
+            pz[j] = p[3 * j + 2];
+            sh[j] = transmittance ? transmittance[(size_t)i * vps + j] : 1.0f;
+        }
+        /* tangents by central differences along the polyline (one-sided at
+         * the ends), kept in tl/te until the cosines replace them */
+        dif[0] = px[1] - px[0];
+        tl[0] = py[1] - py[0];
+        te[0] = pz[1] - pz[0];
+        for (j = 1; j + 1 < vps; j++) {
+            dif[j] = px[j + 1] - px[j - 1];
+            tl[j] = py[j + 1] - py[j - 1];
+            te[j] = pz[j + 1] - pz[j - 1];
+        }
+        dif[vps - 1] = px[vps - 1] - px[vps - 2];
+        tl[vps - 1] = py[vps - 1] - py[vps - 2];
+        te[vps - 1] = pz[vps - 1] - pz[vps - 2];
+        for (j = 0; j < vps; j++) {
+            float tx = dif[j], ty = tl[j], tz = te[j];
+            float ex = d->eye[0] - px[j], ey = d->eye[1] - py[j], ez = d->eye[2] - pz[j];
+            /* the tiny term keeps a zero-length tangent finite without a branch */
+            float it = 1.0f / sqrtf(tx * tx + ty * ty + tz * tz + 1e-30f), ie = 1.0f / sqrtf(ex * ex + ey * ey + ez * ez + 1e-30f);
+            float cl = (tx * L[0] + ty * L[1] + tz * L[2]) * it;
+            float ce = (tx * ex + ty * ey + tz * ez) * it * ie;
+            float sl = 1.0f - cl * cl, se = 1.0f - ce * ce, sp;
+            sl = sqrtf(sl > 0 ? sl : 0.0f);
+            se = sqrtf(se > 0 ? se : 0.0f);
+            sp = cl * ce + sl * se;
+            dif[j] = d->diffuse * sl;
+            spc[j] = sp > 0 ? sp : 0.0f;
+        }
+        /* spc^p by repeated squaring, the same steps for every vertex */
+        for (j = 0; j < vps; j++) te[j] = 1.0f;
+        for (bit = d->shininess; bit; bit >>= 1) {
+            if (bit & 1u)
+                for (j = 0; j < vps; j++) te[j] *= spc[j];
+            for (j = 0; j < vps; j++) spc[j] *= spc[j];
+        }
+        for (j = 0; j < vps; j++) {
+            float s = sh[j], spec = d->specular * te[j] * s, diff = d->ambient + dif[j] * s;
+            out[3 * j] = base[0] * diff + d->light_color[0] * spec;
+            out[3 * j + 1] = base[1] * diff + d->light_color[1] * spec;
+            out[3 * j + 2] = base[2] * diff + d->light_color[2] * spec;
         }
     }
     return HAIR_OK;
