@@ -40,6 +40,16 @@ static void hang(hair_ctx *ctx, hair_gc *g, float length, float droop, float cle
     d[1] = g->points[1][1] - g->points[0][1];
     d[2] = g->points[1][2] - g->points[0][2];
     hair__normalize3(d);
+    {
+        /* hair leaves the scalp at a grazing angle, combed the way gravity
+         * pulls along the head, not straight out along the normal */
+        float h = hair__dot3(gravity, d), gp[3];
+        int c;
+        for (c = 0; c < 3; c++) gp[c] = gravity[c] - h * d[c];
+        if (hair__normalize3(gp) > 1e-3f)
+            for (c = 0; c < 3; c++) d[c] = 0.45f * d[c] + gp[c];
+        hair__normalize3(d);
+    }
     for (k = 1; k < K; k++) {
         float *p = g->points[k], *q = g->points[k - 1], n[3], gp[3], h, len;
         int c;
@@ -85,8 +95,8 @@ static hair_result add_root(hair_ctx *ctx, float u, float v, float radius, float
     hair_cluster_get_gc(ctx, c, &g);
     /* the skeleton keeps most of its contour's radius off the head, so the
      * strands on its inner side lie on the head rather than in it */
-    hang(ctx, &g, length, 0.9f + 0.4f * hair__rng_unit(&ctx->rng),
-         HAIR__HEAD_RADIUS + (0.8f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0]);
+    hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
+         HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0]);
     return hair_cluster_set_gc(ctx, c, &g);
 }
 

@@ -77,32 +77,6 @@ static int parse_args(int argc, char **argv, render_opts *o)
     return 0;
 }
 
-/* A 9 cm sphere standing in for the head (the default scalp's). */
-static void sphere(float **v, uint32_t **t, uint32_t *nv, uint32_t *nt)
-{
-    const int NS = 48, NR = 96;
-    int i, j, k = 0;
-    *nv = (uint32_t)((NS + 1) * (NR + 1));
-    *nt = (uint32_t)(2 * NS * NR);
-    *v = malloc(sizeof(float) * 3 * *nv);
-    *t = malloc(sizeof(uint32_t) * 3 * *nt);
-    if (!*v || !*t) return;
-    for (i = 0; i <= NS; i++)
-        for (j = 0; j <= NR; j++) {
-            double th = M_PI * i / NS, ph = 2 * M_PI * j / NR;
-            (*v)[k++] = (float)(8.9 * sin(th) * cos(ph));
-            (*v)[k++] = (float)(8.9 * cos(th));
-            (*v)[k++] = (float)(8.9 * sin(th) * sin(ph));
-        }
-    k = 0;
-    for (i = 0; i < NS; i++)
-        for (j = 0; j < NR; j++) {
-            uint32_t a = (uint32_t)(i * (NR + 1) + j), b = a + 1, c = a + (uint32_t)NR + 1, d = c + 1;
-            (*t)[k++] = a; (*t)[k++] = c; (*t)[k++] = b;
-            (*t)[k++] = b; (*t)[k++] = c; (*t)[k++] = d;
-        }
-}
-
 int cmd_render(int argc, char **argv)
 {
     render_opts o;
@@ -113,9 +87,9 @@ int cmd_render(int argc, char **argv)
     hair_camera cam;
     hair_raster *r = NULL;
     hair_shadow *sh = NULL;
-    float *rgb = NULL, *trans = NULL, *hv = NULL, dir[3];
-    uint32_t *order = NULL, *ht = NULL, count = 0, nhv = 0, nht = 0;
-    void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL;
+    float *rgb = NULL, *trans = NULL, dir[3];
+    uint32_t *order = NULL, count = 0;
+    void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL, *mesh_mem = NULL;
     unsigned char *img = NULL;
     size_t nvtx, img_len;
     char err[512];
@@ -175,9 +149,18 @@ int cmd_render(int argc, char **argv)
     cam.fov_y = o.fov_deg * (float)(M_PI / 180.0);
     hair_raster_init(raster_mem, hair_raster_size((uint32_t)o.width, (uint32_t)o.height), (uint32_t)o.width, (uint32_t)o.height, &r);
     hair_raster_clear(r, bg);
-    if (o.head) {
-        sphere(&hv, &ht, &nhv, &nht);
-        if (!hv || !ht || hair_raster_triangles(r, &cam, hv, nhv, ht, nht, skin, o.light) != HAIR_OK) {
+    if (o.head) { /* the built-in head the default scalp sits on */
+        size_t mb = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
+        hair_mesh *mesh;
+        hair_mesh_info mi;
+        mesh_mem = malloc(mb);
+        if (!mesh_mem || hair_mesh_init(mesh_mem, mb, HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, &mesh) != HAIR_OK ||
+            hair_mesh_build_default_head(mesh, NULL) != HAIR_OK) {
+            fprintf(stderr, "hair render: building the head failed\n");
+            goto done;
+        }
+        hair_mesh_get_info(mesh, &mi);
+        if (hair_raster_triangles(r, &cam, mi.positions, mi.vertex_count, mi.indices, mi.triangle_count, skin, o.light) != HAIR_OK) {
             fprintf(stderr, "hair render: drawing the head failed\n");
             goto done;
         }
@@ -202,8 +185,7 @@ done:
     free(raster_mem);
     free(shadow_mem);
     free(scratch);
-    free(hv);
-    free(ht);
+    free(mesh_mem);
     free(img);
     return status;
 }
