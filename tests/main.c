@@ -71,15 +71,22 @@ static void free_all(void)
         }
 }
 
-hair_ctx *test_ctx_example(uint64_t seed)
+hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments)
 {
     hair_example_desc ex;
     hair_ctx *ctx = test_ctx_new(NULL);
     if (!ctx) return NULL;
     hair_example_desc_init(&ex);
     ex.seed = seed;
+    if (strands) ex.strands = strands;
+    if (segments) ex.segments = segments;
     if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
     return ctx;
+}
+
+hair_ctx *test_ctx_example(uint64_t seed)
+{
+    return test_ctx_example_sized(seed, 0, 0);
 }
 
 const char *test_data_dir(void)

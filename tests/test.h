@@ -63,6 +63,8 @@ hair_ctx *test_ctx_new(const hair_ctx_desc *desc); /* NULL desc = defaults */
 void test_ctx_free(hair_ctx *ctx);
 /* The built-in Table 1 model, updated. */
 hair_ctx *test_ctx_example(uint64_t seed);
+/* The built-in style with another strand count and segments, updated. */
+hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
 /* Path to ../shared/data style inputs, or NULL when absent. */
 const char *test_data_dir(void);
 

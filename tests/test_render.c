@@ -2,19 +2,6 @@
  * visibility ordering, level of detail, the software preview. */
 #include "test.h"
 
-static hair_ctx *example_small(uint64_t seed, uint32_t strands, uint32_t segments)
-{
-    hair_example_desc ex;
-    hair_ctx *ctx = test_ctx_new(NULL);
-    if (!ctx) return NULL;
-    hair_example_desc_init(&ex);
-    ex.seed = seed;
-    ex.strands = strands;
-    ex.segments = segments;
-    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
-    return ctx;
-}
-
 static void unit(double v[3])
 {
     double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -24,7 +11,7 @@ static void unit(double v[3])
 /* The shading equals the closed form computed here in double precision. */
 static void render_shade_closed_form(void)
 {
-    hair_ctx *ctx = example_small(1, 2000, 20);
+    hair_ctx *ctx = test_ctx_example_sized(1, 2000, 20);
     hair_shade_desc sd;
     hair_strands_view v;
     float *rgb, *tr;
@@ -72,7 +59,7 @@ static void render_shade_closed_form(void)
 /* Cluster colours are inherited; a colour map overrides them. */
 static void render_shade_colors(void)
 {
-    hair_ctx *ctx = example_small(2, 2000, 10);
+    hair_ctx *ctx = test_ctx_example_sized(2, 2000, 10);
     hair_shade_desc sd;
     hair_strands_view v;
     hair_strand_info info;
@@ -209,7 +196,7 @@ static void render_shadow_slab(void)
 /* Far to near exactly at bin granularity; every drawn segment once. */
 static void render_order_bins(void)
 {
-    hair_ctx *ctx = example_small(3, 3000, 16);
+    hair_ctx *ctx = test_ctx_example_sized(3, 3000, 16);
     hair_strands_view v;
     hair_lod lod;
     const float eye[3] = {10, 20, 80}, dir[3] = {-0.1f, -0.25f, -1};
@@ -264,7 +251,7 @@ static void render_order_bins(void)
  * kept for 2n; segment_step divides the segments. */
 static void render_lod_stable(void)
 {
-    hair_ctx *ctx = example_small(4, 4000, 16);
+    hair_ctx *ctx = test_ctx_example_sized(4, 4000, 16);
     hair_lod a, b;
     const float eye[3] = {0, 0, 60}, dir[3] = {0, 0, -1};
     void *scratch = malloc(hair_order_scratch_size(64));
@@ -299,7 +286,7 @@ static void render_lod_stable(void)
  * triangle but not behind it, and identically every time. */
 static void render_preview(void)
 {
-    hair_ctx *ctx = example_small(5, 3000, 20);
+    hair_ctx *ctx = test_ctx_example_sized(5, 3000, 20);
     hair_camera cam;
     hair_raster *r;
     hair_lod lod;

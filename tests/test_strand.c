@@ -5,26 +5,13 @@
 
 #include <pthread.h>
 
-static hair_ctx *example_with(uint64_t seed, uint32_t strands, uint32_t segments)
-{
-    hair_example_desc ex;
-    hair_ctx *ctx = test_ctx_new(NULL);
-    if (!ctx) return NULL;
-    hair_example_desc_init(&ex);
-    ex.seed = seed;
-    ex.strands = strands;
-    ex.segments = segments;
-    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
-    return ctx;
-}
-
 /* With S a multiple of K-1, vertex m*k is spline control point k:
  * the root S(u_h, v_h) for k = 0 (eq. 5), V(r_h, theta_h, eta t_k) after
  * (eq. 4, here evaluated exactly, against the tabulated GC the strands use). */
 static void strand_control_points_follow_eq4(void)
 {
     const uint32_t K = 8, m = 5, S = (K - 1) * m;
-    hair_ctx *ctx = example_with(2, 3000, S);
+    hair_ctx *ctx = test_ctx_example_sized(2, 3000, S);
     hair_strands_view v;
     double worst = 0;
     uint32_t i, k;
@@ -54,7 +41,7 @@ static void strand_control_points_follow_eq4(void)
 
 static void strand_deterministic(void)
 {
-    hair_ctx *a = example_with(5, 10000, 40), *b = example_with(5, 10000, 40), *c = example_with(6, 10000, 40);
+    hair_ctx *a = test_ctx_example_sized(5, 10000, 40), *b = test_ctx_example_sized(5, 10000, 40), *c = test_ctx_example_sized(6, 10000, 40);
     hair_strands_view va, vb, vc;
     CHECK(a && b && c);
     hair_strands_get_view(a, &va);
@@ -93,7 +80,7 @@ static void *run_range(void *p)
 
 static void strand_update_range_threads(void)
 {
-    hair_ctx *a = example_with(9, 10000, 40), *b = example_with(9, 10000, 40);
+    hair_ctx *a = test_ctx_example_sized(9, 10000, 40), *b = test_ctx_example_sized(9, 10000, 40);
     hair_strands_view va, vb;
     pthread_t th[7];
     range_job jobs[7];
@@ -122,7 +109,7 @@ static void strand_update_range_threads(void)
 /* Editing one leaf regenerates its strands and nobody else's. */
 static void strand_only_dirty_clusters_regenerate(void)
 {
-    hair_ctx *ctx = example_with(4, 10000, 40);
+    hair_ctx *ctx = test_ctx_example_sized(4, 10000, 40);
     hair_strands_view v;
     hair_cluster a, b;
     hair_cluster_info ia, ib;
@@ -169,7 +156,7 @@ static void strand_only_dirty_clusters_regenerate(void)
 /* Raising the strand count keeps the earlier roots (a stable LOD subset). */
 static void strand_roots_prefix_stable(void)
 {
-    hair_ctx *ctx = example_with(8, 4000, 10);
+    hair_ctx *ctx = test_ctx_example_sized(8, 4000, 10);
     float *uv = malloc(sizeof(float) * 2 * 4000);
     hair_strand_desc sd;
     hair_strands_view v;
@@ -203,7 +190,7 @@ static void strand_roots_prefix_stable(void)
 
 static void strand_tip_variation_zero(void)
 {
-    hair_ctx *ctx = example_with(8, 2000, 20);
+    hair_ctx *ctx = test_ctx_example_sized(8, 2000, 20);
     hair_strand_desc sd;
     hair_strands_view v;
     uint32_t i;
