@@ -14,5 +14,6 @@ SUITE(edit_tests)
 SUITE(undo_tests)
 SUITE(select_tests)
 SUITE(mesh_tests) /* issue 4 */
+SUITE(cpt_tests) /* issue 4 */
 SUITE(render_tests)
 SUITE(model_io_tests) /* issue 8 */

@@ -246,7 +246,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, ny),
     HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, nz),
     HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, band_nodes),
-    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, winding_nodes),
+    HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, rim_nodes),
     HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, inside_nodes),
     HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, bounds_min),
     HAIR__F(HAIR_STRUCT_CPT_STATS, hair_cpt_stats, bounds_max),

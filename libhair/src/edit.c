@@ -89,6 +89,8 @@ void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
         hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, &ctx->gcs[s]);
+        /* §5.4, eq. 6 on control points k >= 1 (issue 4) */
+        if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[s].points[1], ctx->K - 1, 3);
         hair__gc_frames(ctx, s);
         ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
     }
@@ -182,6 +184,8 @@ static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_root
 {
     hair__touch(ctx, slot);
     ctx->gcs[slot] = *g;
+    /* §5.4, eq. 6 on control points k >= 1 (issue 4) */
+    if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
     hair__gc_frames(ctx, slot);
     hair__update_followers(ctx, slot, move_roots);
     hair__mark_subtree_dirty(ctx, slot);

@@ -29,6 +29,13 @@ struct hair_mesh {
     uint32_t *weld_hash;  /* 2^k >= 2 max_vertices slots while welding */
     uint32_t weld_slots;
     uint8_t *vert_flags;  /* per vertex: HAIR__VERT_BOUNDARY */
+    /* holes: boundary loops, each closed by a virtual planar cap for the
+     * sign of the distance (cpt.c) */
+    uint32_t *bnext;      /* per vertex: next vertex along its boundary loop */
+    uint32_t *loop_of;    /* per vertex: its loop, HAIR__NONE if none or not closed */
+    uint32_t loop_count, max_loops;
+    uint32_t *loop_first, *loop_len;
+    float *loop_center, *loop_normal; /* 3 each: centroid, unit outward normal of the cap */
     char message[HAIR__MESSAGE_BYTES];
 };
 
@@ -68,6 +75,6 @@ struct hair_cpt {
 /* Eq. 6 on one point, iterated until D(p) >= 0 (at most
  * HAIR__PUSH_ITERATIONS steps); returns 1 if the point moved. */
 int hair__cpt_push_point(const hair_cpt *cpt, float p[3]);
-#define HAIR__PUSH_ITERATIONS 4
+#define HAIR__PUSH_ITERATIONS 8
 
 #endif /* HAIR_GEOM_H */

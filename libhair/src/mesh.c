@@ -32,10 +32,11 @@ static uint32_t weld_slots_for(uint32_t max_vertices)
 
 /* Layout: header, positions, normals, indices, neighbours, vert_first,
  * corner_next, weld hash, vertex flags; each block 64-byte aligned. */
-static size_t mesh_layout(uint32_t nv, uint32_t nt, size_t off[9])
+#define MESH_BLOCKS 14
+static size_t mesh_layout(uint32_t nv, uint32_t nt, size_t off[MESH_BLOCKS + 1])
 {
-    size_t at = ALIGN_UP(sizeof(hair_mesh));
-    size_t sizes[8];
+    size_t at = ALIGN_UP(sizeof(hair_mesh)), loops = (size_t)nv / 3 + 1;
+    size_t sizes[MESH_BLOCKS];
     int i;
     sizes[0] = (size_t)nv * 3 * sizeof(float);
     sizes[1] = (size_t)nv * 3 * sizeof(float);
@@ -45,17 +46,23 @@ static size_t mesh_layout(uint32_t nv, uint32_t nt, size_t off[9])
     sizes[5] = (size_t)nt * 3 * sizeof(uint32_t);
     sizes[6] = (size_t)weld_slots_for(nv) * sizeof(uint32_t);
     sizes[7] = (size_t)nv;
-    for (i = 0; i < 8; i++) {
+    sizes[8] = (size_t)nv * sizeof(uint32_t);
+    sizes[9] = (size_t)nv * sizeof(uint32_t);
+    sizes[10] = loops * sizeof(uint32_t);
+    sizes[11] = loops * sizeof(uint32_t);
+    sizes[12] = loops * 3 * sizeof(float);
+    sizes[13] = loops * 3 * sizeof(float);
+    for (i = 0; i < MESH_BLOCKS; i++) {
         off[i] = at;
         at = ALIGN_UP(at + sizes[i]);
     }
-    off[8] = at;
+    off[MESH_BLOCKS] = at;
     return at + HAIR__ALIGN; /* room to align the block itself */
 }
 
 size_t hair_mesh_size(uint32_t max_vertices, uint32_t max_triangles)
 {
-    size_t off[9];
+    size_t off[MESH_BLOCKS + 1];
     if (max_vertices < 3 || max_vertices > HAIR_MESH_MAX_VERTICES || max_triangles < 1 || max_triangles > HAIR_MESH_MAX_TRIANGLES)
         return 0;
     return mesh_layout(max_vertices, max_triangles, off);
@@ -63,7 +70,7 @@ size_t hair_mesh_size(uint32_t max_vertices, uint32_t max_triangles)
 
 hair_result hair_mesh_init(void *mem, size_t bytes, uint32_t max_vertices, uint32_t max_triangles, hair_mesh **out)
 {
-    size_t need = hair_mesh_size(max_vertices, max_triangles), off[9];
+    size_t need = hair_mesh_size(max_vertices, max_triangles), off[MESH_BLOCKS + 1];
     unsigned char *base;
     hair_mesh *m;
     if (out) *out = NULL;
@@ -85,6 +92,13 @@ hair_result hair_mesh_init(void *mem, size_t bytes, uint32_t max_vertices, uint3
     m->weld_hash = (uint32_t *)(void *)(base + off[6]);
     m->weld_slots = weld_slots_for(max_vertices);
     m->vert_flags = base + off[7];
+    m->bnext = (uint32_t *)(void *)(base + off[8]);
+    m->loop_of = (uint32_t *)(void *)(base + off[9]);
+    m->max_loops = max_vertices / 3 + 1;
+    m->loop_first = (uint32_t *)(void *)(base + off[10]);
+    m->loop_len = (uint32_t *)(void *)(base + off[11]);
+    m->loop_center = (float *)(void *)(base + off[12]);
+    m->loop_normal = (float *)(void *)(base + off[13]);
     *out = m;
     return HAIR_OK;
 }
@@ -144,6 +158,7 @@ static void empty(hair_mesh *m)
     m->vertex_count = m->triangle_count = 0;
     m->boundary_edges = m->nonmanifold_edges = m->inconsistent_edges = 0;
     m->welded_vertices = m->dropped_triangles = 0;
+    m->loop_count = 0;
     memset(m->bounds_min, 0, sizeof m->bounds_min);
     memset(m->bounds_max, 0, sizeof m->bounds_max);
 }
@@ -210,6 +225,7 @@ static void adjacency(hair_mesh *m)
     const uint32_t T = m->triangle_count;
     uint32_t t, i;
     memset(m->vert_first, 0xFF, (size_t)m->vertex_count * sizeof(uint32_t));
+    memset(m->bnext, 0xFF, (size_t)m->vertex_count * sizeof(uint32_t));
     memset(m->vert_flags, 0, m->vertex_count);
     for (t = 0; t < T; t++)
         for (i = 0; i < 3; i++) {
@@ -238,13 +254,66 @@ static void adjacency(hair_mesh *m)
                 continue;
             }
             /* each bad edge is counted once, from its lowest triangle */
-            if (opposite + same == 0) m->boundary_edges++;
+            if (opposite + same == 0) {
+                m->boundary_edges++;
+                /* a vertex where two holes touch keeps its first edge;
+                 * its loops then do not close and get no cap */
+                if (m->bnext[a] == HAIR__NONE) m->bnext[a] = b;
+            }
             else if (lowest == t && opposite + same >= 2) m->nonmanifold_edges++;
             else if (lowest == t) m->inconsistent_edges++;
             m->vert_flags[a] |= HAIR__VERT_BOUNDARY;
             m->vert_flags[b] |= HAIR__VERT_BOUNDARY;
         }
     }
+}
+
+/* Boundary loops and their caps: centroid and the unit normal of the
+ * polygon traversed against the triangles' direction (so it points out of
+ * the mesh the cap would close). Loops that do not close get no cap. */
+static void hole_loops(hair_mesh *m)
+{
+    uint32_t v;
+    m->loop_count = 0;
+    memset(m->loop_of, 0xFF, (size_t)m->vertex_count * sizeof(uint32_t));
+    for (v = 0; v < m->vertex_count; v++) {
+        uint32_t w = v, len = 0, l = m->loop_count;
+        float c[3] = {0, 0, 0}, n[3] = {0, 0, 0};
+        int k;
+        if (m->bnext[v] == HAIR__NONE || m->loop_of[v] != HAIR__NONE || l >= m->max_loops) continue;
+        do {
+            const float *p = m->positions + 3 * (size_t)w, *q;
+            float x[3];
+            if (m->loop_of[w] != HAIR__NONE || m->bnext[w] == HAIR__NONE) break;
+            m->loop_of[w] = l;
+            q = m->positions + 3 * (size_t)m->bnext[w];
+            hair__cross3(q, p, x); /* against the triangles' direction */
+            for (k = 0; k < 3; k++) {
+                c[k] += p[k];
+                n[k] += x[k];
+            }
+            len++;
+            w = m->bnext[w];
+        } while (w != v && len <= m->vertex_count);
+        if (w != v || len < 3 || hair__normalize3(n) <= 0) {
+            /* not a closed loop: no cap */
+            w = v;
+            while (w != HAIR__NONE && m->loop_of[w] == l) {
+                m->loop_of[w] = HAIR__NONE - 1; /* visited, capless */
+                w = m->bnext[w];
+            }
+            continue;
+        }
+        m->loop_first[l] = v;
+        m->loop_len[l] = len;
+        for (k = 0; k < 3; k++) {
+            m->loop_center[3 * l + (uint32_t)k] = c[k] / (float)len;
+            m->loop_normal[3 * l + (uint32_t)k] = n[k];
+        }
+        m->loop_count++;
+    }
+    for (v = 0; v < m->vertex_count; v++)
+        if (m->loop_of[v] == HAIR__NONE - 1) m->loop_of[v] = HAIR__NONE;
 }
 
 /* Angle-weighted pseudonormals of the vertices. The corner angle needs an
@@ -362,6 +431,7 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *d, const 
         }
     }
     adjacency(m);
+    hole_loops(m);
     vertex_normals(m);
     m->message[0] = 0;
     return HAIR_OK;

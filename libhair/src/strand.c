@@ -202,7 +202,12 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
         if (run_end > end) run_end = end;
         if (nd->flags & HAIR__NODE_DIRTY) {
             hair__gc_tabulate(ctx, owner, tab);
-            for (; i < run_end; i++) hair__strand_generate(ctx, i, tab, ctx->positions + (size_t)i * vps * 3);
+            for (; i < run_end; i++) {
+                float *out = ctx->positions + (size_t)i * vps * 3;
+                hair__strand_generate(ctx, i, tab, out);
+                /* §5.4, eq. 6 on vertices 1..S (issue 4); the CPT is read-only */
+                if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
+            }
         }
         i = run_end;
     }

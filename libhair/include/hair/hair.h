@@ -727,10 +727,12 @@ HAIR_API hair_result hair_mesh_raycast(const hair_mesh *mesh, const float origin
  * band of `band` voxels around the surface (every triangle scans the nodes
  * of its box), the closest points then carried to the rest of the grid by
  * two raster sweeps (vector distance propagation). The sign comes from the
- * angle-weighted pseudonormal of the closest feature (Baerentzen & Aanaes),
- * and from the generalized winding number (> 1/2 inside; Jacobson et al.
- * 2013) where that feature touches a hole's rim, so meshes open at the neck,
- * mouth or eyes get the sign a capped mesh would. Memory from the caller
+ * angle-weighted pseudonormal of the closest feature (Baerentzen & Aanaes);
+ * where the closest triangle touches a hole's rim (a mesh open at the neck,
+ * mouth or eyes), from the hole's virtual planar cap: inside when the point
+ * projects into the hole and lies on the cap's inner side, which agrees with
+ * the generalized winding number's 1/2 level away from the cap itself, at
+ * O(rim length) per node instead of O(triangles). Memory from the caller
  * (hair_cpt_size): 20 bytes per node. Queries are read-only: any number of
  * threads may query one transform at once. */
 typedef struct hair_cpt hair_cpt;
@@ -779,7 +781,7 @@ HAIR_API hair_result hair_cpt_build(hair_cpt *cpt, const hair_mesh *mesh, hair_p
 HAIR_API int32_t hair_cpt_query(const hair_cpt *cpt, const float p[3], float *d, float grad[3]);
 
 /* Penetration avoidance, eq. 6: each point with D(p) < 0 moves to
- * p - D(p) grad(p) (gradient normalised), repeated up to 4 times until D >= 0.
+ * p - D(p) grad(p) (gradient normalised), repeated up to 8 times until D >= 0.
  * points[i * stride_floats + 0..2] for i < count (stride_floats >= 3).
  * Returns the number of points moved. Thread-safe on disjoint points. */
 HAIR_API uint32_t hair_cpt_push_out(const hair_cpt *cpt, float *points, uint32_t count, uint32_t stride_floats);
@@ -788,7 +790,7 @@ typedef struct hair_cpt_stats {
     uint32_t struct_size;
     uint32_t nx, ny, nz;
     uint32_t band_nodes;    /* nodes with exact distances */
-    uint32_t winding_nodes; /* band nodes signed by the winding number */
+    uint32_t rim_nodes;     /* nodes whose sign came from a hole's cap */
     uint32_t inside_nodes;  /* nodes with D < 0 */
     float bounds_min[3];    /* the grid's box, cm */
     float bounds_max[3];
