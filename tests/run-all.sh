@@ -53,6 +53,7 @@ check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/
 check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
 check "example program runs" "$BUILD/example-basic"
 check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
+check "hair export/info/validate (files, issue 8)" sh tests/check-tool-files.sh "$BUILD/hair" ../shared/data
 echo "checks: $passed passed, $failed failed"
 
 echo "== tool tests"

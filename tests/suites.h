@@ -15,5 +15,8 @@ SUITE(undo_tests)
 SUITE(select_tests)
 SUITE(mesh_tests) /* issue 4 */
 SUITE(cpt_tests) /* issue 4 */
+SUITE(scalp_fit_tests) /* issue 4 */
 SUITE(render_tests)
 SUITE(model_io_tests) /* issue 8 */
+SUITE(export_tests) /* issue 8 */
+SUITE(import_tests) /* issue 8 */

@@ -31,6 +31,11 @@ HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
 /* io (model_io.c) */
 HAIR__STATIC_ASSERT(model_file_info_size, sizeof(hair_model_file_info) == 56);
 HAIR__STATIC_ASSERT(model_file_info_seed, offsetof(hair_model_file_info, seed) == 40);
+HAIR__STATIC_ASSERT(export_desc_info, offsetof(hair_export_desc, info) == 24);
+HAIR__STATIC_ASSERT(export_desc_size, sizeof(hair_export_desc) == (sizeof(void *) == 8 ? 32 : 28));
+HAIR__STATIC_ASSERT(import_desc_size, sizeof(hair_import_desc) == 16);
+HAIR__STATIC_ASSERT(import_info_size, sizeof(hair_import_info) == 64);
+HAIR__STATIC_ASSERT(ref_strands_positions, offsetof(hair_ref_strands, positions) == 24);
 HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
 HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
 HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
@@ -64,6 +69,10 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
     case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
     case HAIR_STRUCT_MODEL_FILE_INFO: return (uint32_t)sizeof(hair_model_file_info);
+    case HAIR_STRUCT_EXPORT_DESC: return (uint32_t)sizeof(hair_export_desc);
+    case HAIR_STRUCT_IMPORT_DESC: return (uint32_t)sizeof(hair_import_desc);
+    case HAIR_STRUCT_IMPORT_INFO: return (uint32_t)sizeof(hair_import_info);
+    case HAIR_STRUCT_REF_STRANDS: return (uint32_t)sizeof(hair_ref_strands);
     case HAIR_STRUCT_LOD: return (uint32_t)sizeof(hair_lod);
     case HAIR_STRUCT_SHADE_DESC: return (uint32_t)sizeof(hair_shade_desc);
     case HAIR_STRUCT_SHADOW_DESC: return (uint32_t)sizeof(hair_shadow_desc);
@@ -273,6 +282,39 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, segments),
     HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, seed),
     HAIR__F(HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info, model_hash),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, max_strands),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, segments),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, scale),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, width),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, up_axis),
+    HAIR__F(HAIR_STRUCT_EXPORT_DESC, hair_export_desc, info),
+    HAIR__F(HAIR_STRUCT_IMPORT_DESC, hair_import_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_IMPORT_DESC, hair_import_desc, format),
+    HAIR__F(HAIR_STRUCT_IMPORT_DESC, hair_import_desc, scale),
+    HAIR__F(HAIR_STRUCT_IMPORT_DESC, hair_import_desc, up_axis),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, struct_size),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, format),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, version),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, strands),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, points),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, min_points),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, max_points),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, zero_length_strands),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, has_strand_uv),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, has_colors),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, box_min),
+    HAIR__F(HAIR_STRUCT_IMPORT_INFO, hair_import_info, box_max),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, struct_size),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, strand_count),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, point_count),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, strands_cap),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, points_cap),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, reserved),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, positions),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, first_point),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, strand_uv),
+    HAIR__F(HAIR_STRUCT_REF_STRANDS, hair_ref_strands, colors),
 };
 #undef HAIR__F
 

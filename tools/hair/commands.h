@@ -15,6 +15,18 @@ typedef struct hair_command {
 } hair_command;
 
 int cmd_render(int argc, char **argv);
+/* files (issue 8): cmd_export.c, cmd_info.c, model_file.c */
+int cmd_export(int argc, char **argv);
+int cmd_info(int argc, char **argv);
+int cmd_validate(int argc, char **argv);
+/* The whole file in a malloc'd buffer (NULL with a message on stderr). */
+unsigned char *tool_read_file(const char *path, size_t *len);
+/* A model file in a new context sized for it (*mem: the block to free). */
+hair_ctx *tool_load_model_file(const char *path, uint32_t strands, uint32_t segments, void **mem);
+/* "y" / "z" -> HAIR_UP_*; -1 for anything else. */
+int tool_parse_up(const char *s, int32_t *up);
+/* The extension of path's file name with its dot, or "". */
+const char *tool_extension(const char *path);
 
 /* Loads MODEL into a new context: "builtin:default" (the Table 1 style)
  * or a model file. Prints the reason and returns NULL on failure; free

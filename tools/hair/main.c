@@ -8,6 +8,11 @@ static const hair_command commands[] = {
     {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--no-shadows] "
                "[--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head]",
      cmd_render},
+    /* files (issue 8) */
+    {"export", "MODEL OUT.hair|OUT.usda|OUT.tfx|OUT.obj|OUT.hairmodel [--strands N] [--segments S] [--scale F] [--width CM] [--up y|z]",
+     cmd_export},
+    {"info", "FILE (.hairmodel, .hair, .tfx) [--scale F] [--up y|z]: format, version, strands, points, bounding box, units", cmd_info},
+    {"validate", "FILE: exit status 0 when FILE is valid, else 1 and the error", cmd_validate},
 };
 
 static void usage(FILE *f)

@@ -45,9 +45,10 @@ hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments
             return NULL;
         }
     } else {
-        fprintf(stderr, "hair: %s: model files are not supported by this build (use builtin:default)\n", model);
+        /* a model file: a context sized for it (model_file.c) */
         free(mem);
-        return NULL;
+        ctx = tool_load_model_file(model, strands, segments, &mem);
+        if (!ctx) return NULL;
     }
     for (i = 0; i < 4; i++)
         if (!slots[i].ctx) {

@@ -92,6 +92,17 @@ HAIR_STRUCT_CURL_DESC = 14
 HAIR_STRUCT_UNDO_STATE = 15
 HAIR_STRUCT_PICK = 16
 HAIR_STRUCT_MODEL_FILE_INFO = 32  # 32..47: io
+HAIR_STRUCT_EXPORT_DESC = 33
+HAIR_STRUCT_IMPORT_DESC = 34
+HAIR_STRUCT_IMPORT_INFO = 35
+HAIR_STRUCT_REF_STRANDS = 36
+FORMAT_MODEL = 1
+FORMAT_HAIR = 2
+FORMAT_USDA = 3
+FORMAT_TFX = 4
+FORMAT_OBJ = 5
+UP_Y = 0
+UP_Z = 1
 MODEL_FORMAT_VERSION = 1
 
 UNDO_DISABLED = 0xFFFFFFFF  # hair_ctx_desc.undo_bytes: no undo journal
@@ -304,6 +315,59 @@ class hair_model_file_info(Structure):
     ]
 
 
+class hair_export_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("max_strands", c_uint32),
+        ("segments", c_uint32),
+        ("scale", c_float),
+        ("width", c_float),
+        ("up_axis", c_int32),
+        ("info", c_char_p),
+    ]
+
+
+class hair_import_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("format", c_int32),
+        ("scale", c_float),
+        ("up_axis", c_int32),
+    ]
+
+
+class hair_import_info(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("format", c_int32),
+        ("version", c_uint32),
+        ("strands", c_uint32),
+        ("points", c_uint32),
+        ("min_points", c_uint32),
+        ("max_points", c_uint32),
+        ("zero_length_strands", c_uint32),
+        ("has_strand_uv", c_int32),
+        ("has_colors", c_int32),
+        ("box_min", c_float * 3),
+        ("box_max", c_float * 3),
+    ]
+
+
+class hair_ref_strands(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("strand_count", c_uint32),
+        ("point_count", c_uint32),
+        ("strands_cap", c_uint32),
+        ("points_cap", c_uint32),
+        ("reserved", c_uint32),
+        ("positions", c_void_p),
+        ("first_point", c_void_p),
+        ("strand_uv", c_void_p),
+        ("colors", c_void_p),
+    ]
+
+
 # ---- end io ----
 
 
@@ -326,6 +390,10 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_undo_state": (HAIR_STRUCT_UNDO_STATE, hair_undo_state),
     "hair_pick": (HAIR_STRUCT_PICK, hair_pick),
     "hair_model_file_info": (HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info),
+    "hair_export_desc": (HAIR_STRUCT_EXPORT_DESC, hair_export_desc),
+    "hair_import_desc": (HAIR_STRUCT_IMPORT_DESC, hair_import_desc),
+    "hair_import_info": (HAIR_STRUCT_IMPORT_INFO, hair_import_info),
+    "hair_ref_strands": (HAIR_STRUCT_REF_STRANDS, hair_ref_strands),
 }
 
 # ---- functions --------------------------------------------------------------
@@ -434,6 +502,17 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_model_save", c_int32, [_ctx, c_void_p, c_size_t, _P(c_size_t)]),
     ("hair_model_probe", c_int32, [c_void_p, c_size_t, _P(hair_model_file_info), c_char_p, c_size_t]),
     ("hair_model_load", c_int32, [_ctx, c_void_p, c_size_t]),
+    # io: exports
+    ("hair_format_name", c_char_p, [c_int32]),
+    ("hair_export_desc_init", None, [_P(hair_export_desc)]),
+    ("hair_export", c_int32, [_ctx, c_int32, _P(hair_export_desc), c_void_p, c_size_t, _P(c_size_t)]),
+    # io: imports
+    ("hair_import_desc_init", None, [_P(hair_import_desc)]),
+    ("hair_import_info_init", None, [_P(hair_import_info)]),
+    ("hair_ref_strands_init", None, [_P(hair_ref_strands)]),
+    ("hair_import_detect", c_int32, [c_void_p, c_size_t]),
+    ("hair_import_probe", c_int32, [c_void_p, c_size_t, _P(hair_import_desc), _P(hair_import_info), c_char_p, c_size_t]),
+    ("hair_import", c_int32, [c_void_p, c_size_t, _P(hair_import_desc), _P(hair_ref_strands), _P(hair_import_info), c_char_p, c_size_t]),
 ]
 
 # Fallible functions that take a non-const context and so leave a message in
@@ -469,6 +548,7 @@ WRITES_MESSAGE = frozenset(
         "hair_redo",
         "hair_model_save",
         "hair_model_load",
+        "hair_export",
     }
 )
 

@@ -120,6 +120,10 @@ HAIR_API uint32_t hair_abi_version(void);
 #define HAIR_STRUCT_CPT_STATS 43
 #define HAIR_STRUCT_SCALP_FIT_DESC 44
 #define HAIR_STRUCT_MODEL_FILE_INFO 32 /* 32..47: io (model files, exports, imports) */
+#define HAIR_STRUCT_EXPORT_DESC 33
+#define HAIR_STRUCT_IMPORT_DESC 34
+#define HAIR_STRUCT_IMPORT_INFO 35
+#define HAIR_STRUCT_REF_STRANDS 36
 HAIR_API uint32_t hair_abi_struct_size(int32_t struct_id);
 
 /* Byte offset of a field of a public struct ("positions" of
@@ -1041,6 +1045,140 @@ HAIR_API hair_result hair_model_probe(const void *buf, size_t len, hair_model_fi
  * control points differ), HAIR_E_CAPACITY, HAIR_E_STATE (edit or update
  * open). */
 HAIR_API hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len);
+
+/* ---- exports of the generated strands ---------------------------------- */
+
+/* File formats (hair_export, hair_import, the `hair` tool). */
+#define HAIR_FORMAT_MODEL 1 /* libhair model file (docs/model-format.md) */
+#define HAIR_FORMAT_HAIR 2  /* Cem Yuksel's cyHair .hair */
+#define HAIR_FORMAT_USDA 3  /* USD ASCII .usda, one BasisCurves prim */
+#define HAIR_FORMAT_TFX 4   /* AMD TressFX .tfx (export: 4.0 binary) */
+#define HAIR_FORMAT_OBJ 5   /* Wavefront OBJ polylines (l elements) */
+
+/* A static name for a HAIR_FORMAT_* ("cyHair .hair"; "unknown"). */
+HAIR_API const char *hair_format_name(int32_t format);
+
+#define HAIR_UP_Y 0 /* libhair's own axes: y up */
+#define HAIR_UP_Z 1 /* z up: (x, y, z) -> (x, -z, y), a quarter turn about x */
+
+/* cyHair header flags: which arrays follow the 128-byte header. */
+#define HAIR_CYHAIR_SEGMENTS 1u
+#define HAIR_CYHAIR_POINTS 2u
+#define HAIR_CYHAIR_THICKNESS 4u
+#define HAIR_CYHAIR_TRANSPARENCY 8u
+#define HAIR_CYHAIR_COLORS 16u
+
+/* Level of detail, units and axes of an export. Zero = the default given. */
+typedef struct hair_export_desc {
+    uint32_t struct_size;
+    uint32_t max_strands; /* the strands whose root sample index is below
+                             this: an even, stable subset of the scalp (the
+                             roots are a low-discrepancy sequence), as
+                             hair_lod; 0 = every strand */
+    uint32_t segments;    /* segments per exported strand, by uniform
+                             Catmull-Rom resampling through the generated
+                             vertices; 0 = as generated; <= 256. TressFX
+                             rounds the vertex count up to a power of two
+                             in 4..64 */
+    float scale;          /* multiplies every position: 1 (default) = cm,
+                             0.01 = metres; (0, 1e6] */
+    float width;          /* strand width (thickness) in cm before scale;
+                             default 0.01 */
+    int32_t up_axis;      /* HAIR_UP_Y (default) or HAIR_UP_Z */
+    const char *info;     /* text for the file's header or comments (the
+                             first 87 bytes in .hair); NULL = "libhair export" */
+} hair_export_desc;
+
+HAIR_API void hair_export_desc_init(hair_export_desc *d);
+
+/* Writes the strands of the last hair_update in a format (HAIR_FORMAT_HAIR,
+ * _USDA, _TFX or _OBJ) into buf (cap bytes). With buf NULL only *written
+ * is set, to the bytes needed (the size query); HAIR_E_CAPACITY when cap is
+ * too small (*written still says how much is needed). Deterministic:
+ * the same model and desc give the same bytes. The strands must be up to
+ * date (HAIR_E_STATE otherwise: call hair_update). Strand colours are the
+ * clusters' (hair_cluster_set_color, inherited), else a default brown.
+ * Text formats write every float with 9 significant digits, so that it
+ * reads back as the same float. Errors: HAIR_E_ARGUMENT (bad desc or
+ * format), HAIR_E_STATE, HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_export(hair_ctx *ctx, int32_t format, const hair_export_desc *desc, void *buf, size_t cap, size_t *written);
+
+/* ---- imports: hair made by others, as reference strands ---------------- */
+
+/* How to read a strand file. Zero = the default given. */
+typedef struct hair_import_desc {
+    uint32_t struct_size;
+    int32_t format;  /* 0 = from the bytes (hair_import_detect); else
+                        HAIR_FORMAT_TFX (2.0 ASCII, 3.0 or 4.0 binary) or
+                        HAIR_FORMAT_HAIR (cyHair) */
+    float scale;     /* multiplies the file's coordinates: 1 (default) keeps
+                        its units, 100 turns metres into cm; (0, 1e6] */
+    int32_t up_axis; /* the file's up axis, turned to libhair's y up:
+                        HAIR_UP_Y (default: unchanged) or HAIR_UP_Z
+                        ((x, y, z) -> (x, z, -y)) */
+} hair_import_desc;
+
+HAIR_API void hair_import_desc_init(hair_import_desc *d);
+
+/* What a strand file holds (after scale and axis). */
+typedef struct hair_import_info {
+    uint32_t struct_size;
+    int32_t format;        /* HAIR_FORMAT_TFX or HAIR_FORMAT_HAIR */
+    uint32_t version;      /* TressFX 2, 3 or 4; cyHair 1 */
+    uint32_t strands;
+    uint32_t points;
+    uint32_t min_points;   /* per strand */
+    uint32_t max_points;
+    uint32_t zero_length_strands; /* (almost) zero-length: shorter than
+                                     2e-4 of the box diagonal (kept) */
+    int32_t has_strand_uv; /* TressFX strand texture coordinates */
+    int32_t has_colors;    /* cyHair per-point colours */
+    float box_min[3];      /* bounding box of every point */
+    float box_max[3];
+} hair_import_info;
+
+HAIR_API void hair_import_info_init(hair_import_info *info);
+
+/* Reference strands in caller memory: set the capacities and arrays, then
+ * hair_import fills them. Strand i has the points first_point[i] ..
+ * first_point[i+1]-1 of positions (xyz each). */
+typedef struct hair_ref_strands {
+    uint32_t struct_size;
+    uint32_t strand_count; /* set by hair_import */
+    uint32_t point_count;  /* set by hair_import */
+    uint32_t strands_cap;  /* capacity in strands: first_point has
+                              strands_cap + 1 entries, strand_uv 2 each */
+    uint32_t points_cap;   /* capacity in points: positions (and colors)
+                              hold 3 floats each */
+    uint32_t reserved;
+    float *positions;      /* caller memory */
+    uint32_t *first_point; /* caller memory */
+    float *strand_uv;      /* optional (NULL): TressFX strand UVs, 0 when absent */
+    float *colors;         /* optional (NULL): cyHair colours per point,
+                              the file's default colour when absent */
+} hair_ref_strands;
+
+HAIR_API void hair_ref_strands_init(hair_ref_strands *s);
+
+/* HAIR_FORMAT_TFX, HAIR_FORMAT_HAIR or HAIR_FORMAT_MODEL from the first
+ * bytes; 0 when none matches (nothing is validated). */
+HAIR_API int32_t hair_import_detect(const void *buf, size_t len);
+
+/* Validates a whole strand file and describes it (counts, box). Every
+ * count, offset and array is checked against the buffer, every
+ * coordinate must be finite; a fault is named with its field and byte
+ * offset (or line, for TressFX ASCII) in message (may be NULL).
+ * Errors: HAIR_E_FORMAT, HAIR_E_ARGUMENT (NULL buffer, bad desc). */
+HAIR_API hair_result hair_import_probe(const void *buf, size_t len, const hair_import_desc *desc, hair_import_info *info, char *message,
+                                       size_t message_cap);
+
+/* Reads a strand file into out (capacities from hair_import_probe);
+ * info may be NULL. HAIR_E_CAPACITY when a capacity is too small (out's
+ * counts say how much is needed); nothing is written before the whole file
+ * has been validated. A .hair file written by hair_export reads back with
+ * the same strands, points and colours, bit for bit. */
+HAIR_API hair_result hair_import(const void *buf, size_t len, const hair_import_desc *desc, hair_ref_strands *out, hair_import_info *info,
+                                 char *message, size_t message_cap);
 
 #ifdef __cplusplus
 }

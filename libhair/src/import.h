@@ -1,0 +1,38 @@
+/*
+ * Private declarations shared by the importers (import.c, import_tfx.c,
+ * import_hair.c). Never installed.
+ */
+#ifndef HAIR_IMPORT_H
+#define HAIR_IMPORT_H
+
+#include "internal.h"
+#include "bytes.h"
+
+/* One pass over a file: with out NULL it only validates and counts. */
+typedef struct hair__imp {
+    const unsigned char *p;
+    size_t len;
+    hair_import_desc d;
+    char *msg;
+    size_t msg_cap;
+    hair_import_info info;
+    hair_ref_strands *out; /* NULL: counting pass */
+    uint32_t strand_points; /* points of the open strand */
+    double strand_length;
+    float prev[3];
+    double zero_length; /* threshold, from the box of the counting pass */
+} hair__imp;
+
+/* Formats the message and returns HAIR_E_FORMAT. */
+hair_result hair__imp_fail(hair__imp *m, const char *fmt, ...);
+void hair__imp_strand_begin(hair__imp *m);
+/* One point of the open strand, in file coordinates; `where` names it in
+ * a message ("offset 1234" or "line 17"). rgb may be NULL. */
+hair_result hair__imp_point(hair__imp *m, float x, float y, float z, const float *rgb, const char *where, uint32_t at);
+/* Closes the open strand; uv may be NULL. */
+void hair__imp_strand_end(hair__imp *m, const float *uv);
+
+hair_result hair__import_tfx(hair__imp *m);
+hair_result hair__import_hair(hair__imp *m);
+
+#endif /* HAIR_IMPORT_H */
