@@ -36,7 +36,7 @@ TEST_HDR := tests/test.h tests/suites.h $(wildcard tests/*.h)
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
 
-.PHONY: all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables tools
+.PHONY: fuzz all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables tools
 
 all: lib
 
@@ -45,6 +45,8 @@ help:
 	@echo "  make lib        build $(BUILD)/libhair.a and $(BUILD)/libhair.so"
 	@echo "  make test       build and run every test, then the C tests under ASan+UBSan"
 	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
+	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
+	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=30"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make run        build and run the example: builds the Table 1 model, prints its counts"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
@@ -151,7 +153,7 @@ $(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
 $(BUILD)/tools-tests: tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_HDR)
 	$(CC) -std=c99 -O1 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -o $@ tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_LIBS)
 
-test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair $(BUILD)/tools-tests
+test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
 	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
 # ---- bench and example ---------------------------------------------------
@@ -160,8 +162,32 @@ $(BUILD)/hair-bench: bench/bench.c $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -Wno-missing-prototypes -Ilibhair/include -Ilibhair/src -D_DEFAULT_SOURCE \
 	  -o $@ $< $(BUILD)/libhair.a -lpthread
 
-bench: $(BUILD)/hair-bench
+bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench
+	$(BUILD)/hair-bench-cpt
+
+# CPT build, lookup and avoidance figures (issue 4)
+$(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE -o $@ $< $(BUILD)/libhair.a
+
+# ---- fuzzing: every tests/fuzz/fuzz_NAME.c, seeds in tests/fuzz/corpus/NAME,
+# dictionary tests/fuzz/NAME.dict when present; FUZZ_SECONDS each ---------------
+FUZZ_SECONDS ?= 30
+FUZZ_SRC := $(wildcard tests/fuzz/fuzz_*.c)
+
+fuzz:
+	@command -v clang >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang; } || { echo "fuzz needs clang: apt-get install clang"; exit 1; }
+	@mkdir -p $(BUILD)/fuzz
+	@set -e; for src in $(FUZZ_SRC); do \
+	  name=$$(basename $$src .c); short=$${name#fuzz_}; \
+	  echo "== $$name ($(FUZZ_SECONDS) s)"; \
+	  clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -ffp-contract=off -fno-math-errno \
+	    -Ilibhair/include -Ilibhair/src -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) -lm; \
+	  mkdir -p $(BUILD)/fuzz/corpus-$$short; \
+	  dict=""; [ -f tests/fuzz/$$short.dict ] && dict="-dict=tests/fuzz/$$short.dict"; \
+	  seeds=""; [ -d tests/fuzz/corpus/$$short ] && seeds="tests/fuzz/corpus/$$short"; \
+	  $(BUILD)/fuzz/$$name -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz/$$name- $$dict $(BUILD)/fuzz/corpus-$$short $$seeds; \
+	done
 
 bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
