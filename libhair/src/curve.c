@@ -2,11 +2,11 @@
  * Uniform Catmull-Rom curves through n control points (paper §4.1: skeleton
  * curves; §4.3: strand splines), rotation-minimizing reference frames by
  * double reflection (Wang, Jüttler, Zheng & Liu 2008, an exact-in-the-limit
- * refinement of Bloomenthal 1990) stored at the control points and carried
- * from the nearest one to any t by the same reflections (so frames vary
- * smoothly and stay rotation-minimizing between control points), and the
- * closest point on a curve (appendix C: tabulated search refined by Newton
- * steps).
+ * refinement of Bloomenthal 1990) stored at HAIR__RMF_SUBSTEPS steps per
+ * control interval and carried from the step before any t by one more
+ * reflection (so frames vary smoothly and stay rotation-minimizing), and
+ * the closest point on a curve (appendix C: tabulated search refined by
+ * safeguarded Newton steps).
  *
  * A curve is parameterised by t in [0,1]; control point k sits at
  * t = k/(n-1). The end tangents come from phantom points 2P0-P1 and

@@ -377,8 +377,8 @@ HAIR_API hair_result hair_cluster_eval(const hair_ctx *ctx, hair_cluster c, floa
 
 /* The skeleton and its frame at t: frame[0..2] = C(t), [3..5] = T(t),
  * [6..8] = N(t), [9..11] = B(t) (orthonormal, B = T x N). The frame is
- * rotation-minimizing (double reflection, 16 steps per control interval),
- * stored at the control points and carried smoothly between them. */
+ * rotation-minimizing (double reflection, 4 steps per control interval),
+ * stored at those steps and carried to t by one more reflection. */
 HAIR_API hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t, float frame[12]);
 
 /* Closest point on the skeleton to p: *t in [0,1] and the distance in cm
