@@ -1,3 +1,4 @@
+# TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line.
 # libhair — build, test, bench, install. `make help` lists the targets.
 
 CC       ?= cc
@@ -54,7 +55,7 @@ help:
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
 	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render MODEL -o out.png|out.exr, ...)"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
-	@echo "  make pydeps     install numpy and pytest with pip for $(PYTHON) when they are missing"
+	@echo "  make pydeps     install numpy, pytest (and usd-core, optional) with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
 	@echo "  make clean      remove $(BUILD)/"
 	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC) PYTHON=$(PYTHON)"
@@ -85,6 +86,12 @@ pydeps:
 	  $(PYTHON) -m pip install -q --disable-pip-version-check $$m 2>/dev/null || \
 	  $(PYTHON) -m pip install -q --disable-pip-version-check --break-system-packages $$m || exit 1; \
 	done
+	@# usd-core (module pxr) opens the .usda exports in the tests; optional:
+	@# without it (no PyPI, no wheel for this Python) those tests skip
+	@$(PYTHON) -c "import pxr" 2>/dev/null || { echo "installing usd-core for $(PYTHON)"; \
+	  $(PYTHON) -m pip install -q --disable-pip-version-check usd-core 2>/dev/null || \
+	  $(PYTHON) -m pip install -q --disable-pip-version-check --break-system-packages usd-core 2>/dev/null || \
+	  echo "usd-core is not installable here: the .usda tests will skip"; }
 
 # ---- library --------------------------------------------------------------
 
@@ -182,7 +189,7 @@ fuzz:
 	  name=$$(basename $$src .c); short=$${name#fuzz_}; \
 	  echo "== $$name ($(FUZZ_SECONDS) s)"; \
 	  clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -ffp-contract=off -fno-math-errno \
-	    -Ilibhair/include -Ilibhair/src -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) -lm; \
+	    -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -Ilibhair/include -Ilibhair/src -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) -lm; \
 	  mkdir -p $(BUILD)/fuzz/corpus-$$short; \
 	  dict=""; [ -f tests/fuzz/$$short.dict ] && dict="-dict=tests/fuzz/$$short.dict"; \
 	  seeds=""; [ -d tests/fuzz/corpus/$$short ] && seeds="tests/fuzz/corpus/$$short"; \

@@ -46,7 +46,12 @@ hair_result hair__import_hair(hair__imp *m)
                               (unsigned)(off > 0xFFFFFFFFu ? 0xFFFFFFFFu : off), (unsigned)m->len);
     if (!(flags & HAIR_CYHAIR_SEGMENTS) && dseg > 0xFFFFu)
         return hair__imp_fail(m, "hair: offset 16: default segments = %u must be <= 65535", dseg);
-    for (i = 0; i < strands; i++) total += 1u + ((flags & HAIR_CYHAIR_SEGMENTS) ? hair__get_u16(p + seg_off + 2u * i) : dseg);
+    /* (a segments array lies inside the buffer: its loop is bounded by
+     * the file; without one, the count is a product) */
+    if (flags & HAIR_CYHAIR_SEGMENTS)
+        for (i = 0; i < strands; i++) total += 1u + hair__get_u16(p + seg_off + 2u * i);
+    else
+        total = (uint64_t)strands * (1u + dseg);
     if (total != points)
         return hair__imp_fail(m, "hair: offset 8: point count = %u but the strands' segments add up to %u points", points,
                               (unsigned)(total > 0xFFFFFFFFu ? 0xFFFFFFFFu : total));

@@ -40,6 +40,19 @@ static const char *const chunk_names[CH_COUNT] = {"INFO", "RAND", "SCLP", "STRD"
 #define MF_NODE_COLOR 1u  /* flags: the cluster has its own colour */
 #define MF_CONTOUR_FLOATS (3u + HAIR__CS)
 #define MF_MAX_SLOT 65534u /* handles keep slot + 1 in 16 bits */
+/* Bound of every coordinate, radius, scale and colour (cm or a factor):
+ * far beyond any hairstyle (10 km), so no edit reaches it, and low enough
+ * that nothing derived from it overflows a float. Twist: radians. */
+#define MF_MAX_VALUE 1e6f
+#define MF_MAX_TWIST 1e7f
+
+/* Fuzzing builds (the libFuzzer convention's macro, set by `make fuzz`)
+ * accept any checksum so that the fuzzer reaches the fields behind it. */
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+#define HAIR__SKIP_CRC 1
+#else
+#define HAIR__SKIP_CRC 0
+#endif
 
 static const unsigned char model_magic[8] = {0x89, 'H', 'M', 'D', '\r', '\n', 0x1A, '\n'};
 
@@ -55,19 +68,45 @@ static uint32_t node_record_bytes(uint32_t K)
 
 /* ---- CRC-32 (IEEE 802.3, reflected, as zlib and PNG) ----------------------- */
 
-static const uint32_t crc_nibble[16] = {
-    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu, 0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
-    0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu, 0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu,
+static const uint32_t crc_table[256] = {
+    0x00000000u, 0x77073096u, 0xEE0E612Cu, 0x990951BAu, 0x076DC419u, 0x706AF48Fu, 0xE963A535u, 0x9E6495A3u,
+    0x0EDB8832u, 0x79DCB8A4u, 0xE0D5E91Eu, 0x97D2D988u, 0x09B64C2Bu, 0x7EB17CBDu, 0xE7B82D07u, 0x90BF1D91u,
+    0x1DB71064u, 0x6AB020F2u, 0xF3B97148u, 0x84BE41DEu, 0x1ADAD47Du, 0x6DDDE4EBu, 0xF4D4B551u, 0x83D385C7u,
+    0x136C9856u, 0x646BA8C0u, 0xFD62F97Au, 0x8A65C9ECu, 0x14015C4Fu, 0x63066CD9u, 0xFA0F3D63u, 0x8D080DF5u,
+    0x3B6E20C8u, 0x4C69105Eu, 0xD56041E4u, 0xA2677172u, 0x3C03E4D1u, 0x4B04D447u, 0xD20D85FDu, 0xA50AB56Bu,
+    0x35B5A8FAu, 0x42B2986Cu, 0xDBBBC9D6u, 0xACBCF940u, 0x32D86CE3u, 0x45DF5C75u, 0xDCD60DCFu, 0xABD13D59u,
+    0x26D930ACu, 0x51DE003Au, 0xC8D75180u, 0xBFD06116u, 0x21B4F4B5u, 0x56B3C423u, 0xCFBA9599u, 0xB8BDA50Fu,
+    0x2802B89Eu, 0x5F058808u, 0xC60CD9B2u, 0xB10BE924u, 0x2F6F7C87u, 0x58684C11u, 0xC1611DABu, 0xB6662D3Du,
+    0x76DC4190u, 0x01DB7106u, 0x98D220BCu, 0xEFD5102Au, 0x71B18589u, 0x06B6B51Fu, 0x9FBFE4A5u, 0xE8B8D433u,
+    0x7807C9A2u, 0x0F00F934u, 0x9609A88Eu, 0xE10E9818u, 0x7F6A0DBBu, 0x086D3D2Du, 0x91646C97u, 0xE6635C01u,
+    0x6B6B51F4u, 0x1C6C6162u, 0x856530D8u, 0xF262004Eu, 0x6C0695EDu, 0x1B01A57Bu, 0x8208F4C1u, 0xF50FC457u,
+    0x65B0D9C6u, 0x12B7E950u, 0x8BBEB8EAu, 0xFCB9887Cu, 0x62DD1DDFu, 0x15DA2D49u, 0x8CD37CF3u, 0xFBD44C65u,
+    0x4DB26158u, 0x3AB551CEu, 0xA3BC0074u, 0xD4BB30E2u, 0x4ADFA541u, 0x3DD895D7u, 0xA4D1C46Du, 0xD3D6F4FBu,
+    0x4369E96Au, 0x346ED9FCu, 0xAD678846u, 0xDA60B8D0u, 0x44042D73u, 0x33031DE5u, 0xAA0A4C5Fu, 0xDD0D7CC9u,
+    0x5005713Cu, 0x270241AAu, 0xBE0B1010u, 0xC90C2086u, 0x5768B525u, 0x206F85B3u, 0xB966D409u, 0xCE61E49Fu,
+    0x5EDEF90Eu, 0x29D9C998u, 0xB0D09822u, 0xC7D7A8B4u, 0x59B33D17u, 0x2EB40D81u, 0xB7BD5C3Bu, 0xC0BA6CADu,
+    0xEDB88320u, 0x9ABFB3B6u, 0x03B6E20Cu, 0x74B1D29Au, 0xEAD54739u, 0x9DD277AFu, 0x04DB2615u, 0x73DC1683u,
+    0xE3630B12u, 0x94643B84u, 0x0D6D6A3Eu, 0x7A6A5AA8u, 0xE40ECF0Bu, 0x9309FF9Du, 0x0A00AE27u, 0x7D079EB1u,
+    0xF00F9344u, 0x8708A3D2u, 0x1E01F268u, 0x6906C2FEu, 0xF762575Du, 0x806567CBu, 0x196C3671u, 0x6E6B06E7u,
+    0xFED41B76u, 0x89D32BE0u, 0x10DA7A5Au, 0x67DD4ACCu, 0xF9B9DF6Fu, 0x8EBEEFF9u, 0x17B7BE43u, 0x60B08ED5u,
+    0xD6D6A3E8u, 0xA1D1937Eu, 0x38D8C2C4u, 0x4FDFF252u, 0xD1BB67F1u, 0xA6BC5767u, 0x3FB506DDu, 0x48B2364Bu,
+    0xD80D2BDAu, 0xAF0A1B4Cu, 0x36034AF6u, 0x41047A60u, 0xDF60EFC3u, 0xA867DF55u, 0x316E8EEFu, 0x4669BE79u,
+    0xCB61B38Cu, 0xBC66831Au, 0x256FD2A0u, 0x5268E236u, 0xCC0C7795u, 0xBB0B4703u, 0x220216B9u, 0x5505262Fu,
+    0xC5BA3BBEu, 0xB2BD0B28u, 0x2BB45A92u, 0x5CB36A04u, 0xC2D7FFA7u, 0xB5D0CF31u, 0x2CD99E8Bu, 0x5BDEAE1Du,
+    0x9B64C2B0u, 0xEC63F226u, 0x756AA39Cu, 0x026D930Au, 0x9C0906A9u, 0xEB0E363Fu, 0x72076785u, 0x05005713u,
+    0x95BF4A82u, 0xE2B87A14u, 0x7BB12BAEu, 0x0CB61B38u, 0x92D28E9Bu, 0xE5D5BE0Du, 0x7CDCEFB7u, 0x0BDBDF21u,
+    0x86D3D2D4u, 0xF1D4E242u, 0x68DDB3F8u, 0x1FDA836Eu, 0x81BE16CDu, 0xF6B9265Bu, 0x6FB077E1u, 0x18B74777u,
+    0x88085AE6u, 0xFF0F6A70u, 0x66063BCAu, 0x11010B5Cu, 0x8F659EFFu, 0xF862AE69u, 0x616BFFD3u, 0x166CCF45u,
+    0xA00AE278u, 0xD70DD2EEu, 0x4E048354u, 0x3903B3C2u, 0xA7672661u, 0xD06016F7u, 0x4969474Du, 0x3E6E77DBu,
+    0xAED16A4Au, 0xD9D65ADCu, 0x40DF0B66u, 0x37D83BF0u, 0xA9BCAE53u, 0xDEBB9EC5u, 0x47B2CF7Fu, 0x30B5FFE9u,
+    0xBDBDF21Cu, 0xCABAC28Au, 0x53B39330u, 0x24B4A3A6u, 0xBAD03605u, 0xCDD70693u, 0x54DE5729u, 0x23D967BFu,
+    0xB3667A2Eu, 0xC4614AB8u, 0x5D681B02u, 0x2A6F2B94u, 0xB40BBE37u, 0xC30C8EA1u, 0x5A05DF1Bu, 0x2D02EF8Du,
 };
 
 static uint32_t crc32_of(const unsigned char *p, size_t n)
 {
     uint32_t crc = 0xFFFFFFFFu;
-    while (n--) {
-        crc ^= *p++;
-        crc = (crc >> 4) ^ crc_nibble[crc & 15u];
-        crc = (crc >> 4) ^ crc_nibble[crc & 15u];
-    }
+    while (n--) crc = (crc >> 8) ^ crc_table[(crc ^ *p++) & 0xFFu];
     return ~crc;
 }
 
@@ -105,15 +144,18 @@ static float f32_at(const mf_parse *m, size_t off)
     return hair__get_f32(m->p + off);
 }
 
-/* Finite floats n at off; *bad receives the index of the first that is not. */
-static int finite_run(const mf_parse *m, size_t off, uint32_t n, uint32_t *bad)
+/* Floats n at off finite and within +-limit; *bad receives the index of
+ * the first that is not. */
+static int finite_run(const mf_parse *m, size_t off, uint32_t n, float limit, uint32_t *bad)
 {
     uint32_t i;
-    for (i = 0; i < n; i++)
-        if (!hair__finite(f32_at(m, off + 4u * i))) {
+    for (i = 0; i < n; i++) {
+        float v = f32_at(m, off + 4u * i);
+        if (!hair__finite(v) || v > limit || v < -limit) {
             *bad = i;
             return 0;
         }
+    }
     return 1;
 }
 
@@ -173,7 +215,7 @@ static hair_result mf_chunks(mf_parse *m)
             return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: chunk size = %u runs past the end of the %u bytes (truncated)",
                            (unsigned)(at + 4), size, (unsigned)m->len);
         tag_text(m->p + at, name);
-        if (crc32_of(m->p + at + MF_CHUNK, size) != crc)
+        if (!HAIR__SKIP_CRC && crc32_of(m->p + at + MF_CHUNK, size) != crc)
             return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: chunk '%s' fails its CRC-32 (corrupted)", (unsigned)at, name);
         pad = (4u - (size & 3u)) & 3u;
         if (pad > m->len - at - MF_CHUNK - size)
@@ -181,7 +223,7 @@ static hair_result mf_chunks(mf_parse *m)
         if (tag == TAG_END) {
             size_t end = at + MF_CHUNK + size;
             if (size != 4) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: END chunk size = %u must be 4", (unsigned)(at + 4), size);
-            if (crc32_of(m->p, at) != hair__get_u32(m->p + at + MF_CHUNK))
+            if (!HAIR__SKIP_CRC && crc32_of(m->p, at) != hair__get_u32(m->p + at + MF_CHUNK))
                 return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: the file's CRC-32 does not match (corrupted headers)", (unsigned)(at + MF_CHUNK));
             if (end != m->len)
                 return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the END chunk", (unsigned)end, (unsigned)(m->len - end));
@@ -261,8 +303,8 @@ static hair_result mf_scalars(mf_parse *m)
     if (cols < 3 || cols > HAIR_MAX_SCALP_GRID || rows < 3 || rows > HAIR_MAX_SCALP_GRID)
         return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP grid %u x %u must be 3..32 each", (unsigned)o, cols, rows);
     if ((r = need_size(m, CH_SCLP, 8u + 12u * cols * rows)) != HAIR_OK) return r;
-    if (!finite_run(m, o + 8, 3u * cols * rows, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP point %u coordinate %u is not finite", (unsigned)(o + 8 + 4u * bad),
+    if (!finite_run(m, o + 8, 3u * cols * rows, MF_MAX_VALUE, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP point %u coordinate %u is not finite or beyond 1e6", (unsigned)(o + 8 + 4u * bad),
                        bad / 3, bad % 3);
     return HAIR_OK;
 }
@@ -276,8 +318,8 @@ static hair_result mf_node_values(mf_parse *m, uint32_t i, size_t o)
            n0 = tw + 4u * K, col = n0 + 12u;
     uint32_t k, j, bad, flags;
     float radius, n[3];
-    if (!finite_run(m, c, MF_CONTOUR_FLOATS, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour value %u is not finite", (unsigned)(c + 4u * bad), i, bad);
+    if (!finite_run(m, c, MF_CONTOUR_FLOATS, MF_MAX_VALUE, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour value %u is not finite or beyond 1e6", (unsigned)(c + 4u * bad), i, bad);
     radius = f32_at(m, c + 8);
     if (!(radius > 0))
         return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius = %g must be > 0", (unsigned)(c + 8), i, (double)radius);
@@ -287,8 +329,13 @@ static hair_result mf_node_values(mf_parse *m, uint32_t i, size_t o)
             return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius + offsets[%u] = %g must be > 0",
                            (unsigned)(c + 12 + 4u * j), i, j, (double)(radius + o2));
     }
-    if (!finite_run(m, g, gc_floats(K), &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc value %u is not finite", (unsigned)(g + 4u * bad), i, bad);
+    /* points up to scale_b, then normal0; twist may wind further */
+    if (!finite_run(m, g, gc_floats(K) - 3u - K, MF_MAX_VALUE, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc value %u is not finite or beyond 1e6", (unsigned)(g + 4u * bad), i, bad);
+    if (!finite_run(m, n0, 3u, MF_MAX_VALUE, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.normal0[%u] is not finite or beyond 1e6", (unsigned)(n0 + 4u * bad), i, bad);
+    if (!finite_run(m, tw, K, MF_MAX_TWIST, &bad))
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.twist[%u] is not finite or beyond 1e7", (unsigned)(tw + 4u * bad), i, bad);
     for (k = 0; k < K; k++) {
         float rk = f32_at(m, rad + 4u * k), s;
         if (!(rk > 0))
@@ -315,7 +362,7 @@ static hair_result mf_node_values(mf_parse *m, uint32_t i, size_t o)
         return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u flags = 0x%x, only 0x1 (colour) is defined", (unsigned)(o + 12), i, flags);
     for (j = 0; j < 3; j++) {
         float v = f32_at(m, col + 4u * j);
-        if (!hair__finite(v) || v < 0 || (!(flags & MF_NODE_COLOR) && v != 0))
+        if (!hair__finite(v) || v < 0 || v > MF_MAX_VALUE || (!(flags & MF_NODE_COLOR) && v != 0))
             return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u color[%u] = %g must be finite and >= 0 (0 without the colour flag)",
                            (unsigned)(col + 4u * j), i, j, (double)v);
     }

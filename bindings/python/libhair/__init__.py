@@ -48,11 +48,36 @@ from .errors import (
     StateError,
 )
 from .model import Cluster, Edit, Model, Scalp
+# files (issue 8): model save/load, exports, imports
+from ._ffi import MODEL_FORMAT_VERSION
+from .files import (
+    FormatError,
+    ReferenceStrands,
+    export,
+    import_strands,
+    load_model,
+    load_model_into,
+    model_file_info,
+    save_model,
+    strands_file_info,
+    write_atomic,
+)
 from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "FormatError",
+    "ReferenceStrands",
+    "export",
+    "import_strands",
+    "load_model",
+    "load_model_into",
+    "model_file_info",
+    "save_model",
+    "strands_file_info",
+    "write_atomic",
+    "MODEL_FORMAT_VERSION",
     "Model",
     "Cluster",
     "Scalp",
