@@ -53,7 +53,7 @@ help:
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
-	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render MODEL -o out.png|out.exr, ...)"
+	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
 	@echo "  make pydeps     install numpy, pytest (and usd-core, optional) with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
