@@ -1027,7 +1027,8 @@ HAIR_API hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_
 
 /* Validates a whole model file without a context and describes it: the
  * format, every chunk's CRC, counts, indices, tree structure, handles,
- * and that every float is finite and every radius and scale positive. On
+ * and that every float is finite (within +-1e6, twists +-1e7) and every
+ * radius and scale positive. On
  * failure message (may be NULL) receives the field and byte offset of the
  * first fault ("model file: offset 1234: node 17 gc.radius[3] = -1 must be
  * > 0"). Errors: HAIR_E_FORMAT, HAIR_E_ARGUMENT (buf NULL). */
