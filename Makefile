@@ -36,6 +36,8 @@ TEST_HDR := tests/test.h tests/suites.h $(wildcard tests/*.h)
 
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
+# the demo (make demo/run/test): GLFW, Dear ImGui with its backends, libepoxy, Xvfb and Mesa for headless runs
+DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
 
 .PHONY: fuzz all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables tools
 
@@ -49,7 +51,9 @@ help:
 	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=30"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
-	@echo "  make run        build and run the example: builds the Table 1 model, prints its counts"
+	@echo "  make run        build and open the sculpting demo (build/hair-demo) on the built-in style"
+	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim)"
+	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines)"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
@@ -199,8 +203,49 @@ fuzz:
 bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
 
-run: deps $(BUILD)/example-basic
-	$(BUILD)/example-basic
+run: deps $(BUILD)/hair-demo
+	$(BUILD)/hair-demo
+
+# ---- the sculpting demo (demo/, issue 6) -----------------------------------
+# C99 + GLFW 3 + libepoxy + OpenGL 2.1; Dear ImGui (Debian's libimgui, which
+# holds the GLFW and OpenGL 2 backends) through demo/cimgui_shim.cpp, whose C
+# functions keep cimgui's names. CIMGUI=DIR builds against a real cimgui
+# instead (DIR holding cimgui.h, cimgui_impl.h and libcimgui built with the
+# GLFW and OpenGL 2 backends); the shim is then left out.
+.PHONY: demo bench-demo
+DEMO_SRC := $(wildcard demo/*.c)
+DEMO_HDR := $(wildcard demo/*.h) tools/common/atomic_file.h tools/common/image.h
+DEMO_COMMON := tools/common/atomic_file.c tools/common/image_exr.c tools/common/image_png.c
+ifeq ($(CIMGUI),)
+DEMO_IMGUI_OBJ := $(BUILD)/demo/cimgui_shim.o
+DEMO_IMGUI_CFLAGS :=
+DEMO_IMGUI_LIBS = $(shell pkg-config --libs imgui)
+else
+DEMO_IMGUI_OBJ :=
+DEMO_IMGUI_CFLAGS := -DHAIR_DEMO_CIMGUI -I$(CIMGUI)
+DEMO_IMGUI_LIBS := -L$(CIMGUI) -lcimgui
+endif
+
+demo: deps $(BUILD)/hair-demo
+
+$(BUILD)/demo/cimgui_shim.o: demo/cimgui_shim.cpp demo/cimgui_shim.h
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++11 -O2 -Wall -Wextra -Werror $(shell pkg-config --cflags imgui) -c $< -o $@
+
+$(BUILD)/hair-demo: $(DEMO_SRC) $(DEMO_HDR) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -D_DEFAULT_SOURCE $(DEMO_IMGUI_CFLAGS) -Ilibhair/include $(shell pkg-config --cflags glfw3 epoxy) \
+	  -o $@ $(DEMO_SRC) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a \
+	  $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(TOOLS_LIBS) -lstdc++
+
+$(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(filter tools/common/image%,$(DEMO_COMMON)) tools/common/image.h
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O1 $(WARN) -o $@ tests/demo/compare_shots.c $(filter tools/common/image%,$(DEMO_COMMON)) $(TOOLS_LIBS)
+
+test: $(BUILD)/hair-demo $(BUILD)/demo/compare-shots
+
+bench-demo: deps $(BUILD)/hair-demo
+	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench
+# ---- end of the demo --------------------------------------------------------
 
 clean:
 	rm -rf $(BUILD)

@@ -62,6 +62,13 @@ printf '%s\n' "$out"
 count "$out"
 [ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
 
+# the sculpting demo, headless under Xvfb (issue 6)
+echo "== demo (Xvfb, software GL)"
+out=$(sh tests/demo/run-demo-test.sh "$BUILD" 2>&1); rc=$?
+printf '%s\n' "$out"
+count "$out"
+[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+
 echo "== C tests"
 out=$("$BUILD/hair-tests" 2>&1); rc=$?
 printf '%s\n' "$out"

@@ -1,0 +1,449 @@
+/*
+ * The operations of the demo's UI (paper §5): selection and traversal,
+ * subdivision, move/scale/twist of a picked control point, curl,
+ * copy/paste, temporary binding, delete, undo/redo, new root clusters drawn
+ * in scalp space. The panels and the headless script both call these, so a
+ * scripted session does exactly what the clicks do.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "app.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+double app_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+void app_status(app *a, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->status, sizeof a->status, fmt, ap);
+    va_end(ap);
+    if (a->headless) fprintf(stderr, "hair-demo: %s\n", a->status);
+}
+
+static int fail(app *a, const char *what)
+{
+    app_status(a, "%s: %s", what, hair_ctx_message(a->ctx)[0] ? hair_ctx_message(a->ctx) : "failed");
+    return -1;
+}
+
+int app_init(app *a, uint32_t max_strands)
+{
+    hair_ctx_desc d;
+    size_t bytes;
+    memset(a, 0, sizeof *a);
+    hair_ctx_desc_init(&d);
+    d.max_strands = max_strands > 50000 ? max_strands : 50000;
+    d.max_segments = 64;
+    d.undo_bytes = 64u << 20;
+    bytes = hair_ctx_size(&d);
+    a->ctx_mem = malloc(bytes);
+    if (!a->ctx_mem || hair_ctx_init(&d, a->ctx_mem, bytes, &a->ctx) != HAIR_OK) {
+        fprintf(stderr, "hair-demo: cannot make a context of %zu bytes\n", bytes);
+        return -1;
+    }
+    bytes = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
+    a->head_mem = malloc(bytes);
+    if (!a->head_mem || hair_mesh_init(a->head_mem, bytes, HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, &a->head) != HAIR_OK ||
+        hair_mesh_build_default_head(a->head, NULL) != HAIR_OK) {
+        fprintf(stderr, "hair-demo: cannot build the head mesh\n");
+        return -1;
+    }
+    camera_init(&a->cam);
+    a->rs.alpha = 0.5f;
+    a->rs.segment_step = 1;
+    a->rs.shadows = 1;
+    a->rs.light[0] = 0.3f; a->rs.light[1] = 0.8f; a->rs.light[2] = 0.52f;
+    a->rs.color[0] = 0.36f; a->rs.color[1] = 0.22f; a->rs.color[2] = 0.12f;
+    a->rs.show_hair = a->rs.show_head = a->rs.show_skeletons = a->rs.show_contours = a->rs.smooth = 1;
+    a->rs.order_bins = 1024;
+    a->sel_cp = 4;
+    a->depth_limit = 1;
+    a->falloff = 2;
+    a->sub_count = 4;
+    a->sub_rho = 1.4f;
+    a->curl_turns = 2;
+    a->width = 512;
+    a->height = 512;
+    return 0;
+}
+
+void app_shutdown(app *a)
+{
+    free(a->ctx_mem);
+    free(a->head_mem);
+    free(a->names);
+    a->ctx = NULL;
+}
+
+static void reset_selection(app *a)
+{
+    a->sel.id = 0;
+    a->copy_source.id = 0;
+    a->binder.id = 0;
+}
+
+void app_after_change(app *a)
+{
+    uint64_t h = hair_model_hash(a->ctx);
+    a->modified = h != a->saved_hash;
+    a->version++;
+    if (a->sel.id && !hair_cluster_valid(a->ctx, a->sel)) a->sel.id = 0;
+    if (a->copy_source.id && !hair_cluster_valid(a->ctx, a->copy_source)) a->copy_source.id = 0;
+    if (a->binder.id && !hair_cluster_valid(a->ctx, a->binder)) a->binder.id = 0;
+}
+
+int app_load_builtin(app *a)
+{
+    hair_example_desc ex;
+    hair_example_desc_init(&ex);
+    if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, "builtin:default");
+    reset_selection(a);
+    a->name_count = 0;
+    a->path[0] = 0;
+    a->saved_hash = hair_model_hash(a->ctx);
+    a->modified = 0;
+    render_invalidate(a);
+    app_status(a, "built-in style: 30 roots, 1080 leaves, 10000 strands");
+    return 0;
+}
+
+void app_new(app *a)
+{
+    hair_model_clear(a->ctx);
+    reset_selection(a);
+    a->name_count = 0;
+    a->path[0] = 0;
+    a->saved_hash = hair_model_hash(a->ctx);
+    a->modified = 0;
+    render_invalidate(a);
+    app_status(a, "new model: draw a root cluster's contour in the scalp view");
+}
+
+int app_select(app *a, hair_cluster c, uint32_t cp)
+{
+    hair_ctx_desc d;
+    if (c.id && !hair_cluster_valid(a->ctx, c)) {
+        app_status(a, "select: cluster %u is gone", c.id);
+        return -1;
+    }
+    hair_ctx_get_desc(a->ctx, &d);
+    a->sel = c;
+    a->version++;
+    a->sel_cp = cp < d.control_points ? cp : d.control_points - 1;
+    return 0;
+}
+
+int app_select_root(app *a, uint32_t index)
+{
+    hair_cluster c = hair_cluster_first_root(a->ctx);
+    uint32_t i;
+    for (i = 0; i < index && c.id; i++) c = hair_cluster_next_sibling(a->ctx, c);
+    if (!c.id) { app_status(a, "select root %u: there are fewer roots", index); return -1; }
+    return app_select(a, c, a->sel_cp);
+}
+
+int app_select_child(app *a, uint32_t index)
+{
+    hair_cluster c;
+    uint32_t i;
+    if (!a->sel.id) { app_status(a, "select child: nothing selected"); return -1; }
+    c = hair_cluster_first_child(a->ctx, a->sel);
+    for (i = 0; i < index && c.id; i++) c = hair_cluster_next_sibling(a->ctx, c);
+    if (!c.id) { app_status(a, "select child %u: no such child", index); return -1; }
+    return app_select(a, c, a->sel_cp);
+}
+
+int app_select_parent(app *a)
+{
+    hair_cluster c = hair_cluster_parent(a->ctx, a->sel);
+    if (!c.id) { app_status(a, "select parent: none"); return -1; }
+    return app_select(a, c, a->sel_cp);
+}
+
+int app_select_next(app *a)
+{
+    hair_cluster c = hair_cluster_next_sibling(a->ctx, a->sel);
+    if (!c.id) c = a->sel.id ? hair_cluster_first_child(a->ctx, hair_cluster_parent(a->ctx, a->sel)) : hair_cluster_first_root(a->ctx);
+    if (!c.id) c = hair_cluster_first_root(a->ctx);
+    if (!c.id) { app_status(a, "select next: the model is empty"); return -1; }
+    return app_select(a, c, a->sel_cp);
+}
+
+static int need_sel(app *a, const char *what)
+{
+    if (a->sel.id && hair_cluster_valid(a->ctx, a->sel)) return 0;
+    app_status(a, "%s: select a cluster first", what);
+    return -1;
+}
+
+int app_subdivide(app *a, uint32_t count, float rho)
+{
+    hair_subdivide_desc d;
+    if (need_sel(a, "subdivide")) return -1;
+    hair_subdivide_desc_init(&d);
+    d.count = count;
+    d.rho_scalp = rho;
+    if (hair_cluster_subdivide(a->ctx, a->sel, &d, NULL, 0) != HAIR_OK) return fail(a, "subdivide");
+    app_after_change(a);
+    app_status(a, "subdivided into %u children (rho %.2f)", count, rho);
+    return 0;
+}
+
+int app_edit_begin(app *a)
+{
+    hair_edit_desc d;
+    if (need_sel(a, "edit")) return -1;
+    if (hair_edit_is_open(a->ctx)) return 0;
+    /* Bring the strands up to date first: an edit begun while owners are
+     * pending (after hair_strands_configure), updated and then cancelled
+     * leaves hair_update_range looping (reported; see the demo README). */
+    if (hair_update(a->ctx) != HAIR_OK) return fail(a, "edit");
+    hair_edit_desc_init(&d);
+    d.control_point = a->sel_cp;
+    d.falloff = a->falloff;
+    d.whole = a->whole;
+    if (hair_edit_begin(a->ctx, a->sel, &d) != HAIR_OK) return fail(a, "edit");
+    return 0;
+}
+
+int app_edit_step(app *a, const hair_edit_params *p)
+{
+    if (!hair_edit_is_open(a->ctx)) return -1;
+    if (hair_edit_apply(a->ctx, p) != HAIR_OK) return fail(a, "edit");
+    return 0;
+}
+
+int app_edit_end(app *a)
+{
+    if (!hair_edit_is_open(a->ctx)) return 0;
+    if (hair_edit_end(a->ctx) != HAIR_OK) return fail(a, "edit");
+    app_after_change(a);
+    return 0;
+}
+
+static int one_step(app *a, const hair_edit_params *p, const char *what)
+{
+    if (app_edit_begin(a)) return -1;
+    if (app_edit_step(a, p)) {
+        hair_edit_cancel(a->ctx);
+        return -1;
+    }
+    if (app_edit_end(a)) return -1;
+    app_status(a, "%s cluster %u at control point %u", what, a->sel.id, a->sel_cp);
+    return 0;
+}
+
+int app_move(app *a, float dx, float dy, float dz)
+{
+    hair_edit_params p;
+    hair_edit_params_init(&p);
+    p.translate[0] = dx; p.translate[1] = dy; p.translate[2] = dz;
+    return one_step(a, &p, "moved");
+}
+
+int app_scale(app *a, float sn, float sb, float r)
+{
+    hair_edit_params p;
+    hair_edit_params_init(&p);
+    p.scale_n = sn; p.scale_b = sb; p.radius_scale = r;
+    return one_step(a, &p, "scaled");
+}
+
+int app_twist(app *a, float angle)
+{
+    hair_edit_params p;
+    hair_edit_params_init(&p);
+    p.twist = angle;
+    return one_step(a, &p, "twisted");
+}
+
+int app_curl(app *a, float turns, float radius)
+{
+    hair_curl_desc d;
+    if (need_sel(a, "curl")) return -1;
+    hair_curl_desc_init(&d);
+    d.turns = turns;
+    d.radius = radius;
+    if (hair_cluster_curl(a->ctx, a->sel, &d) != HAIR_OK) return fail(a, "curl");
+    app_after_change(a);
+    app_status(a, "curled cluster %u: %.2f turns", a->sel.id, turns);
+    return 0;
+}
+
+int app_copy(app *a)
+{
+    if (need_sel(a, "copy")) return -1;
+    a->copy_source = a->sel;
+    app_status(a, "copied the style of cluster %u", a->sel.id);
+    return 0;
+}
+
+int app_paste(app *a)
+{
+    if (need_sel(a, "paste")) return -1;
+    if (!a->copy_source.id) { app_status(a, "paste: copy a cluster first"); return -1; }
+    if (hair_cluster_paste(a->ctx, a->copy_source, &a->sel, 1) != HAIR_OK) return fail(a, "paste");
+    app_after_change(a);
+    app_status(a, "pasted the style of cluster %u onto %u", a->copy_source.id, a->sel.id);
+    return 0;
+}
+
+int app_set_binder(app *a)
+{
+    if (need_sel(a, "binder")) return -1;
+    a->binder = a->sel;
+    app_status(a, "binder: cluster %u; select clusters and press Bind", a->sel.id);
+    return 0;
+}
+
+int app_bind_to_binder(app *a)
+{
+    if (need_sel(a, "bind")) return -1;
+    if (!a->binder.id) { app_status(a, "bind: choose a binder first"); return -1; }
+    if (hair_cluster_bind_temporary(a->ctx, a->binder, &a->sel, 1) != HAIR_OK) return fail(a, "bind");
+    app_after_change(a);
+    app_status(a, "cluster %u follows binder %u", a->sel.id, a->binder.id);
+    return 0;
+}
+
+int app_release_binder(app *a)
+{
+    if (!a->binder.id) { app_status(a, "release: no binder"); return -1; }
+    if (hair_cluster_release_temporary(a->ctx, a->binder) != HAIR_OK) return fail(a, "release");
+    app_after_change(a);
+    app_status(a, "released the clusters bound to %u", a->binder.id);
+    return 0;
+}
+
+int app_delete(app *a)
+{
+    if (need_sel(a, "delete")) return -1;
+    if (hair_cluster_delete(a->ctx, a->sel) != HAIR_OK) return fail(a, "delete");
+    app_status(a, "deleted cluster %u and its sub-tree", a->sel.id);
+    a->sel.id = 0;
+    app_after_change(a);
+    return 0;
+}
+
+int app_undo(app *a)
+{
+    if (hair_edit_is_open(a->ctx)) hair_edit_cancel(a->ctx);
+    if (hair_undo(a->ctx) != HAIR_OK) return fail(a, "undo");
+    app_after_change(a);
+    app_status(a, "undone");
+    return 0;
+}
+
+int app_redo(app *a)
+{
+    if (hair_redo(a->ctx) != HAIR_OK) return fail(a, "redo");
+    app_after_change(a);
+    app_status(a, "redone");
+    return 0;
+}
+
+int app_configure_strands(app *a, uint32_t count, uint32_t segments)
+{
+    hair_strand_desc d;
+    hair_strands_get_desc(a->ctx, &d);
+    if (count) d.count = count;
+    if (segments) d.segments = segments;
+    if (hair_strands_configure(a->ctx, &d) != HAIR_OK) return fail(a, "strands");
+    app_after_change(a);
+    app_status(a, "%u strands x %u segments", d.count, d.segments);
+    return 0;
+}
+
+/* The contour of a drawn outline: its centroid, and R(theta) where the ray
+ * from there at theta last crosses the outline (star-shaped, §4.1). */
+int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length)
+{
+    hair_root_desc d;
+    float cu = 0, cv = 0, R[HAIR_CONTOUR_SAMPLES], sum = 0;
+    uint32_t i, j;
+    hair_cluster c;
+    if (n < 3) { app_status(a, "new root: draw a closed outline"); return -1; }
+    for (i = 0; i < n; i++) { cu += uv[2 * i]; cv += uv[2 * i + 1]; }
+    cu /= (float)n; cv /= (float)n;
+    for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) {
+        float th = 6.2831853f * (float)i / HAIR_CONTOUR_SAMPLES, dx = cosf(th), dy = sinf(th), best = 0;
+        for (j = 0; j < n; j++) {
+            float ax = uv[2 * j] - cu, ay = uv[2 * j + 1] - cv;
+            float bx = uv[2 * ((j + 1) % n)] - cu, by = uv[2 * ((j + 1) % n) + 1] - cv;
+            float ex = bx - ax, ey = by - ay, den = dx * ey - dy * ex, s, t;
+            if (fabsf(den) < 1e-12f) continue;
+            s = (ax * ey - ay * ex) / den;      /* along the ray */
+            t = (ax * dy - ay * dx) / den;      /* along the edge */
+            if (s > 0 && t >= 0 && t <= 1 && s > best) best = s;
+        }
+        if (!(best > 1e-4f)) { app_status(a, "new root: the outline does not surround its centre"); return -1; }
+        R[i] = best;
+        sum += best;
+    }
+    hair_root_desc_init(&d);
+    d.contour.center[0] = cu;
+    d.contour.center[1] = cv;
+    d.contour.radius = sum / HAIR_CONTOUR_SAMPLES;
+    for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) d.contour.offsets[i] = R[i] - d.contour.radius;
+    d.length = length;
+    if (hair_cluster_create_root(a->ctx, &d, &c) != HAIR_OK) return fail(a, "new root");
+    app_select(a, c, a->sel_cp);
+    app_after_change(a);
+    app_status(a, "new root cluster %u at (%.2f, %.2f), radius %.3f", c.id, cu, cv, d.contour.radius);
+    return 0;
+}
+
+int app_pick(app *a, float px, float py)
+{
+    float org[3], dir[3], r[3], u[3];
+    hair_pick pk;
+    camera_ray(&a->cam, a->width, a->height, px, py, org, dir);
+    camera_pixel_axes(&a->cam, a->width, a->height, a->cam.target, r, u);
+    pk.struct_size = sizeof pk;
+    if (hair_select_ray(a->ctx, org, dir, 10.0f * sqrtf(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), a->depth_limit, &pk) != HAIR_OK) return -1;
+    app_select(a, pk.cluster, pk.control_point);
+    app_status(a, "picked cluster %u, control point %u", pk.cluster.id, pk.control_point);
+    return 0;
+}
+
+const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap)
+{
+    uint32_t i;
+    for (i = 0; i < a->name_count; i++)
+        if (a->names[i].id == c.id) {
+            snprintf(buf, cap, "%s", a->names[i].name);
+            return buf;
+        }
+    snprintf(buf, cap, "cluster %u", c.id);
+    return buf;
+}
+
+void app_rename(app *a, hair_cluster c, const char *name)
+{
+    uint32_t i;
+    for (i = 0; i < a->name_count; i++)
+        if (a->names[i].id == c.id) break;
+    if (i == a->name_count) {
+        if (a->name_count == a->name_cap) {
+            uint32_t cap = a->name_cap ? 2 * a->name_cap : 64;
+            cluster_name *n = realloc(a->names, cap * sizeof *n);
+            if (!n) return;
+            a->names = n;
+            a->name_cap = cap;
+        }
+        a->name_count++;
+    }
+    a->names[i].id = c.id;
+    snprintf(a->names[i].name, sizeof a->names[i].name, "%s", name);
+}

@@ -1,0 +1,180 @@
+/*
+ * The sculpting demo (DESIGN.md §5, paper §5 editing and §6 rendering):
+ * the state every part shares, and the operations the UI panels and the
+ * headless script both call, so a script does exactly what a click does.
+ */
+#ifndef HAIR_DEMO_APP_H
+#define HAIR_DEMO_APP_H
+
+#include <hair/hair.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define APP_PATH_MAX 1024
+#define APP_MAX_BIND 256
+
+/* Orbit camera around a target (camera.c). */
+typedef struct camera {
+    float yaw, pitch;  /* radians */
+    float dist;        /* cm from the target */
+    float target[3];
+    float fov_y;       /* radians */
+} camera;
+
+void camera_init(camera *c);
+void camera_eye(const camera *c, float eye[3]);
+/* Column-major OpenGL matrices for a w x h viewport. */
+void camera_matrices(const camera *c, int w, int h, float proj[16], float view[16]);
+/* The ray through pixel (px, py), origin at the eye, unit direction. */
+void camera_ray(const camera *c, int w, int h, float px, float py, float org[3], float dir[3]);
+/* World-space vectors of one pixel right and one pixel up at the depth of p. */
+void camera_pixel_axes(const camera *c, int w, int h, const float p[3], float right[3], float up[3]);
+void camera_orbit(camera *c, float dx_px, float dy_px);
+void camera_pan(camera *c, int w, int h, float dx_px, float dy_px);
+void camera_zoom(camera *c, float steps);
+void camera_to_hair(const camera *c, hair_camera *out);
+
+/* Times of the stages of the last frame, ms. */
+typedef struct frame_stats {
+    double update, shadow, shade, order, draw, overlay, ui, frame;
+    uint32_t segments; /* drawn */
+} frame_stats;
+
+#define TOOL_MOVE 0
+#define TOOL_SCALE 1
+#define TOOL_TWIST 2
+
+typedef struct render_settings {
+    float alpha;           /* line opacity */
+    int lod_strands;       /* 0 = all */
+    int segment_step;      /* draw every n-th vertex */
+    int shadows;
+    float light[3];        /* toward the light */
+    float color[3];        /* base hair colour */
+    int vertex_arrays;     /* 0: immediate mode (the paper's path) */
+    int show_hair, show_head, show_skeletons, show_contours, smooth;
+    int order_bins;
+} render_settings;
+
+typedef struct cluster_name {
+    uint32_t id;
+    char name[48];
+} cluster_name;
+
+struct render_cache; /* render_gl.c */
+
+typedef struct app {
+    hair_ctx *ctx;
+    void *ctx_mem;
+    hair_mesh *head;
+    void *head_mem;
+    render_settings rs;
+    struct render_cache *rc;
+    camera cam;
+    int width, height;     /* framebuffer */
+    frame_stats stats;
+    int headless;
+    uint32_t version;      /* bumped by every change of the model or the selection */
+
+    /* selection and tools */
+    hair_cluster sel;
+    uint32_t sel_cp;       /* picked control point */
+    uint32_t depth_limit;  /* 0 = every depth */
+    int tool;
+    float falloff;
+    int whole;
+    int sub_count;
+    float sub_rho;
+    float curl_turns, curl_radius;
+    hair_cluster copy_source;
+    hair_cluster binder;
+    int dragging;          /* an edit is open from a mouse drag */
+    float drag_start[2];
+
+    /* files */
+    char path[APP_PATH_MAX];     /* "" = untitled */
+    char recovery[APP_PATH_MAX]; /* autosave file */
+    uint64_t saved_hash;         /* model hash at the last save/open/new */
+    uint64_t autosaved_hash;
+    int modified;
+    double last_autosave;        /* seconds (glfwGetTime) */
+    int autosave;                /* 0 in headless runs unless asked for */
+    char status[256];            /* the last message for the status bar */
+    int recovery_offered;
+    int quit_requested;    /* Ctrl+Q: ui_files asks about unsaved changes */
+    char pending_shot[APP_PATH_MAX]; /* screenshot of the 3D view at the next frame */
+
+    cluster_name *names;
+    uint32_t name_count, name_cap;
+} app;
+
+/* actions.c: every operation of the UI, reporting into a->status. They
+ * return 0 on success, -1 on failure (the message in a->status). */
+int app_init(app *a, uint32_t max_strands);
+void app_shutdown(app *a);
+int app_load_builtin(app *a);
+void app_new(app *a);
+void app_after_change(app *a);  /* recompute hash/modified after any model change */
+int app_select(app *a, hair_cluster c, uint32_t cp);
+int app_select_root(app *a, uint32_t index);
+int app_select_child(app *a, uint32_t index);
+int app_select_parent(app *a);
+int app_select_next(app *a);
+int app_subdivide(app *a, uint32_t count, float rho);
+int app_edit_begin(app *a);
+int app_edit_step(app *a, const hair_edit_params *p);
+int app_edit_end(app *a);
+int app_move(app *a, float dx, float dy, float dz);
+int app_scale(app *a, float sn, float sb, float r);
+int app_twist(app *a, float angle);
+int app_curl(app *a, float turns, float radius);
+int app_copy(app *a);
+int app_paste(app *a);
+int app_set_binder(app *a);
+int app_bind_to_binder(app *a);
+int app_release_binder(app *a);
+int app_delete(app *a);
+int app_undo(app *a);
+int app_redo(app *a);
+int app_configure_strands(app *a, uint32_t count, uint32_t segments);
+int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
+int app_pick(app *a, float px, float py);
+const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
+void app_rename(app *a, hair_cluster c, const char *name);
+void app_status(app *a, const char *fmt, ...);
+
+/* render_gl.c */
+int render_init(app *a);
+void render_shutdown(app *a);
+void render_invalidate(app *a);        /* caches stale (after a load) */
+void render_prepare(app *a);           /* update, shadows, shading, ordering */
+void render_draw(app *a, int w, int h);
+int render_screenshot(app *a, const char *path);
+
+/* files.c */
+int files_save(app *a, const char *path);
+int files_open(app *a, const char *path);
+int files_export_obj(app *a, const char *path);
+void files_recovery_path(app *a, const char *dir);
+void files_autosave(app *a, double now);
+int files_recovery_available(const app *a);
+int files_recover(app *a);
+void files_discard_recovery(app *a);
+
+/* script.c */
+int script_run_file(app *a, const char *path, void (*frame)(app *, int));
+int script_exec_line(app *a, const char *line, void (*frame)(app *, int));
+
+/* ui_*.c: one panel each; ui_files owns the menu bar and the modals.
+ * ui_files returns 1 when the application should exit. */
+void ui_tree(app *a);
+void ui_tools(app *a);
+void ui_render(app *a);
+void ui_scalp(app *a);
+int ui_files(app *a, int close_requested);
+void ui_viewport_input(app *a);
+void ui_keys(app *a, int key, int mods);
+
+double app_now(void);  /* seconds, monotonic */
+
+#endif

@@ -1,0 +1,192 @@
+/*
+ * The demo's headless command language: one UI-level command per line
+ * (blank lines and '#' comments skipped), each calling the same operation
+ * as the panel or key that does it. Used by `hair-demo --script FILE`.
+ *
+ *   load builtin:default | load FILE     new     open FILE   save FILE   export FILE.obj
+ *   select root N | child N | parent | next | none | cp K | pick X Y
+ *   depth N   falloff F   whole 0|1
+ *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
+ *   copy   paste   binder   bind   release   delete   undo   redo
+ *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
+ *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
+ *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png
+ *   expect modified 0|1 | expect clusters N | expect selected 0|1   echo TEXT   quit
+ */
+#include "app.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_ARGS 8
+
+static int tokenize(char *s, char **argv)
+{
+    int n = 0;
+    char *p = strtok(s, " \t\r\n");
+    while (p && n < MAX_ARGS) {
+        argv[n++] = p;
+        p = strtok(NULL, " \t\r\n");
+    }
+    return n;
+}
+
+static int want(app *a, const char *cmd, int argc, int need)
+{
+    if (argc - 1 >= need) return 0;
+    app_status(a, "script: '%s' needs %d argument%s", cmd, need, need == 1 ? "" : "s");
+    return -1;
+}
+
+static int flag(app *a, int argc, char **argv, int *dst)
+{
+    if (want(a, argv[0], argc, 1)) return -1;
+    *dst = atoi(argv[1]) != 0;
+    render_invalidate(a);
+    return 0;
+}
+
+/* Returns 0, -1 on error, 1 for quit. */
+int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
+{
+    char buf[1024], *argv[MAX_ARGS];
+    const char *c;
+    int argc;
+    float f[3];
+    snprintf(buf, sizeof buf, "%s", line);
+    if (strchr(buf, '#')) *strchr(buf, '#') = 0;
+    argc = tokenize(buf, argv);
+    if (!argc) return 0;
+    c = argv[0];
+#define F(i) ((float)atof(argv[i]))
+#define U(i) ((uint32_t)strtoul(argv[i], NULL, 10))
+    if (!strcmp(c, "load")) {
+        if (want(a, c, argc, 1)) return -1;
+        return !strcmp(argv[1], "builtin:default") ? app_load_builtin(a) : files_open(a, argv[1]);
+    }
+    if (!strcmp(c, "new")) { app_new(a); return 0; }
+    if (!strcmp(c, "open")) return want(a, c, argc, 1) ? -1 : files_open(a, argv[1]);
+    if (!strcmp(c, "save")) return want(a, c, argc, 1) ? -1 : files_save(a, argv[1]);
+    if (!strcmp(c, "export")) return want(a, c, argc, 1) ? -1 : files_export_obj(a, argv[1]);
+    if (!strcmp(c, "select")) {
+        const char *w = argc > 1 ? argv[1] : "";
+        if (!strcmp(w, "root")) return want(a, c, argc, 2) ? -1 : app_select_root(a, U(2));
+        if (!strcmp(w, "child")) return want(a, c, argc, 2) ? -1 : app_select_child(a, U(2));
+        if (!strcmp(w, "parent")) return app_select_parent(a);
+        if (!strcmp(w, "next")) return app_select_next(a);
+        if (!strcmp(w, "none")) { hair_cluster z = {0}; return app_select(a, z, a->sel_cp); }
+        if (!strcmp(w, "cp")) return want(a, c, argc, 2) ? -1 : app_select(a, a->sel, U(2));
+        if (!strcmp(w, "pick")) {
+            if (want(a, c, argc, 3)) return -1;
+            if (frame) frame(a, 1); /* the view must be current */
+            if (app_pick(a, F(2), F(3))) { app_status(a, "select pick: nothing there"); return -1; }
+            return 0;
+        }
+        app_status(a, "script: select root|child|parent|next|none|cp|pick");
+        return -1;
+    }
+    if (!strcmp(c, "depth")) { if (want(a, c, argc, 1)) return -1; a->depth_limit = U(1); render_invalidate(a); return 0; }
+    if (!strcmp(c, "falloff")) { if (want(a, c, argc, 1)) return -1; a->falloff = F(1); return 0; }
+    if (!strcmp(c, "whole")) return flag(a, argc, argv, &a->whole);
+    if (!strcmp(c, "subdivide")) return want(a, c, argc, 1) ? -1 : app_subdivide(a, U(1), argc > 2 ? F(2) : a->sub_rho);
+    if (!strcmp(c, "move")) return want(a, c, argc, 3) ? -1 : app_move(a, F(1), F(2), F(3));
+    if (!strcmp(c, "scale")) return want(a, c, argc, 3) ? -1 : app_scale(a, F(1), F(2), F(3));
+    if (!strcmp(c, "twist")) return want(a, c, argc, 1) ? -1 : app_twist(a, F(1));
+    if (!strcmp(c, "curl")) return want(a, c, argc, 1) ? -1 : app_curl(a, F(1), argc > 2 ? F(2) : 0);
+    if (!strcmp(c, "copy")) return app_copy(a);
+    if (!strcmp(c, "paste")) return app_paste(a);
+    if (!strcmp(c, "binder")) return app_set_binder(a);
+    if (!strcmp(c, "bind")) return app_bind_to_binder(a);
+    if (!strcmp(c, "release")) return app_release_binder(a);
+    if (!strcmp(c, "delete")) return app_delete(a);
+    if (!strcmp(c, "undo")) return app_undo(a);
+    if (!strcmp(c, "redo")) return app_redo(a);
+    if (!strcmp(c, "strands")) return want(a, c, argc, 2) ? -1 : app_configure_strands(a, U(1), U(2));
+    if (!strcmp(c, "alpha")) { if (want(a, c, argc, 1)) return -1; a->rs.alpha = F(1); return 0; }
+    if (!strcmp(c, "lod")) { if (want(a, c, argc, 1)) return -1; a->rs.lod_strands = atoi(argv[1]); return 0; }
+    if (!strcmp(c, "step")) { if (want(a, c, argc, 1)) return -1; a->rs.segment_step = atoi(argv[1]) > 0 ? atoi(argv[1]) : 1; return 0; }
+    if (!strcmp(c, "shadows")) return flag(a, argc, argv, &a->rs.shadows);
+    if (!strcmp(c, "arrays")) return flag(a, argc, argv, &a->rs.vertex_arrays);
+    if (!strcmp(c, "smooth")) return flag(a, argc, argv, &a->rs.smooth);
+    if (!strcmp(c, "light") || !strcmp(c, "color")) {
+        if (want(a, c, argc, 3)) return -1;
+        f[0] = F(1); f[1] = F(2); f[2] = F(3);
+        memcpy(c[0] == 'l' ? a->rs.light : a->rs.color, f, sizeof f);
+        return 0;
+    }
+    if (!strcmp(c, "show")) {
+        int *dst = NULL;
+        if (want(a, c, argc, 2)) return -1;
+        if (!strcmp(argv[1], "hair")) dst = &a->rs.show_hair;
+        else if (!strcmp(argv[1], "head")) dst = &a->rs.show_head;
+        else if (!strcmp(argv[1], "skeletons")) dst = &a->rs.show_skeletons;
+        else if (!strcmp(argv[1], "contours")) dst = &a->rs.show_contours;
+        if (!dst) { app_status(a, "script: show hair|head|skeletons|contours"); return -1; }
+        *dst = atoi(argv[2]) != 0;
+        render_invalidate(a);
+        return 0;
+    }
+    if (!strcmp(c, "camera")) {
+        if (want(a, c, argc, 3)) return -1;
+        a->cam.yaw = F(1); a->cam.pitch = F(2); a->cam.dist = F(3);
+        return 0;
+    }
+    if (!strcmp(c, "frames")) {
+        uint32_t i, n;
+        if (want(a, c, argc, 1)) return -1;
+        n = U(1);
+        for (i = 0; i < n && frame; i++) frame(a, 0);
+        return 0;
+    }
+    if (!strcmp(c, "screenshot")) {
+        if (want(a, c, argc, 1)) return -1;
+        if (frame) frame(a, 1);
+        return render_screenshot(a, argv[1]);
+    }
+    if (!strcmp(c, "expect")) {
+        long want_v, got;
+        hair_model_stats st;
+        if (want(a, c, argc, 2)) return -1;
+        want_v = atol(argv[2]);
+        st.struct_size = sizeof st;
+        hair_model_get_stats(a->ctx, &st);
+        if (!strcmp(argv[1], "modified")) got = a->modified;
+        else if (!strcmp(argv[1], "clusters")) got = (long)st.clusters;
+        else if (!strcmp(argv[1], "selected")) got = a->sel.id != 0;
+        else { app_status(a, "script: expect modified|clusters|selected"); return -1; }
+        if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
+        return 0;
+    }
+    if (!strcmp(c, "echo")) { app_status(a, "%s", line + 5 <= line + strlen(line) ? line + 5 : ""); return 0; }
+    if (!strcmp(c, "quit")) return 1;
+    app_status(a, "script: unknown command '%s'", c);
+    return -1;
+#undef F
+#undef U
+}
+
+/* Runs every line; stops at the first failing one (its number and the
+ * reason on stderr). Returns 0 or -1. */
+int script_run_file(app *a, const char *path, void (*frame)(app *, int))
+{
+    FILE *f = fopen(path, "r");
+    char line[1024];
+    int n = 0, r;
+    if (!f) {
+        fprintf(stderr, "hair-demo: cannot open script %s\n", path);
+        return -1;
+    }
+    while (fgets(line, sizeof line, f)) {
+        n++;
+        r = script_exec_line(a, line, frame);
+        if (r < 0) {
+            fprintf(stderr, "hair-demo: %s:%d: %s\n", path, n, a->status);
+            fclose(f);
+            return -1;
+        }
+        if (r > 0) break;
+    }
+    fclose(f);
+    return 0;
+}

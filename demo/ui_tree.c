@@ -1,0 +1,70 @@
+/*
+ * The hair-tree panel (paper §3, §5.3): the GC hierarchy as a tree to
+ * expand, select, rename and delete.
+ */
+#include "app.h"
+#include "imgui_c.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static char rename_buf[48];
+static uint32_t rename_id;
+
+static ImVec2 v2(float x, float y)
+{
+    ImVec2 r;
+    r.x = x;
+    r.y = y;
+    return r;
+}
+
+static void node(app *a, hair_cluster c, int depth)
+{
+    hair_cluster_info ci;
+    char name[64];
+    int open, flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick | ImGuiTreeNodeFlags_SpanAvailWidth;
+    ci.struct_size = sizeof ci;
+    if (hair_cluster_get_info(a->ctx, c, &ci) != HAIR_OK) return;
+    if (!ci.children) flags |= ImGuiTreeNodeFlags_Leaf;
+    if (c.id == a->sel.id) flags |= ImGuiTreeNodeFlags_Selected;
+    app_cluster_name(a, c, name, sizeof name);
+    open = igTreeNodeEx_Ptr((const void *)(uintptr_t)c.id, flags, "%s  (%u children, %u strands)", name, ci.children, ci.strand_count);
+    if (igIsItemClicked(ImGuiMouseButton_Left)) app_select(a, c, a->sel_cp);
+    if (open) {
+        hair_cluster k;
+        if (depth < HAIR_MAX_DEPTH)
+            for (k = hair_cluster_first_child(a->ctx, c); k.id; k = hair_cluster_next_sibling(a->ctx, k)) node(a, k, depth + 1);
+        igTreePop();
+    }
+}
+
+void ui_tree(app *a)
+{
+    hair_model_stats st;
+    hair_cluster c;
+    igSetNextWindowPos(v2(10, 30), ImGuiCond_FirstUseEver, v2(0, 0));
+    igSetNextWindowSize(v2(330, 330), ImGuiCond_FirstUseEver);
+    if (igBegin("Hair tree", NULL, 0)) {
+        st.struct_size = sizeof st;
+        hair_model_get_stats(a->ctx, &st);
+        igText("%u clusters: %u roots, %u leaves, depth %u", st.clusters, st.roots, st.leaves, st.max_depth);
+        if (a->sel.id) {
+            char name[48];
+            if (rename_id != a->sel.id) {
+                app_cluster_name(a, a->sel, name, sizeof name);
+                snprintf(rename_buf, sizeof rename_buf, "%s", name);
+                rename_id = a->sel.id;
+            }
+            if (igInputText("name", rename_buf, sizeof rename_buf, ImGuiInputTextFlags_EnterReturnsTrue, NULL, NULL)) app_rename(a, a->sel, rename_buf);
+            igSameLine(0, -1);
+            if (igButton("Delete", v2(0, 0))) app_delete(a);
+        }
+        igSeparator();
+        if (igBeginChild_Str("tree", v2(0, 0), false, 0)) {
+            for (c = hair_cluster_first_root(a->ctx); c.id; c = hair_cluster_next_sibling(a->ctx, c)) node(a, c, 0);
+        }
+        igEndChild();
+    }
+    igEnd();
+}

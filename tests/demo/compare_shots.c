@@ -1,0 +1,91 @@
+/*
+ * Checks the screenshots of tests/demo/basic.script:
+ *   compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr
+ * the hair region (pixels where BEFORE differs from the head alone) is not
+ * empty; the twist changes it; undo gives the first picture back (exactly,
+ * or within a small mean difference for GL nondeterminism). Prints one
+ * line per check and "N passed, N failed".
+ */
+#include "../../tools/common/image.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static float *load(const char *path, int *w, int *h)
+{
+    FILE *f = fopen(path, "rb");
+    unsigned char *buf;
+    long n;
+    float *px = NULL;
+    char err[256];
+    if (!f) { fprintf(stderr, "%s: cannot open\n", path); return NULL; }
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    buf = malloc((size_t)n);
+    if (!buf || fread(buf, 1, (size_t)n, f) != (size_t)n) { fclose(f); free(buf); return NULL; }
+    fclose(f);
+    if (image_decode_exr(buf, (size_t)n, &px, w, h, err, sizeof err)) { fprintf(stderr, "%s: %s\n", path, err); px = NULL; }
+    free(buf);
+    return px;
+}
+
+/* Mean absolute difference over RGB, and the fraction of pixels that
+ * differ by more than 0.02 in some channel. */
+static void diff(const float *a, const float *b, int n, double *mean, double *frac, int *identical)
+{
+    double s = 0;
+    long changed = 0;
+    int i, c;
+    *identical = 1;
+    for (i = 0; i < n; i++) {
+        int ch = 0;
+        for (c = 0; c < 3; c++) {
+            float d = fabsf(a[4 * i + c] - b[4 * i + c]);
+            if (d != 0) *identical = 0;
+            s += d;
+            if (d > 0.02f) ch = 1;
+        }
+        changed += ch;
+    }
+    *mean = s / (3.0 * n);
+    *frac = (double)changed / n;
+}
+
+static int passed, failed;
+
+static void check(int ok, const char *what, double m, double fr)
+{
+    printf("%s %s (mean difference %.5f, %.2f%% of pixels)\n", ok ? "ok  " : "FAIL", what, m, 100 * fr);
+    if (ok) passed++;
+    else failed++;
+}
+
+int main(int argc, char **argv)
+{
+    float *img[4];
+    int w[4], h[4], i, n, same;
+    double m, fr;
+    if (argc != 5) {
+        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr\n");
+        return 2;
+    }
+    for (i = 0; i < 4; i++) {
+        img[i] = load(argv[i + 1], &w[i], &h[i]);
+        if (!img[i] || w[i] != w[0] || h[i] != h[0]) {
+            printf("FAIL %s: missing, unreadable or of another size\n0 passed, 1 failed\n", argv[i + 1]);
+            return 1;
+        }
+    }
+    n = w[0] * h[0];
+    diff(img[0], img[1], n, &m, &fr, &same);
+    check(fr > 0.05, "hair region is not empty (before vs head alone)", m, fr);
+    diff(img[1], img[2], n, &m, &fr, &same);
+    check(fr > 0.005 && m > 1e-3, "the twist changes the hair", m, fr);
+    diff(img[1], img[3], n, &m, &fr, &same);
+    check(same || (m < 2e-4 && fr < 0.001), same ? "undo returns to the first picture exactly" : "undo returns to the first picture (within tolerance)", m, fr);
+    printf("%d passed, %d failed\n", passed, failed);
+    for (i = 0; i < 4; i++) free(img[i]);
+    return failed ? 1 : 0;
+}

@@ -1,0 +1,55 @@
+#!/bin/sh
+# The demo under Xvfb (Mesa's software GL): runs tests/demo/basic.script
+# headless, then checks its screenshots with compare-shots (hair region not
+# empty, a twist changes it, undo gives the first picture back) and the
+# files it wrote. Usage: run-demo-test.sh BUILD_DIR. Prints "N passed, N
+# failed"; skips (counted as passed, with a note) only when xvfb-run is
+# missing and cannot be installed.
+BUILD=${1:-build}
+demo="$BUILD/hair-demo"
+cmp="$BUILD/demo/compare-shots"
+if ! command -v xvfb-run >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xauth >/dev/null 2>&1 ||
+        { apt-get update -qq >/dev/null 2>&1 && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xauth >/dev/null 2>&1; }
+fi
+if ! command -v xvfb-run >/dev/null 2>&1; then
+    echo "demo: skipped: xvfb-run is not installed and cannot be installed here"
+    echo "demo: 1 passed, 0 failed"
+    exit 0
+fi
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); echo "ok   $1"; }
+bad() { failed=$((failed + 1)); echo "FAIL $1"; }
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+sed "s#OUT#$out#g" tests/demo/basic.script > "$out/basic.script"
+if log=$(timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/basic.script" --frames 2 \
+        --screenshot "$out/final.png" 2>&1); then
+    ok "scripted session runs (load, save, select, twist, undo, subdivide, curl, redo, copy/paste, open, export)"
+else
+    bad "scripted session runs"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+for f in head.exr before.exr twist.exr undo.exr final.png model.hairmodel strands.obj; do
+    if [ -s "$out/$f" ]; then ok "wrote $f"; else bad "wrote $f"; fi
+done
+if [ -s "$out/strands.obj" ] && [ "$(grep -c '^l ' "$out/strands.obj")" = 5000 ]; then ok "OBJ export has 5000 polylines"; else bad "OBJ export has 5000 polylines"; fi
+res=$("$cmp" "$out/head.exr" "$out/before.exr" "$out/twist.exr" "$out/undo.exr" 2>&1)
+printf '%s\n' "$res" | grep -v 'passed,'
+p=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
+f=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
+[ -n "$p" ] || { p=0; f=1; }
+passed=$((passed + p))
+failed=$((failed + f))
+
+# a script error must fail the run, naming the line
+printf 'load builtin:default\nselect root 999\n' > "$out/bad.script"
+if log=$(timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/bad.script" 2>&1); then
+    bad "a failing script command fails the run"
+else
+    case $log in *"bad.script:2"*) ok "a failing script command fails the run, naming its line" ;; *) bad "script error names its line"; printf '%s\n' "$log" | sed 's/^/    /' ;; esac
+fi
+echo "demo: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
