@@ -381,6 +381,12 @@ static void edit_temporary_binding(void)
     CHECK_OK(hair_edit_end(ctx));
     CHECK_OK(hair_cluster_get_gc(ctx, a, &ga0));
     CHECK(memcmp(&ga0, &ga1, sizeof ga0) == 0);
+    /* deleting the binder clears the binding; undo brings both back */
+    CHECK_OK(hair_cluster_bind_temporary(ctx, binder, &a, 1));
+    CHECK_OK(hair_cluster_delete(ctx, binder));
+    CHECK(hair_cluster_temporary_binder(ctx, a).id == 0);
+    CHECK_OK(hair_undo(ctx));
+    CHECK(hair_cluster_temporary_binder(ctx, a).id == binder.id);
     /* bad groups: the binder itself, one inside another */
     both[0] = a;
     both[1] = kids[0];

@@ -40,6 +40,16 @@ static void trig_sin_cos_agree(void)
         CHECK_NEAR(hair_sinf(-x), -s, 2 * HAIR_TRIG_SINCOS_MAX_ERROR);
     }
     CHECK(isnan(hair_sinf(NAN)));
+    /* far beyond the stated domain: defined, in range */
+    {
+        static const float big[] = {1e20f, -1e20f, 1e30f, -3e38f, 16777216.0f * 4096.0f};
+        size_t k;
+        for (k = 0; k < sizeof big / sizeof big[0]; k++) {
+            float s, c;
+            hair_sincosf(big[k], &s, &c);
+            CHECK(s >= -1 && s <= 1 && c >= -1 && c <= 1);
+        }
+    }
     CHECK(isnan(hair_cosf(INFINITY)));
 }
 

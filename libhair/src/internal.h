@@ -289,6 +289,8 @@ uint32_t hair__slot_alloc(hair_ctx *ctx);
 void hair__slot_release(hair_ctx *ctx, uint32_t s, int bump);
 void hair__link_child(hair_ctx *ctx, uint32_t parent, uint32_t s); /* parent NONE: a root */
 void hair__free_descendants(hair_ctx *ctx, uint32_t slot);
+/* Clears temporary bindings whose binder is no longer alive (tree.c). */
+void hair__drop_stale_binders(hair_ctx *ctx);
 int hair__is_ancestor(const hair_ctx *ctx, uint32_t a, uint32_t d); /* a strictly above d */
 
 /* ---- journal.c -------------------------------------------------------------- */

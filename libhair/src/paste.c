@@ -131,6 +131,7 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
         for (j = 0; j < ctx->bound_count; j++) recreate(ctx, a, b, j, world_ratio, scalp_ratio);
         hair__mark_subtree_dirty(ctx, b);
     }
+    hair__drop_stale_binders(ctx);
     hair__journal_close(ctx);
     ctx->owners_dirty = 1;
     return HAIR_OK;

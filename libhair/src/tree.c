@@ -156,6 +156,22 @@ void hair__mark_subtree_dirty(hair_ctx *ctx, uint32_t slot)
     }
 }
 
+/* Clears the temporary binding of every cluster whose binder is gone, so a
+ * handle id reused after 65,536 generations can never bind it again. */
+void hair__drop_stale_binders(hair_ctx *ctx)
+{
+    uint32_t s;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        hair__node *nd = &ctx->nodes[s];
+        hair_cluster b;
+        if (!(nd->flags & HAIR__NODE_ALIVE) || !nd->temp_binder) continue;
+        b.id = nd->temp_binder;
+        if (hair__slot_of(ctx, b) != HAIR__NONE) continue;
+        hair__touch(ctx, s);
+        nd->temp_binder = 0;
+    }
+}
+
 /* Frees every node strictly below slot. */
 void hair__free_descendants(hair_ctx *ctx, uint32_t slot)
 {
@@ -477,6 +493,7 @@ hair_result hair_cluster_delete_children(hair_ctx *ctx, hair_cluster c)
     if (ctx->nodes[slot].first_child == HAIR__NONE) return HAIR_OK;
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     hair__free_descendants(ctx, slot);
+    hair__drop_stale_binders(ctx);
     hair__journal_close(ctx);
     ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
     ctx->owners_dirty = 1;
@@ -495,6 +512,7 @@ hair_result hair_cluster_delete(hair_ctx *ctx, hair_cluster c)
     hair__free_descendants(ctx, slot);
     unlink_node(ctx, slot);
     hair__slot_release(ctx, slot, 1);
+    hair__drop_stale_binders(ctx);
     hair__journal_close(ctx);
     ctx->owners_dirty = 1;
     return HAIR_OK;

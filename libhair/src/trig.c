@@ -28,6 +28,9 @@ void hair__sincos(float x, float *s, float *c)
         return;
     }
     u = (double)x * scale;
+    /* past 2^62 table steps every double is a multiple of 4096 steps, the
+     * angle is 0 on the table's grid, and the cast below would overflow */
+    if (u > 4.6e18 || u < -4.6e18) u = 0;
     i = floor_to_int(u);
     f = (float)(u - (double)i);
     k = (uint32_t)(i & (HAIR__SIN_INTERVALS - 1));
