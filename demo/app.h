@@ -103,6 +103,7 @@ typedef struct app {
     int recovery_offered;
     int quit_requested;    /* Ctrl+Q: ui_files asks about unsaved changes */
     char pending_shot[APP_PATH_MAX]; /* screenshot of the 3D view at the next frame */
+    char pending_ui_shot[APP_PATH_MAX]; /* of the whole window, panels included */
 
     cluster_name *names;
     uint32_t name_count, name_cap;

@@ -117,14 +117,18 @@ static void frame(app *a, int mode)
         ImGui_ImplGlfw_NewFrame();
         igNewFrame();
         ui_viewport_input(a);
-        if (ui_files(a, g_close_requested)) g_quit = 1;
-        g_close_requested = 0;
         ui_tree(a);
         ui_tools(a);
         ui_render(a);
         ui_scalp(a);
+        if (ui_files(a, g_close_requested)) g_quit = 1; /* last: its modals stay on top */
+        g_close_requested = 0;
         igRender();
         ImGui_ImplOpenGL2_RenderDrawData(igGetDrawData());
+        if (a->pending_ui_shot[0]) {
+            render_screenshot(a, a->pending_ui_shot);
+            a->pending_ui_shot[0] = 0;
+        }
         glfwSwapBuffers(g_window);
         a->stats.ui = (app_now() - t1) * 1e3;
         files_autosave(a, app_now());

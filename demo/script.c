@@ -10,7 +10,8 @@
  *   copy   paste   binder   bind   release   delete   undo   redo
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
- *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png
+ *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
+ *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   expect modified 0|1 | expect clusters N | expect selected 0|1   echo TEXT   quit
  */
 #include "app.h"
@@ -144,6 +145,12 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (frame) frame(a, 1);
         return render_screenshot(a, argv[1]);
     }
+    if (!strcmp(c, "screenshot-ui")) { /* the whole window with its panels */
+        if (want(a, c, argc, 1)) return -1;
+        snprintf(a->pending_ui_shot, sizeof a->pending_ui_shot, "%s", argv[1]);
+        if (frame) frame(a, 0);
+        return a->pending_ui_shot[0] ? -1 : 0;
+    }
     if (!strcmp(c, "expect")) {
         long want_v, got;
         hair_model_stats st;
@@ -157,6 +164,22 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else { app_status(a, "script: expect modified|clusters|selected"); return -1; }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
+    }
+    if (!strcmp(c, "autosave")) { /* what the 15-second timer does, now, into DIR */
+        if (want(a, c, argc, 1)) return -1;
+        files_recovery_path(a, argv[1]);
+        a->autosave = 1;
+        a->last_autosave = -1e9;
+        files_autosave(a, app_now());
+        a->autosave = 0;
+        if (!files_recovery_available(a)) { app_status(a, "autosave: no recovery file written (nothing modified?)"); return -1; }
+        return 0;
+    }
+    if (!strcmp(c, "recover")) { /* what "Recover" in the start-up dialog does */
+        if (want(a, c, argc, 1)) return -1;
+        files_recovery_path(a, argv[1]);
+        if (!files_recovery_available(a)) { app_status(a, "recover: no recovery file in %s", argv[1]); return -1; }
+        return files_recover(a);
     }
     if (!strcmp(c, "echo")) { app_status(a, "%s", line + 5 <= line + strlen(line) ? line + 5 : ""); return 0; }
     if (!strcmp(c, "quit")) return 1;

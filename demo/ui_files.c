@@ -96,6 +96,13 @@ int ui_files(app *a, int close_requested)
         igText("   %s%s", a->path[0] ? a->path : "untitled", a->modified ? " *" : "");
         igEndMainMenuBar();
     }
+    /* status bar */
+    igSetNextWindowPos(v2(0, (float)a->height - 24), ImGuiCond_Always, v2(0, 0));
+    igSetNextWindowSize(v2((float)a->width, 24), ImGuiCond_Always);
+    if (igBegin("##status", NULL, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoScrollbar)) {
+        igText("%s", a->status);
+    }
+    igEnd();
     if (close_requested || a->quit_requested) {
         a->quit_requested = 0;
         quit |= guarded(a, AFTER_QUIT);
@@ -163,13 +170,6 @@ int ui_files(app *a, int close_requested)
         }
         igEndPopup();
     }
-    /* status bar */
-    igSetNextWindowPos(v2(0, (float)a->height - 24), ImGuiCond_Always, v2(0, 0));
-    igSetNextWindowSize(v2((float)a->width, 24), ImGuiCond_Always);
-    if (igBegin("##status", NULL, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoScrollbar)) {
-        igText("%s", a->status);
-    }
-    igEnd();
     return quit;
 }
 
