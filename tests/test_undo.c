@@ -277,9 +277,55 @@ static void undo_journal_bounded(void)
     }
 }
 
+/* Cancelling an edit begun before the first update after a change of the
+ * strands must not bring back the strand ranges of before the owners were
+ * reassigned (hair_update then looped forever). */
+static void undo_cancel_after_reassignment(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_example_desc ex;
+    hair_strand_desc sd;
+    hair_edit_desc ed;
+    hair_cluster c;
+    CHECK(ctx);
+    hair_example_desc_init(&ex);
+    CHECK_OK(hair_example_build(ctx, &ex));
+    hair_strand_desc_init(&sd);
+    sd.count = 5000;
+    sd.segments = 30;
+    CHECK_OK(hair_strands_configure(ctx, &sd));
+    c = hair_cluster_first_root(ctx);
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_twist(ctx, 1.0f));
+    CHECK_OK(hair_update(ctx));
+    CHECK_OK(hair_edit_cancel(ctx));
+    CHECK_OK(hair_update(ctx));
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_twist(ctx, 1.0f));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_update(ctx));
+    CHECK_OK(hair_undo(ctx));
+    CHECK_OK(hair_update(ctx));
+    {
+        hair_cluster_info info;
+        hair_strand_info si;
+        hair_strands_view v;
+        uint32_t i;
+        hair_strands_get_view(ctx, &v);
+        for (i = 0; i < v.strand_count; i += 101) { /* every strand lies in its owner's range */
+            CHECK_OK(hair_strand_get_info(ctx, i, &si));
+            CHECK_OK(hair_cluster_get_info(ctx, si.owner, &info));
+            CHECK(i >= info.first_strand && i < info.first_strand + info.strand_count);
+        }
+    }
+}
+
 const test_case undo_tests[] = {
     {"undo_random_sequence_exact", undo_random_sequence_exact},
     {"undo_handles_and_redo_branch", undo_handles_and_redo_branch},
     {"undo_journal_bounded", undo_journal_bounded},
+    {"undo_cancel_after_reassignment", undo_cancel_after_reassignment},
     {NULL, NULL},
 };

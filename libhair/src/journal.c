@@ -85,7 +85,16 @@ static void image_io(hair_ctx *ctx, uint32_t slot, unsigned char *img, int swap)
     memcpy(img, &slot, 4);
     img += 4;
     nd = ctx->nodes[slot];
-    if (swap) memcpy(&ctx->nodes[slot], img, sizeof nd);
+    if (swap) {
+        /* the strand range is not model state but the last update's layout
+         * of the strand buffer, which must stay as it is: swapping in the
+         * range saved before a reassignment would leave hair_update_range
+         * walking runs that no longer exist */
+        hair__node *live = &ctx->nodes[slot];
+        memcpy(live, img, sizeof nd);
+        live->first_strand = nd.first_strand;
+        live->strand_count = nd.strand_count;
+    }
     memcpy(img, &nd, sizeof nd);
     img += sizeof nd;
     pack_gc(&ctx->gcs[slot], K, cur);

@@ -200,6 +200,7 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
         const hair__node *nd = &ctx->nodes[owner];
         uint32_t run_end = nd->first_strand + nd->strand_count;
         if (run_end > end) run_end = end;
+        if (run_end <= i) run_end = i + 1; /* never stall on an inconsistent range */
         if (nd->flags & HAIR__NODE_DIRTY) {
             hair__gc_tabulate(ctx, owner, tab);
             for (; i < run_end; i++) {

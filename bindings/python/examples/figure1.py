@@ -21,17 +21,19 @@ cluster is subdivided and refined." Here:
 
 After each step the strands are regenerated (Model.update) and saved as a
 .npy file of shape (strands, segments + 1, 3), float32, in cm; with --png a
-small side view of each step is written too (there is no renderer yet).
+picture of each step is written too: libhair's software preview
+(Model.render: Kajiya-Kay shading, opacity shadow maps, antialiased lines in
+visibility order over the built-in head), seen from the front and from the
+back, the clusters the step changed coloured (Cluster.color, on a copy of the
+model made through its model file, so the model itself is not changed).
+The PNG writer is libhair's own (zlib, no Pillow).
 
-    python3 figure1.py [--out DIR] [--png]
+    python3 figure1.py [--out DIR] [--png] [--size 320]
 """
 
 import argparse
 import math
 import os
-import struct
-import zlib
-
 import sys
 
 import numpy as np
@@ -111,41 +113,30 @@ def step4_bangs(model, children=8):
     return bangs
 
 
-def back_view_png(strands, path, highlight=(), size=360):
-    """The strands seen from behind (x right, y up) as a grey PNG: all of them
-    faint, the strands of index in `highlight` dark."""
-    # points along every segment, so the lines are continuous at this size
-    w = np.linspace(0, 1, 4, endpoint=False)[None, None, :, None]
+HIGHLIGHT = (0.75, 0.25, 0.1)  # the clusters a step changed: copper instead of brown
 
-    def splat(p, weight, img):
-        seg = (p[:, :-1, None, :] * (1 - w) + p[:, 1:, None, :] * w).reshape(-1, 3)
-        ix = ((seg[:, 0] + 30.0) * size / 60.0).astype(int)
-        iy = (size - 1 - (seg[:, 1] + 38.0) * size / 60.0).astype(int)
-        ok = (ix >= 0) & (ix < size) & (iy >= 0) & (iy < size)
-        np.add.at(img, (iy[ok], ix[ok]), weight)
 
-    img = np.zeros((size, size))
-    splat(strands, 0.015, img)
-    splat(strands[np.asarray(highlight, dtype=np.intp)], 0.12, img)
-    grey = (255 * (1 - np.clip(img, 0, 1))).astype(np.uint8)
-    raw = b"".join(b"\x00" + grey[r].tobytes() for r in range(size))
-
-    def chunk(kind, data):
-        body = kind + data
-        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", size, size, 8, 0, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+def views_png(model, path, highlight=(), size=320, head=None):
+    """The model from the front and from the back, side by side, as a PNG;
+    the clusters in `highlight` drawn in HIGHLIGHT."""
+    shown = libhair.Model.from_bytes(model.to_bytes())  # a copy: the colours stay out of the model
+    for c in highlight:
+        shown.cluster(c.id).color = HIGHLIGHT
+    front = libhair.Camera(eye=(28.0, 8.0, 48.0), target=(0.0, -6.0, 0.0))
+    back = libhair.Camera(eye=(-28.0, 8.0, -48.0), target=(0.0, -6.0, 0.0))
+    pictures = [shown.render(size, size, camera=cam, head=head) for cam in (front, back)]
+    libhair.write_png(path, np.concatenate(pictures, axis=1))  # (size, 2 size, 4) float32 RGBA
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)), help="folder for the .npy (and .png) files")
-    ap.add_argument("--png", action="store_true", help="also write a view from behind of each step")
+    ap.add_argument("--png", action="store_true", help="also write a picture of each step (front and back)")
+    ap.add_argument("--size", type=int, default=320, help="height of the pictures in pixels")
     ap.add_argument("--strands", type=int, default=10000)
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
+    args.head = libhair.Mesh.default_head() if args.png else None
 
     # 16 control points per skeleton: enough to carry 2.5 turns of curl
     model = libhair.Model(control_points=16, max_strands=max(args.strands, 1), seed=1)
@@ -161,16 +152,16 @@ def main():
     kids = curly.children
     curly_strands = [i for k in kids for i in k.strand_range]  # each leaf owns a range of the buffer
     owned = len(curly_strands)
-    save(model, args, "figure1_step2", curly_strands)
+    save(model, args, "figure1_step2", [curly])
     print(f"  curly cluster {curly.id:#x}: {len(kids)} children, {owned} strands, twist W(1) = {curly.gc.twist[-1]:.2f} rad")
 
     targets = step3_paste(model, curly)
     model.update()
-    save(model, args, "figure1_step3", [i for t in targets for leaf in t.walk() for i in leaf.strand_range])
+    save(model, args, "figure1_step3", targets)
 
     bangs = step4_bangs(model)
     model.update()
-    save(model, args, "figure1_step4", [i for leaf in bangs.walk() for i in leaf.strand_range])
+    save(model, args, "figure1_step4", [bangs])
     print(f"undo history: {model.undo_state.undo_steps} steps")
 
 
@@ -181,7 +172,7 @@ def save(model, args, name, highlight=()):
     print(f"{name}: {st.clusters} clusters ({st.roots} roots, {st.leaves} leaves), "
           f"{model.strands.shape[0]} strands of {st.segments} segments -> {path}")
     if args.png:
-        back_view_png(model.strands, os.path.join(args.out, name + ".png"), highlight)
+        views_png(model, os.path.join(args.out, name + ".png"), highlight, args.size, args.head)
 
 
 if __name__ == "__main__":

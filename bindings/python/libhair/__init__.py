@@ -47,6 +47,12 @@ from .errors import (
     StaleHandleError,
     StateError,
 )
+# ---- head meshes, collision, rendering passes, preview pictures (issue 7) ----
+from .collider import CPT, CPT_FAR, Collider, ColliderStats
+from .image import encode_png, write_png
+from .mesh import Mesh, MeshInfo
+from .render import LOD, Camera, Raster, Shadow
+# ---- end issue 7 ----
 from .model import Cluster, Edit, Model, Scalp
 # files (issue 8): model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
@@ -115,6 +121,11 @@ __all__ = [
     "SAMPLING_AREA",
     "UNDO_DISABLED",
 ]
+
+# ---- issue 7 ----
+__all__ += [name for name in ("Mesh", "MeshInfo", "Collider", "CPT", "ColliderStats", "CPT_FAR", "Shadow", "Raster", "Camera",
+                              "LOD", "encode_png", "write_png") if name not in __all__]
+# ---- end issue 7 ----
 
 
 def version() -> Tuple[int, int, int]:

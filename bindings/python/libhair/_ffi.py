@@ -552,6 +552,241 @@ WRITES_MESSAGE = frozenset(
     }
 )
 
+# ---- mesh, cpt, scalp fitting, render (hair.h "mesh", "cpt", "scalp fitting", "render") ----
+# One block: constants, structs, their STRUCTS rows, functions and the calls
+# that leave a message (in the context, or in the mesh / transform itself).
+
+HAIR_STRUCT_LOD = 17
+HAIR_STRUCT_SHADE_DESC = 18
+HAIR_STRUCT_SHADOW_DESC = 19
+HAIR_STRUCT_CAMERA = 20
+HAIR_STRUCT_MESH_LOAD_DESC = 40  # 40..49: mesh, cpt, scalp fitting
+HAIR_STRUCT_MESH_INFO = 41
+HAIR_STRUCT_CPT_DESC = 42
+HAIR_STRUCT_CPT_STATS = 43
+HAIR_STRUCT_SCALP_FIT_DESC = 44
+
+MESH_MAX_VERTICES = 1 << 24
+MESH_MAX_TRIANGLES = 1 << 25
+MESH_Y_UP = 0
+MESH_Y_UP_FACE_NEG_Z = 1
+MESH_Z_UP = 2
+MESH_MATRIX = 3
+MESH_DROP_DEGENERATE = 1
+MESH_NO_WELD = 2
+DEFAULT_HEAD_MAX_VERTICES = 20000
+DEFAULT_HEAD_MAX_TRIANGLES = 40000
+CPT_FAR = 1e30
+CPT_MAX_NODES = 1 << 28
+COLLIDE_STRANDS = 1
+COLLIDE_SKELETONS = 2
+CPT_TOLERANCE = 0.05
+TRIG_EXP_MAX_ERROR = 1e-5
+
+
+class hair_mesh_load_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("orientation", c_int32),
+        ("scale", c_float),
+        ("translate", c_float * 3),
+        ("matrix", c_float * 9),
+        ("flags", c_uint32),
+    ]
+
+
+class hair_mesh_info(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("vertex_count", c_uint32),
+        ("triangle_count", c_uint32),
+        ("boundary_edges", c_uint32),
+        ("nonmanifold_edges", c_uint32),
+        ("inconsistent_edges", c_uint32),
+        ("welded_vertices", c_uint32),
+        ("dropped_triangles", c_uint32),
+        ("bounds_min", c_float * 3),
+        ("bounds_max", c_float * 3),
+        ("positions", c_void_p),  # const float *
+        ("normals", c_void_p),  # const float *
+        ("indices", c_void_p),  # const uint32_t *
+    ]
+
+
+class hair_cpt_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("nx", c_uint32),
+        ("ny", c_uint32),
+        ("nz", c_uint32),
+        ("bounds_min", c_float * 3),
+        ("bounds_max", c_float * 3),
+        ("padding", c_float),
+        ("band", c_float),
+    ]
+
+
+class hair_cpt_stats(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("nx", c_uint32),
+        ("ny", c_uint32),
+        ("nz", c_uint32),
+        ("band_nodes", c_uint32),
+        ("rim_nodes", c_uint32),
+        ("inside_nodes", c_uint32),
+        ("bounds_min", c_float * 3),
+        ("bounds_max", c_float * 3),
+        ("voxel", c_float * 3),
+    ]
+
+
+class hair_scalp_fit_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("cols", c_uint32),
+        ("rows", c_uint32),
+        ("center", c_float * 3),
+        ("front", c_float),
+        ("back", c_float),
+        ("side", c_float),
+        ("offset", c_float),
+        ("points", c_void_p),  # const float *, optional
+    ]
+
+
+class hair_lod(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("max_strands", c_uint32),
+        ("segment_step", c_uint32),
+        ("alpha", c_float),
+    ]
+
+
+class hair_shade_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("eye", c_float * 3),
+        ("light_dir", c_float * 3),
+        ("light_color", c_float * 3),
+        ("ambient", c_float),
+        ("diffuse", c_float),
+        ("specular", c_float),
+        ("shininess", c_uint32),
+        ("base_color", c_float * 3),
+        ("color_map", c_void_p),  # const float *, optional
+        ("color_map_width", c_uint32),
+        ("color_map_height", c_uint32),
+    ]
+
+
+class hair_shadow_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("maps", c_uint32),
+        ("width", c_uint32),
+        ("height", c_uint32),
+        ("kappa", c_float),
+        ("vertex_opacity", c_float),
+        ("deep", c_int32),
+        ("layer_spacing", c_float),
+    ]
+
+
+class hair_camera(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("eye", c_float * 3),
+        ("target", c_float * 3),
+        ("up", c_float * 3),
+        ("fov_y", c_float),
+        ("znear", c_float),
+    ]
+
+
+STRUCTS.update(
+    {
+        "hair_lod": (HAIR_STRUCT_LOD, hair_lod),
+        "hair_shade_desc": (HAIR_STRUCT_SHADE_DESC, hair_shade_desc),
+        "hair_shadow_desc": (HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc),
+        "hair_camera": (HAIR_STRUCT_CAMERA, hair_camera),
+        "hair_mesh_load_desc": (HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc),
+        "hair_mesh_info": (HAIR_STRUCT_MESH_INFO, hair_mesh_info),
+        "hair_cpt_desc": (HAIR_STRUCT_CPT_DESC, hair_cpt_desc),
+        "hair_cpt_stats": (HAIR_STRUCT_CPT_STATS, hair_cpt_stats),
+        "hair_scalp_fit_desc": (HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc),
+    }
+)
+
+# int32_t (*hair_progress_fn)(void *user, float fraction): nonzero cancels
+hair_progress_fn = ctypes.CFUNCTYPE(c_int32, c_void_p, c_float)
+
+_obj = c_void_p  # hair_mesh *, hair_cpt *, hair_shadow *, hair_raster * (opaque)
+
+FUNCTIONS += [
+    # mesh
+    ("hair_mesh_load_desc_init", None, [_P(hair_mesh_load_desc)]),
+    ("hair_mesh_size", c_size_t, [c_uint32, c_uint32]),
+    ("hair_mesh_init", c_int32, [c_void_p, c_size_t, c_uint32, c_uint32, _P(c_void_p)]),
+    ("hair_mesh_set", c_int32, [_obj, _P(c_float), c_uint32, _P(c_uint32), c_uint32, _P(hair_mesh_load_desc)]),
+    ("hair_mesh_obj_counts", c_int32, [c_void_p, c_size_t, _P(c_uint32), _P(c_uint32)]),
+    ("hair_mesh_parse_obj", c_int32, [_obj, c_void_p, c_size_t, _P(hair_mesh_load_desc)]),
+    ("hair_mesh_build_default_head", c_int32, [_obj, _P(hair_mesh_load_desc)]),
+    ("hair_mesh_get_info", None, [_obj, _P(hair_mesh_info)]),
+    ("hair_mesh_message", c_char_p, [_obj]),
+    ("hair_mesh_closest_point", c_int32, [_obj, _P(c_float), _P(c_float), _P(c_float), _P(c_float)]),
+    ("hair_mesh_raycast", c_int32, [_obj, _P(c_float), _P(c_float), _P(c_float), _P(c_float)]),
+    # cpt
+    ("hair_cpt_desc_init", None, [_P(hair_cpt_desc)]),
+    ("hair_cpt_desc_error", c_char_p, [_P(hair_cpt_desc)]),
+    ("hair_cpt_size", c_size_t, [_P(hair_cpt_desc)]),
+    ("hair_cpt_init", c_int32, [_P(hair_cpt_desc), c_void_p, c_size_t, _P(c_void_p)]),
+    ("hair_cpt_build", c_int32, [_obj, _obj, hair_progress_fn, c_void_p]),
+    ("hair_cpt_query", c_int32, [_obj, _P(c_float), _P(c_float), _P(c_float)]),
+    ("hair_cpt_push_out", c_uint32, [_obj, _P(c_float), c_uint32, c_uint32]),
+    ("hair_cpt_get_stats", None, [_obj, _P(hair_cpt_stats)]),
+    ("hair_cpt_message", c_char_p, [_obj]),
+    ("hair_collision_set", c_int32, [_ctx, _obj, c_uint32]),
+    # scalp fitting
+    ("hair_scalp_fit_desc_init", None, [_P(hair_scalp_fit_desc)]),
+    ("hair_scalp_fit", c_int32, [_ctx, _obj, _P(hair_scalp_fit_desc)]),
+    # render
+    ("hair_cluster_set_color", c_int32, [_ctx, hair_cluster, _P(c_float)]),
+    ("hair_cluster_get_color", c_int32, [_ctx, hair_cluster, _P(c_float)]),
+    ("hair_strands_serial", c_uint32, [_ctx]),
+    ("hair_expf_neg", c_float, [c_float]),
+    ("hair_lod_init", None, [_P(hair_lod)]),
+    ("hair_shade_desc_init", None, [_P(hair_shade_desc)]),
+    ("hair_shade", c_int32, [_ctx, _P(hair_shade_desc), _P(c_float), _P(c_float), c_uint32]),
+    ("hair_shadow_desc_init", None, [_P(hair_shadow_desc)]),
+    ("hair_shadow_desc_error", c_char_p, [_P(hair_shadow_desc)]),
+    ("hair_shadow_size", c_size_t, [_P(hair_shadow_desc)]),
+    ("hair_shadow_init", c_int32, [_P(hair_shadow_desc), c_void_p, c_size_t, _P(c_void_p)]),
+    ("hair_shadow_build", c_int32, [_obj, _ctx, _P(c_float)]),
+    ("hair_shadow_opacity", c_float, [_obj, _P(c_float)]),
+    ("hair_shadow_transmittance", c_int32, [_obj, _ctx, _P(c_float), c_uint32]),
+    ("hair_order_scratch_size", c_size_t, [c_uint32]),
+    ("hair_order_segments", c_int32,
+     [_ctx, _P(c_float), _P(c_float), c_uint32, _P(hair_lod), _P(c_uint32), c_uint32, _P(c_uint32), c_void_p, c_size_t]),
+    ("hair_camera_init", None, [_P(hair_camera)]),
+    ("hair_raster_size", c_size_t, [c_uint32, c_uint32]),
+    ("hair_raster_init", c_int32, [c_void_p, c_size_t, c_uint32, c_uint32, _P(c_void_p)]),
+    ("hair_raster_clear", None, [_obj, _P(c_float)]),
+    ("hair_raster_triangles", c_int32,
+     [_obj, _P(hair_camera), _P(c_float), c_uint32, _P(c_uint32), c_uint32, _P(c_float), _P(c_float)]),
+    ("hair_raster_strands", c_int32, [_obj, _P(hair_camera), _ctx, _P(c_float), _P(c_uint32), c_uint32, _P(hair_lod)]),
+    ("hair_raster_pixels", c_void_p, [_obj]),  # const float *
+]
+
+WRITES_MESSAGE = WRITES_MESSAGE | frozenset({"hair_collision_set", "hair_scalp_fit", "hair_cluster_set_color"})
+# Calls that leave their message in the mesh (hair_mesh_message) or in the
+# transform (hair_cpt_message) instead of a context.
+WRITES_MESH_MESSAGE = frozenset({"hair_mesh_set", "hair_mesh_parse_obj", "hair_mesh_build_default_head"})
+WRITES_CPT_MESSAGE = frozenset({"hair_cpt_build"})
+
+# ---- end mesh, cpt, scalp fitting, render ----
+
 # ---- loading -------------------------------------------------------------------
 
 

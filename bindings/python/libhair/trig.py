@@ -2,7 +2,7 @@
 
 The maximum absolute errors against double-precision libm are the
 *_MAX_ERROR constants (sin/cos for |x| <= 2^24, acos over [-1, 1], atan2
-over all finite inputs).
+over all finite inputs, exp(-x) for x >= 0).
 """
 
 from __future__ import annotations
@@ -10,13 +10,15 @@ from __future__ import annotations
 from ctypes import byref, c_float
 from typing import Tuple
 
-from ._ffi import TRIG_ACOS_MAX_ERROR, TRIG_ATAN2_MAX_ERROR, TRIG_SINCOS_MAX_ERROR, lib
+from ._ffi import TRIG_ACOS_MAX_ERROR, TRIG_ATAN2_MAX_ERROR, TRIG_EXP_MAX_ERROR, TRIG_SINCOS_MAX_ERROR, lib
 
-__all__ = ["sin", "cos", "sincos", "acos", "atan2", "SINCOS_MAX_ERROR", "ACOS_MAX_ERROR", "ATAN2_MAX_ERROR"]
+__all__ = ["sin", "cos", "sincos", "acos", "atan2", "exp_neg", "SINCOS_MAX_ERROR", "ACOS_MAX_ERROR", "ATAN2_MAX_ERROR",
+           "EXP_MAX_ERROR"]
 
 SINCOS_MAX_ERROR = TRIG_SINCOS_MAX_ERROR
 ACOS_MAX_ERROR = TRIG_ACOS_MAX_ERROR
 ATAN2_MAX_ERROR = TRIG_ATAN2_MAX_ERROR
+EXP_MAX_ERROR = TRIG_EXP_MAX_ERROR
 
 
 def sin(x: float) -> float:
@@ -44,3 +46,8 @@ def acos(x: float) -> float:
 def atan2(y: float, x: float) -> float:
     """hair_atan2f(y, x), result in [-pi, pi]."""
     return lib.hair_atan2f(y, x)
+
+
+def exp_neg(x: float) -> float:
+    """hair_expf_neg(x): exp(-x) for x >= 0 from a table (0 beyond 32), 1 for x <= 0."""
+    return lib.hair_expf_neg(x)

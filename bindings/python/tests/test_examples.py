@@ -24,7 +24,7 @@ def run(script, *args):
 
 
 def test_figure1(tmp_path):
-    out = run("examples/figure1.py", "--out", str(tmp_path), "--strands", "3000", "--png")
+    out = run("examples/figure1.py", "--out", str(tmp_path), "--strands", "3000", "--png", "--size", "48")
     assert "figure1_step2: 42 clusters (30 roots, 41 leaves)" in out
     assert "figure1_step4: 74 clusters" in out
     steps = [np.load(tmp_path / f"figure1_step{i}.npy") for i in (1, 2, 3, 4)]
@@ -32,7 +32,17 @@ def test_figure1(tmp_path):
     assert a.dtype == np.float32 and a.ndim == 3 and a.shape[1:] == (41, 3)
     for before, after in zip(steps, steps[1:]):
         assert before.shape == after.shape and not np.array_equal(before, after)
-    assert (tmp_path / "figure1_step4.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    png = (tmp_path / "figure1_step4.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and png[16:24] == (96).to_bytes(4, "big") + (48).to_bytes(4, "big")  # front | back
+
+
+def test_head_and_render(tmp_path):
+    out = run("examples/head_and_render.py", "--out", str(tmp_path), "--size", "64", "--strands", "2000", "--resolution", "24")
+    assert "head: " in out and "closed" in out and "64 x 64" in out
+    model = libhair.Model.load(tmp_path / "head_and_render.hairmodel")
+    assert model.stats.strands == 2000
+    assert (tmp_path / "head_and_render.usda").read_bytes().startswith(b"#usda")
+    assert (tmp_path / "head_and_render.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_engine_embedding():
@@ -51,7 +61,13 @@ def test_bench_prints_json_lines(build_dir):
         assert r["strands_per_s"] > 0 and r["c_strands_per_s"] > 0 and r["ratio_to_c"] > 0
 
 
-def test_readme_example():
+def test_readme_examples(tmp_path, monkeypatch):
     readme = HERE / "README.md"
-    code = readme.read_text().split("```python\n", 1)[1].split("```", 1)[0]
-    exec(compile(code, str(readme), "exec"), {})
+    blocks = [b.split("```", 1)[0] for b in readme.read_text().split("```python\n")[1:]]
+    assert len(blocks) >= 2
+    monkeypatch.chdir(tmp_path)  # the examples write their files here
+    scope = {}
+    for code in blocks:  # one after the other, as a reader would type them
+        exec(compile(code, str(readme), "exec"), scope)
+    assert (tmp_path / "hair.png").read_bytes()[:4] == b"\x89PNG"
+    assert libhair.Model.load(tmp_path / "style.hairmodel").hash == scope["model"].hash
