@@ -1,4 +1,3 @@
-# TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line.
 # libhair — build, test, bench, install. `make help` lists the targets.
 
 CC       ?= cc

@@ -395,7 +395,7 @@ static void bench_render(hair_ctx *ctx, int runs)
         to[i] = now() - t0;
         t0 = now();
         hair_raster_clear(r, bg);
-        must(ctx, hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod), "raster");
+        must(ctx, hair_raster_strands(r, &cam, ctx, rgb, (uint32_t)(3 * nv), order, count, &lod), "raster");
         tr[i] = now() - t0;
     }
     printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",

@@ -318,7 +318,7 @@ static void render_preview(void)
     CHECK_OK(hair_order_segments(ctx, cam.eye, (float[3]){0, 0, -1}, 512, &lod, order, count, &count, scratch, hair_order_scratch_size(512)));
     hair_raster_clear(r, bg);
     CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, grey, light));
-    CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod));
+    CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, 3 * v.strand_count * v.vertices_per_strand, order, count, &lod));
     for (y = 0; y < 128; y++)
         for (x = 0; x < 128; x++) {
             const float *p = hair_raster_pixels(r) + 4 * (y * 128 + x);
@@ -332,7 +332,7 @@ static void render_preview(void)
         memcpy(copy, hair_raster_pixels(r), sizeof(float) * 4 * 128 * 128);
         hair_raster_clear(r, bg);
         CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, grey, light));
-        CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod));
+        CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, 3 * v.strand_count * v.vertices_per_strand, order, count, &lod));
         CHECK(memcmp(copy, hair_raster_pixels(r), sizeof(float) * 4 * 128 * 128) == 0);
         free(copy);
     }
@@ -419,7 +419,7 @@ static int render_small(hair_ctx *ctx, unsigned char *out)
     if (hair_raster_init(rm, hair_raster_size(W, W), W, W, &r)) return -1;
     hair_raster_clear(r, bg);
     if (hair_raster_triangles(r, &cam, hv, 17 * 33, ht, 2 * 16 * 32, skin, light)) return -1;
-    if (hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod)) return -1;
+    if (hair_raster_strands(r, &cam, ctx, rgb, 3 * v.strand_count * v.vertices_per_strand, order, count, &lod)) return -1;
     for (y = 0; y < S; y++)
         for (x = 0; x < S; x++)
             for (c = 0; c < 3; c++) {
@@ -523,6 +523,66 @@ static void render_regression_pictures(void)
     }
 }
 
+/* Bad input to the renderer and the shadow maps: an error with a message,
+ * nothing drawn; a shadow built for one model is not reused for another. */
+static void render_bad_input(void)
+{
+    hair_ctx *a = test_ctx_example_sized(5, 1000, 10), *b = test_ctx_example_sized(6, 1000, 10);
+    hair_camera cam;
+    hair_raster *r;
+    hair_lod lod;
+    hair_shadow_desc sd;
+    hair_shadow *sh;
+    void *mem, *smem;
+    float rgb[3 * 1000 * 11], bg[4] = {0, 0, 0, 0}, oa, ob, p[3] = {0, 5, 5};
+    const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, light[3] = {0, 1, 0}, grey[3] = {0.5f, 0.5f, 0.5f};
+    const uint32_t bad_idx[3] = {0, 1, 7}, ids[2] = {0, 99999999u};
+    size_t n = hair_raster_size(32, 32), i;
+    CHECK(a && b);
+    mem = malloc(n);
+    CHECK(mem);
+    CHECK_OK(hair_raster_init(mem, n, 32, 32, &r));
+    hair_camera_init(&cam);
+    hair_lod_init(&lod);
+    hair_raster_clear(r, bg);
+    CHECK(hair_raster_triangles(r, &cam, tri, 3, bad_idx, 1, grey, light) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "indices[2]") != NULL);
+    CHECK(hair_raster_strands(r, &cam, a, rgb, 30, ids, 1, &lod) == HAIR_E_CAPACITY);
+    CHECK(strstr(hair_raster_message(r), "rgb holds 30") != NULL);
+    memset(rgb, 0, sizeof rgb);
+    CHECK(hair_raster_strands(r, &cam, a, rgb, (uint32_t)(sizeof rgb / sizeof rgb[0]), ids, 2, &lod) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "order[1]") != NULL);
+    for (i = 0; i < 32 * 32 * 4; i++) CHECK(hair_raster_pixels(r)[i] == 0); /* nothing was drawn */
+    cam.fov_y = NAN;
+    CHECK(hair_raster_triangles(r, &cam, tri, 3, bad_idx, 0, grey, light) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "camera") != NULL);
+    /* shadows: per model, with a message for a bad light */
+    hair_shadow_desc_init(&sd);
+    sd.width = sd.height = 32;
+    sd.maps = 8;
+    smem = malloc(hair_shadow_size(&sd));
+    CHECK(smem);
+    CHECK_OK(hair_shadow_init(&sd, smem, hair_shadow_size(&sd), &sh));
+    CHECK(hair_shadow_opacity(NULL, p) == 0.0f);
+    CHECK(hair_shadow_build(sh, a, (float[3]){0, 0, 0}) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_shadow_message(sh), "light_dir") != NULL);
+    CHECK_OK(hair_shadow_build(sh, a, light));
+    {
+        hair_strands_view v;
+        hair_strands_get_view(a, &v); /* a point deep in a's hair: the root of a strand */
+        memcpy(p, v.positions + 3 * (size_t)(v.strand_count / 2) * v.vertices_per_strand, sizeof p);
+    }
+    oa = hair_shadow_opacity(sh, p);
+    CHECK(hair_strands_serial(a) == hair_strands_serial(b)); /* equal serials: the cache must not be fooled */
+    CHECK_OK(hair_shadow_build(sh, b, light));
+    ob = hair_shadow_opacity(sh, p);
+    CHECK_OK(hair_shadow_build(sh, a, light));
+    CHECK(hair_shadow_opacity(sh, p) == oa);
+    CHECK(oa != ob); /* b's maps were built for b */
+    free(mem);
+    free(smem);
+}
+
 const test_case render_tests[] = {
     {"render_shade_closed_form", render_shade_closed_form},
     {"render_shade_colors", render_shade_colors},
@@ -532,5 +592,6 @@ const test_case render_tests[] = {
     {"render_preview", render_preview},
     {"render_exp_table", render_exp_table},
     {"render_regression_pictures", render_regression_pictures},
+    {"render_bad_input", render_bad_input},
     {NULL, NULL},
 };

@@ -491,6 +491,14 @@ void hair__format(char *out, size_t cap, const char *fmt, va_list ap)
     o.p[o.n] = '\0';
 }
 
+void hair__format_to(char *out, size_t cap, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    hair__format(out, cap, fmt, ap);
+    va_end(ap);
+}
+
 hair_result hair__fail(hair_ctx *ctx, hair_result code, const char *fmt, ...)
 {
     va_list ap;

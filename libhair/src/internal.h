@@ -1,4 +1,3 @@
-/* TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line. */
 /*
  * Private declarations shared by libhair's source files. Never installed.
  * Names are hair__ (two underscores); nothing here is part of the ABI.
@@ -75,6 +74,7 @@ float hair__hash_unit(uint64_t seed, uint64_t index); /* [0,1), stateless */
 /* Formats into ctx->message and returns code. Supports %s %d %u %g %x. */
 hair_result hair__fail(hair_ctx *ctx, hair_result code, const char *fmt, ...);
 void hair__format(char *out, size_t cap, const char *fmt, va_list ap);
+void hair__format_to(char *out, size_t cap, const char *fmt, ...);
 
 int hair__finite(float x);
 int hair__finite_n(const float *x, uint32_t n);

@@ -13,14 +13,30 @@
  */
 #include "internal.h"
 
+#define HAIR__RASTER_MAGIC 0x54534152u
+
 struct hair_raster {
     uint32_t magic;
     uint32_t width, height;
     float *rgba;  /* width x height x 4, row 0 at the top */
     float *depth; /* view-space depth per pixel */
+    char message[HAIR__MESSAGE_BYTES];
 };
 
-#define HAIR__RASTER_MAGIC 0x54534152u
+static hair_result fail(hair_raster *r, hair_result code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    hair__format(r->message, sizeof r->message, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+const char *hair_raster_message(const hair_raster *r)
+{
+    return r && r->magic == HAIR__RASTER_MAGIC ? r->message : "not a hair_raster";
+}
+
 
 void hair_camera_init(hair_camera *c)
 {
@@ -49,6 +65,7 @@ hair_result hair_raster_init(void *mem, size_t bytes, uint32_t width, uint32_t h
     at = ((uintptr_t)mem + HAIR__ALIGN - 1) & ~(uintptr_t)(HAIR__ALIGN - 1);
     r = (hair_raster *)at;
     r->magic = HAIR__RASTER_MAGIC;
+    r->message[0] = '\0';
     r->width = width;
     r->height = height;
     at = (at + sizeof *r + HAIR__ALIGN - 1) & ~(uintptr_t)(HAIR__ALIGN - 1);
@@ -136,17 +153,29 @@ hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const 
     view v;
     float L[3];
     uint32_t t;
-    if (!r || r->magic != HAIR__RASTER_MAGIC || !positions || !indices || !rgb || !light_dir || !make_view(cam, r, &v)) return HAIR_E_ARGUMENT;
+    if (!r || r->magic != HAIR__RASTER_MAGIC) return HAIR_E_ARGUMENT;
+    if (!positions || !indices || !rgb || !light_dir) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: a pointer is NULL");
+    if (!make_view(cam, r, &v)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: bad camera (struct_size, finite eye/target/up, fov_y in (0.01, 3), znear > 0)");
+    if (!hair__finite_n(rgb, 3) || !hair__finite_n(light_dir, 3)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: rgb or light_dir is not finite");
+    /* everything is checked before anything is drawn */
+    for (t = 0; t < 3 * triangle_count; t++)
+        if (indices[t] >= vertex_count)
+            return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: indices[%u] = %u is not below vertex_count %u", t, indices[t], vertex_count);
+    if (!hair__finite_n(positions, 3 * vertex_count)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: a position is not finite");
     memcpy(L, light_dir, sizeof L);
     hair__normalize3(L);
     for (t = 0; t < triangle_count; t++) {
         const uint32_t *ix = indices + 3 * t;
         float q[3][3], s[3][3], n[3], e1[3], e2[3], shade, area;
         int x0, x1, y0, y1, x, y, k;
-        if (ix[0] >= vertex_count || ix[1] >= vertex_count || ix[2] >= vertex_count) return HAIR_E_ARGUMENT;
         for (k = 0; k < 3; k++) to_view(&v, positions + 3 * ix[k], q[k]);
         if (q[0][2] < v.znear || q[1][2] < v.znear || q[2][2] < v.znear) continue; /* no near clipping: drop */
         for (k = 0; k < 3; k++) project(&v, q[k], s[k]);
+        /* far off screen (or a projection blown up near the eye): skip,
+         * and never convert an out-of-range float to int */
+        for (k = 0; k < 3; k++)
+            if (!(s[k][0] > -1e6f && s[k][0] < 1e6f && s[k][1] > -1e6f && s[k][1] < 1e6f)) break;
+        if (k < 3) continue;
         area = edge(s[0], s[1], s[2][0], s[2][1]);
         if (area == 0) continue;
         /* Lambert from the world normal, both sides lit */
@@ -236,20 +265,26 @@ static void line(hair_raster *r, const float s0[3], const float s1[3], const flo
     }
 }
 
-hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, const uint32_t *order,
-                                uint32_t segment_count, const hair_lod *lod)
+hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, uint32_t rgb_floats,
+                                const uint32_t *order, uint32_t segment_count, const hair_lod *lod)
 {
     const uint32_t S = ctx ? ctx->strands.segments : 0, step = hair__lod_step(lod);
     const float alpha = lod ? lod->alpha : 0.5f;
     view v;
     uint32_t i;
-    if (!r || r->magic != HAIR__RASTER_MAGIC || !ctx || !rgb || !order || !make_view(cam, r, &v)) return HAIR_E_ARGUMENT;
-    if (!hair__finite(alpha) || alpha < 0 || alpha > 1) return HAIR_E_ARGUMENT;
+    if (!r || r->magic != HAIR__RASTER_MAGIC) return HAIR_E_ARGUMENT;
+    if (!ctx || !rgb || (!order && segment_count)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: a pointer is NULL");
+    if (!make_view(cam, r, &v)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: bad camera (struct_size, finite eye/target/up, fov_y in (0.01, 3), znear > 0)");
+    if (!hair__finite(alpha) || alpha < 0 || alpha > 1) return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: lod.alpha = %g must be in [0, 1]", (double)alpha);
+    if ((uint64_t)ctx->owned * (S + 1) * 3 > rgb_floats)
+        return fail(r, HAIR_E_CAPACITY, "hair_raster_strands: rgb holds %u floats, the strands need %u", rgb_floats, ctx->owned * (S + 1) * 3);
+    for (i = 0; i < segment_count; i++)
+        if (order[i] >= ctx->owned * S)
+            return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: order[%u] = %u is not a segment id (below %u)", i, order[i], ctx->owned * S);
     for (i = 0; i < segment_count; i++) {
         uint32_t id = order[i], strand = S ? id / S : 0, j0 = S ? id % S : 0, j1 = j0 + step < S ? j0 + step : S;
         size_t a = (size_t)strand * (S + 1) + j0, b = (size_t)strand * (S + 1) + j1;
         float q0[3], q1[3], s0[3], s1[3];
-        if (strand >= ctx->owned) return HAIR_E_ARGUMENT;
         to_view(&v, ctx->positions + 3 * a, q0);
         to_view(&v, ctx->positions + 3 * b, q1);
         /* clip to the near plane */
@@ -261,6 +296,9 @@ hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const ha
         }
         project(&v, q0, s0);
         project(&v, q1, s1);
+        if (!(s0[0] > -1e6f && s0[0] < 1e6f && s0[1] > -1e6f && s0[1] < 1e6f && s1[0] > -1e6f && s1[0] < 1e6f && s1[1] > -1e6f &&
+              s1[1] < 1e6f))
+            continue; /* not finite, or absurdly far off screen */
         line(r, s0, s1, rgb + 3 * a, rgb + 3 * b, alpha);
     }
     return HAIR_OK;

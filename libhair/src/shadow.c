@@ -24,7 +24,9 @@ struct hair_shadow {
     float light[3];
     float scale[3];  /* pixels per unit of u and v, slices per unit of w */
     uint32_t serial; /* strands serial the maps were built from */
+    const hair_ctx *source; /* and the model */
     int32_t built;
+    char message[HAIR__MESSAGE_BYTES];
     float *maps;     /* maps x width x height */
     float *first;    /* deep: first hair depth per pixel */
 };
@@ -85,6 +87,7 @@ hair_result hair_shadow_init(const hair_shadow_desc *desc, void *mem, size_t byt
     s = (hair_shadow *)at;
     memset(s, 0, sizeof *s);
     s->magic = HAIR__SHADOW_MAGIC;
+    s->message[0] = '\0';
     s->desc = d;
     px = (size_t)d.width * d.height;
     at = (at + sizeof *s + HAIR__ALIGN - 1) & ~(uintptr_t)(HAIR__ALIGN - 1);
@@ -130,14 +133,29 @@ static float slice_of(const hair_shadow *s, float w, uint32_t x, uint32_t y)
     return (w - s->box[2]) * s->scale[2];
 }
 
+const char *hair_shadow_message(const hair_shadow *s)
+{
+    return s && s->magic == HAIR__SHADOW_MAGIC ? s->message : "not a hair_shadow";
+}
+
 hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3])
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
     size_t px, v, nv;
     uint32_t W, H, N, k, i;
-    if (!s || s->magic != HAIR__SHADOW_MAGIC || !ctx || !light_dir || !hair__finite_n(light_dir, 3)) return HAIR_E_ARGUMENT;
-    if (!(hair__dot3(light_dir, light_dir) > 0)) return HAIR_E_ARGUMENT;
-    if (s->built && s->serial == ctx->update_serial && !memcmp(s->light, light_dir, sizeof s->light)) return HAIR_OK; /* cached */
+    if (!s || s->magic != HAIR__SHADOW_MAGIC) return HAIR_E_ARGUMENT;
+    s->message[0] = '\0';
+    if (!ctx || !light_dir) {
+        hair__format_to(s->message, sizeof s->message, "hair_shadow_build: ctx or light_dir is NULL");
+        return HAIR_E_ARGUMENT;
+    }
+    if (!hair__finite_n(light_dir, 3) || !(hair__dot3(light_dir, light_dir) > 0)) {
+        hair__format_to(s->message, sizeof s->message, "hair_shadow_build: light_dir (%g, %g, %g) must be finite and not zero",
+                        (double)light_dir[0], (double)light_dir[1], (double)light_dir[2]);
+        return HAIR_E_ARGUMENT;
+    }
+    if (s->built && s->source == ctx && s->serial == ctx->update_serial && !memcmp(s->light, light_dir, sizeof s->light))
+        return HAIR_OK; /* cached: the same model, strands and light */
     W = s->desc.width;
     H = s->desc.height;
     N = s->desc.maps;
@@ -222,17 +240,21 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
         for (v = 0; v < px; v++) m[v] += prev[v];
     }
     s->serial = ctx->update_serial;
+    s->source = ctx;
     s->built = 1;
     return HAIR_OK;
 }
 
 float hair_shadow_opacity(const hair_shadow *s, const float p[3])
 {
-    const uint32_t W = s->desc.width, H = s->desc.height, N = s->desc.maps;
-    const size_t px = (size_t)W * H;
+    uint32_t W, H, N, x0, y0, k, i;
+    size_t px;
     float q[3], x, y, fx, fy, sl, f, o[2];
-    uint32_t x0, y0, k, i;
-    if (!s || !s->built || !p) return 0.0f;
+    if (!s || s->magic != HAIR__SHADOW_MAGIC || !s->built || !p) return 0.0f;
+    W = s->desc.width;
+    H = s->desc.height;
+    N = s->desc.maps;
+    px = (size_t)W * H;
     to_light(s, p, q);
     to_pixel(s, q, &x, &y);
     if (!(x >= 0 && y >= 0 && x <= (float)(W - 1) && y <= (float)(H - 1))) return 0.0f; /* outside the light's view of the hair */

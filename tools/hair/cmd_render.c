@@ -165,7 +165,7 @@ int cmd_render(int argc, char **argv)
             goto done;
         }
     }
-    if (hair_raster_strands(r, &cam, ctx, rgb, order, count, &lod) != HAIR_OK) {
+    if (hair_raster_strands(r, &cam, ctx, rgb, (uint32_t)(3 * nvtx), order, count, &lod) != HAIR_OK) {
         fprintf(stderr, "hair render: drawing the strands failed\n");
         goto done;
     }

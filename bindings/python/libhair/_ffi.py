@@ -775,7 +775,9 @@ FUNCTIONS += [
     ("hair_raster_clear", None, [_obj, _P(c_float)]),
     ("hair_raster_triangles", c_int32,
      [_obj, _P(hair_camera), _P(c_float), c_uint32, _P(c_uint32), c_uint32, _P(c_float), _P(c_float)]),
-    ("hair_raster_strands", c_int32, [_obj, _P(hair_camera), _ctx, _P(c_float), _P(c_uint32), c_uint32, _P(hair_lod)]),
+    ("hair_raster_strands", c_int32, [_obj, _P(hair_camera), _ctx, _P(c_float), c_uint32, _P(c_uint32), c_uint32, _P(hair_lod)]),
+    ("hair_raster_message", c_char_p, [_obj]),
+    ("hair_shadow_message", c_char_p, [_obj]),
     ("hair_raster_pixels", c_void_p, [_obj]),  # const float *
 ]
 

@@ -120,6 +120,11 @@ def write_atomic(path: Union[str, os.PathLike], data: bytes) -> None:
     folder = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".tmp-", dir=folder)
     try:
+        # mkstemp creates 0600; a saved file gets the permissions the umask
+        # gives any new file, as the C tool's writes do
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()

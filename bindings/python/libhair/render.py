@@ -544,7 +544,7 @@ class Raster:
                 raise ArgumentError(f"order: segment ids must be in 0..{n * segments - 1} ({n} strands x {segments} segments)")
             o = o.astype(np.uint32, copy=False)
             with self._lock:
-                rc = lib.hair_raster_strands(self._r, byref(cam), model._ctx, c.ctypes.data_as(_FP), o.ctypes.data_as(_UP), o.size, byref(ls))
+                rc = lib.hair_raster_strands(self._r, byref(cam), model._ctx, c.ctypes.data_as(_FP), c.size, o.ctypes.data_as(_UP), o.size, byref(ls))
                 _fail(rc, "hair_raster_strands")
 
 
@@ -601,6 +601,6 @@ def render(
         if head is not None:
             raster._triangles(head.positions, head.indices, camera_struct, head_color, lf)
         with raster._lock:
-            rc = lib.hair_raster_strands(raster._r, byref(camera_struct), model._ctx, rgb.ctypes.data_as(_FP), ids.ctypes.data_as(_UP), ids.size, byref(ls))
+            rc = lib.hair_raster_strands(raster._r, byref(camera_struct), model._ctx, rgb.ctypes.data_as(_FP), rgb.size, ids.ctypes.data_as(_UP), ids.size, byref(ls))
             _fail(rc, "hair_raster_strands")
     return raster._pixels(True)

@@ -122,7 +122,7 @@ def raw_render(model, width, height, head=None, shadows=True):
         p, i = np.ascontiguousarray(head.positions), np.ascontiguousarray(head.indices)
         assert lib.hair_raster_triangles(r, byref(cam), p.ctypes.data_as(FP), len(p), i.ctypes.data_as(UP), len(i),
                                          (c_float * 3)(0.86, 0.66, 0.55), light) == 0
-    assert lib.hair_raster_strands(r, byref(cam), ctx, rgb, order, count.value, byref(lod)) == 0
+    assert lib.hair_raster_strands(r, byref(cam), ctx, rgb, 3 * nvtx, order, count.value, byref(lod)) == 0
     px = ctypes.cast(lib.hair_raster_pixels(r), FP)
     return np.ctypeslib.as_array(px, (height, width, 4)).copy()
 

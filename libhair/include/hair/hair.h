@@ -1,4 +1,3 @@
-/* TEMPORARY NOTE FOR AGENTS WORKING IN THIS TREE NOW: read COORDINATION.md at the repo root before editing any file (lock protocol for shared files, how to commit). The session lead removes this line. */
 /*
  * libhair — multiresolution hair modeling (Kim & Neumann, SIGGRAPH 2002).
  *
@@ -686,7 +685,7 @@ HAIR_API hair_result hair_mesh_parse_obj(hair_mesh *mesh, const char *bytes, siz
 /* The built-in procedural head: a smooth union of ellipsoids (cranium,
  * face, jaw, nose, brows, ears, neck) polygonised by marching cubes, then
  * desc applied (NULL = as built). Watertight (every edge shared by exactly
- * two triangles), about 28k triangles, deterministic; y up, facing +z, in
+ * two triangles), about 34k triangles, deterministic; y up, facing +z, in
  * cm, its cranium near the default scalp's 9 cm sphere at the origin, the
  * neck cut flat at y = -21 cm. Errors: HAIR_E_CAPACITY when the mesh is
  * smaller than HAIR_DEFAULT_HEAD_MAX_*. */
@@ -921,12 +920,15 @@ HAIR_API const char *hair_shadow_desc_error(const hair_shadow_desc *desc);
 HAIR_API size_t hair_shadow_size(const hair_shadow_desc *desc);
 HAIR_API hair_result hair_shadow_init(const hair_shadow_desc *desc, void *mem, size_t bytes, hair_shadow **out);
 /* Builds the maps for the strands as they are and a directional light
- * (toward the light); does nothing when neither changed since. */
+ * (toward the light); does nothing when the model, its strands and the
+ * light are the ones of the last build. */
 HAIR_API hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3]);
 /* The opacity in front of a point (0 outside the maps). */
 HAIR_API float hair_shadow_opacity(const hair_shadow *s, const float p[3]);
 /* exp(-kappa opacity) for every strand vertex (cap floats). */
 HAIR_API hair_result hair_shadow_transmittance(const hair_shadow *s, const hair_ctx *ctx, float *out, uint32_t cap);
+/* The message of the last failed build ("" when none). */
+HAIR_API const char *hair_shadow_message(const hair_shadow *s);
 
 /* Visibility ordering (§6): segment ids (strand x segments + first vertex)
  * far to near along view_dir from eye, by the bin of their farthest end
@@ -954,9 +956,16 @@ HAIR_API hair_result hair_raster_init(void *mem, size_t bytes, uint32_t width, u
 HAIR_API void hair_raster_clear(hair_raster *r, const float rgba[4]);
 HAIR_API hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const float *positions, uint32_t vertex_count,
                                            const uint32_t *indices, uint32_t triangle_count, const float rgb[3], const float light_dir[3]);
-HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, const uint32_t *order,
-                                         uint32_t segment_count, const hair_lod *lod);
+/* rgb: rgb_floats floats, 3 per strand vertex (as hair_shade writes them);
+ * order: segment ids from hair_order_segments. Everything is checked before
+ * anything is drawn (HAIR_E_CAPACITY for a short rgb, HAIR_E_ARGUMENT for a
+ * bad id or index, non-finite positions, a bad camera); the reason is in
+ * hair_raster_message. */
+HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, uint32_t rgb_floats,
+                                         const uint32_t *order, uint32_t segment_count, const hair_lod *lod);
 HAIR_API const float *hair_raster_pixels(const hair_raster *r);
+/* The message of the last failed call on r ("" when none). */
+HAIR_API const char *hair_raster_message(const hair_raster *r);
 
 /* ====================================================================== */
 /* example: the paper's Table 1 load                                      */
