@@ -53,9 +53,11 @@ hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const f
     for (i = 0; i < ctx->owned; i++) {
         const float *p = ctx->positions + (size_t)i * vps * 3;
         if (!hair__lod_keep(ctx, lod, i)) continue;
+        /* depth along the view direction up to a constant (the eye's),
+         * which the bins do not need */
         for (j = 0; j < vps; j++) {
             const float *q = p + 3 * j;
-            float d = (q[0] - eye[0]) * dir[0] + (q[1] - eye[1]) * dir[1] + (q[2] - eye[2]) * dir[2];
+            float d = q[0] * dir[0] + q[1] * dir[1] + q[2] * dir[2];
             if (d < dmin) dmin = d;
             if (d > dmax) dmax = d;
         }
@@ -77,7 +79,7 @@ hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const f
             if (!hair__lod_keep(ctx, lod, i)) continue;
             for (j = 0; j < vps; j++) {
                 const float *q = p + 3 * j;
-                depth[j] = (q[0] - eye[0]) * dir[0] + (q[1] - eye[1]) * dir[1] + (q[2] - eye[2]) * dir[2];
+                depth[j] = q[0] * dir[0] + q[1] * dir[1] + q[2] * dir[2];
             }
             for (j = 0; j < S; j += step) {
                 float d0 = depth[j], d1 = depth[j + step < S ? j + step : S], dd = d0 > d1 ? d0 : d1;
