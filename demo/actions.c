@@ -83,6 +83,7 @@ void app_shutdown(app *a)
     free(a->ctx_mem);
     free(a->head_mem);
     free(a->names);
+    app_clear_reference(a);
     a->ctx = NULL;
 }
 

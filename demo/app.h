@@ -53,6 +53,7 @@ typedef struct render_settings {
     float color[3];        /* base hair colour */
     int vertex_arrays;     /* 0: immediate mode (the paper's path) */
     int show_hair, show_head, show_skeletons, show_contours, smooth;
+    int show_reference;    /* reference strands from an imported file */
     int order_bins;
 } render_settings;
 
@@ -107,11 +108,19 @@ typedef struct app {
 
     cluster_name *names;
     uint32_t name_count, name_cap;
+
+    /* reference strands (reference.c): segment pairs for GL_LINES */
+    float *ref_lines;
+    size_t ref_n;          /* floats */
+    uint32_t ref_strands;
 } app;
 
 /* actions.c: every operation of the UI, reporting into a->status. They
  * return 0 on success, -1 on failure (the message in a->status). */
 int app_init(app *a, uint32_t max_strands);
+/* reference.c: hair made by others as an overlay (.tfx, .hair) */
+int app_load_reference(app *a, const char *path, float scale, int z_up, int place_on_head);
+void app_clear_reference(app *a);
 void app_shutdown(app *a);
 int app_load_builtin(app *a);
 void app_new(app *a);

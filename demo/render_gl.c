@@ -385,6 +385,14 @@ void render_draw(app *a, int w, int h)
     a->stats.segments = 0;
     if (a->rs.show_head) draw_head(a);
     if (a->rs.show_hair) draw_hair(a);
+    if (a->rs.show_reference && a->ref_n) { /* over the hair, depth-tested against the head */
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        draw_lines(a->ref_lines, a->ref_n, 0.35f, 0.65f, 1.0f, 0.5f);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
     glFinish();
     a->stats.draw = (app_now() - t0) * 1e3;
     if (!a->headless || a->rs.show_skeletons || a->rs.show_contours) draw_overlays(a);

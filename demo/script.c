@@ -3,7 +3,7 @@
  * (blank lines and '#' comments skipped), each calling the same operation
  * as the panel or key that does it. Used by `hair-demo --script FILE`.
  *
- *   load builtin:default | load FILE     new     open FILE   save FILE   export FILE.obj
+ *   load builtin:default | load FILE     new     open FILE   save FILE   export FILE.obj|.hair|.usda|.tfx
  *   select root N | child N | parent | next | none | cp K | pick X Y
  *   depth N   falloff F   whole 0|1
  *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
@@ -12,7 +12,8 @@
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
- *   expect modified 0|1 | expect clusters N | expect selected 0|1   echo TEXT   quit
+ *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
+ *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N   echo TEXT   quit
  */
 #include "app.h"
 
@@ -70,6 +71,10 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "open")) return want(a, c, argc, 1) ? -1 : files_open(a, argv[1]);
     if (!strcmp(c, "save")) return want(a, c, argc, 1) ? -1 : files_save(a, argv[1]);
     if (!strcmp(c, "export")) return want(a, c, argc, 1) ? -1 : files_export_obj(a, argv[1]);
+    if (!strcmp(c, "reference")) { /* reference PATH [SCALE [z-up [place]]] */
+        if (want(a, c, argc, 1)) return -1;
+        return app_load_reference(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && atoi(argv[3]), argc > 4 ? atoi(argv[4]) : 1);
+    }
     if (!strcmp(c, "select")) {
         const char *w = argc > 1 ? argv[1] : "";
         if (!strcmp(w, "root")) return want(a, c, argc, 2) ? -1 : app_select_root(a, U(2));
@@ -161,7 +166,8 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (!strcmp(argv[1], "modified")) got = a->modified;
         else if (!strcmp(argv[1], "clusters")) got = (long)st.clusters;
         else if (!strcmp(argv[1], "selected")) got = a->sel.id != 0;
-        else { app_status(a, "script: expect modified|clusters|selected"); return -1; }
+        else if (!strcmp(argv[1], "reference")) got = (long)a->ref_strands;
+        else { app_status(a, "script: expect modified|clusters|selected|reference"); return -1; }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
     }

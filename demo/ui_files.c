@@ -14,6 +14,7 @@
 #define ASK_SAVE_AS 2
 #define ASK_EXPORT 3
 #define ASK_SHOT 4
+#define ASK_REFERENCE 5
 
 #define AFTER_NONE 0
 #define AFTER_NEW 1
@@ -71,7 +72,9 @@ static void save(app *a)
 int ui_files(app *a, int close_requested)
 {
     int quit = 0;
-    const char *title[] = {"", "Open model", "Save model as", "Export strands", "Screenshot (.exr or .png)"};
+    const char *title[] = {"", "Open model", "Save model as", "Export strands", "Screenshot (.exr or .png)", "Reference strands (.tfx .hair)"};
+    static float ref_scale = 1.0f;
+    static bool ref_z_up = false, ref_place = true;
     if (igBeginMainMenuBar()) {
         if (igBeginMenu("File", true)) {
             if (igMenuItem_Bool("New (bald)", NULL, false, true)) quit |= guarded(a, AFTER_NEW);
@@ -81,6 +84,8 @@ int ui_files(app *a, int close_requested)
             if (igMenuItem_Bool("Save as...", NULL, false, true)) start_ask(ASK_SAVE_AS, a->path[0] ? a->path : "untitled.hairmodel");
             if (igMenuItem_Bool("Export strands (.obj .hair .usda .tfx)...", NULL, false, true)) start_ask(ASK_EXPORT, "strands.obj");
             if (igMenuItem_Bool("Screenshot...", "F12", false, true)) start_ask(ASK_SHOT, "screenshot.exr");
+            if (igMenuItem_Bool("Import reference strands (.tfx .hair)...", NULL, false, true)) start_ask(ASK_REFERENCE, "hair.tfx");
+            if (igMenuItem_Bool("Hide reference strands", NULL, false, a->ref_n > 0)) app_clear_reference(a);
             igSeparator();
             if (igMenuItem_Bool("Quit", "Ctrl+Q", false, true)) quit |= guarded(a, AFTER_QUIT);
             igEndMenu();
@@ -119,6 +124,11 @@ int ui_files(app *a, int close_requested)
         igText("File:");
         igSetKeyboardFocusHere(0);
         go = igInputText("##path", path_buf, sizeof path_buf, ImGuiInputTextFlags_EnterReturnsTrue, NULL, NULL);
+        if (ask == ASK_REFERENCE) {
+            igSliderFloat("scale", &ref_scale, 0.01f, 100.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+            igCheckbox("the file is z up", &ref_z_up);
+            igCheckbox("place on the head", &ref_place);
+        }
         go |= igButton("OK", v2(120, 0));
         igSameLine(0, -1);
         if (igButton("Cancel", v2(120, 0))) {
@@ -129,6 +139,7 @@ int ui_files(app *a, int close_requested)
             else if (ask == ASK_SAVE_AS) files_save(a, path_buf);
             else if (ask == ASK_EXPORT) files_export_obj(a, path_buf);
             else if (ask == ASK_SHOT) snprintf(a->pending_shot, sizeof a->pending_shot, "%s", path_buf);
+            else if (ask == ASK_REFERENCE) app_load_reference(a, path_buf, ref_scale, ref_z_up, ref_place);
             ask = ASK_NONE;
             igCloseCurrentPopup();
         }
