@@ -434,7 +434,9 @@ HAIR_API hair_result hair_update(hair_ctx *ctx);
 /* The strand buffer: strand_count polylines of vertices_per_strand = S+1
  * vertices, xyz float triples, strand i at positions + 3*i*vertices_per_strand,
  * sorted by owner cluster. Vertex 0 is the root on the scalp. Valid until the
- * next update or configuration change. */
+ * next update or configuration change. The spline control points come from
+ * each leaf's GC tabulated at 8 samples per control interval (§8): within
+ * 0.3 mm of eq. 4 on the built-in style (tests/test_strand.c measures it). */
 typedef struct hair_strands_view {
     uint32_t struct_size;
     uint32_t strand_count;
