@@ -82,7 +82,6 @@ void app_shutdown(app *a)
 {
     free(a->ctx_mem);
     free(a->head_mem);
-    free(a->names);
     app_clear_reference(a);
     a->ctx = NULL;
 }
@@ -110,7 +109,6 @@ int app_load_builtin(app *a)
     hair_example_desc_init(&ex);
     if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, "builtin:default");
     reset_selection(a);
-    a->name_count = 0;
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
     a->modified = 0;
@@ -123,7 +121,6 @@ void app_new(app *a)
 {
     hair_model_clear(a->ctx);
     reset_selection(a);
-    a->name_count = 0;
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
     a->modified = 0;
@@ -418,33 +415,19 @@ int app_pick(app *a, float px, float py)
     return 0;
 }
 
+/* Cluster names live in the model (hair_cluster_set_name): they are saved,
+ * autosaved and undone with everything else. */
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap)
 {
-    uint32_t i;
-    for (i = 0; i < a->name_count; i++)
-        if (a->names[i].id == c.id) {
-            snprintf(buf, cap, "%s", a->names[i].name);
-            return buf;
-        }
-    snprintf(buf, cap, "cluster %u", c.id);
+    if (hair_cluster_get_name(a->ctx, c, buf, (uint32_t)cap) <= 0) snprintf(buf, cap, "cluster %u", c.id);
     return buf;
 }
 
 void app_rename(app *a, hair_cluster c, const char *name)
 {
-    uint32_t i;
-    for (i = 0; i < a->name_count; i++)
-        if (a->names[i].id == c.id) break;
-    if (i == a->name_count) {
-        if (a->name_count == a->name_cap) {
-            uint32_t cap = a->name_cap ? 2 * a->name_cap : 64;
-            cluster_name *n = realloc(a->names, cap * sizeof *n);
-            if (!n) return;
-            a->names = n;
-            a->name_cap = cap;
-        }
-        a->name_count++;
+    if (hair_cluster_set_name(a->ctx, c, name) != HAIR_OK) {
+        app_status(a, "rename: %s", hair_ctx_message(a->ctx));
+        return;
     }
-    a->names[i].id = c.id;
-    snprintf(a->names[i].name, sizeof a->names[i].name, "%s", name);
+    app_after_change(a);
 }

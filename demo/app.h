@@ -57,11 +57,6 @@ typedef struct render_settings {
     int order_bins;
 } render_settings;
 
-typedef struct cluster_name {
-    uint32_t id;
-    char name[48];
-} cluster_name;
-
 struct render_cache; /* render_gl.c */
 
 typedef struct app {
@@ -105,9 +100,6 @@ typedef struct app {
     int quit_requested;    /* Ctrl+Q: ui_files asks about unsaved changes */
     char pending_shot[APP_PATH_MAX]; /* screenshot of the 3D view at the next frame */
     char pending_ui_shot[APP_PATH_MAX]; /* of the whole window, panels included */
-
-    cluster_name *names;
-    uint32_t name_count, name_cap;
 
     /* reference strands (reference.c): segment pairs for GL_LINES */
     float *ref_lines;

@@ -81,7 +81,6 @@ int files_open(app *a, const char *path)
     free(buf);
     if (path != a->path) snprintf(a->path, sizeof a->path, "%s", path);
     a->sel.id = a->copy_source.id = a->binder.id = 0;
-    a->name_count = 0;
     a->saved_hash = hair_model_hash(a->ctx);
     a->modified = 0;
     render_invalidate(a);

@@ -8,8 +8,9 @@
 #include <stdio.h>
 #include <string.h>
 
-static char rename_buf[48];
+static char rename_buf[HAIR_MAX_NAME + 1]; /* the model's own limit */
 static uint32_t rename_id;
+static uint64_t rename_version; /* the model's version the buffer was filled at (undo renames too) */
 
 static ImVec2 v2(float x, float y)
 {
@@ -50,11 +51,11 @@ void ui_tree(app *a)
         hair_model_get_stats(a->ctx, &st);
         igText("%u clusters: %u roots, %u leaves, depth %u", st.clusters, st.roots, st.leaves, st.max_depth);
         if (a->sel.id) {
-            char name[48];
-            if (rename_id != a->sel.id) {
-                app_cluster_name(a, a->sel, name, sizeof name);
-                snprintf(rename_buf, sizeof rename_buf, "%s", name);
+            if (rename_id != a->sel.id || rename_version != (uint64_t)a->version) {
+                /* its own name, empty when it has none (not "cluster N") */
+                if (hair_cluster_get_name(a->ctx, a->sel, rename_buf, sizeof rename_buf) < 0) rename_buf[0] = 0;
                 rename_id = a->sel.id;
+                rename_version = (uint64_t)a->version;
             }
             if (igInputText("name", rename_buf, sizeof rename_buf, ImGuiInputTextFlags_EnterReturnsTrue, NULL, NULL)) app_rename(a, a->sel, rename_buf);
             igSameLine(0, -1);

@@ -638,6 +638,78 @@ static void model_io_v1_file_keeps_loading(void)
     free(g);
 }
 
+static void model_io_names(void)
+{
+    /* names travel in the ancillary 'name' chunk; files without names are
+     * unchanged, so older readers skip the chunk and newer ones need it
+     * valid */
+    hair_ctx *a = tiny_model(), *b = small_ctx();
+    unsigned char *f0, *f, *g;
+    size_t n0, n, at;
+    char out[HAIR_MAX_NAME + 1];
+    hair_cluster r0, r1, kid;
+    CHECK(a && b);
+    f0 = save_alloc(a, &n0);
+    CHECK(f0);
+    CHECK(chunk_payload(f0, n0, "name") == 0);
+    r0 = hair_cluster_first_root(a);
+    r1 = hair_cluster_next_sibling(a, r0);
+    kid = hair_cluster_first_child(a, r1);
+    CHECK_OK(hair_cluster_set_name(a, r0, "left"));
+    CHECK_OK(hair_cluster_set_name(a, kid, "curl one"));
+    f = save_alloc(a, &n);
+    CHECK(f);
+    at = chunk_payload(f, n, "name");
+    CHECK(at != 0 && rd32(f + at) == 2);
+    CHECK(n == n0 + 12 + 4 + (8 + 4) + (8 + 8));
+    CHECK_OK(hair_model_load(b, f, n));
+    CHECK(hair_model_hash(b) == hair_model_hash(a));
+    CHECK(hair_cluster_get_name(b, hair_cluster_first_root(b), out, sizeof out) == 4 && !strcmp(out, "left"));
+    CHECK(hair_cluster_get_name(b, hair_cluster_next_sibling(b, hair_cluster_first_root(b)), out, sizeof out) == 0);
+    CHECK(hair_cluster_get_name(b, hair_cluster_first_child(b, hair_cluster_next_sibling(b, hair_cluster_first_root(b))), out, sizeof out) == 8 &&
+          !strcmp(out, "curl one"));
+    /* loading a file without names clears the ones in memory */
+    CHECK_OK(hair_model_load(b, f0, n0));
+    CHECK(hair_cluster_get_name(b, hair_cluster_first_root(b), out, sizeof out) == 0);
+    /* bad entries are named with their offset, the model left alone */
+    g = (unsigned char *)malloc(n);
+    CHECK(g);
+    {
+        struct { size_t off; uint32_t v; const char *what; } bad[] = {
+            {0, 3, "name.count = 3"},    /* more entries than the chunk holds */
+            {4, 999, "slot = 999 is not a cluster"},
+            {8, 0, "length = 0 must be 1..31"},
+            {8, 40, "length = 40 must be 1..31"},
+            {8, 31, "runs past the end"},
+        };
+        size_t i;
+        for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+            uint64_t h = hair_model_hash(b);
+            memcpy(g, f, n);
+            wr32(g + at + bad[i].off, bad[i].v);
+            fix_crcs(g, n);
+            CHECK(hair_model_load(b, g, n) == HAIR_E_FORMAT);
+            CHECK_MSG(strstr(hair_ctx_message(b), bad[i].what) != NULL, "%s", hair_ctx_message(b));
+            CHECK(hair_model_hash(b) == h);
+        }
+        /* the second entry names the first's slot */
+        memcpy(g, f, n);
+        memcpy(g + at + 16, g + at + 4, 4);
+        fix_crcs(g, n);
+        CHECK(hair_model_load(b, g, n) == HAIR_E_FORMAT);
+        CHECK_MSG(strstr(hair_ctx_message(b), "named twice") != NULL, "%s", hair_ctx_message(b));
+        /* a control character */
+        memcpy(g, f, n);
+        g[at + 13] = 0x0A;
+        fix_crcs(g, n);
+        CHECK(hair_model_load(b, g, n) == HAIR_E_FORMAT);
+        CHECK_MSG(strstr(hair_ctx_message(b), "byte 1 = 0xa is a control character") != NULL, "%s", hair_ctx_message(b));
+    }
+    free(g);
+    free(f);
+    free(f0);
+}
+
 static void model_io_refused_while_busy(void)
 {
     hair_ctx *a = tiny_model(), *b = tiny_model();
@@ -679,6 +751,7 @@ const test_case model_io_tests[] = {
     {"model_io_probe_messages", model_io_probe_messages},
     {"model_io_table1_model", model_io_table1_model},
     {"model_io_v1_file_keeps_loading", model_io_v1_file_keeps_loading},
+    {"model_io_names", model_io_names},
     {"model_io_refused_while_busy", model_io_refused_while_busy},
     {NULL, NULL},
 };

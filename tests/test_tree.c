@@ -694,6 +694,57 @@ static void tree_children_stay_on_scalp(void)
     }
 }
 
+static void tree_cluster_names(void)
+{
+    /* set, get, undo, the model hash, and the errors that name the byte */
+    hair_ctx *ctx = test_ctx_example(3);
+    hair_cluster c, d;
+    char out[HAIR_MAX_NAME + 1], small[4];
+    char longest[HAIR_MAX_NAME + 2];
+    uint64_t h0;
+    CHECK(ctx);
+    c = hair_cluster_first_root(ctx);
+    d = hair_cluster_next_sibling(ctx, c);
+    h0 = hair_model_hash(ctx);
+    CHECK(hair_cluster_get_name(ctx, c, out, sizeof out) == 0 && out[0] == '\0');
+    CHECK_OK(hair_cluster_set_name(ctx, c, "fringe \xc3\xa9t\xc3\xa9"));
+    CHECK(hair_cluster_get_name(ctx, c, out, sizeof out) == 12 && !strcmp(out, "fringe \xc3\xa9t\xc3\xa9"));
+    CHECK(hair_cluster_get_name(ctx, c, small, sizeof small) == 12 && !strcmp(small, "fri"));
+    CHECK(hair_cluster_get_name(ctx, c, NULL, 0) == 12);
+    CHECK(hair_cluster_get_name(ctx, d, out, sizeof out) == 0);
+    CHECK(hair_model_hash(ctx) != h0);
+    CHECK_OK(hair_undo(ctx));
+    CHECK(hair_cluster_get_name(ctx, c, out, sizeof out) == 0);
+    CHECK(hair_model_hash(ctx) == h0);
+    CHECK_OK(hair_redo(ctx));
+    CHECK(hair_cluster_get_name(ctx, c, out, sizeof out) == 12);
+    /* the longest name fits, one byte more is refused and changes nothing */
+    memset(longest, 'x', HAIR_MAX_NAME);
+    longest[HAIR_MAX_NAME] = '\0';
+    CHECK_OK(hair_cluster_set_name(ctx, d, longest));
+    CHECK(hair_cluster_get_name(ctx, d, out, sizeof out) == HAIR_MAX_NAME && !strcmp(out, longest));
+    longest[HAIR_MAX_NAME] = 'x';
+    longest[HAIR_MAX_NAME + 1] = '\0';
+    CHECK(hair_cluster_set_name(ctx, d, longest) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_ctx_message(ctx), "longer than 31 bytes") != NULL);
+    CHECK(hair_cluster_set_name(ctx, d, "tab\there") == HAIR_E_ARGUMENT);
+    CHECK_MSG(strstr(hair_ctx_message(ctx), "byte 3 (0x9)") != NULL, "%s", hair_ctx_message(ctx));
+    CHECK(hair_cluster_get_name(ctx, d, out, sizeof out) == HAIR_MAX_NAME);
+    /* NULL and "" remove it; a dead handle is refused */
+    CHECK_OK(hair_cluster_set_name(ctx, d, ""));
+    CHECK(hair_cluster_get_name(ctx, d, out, sizeof out) == 0);
+    CHECK_OK(hair_cluster_set_name(ctx, c, NULL));
+    CHECK(hair_cluster_get_name(ctx, c, out, sizeof out) == 0);
+    {
+        hair_cluster kid = hair_cluster_first_child(ctx, c);
+        CHECK(kid.id != 0);
+        CHECK_OK(hair_cluster_set_name(ctx, kid, "gone"));
+        CHECK_OK(hair_cluster_delete_children(ctx, c));
+        CHECK(hair_cluster_get_name(ctx, kid, out, sizeof out) == HAIR_E_HANDLE);
+        CHECK(hair_cluster_set_name(ctx, kid, "x") == HAIR_E_HANDLE);
+    }
+}
+
 const test_case tree_tests[] = {
     {"tree_handles", tree_handles},
     {"tree_traversal", tree_traversal},
@@ -705,5 +756,6 @@ const test_case tree_tests[] = {
     {"tree_delete_removes_subtree", tree_delete_removes_subtree},
     {"tree_root_appendix_a", tree_root_appendix_a},
     {"tree_control_points_4", tree_control_points_4},
+    {"tree_cluster_names", tree_cluster_names},
     {NULL, NULL},
 };

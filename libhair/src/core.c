@@ -701,6 +701,7 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         topo[4] = n->prev_sibling; topo[5] = n->depth; topo[6] = n->children; topo[7] = n->temp_binder; topo[8] = n->has_color;
         h = fnv(h, topo, sizeof topo);
         if (n->has_color) h = fnv(h, n->color, sizeof n->color);
+        if (n->name[0]) h = fnv(h, n->name, sizeof n->name);
         h = fnv(h, g->points, sizeof(float) * 3 * K);
         h = fnv(h, g->radius, sizeof(float) * K);
         h = fnv(h, g->offsets, sizeof(float) * HAIR__CS * K);

@@ -98,6 +98,7 @@ typedef struct hair__node {
     uint32_t temp_binder;   /* handle id of a temporary binder (§5.1), 0 for none */
     uint32_t has_color;     /* color is set (else inherited) */
     float color[3];
+    char name[HAIR_MAX_NAME + 1]; /* the artist's name for it, "" for none */
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
 
@@ -289,6 +290,8 @@ uint32_t hair__slot_alloc(hair_ctx *ctx);
 void hair__slot_release(hair_ctx *ctx, uint32_t s, int bump);
 void hair__link_child(hair_ctx *ctx, uint32_t parent, uint32_t s); /* parent NONE: a root */
 void hair__free_descendants(hair_ctx *ctx, uint32_t slot);
+/* A byte allowed in a cluster name (tree.c). */
+int hair__name_byte_ok(unsigned char b);
 /* Clears temporary bindings whose binder is no longer alive (tree.c). */
 void hair__drop_stale_binders(hair_ctx *ctx);
 int hair__is_ancestor(const hair_ctx *ctx, uint32_t a, uint32_t d); /* a strictly above d */

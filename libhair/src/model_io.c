@@ -2,7 +2,7 @@
  * Model files: the whole model (scalp, hair tree with every GC parameter of
  * eq. 4 and every scalp contour of §4.2, strand settings, seed and random
  * state, the slot pool with its handle generations and free list, the
- * clusters' colours) to and
+ * clusters' colours and names) to and
  * from a byte buffer, in the little-endian, versioned, chunked format of
  * docs/model-format.md. No paper section: the paper's models are its
  * authors' files; ours must survive every save, crash and bad file.
@@ -25,6 +25,7 @@
 #define TAG_NODE TAG('N', 'O', 'D', 'E')
 #define TAG_SLOT TAG('S', 'L', 'O', 'T')
 #define TAG_END TAG('E', 'N', 'D', ' ')
+#define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
 
 enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
 static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
@@ -126,7 +127,9 @@ typedef struct mf_parse {
     uint32_t gen_span, free_count, tail_start;
     uint64_t model_hash, seed;
     hair_strand_desc strands;
+    size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
+    uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
 
 static hair_result mf_fail(mf_parse *m, hair_result code, const char *fmt, ...)
@@ -230,7 +233,11 @@ static hair_result mf_chunks(mf_parse *m)
             break;
         }
         for (k = 0; k < CH_COUNT && chunk_tags[k] != tag; k++) {}
-        if (k < CH_COUNT) {
+        if (tag == TAG_NAME) {
+            if (m->name_at) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
+            m->name_at = at + MF_CHUNK;
+            m->name_size = size;
+        } else if (k < CH_COUNT) {
             if (m->at[k]) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
             m->size[k] = size;
@@ -396,6 +403,7 @@ static hair_result mf_nodes(mf_parse *m)
         if (bit_test_set(m->bits, slot))
             return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u is used twice", (unsigned)ro, i, slot);
         if (slot > m->max_slot) m->max_slot = slot;
+        bit_test_set(m->node_bits, slot);
         /* pre-order: the parent is on the path from the root to the node
          * before; siblings follow each other in order */
         if (parent == HAIR__NONE) {
@@ -458,6 +466,45 @@ static hair_result mf_slots(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The ancillary 'name' chunk: count, then per entry a node's slot, the
+ * name's length and its bytes padded to 4. */
+static hair_result mf_names(mf_parse *m)
+{
+    size_t o = m->name_at, end = m->name_at + m->name_size;
+    uint32_t count, i, j;
+    if (!m->name_at) return HAIR_OK;
+    if (m->name_size < 4) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name chunk of %u bytes, at least 4 expected", (unsigned)o,
+                                         (unsigned)m->name_size);
+    count = hair__get_u32(m->p + o);
+    o += 4;
+    for (i = 0; i < count; i++) {
+        uint32_t slot, len;
+        if (end - o < 8) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name.count = %u but entry %u is truncated", (unsigned)o, count, i);
+        slot = hair__get_u32(m->p + o);
+        len = hair__get_u32(m->p + o + 4);
+        if (slot > MF_MAX_SLOT || !(m->node_bits[slot >> 5] & (1u << (slot & 31u))))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u slot = %u is not a cluster or is named twice", (unsigned)o, i, slot);
+        m->node_bits[slot >> 5] &= ~(1u << (slot & 31u));
+        if (len < 1 || len > HAIR_MAX_NAME)
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u length = %u must be 1..%u", (unsigned)(o + 4), i, len,
+                           (unsigned)HAIR_MAX_NAME);
+        o += 8;
+        if (end - o < ((len + 3u) & ~3u))
+            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u runs past the end of its chunk", (unsigned)o, i);
+        for (j = 0; j < len; j++)
+            if (!hair__name_byte_ok(m->p[o + j]))
+                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u byte %u = 0x%x is a control character", (unsigned)(o + j), i, j,
+                               (unsigned)m->p[o + j]);
+        for (; j < ((len + 3u) & ~3u); j++)
+            if (m->p[o + j]) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u padding byte is not zero", (unsigned)(o + j), i);
+        o += (len + 3u) & ~3u;
+    }
+    if (o != end)
+        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the last of name.count = %u entries", (unsigned)o,
+                       (unsigned)(end - o), count);
+    return HAIR_OK;
+}
+
 static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *msg, size_t msg_cap)
 {
     hair_result r;
@@ -470,7 +517,8 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_chunks(m)) != HAIR_OK) return r;
     if ((r = mf_scalars(m)) != HAIR_OK) return r;
     if ((r = mf_nodes(m)) != HAIR_OK) return r;
-    return mf_slots(m);
+    if ((r = mf_slots(m)) != HAIR_OK) return r;
+    return mf_names(m);
 }
 
 /* ---- probe and load ---------------------------------------------------------- */
@@ -606,6 +654,17 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
         prev = s;
     }
 
+    /* names (the slot pool was cleared above, so unnamed clusters have none) */
+    if (m->name_at) {
+        uint32_t count = hair__get_u32(p + m->name_at);
+        o = m->name_at + 4;
+        for (i = 0; i < count; i++) {
+            uint32_t s = hair__get_u32(p + o), len = hair__get_u32(p + o + 4);
+            memcpy(ctx->nodes[s].name, p + o + 8, len);
+            o += 8 + ((len + 3u) & ~3u);
+        }
+    }
+
     /* scalp, strand settings, seed and random state */
     o = m->at[CH_SCLP];
     ctx->scalp_cols = hair__get_u32(p + o);
@@ -679,6 +738,34 @@ static uint32_t preorder_next(const hair_ctx *ctx, uint32_t s)
     if (ctx->nodes[s].first_child != HAIR__NONE) return ctx->nodes[s].first_child;
     while (s != HAIR__NONE && ctx->nodes[s].next_sibling == HAIR__NONE) s = ctx->nodes[s].parent;
     return s == HAIR__NONE ? HAIR__NONE : ctx->nodes[s].next_sibling;
+}
+
+static uint32_t name_length(const hair__node *nd)
+{
+    uint32_t n = 0;
+    while (n < HAIR_MAX_NAME && nd->name[n]) n++;
+    return n;
+}
+
+/* The ancillary 'name' chunk, only when some cluster has a name: files of
+ * unnamed models stay byte for byte what they were. */
+static void write_names(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t s, n = 0, count = 0, len;
+    size_t at;
+    for (s = ctx->first_root; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++)
+        if (ctx->nodes[s].name[0]) count++;
+    if (!count) return;
+    at = chunk_begin(w, TAG_NAME);
+    hair__wr_u32(w, count);
+    for (s = ctx->first_root, n = 0; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++) {
+        if (!(len = name_length(&ctx->nodes[s]))) continue;
+        hair__wr_u32(w, s);
+        hair__wr_u32(w, len);
+        hair__wr_bytes(w, ctx->nodes[s].name, len);
+        hair__wr_zeros(w, (4u - (len & 3u)) & 3u);
+    }
+    chunk_end(w, at);
 }
 
 static void write_model(const hair_ctx *ctx, hair__wr *w)
@@ -778,6 +865,8 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     for (i = 0; i < gen_span; i++) hair__wr_u16(w, ctx->nodes[i].generation);
     for (s = ctx->free_head, i = 0; i < t; s = ctx->nodes[s].next_sibling, i++) hair__wr_u16(w, s);
     chunk_end(w, at);
+
+    write_names(ctx, w);
 
     at = w->at;
     hair__wr_u32(w, TAG_END);

@@ -68,6 +68,7 @@ uint32_t hair__slot_alloc(hair_ctx *ctx)
     nd->temp_binder = 0;
     nd->has_color = 0;
     memset(nd->color, 0, sizeof nd->color);
+    memset(nd->name, 0, sizeof nd->name);
     ctx->live++;
     return s;
 }
@@ -671,4 +672,47 @@ hair_result hair_cluster_get_color(const hair_ctx *ctx, hair_cluster c, float rg
             return HAIR_OK;
         }
     return HAIR_E_NOT_FOUND;
+}
+
+/* ---- names ------------------------------------------------------------------------- */
+
+int hair__name_byte_ok(unsigned char b)
+{
+    return b >= 0x20 && b != 0x7F; /* printable ASCII or any UTF-8 byte */
+}
+
+hair_result hair_cluster_set_name(hair_ctx *ctx, hair_cluster c, const char *name)
+{
+    uint32_t slot, n = 0;
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_cluster_set_name")) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
+    if (name)
+        for (; name[n]; n++) {
+            if (n >= HAIR_MAX_NAME)
+                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_name: the name is longer than %u bytes", (unsigned)HAIR_MAX_NAME);
+            if (!hair__name_byte_ok((unsigned char)name[n]))
+                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_name: byte %u (0x%x) is a control character", n,
+                                  (unsigned)(unsigned char)name[n]);
+        }
+    hair__journal_open(ctx, 0);
+    hair__touch(ctx, slot);
+    memset(ctx->nodes[slot].name, 0, sizeof ctx->nodes[slot].name);
+    if (n) memcpy(ctx->nodes[slot].name, name, n);
+    hair__journal_close(ctx);
+    return HAIR_OK;
+}
+
+int32_t hair_cluster_get_name(const hair_ctx *ctx, hair_cluster c, char *out, uint32_t cap)
+{
+    uint32_t s = hair__slot_of(ctx, c), n = 0;
+    if (s == HAIR__NONE) return HAIR_E_HANDLE;
+    while (n < HAIR_MAX_NAME && ctx->nodes[s].name[n]) n++;
+    if (out && cap) {
+        uint32_t m = n < cap - 1 ? n : cap - 1;
+        memcpy(out, ctx->nodes[s].name, m);
+        out[m] = '\0';
+    }
+    return (int32_t)n;
 }

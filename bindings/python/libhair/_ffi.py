@@ -47,6 +47,7 @@ MAX_SEGMENTS = 256
 MAX_SCALP_GRID = 32
 MAX_DEPTH = 32
 MAX_CHILDREN = 256
+MAX_NAME = 31  # bytes of a cluster name (UTF-8, no control characters)
 
 HAIR_OK = 0
 HAIR_E_ARGUMENT = -1
@@ -752,6 +753,8 @@ FUNCTIONS += [
     ("hair_scalp_fit_desc_init", None, [_P(hair_scalp_fit_desc)]),
     ("hair_scalp_fit", c_int32, [_ctx, _obj, _P(hair_scalp_fit_desc)]),
     # render
+    ("hair_cluster_set_name", c_int32, [_ctx, hair_cluster, c_char_p]),
+    ("hair_cluster_get_name", c_int32, [_ctx, hair_cluster, c_char_p, c_uint32]),
     ("hair_cluster_set_color", c_int32, [_ctx, hair_cluster, _P(c_float)]),
     ("hair_cluster_get_color", c_int32, [_ctx, hair_cluster, _P(c_float)]),
     ("hair_strands_serial", c_uint32, [_ctx]),
@@ -781,7 +784,8 @@ FUNCTIONS += [
     ("hair_raster_pixels", c_void_p, [_obj]),  # const float *
 ]
 
-WRITES_MESSAGE = WRITES_MESSAGE | frozenset({"hair_collision_set", "hair_scalp_fit", "hair_cluster_set_color"})
+WRITES_MESSAGE = WRITES_MESSAGE | frozenset({"hair_collision_set", "hair_scalp_fit", "hair_cluster_set_color",
+                                           "hair_cluster_set_name"})
 # Calls that leave their message in the mesh (hair_mesh_message) or in the
 # transform (hair_cpt_message) instead of a context.
 WRITES_MESH_MESSAGE = frozenset({"hair_mesh_set", "hair_mesh_parse_obj", "hair_mesh_build_default_head"})

@@ -1166,6 +1166,32 @@ class Cluster:
             arg = (c_float * 3)(*as_array("rgb", rgb, (3,)).tolist())
         m._call(lib.hair_cluster_set_color, self._h, arg)
 
+    @property
+    def name(self) -> str:
+        """The artist's name for this cluster, "" for none; kept in model files.
+
+        Set a str of up to 31 bytes of UTF-8 without control characters (one
+        undo step), or "" / None to remove it.
+        """
+        buf = ctypes.create_string_buffer(_ffi.MAX_NAME + 1)
+        m = self._model()
+        with m._lock:
+            rc = lib.hair_cluster_get_name(m._ctx, self._h, buf, len(buf))
+            if rc < 0:
+                raise m._error(rc, "hair_cluster_get_name", self._stale() if rc == _ffi.HAIR_E_HANDLE else None)
+        return buf.value.decode("utf-8", "replace")
+
+    @name.setter
+    def name(self, value: Optional[str]) -> None:
+        if value is not None and not isinstance(value, str):
+            raise TypeError(f"name: expected str or None, got {type(value).__name__}")
+        raw = None if value is None else value.encode("utf-8")
+        if raw is not None and len(raw) > _ffi.MAX_NAME:
+            raise ValueError(f"name: {len(raw)} bytes of UTF-8, at most {_ffi.MAX_NAME}")
+        if raw is not None and b"\0" in raw:
+            raise ValueError("name: contains a NUL character")
+        self._model()._call(lib.hair_cluster_set_name, self._h, raw)
+
     def eval(self, r: float, theta: float, t: float) -> np.ndarray:
         """Equation 4: V(r, theta, t) = C(t) + r R(theta, t) (cos(th) S_N N + sin(th) S_B B), th = theta + W(t).
 

@@ -129,7 +129,7 @@ def test_header_structs_are_all_mirrored(header_text):
 def test_constants_match_the_header(header_text):
     defines = dict(re.findall(r"#define HAIR_(\w+) (-?[0-9.e]+f?)\b", header_text))
     for name in ("CONTOUR_SAMPLES", "MIN_CONTROL_POINTS", "MAX_CONTROL_POINTS", "MAX_SEGMENTS", "MAX_SCALP_GRID",
-                 "MAX_DEPTH", "MAX_CHILDREN", "SAMPLING_UV", "SAMPLING_AREA", "ABI_VERSION"):
+                 "MAX_DEPTH", "MAX_CHILDREN", "MAX_NAME", "SAMPLING_UV", "SAMPLING_AREA", "ABI_VERSION"):
         assert int(defines[name]) == getattr(_ffi, name), name
     codes = dict(re.findall(r"X\((HAIR_\w+), (-?\d+),", header_text))
     assert {int(v): k for k, v in codes.items()} == _ffi.RESULT_NAMES

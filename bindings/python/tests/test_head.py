@@ -302,6 +302,25 @@ def test_cluster_colors_inherit_and_undo(small):
         dead.color
 
 
+def test_cluster_names_undo_and_save(small):
+    root = small.roots[0]
+    assert root.name == ""
+    root.name = "fringe \u00e9t\u00e9"
+    assert root.name == "fringe \u00e9t\u00e9"
+    small.undo()
+    assert root.name == ""
+    small.redo()
+    back = libhair.Model.from_bytes(small.to_bytes())
+    assert back.roots[0].name == "fringe \u00e9t\u00e9" and back.roots[1].name == ""
+    assert back.hash == small.hash
+    with pytest.raises(ValueError, match="32 bytes of UTF-8, at most 31"):
+        root.name = "x" * 32
+    with pytest.raises(libhair.ArgumentError, match=r"byte 1 \(0xa\) is a control character"):
+        root.name = "a\nb"
+    root.name = None
+    assert root.name == ""
+
+
 def test_exp_neg():
     for x in (0.0, 0.5, 3.0, 20.0):
         assert libhair.trig.exp_neg(x) == pytest.approx(math.exp(-x), abs=libhair.trig.EXP_MAX_ERROR)

@@ -852,6 +852,15 @@ HAIR_API hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const 
 /* render (paper §6): shading, shadows, visibility order, LOD, preview     */
 /* ====================================================================== */
 
+/* Names a cluster (an artist's label, kept in model files): up to
+ * HAIR_MAX_NAME bytes of UTF-8 without control characters; NULL or ""
+ * removes it. One undo step. Errors: HAIR_E_ARGUMENT naming the byte. */
+#define HAIR_MAX_NAME 31
+HAIR_API hair_result hair_cluster_set_name(hair_ctx *ctx, hair_cluster c, const char *name);
+/* Copies the name into out (cap bytes, NUL-terminated, truncated to fit)
+ * and returns its length, 0 for none, or a negative hair_result. */
+HAIR_API int32_t hair_cluster_get_name(const hair_ctx *ctx, hair_cluster c, char *out, uint32_t cap);
+
 /* Sets the colour of a cluster (its descendants inherit it unless they
  * have their own); NULL rgb removes it. One undo step. */
 HAIR_API hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rgb[3]);
