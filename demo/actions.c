@@ -423,11 +423,12 @@ const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap
     return buf;
 }
 
-void app_rename(app *a, hair_cluster c, const char *name)
+int app_rename(app *a, hair_cluster c, const char *name)
 {
     if (hair_cluster_set_name(a->ctx, c, name) != HAIR_OK) {
         app_status(a, "rename: %s", hair_ctx_message(a->ctx));
-        return;
+        return -1;
     }
     app_after_change(a);
+    return 0;
 }

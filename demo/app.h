@@ -142,7 +142,7 @@ int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
 int app_pick(app *a, float px, float py);
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
-void app_rename(app *a, hair_cluster c, const char *name);
+int app_rename(app *a, hair_cluster c, const char *name); /* the selected cluster's name, saved with the model */
 void app_status(app *a, const char *fmt, ...);
 
 /* render_gl.c */

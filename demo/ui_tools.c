@@ -30,9 +30,10 @@ void ui_tools(app *a)
     if (igBegin("Tools", NULL, 0)) {
         hair_cluster_info ci;
         ci.struct_size = sizeof ci;
-        if (a->sel.id && hair_cluster_get_info(a->ctx, a->sel, &ci) == HAIR_OK)
-            igText("selected: cluster %u, depth %u, %u children", a->sel.id, ci.depth, ci.children);
-        else
+        if (a->sel.id && hair_cluster_get_info(a->ctx, a->sel, &ci) == HAIR_OK) {
+            char name[HAIR_MAX_NAME + 16];
+            igText("selected: %s, depth %u, %u children", app_cluster_name(a, a->sel, name, sizeof name), ci.depth, ci.children);
+        } else
             igText("selected: none (click a control point, the tree or the scalp)");
         if (igButton("First child", v2(0, 0))) app_select_child(a, 0);
         igSameLine(0, -1);

@@ -20,6 +20,20 @@ static ImVec2 v2(float x, float y)
     return r;
 }
 
+/* Strands are owned by leaves only (§4.3): a cluster's count is its
+ * leaves' sum. The walk is a few thousand nodes at most, cheap per frame. */
+static uint32_t subtree_strands(const app *a, hair_cluster c, int depth)
+{
+    hair_cluster_info ci;
+    hair_cluster k;
+    uint32_t n = 0;
+    ci.struct_size = sizeof ci;
+    if (hair_cluster_get_info(a->ctx, c, &ci) != HAIR_OK) return 0;
+    if (!ci.children || depth >= HAIR_MAX_DEPTH) return ci.strand_count;
+    for (k = ci.first_child; k.id; k = hair_cluster_next_sibling(a->ctx, k)) n += subtree_strands(a, k, depth + 1);
+    return n;
+}
+
 static void node(app *a, hair_cluster c, int depth)
 {
     hair_cluster_info ci;
@@ -30,7 +44,8 @@ static void node(app *a, hair_cluster c, int depth)
     if (!ci.children) flags |= ImGuiTreeNodeFlags_Leaf;
     if (c.id == a->sel.id) flags |= ImGuiTreeNodeFlags_Selected;
     app_cluster_name(a, c, name, sizeof name);
-    open = igTreeNodeEx_Ptr((const void *)(uintptr_t)c.id, flags, "%s  (%u children, %u strands)", name, ci.children, ci.strand_count);
+    open = igTreeNodeEx_Ptr((const void *)(uintptr_t)c.id, flags, "%s  (%u children, %u strands)", name, ci.children,
+                           ci.children ? subtree_strands(a, c, depth) : ci.strand_count);
     if (igIsItemClicked(ImGuiMouseButton_Left)) app_select(a, c, a->sel_cp);
     if (open) {
         hair_cluster k;
@@ -57,7 +72,7 @@ void ui_tree(app *a)
                 rename_id = a->sel.id;
                 rename_version = (uint64_t)a->version;
             }
-            if (igInputText("name", rename_buf, sizeof rename_buf, ImGuiInputTextFlags_EnterReturnsTrue, NULL, NULL)) app_rename(a, a->sel, rename_buf);
+            if (igInputText("name", rename_buf, sizeof rename_buf, ImGuiInputTextFlags_EnterReturnsTrue, NULL, NULL)) (void)app_rename(a, a->sel, rename_buf);
             igSameLine(0, -1);
             if (igButton("Delete", v2(0, 0))) app_delete(a);
         }

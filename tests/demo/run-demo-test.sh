@@ -46,13 +46,14 @@ failed=$((failed + f))
 
 # never lose work: an autosave of unsaved changes is recovered by the next
 # session as the same model, still marked unsaved
-printf 'load builtin:default\nselect root 2\ntwist 1.0\nexpect modified 1\nautosave %s/state\n' "$out" > "$out/auto.script"
+printf 'load builtin:default\nselect root 2\ntwist 1.0\nrename left_fringe\nexpect modified 1\nautosave %s/state\n' "$out" > "$out/auto.script"
 printf 'recover %s/state\nexpect modified 1\nsave %s/recovered.hairmodel\n' "$out" "$out" > "$out/recover.script"
 if timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/auto.script" >/dev/null 2>&1 &&
    cp "$out/state/recovery.hairmodel" "$out/autosaved.hairmodel" &&
    timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/recover.script" >/dev/null 2>&1 &&
-   cmp -s "$out/autosaved.hairmodel" "$out/recovered.hairmodel" && [ ! -e "$out/state/recovery.hairmodel" ]; then
-    ok "autosave is recovered by the next session (same model; recovery file gone after saving)"
+   cmp -s "$out/autosaved.hairmodel" "$out/recovered.hairmodel" && [ ! -e "$out/state/recovery.hairmodel" ] &&
+   grep -q left_fringe "$out/recovered.hairmodel"; then
+    ok "autosave is recovered by the next session (same model and cluster name; recovery file gone after saving)"
 else
     bad "autosave is recovered by the next session"
 fi
