@@ -80,6 +80,7 @@ int app_init(app *a, uint32_t max_strands)
 
 void app_shutdown(app *a)
 {
+    app_collision_free(a);
     free(a->ctx_mem);
     free(a->head_mem);
     app_clear_reference(a);

@@ -64,6 +64,9 @@ typedef struct app {
     void *ctx_mem;
     hair_mesh *head;
     void *head_mem;
+    hair_cpt *collider;    /* the head's distance grid (collision.c), built on first use */
+    void *collider_mem;
+    uint32_t collide_flags; /* HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS */
     render_settings rs;
     struct render_cache *rc;
     camera cam;
@@ -113,6 +116,9 @@ int app_init(app *a, uint32_t max_strands);
 /* reference.c: hair made by others as an overlay (.tfx, .hair) */
 int app_load_reference(app *a, const char *path, float scale, int z_up, int place_on_head);
 void app_clear_reference(app *a);
+/* head avoidance, §5.4 (collision.c): flags HAIR_COLLIDE_*, 0 for off */
+int app_set_collision(app *a, uint32_t flags);
+void app_collision_free(app *a);
 void app_shutdown(app *a);
 int app_load_builtin(app *a);
 void app_new(app *a);

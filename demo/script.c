@@ -5,7 +5,7 @@
  *
  *   load builtin:default | load FILE     new     open FILE   save FILE   export FILE.obj|.hair|.usda|.tfx
  *   select root N | child N | parent | next | none | cp K | pick X Y
- *   depth N   falloff F   whole 0|1
+ *   depth N   falloff F   whole 0|1   collide FLAGS (head avoidance: 1 strands, 2 skeletons, 3 both, 0 off)
  *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
  *   copy   paste   binder   bind   release   rename NAME   delete   undo   redo
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
@@ -105,6 +105,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "binder")) return app_set_binder(a);
     if (!strcmp(c, "bind")) return app_bind_to_binder(a);
     if (!strcmp(c, "release")) return app_release_binder(a);
+    if (!strcmp(c, "collide")) return want(a, c, argc, 1) ? -1 : app_set_collision(a, U(1));
     if (!strcmp(c, "rename")) return want(a, c, argc, 1) ? -1 : app_rename(a, a->sel, argv[1]);
     if (!strcmp(c, "delete")) return app_delete(a);
     if (!strcmp(c, "undo")) return app_undo(a);

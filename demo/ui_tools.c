@@ -63,6 +63,14 @@ void ui_tools(app *a)
             bool w = a->whole != 0;
             if (igCheckbox("whole skeleton", &w)) a->whole = w;
         }
+        {
+            /* §5.4: keep strands and dragged skeletons out of the head */
+            bool hs = (a->collide_flags & HAIR_COLLIDE_STRANDS) != 0, ks = (a->collide_flags & HAIR_COLLIDE_SKELETONS) != 0;
+            bool ch = igCheckbox("avoid head: strands", &hs);
+            igSameLine(0, -1);
+            ch |= igCheckbox("skeletons", &ks);
+            if (ch) (void)app_set_collision(a, (hs ? HAIR_COLLIDE_STRANDS : 0u) | (ks ? HAIR_COLLIDE_SKELETONS : 0u));
+        }
         igSliderFloat("move step cm", &step_move, 0.1f, 5, "%.1f", 0);
         if (igButton("-x", v2(0, 0))) app_move(a, -step_move, 0, 0);
         igSameLine(0, -1);
