@@ -52,7 +52,7 @@ help:
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make run        build and open the sculpting demo (build/hair-demo) on the built-in style"
 	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim)"
-	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines)"
+	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
@@ -242,8 +242,10 @@ $(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(filter tools/common/im
 
 test: $(BUILD)/hair-demo $(BUILD)/demo/compare-shots
 
+# BENCH_STRANDS=40000 is the 1.2 M-segment setting (30 segments each)
+BENCH_STRANDS ?= 5000
 bench-demo: deps $(BUILD)/hair-demo
-	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench
+	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench --bench-strands $(BENCH_STRANDS)
 # ---- end of the demo --------------------------------------------------------
 
 clean:

@@ -7,7 +7,7 @@
  *
  *   hair-demo [MODEL]                         interactive (MODEL: a model file; default the built-in style)
  *   hair-demo --script FILE [--screenshot OUT.exr|OUT.png] [--frames N] [--size WxH]
- *   hair-demo --bench [--bench-frames N]      frames per second at the paper's setting (JSON lines)
+ *   hair-demo --bench [--bench-frames N] [--bench-strands N]   frames per second at the paper's setting (JSON lines)
  */
 #define _POSIX_C_SOURCE 200809L
 #define GLFW_INCLUDE_NONE
@@ -22,7 +22,7 @@
 
 typedef struct options {
     const char *script, *screenshot, *model, *state_dir;
-    int frames, width, height, bench, bench_frames, autosave;
+    int frames, width, height, bench, bench_frames, bench_strands, autosave;
 } options;
 
 static GLFWwindow *g_window;
@@ -33,7 +33,7 @@ static void usage(void)
     fprintf(stderr,
             "usage: hair-demo [MODEL] [--size WxH] [--state-dir DIR] [--no-autosave]\n"
             "       hair-demo --script FILE [--screenshot OUT.exr|OUT.png] [--frames N] [--size WxH]\n"
-            "       hair-demo --bench [--bench-frames N]\n");
+            "       hair-demo --bench [--bench-frames N] [--bench-strands N (default 5000; 40000 is 1.2 M segments)]\n");
 }
 
 static int parse(int argc, char **argv, options *o)
@@ -43,6 +43,7 @@ static int parse(int argc, char **argv, options *o)
     o->width = 1280;
     o->height = 800;
     o->bench_frames = 40;
+    o->bench_strands = 5000;
     o->autosave = 1;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -53,6 +54,13 @@ static int parse(int argc, char **argv, options *o)
         else if (!strcmp(a, "--no-autosave")) o->autosave = 0;
         else if (!strcmp(a, "--bench")) o->bench = 1;
         else if (!strcmp(a, "--bench-frames") && v) o->bench_frames = atoi(argv[++i]);
+        else if (!strcmp(a, "--bench-strands") && v) {
+            o->bench_strands = atoi(argv[++i]);
+            if (o->bench_strands < 1 || o->bench_strands > 50000) {
+                fprintf(stderr, "hair-demo: --bench-strands %s: expected 1..50000\n", v);
+                return -1;
+            }
+        }
         else if (!strcmp(a, "--size") && v) {
             if (sscanf(v, "%dx%d", &o->width, &o->height) != 2 || o->width < 16 || o->height < 16 || o->width > 8192 || o->height > 8192) {
                 fprintf(stderr, "hair-demo: --size %s: expected WxH, 16..8192\n", v);
@@ -153,13 +161,13 @@ static double median(double *v, int n)
  * every frame a drag step twists a root cluster (so the update, the
  * shadow maps, shading and ordering all redo their work) and the camera
  * turns a little; view: the camera turns only (update and shadows cached). */
-static void bench(app *a, int frames)
+static void bench(app *a, int frames, int strands)
 {
     static const char *modes[] = {"editing", "view"};
     double *st[7];
     const char *renderer = (const char *)glGetString(GL_RENDERER);
     int m, path, f, i;
-    app_configure_strands(a, 5000, 30);
+    app_configure_strands(a, (uint32_t)strands, 30);
     a->rs.alpha = 0.5f;
     a->rs.smooth = 1;
     a->rs.show_skeletons = a->rs.show_contours = 0;
@@ -190,14 +198,18 @@ static void bench(app *a, int frames)
             {
                 double fr = median(st[5], frames), mn = st[6][0];
                 for (f = 1; f < frames; f++) if (st[6][f] < mn) mn = st[6][f];
-                printf("{\"bench\":\"demo_frame\",\"mode\":\"%s\",\"path\":\"%s\",\"strands\":5000,\"segments_per_strand\":30,"
+                char paper[64];
+                /* the paper's 5 fps is for its 150,000 segments only */
+                if (strands == 5000) snprintf(paper, sizeof paper, "\"paper_fps\":5,\"ratio\":%.2f", 1000.0 / fr / 5.0);
+                else snprintf(paper, sizeof paper, "\"paper_fps\":null,\"ratio\":null");
+                printf("{\"bench\":\"demo_frame\",\"mode\":\"%s\",\"path\":\"%s\",\"strands\":%d,\"segments_per_strand\":30,"
                        "\"segments_drawn\":%u,\"width\":%d,\"height\":%d,\"alpha\":0.5,\"antialiased\":true,\"shadows\":true,"
                        "\"frames\":%d,\"fps_median\":%.2f,\"frame_ms_median\":%.2f,\"frame_ms_min\":%.2f,"
                        "\"update_ms\":%.3f,\"shadow_ms\":%.3f,\"shade_ms\":%.3f,\"order_ms\":%.3f,\"draw_ms\":%.3f,"
-                       "\"paper_fps\":5,\"ratio\":%.2f,\"gl_renderer\":\"%s\"}\n",
-                       modes[m], path ? "vertex_arrays" : "immediate", a->stats.segments, a->width, a->height, frames, 1000.0 / fr, fr, mn,
+                       "%s,\"gl_renderer\":\"%s\"}\n",
+                       modes[m], path ? "vertex_arrays" : "immediate", strands, a->stats.segments, a->width, a->height, frames, 1000.0 / fr, fr, mn,
                        median(st[0], frames), median(st[1], frames), median(st[2], frames), median(st[3], frames), median(st[4], frames),
-                       1000.0 / fr / 5.0, renderer ? renderer : "?");
+                       paper, renderer ? renderer : "?");
                 fflush(stdout);
             }
         }
@@ -260,7 +272,7 @@ int main(int argc, char **argv)
         a.last_autosave = app_now();
     }
     if (o.bench) {
-        bench(&a, o.bench_frames);
+        bench(&a, o.bench_frames, o.bench_strands);
     } else if (a.headless) {
         if (script_run_file(&a, o.script, frame)) status = 1;
         for (i = 0; i < o.frames && !status; i++) frame(&a, 0);
