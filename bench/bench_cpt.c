@@ -148,6 +148,24 @@ static void bench_lookup(const hair_mesh *m)
                "\"target\":100000000,\"bytes_per_lookup\":128,\"checksum\":%.3g}\n",
                N, N / med, N / t[0], sum);
     }
+    {
+        /* the same points through hair_cpt_query_points, one call */
+        float *d = malloc(sizeof(float) * N), *g = malloc(sizeof(float) * 3 * N);
+        double tb[5], acc2 = 0, medb;
+        uint32_t in_grid = 0;
+        for (r = 0; r < 5; r++) {
+            double t0 = now();
+            hair_cpt_query_points(c, pts, N, 3, d, g, &in_grid);
+            tb[r] = now() - t0;
+            for (i = 0; i < N; i += 97) acc2 += d[i] + g[3 * i];
+        }
+        medb = median(tb, 5);
+        printf("{\"bench\":\"cpt_lookup_points\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"runs\":5,\"lookups_per_s\":%.0f,"
+               "\"best_lookups_per_s\":%.0f,\"target\":100000000,\"checksum\":%.3g}\n",
+               N, in_grid, N / medb, N / tb[0], acc2);
+        free(d);
+        free(g);
+    }
     free(pts);
     free(mem);
 }

@@ -540,6 +540,44 @@ static void cpt_collision(void)
     free(mb);
 }
 
+static void cpt_query_points_match_single(void)
+{
+    /* the array form gives hair_cpt_query's values bit for bit, strided,
+     * with points outside the grid (and NaN) far, and counts the inside */
+    void *mb, *cb;
+    hair_mesh *m = sphere_mesh(5.0f, 3, &mb);
+    hair_cpt *c;
+    enum { N = 500, STRIDE = 4 };
+    static float pts[N * STRIDE], d[N], g[3 * N];
+    uint32_t i, inside = 0, expect = 0;
+    uint64_t s = 99;
+    CHECK(m);
+    c = cpt_new(m, 32, 2.0f, &cb);
+    CHECK(c);
+    for (i = 0; i < N * STRIDE; i++) {
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        pts[i] = -9.0f + 18.0f * (float)((s >> 40) & 0xFFFFFF) / 16777216.0f; /* some beyond the grid */
+    }
+    pts[7 * STRIDE + 1] = NAN;
+    CHECK_OK(hair_cpt_query_points(c, pts, N, STRIDE, d, g, &inside));
+    for (i = 0; i < N; i++) {
+        float d1, g1[3];
+        expect += (uint32_t)hair_cpt_query(c, pts + i * STRIDE, &d1, g1);
+        CHECK_MSG(!memcmp(&d1, &d[i], sizeof d1) && !memcmp(g1, g + 3 * i, sizeof g1), "point %u", i);
+    }
+    CHECK(d[7] == HAIR_CPT_FAR);
+    CHECK(inside == expect && inside > N / 4 && inside < N);
+    /* either output may be left out; bad arguments are refused */
+    CHECK_OK(hair_cpt_query_points(c, pts, N, STRIDE, NULL, g, NULL));
+    CHECK_OK(hair_cpt_query_points(c, pts, 0, 3, NULL, NULL, &inside) );
+    CHECK(inside == 0);
+    CHECK(hair_cpt_query_points(c, pts, N, 2, d, g, &inside) == HAIR_E_ARGUMENT);
+    CHECK(hair_cpt_query_points(c, NULL, N, 3, d, g, &inside) == HAIR_E_ARGUMENT);
+    CHECK(hair_cpt_query_points(NULL, pts, N, 3, d, g, &inside) == HAIR_E_ARGUMENT);
+    free(cb);
+    free(mb);
+}
+
 const test_case cpt_tests[] = {
     {"cpt_sphere", cpt_sphere},
     {"cpt_torus", cpt_torus},
@@ -550,5 +588,6 @@ const test_case cpt_tests[] = {
     {"cpt_push_out", cpt_push_out},
     {"cpt_bad_input", cpt_bad_input},
     {"cpt_collision", cpt_collision},
+    {"cpt_query_points_match_single", cpt_query_points_match_single},
     {NULL, NULL},
 };

@@ -511,42 +511,45 @@ cancelled:
 
 /* ---- queries ----------------------------------------------------------------- */
 
-int32_t hair_cpt_query(const hair_cpt *c, const float p[3], float *d, float grad[3])
+/* The cell of p: the offset of its lowest node and p's fractions in it;
+ * 0 for points outside the grid (NaN included) or before a build. */
+static int cell_locate(const hair_cpt *c, const float p[3], size_t *base, float t[3])
 {
-    float fx, fy, fz, tx, ty, tz, r[4], a[4], b[4];
-    uint32_t ix, iy, iz, q;
-    size_t sx, sy, base;
-    const float *n0, *n1, *n2, *n3;
-    if (!c || !p || !c->built) goto far;
+    float fx, fy, fz;
+    uint32_t ix, iy, iz;
+    if (!c->built) return 0;
     fx = (p[0] - c->origin[0]) * c->inv_spacing[0];
     fy = (p[1] - c->origin[1]) * c->inv_spacing[1];
     fz = (p[2] - c->origin[2]) * c->inv_spacing[2];
     /* also false for NaN */
-    if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= c->hi[0] && fy <= c->hi[1] && fz <= c->hi[2])) goto far;
+    if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= c->hi[0] && fy <= c->hi[1] && fz <= c->hi[2])) return 0;
     ix = (uint32_t)fx;
     iy = (uint32_t)fy;
     iz = (uint32_t)fz;
     if (ix > c->n[0] - 2) ix = c->n[0] - 2;
     if (iy > c->n[1] - 2) iy = c->n[1] - 2;
     if (iz > c->n[2] - 2) iz = c->n[2] - 2;
-    tx = fx - (float)ix;
-    ty = fy - (float)iy;
-    tz = fz - (float)iz;
-    sx = 4;
-    sy = 4 * (size_t)c->n[0];
-    base = 4 * (((size_t)iz * c->n[1] + iy) * c->n[0] + ix);
-    n0 = c->nodes + base;
-    n1 = n0 + sy;
-    n2 = n0 + sy * c->n[1];
-    n3 = n2 + sy;
+    t[0] = fx - (float)ix;
+    t[1] = fy - (float)iy;
+    t[2] = fz - (float)iz;
+    *base = 4 * (((size_t)iz * c->n[1] + iy) * c->n[0] + ix);
+    return 1;
+}
+
+/* Trilinear D and gradient from the 8 nodes of a located cell. */
+static void cell_interp(const hair_cpt *c, size_t base, const float t[3], float *d, float grad[3])
+{
+    const size_t sx = 4, sy = 4 * (size_t)c->n[0];
+    const float *n0 = c->nodes + base, *n1 = n0 + sy, *n2 = n0 + sy * c->n[1], *n3 = n2 + sy;
+    float r[4];
+    uint32_t q;
     for (q = 0; q < 4; q++) {
-        float x00 = n0[q] + tx * (n0[sx + q] - n0[q]);
-        float x10 = n1[q] + tx * (n1[sx + q] - n1[q]);
-        float x01 = n2[q] + tx * (n2[sx + q] - n2[q]);
-        float x11 = n3[q] + tx * (n3[sx + q] - n3[q]);
-        a[q] = x00 + ty * (x10 - x00);
-        b[q] = x01 + ty * (x11 - x01);
-        r[q] = a[q] + tz * (b[q] - a[q]);
+        float x00 = n0[q] + t[0] * (n0[sx + q] - n0[q]);
+        float x10 = n1[q] + t[0] * (n1[sx + q] - n1[q]);
+        float x01 = n2[q] + t[0] * (n2[sx + q] - n2[q]);
+        float x11 = n3[q] + t[0] * (n3[sx + q] - n3[q]);
+        float a = x00 + t[1] * (x10 - x00), b = x01 + t[1] * (x11 - x01);
+        r[q] = a + t[2] * (b - a);
     }
     if (d) *d = r[0];
     if (grad) {
@@ -554,11 +557,45 @@ int32_t hair_cpt_query(const hair_cpt *c, const float p[3], float *d, float grad
         grad[1] = r[2];
         grad[2] = r[3];
     }
-    return 1;
-far:
+}
+
+static void far_value(float *d, float grad[3])
+{
     if (d) *d = HAIR_CPT_FAR;
     if (grad) grad[0] = grad[1] = grad[2] = 0;
-    return 0;
+}
+
+int32_t hair_cpt_query(const hair_cpt *c, const float p[3], float *d, float grad[3])
+{
+    size_t base;
+    float t[3];
+    if (!c || !p || !cell_locate(c, p, &base, t)) {
+        far_value(d, grad);
+        return 0;
+    }
+    cell_interp(c, base, t, d, grad);
+    return 1;
+}
+
+hair_result hair_cpt_query_points(const hair_cpt *c, const float *points, uint32_t count, uint32_t stride_floats, float *d, float *grad,
+                                  uint32_t *inside)
+{
+    uint32_t i, n_in = 0;
+    if (inside) *inside = 0;
+    if (!c || (count && !points) || stride_floats < 3) return HAIR_E_ARGUMENT;
+    for (i = 0; i < count; i++) {
+        float *di = d ? d + i : NULL, *gi = grad ? grad + 3 * (size_t)i : NULL;
+        size_t base;
+        float t[3];
+        if (cell_locate(c, points + (size_t)i * stride_floats, &base, t)) {
+            cell_interp(c, base, t, di, gi);
+            n_in++;
+        } else {
+            far_value(di, gi);
+        }
+    }
+    if (inside) *inside = n_in;
+    return HAIR_OK;
 }
 
 int hair__cpt_push_point(const hair_cpt *c, float p[3])

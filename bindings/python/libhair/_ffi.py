@@ -745,6 +745,7 @@ FUNCTIONS += [
     ("hair_cpt_init", c_int32, [_P(hair_cpt_desc), c_void_p, c_size_t, _P(c_void_p)]),
     ("hair_cpt_build", c_int32, [_obj, _obj, hair_progress_fn, c_void_p]),
     ("hair_cpt_query", c_int32, [_obj, _P(c_float), _P(c_float), _P(c_float)]),
+    ("hair_cpt_query_points", c_int32, [_obj, _P(c_float), c_uint32, c_uint32, _P(c_float), _P(c_float), _P(c_uint32)]),
     ("hair_cpt_push_out", c_uint32, [_obj, _P(c_float), c_uint32, c_uint32]),
     ("hair_cpt_get_stats", None, [_obj, _P(hair_cpt_stats)]),
     ("hair_cpt_message", c_char_p, [_obj]),

@@ -19,7 +19,7 @@ message (hair_cpt_message).
 from __future__ import annotations
 
 import ctypes
-from ctypes import byref, c_float, c_int32, c_void_p
+from ctypes import byref, c_float, c_int32, c_uint32, c_void_p
 from dataclasses import dataclass
 from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
@@ -35,11 +35,10 @@ __all__ = ["Collider", "CPT", "ColliderStats", "CPT_FAR"]
 
 CPT_FAR = _ffi.CPT_FAR
 
-# the query once per point: a second function object over void pointers, so
-# that the loop passes plain addresses (no ctypes object per point)
-_query_raw = lib["hair_cpt_query"]
-_query_raw.restype = c_int32
-_query_raw.argtypes = [c_void_p, c_void_p, c_void_p, c_void_p]
+# the array query over void pointers: numpy buffers pass as plain addresses
+_query_points_raw = lib["hair_cpt_query_points"]
+_query_points_raw.restype = c_int32
+_query_points_raw.argtypes = [c_void_p, c_void_p, c_uint32, c_uint32, c_void_p, c_void_p, c_void_p]
 
 
 @dataclass(frozen=True)
@@ -201,9 +200,9 @@ class Collider:
         n = p.shape[0]
         d = np.empty(n, np.float32)
         g = np.empty((n, 3), np.float32)
-        pp, dp, gp, cpt = p.ctypes.data, d.ctypes.data, g.ctypes.data, self._cpt
-        for i in range(n):
-            _query_raw(cpt, pp + 12 * i, dp + 4 * i, gp + 12 * i)
+        rc = _query_points_raw(self._cpt, p.ctypes.data, n, 3, d.ctypes.data, g.ctypes.data, None)
+        if rc:
+            raise RuntimeError(f"hair_cpt_query_points returned {rc} (a libhair or bindings bug)")
         if single:
             return float(d[0]), g[0]
         return d, g

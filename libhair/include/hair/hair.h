@@ -785,6 +785,15 @@ HAIR_API hair_result hair_cpt_build(hair_cpt *cpt, const hair_mesh *mesh, hair_p
  * Returns 1 when p is inside the grid, else 0. */
 HAIR_API int32_t hair_cpt_query(const hair_cpt *cpt, const float p[3], float *d, float grad[3]);
 
+/* hair_cpt_query for many points at once, the same values bit for bit,
+ * in one call (for bindings and job systems that hand over arrays).
+ * points[i * stride_floats + 0..2] for i < count; d receives count floats
+ * and grad 3 * count (either may be NULL); *inside (may be NULL) the
+ * number of points inside the grid. Thread-safe. Errors: HAIR_E_ARGUMENT
+ * (cpt NULL, points NULL with count > 0, stride_floats < 3). */
+HAIR_API hair_result hair_cpt_query_points(const hair_cpt *cpt, const float *points, uint32_t count, uint32_t stride_floats, float *d,
+                                           float *grad, uint32_t *inside);
+
 /* Penetration avoidance, eq. 6: each point with D(p) < 0 moves to
  * p - D(p) grad(p) (gradient normalised), repeated up to 8 times until D >= 0.
  * points[i * stride_floats + 0..2] for i < count (stride_floats >= 3).
