@@ -17,6 +17,8 @@
  */
 #include "app.h"
 
+#include <math.h>
+#include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,10 +43,29 @@ static int want(app *a, const char *cmd, int argc, int need)
     return -1;
 }
 
-static int flag(app *a, int argc, char **argv, int *dst)
+/* A numeric argument, parsed whole: anything else ("abc", "1x", nan, a
+ * negative or fractional count) stops the line before it changes anything,
+ * naming the command, the argument and its text. */
+enum { ARG_REAL, ARG_COUNT, ARG_BIT };
+static double number_arg(app *a, jmp_buf *bad, char **argv, int i, int kind)
+{
+    static const char *const what[] = {"a number", "a whole number >= 0", "0 or 1"};
+    char *end;
+    double v = strtod(argv[i], &end);
+    int ok = end != argv[i] && !*end && isfinite(v);
+    if (ok && kind != ARG_REAL) ok = v >= 0 && v == floor(v) && v <= 4294967295.0;
+    if (ok && kind == ARG_BIT) ok = v <= 1;
+    if (!ok) {
+        app_status(a, "script: '%s' argument %d = '%s' is not %s", argv[0], i, argv[i], what[kind]);
+        longjmp(*bad, 1);
+    }
+    return v;
+}
+
+static int flag(app *a, jmp_buf *bad, int argc, char **argv, int *dst)
 {
     if (want(a, argv[0], argc, 1)) return -1;
-    *dst = atoi(argv[1]) != 0;
+    *dst = number_arg(a, bad, argv, 1, ARG_BIT) != 0;
     render_invalidate(a);
     return 0;
 }
@@ -56,13 +77,16 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     const char *c;
     int argc;
     float f[3];
+    jmp_buf bad;
+    if (setjmp(bad)) return -1; /* a bad numeric argument: the status says which */
     snprintf(buf, sizeof buf, "%s", line);
     if (strchr(buf, '#')) *strchr(buf, '#') = 0;
     argc = tokenize(buf, argv);
     if (!argc) return 0;
     c = argv[0];
-#define F(i) ((float)atof(argv[i]))
-#define U(i) ((uint32_t)strtoul(argv[i], NULL, 10))
+#define F(i) ((float)number_arg(a, &bad, argv, (i), ARG_REAL))
+#define U(i) ((uint32_t)number_arg(a, &bad, argv, (i), ARG_COUNT))
+#define B(i) ((int)number_arg(a, &bad, argv, (i), ARG_BIT))
     if (!strcmp(c, "load")) {
         if (want(a, c, argc, 1)) return -1;
         return !strcmp(argv[1], "builtin:default") ? app_load_builtin(a) : files_open(a, argv[1]);
@@ -73,7 +97,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "export")) return want(a, c, argc, 1) ? -1 : files_export_obj(a, argv[1]);
     if (!strcmp(c, "reference")) { /* reference PATH [SCALE [z-up [place]]] */
         if (want(a, c, argc, 1)) return -1;
-        return app_load_reference(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && atoi(argv[3]), argc > 4 ? atoi(argv[4]) : 1);
+        return app_load_reference(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && B(3), argc > 4 ? B(4) : 1);
     }
     if (!strcmp(c, "select")) {
         const char *w = argc > 1 ? argv[1] : "";
@@ -94,7 +118,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     }
     if (!strcmp(c, "depth")) { if (want(a, c, argc, 1)) return -1; a->depth_limit = U(1); render_invalidate(a); return 0; }
     if (!strcmp(c, "falloff")) { if (want(a, c, argc, 1)) return -1; a->falloff = F(1); return 0; }
-    if (!strcmp(c, "whole")) return flag(a, argc, argv, &a->whole);
+    if (!strcmp(c, "whole")) return flag(a, &bad, argc, argv, &a->whole);
     if (!strcmp(c, "subdivide")) return want(a, c, argc, 1) ? -1 : app_subdivide(a, U(1), argc > 2 ? F(2) : a->sub_rho);
     if (!strcmp(c, "move")) return want(a, c, argc, 3) ? -1 : app_move(a, F(1), F(2), F(3));
     if (!strcmp(c, "scale")) return want(a, c, argc, 3) ? -1 : app_scale(a, F(1), F(2), F(3));
@@ -112,11 +136,11 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "redo")) return app_redo(a);
     if (!strcmp(c, "strands")) return want(a, c, argc, 2) ? -1 : app_configure_strands(a, U(1), U(2));
     if (!strcmp(c, "alpha")) { if (want(a, c, argc, 1)) return -1; a->rs.alpha = F(1); return 0; }
-    if (!strcmp(c, "lod")) { if (want(a, c, argc, 1)) return -1; a->rs.lod_strands = atoi(argv[1]); return 0; }
-    if (!strcmp(c, "step")) { if (want(a, c, argc, 1)) return -1; a->rs.segment_step = atoi(argv[1]) > 0 ? atoi(argv[1]) : 1; return 0; }
-    if (!strcmp(c, "shadows")) return flag(a, argc, argv, &a->rs.shadows);
-    if (!strcmp(c, "arrays")) return flag(a, argc, argv, &a->rs.vertex_arrays);
-    if (!strcmp(c, "smooth")) return flag(a, argc, argv, &a->rs.smooth);
+    if (!strcmp(c, "lod")) { if (want(a, c, argc, 1)) return -1; a->rs.lod_strands = (int)U(1); return 0; }
+    if (!strcmp(c, "step")) { if (want(a, c, argc, 1)) return -1; a->rs.segment_step = U(1) > 0 ? (int)U(1) : 1; return 0; }
+    if (!strcmp(c, "shadows")) return flag(a, &bad, argc, argv, &a->rs.shadows);
+    if (!strcmp(c, "arrays")) return flag(a, &bad, argc, argv, &a->rs.vertex_arrays);
+    if (!strcmp(c, "smooth")) return flag(a, &bad, argc, argv, &a->rs.smooth);
     if (!strcmp(c, "light") || !strcmp(c, "color")) {
         if (want(a, c, argc, 3)) return -1;
         f[0] = F(1); f[1] = F(2); f[2] = F(3);
@@ -131,7 +155,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else if (!strcmp(argv[1], "skeletons")) dst = &a->rs.show_skeletons;
         else if (!strcmp(argv[1], "contours")) dst = &a->rs.show_contours;
         if (!dst) { app_status(a, "script: show hair|head|skeletons|contours"); return -1; }
-        *dst = atoi(argv[2]) != 0;
+        *dst = B(2) != 0;
         render_invalidate(a);
         return 0;
     }
@@ -162,7 +186,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         long want_v, got;
         hair_model_stats st;
         if (want(a, c, argc, 2)) return -1;
-        want_v = atol(argv[2]);
+        want_v = (long)U(2);
         st.struct_size = sizeof st;
         hair_model_get_stats(a->ctx, &st);
         if (!strcmp(argv[1], "modified")) got = a->modified;
@@ -195,6 +219,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     return -1;
 #undef F
 #undef U
+#undef B
 }
 
 /* Runs every line; stops at the first failing one (its number and the

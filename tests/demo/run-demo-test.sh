@@ -65,5 +65,14 @@ if log=$(timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out
 else
     case $log in *"bad.script:2"*) ok "a failing script command fails the run, naming its line" ;; *) bad "script error names its line"; printf '%s\n' "$log" | sed 's/^/    /' ;; esac
 fi
+# a bad number must fail too, naming the line, the argument and its text,
+# before the command changes anything
+printf 'load builtin:default\nfalloff 2.5\nfalloff 3x\n' > "$out/badnum.script"
+if log=$(timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/badnum.script" 2>&1); then
+    bad "a bad numeric argument fails the run"
+else
+    case $log in *"badnum.script:3: script: 'falloff' argument 1 = '3x' is not a number"*) ok "a bad numeric argument fails the run, naming its line and text" ;;
+        *) bad "bad numeric argument names its line and text"; printf '%s\n' "$log" | sed 's/^/    /' ;; esac
+fi
 echo "demo: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
