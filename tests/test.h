@@ -67,6 +67,8 @@ hair_ctx *test_ctx_example(uint64_t seed);
 hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
 /* Path to ../shared/data style inputs, or NULL when absent. */
 const char *test_data_dir(void);
+/* A whole file in a malloc'd buffer (free() it), NULL when it cannot be read. */
+unsigned char *test_read_whole_file(const char *path, size_t *n);
 
 typedef void (*test_fn)(void);
 typedef struct test_case {

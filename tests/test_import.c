@@ -19,25 +19,6 @@ static void strands_free(strands *st)
     memset(st, 0, sizeof *st);
 }
 
-static unsigned char *read_file(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    long sz;
-    unsigned char *b;
-    *n = 0;
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    sz = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    b = (unsigned char *)malloc(sz > 0 ? (size_t)sz : 1);
-    if (b && fread(b, 1, (size_t)sz, f) != (size_t)sz) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) *n = (size_t)sz;
-    return b;
-}
 
 /* Probes and imports buf; 0 on failure with the message in why. */
 static int import_all(const unsigned char *buf, size_t n, const hair_import_desc *d, strands *st, char *why, size_t cap)
@@ -66,7 +47,7 @@ static int import_file(const char *rel, const hair_import_desc *d, strands *st, 
     unsigned char *b;
     int ok;
     snprintf(path, sizeof path, "%s/%s", test_data_dir(), rel);
-    b = read_file(path, &n);
+    b = test_read_whole_file(path, &n);
     if (!b) {
         snprintf(why, cap, "cannot read %.200s", path);
         return 0;
@@ -342,7 +323,7 @@ static void import_truncated_prefixes(void)
         for (i = 0; i < 3; i++) {
             char path[512];
             snprintf(path, sizeof path, "%s/%s", test_data_dir(), files[i]);
-            b = read_file(path, &n);
+            b = test_read_whole_file(path, &n);
             CHECK(b);
             CHECK_MSG(every_prefix_rejected(b, n, 997, why, sizeof why), "%s: %s", files[i], why);
             free(b);

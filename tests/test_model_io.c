@@ -97,25 +97,6 @@ static unsigned char *save_alloc(hair_ctx *ctx, size_t *n)
     return b;
 }
 
-static unsigned char *read_file(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    long sz;
-    unsigned char *b;
-    *n = 0;
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    sz = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    b = (unsigned char *)malloc(sz > 0 ? (size_t)sz : 1);
-    if (b && fread(b, 1, (size_t)sz, f) != (size_t)sz) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (b) *n = (size_t)sz;
-    return b;
-}
 
 /* A live cluster by pre-order index (0 = first root), or id 0. */
 static hair_cluster nth_cluster(hair_ctx *ctx, uint32_t n)
@@ -606,7 +587,7 @@ static void model_io_v1_file_keeps_loading(void)
     size_t n, m;
     hair_model_file_info info;
     hair_model_stats st;
-    f = read_file(V1_FILE, &n);
+    f = test_read_whole_file(V1_FILE, &n);
     CHECK(b && c);
     if (getenv("HAIR_WRITE_MODEL_V1")) {
         /* regenerates the file (only ever for format version 1) */
