@@ -155,3 +155,26 @@ unsigned char *test_read_whole_file(const char *path, size_t *n)
     if (b) *n = (size_t)sz;
     return b;
 }
+
+#define TEST_PI 3.14159265358979323846
+
+double test_contour_R(const hair_scalp_contour *c, double theta)
+{
+    double u, f;
+    int j;
+    while (theta < 0) theta += 2 * TEST_PI;
+    while (theta >= 2 * TEST_PI) theta -= 2 * TEST_PI;
+    u = theta * HAIR_CONTOUR_SAMPLES / (2 * TEST_PI);
+    j = (int)u;
+    if (j >= HAIR_CONTOUR_SAMPLES) j = HAIR_CONTOUR_SAMPLES - 1;
+    f = u - j;
+    return c->radius + c->offsets[j] + f * (c->offsets[(j + 1) % HAIR_CONTOUR_SAMPLES] - c->offsets[j]);
+}
+
+void test_contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta)
+{
+    double du = u - c->center[0], dv = v - c->center[1], th = atan2(dv, du);
+    if (th < 0) th += 2 * TEST_PI;
+    *d = sqrt(du * du + dv * dv);
+    *theta = th;
+}

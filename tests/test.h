@@ -67,6 +67,11 @@ hair_ctx *test_ctx_example(uint64_t seed);
 hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
 /* Path to ../shared/data style inputs, or NULL when absent. */
 const char *test_data_dir(void);
+/* R(theta) of a scalp contour: radius + offsets linear in theta between
+ * theta_i = 2 pi i / HAIR_CONTOUR_SAMPLES (the reference for §4.2). */
+double test_contour_R(const hair_scalp_contour *c, double theta);
+/* Distance and angle in [0, 2pi) of (u,v) from the contour's centre. */
+void test_contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta);
 /* A whole file in a malloc'd buffer (free() it), NULL when it cannot be read. */
 unsigned char *test_read_whole_file(const char *path, size_t *n);
 

@@ -7,35 +7,14 @@
 #define OT_PI 3.14159265358979323846
 #define OT_MAX_CLUSTERS 4096
 
-/* ---- helpers ---------------------------------------------------------- */
-
-static double contour_R(const hair_scalp_contour *c, double theta)
-{
-    double u, f;
-    int j;
-    while (theta < 0) theta += 2 * OT_PI;
-    while (theta >= 2 * OT_PI) theta -= 2 * OT_PI;
-    u = theta * HAIR_CONTOUR_SAMPLES / (2 * OT_PI);
-    j = (int)u;
-    if (j >= HAIR_CONTOUR_SAMPLES) j = HAIR_CONTOUR_SAMPLES - 1;
-    f = u - j;
-    return c->radius + c->offsets[j] + f * (c->offsets[(j + 1) % HAIR_CONTOUR_SAMPLES] - c->offsets[j]);
-}
-
-static void contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta)
-{
-    double du = u - c->center[0], dv = v - c->center[1], th = atan2(dv, du);
-    if (th < 0) th += 2 * OT_PI;
-    *d = sqrt(du * du + dv * dv);
-    *theta = th;
-}
+/* ---- helpers (test_contour_R, test_contour_polar: test.h) -------------- */
 
 /* Signed distance past the boundary along the ray: d - R(theta) (< 0 inside). */
 static double contour_excess(const hair_scalp_contour *c, double u, double v)
 {
     double d, th;
-    contour_polar(c, u, v, &d, &th);
-    return d - contour_R(c, th);
+    test_contour_polar(c, u, v, &d, &th);
+    return d - test_contour_R(c, th);
 }
 
 static double center_dist2(const hair_scalp_contour *c, double u, double v)
@@ -555,7 +534,7 @@ static void owner_polar_coordinates(void)
             inside++;
             CHECK_MSG(si.r <= 1.0f, "strand %u inside its owner's contour with r = %.9g", i, (double)si.r);
         }
-        R = contour_R(&sc, si.theta);
+        R = test_contour_R(&sc, si.theta);
         pu = sc.center[0] + si.r * R * cos(si.theta);
         pv = sc.center[1] + si.r * R * sin(si.theta);
         CHECK_MSG(fabs(pu - si.root_uv[0]) <= 1e-4 && fabs(pv - si.root_uv[1]) <= 1e-4,

@@ -6,31 +6,7 @@
 #define TT_PI 3.14159265358979323846
 #define TT_MAX 512
 
-/* ---- helpers ---------------------------------------------------------- */
-
-/* R(theta) of a scalp contour: radius + offsets linear in theta between
- * theta_i = 2 pi i / 32. */
-static double contour_R(const hair_scalp_contour *c, double theta)
-{
-    double u, f;
-    int j;
-    while (theta < 0) theta += 2 * TT_PI;
-    while (theta >= 2 * TT_PI) theta -= 2 * TT_PI;
-    u = theta * HAIR_CONTOUR_SAMPLES / (2 * TT_PI);
-    j = (int)u;
-    if (j >= HAIR_CONTOUR_SAMPLES) j = HAIR_CONTOUR_SAMPLES - 1;
-    f = u - j;
-    return c->radius + c->offsets[j] + f * (c->offsets[(j + 1) % HAIR_CONTOUR_SAMPLES] - c->offsets[j]);
-}
-
-/* Distance and angle in [0, 2pi) of (u,v) from the contour's centre. */
-static void contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta)
-{
-    double du = u - c->center[0], dv = v - c->center[1], th = atan2(dv, du);
-    if (th < 0) th += 2 * TT_PI;
-    *d = sqrt(du * du + dv * dv);
-    *theta = th;
-}
+/* ---- helpers (test_contour_R, test_contour_polar: test.h) -------------- */
 
 static uint32_t tt_rand_state;
 static double tt_rand(void) /* deterministic, in [0,1) */
@@ -271,8 +247,8 @@ static void tree_children_inside_parent(void)
             for (i = 0; i < n; i++) {
                 double d, th, R;
                 CHECK_OK(hair_cluster_get_scalp_contour(ctx, kids[i], &cc));
-                contour_polar(&pc, cc.center[0], cc.center[1], &d, &th);
-                R = contour_R(&pc, th);
+                test_contour_polar(&pc, cc.center[0], cc.center[1], &d, &th);
+                R = test_contour_R(&pc, th);
                 CHECK_MSG(d < R + 1e-6, "seed %u count %u relax %u child %u: centre (%g, %g) at distance %g, parent R(%g) = %g", (unsigned)seeds[si],
                           n, sd.relax_iterations, i, (double)cc.center[0], (double)cc.center[1], d, th, R);
             }
@@ -283,8 +259,8 @@ static void tree_children_inside_parent(void)
             for (i = 0; i < 8; i++) {
                 double d, th, R;
                 CHECK_OK(hair_cluster_get_scalp_contour(ctx, grand[i], &cc));
-                contour_polar(&pc, cc.center[0], cc.center[1], &d, &th);
-                R = contour_R(&pc, th);
+                test_contour_polar(&pc, cc.center[0], cc.center[1], &d, &th);
+                R = test_contour_R(&pc, th);
                 CHECK_MSG(d < R + 1e-6, "seed %u count %u grandchild %u: distance %g >= R %g", (unsigned)seeds[si], n, i, d, R);
             }
             test_ctx_free(ctx);
@@ -370,8 +346,8 @@ static int check_children(hair_ctx *ctx, hair_cluster parent, const hair_cluster
                 return 1;
             }
         /* the rest follows the parent's GC from the child's (r, theta) */
-        contour_polar(&pc, cc.center[0], cc.center[1], &d, &th);
-        R = contour_R(&pc, th);
+        test_contour_polar(&pc, cc.center[0], cc.center[1], &d, &th);
+        R = test_contour_R(&pc, th);
         r = (float)(d / R);
         for (k = 1; k < cg.control_points; k++) {
             if (hair_cluster_eval(ctx, parent, r, (float)th, (float)k / (float)(cg.control_points - 1), V)) {
