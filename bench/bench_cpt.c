@@ -1,8 +1,11 @@
 /*
  * Benchmarks of the head side (§5.4): CPT build of a 128^3 grid for the
- * built-in head and the Lee Perry-Smith scan, trilinear lookups of 1M random
- * points near the head, and the strand update with penetration avoidance on
- * and off. One JSON object per line; medians and minima of several runs.
+ * built-in head and the Lee Perry-Smith scan, trilinear lookups (1M random
+ * points near the head, one at a time and in one call; the memory ceiling of
+ * those points; random points inside one small region of the grid, in cache;
+ * the 410k vertices of the built-in style in strand order), and the strand
+ * update with penetration avoidance on and off. One JSON object per line;
+ * medians and best of several runs.
  */
 #include <hair/hair.h>
 
@@ -113,60 +116,212 @@ static void bench_build(const char *name, const hair_mesh *m, int runs)
     free(mem);
 }
 
+#define LOOKUP_RUNS 7
+
+/* Random points, uniform in the box lo..hi (one LCG, the same every run). */
+static float *random_points(uint32_t n, const float lo[3], const float hi[3], uint64_t seed)
+{
+    float *pts = malloc(sizeof(float) * 3 * (size_t)n);
+    uint64_t s = seed;
+    size_t i;
+    for (i = 0; i < 3 * (size_t)n; i++) {
+        int k = (int)(i % 3);
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        pts[i] = lo[k] + (hi[k] - lo[k]) * (float)((s >> 40) & 0xFFFFFF) / 16777216.0f;
+    }
+    return pts;
+}
+
+/* Seconds per pass (median and best of LOOKUP_RUNS) of hair_cpt_query on
+ * every point; *checksum sums what it read so nothing is optimised out. */
+static double time_single(const hair_cpt *c, const float *pts, uint32_t n, double *best, double *checksum, uint32_t *inside)
+{
+    double t[LOOKUP_RUNS];
+    uint32_t i;
+    int r;
+    *checksum = 0;
+    for (r = 0; r < LOOKUP_RUNS; r++) {
+        double t0 = now();
+        float acc = 0;
+        uint32_t in_grid = 0;
+        for (i = 0; i < n; i++) {
+            float d, g[3];
+            in_grid += (uint32_t)hair_cpt_query(c, pts + 3 * (size_t)i, &d, g);
+            acc += d + g[0];
+        }
+        t[r] = now() - t0;
+        *checksum += acc;
+        *inside = in_grid;
+    }
+    *best = t[0];
+    {
+        int k;
+        for (k = 1; k < LOOKUP_RUNS; k++)
+            if (t[k] < *best) *best = t[k];
+    }
+    return median(t, LOOKUP_RUNS);
+}
+
+/* The same through one hair_cpt_query_points call per pass, D and grad out. */
+static double time_points(const hair_cpt *c, const float *pts, uint32_t n, double *best, double *checksum, uint32_t *inside)
+{
+    float *d = malloc(sizeof(float) * (size_t)n), *g = malloc(sizeof(float) * 3 * (size_t)n);
+    double t[LOOKUP_RUNS];
+    uint32_t i;
+    int r, k;
+    memset(d, 0, sizeof(float) * (size_t)n); /* fault the pages in outside the timing */
+    memset(g, 0, sizeof(float) * 3 * (size_t)n);
+    *checksum = 0;
+    for (r = 0; r < LOOKUP_RUNS; r++) {
+        double t0 = now();
+        hair_cpt_query_points(c, pts, n, 3, d, g, inside);
+        t[r] = now() - t0;
+        for (i = 0; i < n; i += 97) *checksum += d[i] + g[3 * (size_t)i];
+    }
+    *best = t[0];
+    for (k = 1; k < LOOKUP_RUNS; k++)
+        if (t[k] < *best) *best = t[k];
+    free(d);
+    free(g);
+    return median(t, LOOKUP_RUNS);
+}
+
+/* The memory system's own figure for these points: the same locate as
+ * cpt.c's cell_locate, then only loads, no interpolation, from a grid of
+ * the same size and layout (nx ny nz nodes of 4 floats, 64-byte aligned).
+ * loads = 1: one float of the cell's first node, one cache line a point;
+ * loads = 8: the first and last float of each of the cell's 4 node pairs,
+ * exactly the lines a trilinear lookup touches (4 to 8, 5 on average). */
+static double time_ceiling(const hair_cpt_stats *st, const float *grid, const float *pts, uint32_t n, int loads, double *best,
+                           double *checksum)
+{
+    const float o[3] = {st->bounds_min[0], st->bounds_min[1], st->bounds_min[2]};
+    const float inv[3] = {1.0f / st->voxel[0], 1.0f / st->voxel[1], 1.0f / st->voxel[2]};
+    const float hi[3] = {(float)(st->nx - 1), (float)(st->ny - 1), (float)(st->nz - 1)};
+    const size_t sy = 4 * (size_t)st->nx, sz = sy * st->ny;
+    double t[LOOKUP_RUNS];
+    uint32_t i;
+    int r, k;
+    *checksum = 0;
+    for (r = 0; r < LOOKUP_RUNS; r++) {
+        double t0 = now();
+        float acc = 0;
+        for (i = 0; i < n; i++) {
+            const float *p = pts + 3 * (size_t)i, *n0;
+            float fx = (p[0] - o[0]) * inv[0], fy = (p[1] - o[1]) * inv[1], fz = (p[2] - o[2]) * inv[2];
+            uint32_t ix, iy, iz;
+            if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= hi[0] && fy <= hi[1] && fz <= hi[2])) continue;
+            ix = (uint32_t)fx;
+            iy = (uint32_t)fy;
+            iz = (uint32_t)fz;
+            if (ix > st->nx - 2) ix = st->nx - 2;
+            if (iy > st->ny - 2) iy = st->ny - 2;
+            if (iz > st->nz - 2) iz = st->nz - 2;
+            n0 = grid + 4 * (((size_t)iz * st->ny + iy) * st->nx + ix);
+            if (loads == 1) acc += n0[0];
+            else acc += n0[0] + n0[7] + n0[sy] + n0[sy + 7] + n0[sz] + n0[sz + 7] + n0[sz + sy] + n0[sz + sy + 7];
+        }
+        t[r] = now() - t0;
+        *checksum += acc;
+    }
+    *best = t[0];
+    for (k = 1; k < LOOKUP_RUNS; k++)
+        if (t[k] < *best) *best = t[k];
+    return median(t, LOOKUP_RUNS);
+}
+
 static void bench_lookup(const hair_mesh *m)
 {
     const uint32_t N = 1u << 20;
     void *mem;
     hair_cpt *c = new_cpt(128, &mem);
+    hair_cpt_stats st;
     hair_mesh_info in;
-    float *pts = malloc(sizeof(float) * 3 * N);
-    double t[5], sum = 0;
-    uint64_t s = 12345;
-    uint32_t i;
-    int r, k;
+    float *pts, lo[3], hi[3];
+    double med, best, sum;
+    uint32_t k, in_grid = 0;
     hair_cpt_build(c, m, NULL, NULL);
+    hair_cpt_get_stats(c, &st);
     hair_mesh_get_info(m, &in);
-    for (i = 0; i < 3 * N; i++) {
-        k = (int)(i % 3);
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        pts[i] = in.bounds_min[k] - 1.0f + (in.bounds_max[k] - in.bounds_min[k] + 2.0f) * (float)((s >> 40) & 0xFFFFFF) / 16777216.0f;
+    for (k = 0; k < 3; k++) {
+        lo[k] = in.bounds_min[k] - 1.0f;
+        hi[k] = in.bounds_max[k] + 1.0f;
     }
-    for (r = 0; r < 5; r++) {
-        double t0 = now();
-        float acc = 0;
-        for (i = 0; i < N; i++) {
-            float d, g[3];
-            hair_cpt_query(c, pts + 3 * (size_t)i, &d, g);
-            acc += d + g[0];
-        }
-        t[r] = now() - t0;
-        sum += acc;
-    }
+    pts = random_points(N, lo, hi, 12345);
+
+    /* random points near the head, one hair_cpt_query each: every lookup
+     * misses the caches (32 MB grid), 4 node pairs = 5 cache lines */
+    med = time_single(c, pts, N, &best, &sum, &in_grid);
+    printf("{\"bench\":\"cpt_lookup\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"pattern\":\"random\",\"runs\":%d,\"lookups_per_s\":%.0f,"
+           "\"best_lookups_per_s\":%.0f,\"target\":100000000,\"bytes_per_lookup\":128,\"checksum\":%.6g}\n",
+           N, in_grid, LOOKUP_RUNS, N / med, N / best, sum);
+    /* the same points through hair_cpt_query_points, one call */
+    med = time_points(c, pts, N, &best, &sum, &in_grid);
+    printf("{\"bench\":\"cpt_lookup_points\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"pattern\":\"random\",\"runs\":%d,\"lookups_per_s\":%.0f,"
+           "\"best_lookups_per_s\":%.0f,\"target\":100000000,\"checksum\":%.6g}\n",
+           N, in_grid, LOOKUP_RUNS, N / med, N / best, sum);
+    /* what the memory system allows these points at all */
     {
-        double med = median(t, 5);
-        printf("{\"bench\":\"cpt_lookup\",\"points\":%u,\"grid\":128,\"runs\":5,\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,"
-               "\"target\":100000000,\"bytes_per_lookup\":128,\"checksum\":%.3g}\n",
-               N, N / med, N / t[0], sum);
-    }
-    {
-        /* the same points through hair_cpt_query_points, one call */
-        float *d = malloc(sizeof(float) * N), *g = malloc(sizeof(float) * 3 * N);
-        double tb[5], acc2 = 0, medb;
-        uint32_t in_grid = 0;
-        for (r = 0; r < 5; r++) {
-            double t0 = now();
-            hair_cpt_query_points(c, pts, N, 3, d, g, &in_grid);
-            tb[r] = now() - t0;
-            for (i = 0; i < N; i += 97) acc2 += d[i] + g[3 * i];
+        size_t bytes = (size_t)st.nx * st.ny * st.nz * 4 * sizeof(float);
+        void *g = NULL;
+        int loads;
+        if (posix_memalign(&g, 64, bytes) == 0) {
+            size_t i;
+            for (i = 0; i < bytes / sizeof(float); i++) ((float *)g)[i] = (float)(i & 1023);
+            for (loads = 1; loads <= 8; loads += 7) {
+                med = time_ceiling(&st, g, pts, N, loads, &best, &sum);
+                printf("{\"bench\":\"cpt_lookup_ceiling\",\"points\":%u,\"grid\":128,\"grid_bytes\":%zu,\"pattern\":\"random\",\"loads_per_point\":%d,"
+                       "\"interpolation\":false,\"runs\":%d,\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,\"target\":100000000,\"checksum\":%.6g}\n",
+                       N, bytes, loads, LOOKUP_RUNS, N / med, N / best, sum);
+            }
+            free(g);
         }
-        medb = median(tb, 5);
-        printf("{\"bench\":\"cpt_lookup_points\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"runs\":5,\"lookups_per_s\":%.0f,"
-               "\"best_lookups_per_s\":%.0f,\"target\":100000000,\"checksum\":%.3g}\n",
-               N, in_grid, N / medb, N / tb[0], acc2);
-        free(d);
-        free(g);
     }
     free(pts);
+    /* the arithmetic's own figure: random points in an 8-voxel cube, whose
+     * 9^3 nodes (12 KB) stay in L1 */
+    {
+        float clo[3], chi[3];
+        double med1, best1, sum1;
+        for (k = 0; k < 3; k++) {
+            clo[k] = 0.5f * (st.bounds_min[k] + st.bounds_max[k]);
+            chi[k] = clo[k] + 8 * st.voxel[k];
+        }
+        pts = random_points(N, clo, chi, 777);
+        med1 = time_single(c, pts, N, &best1, &sum1, &in_grid);
+        med = time_points(c, pts, N, &best, &sum, &in_grid);
+        printf("{\"bench\":\"cpt_lookup_in_cache\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"pattern\":\"random in 8^3 voxels\",\"runs\":%d,"
+               "\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,\"single_lookups_per_s\":%.0f,\"single_best_lookups_per_s\":%.0f,\"target\":100000000,"
+               "\"checksum\":%.6g}\n",
+               N, in_grid, LOOKUP_RUNS, N / med, N / best, N / med1, N / best1, sum + sum1);
+        free(pts);
+    }
+    /* the realistic case: every vertex of the built-in style, in strand order
+     * (what penetration avoidance looks up), through hair_cpt_query_points */
+    {
+        hair_ctx_desc cd;
+        hair_example_desc ex;
+        hair_ctx *ctx;
+        hair_strands_view v;
+        void *cmem;
+        uint32_t nv;
+        double med1, best1, sum1;
+        hair_ctx_desc_init(&cd);
+        cmem = malloc(hair_ctx_size(&cd));
+        hair_ctx_init(&cd, cmem, hair_ctx_size(&cd), &ctx);
+        hair_example_desc_init(&ex);
+        hair_example_build(ctx, &ex);
+        hair_update(ctx);
+        hair_strands_get_view(ctx, &v);
+        nv = v.strand_count * v.vertices_per_strand;
+        med = time_points(c, v.positions, nv, &best, &sum, &in_grid);
+        med1 = time_single(c, v.positions, nv, &best1, &sum1, &in_grid);
+        printf("{\"bench\":\"cpt_lookup_strands\",\"points\":%u,\"inside_grid\":%u,\"strands\":%u,\"grid\":128,\"pattern\":\"strand order\",\"runs\":%d,"
+               "\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,\"single_lookups_per_s\":%.0f,\"single_best_lookups_per_s\":%.0f,\"target\":100000000,"
+               "\"ms\":%.3f,\"checksum\":%.6g}\n",
+               nv, in_grid, v.strand_count, LOOKUP_RUNS, nv / med, nv / best, nv / med1, nv / best1, 1e3 * med, sum + sum1);
+        free(cmem);
+    }
     free(mem);
 }
 
@@ -221,16 +376,21 @@ static void bench_update(const hair_mesh *m)
     free(cmem);
 }
 
-int main(void)
+/* hair-bench-cpt [build|lookup|update]: all three groups, or the one named */
+int main(int argc, char **argv)
 {
     void *b1, *b2 = NULL;
-    hair_mesh *head = builtin(&b1), *lps = lee_perry_smith(&b2);
+    const char *only = argc > 1 ? argv[1] : NULL;
+    hair_mesh *head = builtin(&b1), *lps;
     if (!head) return 1;
-    bench_build("builtin_head", head, 5);
-    if (lps) bench_build("lee_perry_smith", lps, 5);
-    else printf("{\"bench\":\"cpt_build\",\"mesh\":\"lee_perry_smith\",\"skipped\":\"no shared data\"}\n");
-    bench_lookup(head);
-    bench_update(head);
+    if (!only || !strcmp(only, "build")) {
+        lps = lee_perry_smith(&b2);
+        bench_build("builtin_head", head, 5);
+        if (lps) bench_build("lee_perry_smith", lps, 5);
+        else printf("{\"bench\":\"cpt_build\",\"mesh\":\"lee_perry_smith\",\"skipped\":\"no shared data\"}\n");
+    }
+    if (!only || !strcmp(only, "lookup")) bench_lookup(head);
+    if (!only || !strcmp(only, "update")) bench_update(head);
     free(b1);
     free(b2);
     return 0;

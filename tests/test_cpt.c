@@ -9,6 +9,14 @@ typedef struct test_cpt {
     void *mem;
 } test_cpt;
 
+
+/* A uniform float in [lo, hi) from a 64-bit LCG state. */
+static float rand_in(uint64_t *s, float lo, float hi)
+{
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * (float)((*s >> 40) & 0xFFFFFF) / 16777216.0f;
+}
+
 static hair_cpt *cpt_new(const hair_mesh *m, uint32_t n, float padding, void **mem)
 {
     hair_cpt_desc d;
@@ -341,8 +349,7 @@ static void cpt_trilinear_bound(void)
         double q[3], e;
         int k;
         for (k = 0; k < 3; k++) {
-            seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-            p[k] = s.bounds_min[k] + (s.bounds_max[k] - s.bounds_min[k]) * (float)((seed >> 40) & 0xFFFFFF) / 16777216.0f;
+            p[k] = rand_in(&seed, s.bounds_min[k], s.bounds_max[k]);
         }
         hair_cpt_query(c, p, &d, NULL);
         q[0] = p[0], q[1] = p[1], q[2] = p[2];
@@ -374,8 +381,7 @@ static void cpt_push_out(void)
     for (i = 0; i < 150; i++) {
         int k;
         for (k = 0; k < 3; k++) {
-            seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-            pts[3 * i + k] = -9.0f + 18.0f * (float)((seed >> 40) & 0xFFFFFF) / 16777216.0f;
+            pts[3 * i + k] = rand_in(&seed, -9.0f, 9.0f);
         }
         {
             double q[3] = {pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]};
@@ -554,10 +560,7 @@ static void cpt_query_points_match_single(void)
     CHECK(m);
     c = cpt_new(m, 32, 2.0f, &cb);
     CHECK(c);
-    for (i = 0; i < N * STRIDE; i++) {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        pts[i] = -9.0f + 18.0f * (float)((s >> 40) & 0xFFFFFF) / 16777216.0f; /* some beyond the grid */
-    }
+    for (i = 0; i < N * STRIDE; i++) pts[i] = rand_in(&s, -9.0f, 9.0f); /* some beyond the grid */
     pts[7 * STRIDE + 1] = NAN;
     CHECK_OK(hair_cpt_query_points(c, pts, N, STRIDE, d, g, &inside));
     for (i = 0; i < N; i++) {
@@ -578,6 +581,92 @@ static void cpt_query_points_match_single(void)
     free(mb);
 }
 
+static void cpt_query_points_blocks(void)
+{
+    /* hair_cpt_query_points works in blocks (prefetching the next): every
+     * count around the block sizes, stride 3 and 5, each output alone,
+     * points in strand-like runs that leave and re-enter the grid, and a
+     * transform not built yet; always hair_cpt_query's bits */
+    void *mb, *cb, *mem;
+    hair_mesh *m = sphere_mesh(5.0f, 3, &mb);
+    hair_cpt *c, *unbuilt;
+    hair_cpt_desc desc;
+    enum { N = 200, STRIDE = 5 };
+    static float pts[N * STRIDE], d[N + 1], g[3 * N + 3], d2[N + 1], g2[3 * N + 3];
+    static const uint32_t counts[] = {0, 1, 2, 15, 16, 17, 31, 32, 33, 47, 48, 49, 63, 64, 65, 127, 128, 129, N};
+    uint32_t i, k, s3;
+    uint64_t s = 4242;
+    CHECK(m);
+    c = cpt_new(m, 32, 2.0f, &cb);
+    CHECK(c);
+    for (i = 0; i < N; i++) {
+        /* a walk through the grid and out of it, with jumps */
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        for (k = 0; k < STRIDE; k++) pts[i * STRIDE + k] = -10.0f + 0.1f * (float)i + (k == 1 ? 4.0f * (float)((s >> 40) & 0xFF) / 256.0f : 0.0f);
+    }
+    for (s3 = 0; s3 < 2; s3++) {
+        const uint32_t stride = s3 ? STRIDE : 3;
+        const uint32_t n_max = s3 ? N : N * STRIDE / 3;
+        for (k = 0; k < sizeof counts / sizeof counts[0]; k++) {
+            uint32_t n = counts[k] < n_max ? counts[k] : n_max, inside = 12345, expect = 0;
+            memset(d, 0xAB, sizeof d);
+            memset(g, 0xAB, sizeof g);
+            CHECK_OK(hair_cpt_query_points(c, pts, n, stride, d, g, &inside));
+            CHECK_OK(hair_cpt_query_points(c, pts, n, stride, d2, NULL, NULL));
+            CHECK_OK(hair_cpt_query_points(c, pts, n, stride, NULL, g2, NULL));
+            for (i = 0; i < n; i++) {
+                float d1, g1[3];
+                expect += (uint32_t)hair_cpt_query(c, pts + (size_t)i * stride, &d1, g1);
+                CHECK_MSG(!memcmp(&d1, &d[i], sizeof d1) && !memcmp(g1, g + 3 * i, sizeof g1), "stride %u count %u point %u", stride, n, i);
+                CHECK_MSG(!memcmp(&d1, &d2[i], sizeof d1) && !memcmp(g1, g2 + 3 * i, sizeof g1), "stride %u count %u point %u alone", stride, n, i);
+            }
+            CHECK_MSG(inside == expect, "stride %u count %u: inside %u, expected %u", stride, n, inside, expect);
+            /* nothing written past the count */
+            CHECK(((const unsigned char *)&d[n])[0] == 0xAB && ((const unsigned char *)&g[3 * n])[0] == 0xAB);
+        }
+    }
+    /* before a build: every point far, none inside */
+    hair_cpt_desc_init(&desc);
+    desc.nx = desc.ny = desc.nz = 8;
+    mem = malloc(hair_cpt_size(&desc));
+    CHECK(mem);
+    CHECK_OK(hair_cpt_init(&desc, mem, hair_cpt_size(&desc), &unbuilt));
+    {
+        uint32_t inside = 1;
+        CHECK_OK(hair_cpt_query_points(unbuilt, pts, 40, 3, d, g, &inside));
+        CHECK(inside == 0);
+        for (i = 0; i < 40; i++) CHECK(d[i] == HAIR_CPT_FAR && g[3 * i] == 0 && g[3 * i + 1] == 0 && g[3 * i + 2] == 0);
+    }
+    free(mem);
+    free(cb);
+    free(mb);
+}
+
+static void cpt_push_out_blocks(void)
+{
+    /* hair_cpt_push_out looks points up in blocks first: it moves the same
+     * points to the same bits as when called on one point at a time */
+    void *mb, *cb;
+    hair_mesh *m = test_mesh_default_head(&mb);
+    hair_cpt *c;
+    enum { N = 700, STRIDE = 4 };
+    static float a[N * STRIDE], b[N * STRIDE];
+    uint32_t i, moved, expect = 0;
+    uint64_t s = 31337;
+    CHECK(m);
+    c = cpt_new(m, 64, 2.0f, &cb);
+    CHECK(c);
+    for (i = 0; i < N * STRIDE; i++) a[i] = rand_in(&s, -12.0f, 12.0f);
+    memcpy(b, a, sizeof a);
+    moved = hair_cpt_push_out(c, a, N, STRIDE);
+    for (i = 0; i < N; i++) expect += hair_cpt_push_out(c, b + (size_t)i * STRIDE, 1, STRIDE);
+    printf("cpt: push_out in blocks moved %u of %u points\n", moved, N);
+    CHECK(moved == expect && moved > 20);
+    CHECK(!memcmp(a, b, sizeof a));
+    free(cb);
+    free(mb);
+}
+
 const test_case cpt_tests[] = {
     {"cpt_sphere", cpt_sphere},
     {"cpt_torus", cpt_torus},
@@ -589,5 +678,7 @@ const test_case cpt_tests[] = {
     {"cpt_bad_input", cpt_bad_input},
     {"cpt_collision", cpt_collision},
     {"cpt_query_points_match_single", cpt_query_points_match_single},
+    {"cpt_query_points_blocks", cpt_query_points_blocks},
+    {"cpt_push_out_blocks", cpt_push_out_blocks},
     {NULL, NULL},
 };

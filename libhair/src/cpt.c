@@ -511,51 +511,47 @@ cancelled:
 
 /* ---- queries ----------------------------------------------------------------- */
 
-/* The cell of p: the offset of its lowest node and p's fractions in it;
- * 0 for points outside the grid (NaN included) or before a build. */
-static int cell_locate(const hair_cpt *c, const float p[3], size_t *base, float t[3])
+/* The cell of p: its lowest node and p's fractions in it; 0 for points
+ * outside the grid (NaN included). */
+static inline int cell_locate(const hair_cpt *c, const float p[3], const float **n0, float t[3])
 {
-    float fx, fy, fz;
+    float fx = (p[0] - c->origin[0]) * c->inv_spacing[0];
+    float fy = (p[1] - c->origin[1]) * c->inv_spacing[1];
+    float fz = (p[2] - c->origin[2]) * c->inv_spacing[2];
     uint32_t ix, iy, iz;
-    if (!c->built) return 0;
-    fx = (p[0] - c->origin[0]) * c->inv_spacing[0];
-    fy = (p[1] - c->origin[1]) * c->inv_spacing[1];
-    fz = (p[2] - c->origin[2]) * c->inv_spacing[2];
     /* also false for NaN */
     if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= c->hi[0] && fy <= c->hi[1] && fz <= c->hi[2])) return 0;
-    ix = (uint32_t)fx;
-    iy = (uint32_t)fy;
-    iz = (uint32_t)fz;
+    /* 0 <= f <= n - 1 < 2^31: the signed conversions are exact, and shorter */
+    ix = (uint32_t)(int32_t)fx;
+    iy = (uint32_t)(int32_t)fy;
+    iz = (uint32_t)(int32_t)fz;
     if (ix > c->n[0] - 2) ix = c->n[0] - 2;
     if (iy > c->n[1] - 2) iy = c->n[1] - 2;
     if (iz > c->n[2] - 2) iz = c->n[2] - 2;
-    t[0] = fx - (float)ix;
-    t[1] = fy - (float)iy;
-    t[2] = fz - (float)iz;
-    *base = 4 * (((size_t)iz * c->n[1] + iy) * c->n[0] + ix);
+    t[0] = fx - (float)(int32_t)ix;
+    t[1] = fy - (float)(int32_t)iy;
+    t[2] = fz - (float)(int32_t)iz;
+    *n0 = c->nodes + 4 * (((size_t)iz * c->n[1] + iy) * c->n[0] + ix);
     return 1;
 }
 
-/* Trilinear D and gradient from the 8 nodes of a located cell. */
-static void cell_interp(const hair_cpt *c, size_t base, const float t[3], float *d, float grad[3])
+/* Trilinear D and gradient from the 8 nodes of a located cell into r[4]:
+ * lerps along x, then y, then z, each over the 4 floats of a node at once,
+ * which the compiler makes one vector subtract, multiply and add (r must be
+ * memory the caller indexes, not 4 scalars, for it to see the vector). */
+static inline void cell_interp(const hair_cpt *c, const float *n0, const float t[3], float r[4])
 {
-    const size_t sx = 4, sy = 4 * (size_t)c->n[0];
-    const float *n0 = c->nodes + base, *n1 = n0 + sy, *n2 = n0 + sy * c->n[1], *n3 = n2 + sy;
-    float r[4];
-    uint32_t q;
+    const size_t sy = 4 * (size_t)c->n[0];
+    const float *n1 = n0 + sy, *n2 = n0 + sy * c->n[1], *n3 = n2 + sy;
+    const float tx = t[0], ty = t[1], tz = t[2];
+    int q;
     for (q = 0; q < 4; q++) {
-        float x00 = n0[q] + t[0] * (n0[sx + q] - n0[q]);
-        float x10 = n1[q] + t[0] * (n1[sx + q] - n1[q]);
-        float x01 = n2[q] + t[0] * (n2[sx + q] - n2[q]);
-        float x11 = n3[q] + t[0] * (n3[sx + q] - n3[q]);
-        float a = x00 + t[1] * (x10 - x00), b = x01 + t[1] * (x11 - x01);
-        r[q] = a + t[2] * (b - a);
-    }
-    if (d) *d = r[0];
-    if (grad) {
-        grad[0] = r[1];
-        grad[1] = r[2];
-        grad[2] = r[3];
+        float x00 = n0[q] + tx * (n0[4 + q] - n0[q]);
+        float x10 = n1[q] + tx * (n1[4 + q] - n1[q]);
+        float x01 = n2[q] + tx * (n2[4 + q] - n2[q]);
+        float x11 = n3[q] + tx * (n3[4 + q] - n3[q]);
+        float a = x00 + ty * (x10 - x00), b = x01 + ty * (x11 - x01);
+        r[q] = a + tz * (b - a);
     }
 }
 
@@ -567,32 +563,99 @@ static void far_value(float *d, float grad[3])
 
 int32_t hair_cpt_query(const hair_cpt *c, const float p[3], float *d, float grad[3])
 {
-    size_t base;
-    float t[3];
-    if (!c || !p || !cell_locate(c, p, &base, t)) {
+    const float *n0;
+    float t[3], r[4];
+    if (!c || !p || !c->built || !cell_locate(c, p, &n0, t)) {
         far_value(d, grad);
         return 0;
     }
-    cell_interp(c, base, t, d, grad);
+    cell_interp(c, n0, t, r);
+    if (d) *d = r[0];
+    if (grad) {
+        grad[0] = r[1];
+        grad[1] = r[2];
+        grad[2] = r[3];
+    }
     return 1;
+}
+
+/* hair_cpt_query_points works in blocks of points: it locates the next
+ * block, prefetching the cache lines of its cells, while it interpolates
+ * this one, so that a block's memory latency overlaps a block's arithmetic.
+ * Only the copy out writes through the caller's pointers, so the fields of
+ * *c, which those pointers could alias, are read again once a block, not
+ * once a point, and the interpolation stores into r, 4 floats a point, where
+ * the compiler sees each lerp as one vector subtract, multiply and add. */
+#ifndef QUERY_BLOCK
+#define QUERY_BLOCK 16
+#endif
+
+/* A prefetch is a hint: without one the results are the same, only slower
+ * on random points. Each of a cell's 4 node pairs spans 32 bytes, one or two
+ * cache lines. */
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(HAIR_CPT_NO_PREFETCH)
+#define PREFETCH_PAIR(a) (__builtin_prefetch(a), __builtin_prefetch((a) + 7))
+#else
+#define PREFETCH_PAIR(a) ((void)(a))
+#endif
+
+/* Locates points[0 .. nb - 1] into n0 (NULL when outside) and t; returns how
+ * many are inside. */
+static inline uint32_t locate_block(const hair_cpt *c, const float *points, size_t stride, uint32_t nb, const float **n0, float *t)
+{
+    const size_t sy = 4 * (size_t)c->n[0], sz = sy * c->n[1];
+    uint32_t j, n_in = 0;
+    for (j = 0; j < nb; j++) {
+        if (cell_locate(c, points + j * stride, &n0[j], t + 3 * j)) {
+            PREFETCH_PAIR(n0[j]);
+            PREFETCH_PAIR(n0[j] + sy);
+            PREFETCH_PAIR(n0[j] + sz);
+            PREFETCH_PAIR(n0[j] + sz + sy);
+            n_in++;
+        } else {
+            n0[j] = NULL;
+        }
+    }
+    return n_in;
 }
 
 hair_result hair_cpt_query_points(const hair_cpt *c, const float *points, uint32_t count, uint32_t stride_floats, float *d, float *grad,
                                   uint32_t *inside)
 {
-    uint32_t i, n_in = 0;
+    const float *n0[2][QUERY_BLOCK];
+    float t[2][3 * QUERY_BLOCK], r[4 * QUERY_BLOCK];
+    const size_t stride = stride_floats;
+    uint32_t i0, j, b = 0, n_in = 0;
     if (inside) *inside = 0;
     if (!c || (count && !points) || stride_floats < 3) return HAIR_E_ARGUMENT;
-    for (i = 0; i < count; i++) {
-        float *di = d ? d + i : NULL, *gi = grad ? grad + 3 * (size_t)i : NULL;
-        size_t base;
-        float t[3];
-        if (cell_locate(c, points + (size_t)i * stride_floats, &base, t)) {
-            cell_interp(c, base, t, di, gi);
-            n_in++;
-        } else {
-            far_value(di, gi);
+    if (!c->built) {
+        for (i0 = 0; i0 < count; i0++) far_value(d ? d + i0 : NULL, grad ? grad + 3 * (size_t)i0 : NULL);
+        return HAIR_OK;
+    }
+    if (count) n_in = locate_block(c, points, stride, count < QUERY_BLOCK ? count : QUERY_BLOCK, n0[0], t[0]);
+    for (i0 = 0; i0 < count; i0 += QUERY_BLOCK, b ^= 1) {
+        const uint32_t nb = count - i0 < QUERY_BLOCK ? count - i0 : QUERY_BLOCK, i1 = i0 + nb;
+        if (i1 < count) {
+            const uint32_t nb1 = count - i1 < QUERY_BLOCK ? count - i1 : QUERY_BLOCK;
+            n_in += locate_block(c, points + i1 * stride, stride, nb1, n0[b ^ 1], t[b ^ 1]);
         }
+        for (j = 0; j < nb; j++) {
+            if (n0[b][j]) {
+                cell_interp(c, n0[b][j], t[b] + 3 * j, r + 4 * j);
+            } else {
+                r[4 * j + 0] = HAIR_CPT_FAR;
+                r[4 * j + 1] = r[4 * j + 2] = r[4 * j + 3] = 0;
+            }
+        }
+        if (d)
+            for (j = 0; j < nb; j++) d[i0 + j] = r[4 * j];
+        if (grad)
+            for (j = 0; j < nb; j++) {
+                float *gj = grad + 3 * ((size_t)i0 + j);
+                gj[0] = r[4 * j + 1];
+                gj[1] = r[4 * j + 2];
+                gj[2] = r[4 * j + 3];
+            }
     }
     if (inside) *inside = n_in;
     return HAIR_OK;
@@ -619,11 +682,24 @@ int hair__cpt_push_point(const hair_cpt *c, float p[3])
     return moved;
 }
 
+/* Points looked up together by hair_cpt_push_out, as in hair_cpt_query_points */
+#define PUSH_BLOCK 64
+
 uint32_t hair_cpt_push_out(const hair_cpt *c, float *points, uint32_t count, uint32_t stride)
 {
-    uint32_t i, moved = 0;
+    float d[PUSH_BLOCK];
+    uint32_t i0, j, moved = 0;
     if (!valid_cpt(c) || !c->built || !points || stride < 3) return 0;
-    for (i = 0; i < count; i++) moved += (uint32_t)hair__cpt_push_point(c, points + (size_t)i * stride);
+    for (i0 = 0; i0 < count; i0 += PUSH_BLOCK) {
+        const uint32_t nb = count - i0 < PUSH_BLOCK ? count - i0 : PUSH_BLOCK;
+        float *p = points + (size_t)i0 * stride;
+        /* the first lookup of every point in one call (prefetched); only
+         * the few with D < 0 go through the iteration, whose own first
+         * lookup gives the same D */
+        hair_cpt_query_points(c, p, nb, stride, d, NULL, NULL);
+        for (j = 0; j < nb; j++)
+            if (d[j] < 0) moved += (uint32_t)hair__cpt_push_point(c, p + (size_t)j * stride);
+    }
     return moved;
 }
 
