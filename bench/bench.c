@@ -13,8 +13,9 @@
  * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
  * build_example   the whole Table 1 model from a seed
  * edit_step       one drag step (update of the bound followers, then
- *                 regeneration of the dirty strands): a root cluster with
- *                 its descendants, and all root clusters through one binder
+ *                 regeneration of the dirty strands on 1 and 2 threads): a
+ *                 root cluster with its descendants, and all root clusters
+ *                 through one binder
  * edit_begin      binding the followers when a drag starts
  */
 #define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
@@ -149,13 +150,12 @@ static void pool_stop(pool *p)
     pthread_barrier_destroy(&p->done);
 }
 
-/* One full update; returns seconds, and the prepare part in *prep. */
-static double full_update(hair_ctx *ctx, pool *p, double *prep)
+/* hair_update on the pool's threads (or the calling one without a pool);
+ * returns the seconds prepare took. */
+static double update_on(hair_ctx *ctx, pool *p)
 {
-    double t0, t1, t2;
+    double t0 = now(), t1;
     uint32_t n;
-    hair_strands_invalidate(ctx);
-    t0 = now();
     must(ctx, hair_update_prepare(ctx, &n), "prepare");
     t1 = now();
     if (p) {
@@ -166,9 +166,18 @@ static double full_update(hair_ctx *ctx, pool *p, double *prep)
         must(ctx, hair_update_range(ctx, 0, n), "update_range");
     }
     must(ctx, hair_update_finish(ctx), "finish");
-    t2 = now();
-    if (prep) *prep = t1 - t0;
-    return t2 - t0;
+    return t1 - t0;
+}
+
+/* One full update; returns seconds, and the prepare part in *prep. */
+static double full_update(hair_ctx *ctx, pool *p, double *prep)
+{
+    double t0, t1;
+    hair_strands_invalidate(ctx);
+    t0 = now();
+    t1 = update_on(ctx, p);
+    if (prep) *prep = t1;
+    return now() - t0;
 }
 
 static double memset_seconds(size_t bytes, int runs)
@@ -277,13 +286,14 @@ static void bench_build(hair_ctx *ctx, int runs)
            ex.strands, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
 }
 
-/* Drag steps of an edit on `c`: begin, then runs x (apply + update). */
-static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, int runs)
+/* Drag steps of an edit on `c`: begin, then runs x (apply + update), the
+ * update on the pool's threads (the calling thread alone without one). */
+static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p, int runs)
 {
     hair_edit_desc ed;
     hair_undo_state us;
     hair_model_stats st;
-    double t[64], begin_t[64], t0;
+    double t[64], t_apply[64], begin_t[64], t0;
     uint32_t followers = 0;
     int i;
     hair_edit_desc_init(&ed);
@@ -302,7 +312,8 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, int runs
     for (i = 0; i < runs; i++) {
         t0 = now();
         must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
-        must(ctx, hair_update(ctx), "update");
+        t_apply[i] = now() - t0;
+        update_on(ctx, p);
         t[i] = now() - t0;
     }
     hair_model_get_stats(ctx, &st);
@@ -324,9 +335,10 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, int runs
             for (k = info.first_child; k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
         }
     }
-    printf("{\"bench\":\"edit_step\",\"edit\":\"%s\",\"followers\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,"
-           "\"begin_median_ms\":%.3f,\"target_ms\":2,\"undo_record_bytes\":%u}\n",
-           what, followers, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs), 1e3 * median(begin_t, runs), us.bytes_used);
+    printf("{\"bench\":\"edit_step\",\"edit\":\"%s\",\"followers\":%u,\"update_threads\":%d,\"runs\":%d,\"median_ms\":%.3f,"
+           "\"min_ms\":%.3f,\"apply_median_ms\":%.3f,\"begin_median_ms\":%.3f,\"target_ms\":2,\"undo_record_bytes\":%u}\n",
+           what, followers, p ? p->threads : 1, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs), 1e3 * median(t_apply, runs),
+           1e3 * median(begin_t, runs), us.bytes_used);
     must(ctx, hair_undo(ctx), "undo");
     must(ctx, hair_update(ctx), "update");
 }
@@ -335,11 +347,18 @@ static void bench_edits(hair_ctx *ctx, int runs)
 {
     hair_cluster binder = hair_cluster_first_root(ctx), roots[512], k;
     uint32_t n = 0;
-    bench_edit(ctx, binder, "root_with_descendants", runs);
+    pool p;
+    int threads;
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
-    must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
-    bench_edit(ctx, binder, "all_roots_through_binder", runs);
-    must(ctx, hair_cluster_release_temporary(ctx, binder), "release_temporary");
+    for (threads = 1; threads <= 2; threads++) {
+        pool *pp = threads > 1 ? &p : NULL;
+        if (pp) pool_start(pp, ctx, threads);
+        bench_edit(ctx, binder, "root_with_descendants", pp, runs);
+        must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
+        bench_edit(ctx, binder, "all_roots_through_binder", pp, runs);
+        must(ctx, hair_cluster_release_temporary(ctx, binder), "release_temporary");
+        if (pp) pool_stop(pp);
+    }
 }
 
 /* ---- rendering passes (§6) on the Table 1 load ------------------------------ */
