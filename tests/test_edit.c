@@ -1,6 +1,7 @@
 /* Editing (§5.1, §5.2, appendix C): bind/update, move/scale/twist, curl,
  * temporary binding, copy/paste. */
 #include "test.h"
+#include "internal.h"
 
 static hair_cluster root_at(hair_ctx *ctx, float u, float v, float radius, float length)
 {
@@ -592,6 +593,115 @@ static void edit_bad_input(void)
     }
 }
 
+/* Clusters whose stored frames differ from those of their skeleton now. */
+static uint32_t frames_out_of_date(const hair_ctx *ctx)
+{
+    uint32_t s, bad = 0;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        float fresh[HAIR__FRAMES_MAX_FLOATS];
+        if (!(ctx->nodes[s].flags & HAIR__NODE_ALIVE)) continue;
+        hair__gc_compute_frames(ctx, s, fresh);
+        bad += memcmp(hair__frames_of(ctx, s), fresh, sizeof(float) * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS) != 0;
+    }
+    return bad;
+}
+
+/* A drag step leaves the frames of its followers to the update, whose
+ * ranges remake them in parallel, a leaf's while tabulating it
+ * (HAIR__NODE_FRAMES_STALE). Nothing may tell: frames read between the
+ * step and the update, the stored frames after it (ranges cut anywhere,
+ * clusters with no strands included) and the strands all equal, bit for
+ * bit, what frames made at once would give, and an update with a range
+ * left out still leaves every frame right. */
+static void edit_leaf_frames_wait_for_update_case(uint32_t strands)
+{
+    hair_ctx *ctx = test_ctx_example_sized(11, strands, 40);
+    const uint32_t ranges[] = {0, 1, 2, 333, 334, 4097, 7000};
+    hair_cluster binder, roots[64], k, leaves[2048];
+    hair_edit_desc ed;
+    hair_strands_view v;
+    float *before, *frames_then, f0[12], f1[12];
+    uint32_t n = 0, nl, i, s, count, stale = 0, owners = 0;
+    size_t bytes, fb;
+    CHECK(ctx);
+    if (!ctx) return;
+    fb = sizeof(float) * HAIR__FRAMES_MAX_FLOATS;
+    binder = hair_cluster_first_root(ctx);
+    for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 64; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
+    CHECK_OK(hair_cluster_bind_temporary(ctx, binder, roots, n));
+    hair_edit_desc_init(&ed);
+    ed.control_point = 4;
+    ed.falloff = 3;
+    CHECK_OK(hair_edit_begin(ctx, binder, &ed));
+    CHECK_OK(hair_edit_move(ctx, 1.0f, -0.5f, 0.3f));
+    /* every leaf of the model follows the binder */
+    nl = 0;
+    for (i = 0; i < n + 1; i++) {
+        hair_cluster below_r[2048];
+        uint32_t m = below(ctx, i ? roots[i - 1] : binder, below_r, 2048), j;
+        for (j = 0; j < m; j++)
+            if (!hair_cluster_first_child(ctx, below_r[j]).id && nl < 2048) leaves[nl++] = below_r[j];
+    }
+    CHECK(nl > 100);
+    frames_then = malloc(fb * nl);
+    for (i = 0; i < nl; i++) {
+        float scratch[HAIR__FRAMES_MAX_FLOATS];
+        s = hair__slot_of(ctx, leaves[i]);
+        stale += (ctx->nodes[s].flags & HAIR__NODE_FRAMES_STALE) != 0;
+        owners += ctx->nodes[s].strand_count != 0;
+        memcpy(frames_then + (size_t)i * HAIR__FRAMES_MAX_FLOATS, hair__frames_get(ctx, s, scratch), fb);
+    }
+    CHECK(stale == nl);
+    CHECK_OK(hair_cluster_eval_frame(ctx, leaves[7], 0.37f, f0));
+    /* the update in uneven ranges, as threads would run it */
+    CHECK_OK(hair_update_prepare(ctx, &count));
+    for (i = 0; i < 7; i++) {
+        uint32_t a = ranges[i] < count ? ranges[i] : count, b = i + 1 < 7 && ranges[i + 1] < count ? ranges[i + 1] : count;
+        CHECK_OK(hair_update_range(ctx, a, b - a));
+    }
+    CHECK_OK(hair_update_finish(ctx));
+    CHECK_OK(hair_cluster_eval_frame(ctx, leaves[7], 0.37f, f1));
+    CHECK(memcmp(f0, f1, sizeof f0) == 0);
+    stale = 0;
+    for (i = 0; i < nl; i++) {
+        const float *stored;
+        s = hair__slot_of(ctx, leaves[i]);
+        stale += (ctx->nodes[s].flags & HAIR__NODE_FRAMES_STALE) != 0;
+        stored = hair__frames_of(ctx, s);
+        CHECK_MSG(memcmp(stored, frames_then + (size_t)i * HAIR__FRAMES_MAX_FLOATS, sizeof(float) * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS) == 0,
+                  "leaf %u: frames after the update differ from the frames of its skeleton", i);
+    }
+    CHECK(stale == 0);
+    CHECK(frames_out_of_date(ctx) == 0); /* inner followers' too */
+    if (strands < 1000) CHECK(owners < nl); /* some leaves own no strand */
+    /* the strands of the deferred frames equal those of frames made at once */
+    hair_strands_get_view(ctx, &v);
+    bytes = sizeof(float) * 3 * (size_t)v.strand_count * v.vertices_per_strand;
+    before = malloc(bytes);
+    memcpy(before, v.positions, bytes);
+    for (i = 0; i < nl; i++) hair__gc_frames(ctx, hair__slot_of(ctx, leaves[i]));
+    hair_strands_invalidate(ctx);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK(memcmp(before, v.positions, bytes) == 0);
+    /* an update whose ranges were not all run still leaves right frames */
+    CHECK_OK(hair_edit_move(ctx, -0.5f, 0.25f, 0.0f));
+    CHECK_OK(hair_update_prepare(ctx, &count));
+    CHECK_OK(hair_update_range(ctx, 0, count / 3));
+    CHECK_OK(hair_update_finish(ctx));
+    CHECK(frames_out_of_date(ctx) == 0);
+    CHECK_OK(hair_edit_end(ctx));
+    free(before);
+    free(frames_then);
+    test_ctx_free(ctx);
+}
+
+static void edit_leaf_frames_wait_for_update(void)
+{
+    edit_leaf_frames_wait_for_update_case(10000);
+    edit_leaf_frames_wait_for_update_case(300);
+}
+
 const test_case edit_tests[] = {
     {"edit_bind_round_trip", edit_bind_round_trip},
     {"edit_translate_moves_descendants", edit_translate_moves_descendants},
@@ -604,5 +714,6 @@ const test_case edit_tests[] = {
     {"edit_paste_three_levels", edit_paste_three_levels},
     {"edit_drift", edit_drift},
     {"edit_bad_input", edit_bad_input},
+    {"edit_leaf_frames_wait_for_update", edit_leaf_frames_wait_for_update},
     {NULL, NULL},
 };

@@ -572,6 +572,8 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(scalp_contours, hair__scalp_contour, C);
     HAIR__CARVE(frames, float, C * ((K - 1) * HAIR__RMF_SUBSTEPS + 1) * HAIR__FRAME_FLOATS);
     HAIR__CARVE(stack, uint32_t, C);
+    HAIR__CARVE(frames_todo, uint32_t, C);
+    HAIR__CARVE(frames_made, unsigned char, C);
     HAIR__CARVE(bound_slots, uint32_t, C);
     HAIR__CARVE(slot_map, uint32_t, C);
     HAIR__CARVE(bound, hair__bound, C * (K + 1));
@@ -635,6 +637,7 @@ hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, ha
     ctx->seed = d.seed;
     hair__rng_seed(&ctx->rng, d.seed);
     memset(ctx->nodes, 0, sizeof(hair__node) * d.max_clusters);
+    memset(ctx->frames_made, 0, d.max_clusters);
     hair__tree_reset(ctx);
     hair__scalp_default(ctx);
     hair_strand_desc_init(&sd);

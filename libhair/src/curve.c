@@ -163,27 +163,90 @@ void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3
     }
 }
 
+/* Point and unit tangent of every substep in two passes: the points and
+ * tangents first (independent of each other: one segment's four points
+ * gathered once, Catmull-Rom weights at the substep fractions), then the
+ * serial chain of double reflections, which is all that depends on the
+ * step before. */
 void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames)
 {
     const uint32_t count = (n - 1) * HAIR__RMF_SUBSTEPS + 1;
-    float x0[3], t0[3], r[3];
-    uint32_t q;
-    unit_tangent(pts, n, 0, x0, t0);
-    hair__perpendicular(t0, n0, r);
-    for (q = 0; q < count; q++) {
-        float *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
-        if (q) {
-            float t = (float)q / (float)(count - 1), x1[3], t1[3];
-            unit_tangent(pts, n, t, x1, t1);
-            hair__double_reflect(x0, t0, x1, t1, r);
-            /* keep r exactly perpendicular and unit against rounding drift */
-            hair__perpendicular(t1, r, r);
-            memcpy(x0, x1, sizeof x0);
-            memcpy(t0, t1, sizeof t0);
+    const float scale = (float)(n - 1);
+    float w[HAIR__RMF_SUBSTEPS + 1][8];
+    uint32_t i, sub;
+    /* the Catmull-Rom weights and their derivatives at the substep
+     * fractions, the same for every segment */
+    for (sub = 0; sub <= HAIR__RMF_SUBSTEPS; sub++) {
+        const float s = (float)sub / (float)HAIR__RMF_SUBSTEPS, s2 = s * s, s3 = s2 * s;
+        w[sub][0] = 0.5f * (-s3 + 2 * s2 - s);
+        w[sub][1] = 0.5f * (3 * s3 - 5 * s2 + 2);
+        w[sub][2] = 0.5f * (-3 * s3 + 4 * s2 + s);
+        w[sub][3] = 0.5f * (s3 - s2);
+        w[sub][4] = scale * 0.5f * (-3 * s2 + 4 * s - 1);
+        w[sub][5] = scale * 0.5f * (9 * s2 - 10 * s);
+        w[sub][6] = scale * 0.5f * (-9 * s2 + 8 * s + 1);
+        w[sub][7] = scale * 0.5f * (3 * s2 - 2 * s);
+    }
+    for (i = 0; i + 1 < n; i++) {
+        float p[4][3];
+        const uint32_t last = i + 2 == n ? HAIR__RMF_SUBSTEPS : HAIR__RMF_SUBSTEPS - 1;
+        neighbours(pts, n, i, p);
+        for (sub = 0; sub <= last; sub++) {
+            const float *ws = w[sub];
+            float *f = frames + (size_t)(i * HAIR__RMF_SUBSTEPS + sub) * HAIR__FRAME_FLOATS, len2;
+            int c;
+            for (c = 0; c < 3; c++) {
+                f[c] = ws[0] * p[0][c] + ws[1] * p[1][c] + ws[2] * p[2][c] + ws[3] * p[3][c];
+                f[3 + c] = ws[4] * p[0][c] + ws[5] * p[1][c] + ws[6] * p[2][c] + ws[7] * p[3][c];
+            }
+            len2 = hair__dot3(f + 3, f + 3);
+            if (len2 > 1e-24f) {
+                const float inv = 1.0f / sqrtf(len2);
+                f[3] *= inv;
+                f[4] *= inv;
+                f[5] *= inv;
+            } else {
+                unit_tangent(pts, n, (float)(i * HAIR__RMF_SUBSTEPS + sub) / (float)(count - 1), f, f + 3);
+            }
         }
-        memcpy(f, x0, sizeof x0);
-        memcpy(f + 3, t0, sizeof t0);
-        memcpy(f + 6, r, sizeof r);
+    }
+    hair__rmf_chain(frames, HAIR__FRAME_FLOATS, count, 3, 6, n0);
+}
+
+/* The double reflection from one row to the next (Wang et al. 2008) is the
+ * product of two Householder reflections, H2 H1 = I - c1 v1 v1^T -
+ * c2 v2 v2^T + c1 c2 (v2.v1) v2 v1^T, which does not depend on the normal
+ * it carries. Written as r' = r - (c1 v1)(v1.r) - v2 (u.r) with
+ * u = c2 v2 - c1 c2 (v2.v1) v1, everything but the two dot products with r
+ * is off the serial chain. Reflections keep r unit and perpendicular to the
+ * tangent; rounding moves it by about 1e-7 a step, 1e-6 over a skeleton,
+ * and each stored copy is made unit again. */
+void hair__rmf_chain(float *rows, size_t stride, uint32_t count, uint32_t t_off, uint32_t r_off, const float n0[3])
+{
+    float r[3];
+    uint32_t q;
+    hair__perpendicular(rows + t_off, n0, r);
+    memcpy(rows + r_off, r, sizeof r);
+    for (q = 1; q < count; q++) {
+        const float *x0 = rows + (size_t)(q - 1) * stride, *t0 = x0 + t_off;
+        float *x1 = rows + (size_t)q * stride, *t1 = x1 + t_off;
+        float v1[3], v2[3], u[3], c1, c2, k, e, d1, d2;
+        int i;
+        for (i = 0; i < 3; i++) v1[i] = x1[i] - x0[i];
+        c1 = hair__dot3(v1, v1);
+        c1 = c1 > 1e-20f ? 2.0f / c1 : 0.0f;
+        k = c1 * hair__dot3(v1, t0);
+        for (i = 0; i < 3; i++) v2[i] = t1[i] - (t0[i] - k * v1[i]);
+        c2 = hair__dot3(v2, v2);
+        c2 = c2 > 1e-20f ? 2.0f / c2 : 0.0f;
+        e = c1 * c2 * hair__dot3(v2, v1);
+        for (i = 0; i < 3; i++) u[i] = c2 * v2[i] - e * v1[i];
+        d1 = c1 * hair__dot3(v1, r);
+        d2 = hair__dot3(u, r);
+        for (i = 0; i < 3; i++) r[i] = r[i] - v1[i] * d1 - v2[i] * d2;
+        /* unit to second order (one Newton step of 1/sqrt), off the chain */
+        k = 1.5f - 0.5f * hair__dot3(r, r);
+        for (i = 0; i < 3; i++) x1[r_off + i] = k * r[i];
     }
 }
 

@@ -50,10 +50,18 @@ void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, uint32_t slot, hair__b
     hair__bind_point(ctx, to, tip, &b[K]);
 }
 
+/* The part of a GC that hair__bound's offsets depend on. */
+static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
+{
+    return !memcmp(a->radius, b->radius, K * sizeof a->radius[0]) && !memcmp(a->offsets, b->offsets, K * sizeof a->offsets[0]) &&
+           !memcmp(a->scale_n, b->scale_n, K * sizeof a->scale_n[0]) && !memcmp(a->scale_b, b->scale_b, K * sizeof a->scale_b[0]) &&
+           !memcmp(a->twist, b->twist, K * sizeof a->twist[0]);
+}
+
 void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
 {
-    const uint32_t id = hair__handle_of(ctx, slot).id;
-    uint32_t s, i;
+    const uint32_t id = hair__handle_of(ctx, slot).id, per = ctx->K + 1;
+    uint32_t s, i, k;
     ctx->bound_count = 0;
     add_subtree(ctx, slot, 0);
     /* clusters temporarily bound to this one follow with their sub-trees */
@@ -63,19 +71,34 @@ void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
             !hair__is_ancestor(ctx, slot, s))
             add_subtree(ctx, s, 1);
     }
-    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, slot, ctx->bound_slots[i], ctx->bound + (size_t)i * (ctx->K + 1));
+    for (i = 0; i < ctx->bound_count; i++) {
+        hair__bound *b = ctx->bound + (size_t)i * per;
+        hair__bind_cluster(ctx, slot, ctx->bound_slots[i], b);
+        for (k = 0; k < per; k++) hair__gc_offset(ctx, slot, b[k].r, b[k].theta, b[k].t, &b[k].off_n, &b[k].off_b);
+    }
+    ctx->bind_cross_section = ctx->gcs[slot];
 }
 
-void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, hair_gc *g)
+void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g)
 {
     const uint32_t K = ctx->K;
-    float p0[3], tip[3], n[3];
+    float p0[3], tip[3], n[3], on[HAIR_MAX_CONTROL_POINTS + 1], ob[HAIR_MAX_CONTROL_POINTS + 1];
     uint32_t k;
-    for (k = move_root ? 0 : 1; k < K; k++) hair__gc_eval(ctx, to, b[k].r, b[k].theta, b[k].t, g->points[k]);
+    /* offsets_hold: the cluster bound to kept its cross-section since the
+     * binding, so eq. 4's offsets are the ones stored with it */
+    for (k = 0; k <= K; k++) {
+        if (offsets_hold) {
+            on[k] = b[k].off_n;
+            ob[k] = b[k].off_b;
+        } else {
+            hair__gc_offset(ctx, to, b[k].r, b[k].theta, b[k].t, &on[k], &ob[k]);
+        }
+    }
+    for (k = move_root ? 0 : 1; k < K; k++) hair__gc_place(ctx, to, b[k].t, on[k], ob[k], g->points[k]);
     /* the reference normal turns with the binder (a twist turns the
      * follower's own frame too) */
-    hair__gc_eval(ctx, to, b[0].r, b[0].theta, b[0].t, p0);
-    hair__gc_eval(ctx, to, b[K].r, b[K].theta, b[K].t, tip);
+    hair__gc_place(ctx, to, b[0].t, on[0], ob[0], p0);
+    hair__gc_place(ctx, to, b[K].t, on[K], ob[K], tip);
     n[0] = tip[0] - p0[0];
     n[1] = tip[1] - p0[1];
     n[2] = tip[2] - p0[2];
@@ -84,15 +107,17 @@ void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int mo
 
 void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
 {
+    const int offsets_hold = same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K);
     uint32_t i;
     for (i = 0; i < ctx->bound_count; i++) {
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
-        hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, &ctx->gcs[s]);
+        hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, offsets_hold, &ctx->gcs[s]);
         /* §5.4, eq. 6 on control points k >= 1 (issue 4) */
         if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[s].points[1], ctx->K - 1, 3);
-        hair__gc_frames(ctx, s);
-        ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
+        /* the frames are made again by the update's ranges, in parallel
+         * (a leaf's while its strands are): they were most of a drag step */
+        ctx->nodes[s].flags |= HAIR__NODE_FRAMES_STALE | HAIR__NODE_DIRTY;
     }
 }
 
@@ -139,6 +164,8 @@ hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc 
      * holds if nothing changed since: reusing it makes an edit and its
      * inverse return every follower exactly, where binding again could pick
      * another closest point on a curved skeleton and drift (§8). */
+    /* binding reads the edited cluster's frames at every follower point */
+    if (ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE) hair__gc_frames(ctx, slot);
     if (!(ctx->bind_cache_id == c.id && ctx->bind_cache_serial == ctx->change_serial)) hair__bind_followers(ctx, slot);
     hair__journal_open(ctx, 0);
     ctx->edit_open = 1;
@@ -339,11 +366,12 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
     if (d.radius > 0) {
         /* a helix around the former skeleton, for clusters too thin to
          * show a curl by their strands' twist alone */
+        float scratch[HAIR__FRAMES_MAX_FLOATS];
+        const float *frames = hair__frames_get(ctx, slot, scratch);
         for (k = 1; k < K; k++) {
             float f[12], sw, cw;
             int i;
-            hair__curve_frame(&ctx->gcs[slot].points[0][0], hair__frames_of(ctx, slot), K, (float)k / (float)(K - 1), f,
-                              f + 3, f + 6, f + 9);
+            hair__curve_frame(&ctx->gcs[slot].points[0][0], frames, K, (float)k / (float)(K - 1), f, f + 3, f + 6, f + 9);
             hair__sincos(g.twist[k], &sw, &cw);
             for (i = 0; i < 3; i++) g.points[k][i] = f[i] + d.radius * (cw * f[6 + i] + sw * f[9 + i]);
         }

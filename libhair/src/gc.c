@@ -52,10 +52,96 @@ static float along(const float *v, uint32_t K, float t)
     return v[i] + a * (v[i + 1] - v[i]);
 }
 
-void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
+static float dot4(const float a[4], const float b[4])
+{
+    return (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
+}
+
+/* Every substep of the stored frames is a sample of the GC's table (rows
+ * 0, 2, 4, ...), and both are computed from the same rows by the same code:
+ * frames made here and frames made while tabulating (a leaf moved by an
+ * edit, hair__gc_tabulate) are equal bit for bit. */
+#define HAIR__ROWS_PER_SUBSTEP (HAIR__TABLE_PER_INTERVAL / HAIR__RMF_SUBSTEPS)
+typedef char hair__substeps_are_table_rows[HAIR__TABLE_PER_INTERVAL % HAIR__RMF_SUBSTEPS == 0 ? 1 : -1];
+
+/* The control points as 4-float vectors (the fourth lane 0). */
+static void gather_points(const hair_gc *g, uint32_t K, float P[][4])
+{
+    uint32_t j;
+    for (j = 0; j < K; j++) {
+        P[j][0] = g->points[j][0];
+        P[j][1] = g->points[j][1];
+        P[j][2] = g->points[j][2];
+        P[j][3] = 0;
+    }
+}
+
+/* Point (x) and unit tangent (tan) of table row j from the shared
+ * Catmull-Rom weights. Where the derivative vanishes the tangent is the
+ * direction of the row's control interval, which a valid GC never has of
+ * length 0. */
+static void row_point(const hair_ctx *ctx, float P[][4], uint32_t j, float x[4], float tan[4])
+{
+    const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
+    float(*p)[4] = P + (uint32_t)row[0];
+    float T[4], len;
+    int k;
+    for (k = 0; k < 4; k++) {
+        x[k] = (row[1] * p[0][k] + row[2] * p[1][k]) + (row[3] * p[2][k] + row[4] * p[3][k]);
+        T[k] = (row[5] * p[0][k] + row[6] * p[1][k]) + (row[7] * p[2][k] + row[8] * p[3][k]);
+    }
+    len = sqrtf(dot4(T, T));
+    if (!(len > 1e-12f)) {
+        const uint32_t ci = (uint32_t)row[9];
+        for (k = 0; k < 4; k++) T[k] = P[ci + 1][k] - P[ci][k];
+        len = sqrtf(dot4(T, T));
+    }
+    {
+        const float inv = 1.0f / len;
+        for (k = 0; k < 4; k++) tan[k] = T[k] * inv;
+    }
+}
+
+void hair__gc_compute_frames(const hair_ctx *ctx, uint32_t slot, float *frames)
 {
     const hair_gc *g = &ctx->gcs[slot];
-    hair__curve_rmf(&g->points[0][0], ctx->K, g->normal0, ctx->frames + (size_t)slot * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS);
+    const uint32_t K = ctx->K, count = hair__frame_count(K);
+    float P[HAIR_MAX_CONTROL_POINTS][4];
+    uint32_t q;
+    gather_points(g, K, P);
+    for (q = 0; q < count; q++) {
+        float x[4], t[4], *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
+        row_point(ctx, P, q * HAIR__ROWS_PER_SUBSTEP, x, t);
+        memcpy(f, x, 3 * sizeof(float));
+        memcpy(f + 3, t, 3 * sizeof(float));
+    }
+    hair__rmf_chain(frames, HAIR__FRAME_FLOATS, count, 3, 6, g->normal0);
+}
+
+void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
+{
+    hair__gc_compute_frames(ctx, slot, ctx->frames + (size_t)slot * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS);
+    ctx->nodes[slot].flags &= ~HAIR__NODE_FRAMES_STALE;
+}
+
+const float *hair__frames_get(const hair_ctx *ctx, uint32_t slot, float *scratch)
+{
+    if (!(ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE)) return hair__frames_of(ctx, slot);
+    hair__gc_compute_frames(ctx, slot, scratch);
+    return scratch;
+}
+
+/* |C'| at the root (tip = 0) or the tip: with the phantom end points of
+ * curve.c, C'(0) = (K-1)(P1 - P0) and C'(1) = (K-1)(P[K-1] - P[K-2]). Most
+ * points bound to a cluster through a temporary binding lie past its ends. */
+static float end_speed(const hair_gc *g, uint32_t K, int tip)
+{
+    const float *a = g->points[tip ? K - 2 : 0], *b = g->points[tip ? K - 1 : 1];
+    float d[3];
+    d[0] = b[0] - a[0];
+    d[1] = b[1] - a[1];
+    d[2] = b[2] - a[2];
+    return (float)(K - 1) * sqrtf(hair__dot3(d, d));
 }
 
 /* The skeleton's frame at t; beyond [0,1] the GC goes on straight along
@@ -64,27 +150,24 @@ void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
 static void frame_at(const hair_ctx *ctx, uint32_t slot, float t, float C[3], float T[3], float N[3], float B[3])
 {
     const hair_gc *g = &ctx->gcs[slot];
-    const float *normals = hair__frames_of(ctx, slot);
+    float scratch[HAIR__FRAMES_MAX_FLOATS];
+    const float *normals = hair__frames_get(ctx, slot, scratch);
     float te = t < 0 ? 0.0f : (t > 1 ? 1.0f : t);
     hair__curve_frame(&g->points[0][0], normals, ctx->K, te, C, T, N, B);
     if (te != t) {
-        float P[3], D[3], speed;
-        hair__curve_eval(&g->points[0][0], ctx->K, te, P, D);
-        speed = sqrtf(hair__dot3(D, D)) * (t - te);
+        const float speed = end_speed(g, ctx->K, te > 0) * (t - te);
         C[0] += speed * T[0];
         C[1] += speed * T[1];
         C[2] += speed * T[2];
     }
 }
 
-void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float out[3])
+void hair__gc_offset(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float *off_n, float *off_b)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
-    float C[3], T[3], N[3], B[3], u, a, R, sn, sb, th, s, c, tc;
+    float u, a, R, sn, sb, th, s, c, tc;
     uint32_t i;
-    int k;
-    frame_at(ctx, slot, t, C, T, N, B);
     tc = t < 0 ? 0.0f : (t > 1 ? 1.0f : t);
     u = tc * (float)(K - 1);
     i = (uint32_t)u;
@@ -92,11 +175,28 @@ void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, flo
     a = u - (float)i;
     R = (1 - a) * hair__contour_radius(g->radius[i], g->offsets[i], theta) +
         a * hair__contour_radius(g->radius[i + 1], g->offsets[i + 1], theta);
-    sn = along(g->scale_n, K, tc);
-    sb = along(g->scale_b, K, tc);
-    th = theta + along(g->twist, K, tc);
+    /* along() at tc, its interval and fraction being i and a */
+    sn = g->scale_n[i] + a * (g->scale_n[i + 1] - g->scale_n[i]);
+    sb = g->scale_b[i] + a * (g->scale_b[i + 1] - g->scale_b[i]);
+    th = theta + (g->twist[i] + a * (g->twist[i + 1] - g->twist[i]));
     hair__sincos(th, &s, &c);
-    for (k = 0; k < 3; k++) out[k] = C[k] + r * R * (c * sn * N[k] + s * sb * B[k]);
+    *off_n = r * R * (c * sn);
+    *off_b = r * R * (s * sb);
+}
+
+void hair__gc_place(const hair_ctx *ctx, uint32_t slot, float t, float off_n, float off_b, float out[3])
+{
+    float C[3], T[3], N[3], B[3];
+    int k;
+    frame_at(ctx, slot, t, C, T, N, B);
+    for (k = 0; k < 3; k++) out[k] = C[k] + (off_n * N[k] + off_b * B[k]);
+}
+
+void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float out[3])
+{
+    float on, ob;
+    hair__gc_offset(ctx, slot, r, theta, t, &on, &ob);
+    hair__gc_place(ctx, slot, t, on, ob, out);
 }
 
 /* The Catmull-Rom weights of every table sample are the same for all
@@ -123,79 +223,67 @@ void hair__gc_table_weights(hair_ctx *ctx)
     }
 }
 
-static float dot4(const float a[4], const float b[4])
-{
-    return (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
-}
-
 /* Tabulates C, U, V at every sample in passes over 4-float vectors (the
  * fourth lane is 0) that compilers map to SIMD registers:
  *  1. positions and unit tangents from the shared Catmull-Rom weights;
- *  2. the frame: the rotation-minimizing frame stored at the substep at or
- *     before the sample (hair__gc_frames) carried to it by one double
- *     reflection. Every sample is independent of the others, so there is
- *     no serial chain;
- *  3. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
-void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab)
+ *  2. the normal at the rows that are substeps of the stored frames: read
+ *     from them or, for a leaf an edit moved (frames stale), made by the
+ *     rotation-minimizing chain run on the table's own rows, and written to
+ *     frames_out when the caller owns them;
+ *  3. the normal at the rows between: the substep row before carried to it
+ *     by one double reflection. Every such row is independent of the others;
+ *  4. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
 {
     const hair_gc *g = &ctx->gcs[slot];
-    const uint32_t n = ctx->table_samples, K = ctx->K;
-    const float *frames = hair__frames_of(ctx, slot);
-    float P[HAIR_MAX_CONTROL_POINTS][4], len;
-    uint32_t j;
+    const uint32_t n = ctx->table_samples, K = ctx->K, count = hair__frame_count(K);
+    const size_t sub_stride = (size_t)HAIR__ROWS_PER_SUBSTEP * HAIR__TABLE_STRIDE;
+    float P[HAIR_MAX_CONTROL_POINTS][4];
+    uint32_t j, q;
     int k;
-    for (j = 0; j < K; j++) {
-        P[j][0] = g->points[j][0];
-        P[j][1] = g->points[j][1];
-        P[j][2] = g->points[j][2];
-        P[j][3] = 0;
-    }
+    gather_points(g, K, P);
     for (j = 0; j < n; j++) {
-        const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
-        float(*p)[4] = P + (uint32_t)row[0];
-        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, T[4];
-        for (k = 0; k < 4; k++) {
-            e[k] = (row[1] * p[0][k] + row[2] * p[1][k]) + (row[3] * p[2][k] + row[4] * p[3][k]);
-            T[k] = (row[5] * p[0][k] + row[6] * p[1][k]) + (row[7] * p[2][k] + row[8] * p[3][k]);
-        }
-        len = sqrtf(dot4(T, T));
-        if (len > 1e-12f) {
-            float inv = 1.0f / len;
-            for (k = 0; k < 4; k++) e[4 + k] = T[k] * inv;
-        } else if (j) {
-            for (k = 0; k < 4; k++) e[4 + k] = e[4 + k - HAIR__TABLE_STRIDE];
-        } else {
-            e[4] = g->normal0[0]; e[5] = g->normal0[1]; e[6] = g->normal0[2]; e[7] = 0;
-        }
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE;
+        row_point(ctx, P, j, e, e + 4);
     }
-    for (j = 0; j < n; j++) {
-        /* the stored substep at or before the sample */
-        const uint32_t q = j * HAIR__RMF_SUBSTEPS / HAIR__TABLE_PER_INTERVAL;
-        const float *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
-        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, r[4];
-        r[0] = f[6];
-        r[1] = f[7];
-        r[2] = f[8];
-        r[3] = 0;
-        if (q * HAIR__TABLE_PER_INTERVAL != j * HAIR__RMF_SUBSTEPS) {
-            float v1[4], v2[4], t0[4], c, d;
-            for (k = 0; k < 3; k++) {
-                v1[k] = e[k] - f[k];
-                t0[k] = f[3 + k];
+    if (ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE) {
+        hair__rmf_chain(tab, sub_stride, count, 4, 8, g->normal0);
+        for (q = 0; q < count; q++) {
+            float *e = tab + q * sub_stride;
+            e[11] = 0;
+            if (frames_out) {
+                float *f = frames_out + (size_t)q * HAIR__FRAME_FLOATS;
+                memcpy(f, e, 3 * sizeof(float));
+                memcpy(f + 3, e + 4, 3 * sizeof(float));
+                memcpy(f + 6, e + 8, 3 * sizeof(float));
             }
-            v1[3] = t0[3] = 0;
-            c = dot4(v1, v1);
-            c = c > 1e-20f ? 2.0f / c : 0.0f;
-            d = c * dot4(v1, r);
-            for (k = 0; k < 4; k++) r[k] -= d * v1[k];
-            d = c * dot4(v1, t0);
-            for (k = 0; k < 4; k++) v2[k] = e[4 + k] - (t0[k] - d * v1[k]);
-            c = dot4(v2, v2);
-            c = c > 1e-20f ? 2.0f / c : 0.0f;
-            d = c * dot4(v2, r);
-            for (k = 0; k < 4; k++) r[k] -= d * v2[k];
         }
-        for (k = 0; k < 4; k++) e[8 + k] = r[k];
+    } else {
+        const float *frames = hair__frames_of(ctx, slot);
+        for (q = 0; q < count; q++) {
+            float *e = tab + q * sub_stride;
+            memcpy(e + 8, frames + (size_t)q * HAIR__FRAME_FLOATS + 6, 3 * sizeof(float));
+            e[11] = 0;
+        }
+    }
+    for (j = 0; j < n; j++) {
+        const float *f = tab + (size_t)(j - j % HAIR__ROWS_PER_SUBSTEP) * HAIR__TABLE_STRIDE;
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, r[4], v1[4], v2[4], c, d;
+        if (j % HAIR__ROWS_PER_SUBSTEP == 0) continue;
+        for (k = 0; k < 4; k++) {
+            r[k] = f[8 + k];
+            v1[k] = e[k] - f[k];
+        }
+        c = dot4(v1, v1);
+        c = c > 1e-20f ? 2.0f / c : 0.0f;
+        d = c * dot4(v1, r);
+        for (k = 0; k < 4; k++) r[k] -= d * v1[k];
+        d = c * dot4(v1, f + 4);
+        for (k = 0; k < 4; k++) v2[k] = e[4 + k] - (f[4 + k] - d * v1[k]);
+        c = dot4(v2, v2);
+        c = c > 1e-20f ? 2.0f / c : 0.0f;
+        d = c * dot4(v2, r);
+        for (k = 0; k < 4; k++) e[8 + k] = r[k] - d * v2[k];
     }
     for (j = 0; j < n; j++) {
         const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
@@ -293,8 +381,8 @@ void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair
     const uint32_t K = ctx->K;
     float C[3], T[3], N[3], B[3], d[3], du, dv, th, R, u, a, dist, along_t, tc;
     uint32_t i;
-    float t = hair__curve_closest(&g->points[0][0], K, p, &dist);
-    hair__curve_frame(&g->points[0][0], hair__frames_of(ctx, slot), K, t, C, T, N, B);
+    float t = hair__curve_closest(&g->points[0][0], K, p, &dist), scratch[HAIR__FRAMES_MAX_FLOATS];
+    hair__curve_frame(&g->points[0][0], hair__frames_get(ctx, slot, scratch), K, t, C, T, N, B);
     d[0] = p[0] - C[0];
     d[1] = p[1] - C[1];
     d[2] = p[2] - C[2];
@@ -302,9 +390,7 @@ void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair
     along_t = hair__dot3(d, T);
     tc = t;
     if ((t <= 0 && along_t < 0) || (t >= 1 && along_t > 0)) {
-        float P[3], D[3], speed;
-        hair__curve_eval(&g->points[0][0], K, t, P, D);
-        speed = sqrtf(hair__dot3(D, D));
+        const float speed = end_speed(g, K, t > 0);
         if (speed > 0) t += along_t / speed;
         d[0] -= along_t * T[0];
         d[1] -= along_t * T[1];

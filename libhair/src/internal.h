@@ -83,6 +83,11 @@ int hair__finite_n(const float *x, uint32_t n);
 
 #define HAIR__NODE_ALIVE 1u
 #define HAIR__NODE_DIRTY 2u  /* strands of this leaf must be regenerated */
+/* The stored frames are older than the skeleton: a follower moved by an
+ * edit step keeps them so until the update, whose ranges write them in
+ * parallel (a leaf's while tabulating it, strand.c); readers in between use
+ * hair__frames_get. Always set together with HAIR__NODE_DIRTY. */
+#define HAIR__NODE_FRAMES_STALE 4u
 
 typedef struct hair__node {
     uint32_t generation;
@@ -116,6 +121,11 @@ typedef struct hair__scalars {
 /* One point bound to the edited cluster (appendix C). */
 typedef struct hair__bound {
     float r, theta, t;
+    /* r R(theta,t) (cos th S_N(t), sin th S_B(t)) of eq. 4: the point's
+     * offset along N(t) and B(t), which stays the same while the cluster it
+     * is bound to keeps its contours, scales and twist (a move). Set by
+     * hair__bind_followers. */
+    float off_n, off_b;
 } hair__bound;
 
 /* A scalp-space contour with its bounding box (appendix B). */
@@ -154,6 +164,14 @@ struct hair_ctx {
     hair_strand_desc strands;
     uint32_t sampled;    /* roots computed in the sample arrays */
     uint32_t owned;      /* output strands */
+    /* clusters with stale frames and no strands (inner followers, leaves
+     * without strands), listed by hair_update_prepare and spread over
+     * [0, owned) so that the update's ranges make their frames too; a range
+     * that writes a cluster's frames sets its frames_made byte, which only
+     * hair_update_finish reads (strand.c) */
+    uint32_t *frames_todo;
+    uint32_t frames_todo_count;
+    unsigned char *frames_made;
     float *sample_uv;    /* 2 per sample */
     float *sample_root;  /* 3 per sample: S(u_h, v_h) */
     float *sample_xi;    /* per sample: the U[0,1) draw behind eta */
@@ -182,6 +200,7 @@ struct hair_ctx {
     uint32_t edit_slot, edit_point;
     hair_edit_desc edit_desc;
     hair_gc edit_gc0;         /* the edited cluster at hair_edit_begin */
+    hair_gc bind_cross_section; /* the cluster bound to, when its followers were bound */
     uint32_t bound_count;     /* clusters bound to it */
     uint32_t change_serial;   /* bumped by every change of the model */
     uint32_t bind_cache_id;   /* handle whose followers ctx->bound holds, valid */
@@ -232,6 +251,11 @@ void hair__catmull_dense(uint32_t n, float u, int quadratic_ends, float *w, floa
 /* Rotation-minimizing frames at every substep by double reflection (Wang
  * et al. 2008); n0 is the reference normal at t=0. */
 void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames);
+/* The normals of rotation-minimizing frames along count rows of stride
+ * floats, each holding a point at 0 and a unit tangent at t_off: writes the
+ * normal at r_off, starting from n0 made perpendicular to the first
+ * tangent. hair__curve_rmf's second pass; gc.c runs it on tabulated rows. */
+void hair__rmf_chain(float *rows, size_t stride, uint32_t count, uint32_t t_off, uint32_t r_off, const float n0[3]);
 /* Frame at t: the stored substep before t carried to t by one double
  * reflection (continuous, rotation-minimizing), orthonormal. */
 void hair__curve_frame(const float *pts, const float *frames, uint32_t n, float t, float pos[3], float T[3], float N[3], float B[3]);
@@ -247,11 +271,24 @@ float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float 
 
 /* R(theta) of one contour (radius + offsets linear in theta). */
 float hair__contour_radius(float radius, const float *offsets, float theta);
+/* Recomputes slot's stored frames (and marks them current). */
 void hair__gc_frames(hair_ctx *ctx, uint32_t slot);
+/* The frames of slot's skeleton as it is now into frames (flags untouched). */
+void hair__gc_compute_frames(const hair_ctx *ctx, uint32_t slot, float *frames);
+/* Slot's frames as its skeleton is now: the stored ones, or when they are
+ * stale computed into scratch (HAIR__FRAMES_MAX_FLOATS floats). */
+#define HAIR__FRAMES_MAX_FLOATS (((HAIR_MAX_CONTROL_POINTS - 1) * HAIR__RMF_SUBSTEPS + 1) * HAIR__FRAME_FLOATS)
+const float *hair__frames_get(const hair_ctx *ctx, uint32_t slot, float *scratch);
 void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float out[3]);
+/* Eq. 4 in two halves: the offset r R (cos th S_N, sin th S_B) of (r,theta)
+ * at t, and C(t) + off_n N(t) + off_b B(t). hair__gc_eval is the two. */
+void hair__gc_offset(const hair_ctx *ctx, uint32_t slot, float r, float theta, float t, float *off_n, float *off_b);
+void hair__gc_place(const hair_ctx *ctx, uint32_t slot, float t, float off_n, float off_b, float out[3]);
 /* Tabulates the GC of slot for strand generation into tab
- * (table_samples * HAIR__TABLE_STRIDE floats). Reads ctx only. */
-void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab);
+ * (table_samples * HAIR__TABLE_STRIDE floats). Reads ctx only; if slot's
+ * frames are stale and frames_out is not NULL, writes them there (the
+ * caller owns that slot's stored frames). */
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out);
 void hair__gc_table_weights(hair_ctx *ctx);
 hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, const char *what);
 
@@ -322,7 +359,7 @@ void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair
  * (changed) GC of `to`: points 1..K-1, point 0 too with move_root, and the
  * reference normal turned with it. */
 void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, uint32_t slot, hair__bound *b);
-void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, hair_gc *g);
+void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g);
 /* Binds every cluster that follows slot (descendants and temporarily bound
  * clusters with their descendants) into ctx->bound. */
 void hair__bind_followers(hair_ctx *ctx, uint32_t slot);

@@ -75,7 +75,7 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     /* GC: the source's, moved onto B by update (root on the scalp, eq. 5),
      * contours scaled */
     *g = ctx->gcs[src];
-    hair__follow(ctx, b, bd, 0, g);
+    hair__follow(ctx, b, bd, 0, 0, g);
     hair__scalp_eval(ctx, sc->center[0], sc->center[1], g->points[0], 0, 0);
     for (k = 0; k < K; k++) {
         g->radius[k] *= world_ratio;

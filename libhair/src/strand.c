@@ -178,9 +178,32 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     for (s = 0; s < ctx->desc.max_clusters && !ctx->update_changes; s++)
         if ((ctx->nodes[s].flags & (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY)) == (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY) && ctx->nodes[s].strand_count)
             ctx->update_changes = 1;
+    /* clusters an edit moved that own no strand: their frames are made by
+     * the ranges as well, each at an even share of [0, owned) */
+    ctx->frames_todo_count = 0;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        const hair__node *nd = &ctx->nodes[s];
+        if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !nd->strand_count)
+            ctx->frames_todo[ctx->frames_todo_count++] = s;
+    }
     ctx->update_open = 1;
     if (strand_count) *strand_count = ctx->owned;
     return HAIR_OK;
+}
+
+/* The frames of the listed strandless clusters whose share falls in
+ * [first, end): one range writes each, and no range reads them. */
+static void make_listed_frames(hair_ctx *ctx, uint32_t first, uint32_t end)
+{
+    const size_t per = (size_t)hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS;
+    uint32_t i;
+    for (i = 0; i < ctx->frames_todo_count; i++) {
+        const uint32_t at = (uint32_t)((uint64_t)i * ctx->owned / ctx->frames_todo_count), s = ctx->frames_todo[i];
+        if (at >= first && at < end) {
+            hair__gc_compute_frames(ctx, s, ctx->frames + (size_t)s * per);
+            ctx->frames_made[s] = 1;
+        }
+    }
 }
 
 hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
@@ -202,7 +225,11 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
         if (run_end > end) run_end = end;
         if (run_end <= i) run_end = i + 1; /* never stall on an inconsistent range */
         if (nd->flags & HAIR__NODE_DIRTY) {
-            hair__gc_tabulate(ctx, owner, tab);
+            /* the range holding the leaf's first strand brings its stale
+             * frames up to date (one writer, no one else reads them) */
+            float *frames_out = i == nd->first_strand ? ctx->frames + (size_t)owner * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS : NULL;
+            hair__gc_tabulate(ctx, owner, tab, frames_out);
+            if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (; i < run_end; i++) {
                 float *out = ctx->positions + (size_t)i * vps * 3;
                 hair__strand_generate(ctx, i, tab, out);
@@ -212,6 +239,7 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
         }
         i = run_end;
     }
+    make_listed_frames(ctx, first, end);
     return HAIR_OK;
 }
 
@@ -220,7 +248,18 @@ hair_result hair_update_finish(hair_ctx *ctx)
     uint32_t s;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_finish: no update is open");
-    for (s = 0; s < ctx->desc.max_clusters; s++) ctx->nodes[s].flags &= ~HAIR__NODE_DIRTY;
+    /* stale frames were written by the ranges (a leaf's by the range
+     * holding its first strand, a strandless cluster's by the range holding
+     * its share); any no range wrote (no strands at all, a range not run)
+     * are made here */
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        hair__node *nd = &ctx->nodes[s];
+        if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !ctx->frames_made[s])
+            hair__gc_frames(ctx, s);
+        ctx->frames_made[s] = 0;
+        nd->flags &= ~(HAIR__NODE_DIRTY | HAIR__NODE_FRAMES_STALE);
+    }
+    ctx->frames_todo_count = 0;
     if (ctx->update_changes) ctx->update_serial++;
     ctx->update_open = 0;
     return HAIR_OK;

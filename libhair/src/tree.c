@@ -401,7 +401,10 @@ static void child_gc(hair_ctx *ctx, uint32_t parent, const float center[2], floa
         for (i = 0; i < HAIR__CS; i++) g->offsets[k][i] = pg->offsets[k][i] * world_scale;
     }
     /* the parent's frame at the root, so the children's theta agree with it */
-    memcpy(g->normal0, hair__frames_of(ctx, parent) + 6, sizeof g->normal0);
+    {
+        float scratch[HAIR__FRAMES_MAX_FLOATS];
+        memcpy(g->normal0, hair__frames_get(ctx, parent, scratch) + 6, sizeof g->normal0);
+    }
 }
 
 hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_subdivide_desc *desc, hair_cluster *children, uint32_t cap)
@@ -623,7 +626,11 @@ hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t
     if (!frame) return HAIR_E_ARGUMENT;
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite(t)) return HAIR_E_ARGUMENT;
-    hair__curve_frame(&ctx->gcs[s].points[0][0], hair__frames_of(ctx, s), ctx->K, t, frame, frame + 3, frame + 6, frame + 9);
+    {
+        float scratch[HAIR__FRAMES_MAX_FLOATS];
+        hair__curve_frame(&ctx->gcs[s].points[0][0], hair__frames_get(ctx, s, scratch), ctx->K, t, frame, frame + 3, frame + 6,
+                          frame + 9);
+    }
     return HAIR_OK;
 }
 

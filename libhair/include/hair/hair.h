@@ -421,9 +421,15 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
  *                         under 8 KiB) and regenerates its strands in the
- *                         range. It writes only that range of the buffer and
- *                         never the context's message.
- *   hair_update_finish    one thread: marks everything clean.
+ *                         range. It also remakes the reference frames of
+ *                         the clusters an edit step moved (a leaf's in the
+ *                         range holding its first strand, the others' spread
+ *                         evenly over [0, strand_count)), which is most of
+ *                         a drag step's work. It writes only that range of
+ *                         the buffer, those frames, and never the context's
+ *                         message.
+ *   hair_update_finish    one thread: marks everything clean (and makes any
+ *                         frames whose range was not run).
  * hair_update() does all three. Between prepare and finish only
  * hair_update_range may be called. */
 HAIR_API hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count);
