@@ -311,15 +311,34 @@ static float stationarity(const float *pts, uint32_t n, const float p[3], float 
 
 float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist)
 {
-    /* Tabulated search: the nearest of 8 samples per interval. */
-    const uint32_t per = 8, m = per * (n - 1);
-    uint32_t j, best = 0, it;
-    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi;
-    for (j = 0; j <= m; j++) {
-        float q[3], d[3];
-        hair__curve_eval(pts, n, (float)j * h, q, 0);
-        d[0] = q[0] - p[0]; d[1] = q[1] - p[1]; d[2] = q[2] - p[2];
-        if (hair__dot3(d, d) < bestd) { bestd = hair__dot3(d, d); best = j; }
+    /* Tabulated search: the nearest of 8 samples per interval, each
+     * interval's four points gathered once (the weights at the 8 fractions
+     * are the same for every interval). */
+    enum { per = 8 };
+    const uint32_t m = per * (n - 1);
+    uint32_t i, j, best = 0, it;
+    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi, w[per + 1][4];
+    for (j = 0; j <= per; j++) {
+        const float s = (float)j / (float)per, s2 = s * s, s3 = s2 * s;
+        w[j][0] = 0.5f * (-s3 + 2 * s2 - s);
+        w[j][1] = 0.5f * (3 * s3 - 5 * s2 + 2);
+        w[j][2] = 0.5f * (-3 * s3 + 4 * s2 + s);
+        w[j][3] = 0.5f * (s3 - s2);
+    }
+    for (i = 0; i + 1 < n; i++) {
+        float q[4][3];
+        const uint32_t last = i + 2 == n ? per : per - 1;
+        neighbours(pts, n, i, q);
+        for (j = 0; j <= last; j++) {
+            float d[3], d2;
+            int c;
+            for (c = 0; c < 3; c++) d[c] = w[j][0] * q[0][c] + w[j][1] * q[1][c] + w[j][2] * q[2][c] + w[j][3] * q[3][c] - p[c];
+            d2 = hair__dot3(d, d);
+            if (d2 < bestd) {
+                bestd = d2;
+                best = i * per + j;
+            }
+        }
     }
     t = (float)best * h;
     /* Refinement: the distance is stationary where f(t) = (C-p).C' = 0,
