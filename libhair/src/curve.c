@@ -28,25 +28,32 @@ static uint32_t locate(uint32_t n, float t, float *s)
     return i;
 }
 
+/* The uniform Catmull-Rom basis at local parameter s: the weights of the
+ * four points around an interval (w) and their derivatives per unit of s
+ * (d). */
+static void basis(float s, float w[4], float d[4])
+{
+    const float s2 = s * s, s3 = s2 * s;
+    w[0] = 0.5f * (-s3 + 2 * s2 - s);
+    w[1] = 0.5f * (3 * s3 - 5 * s2 + 2);
+    w[2] = 0.5f * (-3 * s3 + 4 * s2 + s);
+    w[3] = 0.5f * (s3 - s2);
+    d[0] = 0.5f * (-3 * s2 + 4 * s - 1);
+    d[1] = 0.5f * (9 * s2 - 10 * s);
+    d[2] = 0.5f * (-9 * s2 + 8 * s + 1);
+    d[3] = 0.5f * (3 * s2 - 2 * s);
+}
+
 void hair__catmull_dense(uint32_t n, float u, int quadratic_ends, float *w, float *dw)
 {
     uint32_t i, j;
-    float s, s2, s3, a[4], d[4];
+    float s, a[4], d[4];
     int32_t k;
     if (u != u) u = 0;
     i = u <= 0 ? 0 : (u >= (float)(n - 1) ? n - 2 : (uint32_t)u);
     if (i > n - 2) i = n - 2;
     s = u - (float)i; /* outside [0,1] only when extrapolating past an end */
-    s2 = s * s;
-    s3 = s2 * s;
-    a[0] = 0.5f * (-s3 + 2 * s2 - s);
-    a[1] = 0.5f * (3 * s3 - 5 * s2 + 2);
-    a[2] = 0.5f * (-3 * s3 + 4 * s2 + s);
-    a[3] = 0.5f * (s3 - s2);
-    d[0] = 0.5f * (-3 * s2 + 4 * s - 1);
-    d[1] = 0.5f * (9 * s2 - 10 * s);
-    d[2] = 0.5f * (-9 * s2 + 8 * s + 1);
-    d[3] = 0.5f * (3 * s2 - 2 * s);
+    basis(s, a, d);
     for (j = 0; j < n; j++) {
         w[j] = 0;
         if (dw) dw[j] = 0;
@@ -87,18 +94,14 @@ static void neighbours(const float *pts, uint32_t n, uint32_t i, float q[4][3])
 
 void hair__curve_eval(const float *pts, uint32_t n, float t, float pos[3], float deriv[3])
 {
-    float s, q[4][3];
+    float s, q[4][3], w[4], d[4];
     uint32_t i = locate(n, t, &s), c;
-    float s2 = s * s, s3 = s2 * s;
-    float w0 = 0.5f * (-s3 + 2 * s2 - s), w1 = 0.5f * (3 * s3 - 5 * s2 + 2);
-    float w2 = 0.5f * (-3 * s3 + 4 * s2 + s), w3 = 0.5f * (s3 - s2);
-    float d0 = 0.5f * (-3 * s2 + 4 * s - 1), d1 = 0.5f * (9 * s2 - 10 * s);
-    float d2 = 0.5f * (-9 * s2 + 8 * s + 1), d3 = 0.5f * (3 * s2 - 2 * s);
-    float scale = (float)(n - 1);
+    const float scale = (float)(n - 1);
+    basis(s, w, d);
     neighbours(pts, n, i, q);
     for (c = 0; c < 3; c++) {
-        if (pos) pos[c] = w0 * q[0][c] + w1 * q[1][c] + w2 * q[2][c] + w3 * q[3][c];
-        if (deriv) deriv[c] = scale * (d0 * q[0][c] + d1 * q[1][c] + d2 * q[2][c] + d3 * q[3][c]);
+        if (pos) pos[c] = w[0] * q[0][c] + w[1] * q[1][c] + w[2] * q[2][c] + w[3] * q[3][c];
+        if (deriv) deriv[c] = scale * (d[0] * q[0][c] + d[1] * q[1][c] + d[2] * q[2][c] + d[3] * q[3][c]);
     }
 }
 
@@ -174,18 +177,12 @@ void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *fra
     const float scale = (float)(n - 1);
     float w[HAIR__RMF_SUBSTEPS + 1][8];
     uint32_t i, sub;
+    int k;
     /* the Catmull-Rom weights and their derivatives at the substep
      * fractions, the same for every segment */
     for (sub = 0; sub <= HAIR__RMF_SUBSTEPS; sub++) {
-        const float s = (float)sub / (float)HAIR__RMF_SUBSTEPS, s2 = s * s, s3 = s2 * s;
-        w[sub][0] = 0.5f * (-s3 + 2 * s2 - s);
-        w[sub][1] = 0.5f * (3 * s3 - 5 * s2 + 2);
-        w[sub][2] = 0.5f * (-3 * s3 + 4 * s2 + s);
-        w[sub][3] = 0.5f * (s3 - s2);
-        w[sub][4] = scale * 0.5f * (-3 * s2 + 4 * s - 1);
-        w[sub][5] = scale * 0.5f * (9 * s2 - 10 * s);
-        w[sub][6] = scale * 0.5f * (-9 * s2 + 8 * s + 1);
-        w[sub][7] = scale * 0.5f * (3 * s2 - 2 * s);
+        basis((float)sub / (float)HAIR__RMF_SUBSTEPS, w[sub], w[sub] + 4);
+        for (k = 4; k < 8; k++) w[sub][k] *= scale;
     }
     for (i = 0; i + 1 < n; i++) {
         float p[4][3];
@@ -281,18 +278,15 @@ void hair__curve_frame(const float *pts, const float *frames, uint32_t n, float 
 /* Point, first and second derivative (per unit of t) at t in [0,1]. */
 static void eval2(const float *pts, uint32_t n, float t, float pos[3], float d1[3], float d2[3])
 {
-    float s, q[4][3];
+    float s, q[4][3], w[4], a[4];
     uint32_t i = locate(n, t, &s), c;
-    float s2 = s * s, s3 = s2 * s, sc = (float)(n - 1);
-    float w0 = 0.5f * (-s3 + 2 * s2 - s), w1 = 0.5f * (3 * s3 - 5 * s2 + 2);
-    float w2 = 0.5f * (-3 * s3 + 4 * s2 + s), w3 = 0.5f * (s3 - s2);
-    float a0 = 0.5f * (-3 * s2 + 4 * s - 1), a1 = 0.5f * (9 * s2 - 10 * s);
-    float a2 = 0.5f * (-9 * s2 + 8 * s + 1), a3 = 0.5f * (3 * s2 - 2 * s);
+    const float sc = (float)(n - 1);
     float b0 = 0.5f * (-6 * s + 4), b1 = 0.5f * (18 * s - 10), b2 = 0.5f * (-18 * s + 8), b3 = 0.5f * (6 * s - 2);
+    basis(s, w, a);
     neighbours(pts, n, i, q);
     for (c = 0; c < 3; c++) {
-        pos[c] = w0 * q[0][c] + w1 * q[1][c] + w2 * q[2][c] + w3 * q[3][c];
-        d1[c] = sc * (a0 * q[0][c] + a1 * q[1][c] + a2 * q[2][c] + a3 * q[3][c]);
+        pos[c] = w[0] * q[0][c] + w[1] * q[1][c] + w[2] * q[2][c] + w[3] * q[3][c];
+        d1[c] = sc * (a[0] * q[0][c] + a[1] * q[1][c] + a[2] * q[2][c] + a[3] * q[3][c]);
         d2[c] = sc * sc * (b0 * q[0][c] + b1 * q[1][c] + b2 * q[2][c] + b3 * q[3][c]);
     }
 }
@@ -317,14 +311,8 @@ float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float 
     enum { per = 8 };
     const uint32_t m = per * (n - 1);
     uint32_t i, j, best = 0, it;
-    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi, w[per + 1][4];
-    for (j = 0; j <= per; j++) {
-        const float s = (float)j / (float)per, s2 = s * s, s3 = s2 * s;
-        w[j][0] = 0.5f * (-s3 + 2 * s2 - s);
-        w[j][1] = 0.5f * (3 * s3 - 5 * s2 + 2);
-        w[j][2] = 0.5f * (-3 * s3 + 4 * s2 + s);
-        w[j][3] = 0.5f * (s3 - s2);
-    }
+    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi, w[per + 1][4], unused[4];
+    for (j = 0; j <= per; j++) basis((float)j / (float)per, w[j], unused);
     for (i = 0; i + 1 < n; i++) {
         float q[4][3];
         const uint32_t last = i + 2 == n ? per : per - 1;
