@@ -45,7 +45,7 @@ all: lib
 help:
 	@echo "libhair $(VERSION) — targets:"
 	@echo "  make lib        build $(BUILD)/libhair.a and $(BUILD)/libhair.so"
-	@echo "  make test       build and run every test, then the C tests under ASan+UBSan"
+	@echo "  make test       build and run every test, the C tests under ASan+UBSan, threaded updates under TSan"
 	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
 	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=30"
@@ -146,6 +146,13 @@ $(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(TEST_CFLAGS) -O1 -ffp-contract=off -fno-math-errno $(SAN_FLAGS) -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
 
+# The threaded update (drag steps on 4 threads) against the library
+# sources, under ThreadSanitizer.
+$(BUILD)/tsan/update-threads: tests/tsan/update_threads.c $(LIB_SRC) $(LIB_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O1 -g $(WARN) -D_DEFAULT_SOURCE -Ilibhair/include -ffp-contract=off -fno-math-errno -fsanitize=thread \
+	  -o $@ tests/tsan/update_threads.c $(LIB_SRC) -lpthread
+
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -o $@ $< $(BUILD)/libhair.a
 
@@ -163,7 +170,7 @@ $(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
 $(BUILD)/tools-tests: tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_HDR)
 	$(CC) -std=c99 -O1 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -o $@ tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_LIBS)
 
-test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
+test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
 	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
 # ---- bench and example ---------------------------------------------------

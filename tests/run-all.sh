@@ -52,6 +52,7 @@ check "libhair.a calls no allocator, stdio or libm" sh tests/check-symbols.sh "$
 check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/libhair.so"
 check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
 check "example program runs" "$BUILD/example-basic"
+check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
 check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
 check "hair export/info/validate (files, issue 8)" sh tests/check-tool-files.sh "$BUILD/hair" ../shared/data
 echo "checks: $passed passed, $failed failed"
