@@ -13,6 +13,11 @@
  * step's change applied, so a drag never accumulates error. Control point
  * 0 of a follower stays on the scalp (hair grows from where it was placed)
  * unless the edit moves roots too (hair_edit_desc.move_root).
+ *
+ * A step costs little on the calling thread: while V keeps its contours,
+ * scales and twist (a move), each bound point's offset in V's frame is
+ * the one computed at binding, and the followers' own frames are left to
+ * the update's ranges (strand.c), which remake them in parallel.
  */
 #include "internal.h"
 

@@ -17,6 +17,10 @@
  * interval we store C(t), U(t) = cos W S_N N + sin W S_B B and
  * V(t) = -sin W S_N N + cos W S_B B (each padded to 4 floats), so that eq. 4 becomes
  * C + r R (cos(theta) U + sin(theta) V) with one lerp of the table.
+ *
+ * The stored frames' substeps are rows of that table, made by the same
+ * code (row_point, hair__rmf_chain), so a leaf's frames remade while
+ * tabulating it are those hair__gc_frames makes, bit for bit.
  */
 #include "internal.h"
 

@@ -11,6 +11,13 @@
  * strands (DESIGN.md §7); eq. 4 is evaluated from the leaf's tabulated GC
  * (gc.c) with one lerp. Only the strands of dirty leaves are regenerated.
  *
+ * The update's ranges also remake the rotation-minimizing frames that an
+ * edit step left stale (HAIR__NODE_FRAMES_STALE, edit.c): a leaf's while it
+ * is tabulated, written by the range holding its first strand; those of
+ * clusters without strands, listed by hair_update_prepare, by the range
+ * holding each one's even share of [0, owned). Each is written by one range
+ * and read by none during the update; finish makes any left.
+ *
  * The inner loops work on 4-float vectors (x, y, z, pad) that compilers map
  * to SIMD registers without reassociating any sum, so results stay
  * bit-identical whatever the vector width.
