@@ -241,7 +241,7 @@ $(BUILD)/demo/cimgui_shim.o: demo/cimgui_shim.cpp demo/cimgui_shim.h
 $(BUILD)/hair-demo: $(DEMO_SRC) $(DEMO_HDR) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -D_DEFAULT_SOURCE $(DEMO_IMGUI_CFLAGS) -Ilibhair/include $(shell pkg-config --cflags glfw3 epoxy) \
 	  -o $@ $(DEMO_SRC) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a \
-	  $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(TOOLS_LIBS) -lstdc++
+	  $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(TOOLS_LIBS) -lstdc++ -pthread
 
 $(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(filter tools/common/image%,$(DEMO_COMMON)) tools/common/image.h
 	@mkdir -p $(dir $@)

@@ -59,6 +59,7 @@ int app_init(app *a, uint32_t max_strands)
         fprintf(stderr, "hair-demo: cannot build the head mesh\n");
         return -1;
     }
+    a->pool = update_pool_start(0);
     camera_init(&a->cam);
     a->rs.alpha = 0.5f;
     a->rs.segment_step = 1;
@@ -81,6 +82,8 @@ int app_init(app *a, uint32_t max_strands)
 void app_shutdown(app *a)
 {
     app_collision_free(a);
+    update_pool_stop(a->pool);
+    a->pool = NULL;
     free(a->ctx_mem);
     free(a->head_mem);
     app_clear_reference(a);
@@ -207,7 +210,7 @@ int app_edit_begin(app *a)
     /* Bring the strands up to date first: an edit begun while owners are
      * pending (after hair_strands_configure), updated and then cancelled
      * leaves hair_update_range looping (reported; see the demo README). */
-    if (hair_update(a->ctx) != HAIR_OK) return fail(a, "edit");
+    if (update_pool_run(a->pool, a->ctx) != HAIR_OK) return fail(a, "edit");
     hair_edit_desc_init(&d);
     d.control_point = a->sel_cp;
     d.falloff = a->falloff;

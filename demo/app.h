@@ -7,6 +7,7 @@
 #define HAIR_DEMO_APP_H
 
 #include <hair/hair.h>
+#include "update_pool.h"
 #include <stddef.h>
 #include <stdint.h>
 
@@ -62,6 +63,7 @@ struct render_cache; /* render_gl.c */
 typedef struct app {
     hair_ctx *ctx;
     void *ctx_mem;
+    update_pool *pool;     /* the strand update on every core; NULL: on this thread */
     hair_mesh *head;
     void *head_mem;
     hair_cpt *collider;    /* the head's distance grid (collision.c), built on first use */

@@ -104,7 +104,7 @@ int files_export_obj(app *a, const char *path)
     else if (dot && !strcmp(dot, ".tfx")) fmt = HAIR_FORMAT_TFX;
     hair_export_desc_init(&d);
     d.info = "libhair sculpting demo";
-    if (hair_update(a->ctx) != HAIR_OK || hair_export(a->ctx, fmt, &d, NULL, 0, &n) != HAIR_OK || !(buf = malloc(n ? n : 1))) {
+    if (update_pool_run(a->pool, a->ctx) != HAIR_OK || hair_export(a->ctx, fmt, &d, NULL, 0, &n) != HAIR_OK || !(buf = malloc(n ? n : 1))) {
         app_status(a, "export %s: %s", path, hair_ctx_message(a->ctx));
         return -1;
     }

@@ -205,10 +205,10 @@ static void bench(app *a, int frames, int strands)
                 printf("{\"bench\":\"demo_frame\",\"mode\":\"%s\",\"path\":\"%s\",\"strands\":%d,\"segments_per_strand\":30,"
                        "\"segments_drawn\":%u,\"width\":%d,\"height\":%d,\"alpha\":0.5,\"antialiased\":true,\"shadows\":true,"
                        "\"frames\":%d,\"fps_median\":%.2f,\"frame_ms_median\":%.2f,\"frame_ms_min\":%.2f,"
-                       "\"update_ms\":%.3f,\"shadow_ms\":%.3f,\"shade_ms\":%.3f,\"order_ms\":%.3f,\"draw_ms\":%.3f,"
+                       "\"update_threads\":%d,\"update_ms\":%.3f,\"shadow_ms\":%.3f,\"shade_ms\":%.3f,\"order_ms\":%.3f,\"draw_ms\":%.3f,"
                        "%s,\"gl_renderer\":\"%s\"}\n",
                        modes[m], path ? "vertex_arrays" : "immediate", strands, a->stats.segments, a->width, a->height, frames, 1000.0 / fr, fr, mn,
-                       median(st[0], frames), median(st[1], frames), median(st[2], frames), median(st[3], frames), median(st[4], frames),
+                       update_pool_threads(a->pool), median(st[0], frames), median(st[1], frames), median(st[2], frames), median(st[3], frames), median(st[4], frames),
                        paper, renderer ? renderer : "?");
                 fflush(stdout);
             }

@@ -101,7 +101,7 @@ void render_prepare(app *a)
     float eye[3], dir[3];
     double t0 = app_now(), t1;
     int i;
-    if (hair_update(a->ctx) != HAIR_OK) app_status(a, "update: %s", hair_ctx_message(a->ctx));
+    if (update_pool_run(a->pool, a->ctx) != HAIR_OK) app_status(a, "update: %s", hair_ctx_message(a->ctx));
     t1 = app_now();
     a->stats.update = (t1 - t0) * 1e3;
     hair_strands_get_view(a->ctx, &v);

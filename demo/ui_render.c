@@ -48,7 +48,8 @@ void ui_render(app *a)
         toggle("contours", &a->rs.show_contours);
         igSeparator();
         igText("frame %.1f ms (%.1f fps), %u segments", a->stats.frame, a->stats.frame > 0 ? 1000.0 / a->stats.frame : 0.0, a->stats.segments);
-        igText("update %.2f  shadows %.2f  shading %.2f", a->stats.update, a->stats.shadow, a->stats.shade);
+        igText("update %.2f (%d threads)  shadows %.2f  shading %.2f", a->stats.update, update_pool_threads(a->pool), a->stats.shadow,
+               a->stats.shade);
         igText("ordering %.2f  draw %.2f  overlays %.2f  ui %.2f ms", a->stats.order, a->stats.draw, a->stats.overlay, a->stats.ui);
         igText("orbit: drag empty space; pan: right drag; zoom: wheel");
     }
