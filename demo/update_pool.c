@@ -11,6 +11,9 @@
 #include <unistd.h>
 
 #define MAX_THREADS 16
+/* Below this much work (hair_update_pending: strands, about 0.2 us each)
+ * the calling thread does the update alone. */
+#define SMALL_UPDATE 1024u
 
 typedef struct worker_arg {
     struct update_pool *p;
@@ -98,6 +101,13 @@ hair_result update_pool_run(update_pool *p, hair_ctx *ctx)
     int i;
     if (!p) return hair_update(ctx);
     if ((r = hair_update_prepare(ctx, &n)) != HAIR_OK) return r;
+    if (hair_update_pending(ctx) < SMALL_UPDATE) {
+        /* waking the workers would cost more than it saves */
+        hair_result f;
+        r = hair_update_range(ctx, 0, n);
+        f = hair_update_finish(ctx);
+        return r != HAIR_OK ? r : f;
+    }
     pthread_mutex_lock(&p->lock);
     p->ctx = ctx;
     p->count = n;

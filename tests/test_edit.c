@@ -655,6 +655,7 @@ static void edit_leaf_frames_wait_for_update_case(uint32_t strands)
     CHECK_OK(hair_cluster_eval_frame(ctx, leaves[7], 0.37f, f0));
     /* the update in uneven ranges, as threads would run it */
     CHECK_OK(hair_update_prepare(ctx, &count));
+    CHECK(hair_update_pending(ctx) > count); /* every strand, and frames */
     for (i = 0; i < 7; i++) {
         uint32_t a = ranges[i] < count ? ranges[i] : count, b = i + 1 < 7 && ranges[i + 1] < count ? ranges[i + 1] : count;
         CHECK_OK(hair_update_range(ctx, a, b - a));

@@ -141,14 +141,33 @@ static void strand_only_dirty_clusters_regenerate(void)
     CHECK_OK(hair_cluster_get_gc(ctx, a, &g));
     for (k = 1; k < g.control_points; k++) g.points[k][0] += 1.0f;
     CHECK_OK(hair_cluster_set_gc(ctx, a, &g));
-    CHECK_OK(hair_update(ctx));
+    {
+        /* hair_update_pending: that leaf's strands, then nothing */
+        uint32_t n;
+        CHECK(hair_update_pending(ctx) == 0);
+        CHECK_OK(hair_update_prepare(ctx, &n));
+        CHECK_MSG(hair_update_pending(ctx) == ia.strand_count, "pending %u, the leaf has %u strands", hair_update_pending(ctx),
+                  ia.strand_count);
+        CHECK_OK(hair_update_range(ctx, 0, n));
+        CHECK_OK(hair_update_finish(ctx));
+        CHECK(hair_update_pending(ctx) == 0);
+        CHECK_OK(hair_update_prepare(ctx, &n));
+        CHECK(hair_update_pending(ctx) == 0);
+        CHECK_OK(hair_update_finish(ctx));
+    }
     for (i = 0; i < fps * ib.strand_count; i++) CHECK(buf[fps * ib.first_strand + i] == 12345.0f);
     CHECK(memcmp(buf + fps * ia.first_strand, before + fps * ia.first_strand, sizeof(float) * fps * ia.strand_count) != 0);
     /* roots stay on the scalp, the rest moved by about 1 cm in x */
     CHECK(buf[fps * ia.first_strand] == before[fps * ia.first_strand]);
     CHECK_NEAR(buf[fps * ia.first_strand + fps - 3] - before[fps * ia.first_strand + fps - 3], 1.0, 0.05);
     hair_strands_invalidate(ctx);
-    CHECK_OK(hair_update(ctx));
+    {
+        uint32_t n;
+        CHECK_OK(hair_update_prepare(ctx, &n));
+        CHECK(hair_update_pending(ctx) == n); /* every strand */
+        CHECK_OK(hair_update_range(ctx, 0, n));
+        CHECK_OK(hair_update_finish(ctx));
+    }
     CHECK(memcmp(buf + fps * ib.first_strand, before + fps * ib.first_strand, sizeof(float) * fps * ib.strand_count) == 0);
     free(before);
 }

@@ -435,6 +435,11 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
 HAIR_API hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count);
 HAIR_API hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count);
 HAIR_API hair_result hair_update_finish(hair_ctx *ctx);
+/* Between hair_update_prepare and hair_update_finish: how much the ranges
+ * have to do, as strands to regenerate plus clusters whose frames to
+ * remake (0 when nothing changed). A job system can run a small update as
+ * one range rather than wake every thread for it. 0 outside an update. */
+HAIR_API uint32_t hair_update_pending(const hair_ctx *ctx);
 HAIR_API hair_result hair_update(hair_ctx *ctx);
 
 /* The strand buffer: strand_count polylines of vertices_per_strand = S+1
