@@ -461,6 +461,7 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_update_prepare", c_int32, [_ctx, _P(c_uint32)]),
     ("hair_update_range", c_int32, [_ctx, c_uint32, c_uint32]),
     ("hair_update_finish", c_int32, [_ctx]),
+    ("hair_update_pending", c_uint32, [_ctx]),
     ("hair_update", c_int32, [_ctx]),
     ("hair_strands_get_view", None, [_ctx, _P(hair_strands_view)]),
     ("hair_strand_get_info", c_int32, [_ctx, c_uint32, _P(hair_strand_info)]),
