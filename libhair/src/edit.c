@@ -124,6 +124,7 @@ void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
          * (a leaf's while its strands are): they were most of a drag step */
         ctx->nodes[s].flags |= HAIR__NODE_FRAMES_STALE | HAIR__NODE_DIRTY;
     }
+    if (ctx->bound_count) ctx->frames_stale = 1;
 }
 
 /* ---- edits ---------------------------------------------------------------- */

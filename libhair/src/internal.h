@@ -171,7 +171,7 @@ struct hair_ctx {
      * hair_update_finish reads (strand.c) */
     uint32_t *frames_todo;
     uint32_t frames_todo_count;
-    uint32_t update_pending; /* hair_update_pending */
+    uint32_t frames_stale; /* some cluster's frames are stale (edit.c) */
     unsigned char *frames_made;
     float *sample_uv;    /* 2 per sample */
     float *sample_root;  /* 3 per sample: S(u_h, v_h) */

@@ -188,15 +188,10 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     /* clusters an edit moved that own no strand: their frames are made by
      * the ranges as well, each at an even share of [0, owned) */
     ctx->frames_todo_count = 0;
-    ctx->update_pending = 0;
-    for (s = 0; s < ctx->desc.max_clusters; s++) {
+    for (s = 0; s < ctx->desc.max_clusters && ctx->frames_stale; s++) {
         const hair__node *nd = &ctx->nodes[s];
-        if (!(nd->flags & HAIR__NODE_ALIVE)) continue;
-        if (nd->flags & HAIR__NODE_DIRTY) ctx->update_pending += nd->strand_count;
-        if (nd->flags & HAIR__NODE_FRAMES_STALE) {
-            ctx->update_pending++;
-            if (!nd->strand_count) ctx->frames_todo[ctx->frames_todo_count++] = s;
-        }
+        if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !nd->strand_count)
+            ctx->frames_todo[ctx->frames_todo_count++] = s;
     }
     ctx->update_open = 1;
     if (strand_count) *strand_count = ctx->owned;
@@ -272,7 +267,7 @@ hair_result hair_update_finish(hair_ctx *ctx)
         nd->flags &= ~(HAIR__NODE_DIRTY | HAIR__NODE_FRAMES_STALE);
     }
     ctx->frames_todo_count = 0;
-    ctx->update_pending = 0;
+    ctx->frames_stale = 0;
     if (ctx->update_changes) ctx->update_serial++;
     ctx->update_open = 0;
     return HAIR_OK;
@@ -280,7 +275,15 @@ hair_result hair_update_finish(hair_ctx *ctx)
 
 uint32_t hair_update_pending(const hair_ctx *ctx)
 {
-    return ctx && ctx->update_open ? ctx->update_pending : 0;
+    uint32_t s, n = 0;
+    if (!ctx || !ctx->update_open) return 0;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        const hair__node *nd = &ctx->nodes[s];
+        if (!(nd->flags & HAIR__NODE_ALIVE)) continue;
+        if (nd->flags & HAIR__NODE_DIRTY) n += nd->strand_count;
+        if (nd->flags & HAIR__NODE_FRAMES_STALE) n++;
+    }
+    return n;
 }
 
 hair_result hair_update(hair_ctx *ctx)
