@@ -116,6 +116,7 @@ static void undo_random_sequence_exact(void)
     hair_example_desc ex;
     hair_undo_state us;
     uint64_t hashes[301];
+    uint32_t update_seed;
     uint32_t seed = 20261212u, steps = 0, i, guard = 0;
     hair_strands_view v;
     float *start, *end;
@@ -141,6 +142,7 @@ static void undo_random_sequence_exact(void)
     memcpy(start, v.positions, bytes);
     hashes[0] = hair_model_hash(ctx);
     printf("  undo: seed %u\n", seed);
+    update_seed = seed ^ 0x9e3779b9u;
     while (steps < 300 && guard++ < 3000) {
         hair_undo_get_state(ctx, &us);
         if (!random_change(ctx, &seed)) {
@@ -158,6 +160,12 @@ static void undo_random_sequence_exact(void)
         }
         CHECK_MSG(us.undo_steps == steps + 1, "step %u: %u undo steps", steps, us.undo_steps);
         hashes[++steps] = hair_model_hash(ctx);
+        /* now and then the strands too, so that changes meet frames an
+         * edit left to the update both before and after one */
+        if (lcg(&update_seed) % 3 == 0) {
+            CHECK_OK(hair_update(ctx));
+            CHECK(hair_model_hash(ctx) == hashes[steps]);
+        }
     }
     CHECK(steps >= 200);
     CHECK_OK(hair_update(ctx));
