@@ -107,17 +107,22 @@ void app_after_change(app *a)
     if (a->binder.id && !hair_cluster_valid(a->ctx, a->binder)) a->binder.id = 0;
 }
 
-int app_load_builtin(app *a)
+int app_load_builtin(app *a, int32_t style)
 {
     hair_example_desc ex;
+    hair_model_stats st;
+    char what[64];
     hair_example_desc_init(&ex);
-    if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, "builtin:default");
+    ex.style = style;
+    snprintf(what, sizeof what, "builtin:%s", hair_style_name(style) ? hair_style_name(style) : "?");
+    if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, what);
     reset_selection(a);
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
     a->modified = 0;
     render_invalidate(a);
-    app_status(a, "built-in style: 30 roots, 1080 leaves, 10000 strands");
+    hair_model_get_stats(a->ctx, &st);
+    app_status(a, "built-in style %s: %u roots, %u leaves, %u strands", hair_style_name(style), st.roots, st.leaves, st.strands);
     return 0;
 }
 

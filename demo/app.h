@@ -122,7 +122,8 @@ void app_clear_reference(app *a);
 int app_set_collision(app *a, uint32_t flags);
 void app_collision_free(app *a);
 void app_shutdown(app *a);
-int app_load_builtin(app *a);
+/* A style of the gallery (HAIR_STYLE_*), as a new untitled model. */
+int app_load_builtin(app *a, int32_t style);
 void app_new(app *a);
 void app_after_change(app *a);  /* recompute hash/modified after any model change */
 int app_select(app *a, hair_cluster c, uint32_t cp);

@@ -257,9 +257,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "hair-demo: out of memory\n");
         return 1;
     }
-    if (o.model ? files_open(&a, o.model) : app_load_builtin(&a)) {
+    if (o.model ? files_open(&a, o.model) : app_load_builtin(&a, HAIR_STYLE_DEFAULT)) {
         fprintf(stderr, "hair-demo: %s\n", a.status);
-        if (o.model) app_load_builtin(&a);
+        if (o.model) app_load_builtin(&a, HAIR_STYLE_DEFAULT);
     }
     demo_imgui_set_ini(NULL);
     if (!a.headless) {

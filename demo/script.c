@@ -3,7 +3,7 @@
  * (blank lines and '#' comments skipped), each calling the same operation
  * as the panel or key that does it. Used by `hair-demo --script FILE`.
  *
- *   load builtin:default | load FILE     new     open FILE   save FILE   export FILE.obj|.hair|.usda|.tfx
+ *   load builtin:STYLE | load FILE     new     open FILE   save FILE   export FILE.obj|.hair|.usda|.tfx
  *   select root N | child N | parent | next | none | cp K | pick X Y
  *   depth N   falloff F   whole 0|1   collide FLAGS (head avoidance: 1 strands, 2 skeletons, 3 both, 0 off)
  *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
@@ -89,7 +89,15 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
 #define B(i) ((int)number_arg(a, &bad, argv, (i), ARG_BIT))
     if (!strcmp(c, "load")) {
         if (want(a, c, argc, 1)) return -1;
-        return !strcmp(argv[1], "builtin:default") ? app_load_builtin(a) : files_open(a, argv[1]);
+        if (!strncmp(argv[1], "builtin:", 8)) {
+            int32_t style = hair_style_from_name(argv[1] + 8);
+            if (style < 0) {
+                app_status(a, "load %s: no such built-in style (default, curly, ponytail, spikes, bangs, twists)", argv[1]);
+                return -1;
+            }
+            return app_load_builtin(a, style);
+        }
+        return files_open(a, argv[1]);
     }
     if (!strcmp(c, "new")) { app_new(a); return 0; }
     if (!strcmp(c, "open")) return want(a, c, argc, 1) ? -1 : files_open(a, argv[1]);

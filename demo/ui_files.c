@@ -23,6 +23,7 @@
 #define AFTER_BUILTIN 4
 
 static int ask;                 /* which path dialog to open */
+static int32_t after_style;     /* the gallery style of AFTER_BUILTIN */
 static int after;               /* what to do once unsaved changes are dealt with */
 static char path_buf[APP_PATH_MAX];
 
@@ -45,7 +46,7 @@ static int do_after(app *a, int what)
 {
     switch (what) {
     case AFTER_NEW: app_new(a); break;
-    case AFTER_BUILTIN: app_load_builtin(a); break;
+    case AFTER_BUILTIN: app_load_builtin(a, after_style); break;
     case AFTER_OPEN: start_ask(ASK_OPEN, a->path); break;
     case AFTER_QUIT: files_discard_recovery(a); return 1;
     default: break;
@@ -78,7 +79,16 @@ int ui_files(app *a, int close_requested)
     if (igBeginMainMenuBar()) {
         if (igBeginMenu("File", true)) {
             if (igMenuItem_Bool("New (bald)", NULL, false, true)) quit |= guarded(a, AFTER_NEW);
-            if (igMenuItem_Bool("New from the built-in style", NULL, false, true)) quit |= guarded(a, AFTER_BUILTIN);
+            if (igBeginMenu("New from the gallery", true)) {
+                /* the paper's figures, made with the editing tools (gallery.c) */
+                int32_t st;
+                for (st = 0; st < HAIR_STYLE_COUNT; st++)
+                    if (igMenuItem_Bool(hair_style_name(st), NULL, false, true)) {
+                        after_style = st;
+                        quit |= guarded(a, AFTER_BUILTIN);
+                    }
+                igEndMenu();
+            }
             if (igMenuItem_Bool("Open...", "Ctrl+O", false, true)) quit |= guarded(a, AFTER_OPEN);
             if (igMenuItem_Bool("Save", "Ctrl+S", false, true)) save(a);
             if (igMenuItem_Bool("Save as...", NULL, false, true)) start_ask(ASK_SAVE_AS, a->path[0] ? a->path : "untitled.hairmodel");

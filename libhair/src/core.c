@@ -156,6 +156,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, children),
     HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, strands),
     HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, segments),
+    HAIR__F(HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc, style),
     HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, struct_size),
     HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, clusters),
     HAIR__F(HAIR_STRUCT_MODEL_STATS, hair_model_stats, roots),

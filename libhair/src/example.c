@@ -8,11 +8,12 @@
  * (as a user lays out 10 to 30 root clusters first, §7); their skeletons
  * leave the scalp along its normal and bend down under a simple gravity
  * rule while staying outside a 9 cm head sphere; then every root is
- * subdivided twice.
+ * subdivided twice. The other styles of the gallery (gallery.c) reshape
+ * each root as it is laid out and edit the tree once it is built.
  */
 #include "internal.h"
 
-#define HAIR__HEAD_RADIUS 9.0f /* the default scalp's sphere */
+
 
 void hair_example_desc_init(hair_example_desc *d)
 {
@@ -24,16 +25,16 @@ void hair_example_desc_init(hair_example_desc *d)
     d->children = 6;
     d->strands = 10000;
     d->segments = 40;
+    d->style = HAIR_STYLE_DEFAULT;
 }
 
 /* Skeleton hanging under gravity: the direction turns, step by step, toward
  * gravity projected on the sphere around the head (so hair lies along the
  * head and falls back, not straight down through it), and points are kept
  * at `clearance` from the head centre. */
-static void hang(hair_ctx *ctx, hair_gc *g, float length, float droop, float clearance)
+void hair__example_hang(const hair_ctx *ctx, hair_gc *g, float length, float droop, float clearance, const float gravity[3])
 {
     const uint32_t K = ctx->K;
-    const float gravity[3] = {0.0f, -1.0f, -0.35f};
     float d[3], step = length / (float)(K - 1);
     uint32_t k;
     d[0] = g->points[1][0] - g->points[0][0];
@@ -69,8 +70,9 @@ static void hang(hair_ctx *ctx, hair_gc *g, float length, float droop, float cle
     }
 }
 
-static hair_result add_root(hair_ctx *ctx, float u, float v, float radius, float length)
+static hair_result add_root(hair_ctx *ctx, int32_t style, float u, float v, float radius, float length)
 {
+    static const float gravity[3] = {0.0f, -1.0f, -0.35f};
     hair_root_desc rd;
     hair_cluster c;
     hair_gc g;
@@ -95,8 +97,9 @@ static hair_result add_root(hair_ctx *ctx, float u, float v, float radius, float
     hair_cluster_get_gc(ctx, c, &g);
     /* the skeleton keeps most of its contour's radius off the head, so the
      * strands on its inner side lie on the head rather than in it */
-    hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
-         HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0]);
+    hair__example_hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
+                       HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0], gravity);
+    if (style != HAIR_STYLE_DEFAULT) hair__style_root(ctx, style, &g, u, v);
     return hair_cluster_set_gc(ctx, c, &g);
 }
 
@@ -112,9 +115,12 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
     if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: desc is NULL or not initialised");
     hair_example_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
-    if (d.roots < 1 || d.roots > 400) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: roots = %u must be in 1..400", d.roots);
+    if (d.roots < 1 || d.roots > HAIR__EXAMPLE_MAX_ROOTS)
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: roots = %u must be in 1..%u", d.roots, HAIR__EXAMPLE_MAX_ROOTS);
     if (d.children > 64) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: children = %u must be in 0..64", d.children);
     if (d.segments < 1) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: segments must be >= 1");
+    if (!hair_style_name(d.style))
+        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: style = %d is not a HAIR_STYLE_* (0..%d)", d.style, HAIR_STYLE_COUNT - 1);
     need = d.roots * (1 + d.children + d.children * d.children);
     if (need > ctx->desc.max_clusters)
         return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: %u clusters needed, max_clusters = %u", need, ctx->desc.max_clusters);
@@ -160,7 +166,7 @@ static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
             /* bangs short at the front hairline, longest at the nape */
             float length = 12.0f + 16.0f * v + 3.0f * hair__rng_unit(&ctx->rng);
             if (radius > 0.5f) radius = 0.5f;
-            r = add_root(ctx, u, v, radius, length);
+            r = add_root(ctx, d.style, u, v, radius, length);
             if (r) return r;
         }
     }
@@ -182,5 +188,5 @@ static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
             }
         }
     }
-    return HAIR_OK;
+    return d.style == HAIR_STYLE_DEFAULT ? HAIR_OK : hair__style_finish(ctx, d.style);
 }

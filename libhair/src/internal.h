@@ -220,6 +220,16 @@ struct hair_ctx {
     char message[HAIR__MESSAGE_BYTES];
 };
 
+/* ---- example.c, gallery.c: the built-in styles ----------------------- */
+
+#define HAIR__HEAD_RADIUS 9.0f /* the default scalp's sphere */
+#define HAIR__EXAMPLE_MAX_ROOTS 400 /* hair_example_desc.roots */
+void hair__example_hang(const hair_ctx *ctx, hair_gc *g, float length, float droop, float clearance, const float gravity[3]);
+/* Reshapes a root of the example (laid out at scalp (u, v), hanging) for a style. */
+void hair__style_root(hair_ctx *ctx, int32_t style, hair_gc *g, float u, float v);
+/* Edits the built tree into the style. */
+hair_result hair__style_finish(hair_ctx *ctx, int32_t style);
+
 /* ---- trig.c ----------------------------------------------------------- */
 
 /* Fast paths for angles already reduced to [-4pi, 4pi] and similar. */

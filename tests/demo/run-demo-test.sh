@@ -58,21 +58,30 @@ else
     bad "autosave is recovered by the next session"
 fi
 
+# fails_with NAME SCRIPT TEXT: running SCRIPT must fail, its output holding TEXT
+fails_with() {
+    if log=$(timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$2" 2>&1); then
+        bad "$1 (the run succeeded)"
+    else
+        case $log in *"$3"*) ok "$1" ;; *) bad "$1 (no '$3')"; printf '%s\n' "$log" | sed 's/^/    /' ;; esac
+    fi
+}
 # a script error must fail the run, naming the line
 printf 'load builtin:default\nselect root 999\n' > "$out/bad.script"
-if log=$(timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/bad.script" 2>&1); then
-    bad "a failing script command fails the run"
-else
-    case $log in *"bad.script:2"*) ok "a failing script command fails the run, naming its line" ;; *) bad "script error names its line"; printf '%s\n' "$log" | sed 's/^/    /' ;; esac
-fi
+fails_with "a failing script command fails the run, naming its line" "$out/bad.script" "bad.script:2"
 # a bad number must fail too, naming the line, the argument and its text,
 # before the command changes anything
 printf 'load builtin:default\nfalloff 2.5\nfalloff 3x\n' > "$out/badnum.script"
-if log=$(timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/badnum.script" 2>&1); then
-    bad "a bad numeric argument fails the run"
+fails_with "a bad numeric argument fails the run, naming its line and text" "$out/badnum.script" \
+    "badnum.script:3: script: 'falloff' argument 1 = '3x' is not a number"
+# the gallery: every style loads and renders; an unknown one fails by name
+printf 'load builtin:curly\nscreenshot %s/curly.png\nload builtin:ponytail\nload builtin:spikes\nload builtin:bangs\nload builtin:twists\nscreenshot %s/twists.png\n' "$out" "$out" > "$out/gallery.script"
+if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/gallery.script" >/dev/null 2>&1 && [ -s "$out/curly.png" ] && [ -s "$out/twists.png" ]; then
+    ok "every gallery style loads and renders (builtin:curly ... builtin:twists)"
 else
-    case $log in *"badnum.script:3: script: 'falloff' argument 1 = '3x' is not a number"*) ok "a bad numeric argument fails the run, naming its line and text" ;;
-        *) bad "bad numeric argument names its line and text"; printf '%s\n' "$log" | sed 's/^/    /' ;; esac
+    bad "gallery styles load"
 fi
+printf 'load builtin:perm\n' > "$out/nostyle.script"
+fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
 echo "demo: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

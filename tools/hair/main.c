@@ -18,7 +18,7 @@ static const hair_command commands[] = {
 static void usage(FILE *f)
 {
     size_t i;
-    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:default or a model file\n");
+    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:STYLE (default, curly, ponytail, spikes, bangs, twists) or a model file\n");
     for (i = 0; i < sizeof commands / sizeof commands[0]; i++) fprintf(f, "  hair %s %s\n", commands[i].name, commands[i].usage);
 }
 

@@ -34,13 +34,23 @@ hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments
         free(mem);
         return NULL;
     }
-    if (!strcmp(model, "builtin:default")) {
+    if (!strncmp(model, "builtin:", 8)) {
+        /* builtin:STYLE, a style of the gallery (hair_style_name) */
         hair_example_desc ex;
         hair_example_desc_init(&ex);
+        ex.style = hair_style_from_name(model + 8);
+        if (ex.style < 0) {
+            int32_t st;
+            fprintf(stderr, "hair: %s: no such built-in style; there are", model);
+            for (st = 0; st < HAIR_STYLE_COUNT; st++) fprintf(stderr, " builtin:%s", hair_style_name(st));
+            fprintf(stderr, "\n");
+            free(mem);
+            return NULL;
+        }
         if (strands) ex.strands = strands;
         if (segments) ex.segments = segments;
         if (hair_example_build(ctx, &ex) != HAIR_OK) {
-            fprintf(stderr, "hair: builtin:default: %s\n", hair_ctx_message(ctx));
+            fprintf(stderr, "hair: %s: %s\n", model, hair_ctx_message(ctx));
             free(mem);
             return NULL;
         }

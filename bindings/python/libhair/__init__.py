@@ -53,7 +53,7 @@ from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
 # ---- end issue 7 ----
-from .model import Cluster, Edit, Model, Scalp
+from .model import STYLES, Cluster, Edit, Model, Scalp
 # files (issue 8): model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (
@@ -73,6 +73,7 @@ from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, Stra
 __version__ = "0.1.0"
 
 __all__ = [
+    "STYLES",
     "FormatError",
     "ReferenceStrands",
     "export",

@@ -241,6 +241,7 @@ class hair_example_desc(Structure):
         ("children", c_uint32),
         ("strands", c_uint32),
         ("segments", c_uint32),
+        ("style", c_int32),
     ]
 
 
@@ -498,6 +499,8 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     # example
     ("hair_example_desc_init", None, [_P(hair_example_desc)]),
     ("hair_example_build", c_int32, [_ctx, _P(hair_example_desc)]),
+    ("hair_style_name", c_char_p, [c_int32]),
+    ("hair_style_from_name", c_int32, [c_char_p]),
     # io: model files
     ("hair_model_file_info_init", None, [_P(hair_model_file_info)]),
     ("hair_model_save_size", c_size_t, [_ctx]),

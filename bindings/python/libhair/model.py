@@ -60,6 +60,32 @@ def _as_bytes(name: str, data: Any) -> bytes:
     raise ArgumentError(f"{name} must be bytes, got {type(data).__name__}")
 
 
+def _styles() -> tuple:
+    out, i = [], 0
+    while True:
+        name = lib.hair_style_name(i)
+        if name is None:
+            return tuple(out)
+        out.append(name.decode())
+        i += 1
+
+
+#: The gallery's styles, by number (hair_style_name).
+STYLES = _styles()
+
+
+def style_number(style: "str | int") -> int:
+    """A style's number from its name (or the number itself, checked)."""
+    if isinstance(style, str):
+        n = lib.hair_style_from_name(style.encode())
+        if n < 0:
+            raise ValueError(f"style {style!r} is not one of {', '.join(STYLES)}")
+        return n
+    if isinstance(style, bool) or not isinstance(style, int) or not 0 <= style < len(STYLES):
+        raise ValueError(f"style {style!r} is not a style number 0..{len(STYLES) - 1}")
+    return style
+
+
 class Model:
     """A hairstyle: scalp, hair tree of generalized cylinders, strands.
 
@@ -128,12 +154,15 @@ class Model:
         strands: int = 10000,
         segments: int = 40,
         update: bool = True,
+        style: "str | int" = "default",
     ) -> "Model":
         """A new model holding the built-in style (the paper's Table 1 load).
 
         `roots` root clusters tiling the default scalp, hanging under gravity,
         each subdivided twice into `children` (30 x 6 x 6 = 1080 leaves by
-        default), and `strands` strands of `segments` segments. Capacities
+        default), and `strands` strands of `segments` segments. `style` picks
+        a haircut of the gallery (STYLES: "default", "curly", "ponytail",
+        "spikes", "bangs", "twists"), made with the editing tools. Capacities
         are the defaults, raised where the style needs more. The strands are
         generated unless update is False.
         """
@@ -148,17 +177,24 @@ class Model:
             max_segments=max(64, segments),
             seed=seed or 1,
         )
-        model.build_example(seed=seed, roots=roots, children=children, strands=strands, segments=segments)
+        model.build_example(seed=seed, roots=roots, children=children, strands=strands, segments=segments, style=style)
         if update:
             model.update()
         return model
 
     def build_example(
-        self, seed: int = 1, roots: int = 30, children: int = 6, strands: int = 10000, segments: int = 40
+        self,
+        seed: int = 1,
+        roots: int = 30,
+        children: int = 6,
+        strands: int = 10000,
+        segments: int = 40,
+        style: "str | int" = "default",
     ) -> None:
         """Replaces this model with the built-in style (hair_example_build); see example()."""
         e = _ffi.hair_example_desc()
         lib.hair_example_desc_init(byref(e))
+        e.style = style_number(style)
         e.seed = as_u32("seed", seed, 0, 2**64 - 1)
         e.roots = as_u32("roots", roots)
         e.children = as_u32("children", children)

@@ -1002,6 +1002,17 @@ HAIR_API const char *hair_raster_message(const hair_raster *r);
 /* example: the paper's Table 1 load                                      */
 /* ====================================================================== */
 
+/* Styles of the gallery (hair_example_desc.style): the example model made
+ * into hair of the paper's figures with the editing tools (gallery.c). */
+#define HAIR_STYLE_DEFAULT 0  /* long hair hanging under gravity */
+#define HAIR_STYLE_CURLY 1    /* Figure 1: roots and middle clusters curled (W), children spiral */
+#define HAIR_STYLE_PONYTAIL 2 /* Figure 12: gathered at a tie behind the head, every root
+                                 temporarily bound to one binder that moves the tail */
+#define HAIR_STYLE_SPIKES 3   /* short clusters standing off the head, pinched at the tips */
+#define HAIR_STYLE_BANGS 4    /* the front roots cut short and combed over the forehead */
+#define HAIR_STYLE_TWISTS 5   /* Figure 14: a three-strand twist made on one root, pasted onto all */
+#define HAIR_STYLE_COUNT 6
+
 typedef struct hair_example_desc {
     uint32_t struct_size;
     uint64_t seed;        /* default 1 */
@@ -1009,15 +1020,24 @@ typedef struct hair_example_desc {
     uint32_t children;    /* children per subdivision, two levels; default 6 */
     uint32_t strands;     /* default 10000 */
     uint32_t segments;    /* default 40 */
+    int32_t style;        /* HAIR_STYLE_*; default HAIR_STYLE_DEFAULT */
 } hair_example_desc;
+
+/* "default", "curly", "ponytail", "spikes", "bangs", "twists"; NULL for an
+ * unknown style. */
+HAIR_API const char *hair_style_name(int32_t style);
+/* The style of that name, or -1. */
+HAIR_API int32_t hair_style_from_name(const char *name);
 
 HAIR_API void hair_example_desc_init(hair_example_desc *d);
 
 /* Replaces the model with the built-in style: the default scalp, `roots`
  * root clusters tiling it, hanging under gravity, each subdivided twice into
- * `children` (30 x 6 x 6 = 1080 leaves by default), and the strands. The
- * random generator is reseeded with desc->seed and the undo history
- * cleared. The capacity is checked before anything changes. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
+ * `children` (30 x 6 x 6 = 1080 leaves by default), and the strands; a
+ * style other than HAIR_STYLE_DEFAULT then makes it that haircut of the
+ * gallery with the editing tools (curl, temporary binding, paste, GC
+ * edits). The random generator is reseeded with desc->seed and the undo
+ * history cleared. The capacity is checked before anything changes. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
 HAIR_API hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc);
 
 /* ====================================================================== */
