@@ -70,6 +70,11 @@ const char *test_data_dir(void);
 /* R(theta) of a scalp contour: radius + offsets linear in theta between
  * theta_i = 2 pi i / HAIR_CONTOUR_SAMPLES (the reference for §4.2). */
 double test_contour_R(const hair_scalp_contour *c, double theta);
+/* The largest angle (rad) by which frame(user, t, f) -- f = point, T, N, B
+ * -- turns its N away from N parallel-transported in double precision
+ * along the frame's own tangents, over `steps` steps of t in [0, 1]. */
+typedef void (*test_frame_fn)(void *user, float t, float f[12]);
+double test_rmf_turn(test_frame_fn frame, void *user, int steps);
 /* Distance and angle in [0, 2pi) of (u,v) from the contour's centre. */
 void test_contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta);
 /* A whole file in a malloc'd buffer (free() it), NULL when it cannot be read. */

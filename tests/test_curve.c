@@ -108,46 +108,74 @@ static void curve_rmf_planar(void)
 }
 
 /* Against a reference rotation-minimizing frame integrated in double
- * precision with 20,000 steps (parallel transport of the normal): the
- * frame never turns away from it about the tangent, on a 3D helix whose
- * Frenet frame spins 2.5 times. */
+ * precision (test_rmf_turn): the frame never turns away from it about the
+ * tangent, on a 3D helix whose Frenet frame spins 2.5 times. */
+typedef struct curve_frames {
+    const float *pts, *normals;
+    uint32_t n;
+} curve_frames;
+
+static void curve_frame_at(void *user, float t, float f[12])
+{
+    const curve_frames *c = (const curve_frames *)user;
+    frame_at(c->pts, c->normals, c->n, t, f);
+}
+
 static void curve_rmf_matches_parallel_transport(void)
 {
-    float pts[16 * 3], normals[HAIR__FRAME_FLOATS * ((16 - 1) * HAIR__RMF_SUBSTEPS + 1)], n0[3] = {1, 0, 0}, f[12];
-    double r[3], prevT[3], worst = 0;
-    const int steps = 20000;
-    int i, c;
+    float pts[16 * 3], normals[HAIR__FRAME_FLOATS * ((16 - 1) * HAIR__RMF_SUBSTEPS + 1)], n0[3] = {1, 0, 0};
+    curve_frames c;
+    double worst;
     helix(pts, 16, 3.0f, 0.5f, 2.5f);
     hair__curve_rmf(pts, 16, n0, normals);
-    frame_at(pts, normals, 16, 0, f);
-    for (c = 0; c < 3; c++) { r[c] = f[6 + c]; prevT[c] = f[3 + c]; }
-    for (i = 1; i <= steps; i++) {
-        double T[3], axis[3], s, co, d, ang;
-        frame_at(pts, normals, 16, (float)i / steps, f);
-        for (c = 0; c < 3; c++) T[c] = f[3 + c];
-        /* rotate r by the rotation taking prevT to T (parallel transport) */
-        axis[0] = prevT[1] * T[2] - prevT[2] * T[1];
-        axis[1] = prevT[2] * T[0] - prevT[0] * T[2];
-        axis[2] = prevT[0] * T[1] - prevT[1] * T[0];
-        s = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-        co = prevT[0] * T[0] + prevT[1] * T[1] + prevT[2] * T[2];
-        if (s > 1e-12) {
-            double k[3] = {axis[0] / s, axis[1] / s, axis[2] / s}, kr, kx[3];
-            kr = k[0] * r[0] + k[1] * r[1] + k[2] * r[2];
-            kx[0] = k[1] * r[2] - k[2] * r[1];
-            kx[1] = k[2] * r[0] - k[0] * r[2];
-            kx[2] = k[0] * r[1] - k[1] * r[0];
-            for (c = 0; c < 3; c++) r[c] = r[c] * co + kx[c] * s + k[c] * kr * (1 - co);
-        }
-        d = r[0] * T[0] + r[1] * T[1] + r[2] * T[2];
-        for (c = 0; c < 3; c++) r[c] -= d * T[c];
-        d = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-        for (c = 0; c < 3; c++) { r[c] /= d; prevT[c] = T[c]; }
-        ang = acos(fmin(1.0, r[0] * f[6] + r[1] * f[7] + r[2] * f[8]));
-        if (ang > worst) worst = ang;
-    }
+    c.pts = pts;
+    c.normals = normals;
+    c.n = 16;
+    worst = test_rmf_turn(curve_frame_at, &c, 20000);
     printf("  curve: RMF differs from parallel transport by at most %.3g rad\n", worst);
     CHECK_MSG(worst < 2e-3, "frame turned %.4g rad away from the rotation-minimizing frame", worst);
+}
+
+/* The same for the frames a GC stores (gc.c: from its table's rows, the
+ * path strands and edits use), read through hair_cluster_eval_frame. */
+typedef struct gc_frames {
+    hair_ctx *ctx;
+    hair_cluster c;
+} gc_frames;
+
+static void gc_frame_at(void *user, float t, float f[12])
+{
+    const gc_frames *g = (const gc_frames *)user;
+    hair_cluster_eval_frame(g->ctx, g->c, t, f);
+}
+
+static void gc_rmf_matches_parallel_transport(void)
+{
+    hair_ctx_desc d;
+    hair_ctx *ctx;
+    hair_root_desc rd;
+    hair_gc gc;
+    gc_frames g;
+    double worst;
+    uint32_t k;
+    hair_ctx_desc_init(&d);
+    d.control_points = 16;
+    ctx = test_ctx_new(&d);
+    CHECK(ctx);
+    if (!ctx) return;
+    hair_root_desc_init(&rd);
+    CHECK_OK(hair_cluster_create_root(ctx, &rd, &g.c));
+    CHECK_OK(hair_cluster_get_gc(ctx, g.c, &gc));
+    helix(&gc.points[0][0], 16, 3.0f, 0.5f, 2.5f);
+    for (k = 0; k < 16; k++) gc.points[k][1] += 9.0f; /* off the scalp's sphere, as hair would be */
+    gc.normal0[0] = 1;
+    gc.normal0[1] = gc.normal0[2] = 0;
+    CHECK_OK(hair_cluster_set_gc(ctx, g.c, &gc));
+    g.ctx = ctx;
+    worst = test_rmf_turn(gc_frame_at, &g, 20000);
+    printf("  curve: a GC's stored frames differ from parallel transport by at most %.3g rad\n", worst);
+    CHECK_MSG(worst < 2e-3, "frame turned %.4g rad away from the rotation-minimizing frame", worst);
+    test_ctx_free(ctx);
 }
 
 static void curve_closest_point_matches_brute_force(void)
@@ -185,6 +213,7 @@ const test_case curve_tests[] = {
     {"curve_frames_orthonormal", curve_frames_orthonormal},
     {"curve_rmf_planar", curve_rmf_planar},
     {"curve_rmf_matches_parallel_transport", curve_rmf_matches_parallel_transport},
+    {"gc_rmf_matches_parallel_transport", gc_rmf_matches_parallel_transport},
     {"curve_closest_point_matches_brute_force", curve_closest_point_matches_brute_force},
     {NULL, NULL},
 };

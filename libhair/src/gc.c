@@ -61,10 +61,8 @@ static float dot4(const float a[4], const float b[4])
     return (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
 }
 
-/* Every substep of the stored frames is a sample of the GC's table (rows
- * 0, 2, 4, ...), and both are computed from the same rows by the same code:
- * frames made here and frames made while tabulating (a leaf moved by an
- * edit, hair__gc_tabulate) are equal bit for bit. */
+/* A substep of the stored frames is every HAIR__ROWS_PER_SUBSTEP-th row of
+ * the GC's table (see the top of the file). */
 #define HAIR__ROWS_PER_SUBSTEP (HAIR__TABLE_PER_INTERVAL / HAIR__RMF_SUBSTEPS)
 typedef char hair__substeps_are_table_rows[HAIR__TABLE_PER_INTERVAL % HAIR__RMF_SUBSTEPS == 0 ? 1 : -1];
 
