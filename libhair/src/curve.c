@@ -303,29 +303,49 @@ static float stationarity(const float *pts, uint32_t n, const float p[3], float 
     return hair__dot3(e, D1);
 }
 
-float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist)
+void hair__curve_samples(const float *pts, uint32_t n, float *samples)
 {
-    /* Tabulated search: the nearest of 8 samples per interval, each
-     * interval's four points gathered once (the weights at the 8 fractions
-     * are the same for every interval). */
-    enum { per = 8 };
-    const uint32_t m = per * (n - 1);
-    uint32_t i, j, best = 0, it;
-    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi, w[per + 1][4], unused[4];
+    /* each interval's four points gathered once; the weights at the
+     * fractions are the same for every interval */
+    const uint32_t per = HAIR__CLOSEST_PER_INTERVAL;
+    float w[HAIR__CLOSEST_PER_INTERVAL + 1][4], unused[4];
+    uint32_t i, j;
     for (j = 0; j <= per; j++) basis((float)j / (float)per, w[j], unused);
     for (i = 0; i + 1 < n; i++) {
         float q[4][3];
         const uint32_t last = i + 2 == n ? per : per - 1;
         neighbours(pts, n, i, q);
         for (j = 0; j <= last; j++) {
-            float d[3], d2;
+            float *o = samples + 3 * (size_t)(i * per + j);
             int c;
-            for (c = 0; c < 3; c++) d[c] = w[j][0] * q[0][c] + w[j][1] * q[1][c] + w[j][2] * q[2][c] + w[j][3] * q[3][c] - p[c];
-            d2 = hair__dot3(d, d);
-            if (d2 < bestd) {
-                bestd = d2;
-                best = i * per + j;
-            }
+            for (c = 0; c < 3; c++) o[c] = w[j][0] * q[0][c] + w[j][1] * q[1][c] + w[j][2] * q[2][c] + w[j][3] * q[3][c];
+        }
+    }
+}
+
+float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist)
+{
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
+    hair__curve_samples(pts, n, samples);
+    return hair__curve_closest_from(pts, n, samples, p, dist);
+}
+
+float hair__curve_closest_from(const float *pts, uint32_t n, const float *samples, const float p[3], float *dist)
+{
+    /* Tabulated search: the nearest of the samples. */
+    const uint32_t m = HAIR__CLOSEST_PER_INTERVAL * (n - 1);
+    uint32_t j, best = 0, it;
+    float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi;
+    for (j = 0; j <= m; j++) {
+        const float *q = samples + 3 * (size_t)j;
+        float d[3], d2;
+        d[0] = q[0] - p[0];
+        d[1] = q[1] - p[1];
+        d[2] = q[2] - p[2];
+        d2 = hair__dot3(d, d);
+        if (d2 < bestd) {
+            bestd = d2;
+            best = j;
         }
     }
     t = (float)best * h;

@@ -40,19 +40,19 @@ static void add_subtree(hair_ctx *ctx, uint32_t slot, int include_self)
     }
 }
 
-void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, uint32_t slot, hair__bound *b)
+void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, const float *samples, uint32_t slot, hair__bound *b)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
     float tip[3], n0[3];
     uint32_t k;
-    for (k = 0; k < K; k++) hair__bind_point(ctx, to, g->points[k], &b[k]);
+    for (k = 0; k < K; k++) hair__bind_point(ctx, to, samples, g->points[k], &b[k]);
     memcpy(n0, g->normal0, sizeof n0);
     hair__normalize3(n0);
     tip[0] = g->points[0][0] + HAIR__NORMAL_TIP * n0[0];
     tip[1] = g->points[0][1] + HAIR__NORMAL_TIP * n0[1];
     tip[2] = g->points[0][2] + HAIR__NORMAL_TIP * n0[2];
-    hair__bind_point(ctx, to, tip, &b[K]);
+    hair__bind_point(ctx, to, samples, tip, &b[K]);
 }
 
 /* The part of a GC that hair__bound's offsets depend on. */
@@ -66,6 +66,7 @@ static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
 void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
 {
     const uint32_t id = hair__handle_of(ctx, slot).id, per = ctx->K + 1;
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
     uint32_t s, i, k;
     ctx->bound_count = 0;
     add_subtree(ctx, slot, 0);
@@ -76,9 +77,10 @@ void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
             !hair__is_ancestor(ctx, slot, s))
             add_subtree(ctx, s, 1);
     }
+    hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
     for (i = 0; i < ctx->bound_count; i++) {
         hair__bound *b = ctx->bound + (size_t)i * per;
-        hair__bind_cluster(ctx, slot, ctx->bound_slots[i], b);
+        hair__bind_cluster(ctx, slot, samples, ctx->bound_slots[i], b);
         for (k = 0; k < per; k++) hair__gc_offset(ctx, slot, b[k].r, b[k].theta, b[k].t, &b[k].off_n, &b[k].off_b);
     }
     ctx->bind_cross_section = ctx->gcs[slot];
@@ -326,7 +328,7 @@ hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, const float p
     if (!p) return HAIR_E_ARGUMENT;
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite_n(p, 3)) return HAIR_E_ARGUMENT;
-    hair__bind_point(ctx, s, p, &b);
+    hair__bind_point(ctx, s, NULL, p, &b);
     if (r) *r = b.r;
     if (theta) *theta = b.theta;
     if (t) *t = b.t;

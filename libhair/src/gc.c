@@ -377,13 +377,14 @@ void hair_gc_init(hair_gc *gc)
  * scale-corrected distance by R(theta, t). The paper divides the plain
  * distance, which is the inverse of eq. 4 only when S_N = S_B = 1; with the
  * corrected distance V(r, theta, t) gives p back for any scale. */
-void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair__bound *out)
+void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float *samples, const float p[3], hair__bound *out)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
     float C[3], T[3], N[3], B[3], d[3], du, dv, th, R, u, a, dist, along_t, tc;
     uint32_t i;
-    float t = hair__curve_closest(&g->points[0][0], K, p, &dist), scratch[HAIR__FRAMES_MAX_FLOATS];
+    float t = samples ? hair__curve_closest_from(&g->points[0][0], K, samples, p, &dist) : hair__curve_closest(&g->points[0][0], K, p, &dist),
+          scratch[HAIR__FRAMES_MAX_FLOATS];
     hair__curve_frame(&g->points[0][0], hair__frames_get(ctx, slot, scratch), K, t, C, T, N, B);
     d[0] = p[0] - C[0];
     d[1] = p[1] - C[1];

@@ -275,8 +275,15 @@ void hair__perpendicular(const float T[3], const float v[3], float out[3]);
 /* One double-reflection step carrying normal r from point x0 with unit
  * tangent t0 to x1 with tangent t1. */
 void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3], const float t1[3], float r[3]);
-/* Closest point: returns t in [0,1] minimising |p - C(t)|. */
+/* Closest point: returns t in [0,1] minimising |p - C(t)|: the nearest of
+ * HAIR__CLOSEST_PER_INTERVAL samples an interval, refined. Many points
+ * against one curve share its samples: hair__curve_samples once (3 floats
+ * a sample), then hair__curve_closest_from for each point. */
+#define HAIR__CLOSEST_PER_INTERVAL 8
+#define HAIR__CLOSEST_MAX_SAMPLES (HAIR__CLOSEST_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
 float hair__curve_closest(const float *pts, uint32_t n, const float p[3], float *dist);
+void hair__curve_samples(const float *pts, uint32_t n, float *samples);
+float hair__curve_closest_from(const float *pts, uint32_t n, const float *samples, const float p[3], float *dist);
 
 /* ---- gc.c: generalized cylinders (§4.1, eq. 4) ------------------------ */
 
@@ -364,12 +371,14 @@ int hair__journal_revert(hair_ctx *ctx);
 /* ---- bind.c (appendix C, §5.1) ------------------------------------------------ */
 
 /* (r, theta, t) of p relative to the GC of slot. */
-void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float p[3], hair__bound *out);
+/* samples: the cluster's closest-point samples (hair__curve_samples), or
+ * NULL to make them for this point alone. */
+void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float *samples, const float p[3], hair__bound *out);
 /* Binds a cluster's control points and the tip of its reference normal
  * (K + 1 points) to the GC of `to`; hair__follow puts them back on the
  * (changed) GC of `to`: points 1..K-1, point 0 too with move_root, and the
  * reference normal turned with it. */
-void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, uint32_t slot, hair__bound *b);
+void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, const float *samples, uint32_t slot, hair__bound *b);
 void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g);
 /* Binds every cluster that follows slot (descendants and temporarily bound
  * clusters with their descendants) into ctx->bound. */

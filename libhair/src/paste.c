@@ -28,6 +28,7 @@ static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
 static void bind_source(hair_ctx *ctx, uint32_t a)
 {
     const uint32_t K = ctx->K;
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
     uint32_t head = 0, c, i;
     ctx->bound_count = 0;
     for (c = ctx->nodes[a].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
@@ -35,7 +36,8 @@ static void bind_source(hair_ctx *ctx, uint32_t a)
         uint32_t s = ctx->bound_slots[head++];
         for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
     }
-    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, a, ctx->bound_slots[i], ctx->bound + (size_t)i * (K + 1));
+    hair__curve_samples(&ctx->gcs[a].points[0][0], K, samples);
+    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, a, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (K + 1));
 }
 
 static float mean_radius(const hair_gc *g, uint32_t K)
