@@ -337,12 +337,7 @@ float hair__curve_closest_from(const float *pts, uint32_t n, const float *sample
     uint32_t j, best = 0, it;
     float bestd = 3.4e38f, t, h = 1.0f / (float)m, lo, hi, flo, fhi;
     for (j = 0; j <= m; j++) {
-        const float *q = samples + 3 * (size_t)j;
-        float d[3], d2;
-        d[0] = q[0] - p[0];
-        d[1] = q[1] - p[1];
-        d[2] = q[2] - p[2];
-        d2 = hair__dot3(d, d);
+        const float d2 = hair__dist2(samples + 3 * (size_t)j, p);
         if (d2 < bestd) {
             bestd = d2;
             best = j;

@@ -204,12 +204,7 @@ static hair_result finish_ponytail(hair_ctx *ctx)
     float best = 3.4e38f;
     if (n < 2) return HAIR_OK;
     for (i = 0; i < n; i++) {
-        const float *p = ctx->gcs[hair__slot_of(ctx, roots[i])].points[m];
-        float d[3], e;
-        d[0] = p[0] - tie_point[0];
-        d[1] = p[1] - tie_point[1];
-        d[2] = p[2] - tie_point[2];
-        e = hair__dot3(d, d);
+        const float e = hair__dist2(ctx->gcs[hair__slot_of(ctx, roots[i])].points[m], tie_point);
         if (e < best) {
             best = e;
             at = i;

@@ -50,6 +50,13 @@ static inline void hair__cross3(const float a[3], const float b[3], float out[3]
     out[0] = x; out[1] = y; out[2] = z;
 }
 
+/* |a - b|^2 */
+static inline float hair__dist2(const float a[3], const float b[3])
+{
+    const float x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+    return x * x + y * y + z * z;
+}
+
 /* Normalises v in place; returns its former length (v unchanged if 0). */
 static inline float hair__normalize3(float v[3])
 {
