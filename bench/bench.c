@@ -11,7 +11,8 @@
  *                 bound is a memset of the same bytes in the same run
  * update_one_leaf the incremental case of an edit: one leaf dirty
  * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
- * build_example   the whole Table 1 model from a seed
+ * build_example   the whole Table 1 model from a seed, in every style of
+ *                 the gallery
  * edit_step       one drag step (update of the bound followers, then
  *                 regeneration of the dirty strands on 1 and 2 threads): a
  *                 root cluster with its descendants, and all root clusters
@@ -270,20 +271,32 @@ static void bench_owners(hair_ctx *ctx, int runs)
            st.strands, st.clusters, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
 }
 
+/* The example in every style of the gallery: building it (the style's
+ * edits included) and its first update. */
 static void bench_build(hair_ctx *ctx, int runs)
 {
     hair_example_desc ex;
+    hair_model_stats st;
     double t[64];
     int i;
+    int32_t style;
     hair_example_desc_init(&ex);
-    for (i = 0; i < runs; i++) {
-        double t0 = now();
-        must(ctx, hair_example_build(ctx, &ex), "example_build");
-        must(ctx, hair_update(ctx), "update");
-        t[i] = now() - t0;
+    for (style = 0; style < HAIR_STYLE_COUNT; style++) {
+        ex.style = style;
+        for (i = 0; i < runs; i++) {
+            double t0 = now();
+            must(ctx, hair_example_build(ctx, &ex), "example_build");
+            must(ctx, hair_update(ctx), "update");
+            t[i] = now() - t0;
+        }
+        hair_model_get_stats(ctx, &st);
+        printf("{\"bench\":\"build_example\",\"style\":\"%s\",\"clusters\":%u,\"leaves\":%u,\"strands\":%u,\"runs\":%d,"
+               "\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
+               hair_style_name(style), st.clusters, st.leaves, ex.strands, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
     }
-    printf("{\"bench\":\"build_example\",\"roots\":30,\"leaves\":1080,\"strands\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           ex.strands, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
+    ex.style = HAIR_STYLE_DEFAULT;
+    must(ctx, hair_example_build(ctx, &ex), "example_build");
+    must(ctx, hair_update(ctx), "update");
 }
 
 /* Drag steps of an edit on `c`: begin, then runs x (apply + update), the
