@@ -174,14 +174,7 @@ static const float *vtx(const hair_mesh *m, uint32_t t, int k)
 
 static void face_normal(const hair_mesh *m, uint32_t t, float n[3])
 {
-    const float *a = vtx(m, t, 0), *b = vtx(m, t, 1), *c = vtx(m, t, 2);
-    float e0[3], e1[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        e0[i] = b[i] - a[i];
-        e1[i] = c[i] - a[i];
-    }
-    hair__cross3(e0, e1, n);
+    hair__mesh_tri_cross(m, t, n);
     hair__normalize3(n);
 }
 

@@ -14,8 +14,7 @@
  */
 #include "internal.h"
 
-/* Segment index and local parameter of t. */
-static uint32_t locate(uint32_t n, float t, float *s)
+uint32_t hair__curve_locate(uint32_t n, float t, float *s)
 {
     float u;
     uint32_t i;
@@ -95,7 +94,7 @@ static void neighbours(const float *pts, uint32_t n, uint32_t i, float q[4][3])
 void hair__curve_eval(const float *pts, uint32_t n, float t, float pos[3], float deriv[3])
 {
     float s, q[4][3], w[4], d[4];
-    uint32_t i = locate(n, t, &s), c;
+    uint32_t i = hair__curve_locate(n, t, &s), c;
     const float scale = (float)(n - 1);
     basis(s, w, d);
     neighbours(pts, n, i, q);
@@ -279,7 +278,7 @@ void hair__curve_frame(const float *pts, const float *frames, uint32_t n, float 
 static void eval2(const float *pts, uint32_t n, float t, float pos[3], float d1[3], float d2[3])
 {
     float s, q[4][3], w[4], a[4];
-    uint32_t i = locate(n, t, &s), c;
+    uint32_t i = hair__curve_locate(n, t, &s), c;
     const float sc = (float)(n - 1);
     float b0 = 0.5f * (-6 * s + 4), b1 = 0.5f * (18 * s - 10), b2 = 0.5f * (-18 * s + 8), b3 = 0.5f * (6 * s - 2);
     basis(s, w, a);

@@ -45,14 +45,8 @@ float hair__contour_radius(float radius, const float *offsets, float theta)
 /* Linear interpolation of a per-control-point scalar at t. */
 static float along(const float *v, uint32_t K, float t)
 {
-    float u, a;
-    uint32_t i;
-    if (!(t > 0)) t = 0;
-    if (t > 1) t = 1;
-    u = t * (float)(K - 1);
-    i = (uint32_t)u;
-    if (i > K - 2) i = K - 2;
-    a = u - (float)i;
+    float a;
+    const uint32_t i = hair__curve_locate(K, t, &a);
     return v[i] + a * (v[i + 1] - v[i]);
 }
 
@@ -168,16 +162,11 @@ void hair__gc_offset(const hair_ctx *ctx, uint32_t slot, float r, float theta, f
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
-    float u, a, R, sn, sb, th, s, c, tc;
-    uint32_t i;
-    tc = t < 0 ? 0.0f : (t > 1 ? 1.0f : t);
-    u = tc * (float)(K - 1);
-    i = (uint32_t)u;
-    if (i > K - 2) i = K - 2;
-    a = u - (float)i;
+    float a, R, sn, sb, th, s, c;
+    const uint32_t i = hair__curve_locate(K, t, &a);
     R = (1 - a) * hair__contour_radius(g->radius[i], g->offsets[i], theta) +
         a * hair__contour_radius(g->radius[i + 1], g->offsets[i + 1], theta);
-    /* along() at tc, its interval and fraction being i and a */
+    /* along() at t, its interval and fraction being i and a */
     sn = g->scale_n[i] + a * (g->scale_n[i + 1] - g->scale_n[i]);
     sb = g->scale_b[i] + a * (g->scale_b[i + 1] - g->scale_b[i]);
     th = theta + (g->twist[i] + a * (g->twist[i + 1] - g->twist[i]));
@@ -381,7 +370,7 @@ void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float *samples, 
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t K = ctx->K;
-    float C[3], T[3], N[3], B[3], d[3], du, dv, th, R, u, a, dist, along_t, tc;
+    float C[3], T[3], N[3], B[3], d[3], du, dv, th, R, a, dist, along_t, tc;
     uint32_t i;
     float t = samples ? hair__curve_closest_from(&g->points[0][0], K, samples, p, &dist) : hair__curve_closest(&g->points[0][0], K, p, &dist),
           scratch[HAIR__FRAMES_MAX_FLOATS];
@@ -410,10 +399,7 @@ void hair__bind_point(const hair_ctx *ctx, uint32_t slot, const float *samples, 
         th -= (float)k * HAIR__TWO_PI;
         if (!(th >= 0 && th < HAIR__TWO_PI)) th = 0;
     }
-    u = tc * (float)(K - 1);
-    i = (uint32_t)u;
-    if (i > K - 2) i = K - 2;
-    a = u - (float)i;
+    i = hair__curve_locate(K, tc, &a);
     R = (1 - a) * hair__contour_radius(g->radius[i], g->offsets[i], th) + a * hair__contour_radius(g->radius[i + 1], g->offsets[i + 1], th);
     out->r = sqrtf(du * du + dv * dv) / R;
     out->theta = th;

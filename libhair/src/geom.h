@@ -51,6 +51,9 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *desc, con
 /* Resolves desc (NULL = defaults) into *out. */
 hair_result hair__mesh_load_desc(hair_mesh *m, const hair_mesh_load_desc *desc, hair_mesh_load_desc *out, const char *what);
 
+/* The cross product of triangle t's edges (its normal, not unit); returns
+ * its length, twice the triangle's area. */
+float hair__mesh_tri_cross(const hair_mesh *m, uint32_t t, float n[3]);
 /* Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision
  * Detection §5.1.5). Returns the squared distance; *feature receives 0 for
  * the face, 1 + i for edge (i, i+1), 4 + i for vertex i. */

@@ -261,6 +261,9 @@ static inline const float *hair__frames_of(const hair_ctx *ctx, uint32_t slot)
  * curve through n points (stride 3), with phantom end points 2P0-P1 and
  * 2Pn-1 - Pn-2. */
 void hair__curve_eval(const float *pts, uint32_t n, float t, float pos[3], float deriv[3]);
+/* The control interval of t (clamped to [0,1], NaN to 0) on a curve of n
+ * points, and t's fraction in it. */
+uint32_t hair__curve_locate(uint32_t n, float t, float *s);
 /* Dense Catmull-Rom weights of all n points (phantoms folded in) at
  * parameter u in index units [0, n-1] (a little beyond extrapolates the end
  * segment), and their derivatives per unit of u (dw may be NULL). Phantom

@@ -204,7 +204,7 @@ static void weld(hair_mesh *m)
     for (t = 0; t < 3 * m->triangle_count; t++) m->indices[t] = remap[m->indices[t]];
 }
 
-static float tri_area2(const hair_mesh *m, uint32_t t, float n[3])
+float hair__mesh_tri_cross(const hair_mesh *m, uint32_t t, float n[3])
 {
     const uint32_t *ix = m->indices + 3 * (size_t)t;
     const float *a = m->positions + 3 * (size_t)ix[0], *b = m->positions + 3 * (size_t)ix[1], *c = m->positions + 3 * (size_t)ix[2];
@@ -326,7 +326,7 @@ static void vertex_normals(hair_mesh *m)
     for (t = 0; t < m->triangle_count; t++) {
         const uint32_t *ix = m->indices + 3 * (size_t)t;
         float n[3];
-        tri_area2(m, t, n);
+        hair__mesh_tri_cross(m, t, n);
         hair__normalize3(n);
         for (i = 0; i < 3; i++) {
             const float *p = m->positions + 3 * (size_t)ix[i];
@@ -392,7 +392,7 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *d, const 
         const uint32_t *ix = m->indices + 3 * (size_t)t;
         float n[3], e[3], l2 = 0, area;
         int k;
-        area = tri_area2(m, t, n);
+        area = hair__mesh_tri_cross(m, t, n);
         for (k = 0; k < 3; k++) {
             const float *p = m->positions + 3 * (size_t)ix[k], *q = m->positions + 3 * (size_t)ix[(k + 1) % 3];
             float s;
@@ -570,7 +570,7 @@ hair_result hair_mesh_closest_point(const hair_mesh *m, const float p[3], float 
     if (out) memcpy(out, bq, sizeof bq);
     if (distance) *distance = sqrtf(best);
     if (normal) {
-        tri_area2(m, bt, normal);
+        hair__mesh_tri_cross(m, bt, normal);
         hair__normalize3(normal);
     }
     return HAIR_OK;

@@ -126,6 +126,18 @@ static void to_pixel(const hair_shadow *s, const float q[3], float *x, float *y)
     *y = (q[1] - s->box[1]) * s->scale[1];
 }
 
+/* The map texel below-left of pixel position (x, y), x, y >= 0, and the
+ * fractions for bilinear weights (the last row and column clamp). */
+static void pixel_cell(const hair_shadow *s, float x, float y, uint32_t *x0, uint32_t *y0, float *fx, float *fy)
+{
+    *x0 = (uint32_t)x;
+    *y0 = (uint32_t)y;
+    if (*x0 > s->desc.width - 2) *x0 = s->desc.width - 2;
+    if (*y0 > s->desc.height - 2) *y0 = s->desc.height - 2;
+    *fx = x - (float)*x0;
+    *fy = y - (float)*y0;
+}
+
 /* Continuous slice coordinate of depth w at pixel (x, y). */
 static float slice_of(const hair_shadow *s, float w, uint32_t x, uint32_t y)
 {
@@ -216,12 +228,7 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
         uint32_t x0, y0, layer;
         to_light(s, ctx->positions + 3 * v, q);
         to_pixel(s, q, &x, &y);
-        x0 = (uint32_t)x;
-        y0 = (uint32_t)y;
-        if (x0 > W - 2) x0 = W - 2;
-        if (y0 > H - 2) y0 = H - 2;
-        fx = x - (float)x0;
-        fy = y - (float)y0;
+        pixel_cell(s, x, y, &x0, &y0, &fx, &fy);
         sl = slice_of(s, q[2], (uint32_t)(x + 0.5f), (uint32_t)(y + 0.5f));
         /* a vertex in slice k counts for the maps behind its plane: k+1.. */
         layer = sl < 0 ? 0u : (uint32_t)sl + 1;
@@ -258,12 +265,7 @@ float hair_shadow_opacity(const hair_shadow *s, const float p[3])
     to_light(s, p, q);
     to_pixel(s, q, &x, &y);
     if (!(x >= 0 && y >= 0 && x <= (float)(W - 1) && y <= (float)(H - 1))) return 0.0f; /* outside the light's view of the hair */
-    x0 = (uint32_t)x;
-    y0 = (uint32_t)y;
-    if (x0 > W - 2) x0 = W - 2;
-    if (y0 > H - 2) y0 = H - 2;
-    fx = x - (float)x0;
-    fy = y - (float)y0;
+    pixel_cell(s, x, y, &x0, &y0, &fx, &fy);
     sl = slice_of(s, q[2], (uint32_t)(x + 0.5f), (uint32_t)(y + 0.5f));
     if (!(sl > 0)) return 0.0f;
     if (sl >= (float)(N - 1)) sl = (float)(N - 1);
