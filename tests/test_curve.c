@@ -13,6 +13,21 @@ static void helix(float *pts, uint32_t n, float radius, float pitch, float turns
     }
 }
 
+/* Rotation-minimizing frames of a free curve at every substep, as frames
+ * are stored (point, unit tangent, normal): the points and tangents from
+ * the curve, the normals from libhair's double-reflection chain. */
+static void curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames)
+{
+    const uint32_t count = (n - 1) * HAIR__RMF_SUBSTEPS + 1;
+    uint32_t q;
+    for (q = 0; q < count; q++) {
+        float *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
+        hair__curve_eval(pts, n, (float)q / (float)(count - 1), f, f + 3);
+        hair__normalize3(f + 3);
+    }
+    hair__rmf_chain(frames, HAIR__FRAME_FLOATS, count, 3, 6, n0);
+}
+
 static void curve_interpolates_control_points(void)
 {
     float pts[16 * 3], p[3], d[3];
@@ -66,7 +81,7 @@ static void curve_frames_orthonormal(void)
     float pts[12 * 3], normals[HAIR__FRAME_FLOATS * ((12 - 1) * HAIR__RMF_SUBSTEPS + 1)], n0[3] = {0, 0, 1}, f[12];
     int i;
     helix(pts, 12, 3.0f, 0.7f, 2.0f);
-    hair__curve_rmf(pts, 12, n0, normals);
+    curve_rmf(pts, 12, n0, normals);
     for (i = 0; i <= 200; i++) {
         float *T = f + 3, *N = f + 6, *B = f + 9, x[3];
         frame_at(pts, normals, 12, (float)i / 200.0f, f);
@@ -93,13 +108,13 @@ static void curve_rmf_planar(void)
         pts[3 * k + 1] = (float)(2.0 * k);
         pts[3 * k + 2] = 0;
     }
-    hair__curve_rmf(pts, 8, up, normals);
+    curve_rmf(pts, 8, up, normals);
     for (i = 0; i <= 100; i++) {
         frame_at(pts, normals, 8, (float)i / 100.0f, f);
         CHECK_NEAR(f[8], 1.0, 1e-5); /* N = +z */
         CHECK_NEAR(f[11], 0.0, 1e-5); /* B in the plane */
     }
-    hair__curve_rmf(pts, 8, flat, normals);
+    curve_rmf(pts, 8, flat, normals);
     for (i = 0; i <= 100; i++) {
         frame_at(pts, normals, 8, (float)i / 100.0f, f);
         CHECK_NEAR(f[8], 0.0, 1e-5);
@@ -127,7 +142,7 @@ static void curve_rmf_matches_parallel_transport(void)
     curve_frames c;
     double worst;
     helix(pts, 16, 3.0f, 0.5f, 2.5f);
-    hair__curve_rmf(pts, 16, n0, normals);
+    curve_rmf(pts, 16, n0, normals);
     c.pts = pts;
     c.normals = normals;
     c.n = 16;

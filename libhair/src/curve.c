@@ -165,50 +165,6 @@ void hair__double_reflect(const float x0[3], const float t0[3], const float x1[3
     }
 }
 
-/* Point and unit tangent of every substep in two passes: the points and
- * tangents first (independent of each other: one segment's four points
- * gathered once, Catmull-Rom weights at the substep fractions), then the
- * serial chain of double reflections, which is all that depends on the
- * step before. */
-void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames)
-{
-    const uint32_t count = (n - 1) * HAIR__RMF_SUBSTEPS + 1;
-    const float scale = (float)(n - 1);
-    float w[HAIR__RMF_SUBSTEPS + 1][8];
-    uint32_t i, sub;
-    int k;
-    /* the Catmull-Rom weights and their derivatives at the substep
-     * fractions, the same for every segment */
-    for (sub = 0; sub <= HAIR__RMF_SUBSTEPS; sub++) {
-        basis((float)sub / (float)HAIR__RMF_SUBSTEPS, w[sub], w[sub] + 4);
-        for (k = 4; k < 8; k++) w[sub][k] *= scale;
-    }
-    for (i = 0; i + 1 < n; i++) {
-        float p[4][3];
-        const uint32_t last = i + 2 == n ? HAIR__RMF_SUBSTEPS : HAIR__RMF_SUBSTEPS - 1;
-        neighbours(pts, n, i, p);
-        for (sub = 0; sub <= last; sub++) {
-            const float *ws = w[sub];
-            float *f = frames + (size_t)(i * HAIR__RMF_SUBSTEPS + sub) * HAIR__FRAME_FLOATS, len2;
-            int c;
-            for (c = 0; c < 3; c++) {
-                f[c] = ws[0] * p[0][c] + ws[1] * p[1][c] + ws[2] * p[2][c] + ws[3] * p[3][c];
-                f[3 + c] = ws[4] * p[0][c] + ws[5] * p[1][c] + ws[6] * p[2][c] + ws[7] * p[3][c];
-            }
-            len2 = hair__dot3(f + 3, f + 3);
-            if (len2 > 1e-24f) {
-                const float inv = 1.0f / sqrtf(len2);
-                f[3] *= inv;
-                f[4] *= inv;
-                f[5] *= inv;
-            } else {
-                unit_tangent(pts, n, (float)(i * HAIR__RMF_SUBSTEPS + sub) / (float)(count - 1), f, f + 3);
-            }
-        }
-    }
-    hair__rmf_chain(frames, HAIR__FRAME_FLOATS, count, 3, 6, n0);
-}
-
 /* The double reflection from one row to the next (Wang et al. 2008) is the
  * product of two Householder reflections, H2 H1 = I - c1 v1 v1^T -
  * c2 v2 v2^T + c1 c2 (v2.v1) v2 v1^T, which does not depend on the normal

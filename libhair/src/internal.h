@@ -269,13 +269,11 @@ uint32_t hair__curve_locate(uint32_t n, float t, float *s);
  * segment), and their derivatives per unit of u (dw may be NULL). Phantom
  * end points are linear (2P0 - P1) or, with quadratic_ends, quadratic. */
 void hair__catmull_dense(uint32_t n, float u, int quadratic_ends, float *w, float *dw);
-/* Rotation-minimizing frames at every substep by double reflection (Wang
- * et al. 2008); n0 is the reference normal at t=0. */
-void hair__curve_rmf(const float *pts, uint32_t n, const float n0[3], float *frames);
 /* The normals of rotation-minimizing frames along count rows of stride
  * floats, each holding a point at 0 and a unit tangent at t_off: writes the
  * normal at r_off, starting from n0 made perpendicular to the first
- * tangent. hair__curve_rmf's second pass; gc.c runs it on tabulated rows. */
+ * tangent (Wang et al. 2008). gc.c runs it on the rows of a GC's table
+ * that are the substeps of its stored frames. */
 void hair__rmf_chain(float *rows, size_t stride, uint32_t count, uint32_t t_off, uint32_t r_off, const float n0[3]);
 /* Frame at t: the stored substep before t carried to t by one double
  * reflection (continuous, rotation-minimizing), orthonormal. */
