@@ -1,6 +1,7 @@
 /* Uniform Catmull-Rom curves, rotation-minimizing frames, closest point (§4.1, App. C). */
 #include "test.h"
-#include "internal.h"
+#include "curve.h"
+#include "vec.h"
 
 static void helix(float *pts, uint32_t n, float radius, float pitch, float turns)
 {

@@ -1,7 +1,8 @@
 /* Editing (§5.1, §5.2, appendix C): bind/update, move/scale/twist, curl,
  * temporary binding, copy/paste. */
 #include "test.h"
-#include "internal.h"
+#include "gc.h"
+#include "tree.h"
 
 static hair_cluster root_at(hair_ctx *ctx, float u, float v, float radius, float length)
 {

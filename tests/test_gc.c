@@ -1,6 +1,7 @@
 /* Generalized cylinders: equation 4 and its parts (§4.1). */
 #include "test.h"
-#include "internal.h"
+#include "gc.h"
+#include "vec.h"
 
 /* A root cluster whose GC is replaced by a curved, scaled, twisted one. */
 static hair_cluster make_gc(hair_ctx *ctx, hair_gc *g, float twist0, float twist1, float sn, float sb)

@@ -1,6 +1,6 @@
 /* The scalp patch (§4.2). */
 #include "test.h"
-#include "internal.h"
+#include "vec.h"
 
 static void scalp_interpolates_grid(void)
 {

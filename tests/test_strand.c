@@ -1,7 +1,8 @@
 /* Strand generation (§4.3): eq. 4 and 5 at the spline control points,
  * determinism, threads, dirty-only regeneration, root sampling. */
 #include "test.h"
-#include "internal.h"
+#include "scalp.h"
+#include "vec.h"
 
 #include <pthread.h>
 

@@ -28,22 +28,14 @@
  * one cell, 8 loads of 4 floats, no branch but the bounds test.
  */
 #include "geom.h"
-
-#include <stdarg.h>
+#include "curve.h"
+#include "vec.h"
 
 #define BAND_BIT 0x40000000u
 #define INSIDE_BIT 0x80000000u
 #define TRI_MASK 0x3FFFFFFFu
 #define FAR2 1e30f
-
-static hair_result cpt_fail(hair_cpt *c, hair_result code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    hair__format(c->message, sizeof c->message, fmt, ap);
-    va_end(ap);
-    return code;
-}
+#define PUSH_ITERATIONS 8
 
 void hair_cpt_desc_init(hair_cpt_desc *d)
 {
@@ -147,14 +139,9 @@ hair_result hair_cpt_init(const hair_cpt_desc *desc, void *mem, size_t bytes, ha
     return HAIR_OK;
 }
 
-static int valid_cpt(const hair_cpt *c)
-{
-    return c && c->magic == HAIR__CPT_MAGIC;
-}
-
 const char *hair_cpt_message(const hair_cpt *c)
 {
-    return valid_cpt(c) ? c->message : "";
+    return hair__cpt_valid(c) ? c->message : "";
 }
 
 void hair_cpt_get_stats(const hair_cpt *c, hair_cpt_stats *out)
@@ -162,7 +149,7 @@ void hair_cpt_get_stats(const hair_cpt *c, hair_cpt_stats *out)
     if (!out) return;
     memset(out, 0, sizeof *out);
     out->struct_size = (uint32_t)sizeof *out;
-    if (valid_cpt(c)) *out = c->stats;
+    if (hair__cpt_valid(c)) *out = c->stats;
 }
 
 /* ---- build ----------------------------------------------------------------- */
@@ -323,11 +310,11 @@ hair_result hair_cpt_build(hair_cpt *c, const hair_mesh *m, hair_progress_fn pro
     uint32_t t, i, j, k, a;
     size_t idx;
     float band_w = 0, band_w2;
-    if (!valid_cpt(c)) return HAIR_E_ARGUMENT;
+    if (!hair__cpt_valid(c)) return HAIR_E_ARGUMENT;
     c->built = 0;
     memset(c->nodes, 0, c->node_count * 4 * sizeof(float));
-    if (!m || m->magic != HAIR__MESH_MAGIC) return cpt_fail(c, HAIR_E_ARGUMENT, "hair_cpt_build: mesh is NULL or not a hair_mesh");
-    if (!m->triangle_count) return cpt_fail(c, HAIR_E_ARGUMENT, "hair_cpt_build: the mesh is empty");
+    if (!m || m->magic != HAIR__MESH_MAGIC) return hair__fail(HAIR__MSG(c), HAIR_E_ARGUMENT, "hair_cpt_build: mesh is NULL or not a hair_mesh");
+    if (!m->triangle_count) return hair__fail(HAIR__MSG(c), HAIR_E_ARGUMENT, "hair_cpt_build: the mesh is empty");
     /* the grid's box */
     {
         const hair_cpt_desc *d = &c->desc;
@@ -338,7 +325,7 @@ hair_result hair_cpt_build(hair_cpt *c, const hair_mesh *m, hair_progress_fn pro
             c->origin[a] = lo;
             c->spacing[a] = (hi - lo) / (float)(c->n[a] - 1);
             if (!(c->spacing[a] > 0) || !hair__finite(c->spacing[a]))
-                return cpt_fail(c, HAIR_E_ARGUMENT, "hair_cpt_build: the grid's box has no extent along axis %u (%g..%g cm)", a, (double)lo, (double)hi);
+                return hair__fail(HAIR__MSG(c), HAIR_E_ARGUMENT, "hair_cpt_build: the grid's box has no extent along axis %u (%g..%g cm)", a, (double)lo, (double)hi);
             c->inv_spacing[a] = 1.0f / c->spacing[a];
             c->hi[a] = (float)(c->n[a] - 1);
             if (c->spacing[a] > band_w) band_w = c->spacing[a];
@@ -499,7 +486,7 @@ hair_result hair_cpt_build(hair_cpt *c, const hair_mesh *m, hair_progress_fn pro
     return HAIR_OK;
 cancelled:
     memset(c->nodes, 0, c->node_count * 4 * sizeof(float));
-    return cpt_fail(c, HAIR_E_STATE, "hair_cpt_build: cancelled by the progress callback");
+    return hair__fail(HAIR__MSG(c), HAIR_E_STATE, "hair_cpt_build: cancelled by the progress callback");
 }
 
 /* ---- queries ----------------------------------------------------------------- */
@@ -654,10 +641,12 @@ hair_result hair_cpt_query_points(const hair_cpt *c, const float *points, uint32
     return HAIR_OK;
 }
 
-int hair__cpt_push_point(const hair_cpt *c, float p[3])
+/* Eq. 6 on one point, iterated until D(p) >= 0 (at most PUSH_ITERATIONS
+ * steps); returns 1 if the point moved. */
+static int push_point(const hair_cpt *c, float p[3])
 {
     int it, moved = 0;
-    for (it = 0; it < HAIR__PUSH_ITERATIONS; it++) {
+    for (it = 0; it < PUSH_ITERATIONS; it++) {
         float d, g[3], len, s;
         hair_cpt_query(c, p, &d, g);
         if (!(d < 0)) break;
@@ -682,7 +671,7 @@ uint32_t hair_cpt_push_out(const hair_cpt *c, float *points, uint32_t count, uin
 {
     float d[PUSH_BLOCK];
     uint32_t i0, j, moved = 0;
-    if (!valid_cpt(c) || !c->built || !points || stride < 3) return 0;
+    if (!hair__cpt_valid(c) || !c->built || !points || stride < 3) return 0;
     for (i0 = 0; i0 < count; i0 += PUSH_BLOCK) {
         const uint32_t nb = count - i0 < PUSH_BLOCK ? count - i0 : PUSH_BLOCK;
         float *p = points + (size_t)i0 * stride;
@@ -691,24 +680,7 @@ uint32_t hair_cpt_push_out(const hair_cpt *c, float *points, uint32_t count, uin
          * lookup gives the same D */
         hair_cpt_query_points(c, p, nb, stride, d, NULL, NULL);
         for (j = 0; j < nb; j++)
-            if (d[j] < 0) moved += (uint32_t)hair__cpt_push_point(c, p + (size_t)j * stride);
+            if (d[j] < 0) moved += (uint32_t)push_point(c, p + (size_t)j * stride);
     }
     return moved;
-}
-
-/* ---- attaching a head to a model ------------------------------------------------ */
-
-hair_result hair_collision_set(hair_ctx *ctx, const hair_cpt *cpt, uint32_t flags)
-{
-    hair_result r;
-    if (!ctx) return HAIR_E_ARGUMENT;
-    if ((r = hair__check_idle(ctx, "hair_collision_set")) != HAIR_OK) return r;
-    if (flags & ~(HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS))
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_collision_set: flags = 0x%x has unknown bits", flags);
-    if (cpt && !valid_cpt(cpt)) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_collision_set: cpt is not a hair_cpt");
-    if (cpt && !cpt->built) return hair__fail(ctx, HAIR_E_STATE, "hair_collision_set: cpt has not been built (hair_cpt_build)");
-    ctx->collider = flags ? cpt : NULL;
-    ctx->collision_flags = cpt ? flags : 0;
-    hair_strands_invalidate(ctx);
-    return HAIR_OK;
 }

@@ -12,7 +12,10 @@
  * t = k/(n-1). The end tangents come from phantom points 2P0-P1 and
  * 2P[n-1]-P[n-2], so the curve interpolates every control point.
  */
-#include "internal.h"
+#include "curve.h"
+#include "vec.h"
+
+#include <string.h>
 
 uint32_t hair__curve_locate(uint32_t n, float t, float *s)
 {

@@ -1,9 +1,10 @@
 /*
- * Editing the hair tree at any level (paper §5.1, §5.2, appendix C):
- * bind/update of every follower of the edited cluster, move/scale/twist of
- * the region around a picked control point with a falloff, curl through
- * the twist W(t), temporary/local binding to a binder cluster, and
- * copy/paste of sub-tree styles. Every change is journaled (journal.c).
+ * Editing the hair tree at any level (paper §5.1, appendix C): bind/update
+ * of every follower of the edited cluster, move/scale/twist of the region
+ * around a picked control point with a falloff, curl through the twist
+ * W(t), and temporary/local binding to a binder cluster. Copy/paste of
+ * sub-tree styles (§5.2, paste.c) binds and follows with the same calls
+ * (edit.h). Every change is journaled (journal.c).
  *
  * Followers of a cluster V are all its descendants (not just its children,
  * as the paper says) and any cluster temporarily bound to V, with all of
@@ -19,7 +20,13 @@
  * the one computed at binding, and the followers' own frames are left to
  * the update's ranges (strand.c), which remake them in parallel.
  */
-#include "internal.h"
+#include "edit.h"
+#include "curve.h"
+#include "gc.h"
+#include "journal.h"
+#include "tree.h"
+#include "trig.h"
+#include "vec.h"
 
 /* The tip of a follower's reference normal is bound as one more point,
  * this far along the normal from control point 0. */
@@ -63,7 +70,9 @@ static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
            !memcmp(a->twist, b->twist, K * sizeof a->twist[0]);
 }
 
-void hair__bind_followers(hair_ctx *ctx, uint32_t slot)
+/* Binds every cluster that follows slot (descendants and temporarily bound
+ * clusters with their descendants) into ctx->bound. */
+static void bind_followers(hair_ctx *ctx, uint32_t slot)
 {
     const uint32_t id = hair__handle_of(ctx, slot).id, per = ctx->K + 1;
     float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
@@ -112,7 +121,9 @@ void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int mo
     if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
 }
 
-void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
+/* Moves the bound clusters to follow slot's current GC (an edit step);
+ * their control point 0 too when move_roots. */
+static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
 {
     const int offsets_hold = same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K);
     uint32_t i;
@@ -120,7 +131,7 @@ void hair__update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
         hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, offsets_hold, &ctx->gcs[s]);
-        /* §5.4, eq. 6 on control points k >= 1 (issue 4) */
+        /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
         if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[s].points[1], ctx->K - 1, 3);
         /* the frames are made again by the update's ranges, in parallel
          * (a leaf's while its strands are): they were most of a drag step */
@@ -160,21 +171,21 @@ hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc 
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_edit_begin")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
-    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: desc is NULL or not initialised");
+    if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: desc is NULL or not initialised");
     hair_edit_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     d.struct_size = (uint32_t)sizeof d;
     if (d.control_point >= ctx->K)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: control_point = %u must be below %u", d.control_point, ctx->K);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: control_point = %u must be below %u", d.control_point, ctx->K);
     if (!hair__finite(d.falloff) || d.falloff < 0 || d.falloff > 16)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_begin: falloff = %g must be in [0, 16]", (double)d.falloff);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: falloff = %g must be in [0, 16]", (double)d.falloff);
     /* The followers' binding from the last edit of this cluster still
      * holds if nothing changed since: reusing it makes an edit and its
      * inverse return every follower exactly, where binding again could pick
      * another closest point on a curved skeleton and drift (§8). */
     /* binding reads the edited cluster's frames at every follower point */
     if (ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE) hair__gc_frames(ctx, slot);
-    if (!(ctx->bind_cache_id == c.id && ctx->bind_cache_serial == ctx->change_serial)) hair__bind_followers(ctx, slot);
+    if (!(ctx->bind_cache_id == c.id && ctx->bind_cache_serial == ctx->change_serial)) bind_followers(ctx, slot);
     hair__journal_open(ctx, 0);
     ctx->edit_open = 1;
     ctx->edit_slot = slot;
@@ -200,16 +211,16 @@ static hair_result check_params(hair_ctx *ctx, const hair_edit_params *p)
 {
     if (!hair__finite_n(p->translate, 3) || p->translate[0] > 1e4f || p->translate[0] < -1e4f || p->translate[1] > 1e4f ||
         p->translate[1] < -1e4f || p->translate[2] > 1e4f || p->translate[2] < -1e4f)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: translate (%g, %g, %g) must be finite, |x| <= 1e4 cm",
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: translate (%g, %g, %g) must be finite, |x| <= 1e4 cm",
                           (double)p->translate[0], (double)p->translate[1], (double)p->translate[2]);
     if (!hair__finite(p->scale_n) || !(p->scale_n > 0) || p->scale_n > 100)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: scale_n = %g must be in (0, 100]", (double)p->scale_n);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: scale_n = %g must be in (0, 100]", (double)p->scale_n);
     if (!hair__finite(p->scale_b) || !(p->scale_b > 0) || p->scale_b > 100)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: scale_b = %g must be in (0, 100]", (double)p->scale_b);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: scale_b = %g must be in (0, 100]", (double)p->scale_b);
     if (!hair__finite(p->radius_scale) || !(p->radius_scale > 0) || p->radius_scale > 100)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: radius_scale = %g must be in (0, 100]", (double)p->radius_scale);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: radius_scale = %g must be in (0, 100]", (double)p->radius_scale);
     if (!hair__finite(p->twist) || p->twist > 1e3f || p->twist < -1e3f)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: twist = %g must be finite, |twist| <= 1e3", (double)p->twist);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: twist = %g must be finite, |twist| <= 1e3", (double)p->twist);
     return HAIR_OK;
 }
 
@@ -219,10 +230,10 @@ static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_root
 {
     hair__touch(ctx, slot);
     ctx->gcs[slot] = *g;
-    /* §5.4, eq. 6 on control points k >= 1 (issue 4) */
+    /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
     if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
     hair__gc_frames(ctx, slot);
-    hair__update_followers(ctx, slot, move_roots);
+    update_followers(ctx, slot, move_roots);
     hair__mark_subtree_dirty(ctx, slot);
 }
 
@@ -233,8 +244,8 @@ hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
     hair_result r;
     uint32_t j, i;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
-    if (!params || params->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_edit_apply: params is NULL or not initialised");
+    if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
+    if (!params || params->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: params is NULL or not initialised");
     hair_edit_params_init(&p);
     memcpy(&p, params, params->struct_size < sizeof p ? params->struct_size : sizeof p);
     if ((r = check_params(ctx, &p)) != HAIR_OK) return r;
@@ -296,7 +307,7 @@ static void remember_binding(hair_ctx *ctx)
 hair_result hair_edit_end(hair_ctx *ctx)
 {
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_end: no edit is open");
+    if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_end: no edit is open");
     ctx->edit_open = 0;
     hair__journal_close(ctx);
     remember_binding(ctx);
@@ -307,7 +318,7 @@ hair_result hair_edit_cancel(hair_ctx *ctx)
 {
     hair_edit_params identity;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (!ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "hair_edit_cancel: no edit is open");
+    if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_cancel: no edit is open");
     if (!hair__journal_revert(ctx)) {
         /* no journal to restore from: step back to the begin state */
         hair_edit_params_init(&identity);
@@ -355,17 +366,17 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_curl")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
-    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: desc is NULL or not initialised");
+    if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: desc is NULL or not initialised");
     hair_curl_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     if (!hair__finite(d.turns) || d.turns > 100 || d.turns < -100)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: turns = %g must be finite, |turns| <= 100", (double)d.turns);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: turns = %g must be finite, |turns| <= 100", (double)d.turns);
     if (!hair__finite(d.phase) || d.phase > 1e3f || d.phase < -1e3f)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: phase = %g must be finite, |phase| <= 1e3", (double)d.phase);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: phase = %g must be finite, |phase| <= 1e3", (double)d.phase);
     if (!hair__finite(d.ramp) || d.ramp < 0 || !(d.ramp < 1))
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: ramp = %g must be in [0, 1)", (double)d.ramp);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: ramp = %g must be in [0, 1)", (double)d.ramp);
     if (!hair__finite(d.radius) || d.radius < 0 || d.radius > 1e3f)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_curl: radius = %g must be in [0, 1e3] cm", (double)d.radius);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: radius = %g must be in [0, 1e3] cm", (double)d.radius);
     g = ctx->gcs[slot];
     for (k = 0; k < K; k++) {
         float t = (float)k / (float)(K - 1), s = (t - d.ramp) / (1.0f - d.ramp);
@@ -386,7 +397,7 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
     }
     if ((r = hair__gc_validate(ctx, &g, K, "hair_cluster_curl")) != HAIR_OK) return r;
     hair__journal_open(ctx, 0);
-    hair__bind_followers(ctx, slot);
+    bind_followers(ctx, slot);
     commit(ctx, slot, &g, 0);
     hair__journal_close(ctx);
     return HAIR_OK;
@@ -401,18 +412,18 @@ hair_result hair_cluster_bind_temporary(hair_ctx *ctx, hair_cluster binder, cons
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_bind_temporary")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK) return r;
-    if (!clusters && count) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters is NULL");
+    if (!clusters && count) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters is NULL");
     if (count > ctx->desc.max_clusters)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: count = %u is more than there are clusters", count);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: count = %u is more than there are clusters", count);
     for (i = 0; i < count; i++) {
         uint32_t s;
         if ((r = hair__check_cluster(ctx, clusters[i], &s)) != HAIR_OK) return r;
         if (s == b || hair__is_ancestor(ctx, s, b) || hair__is_ancestor(ctx, b, s))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] is the binder or above or below it", i);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] is the binder or above or below it", i);
         for (j = 0; j < i; j++) {
             uint32_t o = hair__slot_of(ctx, clusters[j]);
             if (o == s || hair__is_ancestor(ctx, o, s) || hair__is_ancestor(ctx, s, o))
-                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] and clusters[%u] share a branch (they need no common ancestor among them)", j, i);
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] and clusters[%u] share a branch (they need no common ancestor among them)", j, i);
         }
     }
     hair__journal_open(ctx, 0);

@@ -8,12 +8,13 @@
  * (as a user lays out 10 to 30 root clusters first, §7); their skeletons
  * leave the scalp along its normal and bend down under a simple gravity
  * rule while staying outside a 9 cm head sphere; then every root is
- * subdivided twice. The other styles of the gallery (gallery.c) reshape
- * each root as it is laid out and edit the tree once it is built.
+ * subdivided twice. The styles of the gallery (gallery.c) give each root
+ * its shape as it is laid out (the gravity rule, then the style's own) and
+ * edit the tree once it is built.
  */
-#include "internal.h"
-
-
+#include "style.h"
+#include "scalp.h"
+#include "tree.h"
 
 void hair_example_desc_init(hair_example_desc *d)
 {
@@ -26,48 +27,6 @@ void hair_example_desc_init(hair_example_desc *d)
     d->strands = 10000;
     d->segments = 40;
     d->style = HAIR_STYLE_DEFAULT;
-}
-
-/* Skeleton hanging under gravity: the direction turns, step by step, toward
- * gravity projected on the sphere around the head (so hair lies along the
- * head and falls back, not straight down through it), and points are kept
- * at `clearance` from the head centre. */
-void hair__example_hang(const hair_ctx *ctx, hair_gc *g, float length, float droop, float clearance, const float gravity[3])
-{
-    const uint32_t K = ctx->K;
-    float d[3], step = length / (float)(K - 1);
-    uint32_t k;
-    d[0] = g->points[1][0] - g->points[0][0];
-    d[1] = g->points[1][1] - g->points[0][1];
-    d[2] = g->points[1][2] - g->points[0][2];
-    hair__normalize3(d);
-    {
-        /* hair leaves the scalp at a grazing angle, combed the way gravity
-         * pulls along the head, not straight out along the normal */
-        float h = hair__dot3(gravity, d), gp[3];
-        int c;
-        for (c = 0; c < 3; c++) gp[c] = gravity[c] - h * d[c];
-        if (hair__normalize3(gp) > 1e-3f)
-            for (c = 0; c < 3; c++) d[c] = 0.45f * d[c] + gp[c];
-        hair__normalize3(d);
-    }
-    for (k = 1; k < K; k++) {
-        float *p = g->points[k], *q = g->points[k - 1], n[3], gp[3], h, len;
-        int c;
-        /* gravity in the tangent plane of the sphere through q */
-        memcpy(n, q, sizeof n);
-        hair__normalize3(n);
-        h = hair__dot3(gravity, n);
-        for (c = 0; c < 3; c++) gp[c] = gravity[c] - (h > 0 ? 0.0f : h) * n[c];
-        for (c = 0; c < 3; c++) d[c] += droop * gp[c];
-        hair__normalize3(d);
-        for (c = 0; c < 3; c++) p[c] = q[c] + step * d[c];
-        len = sqrtf(hair__dot3(p, p));
-        if (len < clearance && len > 0) {
-            float s = clearance / len;
-            p[0] *= s; p[1] *= s; p[2] *= s;
-        }
-    }
 }
 
 static hair_result add_root(hair_ctx *ctx, int32_t style, float u, float v, float radius, float length)
@@ -97,8 +56,8 @@ static hair_result add_root(hair_ctx *ctx, int32_t style, float u, float v, floa
     hair_cluster_get_gc(ctx, c, &g);
     /* the skeleton keeps most of its contour's radius off the head, so the
      * strands on its inner side lie on the head rather than in it */
-    hair__example_hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
-                       HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0], gravity);
+    hair__style_hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
+                     HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0], gravity);
     if (style != HAIR_STYLE_DEFAULT) hair__style_root(ctx, style, &g, u, v);
     return hair_cluster_set_gc(ctx, c, &g);
 }
@@ -112,22 +71,22 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
     uint32_t need;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_example_build")) != HAIR_OK) return r;
-    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: desc is NULL or not initialised");
+    if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: desc is NULL or not initialised");
     hair_example_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     if (d.roots < 1 || d.roots > HAIR__EXAMPLE_MAX_ROOTS)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: roots = %u must be in 1..%u", d.roots, HAIR__EXAMPLE_MAX_ROOTS);
-    if (d.children > 64) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: children = %u must be in 0..64", d.children);
-    if (d.segments < 1) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: segments must be >= 1");
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: roots = %u must be in 1..%u", d.roots, HAIR__EXAMPLE_MAX_ROOTS);
+    if (d.children > 64) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: children = %u must be in 0..64", d.children);
+    if (d.segments < 1) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: segments must be >= 1");
     if (!hair_style_name(d.style))
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_example_build: style = %d is not a HAIR_STYLE_* (0..%d)", d.style, HAIR_STYLE_COUNT - 1);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: style = %d is not a HAIR_STYLE_* (0..%d)", d.style, HAIR_STYLE_COUNT - 1);
     need = d.roots * (1 + d.children + d.children * d.children);
     if (need > ctx->desc.max_clusters)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: %u clusters needed, max_clusters = %u", need, ctx->desc.max_clusters);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_example_build: %u clusters needed, max_clusters = %u", need, ctx->desc.max_clusters);
     if (d.strands > ctx->desc.max_strands)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: strands = %u exceeds max_strands = %u", d.strands, ctx->desc.max_strands);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_example_build: strands = %u exceeds max_strands = %u", d.strands, ctx->desc.max_strands);
     if (d.segments > ctx->desc.max_segments)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_example_build: segments = %u exceeds max_segments = %u", d.segments, ctx->desc.max_segments);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_example_build: segments = %u exceeds max_segments = %u", d.segments, ctx->desc.max_segments);
 
     hair__tree_reset(ctx);
     /* building is not a sequence of undo steps */

@@ -1,12 +1,13 @@
 /*
- * Private declarations shared by the exporters (export.c, text_out.c,
- * export_hair.c, export_usda.c, export_tfx.c, export_obj.c). Never
+ * The exporters (export.c, export_strands.c, text_out.c, export_hair.c,
+ * export_usda.c, export_tfx.c, export_obj.c): the strands an export
+ * writes, the text writer, and the formats export.c dispatches to. Never
  * installed.
  */
 #ifndef HAIR_EXPORT_H
 #define HAIR_EXPORT_H
 
-#include "internal.h"
+#include "context.h"
 #include "bytes.h"
 
 /* Default colour of a strand whose clusters have none (shade.c's brown). */
@@ -29,6 +30,8 @@ typedef struct hair__export {
     float w[HAIR_MAX_SEGMENTS + 1][4];    /* weights of P(i-1), P(i), P(i+1), P(i+2) */
 } hair__export;
 
+/* ---- the strands an export writes (export_strands.c) ---- */
+
 /* Checks the desc and the context (strands up to date), selects the
  * strands. out_vps 0: desc.segments + 1 (or the model's). Errors are
  * reported on ctx naming `what`. */
@@ -43,7 +46,7 @@ void hair__export_color(const hair__export *e, uint32_t i, float rgb[3]);
 /* Strand width in output units. */
 float hair__export_width(const hair__export *e);
 
-/* text_out.c: ASCII output through a counting writer */
+/* ---- ASCII output through the counting writer (text_out.c) ---- */
 void hair__wr_str(hair__wr *w, const char *s);
 void hair__wr_uint(hair__wr *w, uint64_t v);
 /* Shortest of %.9g's digits that still reads back as the same float: 9
@@ -51,11 +54,7 @@ void hair__wr_uint(hair__wr *w, uint64_t v);
  * outside 1e-5..1e9. Non-finite values never reach it. */
 void hair__wr_float(hair__wr *w, float f);
 
-/* Vertices per strand of a TressFX export: the smallest power of two in
- * 4..64 that holds segments + 1 (export_tfx.c). */
-uint32_t hair__tfx_vertices(uint32_t segments);
-
-/* the formats (export_*.c) */
+/* ---- the formats (export_*.c), called by hair_export (export.c) ---- */
 hair_result hair__export_hair(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);
 hair_result hair__export_usda(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);
 hair_result hair__export_tfx(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);

@@ -22,7 +22,7 @@ hair_result hair__export_hair(hair_ctx *ctx, const hair_export_desc *desc, hair_
     size_t n = 0;
     if (r) return r;
     if ((uint64_t)e.count * e.out_vps > 0xFFFFFFFFull)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_export (.hair): %u strands x %u points overflow the 32-bit point count", e.count, e.out_vps);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_export (.hair): %u strands x %u points overflow the 32-bit point count", e.count, e.out_vps);
     flags = HAIR_CYHAIR_POINTS | (e.any_color ? HAIR_CYHAIR_COLORS : 0u);
     memset(info, 0, sizeof info);
     text = e.d.info ? e.d.info : "libhair export (y up, cm unless scaled)";

@@ -14,7 +14,9 @@
 
 #define TFX4_HEADER 160u
 
-uint32_t hair__tfx_vertices(uint32_t segments)
+/* Vertices per strand: the smallest power of two in 4..64 that holds
+ * segments + 1. */
+static uint32_t tfx_vertices(uint32_t segments)
 {
     uint32_t v = 4;
     while (v < segments + 1 && v < 64) v *= 2;
@@ -29,12 +31,12 @@ hair_result hair__export_tfx(hair_ctx *ctx, const hair_export_desc *desc, hair__
     uint64_t bytes;
     hair_result r;
     segments = desc && desc->struct_size >= 12 && desc->segments ? desc->segments : ctx->strands.segments;
-    nv = hair__tfx_vertices(segments);
+    nv = tfx_vertices(segments);
     r = hair__export_begin(ctx, desc, nv, "hair_export (.tfx)", &e);
     if (r) return r;
     bytes = TFX4_HEADER + (uint64_t)e.count * nv * 16u + (uint64_t)e.count * 8u;
     if (bytes > 0xFFFFFFFFull)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_export (.tfx): %u strands need more than the 4 GiB the offsets address", e.count);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_export (.tfx): %u strands need more than the 4 GiB the offsets address", e.count);
     hair__wr_f32(w, 4.0f);
     hair__wr_u32(w, e.count);
     hair__wr_u32(w, nv);

@@ -1,9 +1,10 @@
 /*
  * The gallery: styles of the paper's figures, each the example model
  * (example.c) made into another haircut with the editing tools of §5, as
- * an artist would. A style reshapes every root skeleton as it is laid out
- * (hair__style_root), so that subdivision gives the children the shape,
- * and then edits the built tree (hair__style_finish):
+ * an artist would. Every root skeleton first hangs under gravity
+ * (hair__style_hang: the default style itself); a style then reshapes it
+ * as it is laid out (hair__style_root), so that subdivision gives the
+ * children the shape, and edits the built tree (hair__style_finish):
  *
  *   curly     Figure 1, step 2: every root, then every middle cluster,
  *             curled through its twist W(t), so children spiral around
@@ -23,7 +24,10 @@
  * Every random choice comes from the context's generator, so a style and
  * a seed give the same model byte for byte.
  */
-#include "internal.h"
+#include "style.h"
+#include "curve.h"
+#include "tree.h"
+#include "vec.h"
 
 static const char *const style_names[HAIR_STYLE_COUNT] = {"default", "curly", "ponytail", "spikes", "bangs", "twists"};
 
@@ -42,6 +46,48 @@ int32_t hair_style_from_name(const char *name)
         if (!*a && !*b) return i;
     }
     return -1;
+}
+
+/* Skeleton hanging under gravity: the direction turns, step by step, toward
+ * gravity projected on the sphere around the head (so hair lies along the
+ * head and falls back, not straight down through it), and points are kept
+ * at `clearance` from the head centre. */
+void hair__style_hang(const hair_ctx *ctx, hair_gc *g, float length, float droop, float clearance, const float gravity[3])
+{
+    const uint32_t K = ctx->K;
+    float d[3], step = length / (float)(K - 1);
+    uint32_t k;
+    d[0] = g->points[1][0] - g->points[0][0];
+    d[1] = g->points[1][1] - g->points[0][1];
+    d[2] = g->points[1][2] - g->points[0][2];
+    hair__normalize3(d);
+    {
+        /* hair leaves the scalp at a grazing angle, combed the way gravity
+         * pulls along the head, not straight out along the normal */
+        float h = hair__dot3(gravity, d), gp[3];
+        int c;
+        for (c = 0; c < 3; c++) gp[c] = gravity[c] - h * d[c];
+        if (hair__normalize3(gp) > 1e-3f)
+            for (c = 0; c < 3; c++) d[c] = 0.45f * d[c] + gp[c];
+        hair__normalize3(d);
+    }
+    for (k = 1; k < K; k++) {
+        float *p = g->points[k], *q = g->points[k - 1], n[3], gp[3], h, len;
+        int c;
+        /* gravity in the tangent plane of the sphere through q */
+        memcpy(n, q, sizeof n);
+        hair__normalize3(n);
+        h = hair__dot3(gravity, n);
+        for (c = 0; c < 3; c++) gp[c] = gravity[c] - (h > 0 ? 0.0f : h) * n[c];
+        for (c = 0; c < 3; c++) d[c] += droop * gp[c];
+        hair__normalize3(d);
+        for (c = 0; c < 3; c++) p[c] = q[c] + step * d[c];
+        len = sqrtf(hair__dot3(p, p));
+        if (len < clearance && len > 0) {
+            float s = clearance / len;
+            p[0] *= s; p[1] *= s; p[2] *= s;
+        }
+    }
 }
 
 /* normal0 made perpendicular to the skeleton's new first direction. */
@@ -145,7 +191,7 @@ static void shape_bangs(hair_ctx *ctx, hair_gc *g, float v)
     /* forward and down: over the forehead (+z is the face) */
     static const float forward[3] = {0.0f, -1.0f, 0.9f};
     if (v >= 0.3f) return;
-    hair__example_hang(ctx, g, 6.5f + 2.0f * hair__rng_unit(&ctx->rng), 1.6f, HAIR__HEAD_RADIUS + 0.8f * g->radius[0], forward);
+    hair__style_hang(ctx, g, 6.5f + 2.0f * hair__rng_unit(&ctx->rng), 1.6f, HAIR__HEAD_RADIUS + 0.8f * g->radius[0], forward);
     fix_normal0(g);
 }
 

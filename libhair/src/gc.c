@@ -22,7 +22,9 @@
  * code (row_point, hair__rmf_chain), so a leaf's frames remade while
  * tabulating it are those hair__gc_frames makes, bit for bit.
  */
-#include "internal.h"
+#include "gc.h"
+#include "trig.h"
+#include "vec.h"
 
 float hair__contour_radius(float radius, const float *offsets, float theta)
 {
@@ -301,24 +303,24 @@ hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, cons
 {
     uint32_t k, j;
     float T[3], P[3], n0[3];
-    if (!hair__finite_n(gc->normal0, 3)) return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: normal0 is not finite", what);
+    if (!hair__finite_n(gc->normal0, 3)) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is not finite", what);
     for (k = 0; k < K; k++) {
         if (!hair__finite_n(gc->points[k], 3))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: points[%u] is not finite", what, k);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: points[%u] is not finite", what, k);
         if (!hair__finite(gc->radius[k]) || !(gc->radius[k] > 0))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: radius[%u] = %g must be finite and > 0", what, k, (double)gc->radius[k]);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: radius[%u] = %g must be finite and > 0", what, k, (double)gc->radius[k]);
         if (!hair__finite(gc->scale_n[k]) || !(gc->scale_n[k] > 0))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: scale_n[%u] = %g must be finite and > 0", what, k, (double)gc->scale_n[k]);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale_n[%u] = %g must be finite and > 0", what, k, (double)gc->scale_n[k]);
         if (!hair__finite(gc->scale_b[k]) || !(gc->scale_b[k] > 0))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: scale_b[%u] = %g must be finite and > 0", what, k, (double)gc->scale_b[k]);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale_b[%u] = %g must be finite and > 0", what, k, (double)gc->scale_b[k]);
         if (!hair__finite(gc->twist[k]) || gc->twist[k] > 1e4f || gc->twist[k] < -1e4f)
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: twist[%u] = %g must be finite, |twist| <= 1e4", what, k, (double)gc->twist[k]);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: twist[%u] = %g must be finite, |twist| <= 1e4", what, k, (double)gc->twist[k]);
         for (j = 0; j < HAIR__CS; j++) {
             float o = gc->offsets[k][j];
             if (!hair__finite(o))
-                return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: offsets[%u][%u] is not finite", what, k, j);
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: offsets[%u][%u] is not finite", what, k, j);
             if (!(gc->radius[k] + o > 0))
-                return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: contour %u radius %g + offsets[%u] %g must be > 0", what, k,
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: contour %u radius %g + offsets[%u] %g must be > 0", what, k,
                                   (double)gc->radius[k], j, (double)o);
         }
     }
@@ -328,19 +330,19 @@ hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, cons
         d[1] = gc->points[k + 1][1] - gc->points[k][1];
         d[2] = gc->points[k + 1][2] - gc->points[k][2];
         if (!(hair__dot3(d, d) > 1e-12f))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: points[%u] and points[%u] coincide", what, k, k + 1);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: points[%u] and points[%u] coincide", what, k, k + 1);
     }
     /* normal0 must fix a frame: not parallel to the first tangent */
     hair__curve_eval(&gc->points[0][0], K, 0, P, T);
     hair__normalize3(T);
     memcpy(n0, gc->normal0, sizeof n0);
     if (hair__normalize3(n0) < 1e-12f)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: normal0 is zero", what);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is zero", what);
     {
         float c[3];
         hair__cross3(T, n0, c);
         if (hair__dot3(c, c) < 1e-6f)
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: normal0 is parallel to the skeleton's first tangent", what);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is parallel to the skeleton's first tangent", what);
     }
     return HAIR_OK;
 }

@@ -1,12 +1,13 @@
 /*
- * Private declarations of the head-mesh side of libhair: the triangle mesh
- * (mesh.c, obj.c, head.c), the closest point transform (cpt.c) and the
- * scalp fitting (scalp_fit.c). Never installed; names are hair__.
+ * The geometry layer (docs/architecture.md): the head's triangle mesh
+ * (mesh.c, obj.c, head.c) and its closest point transform (cpt.c, paper
+ * §5.4). Nothing here knows a context: a CPT is attached to one by
+ * hair_collision_set (strand.c). Never installed; names are hair__.
  */
 #ifndef HAIR_GEOM_H
 #define HAIR_GEOM_H
 
-#include "internal.h"
+#include "base.h"
 
 #define HAIR__MESH_MAGIC 0x4853454Du /* "MESH" */
 #define HAIR__CPT_MAGIC 0x20545043u  /* "CPT " */
@@ -41,9 +42,6 @@ struct hair_mesh {
 
 #define HAIR__VERT_BOUNDARY 1u /* on an edge with no proper neighbour */
 
-/* Formats into the mesh's message and returns code. */
-hair_result hair__mesh_fail(hair_mesh *m, hair_result code, const char *fmt, ...);
-
 /* Applies the load transform to vertex_count positions already in
  * m->positions, validates, welds, drops or rejects degenerate triangles
  * and builds the adjacency (mesh.c). On failure the mesh is left empty. */
@@ -73,11 +71,10 @@ struct hair_cpt {
     char message[HAIR__MESSAGE_BYTES];
 };
 
-/* ---- context side of collision (cpt.c) ---- */
-
-/* Eq. 6 on one point, iterated until D(p) >= 0 (at most
- * HAIR__PUSH_ITERATIONS steps); returns 1 if the point moved. */
-int hair__cpt_push_point(const hair_cpt *cpt, float p[3]);
-#define HAIR__PUSH_ITERATIONS 8
+/* A hair_cpt made by hair_cpt_init (built or not). */
+static inline int hair__cpt_valid(const hair_cpt *c)
+{
+    return c && c->magic == HAIR__CPT_MAGIC;
+}
 
 #endif /* HAIR_GEOM_H */

@@ -12,6 +12,7 @@
  * 9 cm sphere at the origin.
  */
 #include "geom.h"
+#include "vec.h"
 
 /* Grid of the polygonisation: node (i, j, k) at LO + H (i, j, k). */
 #define H 0.62f
@@ -211,7 +212,7 @@ hair_result hair_mesh_build_default_head(hair_mesh *m, const hair_mesh_load_desc
     if (!m || m->magic != HAIR__MESH_MAGIC) return HAIR_E_ARGUMENT;
     if ((r = hair__mesh_load_desc(m, desc, &d, "hair_mesh_build_default_head")) != HAIR_OK) return r;
     if (m->max_vertices < HAIR_DEFAULT_HEAD_MAX_VERTICES || m->max_triangles < HAIR_DEFAULT_HEAD_MAX_TRIANGLES)
-        return hair__mesh_fail(m, HAIR_E_CAPACITY, "hair_mesh_build_default_head: the mesh holds %u vertices, %u triangles; the head needs %u, %u",
+        return hair__fail(HAIR__MSG(m), HAIR_E_CAPACITY, "hair_mesh_build_default_head: the mesh holds %u vertices, %u triangles; the head needs %u, %u",
                                m->max_vertices, m->max_triangles, HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
     /* scratch in the adjacency arrays, which hair__mesh_finish rebuilds:
      * 14 slab caches fit in neighbors (3 per triangle), 2 value slabs in
@@ -252,7 +253,7 @@ hair_result hair_mesh_build_default_head(hair_mesh *m, const hair_mesh_load_desc
                 for (q = 0; q < 6; q++) polygonise_tet(&s, base, kuhn[q], f);
                 if (s.overflow) {
                     m->vertex_count = m->triangle_count = 0;
-                    return hair__mesh_fail(m, HAIR_E_CAPACITY, "hair_mesh_build_default_head: the head outgrew its capacity");
+                    return hair__fail(HAIR__MSG(m), HAIR_E_CAPACITY, "hair_mesh_build_default_head: the head outgrew its capacity");
                 }
             }
     }

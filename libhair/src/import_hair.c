@@ -19,8 +19,8 @@ hair_result hair__import_hair(hair__imp *m)
     uint64_t off, seg_off, pts_off, col_off, total = 0;
     float dcol[3];
     if (m->len < CYHAIR_HEADER)
-        return hair__imp_fail(m, "hair: %u bytes, shorter than the 128-byte header (truncated)", (unsigned)m->len);
-    if (memcmp(p, "HAIR", 4) != 0) return hair__imp_fail(m, "hair: offset 0: signature is not \"HAIR\"");
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: %u bytes, shorter than the 128-byte header (truncated)", (unsigned)m->len);
+    if (memcmp(p, "HAIR", 4) != 0) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 0: signature is not \"HAIR\"");
     strands = hair__get_u32(p + 4);
     points = hair__get_u32(p + 8);
     flags = hair__get_u32(p + 12);
@@ -28,9 +28,9 @@ hair_result hair__import_hair(hair__imp *m)
     dcol[0] = hair__get_f32(p + 28);
     dcol[1] = hair__get_f32(p + 32);
     dcol[2] = hair__get_f32(p + 36);
-    if (flags & ~31u) return hair__imp_fail(m, "hair: offset 12: arrays = 0x%x has undefined bits (only 0x1f)", flags);
-    if (!(flags & HAIR_CYHAIR_POINTS)) return hair__imp_fail(m, "hair: offset 12: arrays = 0x%x has no points array", flags);
-    if (!hair__finite_n(dcol, 3)) return hair__imp_fail(m, "hair: offset 28: the default colour is not finite");
+    if (flags & ~31u) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 12: arrays = 0x%x has undefined bits (only 0x1f)", flags);
+    if (!(flags & HAIR_CYHAIR_POINTS)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 12: arrays = 0x%x has no points array", flags);
+    if (!hair__finite_n(dcol, 3)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 28: the default colour is not finite");
     /* array offsets, in their fixed order */
     off = CYHAIR_HEADER;
     seg_off = off;
@@ -42,10 +42,10 @@ hair_result hair__import_hair(hair__imp *m)
     col_off = off;
     if (flags & HAIR_CYHAIR_COLORS) off += 12ull * points;
     if (off > m->len)
-        return hair__imp_fail(m, "hair: offset 4: %u strands and %u points need %u bytes, the file has %u (truncated)", strands, points,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 4: %u strands and %u points need %u bytes, the file has %u (truncated)", strands, points,
                               (unsigned)(off > 0xFFFFFFFFu ? 0xFFFFFFFFu : off), (unsigned)m->len);
     if (!(flags & HAIR_CYHAIR_SEGMENTS) && dseg > 0xFFFFu)
-        return hair__imp_fail(m, "hair: offset 16: default segments = %u must be <= 65535", dseg);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 16: default segments = %u must be <= 65535", dseg);
     /* (a segments array lies inside the buffer: its loop is bounded by
      * the file; without one, the count is a product) */
     if (flags & HAIR_CYHAIR_SEGMENTS)
@@ -53,7 +53,7 @@ hair_result hair__import_hair(hair__imp *m)
     else
         total = (uint64_t)strands * (1u + dseg);
     if (total != points)
-        return hair__imp_fail(m, "hair: offset 8: point count = %u but the strands' segments add up to %u points", points,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset 8: point count = %u but the strands' segments add up to %u points", points,
                               (unsigned)(total > 0xFFFFFFFFu ? 0xFFFFFFFFu : total));
     m->info.version = 1;
     m->info.has_colors = (flags & HAIR_CYHAIR_COLORS) != 0;
@@ -70,7 +70,7 @@ hair_result hair__import_hair(hair__imp *m)
                 rgb[0] = hair__get_f32(p + co);
                 rgb[1] = hair__get_f32(p + co + 4);
                 rgb[2] = hair__get_f32(p + co + 8);
-                if (!hair__finite_n(rgb, 3)) return hair__imp_fail(m, "hair: offset %u: colour of point %u is not finite", (unsigned)co, at_point);
+                if (!hair__finite_n(rgb, 3)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "hair: offset %u: colour of point %u is not finite", (unsigned)co, at_point);
                 c = rgb;
             }
             r = hair__imp_point(m, hair__get_f32(p + o), hair__get_f32(p + o + 4), hair__get_f32(p + o + 8), c, "hair: offset", (uint32_t)o);

@@ -33,7 +33,7 @@ static hair_result binary(hair__imp *m, uint32_t version)
     const unsigned char *p = m->p;
     uint32_t strands, nv, pos, uv = 0, i, j, header = version == 3 ? TFX3_HEADER : TFX4_HEADER, stride = version == 3 ? 12u : 16u;
     if (m->len < header)
-        return hair__imp_fail(m, "tfx %u.0: %u bytes, shorter than the %u-byte header (truncated)", version, (unsigned)m->len, header);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx %u.0: %u bytes, shorter than the %u-byte header (truncated)", version, (unsigned)m->len, header);
     strands = hair__get_u32(p + 4);
     nv = hair__get_u32(p + 8);
     if (version == 3) {
@@ -44,12 +44,12 @@ static hair_result binary(hair__imp *m, uint32_t version)
         uv = hair__get_u32(p + 16);
     }
     if (nv < 1 || nv > TFX_MAX_VERTICES)
-        return hair__imp_fail(m, "tfx %u.0: offset 8: numVerticesPerStrand = %u must be in 1..65536", version, nv);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx %u.0: offset 8: numVerticesPerStrand = %u must be in 1..65536", version, nv);
     if (pos < header || !fits(m, pos, (uint64_t)strands * nv, stride))
-        return hair__imp_fail(m, "tfx %u.0: offset %u: %u strands x %u vertices of %u bytes at offset %u run past the %u bytes (truncated?)", version,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx %u.0: offset %u: %u strands x %u vertices of %u bytes at offset %u run past the %u bytes (truncated?)", version,
                               version == 3 ? 144u : 12u, strands, nv, stride, pos, (unsigned)m->len);
     if (uv && (uv < header || !fits(m, uv, strands, 8)))
-        return hair__imp_fail(m, "tfx %u.0: offset %u: strand UVs at offset %u run past the %u bytes", version, version == 3 ? 152u : 16u, uv,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx %u.0: offset %u: strand UVs at offset %u run past the %u bytes", version, version == 3 ? 152u : 16u, uv,
                               (unsigned)m->len);
     m->info.version = version;
     m->info.has_strand_uv = uv != 0;
@@ -66,7 +66,7 @@ static hair_result binary(hair__imp *m, uint32_t version)
             st[0] = hair__get_f32(p + uv + 8u * i);
             st[1] = hair__get_f32(p + uv + 8u * i + 4);
             if (!hair__finite(st[0]) || !hair__finite(st[1]))
-                return hair__imp_fail(m, "tfx %u.0: offset %u: strand %u UV is not finite", version, uv + 8u * i, i);
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx %u.0: offset %u: strand %u UV is not finite", version, uv + 8u * i, i);
         }
         hair__imp_strand_end(m, uv ? st : NULL);
     }
@@ -177,8 +177,8 @@ static hair_result ascii_number(hair__imp *m, lexer *x, const char *what, float 
 {
     const unsigned char *t;
     size_t n = next_token(x, &t);
-    if (!n) return hair__imp_fail(m, "tfx 2.0: line %u: %s expected, the file ends (truncated)", x->line, what);
-    if (!parse_number(t, n, out)) return hair__imp_fail(m, "tfx 2.0: line %u: %s expected, not a number", x->line, what);
+    if (!n) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: %s expected, the file ends (truncated)", x->line, what);
+    if (!parse_number(t, n, out)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: %s expected, not a number", x->line, what);
     return HAIR_OK;
 }
 
@@ -188,7 +188,7 @@ static hair_result ascii_count(hair__imp *m, lexer *x, const char *what, uint32_
     hair_result r = ascii_number(m, x, what, &f);
     if (r) return r;
     if (!(f >= 0) || f > (float)max || f != (float)(uint32_t)f)
-        return hair__imp_fail(m, "tfx 2.0: line %u: %s = %g must be a whole number in 0..%u", x->line, what, (double)f, max);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: %s = %g must be a whole number in 0..%u", x->line, what, (double)f, max);
     *out = (uint32_t)f;
     return HAIR_OK;
 }
@@ -209,26 +209,26 @@ static hair_result ascii(hair__imp *m)
     for (;;) {
         n = peek_token(&x, &t);
         if (!n) {
-            if (!have_count) return hair__imp_fail(m, "tfx 2.0: line %u: the file ends before numStrands (truncated)", x.line);
+            if (!have_count) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: the file ends before numStrands (truncated)", x.line);
             break;
         }
         if (token_is(t, n, "strand")) break;
         next_token(&x, &t);
-        if (!is_alpha(t[0])) return hair__imp_fail(m, "tfx 2.0: line %u: a header key expected", x.line);
+        if (!is_alpha(t[0])) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: a header key expected", x.line);
         if (token_is(t, n, "version")) {
             if ((r = ascii_number(m, &x, "version", &version)) != HAIR_OK) return r;
             if (!(version >= 1.0f && version < 3.0f))
-                return hair__imp_fail(m, "tfx 2.0: line %u: version %g is not a TressFX ASCII version (2.0)", x.line, (double)version);
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: version %g is not a TressFX ASCII version (2.0)", x.line, (double)version);
         } else if (token_is(t, n, "scale")) {
             if ((r = ascii_number(m, &x, "scale", &scale)) != HAIR_OK) return r;
-            if (!hair__finite(scale) || !(scale > 0)) return hair__imp_fail(m, "tfx 2.0: line %u: scale = %g must be > 0", x.line, (double)scale);
+            if (!hair__finite(scale) || !(scale > 0)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: scale = %g must be > 0", x.line, (double)scale);
         } else if (token_is(t, n, "rotation") || token_is(t, n, "translation")) {
             float *v = t[0] == 'r' ? rot : trans;
             for (j = 0; j < 3; j++)
                 if ((r = ascii_number(m, &x, t[0] == 'r' ? "rotation" : "translation", &v[j])) != HAIR_OK) return r;
-            if (!hair__finite_n(v, 3)) return hair__imp_fail(m, "tfx 2.0: line %u: a value is not finite", x.line);
+            if (!hair__finite_n(v, 3)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: a value is not finite", x.line);
             if (rot[0] != 0 || rot[1] != 0 || rot[2] != 0)
-                return hair__imp_fail(m, "tfx 2.0: line %u: rotation %g %g %g is not supported (only 0 0 0)", x.line, (double)rot[0],
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: rotation %g %g %g is not supported (only 0 0 0)", x.line, (double)rot[0],
                                       (double)rot[1], (double)rot[2]);
         } else if (token_is(t, n, "numStrands")) {
             if ((r = ascii_count(m, &x, "numStrands", 1u << 24, &strands)) != HAIR_OK) return r;
@@ -241,16 +241,16 @@ static hair_result ascii(hair__imp *m)
             while ((n = peek_token(&x, &t)) != 0 && !is_alpha(t[0])) next_token(&x, &t);
         }
     }
-    if (version == 0) return hair__imp_fail(m, "tfx 2.0: line 1: no version line");
-    if (!have_count) return hair__imp_fail(m, "tfx 2.0: line %u: no numStrands before the first strand", x.line);
+    if (version == 0) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line 1: no version line");
+    if (!have_count) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: no numStrands before the first strand", x.line);
     m->info.version = 2;
     for (i = 0; i < strands; i++) {
         uint32_t verts = 0, have_verts = 0, idx;
         float uv[2] = {0, 0};
         int have_uv = 0;
         n = next_token(&x, &t);
-        if (!n) return hair__imp_fail(m, "tfx 2.0: line %u: strand %u of %u expected, the file ends (truncated)", x.line, i, strands);
-        if (!token_is(t, n, "strand")) return hair__imp_fail(m, "tfx 2.0: line %u: 'strand' expected for strand %u", x.line, i);
+        if (!n) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: strand %u of %u expected, the file ends (truncated)", x.line, i, strands);
+        if (!token_is(t, n, "strand")) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: 'strand' expected for strand %u", x.line, i);
         if ((r = ascii_count(m, &x, "strand index", 0xFFFFFFu, &idx)) != HAIR_OK) return r;
         while ((n = peek_token(&x, &t)) != 0 && is_alpha(t[0]) && !token_is(t, n, "strand")) {
             next_token(&x, &t);
@@ -260,13 +260,13 @@ static hair_result ascii(hair__imp *m)
             } else if (token_is(t, n, "texcoord")) {
                 if ((r = ascii_number(m, &x, "texcoord u", &uv[0])) != HAIR_OK) return r;
                 if ((r = ascii_number(m, &x, "texcoord v", &uv[1])) != HAIR_OK) return r;
-                if (!hair__finite_n(uv, 2)) return hair__imp_fail(m, "tfx 2.0: line %u: texcoord is not finite", x.line);
+                if (!hair__finite_n(uv, 2)) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: texcoord is not finite", x.line);
                 have_uv = 1;
             } else {
                 while ((n = peek_token(&x, &t)) != 0 && !is_alpha(t[0])) next_token(&x, &t);
             }
         }
-        if (!have_verts || verts < 1) return hair__imp_fail(m, "tfx 2.0: line %u: strand %u has no numVerts >= 1", x.line, i);
+        if (!have_verts || verts < 1) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: strand %u has no numVerts >= 1", x.line, i);
         if (have_uv) m->info.has_strand_uv = 1;
         hair__imp_strand_begin(m);
         for (j = 0; j < verts; j++) {
@@ -281,22 +281,41 @@ static hair_result ascii(hair__imp *m)
     }
     last_line = x.line;
     n = next_token(&x, &t);
-    if (n) return hair__imp_fail(m, "tfx 2.0: line %u: more data after the %u strands numStrands announced", x.line, strands);
+    if (n) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: more data after the %u strands numStrands announced", x.line, strands);
     /* a text file ends with a line end: without one its last number may
      * have been cut short */
-    if (x.line == last_line) return hair__imp_fail(m, "tfx 2.0: line %u: the file ends without a final line end (truncated?)", x.line);
+    if (x.line == last_line) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx 2.0: line %u: the file ends without a final line end (truncated?)", x.line);
     return HAIR_OK;
+}
+
+static int starts_with(const unsigned char *p, size_t len, const char *s)
+{
+    size_t i;
+    for (i = 0; s[i]; i++)
+        if (i >= len || p[i] != (unsigned char)s[i]) return 0;
+    return 1;
+}
+
+int hair__tfx_signature(const unsigned char *p, size_t len)
+{
+    size_t i = 0;
+    float v;
+    while (i < len && (p[i] == ' ' || p[i] == '\t' || p[i] == '\r' || p[i] == '\n')) i++;
+    if (starts_with(p + i, len - i, "version")) return 1;
+    if (len < 4) return 0;
+    v = hair__get_f32(p);
+    return v == 3.0f || v == 4.0f;
 }
 
 hair_result hair__import_tfx(hair__imp *m)
 {
     float v;
-    if (m->len >= 4 && hair_import_detect(m->p, m->len) == HAIR_FORMAT_TFX) {
+    if (m->len >= 4 && hair__tfx_signature(m->p, m->len)) {
         v = hair__get_f32(m->p);
         if (v == 3.0f) return binary(m, 3);
         if (v == 4.0f) return binary(m, 4);
         return ascii(m);
     }
-    if (m->len < 4) return hair__imp_fail(m, "tfx: %u bytes are too few for a TressFX file (truncated)", (unsigned)m->len);
-    return hair__imp_fail(m, "tfx: offset 0: version is neither 3.0 nor 4.0 (binary) nor a 'version' line (ASCII)");
+    if (m->len < 4) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx: %u bytes are too few for a TressFX file (truncated)", (unsigned)m->len);
+    return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "tfx: offset 0: version is neither 3.0 nor 4.0 (binary) nor a 'version' line (ASCII)");
 }

@@ -14,7 +14,8 @@
  * holding the record's total size, so undo can walk back from the end and
  * every record starts 8-byte aligned.
  */
-#include "internal.h"
+#include "journal.h"
+#include "gc.h"
 
 typedef struct hair__record {
     uint32_t bytes;  /* whole record, header to trailer */
@@ -32,7 +33,8 @@ static size_t gc_floats(uint32_t K)
     return (size_t)K * (3 + 1 + HAIR__CS + 3) + 3;
 }
 
-size_t hair__journal_image_bytes(uint32_t K)
+/* Bytes of one slot image: slot index, node, packed GC, scalp contour. */
+static size_t image_bytes(uint32_t K)
 {
     size_t b = 4 + sizeof(hair__node) + sizeof(float) * gc_floats(K) + sizeof(hair__scalp_contour);
     return (b + HAIR__REC_ALIGN - 1) & ~(size_t)(HAIR__REC_ALIGN - 1);
@@ -199,7 +201,7 @@ void hair__journal_open(hair_ctx *ctx, uint32_t flags)
 
 void hair__touch(hair_ctx *ctx, uint32_t slot)
 {
-    size_t img = hair__journal_image_bytes(ctx->K);
+    size_t img = image_bytes(ctx->K);
     hair__node *nd = &ctx->nodes[slot];
     if (!ctx->journal_open || ctx->journal_overflow) return;
     if (nd->journal_stamp == ctx->journal_serial) return;
@@ -251,7 +253,7 @@ void hair__journal_discard(hair_ctx *ctx)
 /* Swaps a record's images and scalars with the model (undo or redo). */
 static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
 {
-    const size_t img = hair__journal_image_bytes(ctx->K);
+    const size_t img = image_bytes(ctx->K);
     unsigned char *first = (unsigned char *)(r + 1);
     uint32_t i;
     for (i = 0; i < r->count; i++) {
@@ -285,13 +287,6 @@ int hair__journal_revert(hair_ctx *ctx)
     return 1;
 }
 
-hair_result hair__check_idle(hair_ctx *ctx, const char *what)
-{
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "%s: an update is open", what);
-    if (ctx->edit_open) return hair__fail(ctx, HAIR_E_STATE, "%s: an edit is open (hair_edit_end first)", what);
-    return HAIR_OK;
-}
-
 hair_result hair_undo(hair_ctx *ctx)
 {
     uint32_t total;
@@ -299,7 +294,7 @@ hair_result hair_undo(hair_ctx *ctx)
     if (!ctx) return HAIR_E_ARGUMENT;
     r = hair__check_idle(ctx, "hair_undo");
     if (r) return r;
-    if (!ctx->journal_undo_count) return hair__fail(ctx, HAIR_E_STATE, "hair_undo: nothing to undo");
+    if (!ctx->journal_undo_count) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_undo: nothing to undo");
     memcpy(&total, ctx->journal + ctx->journal_pos - HAIR__TRAILER, 4);
     ctx->journal_pos -= total;
     apply_record(ctx, record_at(ctx, ctx->journal_pos), 1);
@@ -315,7 +310,7 @@ hair_result hair_redo(hair_ctx *ctx)
     if (!ctx) return HAIR_E_ARGUMENT;
     r = hair__check_idle(ctx, "hair_redo");
     if (r) return r;
-    if (!ctx->journal_redo_count) return hair__fail(ctx, HAIR_E_STATE, "hair_redo: nothing to redo");
+    if (!ctx->journal_redo_count) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_redo: nothing to redo");
     rec = record_at(ctx, ctx->journal_pos);
     apply_record(ctx, rec, 0);
     ctx->journal_pos += rec->bytes;

@@ -8,20 +8,9 @@
  * (closest point, ray cast) for scalp fitting and tools.
  */
 #include "geom.h"
-
-#include <stdarg.h>
+#include "vec.h"
 
 #define ALIGN_UP(x) (((x) + (HAIR__ALIGN - 1)) & ~(size_t)(HAIR__ALIGN - 1))
-
-hair_result hair__mesh_fail(hair_mesh *m, hair_result code, const char *fmt, ...)
-{
-    va_list ap;
-    if (!m) return code;
-    va_start(ap, fmt);
-    hair__format(m->message, sizeof m->message, fmt, ap);
-    va_end(ap);
-    return code;
-}
 
 static uint32_t weld_slots_for(uint32_t max_vertices)
 {
@@ -122,21 +111,21 @@ hair_result hair__mesh_load_desc(hair_mesh *m, const hair_mesh_load_desc *desc, 
     hair_mesh_load_desc d;
     hair_mesh_load_desc_init(&d);
     if (desc) {
-        if (desc->struct_size < 8) return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: desc is not initialised (struct_size = %u)", what, desc->struct_size);
+        if (desc->struct_size < 8) return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: desc is not initialised (struct_size = %u)", what, desc->struct_size);
         memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
         d.struct_size = (uint32_t)sizeof d;
         if (desc->struct_size <= offsetof(hair_mesh_load_desc, scale)) d.scale = 1.0f;
     }
     if (d.orientation < HAIR_MESH_Y_UP || d.orientation > HAIR_MESH_MATRIX)
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: orientation = %d is not a HAIR_MESH_* value", what, (int)d.orientation);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: orientation = %d is not a HAIR_MESH_* value", what, (int)d.orientation);
     if (!hair__finite(d.scale) || !(d.scale > 0) || d.scale > 1e6f)
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: scale = %g must be in (0, 1e6]", what, (double)d.scale);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: scale = %g must be in (0, 1e6]", what, (double)d.scale);
     if (!hair__finite_n(d.translate, 3))
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: translate is not finite", what);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: translate is not finite", what);
     if (d.orientation == HAIR_MESH_MATRIX && !hair__finite_n(d.matrix, 9))
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: matrix is not finite", what);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: matrix is not finite", what);
     if (d.flags & ~(HAIR_MESH_DROP_DEGENERATE | HAIR_MESH_NO_WELD))
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: flags = 0x%x has unknown bits", what, d.flags);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: flags = 0x%x has unknown bits", what, d.flags);
     *out = d;
     return HAIR_OK;
 }
@@ -355,22 +344,22 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *d, const 
     det = M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) + M[2] * (M[3] * M[7] - M[4] * M[6]);
     if (!(det > 1e-12f || det < -1e-12f)) {
         empty(m);
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: matrix is singular (determinant %g)", what, (double)det);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: matrix is singular (determinant %g)", what, (double)det);
     }
     if (m->triangle_count == 0) {
         empty(m);
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: the mesh has no triangles", what);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: the mesh has no triangles", what);
     }
     for (v = 0; v < m->vertex_count; v++) {
         float *p = m->positions + 3 * (size_t)v, q[3];
         if (!hair__finite_n(p, 3)) {
             empty(m);
-            return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: vertex %u is not finite", what, v);
+            return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: vertex %u is not finite", what, v);
         }
         for (c = 0; c < 3; c++) q[c] = d->scale * (M[3 * c] * p[0] + M[3 * c + 1] * p[1] + M[3 * c + 2] * p[2]) + d->translate[c];
         if (!hair__finite_n(q, 3)) {
             empty(m);
-            return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: vertex %u is not finite after the transform", what, v);
+            return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: vertex %u is not finite after the transform", what, v);
         }
         memcpy(p, q, sizeof q);
     }
@@ -384,7 +373,7 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *d, const 
         if (m->indices[t] >= m->vertex_count) {
             uint32_t bad = m->indices[t];
             empty(m);
-            return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: triangle %u index %u is out of range (%u vertices)", what, t / 3, bad, m->vertex_count);
+            return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: triangle %u index %u is out of range (%u vertices)", what, t / 3, bad, m->vertex_count);
         }
     if (!(d->flags & HAIR_MESH_NO_WELD)) weld(m);
     m->dropped_triangles = 0;
@@ -406,7 +395,7 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *d, const 
             if (!(d->flags & HAIR_MESH_DROP_DEGENERATE)) {
                 uint32_t a = ix[0], b = ix[1], cc = ix[2];
                 empty(m);
-                return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: triangle %u (%u, %u, %u) is degenerate (zero area)", what, t, a, b, cc);
+                return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: triangle %u (%u, %u, %u) is degenerate (zero area)", what, t, a, b, cc);
             }
             m->dropped_triangles++;
             continue;
@@ -416,7 +405,7 @@ hair_result hair__mesh_finish(hair_mesh *m, const hair_mesh_load_desc *d, const 
     }
     if (kept == 0) {
         empty(m);
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "%s: every triangle is degenerate", what);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "%s: every triangle is degenerate", what);
     }
     m->triangle_count = kept;
     for (c = 0; c < 3; c++) {
@@ -443,14 +432,14 @@ hair_result hair_mesh_set(hair_mesh *m, const float *positions, uint32_t nv, con
     hair_result r;
     if (!valid_mesh(m)) return HAIR_E_ARGUMENT;
     if ((r = hair__mesh_load_desc(m, desc, &d, "hair_mesh_set")) != HAIR_OK) return r;
-    if ((!positions && nv) || (!indices && nt)) return hair__mesh_fail(m, HAIR_E_ARGUMENT, "hair_mesh_set: positions or indices is NULL");
+    if ((!positions && nv) || (!indices && nt)) return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "hair_mesh_set: positions or indices is NULL");
     if (nv > m->max_vertices || nt > m->max_triangles) {
         empty(m);
-        return hair__mesh_fail(m, HAIR_E_CAPACITY, "hair_mesh_set: %u vertices, %u triangles exceed the mesh's %u, %u", nv, nt, m->max_vertices, m->max_triangles);
+        return hair__fail(HAIR__MSG(m), HAIR_E_CAPACITY, "hair_mesh_set: %u vertices, %u triangles exceed the mesh's %u, %u", nv, nt, m->max_vertices, m->max_triangles);
     }
     if (nv == 0 || nt == 0) {
         empty(m);
-        return hair__mesh_fail(m, HAIR_E_ARGUMENT, "hair_mesh_set: the mesh is empty (%u vertices, %u triangles)", nv, nt);
+        return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "hair_mesh_set: the mesh is empty (%u vertices, %u triangles)", nv, nt);
     }
     memcpy(m->positions, positions, (size_t)nv * 3 * sizeof(float));
     memcpy(m->indices, indices, (size_t)nt * 3 * sizeof(uint32_t));

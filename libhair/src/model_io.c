@@ -14,8 +14,14 @@
  * allocate the same slots and handles as they would have in the saved
  * context. The saver validates its own output with the same parser.
  */
-#include "internal.h"
 #include "bytes.h"
+#include "context.h"
+#include "gc.h"
+#include "journal.h"
+#include "scalp.h"
+#include "strand.h"
+#include "tree.h"
+#include "vec.h"
 
 #define TAG(a, b, c, d) ((uint32_t)(a) | ((uint32_t)(b) << 8) | ((uint32_t)(c) << 16) | ((uint32_t)(d) << 24))
 #define TAG_INFO TAG('I', 'N', 'F', 'O')
@@ -132,16 +138,6 @@ typedef struct mf_parse {
     uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
 
-static hair_result mf_fail(mf_parse *m, hair_result code, const char *fmt, ...)
-{
-    va_list ap;
-    if (!m->msg || !m->msg_cap) return code;
-    va_start(ap, fmt);
-    hair__format(m->msg, m->msg_cap, fmt, ap);
-    va_end(ap);
-    return code;
-}
-
 static float f32_at(const mf_parse *m, size_t off)
 {
     return hair__get_f32(m->p + off);
@@ -190,18 +186,18 @@ static hair_result mf_chunks(mf_parse *m)
     size_t at, hdr;
     uint32_t flags, i;
     if (m->len < MF_HEADER)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: %u bytes, shorter than the %u-byte header (truncated)", (unsigned)m->len, MF_HEADER);
-    if (memcmp(m->p, model_magic, 8) != 0) return mf_fail(m, HAIR_E_FORMAT, "model file: offset 0: not a libhair model file (signature)");
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: %u bytes, shorter than the %u-byte header (truncated)", (unsigned)m->len, MF_HEADER);
+    if (memcmp(m->p, model_magic, 8) != 0) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset 0: not a libhair model file (signature)");
     m->version = hair__get_u32(m->p + 8);
     if (m->version < 1 || m->version > HAIR_MODEL_FORMAT_VERSION)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset 8: version = %u, this libhair reads versions 1..%u", m->version,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset 8: version = %u, this libhair reads versions 1..%u", m->version,
                        (unsigned)HAIR_MODEL_FORMAT_VERSION);
     hdr = hair__get_u32(m->p + 12);
     if (hdr < MF_HEADER || hdr > m->len || (hdr & 3u))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset 12: header_bytes = %u must be a multiple of 4 in %u..%u", (unsigned)hdr,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset 12: header_bytes = %u must be a multiple of 4 in %u..%u", (unsigned)hdr,
                        MF_HEADER, (unsigned)m->len);
     flags = hair__get_u32(m->p + 16);
-    if (flags != 0) return mf_fail(m, HAIR_E_FORMAT, "model file: offset 16: flags = 0x%x, none are defined", flags);
+    if (flags != 0) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset 16: flags = 0x%x, none are defined", flags);
     for (i = 0; i < CH_COUNT; i++) m->at[i] = 0;
     at = hdr;
     for (;;) {
@@ -210,59 +206,59 @@ static hair_result mf_chunks(mf_parse *m)
         char name[5];
         int k;
         if (m->len - at < MF_CHUNK)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: truncated (no END chunk)", (unsigned)at);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: truncated (no END chunk)", (unsigned)at);
         tag = hair__get_u32(m->p + at);
         size = hair__get_u32(m->p + at + 4);
         crc = hair__get_u32(m->p + at + 8);
         if (size > m->len - at - MF_CHUNK)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: chunk size = %u runs past the end of the %u bytes (truncated)",
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: chunk size = %u runs past the end of the %u bytes (truncated)",
                            (unsigned)(at + 4), size, (unsigned)m->len);
         tag_text(m->p + at, name);
         if (!HAIR__SKIP_CRC && crc32_of(m->p + at + MF_CHUNK, size) != crc)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: chunk '%s' fails its CRC-32 (corrupted)", (unsigned)at, name);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: chunk '%s' fails its CRC-32 (corrupted)", (unsigned)at, name);
         pad = (4u - (size & 3u)) & 3u;
         if (pad > m->len - at - MF_CHUNK - size)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: truncated in the padding of a chunk", (unsigned)(at + MF_CHUNK + size));
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: truncated in the padding of a chunk", (unsigned)(at + MF_CHUNK + size));
         if (tag == TAG_END) {
             size_t end = at + MF_CHUNK + size;
-            if (size != 4) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: END chunk size = %u must be 4", (unsigned)(at + 4), size);
+            if (size != 4) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: END chunk size = %u must be 4", (unsigned)(at + 4), size);
             if (!HAIR__SKIP_CRC && crc32_of(m->p, at) != hair__get_u32(m->p + at + MF_CHUNK))
-                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: the file's CRC-32 does not match (corrupted headers)", (unsigned)(at + MF_CHUNK));
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: the file's CRC-32 does not match (corrupted headers)", (unsigned)(at + MF_CHUNK));
             if (end != m->len)
-                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the END chunk", (unsigned)end, (unsigned)(m->len - end));
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the END chunk", (unsigned)end, (unsigned)(m->len - end));
             break;
         }
         for (k = 0; k < CH_COUNT && chunk_tags[k] != tag; k++) {}
         if (tag == TAG_NAME) {
-            if (m->name_at) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
+            if (m->name_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
             m->name_at = at + MF_CHUNK;
             m->name_size = size;
         } else if (k < CH_COUNT) {
-            if (m->at[k]) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
+            if (m->at[k]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
             m->size[k] = size;
         } else if (is_upper(m->p[at])) {
             /* an unknown critical chunk: a newer format's data this reader
              * cannot ignore (ancillary chunks start with a lower-case letter) */
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: unknown required chunk '%s'", (unsigned)at, name);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: unknown required chunk '%s'", (unsigned)at, name);
         }
         {
             size_t i2;
             for (i2 = 0; i2 < pad; i2++)
                 if (m->p[at + MF_CHUNK + size + i2])
-                    return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: padding byte is not zero", (unsigned)(at + MF_CHUNK + size + i2));
+                    return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: padding byte is not zero", (unsigned)(at + MF_CHUNK + size + i2));
         }
         at += MF_CHUNK + size + pad;
     }
     for (i = 0; i < CH_COUNT; i++)
-        if (!m->at[i]) return mf_fail(m, HAIR_E_FORMAT, "model file: the %s chunk is missing", chunk_names[i]);
+        if (!m->at[i]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: the %s chunk is missing", chunk_names[i]);
     return HAIR_OK;
 }
 
 static hair_result need_size(mf_parse *m, int ch, size_t need)
 {
     if (m->size[ch] < need)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %s chunk of %u bytes, at least %u expected", (unsigned)(m->at[ch] - 8),
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %s chunk of %u bytes, at least %u expected", (unsigned)(m->at[ch] - 8),
                        chunk_names[ch], (unsigned)m->size[ch], (unsigned)need);
     return HAIR_OK;
 }
@@ -277,14 +273,14 @@ static hair_result mf_scalars(mf_parse *m)
     o = m->at[CH_INFO];
     m->K = hair__get_u32(m->p + o);
     if (m->K < HAIR_MIN_CONTROL_POINTS || m->K > HAIR_MAX_CONTROL_POINTS)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: INFO.control_points = %u must be in 4..16", (unsigned)o, m->K);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: INFO.control_points = %u must be in 4..16", (unsigned)o, m->K);
     m->model_hash = hair__get_u64(m->p + o + 8);
 
     if ((r = need_size(m, CH_RAND, MF_RAND)) != HAIR_OK) return r;
     o = m->at[CH_RAND];
     m->seed = hair__get_u64(m->p + o);
     if (!(hair__get_u64(m->p + o + 16) & 1u))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: RAND.inc must be odd", (unsigned)(o + 16));
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: RAND.inc must be odd", (unsigned)(o + 16));
 
     if ((r = need_size(m, CH_STRD, MF_STRD)) != HAIR_OK) return r;
     o = m->at[CH_STRD];
@@ -294,13 +290,13 @@ static hair_result mf_scalars(mf_parse *m)
     m->strands.tip_variation = tv = f32_at(m, o + 8);
     m->strands.sampling = (int32_t)hair__get_u32(m->p + o + 12);
     if (m->strands.count > (1u << 22))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.count = %u must be <= 4194304", (unsigned)o, m->strands.count);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: STRD.count = %u must be <= 4194304", (unsigned)o, m->strands.count);
     if (m->strands.segments < 1 || m->strands.segments > HAIR_MAX_SEGMENTS)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.segments = %u must be in 1..256", (unsigned)(o + 4), m->strands.segments);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: STRD.segments = %u must be in 1..256", (unsigned)(o + 4), m->strands.segments);
     if (!hair__finite(tv) || tv < 0 || tv > 1)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.tip_variation = %g must be in [0, 1]", (unsigned)(o + 8), (double)tv);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: STRD.tip_variation = %g must be in [0, 1]", (unsigned)(o + 8), (double)tv);
     if (m->strands.sampling != HAIR_SAMPLING_UV && m->strands.sampling != HAIR_SAMPLING_AREA)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: STRD.sampling = %d is not a HAIR_SAMPLING_* value", (unsigned)(o + 12),
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: STRD.sampling = %d is not a HAIR_SAMPLING_* value", (unsigned)(o + 12),
                        (int)m->strands.sampling);
 
     if ((r = need_size(m, CH_SCLP, 8)) != HAIR_OK) return r;
@@ -308,10 +304,10 @@ static hair_result mf_scalars(mf_parse *m)
     cols = hair__get_u32(m->p + o);
     rows = hair__get_u32(m->p + o + 4);
     if (cols < 3 || cols > HAIR_MAX_SCALP_GRID || rows < 3 || rows > HAIR_MAX_SCALP_GRID)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP grid %u x %u must be 3..32 each", (unsigned)o, cols, rows);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: SCLP grid %u x %u must be 3..32 each", (unsigned)o, cols, rows);
     if ((r = need_size(m, CH_SCLP, 8u + 12u * cols * rows)) != HAIR_OK) return r;
     if (!finite_run(m, o + 8, 3u * cols * rows, MF_MAX_VALUE, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SCLP point %u coordinate %u is not finite or beyond 1e6", (unsigned)(o + 8 + 4u * bad),
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: SCLP point %u coordinate %u is not finite or beyond 1e6", (unsigned)(o + 8 + 4u * bad),
                        bad / 3, bad % 3);
     return HAIR_OK;
 }
@@ -326,51 +322,51 @@ static hair_result mf_node_values(mf_parse *m, uint32_t i, size_t o)
     uint32_t k, j, bad, flags;
     float radius, n[3];
     if (!finite_run(m, c, MF_CONTOUR_FLOATS, MF_MAX_VALUE, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour value %u is not finite or beyond 1e6", (unsigned)(c + 4u * bad), i, bad);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u contour value %u is not finite or beyond 1e6", (unsigned)(c + 4u * bad), i, bad);
     radius = f32_at(m, c + 8);
     if (!(radius > 0))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius = %g must be > 0", (unsigned)(c + 8), i, (double)radius);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius = %g must be > 0", (unsigned)(c + 8), i, (double)radius);
     for (j = 0; j < HAIR__CS; j++) {
         float o2 = f32_at(m, c + 12 + 4u * j);
         if (!(radius + o2 > 0))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius + offsets[%u] = %g must be > 0",
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u contour.radius + offsets[%u] = %g must be > 0",
                            (unsigned)(c + 12 + 4u * j), i, j, (double)(radius + o2));
     }
     /* points up to scale_b, then normal0; twist may wind further */
     if (!finite_run(m, g, gc_floats(K) - 3u - K, MF_MAX_VALUE, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc value %u is not finite or beyond 1e6", (unsigned)(g + 4u * bad), i, bad);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc value %u is not finite or beyond 1e6", (unsigned)(g + 4u * bad), i, bad);
     if (!finite_run(m, n0, 3u, MF_MAX_VALUE, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.normal0[%u] is not finite or beyond 1e6", (unsigned)(n0 + 4u * bad), i, bad);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.normal0[%u] is not finite or beyond 1e6", (unsigned)(n0 + 4u * bad), i, bad);
     if (!finite_run(m, tw, K, MF_MAX_TWIST, &bad))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.twist[%u] is not finite or beyond 1e7", (unsigned)(tw + 4u * bad), i, bad);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.twist[%u] is not finite or beyond 1e7", (unsigned)(tw + 4u * bad), i, bad);
     for (k = 0; k < K; k++) {
         float rk = f32_at(m, rad + 4u * k), s;
         if (!(rk > 0))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.radius[%u] = %g must be > 0", (unsigned)(rad + 4u * k), i, k,
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.radius[%u] = %g must be > 0", (unsigned)(rad + 4u * k), i, k,
                            (double)rk);
         for (j = 0; j < HAIR__CS; j++) {
             float o2 = f32_at(m, off + 4u * (HAIR__CS * k + j));
             if (!(rk + o2 > 0))
-                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.radius[%u] + offsets[%u][%u] = %g must be > 0",
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.radius[%u] + offsets[%u][%u] = %g must be > 0",
                                (unsigned)(off + 4u * (HAIR__CS * k + j)), i, k, k, j, (double)(rk + o2));
         }
         s = f32_at(m, sn + 4u * k);
         if (!(s > 0))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.scale_n[%u] = %g must be > 0", (unsigned)(sn + 4u * k), i, k, (double)s);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.scale_n[%u] = %g must be > 0", (unsigned)(sn + 4u * k), i, k, (double)s);
         s = f32_at(m, sb + 4u * k);
         if (!(s > 0))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.scale_b[%u] = %g must be > 0", (unsigned)(sb + 4u * k), i, k, (double)s);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.scale_b[%u] = %g must be > 0", (unsigned)(sb + 4u * k), i, k, (double)s);
     }
     for (j = 0; j < 3; j++) n[j] = f32_at(m, n0 + 4u * j);
     if (!(hair__dot3(n, n) > 0))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u gc.normal0 is zero", (unsigned)n0, i);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u gc.normal0 is zero", (unsigned)n0, i);
     flags = hair__get_u32(m->p + o + 12);
     if (flags & ~MF_NODE_COLOR)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u flags = 0x%x, only 0x1 (colour) is defined", (unsigned)(o + 12), i, flags);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u flags = 0x%x, only 0x1 (colour) is defined", (unsigned)(o + 12), i, flags);
     for (j = 0; j < 3; j++) {
         float v = f32_at(m, col + 4u * j);
         if (!hair__finite(v) || v < 0 || v > MF_MAX_VALUE || (!(flags & MF_NODE_COLOR) && v != 0))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u color[%u] = %g must be finite and >= 0 (0 without the colour flag)",
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u color[%u] = %g must be finite and >= 0 (0 without the colour flag)",
                            (unsigned)(col + 4u * j), i, j, (double)v);
     }
     return HAIR_OK;
@@ -387,21 +383,21 @@ static hair_result mf_nodes(mf_parse *m)
     m->nodes = hair__get_u32(m->p + o);
     m->record_bytes = hair__get_u32(m->p + o + 4);
     if (m->nodes > MF_MAX_SLOT + 1u)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: NODE.count = %u must be <= 65535", (unsigned)o, m->nodes);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: NODE.count = %u must be <= 65535", (unsigned)o, m->nodes);
     if (m->record_bytes < need_rec || m->record_bytes > (1u << 20) || (m->record_bytes & 3u))
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: NODE.record_bytes = %u must be a multiple of 4, >= %u for %u control points",
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: NODE.record_bytes = %u must be a multiple of 4, >= %u for %u control points",
                        (unsigned)(o + 4), m->record_bytes, need_rec, m->K);
     if ((uint64_t)(m->size[CH_NODE] - 8) < (uint64_t)m->nodes * m->record_bytes)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: NODE.count = %u: the chunk of %u bytes is too small for %u records of %u bytes",
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: NODE.count = %u: the chunk of %u bytes is too small for %u records of %u bytes",
                        (unsigned)o, m->nodes, (unsigned)m->size[CH_NODE], m->nodes, m->record_bytes);
     m->roots = m->leaves = m->max_depth = m->max_slot = 0;
     for (i = 0; i < m->nodes; i++) {
         size_t ro = o + 8 + (size_t)i * m->record_bytes;
         uint32_t slot = hair__get_u32(m->p + ro), parent = hair__get_u32(m->p + ro + 4), binder = hair__get_u32(m->p + ro + 8);
         if (slot > MF_MAX_SLOT)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u must be <= 65534", (unsigned)ro, i, slot);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u must be <= 65534", (unsigned)ro, i, slot);
         if (bit_test_set(m->bits, slot))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u is used twice", (unsigned)ro, i, slot);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u slot = %u is used twice", (unsigned)ro, i, slot);
         if (slot > m->max_slot) m->max_slot = slot;
         bit_test_set(m->node_bits, slot);
         /* pre-order: the parent is on the path from the root to the node
@@ -412,16 +408,16 @@ static hair_result mf_nodes(mf_parse *m)
         } else {
             while (depth && path[depth - 1] != parent) depth--;
             if (!depth)
-                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u parent = %u is not an earlier node on its branch (tree out of order)",
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u parent = %u is not an earlier node on its branch (tree out of order)",
                                (unsigned)(ro + 4), i, parent);
             if (depth >= HAIR_MAX_DEPTH)
-                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u is at depth %u, deeper than %u", (unsigned)(ro + 4), i, depth,
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u is at depth %u, deeper than %u", (unsigned)(ro + 4), i, depth,
                                (unsigned)HAIR_MAX_DEPTH - 1);
         }
         if (depth > m->max_depth) m->max_depth = depth;
         path[depth++] = slot;
         if (binder != 0 && (binder & 0xFFFFu) == 0)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: node %u temp_binder = 0x%x is not a handle", (unsigned)(ro + 8), i, binder);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u temp_binder = 0x%x is not a handle", (unsigned)(ro + 8), i, binder);
         if ((r = mf_node_values(m, i, ro)) != HAIR_OK) return r;
         /* a node is a leaf unless the next one is its child */
         if (i + 1 == m->nodes || hair__get_u32(m->p + ro + m->record_bytes + 4) != slot) m->leaves++;
@@ -440,28 +436,28 @@ static hair_result mf_slots(mf_parse *m)
     m->free_count = hair__get_u32(m->p + o + 4);
     m->tail_start = hair__get_u32(m->p + o + 8);
     if (m->gen_span > MF_MAX_SLOT + 1u)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.gen_span = %u must be <= 65535", (unsigned)o, m->gen_span);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: SLOT.gen_span = %u must be <= 65535", (unsigned)o, m->gen_span);
     if (m->tail_start > MF_MAX_SLOT + 1u)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.tail_start = %u must be <= 65535", (unsigned)(o + 8), m->tail_start);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: SLOT.tail_start = %u must be <= 65535", (unsigned)(o + 8), m->tail_start);
     if (m->free_count > m->tail_start)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.free_count = %u exceeds tail_start = %u", (unsigned)(o + 4),
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: SLOT.free_count = %u exceeds tail_start = %u", (unsigned)(o + 4),
                        m->free_count, m->tail_start);
     if ((r = need_size(m, CH_SLOT, MF_SLOT + 2u * ((size_t)m->gen_span + m->free_count))) != HAIR_OK) return r;
     if (m->nodes && m->max_slot >= m->tail_start)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: SLOT.tail_start = %u but slot %u is in use", (unsigned)(o + 8), m->tail_start,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: SLOT.tail_start = %u but slot %u is in use", (unsigned)(o + 8), m->tail_start,
                        m->max_slot);
     for (i = 0; i < m->free_count; i++) {
         size_t fo = o + MF_SLOT + 2u * ((size_t)m->gen_span + i);
         uint32_t s = hair__get_u16(m->p + fo);
         if (s >= m->tail_start)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: free slot %u = %u must be below tail_start = %u", (unsigned)fo, i, s,
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: free slot %u = %u must be below tail_start = %u", (unsigned)fo, i, s,
                            m->tail_start);
         if (bit_test_set(m->bits, s))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: free slot %u = %u is in use or listed twice", (unsigned)fo, i, s);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: free slot %u = %u is in use or listed twice", (unsigned)fo, i, s);
     }
     /* every slot below the never-used tail is either a node or free */
     if (m->nodes + m->free_count != m->tail_start)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u nodes and %u free slots do not cover the %u slots below tail_start",
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %u nodes and %u free slots do not cover the %u slots below tail_start",
                        (unsigned)(o + 8), m->nodes, m->free_count, m->tail_start);
     return HAIR_OK;
 }
@@ -473,34 +469,34 @@ static hair_result mf_names(mf_parse *m)
     size_t o = m->name_at, end = m->name_at + m->name_size;
     uint32_t count, i, j;
     if (!m->name_at) return HAIR_OK;
-    if (m->name_size < 4) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name chunk of %u bytes, at least 4 expected", (unsigned)o,
+    if (m->name_size < 4) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name chunk of %u bytes, at least 4 expected", (unsigned)o,
                                          (unsigned)m->name_size);
     count = hair__get_u32(m->p + o);
     o += 4;
     for (i = 0; i < count; i++) {
         uint32_t slot, len;
-        if (end - o < 8) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name.count = %u but entry %u is truncated", (unsigned)o, count, i);
+        if (end - o < 8) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name.count = %u but entry %u is truncated", (unsigned)o, count, i);
         slot = hair__get_u32(m->p + o);
         len = hair__get_u32(m->p + o + 4);
         if (slot > MF_MAX_SLOT || !(m->node_bits[slot >> 5] & (1u << (slot & 31u))))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u slot = %u is not a cluster or is named twice", (unsigned)o, i, slot);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name %u slot = %u is not a cluster or is named twice", (unsigned)o, i, slot);
         m->node_bits[slot >> 5] &= ~(1u << (slot & 31u));
         if (len < 1 || len > HAIR_MAX_NAME)
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u length = %u must be 1..%u", (unsigned)(o + 4), i, len,
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name %u length = %u must be 1..%u", (unsigned)(o + 4), i, len,
                            (unsigned)HAIR_MAX_NAME);
         o += 8;
         if (end - o < ((len + 3u) & ~3u))
-            return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u runs past the end of its chunk", (unsigned)o, i);
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name %u runs past the end of its chunk", (unsigned)o, i);
         for (j = 0; j < len; j++)
             if (!hair__name_byte_ok(m->p[o + j]))
-                return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u byte %u = 0x%x is a control character", (unsigned)(o + j), i, j,
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name %u byte %u = 0x%x is a control character", (unsigned)(o + j), i, j,
                                (unsigned)m->p[o + j]);
         for (; j < ((len + 3u) & ~3u); j++)
-            if (m->p[o + j]) return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: name %u padding byte is not zero", (unsigned)(o + j), i);
+            if (m->p[o + j]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: name %u padding byte is not zero", (unsigned)(o + j), i);
         o += (len + 3u) & ~3u;
     }
     if (o != end)
-        return mf_fail(m, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the last of name.count = %u entries", (unsigned)o,
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the last of name.count = %u entries", (unsigned)o,
                        (unsigned)(end - o), count);
     return HAIR_OK;
 }
@@ -513,7 +509,7 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     m->len = len;
     m->msg = msg;
     m->msg_cap = msg_cap;
-    if (!buf) return mf_fail(m, HAIR_E_ARGUMENT, "model file: buffer is NULL");
+    if (!buf) return hair__fail(m->msg, m->msg_cap, HAIR_E_ARGUMENT, "model file: buffer is NULL");
     if ((r = mf_chunks(m)) != HAIR_OK) return r;
     if ((r = mf_scalars(m)) != HAIR_OK) return r;
     if ((r = mf_nodes(m)) != HAIR_OK) return r;
@@ -697,15 +693,15 @@ hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
     r = mf_parse_all(&m, buf, len, ctx->message, sizeof ctx->message);
     if (r) return r;
     if (m.K != ctx->K)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_model_load: the file's clusters have %u control points, the context's %u (create it with control_points = %u)",
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_model_load: the file's clusters have %u control points, the context's %u (create it with control_points = %u)",
                           m.K, ctx->K, m.K);
     if (m.nodes && m.max_slot >= ctx->desc.max_clusters)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_load: the file uses cluster slot %u, max_clusters = %u (needs >= %u)", m.max_slot,
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file uses cluster slot %u, max_clusters = %u (needs >= %u)", m.max_slot,
                           ctx->desc.max_clusters, m.max_slot + 1u);
     if (m.strands.count > ctx->desc.max_strands)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_load: the file has %u strands, max_strands = %u", m.strands.count, ctx->desc.max_strands);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u strands, max_strands = %u", m.strands.count, ctx->desc.max_strands);
     if (m.strands.segments > ctx->desc.max_segments)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_load: the file has %u segments per strand, max_segments = %u", m.strands.segments,
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u segments per strand, max_segments = %u", m.strands.segments,
                           ctx->desc.max_segments);
     apply(ctx, &m);
     ctx->message[0] = '\0';
@@ -899,7 +895,7 @@ hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *writte
     hair_result r;
     if (written) *written = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_model_save: an update is open");
+    if (ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_model_save: an update is open");
     w.buf = (unsigned char *)buf;
     w.cap = buf ? cap : 0;
     w.at = 0;
@@ -911,12 +907,12 @@ hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *writte
     write_model(ctx, &w);
     if (written) *written = w.at;
     if (w.at > cap)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_model_save: the model needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_save: the model needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
     /* the saver checks its own output with the loader's parser: a file that
      * would not load is reported now, not when the work is needed (the
      * bytes are left in buf all the same) */
     r = mf_parse_all(&m, buf, w.at, why, sizeof why);
-    if (r) return hair__fail(ctx, HAIR_E_STATE, "hair_model_save: the written file fails validation (a libhair bug): %s", why);
+    if (r) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_model_save: the written file fails validation (a libhair bug): %s", why);
     ctx->message[0] = '\0';
     return HAIR_OK;
 }

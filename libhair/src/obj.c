@@ -189,7 +189,7 @@ hair_result hair_mesh_obj_counts(const char *bytes, size_t len, uint32_t *vertic
 static hair_result obj_fail(hair_mesh *m, hair_result code, uint32_t line, const char *problem)
 {
     m->vertex_count = m->triangle_count = 0;
-    return hair__mesh_fail(m, code, "hair_mesh_parse_obj: line %u: %s", line, problem);
+    return hair__fail(HAIR__MSG(m), code, "hair_mesh_parse_obj: line %u: %s", line, problem);
 }
 
 hair_result hair_mesh_parse_obj(hair_mesh *m, const char *bytes, size_t len, const hair_mesh_load_desc *desc)
@@ -200,7 +200,7 @@ hair_result hair_mesh_parse_obj(hair_mesh *m, const char *bytes, size_t len, con
     hair_result r;
     if (!m || m->magic != HAIR__MESH_MAGIC) return HAIR_E_ARGUMENT;
     if ((r = hair__mesh_load_desc(m, desc, &d, "hair_mesh_parse_obj")) != HAIR_OK) return r;
-    if (!bytes && len) return hair__mesh_fail(m, HAIR_E_ARGUMENT, "hair_mesh_parse_obj: bytes is NULL");
+    if (!bytes && len) return hair__fail(HAIR__MSG(m), HAIR_E_ARGUMENT, "hair_mesh_parse_obj: bytes is NULL");
     m->vertex_count = m->triangle_count = 0;
     c.p = bytes;
     c.end = bytes + len;

@@ -20,24 +20,11 @@
  * non-leaf. We follow the text instead ("the closest cluster containing the
  * strand is chosen at each depth"): distances are compared among siblings.
  */
-#include "internal.h"
-
-void hair__contour_polar(const hair__scalp_contour *c, float u, float v, float *dist, float *theta)
-{
-    float du = u - c->center[0], dv = v - c->center[1];
-    float th = hair_atan2f(dv, du); /* = eq. B.1: acos(du/d), 2pi - that below the axis */
-    if (th < 0) th += HAIR__TWO_PI;
-    *dist = sqrtf(du * du + dv * dv);
-    *theta = th;
-}
-
-int hair__contour_contains(const hair__scalp_contour *c, float u, float v)
-{
-    float d, th;
-    if (u < c->box[0] || u > c->box[2] || v < c->box[1] || v > c->box[3]) return 0;
-    hair__contour_polar(c, u, v, &d, &th);
-    return d <= hair__scalp_contour_radius(c, th);
-}
+#include "owner.h"
+#include "scalp.h"
+#include "tree.h"
+#include "trig.h"
+#include "vec.h"
 
 static float dist2(const hair__scalp_contour *c, float u, float v)
 {
@@ -69,7 +56,8 @@ static uint32_t closest_leaf_below(const hair_ctx *ctx, uint32_t slot, float u, 
     return best;
 }
 
-uint32_t hair__find_owner(const hair_ctx *ctx, float u, float v, float *r, float *theta)
+/* FINDOWNEROFHAIRSTRAND; returns the slot or HAIR__NONE. */
+static uint32_t find_owner(const hair_ctx *ctx, float u, float v, float *r, float *theta)
 {
     uint32_t owner = HAIR__NONE, level = ctx->first_root;
     float d, th;
@@ -103,7 +91,7 @@ hair_result hair_strands_find_owner(const hair_ctx *ctx, float u, float v, hair_
     uint32_t s;
     if (owner) owner->id = 0;
     if (!ctx || !hair__finite(u) || !hair__finite(v)) return HAIR_E_ARGUMENT;
-    s = hair__find_owner(ctx, u, v, &rr, &th);
+    s = find_owner(ctx, u, v, &rr, &th);
     if (s == HAIR__NONE) return HAIR_E_NOT_FOUND;
     if (owner) *owner = hair__handle_of(ctx, s);
     if (r) *r = rr;
@@ -176,7 +164,7 @@ void hair__assign_owners(hair_ctx *ctx)
     uint32_t j, s, at = 0;
     for (s = 0; s < C; s++) ctx->nodes[s].strand_count = 0;
     for (j = 0; j < n; j++) {
-        uint32_t o = hair__find_owner(ctx, ctx->sample_uv[2 * j], ctx->sample_uv[2 * j + 1], &ctx->tmp_r[j], &ctx->tmp_theta[j]);
+        uint32_t o = find_owner(ctx, ctx->sample_uv[2 * j], ctx->sample_uv[2 * j + 1], &ctx->tmp_r[j], &ctx->tmp_theta[j]);
         ctx->tmp_owner[j] = o;
         if (o != HAIR__NONE) ctx->nodes[o].strand_count++;
     }

@@ -8,7 +8,13 @@
  * can be pasted onto any other regardless of depth, except onto itself,
  * its own descendants or its ancestors (which would delete the source).
  */
-#include "internal.h"
+#include "edit.h"
+#include "curve.h"
+#include "gc.h"
+#include "journal.h"
+#include "scalp.h"
+#include "tree.h"
+#include "trig.h"
 
 static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
 {
@@ -94,24 +100,24 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_paste")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, source, &a)) != HAIR_OK) return r;
-    if (!targets || !count) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: no targets");
-    if (count > ctx->desc.max_clusters) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: count = %u is too large", count);
+    if (!targets || !count) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: no targets");
+    if (count > ctx->desc.max_clusters) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: count = %u is too large", count);
     for (i = 0; i < count; i++) {
         uint32_t b;
         if ((r = hair__check_cluster(ctx, targets[i], &b)) != HAIR_OK) return r;
-        if (b == a) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is the source", i);
-        if (hair__is_ancestor(ctx, a, b)) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is a descendant of the source", i);
-        if (hair__is_ancestor(ctx, b, a)) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is an ancestor of the source", i);
+        if (b == a) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is the source", i);
+        if (hair__is_ancestor(ctx, a, b)) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is a descendant of the source", i);
+        if (hair__is_ancestor(ctx, b, a)) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] is an ancestor of the source", i);
         for (j = 0; j < i; j++) {
             uint32_t o = hair__slot_of(ctx, targets[j]);
             if (o == b || hair__is_ancestor(ctx, o, b) || hair__is_ancestor(ctx, b, o))
-                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] and targets[%u] are the same or on one branch", j, i);
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: targets[%u] and targets[%u] are the same or on one branch", j, i);
         }
         freed += count_below(ctx, b);
     }
     below_a = count_below(ctx, a);
     if ((uint64_t)ctx->live - freed + (uint64_t)below_a * count > ctx->desc.max_clusters)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_cluster_paste: %u copies of %u clusters do not fit (%u of %u in use, %u freed)", count,
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_paste: %u copies of %u clusters do not fit (%u of %u in use, %u freed)", count,
                           below_a, ctx->live, ctx->desc.max_clusters, freed);
 
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);

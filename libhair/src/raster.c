@@ -11,7 +11,8 @@
  * minor axis, weighted by distance), colours interpolated along the
  * segment from the per-vertex shading (shade.c).
  */
-#include "internal.h"
+#include "order.h"
+#include "vec.h"
 
 #define HAIR__RASTER_MAGIC 0x54534152u
 
@@ -22,15 +23,6 @@ struct hair_raster {
     float *depth; /* view-space depth per pixel */
     char message[HAIR__MESSAGE_BYTES];
 };
-
-static hair_result fail(hair_raster *r, hair_result code, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    hair__format(r->message, sizeof r->message, fmt, ap);
-    va_end(ap);
-    return code;
-}
 
 const char *hair_raster_message(const hair_raster *r)
 {
@@ -154,14 +146,14 @@ hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const 
     float L[3];
     uint32_t t;
     if (!r || r->magic != HAIR__RASTER_MAGIC) return HAIR_E_ARGUMENT;
-    if (!positions || !indices || !rgb || !light_dir) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: a pointer is NULL");
-    if (!make_view(cam, r, &v)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: bad camera (struct_size, finite eye/target/up, fov_y in (0.01, 3), znear > 0)");
-    if (!hair__finite_n(rgb, 3) || !hair__finite_n(light_dir, 3)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: rgb or light_dir is not finite");
+    if (!positions || !indices || !rgb || !light_dir) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_triangles: a pointer is NULL");
+    if (!make_view(cam, r, &v)) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_triangles: bad camera (struct_size, finite eye/target/up, fov_y in (0.01, 3), znear > 0)");
+    if (!hair__finite_n(rgb, 3) || !hair__finite_n(light_dir, 3)) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_triangles: rgb or light_dir is not finite");
     /* everything is checked before anything is drawn */
     for (t = 0; t < 3 * triangle_count; t++)
         if (indices[t] >= vertex_count)
-            return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: indices[%u] = %u is not below vertex_count %u", t, indices[t], vertex_count);
-    if (!hair__finite_n(positions, 3 * vertex_count)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_triangles: a position is not finite");
+            return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_triangles: indices[%u] = %u is not below vertex_count %u", t, indices[t], vertex_count);
+    if (!hair__finite_n(positions, 3 * vertex_count)) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_triangles: a position is not finite");
     memcpy(L, light_dir, sizeof L);
     hair__normalize3(L);
     for (t = 0; t < triangle_count; t++) {
@@ -273,14 +265,14 @@ hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const ha
     view v;
     uint32_t i;
     if (!r || r->magic != HAIR__RASTER_MAGIC) return HAIR_E_ARGUMENT;
-    if (!ctx || !rgb || (!order && segment_count)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: a pointer is NULL");
-    if (!make_view(cam, r, &v)) return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: bad camera (struct_size, finite eye/target/up, fov_y in (0.01, 3), znear > 0)");
-    if (!hair__finite(alpha) || alpha < 0 || alpha > 1) return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: lod.alpha = %g must be in [0, 1]", (double)alpha);
+    if (!ctx || !rgb || (!order && segment_count)) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_strands: a pointer is NULL");
+    if (!make_view(cam, r, &v)) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_strands: bad camera (struct_size, finite eye/target/up, fov_y in (0.01, 3), znear > 0)");
+    if (!hair__finite(alpha) || alpha < 0 || alpha > 1) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_strands: lod.alpha = %g must be in [0, 1]", (double)alpha);
     if ((uint64_t)ctx->owned * (S + 1) * 3 > rgb_floats)
-        return fail(r, HAIR_E_CAPACITY, "hair_raster_strands: rgb holds %u floats, the strands need %u", rgb_floats, ctx->owned * (S + 1) * 3);
+        return hair__fail(HAIR__MSG(r), HAIR_E_CAPACITY, "hair_raster_strands: rgb holds %u floats, the strands need %u", rgb_floats, ctx->owned * (S + 1) * 3);
     for (i = 0; i < segment_count; i++)
         if (order[i] >= ctx->owned * S)
-            return fail(r, HAIR_E_ARGUMENT, "hair_raster_strands: order[%u] = %u is not a segment id (below %u)", i, order[i], ctx->owned * S);
+            return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_raster_strands: order[%u] = %u is not a segment id (below %u)", i, order[i], ctx->owned * S);
     for (i = 0; i < segment_count; i++) {
         uint32_t id = order[i], strand = S ? id / S : 0, j0 = S ? id % S : 0, j1 = j0 + step < S ? j0 + step : S;
         size_t a = (size_t)strand * (S + 1) + j0, b = (size_t)strand * (S + 1) + j1;

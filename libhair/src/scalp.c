@@ -1,10 +1,16 @@
 /*
  * The scalp surface (paper §4.2): a tensor-product uniform Catmull-Rom patch
- * S(u,v) over a control grid, its normals, scalp-space contours R^s(theta),
- * and the generation of a root cluster's GC from a scalp contour exactly as
- * appendix A.
+ * S(u,v) over a control grid, its normals, scalp-space contours R^s(theta)
+ * (their polar coordinates and inclusion test of appendix B are inline in
+ * scalp.h: the owner search, subdivision and paste all place points in
+ * contours), and the generation of a root cluster's GC from a scalp
+ * contour exactly as appendix A.
  */
-#include "internal.h"
+#include "scalp.h"
+#include "curve.h"
+#include "gc.h"
+#include "trig.h"
+#include "vec.h"
 
 #define HAIR__EXTRAPOLATE 0.25f /* how far past [0,1] appendix A may reach */
 
@@ -73,12 +79,12 @@ hair_result hair_scalp_set_grid(hair_ctx *ctx, uint32_t cols, uint32_t rows, con
     uint32_t i;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_scalp_set_grid")) != HAIR_OK) return r;
-    if (!points) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_set_grid: points is NULL");
+    if (!points) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_set_grid: points is NULL");
     if (cols < 3 || cols > HAIR_MAX_SCALP_GRID || rows < 3 || rows > HAIR_MAX_SCALP_GRID)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_set_grid: grid %u x %u outside 3..32", cols, rows);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_set_grid: grid %u x %u outside 3..32", cols, rows);
     for (i = 0; i < cols * rows * 3; i++)
         if (!hair__finite(points[i]))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_set_grid: point %u coordinate %u is not finite", i / 3, i % 3);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_set_grid: point %u coordinate %u is not finite", i / 3, i % 3);
     ctx->scalp_cols = cols;
     ctx->scalp_rows = rows;
     memcpy(ctx->scalp_points, points, sizeof(float) * 3 * cols * rows);

@@ -10,6 +10,8 @@
  * hair_scalp_set_grid.
  */
 #include "geom.h"
+#include "context.h"
+#include "trig.h"
 
 void hair_scalp_fit_desc_init(hair_scalp_fit_desc *d)
 {
@@ -30,24 +32,24 @@ hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const hair_scal
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_scalp_fit")) != HAIR_OK) return r;
-    if (!mesh || mesh->magic != HAIR__MESH_MAGIC) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: mesh is NULL or not a hair_mesh");
-    if (!mesh->triangle_count) return hair__fail(ctx, HAIR_E_STATE, "hair_scalp_fit: the mesh is empty");
-    if (!desc || desc->struct_size < 12) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: desc is NULL or not initialised");
+    if (!mesh || mesh->magic != HAIR__MESH_MAGIC) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: mesh is NULL or not a hair_mesh");
+    if (!mesh->triangle_count) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_scalp_fit: the mesh is empty");
+    if (!desc || desc->struct_size < 12) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: desc is NULL or not initialised");
     hair_scalp_fit_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     if (d.cols < 3 || d.cols > HAIR_MAX_SCALP_GRID || d.rows < 3 || d.rows > HAIR_MAX_SCALP_GRID)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: grid %u x %u outside 3..32", d.cols, d.rows);
-    if (!hair__finite_n(d.center, 3)) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: center is not finite");
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: grid %u x %u outside 3..32", d.cols, d.rows);
+    if (!hair__finite_n(d.center, 3)) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: center is not finite");
     if (!hair__finite(d.front) || d.front < -HAIR__PI / 2 || d.front > HAIR__PI / 2)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: front = %g must be in [-pi/2, pi/2]", (double)d.front);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: front = %g must be in [-pi/2, pi/2]", (double)d.front);
     if (!hair__finite(d.back) || d.back < -HAIR__PI / 2 || d.back > HAIR__PI / 2)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: back = %g must be in [-pi/2, pi/2]", (double)d.back);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: back = %g must be in [-pi/2, pi/2]", (double)d.back);
     if (!hair__finite(d.side) || !(d.side > 0) || !(d.side < HAIR__PI / 2))
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: side = %g must be in (0, pi/2)", (double)d.side);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: side = %g must be in (0, pi/2)", (double)d.side);
     if (!hair__finite(d.offset) || d.offset < 0 || d.offset > 10)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: offset = %g must be in [0, 10] cm", (double)d.offset);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: offset = %g must be in [0, 10] cm", (double)d.offset);
     if (d.points && !hair__finite_n(d.points, 3 * d.cols * d.rows))
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_scalp_fit: a picked point is not finite");
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_fit: a picked point is not finite");
     for (j = 0; j < d.rows; j++)
         for (i = 0; i < d.cols; i++) {
             float *q = grid + 3 * (j * d.cols + i), n[3], dist;

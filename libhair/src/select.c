@@ -4,7 +4,8 @@
  * and the depth filter ("display only the clusters of depth < 2"). Tree
  * traversal is in tree.c. Every query only reads the model.
  */
-#include "internal.h"
+#include "tree.h"
+#include "vec.h"
 
 static int passes(const hair__node *nd, uint32_t depth_limit)
 {

@@ -14,7 +14,8 @@
  * desc's base colour) or from a colour map over scalp space. The power p is
  * an integer, raised by repeated squaring: no libm.
  */
-#include "internal.h"
+#include "context.h"
+#include "vec.h"
 
 void hair_shade_desc_init(hair_shade_desc *d)
 {

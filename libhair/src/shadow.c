@@ -14,7 +14,8 @@
  * The maps are cached: built again only when the strands (their update
  * serial) or the light changed. One hair_shadow per light.
  */
-#include "internal.h"
+#include "context.h"
+#include "vec.h"
 
 struct hair_shadow {
     uint32_t magic;
@@ -157,15 +158,10 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
     uint32_t W, H, N, k, i;
     if (!s || s->magic != HAIR__SHADOW_MAGIC) return HAIR_E_ARGUMENT;
     s->message[0] = '\0';
-    if (!ctx || !light_dir) {
-        hair__format_to(s->message, sizeof s->message, "hair_shadow_build: ctx or light_dir is NULL");
-        return HAIR_E_ARGUMENT;
-    }
-    if (!hair__finite_n(light_dir, 3) || !(hair__dot3(light_dir, light_dir) > 0)) {
-        hair__format_to(s->message, sizeof s->message, "hair_shadow_build: light_dir (%g, %g, %g) must be finite and not zero",
-                        (double)light_dir[0], (double)light_dir[1], (double)light_dir[2]);
-        return HAIR_E_ARGUMENT;
-    }
+    if (!ctx || !light_dir) return hair__fail(HAIR__MSG(s), HAIR_E_ARGUMENT, "hair_shadow_build: ctx or light_dir is NULL");
+    if (!hair__finite_n(light_dir, 3) || !(hair__dot3(light_dir, light_dir) > 0))
+        return hair__fail(HAIR__MSG(s), HAIR_E_ARGUMENT, "hair_shadow_build: light_dir (%g, %g, %g) must be finite and not zero",
+                          (double)light_dir[0], (double)light_dir[1], (double)light_dir[2]);
     if (s->built && s->source == ctx && s->serial == ctx->update_serial && !memcmp(s->light, light_dir, sizeof s->light))
         return HAIR_OK; /* cached: the same model, strands and light */
     W = s->desc.width;

@@ -8,8 +8,9 @@
  * and its polyline is the uniform Catmull-Rom spline through them sampled
  * at S+1 evenly spaced parameters. Every strand resamples at the same
  * parameters, so the spline weights are one (S+1) x 4 table shared by all
- * strands (DESIGN.md §7); eq. 4 is evaluated from the leaf's tabulated GC
- * (gc.c) with one lerp. Only the strands of dirty leaves are regenerated.
+ * strands, made once per segment count; eq. 4 is evaluated from the leaf's
+ * tabulated GC (gc.c) with one lerp. Only the strands of dirty leaves are
+ * regenerated.
  *
  * The update's ranges also remake the rotation-minimizing frames that an
  * edit step left stale (HAIR__NODE_FRAMES_STALE, edit.c): a leaf's while it
@@ -18,11 +19,19 @@
  * holding each one's even share of [0, owned). Each is written by one range
  * and read by none during the update; finish makes any left.
  *
+ * hair_collision_set attaches a head's closest point transform (cpt.c):
+ * with HAIR_COLLIDE_STRANDS every generated vertex but the root is pushed
+ * out of the head by eq. 6 (§5.4) in the same range that made it.
+ *
  * The inner loops work on 4-float vectors (x, y, z, pad) that compilers map
  * to SIMD registers without reassociating any sum, so results stay
  * bit-identical whatever the vector width.
  */
-#include "internal.h"
+#include "strand.h"
+#include "geom.h"
+#include "gc.h"
+#include "owner.h"
+#include "tree.h"
 
 /* Per output vertex j, the 4 weights of its Catmull-Rom window, each
  * repeated 4 times (a row of 16 floats, loaded straight into vector
@@ -54,7 +63,7 @@ void hair__strands_resample_weights(hair_ctx *ctx)
 
 /* Generates output strand `index` into out (vertices_per_strand * 3 floats)
  * from its owner's table. */
-void hair__strand_generate(const hair_ctx *ctx, uint32_t index, const float *tab, float *out)
+static void strand_generate(const hair_ctx *ctx, uint32_t index, const float *tab, float *out)
 {
     const uint32_t K = ctx->K, S = ctx->strands.segments, T = ctx->table_samples;
     const uint32_t slot = ctx->out_owner[index];
@@ -139,18 +148,18 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
     hair_strand_desc d;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (hair__check_idle(ctx, "hair_strands_configure") != HAIR_OK) return HAIR_E_STATE;
-    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: desc is NULL or not initialised");
+    if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: desc is NULL or not initialised");
     hair_strand_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     d.struct_size = (uint32_t)sizeof d;
     if (d.count > ctx->desc.max_strands)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_strands_configure: count = %u exceeds max_strands = %u", d.count, ctx->desc.max_strands);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_strands_configure: count = %u exceeds max_strands = %u", d.count, ctx->desc.max_strands);
     if (d.segments < 1 || d.segments > ctx->desc.max_segments)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: segments = %u must be in 1..%u", d.segments, ctx->desc.max_segments);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: segments = %u must be in 1..%u", d.segments, ctx->desc.max_segments);
     if (!hair__finite(d.tip_variation) || d.tip_variation < 0 || d.tip_variation > 1)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: tip_variation = %g must be in [0, 1]", (double)d.tip_variation);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: tip_variation = %g must be in [0, 1]", (double)d.tip_variation);
     if (d.sampling != HAIR_SAMPLING_UV && d.sampling != HAIR_SAMPLING_AREA)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_strands_configure: sampling = %d is not a HAIR_SAMPLING_* value", (int)d.sampling);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: sampling = %d is not a HAIR_SAMPLING_* value", (int)d.sampling);
     if (d.count != ctx->strands.count || d.sampling != ctx->strands.sampling) ctx->roots_dirty = 1;
     ctx->strands = d;
     ctx->owners_dirty = 1; /* eta and the buffer layout depend on these */
@@ -178,7 +187,7 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     uint32_t s;
     if (strand_count) *strand_count = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_prepare: an update is already open");
+    if (ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_update_prepare: an update is already open");
     if (ctx->roots_dirty) hair__sample_roots(ctx);
     ctx->update_changes = ctx->owners_dirty;
     if (ctx->owners_dirty) hair__assign_owners(ctx);
@@ -239,8 +248,9 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (; i < run_end; i++) {
                 float *out = ctx->positions + (size_t)i * vps * 3;
-                hair__strand_generate(ctx, i, tab, out);
-                /* §5.4, eq. 6 on vertices 1..S (issue 4); the CPT is read-only */
+                strand_generate(ctx, i, tab, out);
+                /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
+                 * CPT is only read, so ranges may run at once */
                 if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
             }
         }
@@ -254,7 +264,7 @@ hair_result hair_update_finish(hair_ctx *ctx)
 {
     uint32_t s;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (!ctx->update_open) return hair__fail(ctx, HAIR_E_STATE, "hair_update_finish: no update is open");
+    if (!ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_update_finish: no update is open");
     /* stale frames were written by the ranges (a leaf's by the range
      * holding its first strand, a strandless cluster's by the range holding
      * its share); any no range wrote (no strands at all, a range not run)
@@ -331,4 +341,21 @@ hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, hair_stran
 uint32_t hair_strands_serial(const hair_ctx *ctx)
 {
     return ctx ? ctx->update_serial : 0;
+}
+
+/* ---- the collision switch (§5.4): a head's CPT attached to the update ----------- */
+
+hair_result hair_collision_set(hair_ctx *ctx, const hair_cpt *cpt, uint32_t flags)
+{
+    hair_result r;
+    if (!ctx) return HAIR_E_ARGUMENT;
+    if ((r = hair__check_idle(ctx, "hair_collision_set")) != HAIR_OK) return r;
+    if (flags & ~(HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS))
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_collision_set: flags = 0x%x has unknown bits", flags);
+    if (cpt && !hair__cpt_valid(cpt)) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_collision_set: cpt is not a hair_cpt");
+    if (cpt && !cpt->built) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_collision_set: cpt has not been built (hair_cpt_build)");
+    ctx->collider = flags ? cpt : NULL;
+    ctx->collision_flags = cpt ? flags : 0;
+    hair_strands_invalidate(ctx);
+    return HAIR_OK;
 }

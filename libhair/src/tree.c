@@ -6,7 +6,12 @@
  * relaxation, deletion of sub-trees. Walks use an explicit stack, never
  * recursion.
  */
-#include "internal.h"
+#include "tree.h"
+#include "curve.h"
+#include "gc.h"
+#include "journal.h"
+#include "scalp.h"
+#include "trig.h"
 
 /* ---- handles and slots ---------------------------------------------------- */
 
@@ -29,7 +34,7 @@ hair_result hair__check_cluster(hair_ctx *ctx, hair_cluster c, uint32_t *slot)
 {
     *slot = hair__slot_of(ctx, c);
     if (*slot == HAIR__NONE)
-        return hair__fail(ctx, HAIR_E_HANDLE, "cluster 0x%x: stale or invalid handle", c.id);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_HANDLE, "cluster 0x%x: stale or invalid handle", c.id);
     return HAIR_OK;
 }
 
@@ -75,7 +80,7 @@ uint32_t hair__slot_alloc(hair_ctx *ctx)
 
 /* Returns a slot to the free list head; bump = 0 when rolling back an
  * allocation that was never handed out, so the pool is exactly as before. */
-void hair__slot_release(hair_ctx *ctx, uint32_t s, int bump)
+static void slot_release(hair_ctx *ctx, uint32_t s, int bump)
 {
     hair__node *nd = &ctx->nodes[s];
     hair__touch(ctx, s);
@@ -182,7 +187,7 @@ void hair__free_descendants(hair_ctx *ctx, uint32_t slot)
     while (top) {
         uint32_t s = ctx->stack[--top];
         for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
-        hair__slot_release(ctx, s, 1);
+        slot_release(ctx, s, 1);
     }
     ctx->nodes[slot].first_child = HAIR__NONE;
     ctx->nodes[slot].children = 0;
@@ -204,15 +209,15 @@ static hair_result check_scalp_contour(hair_ctx *ctx, const hair_scalp_contour *
     uint32_t i;
     if (!hair__finite(c->center[0]) || !hair__finite(c->center[1]) || c->center[0] < 0 || c->center[0] > 1 ||
         c->center[1] < 0 || c->center[1] > 1)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: contour.center (%g, %g) must be finite and inside [0,1]^2", what,
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: contour.center (%g, %g) must be finite and inside [0,1]^2", what,
                           (double)c->center[0], (double)c->center[1]);
     if (!hair__finite(c->radius) || !(c->radius > 0) || c->radius > 1)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: contour.radius = %g must be in (0, 1]", what, (double)c->radius);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: contour.radius = %g must be in (0, 1]", what, (double)c->radius);
     for (i = 0; i < HAIR__CS; i++) {
         if (!hair__finite(c->offsets[i]))
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: contour.offsets[%u] is not finite", what, i);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: contour.offsets[%u] is not finite", what, i);
         if (!(c->radius + c->offsets[i] > 0) || c->radius + c->offsets[i] > 1)
-            return hair__fail(ctx, HAIR_E_ARGUMENT, "%s: contour radius + offsets[%u] = %g must be in (0, 1]", what, i,
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: contour radius + offsets[%u] = %g must be in (0, 1]", what, i,
                               (double)(c->radius + c->offsets[i]));
     }
     return HAIR_OK;
@@ -238,15 +243,15 @@ hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, 
     if (out) out->id = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_create_root")) != HAIR_OK) return r;
-    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_create_root: desc is NULL or not initialised");
+    if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_create_root: desc is NULL or not initialised");
     hair_root_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     if (!hair__finite(d.length) || !(d.length > 0) || d.length > 1e4f)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_create_root: length = %g must be in (0, 1e4] cm", (double)d.length);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_create_root: length = %g must be in (0, 1e4] cm", (double)d.length);
     r = check_scalp_contour(ctx, &d.contour, "hair_cluster_create_root");
     if (r) return r;
     if (ctx->live >= ctx->desc.max_clusters)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_cluster_create_root: all %u clusters in use", ctx->desc.max_clusters);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_create_root: all %u clusters in use", ctx->desc.max_clusters);
     memcpy(sc.center, d.contour.center, sizeof sc.center);
     sc.radius = d.contour.radius;
     memcpy(sc.offsets, d.contour.offsets, sizeof sc.offsets);
@@ -420,23 +425,23 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
     if ((r = hair__check_idle(ctx, "hair_cluster_subdivide")) != HAIR_OK) return r;
     r = hair__check_cluster(ctx, c, &slot);
     if (r) return r;
-    if (!desc || desc->struct_size < 8) return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_subdivide: desc is NULL or not initialised");
+    if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_subdivide: desc is NULL or not initialised");
     hair_subdivide_desc_init(&d);
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     if (d.count < 1 || d.count > HAIR_MAX_CHILDREN)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_subdivide: count = %u must be in 1..256", d.count);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_subdivide: count = %u must be in 1..256", d.count);
     if (!hair__finite(d.rho_scalp) || !(d.rho_scalp > 0) || d.rho_scalp > 4)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_subdivide: rho_scalp = %g must be in (0, 4]", (double)d.rho_scalp);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_subdivide: rho_scalp = %g must be in (0, 4]", (double)d.rho_scalp);
     if (!hair__finite(d.rho_world) || !(d.rho_world > 0) || d.rho_world > 4)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_subdivide: rho_world = %g must be in (0, 4]", (double)d.rho_world);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_subdivide: rho_world = %g must be in (0, 4]", (double)d.rho_world);
     if (d.relax_iterations > 1000)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_subdivide: relax_iterations = %u must be <= 1000", d.relax_iterations);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_subdivide: relax_iterations = %u must be <= 1000", d.relax_iterations);
     if (ctx->nodes[slot].first_child != HAIR__NONE)
-        return hair__fail(ctx, HAIR_E_STATE, "cluster 0x%x already has %u children: delete them first", c.id, ctx->nodes[slot].children);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "cluster 0x%x already has %u children: delete them first", c.id, ctx->nodes[slot].children);
     if (ctx->nodes[slot].depth + 1 >= HAIR_MAX_DEPTH)
-        return hair__fail(ctx, HAIR_E_STATE, "cluster 0x%x is at depth %u, the deepest allowed", c.id, ctx->nodes[slot].depth);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "cluster 0x%x is at depth %u, the deepest allowed", c.id, ctx->nodes[slot].depth);
     if (ctx->live + d.count > ctx->desc.max_clusters)
-        return hair__fail(ctx, HAIR_E_CAPACITY, "hair_cluster_subdivide: %u children need %u clusters, %u of %u are free", d.count,
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_subdivide: %u children need %u clusters, %u of %u are free", d.count,
                           d.count, ctx->desc.max_clusters - ctx->live, ctx->desc.max_clusters);
 
     saved_rng = ctx->rng;
@@ -466,7 +471,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
         if (r) {
             /* roll back exactly: slots, free list and random state */
             uint32_t k;
-            for (k = i + 1; k-- > 0;) hair__slot_release(ctx, slots[k], 0);
+            for (k = i + 1; k-- > 0;) slot_release(ctx, slots[k], 0);
             ctx->free_head = saved_free;
             ctx->rng = saved_rng;
             hair__journal_discard(ctx);
@@ -515,7 +520,7 @@ hair_result hair_cluster_delete(hair_ctx *ctx, hair_cluster c)
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     hair__free_descendants(ctx, slot);
     unlink_node(ctx, slot);
-    hair__slot_release(ctx, slot, 1);
+    slot_release(ctx, slot, 1);
     hair__drop_stale_binders(ctx);
     hair__journal_close(ctx);
     ctx->owners_dirty = 1;
@@ -583,7 +588,7 @@ hair_result hair_cluster_set_gc(hair_ctx *ctx, hair_cluster c, const hair_gc *gc
     r = hair__check_cluster(ctx, c, &slot);
     if (r) return r;
     if (!gc || gc->struct_size != sizeof *gc)
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_gc: gc is NULL or its struct_size is not %u", (unsigned)sizeof *gc);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_set_gc: gc is NULL or its struct_size is not %u", (unsigned)sizeof *gc);
     r = hair__gc_validate(ctx, gc, ctx->K, "hair_cluster_set_gc");
     if (r) return r;
     hair__journal_open(ctx, 0);
@@ -657,7 +662,7 @@ hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rg
     if ((r = hair__check_idle(ctx, "hair_cluster_set_color")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
     if (rgb && (!hair__finite_n(rgb, 3) || rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0))
-        return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_color: rgb (%g, %g, %g) must be finite and >= 0", (double)rgb[0],
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_set_color: rgb (%g, %g, %g) must be finite and >= 0", (double)rgb[0],
                           (double)rgb[1], (double)rgb[2]);
     hair__journal_open(ctx, 0);
     hair__touch(ctx, slot);
@@ -698,9 +703,9 @@ hair_result hair_cluster_set_name(hair_ctx *ctx, hair_cluster c, const char *nam
     if (name)
         for (; name[n]; n++) {
             if (n >= HAIR_MAX_NAME)
-                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_name: the name is longer than %u bytes", (unsigned)HAIR_MAX_NAME);
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_set_name: the name is longer than %u bytes", (unsigned)HAIR_MAX_NAME);
             if (!hair__name_byte_ok((unsigned char)name[n]))
-                return hair__fail(ctx, HAIR_E_ARGUMENT, "hair_cluster_set_name: byte %u (0x%x) is a control character", n,
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_set_name: byte %u (0x%x) is a control character", n,
                                   (unsigned)(unsigned char)name[n]);
         }
     hair__journal_open(ctx, 0);

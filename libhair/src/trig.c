@@ -7,7 +7,8 @@
  * Range reduction uses double precision, so the index is exact to far below
  * one table interval for |x| <= 2^24.
  */
-#include "internal.h"
+#include "base.h"
+#include "trig.h"
 #include "trig_tables.inc"
 
 static int64_t floor_to_int(double x)

@@ -1,0 +1,160 @@
+/*
+ * The context's life cycle: its configuration (hair_ctx_desc resolved to
+ * defaults and checked), the layout of every pool inside the caller's
+ * block (docs/architecture.md, "Memory"), and hair_ctx_init, which carves
+ * the pools and brings every module to its initial state: an empty tree,
+ * the default scalp, the default strand settings and the weight tables of
+ * strand resampling and GC tabulation (§8). It sits at the top of the
+ * layers because it calls into all of them.
+ */
+#include "context.h"
+#include "gc.h"
+#include "scalp.h"
+#include "strand.h"
+#include "tree.h"
+
+/* ---- configuration and layout ----------------------------------------------- */
+
+void hair_ctx_desc_init(hair_ctx_desc *desc)
+{
+    if (!desc) return;
+    memset(desc, 0, sizeof *desc);
+    desc->struct_size = (uint32_t)sizeof *desc;
+}
+
+/* Copies what the caller's (possibly older) struct holds, fills defaults and
+ * checks ranges. Returns 0 on success or a static description of the fault. */
+static const char *resolve_desc(const hair_ctx_desc *in, hair_ctx_desc *d)
+{
+    if (!in) return "desc is NULL";
+    if (in->struct_size < 8 || in->struct_size > 4096) return "desc.struct_size is not set (call hair_ctx_desc_init)";
+    memset(d, 0, sizeof *d);
+    memcpy(d, in, in->struct_size < sizeof *d ? in->struct_size : sizeof *d);
+    d->struct_size = (uint32_t)sizeof *d;
+    if (!d->max_clusters) d->max_clusters = 4096;
+    if (!d->max_strands) d->max_strands = 20000;
+    if (!d->max_segments) d->max_segments = 64;
+    if (!d->control_points) d->control_points = 8;
+    if (!d->seed) d->seed = 1;
+    if (d->max_clusters > 65535) return "desc.max_clusters is above 65535";
+    if (d->max_strands > (1u << 22)) return "desc.max_strands is above 4194304";
+    if (d->max_segments > HAIR_MAX_SEGMENTS) return "desc.max_segments is above 256";
+    if (d->control_points < HAIR_MIN_CONTROL_POINTS || d->control_points > HAIR_MAX_CONTROL_POINTS)
+        return "desc.control_points is outside 4..16";
+    if (!d->undo_bytes) d->undo_bytes = 4u << 20;
+    if (d->undo_bytes > (1u << 30) && d->undo_bytes != HAIR_UNDO_DISABLED) return "desc.undo_bytes is above 1 GiB";
+    return 0;
+}
+
+/* Lays every pool out after the context struct. With base == NULL only
+ * counts; returns the bytes needed from an aligned start. */
+static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
+{
+    size_t at = 0;
+    unsigned char *base = (unsigned char *)ctx;
+    size_t C = d->max_clusters, S = d->max_strands, K = d->control_points;
+    size_t V = d->max_segments + 1;
+#define HAIR__CARVE(field, type, count)                                   \
+    do {                                                                  \
+        at = (at + HAIR__ALIGN - 1) & ~(size_t)(HAIR__ALIGN - 1);         \
+        if (ctx) ctx->field = (type *)(void *)(base + at);                \
+        at += sizeof(type) * (size_t)(count);                             \
+    } while (0)
+    at = sizeof(hair_ctx);
+    HAIR__CARVE(nodes, hair__node, C);
+    HAIR__CARVE(gcs, hair_gc, C);
+    HAIR__CARVE(scalp_contours, hair__scalp_contour, C);
+    HAIR__CARVE(frames, float, C * ((K - 1) * HAIR__RMF_SUBSTEPS + 1) * HAIR__FRAME_FLOATS);
+    HAIR__CARVE(stack, uint32_t, C);
+    HAIR__CARVE(frames_todo, uint32_t, C);
+    HAIR__CARVE(frames_made, unsigned char, C);
+    HAIR__CARVE(bound_slots, uint32_t, C);
+    HAIR__CARVE(slot_map, uint32_t, C);
+    HAIR__CARVE(bound, hair__bound, C * (K + 1));
+    HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
+    HAIR__CARVE(sample_uv, float, S * 2);
+    HAIR__CARVE(sample_root, float, S * 3);
+    HAIR__CARVE(sample_xi, float, S);
+    HAIR__CARVE(tmp_owner, uint32_t, S);
+    HAIR__CARVE(tmp_r, float, S);
+    HAIR__CARVE(tmp_theta, float, S);
+    HAIR__CARVE(out_sample, uint32_t, S);
+    HAIR__CARVE(out_owner, uint32_t, S);
+    HAIR__CARVE(out_root, float, S * 3);
+    HAIR__CARVE(out_r, float, S);
+    HAIR__CARVE(out_cos, float, S);
+    HAIR__CARVE(out_sin, float, S);
+    HAIR__CARVE(out_theta, float, S);
+    HAIR__CARVE(out_eta, float, S);
+    HAIR__CARVE(positions, float, S * V * 3);
+    HAIR__CARVE(resample, float, V * 16);
+    HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);
+#undef HAIR__CARVE
+    return at;
+}
+
+const char *hair_ctx_desc_error(const hair_ctx_desc *desc)
+{
+    hair_ctx_desc d;
+    return resolve_desc(desc, &d);
+}
+
+size_t hair_ctx_size(const hair_ctx_desc *desc)
+{
+    hair_ctx_desc d;
+    if (resolve_desc(desc, &d)) return 0;
+    return layout(&d, 0) + HAIR__ALIGN; /* room to align an arbitrary block */
+}
+
+/* Every module's initial state, in a context whose pools are carved: the
+ * order is the one the modules depend on (the tree before the scalp marks
+ * roots dirty, the strand settings before their resampling weights). */
+static void init_modules(hair_ctx *ctx)
+{
+    const hair_ctx_desc *d = &ctx->desc;
+    hair_strand_desc sd;
+    hair__rng_seed(&ctx->rng, d->seed);
+    memset(ctx->nodes, 0, sizeof(hair__node) * d->max_clusters);
+    memset(ctx->frames_made, 0, d->max_clusters);
+    hair__tree_reset(ctx);
+    hair__scalp_default(ctx);
+    hair_strand_desc_init(&sd);
+    if (sd.count > d->max_strands) sd.count = d->max_strands;
+    if (sd.segments > d->max_segments) sd.segments = d->max_segments;
+    ctx->strands = sd;
+    ctx->sampled = 0;
+    ctx->owned = 0;
+    ctx->roots_dirty = 1;
+    ctx->owners_dirty = 1;
+    hair__strands_resample_weights(ctx);
+    hair__gc_table_weights(ctx);
+}
+
+hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, hair_ctx **out)
+{
+    hair_ctx_desc d;
+    size_t pad;
+    hair_ctx *ctx;
+    if (out) *out = 0;
+    if (!out || !mem || resolve_desc(desc, &d)) return HAIR_E_ARGUMENT;
+    pad = (HAIR__ALIGN - ((uintptr_t)mem & (HAIR__ALIGN - 1))) & (HAIR__ALIGN - 1);
+    if (bytes < layout(&d, 0) + pad) return HAIR_E_MEMORY;
+    ctx = (hair_ctx *)(void *)((unsigned char *)mem + pad);
+    memset(ctx, 0, sizeof *ctx);
+    layout(&d, ctx);
+    ctx->magic = HAIR__MAGIC;
+    ctx->desc = d;
+    ctx->K = d.control_points;
+    ctx->journal_bytes = d.undo_bytes == HAIR_UNDO_DISABLED ? 0 : d.undo_bytes;
+    ctx->table_samples = hair__table_samples(ctx->K);
+    ctx->seed = d.seed;
+    init_modules(ctx);
+    *out = ctx;
+    return HAIR_OK;
+}
+
+void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out)
+{
+    if (ctx && out) *out = ctx->desc;
+}
+

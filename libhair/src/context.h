@@ -1,0 +1,164 @@
+/*
+ * The context layer (docs/architecture.md): the layout of struct hair_ctx,
+ * the tree's node slots and the other records it holds, and the state
+ * guard every call that changes the model passes first (state.c). The
+ * pools the pointers below refer to are carved from the caller's block by
+ * hair_ctx_init (context.c); each field names the file that owns it.
+ * Geometry (mesh, CPT) and the importers sit below this layer and never
+ * see a context. Never installed.
+ */
+#ifndef HAIR_CONTEXT_H
+#define HAIR_CONTEXT_H
+
+#include "base.h"
+
+#define HAIR__MAGIC 0x52494148u /* "HAIR" */
+#define HAIR__CS HAIR_CONTOUR_SAMPLES
+
+/* ---- tree nodes ------------------------------------------------------ */
+
+#define HAIR__NODE_ALIVE 1u
+#define HAIR__NODE_DIRTY 2u  /* strands of this leaf must be regenerated */
+/* The stored frames are older than the skeleton: a follower moved by an
+ * edit step keeps them so until the update, whose ranges write them in
+ * parallel (a leaf's while tabulating it, strand.c); readers in between use
+ * hair__frames_get. Always set together with HAIR__NODE_DIRTY. */
+#define HAIR__NODE_FRAMES_STALE 4u
+
+typedef struct hair__node {
+    uint32_t generation;
+    uint32_t flags;
+    uint32_t parent; /* slot indices, HAIR__NONE for none */
+    uint32_t first_child;
+    uint32_t next_sibling;
+    uint32_t prev_sibling;
+    uint32_t depth;
+    uint32_t children;
+    uint32_t first_strand; /* owned strands in the sorted buffer */
+    uint32_t strand_count;
+    uint32_t temp_binder;   /* handle id of a temporary binder (§5.1), 0 for none */
+    uint32_t has_color;     /* color is set (else inherited) */
+    float color[3];
+    char name[HAIR_MAX_NAME + 1]; /* the artist's name for it, "" for none */
+    uint32_t journal_stamp; /* serial of the undo record that saved this slot */
+} hair__node;
+
+/* Context scalars an undo record restores with the slots. */
+typedef struct hair__scalars {
+    uint32_t first_root;
+    uint32_t free_head;
+    uint32_t live;
+    uint32_t pad;
+    hair__rng rng;
+} hair__scalars;
+
+/* One point bound to the edited cluster (appendix C). */
+typedef struct hair__bound {
+    float r, theta, t;
+    /* r R(theta,t) (cos th S_N(t), sin th S_B(t)) of eq. 4: the point's
+     * offset along N(t) and B(t), which stays the same while the cluster it
+     * is bound to keeps its contours, scales and twist (a move). Set by
+     * hair__bind_followers. */
+    float off_n, off_b;
+} hair__bound;
+
+/* A scalp-space contour with its bounding box (appendix B). */
+typedef struct hair__scalp_contour {
+    float center[2];
+    float radius;
+    float offsets[HAIR__CS];
+    float box[4]; /* u0, v0, u1, v1 */
+} hair__scalp_contour;
+
+/* ---- the context ------------------------------------------------------ */
+
+struct hair_ctx {
+    uint32_t magic;
+    hair_ctx_desc desc; /* resolved */
+    uint32_t K;         /* control points per skeleton */
+    uint32_t table_samples;
+    hair__rng rng;
+    uint64_t seed; /* the model's seed: strand roots and tip lengths */
+
+    /* scalp (scalp.c) */
+    uint32_t scalp_cols, scalp_rows;
+    float scalp_points[HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID * 3];
+
+    /* hair tree (tree.c): pools of max_clusters slots */
+    hair__node *nodes;
+    hair_gc *gcs;
+    hair__scalp_contour *scalp_contours;
+    float *frames; /* per slot hair__frame_count(K) substeps of C, T, N (rotation-minimizing) */
+    uint32_t *stack; /* max_clusters entries for tree walks */
+    uint32_t first_root;
+    uint32_t free_head; /* free slots linked through next_sibling */
+    uint32_t live;
+
+    /* strands (owner.c, strand.c) */
+    hair_strand_desc strands;
+    uint32_t sampled;    /* roots computed in the sample arrays */
+    uint32_t owned;      /* output strands */
+    /* clusters with stale frames and no strands (inner followers, leaves
+     * without strands), listed by hair_update_prepare and spread over
+     * [0, owned) so that the update's ranges make their frames too; a range
+     * that writes a cluster's frames sets its frames_made byte, which only
+     * hair_update_finish reads (strand.c) */
+    uint32_t *frames_todo;
+    uint32_t frames_todo_count;
+    uint32_t frames_stale; /* some cluster's frames are stale (edit.c) */
+    unsigned char *frames_made;
+    float *sample_uv;    /* 2 per sample */
+    float *sample_root;  /* 3 per sample: S(u_h, v_h) */
+    float *sample_xi;    /* per sample: the U[0,1) draw behind eta */
+    uint32_t *tmp_owner; /* per sample, during assignment */
+    float *tmp_r, *tmp_theta;
+    /* per output strand, sorted by owner */
+    uint32_t *out_sample;
+    uint32_t *out_owner;
+    float *out_root;  /* 3 per strand: S(u_h, v_h) */
+    float *out_r, *out_cos, *out_sin, *out_theta, *out_eta;
+    uint32_t *slot_map; /* max_clusters: old slot -> new slot while pasting */
+    float *positions; /* owned * (segments+1) * 3 */
+    float *resample;  /* (segments+1) rows of 4 broadcast Catmull-Rom weights */
+    uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
+    uint32_t resample_run_count;
+    float *table_weights; /* table_samples rows of HAIR__TW_ROW (gc.c) */
+
+    /* undo journal (journal.c) */
+    unsigned char *journal;
+    size_t journal_bytes, journal_used, journal_pos, journal_open_at;
+    uint32_t journal_serial, journal_undo_count, journal_redo_count;
+    int32_t journal_open, journal_overflow, journal_lost, journal_suspended;
+
+    /* the open edit and its followers' bindings (edit.c) */
+    int32_t edit_open;
+    uint32_t edit_slot, edit_point;
+    hair_edit_desc edit_desc;
+    hair_gc edit_gc0;         /* the edited cluster at hair_edit_begin */
+    hair_gc bind_cross_section; /* the cluster bound to, when its followers were bound */
+    uint32_t bound_count;     /* clusters bound to it */
+    uint32_t change_serial;   /* bumped by every change of the model */
+    uint32_t bind_cache_id;   /* handle whose followers ctx->bound holds, valid */
+    uint32_t bind_cache_serial; /* while change_serial still equals this */
+    uint32_t *bound_slots;    /* max_clusters */
+    hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
+
+    int32_t owners_dirty; /* tree or strand set changed: reassign */
+    int32_t roots_dirty;  /* scalp or count changed: resample roots */
+    int32_t update_open;  /* between prepare and finish */
+    int32_t update_changes; /* the open update regenerates something */
+    uint32_t update_serial; /* updates that changed the strand buffer */
+    /* head collision, set by hair_collision_set (strand.c): the CPT is
+     * caller-owned and only read, by the update's ranges and edit steps */
+    const struct hair_cpt *collider;
+    uint32_t collision_flags; /* HAIR_COLLIDE_* */
+    char message[HAIR__MESSAGE_BYTES];
+};
+
+/* ---- the state guard (state.c) ------------------------------------------------ */
+
+/* HAIR_E_STATE with a message naming `what` when an update or an edit is
+ * open: every call that changes the model checks this first. */
+hair_result hair__check_idle(hair_ctx *ctx, const char *what);
+
+#endif /* HAIR_CONTEXT_H */

@@ -1,0 +1,15 @@
+/*
+ * Strand roots and their owners (owner.c, paper §4.3, §4.4, appendix B).
+ * Never installed.
+ */
+#ifndef HAIR_OWNER_H
+#define HAIR_OWNER_H
+
+#include "context.h"
+
+/* Samples ctx->strands.count roots (u_h, v_h) on the scalp. */
+void hair__sample_roots(hair_ctx *ctx);
+/* Finds every root's owning leaf and lays the strand buffer out by owner. */
+void hair__assign_owners(hair_ctx *ctx);
+
+#endif /* HAIR_OWNER_H */
