@@ -51,6 +51,7 @@ check "header compiles alone as C99" $CC -std=c99 -Wall -Wextra -pedantic -Werro
 check "libhair.a calls no allocator, stdio or libm" sh tests/check-symbols.sh "$BUILD/libhair.a"
 check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/libhair.so"
 check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
+check "libhair/src follows the layers of docs/architecture.md" sh tests/check-layers.sh "$BUILD"
 check "example program runs" "$BUILD/example-basic"
 check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
 check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
