@@ -183,7 +183,7 @@ bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench
 	$(BUILD)/hair-bench-cpt
 
-# CPT build, lookup and avoidance figures (issue 4)
+# CPT build, lookup and avoidance figures (paper §5.4)
 $(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE -o $@ $< $(BUILD)/libhair.a
 
@@ -212,7 +212,7 @@ bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 run: deps $(BUILD)/hair-demo
 	$(BUILD)/hair-demo
 
-# ---- the sculpting demo (demo/, issue 6) -----------------------------------
+# ---- the sculpting demo (demo/) -------------------------------------------
 # C99 + GLFW 3 + libepoxy + OpenGL 2.1; Dear ImGui (Debian's libimgui, which
 # holds the GLFW and OpenGL 2 backends) through demo/cimgui_shim.cpp, whose C
 # functions keep cimgui's names. CIMGUI=DIR builds against a real cimgui

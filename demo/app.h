@@ -1,5 +1,5 @@
 /*
- * The sculpting demo (DESIGN.md §5, paper §5 editing and §6 rendering):
+ * The sculpting demo (demo/README.md; paper §5 editing and §6 rendering):
  * the state every part shares, and the operations the UI panels and the
  * headless script both call, so a script does exactly what a click does.
  */

@@ -1,5 +1,5 @@
 /*
- * hair-demo: the sculpting application of libhair (DESIGN.md §5; paper §5
+ * hair-demo: the sculpting application of libhair (demo/README.md; paper §5
  * editing, §6 rendering). GLFW window with an OpenGL 2.1 context through
  * libepoxy, Dear ImGui panels through a C API with cimgui's names, the
  * OpenGL 2 renderer of render_gl.c. This file: arguments, start-up, the

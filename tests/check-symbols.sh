@@ -1,6 +1,6 @@
 #!/bin/sh
 # libhair uses only memcpy/memset-class libc symbols: no allocator, no
-# stdio, no exit, no rand, no libm (DESIGN.md §3).
+# stdio, no exit, no rand, no libm (docs/architecture.md, "Conventions").
 lib=${1:-build/libhair.a}
 [ -f "$lib" ] || { echo "no $lib"; exit 1; }
 bad=$(nm -u "$lib" | awk '$1 == "U" {print $2}' | grep -v '^hair' | sed 's/@.*//' | sort -u |

@@ -55,7 +55,7 @@ check "libhair/src follows the layers of docs/architecture.md" sh tests/check-la
 check "example program runs" "$BUILD/example-basic"
 check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
 check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
-check "hair export/info/validate (files, issue 8)" sh tests/check-tool-files.sh "$BUILD/hair" ../shared/data
+check "hair export/info/validate on model and strand files" sh tests/check-tool-files.sh "$BUILD/hair" ../shared/data
 echo "checks: $passed passed, $failed failed"
 
 echo "== tool tests"
@@ -64,7 +64,7 @@ printf '%s\n' "$out"
 count "$out"
 [ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
 
-# the sculpting demo, headless under Xvfb (issue 6)
+# the sculpting demo, headless under Xvfb
 echo "== demo (Xvfb, software GL)"
 out=$(sh tests/demo/run-demo-test.sh "$BUILD" 2>&1); rc=$?
 printf '%s\n' "$out"

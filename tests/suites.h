@@ -13,10 +13,10 @@ SUITE(gallery_tests)
 SUITE(edit_tests)
 SUITE(undo_tests)
 SUITE(select_tests)
-SUITE(mesh_tests) /* issue 4 */
-SUITE(cpt_tests) /* issue 4 */
-SUITE(scalp_fit_tests) /* issue 4 */
+SUITE(mesh_tests)
+SUITE(cpt_tests)
+SUITE(scalp_fit_tests)
 SUITE(render_tests)
-SUITE(model_io_tests) /* issue 8 */
-SUITE(export_tests) /* issue 8 */
-SUITE(import_tests) /* issue 8 */
+SUITE(model_io_tests)
+SUITE(export_tests)
+SUITE(import_tests)

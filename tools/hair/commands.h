@@ -15,7 +15,7 @@ typedef struct hair_command {
 } hair_command;
 
 int cmd_render(int argc, char **argv);
-/* files (issue 8): cmd_export.c, cmd_info.c, model_file.c */
+/* files: cmd_export.c, cmd_info.c, model_file.c */
 int cmd_export(int argc, char **argv);
 int cmd_info(int argc, char **argv);
 int cmd_validate(int argc, char **argv);

@@ -1,4 +1,4 @@
-/* hair: command-line access to libhair (render; more commands as they land). */
+/* hair: command-line access to libhair (render, export, info, validate). */
 #include "commands.h"
 
 #include <stdio.h>
@@ -8,7 +8,7 @@ static const hair_command commands[] = {
     {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--no-shadows] "
                "[--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head]",
      cmd_render},
-    /* files (issue 8) */
+    /* files: model save, exports, checks of model and reference-strand files */
     {"export", "MODEL OUT.hair|OUT.usda|OUT.tfx|OUT.obj|OUT.hairmodel [--strands N] [--segments S] [--scale F] [--width CM] [--up y|z]",
      cmd_export},
     {"info", "FILE (.hairmodel, .hair, .tfx) [--scale F] [--up y|z]: format, version, strands, points, bounding box, units", cmd_info},

@@ -47,14 +47,13 @@ from .errors import (
     StaleHandleError,
     StateError,
 )
-# ---- head meshes, collision, rendering passes, preview pictures (issue 7) ----
+# head meshes, collision, rendering passes, preview pictures
 from .collider import CPT, CPT_FAR, Collider, ColliderStats
 from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
-# ---- end issue 7 ----
 from .model import STYLES, Cluster, Edit, Model, Scalp
-# files (issue 8): model save/load, exports, imports
+# files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (
     FormatError,
@@ -123,10 +122,9 @@ __all__ = [
     "UNDO_DISABLED",
 ]
 
-# ---- issue 7 ----
+# head meshes, collision, rendering passes, preview pictures
 __all__ += [name for name in ("Mesh", "MeshInfo", "Collider", "CPT", "ColliderStats", "CPT_FAR", "Shadow", "Raster", "Camera",
                               "LOD", "encode_png", "write_png") if name not in __all__]
-# ---- end issue 7 ----
 
 
 def version() -> Tuple[int, int, int]:
