@@ -15,7 +15,7 @@ DOC=${2:-docs/architecture.md}
 SRC=${3:-libhair/src}
 NM=${NM:-nm}
 tmp=${TMPDIR:-/tmp}/check-layers.$$
-trap 'rm -f "$tmp".*' EXIT INT TERM
+trap 'rm -f "$tmp".*' EXIT HUP INT PIPE TERM
 
 [ -f "$DOC" ] || { echo "check-layers: $DOC not found"; exit 1; }
 
@@ -26,7 +26,7 @@ awk '/<!-- layer table begin -->/ { on = 1; next }
          n = split($0, col, "|")
          layer = col[2]; gsub(/[ `]/, "", layer)
          if (layer !~ /^[0-9]+$/) next
-         name = col[3]; gsub(/[ `]/, "", name)
+         name = col[3]; gsub(/^[ `]+|[ `]+$/, "", name); gsub(/ /, "_", name)
          mode = col[4]; gsub(/[ `]/, "", mode)
          files = col[5]; gsub(/`/, " ", files)
          m = split(files, f, " ")
@@ -40,9 +40,13 @@ for f in "$SRC"/*.c "$SRC"/*.h "$SRC"/*.inc; do
     b=${f##*/}
     grep -q "^$b " "$tmp.table" || { echo "check-layers: $SRC/$b is in no layer of $DOC"; status=1; }
 done
+awk '$4 != "ordered" && $4 != "independent" && !seen[$2]++ {
+         name = $3; gsub(/_/, " ", name)
+         print "check-layers: layer " $2 " (" name ") is \"" $4 "\", not \"ordered\" or \"independent\""; bad = 1
+     }
+     END { exit bad }' "$tmp.table" || status=1
 while read -r b layer name mode pos; do
-    case $mode in ordered|independent) ;; *) echo "check-layers: layer $layer ($name) is '$mode', not 'ordered' or 'independent'"; status=1 ;; esac
-    [ -e "$SRC/$b" ] || { echo "check-layers: $DOC lists $b (layer $layer $name), which is not in $SRC"; status=1; }
+    [ -e "$SRC/$b" ] || { echo "check-layers: $DOC lists $b (layer $layer), which is not in $SRC"; status=1; }
 done < "$tmp.table"
 
 # Include arrows: "from to symbol".
@@ -77,7 +81,7 @@ join "$tmp.uses.s" "$tmp.defs.s" | awk '{ print $2, $3, $1 }' >> "$tmp.arrows"
 
 # Judge every arrow against the table.
 awk -v doc="$DOC" '
-    FNR == NR { layer[$1] = $2; lname[$1] = $3; mode[$1] = $4; pos[$1] = $5; next }
+    FNR == NR { layer[$1] = $2; lname[$1] = $3; gsub(/_/, " ", lname[$1]); mode[$1] = $4; pos[$1] = $5; next }
     {
         from = $1; to = $2; sym = $3
         if (from == to) next
