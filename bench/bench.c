@@ -376,59 +376,64 @@ static void bench_edits(hair_ctx *ctx, int runs)
 
 /* ---- rendering passes (§6) on the Table 1 load ------------------------------ */
 
+/* One pass of the preview (HAIR_PREVIEW_*), timed; exits on failure. */
+static double preview_pass(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, hair_preview_desc *pd, uint32_t pass, void *scratch,
+                           size_t bytes, uint32_t *count)
+{
+    double t0 = now();
+    pd->passes = pass;
+    if (hair_preview_render(r, cam, ctx, pd, scratch, bytes, count) != HAIR_OK) {
+        fprintf(stderr, "hair-bench: preview pass %u: %s\n", pass, hair_raster_message(r));
+        exit(1);
+    }
+    return now() - t0;
+}
+
 static void bench_render(hair_ctx *ctx, int runs)
 {
     hair_strands_view v;
-    hair_shade_desc sd;
     hair_shadow_desc shd;
-    hair_shadow *sh;
     hair_lod lod;
+    hair_preview_desc pd;
     hair_camera cam;
     hair_raster *r;
-    const float light[3] = {0.3f, 0.8f, 0.52f}, dir[3] = {0, 0, -1}, bg[4] = {0, 0, 0, 0};
+    const float bg[4] = {0, 0, 0, 0};
     double ts[64], to[64], tb[64], tt[64], tr[64];
     void *shadow_mem, *scratch, *raster_mem;
-    float *rgb, *trans;
-    uint32_t *order, count;
-    size_t nv;
+    uint32_t count = 0;
+    size_t nv, scratch_bytes;
     int i;
     hair_strands_get_view(ctx, &v);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
-    rgb = malloc(sizeof(float) * 3 * nv);
-    trans = malloc(sizeof(float) * nv);
-    hair_shade_desc_init(&sd);
     hair_shadow_desc_init(&shd); /* 40 maps of 200 x 200, as Table 1 */
-    shadow_mem = malloc(hair_shadow_size(&shd));
-    scratch = malloc(hair_order_scratch_size(1024));
+    hair_camera_init(&cam);      /* the default view along -z */
     hair_lod_init(&lod);
-    hair_camera_init(&cam);
+    hair_preview_desc_init(&pd);
+    memcpy(pd.background, bg, sizeof bg);
+    pd.order_bins = 1024;
+    pd.lod = &lod;
+    scratch_bytes = hair_preview_scratch_size(ctx, &pd);
+    shadow_mem = malloc(hair_shadow_size(&shd));
+    scratch = malloc(scratch_bytes);
     raster_mem = malloc(hair_raster_size(512, 512));
-    if (!rgb || !trans || !shadow_mem || !scratch || !raster_mem) exit(1);
-    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &sh), "shadow_init");
-    must(ctx, hair_raster_init(raster_mem, hair_raster_size(512, 512), 512, 512, &r), "raster_init");
-    must(ctx, hair_order_segments(ctx, cam.eye, dir, 1024, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(1024)), "order");
-    order = malloc(sizeof(uint32_t) * count);
-    if (!order) exit(1);
+    if (!shadow_mem || !scratch || !raster_mem) exit(1);
+    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "shadow_init");
+    must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "raster_init");
+    /* each pass of the preview timed on its own, on one scratch (the later
+     * passes read what the earlier ones left there); the shadow maps' build
+     * timed apart from the per-vertex lookup by building them first: the
+     * preview's own build then finds them cached */
     for (i = 0; i < runs; i++) {
-        double t0 = now();
+        double t0;
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
         must(ctx, hair_update(ctx), "update");
         t0 = now();
-        must(ctx, hair_shadow_build(sh, ctx, light), "shadow_build");
+        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "shadow_build");
         tb[i] = now() - t0;
-        t0 = now();
-        must(ctx, hair_shadow_transmittance(sh, ctx, trans, (uint32_t)nv), "transmittance");
-        tt[i] = now() - t0;
-        t0 = now();
-        must(ctx, hair_shade(ctx, &sd, trans, rgb, (uint32_t)(3 * nv)), "shade");
-        ts[i] = now() - t0;
-        t0 = now();
-        must(ctx, hair_order_segments(ctx, cam.eye, dir, 1024, &lod, order, count, &count, scratch, hair_order_scratch_size(1024)), "order");
-        to[i] = now() - t0;
-        t0 = now();
-        hair_raster_clear(r, bg);
-        must(ctx, hair_raster_strands(r, &cam, ctx, rgb, (uint32_t)(3 * nv), order, count, &lod), "raster");
-        tr[i] = now() - t0;
+        tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
+        ts[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADE, scratch, scratch_bytes, NULL);
+        to[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_ORDER, scratch, scratch_bytes, &count);
+        tr[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
     }
     printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",
            nv, runs, 1e3 * median(ts, runs), 1e3 * minimum(ts, runs), 1.2 / median(ts, runs));
@@ -440,12 +445,9 @@ static void bench_render(hair_ctx *ctx, int runs)
            5.88 / (median(tb, runs) + median(tt, runs)));
     printf("{\"bench\":\"preview_render\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
            count, (double)lod.alpha, runs, 1e3 * median(tr, runs), 1e3 * minimum(tr, runs));
-    free(rgb);
-    free(trans);
     free(shadow_mem);
     free(scratch);
     free(raster_mem);
-    free(order);
 }
 
 int main(int argc, char **argv)

@@ -38,7 +38,7 @@ static hair_mesh *builtin(void **block)
     size_t b = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
     hair_mesh *m;
     *block = malloc(b);
-    if (hair_mesh_init(*block, b, HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, &m) != HAIR_OK) return NULL;
+    if (hair_mesh_init(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, *block, b, &m) != HAIR_OK) return NULL;
     return hair_mesh_build_default_head(m, NULL) == HAIR_OK ? m : NULL;
 }
 
@@ -69,7 +69,7 @@ static hair_mesh *lee_perry_smith(void **block)
     hair_mesh_obj_counts(bytes, (size_t)n, &nv, &nt);
     b = hair_mesh_size(nv, nt);
     *block = malloc(b);
-    hair_mesh_init(*block, b, nv, nt, &m);
+    hair_mesh_init(nv, nt, *block, b, &m);
     hair_mesh_load_desc_init(&d);
     d.scale = 4.2f;
     d.translate[1] = -4.2f * (3.98f - 9.0f / 4.2f);

@@ -54,7 +54,7 @@ int app_init(app *a, uint32_t max_strands)
     }
     bytes = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
     a->head_mem = malloc(bytes);
-    if (!a->head_mem || hair_mesh_init(a->head_mem, bytes, HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, &a->head) != HAIR_OK ||
+    if (!a->head_mem || hair_mesh_init(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, a->head_mem, bytes, &a->head) != HAIR_OK ||
         hair_mesh_build_default_head(a->head, NULL) != HAIR_OK) {
         fprintf(stderr, "hair-demo: cannot build the head mesh\n");
         return -1;

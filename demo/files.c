@@ -35,11 +35,10 @@ static int save_model_bytes(app *a, const char *path, char *err, size_t cap)
     size_t n = 0;
     unsigned char *buf;
     int rc;
-    if (hair_model_save(a->ctx, NULL, 0, &n) != HAIR_OK) { snprintf(err, cap, "%s", hair_ctx_message(a->ctx)); return -1; }
+    if (hair_model_save(a->ctx, NULL, 0, &n, err, cap) != HAIR_OK) return -1;
     buf = malloc(n ? n : 1);
     if (!buf) { snprintf(err, cap, "out of memory"); return -1; }
-    if (hair_model_save(a->ctx, buf, n, &n) != HAIR_OK) {
-        snprintf(err, cap, "%s", hair_ctx_message(a->ctx));
+    if (hair_model_save(a->ctx, buf, n, &n, err, cap) != HAIR_OK) {
         free(buf);
         return -1;
     }
@@ -104,12 +103,20 @@ int files_export_obj(app *a, const char *path)
     else if (dot && !strcmp(dot, ".tfx")) fmt = HAIR_FORMAT_TFX;
     hair_export_desc_init(&d);
     d.info = "libhair sculpting demo";
-    if (update_pool_run(a->pool, a->ctx) != HAIR_OK || hair_export(a->ctx, fmt, &d, NULL, 0, &n) != HAIR_OK || !(buf = malloc(n ? n : 1))) {
+    if (update_pool_run(a->pool, a->ctx) != HAIR_OK) {
         app_status(a, "export %s: %s", path, hair_ctx_message(a->ctx));
         return -1;
     }
-    if (hair_export(a->ctx, fmt, &d, buf, n, &n) != HAIR_OK) {
-        app_status(a, "export %s: %s", path, hair_ctx_message(a->ctx));
+    if (hair_export(a->ctx, fmt, &d, NULL, 0, &n, err, sizeof err) != HAIR_OK) {
+        app_status(a, "export %s: %s", path, err);
+        return -1;
+    }
+    if (!(buf = malloc(n ? n : 1))) {
+        app_status(a, "export %s: out of memory", path);
+        return -1;
+    }
+    if (hair_export(a->ctx, fmt, &d, buf, n, &n, err, sizeof err) != HAIR_OK) {
+        app_status(a, "export %s: %s", path, err);
         free(buf);
         return -1;
     }

@@ -18,16 +18,19 @@ static float rdf(const unsigned char *p)
     return f;
 }
 
+/* The message of the last failed export_alloc. */
+static char export_message[256];
+
 /* Exports into a malloc'd buffer (checking the size query on the way). */
 static unsigned char *export_alloc(hair_ctx *ctx, int32_t format, const hair_export_desc *d, size_t *n)
 {
     size_t need = 0, got = 0;
     unsigned char *b;
     *n = 0;
-    if (hair_export(ctx, format, d, NULL, 0, &need) != HAIR_OK || !need) return NULL;
+    if (hair_export(ctx, format, d, NULL, 0, &need, export_message, sizeof export_message) != HAIR_OK || !need) return NULL;
     b = (unsigned char *)malloc(need + 1);
     if (!b) return NULL;
-    if (hair_export(ctx, format, d, b, need, &got) != HAIR_OK || got != need) {
+    if (hair_export(ctx, format, d, b, need, &got, export_message, sizeof export_message) != HAIR_OK || got != need) {
         free(b);
         return NULL;
     }
@@ -107,28 +110,34 @@ static void export_size_queries_and_errors(void)
     hair_export_desc d;
     int32_t f;
     unsigned char tiny[64];
+    char msg[256];
     size_t need, w;
     CHECK(ctx);
     for (f = HAIR_FORMAT_HAIR; f <= HAIR_FORMAT_OBJ; f++) {
         unsigned char *b = export_alloc(ctx, f, NULL, &need);
-        CHECK_MSG(b, "format %d: %s", (int)f, hair_ctx_message(ctx));
+        CHECK_MSG(b, "format %d: %s", (int)f, export_message);
         free(b);
-        CHECK(hair_export(ctx, f, NULL, tiny, sizeof tiny, &w) == HAIR_E_CAPACITY);
+        CHECK(hair_export(ctx, f, NULL, tiny, sizeof tiny, &w, msg, sizeof msg) == HAIR_E_CAPACITY);
         CHECK(w == need);
-        CHECK(strstr(hair_ctx_message(ctx), "bytes") != NULL);
+        CHECK(strstr(msg, "bytes") != NULL);
+        CHECK(hair_export(ctx, f, NULL, tiny, sizeof tiny, &w, NULL, 0) == HAIR_E_CAPACITY); /* no message wanted */
     }
-    CHECK(hair_export(ctx, 99, NULL, NULL, 0, &w) == HAIR_E_ARGUMENT);
-    CHECK(hair_export(ctx, HAIR_FORMAT_MODEL, NULL, NULL, 0, &w) == HAIR_E_ARGUMENT);
+    CHECK(hair_export(ctx, 99, NULL, NULL, 0, &w, msg, sizeof msg) == HAIR_E_ARGUMENT);
+    CHECK(strstr(msg, "format = 99") != NULL);
+    CHECK(hair_export(ctx, HAIR_FORMAT_MODEL, NULL, NULL, 0, &w, NULL, 0) == HAIR_E_ARGUMENT);
     hair_export_desc_init(&d);
     d.scale = -1;
-    CHECK(hair_export(ctx, HAIR_FORMAT_OBJ, &d, NULL, 0, &w) == HAIR_E_ARGUMENT);
-    CHECK(strstr(hair_ctx_message(ctx), "scale") != NULL);
+    CHECK(hair_export(ctx, HAIR_FORMAT_OBJ, &d, NULL, 0, &w, msg, sizeof msg) == HAIR_E_ARGUMENT);
+    CHECK(strstr(msg, "scale") != NULL);
+    CHECK(strcmp(hair_ctx_message(ctx), "") == 0); /* a read of the context leaves no message in it */
     hair_export_desc_init(&d);
     d.segments = 300;
-    CHECK(hair_export(ctx, HAIR_FORMAT_OBJ, &d, NULL, 0, &w) == HAIR_E_ARGUMENT);
+    CHECK(hair_export(ctx, HAIR_FORMAT_OBJ, &d, NULL, 0, &w, msg, sizeof msg) == HAIR_E_ARGUMENT);
+    CHECK(strstr(msg, "segments = 300") != NULL);
     hair_export_desc_init(&d);
     d.up_axis = 7;
-    CHECK(hair_export(ctx, HAIR_FORMAT_OBJ, &d, NULL, 0, &w) == HAIR_E_ARGUMENT);
+    CHECK(hair_export(ctx, HAIR_FORMAT_OBJ, &d, NULL, 0, &w, msg, 8) == HAIR_E_ARGUMENT);
+    CHECK(strlen(msg) == 7); /* truncated to the buffer */
     /* stale strands are refused */
     {
         hair_gc g;
@@ -137,10 +146,10 @@ static void export_size_queries_and_errors(void)
         CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
         g.points[g.control_points - 1][0] += 1.0f;
         CHECK_OK(hair_cluster_set_gc(ctx, c, &g));
-        CHECK(hair_export(ctx, HAIR_FORMAT_HAIR, NULL, NULL, 0, &w) == HAIR_E_STATE);
-        CHECK(strstr(hair_ctx_message(ctx), "hair_update") != NULL);
+        CHECK(hair_export(ctx, HAIR_FORMAT_HAIR, NULL, NULL, 0, &w, msg, sizeof msg) == HAIR_E_STATE);
+        CHECK(strstr(msg, "hair_update") != NULL);
         CHECK_OK(hair_update(ctx));
-        CHECK_OK(hair_export(ctx, HAIR_FORMAT_HAIR, NULL, NULL, 0, &w));
+        CHECK_OK(hair_export(ctx, HAIR_FORMAT_HAIR, NULL, NULL, 0, &w, NULL, 0));
     }
     CHECK(strcmp(hair_format_name(HAIR_FORMAT_USDA), "USD ASCII .usda") == 0);
     CHECK(strcmp(hair_format_name(0), "unknown") == 0);
@@ -359,7 +368,7 @@ static void export_table1_sizes(void)
     CHECK(ctx);
     for (f = HAIR_FORMAT_HAIR; f <= HAIR_FORMAT_OBJ; f++) {
         size_t need = 0;
-        CHECK_OK(hair_export(ctx, f, NULL, NULL, 0, &need));
+        CHECK_OK(hair_export(ctx, f, NULL, NULL, 0, &need, NULL, 0));
         printf("  export: Table 1 model as %s: %.2f MB\n", hair_format_name(f), (double)need / 1e6);
         CHECK(need > 1000000);
     }

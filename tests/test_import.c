@@ -205,9 +205,9 @@ static unsigned char *export_alloc(hair_ctx *ctx, int32_t format, const hair_exp
     size_t need = 0;
     unsigned char *b;
     *n = 0;
-    if (hair_export(ctx, format, d, NULL, 0, &need) != HAIR_OK) return NULL;
+    if (hair_export(ctx, format, d, NULL, 0, &need, NULL, 0) != HAIR_OK) return NULL;
     b = (unsigned char *)malloc(need ? need : 1);
-    if (!b || hair_export(ctx, format, d, b, need, n) != HAIR_OK) {
+    if (!b || hair_export(ctx, format, d, b, need, n, NULL, 0) != HAIR_OK) {
         free(b);
         return NULL;
     }

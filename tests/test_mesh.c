@@ -31,7 +31,7 @@ hair_mesh *test_mesh_new(uint32_t nv, uint32_t nt, void **block)
     size_t bytes = hair_mesh_size(nv, nt);
     hair_mesh *m = NULL;
     *block = bytes ? malloc(bytes) : NULL;
-    if (!*block || hair_mesh_init(*block, bytes, nv, nt, &m) != HAIR_OK) return NULL;
+    if (!*block || hair_mesh_init(nv, nt, *block, bytes, &m) != HAIR_OK) return NULL;
     return m;
 }
 
@@ -359,7 +359,7 @@ static void mesh_set_and_validate(void)
     CHECK(m);
     CHECK(hair_mesh_size(0, 10) == 0);
     CHECK(hair_mesh_size(10, HAIR_MESH_MAX_TRIANGLES + 1) == 0);
-    CHECK(hair_mesh_init(block, 16, 4, 4, &m) == HAIR_E_MEMORY);
+    CHECK(hair_mesh_init(4, 4, block, 16, &m) == HAIR_E_MEMORY);
     free(block);
     m = test_mesh_new(4, 4, &block);
     CHECK(m);

@@ -89,7 +89,7 @@ static unsigned char *save_alloc(hair_ctx *ctx, size_t *n)
     unsigned char *b = (unsigned char *)malloc(need ? need : 1);
     *n = 0;
     if (!b) return NULL;
-    if (hair_model_save(ctx, b, need, &got) != HAIR_OK || got != need) {
+    if (hair_model_save(ctx, b, need, &got, NULL, 0) != HAIR_OK || got != need) {
         free(b);
         return NULL;
     }
@@ -232,7 +232,7 @@ static void model_io_round_trip(void)
     CHECK_MSG(build_recipe(a) == HAIR_OK, "%s", hair_ctx_message(a));
     f1 = save_alloc(a, &n1);
     CHECK(f1);
-    CHECK_OK(hair_model_save(a, NULL, 0, &w));
+    CHECK_OK(hair_model_save(a, NULL, 0, &w, NULL, 0));
     CHECK(w == n1);
     hair_model_file_info_init(&info);
     CHECK_OK(hair_model_probe(f1, n1, &info, NULL, 0));
@@ -333,9 +333,13 @@ static void model_io_capacity_and_size_query(void)
     CHECK(a);
     f = save_alloc(a, &n);
     CHECK(f);
-    CHECK(hair_model_save(a, small, sizeof small, &w) == HAIR_E_CAPACITY);
-    CHECK(w == n);
-    CHECK(strstr(hair_ctx_message(a), "bytes") != NULL);
+    {
+        char msg[256];
+        CHECK(hair_model_save(a, small, sizeof small, &w, msg, sizeof msg) == HAIR_E_CAPACITY);
+        CHECK(w == n);
+        CHECK(strstr(msg, "bytes") != NULL);
+        CHECK(hair_model_save(a, small, sizeof small, &w, NULL, 0) == HAIR_E_CAPACITY); /* no message wanted */
+    }
     /* a context too small, or with other control points: refused, untouched */
     hair_ctx_desc_init(&d);
     d.max_clusters = 2;
@@ -709,12 +713,16 @@ static void model_io_refused_while_busy(void)
     {
         /* saving during an edit is allowed: the model as the drag left it */
         size_t w;
-        CHECK_OK(hair_model_save(b, NULL, 0, &w));
+        CHECK_OK(hair_model_save(b, NULL, 0, &w, NULL, 0));
     }
     CHECK_OK(hair_edit_end(b));
     CHECK_OK(hair_update_prepare(b, &cnt));
     CHECK(hair_model_load(b, f, n) == HAIR_E_STATE);
-    CHECK(hair_model_save(b, f, n, NULL) == HAIR_E_STATE);
+    {
+        char msg[256];
+        CHECK(hair_model_save(b, f, n, NULL, msg, sizeof msg) == HAIR_E_STATE);
+        CHECK(strstr(msg, "update is open") != NULL);
+    }
     CHECK_OK(hair_update_finish(b));
     free(f);
 }

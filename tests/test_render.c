@@ -284,41 +284,48 @@ static void render_lod_stable(void)
 
 /* The preview renderer draws the hair over the background, in front of a
  * triangle but not behind it, and identically every time. */
+/* A 128 x 128 preview through hair_preview_render into a fresh raster;
+ * the caller frees *mem and *scratch. */
+static hair_raster *preview_128(hair_ctx *ctx, const hair_camera *cam, const hair_preview_desc *pd, void **mem, void **scratch, size_t *bytes)
+{
+    hair_raster *r = NULL;
+    *bytes = hair_preview_scratch_size(ctx, pd);
+    *mem = malloc(hair_raster_size(128, 128));
+    *scratch = malloc(*bytes);
+    if (!*mem || !*scratch || hair_raster_init(128, 128, *mem, hair_raster_size(128, 128), &r) != HAIR_OK) return NULL;
+    if (hair_preview_render(r, cam, ctx, pd, *scratch, *bytes, NULL) != HAIR_OK) {
+        fprintf(stderr, "preview: %s\n", hair_raster_message(r));
+        return NULL;
+    }
+    return r;
+}
+
 static void render_preview(void)
 {
     hair_ctx *ctx = test_ctx_example_sized(5, 3000, 20);
     hair_camera cam;
     hair_raster *r;
-    hair_lod lod;
-    hair_shade_desc sd;
-    hair_strands_view v;
-    void *mem;
-    float *rgb, bg[4] = {0, 0, 0, 0};
-    uint32_t *order, count, x, y, covered = 0;
-    void *scratch = malloc(hair_order_scratch_size(512));
+    hair_preview_desc pd;
+    void *mem, *scratch;
+    uint32_t x, y, covered = 0;
     /* a big square in front of the lower half of the picture */
     const float quad[12] = {-40, -40, 30, 40, -40, 30, 40, -8, 30, -40, -8, 30};
     const uint32_t tris[6] = {0, 1, 2, 0, 2, 3};
-    const float grey[3] = {0.5f, 0.5f, 0.5f}, light[3] = {0, 0, 1};
-    size_t n;
-    CHECK(ctx && scratch);
+    size_t bytes;
+    CHECK(ctx);
     hair_camera_init(&cam);
-    n = hair_raster_size(128, 128);
-    mem = malloc(n);
-    CHECK(mem);
-    CHECK_OK(hair_raster_init(mem, n, 128, 128, &r));
-    hair_strands_get_view(ctx, &v);
-    rgb = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
-    hair_shade_desc_init(&sd);
-    CHECK_OK(hair_shade(ctx, &sd, NULL, rgb, 3 * v.strand_count * v.vertices_per_strand));
-    hair_lod_init(&lod);
-    CHECK_OK(hair_order_segments(ctx, cam.eye, (float[3]){0, 0, -1}, 512, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(512)));
-    order = malloc(sizeof(uint32_t) * count);
-    CHECK(rgb && order);
-    CHECK_OK(hair_order_segments(ctx, cam.eye, (float[3]){0, 0, -1}, 512, &lod, order, count, &count, scratch, hair_order_scratch_size(512)));
-    hair_raster_clear(r, bg);
-    CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, grey, light));
-    CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, 3 * v.strand_count * v.vertices_per_strand, order, count, &lod));
+    hair_preview_desc_init(&pd);
+    pd.light_dir[0] = pd.light_dir[1] = 0;
+    pd.light_dir[2] = 1;
+    memset(pd.background, 0, sizeof pd.background);
+    pd.mesh_color[0] = pd.mesh_color[1] = pd.mesh_color[2] = 0.5f;
+    pd.order_bins = 512;
+    pd.mesh_positions = quad;
+    pd.mesh_vertex_count = 4;
+    pd.mesh_indices = tris;
+    pd.mesh_triangle_count = 2;
+    r = preview_128(ctx, &cam, &pd, &mem, &scratch, &bytes);
+    CHECK(r);
     for (y = 0; y < 128; y++)
         for (x = 0; x < 128; x++) {
             const float *p = hair_raster_pixels(r) + 4 * (y * 128 + x);
@@ -330,15 +337,180 @@ static void render_preview(void)
         float *copy = malloc(sizeof(float) * 4 * 128 * 128);
         CHECK(copy);
         memcpy(copy, hair_raster_pixels(r), sizeof(float) * 4 * 128 * 128);
-        hair_raster_clear(r, bg);
-        CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, grey, light));
-        CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, 3 * v.strand_count * v.vertices_per_strand, order, count, &lod));
+        CHECK_OK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL));
         CHECK(memcmp(copy, hair_raster_pixels(r), sizeof(float) * 4 * 128 * 128) == 0);
         free(copy);
     }
     free(mem);
-    free(rgb);
-    free(order);
+    free(scratch);
+}
+
+/* hair_preview_render is its four passes, bit for bit: the only place the
+ * pipeline is spelled out call by call (shadow maps, transmittance, shading
+ * with the camera's eye, visibility order along target - eye, clear, mesh,
+ * strands), with a head, deep shadows and a level of detail; and the passes
+ * run one per call on one scratch make the same picture. */
+static void render_preview_is_the_passes(void)
+{
+    hair_ctx *ctx = test_ctx_example_sized(7, 2000, 16);
+    hair_camera cam;
+    hair_shadow_desc shd;
+    hair_shadow *sh, *sh2;
+    hair_shade_desc sd;
+    hair_preview_desc pd;
+    hair_lod lod;
+    hair_raster *r, *r2;
+    hair_strands_view v;
+    const float quad[12] = {-40, -40, -2, 40, -40, -2, 40, 3, -2, -40, 3, -2};
+    const uint32_t tris[6] = {0, 1, 2, 0, 2, 3};
+    float *rgb, *tr, dir[3], *by_hand;
+    uint32_t *order, count = 0, drawn = 0, p;
+    void *shm, *shm2, *bins, *mem, *mem2, *scratch;
+    size_t nv, bytes;
+    int c;
+    CHECK(ctx);
+    hair_camera_init(&cam);
+    cam.eye[0] = 25; cam.eye[1] = 10; cam.eye[2] = 40;
+    cam.target[1] = -4;
+    hair_shadow_desc_init(&shd);
+    shd.deep = 1;
+    shd.width = shd.height = 64;
+    hair_shade_desc_init(&sd);
+    sd.specular = 0.6f;
+    sd.shininess = 12;
+    hair_lod_init(&lod);
+    lod.max_strands = 1500;
+    lod.segment_step = 2;
+    lod.alpha = 0.7f;
+    shm = malloc(hair_shadow_size(&shd));
+    shm2 = malloc(hair_shadow_size(&shd));
+    CHECK(shm && shm2);
+    CHECK_OK(hair_shadow_init(&shd, shm, hair_shadow_size(&shd), &sh));
+    CHECK_OK(hair_shadow_init(&shd, shm2, hair_shadow_size(&shd), &sh2));
+    hair_preview_desc_init(&pd);
+    pd.light_dir[0] = -0.4f;
+    pd.shadow = sh;
+    pd.shade = &sd;
+    pd.lod = &lod;
+    pd.order_bins = 300;
+    pd.mesh_positions = quad;
+    pd.mesh_vertex_count = 4;
+    pd.mesh_indices = tris;
+    pd.mesh_triangle_count = 2;
+    /* by hand */
+    hair_strands_get_view(ctx, &v);
+    nv = (size_t)v.strand_count * v.vertices_per_strand;
+    rgb = malloc(sizeof(float) * 3 * nv);
+    tr = malloc(sizeof(float) * nv);
+    order = malloc(sizeof(uint32_t) * nv);
+    bins = malloc(hair_order_scratch_size(300));
+    mem = malloc(hair_raster_size(128, 128));
+    CHECK(rgb && tr && order && bins && mem);
+    CHECK_OK(hair_shadow_build(sh2, ctx, pd.light_dir));
+    CHECK_OK(hair_shadow_transmittance(sh2, ctx, tr, (uint32_t)nv));
+    memcpy(sd.eye, cam.eye, sizeof sd.eye);
+    memcpy(sd.light_dir, pd.light_dir, sizeof sd.light_dir);
+    CHECK_OK(hair_shade(ctx, &sd, tr, rgb, (uint32_t)(3 * nv)));
+    for (c = 0; c < 3; c++) dir[c] = cam.target[c] - cam.eye[c];
+    CHECK_OK(hair_order_segments(ctx, cam.eye, dir, 300, &lod, order, (uint32_t)nv, &count, bins, hair_order_scratch_size(300)));
+    CHECK_OK(hair_raster_init(128, 128, mem, hair_raster_size(128, 128), &r));
+    hair_raster_clear(r, pd.background);
+    CHECK_OK(hair_raster_triangles(r, &cam, quad, 4, tris, 2, pd.mesh_color, pd.light_dir));
+    CHECK_OK(hair_raster_strands(r, &cam, ctx, rgb, (uint32_t)(3 * nv), order, count, &lod));
+    by_hand = (float *)hair_raster_pixels(r);
+    /* in one call, and pass by pass on one scratch */
+    sd.eye[0] = 1e3f; /* replaced by the camera's */
+    r2 = preview_128(ctx, &cam, &pd, &mem2, &scratch, &bytes);
+    CHECK(r2);
+    CHECK_MSG(memcmp(by_hand, hair_raster_pixels(r2), sizeof(float) * 4 * 128 * 128) == 0, "one call differs from the passes by hand");
+    hair_raster_clear(r2, pd.background);
+    for (p = HAIR_PREVIEW_SHADOWS; p <= HAIR_PREVIEW_DRAW; p <<= 1) {
+        pd.passes = p;
+        CHECK_OK(hair_preview_render(r2, &cam, ctx, &pd, scratch, bytes, &drawn));
+    }
+    CHECK(drawn == count && count > 1000);
+    CHECK_MSG(memcmp(by_hand, hair_raster_pixels(r2), sizeof(float) * 4 * 128 * 128) == 0, "the passes one per call differ");
+    free(rgb); free(tr); free(order); free(bins); free(mem); free(mem2); free(scratch); free(shm); free(shm2);
+}
+
+/* Bad input to the preview: an error naming the field in the raster's
+ * message; passes that need an earlier one's output on a scratch that does
+ * not hold it are refused. */
+static void render_preview_errors(void)
+{
+    hair_ctx *ctx = test_ctx_example_sized(8, 500, 8);
+    hair_camera cam;
+    hair_preview_desc pd;
+    hair_shade_desc sd;
+    hair_raster *r;
+    void *mem = malloc(hair_raster_size(16, 16)), *scratch;
+    size_t bytes;
+    uint32_t n = 99;
+    CHECK(ctx && mem);
+    CHECK_OK(hair_raster_init(16, 16, mem, hair_raster_size(16, 16), &r));
+    hair_camera_init(&cam);
+    hair_preview_desc_init(&pd);
+    bytes = hair_preview_scratch_size(ctx, &pd);
+    CHECK(bytes > 500 * 9 * 16);
+    CHECK(hair_preview_scratch_size(NULL, &pd) == 0);
+    scratch = malloc(bytes);
+    CHECK(scratch);
+    CHECK(hair_preview_render(NULL, &cam, ctx, &pd, scratch, bytes, &n) == HAIR_E_ARGUMENT && n == 0);
+    CHECK(hair_preview_render(r, NULL, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "cam is NULL") != NULL);
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes - 1, NULL) == HAIR_E_MEMORY);
+    CHECK(strstr(hair_raster_message(r), "scratch") != NULL);
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, NULL, bytes, NULL) == HAIR_E_MEMORY);
+    pd.passes = 16;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "passes") != NULL);
+    CHECK(hair_preview_scratch_size(ctx, &pd) == 0);
+    hair_preview_desc_init(&pd);
+    pd.light_dir[0] = pd.light_dir[1] = pd.light_dir[2] = 0;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "light_dir") != NULL);
+    hair_preview_desc_init(&pd);
+    pd.order_bins = (1u << 24) + 1;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "order_bins") != NULL);
+    hair_preview_desc_init(&pd);
+    pd.background[2] = NAN;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "background") != NULL);
+    hair_preview_desc_init(&pd);
+    pd.mesh_triangle_count = 3;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "mesh_indices") != NULL);
+    hair_preview_desc_init(&pd);
+    hair_shade_desc_init(&sd);
+    sd.shininess = 200000;
+    pd.shade = &sd;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "shininess") != NULL);
+    hair_preview_desc_init(&pd);
+    cam.target[0] = cam.eye[0]; cam.target[1] = cam.eye[1]; cam.target[2] = cam.eye[2];
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "differ") != NULL);
+    hair_camera_init(&cam);
+    cam.fov_y = 5; /* rejected by the rasterizer, which words it */
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_raster_message(r), "hair_raster_strands: bad camera") != NULL);
+    hair_camera_init(&cam);
+    /* passes out of order on a fresh scratch, then after the strands changed */
+    memset(scratch, 0, bytes);
+    pd.passes = HAIR_PREVIEW_DRAW;
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_STATE);
+    CHECK(strstr(hair_raster_message(r), "passes 0x8 need the output of passes 0x6") != NULL);
+    pd.passes = HAIR_PREVIEW_SHADE | HAIR_PREVIEW_ORDER;
+    CHECK_OK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, &n));
+    CHECK(n == 500 * 8);
+    pd.passes = HAIR_PREVIEW_DRAW;
+    CHECK_OK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, &n));
+    CHECK(n == 500 * 8);
+    hair_strands_invalidate(ctx);
+    CHECK_OK(hair_update(ctx)); /* new strands: the colours and the order are stale */
+    CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_STATE);
+    free(mem);
     free(scratch);
 }
 
@@ -358,69 +530,68 @@ static void render_exp_table(void)
 
 /* ---- regression pictures ---------------------------------------------------- */
 
+/* The head of the regression pictures: a 9 cm sphere, 16 x 32 quads. */
+static void sphere_head(float v[3 * 17 * 33], uint32_t t[6 * 16 * 32])
+{
+    uint32_t i, j, k = 0;
+    for (i = 0; i <= 16; i++)
+        for (j = 0; j <= 32; j++) {
+            float th = (float)M_PI * (float)i / 16, ph = 2 * (float)M_PI * (float)j / 32;
+            v[k++] = 8.9f * hair_sinf(th) * hair_cosf(ph);
+            v[k++] = 8.9f * hair_cosf(th);
+            v[k++] = 8.9f * hair_sinf(th) * hair_sinf(ph);
+        }
+    k = 0;
+    for (i = 0; i < 16; i++)
+        for (j = 0; j < 32; j++) {
+            uint32_t a = i * 33 + j, b = a + 1, c = a + 33, d = c + 1;
+            t[k++] = a; t[k++] = c; t[k++] = b;
+            t[k++] = b; t[k++] = c; t[k++] = d;
+        }
+}
+
 /* Renders a model at 256 x 256 (head sphere, shadows, shading, order) and
  * averages 4 x 4 blocks into a 64 x 64 8-bit RGB picture. */
 static int render_small(hair_ctx *ctx, unsigned char *out)
 {
     enum { W = 256, S = 64 };
-    hair_strands_view v;
-    hair_shade_desc sd;
     hair_shadow_desc shd;
-    hair_shadow *sh;
+    hair_preview_desc pd;
     hair_lod lod;
     hair_camera cam;
     hair_raster *r;
     const float light[3] = {0.3f, 0.8f, 0.52f}, bg[4] = {0.9f, 0.9f, 0.9f, 1}, skin[3] = {0.8f, 0.62f, 0.5f};
-    float dir[3], *rgb, *tr, hv[3 * 17 * 33];
-    uint32_t ht[6 * 16 * 32], *order, count, i, j, k = 0;
+    float hv[3 * 17 * 33];
+    uint32_t ht[6 * 16 * 32];
     void *shm, *rm, *scratch;
-    size_t nv;
-    int x, y, c;
-    hair_strands_get_view(ctx, &v);
-    nv = (size_t)v.strand_count * v.vertices_per_strand;
-    rgb = malloc(sizeof(float) * 3 * nv);
-    tr = malloc(sizeof(float) * nv);
+    size_t scratch_bytes;
+    int x, y, c, rc;
     hair_shadow_desc_init(&shd);
     shd.width = shd.height = 96;
-    shm = malloc(hair_shadow_size(&shd));
-    rm = malloc(hair_raster_size(W, W));
-    scratch = malloc(hair_order_scratch_size(512));
-    if (!rgb || !tr || !shm || !rm || !scratch) return -1;
-    if (hair_shadow_init(&shd, shm, hair_shadow_size(&shd), &sh) || hair_shadow_build(sh, ctx, light) ||
-        hair_shadow_transmittance(sh, ctx, tr, (uint32_t)nv))
-        return -1;
-    hair_shade_desc_init(&sd);
+    hair_lod_init(&lod);
+    lod.alpha = 0.4f;
     hair_camera_init(&cam);
     cam.eye[0] = 30; cam.eye[1] = 8; cam.eye[2] = 45;
     cam.target[1] = -6;
     cam.fov_y = 0.8f;
-    memcpy(sd.eye, cam.eye, sizeof sd.eye);
-    if (hair_shade(ctx, &sd, tr, rgb, (uint32_t)(3 * nv))) return -1;
-    hair_lod_init(&lod);
-    lod.alpha = 0.4f;
-    for (c = 0; c < 3; c++) dir[c] = cam.target[c] - cam.eye[c];
-    if (hair_order_segments(ctx, cam.eye, dir, 512, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(512))) return -1;
-    order = malloc(sizeof(uint32_t) * count);
-    if (!order || hair_order_segments(ctx, cam.eye, dir, 512, &lod, order, count, &count, scratch, hair_order_scratch_size(512))) return -1;
-    for (i = 0; i <= 16; i++) /* the head: a 9 cm sphere, 16 x 32 quads */
-        for (j = 0; j <= 32; j++) {
-            float th = (float)M_PI * (float)i / 16, ph = 2 * (float)M_PI * (float)j / 32;
-            hv[k++] = 8.9f * hair_sinf(th) * hair_cosf(ph);
-            hv[k++] = 8.9f * hair_cosf(th);
-            hv[k++] = 8.9f * hair_sinf(th) * hair_sinf(ph);
-        }
-    k = 0;
-    for (i = 0; i < 16; i++)
-        for (j = 0; j < 32; j++) {
-            uint32_t a = i * 33 + j, b = a + 1, cc = a + 33, d = cc + 1;
-            ht[k++] = a; ht[k++] = cc; ht[k++] = b;
-            ht[k++] = b; ht[k++] = cc; ht[k++] = d;
-        }
-    if (hair_raster_init(rm, hair_raster_size(W, W), W, W, &r)) return -1;
-    hair_raster_clear(r, bg);
-    if (hair_raster_triangles(r, &cam, hv, 17 * 33, ht, 2 * 16 * 32, skin, light)) return -1;
-    if (hair_raster_strands(r, &cam, ctx, rgb, 3 * v.strand_count * v.vertices_per_strand, order, count, &lod)) return -1;
-    for (y = 0; y < S; y++)
+    sphere_head(hv, ht);
+    hair_preview_desc_init(&pd);
+    memcpy(pd.light_dir, light, sizeof light);
+    memcpy(pd.background, bg, sizeof bg);
+    memcpy(pd.mesh_color, skin, sizeof skin);
+    pd.order_bins = 512;
+    pd.lod = &lod;
+    pd.mesh_positions = hv;
+    pd.mesh_vertex_count = 17 * 33;
+    pd.mesh_indices = ht;
+    pd.mesh_triangle_count = 2 * 16 * 32;
+    scratch_bytes = hair_preview_scratch_size(ctx, &pd);
+    shm = malloc(hair_shadow_size(&shd));
+    rm = malloc(hair_raster_size(W, W));
+    scratch = malloc(scratch_bytes);
+    rc = !shm || !rm || !scratch || hair_shadow_init(&shd, shm, hair_shadow_size(&shd), &pd.shadow) ||
+         hair_raster_init(W, W, rm, hair_raster_size(W, W), &r) || hair_preview_render(r, &cam, ctx, &pd, scratch, scratch_bytes, NULL);
+    for (y = 0; !rc && y < S; y++)
         for (x = 0; x < S; x++)
             for (c = 0; c < 3; c++) {
                 float sum = 0;
@@ -430,8 +601,8 @@ static int render_small(hair_ctx *ctx, unsigned char *out)
                 sum /= 16;
                 out[3 * (y * S + x) + c] = (unsigned char)(sum <= 0 ? 0 : sum >= 1 ? 255 : sum * 255 + 0.5f);
             }
-    free(rgb); free(tr); free(shm); free(rm); free(scratch); free(order);
-    return 0;
+    free(shm); free(rm); free(scratch);
+    return rc ? -1 : 0;
 }
 
 /* Three styles: the default, curls copied over the crown, short spikes. */
@@ -541,7 +712,7 @@ static void render_bad_input(void)
     CHECK(a && b);
     mem = malloc(n);
     CHECK(mem);
-    CHECK_OK(hair_raster_init(mem, n, 32, 32, &r));
+    CHECK_OK(hair_raster_init(32, 32, mem, n, &r));
     hair_camera_init(&cam);
     hair_lod_init(&lod);
     hair_raster_clear(r, bg);
@@ -590,6 +761,8 @@ const test_case render_tests[] = {
     {"render_order_bins", render_order_bins},
     {"render_lod_stable", render_lod_stable},
     {"render_preview", render_preview},
+    {"render_preview_is_the_passes", render_preview_is_the_passes},
+    {"render_preview_errors", render_preview_errors},
     {"render_exp_table", render_exp_table},
     {"render_regression_pictures", render_regression_pictures},
     {"render_bad_input", render_bad_input},

@@ -42,6 +42,8 @@ HAIR__STATIC_ASSERT(ref_strands_positions, offsetof(hair_ref_strands, positions)
 HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
 HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
 HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
+HAIR__STATIC_ASSERT(preview_desc_shadow, offsetof(hair_preview_desc, shadow) == 56);
+HAIR__STATIC_ASSERT(preview_desc_size, sizeof(hair_preview_desc) == (sizeof(void *) == 8 ? 104 : 84));
 /* mesh, cpt, scalp fitting */
 HAIR__STATIC_ASSERT(mesh_load_desc_size, sizeof(hair_mesh_load_desc) == 64);
 HAIR__STATIC_ASSERT(mesh_info_positions, offsetof(hair_mesh_info, positions) == 56);
@@ -86,6 +88,7 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CPT_DESC: return (uint32_t)sizeof(hair_cpt_desc);
     case HAIR_STRUCT_CPT_STATS: return (uint32_t)sizeof(hair_cpt_stats);
     case HAIR_STRUCT_SCALP_FIT_DESC: return (uint32_t)sizeof(hair_scalp_fit_desc);
+    case HAIR_STRUCT_PREVIEW_DESC: return (uint32_t)sizeof(hair_preview_desc);
     default: return 0;
     }
 }
@@ -226,6 +229,20 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, up),
     HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, fov_y),
     HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, znear),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, passes),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, light_dir),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, order_bins),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, background),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_color),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_vertex_count),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, shadow),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, shade),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, lod),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_positions),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_indices),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_triangle_count),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, reserved),
     /* mesh, cpt, scalp fitting */
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),

@@ -6,7 +6,8 @@
  */
 #include "export.h"
 
-hair_result hair_export(hair_ctx *ctx, int32_t format, const hair_export_desc *desc, void *buf, size_t cap, size_t *written)
+hair_result hair_export(const hair_ctx *ctx, int32_t format, const hair_export_desc *desc, void *buf, size_t cap, size_t *written, char *message,
+                        size_t message_cap)
 {
     hair__wr w;
     hair_result r;
@@ -16,16 +17,16 @@ hair_result hair_export(hair_ctx *ctx, int32_t format, const hair_export_desc *d
     w.cap = buf ? cap : 0;
     w.at = 0;
     switch (format) {
-    case HAIR_FORMAT_HAIR: r = hair__export_hair(ctx, desc, &w); break;
-    case HAIR_FORMAT_USDA: r = hair__export_usda(ctx, desc, &w); break;
-    case HAIR_FORMAT_TFX: r = hair__export_tfx(ctx, desc, &w); break;
-    case HAIR_FORMAT_OBJ: r = hair__export_obj(ctx, desc, &w); break;
-    default: return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_export: format = %d is not a HAIR_FORMAT_* export format", (int)format);
+    case HAIR_FORMAT_HAIR: r = hair__export_hair(ctx, desc, &w, message, message_cap); break;
+    case HAIR_FORMAT_USDA: r = hair__export_usda(ctx, desc, &w, message, message_cap); break;
+    case HAIR_FORMAT_TFX: r = hair__export_tfx(ctx, desc, &w, message, message_cap); break;
+    case HAIR_FORMAT_OBJ: r = hair__export_obj(ctx, desc, &w, message, message_cap); break;
+    default: return hair__fail(message, message_cap, HAIR_E_ARGUMENT, "hair_export: format = %d is not a HAIR_FORMAT_* export format", (int)format);
     }
     if (r) return r;
     if (written) *written = w.at;
     if (buf && w.at > cap)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_export: the file needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
+        return hair__fail(message, message_cap, HAIR_E_CAPACITY, "hair_export: the file needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
     return HAIR_OK;
 }
 

@@ -20,6 +20,8 @@
  * generated vertices, uniform in the vertex index, phantom ends 2P0 - P1). */
 typedef struct hair__export {
     const hair_ctx *ctx;
+    char *msg;        /* the caller's message buffer (may be NULL) */
+    size_t msg_cap;
     hair_export_desc d;
     uint32_t count;   /* selected strands */
     uint32_t in_vps;  /* vertices per strand in the strand buffer */
@@ -34,8 +36,9 @@ typedef struct hair__export {
 
 /* Checks the desc and the context (strands up to date), selects the
  * strands. out_vps 0: desc.segments + 1 (or the model's). Errors are
- * reported on ctx naming `what`. */
-hair_result hair__export_begin(hair_ctx *ctx, const hair_export_desc *desc, uint32_t out_vps, const char *what, hair__export *e);
+ * reported in msg (may be NULL) naming `what`. */
+hair_result hair__export_begin(const hair_ctx *ctx, const hair_export_desc *desc, uint32_t out_vps, const char *what, char *msg, size_t msg_cap,
+                               hair__export *e);
 /* The first selected strand index >= i (strand_count when none). */
 uint32_t hair__export_next(const hair__export *e, uint32_t i);
 /* Strand i of the buffer resampled to out_vps vertices, scaled and turned
@@ -55,9 +58,9 @@ void hair__wr_uint(hair__wr *w, uint64_t v);
 void hair__wr_float(hair__wr *w, float f);
 
 /* ---- the formats (export_*.c), called by hair_export (export.c) ---- */
-hair_result hair__export_hair(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);
-hair_result hair__export_usda(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);
-hair_result hair__export_tfx(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);
-hair_result hair__export_obj(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w);
+hair_result hair__export_hair(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap);
+hair_result hair__export_usda(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap);
+hair_result hair__export_tfx(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap);
+hair_result hair__export_obj(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap);
 
 #endif /* HAIR_EXPORT_H */

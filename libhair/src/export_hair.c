@@ -11,18 +11,18 @@
  */
 #include "export.h"
 
-hair_result hair__export_hair(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w)
+hair_result hair__export_hair(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap)
 {
     hair__export e;
     float pts[3 * (HAIR_MAX_SEGMENTS + 1)], rgb[3];
     uint32_t i, j, flags;
     char info[88];
     const char *text;
-    hair_result r = hair__export_begin(ctx, desc, 0, "hair_export (.hair)", &e);
+    hair_result r = hair__export_begin(ctx, desc, 0, "hair_export (.hair)", msg, msg_cap, &e);
     size_t n = 0;
     if (r) return r;
     if ((uint64_t)e.count * e.out_vps > 0xFFFFFFFFull)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_export (.hair): %u strands x %u points overflow the 32-bit point count", e.count, e.out_vps);
+        return hair__fail(msg, msg_cap, HAIR_E_CAPACITY, "hair_export (.hair): %u strands x %u points overflow the 32-bit point count", e.count, e.out_vps);
     flags = HAIR_CYHAIR_POINTS | (e.any_color ? HAIR_CYHAIR_COLORS : 0u);
     memset(info, 0, sizeof info);
     text = e.d.info ? e.d.info : "libhair export (y up, cm unless scaled)";

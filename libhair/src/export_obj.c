@@ -6,13 +6,13 @@
  */
 #include "export.h"
 
-hair_result hair__export_obj(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w)
+hair_result hair__export_obj(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap)
 {
     hair__export e;
     float pts[3 * (HAIR_MAX_SEGMENTS + 1)];
     uint32_t i, j;
     uint64_t base = 1;
-    hair_result r = hair__export_begin(ctx, desc, 0, "hair_export (.obj)", &e);
+    hair_result r = hair__export_begin(ctx, desc, 0, "hair_export (.obj)", msg, msg_cap, &e);
     if (r) return r;
     hair__wr_str(w, "# ");
     hair__wr_str(w, e.d.info ? e.d.info : "libhair export");

@@ -37,33 +37,36 @@ static void cr_weights(float u, uint32_t n, uint32_t *seg, float w[4])
     w[3] = 0.5f * (-t2 + t3);
 }
 
-hair_result hair__export_begin(hair_ctx *ctx, const hair_export_desc *desc, uint32_t out_vps, const char *what, hair__export *e)
+hair_result hair__export_begin(const hair_ctx *ctx, const hair_export_desc *desc, uint32_t out_vps, const char *what, char *msg, size_t msg_cap,
+                               hair__export *e)
 {
     hair_export_desc d;
     uint32_t s, i, j;
     memset(e, 0, sizeof *e);
-    if (ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "%s: an update is open", what);
+    e->msg = msg;
+    e->msg_cap = msg_cap;
+    if (ctx->update_open) return hair__fail(msg, msg_cap, HAIR_E_STATE, "%s: an update is open", what);
     hair_export_desc_init(&d);
     if (desc) {
-        if (desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: desc is not initialised (hair_export_desc_init)", what);
+        if (desc->struct_size < 8) return hair__fail(msg, msg_cap, HAIR_E_ARGUMENT, "%s: desc is not initialised (hair_export_desc_init)", what);
         memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
         d.struct_size = (uint32_t)sizeof d;
     }
     if (d.segments > HAIR_MAX_SEGMENTS)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: segments = %u must be 0 (as generated) or 1..256", what, d.segments);
+        return hair__fail(msg, msg_cap, HAIR_E_ARGUMENT, "%s: segments = %u must be 0 (as generated) or 1..256", what, d.segments);
     if (!hair__finite(d.scale) || !(d.scale > 0) || d.scale > 1e6f)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale = %g must be in (0, 1e6]", what, (double)d.scale);
+        return hair__fail(msg, msg_cap, HAIR_E_ARGUMENT, "%s: scale = %g must be in (0, 1e6]", what, (double)d.scale);
     if (!hair__finite(d.width) || !(d.width > 0) || d.width > 1e3f)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: width = %g must be in (0, 1000] cm", what, (double)d.width);
+        return hair__fail(msg, msg_cap, HAIR_E_ARGUMENT, "%s: width = %g must be in (0, 1000] cm", what, (double)d.width);
     if (d.up_axis != HAIR_UP_Y && d.up_axis != HAIR_UP_Z)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: up_axis = %d is not HAIR_UP_Y or HAIR_UP_Z", what, (int)d.up_axis);
+        return hair__fail(msg, msg_cap, HAIR_E_ARGUMENT, "%s: up_axis = %d is not HAIR_UP_Y or HAIR_UP_Z", what, (int)d.up_axis);
     /* exports write the strands as they are: they must be current */
     if (ctx->roots_dirty || ctx->owners_dirty)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
+        return hair__fail(msg, msg_cap, HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
     for (s = 0; s < ctx->desc.max_clusters; s++)
         if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && (ctx->nodes[s].flags & HAIR__NODE_DIRTY) && ctx->nodes[s].first_child == HAIR__NONE &&
             ctx->nodes[s].strand_count)
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
+            return hair__fail(msg, msg_cap, HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
     e->ctx = ctx;
     e->d = d;
     e->in_vps = ctx->strands.segments + 1;

@@ -23,7 +23,7 @@ static uint32_t tfx_vertices(uint32_t segments)
     return v;
 }
 
-hair_result hair__export_tfx(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w)
+hair_result hair__export_tfx(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap)
 {
     hair__export e;
     float pts[3 * 64];
@@ -32,11 +32,11 @@ hair_result hair__export_tfx(hair_ctx *ctx, const hair_export_desc *desc, hair__
     hair_result r;
     segments = desc && desc->struct_size >= 12 && desc->segments ? desc->segments : ctx->strands.segments;
     nv = tfx_vertices(segments);
-    r = hair__export_begin(ctx, desc, nv, "hair_export (.tfx)", &e);
+    r = hair__export_begin(ctx, desc, nv, "hair_export (.tfx)", msg, msg_cap, &e);
     if (r) return r;
     bytes = TFX4_HEADER + (uint64_t)e.count * nv * 16u + (uint64_t)e.count * 8u;
     if (bytes > 0xFFFFFFFFull)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_export (.tfx): %u strands need more than the 4 GiB the offsets address", e.count);
+        return hair__fail(msg, msg_cap, HAIR_E_CAPACITY, "hair_export (.tfx): %u strands need more than the 4 GiB the offsets address", e.count);
     hair__wr_f32(w, 4.0f);
     hair__wr_u32(w, e.count);
     hair__wr_u32(w, nv);

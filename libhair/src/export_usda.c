@@ -20,13 +20,13 @@ static void wr_vec3(hair__wr *w, const float v[3])
     hair__wr_str(w, ")");
 }
 
-hair_result hair__export_usda(hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w)
+hair_result hair__export_usda(const hair_ctx *ctx, const hair_export_desc *desc, hair__wr *w, char *msg, size_t msg_cap)
 {
     hair__export e;
     float pts[3 * (HAIR_MAX_SEGMENTS + 1)], lo[3], hi[3], rgb[3], half;
     uint32_t i, j, c, k;
     const char *info;
-    hair_result r = hair__export_begin(ctx, desc, 0, "hair_export (.usda)", &e);
+    hair_result r = hair__export_begin(ctx, desc, 0, "hair_export (.usda)", msg, msg_cap, &e);
     if (r) return r;
     /* the extent needs every point first */
     for (c = 0; c < 3; c++) {

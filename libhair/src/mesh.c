@@ -57,7 +57,7 @@ size_t hair_mesh_size(uint32_t max_vertices, uint32_t max_triangles)
     return mesh_layout(max_vertices, max_triangles, off);
 }
 
-hair_result hair_mesh_init(void *mem, size_t bytes, uint32_t max_vertices, uint32_t max_triangles, hair_mesh **out)
+hair_result hair_mesh_init(uint32_t max_vertices, uint32_t max_triangles, void *mem, size_t bytes, hair_mesh **out)
 {
     size_t need = hair_mesh_size(max_vertices, max_triangles), off[MESH_BLOCKS + 1];
     unsigned char *base;

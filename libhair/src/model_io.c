@@ -887,7 +887,7 @@ size_t hair_model_save_size(const hair_ctx *ctx)
     return w.at;
 }
 
-hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *written)
+hair_result hair_model_save(const hair_ctx *ctx, void *buf, size_t cap, size_t *written, char *message, size_t message_cap)
 {
     hair__wr w;
     mf_parse m;
@@ -895,7 +895,7 @@ hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *writte
     hair_result r;
     if (written) *written = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
-    if (ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_model_save: an update is open");
+    if (ctx->update_open) return hair__fail(message, message_cap, HAIR_E_STATE, "hair_model_save: an update is open");
     w.buf = (unsigned char *)buf;
     w.cap = buf ? cap : 0;
     w.at = 0;
@@ -907,12 +907,11 @@ hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *writte
     write_model(ctx, &w);
     if (written) *written = w.at;
     if (w.at > cap)
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_save: the model needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
+        return hair__fail(message, message_cap, HAIR_E_CAPACITY, "hair_model_save: the model needs %u bytes, the buffer has %u", (unsigned)w.at, (unsigned)cap);
     /* the saver checks its own output with the loader's parser: a file that
      * would not load is reported now, not when the work is needed (the
      * bytes are left in buf all the same) */
     r = mf_parse_all(&m, buf, w.at, why, sizeof why);
-    if (r) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_model_save: the written file fails validation (a libhair bug): %s", why);
-    ctx->message[0] = '\0';
+    if (r) return hair__fail(message, message_cap, HAIR_E_STATE, "hair_model_save: the written file fails validation (a libhair bug): %s", why);
     return HAIR_OK;
 }

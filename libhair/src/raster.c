@@ -12,17 +12,8 @@
  * segment from the per-vertex shading (shade.c).
  */
 #include "order.h"
+#include "raster.h"
 #include "vec.h"
-
-#define HAIR__RASTER_MAGIC 0x54534152u
-
-struct hair_raster {
-    uint32_t magic;
-    uint32_t width, height;
-    float *rgba;  /* width x height x 4, row 0 at the top */
-    float *depth; /* view-space depth per pixel */
-    char message[HAIR__MESSAGE_BYTES];
-};
 
 const char *hair_raster_message(const hair_raster *r)
 {
@@ -47,7 +38,7 @@ size_t hair_raster_size(uint32_t width, uint32_t height)
     return sizeof(hair_raster) + 2 * HAIR__ALIGN + sizeof(float) * (size_t)width * height * 5;
 }
 
-hair_result hair_raster_init(void *mem, size_t bytes, uint32_t width, uint32_t height, hair_raster **out)
+hair_result hair_raster_init(uint32_t width, uint32_t height, void *mem, size_t bytes, hair_raster **out)
 {
     hair_raster *r;
     uintptr_t at;

@@ -41,7 +41,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         size_t n = hair_model_save_size(ctx), w = 0;
         unsigned char *b = (unsigned char *)malloc(n);
         uint64_t h = hair_model_hash(ctx);
-        if (!b || hair_model_save(ctx, b, n, &w) != HAIR_OK || w != n) abort();
+        if (!b || hair_model_save(ctx, b, n, &w, NULL, 0) != HAIR_OK || w != n) abort();
         if (hair_model_load(ctx, b, n) != HAIR_OK || hair_model_hash(ctx) != h) abort();
         free(b);
     }

@@ -20,7 +20,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!mesh) {
         size_t bytes = hair_mesh_size(256, 256);
         block = malloc(bytes);
-        if (hair_mesh_init(block, bytes, 256, 256, &mesh) != HAIR_OK) abort();
+        if (hair_mesh_init(256, 256, block, bytes, &mesh) != HAIR_OK) abort();
     }
     if (hair_mesh_parse_obj(mesh, buf, size, NULL) == HAIR_OK) {
         hair_mesh_info in;

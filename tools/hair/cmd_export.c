@@ -84,8 +84,13 @@ int cmd_export(int argc, char **argv)
     if (format == HAIR_FORMAT_MODEL) {
         need = hair_model_save_size(ctx);
     } else {
-        if (hair_update(ctx) != HAIR_OK || hair_export(ctx, format, &d, NULL, 0, &need) != HAIR_OK) {
+        if (hair_update(ctx) != HAIR_OK) {
             fprintf(stderr, "hair export: %s\n", hair_ctx_message(ctx));
+            tool_free_model(ctx);
+            return 1;
+        }
+        if (hair_export(ctx, format, &d, NULL, 0, &need, err, sizeof err) != HAIR_OK) {
+            fprintf(stderr, "hair export: %s\n", err);
             tool_free_model(ctx);
             return 1;
         }
@@ -96,9 +101,10 @@ int cmd_export(int argc, char **argv)
         tool_free_model(ctx);
         return 1;
     }
-    r = format == HAIR_FORMAT_MODEL ? hair_model_save(ctx, buf, need, &written) : hair_export(ctx, format, &d, buf, need, &written);
+    r = format == HAIR_FORMAT_MODEL ? hair_model_save(ctx, buf, need, &written, err, sizeof err)
+                                    : hair_export(ctx, format, &d, buf, need, &written, err, sizeof err);
     if (r != HAIR_OK) {
-        fprintf(stderr, "hair export: %s\n", hair_ctx_message(ctx));
+        fprintf(stderr, "hair export: %s\n", err);
     } else if (atomic_write_file(out, buf, written, err, sizeof err) != 0) {
         fprintf(stderr, "hair export: %s\n", err);
     } else {

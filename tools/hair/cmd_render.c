@@ -77,24 +77,34 @@ static int parse_args(int argc, char **argv, render_opts *o)
     return 0;
 }
 
+/* The built-in head the default scalp sits on, in *mem (malloc'd). */
+static hair_mesh *default_head(void **mem)
+{
+    const size_t bytes = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
+    hair_mesh *mesh;
+    *mem = malloc(bytes);
+    if (!*mem || hair_mesh_init(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, *mem, bytes, &mesh) != HAIR_OK ||
+        hair_mesh_build_default_head(mesh, NULL) != HAIR_OK)
+        return NULL;
+    return mesh;
+}
+
 int cmd_render(int argc, char **argv)
 {
     render_opts o;
     hair_ctx *ctx;
     hair_strands_view v;
-    hair_shade_desc sd;
+    hair_preview_desc pd;
     hair_lod lod;
     hair_camera cam;
-    hair_raster *r = NULL;
-    hair_shadow *sh = NULL;
-    float *rgb = NULL, *trans = NULL, dir[3];
-    uint32_t *order = NULL, count = 0;
+    hair_raster *r;
+    hair_shadow_desc shd;
     void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL, *mesh_mem = NULL;
     unsigned char *img = NULL;
-    size_t nvtx, img_len;
+    size_t img_len, raster_bytes, scratch_bytes;
+    uint32_t count = 0;
     char err[512];
     int status = 1;
-    const float bg[4] = {0.92f, 0.92f, 0.94f, 1.0f}, skin[3] = {0.86f, 0.66f, 0.55f};
     if (parse_args(argc, argv, &o)) return 2;
     ctx = tool_load_model(o.model, 0, 0);
     if (!ctx) return 1;
@@ -102,71 +112,49 @@ int cmd_render(int argc, char **argv)
         fprintf(stderr, "hair render: %s\n", hair_ctx_message(ctx));
         goto done;
     }
-    hair_strands_get_view(ctx, &v);
-    nvtx = (size_t)v.strand_count * v.vertices_per_strand;
-    rgb = malloc(sizeof(float) * 3 * (nvtx ? nvtx : 1));
-    trans = malloc(sizeof(float) * (nvtx ? nvtx : 1));
-    raster_mem = malloc(hair_raster_size((uint32_t)o.width, (uint32_t)o.height));
-    scratch = malloc(hair_order_scratch_size(2048));
-    if (!rgb || !trans || !raster_mem || !scratch) {
-        fprintf(stderr, "hair render: out of memory\n");
-        goto done;
-    }
-    if (o.shadows) {
-        hair_shadow_desc shd;
-        hair_shadow_desc_init(&shd);
-        shd.deep = o.deep;
-        shadow_mem = malloc(hair_shadow_size(&shd));
-        if (!shadow_mem || hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &sh) != HAIR_OK ||
-            hair_shadow_build(sh, ctx, o.light) != HAIR_OK || hair_shadow_transmittance(sh, ctx, trans, (uint32_t)nvtx) != HAIR_OK) {
-            fprintf(stderr, "hair render: shadow maps failed\n");
-            goto done;
-        }
-    }
-    hair_shade_desc_init(&sd);
-    memcpy(sd.eye, o.eye, sizeof sd.eye);
-    memcpy(sd.light_dir, o.light, sizeof sd.light_dir);
-    if (hair_shade(ctx, &sd, o.shadows ? trans : NULL, rgb, (uint32_t)(3 * nvtx)) != HAIR_OK) {
-        fprintf(stderr, "hair render: shading failed\n");
-        goto done;
-    }
+    hair_preview_desc_init(&pd); /* background, head colour and bins as the defaults say */
+    memcpy(pd.light_dir, o.light, sizeof pd.light_dir);
     hair_lod_init(&lod);
     lod.alpha = o.alpha;
     lod.max_strands = o.strands;
     lod.segment_step = o.step ? o.step : 1;
-    dir[0] = o.target[0] - o.eye[0];
-    dir[1] = o.target[1] - o.eye[1];
-    dir[2] = o.target[2] - o.eye[2];
-    if (hair_order_segments(ctx, o.eye, dir, 2048, &lod, NULL, 0, &count, scratch, hair_order_scratch_size(2048)) != HAIR_OK ||
-        !(order = malloc(sizeof(uint32_t) * (count ? count : 1))) ||
-        hair_order_segments(ctx, o.eye, dir, 2048, &lod, order, count, &count, scratch, hair_order_scratch_size(2048)) != HAIR_OK) {
-        fprintf(stderr, "hair render: visibility ordering failed\n");
-        goto done;
+    pd.lod = &lod;
+    if (o.shadows) {
+        hair_shadow_desc_init(&shd);
+        shd.deep = o.deep;
+        shadow_mem = malloc(hair_shadow_size(&shd));
+        if (!shadow_mem || hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow) != HAIR_OK) {
+            fprintf(stderr, "hair render: out of memory for the shadow maps\n");
+            goto done;
+        }
+    }
+    if (o.head) {
+        hair_mesh_info mi;
+        hair_mesh *mesh = default_head(&mesh_mem);
+        if (!mesh) {
+            fprintf(stderr, "hair render: building the head failed\n");
+            goto done;
+        }
+        hair_mesh_get_info(mesh, &mi);
+        pd.mesh_positions = mi.positions;
+        pd.mesh_vertex_count = mi.vertex_count;
+        pd.mesh_indices = mi.indices;
+        pd.mesh_triangle_count = mi.triangle_count;
     }
     hair_camera_init(&cam);
     memcpy(cam.eye, o.eye, sizeof cam.eye);
     memcpy(cam.target, o.target, sizeof cam.target);
     cam.fov_y = o.fov_deg * (float)(M_PI / 180.0);
-    hair_raster_init(raster_mem, hair_raster_size((uint32_t)o.width, (uint32_t)o.height), (uint32_t)o.width, (uint32_t)o.height, &r);
-    hair_raster_clear(r, bg);
-    if (o.head) { /* the built-in head the default scalp sits on */
-        size_t mb = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
-        hair_mesh *mesh;
-        hair_mesh_info mi;
-        mesh_mem = malloc(mb);
-        if (!mesh_mem || hair_mesh_init(mesh_mem, mb, HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, &mesh) != HAIR_OK ||
-            hair_mesh_build_default_head(mesh, NULL) != HAIR_OK) {
-            fprintf(stderr, "hair render: building the head failed\n");
-            goto done;
-        }
-        hair_mesh_get_info(mesh, &mi);
-        if (hair_raster_triangles(r, &cam, mi.positions, mi.vertex_count, mi.indices, mi.triangle_count, skin, o.light) != HAIR_OK) {
-            fprintf(stderr, "hair render: drawing the head failed\n");
-            goto done;
-        }
+    raster_bytes = hair_raster_size((uint32_t)o.width, (uint32_t)o.height);
+    scratch_bytes = hair_preview_scratch_size(ctx, &pd);
+    raster_mem = malloc(raster_bytes);
+    scratch = malloc(scratch_bytes);
+    if (!raster_mem || !scratch || hair_raster_init((uint32_t)o.width, (uint32_t)o.height, raster_mem, raster_bytes, &r) != HAIR_OK) {
+        fprintf(stderr, "hair render: out of memory for a %d x %d picture\n", o.width, o.height);
+        goto done;
     }
-    if (hair_raster_strands(r, &cam, ctx, rgb, (uint32_t)(3 * nvtx), order, count, &lod) != HAIR_OK) {
-        fprintf(stderr, "hair render: drawing the strands failed\n");
+    if (hair_preview_render(r, &cam, ctx, &pd, scratch, scratch_bytes, &count) != HAIR_OK) {
+        fprintf(stderr, "hair render: %s\n", hair_raster_message(r));
         goto done;
     }
     if (image_encode_by_name(o.out, hair_raster_pixels(r), o.width, o.height, &img, &img_len, err, sizeof err) ||
@@ -174,14 +162,12 @@ int cmd_render(int argc, char **argv)
         fprintf(stderr, "hair render: %s\n", err);
         goto done;
     }
+    hair_strands_get_view(ctx, &v);
     printf("%s: %d x %d, %u strands, %u segments drawn%s\n", o.out, o.width, o.height, v.strand_count, count,
            o.shadows ? (o.deep ? ", deep opacity maps" : ", opacity shadow maps") : "");
     status = 0;
 done:
     tool_free_model(ctx);
-    free(rgb);
-    free(trans);
-    free(order);
     free(raster_mem);
     free(shadow_mem);
     free(scratch);

@@ -84,9 +84,10 @@ def save_model(model: Model) -> bytes:
         need = lib.hair_model_save_size(model._ctx)
         buf = ctypes.create_string_buffer(max(need, 1))
         written = c_size_t()
-        rc = lib.hair_model_save(model._ctx, buf, need, byref(written))
+        msg = ctypes.create_string_buffer(512)
+        rc = lib.hair_model_save(model._ctx, buf, need, byref(written), msg, len(msg))
         if rc:
-            _raise(rc, model.message, "hair_model_save")
+            _raise(rc, msg.value.decode("utf-8", "replace"), "hair_model_save")
         return buf.raw[: written.value]
 
 
@@ -180,14 +181,15 @@ def export(
         model.update()
     with model._lock:
         need = c_size_t()
-        rc = lib.hair_export(model._ctx, fmt, byref(d), None, 0, byref(need))
+        msg = ctypes.create_string_buffer(512)
+        rc = lib.hair_export(model._ctx, fmt, byref(d), None, 0, byref(need), msg, len(msg))
         if rc:
-            _raise(rc, model.message, "hair_export")
+            _raise(rc, msg.value.decode("utf-8", "replace"), "hair_export")
         buf = ctypes.create_string_buffer(max(need.value, 1))
         written = c_size_t()
-        rc = lib.hair_export(model._ctx, fmt, byref(d), buf, need.value, byref(written))
+        rc = lib.hair_export(model._ctx, fmt, byref(d), buf, need.value, byref(written), msg, len(msg))
         if rc:
-            _raise(rc, model.message, "hair_export")
+            _raise(rc, msg.value.decode("utf-8", "replace"), "hair_export")
         return buf.raw[: written.value]
 
 

@@ -141,7 +141,7 @@ class Mesh:
             )
         buf = ctypes.create_string_buffer(size)
         mesh = c_void_p()
-        rc = lib.hair_mesh_init(buf, size, max_vertices, max_triangles, byref(mesh))
+        rc = lib.hair_mesh_init(max_vertices, max_triangles, buf, size, byref(mesh))
         if rc:
             raise error_for(rc, f"hair_mesh_init: {_ffi.result_str(rc)}", "hair_mesh_init")
         self._buf = buf

@@ -432,7 +432,7 @@ class Raster:
         self._size = lib.hair_raster_size(w, h)
         self._buf = ctypes.create_string_buffer(self._size)
         r = c_void_p()
-        _fail(lib.hair_raster_init(self._buf, self._size, w, h, byref(r)), "hair_raster_init")
+        _fail(lib.hair_raster_init(w, h, self._buf, self._size, byref(r)), "hair_raster_init")
         self._r = r
         self.width = w
         self.height = h

@@ -2,7 +2,6 @@
 and that the declarations cover the public header."""
 
 import ctypes
-import re
 import subprocess
 import sys
 
@@ -76,7 +75,7 @@ def test_monkeypatched_table_fails_the_check(monkeypatch):
 
 
 def test_abi_version_mismatch():
-    with pytest.raises(ImportError, match="ABI version: the library has 1, the bindings were written for 99"):
+    with pytest.raises(ImportError, match=f"ABI version: the library has {_ffi.ABI_VERSION}, the bindings were written for 99"):
         _ffi.check_abi(_ffi.lib, abi_version=99)
 
 
@@ -100,36 +99,54 @@ def test_bad_library_is_a_clean_import_error(tmp_path):
     assert "IMPORTERROR libhair: cannot load libhair.so" in r.stdout
 
 
-def _header_functions(text):
-    return set(re.findall(r"HAIR_API\s+[^;(]*?\b(hair_\w+)\s*\(", text))
+# ---- the header and the bindings: _ffi.py is generated from hair.h ----------------
+# Any drift between the two fails here (never a skip): a function, struct,
+# field, constant or struct id the header has and the bindings lack, or the
+# other way round, or a prototype whose types differ.
 
 
-def test_declarations_exist_in_the_header(header_text):
-    declared = {name for name, _r, _a in _ffi.FUNCTIONS}
-    stale = declared - _header_functions(header_text)
-    assert not stale, f"_ffi.py declares functions hair.h no longer has: {sorted(stale)}"
+def test_ffi_py_is_what_the_header_makes(header_text, gen_ffi):
+    made = gen_ffi.generate(header_text)
+    with open(_ffi.__file__, encoding="utf-8") as f:
+        checked_in = f.read()
+    assert made == checked_in, "bindings/python/libhair/_ffi.py is stale: run python3 tools/gen/gen_ffi.py"
 
 
-def test_header_functions_are_all_bound(header_text):
-    declared = {name for name, _r, _a in _ffi.FUNCTIONS}
-    missing = sorted(_header_functions(header_text) - declared)
-    if missing:
-        # new C API that the bindings do not wrap yet: visible, not a failure
-        pytest.skip(f"hair.h has {len(missing)} functions _ffi.py does not declare yet: {', '.join(missing)}")
+def test_header_functions_are_all_bound(header):
+    in_header = [f.name for f in header.functions]
+    declared = [name for name, _r, _a in _ffi.FUNCTIONS]
+    assert sorted(set(in_header) - set(declared)) == [], "hair.h has functions _ffi.py does not declare"
+    assert sorted(set(declared) - set(in_header)) == [], "_ffi.py declares functions hair.h no longer has"
+    assert declared == in_header  # and in the header's order
 
 
-def test_header_structs_are_all_mirrored(header_text):
-    ids = dict(re.findall(r"#define HAIR_STRUCT_(\w+) (\d+)", header_text))
+def test_prototypes_match_the_header(header, gen_ffi):
+    types = gen_ffi.Types(header)
+    declared = {name: (restype, argtypes) for name, restype, argtypes in _ffi.FUNCTIONS}
+    for f in header.functions:
+        restype, argtypes = declared[f.name]
+        assert len(argtypes) == len(f.params), f"{f.name}: {len(f.params)} parameters in hair.h, {len(argtypes)} in _ffi.py"
+        want = types.ret(f.ret, f.name)
+        assert (restype is None and want == "None") or restype is eval(want, vars(_ffi)), f"{f.name}: returns {f.ret.text}"
+        for p, have in zip(f.params, argtypes):
+            got = eval(types.param(p, f.name), vars(_ffi))
+            # a sized const char * is passed as a byte buffer (c_void_p)
+            assert have is got or (p.base == "char" and have is ctypes.c_void_p), f"{f.name}: parameter {p.text}"
+
+
+def test_header_structs_are_all_mirrored(header):
+    for s in header.structs:
+        cls = getattr(_ffi, s.name, None)
+        assert cls is not None, f"hair.h has struct {s.name}, _ffi.py does not"
+        assert [f[0] for f in cls._fields_] == [d.name for d in s.fields], f"struct {s.name}: fields differ from hair.h"
+    ids = {c.name: c.value for c in header.constants if c.name.startswith("HAIR_STRUCT_")}
     mirrored = {sid for sid, _cls in _ffi.STRUCTS.values()}
-    missing = sorted(name for name, sid in ids.items() if int(sid) not in mirrored)
-    if missing:
-        pytest.skip(f"hair.h has structs _ffi.py does not mirror yet: {', '.join(missing)}")
+    assert sorted(name for name, sid in ids.items() if sid not in mirrored) == [], "struct ids _ffi.STRUCTS lacks"
+    assert len(_ffi.STRUCTS) == len(ids)
 
 
-def test_constants_match_the_header(header_text):
-    defines = dict(re.findall(r"#define HAIR_(\w+) (-?[0-9.e]+f?)\b", header_text))
-    for name in ("CONTOUR_SAMPLES", "MIN_CONTROL_POINTS", "MAX_CONTROL_POINTS", "MAX_SEGMENTS", "MAX_SCALP_GRID",
-                 "MAX_DEPTH", "MAX_CHILDREN", "MAX_NAME", "SAMPLING_UV", "SAMPLING_AREA", "ABI_VERSION"):
-        assert int(defines[name]) == getattr(_ffi, name), name
-    codes = dict(re.findall(r"X\((HAIR_\w+), (-?\d+),", header_text))
-    assert {int(v): k for k, v in codes.items()} == _ffi.RESULT_NAMES
+def test_constants_match_the_header(header, gen_ffi):
+    for c in header.constants:
+        name = gen_ffi.py_name(c.name)
+        assert getattr(_ffi, name, None) == c.value, f"{c.name} = {c.value} in hair.h, {getattr(_ffi, name, None)} in _ffi.py"
+    assert {value: name for name, value, _t in header.results} == _ffi.RESULT_NAMES

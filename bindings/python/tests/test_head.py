@@ -50,7 +50,7 @@ def raw_head():
     size = lib.hair_mesh_size(_ffi.DEFAULT_HEAD_MAX_VERTICES, _ffi.DEFAULT_HEAD_MAX_TRIANGLES)
     mem = ctypes.create_string_buffer(size)
     mesh = c_void_p()
-    assert lib.hair_mesh_init(mem, size, _ffi.DEFAULT_HEAD_MAX_VERTICES, _ffi.DEFAULT_HEAD_MAX_TRIANGLES, byref(mesh)) == 0
+    assert lib.hair_mesh_init(_ffi.DEFAULT_HEAD_MAX_VERTICES, _ffi.DEFAULT_HEAD_MAX_TRIANGLES, mem, size, byref(mesh)) == 0
     assert lib.hair_mesh_build_default_head(mesh, None) == 0
     info = _ffi.hair_mesh_info()
     lib.hair_mesh_get_info(mesh, byref(info))

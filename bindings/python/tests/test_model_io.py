@@ -17,7 +17,7 @@ def raw_save(model):
     n = lib.hair_model_save_size(model._ctx)
     buf = ctypes.create_string_buffer(n)
     w = c_size_t()
-    assert lib.hair_model_save(model._ctx, buf, n, byref(w)) == 0
+    assert lib.hair_model_save(model._ctx, buf, n, byref(w), None, 0) == 0
     return buf.raw[: w.value]
 
 
@@ -27,9 +27,9 @@ def raw_export(model, fmt, **fields):
     for k, v in fields.items():
         setattr(d, k, v)
     need = c_size_t()
-    assert lib.hair_export(model._ctx, fmt, byref(d), None, 0, byref(need)) == 0
+    assert lib.hair_export(model._ctx, fmt, byref(d), None, 0, byref(need), None, 0) == 0
     buf = ctypes.create_string_buffer(need.value)
-    assert lib.hair_export(model._ctx, fmt, byref(d), buf, need.value, byref(need)) == 0
+    assert lib.hair_export(model._ctx, fmt, byref(d), buf, need.value, byref(need), None, 0) == 0
     return buf.raw[: need.value]
 
 

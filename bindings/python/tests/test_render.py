@@ -116,7 +116,7 @@ def raw_render(model, width, height, head=None, shadows=True):
     cam.fov_y = np.float32(45) * np.float32(math.pi / 180.0)
     rmem = ctypes.create_string_buffer(lib.hair_raster_size(width, height))
     r = c_void_p()
-    assert lib.hair_raster_init(rmem, len(rmem), width, height, byref(r)) == 0
+    assert lib.hair_raster_init(width, height, rmem, len(rmem), byref(r)) == 0
     lib.hair_raster_clear(r, (c_float * 4)(0.92, 0.92, 0.94, 1.0))
     if head is not None:
         p, i = np.ascontiguousarray(head.positions), np.ascontiguousarray(head.indices)

@@ -1,29 +1,75 @@
 /*
  * libhair — multiresolution hair modeling (Kim & Neumann, SIGGRAPH 2002).
  *
- * The one public header. C99, C standard library only. Sections: core, trig,
- * scalp, tree, strands, example.
+ * The one public header: C99, the C standard library only.
  *
- * Conventions (see DESIGN.md §3):
- *  - libhair never allocates: hair_ctx_size() says how many bytes a
- *    configuration needs, hair_ctx_init() carves everything from that block.
- *  - Every fallible call returns hair_result: 0 (HAIR_OK) or a negative code.
- *    The context keeps the last error message (hair_ctx_message), naming the
- *    field and value. A failed call leaves the model exactly as it was.
+ * Contents (each section below opens with a banner "N. name"):
+ *    1. core      versions, limits, result codes, the objects, the context
+ *    2. abi       struct ids, sizes and field offsets, for binding generators
+ *    3. trig      tabulated sin, cos, acos, atan2 and exp (paper §8)
+ *    4. scalp     the scalp patch, and fitting it to a head mesh (§4.2)
+ *    5. tree      clusters: generalized cylinders in a hair tree, their names
+ *                 and colours (§3, §4.1, §4.4, appendix A)
+ *    6. strands   root sampling, owners, the update, the strand buffer
+ *                 (§4.3, §4.4, appendix B)
+ *    7. edit      edits with bind/update, curl, temporary binding, copy/paste
+ *                 (§5.1, §5.2, appendix C)
+ *    8. undo      the undo journal
+ *    9. select    picking and selection (§5.3)
+ *   10. mesh      head meshes in caller memory (§5.4)
+ *   11. cpt       the closest point transform and penetration avoidance (§5.4)
+ *   12. render    level of detail, shading, shadows, visibility order, the
+ *                 software preview (§6)
+ *   13. example   the built-in styles: the paper's Table 1 load and figures
+ *   14. io        model files, exports, imports
+ *
+ * Conventions:
+ *  - libhair never allocates. Each object (context, mesh, closest point
+ *    transform, shadow maps, raster) lives in a block of caller memory:
+ *    its *_size() call says how many bytes a configuration needs, its
+ *    *_init(configuration, mem, bytes, &out) carves the object from that
+ *    block (any alignment). There is nothing to free.
+ *  - Every fallible call returns hair_result: HAIR_OK (0) or a negative
+ *    code; its comment lists the codes it returns and when. A failed call
+ *    leaves everything as it was. Calls that change a context leave a
+ *    message naming the field and value in it (hair_ctx_message); calls on
+ *    a mesh, a transform, shadow maps or a raster leave theirs in that
+ *    object; calls that only read a context (const) take a message buffer
+ *    where they have more to say than the code.
+ *  - "Busy": a call that changes the model returns HAIR_E_STATE while an
+ *    update is open (hair_update_prepare .. hair_update_finish) or an edit
+ *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel).
  *  - Clusters are 32-bit handles: slot index + generation. Handle id 0 is
- *    never valid; a stale handle is detected and reported, never followed.
- *  - No globals, no threads: two contexts never share state. One context may
- *    be used from one thread at a time, except hair_update_range(), which may
- *    run on disjoint ranges from several threads between hair_update_prepare()
- *    and hair_update_finish().
- *  - Determinism: the same calls with the same seed give bit-identical strand
- *    buffers on one build. The library is compiled with -ffp-contract=off so
- *    that FMA contraction cannot change the bits between compilers/targets.
+ *    never valid; a stale handle is detected (HAIR_E_HANDLE), never
+ *    followed.
+ *  - Threads: no globals and no threads of its own, so two objects never
+ *    share state. A call that takes an object const only reads it: any
+ *    number of threads may make such calls on one object at once while no
+ *    thread is in a call that takes it non-const, which needs the object
+ *    to itself. The one exception is hair_update_range, which several
+ *    threads run at once on disjoint ranges of one context (strands).
+ *  - Determinism: the same calls with the same seed give bit-identical
+ *    strand buffers on one build. The library is compiled with
+ *    -ffp-contract=off so that FMA contraction cannot change the bits
+ *    between compilers and targets.
  *  - Units: world space in centimetres, y up, head centred near the origin,
  *    facing +z. Scalp space (u, v) in [0,1]^2. Angles in radians.
  *  - Public structs hold fixed-width integers, floats and pointers only.
  *    Versioned structs start with uint32_t struct_size; initialise them with
- *    their *_init() function (zero = default for every other field).
+ *    their *_init() function, which sets every default (the library reads
+ *    min(struct_size, its own size) bytes and takes the rest as defaults).
+ *
+ * HAIR_ABI_VERSION history:
+ *   1  the first release.
+ *   2  The *_init calls take their configuration first, then the memory:
+ *      hair_mesh_init(max_vertices, max_triangles, mem, bytes, out) and
+ *      hair_raster_init(width, height, mem, bytes, out), as hair_ctx_init,
+ *      hair_cpt_init and hair_shadow_init (they took mem, bytes first).
+ *      hair_model_save and hair_export read a const context and take
+ *      (message, message_cap) last: their message goes there, no longer
+ *      into the context. Added hair_preview_desc (struct id 45),
+ *      HAIR_PREVIEW_*, hair_preview_desc_init, hair_preview_scratch_size
+ *      and hair_preview_render.
  */
 #ifndef HAIR_HAIR_H
 #define HAIR_HAIR_H
@@ -44,17 +90,17 @@ extern "C" {
 #endif
 
 /* ====================================================================== */
-/* core                                                                   */
+/* 1. core                                                                */
 /* ====================================================================== */
 
-/* Library version, and the ABI version of the structs below. hair_version()
- * returns HAIR_VERSION of the library actually linked; compare with the
- * macro to detect a header/library mismatch. */
+/* Library version, and the ABI version of the structs and calls below.
+ * hair_version() returns HAIR_VERSION of the library actually linked;
+ * compare with the macro to detect a header/library mismatch. */
 #define HAIR_VERSION_MAJOR 0
 #define HAIR_VERSION_MINOR 1
 #define HAIR_VERSION_PATCH 0
 #define HAIR_VERSION ((HAIR_VERSION_MAJOR << 16) | (HAIR_VERSION_MINOR << 8) | HAIR_VERSION_PATCH)
-#define HAIR_ABI_VERSION 1
+#define HAIR_ABI_VERSION 2
 
 /* Fixed sizes of the model (paper §4.1: N = 32 contour samples). */
 #define HAIR_CONTOUR_SAMPLES 32
@@ -90,48 +136,14 @@ HAIR_API uint32_t hair_version(void);
 /* HAIR_ABI_VERSION of the linked library. */
 HAIR_API uint32_t hair_abi_version(void);
 
-/* Sizes of the public structs as the library was compiled, for binding
- * generators to check their layouts (HAIR_STRUCT_* ids; 0 for an unknown id). */
-#define HAIR_STRUCT_CTX_DESC 1
-#define HAIR_STRUCT_GC 2
-#define HAIR_STRUCT_SCALP_CONTOUR 3
-#define HAIR_STRUCT_ROOT_DESC 4
-#define HAIR_STRUCT_SUBDIVIDE_DESC 5
-#define HAIR_STRUCT_CLUSTER_INFO 6
-#define HAIR_STRUCT_STRAND_DESC 7
-#define HAIR_STRUCT_STRANDS_VIEW 8
-#define HAIR_STRUCT_STRAND_INFO 9
-#define HAIR_STRUCT_EXAMPLE_DESC 10
-#define HAIR_STRUCT_MODEL_STATS 11
-#define HAIR_STRUCT_EDIT_DESC 12
-#define HAIR_STRUCT_EDIT_PARAMS 13
-#define HAIR_STRUCT_CURL_DESC 14
-#define HAIR_STRUCT_UNDO_STATE 15
-#define HAIR_STRUCT_PICK 16
-#define HAIR_STRUCT_LOD 17
-#define HAIR_STRUCT_SHADE_DESC 18
-#define HAIR_STRUCT_SHADOW_DESC 19
-#define HAIR_STRUCT_CAMERA 20
-/* mesh, cpt, scalp fitting (issue 4): ids 40..49 */
-#define HAIR_STRUCT_MESH_LOAD_DESC 40
-#define HAIR_STRUCT_MESH_INFO 41
-#define HAIR_STRUCT_CPT_DESC 42
-#define HAIR_STRUCT_CPT_STATS 43
-#define HAIR_STRUCT_SCALP_FIT_DESC 44
-#define HAIR_STRUCT_MODEL_FILE_INFO 32 /* 32..47: io (model files, exports, imports) */
-#define HAIR_STRUCT_EXPORT_DESC 33
-#define HAIR_STRUCT_IMPORT_DESC 34
-#define HAIR_STRUCT_IMPORT_INFO 35
-#define HAIR_STRUCT_REF_STRANDS 36
-HAIR_API uint32_t hair_abi_struct_size(int32_t struct_id);
-
-/* Byte offset of a field of a public struct ("positions" of
- * HAIR_STRUCT_STRANDS_VIEW), or UINT32_MAX for an unknown struct or field.
- * Nested fields are named with a dot ("contour.radius"). */
-HAIR_API uint32_t hair_abi_struct_offset(int32_t struct_id, const char *field);
-
-/* Opaque context: the whole model lives in caller memory. */
+/* The objects, all opaque, each in caller memory (its section says more):
+ * the model (core), a head mesh (mesh), a closest point transform of a mesh
+ * (cpt), opacity shadow maps for one light and a picture (render). */
 typedef struct hair_ctx hair_ctx;
+typedef struct hair_mesh hair_mesh;
+typedef struct hair_cpt hair_cpt;
+typedef struct hair_shadow hair_shadow;
+typedef struct hair_raster hair_raster;
 
 /* Capacities of a context. Zero means the default given beside the field. */
 typedef struct hair_ctx_desc {
@@ -161,15 +173,15 @@ HAIR_API const char *hair_ctx_desc_error(const hair_ctx_desc *desc);
 /* Builds an empty model in mem (any alignment; bytes >= hair_ctx_size(desc)).
  * The default scalp is installed. mem must stay valid and untouched by the
  * caller until the context is no longer used; there is nothing to free.
- * Errors: HAIR_E_ARGUMENT (bad desc or NULL: hair_ctx_desc_error says
- * why), HAIR_E_MEMORY (bytes < hair_ctx_size(desc)). */
+ * Errors: HAIR_E_ARGUMENT (desc, mem or out NULL, or a bad desc:
+ * hair_ctx_desc_error says why), HAIR_E_MEMORY (bytes < hair_ctx_size(desc)). */
 HAIR_API hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, hair_ctx **out);
 
 /* The resolved configuration (defaults filled in). */
 HAIR_API void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out);
 
-/* The message of the last failed call on ctx ("" when none). Valid until the
- * next call on ctx. */
+/* The message of the last failed call that changed ctx ("" when none).
+ * Valid until the next such call. */
 HAIR_API const char *hair_ctx_message(const hair_ctx *ctx);
 
 /* Removes every cluster (strands become bald) and the undo history; the
@@ -196,7 +208,56 @@ typedef struct hair_model_stats {
 HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 
 /* ====================================================================== */
-/* trig: tabulated functions (paper §8), no libm                          */
+/* 2. abi: struct layouts, for binding generators                         */
+/* ====================================================================== */
+
+/* One id per public struct, for hair_abi_struct_size and
+ * hair_abi_struct_offset. Ids are permanent: a struct keeps its id for
+ * ever, a new struct takes the next id after the highest (46 next), and an
+ * id is never reused (21..31 and 37..39 are unused and stay so). */
+#define HAIR_STRUCT_CTX_DESC 1         /* core */
+#define HAIR_STRUCT_GC 2               /* tree */
+#define HAIR_STRUCT_SCALP_CONTOUR 3    /* tree */
+#define HAIR_STRUCT_ROOT_DESC 4        /* tree */
+#define HAIR_STRUCT_SUBDIVIDE_DESC 5   /* tree */
+#define HAIR_STRUCT_CLUSTER_INFO 6     /* tree */
+#define HAIR_STRUCT_STRAND_DESC 7      /* strands */
+#define HAIR_STRUCT_STRANDS_VIEW 8     /* strands */
+#define HAIR_STRUCT_STRAND_INFO 9      /* strands */
+#define HAIR_STRUCT_EXAMPLE_DESC 10    /* example */
+#define HAIR_STRUCT_MODEL_STATS 11     /* core */
+#define HAIR_STRUCT_EDIT_DESC 12       /* edit */
+#define HAIR_STRUCT_EDIT_PARAMS 13     /* edit */
+#define HAIR_STRUCT_CURL_DESC 14       /* edit */
+#define HAIR_STRUCT_UNDO_STATE 15      /* undo */
+#define HAIR_STRUCT_PICK 16            /* select */
+#define HAIR_STRUCT_LOD 17             /* render */
+#define HAIR_STRUCT_SHADE_DESC 18      /* render */
+#define HAIR_STRUCT_SHADOW_DESC 19     /* render */
+#define HAIR_STRUCT_CAMERA 20          /* render */
+#define HAIR_STRUCT_MODEL_FILE_INFO 32 /* io */
+#define HAIR_STRUCT_EXPORT_DESC 33     /* io */
+#define HAIR_STRUCT_IMPORT_DESC 34     /* io */
+#define HAIR_STRUCT_IMPORT_INFO 35     /* io */
+#define HAIR_STRUCT_REF_STRANDS 36     /* io */
+#define HAIR_STRUCT_MESH_LOAD_DESC 40  /* mesh */
+#define HAIR_STRUCT_MESH_INFO 41       /* mesh */
+#define HAIR_STRUCT_CPT_DESC 42        /* cpt */
+#define HAIR_STRUCT_CPT_STATS 43       /* cpt */
+#define HAIR_STRUCT_SCALP_FIT_DESC 44  /* scalp */
+#define HAIR_STRUCT_PREVIEW_DESC 45    /* render */
+
+/* sizeof the struct of that id as the library was compiled; 0 for an
+ * unknown id. */
+HAIR_API uint32_t hair_abi_struct_size(int32_t struct_id);
+
+/* Byte offset of a field of a public struct ("positions" of
+ * HAIR_STRUCT_STRANDS_VIEW), or UINT32_MAX for an unknown struct or field.
+ * Nested fields are named with a dot ("contour.radius"). */
+HAIR_API uint32_t hair_abi_struct_offset(int32_t struct_id, const char *field);
+
+/* ====================================================================== */
+/* 3. trig: tabulated functions (paper §8), no libm                       */
 /* ====================================================================== */
 
 /* Maximum absolute error against double-precision libm, measured by
@@ -217,8 +278,13 @@ HAIR_API float hair_acosf(float x);
 /* Result in [-pi, pi], as atan2. */
 HAIR_API float hair_atan2f(float y, float x);
 
+/* exp(-x) for x >= 0 (the shadow maps' transmittance), tabulated: 4096
+ * intervals over [0, 32], 0 beyond; 1 for x <= 0. */
+#define HAIR_TRIG_EXP_MAX_ERROR 1e-5f
+HAIR_API float hair_expf_neg(float x);
+
 /* ====================================================================== */
-/* scalp (paper §4.2)                                                     */
+/* 4. scalp (paper §4.2)                                                  */
 /* ====================================================================== */
 
 /* The scalp is a tensor-product uniform Catmull-Rom patch S(u,v) over a grid
@@ -232,25 +298,59 @@ HAIR_API float hair_atan2f(float y, float x);
  *
  * Setting the scalp moves every sampled strand root (they stay at their
  * (u,v)) and regenerates every strand; cluster skeletons are not moved.
- * Errors: HAIR_E_ARGUMENT for a bad size or a non-finite coordinate. */
+ * Errors: HAIR_E_ARGUMENT (ctx or points NULL, a size outside
+ * 3..HAIR_MAX_SCALP_GRID, a coordinate not finite), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_scalp_set_grid(hair_ctx *ctx, uint32_t cols, uint32_t rows, const float *points);
 
 /* The default scalp: 9 x 9 control points on a sphere of 9 cm radius centred
  * at the origin, covering the top and back of the head from the forehead
  * hairline to the nape (u from the left ear, -x, to the right ear, +x; v from
- * the front hairline over the crown to the nape). */
+ * the front hairline over the crown to the nape). Errors: HAIR_E_ARGUMENT
+ * (ctx NULL), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_scalp_set_default(hair_ctx *ctx);
 
 /* Copies the grid into points (capacity in floats); *cols and *rows receive the
- * size. HAIR_E_CAPACITY when cap < 3*cols*rows (the sizes are still set). */
+ * size. Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_CAPACITY (cap <
+ * 3*cols*rows; the sizes are still set). */
 HAIR_API hair_result hair_scalp_get_grid(const hair_ctx *ctx, uint32_t *cols, uint32_t *rows, float *points, uint32_t cap);
 
 /* S(u,v) and the unit outward normal; u, v are clamped to [0,1]. Either
- * output may be NULL. */
+ * output may be NULL. Errors: HAIR_E_ARGUMENT (ctx NULL, u or v not finite). */
 HAIR_API hair_result hair_scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float normal[3]);
 
+/* ---- fitting the scalp to a head mesh (section 10) ---------------------- */
+
+/* Wraps the scalp patch over a head mesh: control point (i, j) is cast from
+ * `center` along the direction of the default scalp's grid,
+ * (sin a, cos a sin e, cos a cos e) with a from -side to +side across the
+ * head (u, -x to +x) and e from front (above the horizontal, at the
+ * forehead hairline) over the crown to pi + back (below the horizontal, at
+ * the nape) (v), and placed at the ray's first hit on the mesh, lifted by
+ * `offset` along the mesh normal. With `points`, cols x rows given points
+ * (row by row) are projected to their closest points on the mesh instead.
+ * A ray that misses (an open mesh) falls back to the closest point of the
+ * mesh to center + 9 cm along it. Every control point stays editable with
+ * hair_scalp_get_grid / hair_scalp_set_grid. */
+typedef struct hair_scalp_fit_desc {
+    uint32_t struct_size;
+    uint32_t cols, rows;  /* default 9 x 9, 3..HAIR_MAX_SCALP_GRID */
+    float center[3];      /* cm; default the origin */
+    float front;          /* radians; default 30 degrees, [-pi/2, pi/2] */
+    float back;           /* radians; default 35 degrees, [-pi/2, pi/2] */
+    float side;           /* radians; default 80 degrees, (0, pi/2) */
+    float offset;         /* cm; default 0, [0, 10] */
+    const float *points;  /* optional picked points, 3 * cols * rows floats */
+} hair_scalp_fit_desc;
+
+HAIR_API void hair_scalp_fit_desc_init(hair_scalp_fit_desc *d);
+
+/* The mesh is only read. Errors: HAIR_E_ARGUMENT (ctx NULL, mesh NULL or
+ * not a mesh, desc NULL or not initialised, a field out of its range, a
+ * picked point not finite), HAIR_E_STATE (busy, or the mesh is empty). */
+HAIR_API hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const hair_scalp_fit_desc *desc);
+
 /* ====================================================================== */
-/* tree (paper §3, §4.1, §4.4, appendix A)                                */
+/* 5. tree (paper §3, §4.1, §4.4, appendix A)                             */
 /* ====================================================================== */
 
 typedef struct hair_cluster {
@@ -301,9 +401,10 @@ HAIR_API void hair_root_desc_init(hair_root_desc *d);
 /* Creates a root cluster: skeleton P_k = S(u_c,v_c) + k L/(K-1) N_0, world
  * contour from the scalp contour projected on the plane through P_0
  * perpendicular to N_0, copied to every control point. Roots are siblings,
- * appended after the existing ones. Errors: HAIR_E_ARGUMENT (non-finite
- * values, radius <= 0, R(theta) <= 0, centre outside [0,1]^2, length <= 0),
- * HAIR_E_CAPACITY (no free cluster). */
+ * appended after the existing ones. One undo step. Errors: HAIR_E_ARGUMENT
+ * (ctx NULL, desc NULL or not initialised, non-finite values, radius <= 0,
+ * R(theta) <= 0, centre outside [0,1]^2, length outside (0, 1e4]),
+ * HAIR_E_CAPACITY (no free cluster), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, hair_cluster *out);
 
 typedef struct hair_subdivide_desc {
@@ -324,14 +425,21 @@ HAIR_API void hair_subdivide_desc_init(hair_subdivide_desc *d);
  * rho_world/sqrt(N), skeletons following the parent's GC from each child's
  * (r, theta) with the root on the scalp (eq. 5); scale and twist inherited.
  * The handles of the children are written to children (if not NULL) up to
- * cap. Errors: HAIR_E_HANDLE, HAIR_E_ARGUMENT, HAIR_E_STATE (the cluster
- * already has children or is at depth HAIR_MAX_DEPTH-1), HAIR_E_CAPACITY. */
+ * cap. One undo step. Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not
+ * initialised, a field out of its range), HAIR_E_HANDLE (c stale),
+ * HAIR_E_STATE (busy, the cluster already has children or is at depth
+ * HAIR_MAX_DEPTH-1), HAIR_E_CAPACITY (fewer than N free clusters). */
 HAIR_API hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_subdivide_desc *desc, hair_cluster *children, uint32_t cap);
 
-/* Deletes a cluster and its whole sub-tree. Their handles become stale. */
+/* Deletes a cluster and its whole sub-tree. Their handles become stale.
+ * One undo step. Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_HANDLE (c
+ * stale), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_delete(hair_ctx *ctx, hair_cluster c);
 
-/* Deletes the sub-tree below c (undoes a subdivision); c becomes a leaf. */
+/* Deletes the sub-tree below c (undoes a subdivision); c becomes a leaf.
+ * HAIR_OK and nothing happens (no undo step) when c has no children.
+ * Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_HANDLE (c stale), HAIR_E_STATE
+ * (busy). */
 HAIR_API hair_result hair_cluster_delete_children(hair_ctx *ctx, hair_cluster c);
 
 /* 1 if c names a live cluster of ctx, else 0. */
@@ -349,6 +457,8 @@ typedef struct hair_cluster_info {
     uint32_t strand_count;     /* strand buffer, as of the last update */
 } hair_cluster_info;
 
+/* Errors: HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE (ctx NULL or c stale:
+ * *out is zeroed). */
 HAIR_API hair_result hair_cluster_get_info(const hair_ctx *ctx, hair_cluster c, hair_cluster_info *out);
 
 /* Traversal; each returns id 0 when there is none or c is not valid. */
@@ -358,34 +468,70 @@ HAIR_API hair_cluster hair_cluster_first_child(const hair_ctx *ctx, hair_cluster
 HAIR_API hair_cluster hair_cluster_next_sibling(const hair_ctx *ctx, hair_cluster c);
 HAIR_API hair_cluster hair_cluster_prev_sibling(const hair_ctx *ctx, hair_cluster c);
 
-/* Reads / writes every GC parameter. Writing validates everything first
- * (finite values, radius > 0, R(theta) > 0 at every sample, scales > 0,
- * a normal0 not parallel to the first tangent) and marks the strands of the
- * leaves at or below c for regeneration; descendants are not moved (editing
- * with bind/update does that). */
+/* Reads every GC parameter. Errors: HAIR_E_ARGUMENT (out NULL),
+ * HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_get_gc(const hair_ctx *ctx, hair_cluster c, hair_gc *out);
+
+/* Writes every GC parameter. Validates everything first (finite values,
+ * radius > 0, R(theta) > 0 at every sample, scales > 0, |twist| <= 1e4, no
+ * two consecutive control points equal, a normal0 not parallel to the
+ * first tangent) and marks the strands of the leaves at or below c for
+ * regeneration; descendants are not moved (editing with bind/update does
+ * that). One undo step. Errors: HAIR_E_ARGUMENT (ctx NULL, gc NULL or its
+ * struct_size not sizeof(hair_gc), a value the validation rejects),
+ * HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_set_gc(hair_ctx *ctx, hair_cluster c, const hair_gc *gc);
 
+/* Errors: HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_get_scalp_contour(const hair_ctx *ctx, hair_cluster c, hair_scalp_contour *out);
 
 /* Equation 4 exactly: V(r,theta,t) = C(t) + r R(theta,t) {cos(th) S_N(t) N(t)
  * + sin(th) S_B(t) B(t)}, th = theta + W(t). For t outside [0,1] the GC
  * goes on straight along its end tangent with the end's frame, contour,
- * scale and twist (so hair_cluster_bind is exact past the ends too). */
+ * scale and twist (so hair_cluster_bind is exact past the ends too).
+ * Errors: HAIR_E_ARGUMENT (out NULL, r, theta or t not finite),
+ * HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_eval(const hair_ctx *ctx, hair_cluster c, float r, float theta, float t, float out[3]);
 
 /* The skeleton and its frame at t: frame[0..2] = C(t), [3..5] = T(t),
  * [6..8] = N(t), [9..11] = B(t) (orthonormal, B = T x N). The frame is
  * rotation-minimizing (double reflection, 4 steps per control interval),
- * stored at those steps and carried to t by one more reflection. */
+ * stored at those steps and carried to t by one more reflection.
+ * Errors: HAIR_E_ARGUMENT (frame NULL, t not finite), HAIR_E_HANDLE (ctx
+ * NULL or c stale). */
 HAIR_API hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t, float frame[12]);
 
 /* Closest point on the skeleton to p: *t in [0,1] and the distance in cm
- * (a tabulated search refined by Newton steps; appendix C). */
+ * (a tabulated search refined by Newton steps; appendix C); t and distance
+ * may be NULL. Errors: HAIR_E_ARGUMENT (p NULL or not finite),
+ * HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_closest_point(const hair_ctx *ctx, hair_cluster c, const float p[3], float *t, float *distance);
 
+/* ---- names and colours: an artist's labels, kept in model files --------- */
+
+/* Names a cluster: up to HAIR_MAX_NAME bytes of UTF-8 without control
+ * characters; NULL or "" removes it. One undo step. Errors:
+ * HAIR_E_ARGUMENT (ctx NULL, a name too long or with a control character,
+ * naming the byte), HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
+#define HAIR_MAX_NAME 31
+HAIR_API hair_result hair_cluster_set_name(hair_ctx *ctx, hair_cluster c, const char *name);
+/* Copies the name into out (cap bytes, NUL-terminated, truncated to fit;
+ * out may be NULL to ask the length) and returns its length, 0 for none,
+ * or HAIR_E_HANDLE (ctx NULL or c stale). */
+HAIR_API int32_t hair_cluster_get_name(const hair_ctx *ctx, hair_cluster c, char *out, uint32_t cap);
+
+/* Sets the colour of a cluster (its descendants inherit it unless they
+ * have their own); NULL rgb removes it. Used by hair_shade and the
+ * exports. One undo step. Errors: HAIR_E_ARGUMENT (ctx NULL, a component
+ * not finite or < 0), HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rgb[3]);
+/* The colour c draws with: its own or the nearest ancestor's. Errors:
+ * HAIR_E_ARGUMENT (rgb NULL), HAIR_E_HANDLE (ctx NULL or c stale),
+ * HAIR_E_NOT_FOUND (none is set: the shading's base colour applies). */
+HAIR_API hair_result hair_cluster_get_color(const hair_ctx *ctx, hair_cluster c, float rgb[3]);
+
 /* ====================================================================== */
-/* strands (paper §4.3, §4.4, appendix B)                                 */
+/* 6. strands (paper §4.3, §4.4, appendix B)                              */
 /* ====================================================================== */
 
 #define HAIR_SAMPLING_UV 0   /* uniform in (u,v), the paper's */
@@ -404,7 +550,9 @@ HAIR_API void hair_strand_desc_init(hair_strand_desc *d);
 /* Sets the strand count and shape. Roots come from a low-discrepancy
  * sequence with a seed-dependent offset, so the first n strands of any
  * count are an even subset of the scalp, and raising the count keeps the
- * existing roots. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
+ * existing roots. Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not
+ * initialised, segments, tip_variation or sampling out of range),
+ * HAIR_E_CAPACITY (count > max_strands), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc);
 HAIR_API void hair_strands_get_desc(const hair_ctx *ctx, hair_strand_desc *out);
 
@@ -431,7 +579,15 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *   hair_update_finish    one thread: marks everything clean (and makes any
  *                         frames whose range was not run).
  * hair_update() does all three. Between prepare and finish only
- * hair_update_range may be called. */
+ * hair_update_range may be called (and the calls that only read the
+ * model: no strand of the buffer is stable there, though).
+ * An open edit does not stop an update: drag steps and updates alternate.
+ *
+ * Errors: hair_update_prepare: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (an
+ * update is already open). hair_update_range: HAIR_E_ARGUMENT (ctx NULL,
+ * a range outside [0, strand_count)), HAIR_E_STATE (no update is open); no
+ * message. hair_update_finish: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE
+ * (no update is open). */
 HAIR_API hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count);
 HAIR_API hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count);
 HAIR_API hair_result hair_update_finish(hair_ctx *ctx);
@@ -440,7 +596,14 @@ HAIR_API hair_result hair_update_finish(hair_ctx *ctx);
  * remake (0 when nothing changed). A job system can run a small update as
  * one range rather than wake every thread for it. 0 outside an update. */
 HAIR_API uint32_t hair_update_pending(const hair_ctx *ctx);
+/* The three steps on the calling thread. Errors: those of
+ * hair_update_prepare, HAIR_E_ARGUMENT (ctx NULL) and HAIR_E_STATE (an
+ * update is already open). */
 HAIR_API hair_result hair_update(hair_ctx *ctx);
+
+/* Counts the updates that changed the strand buffer, so caches (shadow
+ * maps, GPU buffers, the preview's scratch) know when to rebuild. */
+HAIR_API uint32_t hair_strands_serial(const hair_ctx *ctx);
 
 /* The strand buffer: strand_count polylines of vertices_per_strand = S+1
  * vertices, xyz float triples, strand i at positions + 3*i*vertices_per_strand,
@@ -467,15 +630,18 @@ typedef struct hair_strand_info {
     float eta;           /* tip length factor */
 } hair_strand_info;
 
-/* Information on output strand index (0..strand_count-1). */
+/* Information on output strand index (0..strand_count-1). Errors:
+ * HAIR_E_ARGUMENT (ctx or out NULL, index >= strand_count). */
 HAIR_API hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, hair_strand_info *out);
 
 /* FINDOWNEROFHAIRSTRAND for a scalp point: the owning leaf and (r, theta)
- * relative to its scalp contour. HAIR_E_NOT_FOUND when the point is bald. */
+ * relative to its scalp contour (each output may be NULL). Errors:
+ * HAIR_E_ARGUMENT (ctx NULL, u or v not finite), HAIR_E_NOT_FOUND (the
+ * point is bald). */
 HAIR_API hair_result hair_strands_find_owner(const hair_ctx *ctx, float u, float v, hair_cluster *owner, float *r, float *theta);
 
 /* ====================================================================== */
-/* edit (paper §5.1, §5.2, appendix C)                                    */
+/* 7. edit (paper §5.1, §5.2, appendix C)                                 */
 /* ====================================================================== */
 
 /* An edit of one cluster at any depth. hair_edit_begin binds every point
@@ -501,7 +667,7 @@ HAIR_API void hair_edit_desc_init(hair_edit_desc *d);
 
 typedef struct hair_edit_params {
     uint32_t struct_size;
-    float translate[3];  /* cm */
+    float translate[3];  /* cm; |x| <= 1e4 each */
     float scale_n;       /* factor on S_N; default 1, (0, 100] */
     float scale_b;       /* factor on S_B; default 1, (0, 100] */
     float radius_scale;  /* factor on the contour (radius and offsets); default 1, (0, 100] */
@@ -510,16 +676,24 @@ typedef struct hair_edit_params {
 
 HAIR_API void hair_edit_params_init(hair_edit_params *p);
 
-/* Errors: HAIR_E_HANDLE, HAIR_E_ARGUMENT, HAIR_E_STATE (an edit or an
- * update is already open). */
+/* Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not initialised,
+ * control_point >= K, falloff outside [0, 16]), HAIR_E_HANDLE (c stale),
+ * HAIR_E_STATE (busy: an edit or an update is already open). */
 HAIR_API hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc *desc);
 /* One step: the edited GC is its begin state with p applied around the
- * picked control point. Non-finite values: HAIR_E_ARGUMENT, nothing moves. */
+ * picked control point. Errors: HAIR_E_ARGUMENT (ctx NULL, p NULL or not
+ * initialised, a value outside its range, or a GC that would not be valid,
+ * as hair_cluster_set_gc checks: nothing moves), HAIR_E_STATE (no edit is
+ * open). */
 HAIR_API hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *p);
-/* Shorthands for hair_edit_apply with one kind of change. */
+/* Shorthands for hair_edit_apply with one kind of change. Errors: those
+ * of hair_edit_apply, HAIR_E_ARGUMENT and HAIR_E_STATE. */
 HAIR_API hair_result hair_edit_move(hair_ctx *ctx, float dx, float dy, float dz);
 HAIR_API hair_result hair_edit_scale(hair_ctx *ctx, float scale_n, float scale_b, float radius_scale);
 HAIR_API hair_result hair_edit_twist(hair_ctx *ctx, float angle);
+/* Closes the edit as one undo step (end) or puts the model back as it was
+ * at begin (cancel). Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (no
+ * edit is open). */
 HAIR_API hair_result hair_edit_end(hair_ctx *ctx);
 HAIR_API hair_result hair_edit_cancel(hair_ctx *ctx);
 HAIR_API int32_t hair_edit_is_open(const hair_ctx *ctx);
@@ -528,29 +702,38 @@ HAIR_API int32_t hair_edit_is_open(const hair_ctx *ctx);
  * hair_cluster_eval(bind(p)) returns p within 1e-4 cm for points in or near
  * the cluster, and past its ends (t < 0 or > 1 there). theta is corrected
  * for S_N, S_B and W; r for the scales too, so the inverse is exact where
- * the paper's r (plain distance over R) is not. */
+ * the paper's r (plain distance over R) is not. Outputs may be NULL.
+ * Errors: HAIR_E_ARGUMENT (p NULL or not finite), HAIR_E_HANDLE (ctx NULL
+ * or c stale). */
 HAIR_API hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, const float p[3], float *r, float *theta, float *t);
 
 typedef struct hair_curl_desc {
     uint32_t struct_size;
     float turns;   /* turns of twist over the skeleton; default 2, |turns| <= 100 */
-    float phase;   /* radians at the start of the curl */
+    float phase;   /* radians at the start of the curl; |phase| <= 1e3 */
     float ramp;    /* t where the curl starts, rising linearly to the tip; default 0, [0,1) */
     float radius;  /* cm: also wind the skeleton itself into a helix of this
-                      radius around its former self (for a leaf); default 0 */
+                      radius around its former self (for a leaf); default 0, [0, 1e3] */
 } hair_curl_desc;
 
 HAIR_API void hair_curl_desc_init(hair_curl_desc *d);
 
 /* Makes a cluster curly through its twist W(t) = phase + 2 pi turns
  * max(0, (t - ramp) / (1 - ramp)), so that its children spiral around its
- * axis (Figure 1, step 2). One undo step. */
+ * axis (Figure 1, step 2); its followers move with it as in an edit. One
+ * undo step. Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not
+ * initialised, a field out of its range, or a resulting GC that would not
+ * be valid), HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_desc *desc);
 
 /* Temporary binding (§5.1, Figure 12): clusters with no common ancestor
  * follow the binder's edits instead of their parents' until released.
  * None may be the binder, above or below it, or above or below another of
- * them. One undo step each. */
+ * them. One undo step each (none when nothing changes, as releasing a
+ * binder nothing is bound to). Errors of both: HAIR_E_ARGUMENT (ctx NULL; bind: clusters NULL with
+ * count > 0, count > max_clusters, a cluster on the binder's branch or two
+ * on one branch), HAIR_E_HANDLE (the binder or a cluster stale),
+ * HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_bind_temporary(hair_ctx *ctx, hair_cluster binder, const hair_cluster *clusters, uint32_t count);
 HAIR_API hair_result hair_cluster_release_temporary(hair_ctx *ctx, hair_cluster binder);
 /* The binder c is temporarily bound to (id 0 if none). */
@@ -561,20 +744,26 @@ HAIR_API hair_cluster hair_cluster_temporary_binder(const hair_ctx *ctx, hair_cl
  * target; their contours (world and scalp) are scaled by the ratio of the
  * target's to the source's contour size; the source's scale and twist are
  * duplicated onto the target. A target may not be the source or below it.
- * Errors: HAIR_E_HANDLE, HAIR_E_ARGUMENT, HAIR_E_CAPACITY (checked before
- * anything changes). One undo step for all targets. */
+ * One undo step for all targets. Errors: HAIR_E_ARGUMENT (ctx NULL, no
+ * targets, a target the source, above or below it, or two targets on one
+ * branch), HAIR_E_HANDLE (the source or a target stale), HAIR_E_CAPACITY
+ * (the copies do not fit: checked before anything changes), HAIR_E_STATE
+ * (busy). */
 HAIR_API hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cluster *targets, uint32_t count);
 
 /* ====================================================================== */
-/* undo                                                                   */
+/* 8. undo                                                                */
 /* ====================================================================== */
 
 /* Every change of the model (creating, subdividing, deleting, setting a
- * GC, an edit from begin to end, curl, paste, temporary binding) is one
- * undo step, journaled in the context's memory (desc.undo_bytes), the
- * oldest step dropped when full. Undo restores the model byte for byte,
- * handles included; redo re-applies. A new change after undoing drops what
- * could have been redone. */
+ * GC, a name or a colour, an edit from begin to end, curl, paste,
+ * temporary binding) is one undo step, journaled in the context's memory
+ * (desc.undo_bytes), the oldest step dropped when full. Undo restores the
+ * model byte for byte, handles included; redo re-applies. A new change
+ * after undoing drops what could have been redone. Errors:
+ * HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (busy, or nothing to undo /
+ * redo: no step journaled, or the journal disabled with
+ * HAIR_UNDO_DISABLED). */
 HAIR_API hair_result hair_undo(hair_ctx *ctx);
 HAIR_API hair_result hair_redo(hair_ctx *ctx);
 
@@ -591,14 +780,14 @@ HAIR_API void hair_undo_get_state(const hair_ctx *ctx, hair_undo_state *out);
 HAIR_API void hair_undo_clear(hair_ctx *ctx);
 
 /* ====================================================================== */
-/* select (paper §5.3)                                                    */
+/* 9. select (paper §5.3)                                                 */
 /* ====================================================================== */
 
 /* Every query takes a depth filter: only clusters of depth < depth_limit
  * are considered (0 = every depth), as "display only the clusters of
  * depth < 2". Lists write up to cap handles and set *count to the number
- * found (which may be larger than cap). Traversal: hair_cluster_parent,
- * first_child, next_sibling, prev_sibling. */
+ * found (which may be larger than cap: HAIR_OK all the same). Traversal:
+ * hair_cluster_parent, first_child, next_sibling, prev_sibling. */
 typedef struct hair_pick {
     uint32_t struct_size;
     hair_cluster cluster;
@@ -608,31 +797,36 @@ typedef struct hair_pick {
 } hair_pick;
 
 /* The control point nearest to the ray origin + s dir (s >= 0) among those
- * within radius cm of it; ties go to the nearer along the ray.
- * HAIR_E_NOT_FOUND when none is within radius. */
+ * within radius cm of it; ties go to the nearer along the ray. Errors:
+ * HAIR_E_ARGUMENT (a pointer NULL, a value not finite, dir zero, radius <=
+ * 0), HAIR_E_NOT_FOUND (none is within radius). */
 HAIR_API hair_result hair_select_ray(const hair_ctx *ctx, const float origin[3], const float dir[3], float radius, uint32_t depth_limit, hair_pick *out);
-/* Clusters with a control point inside the sphere. */
+/* Clusters with a control point inside the sphere. Errors: HAIR_E_ARGUMENT
+ * (ctx, center or count NULL, a value not finite, radius < 0). */
 HAIR_API hair_result hair_select_sphere(const hair_ctx *ctx, const float center[3], float radius, uint32_t depth_limit, hair_cluster *out, uint32_t cap, uint32_t *count);
-/* Clusters whose scalp contour centre lies in the (u,v) rectangle. */
+/* Clusters whose scalp contour centre lies in the (u,v) rectangle (corners
+ * in any order). Errors: HAIR_E_ARGUMENT (ctx or count NULL, a corner not
+ * finite). */
 HAIR_API hair_result hair_select_rect(const hair_ctx *ctx, float u0, float v0, float u1, float v1, uint32_t depth_limit, hair_cluster *out, uint32_t cap, uint32_t *count);
 /* Clusters whose scalp contour centre lies inside the polygon of `points`
- * (u,v) pairs (even-odd rule; 3..4096 points). */
+ * (u,v) pairs (even-odd rule). Errors: HAIR_E_ARGUMENT (ctx, uv or count
+ * NULL, points outside 3..4096, a coordinate not finite). */
 HAIR_API hair_result hair_select_lasso(const hair_ctx *ctx, const float *uv, uint32_t points, uint32_t depth_limit, hair_cluster *out, uint32_t cap, uint32_t *count);
 /* 1 if c is live and passes the depth filter. */
 HAIR_API int32_t hair_cluster_visible(const hair_ctx *ctx, hair_cluster c, uint32_t depth_limit);
 
 /* ====================================================================== */
-/* mesh: head meshes in caller memory (paper §5.4)                        */
+/* 10. mesh: head meshes in caller memory (paper §5.4)                    */
 /* ====================================================================== */
 
-/* A triangle mesh in caller memory: positions (cm, y up, facing +z after
- * the load transform), triangles counter-clockwise seen from outside, and
- * the adjacency the closest point transform needs. Vertices with exactly
- * equal positions are welded (UV seams of exported meshes otherwise look
- * like holes). A failed load leaves the mesh empty; hair_mesh_message()
- * names the line, field or triangle at fault. A mesh may be read from many
- * threads at once; loading into it needs exclusive use. */
-typedef struct hair_mesh hair_mesh;
+/* A triangle mesh (hair_mesh) in caller memory: positions (cm, y up,
+ * facing +z after the load transform), triangles counter-clockwise seen
+ * from outside, and the adjacency the closest point transform needs.
+ * Vertices with exactly equal positions are welded (UV seams of exported
+ * meshes otherwise look like holes). A failed load leaves the mesh empty;
+ * hair_mesh_message() names the line, field or triangle at fault.
+ * Threads: the calls taking a const mesh read it, from any number of
+ * threads at once; a load (set, parse, build) needs the mesh to itself. */
 
 /* Hard limits: larger counts are rejected before any arithmetic can
  * overflow, so a hostile file cannot exhaust memory or wrap a count. */
@@ -668,18 +862,21 @@ HAIR_API void hair_mesh_load_desc_init(hair_mesh_load_desc *d);
 HAIR_API size_t hair_mesh_size(uint32_t max_vertices, uint32_t max_triangles);
 
 /* An empty mesh in mem (any alignment; bytes >= hair_mesh_size()). Errors:
- * HAIR_E_ARGUMENT (bad capacities, NULL), HAIR_E_MEMORY (bytes too few). */
-HAIR_API hair_result hair_mesh_init(void *mem, size_t bytes, uint32_t max_vertices, uint32_t max_triangles, hair_mesh **out);
+ * HAIR_E_ARGUMENT (bad capacities, mem or out NULL), HAIR_E_MEMORY (bytes
+ * too few). */
+HAIR_API hair_result hair_mesh_init(uint32_t max_vertices, uint32_t max_triangles, void *mem, size_t bytes, hair_mesh **out);
 
 /* Copies vertex_count xyz positions and triangle_count index triples into
  * the mesh, applies desc (NULL = identity) and validates. Errors:
- * HAIR_E_ARGUMENT (empty mesh, a non-finite coordinate, an index out of
+ * HAIR_E_ARGUMENT (not a mesh (then no message), a bad desc, positions or
+ * indices NULL, an empty mesh, a non-finite coordinate, an index out of
  * range, a degenerate triangle unless HAIR_MESH_DROP_DEGENERATE),
  * HAIR_E_CAPACITY (more than the mesh holds). */
 HAIR_API hair_result hair_mesh_set(hair_mesh *mesh, const float *positions, uint32_t vertex_count, const uint32_t *indices, uint32_t triangle_count, const hair_mesh_load_desc *desc);
 
 /* Counts what a Wavefront OBJ buffer holds: vertices (v) and triangles
- * after fanning its polygons, to size a mesh. Does not validate. */
+ * after fanning its polygons, to size a mesh. Does not validate. Errors:
+ * HAIR_E_ARGUMENT (bytes NULL with len > 0). */
 HAIR_API hair_result hair_mesh_obj_counts(const char *bytes, size_t len, uint32_t *vertices, uint32_t *triangles);
 
 /* Parses a Wavefront OBJ from a byte buffer (no terminating zero needed):
@@ -687,8 +884,10 @@ HAIR_API hair_result hair_mesh_obj_counts(const char *bytes, size_t len, uint32_
  * v, v/t, v//n and v/t/n corners and negative (relative) indices, polygons
  * fanned into triangles; comments, g, o, s, usemtl, mtllib, l, p and
  * unknown statements ignored; lines end in LF or CRLF. Then as
- * hair_mesh_set. Errors name the line: HAIR_E_ARGUMENT (malformed number,
- * index out of range, fewer than 3 corners, no faces ...), HAIR_E_CAPACITY. */
+ * hair_mesh_set. Errors name the line: HAIR_E_ARGUMENT (not a mesh, a bad
+ * desc, malformed number, index out of range, fewer than 3 corners, no
+ * faces ...), HAIR_E_CAPACITY (more vertices or triangles than the mesh
+ * holds). */
 HAIR_API hair_result hair_mesh_parse_obj(hair_mesh *mesh, const char *bytes, size_t len, const hair_mesh_load_desc *desc);
 
 /* Capacities the built-in head needs. */
@@ -700,8 +899,9 @@ HAIR_API hair_result hair_mesh_parse_obj(hair_mesh *mesh, const char *bytes, siz
  * desc applied (NULL = as built). Watertight (every edge shared by exactly
  * two triangles), about 34k triangles, deterministic; y up, facing +z, in
  * cm, its cranium near the default scalp's 9 cm sphere at the origin, the
- * neck cut flat at y = -21 cm. Errors: HAIR_E_CAPACITY when the mesh is
- * smaller than HAIR_DEFAULT_HEAD_MAX_*. */
+ * neck cut flat at y = -21 cm. Errors: HAIR_E_ARGUMENT (not a mesh, a bad
+ * desc), HAIR_E_CAPACITY (the mesh is smaller than
+ * HAIR_DEFAULT_HEAD_MAX_*). */
 HAIR_API hair_result hair_mesh_build_default_head(hair_mesh *mesh, const hair_mesh_load_desc *desc);
 
 typedef struct hair_mesh_info {
@@ -726,16 +926,19 @@ HAIR_API void hair_mesh_get_info(const hair_mesh *mesh, hair_mesh_info *out);
 HAIR_API const char *hair_mesh_message(const hair_mesh *mesh);
 
 /* The point of the mesh closest to p (brute force over the triangles) and
- * the distance; normal (may be NULL) is the unit normal of that triangle.
- * Errors: HAIR_E_ARGUMENT (NULL, non-finite p), HAIR_E_STATE (empty mesh). */
+ * the distance; out, normal and distance may be NULL; normal is the unit
+ * normal of that triangle. Errors: HAIR_E_ARGUMENT (not a mesh, p NULL or
+ * not finite), HAIR_E_STATE (empty mesh). No message (the mesh is read). */
 HAIR_API hair_result hair_mesh_closest_point(const hair_mesh *mesh, const float p[3], float out[3], float normal[3], float *distance);
 
-/* The first hit of the ray origin + s dir (s > 0) with the mesh: *s in
- * units of |dir| and the point. HAIR_E_NOT_FOUND when the ray misses. */
+/* The first hit of the ray origin + s dir (s > 0) with the mesh, either
+ * face: *s in units of |dir| and the point (both may be NULL). Errors:
+ * HAIR_E_ARGUMENT (not a mesh, origin or dir NULL or not finite, dir zero),
+ * HAIR_E_NOT_FOUND (the ray misses, or the mesh is empty). */
 HAIR_API hair_result hair_mesh_raycast(const hair_mesh *mesh, const float origin[3], const float dir[3], float *s, float out[3]);
 
 /* ====================================================================== */
-/* cpt: closest point transform and penetration avoidance (paper §5.4)    */
+/* 11. cpt: closest point transform and penetration avoidance (§5.4)      */
 /* ====================================================================== */
 
 /* A grid of signed distances D (negative inside the head) and their
@@ -749,9 +952,9 @@ HAIR_API hair_result hair_mesh_raycast(const hair_mesh *mesh, const float origin
  * projects into the hole and lies on the cap's inner side, which agrees with
  * the generalized winding number's 1/2 level away from the cap itself, at
  * O(rim length) per node instead of O(triangles). Memory from the caller
- * (hair_cpt_size): 20 bytes per node. Queries are read-only: any number of
- * threads may query one transform at once. */
-typedef struct hair_cpt hair_cpt;
+ * (hair_cpt_size): 20 bytes per node (hair_cpt).
+ * Threads: queries are read-only: any number of threads may query one
+ * transform at once; a build needs it to itself and only reads the mesh. */
 
 /* D of points outside the grid: far from the head. */
 #define HAIR_CPT_FAR 1e30f
@@ -776,8 +979,9 @@ HAIR_API const char *hair_cpt_desc_error(const hair_cpt_desc *desc);
 HAIR_API size_t hair_cpt_size(const hair_cpt_desc *desc);
 
 /* An empty transform (every point far) in mem (any alignment). Errors:
- * HAIR_E_ARGUMENT (bad desc: hair_cpt_desc_error says why), HAIR_E_MEMORY
- * (bytes < hair_cpt_size: the grid is too large for the memory given). */
+ * HAIR_E_ARGUMENT (mem or out NULL, a bad desc: hair_cpt_desc_error says
+ * why), HAIR_E_MEMORY (bytes < hair_cpt_size: the grid is too large for the
+ * memory given). */
 HAIR_API hair_result hair_cpt_init(const hair_cpt_desc *desc, void *mem, size_t bytes, hair_cpt **out);
 
 /* Called during a build with the fraction done in [0, 1]; a nonzero return
@@ -785,8 +989,9 @@ HAIR_API hair_result hair_cpt_init(const hair_cpt_desc *desc, void *mem, size_t 
 typedef int32_t (*hair_progress_fn)(void *user, float fraction);
 
 /* Builds the transform of mesh (progress may be NULL). Deterministic.
- * Errors: HAIR_E_ARGUMENT (NULL, empty mesh, a grid box of zero size),
- * HAIR_E_STATE (cancelled). The message is in hair_cpt_message(). */
+ * Errors: HAIR_E_ARGUMENT (not a transform (then no message), mesh NULL or
+ * empty, a grid box of zero size), HAIR_E_STATE (cancelled). The message
+ * is in hair_cpt_message(). */
 HAIR_API hair_result hair_cpt_build(hair_cpt *cpt, const hair_mesh *mesh, hair_progress_fn progress, void *user);
 
 /* D(p) and its gradient by trilinear interpolation of the 8 nodes around p,
@@ -800,15 +1005,16 @@ HAIR_API int32_t hair_cpt_query(const hair_cpt *cpt, const float p[3], float *d,
  * in one call (for bindings and job systems that hand over arrays).
  * points[i * stride_floats + 0..2] for i < count; d receives count floats
  * and grad 3 * count (either may be NULL); *inside (may be NULL) the
- * number of points inside the grid. Thread-safe. Errors: HAIR_E_ARGUMENT
- * (cpt NULL, points NULL with count > 0, stride_floats < 3). */
+ * number of points inside the grid. Errors: HAIR_E_ARGUMENT (cpt NULL,
+ * points NULL with count > 0, stride_floats < 3). */
 HAIR_API hair_result hair_cpt_query_points(const hair_cpt *cpt, const float *points, uint32_t count, uint32_t stride_floats, float *d,
                                            float *grad, uint32_t *inside);
 
 /* Penetration avoidance, eq. 6: each point with D(p) < 0 moves to
  * p - D(p) grad(p) (gradient normalised), repeated up to 8 times until D >= 0.
  * points[i * stride_floats + 0..2] for i < count (stride_floats >= 3).
- * Returns the number of points moved. Thread-safe on disjoint points. */
+ * Returns the number of points moved. Threads: the transform is read, the
+ * points written: any threads on disjoint points. */
 HAIR_API uint32_t hair_cpt_push_out(const hair_cpt *cpt, float *points, uint32_t count, uint32_t stride_floats);
 
 typedef struct hair_cpt_stats {
@@ -830,72 +1036,28 @@ HAIR_API const char *hair_cpt_message(const hair_cpt *cpt);
  * hair_update_range applies eq. 6 to strand vertices 1..S (vertex 0 is the
  * root on the scalp); with HAIR_COLLIDE_SKELETONS, edits apply it to control
  * points k >= 1 of the edited cluster and its followers. cpt stays owned by
- * the caller and must outlive its use; NULL (or flags 0) detaches. The
- * strands are regenerated by the next update. After an update no strand
- * vertex lies deeper than HAIR_CPT_TOLERANCE voxels inside the head (as the
- * trilinear D sees it: 0 when the pushes converge, as they do in tests). */
+ * the caller, is only read (also by the update's threads) and must outlive
+ * its use; NULL (or flags 0) detaches. The strands are regenerated by the
+ * next update. After an update no strand vertex lies deeper than
+ * HAIR_CPT_TOLERANCE voxels inside the head (as the trilinear D sees it: 0
+ * when the pushes converge, as they do in tests). Errors: HAIR_E_ARGUMENT
+ * (ctx NULL, flags with other bits, cpt not a transform), HAIR_E_STATE
+ * (busy, or cpt not built). */
 #define HAIR_COLLIDE_STRANDS 1u
 #define HAIR_COLLIDE_SKELETONS 2u
 #define HAIR_CPT_TOLERANCE 0.05f
 HAIR_API hair_result hair_collision_set(hair_ctx *ctx, const hair_cpt *cpt, uint32_t flags);
 
 /* ====================================================================== */
-/* scalp fitting (paper §4.2)                                             */
+/* 12. render (paper §6): shading, shadows, visibility order, LOD, preview */
 /* ====================================================================== */
 
-/* Wraps the scalp patch over a head mesh: control point (i, j) is cast from
- * `center` along the direction of hair__scalp_default's grid,
- * (sin a, cos a sin e, cos a cos e) with a from -side to +side across the
- * head (u, -x to +x) and e from front (above the horizontal, at the
- * forehead hairline) over the crown to pi + back (below the horizontal, at
- * the nape) (v), and placed at the ray's first hit on the mesh, lifted by
- * `offset` along the mesh normal. With `points`, cols x rows given points
- * (row by row) are projected to their closest points on the mesh instead.
- * A ray that misses (an open mesh) falls back to the closest point of the
- * mesh to center + 9 cm along it. Every control point stays editable with
- * hair_scalp_get_grid / hair_scalp_set_grid. Errors: HAIR_E_ARGUMENT, HAIR_E_STATE. */
-typedef struct hair_scalp_fit_desc {
-    uint32_t struct_size;
-    uint32_t cols, rows;  /* default 9 x 9, 3..HAIR_MAX_SCALP_GRID */
-    float center[3];      /* cm; default the origin */
-    float front;          /* radians; default 30 degrees, [-pi/2, pi/2] */
-    float back;           /* radians; default 35 degrees, [-pi/2, pi/2] */
-    float side;           /* radians; default 80 degrees, (0, pi/2) */
-    float offset;         /* cm; default 0, [0, 10] */
-    const float *points;  /* optional picked points, 3 * cols * rows floats */
-} hair_scalp_fit_desc;
-
-HAIR_API void hair_scalp_fit_desc_init(hair_scalp_fit_desc *d);
-HAIR_API hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const hair_scalp_fit_desc *desc);
-
-/* ====================================================================== */
-/* render (paper §6): shading, shadows, visibility order, LOD, preview     */
-/* ====================================================================== */
-
-/* Names a cluster (an artist's label, kept in model files): up to
- * HAIR_MAX_NAME bytes of UTF-8 without control characters; NULL or ""
- * removes it. One undo step. Errors: HAIR_E_ARGUMENT naming the byte. */
-#define HAIR_MAX_NAME 31
-HAIR_API hair_result hair_cluster_set_name(hair_ctx *ctx, hair_cluster c, const char *name);
-/* Copies the name into out (cap bytes, NUL-terminated, truncated to fit)
- * and returns its length, 0 for none, or a negative hair_result. */
-HAIR_API int32_t hair_cluster_get_name(const hair_ctx *ctx, hair_cluster c, char *out, uint32_t cap);
-
-/* Sets the colour of a cluster (its descendants inherit it unless they
- * have their own); NULL rgb removes it. One undo step. */
-HAIR_API hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rgb[3]);
-/* The colour c draws with: its own, an ancestor's, or HAIR_E_NOT_FOUND
- * when none is set (the shading's base colour applies). */
-HAIR_API hair_result hair_cluster_get_color(const hair_ctx *ctx, hair_cluster c, float rgb[3]);
-
-/* Counts the updates that changed the strand buffer, so caches (shadow
- * maps, GPU buffers) know when to rebuild. */
-HAIR_API uint32_t hair_strands_serial(const hair_ctx *ctx);
-
-/* exp(-x) for x >= 0, tabulated (4096 intervals over [0, 32], 0 beyond);
- * 1 for x <= 0. */
-#define HAIR_TRIG_EXP_MAX_ERROR 1e-5f
-HAIR_API float hair_expf_neg(float x);
+/* The passes of a frame: opacity shadow maps give each strand vertex a
+ * transmittance, shading colours the vertices, the visibility order sorts
+ * the segments far to near, and a renderer draws them as blended lines (a
+ * GPU, or hair_raster here). hair_preview_render runs all four in one call.
+ * Threads: the passes only read the model; shadow maps are written by their
+ * build and read by the rest, a raster is written by every draw. */
 
 /* Level of detail (§6): which strands, how many segments, how opaque. */
 typedef struct hair_lod {
@@ -913,8 +1075,9 @@ HAIR_API void hair_lod_init(hair_lod *l);
  * from the shadow pass when given. */
 typedef struct hair_shade_desc {
     uint32_t struct_size;
-    float eye[3];         /* camera position, cm */
-    float light_dir[3];   /* toward a directional light (need not be unit) */
+    float eye[3];         /* camera position, cm; default (0, 0, 60) */
+    float light_dir[3];   /* toward a directional light (need not be unit, not
+                             zero); default (0.3, 0.8, 0.52) */
     float light_color[3]; /* default 1, 1, 1 */
     float ambient;        /* default 0.15 */
     float diffuse;        /* Kd, default 0.75 */
@@ -927,36 +1090,48 @@ typedef struct hair_shade_desc {
 } hair_shade_desc;
 
 HAIR_API void hair_shade_desc_init(hair_shade_desc *d);
-/* rgb: 3 floats per vertex of the strand buffer (rgb_floats >= 3 x strands
- * x vertices_per_strand, else HAIR_E_CAPACITY); transmittance: one float
- * per vertex or NULL. */
+/* rgb: 3 floats per vertex of the strand buffer; transmittance: one float
+ * per vertex or NULL. Errors (no message: the model is only read):
+ * HAIR_E_ARGUMENT (ctx, d or rgb NULL, d->struct_size not
+ * sizeof(hair_shade_desc), a value not finite, light_dir zero, shininess
+ * > 100000), HAIR_E_CAPACITY (rgb_floats < 3 x strands x
+ * vertices_per_strand). */
 HAIR_API hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const float *transmittance, float *rgb, uint32_t rgb_floats);
 
 /* Opacity shadow maps (Kim & Neumann 2001), or deep opacity maps (Yuksel &
- * Keyser 2008) with deep = 1, in caller memory; one per light. */
+ * Keyser 2008) with deep = 1, in caller memory (hair_shadow); one per
+ * light. */
 typedef struct hair_shadow_desc {
     uint32_t struct_size;
     uint32_t maps;          /* slices along the light; default 40, 1..1024 */
-    uint32_t width, height; /* default 200 x 200 */
-    float kappa;            /* transmittance = exp(-kappa opacity); default 1 */
-    float vertex_opacity;   /* opacity each strand vertex adds; default 0.02 */
+    uint32_t width, height; /* default 200 x 200, 2..8192 each */
+    float kappa;            /* transmittance = exp(-kappa opacity); default 1, >= 0 */
+    float vertex_opacity;   /* opacity each strand vertex adds; default 0.02, >= 0 */
     int32_t deep;           /* 1: layers start at the first hair per pixel */
-    float layer_spacing;    /* deep: cm between layers; default 1 */
+    float layer_spacing;    /* deep: cm between layers; default 1, > 0 */
 } hair_shadow_desc;
 
-typedef struct hair_shadow hair_shadow;
-
 HAIR_API void hair_shadow_desc_init(hair_shadow_desc *d);
+/* NULL when desc is valid, else a static string naming the bad field. */
 HAIR_API const char *hair_shadow_desc_error(const hair_shadow_desc *desc);
+/* Bytes hair_shadow_init needs, or 0 for an invalid desc. */
 HAIR_API size_t hair_shadow_size(const hair_shadow_desc *desc);
+/* Empty maps in mem (any alignment). Errors: HAIR_E_ARGUMENT (mem or out
+ * NULL, a bad desc: hair_shadow_desc_error says why), HAIR_E_MEMORY (bytes
+ * < hair_shadow_size). */
 HAIR_API hair_result hair_shadow_init(const hair_shadow_desc *desc, void *mem, size_t bytes, hair_shadow **out);
 /* Builds the maps for the strands as they are and a directional light
- * (toward the light); does nothing when the model, its strands and the
- * light are the ones of the last build. */
+ * (toward the light); does nothing when the model, its strands (their
+ * update serial) and the light are the ones of the last build. Errors:
+ * HAIR_E_ARGUMENT (s not shadow maps (then no message), ctx or light_dir
+ * NULL, light_dir not finite or zero). */
 HAIR_API hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3]);
-/* The opacity in front of a point (0 outside the maps). */
+/* The opacity in front of a point (0 outside the maps or before a build). */
 HAIR_API float hair_shadow_opacity(const hair_shadow *s, const float p[3]);
-/* exp(-kappa opacity) for every strand vertex (cap floats). */
+/* exp(-kappa opacity) for every strand vertex (cap floats). Errors (no
+ * message): HAIR_E_ARGUMENT (s not shadow maps, ctx or out NULL),
+ * HAIR_E_STATE (not built), HAIR_E_CAPACITY (cap < strands x
+ * vertices_per_strand). */
 HAIR_API hair_result hair_shadow_transmittance(const hair_shadow *s, const hair_ctx *ctx, float *out, uint32_t cap);
 /* The message of the last failed build ("" when none). */
 HAIR_API const char *hair_shadow_message(const hair_shadow *s);
@@ -964,42 +1139,121 @@ HAIR_API const char *hair_shadow_message(const hair_shadow *s);
 /* Visibility ordering (§6): segment ids (strand x segments + first vertex)
  * far to near along view_dir from eye, by the bin of their farthest end
  * among `bins` slices (a counting sort). With out NULL only *count is set.
- * scratch: hair_order_scratch_size(bins) bytes. */
+ * scratch: hair_order_scratch_size(bins) bytes. Errors (no message):
+ * HAIR_E_ARGUMENT (ctx, eye, view_dir or count NULL, bins outside
+ * 1..2^24, a value not finite, view_dir zero), HAIR_E_MEMORY (scratch NULL
+ * or smaller than hair_order_scratch_size), HAIR_E_CAPACITY (cap < the
+ * count: *count says how many). */
 HAIR_API size_t hair_order_scratch_size(uint32_t bins);
 HAIR_API hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const float view_dir[3], uint32_t bins, const hair_lod *lod,
                                          uint32_t *out, uint32_t cap, uint32_t *count, void *scratch, size_t scratch_bytes);
 
-/* The software preview renderer: triangles with a z-buffer, then strands
- * as antialiased alpha-blended lines in visibility order, into float RGBA
- * (row 0 at the top) in caller memory. */
+/* The software preview renderer (hair_raster): triangles with a z-buffer,
+ * then strands as antialiased alpha-blended lines in visibility order,
+ * into float RGBA (row 0 at the top) in caller memory. Every draw checks
+ * all its input before it draws anything; its errors leave the reason in
+ * hair_raster_message (none when r is not a raster). */
 typedef struct hair_camera {
     uint32_t struct_size;
     float eye[3], target[3], up[3]; /* default eye (0,0,60), target 0, up +y */
-    float fov_y;                    /* radians; default 0.6 */
-    float znear;                    /* default 1 cm */
+    float fov_y;                    /* radians; default 0.6, (0.01, 3) */
+    float znear;                    /* default 1 cm, > 0 */
 } hair_camera;
 
-typedef struct hair_raster hair_raster;
-
 HAIR_API void hair_camera_init(hair_camera *c);
+/* Bytes of a raster of that size, or 0 outside 1..16384 x 1..16384. */
 HAIR_API size_t hair_raster_size(uint32_t width, uint32_t height);
-HAIR_API hair_result hair_raster_init(void *mem, size_t bytes, uint32_t width, uint32_t height, hair_raster **out);
+/* Errors: HAIR_E_ARGUMENT (a size outside 1..16384, mem or out NULL),
+ * HAIR_E_MEMORY (bytes < hair_raster_size). */
+HAIR_API hair_result hair_raster_init(uint32_t width, uint32_t height, void *mem, size_t bytes, hair_raster **out);
+/* Fills the picture with rgba and empties the z-buffer. */
 HAIR_API void hair_raster_clear(hair_raster *r, const float rgba[4]);
+/* Triangles lit from light_dir (both sides), depth tested and written.
+ * Errors: HAIR_E_ARGUMENT (r not a raster, a pointer NULL, a bad camera:
+ * struct_size, eye, target, up, fov_y or znear; rgb or light_dir not
+ * finite, an index not below vertex_count, a position not finite). */
 HAIR_API hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const float *positions, uint32_t vertex_count,
                                            const uint32_t *indices, uint32_t triangle_count, const float rgb[3], const float light_dir[3]);
-/* rgb: rgb_floats floats, 3 per strand vertex (as hair_shade writes them);
- * order: segment ids from hair_order_segments. Everything is checked before
- * anything is drawn (HAIR_E_CAPACITY for a short rgb, HAIR_E_ARGUMENT for a
- * bad id or index, non-finite positions, a bad camera); the reason is in
- * hair_raster_message. */
+/* The strands as lines, depth tested against the triangles, not written.
+ * rgb: rgb_floats floats, 3 per strand vertex (as hair_shade writes them);
+ * order: segment ids from hair_order_segments. Errors: HAIR_E_ARGUMENT (r
+ * not a raster, ctx or rgb NULL, order NULL with segment_count > 0, a bad
+ * camera, lod->alpha outside [0, 1], an id not a segment of the strands),
+ * HAIR_E_CAPACITY (rgb_floats short of 3 per strand vertex). */
 HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, uint32_t rgb_floats,
                                          const uint32_t *order, uint32_t segment_count, const hair_lod *lod);
+/* width x height x 4 floats, row 0 at the top; NULL when r is not a raster. */
 HAIR_API const float *hair_raster_pixels(const hair_raster *r);
 /* The message of the last failed call on r ("" when none). */
 HAIR_API const char *hair_raster_message(const hair_raster *r);
 
+/* ---- the preview in one call: shadow -> shade -> order -> draw ---------- */
+
+/* Passes of hair_preview_render (hair_preview_desc.passes). */
+#define HAIR_PREVIEW_SHADOWS 1u /* shadow maps for light_dir (hair_shadow_build: kept while the
+                                   strands and the light are unchanged), transmittance per vertex */
+#define HAIR_PREVIEW_SHADE 2u   /* Kajiya-Kay colour per vertex (hair_shade), times the transmittance */
+#define HAIR_PREVIEW_ORDER 4u   /* segments far to near from the camera (hair_order_segments) */
+#define HAIR_PREVIEW_DRAW 8u    /* the raster cleared to background, the mesh, then the strands */
+#define HAIR_PREVIEW_ALL 15u
+
+/* What to draw and how. The light is one directional light (the key
+ * light); further lights will be fields appended after the last one, so a
+ * desc from hair_preview_desc_init keeps its meaning. */
+typedef struct hair_preview_desc {
+    uint32_t struct_size;
+    uint32_t passes;              /* HAIR_PREVIEW_* bits; default (and 0) HAIR_PREVIEW_ALL */
+    float light_dir[3];           /* toward the light, for the shadows, the hair and the mesh;
+                                     default (0.3, 0.8, 0.52), not zero */
+    uint32_t order_bins;          /* depth bins of the visibility order; default (and 0) 2048, 1..2^24 */
+    float background[4];          /* RGBA the raster is cleared to; default (0.92, 0.92, 0.94, 1) */
+    float mesh_color[3];          /* of the mesh; default (0.86, 0.66, 0.55) */
+    uint32_t mesh_vertex_count;
+    hair_shadow *shadow;          /* the light's shadow maps (built here), or NULL: no shadows */
+    const hair_shade_desc *shade; /* shading; NULL = hair_shade_desc_init's. Its eye and light_dir
+                                     are replaced by the camera's eye and light_dir above */
+    const hair_lod *lod;          /* which strands and segments, how opaque; NULL = hair_lod_init's */
+    const float *mesh_positions;  /* optional triangles drawn first with the z-buffer (a head):
+                                     3 floats per vertex, */
+    const uint32_t *mesh_indices; /* 3 indices per triangle */
+    uint32_t mesh_triangle_count; /* 0 = no mesh */
+    uint32_t reserved;
+} hair_preview_desc;
+
+HAIR_API void hair_preview_desc_init(hair_preview_desc *d);
+
+/* Bytes of scratch hair_preview_render needs for the model's strands as
+ * they are (after hair_update: about 20 bytes per strand vertex), or 0 for
+ * a NULL ctx or an invalid desc. */
+HAIR_API size_t hair_preview_scratch_size(const hair_ctx *ctx, const hair_preview_desc *desc);
+
+/* The software preview of the model as `hair render` makes it: the passes
+ * of desc->passes in the order shadow -> shade -> order -> draw, through
+ * the calls named beside HAIR_PREVIEW_*, their buffers in scratch (any
+ * alignment, scratch_bytes >= hair_preview_scratch_size). *segments (may
+ * be NULL) receives the number of segments ordered and drawn. The picture
+ * is bit for bit what those calls make one by one.
+ *
+ * Passes run in separate calls (to time them, or to re-order only when the
+ * view moved) find the output of the earlier ones in the same scratch, as
+ * long as the strands are the same (the update serial); the caller keeps
+ * desc and cam as they were for the passes they feed. A call of every pass
+ * needs nothing from before.
+ *
+ * Errors, with the reason in hair_raster_message(r): HAIR_E_ARGUMENT (r not
+ * a raster (then no message), cam or ctx NULL, a bad desc field, a camera
+ * whose eye and target are not finite or are equal, a bad shade desc, or
+ * what the passes' calls reject: a bad camera, mesh indices out of range),
+ * HAIR_E_MEMORY (scratch NULL or too small), HAIR_E_STATE (a pass needs an
+ * earlier one's output that the scratch does not hold for these strands),
+ * and the codes of hair_shadow_build. Threads: the model is only read; r,
+ * scratch and the shadow maps are written, so concurrent calls need their
+ * own. */
+HAIR_API hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const hair_preview_desc *desc,
+                                         void *scratch, size_t scratch_bytes, uint32_t *segments);
+
 /* ====================================================================== */
-/* example: the paper's Table 1 load                                      */
+/* 13. example: the paper's Table 1 load                                  */
 /* ====================================================================== */
 
 /* Styles of the gallery (hair_example_desc.style): the example model made
@@ -1037,11 +1291,14 @@ HAIR_API void hair_example_desc_init(hair_example_desc *d);
  * style other than HAIR_STYLE_DEFAULT then makes it that haircut of the
  * gallery with the editing tools (curl, temporary binding, paste, GC
  * edits). The random generator is reseeded with desc->seed and the undo
- * history cleared. The capacity is checked before anything changes. Errors: HAIR_E_ARGUMENT, HAIR_E_CAPACITY. */
+ * history cleared. The capacity is checked before anything changes.
+ * Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not initialised, roots,
+ * children, segments or style out of range), HAIR_E_CAPACITY (more clusters,
+ * strands or segments than the context holds), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc);
 
 /* ====================================================================== */
-/* io: model files (docs/model-format.md)                                 */
+/* 14. io: model files (docs/model-format.md)                             */
 /* ====================================================================== */
 
 /* The whole model (scalp, hair tree with every GC parameter and scalp
@@ -1077,13 +1334,17 @@ HAIR_API size_t hair_model_save_size(const hair_ctx *ctx);
 
 /* Writes the model into buf (cap bytes); *written receives the bytes
  * written, or needed when buf is NULL (then nothing is written and the call
- * succeeds) or too small (HAIR_E_CAPACITY). Deterministic: the same model
- * gives the same bytes, and save -> load -> save is byte-identical. The
- * output is checked with the loader's own parser before the call returns;
- * HAIR_E_STATE if it would not load (a bug: the bytes are in buf all the
- * same) or while an update is open. Allowed during an edit (the model as
- * the drag left it). Reads the model only; uses about 10 KiB of stack. */
-HAIR_API hair_result hair_model_save(hair_ctx *ctx, void *buf, size_t cap, size_t *written);
+ * succeeds) or too small. Deterministic: the same model gives the same
+ * bytes, and save -> load -> save is byte-identical. The output is checked
+ * with the loader's own parser before the call returns. Allowed during an
+ * edit (the model as the drag left it). Reads the model only (several
+ * threads may save one context at once); uses about 10 KiB of stack. On
+ * failure message (may be NULL) receives the reason (message_cap bytes,
+ * NUL-terminated). Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_CAPACITY (cap
+ * too small: *written says how much is needed), HAIR_E_STATE (an update is
+ * open, or the output would not load: a bug, the bytes are in buf all the
+ * same). */
+HAIR_API hair_result hair_model_save(const hair_ctx *ctx, void *buf, size_t cap, size_t *written, char *message, size_t message_cap);
 
 /* Validates a whole model file without a context and describes it: the
  * format, every chunk's CRC, counts, indices, tree structure, handles,
@@ -1160,9 +1421,15 @@ HAIR_API void hair_export_desc_init(hair_export_desc *d);
  * date (HAIR_E_STATE otherwise: call hair_update). Strand colours are the
  * clusters' (hair_cluster_set_color, inherited), else a default brown.
  * Text formats write every float with 9 significant digits, so that it
- * reads back as the same float. Errors: HAIR_E_ARGUMENT (bad desc or
- * format), HAIR_E_STATE, HAIR_E_CAPACITY. */
-HAIR_API hair_result hair_export(hair_ctx *ctx, int32_t format, const hair_export_desc *desc, void *buf, size_t cap, size_t *written);
+ * reads back as the same float. Reads the model only (several threads may
+ * export one context at once). On failure message (may be NULL) receives
+ * the reason, naming the field (message_cap bytes, NUL-terminated).
+ * Errors: HAIR_E_ARGUMENT (ctx NULL, desc not initialised or a field out of
+ * its range, format not an export format), HAIR_E_STATE (an update is
+ * open, or the strands are out of date), HAIR_E_CAPACITY (cap too small, or
+ * more points than the format can count). */
+HAIR_API hair_result hair_export(const hair_ctx *ctx, int32_t format, const hair_export_desc *desc, void *buf, size_t cap, size_t *written,
+                                 char *message, size_t message_cap);
 
 /* ---- imports: hair made by others, as reference strands ---------------- */
 
@@ -1229,7 +1496,8 @@ HAIR_API int32_t hair_import_detect(const void *buf, size_t len);
  * count, offset and array is checked against the buffer, every
  * coordinate must be finite; a fault is named with its field and byte
  * offset (or line, for TressFX ASCII) in message (may be NULL).
- * Errors: HAIR_E_FORMAT, HAIR_E_ARGUMENT (NULL buffer, bad desc). */
+ * Errors: HAIR_E_FORMAT (a fault in the file, or no known format),
+ * HAIR_E_ARGUMENT (NULL buffer, bad desc). */
 HAIR_API hair_result hair_import_probe(const void *buf, size_t len, const hair_import_desc *desc, hair_import_info *info, char *message,
                                        size_t message_cap);
 
@@ -1237,7 +1505,9 @@ HAIR_API hair_result hair_import_probe(const void *buf, size_t len, const hair_i
  * info may be NULL. HAIR_E_CAPACITY when a capacity is too small (out's
  * counts say how much is needed); nothing is written before the whole file
  * has been validated. A .hair file written by hair_export reads back with
- * the same strands, points and colours, bit for bit. */
+ * the same strands, points and colours, bit for bit. Errors: those of
+ * hair_import_probe, HAIR_E_ARGUMENT (out NULL, not initialised, or without
+ * positions or first_point), HAIR_E_CAPACITY. */
 HAIR_API hair_result hair_import(const void *buf, size_t len, const hair_import_desc *desc, hair_ref_strands *out, hair_import_info *info,
                                  char *message, size_t message_cap);
 
