@@ -458,6 +458,12 @@ class Model:
         return self._view().strand_count
 
     @property
+    def strand_shape(self) -> Tuple[int, int]:
+        """(strand_count, vertices_per_strand) of the strand buffer, read together."""
+        v = self._view()
+        return v.strand_count, v.vertices_per_strand
+
+    @property
     def vertices_per_strand(self) -> int:
         """S + 1: vertex 0 is the root on the scalp."""
         return self._view().vertices_per_strand

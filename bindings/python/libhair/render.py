@@ -15,7 +15,8 @@ the colours and the order and draws lines itself):
     raster.draw_strands(model, camera, rgb, order, libhair.LOD(alpha=0.4))
     picture = raster.pixels                                 # (512, 512, 4) float32, row 0 at the top
 
-model.render(...) does all of that in one call, as `hair render` does.
+model.render(...) does all of that in one call (hair_preview_render), as
+`hair render` does.
 
 Objects here own their memory (ctypes buffers): a Shadow, a Raster and the
 arrays they return stay valid whatever happens to the models they were used
@@ -25,6 +26,7 @@ every argument first and word the messages.
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import math
 import threading
@@ -163,9 +165,43 @@ def _camera(camera: Optional[Camera]) -> Camera:
 # ---- shading -----------------------------------------------------------------------------
 
 
-def _vertex_count(model: "Model") -> Tuple[int, int]:
-    v = model._view()
-    return v.strand_count, v.vertices_per_strand
+def _shade_desc(
+    eye: Sequence[float] = RENDER_DEFAULTS["eye"],
+    light: Sequence[float] = RENDER_DEFAULTS["light"],
+    light_color: Sequence[float] = (1.0, 1.0, 1.0),
+    ambient: float = 0.15,
+    diffuse: float = 0.75,
+    specular: float = 0.35,
+    shininess: int = 40,
+    base_color: Optional[Sequence[float]] = None,
+    color_map: Any = None,
+) -> Tuple[_ffi.hair_shade_desc, Optional[np.ndarray]]:
+    """The shading desc of shade()'s keywords, and the colour map array it points
+    into (keep it alive while the desc is used)."""
+    d = _ffi.hair_shade_desc()
+    lib.hair_shade_desc_init(byref(d))
+    for name, value, field in (("eye", eye, d.eye), ("light", light, d.light_dir), ("light_color", light_color, d.light_color)):
+        v = _vec3(name, value, nonzero=name == "light")
+        field[0], field[1], field[2] = v
+    if base_color is not None:
+        d.base_color[0], d.base_color[1], d.base_color[2] = _vec3("base_color", base_color)
+    d.ambient = as_float("ambient", ambient, finite=True)
+    d.diffuse = as_float("diffuse", diffuse, finite=True)
+    d.specular = as_float("specular", specular, finite=True)
+    d.shininess = as_u32("shininess", shininess, 0, 100000)
+    cmap = None
+    if color_map is not None:
+        try:
+            cmap = np.ascontiguousarray(np.asarray(color_map, dtype=np.float32))
+        except (TypeError, ValueError) as e:
+            raise ArgumentError(f"color_map must be an array of numbers: {e}") from None
+        if cmap.ndim != 3 or cmap.shape[2] != 3 or cmap.shape[0] < 1 or cmap.shape[1] < 1:
+            raise ArgumentError(f"color_map must have shape (H, W, 3), got {cmap.shape}")
+        if not np.all(np.isfinite(cmap)):
+            raise ArgumentError("color_map has a value that is not finite")
+        d.color_map = cmap.ctypes.data
+        d.color_map_height, d.color_map_width = cmap.shape[0], cmap.shape[1]
+    return d, cmap
 
 
 def shade(
@@ -191,33 +227,11 @@ def shade(
     root. transmittance: (strands, S + 1) from a shadow pass, or give the
     Shadow itself (built) as shadow=.
     """
-    d = _ffi.hair_shade_desc()
-    lib.hair_shade_desc_init(byref(d))
-    for name, value, field in (("eye", eye, d.eye), ("light", light, d.light_dir), ("light_color", light_color, d.light_color)):
-        v = _vec3(name, value, nonzero=name == "light")
-        field[0], field[1], field[2] = v
-    if base_color is not None:
-        d.base_color[0], d.base_color[1], d.base_color[2] = _vec3("base_color", base_color)
-    d.ambient = as_float("ambient", ambient, finite=True)
-    d.diffuse = as_float("diffuse", diffuse, finite=True)
-    d.specular = as_float("specular", specular, finite=True)
-    d.shininess = as_u32("shininess", shininess, 0, 100000)
-    cmap = None
-    if color_map is not None:
-        try:
-            cmap = np.ascontiguousarray(np.asarray(color_map, dtype=np.float32))
-        except (TypeError, ValueError) as e:
-            raise ArgumentError(f"color_map must be an array of numbers: {e}") from None
-        if cmap.ndim != 3 or cmap.shape[2] != 3 or cmap.shape[0] < 1 or cmap.shape[1] < 1:
-            raise ArgumentError(f"color_map must have shape (H, W, 3), got {cmap.shape}")
-        if not np.all(np.isfinite(cmap)):
-            raise ArgumentError("color_map has a value that is not finite")
-        d.color_map = cmap.ctypes.data
-        d.color_map_height, d.color_map_width = cmap.shape[0], cmap.shape[1]
+    d, _cmap = _shade_desc(eye, light, light_color, ambient, diffuse, specular, shininess, base_color, color_map)
     if shadow is not None and transmittance is not None:
         raise ArgumentError("give transmittance or shadow, not both")
     with model._lock:
-        n, vps = _vertex_count(model)
+        n, vps = model.strand_shape
         if shadow is not None:
             if not isinstance(shadow, Shadow):
                 raise ArgumentError(f"shadow must be a libhair.Shadow, got {type(shadow).__name__}")
@@ -396,7 +410,7 @@ class Shadow:
             if self._for is None:
                 raise StateError("Shadow.transmittance: the maps are not built (call build(model, light))",
                                  function="hair_shadow_transmittance")
-            n, vps = _vertex_count(model)
+            n, vps = model.strand_shape
             out = np.empty((n, vps), np.float32)
             rc = lib.hair_shadow_transmittance(self._s, model._ctx, out.ctypes.data_as(_FP), out.size)
             _fail(rc, "hair_shadow_transmittance")
@@ -528,7 +542,7 @@ class Raster:
         cam = cam_v.to_struct()
         ls = _lod(lod) if lod is not None else LOD().to_struct()
         with model._lock:
-            n, vps = _vertex_count(model)
+            n, vps = model.strand_shape
             if rgb is None:
                 rgb = shade(model, eye=cam_v.eye)
             c = np.ascontiguousarray(np.asarray(rgb, dtype=np.float32))
@@ -569,13 +583,14 @@ def render(
 ) -> np.ndarray:
     """The software preview: (height, width, 4) float32 linear RGBA, row 0 at the top.
 
-    What `hair render` does: update the strands, build opacity shadow maps
-    (default Shadow(), deep=True for deep opacity maps; or pass a Shadow as
-    shadows; False for none), shade (Kajiya-Kay; extra keywords go to
-    Model.shade: base_color, color_map, specular ...), order the segments
-    far to near, clear to background, draw the head mesh (if any) and the
-    strands as antialiased lines with the level of detail (default
-    LOD(alpha=0.4)). The array is a view of the picture's own memory.
+    What `hair render` does, in one call of hair_preview_render: update the
+    strands, build opacity shadow maps (default Shadow(), deep=True for deep
+    opacity maps; or pass a Shadow as shadows; False for none), shade
+    (Kajiya-Kay; extra keywords go to Model.shade: base_color, color_map,
+    specular ...), order the segments far to near, clear to background, draw
+    the head mesh (if any) and the strands as antialiased lines with the
+    level of detail (default LOD(alpha=0.4)). The array is a view of the
+    picture's own memory.
     """
     cam = _camera(camera)
     camera_struct = cam.to_struct()
@@ -585,22 +600,34 @@ def render(
     ls = _lod(lod)
     if head is not None and not isinstance(head, Mesh):
         raise ArgumentError(f"head must be a libhair.Mesh or None, got {type(head).__name__}")
+    sd, _cmap = _shade_desc(eye=cam.eye, light=lf, **shading)
+    d = _ffi.hair_preview_desc()
+    lib.hair_preview_desc_init(byref(d))
+    d.light_dir[:] = lf
+    d.order_bins = as_u32("bins", bins, 1, 1 << 24)
+    d.background[:] = as_array("background", background, (4,), finite=True).tolist()
+    d.mesh_color[:] = _vec3("head_color", head_color)
+    d.shade = ctypes.addressof(sd)
+    d.lod = ctypes.addressof(ls)
+    if head is not None:
+        positions = np.ascontiguousarray(head.positions, dtype=np.float32)
+        indices = np.ascontiguousarray(head.indices, dtype=np.uint32)
+        d.mesh_positions, d.mesh_vertex_count = positions.ctypes.data, positions.shape[0]
+        d.mesh_indices, d.mesh_triangle_count = indices.ctypes.data, indices.shape[0]
     raster = Raster(width, height)
-    bg = as_array("background", background, (4,), finite=True)
     with model._lock:
         if update:
             model.update()
-        transmittance = None
+        shadow = None
         if shadows is not False and shadows is not None:
             shadow = shadows if isinstance(shadows, Shadow) else Shadow(deep=deep)
-            shadow.build(model, lf)
-            transmittance = shadow.transmittance(model)
-        rgb = shade(model, eye=cam.eye, light=lf, transmittance=transmittance, **shading)
-        ids = order(model, cam.eye, cam.view_dir, bins, lod)
-        raster.clear(bg)
-        if head is not None:
-            raster._triangles(head.positions, head.indices, camera_struct, head_color, lf)
-        with raster._lock:
-            rc = lib.hair_raster_strands(raster._r, byref(camera_struct), model._ctx, rgb.ctypes.data_as(_FP), rgb.size, ids.ctypes.data_as(_UP), ids.size, byref(ls))
-            _fail(rc, "hair_raster_strands")
+            shadow.build(model, lf)  # the preview's own build then finds the maps current
+        with raster._lock, (shadow._lock if shadow is not None else contextlib.nullcontext()):
+            d.shadow = shadow._s.value if shadow is not None else None
+            scratch_bytes = lib.hair_preview_scratch_size(model._ctx, byref(d))
+            scratch = ctypes.create_string_buffer(max(scratch_bytes, 1))
+            rc = lib.hair_preview_render(raster._r, byref(camera_struct), model._ctx, byref(d), scratch, scratch_bytes, None)
+            if rc:
+                why = lib.hair_raster_message(raster._r).decode("utf-8", "replace")
+                raise error_for(rc, why or f"hair_preview_render: {_ffi.result_str(rc)}", "hair_preview_render")
     return raster._pixels(True)

@@ -109,6 +109,7 @@ def test_tree_traversal(small):
 
 def test_strand_ranges_partition_the_buffer(small):
     n = small.strand_count
+    assert small.strand_shape == (n, small.vertices_per_strand) == small.strands.shape[:2] and small.vertices_per_strand == 17
     seen = np.zeros(n, bool)
     for leaf in small.leaves():
         rg = leaf.strand_range
