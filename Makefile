@@ -158,8 +158,8 @@ $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 
 # ---- the command-line tool (outside libhair: it may use stdio, libpng, OpenEXR) ----
 
-TOOLS_SRC := $(wildcard tools/hair/*.c) $(wildcard tools/common/*.c)
-TOOLS_HDR := $(wildcard tools/hair/*.h) $(wildcard tools/common/*.h)
+TOOLS_SRC := $(wildcard tools/hair/*.c) $(wildcard common/*.c)
+TOOLS_HDR := $(wildcard tools/hair/*.h) $(wildcard common/*.h)
 TOOLS_LIBS := -lpng -lOpenEXRCore -lm
 
 tools: deps $(BUILD)/hair
@@ -167,25 +167,25 @@ tools: deps $(BUILD)/hair
 $(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
 	$(CC) -std=c99 -O2 $(WARN) -D_DEFAULT_SOURCE -Ilibhair/include -o $@ $(TOOLS_SRC) $(BUILD)/libhair.a $(TOOLS_LIBS)
 
-$(BUILD)/tools-tests: tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_HDR)
-	$(CC) -std=c99 -O1 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -o $@ tests/tools/test_tools.c $(filter tools/common/%,$(TOOLS_SRC)) $(TOOLS_LIBS)
+$(BUILD)/tools-tests: tests/tools/test_tools.c $(filter common/%,$(TOOLS_SRC)) $(TOOLS_HDR)
+	$(CC) -std=c99 -O1 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -o $@ tests/tools/test_tools.c $(filter common/%,$(TOOLS_SRC)) $(TOOLS_LIBS)
 
 test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
 	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
 # ---- bench and example ---------------------------------------------------
 
-$(BUILD)/hair-bench: bench/bench.c $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -Wno-missing-prototypes -Ilibhair/include -Ilibhair/src -D_DEFAULT_SOURCE \
-	  -o $@ $< $(BUILD)/libhair.a -lpthread
+$(BUILD)/hair-bench: bench/bench.c common/timing.c common/timing.h $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE \
+	  -o $@ bench/bench.c common/timing.c $(BUILD)/libhair.a -lpthread
 
 bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench
 	$(BUILD)/hair-bench-cpt
 
 # CPT build, lookup and avoidance figures (paper §5.4)
-$(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE -o $@ $< $(BUILD)/libhair.a
+$(BUILD)/hair-bench-cpt: bench/bench_cpt.c common/timing.c common/timing.h $(BUILD)/libhair.a
+	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE -o $@ bench/bench_cpt.c common/timing.c $(BUILD)/libhair.a
 
 # ---- fuzzing: every tests/fuzz/fuzz_NAME.c, seeds in tests/fuzz/corpus/NAME,
 # dictionary tests/fuzz/NAME.dict when present; FUZZ_SECONDS each ---------------
@@ -220,8 +220,8 @@ run: deps $(BUILD)/hair-demo
 # GLFW and OpenGL 2 backends); the shim is then left out.
 .PHONY: demo bench-demo
 DEMO_SRC := $(wildcard demo/*.c)
-DEMO_HDR := $(wildcard demo/*.h) tools/common/atomic_file.h tools/common/image.h
-DEMO_COMMON := tools/common/atomic_file.c tools/common/image_exr.c tools/common/image_png.c
+DEMO_HDR := $(wildcard demo/*.h) $(wildcard common/*.h)
+DEMO_COMMON := common/atomic_file.c common/image_exr.c common/image_png.c common/timing.c
 ifeq ($(CIMGUI),)
 DEMO_IMGUI_OBJ := $(BUILD)/demo/cimgui_shim.o
 DEMO_IMGUI_CFLAGS :=
@@ -243,9 +243,9 @@ $(BUILD)/hair-demo: $(DEMO_SRC) $(DEMO_HDR) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(B
 	  -o $@ $(DEMO_SRC) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a \
 	  $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(TOOLS_LIBS) -lstdc++ -pthread
 
-$(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(filter tools/common/image%,$(DEMO_COMMON)) tools/common/image.h
+$(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(filter common/image%,$(DEMO_COMMON)) common/image.h
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 $(WARN) -o $@ tests/demo/compare_shots.c $(filter tools/common/image%,$(DEMO_COMMON)) $(TOOLS_LIBS)
+	$(CC) -std=c99 -O1 $(WARN) -o $@ tests/demo/compare_shots.c $(filter common/image%,$(DEMO_COMMON)) $(TOOLS_LIBS)
 
 test: $(BUILD)/hair-demo $(BUILD)/demo/compare-shots
 

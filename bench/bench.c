@@ -21,6 +21,7 @@
  */
 #define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
+#include "../common/timing.h"
 
 #include <pthread.h>
 #include <sched.h>
@@ -28,35 +29,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-static double minimum(const double *v, int n)
-{
-    double m = v[0];
-    int i;
-    for (i = 1; i < n; i++)
-        if (v[i] < m) m = v[i];
-    return m;
-}
 
 static hair_ctx *new_ctx(void **mem)
 {
@@ -155,10 +127,10 @@ static void pool_stop(pool *p)
  * returns the seconds prepare took. */
 static double update_on(hair_ctx *ctx, pool *p)
 {
-    double t0 = now(), t1;
+    double t0 = timing_now(), t1;
     uint32_t n;
     must(ctx, hair_update_prepare(ctx, &n), "prepare");
-    t1 = now();
+    t1 = timing_now();
     if (p) {
         p->count = n;
         pthread_barrier_wait(&p->start);
@@ -175,10 +147,10 @@ static double full_update(hair_ctx *ctx, pool *p, double *prep)
 {
     double t0, t1;
     hair_strands_invalidate(ctx);
-    t0 = now();
+    t0 = timing_now();
     t1 = update_on(ctx, p);
     if (prep) *prep = t1;
-    return now() - t0;
+    return timing_now() - t0;
 }
 
 static double memset_seconds(size_t bytes, int runs)
@@ -189,13 +161,13 @@ static double memset_seconds(size_t bytes, int runs)
     if (!buf) return 0;
     memset(buf, 1, bytes);
     for (i = 0; i < runs; i++) {
-        t0 = now();
+        t0 = timing_now();
         memset(buf, i & 0xFF, bytes);
         __asm__ __volatile__("" : : "r"(buf) : "memory");
-        t[i] = now() - t0;
+        t[i] = timing_now() - t0;
     }
     free(buf);
-    return median(t, runs);
+    return timing_median(t, runs);
 }
 
 static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
@@ -211,15 +183,15 @@ static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
     for (i = 0; i < runs; i++) t[i] = full_update(ctx, threads > 1 ? &p : NULL, &prep[i]);
     if (threads > 1) pool_stop(&p);
     hair_strands_get_view(ctx, &v);
-    med = median(t, runs);
-    best = minimum(t, runs);
+    med = timing_median(t, runs);
+    best = timing_min(t, runs);
     bytes = (double)v.strand_count * v.vertices_per_strand * 3 * sizeof(float);
     printf("{\"bench\":\"update\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
            "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"prepare_ms\":%.3f,"
            "\"strands_per_s\":%.0f,\"paper_strands_per_s\":5000,\"ratio_to_paper\":%.0f,"
            "\"bytes_written\":%.0f,\"bytes_per_strand\":%.0f,\"spline_evals_per_strand\":%u,"
            "\"resample_macs_per_strand\":%u,\"store_bound_strands_per_s\":%.0f,\"fraction_of_store_bound\":%.3f}\n",
-           v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * median(prep, runs),
+           v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * timing_median(prep, runs),
            v.strand_count / med, v.strand_count / med / 5000.0, bytes, bytes / v.strand_count, 8u,
            v.vertices_per_strand * 4u * 3u, store_s > 0 ? v.strand_count / store_s : 0.0,
            store_s > 0 ? store_s / med : 0.0);
@@ -238,15 +210,15 @@ static void bench_one_leaf(hair_ctx *ctx, int runs)
         double t0;
         hair_cluster_info ci;
         g.points[g.control_points - 1][0] += (i & 1) ? 0.5f : -0.5f;
-        t0 = now();
+        t0 = timing_now();
         must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "set_gc");
         must(ctx, hair_update(ctx), "update");
-        t[i] = now() - t0;
+        t[i] = timing_now() - t0;
         hair_cluster_get_info(ctx, info.owner, &ci);
         n = ci.strand_count;
     }
     printf("{\"bench\":\"update_one_leaf\",\"strands_regenerated\":%u,\"runs\":%d,\"median_us\":%.2f,\"min_us\":%.2f}\n", n, runs,
-           1e6 * median(t, runs), 1e6 * minimum(t, runs));
+           1e6 * timing_median(t, runs), 1e6 * timing_min(t, runs));
 }
 
 static void bench_owners(hair_ctx *ctx, int runs)
@@ -261,14 +233,14 @@ static void bench_owners(hair_ctx *ctx, int runs)
         /* tip variation changes eta only, but the call reassigns owners and
          * regenerates, which is what a subdivision costs */
         sd.tip_variation = (i & 1) ? 0.2f : 0.21f;
-        t0 = now();
+        t0 = timing_now();
         must(ctx, hair_strands_configure(ctx, &sd), "configure");
         must(ctx, hair_update(ctx), "update");
-        t[i] = now() - t0;
+        t[i] = timing_now() - t0;
     }
     hair_model_get_stats(ctx, &st);
     printf("{\"bench\":\"assign_owners_and_update\",\"strands\":%u,\"clusters\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           st.strands, st.clusters, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
+           st.strands, st.clusters, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs));
 }
 
 /* The example in every style of the gallery: building it (the style's
@@ -284,15 +256,15 @@ static void bench_build(hair_ctx *ctx, int runs)
     for (style = 0; style < HAIR_STYLE_COUNT; style++) {
         ex.style = style;
         for (i = 0; i < runs; i++) {
-            double t0 = now();
+            double t0 = timing_now();
             must(ctx, hair_example_build(ctx, &ex), "example_build");
             must(ctx, hair_update(ctx), "update");
-            t[i] = now() - t0;
+            t[i] = timing_now() - t0;
         }
         hair_model_get_stats(ctx, &st);
         printf("{\"bench\":\"build_example\",\"style\":\"%s\",\"clusters\":%u,\"leaves\":%u,\"strands\":%u,\"runs\":%d,"
                "\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-               hair_style_name(style), st.clusters, st.leaves, ex.strands, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs));
+               hair_style_name(style), st.clusters, st.leaves, ex.strands, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs));
     }
     ex.style = HAIR_STYLE_DEFAULT;
     must(ctx, hair_example_build(ctx, &ex), "example_build");
@@ -316,18 +288,18 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
         /* a fresh binding each time: an edit right after another edit of
          * the same cluster reuses the binding and costs nothing here */
         hair_undo_clear(ctx);
-        t0 = now();
+        t0 = timing_now();
         must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
-        begin_t[i] = now() - t0;
+        begin_t[i] = timing_now() - t0;
         must(ctx, hair_edit_cancel(ctx), "edit_cancel");
     }
     must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
     for (i = 0; i < runs; i++) {
-        t0 = now();
+        t0 = timing_now();
         must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
-        t_apply[i] = now() - t0;
+        t_apply[i] = timing_now() - t0;
         update_on(ctx, p);
-        t[i] = now() - t0;
+        t[i] = timing_now() - t0;
     }
     hair_model_get_stats(ctx, &st);
     must(ctx, hair_edit_end(ctx), "edit_end");
@@ -350,8 +322,8 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
     }
     printf("{\"bench\":\"edit_step\",\"edit\":\"%s\",\"followers\":%u,\"update_threads\":%d,\"runs\":%d,\"median_ms\":%.3f,"
            "\"min_ms\":%.3f,\"apply_median_ms\":%.3f,\"begin_median_ms\":%.3f,\"target_ms\":2,\"undo_record_bytes\":%u}\n",
-           what, followers, p ? p->threads : 1, runs, 1e3 * median(t, runs), 1e3 * minimum(t, runs), 1e3 * median(t_apply, runs),
-           1e3 * median(begin_t, runs), us.bytes_used);
+           what, followers, p ? p->threads : 1, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs), 1e3 * timing_median(t_apply, runs),
+           1e3 * timing_median(begin_t, runs), us.bytes_used);
     must(ctx, hair_undo(ctx), "undo");
     must(ctx, hair_update(ctx), "update");
 }
@@ -380,13 +352,13 @@ static void bench_edits(hair_ctx *ctx, int runs)
 static double preview_pass(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, hair_preview_desc *pd, uint32_t pass, void *scratch,
                            size_t bytes, uint32_t *count)
 {
-    double t0 = now();
+    double t0 = timing_now();
     pd->passes = pass;
     if (hair_preview_render(r, cam, ctx, pd, scratch, bytes, count) != HAIR_OK) {
         fprintf(stderr, "hair-bench: preview pass %u: %s\n", pass, hair_raster_message(r));
         exit(1);
     }
-    return now() - t0;
+    return timing_now() - t0;
 }
 
 static void bench_render(hair_ctx *ctx, int runs)
@@ -427,24 +399,24 @@ static void bench_render(hair_ctx *ctx, int runs)
         double t0;
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
         must(ctx, hair_update(ctx), "update");
-        t0 = now();
+        t0 = timing_now();
         must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "shadow_build");
-        tb[i] = now() - t0;
+        tb[i] = timing_now() - t0;
         tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
         ts[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADE, scratch, scratch_bytes, NULL);
         to[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_ORDER, scratch, scratch_bytes, &count);
         tr[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
     }
     printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",
-           nv, runs, 1e3 * median(ts, runs), 1e3 * minimum(ts, runs), 1.2 / median(ts, runs));
+           nv, runs, 1e3 * timing_median(ts, runs), 1e3 * timing_min(ts, runs), 1.2 / timing_median(ts, runs));
     printf("{\"bench\":\"visibility_order\",\"segments\":%u,\"bins\":1024,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":3,\"paper_ms\":430,\"ratio_to_paper\":%.0f}\n",
-           count, runs, 1e3 * median(to, runs), 1e3 * minimum(to, runs), 0.43 / median(to, runs));
+           count, runs, 1e3 * timing_median(to, runs), 1e3 * timing_min(to, runs), 0.43 / timing_median(to, runs));
     printf("{\"bench\":\"opacity_shadow_maps\",\"maps\":40,\"size\":200,\"vertices\":%zu,\"runs\":%d,\"build_median_ms\":%.3f,\"lookup_median_ms\":%.3f,"
            "\"total_median_ms\":%.3f,\"target_ms\":15,\"paper_ms\":5880,\"ratio_to_paper\":%.0f}\n",
-           nv, runs, 1e3 * median(tb, runs), 1e3 * median(tt, runs), 1e3 * (median(tb, runs) + median(tt, runs)),
-           5.88 / (median(tb, runs) + median(tt, runs)));
+           nv, runs, 1e3 * timing_median(tb, runs), 1e3 * timing_median(tt, runs), 1e3 * (timing_median(tb, runs) + timing_median(tt, runs)),
+           5.88 / (timing_median(tb, runs) + timing_median(tt, runs)));
     printf("{\"bench\":\"preview_render\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           count, (double)lod.alpha, runs, 1e3 * median(tr, runs), 1e3 * minimum(tr, runs));
+           count, (double)lod.alpha, runs, 1e3 * timing_median(tr, runs), 1e3 * timing_min(tr, runs));
     free(shadow_mem);
     free(scratch);
     free(raster_mem);

@@ -8,30 +8,11 @@
  * medians and best of several runs.
  */
 #include <hair/hair.h>
+#include "../common/timing.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_d(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_d);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static hair_mesh *builtin(void **block)
 {
@@ -101,14 +82,14 @@ static void bench_build(const char *name, const hair_mesh *m, int runs)
     double t[9];
     int r;
     for (r = 0; r < runs; r++) {
-        double t0 = now();
+        double t0 = timing_now();
         hair_cpt_build(c, m, NULL, NULL);
-        t[r] = now() - t0;
+        t[r] = timing_now() - t0;
     }
     hair_cpt_get_stats(c, &st);
     hair_mesh_get_info(m, &in);
     {
-        double med = median(t, runs);
+        double med = timing_median(t, runs);
         printf("{\"bench\":\"cpt_build\",\"mesh\":\"%s\",\"triangles\":%u,\"grid\":128,\"band_nodes\":%u,\"runs\":%d,\"ms\":%.1f,\"min_ms\":%.1f,"
                "\"target_ms\":1000,\"paper\":\"precomputed once per head\"}\n",
                name, in.triangle_count, st.band_nodes, runs, 1e3 * med, 1e3 * t[0]);
@@ -141,7 +122,7 @@ static double time_single(const hair_cpt *c, const float *pts, uint32_t n, doubl
     int r;
     *checksum = 0;
     for (r = 0; r < LOOKUP_RUNS; r++) {
-        double t0 = now();
+        double t0 = timing_now();
         float acc = 0;
         uint32_t in_grid = 0;
         for (i = 0; i < n; i++) {
@@ -149,7 +130,7 @@ static double time_single(const hair_cpt *c, const float *pts, uint32_t n, doubl
             in_grid += (uint32_t)hair_cpt_query(c, pts + 3 * (size_t)i, &d, g);
             acc += d + g[0];
         }
-        t[r] = now() - t0;
+        t[r] = timing_now() - t0;
         *checksum += acc;
         *inside = in_grid;
     }
@@ -159,7 +140,7 @@ static double time_single(const hair_cpt *c, const float *pts, uint32_t n, doubl
         for (k = 1; k < LOOKUP_RUNS; k++)
             if (t[k] < *best) *best = t[k];
     }
-    return median(t, LOOKUP_RUNS);
+    return timing_median(t, LOOKUP_RUNS);
 }
 
 /* The same through one hair_cpt_query_points call per pass, D and grad out. */
@@ -173,9 +154,9 @@ static double time_points(const hair_cpt *c, const float *pts, uint32_t n, doubl
     memset(g, 0, sizeof(float) * 3 * (size_t)n);
     *checksum = 0;
     for (r = 0; r < LOOKUP_RUNS; r++) {
-        double t0 = now();
+        double t0 = timing_now();
         hair_cpt_query_points(c, pts, n, 3, d, g, inside);
-        t[r] = now() - t0;
+        t[r] = timing_now() - t0;
         for (i = 0; i < n; i += 97) *checksum += d[i] + g[3 * (size_t)i];
     }
     *best = t[0];
@@ -183,7 +164,7 @@ static double time_points(const hair_cpt *c, const float *pts, uint32_t n, doubl
         if (t[k] < *best) *best = t[k];
     free(d);
     free(g);
-    return median(t, LOOKUP_RUNS);
+    return timing_median(t, LOOKUP_RUNS);
 }
 
 /* The memory system's own figure for these points: the same locate as
@@ -204,7 +185,7 @@ static double time_ceiling(const hair_cpt_stats *st, const float *grid, const fl
     int r, k;
     *checksum = 0;
     for (r = 0; r < LOOKUP_RUNS; r++) {
-        double t0 = now();
+        double t0 = timing_now();
         float acc = 0;
         for (i = 0; i < n; i++) {
             const float *p = pts + 3 * (size_t)i, *n0;
@@ -221,13 +202,13 @@ static double time_ceiling(const hair_cpt_stats *st, const float *grid, const fl
             if (loads == 1) acc += n0[0];
             else acc += n0[0] + n0[7] + n0[sy] + n0[sy + 7] + n0[sz] + n0[sz + 7] + n0[sz + sy] + n0[sz + sy + 7];
         }
-        t[r] = now() - t0;
+        t[r] = timing_now() - t0;
         *checksum += acc;
     }
     *best = t[0];
     for (k = 1; k < LOOKUP_RUNS; k++)
         if (t[k] < *best) *best = t[k];
-    return median(t, LOOKUP_RUNS);
+    return timing_median(t, LOOKUP_RUNS);
 }
 
 static void bench_lookup(const hair_mesh *m)
@@ -347,13 +328,13 @@ static void bench_update(const hair_mesh *m)
         double t0;
         hair_collision_set(ctx, NULL, 0);
         hair_strands_invalidate(ctx);
-        t0 = now();
+        t0 = timing_now();
         hair_update(ctx);
-        off[r] = now() - t0;
+        off[r] = timing_now() - t0;
         hair_collision_set(ctx, c, HAIR_COLLIDE_STRANDS);
-        t0 = now();
+        t0 = timing_now();
         hair_update(ctx);
-        on[r] = now() - t0;
+        on[r] = timing_now() - t0;
     }
     hair_strands_get_view(ctx, &v);
     {
@@ -370,7 +351,7 @@ static void bench_update(const hair_mesh *m)
     }
     printf("{\"bench\":\"update_avoidance\",\"strands\":%u,\"segments\":%u,\"grid\":128,\"runs\":7,\"on\":%.3f,\"off\":%.3f,\"unit\":\"ms\","
            "\"on_strands_per_s\":%.0f,\"vertices_pushed\":%u,\"lookups\":%u}\n",
-           v.strand_count, v.vertices_per_strand - 1, 1e3 * median(on, 7), 1e3 * median(off, 7), v.strand_count / median(on, 7), moved,
+           v.strand_count, v.vertices_per_strand - 1, 1e3 * timing_median(on, 7), 1e3 * timing_median(off, 7), v.strand_count / timing_median(on, 7), moved,
            v.strand_count * (v.vertices_per_strand - 1));
     free(mem);
     free(cmem);

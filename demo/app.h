@@ -112,16 +112,24 @@ typedef struct app {
     uint32_t ref_strands;
 } app;
 
-/* actions.c: every operation of the UI, reporting into a->status. They
- * return 0 on success, -1 on failure (the message in a->status). */
+/* status.c, the bottom layer every part may call: the clock and the
+ * status line (printed to stderr in headless runs). */
+double app_now(void);  /* seconds, monotonic */
+void app_status(app *a, const char *fmt, ...);
+
+/* app.c: the life cycle (context, head, update pool, defaults). */
 int app_init(app *a, uint32_t max_strands);
+void app_shutdown(app *a);
+
 /* reference.c: hair made by others as an overlay (.tfx, .hair) */
 int app_load_reference(app *a, const char *path, float scale, int z_up, int place_on_head);
 void app_clear_reference(app *a);
 /* head avoidance, §5.4 (collision.c): flags HAIR_COLLIDE_*, 0 for off */
 int app_set_collision(app *a, uint32_t flags);
 void app_collision_free(app *a);
-void app_shutdown(app *a);
+
+/* actions.c: every operation of the UI, reporting into a->status. They
+ * return 0 on success, -1 on failure (the message in a->status). */
 /* A style of the gallery (HAIR_STYLE_*), as a new untitled model. */
 int app_load_builtin(app *a, int32_t style);
 void app_new(app *a);
@@ -152,7 +160,6 @@ int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float leng
 int app_pick(app *a, float px, float py);
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
 int app_rename(app *a, hair_cluster c, const char *name); /* the selected cluster's name, saved with the model */
-void app_status(app *a, const char *fmt, ...);
 
 /* render_gl.c */
 int render_init(app *a);
@@ -185,7 +192,5 @@ void ui_scalp(app *a);
 int ui_files(app *a, int close_requested);
 void ui_viewport_input(app *a);
 void ui_keys(app *a, int key, int mods);
-
-double app_now(void);  /* seconds, monotonic */
 
 #endif

@@ -1,13 +1,13 @@
 /*
  * The demo's files, written so that work is never lost: models saved
- * through hair_model_save and tools/common/atomic_file (a temporary file,
+ * through hair_model_save and common/atomic_file (a temporary file,
  * fsync, rename), opened through hair_model_load (a bad file leaves the
  * model as it was), an autosave to a recovery file that the next start
  * offers back, and the strands exported through hair_export.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "app.h"
-#include "../tools/common/atomic_file.h"
+#include "../common/atomic_file.h"
 
 #include <errno.h>
 #include <stdio.h>

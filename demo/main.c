@@ -13,6 +13,7 @@
 #define GLFW_INCLUDE_NONE
 #include "app.h"
 #include "imgui_c.h"
+#include "../common/timing.h"
 
 #include <GLFW/glfw3.h>
 #include <epoxy/gl.h>
@@ -144,18 +145,6 @@ static void frame(app *a, int mode)
     a->stats.frame = (app_now() - t0) * 1e3;
 }
 
-static int cmp_double(const void *x, const void *y)
-{
-    double a = *(const double *)x, b = *(const double *)y;
-    return a < b ? -1 : a > b;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /* The paper's interactive setting (§6, Table 1): 5,000 strands x 30
  * segments, alpha 0.5, 512 x 512, antialiased lines, shadows on. Editing:
  * every frame a drag step twists a root cluster (so the update, the
@@ -164,7 +153,7 @@ static double median(double *v, int n)
 static void bench(app *a, int frames, int strands)
 {
     static const char *modes[] = {"editing", "view"};
-    double *st[7];
+    double *st[6];
     const char *renderer = (const char *)glGetString(GL_RENDERER);
     int m, path, f, i;
     app_configure_strands(a, (uint32_t)strands, 30);
@@ -172,7 +161,7 @@ static void bench(app *a, int frames, int strands)
     a->rs.smooth = 1;
     a->rs.show_skeletons = a->rs.show_contours = 0;
     a->sel.id = 0;
-    for (i = 0; i < 7; i++) st[i] = malloc(sizeof(double) * (size_t)frames);
+    for (i = 0; i < 6; i++) st[i] = malloc(sizeof(double) * (size_t)frames);
     for (path = 0; path < 2; path++)
         for (m = 0; m < 2; m++) {
             a->rs.vertex_arrays = path;
@@ -192,12 +181,10 @@ static void bench(app *a, int frames, int strands)
                 st[3][f] = a->stats.order;
                 st[4][f] = a->stats.draw;
                 st[5][f] = a->stats.frame;
-                st[6][f] = a->stats.frame;
             }
             if (m == 0) hair_edit_cancel(a->ctx);
             {
-                double fr = median(st[5], frames), mn = st[6][0];
-                for (f = 1; f < frames; f++) if (st[6][f] < mn) mn = st[6][f];
+                double mn = timing_min(st[5], frames), fr = timing_median(st[5], frames);
                 char paper[64];
                 /* the paper's 5 fps is for its 150,000 segments only */
                 if (strands == 5000) snprintf(paper, sizeof paper, "\"paper_fps\":5,\"ratio\":%.2f", 1000.0 / fr / 5.0);
@@ -208,12 +195,12 @@ static void bench(app *a, int frames, int strands)
                        "\"update_threads\":%d,\"update_ms\":%.3f,\"shadow_ms\":%.3f,\"shade_ms\":%.3f,\"order_ms\":%.3f,\"draw_ms\":%.3f,"
                        "%s,\"gl_renderer\":\"%s\"}\n",
                        modes[m], path ? "vertex_arrays" : "immediate", strands, a->stats.segments, a->width, a->height, frames, 1000.0 / fr, fr, mn,
-                       update_pool_threads(a->pool), median(st[0], frames), median(st[1], frames), median(st[2], frames), median(st[3], frames), median(st[4], frames),
+                       update_pool_threads(a->pool), timing_median(st[0], frames), timing_median(st[1], frames), timing_median(st[2], frames), timing_median(st[3], frames), timing_median(st[4], frames),
                        paper, renderer ? renderer : "?");
                 fflush(stdout);
             }
         }
-    for (i = 0; i < 7; i++) free(st[i]);
+    for (i = 0; i < 6; i++) free(st[i]);
 }
 
 int main(int argc, char **argv)

@@ -10,8 +10,8 @@
  */
 #define GLFW_INCLUDE_NONE
 #include "app.h"
-#include "../tools/common/atomic_file.h"
-#include "../tools/common/image.h"
+#include "../common/atomic_file.h"
+#include "../common/image.h"
 
 #include <epoxy/gl.h>
 #include <math.h>

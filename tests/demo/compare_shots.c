@@ -6,7 +6,7 @@
  * or within a small mean difference for GL nondeterminism). Prints one
  * line per check and "N passed, N failed".
  */
-#include "../../tools/common/image.h"
+#include "../../common/image.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -4,8 +4,8 @@
  * "N passed, N failed".
  */
 #define _POSIX_C_SOURCE 200809L
-#include "../../tools/common/atomic_file.h"
-#include "../../tools/common/image.h"
+#include "../../common/atomic_file.h"
+#include "../../common/image.h"
 
 #include <math.h>
 #include <stdio.h>

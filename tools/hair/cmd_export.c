@@ -6,7 +6,7 @@
  * half-written OUT.
  */
 #include "commands.h"
-#include "../common/atomic_file.h"
+#include "../../common/atomic_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>

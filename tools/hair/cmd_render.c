@@ -4,8 +4,8 @@
  * (opacity shadow maps) and drawn as antialiased lines in visibility order.
  */
 #include "commands.h"
-#include "../common/atomic_file.h"
-#include "../common/image.h"
+#include "../../common/atomic_file.h"
+#include "../../common/image.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -4,7 +4,7 @@
     libhair.write_png("hair.png", picture)          # atomically: temp file, fsync, rename
 
 Float pixels are linear RGB(A) and are written as 8-bit sRGB, alpha kept
-linear, exactly as `hair render` writes its PNGs (tools/common/image_png.c:
+linear, exactly as `hair render` writes its PNGs (common/image_png.c:
 clamped, the sRGB curve in double precision, rounded); uint8 pixels are
 written as they are.
 """

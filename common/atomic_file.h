@@ -4,8 +4,8 @@
  * flushed to disk and renamed over the target, then the directory is
  * flushed. Returns 0, or -1 with a message naming the path and the reason.
  */
-#ifndef HAIR_TOOLS_ATOMIC_FILE_H
-#define HAIR_TOOLS_ATOMIC_FILE_H
+#ifndef HAIR_COMMON_ATOMIC_FILE_H
+#define HAIR_COMMON_ATOMIC_FILE_H
 
 #include <stddef.h>
 

@@ -5,8 +5,8 @@
  * memory buffer so the caller can write the file atomically. They return
  * 0 on success or -1 with a message in err.
  */
-#ifndef HAIR_TOOLS_IMAGE_H
-#define HAIR_TOOLS_IMAGE_H
+#ifndef HAIR_COMMON_IMAGE_H
+#define HAIR_COMMON_IMAGE_H
 
 #include <stddef.h>
 

@@ -1,0 +1,64 @@
+/*
+ * The demo's life cycle: app_init makes the libhair context, the built-in
+ * head, the update pool and the default settings; app_shutdown releases
+ * them with the head's distance grid and the reference strands. It calls
+ * collision.c, reference.c and update_pool.c, none of which calls back.
+ */
+#include "app.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int app_init(app *a, uint32_t max_strands)
+{
+    hair_ctx_desc d;
+    size_t bytes;
+    memset(a, 0, sizeof *a);
+    hair_ctx_desc_init(&d);
+    d.max_strands = max_strands > 50000 ? max_strands : 50000;
+    d.max_segments = 64;
+    d.undo_bytes = 64u << 20;
+    bytes = hair_ctx_size(&d);
+    a->ctx_mem = malloc(bytes);
+    if (!a->ctx_mem || hair_ctx_init(&d, a->ctx_mem, bytes, &a->ctx) != HAIR_OK) {
+        fprintf(stderr, "hair-demo: cannot make a context of %zu bytes\n", bytes);
+        return -1;
+    }
+    bytes = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
+    a->head_mem = malloc(bytes);
+    if (!a->head_mem || hair_mesh_init(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, a->head_mem, bytes, &a->head) != HAIR_OK ||
+        hair_mesh_build_default_head(a->head, NULL) != HAIR_OK) {
+        fprintf(stderr, "hair-demo: cannot build the head mesh\n");
+        return -1;
+    }
+    a->pool = update_pool_start(0);
+    camera_init(&a->cam);
+    a->rs.alpha = 0.5f;
+    a->rs.segment_step = 1;
+    a->rs.shadows = 1;
+    a->rs.light[0] = 0.3f; a->rs.light[1] = 0.8f; a->rs.light[2] = 0.52f;
+    a->rs.color[0] = 0.36f; a->rs.color[1] = 0.22f; a->rs.color[2] = 0.12f;
+    a->rs.show_hair = a->rs.show_head = a->rs.show_skeletons = a->rs.show_contours = a->rs.smooth = 1;
+    a->rs.order_bins = 1024;
+    a->sel_cp = 4;
+    a->depth_limit = 1;
+    a->falloff = 2;
+    a->sub_count = 4;
+    a->sub_rho = 1.4f;
+    a->curl_turns = 2;
+    a->width = 512;
+    a->height = 512;
+    return 0;
+}
+
+void app_shutdown(app *a)
+{
+    app_collision_free(a);
+    update_pool_stop(a->pool);
+    a->pool = NULL;
+    free(a->ctx_mem);
+    free(a->head_mem);
+    app_clear_reference(a);
+    a->ctx = NULL;
+}
