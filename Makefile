@@ -30,7 +30,7 @@ SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fr
 LIB_SRC  := $(wildcard libhair/src/*.c)
 LIB_OBJ  := $(patsubst libhair/src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 LIB_HDR  := libhair/include/hair/hair.h libhair/src/trig_tables.inc $(wildcard libhair/src/*.h)
-TEST_SRC := $(wildcard tests/test_*.c) tests/main.c
+TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c
 TEST_HDR := tests/test.h tests/suites.h $(wildcard tests/*.h)
 
 # Debian packages the build and tests need; installed when missing (as root).

@@ -1,10 +1,10 @@
 #!/bin/sh
 # The hair tool's file commands end to end: export of the built-in model
 # in every format, info and validate on what it wrote and on damaged
-# files, and that a failed export leaves the previous file in place.
+# files, and that a failed export leaves the previous file in place. Hair
+# made by others is tests/check-tool-data.sh.
 set -e
 hair=${1:-build/hair}
-data=${2:-../shared/data}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 "$hair" export builtin:default "$dir/m.hairmodel" > /dev/null
@@ -33,9 +33,4 @@ cp "$dir/s.hair" "$dir/keep.hair"
 if "$hair" export "$dir/cut.hairmodel" "$dir/s.hair" 2> /dev/null; then exit 1; fi
 cmp "$dir/s.hair" "$dir/keep.hair"
 ls "$dir" | grep -q tmp && exit 1
-# hair made by others
-if [ -d "$data/tressfx_ratboy" ]; then
-    "$hair" info "$data/tressfx_ratboy/Ratboy_mohawk.tfx" --scale 100 | grep -q "^zero-length strands: 4"
-    "$hair" validate "$data/tressfx2_ascii_ruby/ruby_short_hair_16_guide.tfx" | grep -q "1867 strands"
-fi
 exit 0

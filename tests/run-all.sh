@@ -1,93 +1,158 @@
 #!/bin/sh
-# Runs every test suite of `make test` and prints the total as the closing
-# line "N passed, N failed". Each suite prints its own "N passed, N failed".
+# Runs the test groups named on the command line (default: all of them) and
+# prints the total as the closing line "N passed, N failed, N skipped". Each
+# suite prints its own closing line. Groups:
+#   library   header, symbol, table and layer checks, the example, TSan,
+#             the C tests, the C tests under ASan+UBSan
+#   tools     the hair tool's file commands, on hair made by others too,
+#             and its unit tests
+#   bindings  pytest on bindings/python
+#   install   make install into a staging directory, then pkg-config
+#   demo      the sculpting demo under Xvfb
+# `make check` runs library, tools and bindings; `make test-core` adds
+# install; `make test-demo` runs demo; `make test` runs them all.
+# A test whose inputs are absent (../shared/data, Xvfb, pytest) is skipped,
+# never passed; with HAIR_TEST_NO_SKIP=1 (CI) every skip is a failure.
 BUILD=${BUILD:-build}
 CC=${CC:-cc}
 CXX=${CXX:-c++}
 PYTHON=${PYTHON:-python3}
+# the shared data, where the C tests look for it (tests/support.c)
+if [ -n "${HAIR_DATA_DIR:-}" ]; then DATA=$HAIR_DATA_DIR
+elif [ -d ../shared/data ]; then DATA=../shared/data
+else DATA=../../shared/data; fi
 passed=0
 failed=0
+skipped=0
+case ${HAIR_TEST_NO_SKIP:-0} in 0 | "") no_skip=0 ;; *) no_skip=1 ;; esac
+[ $# -gt 0 ] || set -- library tools bindings install demo
 
-# count LINE: adds the "N passed, N failed" of a suite's last such line
-count() {
-    p=$(printf '%s\n' "$1" | sed -n 's/.*\b\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\1/p' | tail -n 1)
-    f=$(printf '%s\n' "$1" | sed -n 's/.*\b\([0-9][0-9]*\) passed, \([0-9][0-9]*\) failed.*/\2/p' | tail -n 1)
-    if [ -z "$p" ]; then p=0; f=1; fi
-    passed=$((passed + p))
-    failed=$((failed + f))
-}
-
-# count_pytest OUTPUT RC: adds pytest's closing summary ("3 failed, 80 passed,
-# 2 skipped in 1.2s"; errors count as failures); no summary, or a failing exit
-# status with nothing failed, counts as one failure
-count_pytest() {
-    last=$(printf '%s\n' "$1" | grep -E '[0-9]+ (passed|failed|errors?)\b' | tail -n 1)
-    p=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) passed.*/\1/p')
-    f=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) failed.*/\1/p')
-    e=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) errors\{0,1\}\b.*/\1/p')
-    p=${p:-0}
-    f=$((${f:-0} + ${e:-0}))
-    if [ -z "$last" ] || { [ "$2" -ne 0 ] && [ "$f" -eq 0 ]; }; then f=$((f + 1)); fi
-    passed=$((passed + p))
-    failed=$((failed + f))
-}
-
-# check NAME COMMAND...: a shell-level test that passes when COMMAND succeeds
-check() {
-    name=$1
-    shift
-    if out=$("$@" 2>&1); then
-        passed=$((passed + 1))
+# add NAME P F S: adds a suite's counts; under HAIR_TEST_NO_SKIP its skips
+# are failures
+add() {
+    passed=$((passed + $2))
+    failed=$((failed + $3))
+    if [ "$4" -gt 0 ] && [ $no_skip = 1 ]; then
+        echo "FAIL $1: $4 skipped, and HAIR_TEST_NO_SKIP is set (nothing may skip here)"
+        failed=$((failed + $4))
     else
-        failed=$((failed + 1))
-        echo "FAIL $name"
-        printf '%s\n' "$out" | sed 's/^/    /'
+        skipped=$((skipped + $4))
     fi
 }
 
-echo "== checks"
-check "header compiles as C++" $CXX -std=c++11 -Wall -Wextra -pedantic -Werror -fsyntax-only -x c++ -Ilibhair/include tests/header_cxx.cpp
-check "header compiles alone as C99" $CC -std=c99 -Wall -Wextra -pedantic -Werror -fsyntax-only -x c libhair/include/hair/hair.h
-check "libhair.a calls no allocator, stdio or libm" sh tests/check-symbols.sh "$BUILD/libhair.a"
-check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/libhair.so"
-check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
-check "libhair/src follows the layers of docs/architecture.md" sh tests/check-layers.sh "$BUILD"
-check "example program runs" "$BUILD/example-basic"
-check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
-check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
-check "hair export/info/validate on model and strand files" sh tests/check-tool-files.sh "$BUILD/hair" ../shared/data
-echo "checks: $passed passed, $failed failed"
+# count NAME OUTPUT RC: adds the "N passed, N failed[, N skipped]" of a
+# suite's last such line; none, or a failing exit status with nothing
+# failed, counts as one failure
+count() {
+    line=$(printf '%s\n' "$2" | grep -E '\b[0-9]+ passed, [0-9]+ failed' | tail -n 1)
+    p=$(printf '%s\n' "$line" | sed -n 's/.*\b\([0-9][0-9]*\) passed.*/\1/p')
+    f=$(printf '%s\n' "$line" | sed -n 's/.*\b\([0-9][0-9]*\) failed.*/\1/p')
+    s=$(printf '%s\n' "$line" | sed -n 's/.*\b\([0-9][0-9]*\) skipped.*/\1/p')
+    if [ -z "$p" ]; then p=0; f=1; fi
+    s=${s:-0}
+    if [ "$3" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; fi
+    add "$1" "$p" "$f" "$s"
+}
 
-echo "== tool tests"
-out=$("$BUILD/tools-tests" "$BUILD/hair" 2>&1); rc=$?
-printf '%s\n' "$out"
-count "$out"
-[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+# count_pytest OUTPUT RC: adds pytest's closing summary ("3 failed, 80
+# passed, 2 skipped in 1.2s"; errors count as failures); no summary, or a
+# failing exit status with nothing failed, counts as one failure
+count_pytest() {
+    last=$(printf '%s\n' "$1" | grep -E '[0-9]+ (passed|failed|skipped|errors?)\b' | tail -n 1)
+    p=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) passed.*/\1/p')
+    f=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) failed.*/\1/p')
+    e=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) errors\{0,1\}\b.*/\1/p')
+    s=$(printf '%s\n' "$last" | sed -n 's/.*\b\([0-9][0-9]*\) skipped.*/\1/p')
+    p=${p:-0}
+    s=${s:-0}
+    f=$((${f:-0} + ${e:-0}))
+    if [ -z "$last" ] || { [ "$2" -ne 0 ] && [ "$f" -eq 0 ]; }; then f=$((f + 1)); fi
+    add "Python tests" "$p" "$f" "$s"
+}
 
-# the sculpting demo, headless under Xvfb
-echo "== demo (Xvfb, software GL)"
-out=$(sh tests/demo/run-demo-test.sh "$BUILD" 2>&1); rc=$?
-printf '%s\n' "$out"
-count "$out"
-[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+# check NAME COMMAND...: a shell-level test that passes when COMMAND
+# succeeds and is skipped when it exits with 77 (its output says why)
+check() {
+    name=$1
+    shift
+    out=$("$@" 2>&1)
+    rc=$?
+    if [ $rc -eq 0 ]; then
+        add "$name" 1 0 0
+    elif [ $rc -eq 77 ]; then
+        echo "SKIP $name: $(printf '%s\n' "$out" | tail -n 1)"
+        add "$name" 0 0 1
+    else
+        echo "FAIL $name"
+        printf '%s\n' "$out" | sed 's/^/    /'
+        add "$name" 0 1 0
+    fi
+}
 
-echo "== C tests"
-out=$("$BUILD/hair-tests" 2>&1); rc=$?
-printf '%s\n' "$out"
-count "$out"
-[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+# suite NAME COMMAND...: runs a program that prints its own closing line
+suite() {
+    name=$1
+    shift
+    out=$("$@" 2>&1)
+    rc=$?
+    printf '%s\n' "$out"
+    count "$name" "$out" $rc
+}
 
-echo "== C tests under ASan+UBSan"
-out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$BUILD/asan/hair-tests" 2>&1); rc=$?
-printf '%s\n' "$out" | grep -v '^  '
-count "$out"
-[ $rc -eq 0 ] || [ "$f" != 0 ] || failed=$((failed + 1))
+for group in "$@"; do
+    case $group in
+    library)
+        echo "== library checks"
+        check "header compiles as C++" $CXX -std=c++11 -Wall -Wextra -pedantic -Werror -fsyntax-only -x c++ -Ilibhair/include tests/header_cxx.cpp
+        check "header compiles alone as C99" $CC -std=c99 -Wall -Wextra -pedantic -Werror -fsyntax-only -x c libhair/include/hair/hair.h
+        check "libhair.a calls no allocator, stdio or libm" sh tests/check-symbols.sh "$BUILD/libhair.a"
+        check "libhair.so exports only hair_ symbols" sh tests/check-exports.sh "$BUILD/libhair.so"
+        check "trig tables are current" sh tests/check-tables.sh "$BUILD" "$CC"
+        check "libhair/src follows the layers of docs/architecture.md" sh tests/check-layers.sh "$BUILD"
+        check "example program runs" "$BUILD/example-basic"
+        check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
+        echo "== C tests"
+        suite "C tests" "$BUILD/hair-tests"
+        echo "== C tests under ASan+UBSan"
+        out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$BUILD/asan/hair-tests" 2>&1)
+        rc=$?
+        printf '%s\n' "$out" | grep -v '^  '
+        count "C tests under ASan+UBSan" "$out" $rc
+        ;;
+    tools)
+        echo "== tool checks"
+        check "hair export/info/validate on its own files" sh tests/check-tool-files.sh "$BUILD/hair"
+        check "hair info/validate on hair made by others (shared data)" sh tests/check-tool-data.sh "$BUILD/hair" "$DATA"
+        echo "== tool tests"
+        suite "tool tests" "$BUILD/tools-tests" "$BUILD/hair"
+        ;;
+    bindings)
+        echo "== Python tests (bindings/python)"
+        if ! "$PYTHON" -c "import numpy, pytest" 2>/dev/null; then
+            echo "SKIP Python tests: $PYTHON has no numpy or pytest (make pydeps installs them)"
+            add "Python tests" 0 0 1
+            continue
+        fi
+        lib=$(cd "$BUILD" && pwd)/libhair.so
+        out=$(LIBHAIR_LIBRARY="$lib" PYTHONDONTWRITEBYTECODE=1 "$PYTHON" -m pytest -q -rs bindings/python/tests 2>&1)
+        rc=$?
+        printf '%s\n' "$out"
+        count_pytest "$out" $rc
+        ;;
+    install)
+        echo "== install"
+        check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
+        ;;
+    demo)
+        echo "== demo (Xvfb, software GL)"
+        suite "demo" sh tests/demo/run-demo-test.sh "$BUILD"
+        ;;
+    *)
+        echo "run-all.sh: unknown group '$group' (library, tools, bindings, install, demo)"
+        failed=$((failed + 1))
+        ;;
+    esac
+done
 
-echo "== Python tests (bindings/python)"
-lib=$(cd "$BUILD" && pwd)/libhair.so
-out=$(LIBHAIR_LIBRARY="$lib" PYTHONDONTWRITEBYTECODE=1 "$PYTHON" -m pytest -q -rs bindings/python/tests 2>&1); rc=$?
-printf '%s\n' "$out"
-count_pytest "$out" $rc
-
-echo "total: $passed passed, $failed failed"
+echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]

@@ -1,7 +1,11 @@
 /*
- * A minimal test harness: TEST functions registered in tests/main.c, CHECK
- * macros that record the first failure of a test and return from it. The
- * runner prints "N passed, N failed" last.
+ * A minimal test harness: test functions listed in each file's table
+ * (tests/suites.h names the tables), CHECK macros that record the first
+ * failure of a test and return from it, SKIP for a test whose inputs are
+ * absent. The runner (tests/main.c) prints "N passed, N failed, N skipped"
+ * last; with HAIR_TEST_NO_SKIP=1 in the environment a skip is a failure.
+ * The helpers are in tests/support.c and the references in
+ * tests/reference.c.
  */
 #ifndef HAIR_TEST_H
 #define HAIR_TEST_H
@@ -16,6 +20,7 @@
 
 extern int test__failed;
 void test__fail(const char *file, int line, const char *fmt, ...);
+void test__skip(const char *fmt, ...);
 
 #define CHECK(cond)                                                   \
     do {                                                              \
@@ -53,6 +58,22 @@ void test__fail(const char *file, int line, const char *fmt, ...);
         }                                                             \
     } while (0)
 
+/* Ends the test as skipped (not passed), the reason printed. */
+#define SKIP(...)                                                     \
+    do {                                                              \
+        test__skip(__VA_ARGS__);                                      \
+        return;                                                       \
+    } while (0)
+
+/* Sets dir to the shared data directory, or skips the test without it. */
+#define REQUIRE_DATA(dir)                                             \
+    do {                                                              \
+        (dir) = test_data_dir();                                      \
+        if (!(dir)) SKIP("no shared data (../shared/data, or HAIR_DATA_DIR)");     \
+    } while (0)
+
+/* ---- tests/support.c: contexts, the shared data, files ---------------- */
+
 /* A context on the heap, freed by test_ctx_free. */
 typedef struct test_ctx {
     hair_ctx *ctx;
@@ -61,24 +82,32 @@ typedef struct test_ctx {
 
 hair_ctx *test_ctx_new(const hair_ctx_desc *desc); /* NULL desc = defaults */
 void test_ctx_free(hair_ctx *ctx);
+/* Frees every context still live (the runner, after each test). */
+void test_ctx_free_all(void);
 /* The built-in Table 1 model, updated. */
 hair_ctx *test_ctx_example(uint64_t seed);
 /* The built-in style with another strand count and segments, updated. */
 hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
-/* Path to ../shared/data style inputs, or NULL when absent. */
+/* Path to the shared data (HAIR_DATA_DIR, else ../shared/data or
+ * ../../shared/data), or NULL when absent: use REQUIRE_DATA. */
 const char *test_data_dir(void);
+/* A whole file in a malloc'd buffer (free() it), NULL when it cannot be read. */
+unsigned char *test_read_whole_file(const char *path, size_t *n);
+
+/* ---- tests/reference.c: the paper's formulas in double precision ------- */
+
 /* R(theta) of a scalp contour: radius + offsets linear in theta between
  * theta_i = 2 pi i / HAIR_CONTOUR_SAMPLES (the reference for §4.2). */
 double test_contour_R(const hair_scalp_contour *c, double theta);
+/* Distance and angle in [0, 2pi) of (u,v) from the contour's centre. */
+void test_contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta);
 /* The largest angle (rad) by which frame(user, t, f) -- f = point, T, N, B
  * -- turns its N away from N parallel-transported in double precision
  * along the frame's own tangents, over `steps` steps of t in [0, 1]. */
 typedef void (*test_frame_fn)(void *user, float t, float f[12]);
 double test_rmf_turn(test_frame_fn frame, void *user, int steps);
-/* Distance and angle in [0, 2pi) of (u,v) from the contour's centre. */
-void test_contour_polar(const hair_scalp_contour *c, double u, double v, double *d, double *theta);
-/* A whole file in a malloc'd buffer (free() it), NULL when it cannot be read. */
-unsigned char *test_read_whole_file(const char *path, size_t *n);
+
+/* ---- the tables of tests (tests/suites.h) ------------------------------ */
 
 typedef void (*test_fn)(void);
 typedef struct test_case {

@@ -272,10 +272,8 @@ static void cpt_shared_heads(void)
 {
     void *mb;
     hair_mesh *m;
-    if (!test_data_dir()) {
-        printf("cpt_shared_heads: skipped (no shared data)\n");
-        return;
-    }
+    const char *dir;
+    REQUIRE_DATA(dir);
     m = test_mesh_lee_perry_smith(&mb);
     CHECK(m);
     check_head(m, "Lee Perry-Smith", 1201);
@@ -297,10 +295,8 @@ static void cpt_open_neck(void)
     hair_cpt *c;
     uint32_t i, bad = 0, n = 0;
     float lo = 1e9f;
-    if (!test_data_dir()) {
-        printf("cpt_open_neck: skipped (no shared data)\n");
-        return;
-    }
+    const char *dir;
+    REQUIRE_DATA(dir);
     m = test_mesh_ict(&mb);
     CHECK(m);
     c = cpt_new(m, 64, 2.0f, &cb);

@@ -1,4 +1,5 @@
-/* Helpers shared by the mesh, CPT and scalp-fitting tests (test_mesh.c). */
+/* Meshes and brute-force geometry shared by the mesh, CPT and
+ * scalp-fitting tests (tests/geom.c). */
 #ifndef HAIR_TEST_GEOM_H
 #define HAIR_TEST_GEOM_H
 
@@ -29,5 +30,16 @@ hair_mesh *test_mesh_ict(void **block);
  * every triangle; the sign by the generalized winding number (> 1/2 inside). */
 double test_mesh_distance(const hair_mesh *m, const double p[3]);
 double test_mesh_winding(const hair_mesh *m, const double p[3]);
+
+/* Unsigned distance from p to the mesh, brute force over every triangle;
+ * q (may be NULL) the closest point, *tri (may be NULL) its triangle. */
+double test_mesh_closest(const hair_mesh *m, const double p[3], double q[3], uint32_t *tri);
+/* Distance from p to triangle t; q (may be NULL) the closest point. */
+double test_triangle_distance(const hair_mesh *m, uint32_t t, const double p[3], double q[3]);
+/* The unit normal of triangle t (counter-clockwise corners). */
+void test_triangle_normal(const hair_mesh *m, uint32_t t, double n[3]);
+/* The first hit s > 0 of the ray o + s dir with any triangle (either
+ * face): 1 and *s, or 0 when it misses. */
+int test_mesh_ray(const hair_mesh *m, const double o[3], const double dir[3], double *s);
 
 #endif

@@ -82,10 +82,8 @@ static void import_shared_tressfx_files(void)
 {
     size_t i;
     char why[256];
-    if (!test_data_dir()) {
-        printf("  import: ../shared/data is absent, shared TressFX files skipped\n");
-        return;
-    }
+    const char *dir;
+    REQUIRE_DATA(dir);
     for (i = 0; i < sizeof shared_files / sizeof shared_files[0]; i++) {
         const known *k = &shared_files[i];
         strands st;
@@ -156,7 +154,8 @@ static void import_ponytail_ascii_matches_binary(void)
     strands fr, side, back, freeh, pulled;
     char why[256];
     float worst1, worst2;
-    if (!test_data_dir()) return;
+    const char *dir;
+    REQUIRE_DATA(dir);
     CHECK_MSG(import_file("tressfx_ponytail/front_top.tfx", NULL, &fr, why, sizeof why), "%s", why);
     CHECK_MSG(import_file("tressfx_ponytail/side.tfx", NULL, &side, why, sizeof why), "%s", why);
     CHECK_MSG(import_file("tressfx_ponytail/back.tfx", NULL, &back, why, sizeof why), "%s", why);
@@ -315,19 +314,25 @@ static void import_truncated_prefixes(void)
         strands_free(&st);
         CHECK_MSG(every_prefix_rejected((const unsigned char *)text, sizeof text - 1, 1, why, sizeof why), "tfx 2.0: %s", why);
     }
-    if (test_data_dir()) {
-        /* real files: every prefix near both ends, a stride in between */
-        static const char *const files[] = {"tressfx_ponytail/back.tfx", "sintel/GEO-sintel_hair_emit.001-sintel_hair.tfx",
-                                            "tressfx2_ascii_ruby/hair_front_16_guide.tfx"};
-        size_t i;
-        for (i = 0; i < 3; i++) {
-            char path[512];
-            snprintf(path, sizeof path, "%s/%s", test_data_dir(), files[i]);
-            b = test_read_whole_file(path, &n);
-            CHECK(b);
-            CHECK_MSG(every_prefix_rejected(b, n, 997, why, sizeof why), "%s: %s", files[i], why);
-            free(b);
-        }
+}
+
+/* Real files: every prefix near both ends, a stride in between. */
+static void import_shared_truncated_prefixes(void)
+{
+    static const char *const files[] = {"tressfx_ponytail/back.tfx", "sintel/GEO-sintel_hair_emit.001-sintel_hair.tfx",
+                                        "tressfx2_ascii_ruby/hair_front_16_guide.tfx"};
+    const char *dir;
+    unsigned char *b;
+    size_t i, n;
+    char why[256];
+    REQUIRE_DATA(dir);
+    for (i = 0; i < 3; i++) {
+        char path[512];
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        b = test_read_whole_file(path, &n);
+        CHECK_MSG(b, "cannot read %s", path);
+        CHECK_MSG(every_prefix_rejected(b, n, 997, why, sizeof why), "%s: %s", files[i], why);
+        free(b);
     }
 }
 
@@ -405,6 +410,7 @@ const test_case import_tests[] = {
     {"import_ponytail_ascii_matches_binary", import_ponytail_ascii_matches_binary},
     {"import_hair_export_round_trip", import_hair_export_round_trip},
     {"import_truncated_prefixes", import_truncated_prefixes},
+    {"import_shared_truncated_prefixes", import_shared_truncated_prefixes},
     {"import_bad_files_named", import_bad_files_named},
     {NULL, NULL},
 };

@@ -51,10 +51,8 @@ static void scalp_fit_shared(void)
 {
     void *mb;
     hair_mesh *m;
-    if (!test_data_dir()) {
-        printf("scalp_fit_shared: skipped (no shared data)\n");
-        return;
-    }
+    const char *dir;
+    REQUIRE_DATA(dir);
     m = test_mesh_lee_perry_smith(&mb);
     CHECK(m);
     fit_check(m, "Lee Perry-Smith", NULL);

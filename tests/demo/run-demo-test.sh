@@ -3,18 +3,14 @@
 # headless, then checks its screenshots with compare-shots (hair region not
 # empty, a twist changes it, undo gives the first picture back) and the
 # files it wrote. Usage: run-demo-test.sh BUILD_DIR. Prints "N passed, N
-# failed"; skips (counted as passed, with a note) only when xvfb-run is
-# missing and cannot be installed.
+# failed, N skipped"; without xvfb-run (`make deps` installs it) the whole
+# suite is one skip, never a pass.
 BUILD=${1:-build}
 demo="$BUILD/hair-demo"
 cmp="$BUILD/demo/compare-shots"
-if ! command -v xvfb-run >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xauth >/dev/null 2>&1 ||
-        { apt-get update -qq >/dev/null 2>&1 && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xauth >/dev/null 2>&1; }
-fi
 if ! command -v xvfb-run >/dev/null 2>&1; then
-    echo "demo: skipped: xvfb-run is not installed and cannot be installed here"
-    echo "demo: 1 passed, 0 failed"
+    echo "SKIP demo: xvfb-run is not installed (make deps installs xvfb)"
+    echo "demo: 0 passed, 0 failed, 1 skipped"
     exit 0
 fi
 passed=0
@@ -83,5 +79,5 @@ else
 fi
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
-echo "demo: $passed passed, $failed failed"
+echo "demo: $passed passed, $failed failed, 0 skipped"
 [ "$failed" -eq 0 ]

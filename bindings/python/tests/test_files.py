@@ -9,7 +9,8 @@ import pytest
 
 import libhair
 
-DATA = pathlib.Path(__file__).resolve().parents[3].parent / "shared" / "data"
+# the shared data of the C tests: HAIR_DATA_DIR, else ../shared/data beside the repository
+DATA = pathlib.Path(os.environ.get("HAIR_DATA_DIR") or pathlib.Path(__file__).resolve().parents[3].parent / "shared" / "data")
 
 
 def test_save_load_round_trip(small, tmp_path):
@@ -101,7 +102,7 @@ def test_usda_z_up_metres(small, tmp_path):
     assert 0 < len(counts) <= 300 and set(counts) == {5}
 
 
-@pytest.mark.skipif(not DATA.is_dir(), reason="../shared/data is absent")
+@pytest.mark.skipif(not (DATA / "README.md").is_file(), reason=f"no shared data at {DATA} (HAIR_DATA_DIR)")
 def test_import_shared_tressfx():
     ref = libhair.import_strands((DATA / "tressfx_ponytail" / "back.tfx").read_bytes())
     assert ref.info["version"] == 3 and len(ref) == 517 and ref.positions.shape == (517 * 16, 3)

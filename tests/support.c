@@ -1,0 +1,118 @@
+/*
+ * What the tests share besides CHECK (tests/test.h): contexts on the heap
+ * that the runner frees after every test, the built-in model at any size,
+ * the shared data directory, whole files.
+ */
+#include "test.h"
+
+/* Live contexts are tracked so a test that fails early leaks nothing. */
+#define MAX_LIVE 64
+static test_ctx live[MAX_LIVE];
+
+hair_ctx *test_ctx_new(const hair_ctx_desc *desc)
+{
+    hair_ctx_desc d;
+    size_t bytes;
+    int i;
+    if (!desc) {
+        hair_ctx_desc_init(&d);
+        desc = &d;
+    }
+    bytes = hair_ctx_size(desc);
+    if (!bytes) return NULL;
+    for (i = 0; i < MAX_LIVE; i++) {
+        if (live[i].mem) continue;
+        live[i].mem = malloc(bytes);
+        if (!live[i].mem) return NULL;
+        if (hair_ctx_init(desc, live[i].mem, bytes, &live[i].ctx) != HAIR_OK) {
+            free(live[i].mem);
+            live[i].mem = NULL;
+            return NULL;
+        }
+        return live[i].ctx;
+    }
+    return NULL;
+}
+
+void test_ctx_free(hair_ctx *ctx)
+{
+    int i;
+    for (i = 0; i < MAX_LIVE; i++)
+        if (live[i].mem && live[i].ctx == ctx) {
+            free(live[i].mem);
+            live[i].mem = NULL;
+            live[i].ctx = NULL;
+        }
+}
+
+void test_ctx_free_all(void)
+{
+    int i;
+    for (i = 0; i < MAX_LIVE; i++)
+        if (live[i].mem) {
+            free(live[i].mem);
+            live[i].mem = NULL;
+        }
+}
+
+hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments)
+{
+    hair_example_desc ex;
+    hair_ctx *ctx = test_ctx_new(NULL);
+    if (!ctx) return NULL;
+    hair_example_desc_init(&ex);
+    ex.seed = seed;
+    if (strands) ex.strands = strands;
+    if (segments) ex.segments = segments;
+    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+hair_ctx *test_ctx_example(uint64_t seed)
+{
+    return test_ctx_example_sized(seed, 0, 0);
+}
+
+static int has_readme(const char *dir)
+{
+    char path[512];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/README.md", dir);
+    f = fopen(path, "rb");
+    if (f) fclose(f);
+    return f != NULL;
+}
+
+/* The shared data is where HAIR_DATA_DIR says (nowhere when it holds no
+ * README.md: a way to see the skips), else ../shared/data or
+ * ../../shared/data. */
+const char *test_data_dir(void)
+{
+    static const char *candidates[] = {"../shared/data", "../../shared/data", NULL};
+    const char *env = getenv("HAIR_DATA_DIR");
+    int i;
+    if (env && *env) return has_readme(env) ? env : NULL;
+    for (i = 0; candidates[i]; i++)
+        if (has_readme(candidates[i])) return candidates[i];
+    return NULL;
+}
+
+unsigned char *test_read_whole_file(const char *path, size_t *n)
+{
+    FILE *f = fopen(path, "rb");
+    long sz;
+    unsigned char *b;
+    *n = 0;
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    sz = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    b = (unsigned char *)malloc(sz > 0 ? (size_t)sz : 1);
+    if (b && fread(b, 1, (size_t)sz, f) != (size_t)sz) {
+        free(b);
+        b = NULL;
+    }
+    fclose(f);
+    if (b) *n = (size_t)sz;
+    return b;
+}
