@@ -18,52 +18,72 @@ ARCH     ?=
 VERSION  := 0.1.0
 SONAME   := libhair.so.0
 
-WARN     := -Wall -Wextra -pedantic -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-# -ffp-contract=off: no FMA contraction, so results do not change between
-# compilers and targets; -fno-math-errno lets sqrtf compile to one
-# instruction (libhair calls no libm function).
-LIB_CFLAGS := -std=c99 $(OPT) $(ARCH) $(WARN) -fPIC -fvisibility=hidden -ffp-contract=off -fno-math-errno \
-              -Ilibhair/include
-TEST_CFLAGS := -std=c99 -O2 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -Ilibhair/src -D_DEFAULT_SOURCE
-SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# ---- flags: every C file of the project is built with BASE_CFLAGS --------
+# (CPPFLAGS, CFLAGS and LDFLAGS from the command line or a packager are
+# added to every compile and link)
+
+WARN        := -Wall -Wextra -pedantic -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+BASE_CFLAGS := -std=c99 $(WARN) -Ilibhair/include $(CPPFLAGS) $(CFLAGS)
+# How libhair's floating point is compiled, wherever its sources are: no
+# FMA contraction, so results do not change between compilers and targets;
+# -fno-math-errno lets sqrtf compile to one instruction (libhair calls no
+# libm function).
+LIB_FP      := -ffp-contract=off -fno-math-errno
+LIB_CFLAGS  := $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -fPIC -fvisibility=hidden
+# The programs around the library (tests, bench, tools, demo): POSIX, stdio.
+APP_CFLAGS  := $(BASE_CFLAGS) -O2 -D_DEFAULT_SOURCE
+# The C tests also see libhair's internal header.
+TEST_CFLAGS := $(APP_CFLAGS) -g -Wno-missing-prototypes -Ilibhair/src
+SAN_FLAGS   := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 LIB_SRC  := $(wildcard libhair/src/*.c)
 LIB_OBJ  := $(patsubst libhair/src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 LIB_HDR  := libhair/include/hair/hair.h libhair/src/trig_tables.inc $(wildcard libhair/src/*.h)
-TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c
-TEST_HDR := tests/test.h tests/suites.h $(wildcard tests/*.h)
+
+# common/: files the tool, the demo and the benches share (atomic writes,
+# PNG and EXR images, timing)
+COMMON_FILES  := common/atomic_file.c
+COMMON_IMAGE  := common/image_png.c common/image_exr.c
+COMMON_TIMING := common/timing.c
+COMMON_HDR    := $(wildcard common/*.h)
+IMAGE_LIBS    := -lpng -lOpenEXRCore -lm
 
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
 # the demo (make demo/run/test): GLFW, Dear ImGui with its backends, libepoxy, Xvfb and Mesa for headless runs
 DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
 
-.PHONY: fuzz all lib test bench bench-python install uninstall run help clean tables deps pydeps check-tables tools
+.PHONY: all lib tools demo run install uninstall check test test-core test-demo bench bench-python bench-demo \
+        fuzz tables deps pydeps help clean FORCE
 
 all: lib
 
 help:
 	@echo "libhair $(VERSION) — targets:"
 	@echo "  make lib        build $(BUILD)/libhair.a and $(BUILD)/libhair.so"
-	@echo "  make test       build and run every test, the C tests under ASan+UBSan, threaded updates under TSan"
-	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
-	@echo "  make bench      build $(BUILD)/hair-bench and run it (one JSON object per line)"
-	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=30"
-	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
-	@echo "  make run        build and open the sculpting demo (build/hair-demo) on the built-in style"
+	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
 	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim)"
+	@echo "  make run        build and open the sculpting demo ($(BUILD)/hair-demo) on the built-in style"
+	@echo "  make check      build and test the library, the tool and the bindings; installs nothing (no apt, no pip,"
+	@echo "                  no staging install): for packagers and engines"
+	@echo "  make test-core  make check, after installing missing packages (deps, pydeps), plus make install into a staging directory"
+	@echo "  make test-demo  the sculpting demo's tests under Xvfb"
+	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates under TSan"
+	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
+	@echo "  make bench      build $(BUILD)/hair-bench and $(BUILD)/hair-bench-cpt and run them (one JSON object per line)"
+	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
+	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=$(FUZZ_SECONDS)"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
-	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
 	@echo "  make pydeps     install numpy, pytest (and usd-core, optional) with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
 	@echo "  make clean      remove $(BUILD)/"
-	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC) PYTHON=$(PYTHON)"
+	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC) PYTHON=$(PYTHON) CFLAGS= LDFLAGS="
 
-# ---- Debian packages -------------------------------------------------------
+# ---- Debian and Python packages -------------------------------------------
 
 deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
@@ -109,17 +129,24 @@ $(BUILD)/libhair.a: $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
 $(BUILD)/libhair.so: $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined -o $@ $^ -lc
-
-$(BUILD)/hair.pc: Makefile
-	@mkdir -p $(BUILD)
-	@printf 'prefix=%s\nexec_prefix=$${prefix}\nlibdir=$${exec_prefix}/lib\nincludedir=$${prefix}/include\n\nName: hair\nDescription: multiresolution hair modeling (Kim & Neumann 2002)\nVersion: %s\nLibs: -L$${libdir} -lhair\nCflags: -I$${includedir}\n' \
-	  '$(PREFIX)' '$(VERSION)' > $@
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined $(LDFLAGS) -o $@ $^ -lc
 
 tables:
 	@mkdir -p $(BUILD)
 	$(CC) -O2 -o $(BUILD)/gen-trig-tables tools/gen/gen_trig_tables.c -lm
 	$(BUILD)/gen-trig-tables > libhair/src/trig_tables.inc
+
+# ---- install --------------------------------------------------------------
+
+# hair.pc names the prefix: $(BUILD)/install-prefix holds the one it was
+# made for and changes (so hair.pc is made again) only when PREFIX does.
+$(BUILD)/install-prefix: FORCE
+	@mkdir -p $(BUILD)
+	@echo '$(PREFIX)' | cmp -s - $@ || echo '$(PREFIX)' > $@
+
+$(BUILD)/hair.pc: $(BUILD)/install-prefix Makefile
+	@printf 'prefix=%s\nexec_prefix=$${prefix}\nlibdir=$${exec_prefix}/lib\nincludedir=$${prefix}/include\n\nName: hair\nDescription: multiresolution hair modeling (Kim & Neumann 2002)\nVersion: %s\nLibs: -L$${libdir} -lhair\nCflags: -I$${includedir}\n' \
+	  '$(PREFIX)' '$(VERSION)' > $@
 
 install: lib $(BUILD)/hair.pc
 	install -d $(DESTDIR)$(PREFIX)/include/hair $(DESTDIR)$(PREFIX)/lib/pkgconfig
@@ -136,56 +163,117 @@ uninstall:
 	      $(DESTDIR)$(PREFIX)/lib/libhair.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/pkgconfig/hair.pc
 	-rmdir $(DESTDIR)$(PREFIX)/include/hair
 
+# ---- the command-line tool (outside libhair: it may use stdio, libpng, OpenEXR) ----
+
+TOOLS_SRC := $(wildcard tools/hair/*.c) $(COMMON_FILES) $(COMMON_IMAGE)
+TOOLS_HDR := $(wildcard tools/hair/*.h) $(COMMON_HDR)
+
+tools: deps $(BUILD)/hair
+
+$(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ $(TOOLS_SRC) $(BUILD)/libhair.a $(IMAGE_LIBS)
+
+# ---- the sculpting demo (demo/) --------------------------------------------
+# C99 + GLFW 3 + libepoxy + OpenGL 2.1; Dear ImGui (Debian's libimgui, which
+# holds the GLFW and OpenGL 2 backends) through demo/cimgui_shim.cpp, whose C
+# functions keep cimgui's names. CIMGUI=DIR builds against a real cimgui
+# instead (DIR holding cimgui.h, cimgui_impl.h and libcimgui built with the
+# GLFW and OpenGL 2 backends); the shim is then left out. An optional part
+# adds its sources, flags and libraries to DEMO_SRC, DEMO_CFLAGS, DEMO_LIBS.
+DEMO_SRC := $(wildcard demo/*.c) $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_TIMING)
+DEMO_HDR := $(wildcard demo/*.h) $(COMMON_HDR)
+ifeq ($(CIMGUI),)
+DEMO_IMGUI_OBJ := $(BUILD)/demo/cimgui_shim.o
+DEMO_IMGUI_CFLAGS :=
+DEMO_IMGUI_LIBS = $(shell pkg-config --libs imgui)
+else
+DEMO_IMGUI_OBJ :=
+DEMO_IMGUI_CFLAGS := -DHAIR_DEMO_CIMGUI -I$(CIMGUI)
+DEMO_IMGUI_LIBS := -L$(CIMGUI) -lcimgui
+endif
+DEMO_CFLAGS = $(APP_CFLAGS) $(DEMO_IMGUI_CFLAGS) $(shell pkg-config --cflags glfw3 epoxy)
+DEMO_LIBS = $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(IMAGE_LIBS) -lstdc++ -pthread
+
+demo: deps $(BUILD)/hair-demo
+
+run: deps $(BUILD)/hair-demo
+	$(BUILD)/hair-demo
+
+$(BUILD)/demo/cimgui_shim.o: demo/cimgui_shim.cpp demo/cimgui_shim.h
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++11 -O2 -Wall -Wextra -Werror $(CPPFLAGS) $(CXXFLAGS) $(shell pkg-config --cflags imgui) -c $< -o $@
+
+$(BUILD)/hair-demo: $(DEMO_SRC) $(DEMO_HDR) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a
+	$(CC) $(DEMO_CFLAGS) $(LDFLAGS) -o $@ $(DEMO_SRC) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a $(DEMO_LIBS)
+
+# BENCH_STRANDS=40000 is the 1.2 M-segment setting (30 segments each)
+BENCH_STRANDS ?= 5000
+bench-demo: deps $(BUILD)/hair-demo
+	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench --bench-strands $(BENCH_STRANDS)
+
 # ---- tests ----------------------------------------------------------------
+# tests/run-all.sh runs groups of suites (library, tools, bindings, install,
+# demo) and prints the closing line "N passed, N failed, N skipped".
+
+TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c
+TEST_HDR := $(wildcard tests/*.h)
 
 $(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
-	$(CC) $(TEST_CFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
+	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
 
 # The same tests against the library sources, under ASan+UBSan.
 $(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR)
 	@mkdir -p $(dir $@)
-	$(CC) $(TEST_CFLAGS) -O1 -ffp-contract=off -fno-math-errno $(SAN_FLAGS) -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
+	$(CC) $(TEST_CFLAGS) -O1 $(LIB_FP) $(SAN_FLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
 
 # The threaded update (drag steps on 4 threads) against the library
 # sources, under ThreadSanitizer.
 $(BUILD)/tsan/update-threads: tests/tsan/update_threads.c $(LIB_SRC) $(LIB_HDR)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -g $(WARN) -D_DEFAULT_SOURCE -Ilibhair/include -ffp-contract=off -fno-math-errno -fsanitize=thread \
-	  -o $@ tests/tsan/update_threads.c $(LIB_SRC) -lpthread
+	$(CC) $(APP_CFLAGS) -O1 -g $(LIB_FP) -fsanitize=thread $(LDFLAGS) -o $@ tests/tsan/update_threads.c $(LIB_SRC) -lpthread
 
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -o $@ $< $(BUILD)/libhair.a
+	$(CC) $(BASE_CFLAGS) -O2 $(LDFLAGS) -o $@ $< $(BUILD)/libhair.a
 
-# ---- the command-line tool (outside libhair: it may use stdio, libpng, OpenEXR) ----
+$(BUILD)/tools-tests: tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_HDR)
+	$(CC) $(APP_CFLAGS) -O1 -g -Wno-missing-prototypes $(LDFLAGS) -o $@ tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(IMAGE_LIBS)
 
-TOOLS_SRC := $(wildcard tools/hair/*.c) $(wildcard common/*.c)
-TOOLS_HDR := $(wildcard tools/hair/*.h) $(wildcard common/*.h)
-TOOLS_LIBS := -lpng -lOpenEXRCore -lm
+$(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(COMMON_IMAGE) $(COMMON_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(APP_CFLAGS) -O1 $(LDFLAGS) -o $@ tests/demo/compare_shots.c $(COMMON_IMAGE) $(IMAGE_LIBS)
 
-tools: deps $(BUILD)/hair
+CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic \
+                 $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
+DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots
+RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
-$(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -D_DEFAULT_SOURCE -Ilibhair/include -o $@ $(TOOLS_SRC) $(BUILD)/libhair.a $(TOOLS_LIBS)
+check: $(CORE_PROGRAMS)
+	@$(RUN_TESTS) library tools bindings
 
-$(BUILD)/tools-tests: tests/tools/test_tools.c $(filter common/%,$(TOOLS_SRC)) $(TOOLS_HDR)
-	$(CC) -std=c99 -O1 -g $(WARN) -Wno-missing-prototypes -Ilibhair/include -o $@ tests/tools/test_tools.c $(filter common/%,$(TOOLS_SRC)) $(TOOLS_LIBS)
+test-core: deps pydeps $(CORE_PROGRAMS)
+	@$(RUN_TESTS) library tools bindings install
 
-test: deps pydeps lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
-	@BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
+test-demo: deps $(DEMO_PROGRAMS)
+	@$(RUN_TESTS) demo
 
-# ---- bench and example ---------------------------------------------------
+test: deps pydeps $(CORE_PROGRAMS) $(DEMO_PROGRAMS)
+	@$(RUN_TESTS) library tools bindings install demo
 
-$(BUILD)/hair-bench: bench/bench.c common/timing.c common/timing.h $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE \
-	  -o $@ bench/bench.c common/timing.c $(BUILD)/libhair.a -lpthread
+# ---- bench ----------------------------------------------------------------
+
+$(BUILD)/hair-bench: bench/bench.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
+
+# CPT build, lookup and avoidance figures (paper §5.4)
+$(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c $(COMMON_TIMING) $(BUILD)/libhair.a
 
 bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench
 	$(BUILD)/hair-bench-cpt
 
-# CPT build, lookup and avoidance figures (paper §5.4)
-$(BUILD)/hair-bench-cpt: bench/bench_cpt.c common/timing.c common/timing.h $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -Ilibhair/include -D_DEFAULT_SOURCE -o $@ bench/bench_cpt.c common/timing.c $(BUILD)/libhair.a
+bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
+	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
 
 # ---- fuzzing: every tests/fuzz/fuzz_NAME.c, seeds in tests/fuzz/corpus/NAME,
 # dictionary tests/fuzz/NAME.dict when present; FUZZ_SECONDS each ---------------
@@ -198,62 +286,13 @@ fuzz:
 	@set -e; for src in $(FUZZ_SRC); do \
 	  name=$$(basename $$src .c); short=$${name#fuzz_}; \
 	  echo "== $$name ($(FUZZ_SECONDS) s)"; \
-	  clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -ffp-contract=off -fno-math-errno \
+	  clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(LIB_FP) \
 	    -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -Ilibhair/include -Ilibhair/src -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) -lm; \
 	  mkdir -p $(BUILD)/fuzz/corpus-$$short; \
 	  dict=""; [ -f tests/fuzz/$$short.dict ] && dict="-dict=tests/fuzz/$$short.dict"; \
 	  seeds=""; [ -d tests/fuzz/corpus/$$short ] && seeds="tests/fuzz/corpus/$$short"; \
 	  $(BUILD)/fuzz/$$name -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz/$$name- $$dict $(BUILD)/fuzz/corpus-$$short $$seeds; \
 	done
-
-bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
-	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
-
-run: deps $(BUILD)/hair-demo
-	$(BUILD)/hair-demo
-
-# ---- the sculpting demo (demo/) -------------------------------------------
-# C99 + GLFW 3 + libepoxy + OpenGL 2.1; Dear ImGui (Debian's libimgui, which
-# holds the GLFW and OpenGL 2 backends) through demo/cimgui_shim.cpp, whose C
-# functions keep cimgui's names. CIMGUI=DIR builds against a real cimgui
-# instead (DIR holding cimgui.h, cimgui_impl.h and libcimgui built with the
-# GLFW and OpenGL 2 backends); the shim is then left out.
-.PHONY: demo bench-demo
-DEMO_SRC := $(wildcard demo/*.c)
-DEMO_HDR := $(wildcard demo/*.h) $(wildcard common/*.h)
-DEMO_COMMON := common/atomic_file.c common/image_exr.c common/image_png.c common/timing.c
-ifeq ($(CIMGUI),)
-DEMO_IMGUI_OBJ := $(BUILD)/demo/cimgui_shim.o
-DEMO_IMGUI_CFLAGS :=
-DEMO_IMGUI_LIBS = $(shell pkg-config --libs imgui)
-else
-DEMO_IMGUI_OBJ :=
-DEMO_IMGUI_CFLAGS := -DHAIR_DEMO_CIMGUI -I$(CIMGUI)
-DEMO_IMGUI_LIBS := -L$(CIMGUI) -lcimgui
-endif
-
-demo: deps $(BUILD)/hair-demo
-
-$(BUILD)/demo/cimgui_shim.o: demo/cimgui_shim.cpp demo/cimgui_shim.h
-	@mkdir -p $(dir $@)
-	$(CXX) -std=c++11 -O2 -Wall -Wextra -Werror $(shell pkg-config --cflags imgui) -c $< -o $@
-
-$(BUILD)/hair-demo: $(DEMO_SRC) $(DEMO_HDR) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a
-	$(CC) -std=c99 -O2 $(WARN) -D_DEFAULT_SOURCE $(DEMO_IMGUI_CFLAGS) -Ilibhair/include $(shell pkg-config --cflags glfw3 epoxy) \
-	  -o $@ $(DEMO_SRC) $(DEMO_COMMON) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a \
-	  $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(TOOLS_LIBS) -lstdc++ -pthread
-
-$(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(filter common/image%,$(DEMO_COMMON)) common/image.h
-	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 $(WARN) -o $@ tests/demo/compare_shots.c $(filter common/image%,$(DEMO_COMMON)) $(TOOLS_LIBS)
-
-test: $(BUILD)/hair-demo $(BUILD)/demo/compare-shots
-
-# BENCH_STRANDS=40000 is the 1.2 M-segment setting (30 segments each)
-BENCH_STRANDS ?= 5000
-bench-demo: deps $(BUILD)/hair-demo
-	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench --bench-strands $(BENCH_STRANDS)
-# ---- end of the demo --------------------------------------------------------
 
 clean:
 	rm -rf $(BUILD)

@@ -141,7 +141,7 @@ for group in "$@"; do
         ;;
     install)
         echo "== install"
-        check "make install + pkg-config" sh tests/check-install.sh "$BUILD" "$CC"
+        check "make install + pkg-config (hair.pc follows PREFIX)" sh tests/check-install.sh "$BUILD" "$CC"
         ;;
     demo)
         echo "== demo (Xvfb, software GL)"
