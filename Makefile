@@ -54,7 +54,7 @@ DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr
 DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
 
 .PHONY: all lib tools demo run install uninstall check test test-core test-demo bench bench-python bench-demo \
-        fuzz tables deps pydeps help clean FORCE
+        fuzz tables render-references deps pydeps help clean FORCE
 
 all: lib
 
@@ -77,6 +77,7 @@ help:
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
+	@echo "  make render-references  rewrite the regression pictures in tests/data/render (the tests only read them)"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
 	@echo "  make pydeps     install numpy, pytest (and usd-core, optional) with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
@@ -215,7 +216,7 @@ bench-demo: deps $(BUILD)/hair-demo
 # tests/run-all.sh runs groups of suites (library, tools, bindings, install,
 # demo) and prints the closing line "N passed, N failed, N skipped".
 
-TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c
+TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c tests/render_pictures.c
 TEST_HDR := $(wildcard tests/*.h)
 
 $(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
@@ -241,6 +242,14 @@ $(BUILD)/tools-tests: tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $
 $(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(COMMON_IMAGE) $(COMMON_HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(APP_CFLAGS) -O1 $(LDFLAGS) -o $@ tests/demo/compare_shots.c $(COMMON_IMAGE) $(IMAGE_LIBS)
+
+# The regression pictures the render tests compare against; written only
+# here, on purpose, in a commit that says why the new pictures are right.
+$(BUILD)/gen-render-references: tests/gen_render_references.c tests/render_pictures.c tests/render_pictures.h $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) -Itests $(LDFLAGS) -o $@ tests/gen_render_references.c tests/render_pictures.c $(BUILD)/libhair.a -lm
+
+render-references: $(BUILD)/gen-render-references
+	$(BUILD)/gen-render-references tests/data/render
 
 CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic \
                  $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests

@@ -1,6 +1,7 @@
 /* Rendering passes (§6): Kajiya-Kay shading, opacity shadow maps,
  * visibility ordering, level of detail, the software preview. */
 #include "test.h"
+#include "render_pictures.h"
 
 static void unit(double v[3])
 {
@@ -528,169 +529,52 @@ static void render_exp_table(void)
     CHECK(isnan(hair_expf_neg(NAN)));
 }
 
-/* ---- regression pictures ---------------------------------------------------- */
+/* ---- regression pictures (tests/render_pictures.c) ------------------------- */
 
-/* The head of the regression pictures: a 9 cm sphere, 16 x 32 quads. */
-static void sphere_head(float v[3 * 17 * 33], uint32_t t[6 * 16 * 32])
+/* Reads a 64 x 64 binary PPM written by make render-references; 0 on success. */
+static int read_reference(const char *path, unsigned char *ref, size_t n)
 {
-    uint32_t i, j, k = 0;
-    for (i = 0; i <= 16; i++)
-        for (j = 0; j <= 32; j++) {
-            float th = (float)M_PI * (float)i / 16, ph = 2 * (float)M_PI * (float)j / 32;
-            v[k++] = 8.9f * hair_sinf(th) * hair_cosf(ph);
-            v[k++] = 8.9f * hair_cosf(th);
-            v[k++] = 8.9f * hair_sinf(th) * hair_sinf(ph);
-        }
-    k = 0;
-    for (i = 0; i < 16; i++)
-        for (j = 0; j < 32; j++) {
-            uint32_t a = i * 33 + j, b = a + 1, c = a + 33, d = c + 1;
-            t[k++] = a; t[k++] = c; t[k++] = b;
-            t[k++] = b; t[k++] = c; t[k++] = d;
-        }
+    FILE *f = fopen(path, "rb");
+    char magic[3] = {0};
+    int w = 0, h = 0, maxv = 0, ok;
+    if (!f) return -1;
+    ok = fscanf(f, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 && !strcmp(magic, "P6") && w == RENDER_PICTURE_SIZE &&
+         h == RENDER_PICTURE_SIZE && maxv == 255 && fgetc(f) != EOF && fread(ref, 1, n, f) == n;
+    fclose(f);
+    return ok ? 0 : -1;
 }
 
-/* Renders a model at 256 x 256 (head sphere, shadows, shading, order) and
- * averages 4 x 4 blocks into a 64 x 64 8-bit RGB picture. */
-static int render_small(hair_ctx *ctx, unsigned char *out)
-{
-    enum { W = 256, S = 64 };
-    hair_shadow_desc shd;
-    hair_preview_desc pd;
-    hair_lod lod;
-    hair_camera cam;
-    hair_raster *r;
-    const float light[3] = {0.3f, 0.8f, 0.52f}, bg[4] = {0.9f, 0.9f, 0.9f, 1}, skin[3] = {0.8f, 0.62f, 0.5f};
-    float hv[3 * 17 * 33];
-    uint32_t ht[6 * 16 * 32];
-    void *shm, *rm, *scratch;
-    size_t scratch_bytes;
-    int x, y, c, rc;
-    hair_shadow_desc_init(&shd);
-    shd.width = shd.height = 96;
-    hair_lod_init(&lod);
-    lod.alpha = 0.4f;
-    hair_camera_init(&cam);
-    cam.eye[0] = 30; cam.eye[1] = 8; cam.eye[2] = 45;
-    cam.target[1] = -6;
-    cam.fov_y = 0.8f;
-    sphere_head(hv, ht);
-    hair_preview_desc_init(&pd);
-    memcpy(pd.light_dir, light, sizeof light);
-    memcpy(pd.background, bg, sizeof bg);
-    memcpy(pd.mesh_color, skin, sizeof skin);
-    pd.order_bins = 512;
-    pd.lod = &lod;
-    pd.mesh_positions = hv;
-    pd.mesh_vertex_count = 17 * 33;
-    pd.mesh_indices = ht;
-    pd.mesh_triangle_count = 2 * 16 * 32;
-    scratch_bytes = hair_preview_scratch_size(ctx, &pd);
-    shm = malloc(hair_shadow_size(&shd));
-    rm = malloc(hair_raster_size(W, W));
-    scratch = malloc(scratch_bytes);
-    rc = !shm || !rm || !scratch || hair_shadow_init(&shd, shm, hair_shadow_size(&shd), &pd.shadow) ||
-         hair_raster_init(W, W, rm, hair_raster_size(W, W), &r) || hair_preview_render(r, &cam, ctx, &pd, scratch, scratch_bytes, NULL);
-    for (y = 0; !rc && y < S; y++)
-        for (x = 0; x < S; x++)
-            for (c = 0; c < 3; c++) {
-                float sum = 0;
-                int a, b;
-                for (a = 0; a < 4; a++)
-                    for (b = 0; b < 4; b++) sum += hair_raster_pixels(r)[4 * ((y * 4 + a) * W + x * 4 + b) + c];
-                sum /= 16;
-                out[3 * (y * S + x) + c] = (unsigned char)(sum <= 0 ? 0 : sum >= 1 ? 255 : sum * 255 + 0.5f);
-            }
-    free(shm); free(rm); free(scratch);
-    return rc ? -1 : 0;
-}
+/* The pictures are deterministic (no FMA contraction, tabulated trig: the
+ * same bits on every run and target), so the only difference a change that
+ * keeps the behaviour may make is a rounding flip of a byte by one level
+ * where it reorders float operations: one such byte is 3.5e-5 RMS, and
+ * 2e-4 allows about 30 of the 12,288. A change of 2% in the shadow maps'
+ * opacity gives 5e-4; 3 times the opacity gave 0.012 to 0.016, which the
+ * earlier bound of 0.02 let pass. */
+#define RENDER_PICTURE_RMS 2e-4
 
-/* Three styles: the default, curls copied over the crown, short spikes. */
-static hair_ctx *style(int which)
-{
-    hair_example_desc ex;
-    hair_ctx *ctx = test_ctx_new(NULL);
-    hair_cluster c;
-    int n = 0;
-    if (!ctx) return NULL;
-    hair_example_desc_init(&ex);
-    ex.strands = 4000;
-    ex.segments = 24;
-    if (which == 2) { /* spikes: roots are the leaves, straight out from the head */
-        ex.seed = 3;
-        ex.children = 0;
-    }
-    if (hair_example_build(ctx, &ex)) return NULL;
-    for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c), n++) {
-        if (which == 1 && n % 2 == 0) {
-            hair_curl_desc cd;
-            hair_curl_desc_init(&cd);
-            cd.turns = 1.5f;
-            cd.ramp = 0.2f;
-            if (hair_cluster_curl(ctx, c, &cd)) return NULL;
-        }
-        if (which == 2) { /* spikes: every root scaled toward its root point */
-            hair_gc g;
-            uint32_t k;
-            hair_cluster_get_gc(ctx, c, &g);
-            for (k = 1; k < g.control_points; k++) {
-                float d[3] = {g.points[0][0], g.points[0][1], g.points[0][2]};
-                g.points[k][0] = d[0] * (1.0f + 0.12f * (float)k);
-                g.points[k][1] = d[1] * (1.0f + 0.12f * (float)k);
-                g.points[k][2] = d[2] * (1.0f + 0.12f * (float)k);
-                {
-                    float f = 1.0f - 0.12f * (float)k;
-                    int m;
-                    g.radius[k] = g.radius[0] * f;
-                    for (m = 0; m < HAIR_CONTOUR_SAMPLES; m++) g.offsets[k][m] = g.offsets[0][m] * f;
-                }
-            }
-            if (hair_cluster_set_gc(ctx, c, &g)) {
-                fprintf(stderr, "style: %s\n", hair_ctx_message(ctx));
-                return NULL;
-            }
-        }
-    }
-    if (hair_update(ctx)) return NULL;
-    return ctx;
-}
-
+/* Each picture against its reference. The test never writes the
+ * references: make render-references does, in a commit that says why. */
 static void render_regression_pictures(void)
 {
-    static const char *names[3] = {"default", "curly", "spikes"};
-    unsigned char pic[64 * 64 * 3], ref[64 * 64 * 3];
-    const char *update = getenv("HAIR_UPDATE_REFERENCES");
+    unsigned char pic[RENDER_PICTURE_SIZE * RENDER_PICTURE_SIZE * 3], ref[sizeof pic];
     int i;
-    for (i = 0; i < 3; i++) {
-        hair_ctx *ctx = style(i);
+    for (i = 0; i < RENDER_PICTURE_STYLES; i++) {
+        const char *name = render_picture_names[i];
+        hair_ctx *ctx = test_ctx_new(NULL);
         char path[256];
-        FILE *f;
         double se = 0, rms;
         size_t k;
-        CHECK_MSG(ctx, "style %s did not build", names[i]);
-        CHECK(render_small(ctx, pic) == 0);
-        snprintf(path, sizeof path, "tests/data/render/%s.ppm", names[i]);
-        if (update && *update) {
-            f = fopen(path, "wb");
-            CHECK(f);
-            fprintf(f, "P6\n64 64\n255\n");
-            fwrite(pic, 1, sizeof pic, f);
-            fclose(f);
-        }
-        f = fopen(path, "rb");
-        CHECK_MSG(f, "%s: missing (HAIR_UPDATE_REFERENCES=1 build/hair-tests render_regression writes it)", path);
-        {
-            char magic[3] = {0};
-            int w = 0, h = 0, maxv = 0;
-            CHECK(fscanf(f, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 && !strcmp(magic, "P6") && w == 64 && h == 64 && maxv == 255);
-            fgetc(f);
-            CHECK(fread(ref, 1, sizeof ref, f) == sizeof ref);
-        }
-        fclose(f);
+        CHECK(ctx);
+        CHECK_MSG(render_picture_style(ctx, i) == 0, "style %s did not build: %s", name, hair_ctx_message(ctx));
+        CHECK(render_picture(ctx, pic) == 0);
+        snprintf(path, sizeof path, "tests/data/render/%s.ppm", name);
+        CHECK_MSG(read_reference(path, ref, sizeof ref) == 0, "%s: missing or not a 64 x 64 PPM (make render-references writes it)", path);
         for (k = 0; k < sizeof pic; k++) se += ((double)pic[k] - ref[k]) * ((double)pic[k] - ref[k]);
         rms = sqrt(se / sizeof pic) / 255.0;
-        printf("  render: %s picture differs from its reference by %.4f RMS\n", names[i], rms);
-        CHECK_MSG(rms < 0.02, "%s: RMS difference %.4f from the reference", names[i], rms);
+        printf("  render: %s picture differs from its reference by %.5f RMS\n", name, rms);
+        CHECK_MSG(rms <= RENDER_PICTURE_RMS, "%s: RMS difference %.5f from the reference (at most %g)", name, rms, RENDER_PICTURE_RMS);
+        test_ctx_free(ctx);
     }
 }
 
