@@ -483,21 +483,24 @@ static void edit_paste_three_levels(void)
  * contour, children near the centre of curvature; an edit and its inverse,
  * five times. Reusing the binding while nothing else changed brings every
  * child back; forcing a new binding each time (by touching another cluster
- * between the edits) shows the drift the paper describes. */
-static double drift_after_pairs(int rebind)
+ * between the edits) shows the drift the paper describes. *worst is the
+ * largest distance of a child's control point from where it was; the
+ * result is NULL, or the call that failed. */
+static const char *drift_after_pairs(int rebind, double *worst)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
     hair_cluster a, other, kids[12];
     hair_subdivide_desc sd;
     hair_edit_desc ed;
     hair_gc g, before[12], og;
-    double worst = 0;
     uint32_t k;
     int i, rep;
-    if (!ctx) return 1e9;
+    *worst = 0;
+    if (!ctx) return "test_ctx_new";
     a = root_at(ctx, 0.5f, 0.5f, 0.2f, 20.0f);
     other = root_at(ctx, 0.2f, 0.2f, 0.05f, 10.0f);
-    hair_cluster_get_gc(ctx, a, &g);
+    if (!a.id || !other.id) return "hair_cluster_create_root";
+    if (hair_cluster_get_gc(ctx, a, &g) != HAIR_OK) return "hair_cluster_get_gc";
     for (k = 1; k < g.control_points; k++) {
         double ang = M_PI * 1.4 * k / (g.control_points - 1);
         g.points[k][0] = g.points[0][0] + (float)(4 * sin(ang));
@@ -508,41 +511,52 @@ static double drift_after_pairs(int rebind)
         g.radius[k] = 4.0f;
         memset(g.offsets[k], 0, sizeof g.offsets[k]);
     }
-    if (hair_cluster_set_gc(ctx, a, &g) != HAIR_OK) return 1e9;
+    if (hair_cluster_set_gc(ctx, a, &g) != HAIR_OK) return "hair_cluster_set_gc";
     hair_subdivide_desc_init(&sd);
     sd.count = 12;
-    if (hair_cluster_subdivide(ctx, a, &sd, kids, 12) != HAIR_OK) return 1e9;
-    for (i = 0; i < 12; i++) hair_cluster_get_gc(ctx, kids[i], &before[i]);
+    if (hair_cluster_subdivide(ctx, a, &sd, kids, 12) != HAIR_OK) return "hair_cluster_subdivide";
+    for (i = 0; i < 12; i++)
+        if (hair_cluster_get_gc(ctx, kids[i], &before[i]) != HAIR_OK) return "hair_cluster_get_gc (child)";
     hair_edit_desc_init(&ed);
     ed.control_point = 4;
     ed.falloff = 2;
     for (rep = 0; rep < 10; rep++) {
         if (rebind) { /* any change elsewhere forces a new binding */
-            hair_cluster_get_gc(ctx, other, &og);
+            if (hair_cluster_get_gc(ctx, other, &og) != HAIR_OK) return "hair_cluster_get_gc (other)";
             og.twist[2] += 0.01f;
-            hair_cluster_set_gc(ctx, other, &og);
+            if (hair_cluster_set_gc(ctx, other, &og) != HAIR_OK) return "hair_cluster_set_gc (other)";
         }
-        hair_edit_begin(ctx, a, &ed);
-        if (rep % 2 == 0) hair_edit_move(ctx, 3, 0, 2);
-        else hair_edit_move(ctx, -3, 0, -2);
-        hair_edit_end(ctx);
+        if (hair_edit_begin(ctx, a, &ed) != HAIR_OK) return "hair_edit_begin";
+        if (hair_edit_move(ctx, rep % 2 ? -3.0f : 3.0f, 0, rep % 2 ? -2.0f : 2.0f) != HAIR_OK) return "hair_edit_move";
+        if (hair_edit_end(ctx) != HAIR_OK) return "hair_edit_end";
     }
     for (i = 0; i < 12; i++) {
         hair_gc now;
-        hair_cluster_get_gc(ctx, kids[i], &now);
+        if (hair_cluster_get_gc(ctx, kids[i], &now) != HAIR_OK) return "hair_cluster_get_gc (child, after)";
         for (k = 0; k < now.control_points; k++)
-            if (dist3(now.points[k], before[i].points[k]) > worst) worst = dist3(now.points[k], before[i].points[k]);
+            if (dist3(now.points[k], before[i].points[k]) > *worst) *worst = dist3(now.points[k], before[i].points[k]);
     }
-    return worst;
+    return NULL;
 }
 
+/* With the binding kept, the pairs undo each other to float rounding: the
+ * points lie within 32 cm of the origin, where one ulp is 1.9e-6 cm, and
+ * 1e-4 cm is about 50 ulps over the ten edits (3.6e-6 cm measured). Bound
+ * anew at every edit, the children drift by centimetres (1.57 cm measured,
+ * the same every run): at least 0.5 cm shows the ambiguity of §8 is really
+ * exercised, so the first bound is not met by edits that move nothing. */
 static void edit_drift(void)
 {
-    double kept = drift_after_pairs(0), rebound = drift_after_pairs(1);
+    double kept, rebound;
+    const char *failed;
+    failed = drift_after_pairs(0, &kept);
+    CHECK_MSG(!failed, "binding kept: %s failed", failed);
+    failed = drift_after_pairs(1, &rebound);
+    CHECK_MSG(!failed, "bound anew: %s failed", failed);
     printf("  edit: drift after 5 edit/inverse pairs near a curved skeleton: %.3g cm with the binding kept, %.3g cm bound anew each edit\n",
            kept, rebound);
-    CHECK_MSG(kept < 1e-3, "children drifted %.4g cm although the binding was kept", kept);
-    CHECK(rebound < 1e8);
+    CHECK_MSG(kept <= 1e-4, "children drifted %.4g cm although the binding was kept", kept);
+    CHECK_MSG(rebound >= 0.5, "bound anew at every edit the children drifted only %.4g cm: the drift of §8 is not shown", rebound);
 }
 
 /* Bad input while editing: an error with a message and nothing changed. */
