@@ -358,44 +358,70 @@ static void cpt_trilinear_bound(void)
     free(mb);
 }
 
-/* Eq. 6: points inside move out; the exact distance afterwards says how
- * deep any still lies. */
+/* Eq. 6: a point inside (D < 0) moves to p - D(p) grad D(p), the gradient
+ * normalised (and 0.1% further, to get past the surface), again while D
+ * stays negative. Points outside do not move. Where that one step lands
+ * outside, push_out must put the point exactly there; every moved point
+ * must end on the surface, not deep inside and not pushed beyond it: the
+ * exact distance afterwards within half a voxel either side. */
 static void cpt_push_out(void)
 {
     void *mb, *cb;
     hair_mesh *m = test_mesh_default_head(&mb);
     hair_cpt *c;
     hair_cpt_stats s;
-    float pts[3 * 150];
-    uint32_t i, inside = 0, moved;
-    double worst = 0;
+    enum { N = 150 };
+    float pts[3 * N], orig[3 * N];
+    uint32_t i, inside = 0, moved, one_step = 0;
+    double deepest = 0, farthest = 0, worst_step = 0;
     uint64_t seed = 7;
     CHECK(m);
     c = cpt_new(m, 64, 2.0f, &cb);
     CHECK(c);
     hair_cpt_get_stats(c, &s);
-    for (i = 0; i < 150; i++) {
-        int k;
-        for (k = 0; k < 3; k++) {
-            pts[3 * i + k] = rand_in(&seed, -9.0f, 9.0f);
-        }
-        {
-            double q[3] = {pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]};
-            if (test_mesh_distance(m, q) < 0) inside++;
-        }
+    for (i = 0; i < 3 * N; i++) pts[i] = rand_in(&seed, -9.0f, 9.0f);
+    memcpy(orig, pts, sizeof pts);
+    for (i = 0; i < N; i++) {
+        double q[3] = {pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]};
+        if (test_mesh_distance(m, q) < 0) inside++;
     }
-    moved = hair_cpt_push_out(c, pts, 150, 3);
+    moved = hair_cpt_push_out(c, pts, N, 3);
     CHECK(moved >= inside * 9 / 10 && inside > 20);
-    for (i = 0; i < 150; i++) {
-        double q[3] = {pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]}, d = test_mesh_distance(m, q);
-        float dl;
-        hair_cpt_query(c, pts + 3 * i, &dl, NULL);
-        CHECK_MSG(dl >= -HAIR_CPT_TOLERANCE * s.voxel[0], "point %u still at D = %g", i, (double)dl);
-        if (-d > worst) worst = -d;
+    for (i = 0; i < N; i++) {
+        const float *p0 = orig + 3 * i, *p1 = pts + 3 * i;
+        float d0, g[3], d1, d_step, step[3];
+        double q[3] = {p1[0], p1[1], p1[2]}, exact, glen;
+        int k;
+        hair_cpt_query(c, p0, &d0, g);
+        if (!(d0 < 0)) {
+            CHECK_MSG(!memcmp(p0, p1, 3 * sizeof(float)), "point %u outside (D = %g) moved", i, (double)d0);
+            continue;
+        }
+        hair_cpt_query(c, p1, &d1, NULL);
+        CHECK_MSG(d1 >= -HAIR_CPT_TOLERANCE * s.voxel[0], "point %u still at D = %g", i, (double)d1);
+        exact = test_mesh_distance(m, q);
+        if (-exact > deepest) deepest = -exact;
+        if (exact > farthest) farthest = exact;
+        /* eq. 6's step, and where it lands */
+        glen = sqrt((double)g[0] * g[0] + (double)g[1] * g[1] + (double)g[2] * g[2]);
+        CHECK(glen > 0);
+        for (k = 0; k < 3; k++) step[k] = p0[k] - (float)(1.001 * d0 * g[k] / glen);
+        hair_cpt_query(c, step, &d_step, NULL);
+        if (d_step >= 0) { /* one step is enough: push_out must stop there */
+            double e = 0;
+            for (k = 0; k < 3; k++) e += ((double)p1[k] - step[k]) * ((double)p1[k] - step[k]);
+            e = sqrt(e);
+            if (e > worst_step) worst_step = e;
+            CHECK_MSG(e <= 1e-4, "point %u at D = %.4f ended %.4g cm from p - D grad D", i, (double)d0, e);
+            one_step++;
+        }
     }
-    printf("cpt: %u of 150 points inside, %u moved; deepest afterwards %.4f cm = %.3f voxels (exact distance)\n", inside, moved, worst,
-           worst / s.voxel[0]);
-    CHECK(worst <= 0.5 * s.voxel[0]);
+    printf("cpt: %u of %u points inside, %u moved (%u by one step of eq. 6, within %.2g cm of it); afterwards %.4f cm deep to %.4f cm "
+           "outside (voxel %.3f cm, exact distance)\n",
+           inside, N, moved, one_step, worst_step, deepest, farthest, (double)s.voxel[0]);
+    CHECK(one_step >= moved / 2);
+    CHECK_MSG(deepest <= 0.5 * s.voxel[0], "a point is left %.4f cm deep", deepest);
+    CHECK_MSG(farthest <= 0.5 * s.voxel[0], "a point is pushed %.4f cm beyond the surface", farthest);
     free(cb);
     free(mb);
 }
@@ -470,7 +496,29 @@ static void cpt_bad_input(void)
     free(mb);
 }
 
-/* Strands and skeletons pushed out of the built-in head. */
+/* The strands of ctx equal, bit for bit, those a context that never had a
+ * head attached generates for the same model (saved and loaded). */
+static int strands_as_generated(hair_ctx *ctx)
+{
+    hair_ctx *fresh = test_ctx_new(NULL);
+    hair_strands_view a, b;
+    size_t n = hair_model_save_size(ctx), got = 0;
+    void *buf = malloc(n);
+    int same = 0;
+    if (fresh && buf && hair_model_save(ctx, buf, n, &got, NULL, 0) == HAIR_OK && hair_model_load(fresh, buf, got) == HAIR_OK &&
+        hair_update(fresh) == HAIR_OK) {
+        hair_strands_get_view(ctx, &a);
+        hair_strands_get_view(fresh, &b);
+        same = a.strand_count == b.strand_count && a.vertices_per_strand == b.vertices_per_strand &&
+               !memcmp(a.positions, b.positions, sizeof(float) * 3 * a.strand_count * a.vertices_per_strand);
+    }
+    free(buf);
+    test_ctx_free(fresh);
+    return same;
+}
+
+/* Strands and skeletons pushed out of the built-in head; detached, the
+ * strands are again those generated without it. */
 static void cpt_collision(void)
 {
     void *mb, *cb;
@@ -480,12 +528,17 @@ static void cpt_collision(void)
     hair_ctx *ctx = test_ctx_example(3);
     hair_strands_view v;
     uint32_t i, j, deep_before = 0;
-    float worst = 0;
+    float worst = 0, *generated;
+    size_t bytes;
     CHECK(m && ctx);
     c = cpt_new(m, 64, 2.0f, &cb);
     CHECK(c);
     hair_cpt_get_stats(c, &s);
     hair_strands_get_view(ctx, &v);
+    bytes = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    generated = malloc(bytes);
+    CHECK(generated);
+    memcpy(generated, v.positions, bytes);
     for (i = 0; i < v.strand_count; i++)
         for (j = 1; j < v.vertices_per_strand; j++) {
             float d;
@@ -506,6 +559,13 @@ static void cpt_collision(void)
            deep_before, worst, HAIR_CPT_TOLERANCE * s.voxel[0]);
     CHECK(deep_before > 0);
     CHECK(worst <= HAIR_CPT_TOLERANCE * s.voxel[0]);
+    /* detached, the update gives the strands as first generated again */
+    CHECK_OK(hair_collision_set(ctx, NULL, 0));
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK_MSG(!memcmp(generated, v.positions, bytes), "strands detached from the head differ from those generated before");
+    free(generated);
+    CHECK_OK(hair_collision_set(ctx, c, HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS));
     /* a skeleton dragged into the head stays out */
     {
         hair_cluster root = hair_cluster_first_root(ctx);
@@ -535,9 +595,13 @@ static void cpt_collision(void)
             }
         }
     }
-    /* detached: strands come back as generated */
+    /* detached after the edit: the strands are those the edited model
+     * generates without a head (its skeletons stay where they were pushed) */
+    CHECK_OK(hair_update(ctx));
+    CHECK(!strands_as_generated(ctx)); /* attached, the strands were pushed */
     CHECK_OK(hair_collision_set(ctx, NULL, 0));
     CHECK_OK(hair_update(ctx));
+    CHECK_MSG(strands_as_generated(ctx), "strands detached from the head differ from those the model generates");
     free(cb);
     free(mb);
 }
