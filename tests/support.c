@@ -1,7 +1,7 @@
 /*
  * What the tests share besides CHECK (tests/test.h): contexts on the heap
  * that the runner frees after every test, the built-in model at any size,
- * the shared data directory, whole files.
+ * the shared data directory, whole files, random numbers.
  */
 #include "test.h"
 
@@ -115,4 +115,10 @@ unsigned char *test_read_whole_file(const char *path, size_t *n)
     fclose(f);
     if (b) *n = (size_t)sz;
     return b;
+}
+
+float test_rand_in(uint64_t *s, float lo, float hi)
+{
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * (float)((*s >> 40) & 0xFFFFFF) / 16777216.0f;
 }

@@ -93,6 +93,8 @@ hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segme
 const char *test_data_dir(void);
 /* A whole file in a malloc'd buffer (free() it), NULL when it cannot be read. */
 unsigned char *test_read_whole_file(const char *path, size_t *n);
+/* A uniform float in [lo, hi) from a 64-bit LCG state (print the seed). */
+float test_rand_in(uint64_t *s, float lo, float hi);
 
 /* ---- tests/reference.c: the paper's formulas in double precision ------- */
 

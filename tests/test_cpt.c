@@ -9,14 +9,6 @@ typedef struct test_cpt {
     void *mem;
 } test_cpt;
 
-
-/* A uniform float in [lo, hi) from a 64-bit LCG state. */
-static float rand_in(uint64_t *s, float lo, float hi)
-{
-    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
-    return lo + (hi - lo) * (float)((*s >> 40) & 0xFFFFFF) / 16777216.0f;
-}
-
 static hair_cpt *cpt_new(const hair_mesh *m, uint32_t n, float padding, void **mem)
 {
     hair_cpt_desc d;
@@ -345,7 +337,7 @@ static void cpt_trilinear_bound(void)
         double q[3], e;
         int k;
         for (k = 0; k < 3; k++) {
-            p[k] = rand_in(&seed, s.bounds_min[k], s.bounds_max[k]);
+            p[k] = test_rand_in(&seed, s.bounds_min[k], s.bounds_max[k]);
         }
         hair_cpt_query(c, p, &d, NULL);
         q[0] = p[0], q[1] = p[1], q[2] = p[2];
@@ -379,7 +371,7 @@ static void cpt_push_out(void)
     c = cpt_new(m, 64, 2.0f, &cb);
     CHECK(c);
     hair_cpt_get_stats(c, &s);
-    for (i = 0; i < 3 * N; i++) pts[i] = rand_in(&seed, -9.0f, 9.0f);
+    for (i = 0; i < 3 * N; i++) pts[i] = test_rand_in(&seed, -9.0f, 9.0f);
     memcpy(orig, pts, sizeof pts);
     for (i = 0; i < N; i++) {
         double q[3] = {pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]};
@@ -620,7 +612,7 @@ static void cpt_query_points_match_single(void)
     CHECK(m);
     c = cpt_new(m, 32, 2.0f, &cb);
     CHECK(c);
-    for (i = 0; i < N * STRIDE; i++) pts[i] = rand_in(&s, -9.0f, 9.0f); /* some beyond the grid */
+    for (i = 0; i < N * STRIDE; i++) pts[i] = test_rand_in(&s, -9.0f, 9.0f); /* some beyond the grid */
     pts[7 * STRIDE + 1] = NAN;
     CHECK_OK(hair_cpt_query_points(c, pts, N, STRIDE, d, g, &inside));
     for (i = 0; i < N; i++) {
@@ -716,7 +708,7 @@ static void cpt_push_out_blocks(void)
     CHECK(m);
     c = cpt_new(m, 64, 2.0f, &cb);
     CHECK(c);
-    for (i = 0; i < N * STRIDE; i++) a[i] = rand_in(&s, -12.0f, 12.0f);
+    for (i = 0; i < N * STRIDE; i++) a[i] = test_rand_in(&s, -12.0f, 12.0f);
     memcpy(b, a, sizeof a);
     moved = hair_cpt_push_out(c, a, N, STRIDE);
     for (i = 0; i < N; i++) expect += hair_cpt_push_out(c, b + (size_t)i * STRIDE, 1, STRIDE);

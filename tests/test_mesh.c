@@ -1,5 +1,6 @@
 /* Meshes: the OBJ parser on good, malformed and truncated input, the load
- * transform, validation, adjacency, and the shared heads when present. */
+ * transform, validation, adjacency, the shared heads when present, and the
+ * closest point and ray queries against brute force. */
 #include "test_geom.h"
 
 /* ---- parser ---------------------------------------------------------------- */
@@ -332,6 +333,107 @@ static void mesh_default_head(void)
     free(block);
 }
 
+/* ---- queries against brute force --------------------------------------------- */
+
+/* hair_mesh_closest_point at many points around and inside the built-in
+ * head, and near its surface, against the closest point over every
+ * triangle in double precision (tests/geom.c): the same distance, a point
+ * on the mesh at that distance, and the normal of a triangle there. */
+static void mesh_closest_point_brute_force(void)
+{
+    void *block;
+    hair_mesh *m = test_mesh_default_head(&block);
+    hair_mesh_info in;
+    uint64_t seed = 20261213;
+    double worst_d = 0, worst_on = 0;
+    int i, k;
+    CHECK(m);
+    hair_mesh_get_info(m, &in);
+    printf("  mesh: closest points, seed %llu\n", (unsigned long long)seed);
+    for (i = 0; i < 240; i++) {
+        float p[3], out[3], nrm[3], dist;
+        double q[3], ref, dp[3], on, len = 0, rt[3];
+        uint32_t t, tri;
+        int normal_ok = 0;
+        if (i < 160) { /* anywhere in the box and 3 cm around it */
+            for (k = 0; k < 3; k++) p[k] = test_rand_in(&seed, in.bounds_min[k] - 3, in.bounds_max[k] + 3);
+        } else { /* within 0.05 cm of a vertex */
+            const float *v = in.positions + 3 * (size_t)(test_rand_in(&seed, 0, 1) * (float)in.vertex_count);
+            for (k = 0; k < 3; k++) p[k] = v[k] + test_rand_in(&seed, -0.05f, 0.05f);
+        }
+        CHECK_OK(hair_mesh_closest_point(m, p, out, nrm, &dist));
+        for (k = 0; k < 3; k++) q[k] = p[k];
+        ref = test_mesh_closest(m, q, rt, &tri);
+        if (fabs(dist - ref) > worst_d) worst_d = fabs(dist - ref);
+        /* 1e-5 cm: a few float ulps at the head's 21 cm */
+        CHECK_MSG(fabs(dist - ref) <= 1e-5, "point %d: distance %.7f, brute force %.7f", i, (double)dist, ref);
+        for (k = 0; k < 3; k++) {
+            dp[k] = out[k];
+            len += ((double)out[k] - p[k]) * ((double)out[k] - p[k]);
+        }
+        CHECK_MSG(fabs(sqrt(len) - ref) <= 1e-5, "point %d: out is %.7f away, the distance %.7f", i, sqrt(len), ref);
+        on = test_triangle_distance(m, tri, dp, NULL); /* on brute force's triangle, else on another */
+        if (on > 1e-5) on = test_mesh_closest(m, dp, NULL, NULL);
+        if (on > worst_on) worst_on = on;
+        CHECK_MSG(on <= 1e-5, "point %d: out lies %.3g cm off the mesh", i, on);
+        CHECK_NEAR(sqrt((double)nrm[0] * nrm[0] + (double)nrm[1] * nrm[1] + (double)nrm[2] * nrm[2]), 1.0, 1e-5);
+        /* the normal of brute force's triangle, or of another as close
+         * (several share an edge or a vertex) */
+        for (t = 0; t <= in.triangle_count && !normal_ok; t++) {
+            const uint32_t at = t ? t - 1 : tri;
+            double n[3];
+            if (t && test_triangle_distance(m, at, q, NULL) > ref + 1e-5) continue;
+            test_triangle_normal(m, at, n);
+            normal_ok = n[0] * nrm[0] + n[1] * nrm[1] + n[2] * nrm[2] > 0.9999;
+        }
+        CHECK_MSG(normal_ok, "point %d: the normal (%g %g %g) is no closest triangle's", i, (double)nrm[0], (double)nrm[1], (double)nrm[2]);
+    }
+    printf("  mesh: 240 closest points within %.2g cm of brute force, on the mesh within %.2g cm\n", worst_d, worst_on);
+    free(block);
+}
+
+/* hair_mesh_raycast from points around and inside the head in random
+ * directions (not unit: s is in units of |dir|) against the first hit over
+ * every triangle by plane intersection (tests/geom.c). */
+static void mesh_raycast_brute_force(void)
+{
+    void *block;
+    hair_mesh *m = test_mesh_default_head(&block);
+    hair_mesh_info in;
+    uint64_t seed = 20261214;
+    double worst = 0;
+    int i, k, hits = 0, misses = 0;
+    CHECK(m);
+    hair_mesh_get_info(m, &in);
+    printf("  mesh: rays, seed %llu\n", (unsigned long long)seed);
+    for (i = 0; i < 240; i++) {
+        float o[3], dir[3], s, out[3];
+        double od[3], dd[3], ref;
+        hair_result r;
+        int hit;
+        for (k = 0; k < 3; k++) {
+            o[k] = test_rand_in(&seed, in.bounds_min[k] - 4, in.bounds_max[k] + 4);
+            dir[k] = test_rand_in(&seed, -2, 2);
+            od[k] = o[k];
+            dd[k] = dir[k];
+        }
+        hit = test_mesh_ray(m, od, dd, &ref);
+        r = hair_mesh_raycast(m, o, dir, &s, out);
+        CHECK_MSG(r == (hit ? HAIR_OK : HAIR_E_NOT_FOUND), "ray %d: %s, brute force %s", i, hair_result_str(r), hit ? "hits" : "misses");
+        if (!hit) {
+            misses++;
+            continue;
+        }
+        hits++;
+        if (fabs(s - ref) > worst) worst = fabs(s - ref);
+        CHECK_MSG(fabs(s - ref) <= 1e-5 * (1 + ref), "ray %d: s = %.7f, brute force %.7f", i, (double)s, ref);
+        for (k = 0; k < 3; k++) CHECK_NEAR(out[k], o[k] + (double)s * dir[k], 1e-5);
+    }
+    printf("  mesh: %d rays hit within %.2g of brute force, %d miss as it does\n", hits, worst, misses);
+    CHECK(hits >= 60 && misses >= 30);
+    free(block);
+}
+
 const test_case mesh_tests[] = {
     {"mesh_obj_good", mesh_obj_good},
     {"mesh_obj_numbers", mesh_obj_numbers},
@@ -341,5 +443,7 @@ const test_case mesh_tests[] = {
     {"mesh_load_transform", mesh_load_transform},
     {"mesh_shared_heads", mesh_shared_heads},
     {"mesh_default_head", mesh_default_head},
+    {"mesh_closest_point_brute_force", mesh_closest_point_brute_force},
+    {"mesh_raycast_brute_force", mesh_raycast_brute_force},
     {NULL, NULL},
 };
