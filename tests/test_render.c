@@ -155,8 +155,11 @@ static void render_shadow_slab(void)
         }
         CHECK(prev > 1.0); /* deep inside, many strands are in front */
         /* against brute force: each vertex in front adds its opacity with
-         * the same bilinear footprint the maps use (a tent one pixel wide) */
-        if (!deep) {
+         * the same bilinear footprint the maps use (a tent one pixel wide);
+         * the maps resolve depth to a slice: 10 cm / 40 maps, or the deep
+         * maps' layer spacing from the first hair (the tips at y = 10) */
+        {
+            const double thickness = deep ? d.layer_spacing : 10.0 / d.maps;
             float box_u = 0, pix;
             uint32_t n = v.strand_count * v.vertices_per_strand, i;
             float umin = 1e30f, umax = -1e30f;
@@ -175,16 +178,22 @@ static void render_shadow_slab(void)
                     if (q[1] > p[1] && du < 1 && dv < 1) ref += d.vertex_opacity * (1 - du) * (1 - dv);
                 }
                 /* one slice's worth of opacity is the resolution of the maps */
-                slice = ref / (10.0 - p[1]) * (10.0 / d.maps) * 1.5;
+                slice = ref / (10.0 - p[1]) * thickness * 1.5;
                 if (fabs(o - ref) - slice > worst) worst = fabs(o - ref) - slice;
-                CHECK_MSG(fabs(o - ref) <= slice + 0.05 * ref, "y = %.1f: maps %.4g, brute force %.4g", (double)p[1], (double)o, ref);
+                CHECK_MSG(fabs(o - ref) <= slice + 0.05 * ref, "%s maps, y = %.1f: maps %.4g, brute force %.4g", deep ? "deep" : "opacity",
+                          (double)p[1], (double)o, ref);
             }
         }
-        /* transmittance is exp(-kappa opacity), and caching skips a rebuild */
+        /* transmittance is exp(-kappa opacity) at every vertex (kappa 1),
+         * darkest at the roots */
         {
-            float *t = malloc(sizeof(float) * v.strand_count * v.vertices_per_strand);
+            const uint32_t n = v.strand_count * v.vertices_per_strand;
+            float *t = malloc(sizeof(float) * n);
+            uint32_t i;
             CHECK(t);
-            CHECK_OK(hair_shadow_transmittance(sh, ctx, t, v.strand_count * v.vertices_per_strand));
+            CHECK_OK(hair_shadow_transmittance(sh, ctx, t, n));
+            for (i = 0; i < n; i += 7)
+                CHECK_NEAR(t[i], exp(-(double)hair_shadow_opacity(sh, v.positions + 3 * (size_t)i)), HAIR_TRIG_EXP_MAX_ERROR + 1e-6);
             CHECK(t[0] < 1.0f && t[0] > 0.0f); /* roots are deepest */
             CHECK(t[v.vertices_per_strand - 1] > t[0]);
             free(t);
@@ -192,6 +201,131 @@ static void render_shadow_slab(void)
         free(mem);
     }
     (void)worst;
+}
+
+/* One straight strand of 10 segments, 10 cm long, standing on a flat scalp
+ * (normal +y): a small root contour in the middle of the scalp, where the
+ * scalp patch is linear, so the root is on the line of the other vertices. */
+static hair_ctx *one_strand(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    float grid[4 * 4 * 3];
+    hair_root_desc rd;
+    hair_strand_desc sd;
+    int i, j;
+    if (!ctx) return NULL;
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 4; i++) {
+            grid[3 * (4 * j + i)] = -6.0f + 4.0f * (float)i;
+            grid[3 * (4 * j + i) + 1] = 0;
+            grid[3 * (4 * j + i) + 2] = 6.0f - 4.0f * (float)j;
+        }
+    if (hair_scalp_set_grid(ctx, 4, 4, grid) != HAIR_OK) return NULL;
+    hair_root_desc_init(&rd);
+    rd.contour.center[0] = rd.contour.center[1] = 0.5f;
+    rd.contour.radius = 0.6f;
+    rd.length = 10.0f;
+    if (hair_cluster_create_root(ctx, &rd, NULL) != HAIR_OK) return NULL;
+    hair_strand_desc_init(&sd);
+    sd.count = 1;
+    sd.segments = 10;
+    sd.tip_variation = 0;
+    if (hair_strands_configure(ctx, &sd) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+/* A shadow of the given kind built for ctx with the light above; *mem to free. */
+static hair_shadow *shadow_above(const hair_ctx *ctx, const hair_shadow_desc *d, void **mem)
+{
+    const float light[3] = {0, 1, 0};
+    hair_shadow *sh;
+    *mem = malloc(hair_shadow_size(d));
+    if (!*mem || hair_shadow_init(d, *mem, hair_shadow_size(d), &sh) != HAIR_OK || hair_shadow_build(sh, ctx, light) != HAIR_OK)
+        return NULL;
+    return sh;
+}
+
+/* Hand-computed opacities and transmittances, exp(-kappa sigma), of one
+ * strand lit along its length, every vertex adding 0.1, kappa = 2:
+ * - opacity maps, 10 slices over the strand's depth (and the 2% margin
+ *   each side): the root lies in the last slice, behind the 10 other
+ *   vertices, so sigma = 1.0 and t = exp(-2);
+ * - deep opacity maps, layers 0.73 cm apart from the tip down: a point 3 cm
+ *   below the root is 17.8 layers down, behind all 11 vertices: sigma =
+ *   1.1; the root is 10 / 0.73 = 13.70 layers down, between the map after
+ *   13 layers (the 10 vertices in front) and the next (all 11), 0.70 of the
+ *   way: sigma = 1.070; a point 2.2 cm below the tip lies between the
+ *   planes 3 and 4 layers down (2.19 and 2.92 cm), which both have the 3
+ *   vertices above it in front and no other: sigma = 0.3 (layers twice as
+ *   thick would give 0.25); a point above the tip sees no hair, sigma = 0.
+ * The vertices lie on one line within 1.2e-6 cm, a thousandth of a pixel
+ * of maps as wide as their 2e-3 cm margin: the splats spread by that much,
+ * so sigma is hand-computed to 2e-3. And for every vertex, t is
+ * exp(-kappa sigma) of hair_shadow_opacity to the tabulated exp's error,
+ * with kappa 2 and with kappa 0 (t = 1). */
+static void render_transmittance_hand_computed(void)
+{
+    hair_ctx *ctx = one_strand();
+    hair_shadow_desc d;
+    hair_shadow *sh;
+    hair_strands_view v;
+    float t[11], root[3], tip[3], below[3], above[3], mid[3];
+    void *mem;
+    uint32_t i;
+    CHECK(ctx);
+    hair_strands_get_view(ctx, &v);
+    CHECK_MSG(v.strand_count == 1 && v.vertices_per_strand == 11, "%u strands of %u vertices", v.strand_count, v.vertices_per_strand);
+    memcpy(root, v.positions, sizeof root);
+    memcpy(tip, v.positions + 30, sizeof tip);
+    for (i = 1; i < 11; i++) { /* straight up: x and z as the root's, 1 cm apart */
+        CHECK_NEAR(v.positions[3 * i], root[0], 1e-4);
+        CHECK_NEAR(v.positions[3 * i + 1] - v.positions[3 * i - 3 + 1], 1.0, 1e-3);
+        CHECK_NEAR(v.positions[3 * i + 2], root[2], 1e-4);
+    }
+    memcpy(below, root, sizeof below);
+    below[1] -= 3.0f;
+    memcpy(above, tip, sizeof above);
+    above[1] += 0.5f;
+    memcpy(mid, tip, sizeof mid);
+    mid[1] -= 2.2f;
+
+    hair_shadow_desc_init(&d);
+    d.maps = 10;
+    d.width = d.height = 3;
+    d.vertex_opacity = 0.1f;
+    d.kappa = 2.0f;
+    sh = shadow_above(ctx, &d, &mem);
+    CHECK(sh);
+    CHECK_NEAR(hair_shadow_opacity(sh, root), 1.0, 2e-3);
+    CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
+    CHECK_NEAR(t[0], exp(-2.0), 1e-3);
+    for (i = 0; i < 11; i++) CHECK_NEAR(t[i], exp(-2.0 * hair_shadow_opacity(sh, v.positions + 3 * i)), HAIR_TRIG_EXP_MAX_ERROR + 1e-6);
+    CHECK(t[10] > t[0]);
+    free(mem);
+
+    d.kappa = 0.0f; /* no extinction: nothing is in shadow */
+    sh = shadow_above(ctx, &d, &mem);
+    CHECK(sh);
+    CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
+    for (i = 0; i < 11; i++) CHECK(t[i] == 1.0f);
+    free(mem);
+
+    hair_shadow_desc_init(&d);
+    d.deep = 1;
+    d.layer_spacing = 0.73f;
+    d.maps = 40;
+    d.width = d.height = 3;
+    d.vertex_opacity = 0.1f;
+    d.kappa = 2.0f;
+    sh = shadow_above(ctx, &d, &mem);
+    CHECK(sh);
+    CHECK_NEAR(hair_shadow_opacity(sh, below), 1.1, 2e-3);
+    CHECK_NEAR(hair_shadow_opacity(sh, root), 1.0 + 0.1 * (10 / 0.73 - 13), 2e-3);
+    CHECK_NEAR(hair_shadow_opacity(sh, mid), 0.3, 2e-3);
+    CHECK(hair_shadow_opacity(sh, above) == 0.0f);
+    CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
+    for (i = 0; i < 11; i++) CHECK_NEAR(t[i], exp(-2.0 * hair_shadow_opacity(sh, v.positions + 3 * i)), HAIR_TRIG_EXP_MAX_ERROR + 1e-6);
+    free(mem);
 }
 
 /* Far to near exactly at bin granularity; every drawn segment once. */
@@ -642,6 +776,7 @@ const test_case render_tests[] = {
     {"render_shade_closed_form", render_shade_closed_form},
     {"render_shade_colors", render_shade_colors},
     {"render_shadow_slab", render_shadow_slab},
+    {"render_transmittance_hand_computed", render_transmittance_hand_computed},
     {"render_order_bins", render_order_bins},
     {"render_lod_stable", render_lod_stable},
     {"render_preview", render_preview},
