@@ -64,7 +64,7 @@ static void export_float_text_round_trips(void)
     /* 9 significant digits read back as the same float, for every kind
      * of value: random bit patterns, small integers, powers of ten */
     uint32_t seed = 12345u, i;
-    char buf[64];
+    char buf[64], ref[64];
     printf("  export: float text seed %u\n", seed);
     for (i = 0; i < 200000; i++) {
         hair__wr w;
@@ -84,6 +84,15 @@ static void export_float_text_round_trips(void)
         buf[w.at] = 0;
         g = strtof(buf, NULL);
         CHECK_MSG(g == f || (g == 0 && f == 0), "%.9g written as %s reads %.9g", (double)f, buf, (double)g);
+        /* the float's value rounded to 9 significant digits: within half
+         * a unit of the 9th (ties may go either way) */
+        if (f != 0) {
+            double unit;
+            snprintf(ref, sizeof ref, "%.8e", (double)f);
+            unit = pow(10.0, atoi(strchr(ref, 'e') + 1) - 8);
+            CHECK_MSG(fabs(strtod(buf, NULL) - (double)f) <= 0.5000001 * unit, "%.12g written as %s, not rounded to 9 digits (%s)",
+                      (double)f, buf, ref);
+        }
         CHECK_MSG(w.at <= 16, "%s is long", buf);
     }
     {
@@ -99,8 +108,8 @@ static void export_float_text_round_trips(void)
         hair__wr_str(&w, " ");
         hair__wr_float(&w, 3e20f);
         buf[w.at] = 0;
-        CHECK_MSG(!strcmp(buf, "0.5 -12 1.00000001e-07 3.00000005e+20") || !strncmp(buf, "0.5 -12 1", 9), "%s", buf);
-        CHECK(!strncmp(buf, "0.5 -12 ", 8));
+        /* 3e20f is 3.0000000601e20; exponents are not padded */
+        CHECK_MSG(!strcmp(buf, "0.5 -12 1.00000001e-7 3.00000006e+20"), "%s", buf);
     }
 }
 
