@@ -57,7 +57,8 @@ def test_view_reads_the_latest_update(small):
 def test_strands_survive_the_model():
     m = libhair.Model.example(seed=2, roots=4, children=2, strands=500, segments=8)
     a = m.strands
-    leaf_view = m.leaves()[0].strands
+    leaf = m.leaves()[0]
+    leaf_view, leaf_range = leaf.strands, leaf.strand_range
     want = a.copy()
     chain = base_chain(a)
     assert any(o is m._buf for o in chain), chain
@@ -66,7 +67,7 @@ def test_strands_survive_the_model():
     gc.collect()
     # the memory is still there: reading is fine, and the same
     assert np.array_equal(a, want)
-    assert float(np.abs(leaf_view).sum()) >= 0
+    assert len(leaf_range) > 0 and np.array_equal(leaf_view, want[leaf_range.start : leaf_range.stop])
     with pytest.raises(libhair.StaleHandleError, match="Model no longer exists"):
         cluster.gc
     with pytest.raises(libhair.HairError):

@@ -235,9 +235,19 @@ def test_shadow_maps(tiny):
     assert np.array_equal(t, raw)
     shaded = tiny.shade(eye=EYE, light=LIGHT, shadow=s)
     assert np.array_equal(shaded, tiny.shade(eye=EYE, light=LIGHT, transmittance=t))
+    # transmittance is exp(-kappa opacity) at every vertex (kappa 1 here, 2.5
+    # below), to the tabulated exp's 1e-5, and some hair is well shadowed
+    points = tiny.strands.reshape(-1, 3)
+    opacity = s.opacity(points).reshape(t.shape)
+    assert np.allclose(t, np.exp(-opacity.astype(np.float64)), rtol=0, atol=1.1e-5)
+    assert opacity.min() >= 0 and opacity.max() > 0.2
     tip = tiny.strands[0, -1]
-    assert s.opacity(tip) >= 0 and s.opacity([tip, tip]).shape == (2,)
+    assert np.array_equal(s.opacity([tip, tip]), np.full(2, s.opacity(tip), np.float32))
     assert s.opacity((0, 1e4, 0)) == 0
+    dark = libhair.Shadow(maps=16, size=64, kappa=2.5)
+    dark.build(tiny, LIGHT)
+    assert np.array_equal(dark.opacity(points), s.opacity(points))
+    assert np.allclose(dark.transmittance(tiny), np.exp(-2.5 * opacity.astype(np.float64)), rtol=0, atol=1.1e-5)
     deep = libhair.Shadow(maps=8, size=64, deep=True, layer_spacing=0.5)
     deep.build(tiny, LIGHT)
     assert not np.array_equal(deep.transmittance(tiny), t)
@@ -333,7 +343,12 @@ def test_pictures_and_shadows_outlive_their_model():
     other = libhair.Model.example(seed=3, roots=4, children=2, strands=200, segments=8)
     assert s.transmittance(other).shape == (200, 9)  # the maps are plain memory: any model can read them
     s.build(other, LIGHT)
-    assert s.opacity(other.strands[0, 0]) >= 0
+    # built again for other: the maps a new Shadow builds for it, not m's
+    fresh = libhair.Shadow(maps=8, size=32)
+    fresh.build(other, LIGHT)
+    points = other.strands.reshape(-1, 3)
+    assert np.array_equal(s.opacity(points), fresh.opacity(points)) and s.opacity(points).max() > 0
+    assert np.array_equal(s.transmittance(other), fresh.transmittance(other))
 
 
 # ---- PNG ----------------------------------------------------------------------------------
