@@ -1,13 +1,14 @@
 /*
  * Tests of the command-line tool's pure parts and of `hair render` end to
- * end: EXR and PNG encoding, atomic writes, a rendered picture. Ends with
- * "N passed, N failed".
+ * end: EXR and PNG encoding (decoded again), atomic writes, a rendered
+ * picture. Ends with "N passed, N failed".
  */
 #define _POSIX_C_SOURCE 200809L
 #include "../../common/atomic_file.h"
 #include "../../common/image.h"
 
 #include <math.h>
+#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,16 +67,49 @@ static void exr_round_trip_keeps_channels(void)
     passed++;
 }
 
+/* Linear to 8-bit sRGB by IEC 61966-2-1. */
+static int srgb8(double v)
+{
+    double c = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+    return (int)floor(c * 255 + 0.5);
+}
+
+/* The PNG decoded by libpng (its simplified reader, not our encoder's
+ * code): the size, every pixel in sRGB from the linear pattern within one
+ * level, row 0 at the top, channels in order; green is linear 0.25 = sRGB
+ * 0.537, 137 exactly, alpha 0.6 is 153. */
 static void png_encodes(void)
 {
-    float *p = pattern(31, 17);
-    unsigned char *b = NULL;
-    size_t n;
+    const int w = 31, h = 17;
+    float *p = pattern(w, h);
+    unsigned char *b = NULL, *px = NULL;
+    png_image img;
+    size_t n, i;
+    int worst = 0;
     char err[256];
     CHECK(p);
-    CHECK(image_encode_png(p, 31, 17, &b, &n, err, sizeof err) == 0);
+    CHECK(image_encode_png(p, w, h, &b, &n, err, sizeof err) == 0);
     CHECK(n > 50 && !memcmp(b, "\x89PNG\r\n\x1a\n", 8));
-    CHECK(image_encode_by_name("x.tga", p, 31, 17, &b, &n, err, sizeof err) != 0 && strstr(err, "unknown image type"));
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    CHECK(png_image_begin_read_from_memory(&img, b, n));
+    CHECK(img.width == (png_uint_32)w && img.height == (png_uint_32)h);
+    img.format = PNG_FORMAT_RGBA;
+    px = malloc(PNG_IMAGE_SIZE(img));
+    CHECK(px && png_image_finish_read(&img, NULL, px, 0, NULL));
+    for (i = 0; i < (size_t)w * h; i++) {
+        int c;
+        for (c = 0; c < 3; c++) {
+            int e = abs((int)px[4 * i + c] - srgb8(p[4 * i + c]));
+            if (e > worst) worst = e;
+        }
+        CHECK(px[4 * i + 1] == 137 && px[4 * i + 3] == 153);
+    }
+    CHECK(worst <= 1);
+    CHECK(px[0] < px[4 * (w - 1)] && px[2] > px[4 * (size_t)w * (h - 1) + 2]); /* red grows to the right, blue falls downwards */
+    free(px);
+    free(b);
+    CHECK(image_encode_by_name("x.tga", p, w, h, &b, &n, err, sizeof err) != 0 && strstr(err, "unknown image type"));
     free(p);
     passed++;
 }
@@ -115,15 +149,17 @@ static unsigned char *slurp(const char *path, size_t *len)
 }
 
 /* hair render builtin:default: the hair covers a good part of the picture
- * in hair colours, and a picture without shadows is lighter. */
+ * in hair colours, a picture without shadows is lighter, and the same
+ * picture as PNG is the EXR's in sRGB. */
 static void render_command(const char *tool)
 {
     char cmd[1024], path[512], path2[512], err[256];
-    unsigned char *b;
+    unsigned char *b, *png;
     float *px, *px2;
     size_t n, i, hair = 0;
-    int W, H;
+    int W, H, worst = 0;
     double sum = 0, sum2 = 0;
+    png_image img;
     snprintf(path, sizeof path, "%s/r.exr", dir);
     snprintf(path2, sizeof path2, "%s/r2.exr", dir);
     snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s --size 128x128 > /dev/null", tool, path);
@@ -145,6 +181,24 @@ static void render_command(const char *tool)
     }
     CHECK(hair > (size_t)W * H / 10);
     CHECK(sum < sum2); /* shadows darken */
+    snprintf(path2, sizeof path2, "%s/r.png", dir);
+    snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s --size 128x128 > /dev/null", tool, path2);
+    CHECK(system(cmd) == 0);
+    b = slurp(path2, &n);
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    CHECK(b && png_image_begin_read_from_memory(&img, b, n) && img.width == 128 && img.height == 128);
+    img.format = PNG_FORMAT_RGBA;
+    png = malloc(PNG_IMAGE_SIZE(img));
+    CHECK(png && png_image_finish_read(&img, NULL, png, 0, NULL));
+    free(b);
+    for (i = 0; i < (size_t)W * H * 4; i++) { /* the EXR is half floats: within a level or two */
+        int e = abs((int)png[i] - (i % 4 == 3 ? (int)floor(px[i] * 255 + 0.5) : srgb8(px[i] < 0 ? 0 : px[i] > 1 ? 1 : px[i])));
+        if (e > worst) worst = e;
+    }
+    free(png);
+    printf("  tools: hair render's PNG differs from its EXR in sRGB by at most %d of 255\n", worst);
+    CHECK(worst <= 2);
     snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s/x.tga 2> /dev/null", tool, dir);
     CHECK(system(cmd) != 0);
     snprintf(cmd, sizeof cmd, "%s render 2> /dev/null", tool);
