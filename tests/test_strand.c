@@ -6,38 +6,147 @@
 
 #include <pthread.h>
 
-/* With S a multiple of K-1, vertex m*k is spline control point k:
- * the root S(u_h, v_h) for k = 0 (eq. 5), V(r_h, theta_h, eta t_k) after
- * (eq. 4, here evaluated exactly, against the tabulated GC the strands use). */
+/* r R(theta, t) of a GC: each control point's contour radius at theta
+ * (linear between its 32 samples), linear in t between control points. */
+static double contour_rR(const hair_gc *g, double r, double theta, double t)
+{
+    hair_scalp_contour c;
+    double u = t * (g->control_points - 1), f, R0, R1;
+    uint32_t i = (uint32_t)u;
+    if (i > g->control_points - 2) i = g->control_points - 2;
+    f = u - i;
+    memset(&c, 0, sizeof c);
+    c.radius = g->radius[i];
+    memcpy(c.offsets, g->offsets[i], sizeof c.offsets);
+    R0 = test_contour_R(&c, theta);
+    c.radius = g->radius[i + 1];
+    memcpy(c.offsets, g->offsets[i + 1], sizeof c.offsets);
+    R1 = test_contour_R(&c, theta);
+    return r * (R0 + f * (R1 - R0));
+}
+
+/* Strand generation tabulates each leaf's GC at T = 8 (K-1) + 1 values
+ * t_j = j / (T-1) (hair.h: 8 samples per control interval, §8) as the
+ * skeleton C and the unit offset D = (V - C) / (r R) of eq. 4, and lerps
+ * both: a spline control point at t = eta t_k, between rows j and j+1, is
+ * lerp(C) + r R(theta, t) lerp(D). */
+#define TABLE_PER_INTERVAL 8
+
+/* C and D of eq. 4 (hair_cluster_eval, exact) at rows j-2 .. j+3, clamped
+ * to the table. */
+typedef struct table_rows {
+    double C[6][3], D[6][3];
+} table_rows;
+
+static int eval_rows(const hair_ctx *ctx, const hair_strand_info *in, const hair_gc *g, uint32_t T, uint32_t j, table_rows *out)
+{
+    int n, c;
+    for (n = 0; n < 6; n++) {
+        const int row = (int)j - 2 + n;
+        const double tn = (double)(row < 0 ? 0 : row > (int)T - 1 ? (int)T - 1 : row) / (T - 1), rR = contour_rR(g, in->r, in->theta, tn);
+        float C[3], V[3];
+        if (hair_cluster_eval(ctx, in->owner, 0, in->theta, (float)tn, C) != HAIR_OK ||
+            hair_cluster_eval(ctx, in->owner, in->r, in->theta, (float)tn, V) != HAIR_OK)
+            return -1;
+        for (c = 0; c < 3; c++) {
+            out->C[n][c] = C[c];
+            out->D[n][c] = rR > 0 ? (V[c] - C[c]) / rR : 0;
+        }
+    }
+    return 0;
+}
+
+/* The largest |f''| over the interval from row j to j+1, f = C + rR D (rR
+ * at the point): second differences at its ends, from rows of the control
+ * interval it lies in only, since f'' jumps at a control point (Catmull-Rom
+ * curves are C1); an end at a control point is extrapolated linearly from
+ * the two rows inside (f'' is close to linear between control points). */
+static double interval_f2(const table_rows *r, double rR, uint32_t T, uint32_t j)
+{
+    const double h = 1.0 / (T - 1);
+    const int first = (int)(j / TABLE_PER_INTERVAL) * TABLE_PER_INTERVAL, last = first + TABLE_PER_INTERVAL;
+    double dd[4][3], end[2][3], worst = 0;
+    int have[4], n, c;
+    for (n = 0; n < 4; n++) { /* centred at rows j-1 .. j+2 */
+        const int row = (int)j - 1 + n;
+        have[n] = row > first && row < last && row >= 1 && row <= (int)T - 2;
+        for (c = 0; have[n] && c < 3; c++)
+            dd[n][c] = ((r->C[n + 2][c] + rR * r->D[n + 2][c]) - 2 * (r->C[n + 1][c] + rR * r->D[n + 1][c]) + (r->C[n][c] + rR * r->D[n][c])) /
+                       (h * h);
+    }
+    for (c = 0; c < 3; c++) {
+        end[0][c] = have[1] ? dd[1][c] : 2 * dd[2][c] - dd[3][c];
+        end[1][c] = have[2] ? dd[2][c] : 2 * dd[1][c] - dd[0][c];
+    }
+    for (n = 0; n < 2; n++) {
+        double l = sqrt(end[n][0] * end[n][0] + end[n][1] * end[n][1] + end[n][2] * end[n][2]);
+        if (l > worst) worst = l;
+    }
+    return worst;
+}
+
+/* With S a multiple of K-1, vertex m*k is spline control point k (the
+ * root, k = 0, is S(u_h, v_h), eq. 5). Each must be the lerp of eq. 4
+ * evaluated exactly at its two rows, to float rounding: 1e-4 cm, a few
+ * ulps of coordinates up to 40 cm. Its distance from eq. 4 at t itself is
+ * then the table's linear interpolation error, at most h^2/8 max|f''| over
+ * the interval (h = 1/(T-1) the row spacing), which the test measures at
+ * every point from eq. 4 and checks the strands against: on the bent
+ * built-in style |f''| reaches 660 cm near the scalp, so the table's error
+ * is up to 0.26 mm, and the strands are 0.23 mm from eq. 4 at most. A
+ * bound fixed after seeing the output (0.2 mm, then 0.3 mm) said nothing
+ * of whether 0.23 mm was the table's error or a fault. */
 static void strand_control_points_follow_eq4(void)
 {
-    const uint32_t K = 8, m = 5, S = (K - 1) * m;
+    const uint32_t K = 8, m = 5, S = (K - 1) * m, T = TABLE_PER_INTERVAL * (K - 1) + 1;
+    const double h = 1.0 / (T - 1);
     hair_ctx *ctx = test_ctx_example_sized(2, 3000, S);
     hair_strands_view v;
-    double worst = 0;
+    double worst = 0, worst_lerp = 0, bound = 0, worst_excess = -1;
     uint32_t i, k;
     CHECK(ctx);
     hair_strands_get_view(ctx, &v);
     CHECK(v.vertices_per_strand == S + 1);
     for (i = 0; i < v.strand_count; i += 7) {
         hair_strand_info info;
+        hair_gc g;
         const float *s = v.positions + 3 * (size_t)i * v.vertices_per_strand;
         float p[3];
         CHECK_OK(hair_strand_get_info(ctx, i, &info));
         CHECK(info.eta >= 0.8f - 1e-6f && info.eta <= 1.0f);
         CHECK_OK(hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], p, NULL));
         CHECK(s[0] == p[0] && s[1] == p[1] && s[2] == p[2]);
+        CHECK_OK(hair_cluster_get_gc(ctx, info.owner, &g));
         for (k = 1; k < K; k++) {
             const float *q = s + 3 * (k * m);
-            double e;
-            CHECK_OK(hair_cluster_eval(ctx, info.owner, info.r, info.theta, info.eta * (float)k / (float)(K - 1), p));
-            e = sqrt(pow(q[0] - p[0], 2) + pow(q[1] - p[1], 2) + pow(q[2] - p[2], 2));
-            if (e > worst) worst = e;
+            const double t = (double)info.eta * k / (K - 1), u = t * (T - 1), rR = contour_rR(&g, info.r, info.theta, t);
+            const uint32_t j = (uint32_t)u > T - 2 ? T - 2 : (uint32_t)u;
+            const double a = u - j;
+            table_rows rows;
+            double e_lerp = 0, e_eq4 = 0, allowed;
+            int c;
+            CHECK(eval_rows(ctx, &info, &g, T, j, &rows) == 0);
+            CHECK_OK(hair_cluster_eval(ctx, info.owner, info.r, info.theta, (float)t, p));
+            for (c = 0; c < 3; c++) {
+                const double C = rows.C[2][c] + a * (rows.C[3][c] - rows.C[2][c]), D = rows.D[2][c] + a * (rows.D[3][c] - rows.D[2][c]);
+                e_lerp += (q[c] - (C + rR * D)) * (q[c] - (C + rR * D));
+                e_eq4 += ((double)q[c] - p[c]) * ((double)q[c] - p[c]);
+            }
+            e_lerp = sqrt(e_lerp);
+            e_eq4 = sqrt(e_eq4);
+            allowed = h * h / 8 * interval_f2(&rows, rR, T, j);
+            CHECK_MSG(e_lerp <= 1e-4, "strand %u control point %u: %.3g cm from the lerp of eq. 4 at the table's rows", i, k, e_lerp);
+            CHECK_MSG(e_eq4 <= allowed + 1e-4, "strand %u control point %u: %.4g cm from eq. 4, beyond the table's interpolation error %.4g cm", i,
+                      k, e_eq4, allowed);
+            if (e_lerp > worst_lerp) worst_lerp = e_lerp;
+            if (e_eq4 > worst) worst = e_eq4;
+            if (allowed > bound) bound = allowed;
+            if (e_eq4 - allowed > worst_excess) worst_excess = e_eq4 - allowed;
         }
     }
-    printf("  strands: max distance of tabulated control points from eq. 4 = %.3g cm\n", worst);
-    /* 8 table samples per control interval: within 0.3 mm on these bent skeletons */
-    CHECK_MSG(worst < 0.03, "tabulated GC is %.4g cm from eq. 4", worst);
+    printf("  strands: control points within %.2g cm of the table's lerp of eq. 4; at most %.3g cm from eq. 4, where the table's "
+           "interpolation error h^2/8 max|f''| is at most %.3g cm (largest excess over a point's own %.2g cm)\n",
+           worst_lerp, worst, bound, worst_excess);
 }
 
 static void strand_deterministic(void)
