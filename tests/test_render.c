@@ -94,9 +94,10 @@ static void render_shade_colors(void)
     free(rgb);
 }
 
-/* A dense slab of straight vertical strands lit from above: opacity grows
- * with depth, and matches a brute-force sum over the vertices in front. */
-static hair_ctx *slab(void)
+/* A context with a flat 12 x 12 cm scalp in the xz-plane (normal +y), one
+ * root cluster of 10 cm with the given contour, and count straight strands
+ * of `segments` (no tip variation), updated. */
+static hair_ctx *flat(float center_u, float center_v, float radius, uint32_t count, uint32_t segments)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
     float grid[4 * 4 * 3];
@@ -105,24 +106,34 @@ static hair_ctx *slab(void)
     int i, j;
     if (!ctx) return NULL;
     for (j = 0; j < 4; j++)
-        for (i = 0; i < 4; i++) { /* a flat scalp in the xz-plane, normal +y */
+        for (i = 0; i < 4; i++) {
             grid[3 * (4 * j + i)] = -6.0f + 4.0f * (float)i;
             grid[3 * (4 * j + i) + 1] = 0;
             grid[3 * (4 * j + i) + 2] = 6.0f - 4.0f * (float)j;
         }
     if (hair_scalp_set_grid(ctx, 4, 4, grid) != HAIR_OK) return NULL;
     hair_root_desc_init(&rd);
-    rd.contour.radius = 1.0f; /* covers the scalp */
+    rd.contour.center[0] = center_u;
+    rd.contour.center[1] = center_v;
+    rd.contour.radius = radius;
     rd.length = 10.0f;
     if (hair_cluster_create_root(ctx, &rd, NULL) != HAIR_OK) return NULL;
     hair_strand_desc_init(&sd);
-    sd.count = 8000;
-    sd.segments = 20;
+    sd.count = count;
+    sd.segments = segments;
     sd.tip_variation = 0;
     if (hair_strands_configure(ctx, &sd) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
     return ctx;
 }
 
+/* A dense slab: 8000 strands of 20 segments, the contour covering the scalp. */
+static hair_ctx *slab(void)
+{
+    return flat(0.5f, 0.5f, 1.0f, 8000, 20);
+}
+
+/* A dense slab of straight vertical strands lit from above: opacity grows
+ * with depth, and matches a brute-force sum over the vertices in front. */
 static void render_shadow_slab(void)
 {
     hair_ctx *ctx = slab();
@@ -203,35 +214,12 @@ static void render_shadow_slab(void)
     (void)worst;
 }
 
-/* One straight strand of 10 segments, 10 cm long, standing on a flat scalp
- * (normal +y): a small root contour in the middle of the scalp, where the
- * scalp patch is linear, so the root is on the line of the other vertices. */
+/* One straight strand of 10 segments, 10 cm long, standing on the flat
+ * scalp: a root contour in the middle of the scalp, where the scalp patch
+ * is linear, so the root is on the line of the other vertices. */
 static hair_ctx *one_strand(void)
 {
-    hair_ctx *ctx = test_ctx_new(NULL);
-    float grid[4 * 4 * 3];
-    hair_root_desc rd;
-    hair_strand_desc sd;
-    int i, j;
-    if (!ctx) return NULL;
-    for (j = 0; j < 4; j++)
-        for (i = 0; i < 4; i++) {
-            grid[3 * (4 * j + i)] = -6.0f + 4.0f * (float)i;
-            grid[3 * (4 * j + i) + 1] = 0;
-            grid[3 * (4 * j + i) + 2] = 6.0f - 4.0f * (float)j;
-        }
-    if (hair_scalp_set_grid(ctx, 4, 4, grid) != HAIR_OK) return NULL;
-    hair_root_desc_init(&rd);
-    rd.contour.center[0] = rd.contour.center[1] = 0.5f;
-    rd.contour.radius = 0.6f;
-    rd.length = 10.0f;
-    if (hair_cluster_create_root(ctx, &rd, NULL) != HAIR_OK) return NULL;
-    hair_strand_desc_init(&sd);
-    sd.count = 1;
-    sd.segments = 10;
-    sd.tip_variation = 0;
-    if (hair_strands_configure(ctx, &sd) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
-    return ctx;
+    return flat(0.5f, 0.5f, 0.6f, 1, 10);
 }
 
 /* A shadow of the given kind built for ctx with the light above; *mem to free. */
@@ -246,49 +234,63 @@ static hair_shadow *shadow_above(const hair_ctx *ctx, const hair_shadow_desc *d,
 }
 
 /* Hand-computed opacities and transmittances, exp(-kappa sigma), of one
- * strand lit along its length, every vertex adding 0.1, kappa = 2:
- * - opacity maps, 10 slices over the strand's depth (and the 2% margin
+ * strand lit along its length, every vertex adding 0.1, kappa = 2. The
+ * vertices lie on one line within 1.2e-6 cm, a thousandth of a pixel of
+ * maps as wide as their 2e-3 cm margin: the splats spread by that much, so
+ * sigma is hand-computed to 2e-3.
+ * - Opacity maps, 10 slices over the strand's depth (and the 2% margin
  *   each side): the root lies in the last slice, behind the 10 other
- *   vertices, so sigma = 1.0 and t = exp(-2);
- * - deep opacity maps, layers 0.73 cm apart from the tip down: a point 3 cm
- *   below the root is 17.8 layers down, behind all 11 vertices: sigma =
- *   1.1; the root is 10 / 0.73 = 13.70 layers down, between the map after
- *   13 layers (the 10 vertices in front) and the next (all 11), 0.70 of the
- *   way: sigma = 1.070; a point 2.2 cm below the tip lies between the
- *   planes 3 and 4 layers down (2.19 and 2.92 cm), which both have the 3
- *   vertices above it in front and no other: sigma = 0.3 (layers twice as
+ *   vertices, so sigma = 1.0 and t = exp(-2); with kappa 0, t = 1.
+ * - Deep opacity maps (40), layers 0.73 cm apart from the tip down: a
+ *   point 3 cm below the root is 17.8 layers down, behind all 11 vertices:
+ *   sigma = 1.1; the root is 10 / 0.73 = 13.70 layers down, between the map
+ *   after 13 layers (the 10 vertices in front) and the next (all 11), 0.70
+ *   of the way: sigma = 1.070; a point 2.2 cm below the tip lies between
+ *   the planes 3 and 4 layers down (2.19 and 2.92 cm), which both have the
+ *   3 vertices above it in front and no other: sigma = 0.3 (layers twice as
  *   thick would give 0.25); a point above the tip sees no hair, sigma = 0.
- * The vertices lie on one line within 1.2e-6 cm, a thousandth of a pixel
- * of maps as wide as their 2e-3 cm margin: the splats spread by that much,
- * so sigma is hand-computed to 2e-3. And for every vertex, t is
- * exp(-kappa sigma) of hair_shadow_opacity to the tabulated exp's error,
- * with kappa 2 and with kappa 0 (t = 1). */
+ * In both, every vertex's t is exp(-kappa sigma) of hair_shadow_opacity. */
+/* The strand of one_strand lies on one vertical line, its vertices 1 cm
+ * apart; the root and the tip, then. */
+static int straight_strand(const hair_strands_view *v, float root[3], float tip[3])
+{
+    uint32_t i;
+    if (v->strand_count != 1 || v->vertices_per_strand != 11) return 0;
+    memcpy(root, v->positions, 3 * sizeof(float));
+    memcpy(tip, v->positions + 30, 3 * sizeof(float));
+    for (i = 1; i < 11; i++)
+        if (fabs(v->positions[3 * i] - root[0]) > 1e-4 || fabs(v->positions[3 * i + 2] - root[2]) > 1e-4 ||
+            fabs(v->positions[3 * i + 1] - v->positions[3 * i - 2] - 1.0) > 1e-3)
+            return 0;
+    return 1;
+}
+
+/* The transmittance of every vertex is exp(-kappa sigma) of its opacity,
+ * to the tabulated exp's error. */
+static int transmittance_is_exp(const hair_shadow *sh, const hair_ctx *ctx, double kappa)
+{
+    hair_strands_view v;
+    float t[11];
+    uint32_t i;
+    hair_strands_get_view(ctx, &v);
+    if (hair_shadow_transmittance(sh, ctx, t, 11) != HAIR_OK) return 0;
+    for (i = 0; i < 11; i++)
+        if (!(fabs(t[i] - exp(-kappa * hair_shadow_opacity(sh, v.positions + 3 * i))) <= HAIR_TRIG_EXP_MAX_ERROR + 1e-6)) return 0;
+    return 1;
+}
+
 static void render_transmittance_hand_computed(void)
 {
     hair_ctx *ctx = one_strand();
     hair_shadow_desc d;
     hair_shadow *sh;
     hair_strands_view v;
-    float t[11], root[3], tip[3], below[3], above[3], mid[3];
+    float t[11], root[3], tip[3];
     void *mem;
     uint32_t i;
     CHECK(ctx);
     hair_strands_get_view(ctx, &v);
-    CHECK_MSG(v.strand_count == 1 && v.vertices_per_strand == 11, "%u strands of %u vertices", v.strand_count, v.vertices_per_strand);
-    memcpy(root, v.positions, sizeof root);
-    memcpy(tip, v.positions + 30, sizeof tip);
-    for (i = 1; i < 11; i++) { /* straight up: x and z as the root's, 1 cm apart */
-        CHECK_NEAR(v.positions[3 * i], root[0], 1e-4);
-        CHECK_NEAR(v.positions[3 * i + 1] - v.positions[3 * i - 3 + 1], 1.0, 1e-3);
-        CHECK_NEAR(v.positions[3 * i + 2], root[2], 1e-4);
-    }
-    memcpy(below, root, sizeof below);
-    below[1] -= 3.0f;
-    memcpy(above, tip, sizeof above);
-    above[1] += 0.5f;
-    memcpy(mid, tip, sizeof mid);
-    mid[1] -= 2.2f;
-
+    CHECK_MSG(straight_strand(&v, root, tip), "%u strands of %u vertices, not one straight one", v.strand_count, v.vertices_per_strand);
     hair_shadow_desc_init(&d);
     d.maps = 10;
     d.width = d.height = 3;
@@ -299,21 +301,37 @@ static void render_transmittance_hand_computed(void)
     CHECK_NEAR(hair_shadow_opacity(sh, root), 1.0, 2e-3);
     CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
     CHECK_NEAR(t[0], exp(-2.0), 1e-3);
-    for (i = 0; i < 11; i++) CHECK_NEAR(t[i], exp(-2.0 * hair_shadow_opacity(sh, v.positions + 3 * i)), HAIR_TRIG_EXP_MAX_ERROR + 1e-6);
     CHECK(t[10] > t[0]);
+    CHECK(transmittance_is_exp(sh, ctx, 2.0));
     free(mem);
-
     d.kappa = 0.0f; /* no extinction: nothing is in shadow */
     sh = shadow_above(ctx, &d, &mem);
     CHECK(sh);
     CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
     for (i = 0; i < 11; i++) CHECK(t[i] == 1.0f);
     free(mem);
+}
 
+static void render_deep_maps_hand_computed(void)
+{
+    hair_ctx *ctx = one_strand();
+    hair_shadow_desc d;
+    hair_shadow *sh;
+    hair_strands_view v;
+    float root[3], tip[3], below[3], above[3], mid[3];
+    void *mem;
+    CHECK(ctx);
+    hair_strands_get_view(ctx, &v);
+    CHECK_MSG(straight_strand(&v, root, tip), "%u strands of %u vertices, not one straight one", v.strand_count, v.vertices_per_strand);
+    memcpy(below, root, sizeof below);
+    below[1] -= 3.0f;
+    memcpy(above, tip, sizeof above);
+    above[1] += 0.5f;
+    memcpy(mid, tip, sizeof mid);
+    mid[1] -= 2.2f;
     hair_shadow_desc_init(&d);
     d.deep = 1;
     d.layer_spacing = 0.73f;
-    d.maps = 40;
     d.width = d.height = 3;
     d.vertex_opacity = 0.1f;
     d.kappa = 2.0f;
@@ -323,8 +341,7 @@ static void render_transmittance_hand_computed(void)
     CHECK_NEAR(hair_shadow_opacity(sh, root), 1.0 + 0.1 * (10 / 0.73 - 13), 2e-3);
     CHECK_NEAR(hair_shadow_opacity(sh, mid), 0.3, 2e-3);
     CHECK(hair_shadow_opacity(sh, above) == 0.0f);
-    CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
-    for (i = 0; i < 11; i++) CHECK_NEAR(t[i], exp(-2.0 * hair_shadow_opacity(sh, v.positions + 3 * i)), HAIR_TRIG_EXP_MAX_ERROR + 1e-6);
+    CHECK(transmittance_is_exp(sh, ctx, 2.0));
     free(mem);
 }
 
@@ -777,6 +794,7 @@ const test_case render_tests[] = {
     {"render_shade_colors", render_shade_colors},
     {"render_shadow_slab", render_shadow_slab},
     {"render_transmittance_hand_computed", render_transmittance_hand_computed},
+    {"render_deep_maps_hand_computed", render_deep_maps_hand_computed},
     {"render_order_bins", render_order_bins},
     {"render_lod_stable", render_lod_stable},
     {"render_preview", render_preview},
