@@ -32,7 +32,7 @@ LIB_FP      := -ffp-contract=off -fno-math-errno
 LIB_CFLAGS  := $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -fPIC -fvisibility=hidden
 # The programs around the library (tests, bench, tools, demo): POSIX, stdio.
 APP_CFLAGS  := $(BASE_CFLAGS) -O2 -D_DEFAULT_SOURCE
-# The C tests also see libhair's internal header.
+# The C tests also see libhair's internal headers (libhair/src/*.h).
 TEST_CFLAGS := $(APP_CFLAGS) -g -Wno-missing-prototypes -Ilibhair/src
 SAN_FLAGS   := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
