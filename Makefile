@@ -52,6 +52,8 @@ IMAGE_LIBS    := -lpng -lOpenEXRCore -lm
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
 # the demo (make demo/run/test): GLFW, Dear ImGui with its backends, libepoxy, Xvfb and Mesa for headless runs
 DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
+# the demo's 3D mice and pen tablets (HIDAPI=0 builds without)
+DEB_PACKAGES += libhidapi-dev
 
 .PHONY: all lib tools demo run install uninstall check test test-core test-demo bench bench-python bench-demo \
         fuzz tables render-references deps pydeps help clean FORCE
@@ -62,18 +64,20 @@ help:
 	@echo "libhair $(VERSION) — targets:"
 	@echo "  make lib        build $(BUILD)/libhair.a and $(BUILD)/libhair.so"
 	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
-	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim)"
+	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim;"
+	@echo "                  HIDAPI=0 builds it without hidapi: no 3D mice or pen tablets but replayed ones)"
 	@echo "  make run        build and open the sculpting demo ($(BUILD)/hair-demo) on the built-in style"
 	@echo "  make check      build and test the library, the tool and the bindings; installs nothing (no apt, no pip,"
 	@echo "                  no staging install): for packagers and engines"
 	@echo "  make test-core  make check, after installing missing packages (deps, pydeps), plus make install into a staging directory"
-	@echo "  make test-demo  the sculpting demo's tests under Xvfb"
+	@echo "  make test-demo  the sculpting demo's tests under Xvfb, and its device layer's tests and fuzz slices"
 	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates under TSan"
 	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
-	@echo "  make bench      build $(BUILD)/hair-bench and $(BUILD)/hair-bench-cpt and run them (one JSON object per line)"
+	@echo "  make bench      build $(BUILD)/hair-bench, $(BUILD)/hair-bench-cpt and $(BUILD)/hair-bench-devices and run them (one JSON object per line)"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=$(FUZZ_SECONDS)"
+	@echo "                  (FUZZ_ONLY=\"pen_report hid_recording\" runs only those)"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
@@ -82,7 +86,7 @@ help:
 	@echo "  make pydeps     install numpy, pytest (and usd-core, optional) with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
 	@echo "  make clean      remove $(BUILD)/"
-	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC) PYTHON=$(PYTHON) CFLAGS= LDFLAGS="
+	@echo "Variables: OPT=$(OPT) ARCH=$(ARCH) (e.g. ARCH=-march=native) CC=$(CC) PYTHON=$(PYTHON) HIDAPI=$(HIDAPI) CFLAGS= LDFLAGS="
 
 # ---- Debian and Python packages -------------------------------------------
 
@@ -195,6 +199,30 @@ endif
 DEMO_CFLAGS = $(APP_CFLAGS) $(DEMO_IMGUI_CFLAGS) $(shell pkg-config --cflags glfw3 epoxy)
 DEMO_LIBS = $(DEMO_IMGUI_LIBS) $(shell pkg-config --libs glfw3 epoxy) -lGL $(IMAGE_LIBS) -lstdc++ -pthread
 
+# 3D mice and pen tablets: the report layer in demo/devices/ is pure C (no
+# hidapi, no GL), linked by the device tests, fuzzers and bench too; hidapi
+# (hidraw backend) is used by demo/hid_transport.c only, left out by HIDAPI=0.
+HIDAPI ?= 1
+DEVICES_SRC := $(wildcard demo/devices/*.c)
+DEVICES_HDR := $(wildcard demo/devices/*.h)
+DEMO_SRC += $(DEVICES_SRC)
+DEMO_HDR += $(DEVICES_HDR)
+ifeq ($(HIDAPI),0)
+HIDAPI_CFLAGS :=
+HIDAPI_LIBS :=
+else
+HIDAPI_CFLAGS = -DHAIR_DEMO_HIDAPI $(shell pkg-config --cflags hidapi-hidraw)
+HIDAPI_LIBS = $(shell pkg-config --libs hidapi-hidraw)
+endif
+DEMO_CFLAGS += $(HIDAPI_CFLAGS)
+DEMO_LIBS += $(HIDAPI_LIBS)
+
+# the demo is built again when HIDAPI or CIMGUI change between runs
+$(BUILD)/demo/options: FORCE
+	@mkdir -p $(dir $@)
+	@echo 'HIDAPI=$(HIDAPI) CIMGUI=$(CIMGUI)' | cmp -s - $@ || echo 'HIDAPI=$(HIDAPI) CIMGUI=$(CIMGUI)' > $@
+$(BUILD)/hair-demo: $(BUILD)/demo/options
+
 demo: deps $(BUILD)/hair-demo
 
 run: deps $(BUILD)/hair-demo
@@ -253,7 +281,28 @@ render-references: $(BUILD)/gen-render-references
 
 CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic \
                  $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
-DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots
+# The demo's device layer (demo/devices): its tests (tests/devices, the
+# fixtures in tests/data/devices), plain and under ASan+UBSan, and a bounded
+# slice of each device fuzz target (its seeds and 20,000 fixed mutations,
+# tests/fuzz/slice_main.c) under ASan+UBSan; `make fuzz` runs them open-ended.
+DEVICE_TEST_SRC := $(wildcard tests/devices/*.c)
+DEVICE_TEST_HDR := $(wildcard tests/devices/*.h) tests/test.h
+DEVICE_FUZZ := report_descriptor spacemouse_report pen_report hid_recording device_settings
+DEVICE_CFLAGS := $(APP_CFLAGS) -g -Idemo/devices
+
+$(BUILD)/device-tests: $(DEVICE_TEST_SRC) $(DEVICE_TEST_HDR) $(DEVICES_SRC) $(DEVICES_HDR)
+	$(CC) $(DEVICE_CFLAGS) -Wno-missing-prototypes $(LDFLAGS) -o $@ $(DEVICE_TEST_SRC) $(DEVICES_SRC) -lm
+
+$(BUILD)/asan/device-tests: $(DEVICE_TEST_SRC) $(DEVICE_TEST_HDR) $(DEVICES_SRC) $(DEVICES_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(DEVICE_CFLAGS) -Wno-missing-prototypes -O1 $(SAN_FLAGS) $(LDFLAGS) -o $@ $(DEVICE_TEST_SRC) $(DEVICES_SRC) -lm
+
+$(BUILD)/fuzz-slice/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/slice_main.c tests/fuzz/device_input.h $(DEVICES_SRC) $(DEVICES_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(DEVICE_CFLAGS) -O1 $(SAN_FLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/slice_main.c $(DEVICES_SRC) -lm
+
+DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/device-tests $(BUILD)/asan/device-tests \
+                 $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ))
 RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 
 check: $(CORE_PROGRAMS)
@@ -277,17 +326,23 @@ $(BUILD)/hair-bench: bench/bench.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libha
 $(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
 	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c $(COMMON_TIMING) $(BUILD)/libhair.a
 
-bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt
+# the demo's report parsing rates, and what looking for devices costs
+$(BUILD)/hair-bench-devices: bench/bench_devices.c $(DEVICES_SRC) $(DEVICES_HDR) $(BUILD)/demo/options
+	$(CC) $(DEVICE_CFLAGS) $(HIDAPI_CFLAGS) $(LDFLAGS) -o $@ bench/bench_devices.c $(DEVICES_SRC) $(HIDAPI_LIBS) -lm
+
+bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-devices
 	$(BUILD)/hair-bench
 	$(BUILD)/hair-bench-cpt
+	$(BUILD)/hair-bench-devices
 
 bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
 
-# ---- fuzzing: every tests/fuzz/fuzz_NAME.c, seeds in tests/fuzz/corpus/NAME,
-# dictionary tests/fuzz/NAME.dict when present; FUZZ_SECONDS each ---------------
+# ---- fuzzing: every tests/fuzz/fuzz_NAME.c (the library's parsers and the
+# demo's device layer), seeds in tests/fuzz/corpus/NAME, dictionary
+# tests/fuzz/NAME.dict when present; FUZZ_SECONDS each ---------------------
 FUZZ_SECONDS ?= 30
-FUZZ_SRC := $(wildcard tests/fuzz/fuzz_*.c)
+FUZZ_SRC := $(if $(FUZZ_ONLY),$(patsubst %,tests/fuzz/fuzz_%.c,$(FUZZ_ONLY)),$(wildcard tests/fuzz/fuzz_*.c))
 
 fuzz:
 	@command -v clang >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang; } || { echo "fuzz needs clang: apt-get install clang"; exit 1; }
@@ -296,7 +351,7 @@ fuzz:
 	  name=$$(basename $$src .c); short=$${name#fuzz_}; \
 	  echo "== $$name ($(FUZZ_SECONDS) s)"; \
 	  clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(LIB_FP) \
-	    -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -Ilibhair/include -Ilibhair/src -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) -lm; \
+	    -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -Ilibhair/include -Ilibhair/src -Idemo/devices -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) $(DEVICES_SRC) -lm; \
 	  mkdir -p $(BUILD)/fuzz/corpus-$$short; \
 	  dict=""; [ -f tests/fuzz/$$short.dict ] && dict="-dict=tests/fuzz/$$short.dict"; \
 	  seeds=""; [ -d tests/fuzz/corpus/$$short ] && seeds="tests/fuzz/corpus/$$short"; \

@@ -8,7 +8,8 @@
 #             and its unit tests
 #   bindings  pytest on bindings/python
 #   install   make install into a staging directory, then pkg-config
-#   demo      the sculpting demo under Xvfb
+#   demo      the sculpting demo under Xvfb, its device layer's tests and
+#             fuzz slices
 # `make check` runs library, tools and bindings; `make test-core` adds
 # install; `make test-demo` runs demo; `make test` runs them all.
 # A test whose inputs are absent (../shared/data, Xvfb, pytest) is skipped,
@@ -146,6 +147,20 @@ for group in "$@"; do
     demo)
         echo "== demo (Xvfb, software GL)"
         suite "demo" sh tests/demo/run-demo-test.sh "$BUILD"
+        # the demo's device layer (demo/devices): fixtures replayed,
+        # malformed reports, settings; a bounded slice of each device fuzz target
+        echo "== device tests"
+        suite "device tests" "$BUILD/device-tests"
+        echo "== device tests under ASan+UBSan"
+        out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$BUILD/asan/device-tests" 2>&1)
+        rc=$?
+        printf '%s\n' "$out" | grep -v '^  '
+        count "device tests under ASan+UBSan" "$out" $rc
+        echo "== device fuzz targets: their seeds and 20,000 fixed mutations each, under ASan+UBSan"
+        for slice in "$BUILD"/fuzz-slice/fuzz_*; do
+            [ -x "$slice" ] || continue
+            check "fuzz slice ${slice##*/fuzz_}" "$slice" "tests/fuzz/corpus/${slice##*/fuzz_}" 20000
+        done
         ;;
     *)
         echo "run-all.sh: unknown group '$group' (library, tools, bindings, install, demo)"
