@@ -59,6 +59,7 @@ typedef struct render_settings {
 } render_settings;
 
 struct render_cache; /* render_gl.c */
+struct devices;      /* devices.c: 3D mice and pen tablets */
 
 typedef struct app {
     hair_ctx *ctx;
@@ -106,6 +107,8 @@ typedef struct app {
     char pending_shot[APP_PATH_MAX]; /* screenshot of the 3D view at the next frame */
     char pending_ui_shot[APP_PATH_MAX]; /* of the whole window, panels included */
 
+    struct devices *devices; /* NULL until devices_start */
+
     /* reference strands (reference.c): segment pairs for GL_LINES */
     float *ref_lines;
     size_t ref_n;          /* floats */
@@ -143,6 +146,8 @@ int app_subdivide(app *a, uint32_t count, float rho);
 int app_edit_begin(app *a);
 int app_edit_step(app *a, const hair_edit_params *p);
 int app_edit_end(app *a);
+/* drag_tool.c: a drag of (dx, dy) pixels from its start as the chosen tool's edit step */
+void drag_tool_params(app *a, float dx, float dy, hair_edit_params *p);
 int app_move(app *a, float dx, float dy, float dz);
 int app_scale(app *a, float sn, float sb, float r);
 int app_twist(app *a, float angle);

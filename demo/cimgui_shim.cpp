@@ -26,6 +26,7 @@ bool igBeginChild_Str(const char *id, const ImVec2 size, bool border, ImGuiWindo
 void igEndChild(void) { ImGui::EndChild(); }
 void igSetNextWindowPos(const ImVec2 pos, ImGuiCond cond, const ImVec2 pivot) { ImGui::SetNextWindowPos(pos, cond, pivot); }
 void igSetNextWindowSize(const ImVec2 size, ImGuiCond cond) { ImGui::SetNextWindowSize(size, cond); }
+void igSetNextWindowCollapsed(bool collapsed, ImGuiCond cond) { ImGui::SetNextWindowCollapsed(collapsed, cond); }
 bool igIsWindowHovered(ImGuiHoveredFlags flags) { return ImGui::IsWindowHovered(flags); }
 bool igIsAnyItemActive(void) { return ImGui::IsAnyItemActive(); }
 ImDrawList *igGetWindowDrawList(void) { return ImGui::GetWindowDrawList(); }

@@ -86,6 +86,7 @@ bool igBeginChild_Str(const char *str_id, const ImVec2 size, bool border, ImGuiW
 void igEndChild(void);
 void igSetNextWindowPos(const ImVec2 pos, ImGuiCond cond, const ImVec2 pivot);
 void igSetNextWindowSize(const ImVec2 size, ImGuiCond cond);
+void igSetNextWindowCollapsed(bool collapsed, ImGuiCond cond);
 bool igIsWindowHovered(ImGuiHoveredFlags flags);
 bool igIsAnyItemActive(void);
 ImDrawList *igGetWindowDrawList(void);

@@ -12,6 +12,7 @@
 #define _POSIX_C_SOURCE 200809L
 #define GLFW_INCLUDE_NONE
 #include "app.h"
+#include "devices.h"
 #include "imgui_c.h"
 #include "../common/timing.h"
 
@@ -23,7 +24,7 @@
 
 typedef struct options {
     const char *script, *screenshot, *model, *state_dir;
-    int frames, width, height, bench, bench_frames, bench_strands, autosave;
+    int frames, width, height, bench, bench_frames, bench_strands, autosave, devices;
 } options;
 
 static GLFWwindow *g_window;
@@ -32,7 +33,7 @@ static int g_close_requested;
 static void usage(void)
 {
     fprintf(stderr,
-            "usage: hair-demo [MODEL] [--size WxH] [--state-dir DIR] [--no-autosave]\n"
+            "usage: hair-demo [MODEL] [--size WxH] [--state-dir DIR] [--no-autosave] [--no-devices]\n"
             "       hair-demo --script FILE [--screenshot OUT.exr|OUT.png] [--frames N] [--size WxH]\n"
             "       hair-demo --bench [--bench-frames N] [--bench-strands N (default 5000; 40000 is 1.2 M segments)]\n");
 }
@@ -46,6 +47,7 @@ static int parse(int argc, char **argv, options *o)
     o->bench_frames = 40;
     o->bench_strands = 5000;
     o->autosave = 1;
+    o->devices = 1;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--script") && v) o->script = argv[++i];
@@ -53,6 +55,7 @@ static int parse(int argc, char **argv, options *o)
         else if (!strcmp(a, "--frames") && v) o->frames = atoi(argv[++i]);
         else if (!strcmp(a, "--state-dir") && v) o->state_dir = argv[++i];
         else if (!strcmp(a, "--no-autosave")) o->autosave = 0;
+        else if (!strcmp(a, "--no-devices")) o->devices = 0; /* no 3D mouse or pen tablet is looked for */
         else if (!strcmp(a, "--bench")) o->bench = 1;
         else if (!strcmp(a, "--bench-frames") && v) o->bench_frames = atoi(argv[++i]);
         else if (!strcmp(a, "--bench-strands") && v) {
@@ -110,6 +113,7 @@ static void on_scroll(GLFWwindow *w, double dx, double dy)
 static int g_quit;
 static void frame(app *a, int mode)
 {
+    static double last_ui_frame;
     double t0 = app_now(), t1;
     glfwPollEvents();
     glfwGetFramebufferSize(g_window, &a->width, &a->height);
@@ -125,11 +129,14 @@ static void frame(app *a, int mode)
         ImGui_ImplOpenGL2_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         igNewFrame();
+        devices_frame(a, t0, last_ui_frame > 0 ? t0 - last_ui_frame : 0, glfwGetWindowAttrib(g_window, GLFW_FOCUSED));
+        last_ui_frame = t0;
         ui_viewport_input(a);
         ui_tree(a);
         ui_tools(a);
         ui_render(a);
         ui_scalp(a);
+        ui_devices(a);
         if (ui_files(a, g_close_requested)) g_quit = 1; /* last: its modals stay on top */
         g_close_requested = 0;
         igRender();
@@ -240,7 +247,7 @@ int main(int argc, char **argv)
     igStyleColorsDark(NULL);
     ImGui_ImplGlfw_InitForOpenGL(g_window, true); /* chains the callbacks above */
     ImGui_ImplOpenGL2_Init();
-    if (render_init(&a)) {
+    if (devices_start(&a, !a.headless && o.devices) || render_init(&a)) {
         fprintf(stderr, "hair-demo: out of memory\n");
         return 1;
     }
@@ -255,6 +262,8 @@ int main(int argc, char **argv)
         snprintf(ini, sizeof ini, "%s", a.recovery);
         if (strrchr(ini, '/')) strcpy(strrchr(ini, '/') + 1, "imgui.ini");
         demo_imgui_set_ini(ini);
+        prefs_path_beside(&a, a.recovery);
+        prefs_load(&a);
         a.recovery_offered = files_recovery_available(&a);
         a.last_autosave = app_now();
     }
@@ -277,6 +286,7 @@ int main(int argc, char **argv)
     ImGui_ImplOpenGL2_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     igDestroyContext(NULL);
+    devices_stop(&a);
     render_shutdown(&a);
     glfwDestroyWindow(g_window);
     glfwTerminate();

@@ -14,8 +14,11 @@
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
  *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N   echo TEXT   quit
+ *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | expect WHAT N
+ *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
  */
 #include "app.h"
+#include "devices.h"
 
 #include <math.h>
 #include <setjmp.h>
@@ -87,6 +90,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
 #define F(i) ((float)number_arg(a, &bad, argv, (i), ARG_REAL))
 #define U(i) ((uint32_t)number_arg(a, &bad, argv, (i), ARG_COUNT))
 #define B(i) ((int)number_arg(a, &bad, argv, (i), ARG_BIT))
+    if (!strcmp(c, "device")) return devices_script(a, line, frame);
     if (!strcmp(c, "load")) {
         if (want(a, c, argc, 1)) return -1;
         if (!strncmp(argv[1], "builtin:", 8)) {

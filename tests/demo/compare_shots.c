@@ -1,8 +1,9 @@
 /*
  * Checks the screenshots of tests/demo/basic.script:
- *   compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr
+ *   compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT]
  * the hair region (pixels where BEFORE differs from the head alone) is not
- * empty; the twist changes it; undo gives the first picture back (exactly,
+ * empty; the twist (or WHAT: "the pen stroke") changes it; undo gives the
+ * first picture back (exactly,
  * or within a small mean difference for GL nondeterminism). Prints one
  * line per check and "N passed, N failed".
  */
@@ -67,8 +68,9 @@ int main(int argc, char **argv)
     float *img[4];
     int w[4], h[4], i, n, same;
     double m, fr;
-    if (argc != 5) {
-        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr\n");
+    char changes[160];
+    if (argc != 5 && argc != 6) {
+        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT]\n");
         return 2;
     }
     for (i = 0; i < 4; i++) {
@@ -82,7 +84,8 @@ int main(int argc, char **argv)
     diff(img[0], img[1], n, &m, &fr, &same);
     check(fr > 0.05, "hair region is not empty (before vs head alone)", m, fr);
     diff(img[1], img[2], n, &m, &fr, &same);
-    check(fr > 0.005 && m > 1e-3, "the twist changes the hair", m, fr);
+    snprintf(changes, sizeof changes, "%s changes the hair", argc == 6 ? argv[5] : "the twist");
+    check(fr > 0.005 && m > 1e-3, changes, m, fr);
     diff(img[1], img[3], n, &m, &fr, &same);
     check(same || (m < 2e-4 && fr < 0.001), same ? "undo returns to the first picture exactly" : "undo returns to the first picture (within tolerance)", m, fr);
     printf("%d passed, %d failed\n", passed, failed);

@@ -79,5 +79,61 @@ else
 fi
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
+# 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)
+sed "s#OUT#$out#g" tests/demo/devices.script > "$out/devices.script"
+if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/devices.script" 2>&1); then
+    ok "device session runs (pen stroke, 3D-mouse twist, unplug mid-stroke, camera mode, settings)"
+else
+    bad "device session runs"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+same_model() { # NAME FILE: FILE is the model before the device edits, bit for bit
+    if [ -s "$out/dev-before.hairmodel" ] && cmp -s "$out/dev-before.hairmodel" "$2"; then ok "$1"; else bad "$1"; fi
+}
+same_model "one undo after the pen stroke restores the model bit for bit" "$out/dev-pen-undo.hairmodel"
+same_model "one undo after the stroke without pressure scaling too" "$out/dev-pen-flat-undo.hairmodel"
+same_model "one undo after the 3D-mouse twist restores the model bit for bit" "$out/dev-twist-undo.hairmodel"
+same_model "a stroke cut off by unplugging is one undo step" "$out/dev-unplug-undo.hairmodel"
+if [ -s "$out/dev-pen.hairmodel" ] && [ -s "$out/dev-pen-flat.hairmodel" ] && ! cmp -s "$out/dev-pen.hairmodel" "$out/dev-pen-flat.hairmodel"; then
+    ok "pressure scales the pen's edit (the stroke without pressure scaling edits otherwise)"
+else
+    bad "pressure scales the pen's edit"
+fi
+for what in pen twist; do
+    label="the pen stroke"
+    [ $what = twist ] && label="the 3D-mouse twist"
+    res=$("$cmp" "$out/dev-head.exr" "$out/dev-before.exr" "$out/dev-$what.exr" "$out/dev-$what-undo.exr" "$label" 2>&1)
+    printf '%s\n' "$res" | grep -v 'passed,'
+    p=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
+    f=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
+    [ -n "$p" ] || { p=0; f=1; }
+    passed=$((passed + p))
+    failed=$((failed + f))
+done
+if grep -q '^spacemouse.deadzone = 0.1 0.12$' "$out/preferences" 2>/dev/null && grep -q '^pen.curve = 0 0.3 0.7 1$' "$out/preferences"; then
+    ok "device settings are saved to the preferences file"
+else
+    bad "device settings are saved to the preferences file"
+fi
+# a preferences file with another program's line and a bad one: the good
+# lines load, the other line is kept on saving, the bad one is named
+mkdir -p "$out/prefs-in" "$out/prefs-out"
+printf 'render.alpha = 0.3\npen.position = tablet\n' > "$out/prefs-in/preferences"
+printf 'device prefs load %s/prefs-in\ndevice prefs save %s/prefs-out\n' "$out" "$out" > "$out/prefs.script"
+if timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/prefs.script" >/dev/null 2>&1 &&
+   grep -q '^render.alpha = 0.3$' "$out/prefs-out/preferences" && grep -q '^pen.position = tablet$' "$out/prefs-out/preferences"; then
+    ok "preferences: settings load, lines of other settings are kept"
+else
+    bad "preferences: settings load, lines of other settings are kept"
+fi
+printf 'spacemouse.gamma = 1.5\nspacemouse.gamma = 9\n' > "$out/prefs-in/preferences"
+printf 'device prefs load %s/prefs-in\n' "$out" > "$out/badprefs.script"
+fails_with "a bad preferences line is named by file, line and value" "$out/badprefs.script" \
+    "prefs-in/preferences:2: spacemouse.gamma: '9' is not in 1..3"
+printf 'device pen tests/data/devices/no-such-stream.hid\n' > "$out/nostream.script"
+fails_with "a missing recording fails the run, naming it" "$out/nostream.script" "device: cannot read tests/data/devices/no-such-stream.hid"
+printf 'N: x\nE: 0.1 3 01 02\n' > "$out/broken.hid"
+printf 'device spacemouse %s/broken.hid\n' "$out" > "$out/broken.script"
+fails_with "a damaged recording fails the run, naming its line" "$out/broken.script" "line 2: E: the count says 3 bytes, the line holds 2"
 echo "demo: $passed passed, $failed failed, 0 skipped"
 [ "$failed" -eq 0 ]
