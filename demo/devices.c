@@ -360,6 +360,7 @@ static int script_expect(app *a, const char *what, const char *value)
  *   device set KEY = VALUE...         a device setting, as in the preferences file
  *   device mode camera|edit           what the 3D mouse moves
  *   device prefs save|load DIR        the preferences file in DIR
+ *   device panel                      open the Devices panel (for screenshot-ui)
  *   device expect strokes|motions|malformed|ignored|reports N   */
 int devices_script(app *a, const char *line, void (*frame)(app *, int))
 {
@@ -400,6 +401,10 @@ int devices_script(app *a, const char *line, void (*frame)(app *, int))
         return w[2][0] == 's' ? prefs_save(a) : prefs_load(a);
     }
     if (n >= 4 && !strcmp(w[1], "expect")) return script_expect(a, w[2], w[3]);
-    app_status(a, "script: device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | expect WHAT N");
+    if (n == 2 && !strcmp(w[1], "panel")) {
+        d->show_panel = 1;
+        return 0;
+    }
+    app_status(a, "script: device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N");
     return -1;
 }

@@ -89,6 +89,7 @@ typedef struct devices {
     float sm_point[3], sm_root[3]; /* the picked point and its root at the gesture's start */
     float sm_right[3], sm_up[3], sm_back[3]; /* the view's axes at the gesture's start */
     uint32_t sm_gestures;          /* ended */
+    int show_panel;                /* open the Devices panel at the next frame (a device came, or the script asked) */
     double now;
 } devices;
 

@@ -14,7 +14,7 @@
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
  *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N   echo TEXT   quit
- *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | expect WHAT N
+ *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N
  *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
  */
 #include "app.h"

@@ -171,8 +171,9 @@ void ui_devices(app *a)
     for (i = 0; i < DEVICES_MAX; i++) open += d->slot[i].state == DEVICE_OPEN;
     /* a title bar until a device is plugged in, then open */
     igSetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-    if (open > shown_open) igSetNextWindowCollapsed(false, ImGuiCond_Always);
+    if (open > shown_open || d->show_panel) igSetNextWindowCollapsed(false, ImGuiCond_Always);
     shown_open = open;
+    d->show_panel = 0;
     igSetNextWindowPos(v2((float)a->width - 660, 30), ImGuiCond_FirstUseEver, v2(0, 0));
     igSetNextWindowSize(v2(320, 420), ImGuiCond_FirstUseEver);
     if (igBegin("Devices", NULL, 0)) {

@@ -110,6 +110,7 @@ for what in pen twist; do
     passed=$((passed + p))
     failed=$((failed + f))
 done
+if [ -s "$out/dev-panel.png" ]; then ok "the Devices panel draws (screenshot with the panels)"; else bad "the Devices panel draws"; fi
 if grep -q '^spacemouse.deadzone = 0.1 0.12$' "$out/preferences" 2>/dev/null && grep -q '^pen.curve = 0 0.3 0.7 1$' "$out/preferences"; then
     ok "device settings are saved to the preferences file"
 else
