@@ -93,12 +93,15 @@ same_model() { # NAME FILE: FILE is the model before the device edits, bit for b
 same_model "one undo after the pen stroke restores the model bit for bit" "$out/dev-pen-undo.hairmodel"
 same_model "one undo after the stroke without pressure scaling too" "$out/dev-pen-flat-undo.hairmodel"
 same_model "one undo after the 3D-mouse twist restores the model bit for bit" "$out/dev-twist-undo.hairmodel"
+same_model "two 3D-mouse gestures (each back to the centre) are two undo steps" "$out/dev-two-twists-undo.hairmodel"
 same_model "a stroke cut off by unplugging is one undo step" "$out/dev-unplug-undo.hairmodel"
-if [ -s "$out/dev-pen.hairmodel" ] && [ -s "$out/dev-pen-flat.hairmodel" ] && ! cmp -s "$out/dev-pen.hairmodel" "$out/dev-pen-flat.hairmodel"; then
-    ok "pressure scales the pen's edit (the stroke without pressure scaling edits otherwise)"
-else
-    bad "pressure scales the pen's edit"
-fi
+same_model "one undo after the stroke scaling the radius only too" "$out/dev-pen-radius-undo.hairmodel"
+differ() { # NAME A B: two edited models that must not be the same
+    if [ -s "$out/$2" ] && [ -s "$out/$3" ] && ! cmp -s "$out/$2" "$out/$3"; then ok "$1"; else bad "$1"; fi
+}
+differ "pressure scales the pen's edit strength (strength only vs no scaling)" dev-pen-strength.hairmodel dev-pen-flat.hairmodel
+differ "pressure scales the pen's edit radius (radius only vs no scaling)" dev-pen-radius.hairmodel dev-pen-flat.hairmodel
+differ "strength and radius together edit otherwise than the strength alone" dev-pen.hairmodel dev-pen-strength.hairmodel
 for what in pen twist; do
     label="the pen stroke"
     [ $what = twist ] && label="the 3D-mouse twist"
