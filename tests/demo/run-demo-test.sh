@@ -2,9 +2,12 @@
 # The demo under Xvfb (Mesa's software GL): runs tests/demo/basic.script
 # headless, then checks its screenshots with compare-shots (hair region not
 # empty, a twist changes it, undo gives the first picture back) and the
-# files it wrote. Usage: run-demo-test.sh BUILD_DIR. Prints "N passed, N
-# failed, N skipped"; without xvfb-run (`make deps` installs it) the whole
-# suite is one skip, never a pass.
+# files it wrote; then tests/demo/devices.script, which replays recorded pen
+# and 3D-mouse streams (tests/demo/*.hid) into the demo, and checks what
+# they did to the model, each undone in one step bit for bit. Usage:
+# run-demo-test.sh BUILD_DIR. Prints "N passed, N failed, N skipped";
+# without xvfb-run (`make deps` installs it) the whole suite is one skip,
+# never a pass.
 BUILD=${1:-build}
 demo="$BUILD/hair-demo"
 cmp="$BUILD/demo/compare-shots"
@@ -32,13 +35,17 @@ for f in head.exr before.exr twist.exr undo.exr final.png model.hairmodel strand
     if [ -s "$out/$f" ]; then ok "wrote $f"; else bad "wrote $f"; fi
 done
 if [ -s "$out/strands.obj" ] && [ "$(grep -c '^l ' "$out/strands.obj")" = 5000 ]; then ok "OBJ export has 5000 polylines"; else bad "OBJ export has 5000 polylines"; fi
-res=$("$cmp" "$out/head.exr" "$out/before.exr" "$out/twist.exr" "$out/undo.exr" 2>&1)
-printf '%s\n' "$res" | grep -v 'passed,'
-p=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
-f=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
-[ -n "$p" ] || { p=0; f=1; }
-passed=$((passed + p))
-failed=$((failed + f))
+# shots HEAD BEFORE AFTER UNDO [WHAT]: compare-shots' checks, added to the totals
+shots() {
+    res=$("$cmp" "$@" 2>&1)
+    printf '%s\n' "$res" | grep -v 'passed,'
+    p=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
+    f=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
+    [ -n "$p" ] || { p=0; f=1; }
+    passed=$((passed + p))
+    failed=$((failed + f))
+}
+shots "$out/head.exr" "$out/before.exr" "$out/twist.exr" "$out/undo.exr"
 
 # never lose work: an autosave of unsaved changes is recovered by the next
 # session as the same model, still marked unsaved
@@ -102,17 +109,8 @@ differ() { # NAME A B: two edited models that must not be the same
 differ "pressure scales the pen's edit strength (strength only vs no scaling)" dev-pen-strength.hairmodel dev-pen-flat.hairmodel
 differ "pressure scales the pen's edit radius (radius only vs no scaling)" dev-pen-radius.hairmodel dev-pen-flat.hairmodel
 differ "strength and radius together edit otherwise than the strength alone" dev-pen.hairmodel dev-pen-strength.hairmodel
-for what in pen twist; do
-    label="the pen stroke"
-    [ $what = twist ] && label="the 3D-mouse twist"
-    res=$("$cmp" "$out/dev-head.exr" "$out/dev-before.exr" "$out/dev-$what.exr" "$out/dev-$what-undo.exr" "$label" 2>&1)
-    printf '%s\n' "$res" | grep -v 'passed,'
-    p=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
-    f=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
-    [ -n "$p" ] || { p=0; f=1; }
-    passed=$((passed + p))
-    failed=$((failed + f))
-done
+shots "$out/dev-head.exr" "$out/dev-before.exr" "$out/dev-pen.exr" "$out/dev-pen-undo.exr" "the pen stroke"
+shots "$out/dev-head.exr" "$out/dev-before.exr" "$out/dev-twist.exr" "$out/dev-twist-undo.exr" "the 3D-mouse twist"
 if [ -s "$out/dev-panel.png" ]; then ok "the Devices panel draws (screenshot with the panels)"; else bad "the Devices panel draws"; fi
 if grep -q '^spacemouse.deadzone = 0.1 0.12$' "$out/preferences" 2>/dev/null && grep -q '^pen.curve = 0 0.3 0.7 1$' "$out/preferences"; then
     ok "device settings are saved to the preferences file"
