@@ -267,7 +267,10 @@ static int replay(app *a, int kind, const char *path, void (*frame)(app *, int))
     }
     recording_reader_init(&r, text, len);
     while ((rc = recording_next(&r, &l)) > 0) {
-        if (l.kind == 'D') device = l.device;
+        if (l.kind == 'D') {
+            device = l.device;
+            continue;
+        }
         if (device != 0) { /* a recording of several devices: the first is replayed */
             skipped += l.kind == 'E';
             continue;

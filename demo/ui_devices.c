@@ -164,7 +164,7 @@ void ui_devices(app *a)
 {
     devices *d = a->devices;
     static int shown_open;
-    int i, listed = 0, changed = 0, mode, open = 0;
+    int i, listed = 0, changed = 0, mode, mode_changed, open = 0;
     float raw = 0;
     int have_pen = 0;
     if (!d) return;
@@ -193,10 +193,10 @@ void ui_devices(app *a)
         mode = d->sm_edit_mode;
         igText("3D mouse moves:");
         igSameLine(0, -1);
-        i = igRadioButton_IntPtr("the view", &mode, 0);
+        mode_changed = igRadioButton_IntPtr("the view", &mode, 0);
         igSameLine(0, -1);
-        i |= igRadioButton_IntPtr("the picked point", &mode, 1);
-        if (i) {
+        mode_changed |= igRadioButton_IntPtr("the picked point", &mode, 1);
+        if (mode_changed) {
             sculpt_end_gestures(a);
             d->sm_edit_mode = mode;
         }

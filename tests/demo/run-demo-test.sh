@@ -132,6 +132,13 @@ printf 'spacemouse.gamma = 1.5\nspacemouse.gamma = 9\n' > "$out/prefs-in/prefere
 printf 'device prefs load %s/prefs-in\n' "$out" > "$out/badprefs.script"
 fails_with "a bad preferences line is named by file, line and value" "$out/badprefs.script" \
     "prefs-in/preferences:2: spacemouse.gamma: '9' is not in 1..3"
+printf 'D: 0\nI: 3 046d c626\nE: 0.0 3 03 01 00\nD: 1\nE: 0.01 3 03 00 00\nD: 0\nE: 0.02 3 03 00 00\n' > "$out/multi.hid"
+printf 'device spacemouse %s/multi.hid\ndevice expect reports 2\n' "$out" > "$out/multi.script"
+if timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/multi.script" >/dev/null 2>&1; then
+    ok "a recording of several devices replays the first one's reports"
+else
+    bad "a recording of several devices replays the first one's reports"
+fi
 printf 'device pen tests/data/devices/no-such-stream.hid\n' > "$out/nostream.script"
 fails_with "a missing recording fails the run, naming it" "$out/nostream.script" "device: cannot read tests/data/devices/no-such-stream.hid"
 printf 'N: x\nE: 0.1 3 01 02\n' > "$out/broken.hid"
