@@ -100,6 +100,15 @@ suite() {
     count "$name" "$out" $rc
 }
 
+# asan_suite NAME PROGRAM: a suite built with ASan+UBSan, leaks reported;
+# the indented lines of a sanitizer's report stay out of the log
+asan_suite() {
+    out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$2" 2>&1)
+    rc=$?
+    printf '%s\n' "$out" | grep -v '^  '
+    count "$1" "$out" $rc
+}
+
 for group in "$@"; do
     case $group in
     library)
@@ -115,10 +124,7 @@ for group in "$@"; do
         echo "== C tests"
         suite "C tests" "$BUILD/hair-tests"
         echo "== C tests under ASan+UBSan"
-        out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$BUILD/asan/hair-tests" 2>&1)
-        rc=$?
-        printf '%s\n' "$out" | grep -v '^  '
-        count "C tests under ASan+UBSan" "$out" $rc
+        asan_suite "C tests under ASan+UBSan" "$BUILD/asan/hair-tests"
         ;;
     tools)
         echo "== tool checks"
@@ -152,10 +158,7 @@ for group in "$@"; do
         echo "== device tests"
         suite "device tests" "$BUILD/device-tests"
         echo "== device tests under ASan+UBSan"
-        out=$(ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 "$BUILD/asan/device-tests" 2>&1)
-        rc=$?
-        printf '%s\n' "$out" | grep -v '^  '
-        count "device tests under ASan+UBSan" "$out" $rc
+        asan_suite "device tests under ASan+UBSan" "$BUILD/asan/device-tests"
         echo "== device fuzz targets: their seeds and 20,000 fixed mutations each, under ASan+UBSan"
         for slice in "$BUILD"/fuzz-slice/fuzz_*; do
             [ -x "$slice" ] || continue
