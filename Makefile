@@ -250,10 +250,19 @@ TEST_HDR := $(wildcard tests/*.h)
 $(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
 	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
 
-# The same tests against the library sources, under ASan+UBSan.
-$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR)
+# The same tests against the library sources, under ASan+UBSan, in the
+# debug layout: guard words between the context's pools (HAIR_DEBUG_GUARDS),
+# checked after every call that takes a context (tests/gen-guarded-calls.sh
+# writes the wrappers from hair.h), so an overflow inside the caller's block,
+# where ASan cannot see, fails the test that made it.
+$(BUILD)/asan/guarded_calls.h: libhair/include/hair/hair.h tests/gen-guarded-calls.sh
 	@mkdir -p $(dir $@)
-	$(CC) $(TEST_CFLAGS) -O1 $(LIB_FP) $(SAN_FLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
+	sh tests/gen-guarded-calls.sh libhair/include/hair/hair.h > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/asan/guarded_calls.h
+	@mkdir -p $(dir $@)
+	$(CC) $(TEST_CFLAGS) -O1 $(LIB_FP) $(SAN_FLAGS) -DHAIR_DEBUG_GUARDS -I$(BUILD)/asan $(LDFLAGS) \
+	  -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
 
 # The threaded update (drag steps on 4 threads) against the library
 # sources, under ThreadSanitizer.

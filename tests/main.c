@@ -7,6 +7,7 @@
  * present) a skip counts as a failure.
  */
 #include "test.h"
+#include "context.h" /* hair__guards_check */
 
 #include <stdarg.h>
 
@@ -33,6 +34,26 @@ void test__skip(const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(skip_reason, sizeof skip_reason, fmt, ap);
     va_end(ap);
+}
+
+void test__check_guards(const hair_ctx *ctx, const char *call, const char *file, int line)
+{
+    char msg[256];
+    if (!ctx || hair__guards_check(ctx, msg, sizeof msg) == HAIR_OK) return;
+    fprintf(stderr, "FAIL %s (%s:%d): after %s: %s\n", current, file, line, call, msg);
+    fprintf(stderr, "the context's memory is corrupt: stopping\n");
+    abort();
+}
+
+hair_result test_guards_result(hair_result r, const hair_ctx *ctx, const char *call, const char *file, int line)
+{
+    test__check_guards(ctx, call, file, line);
+    return r;
+}
+
+void test_guards_after(const hair_ctx *ctx, const char *call, const char *file, int line)
+{
+    test__check_guards(ctx, call, file, line);
 }
 
 static int skips_fail(void)

@@ -39,6 +39,7 @@ void test_ctx_free(hair_ctx *ctx)
     int i;
     for (i = 0; i < MAX_LIVE; i++)
         if (live[i].mem && live[i].ctx == ctx) {
+            test__check_guards(ctx, "the test (at its end)", __FILE__, __LINE__);
             free(live[i].mem);
             live[i].mem = NULL;
             live[i].ctx = NULL;
@@ -50,6 +51,7 @@ void test_ctx_free_all(void)
     int i;
     for (i = 0; i < MAX_LIVE; i++)
         if (live[i].mem) {
+            test__check_guards(live[i].ctx, "the test (at its end)", __FILE__, __LINE__);
             free(live[i].mem);
             live[i].mem = NULL;
         }
@@ -71,6 +73,19 @@ hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segme
 hair_ctx *test_ctx_example(uint64_t seed)
 {
     return test_ctx_example_sized(seed, 0, 0);
+}
+
+hair_cluster test_root_at(hair_ctx *ctx, float u, float v, float radius, float length)
+{
+    hair_root_desc rd;
+    hair_cluster c = {0};
+    hair_root_desc_init(&rd);
+    rd.contour.center[0] = u;
+    rd.contour.center[1] = v;
+    rd.contour.radius = radius;
+    rd.length = length;
+    hair_cluster_create_root(ctx, &rd, &c);
+    return c;
 }
 
 static int has_readme(const char *dir)

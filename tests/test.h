@@ -12,6 +12,16 @@
 
 #include <hair/hair.h>
 
+/* In the debug layout (HAIR_DEBUG_GUARDS, make test's sanitizer build)
+ * every call that takes a hair_ctx * is followed by a check of the
+ * context's guard words: one that a call overwrote fails the running test
+ * by name and stops the run (the context's memory is corrupt). */
+#ifdef HAIR_DEBUG_GUARDS
+hair_result test_guards_result(hair_result r, const hair_ctx *ctx, const char *call, const char *file, int line);
+void test_guards_after(const hair_ctx *ctx, const char *call, const char *file, int line);
+#include "guarded_calls.h"
+#endif
+
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -20,6 +30,10 @@
 
 extern int test__failed;
 void test__fail(const char *file, int line, const char *fmt, ...);
+/* Stops the run, naming the running test, when a guard word of ctx is
+ * broken (never without HAIR_DEBUG_GUARDS); the runner checks every
+ * context of test_ctx_new when its test ends. */
+void test__check_guards(const hair_ctx *ctx, const char *call, const char *file, int line);
 void test__skip(const char *fmt, ...);
 
 #define CHECK(cond)                                                   \
@@ -88,6 +102,8 @@ void test_ctx_free_all(void);
 hair_ctx *test_ctx_example(uint64_t seed);
 /* The built-in style with another strand count and segments, updated. */
 hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
+/* A root cluster with a round contour at (u, v); id 0 when it fails. */
+hair_cluster test_root_at(hair_ctx *ctx, float u, float v, float radius, float length);
 /* Path to the shared data (HAIR_DATA_DIR, else ../shared/data or
  * ../../shared/data), or NULL when absent: use REQUIRE_DATA. */
 const char *test_data_dir(void);

@@ -4,19 +4,6 @@
 #include "gc.h"
 #include "tree.h"
 
-static hair_cluster root_at(hair_ctx *ctx, float u, float v, float radius, float length)
-{
-    hair_root_desc rd;
-    hair_cluster c = {0};
-    hair_root_desc_init(&rd);
-    rd.contour.center[0] = u;
-    rd.contour.center[1] = v;
-    rd.contour.radius = radius;
-    rd.length = length;
-    hair_cluster_create_root(ctx, &rd, &c);
-    return c;
-}
-
 static hair_cluster first_root_with_children(hair_ctx *ctx)
 {
     hair_cluster c;
@@ -149,7 +136,7 @@ static void edit_twist_rotates_children(void)
     hair_gc before[6], pg;
     uint32_t i, k;
     CHECK(ctx);
-    c = root_at(ctx, 0.5f, 0.3f, 0.15f, 20.0f);
+    c = test_root_at(ctx, 0.5f, 0.3f, 0.15f, 20.0f);
     CHECK(c.id);
     hair_subdivide_desc_init(&sd);
     sd.count = 6;
@@ -195,7 +182,7 @@ static void edit_scale(void)
     float tk[16];
     uint32_t k;
     CHECK(ctx);
-    c = root_at(ctx, 0.4f, 0.5f, 0.12f, 15.0f);
+    c = test_root_at(ctx, 0.4f, 0.5f, 0.12f, 15.0f);
     hair_subdivide_desc_init(&sd);
     sd.count = 5;
     CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 5));
@@ -243,7 +230,7 @@ static void edit_falloff(void)
     float moved[16];
     uint32_t k;
     CHECK(ctx);
-    c = root_at(ctx, 0.5f, 0.5f, 0.1f, 20.0f);
+    c = test_root_at(ctx, 0.5f, 0.5f, 0.1f, 20.0f);
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
     hair_edit_desc_init(&ed);
     ed.control_point = 4;
@@ -270,7 +257,7 @@ static void edit_curl_spirals_children(void)
     hair_gc g, k0[8];
     uint32_t i, k;
     CHECK(ctx);
-    c = root_at(ctx, 0.5f, 0.4f, 0.15f, 24.0f);
+    c = test_root_at(ctx, 0.5f, 0.4f, 0.15f, 24.0f);
     hair_subdivide_desc_init(&sd);
     sd.count = 8;
     CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 8));
@@ -324,7 +311,7 @@ static void edit_curl_leaf_helix(void)
     hair_gc g0, g1;
     uint32_t k;
     CHECK(ctx);
-    c = root_at(ctx, 0.5f, 0.4f, 0.05f, 20.0f);
+    c = test_root_at(ctx, 0.5f, 0.4f, 0.05f, 20.0f);
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
     hair_curl_desc_init(&cd);
     cd.turns = 1.5f;
@@ -347,9 +334,9 @@ static void edit_temporary_binding(void)
     uint32_t k;
     int j;
     CHECK(ctx);
-    binder = root_at(ctx, 0.5f, 0.3f, 0.1f, 20.0f);
-    a = root_at(ctx, 0.2f, 0.6f, 0.1f, 20.0f);
-    b = root_at(ctx, 0.8f, 0.6f, 0.1f, 20.0f);
+    binder = test_root_at(ctx, 0.5f, 0.3f, 0.1f, 20.0f);
+    a = test_root_at(ctx, 0.2f, 0.6f, 0.1f, 20.0f);
+    b = test_root_at(ctx, 0.8f, 0.6f, 0.1f, 20.0f);
     hair_subdivide_desc_init(&sd);
     CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, kids, 4));
     both[0] = a;
@@ -389,11 +376,237 @@ static void edit_temporary_binding(void)
     CHECK(hair_cluster_temporary_binder(ctx, a).id == 0);
     CHECK_OK(hair_undo(ctx));
     CHECK(hair_cluster_temporary_binder(ctx, a).id == binder.id);
-    /* bad groups: the binder itself, one inside another */
+    /* a cluster and its own child in one call: each follows the binder */
     both[0] = a;
     both[1] = kids[0];
-    CHECK(hair_cluster_bind_temporary(ctx, binder, both, 2) == HAIR_E_ARGUMENT);
+    CHECK_OK(hair_cluster_bind_temporary(ctx, binder, both, 2));
+    CHECK(hair_cluster_temporary_binder(ctx, kids[0]).id == binder.id);
+    /* the binder itself: refused, the model as it was */
     CHECK(hair_cluster_bind_temporary(ctx, binder, &binder, 1) == HAIR_E_ARGUMENT);
+}
+
+/* The whole GC of c, bit for bit, into g (for memcmp). */
+static int gc_bits(hair_ctx *ctx, hair_cluster c, hair_gc *g)
+{
+    memset(g, 0, sizeof *g);
+    return hair_cluster_get_gc(ctx, c, g) == HAIR_OK;
+}
+
+static hair_result move_whole(hair_ctx *ctx, hair_cluster c, float dx, float dy, float dz)
+{
+    hair_edit_desc ed;
+    hair_result r;
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    if ((r = hair_edit_begin(ctx, c, &ed)) != HAIR_OK) return r;
+    if ((r = hair_edit_move(ctx, dx, dy, dz)) != HAIR_OK) return r;
+    return hair_edit_end(ctx);
+}
+
+/* Where §5.1 says the control points 1..K-1 of follower f go when v is
+ * edited: bound to v before (bind), evaluated on v after (update). */
+typedef struct bound_points {
+    float r[HAIR_MAX_CONTROL_POINTS], theta[HAIR_MAX_CONTROL_POINTS], t[HAIR_MAX_CONTROL_POINTS];
+} bound_points;
+
+static int bind_points(hair_ctx *ctx, hair_cluster v, hair_cluster f, bound_points *b)
+{
+    hair_gc g;
+    uint32_t k;
+    if (hair_cluster_get_gc(ctx, f, &g) != HAIR_OK) return 0;
+    for (k = 0; k < g.control_points; k++)
+        if (hair_cluster_bind(ctx, v, g.points[k], &b->r[k], &b->theta[k], &b->t[k]) != HAIR_OK) return 0;
+    return 1;
+}
+
+/* The largest distance of f's control points 1..K-1 from where the binding
+ * puts them on v now. */
+static double off_binding(hair_ctx *ctx, hair_cluster v, hair_cluster f, const bound_points *b)
+{
+    hair_gc g;
+    double worst = 0;
+    uint32_t k;
+    if (hair_cluster_get_gc(ctx, f, &g) != HAIR_OK) return 1e30;
+    for (k = 1; k < g.control_points; k++) {
+        float q[3];
+        if (hair_cluster_eval(ctx, v, b->r[k], b->theta[k], b->t[k], q) != HAIR_OK) return 1e30;
+        if (dist3(q, g.points[k]) > worst) worst = dist3(q, g.points[k]);
+    }
+    return worst;
+}
+
+/* The largest move of a control point between two states of a GC. */
+static double moved(const hair_gc *a, const hair_gc *b)
+{
+    double worst = 0;
+    uint32_t k;
+    for (k = 0; k < a->control_points; k++)
+        if (dist3(a->points[k], b->points[k]) > worst) worst = dist3(a->points[k], b->points[k]);
+    return worst;
+}
+
+/* §5.1: "these selected clusters are temporarily bound to the binder
+ * cluster instead of their parent clusters until the user nullifies the
+ * setting." While bound, an edit of the parent (or any ancestor) leaves
+ * the bound cluster and its sub-tree exactly where they are while its
+ * siblings follow; an edit of the binder moves them; releasing moves
+ * nothing, and the parent's next edit moves them again. */
+static void edit_bound_cluster_follows_only_its_binder(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster binder, top, kids[4], grand[3], sibling;
+    hair_subdivide_desc sd;
+    hair_gc g0, g1, gs0, gs1, gg0, gg1;
+    bound_points bk, bg, bs;
+    uint64_t h;
+    CHECK(ctx);
+    binder = test_root_at(ctx, 0.5f, 0.3f, 0.1f, 20.0f);
+    top = test_root_at(ctx, 0.3f, 0.6f, 0.15f, 20.0f);
+    hair_subdivide_desc_init(&sd);
+    CHECK_OK(hair_cluster_subdivide(ctx, top, &sd, kids, 4));
+    sd.count = 3;
+    CHECK_OK(hair_cluster_subdivide(ctx, kids[1], &sd, grand, 3));
+    sibling = kids[2];
+    /* kids[1], with its three children, bound to binder; its parent is top */
+    CHECK_OK(hair_cluster_bind_temporary(ctx, binder, &kids[1], 1));
+    CHECK(gc_bits(ctx, kids[1], &g0) && gc_bits(ctx, grand[2], &gg0) && gc_bits(ctx, sibling, &gs0));
+    CHECK(bind_points(ctx, top, sibling, &bs));
+    CHECK_OK(move_whole(ctx, top, 1.0f, -2.0f, 0.5f));
+    CHECK(gc_bits(ctx, kids[1], &g1) && gc_bits(ctx, grand[2], &gg1) && gc_bits(ctx, sibling, &gs1));
+    CHECK_MSG(!memcmp(&g0, &g1, sizeof g0), "the bound cluster moved with its parent");
+    CHECK_MSG(!memcmp(&gg0, &gg1, sizeof gg0), "the bound cluster's child moved with its grandparent");
+    CHECK_MSG(moved(&gs0, &gs1) > 1.0 && off_binding(ctx, top, sibling, &bs) < 1e-4, "the unbound sibling did not follow its parent (%g cm off)",
+              off_binding(ctx, top, sibling, &bs));
+    /* a twist of the parent too */
+    {
+        hair_edit_desc ed;
+        hair_edit_desc_init(&ed);
+        ed.control_point = 5;
+        CHECK_OK(hair_edit_begin(ctx, top, &ed));
+        CHECK_OK(hair_edit_twist(ctx, 1.3f));
+        CHECK_OK(hair_edit_end(ctx));
+        CHECK(gc_bits(ctx, kids[1], &g1) && gc_bits(ctx, grand[2], &gg1));
+        CHECK_MSG(!memcmp(&g0, &g1, sizeof g0) && !memcmp(&gg0, &gg1, sizeof gg0), "the bound cluster twisted with its parent");
+    }
+    /* the binder moves it, its children with it */
+    CHECK(bind_points(ctx, binder, kids[1], &bk) && bind_points(ctx, binder, grand[2], &bg));
+    CHECK_OK(move_whole(ctx, binder, 0.5f, 1.0f, -1.5f));
+    CHECK(gc_bits(ctx, kids[1], &g1) && gc_bits(ctx, grand[2], &gg1));
+    CHECK_MSG(moved(&g0, &g1) > 1.0 && off_binding(ctx, binder, kids[1], &bk) < 1e-4, "the bound cluster did not follow its binder");
+    CHECK_MSG(moved(&gg0, &gg1) > 1.0 && off_binding(ctx, binder, grand[2], &bg) < 1e-4, "the bound cluster's child did not follow the binder");
+    /* releasing moves nothing */
+    CHECK(gc_bits(ctx, kids[1], &g0) && gc_bits(ctx, grand[2], &gg0));
+    h = hair_model_hash(ctx);
+    CHECK_OK(hair_cluster_release_temporary(ctx, binder));
+    CHECK(hair_model_hash(ctx) != h); /* the binding is part of the model */
+    CHECK(gc_bits(ctx, kids[1], &g1) && gc_bits(ctx, grand[2], &gg1));
+    CHECK(!memcmp(&g0, &g1, sizeof g0) && !memcmp(&gg0, &gg1, sizeof gg0));
+    /* the parent's next edit moves it again */
+    CHECK(bind_points(ctx, top, kids[1], &bk) && bind_points(ctx, top, grand[2], &bg));
+    CHECK_OK(move_whole(ctx, top, 0.0f, 0.0f, 2.0f));
+    CHECK(gc_bits(ctx, kids[1], &g1) && gc_bits(ctx, grand[2], &gg1));
+    CHECK_MSG(moved(&g0, &g1) > 1.0 && off_binding(ctx, top, kids[1], &bk) < 1e-4, "the released cluster did not follow its parent");
+    CHECK_MSG(moved(&gg0, &gg1) > 1.0 && off_binding(ctx, top, grand[2], &bg) < 1e-4, "the released cluster's child did not follow");
+    /* and edits of the former binder leave it */
+    CHECK(gc_bits(ctx, kids[1], &g0));
+    CHECK_OK(move_whole(ctx, binder, 1.0f, 0.0f, 0.0f));
+    CHECK(gc_bits(ctx, kids[1], &g1));
+    CHECK(!memcmp(&g0, &g1, sizeof g0));
+}
+
+/* 1 when msg names both handles (as 0x... in hexadecimal). */
+static int names_both(const char *msg, hair_cluster a, hair_cluster b)
+{
+    char x[24], y[24];
+    snprintf(x, sizeof x, "0x%x", a.id);
+    snprintf(y, sizeof y, "0x%x", b.id);
+    return strstr(msg, x) && strstr(msg, y);
+}
+
+/* The rule for overlapping bindings (hair.h): every cluster follows one
+ * leader, its binder or else its parent; binding again moves a cluster to
+ * the new binder; what the binder itself follows cannot be bound to it. */
+static void edit_temporary_binding_rules(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_cluster x, y, a, b[3], leaf[2], xkid[2], grp[2];
+    hair_subdivide_desc sd;
+    hair_undo_state us0, us1;
+    hair_gc g0, g1, gl0, gl1;
+    bound_points bb, bl;
+    uint64_t h;
+    CHECK(ctx);
+    x = test_root_at(ctx, 0.5f, 0.3f, 0.1f, 20.0f);
+    y = test_root_at(ctx, 0.5f, 0.8f, 0.1f, 20.0f);
+    a = test_root_at(ctx, 0.2f, 0.6f, 0.15f, 20.0f);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 3;
+    CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, b, 3));
+    sd.count = 2;
+    CHECK_OK(hair_cluster_subdivide(ctx, b[0], &sd, leaf, 2));
+    CHECK_OK(hair_cluster_subdivide(ctx, x, &sd, xkid, 2));
+
+    /* a bound, then its child b[0] in a second call: each follows x once */
+    CHECK_OK(hair_cluster_bind_temporary(ctx, x, &a, 1));
+    CHECK_OK(hair_cluster_bind_temporary(ctx, x, &b[0], 1));
+    CHECK(gc_bits(ctx, b[0], &g0) && gc_bits(ctx, leaf[1], &gl0));
+    CHECK(bind_points(ctx, x, b[0], &bb) && bind_points(ctx, x, leaf[1], &bl));
+    CHECK_OK(move_whole(ctx, x, 0.0f, 1.0f, 0.0f));
+    CHECK(gc_bits(ctx, b[0], &g1) && gc_bits(ctx, leaf[1], &gl1));
+    CHECK(moved(&g0, &g1) > 0.5 && off_binding(ctx, x, b[0], &bb) < 1e-4);
+    CHECK(moved(&gl0, &gl1) > 0.5 && off_binding(ctx, x, leaf[1], &bl) < 1e-4);
+    /* b[0] follows x, not a: an edit of a leaves it */
+    CHECK(gc_bits(ctx, b[0], &g0));
+    CHECK_OK(move_whole(ctx, a, 1.0f, 0.0f, 0.0f));
+    CHECK(gc_bits(ctx, b[0], &g1));
+    CHECK(!memcmp(&g0, &g1, sizeof g0));
+
+    /* binding to a second binder moves it there */
+    CHECK_OK(hair_cluster_bind_temporary(ctx, y, &b[0], 1));
+    CHECK(hair_cluster_temporary_binder(ctx, b[0]).id == y.id);
+    CHECK(hair_cluster_temporary_binder(ctx, a).id == x.id);
+    CHECK_OK(move_whole(ctx, x, 0.0f, 0.0f, 1.0f));
+    CHECK(gc_bits(ctx, b[0], &g1));
+    CHECK(!memcmp(&g0, &g1, sizeof g0));
+    CHECK(bind_points(ctx, y, b[0], &bb));
+    CHECK_OK(move_whole(ctx, y, 0.0f, 0.0f, 1.0f));
+    CHECK(gc_bits(ctx, b[0], &g1));
+    CHECK(moved(&g0, &g1) > 0.5 && off_binding(ctx, y, b[0], &bb) < 1e-4);
+
+    /* binding it to the binder it has changes nothing, and is no undo step */
+    hair_undo_get_state(ctx, &us0);
+    h = hair_model_hash(ctx);
+    CHECK_OK(hair_cluster_bind_temporary(ctx, y, &b[0], 1));
+    hair_undo_get_state(ctx, &us1);
+    CHECK(hair_model_hash(ctx) == h && us1.undo_steps == us0.undo_steps);
+
+    /* cycles are refused with both clusters named, the model unchanged:
+     * the binder's own parent, the binder's binder, and a chain of two */
+    CHECK(hair_cluster_bind_temporary(ctx, xkid[0], &x, 1) == HAIR_E_ARGUMENT);
+    CHECK_MSG(names_both(hair_ctx_message(ctx), xkid[0], x), "%s", hair_ctx_message(ctx));
+    CHECK(hair_cluster_bind_temporary(ctx, a, &x, 1) == HAIR_E_ARGUMENT);
+    CHECK_MSG(names_both(hair_ctx_message(ctx), a, x), "%s", hair_ctx_message(ctx));
+    /* y bound to b[1]: leaf[0] then follows b[0], y, b[1], a and x */
+    CHECK_OK(hair_cluster_bind_temporary(ctx, b[1], &y, 1));
+    CHECK(hair_cluster_bind_temporary(ctx, leaf[0], &a, 1) == HAIR_E_ARGUMENT);
+    CHECK_MSG(names_both(hair_ctx_message(ctx), leaf[0], a), "%s", hair_ctx_message(ctx));
+    CHECK(hair_cluster_bind_temporary(ctx, x, &x, 1) == HAIR_E_ARGUMENT);
+    /* a failed call in the middle of a list binds none of it */
+    h = hair_model_hash(ctx);
+    grp[0] = xkid[1];
+    grp[1] = a;
+    CHECK(hair_cluster_bind_temporary(ctx, b[2], grp, 2) == HAIR_E_ARGUMENT);
+    CHECK(hair_model_hash(ctx) == h && hair_cluster_temporary_binder(ctx, xkid[1]).id == 0);
+    /* stale handles are named with the field */
+    {
+        hair_cluster gone = leaf[1];
+        CHECK_OK(hair_cluster_delete(ctx, leaf[1]));
+        CHECK(hair_cluster_bind_temporary(ctx, x, &gone, 1) == HAIR_E_HANDLE);
+        CHECK_MSG(strstr(hair_ctx_message(ctx), "clusters[0]") != NULL, "%s", hair_ctx_message(ctx));
+        CHECK(hair_cluster_bind_temporary(ctx, gone, &a, 1) == HAIR_E_HANDLE);
+        CHECK_MSG(strstr(hair_ctx_message(ctx), "binder") != NULL, "%s", hair_ctx_message(ctx));
+        CHECK(hair_cluster_release_temporary(ctx, gone) == HAIR_E_HANDLE);
+    }
 }
 
 /* Copy/paste of a 3-level sub-tree: same child counts, the same (r,theta,t)
@@ -410,8 +623,8 @@ static void edit_paste_three_levels(void)
     uint32_t i, n, m, k;
     float ratio, sratio;
     CHECK(ctx);
-    a = root_at(ctx, 0.3f, 0.4f, 0.14f, 22.0f);
-    b = root_at(ctx, 0.7f, 0.5f, 0.10f, 18.0f);
+    a = test_root_at(ctx, 0.3f, 0.4f, 0.14f, 22.0f);
+    b = test_root_at(ctx, 0.7f, 0.5f, 0.10f, 18.0f);
     hair_subdivide_desc_init(&sd);
     sd.count = 3;
     CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, kids, 3));
@@ -459,7 +672,7 @@ static void edit_paste_three_levels(void)
     }
     /* paste onto several targets at once, then the errors */
     {
-        hair_cluster c2 = root_at(ctx, 0.5f, 0.8f, 0.08f, 15.0f), c3 = root_at(ctx, 0.2f, 0.85f, 0.08f, 15.0f), two[2];
+        hair_cluster c2 = test_root_at(ctx, 0.5f, 0.8f, 0.08f, 15.0f), c3 = test_root_at(ctx, 0.2f, 0.85f, 0.08f, 15.0f), two[2];
         uint64_t h;
         two[0] = c2;
         two[1] = c3;
@@ -497,8 +710,8 @@ static const char *drift_after_pairs(int rebind, double *worst)
     int i, rep;
     *worst = 0;
     if (!ctx) return "test_ctx_new";
-    a = root_at(ctx, 0.5f, 0.5f, 0.2f, 20.0f);
-    other = root_at(ctx, 0.2f, 0.2f, 0.05f, 10.0f);
+    a = test_root_at(ctx, 0.5f, 0.5f, 0.2f, 20.0f);
+    other = test_root_at(ctx, 0.2f, 0.2f, 0.05f, 10.0f);
     if (!a.id || !other.id) return "hair_cluster_create_root";
     if (hair_cluster_get_gc(ctx, a, &g) != HAIR_OK) return "hair_cluster_get_gc";
     for (k = 1; k < g.control_points; k++) {
@@ -727,6 +940,8 @@ const test_case edit_tests[] = {
     {"edit_curl_spirals_children", edit_curl_spirals_children},
     {"edit_curl_leaf_helix", edit_curl_leaf_helix},
     {"edit_temporary_binding", edit_temporary_binding},
+    {"edit_bound_cluster_follows_only_its_binder", edit_bound_cluster_follows_only_its_binder},
+    {"edit_temporary_binding_rules", edit_temporary_binding_rules},
     {"edit_paste_three_levels", edit_paste_three_levels},
     {"edit_drift", edit_drift},
     {"edit_bad_input", edit_bad_input},

@@ -727,7 +727,56 @@ static void model_io_refused_while_busy(void)
     free(f);
 }
 
+/* Temporary binders in a file are clusters of the file, never the node
+ * itself, and bindings never make a cluster follow itself (the rule of
+ * hair.h): each is refused with the model untouched. */
+static void model_io_binders_checked(void)
+{
+    hair_ctx *a = tiny_model(), *b = small_ctx();
+    hair_cluster r0, r1, k0;
+    unsigned char *f, v[4];
+    size_t n, node, rec;
+    char why[512];
+    uint64_t h;
+    CHECK(a && b);
+    r0 = hair_cluster_first_root(a);
+    r1 = hair_cluster_next_sibling(a, r0);
+    k0 = hair_cluster_first_child(a, r1);
+    f = save_alloc(a, &n);
+    CHECK(f);
+    node = chunk_payload(f, n, "NODE");
+    rec = rd32(f + node + 4);
+#define REC(i) (node + 8 + (size_t)(i) * rec)
+    /* pre-order: r0, r1, then r1's children */
+    CHECK(rd32(f + REC(1)) == (r1.id & 0xFFFFu) - 1 && rd32(f + REC(2)) == (k0.id & 0xFFFFu) - 1);
+    wr32(v, r1.id);
+    CHECK_MSG(broken_load(b, f, n, REC(1) + 8, v, 4, "is the node itself", why, sizeof why), "%s", why);
+    wr32(v, (7u << 16) | 1u); /* slot 0 with another generation */
+    CHECK_MSG(broken_load(b, f, n, REC(1) + 8, v, 4, "is not a cluster of this file", why, sizeof why), "%s", why);
+    wr32(v, 30u); /* a free slot */
+    CHECK_MSG(broken_load(b, f, n, REC(1) + 8, v, 4, "is not a cluster of this file", why, sizeof why), "%s", why);
+    /* r1 bound to its own child k0: r1 follows k0, which follows r1 */
+    wr32(v, k0.id);
+    memcpy(f + REC(1) + 8, v, 4);
+    fix_crcs(f, n);
+    h = hair_model_hash(b);
+    CHECK(hair_model_load(b, f, n) == HAIR_E_FORMAT);
+    CHECK_MSG(strstr(hair_ctx_message(b), "follows itself") != NULL, "%s", hair_ctx_message(b));
+    CHECK(hair_model_hash(b) == h);
+    /* r0 bound to k0 is no cycle, and loads */
+    wr32(v, 0);
+    memcpy(f + REC(1) + 8, v, 4);
+    wr32(v, k0.id);
+    memcpy(f + REC(0) + 8, v, 4);
+    fix_crcs(f, n);
+    CHECK_OK(hair_model_load(b, f, n));
+    CHECK(hair_cluster_temporary_binder(b, hair_cluster_first_root(b)).id == k0.id);
+#undef REC
+    free(f);
+}
+
 const test_case model_io_tests[] = {
+    {"model_io_binders_checked", model_io_binders_checked},
     {"model_io_crc_reference", model_io_crc_reference},
     {"model_io_round_trip", model_io_round_trip},
     {"model_io_edits_continue_identically", model_io_edits_continue_identically},

@@ -3,15 +3,7 @@
 
 static hair_cluster root_at(hair_ctx *ctx, float u, float v)
 {
-    hair_root_desc rd;
-    hair_cluster c = {0};
-    hair_root_desc_init(&rd);
-    rd.contour.center[0] = u;
-    rd.contour.center[1] = v;
-    rd.contour.radius = 0.08f;
-    rd.length = 12.0f;
-    hair_cluster_create_root(ctx, &rd, &c);
-    return c;
+    return test_root_at(ctx, u, v, 0.08f, 12.0f);
 }
 
 static int contains(const hair_cluster *list, uint32_t n, hair_cluster c)

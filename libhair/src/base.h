@@ -14,8 +14,14 @@
 #include <string.h>
 #include <math.h> /* sqrtf, isfinite only: no transcendental function */
 
+/* An invariant the code keeps: nothing in a release build; a trap in the
+ * debug layout (HAIR_DEBUG_GUARDS), so a broken one stops at its place. */
 #ifndef HAIR_ASSERT
+#ifdef HAIR_DEBUG_GUARDS
+#define HAIR_ASSERT(c) ((c) ? (void)0 : __builtin_trap())
+#else
 #define HAIR_ASSERT(c) ((void)0)
+#endif
 #endif
 
 #define HAIR__NONE 0xFFFFFFFFu

@@ -46,26 +46,43 @@ static const char *resolve_desc(const hair_ctx_desc *in, hair_ctx_desc *d)
     return 0;
 }
 
-/* Lays every pool out after the context struct. With base == NULL only
- * counts; returns the bytes needed from an aligned start. */
+/* Lays every pool out after the context struct. With ctx == NULL only
+ * counts; returns the bytes needed from an aligned start. With
+ * HAIR_DEBUG_GUARDS a guard of HAIR__GUARD_BYTES follows the struct and
+ * every pool, its place noted in ctx. */
 static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
 {
     size_t at = 0;
     unsigned char *base = (unsigned char *)ctx;
     size_t C = d->max_clusters, S = d->max_strands, K = d->control_points;
     size_t V = d->max_segments + 1;
+#ifdef HAIR_DEBUG_GUARDS
+#define HAIR__GUARD(after)                                                \
+    do {                                                                  \
+        if (ctx && ctx->guard_count < HAIR__GUARD_MAX) {                  \
+            ctx->guard_at[ctx->guard_count] = at;                         \
+            ctx->guard_after[ctx->guard_count++] = after;                 \
+        }                                                                 \
+        at += HAIR__GUARD_BYTES;                                          \
+    } while (0)
+#else
+#define HAIR__GUARD(after) ((void)0)
+#endif
 #define HAIR__CARVE(field, type, count)                                   \
     do {                                                                  \
         at = (at + HAIR__ALIGN - 1) & ~(size_t)(HAIR__ALIGN - 1);         \
         if (ctx) ctx->field = (type *)(void *)(base + at);                \
         at += sizeof(type) * (size_t)(count);                             \
+        HAIR__GUARD(#field);                                              \
     } while (0)
     at = sizeof(hair_ctx);
+    HAIR__GUARD("struct hair_ctx");
     HAIR__CARVE(nodes, hair__node, C);
     HAIR__CARVE(gcs, hair_gc, C);
     HAIR__CARVE(scalp_contours, hair__scalp_contour, C);
     HAIR__CARVE(frames, float, C * ((K - 1) * HAIR__RMF_SUBSTEPS + 1) * HAIR__FRAME_FLOATS);
     HAIR__CARVE(stack, uint32_t, C);
+    HAIR__CARVE(visit, uint32_t, C);
     HAIR__CARVE(frames_todo, uint32_t, C);
     HAIR__CARVE(frames_made, unsigned char, C);
     HAIR__CARVE(bound_slots, uint32_t, C);
@@ -90,7 +107,56 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(resample, float, V * 16);
     HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);
 #undef HAIR__CARVE
+#undef HAIR__GUARD
     return at;
+}
+
+/* ---- guard words (HAIR_DEBUG_GUARDS) ------------------------------------------ */
+
+int hair__guards_built(void)
+{
+#ifdef HAIR_DEBUG_GUARDS
+    return 1;
+#else
+    return 0;
+#endif
+}
+
+#ifdef HAIR_DEBUG_GUARDS
+/* The byte a guard holds at offset `at` of the block: different for every
+ * place, so a pool copied over its neighbour's guard is seen too. */
+static unsigned char guard_byte(size_t at)
+{
+    uint32_t x = (uint32_t)at * 0x9E3779B1u;
+    return (unsigned char)((x >> 24) ^ 0xA5u);
+}
+
+static void guards_fill(hair_ctx *ctx)
+{
+    unsigned char *base = (unsigned char *)ctx;
+    uint32_t g, i;
+    for (g = 0; g < ctx->guard_count; g++)
+        for (i = 0; i < HAIR__GUARD_BYTES; i++) base[ctx->guard_at[g] + i] = guard_byte(ctx->guard_at[g] + i);
+}
+#endif
+
+hair_result hair__guards_check(const hair_ctx *ctx, char *msg, size_t cap)
+{
+#ifdef HAIR_DEBUG_GUARDS
+    const unsigned char *base = (const unsigned char *)ctx;
+    uint32_t g, i;
+    if (!ctx || ctx->magic != HAIR__MAGIC) return HAIR_OK;
+    for (g = 0; g < ctx->guard_count; g++)
+        for (i = 0; i < HAIR__GUARD_BYTES; i++)
+            if (base[ctx->guard_at[g] + i] != guard_byte(ctx->guard_at[g] + i))
+                return hair__fail(msg, cap, HAIR_E_MEMORY, "the guard after %s is overwritten (byte %u of %u): a write ran past the end of %s",
+                                  ctx->guard_after[g], i, (unsigned)HAIR__GUARD_BYTES, ctx->guard_after[g]);
+    return HAIR_OK;
+#else
+    (void)ctx;
+    if (msg && cap) msg[0] = '\0';
+    return HAIR_OK;
+#endif
 }
 
 const char *hair_ctx_desc_error(const hair_ctx_desc *desc)
@@ -116,6 +182,8 @@ static void init_modules(hair_ctx *ctx)
     hair__rng_seed(&ctx->rng, d->seed);
     memset(ctx->nodes, 0, sizeof(hair__node) * d->max_clusters);
     memset(ctx->frames_made, 0, d->max_clusters);
+    memset(ctx->visit, 0, sizeof(uint32_t) * d->max_clusters);
+    ctx->visit_stamp = 0;
     hair__tree_reset(ctx);
     hair__scalp_default(ctx);
     hair_strand_desc_init(&sd);
@@ -142,6 +210,9 @@ hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, ha
     ctx = (hair_ctx *)(void *)((unsigned char *)mem + pad);
     memset(ctx, 0, sizeof *ctx);
     layout(&d, ctx);
+#ifdef HAIR_DEBUG_GUARDS
+    guards_fill(ctx);
+#endif
     ctx->magic = HAIR__MAGIC;
     ctx->desc = d;
     ctx->K = d.control_points;

@@ -72,6 +72,14 @@ typedef struct hair__scalp_contour {
 
 /* ---- the context ------------------------------------------------------ */
 
+/* HAIR_DEBUG_GUARDS (a compile-time option; make test's sanitizer build
+ * sets it): hair_ctx_size leaves HAIR__GUARD_BYTES of guard words after the
+ * struct and after every pool, hair_ctx_init fills them and
+ * hair__guards_check (context.c) finds any that a write past the end of a
+ * pool changed, which no sanitizer can see inside the caller's block. */
+#define HAIR__GUARD_BYTES 64
+#define HAIR__GUARD_MAX 40
+
 struct hair_ctx {
     uint32_t magic;
     hair_ctx_desc desc; /* resolved */
@@ -90,6 +98,10 @@ struct hair_ctx {
     hair__scalp_contour *scalp_contours;
     float *frames; /* per slot hair__frame_count(K) substeps of C, T, N (rotation-minimizing) */
     uint32_t *stack; /* max_clusters entries for tree walks */
+    /* per slot, the stamp of the last walk that listed it (tree.c's
+     * hair__walk): no walk lists a cluster twice */
+    uint32_t *visit;
+    uint32_t visit_stamp;
     uint32_t first_root;
     uint32_t free_head; /* free slots linked through next_sibling */
     uint32_t live;
@@ -153,6 +165,12 @@ struct hair_ctx {
     const struct hair_cpt *collider;
     uint32_t collision_flags; /* HAIR_COLLIDE_* */
     char message[HAIR__MESSAGE_BYTES];
+#ifdef HAIR_DEBUG_GUARDS
+    /* the guard words after the struct and after every pool (context.c) */
+    uint32_t guard_count;
+    size_t guard_at[HAIR__GUARD_MAX]; /* byte offsets from the struct */
+    const char *guard_after[HAIR__GUARD_MAX]; /* the pool each guard follows */
+#endif
 };
 
 /* ---- the state guard (state.c) ------------------------------------------------ */
@@ -160,5 +178,14 @@ struct hair_ctx {
 /* HAIR_E_STATE with a message naming `what` when an update or an edit is
  * open: every call that changes the model checks this first. */
 hair_result hair__check_idle(hair_ctx *ctx, const char *what);
+
+/* ---- guard words (context.c) ---------------------------------------------------- */
+
+/* HAIR_OK when every guard word of ctx is intact (always without
+ * HAIR_DEBUG_GUARDS); else HAIR_E_MEMORY with a message in msg naming the
+ * pool the first broken guard follows and the first changed byte. */
+hair_result hair__guards_check(const hair_ctx *ctx, char *msg, size_t cap);
+/* 1 when the guards are built in (HAIR_DEBUG_GUARDS). */
+int hair__guards_built(void);
 
 #endif /* HAIR_CONTEXT_H */

@@ -6,12 +6,16 @@
  * sub-tree styles (§5.2, paste.c) binds and follows with the same calls
  * (edit.h). Every change is journaled (journal.c).
  *
- * Followers of a cluster V are all its descendants (not just its children,
- * as the paper says) and any cluster temporarily bound to V, with all of
- * theirs. At hair_edit_begin each follower's control points, and the tip
- * of its reference normal, are bound to V: P = V(r, theta, t). At every
- * step they move to V'(r, theta, t), V' being the begin state of V with the
- * step's change applied, so a drag never accumulates error. Control point
+ * Followers of a cluster V are all the clusters whose chain of leaders
+ * reaches V, a cluster's leader being its temporary binder while it is
+ * bound and else its parent (§5.1: "bound to the binder cluster instead of
+ * their parent clusters"): V's descendants (not just its children, as the
+ * paper says) but for the sub-trees bound elsewhere, and the clusters bound
+ * to V or to any of those, with theirs. At hair_edit_begin each follower's
+ * control points, and the tip of its reference normal, are bound to V:
+ * P = V(r, theta, t). At every step they move to V'(r, theta, t), V' being
+ * the begin state of V with the step's change applied, so a drag never
+ * accumulates error. Control point
  * 0 of a follower stays on the scalp (hair grows from where it was placed)
  * unless the edit moves roots too (hair_edit_desc.move_root).
  *
@@ -34,16 +38,62 @@
 
 /* ---- followers ----------------------------------------------------------- */
 
-/* Adds slot and everything below it to the follower list. */
-static void add_subtree(hair_ctx *ctx, uint32_t slot, int include_self)
+/* The slot of the cluster slot follows (§5.1): its temporary binder while
+ * it is bound to a live one, else its parent (HAIR__NONE for a root). */
+static uint32_t leader_of(const hair_ctx *ctx, uint32_t slot)
 {
-    uint32_t top = 0, c;
-    if (include_self) ctx->bound_slots[ctx->bound_count++] = slot;
-    for (c = ctx->nodes[slot].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
-    while (top) {
-        uint32_t s = ctx->stack[--top];
-        ctx->bound_slots[ctx->bound_count++] = s;
-        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
+    const hair__node *nd = &ctx->nodes[slot];
+    if (nd->temp_binder) {
+        hair_cluster b;
+        uint32_t s;
+        b.id = nd->temp_binder;
+        if ((s = hair__slot_of(ctx, b)) != HAIR__NONE) return s;
+    }
+    return nd->parent;
+}
+
+/* 1 when the chain of leaders from slot reaches `leader`: an edit of
+ * `leader` moves slot. The chain is at most max_clusters long. */
+static int follows(const hair_ctx *ctx, uint32_t slot, uint32_t leader)
+{
+    uint32_t s = slot, n;
+    for (n = 0; n < ctx->desc.max_clusters; n++) {
+        s = leader_of(ctx, s);
+        if (s == HAIR__NONE) return 0;
+        if (s == leader) return 1;
+    }
+    return 0;
+}
+
+/* Lists in w every cluster whose chain of leaders reaches slot: its
+ * children that are not bound elsewhere and the clusters bound to it, then
+ * theirs, breadth first. Every cluster has one leader, so no cluster can
+ * be listed twice (and the walk's marks make sure of it). */
+static void list_followers(hair_ctx *ctx, uint32_t slot, hair__walk *w)
+{
+    const uint32_t C = ctx->desc.max_clusters;
+    /* scratch while listing: the clusters bound to each binder, as lists
+     * threaded through slot_map (heads) and stack (links) */
+    uint32_t *bound_head = ctx->slot_map, *bound_next = ctx->stack;
+    uint32_t s, head = 0;
+    for (s = 0; s < C; s++) bound_head[s] = HAIR__NONE;
+    for (s = C; s-- > 0;) {
+        uint32_t b;
+        if (!(ctx->nodes[s].flags & HAIR__NODE_ALIVE) || !ctx->nodes[s].temp_binder) continue;
+        if ((b = leader_of(ctx, s)) == ctx->nodes[s].parent) continue; /* its binder is gone */
+        bound_next[s] = bound_head[b];
+        bound_head[b] = s;
+    }
+    hair__walk_begin(ctx, w, ctx->bound_slots);
+    hair__walk_mark(ctx, slot);
+    for (s = slot;;) {
+        uint32_t c;
+        for (c = ctx->nodes[s].first_child; c < C; c = ctx->nodes[c].next_sibling)
+            if (leader_of(ctx, c) == s && !hair__walk_push(ctx, w, c)) break;
+        /* a child bound to its own parent was listed above already */
+        for (c = bound_head[s]; c < C; c = bound_next[c]) hair__walk_push(ctx, w, c);
+        if (head == w->count) break;
+        s = w->at[head++];
     }
 }
 
@@ -70,22 +120,15 @@ static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
            !memcmp(a->twist, b->twist, K * sizeof a->twist[0]);
 }
 
-/* Binds every cluster that follows slot (descendants and temporarily bound
- * clusters with their descendants) into ctx->bound. */
+/* Binds every cluster that follows slot (list_followers) into ctx->bound. */
 static void bind_followers(hair_ctx *ctx, uint32_t slot)
 {
-    const uint32_t id = hair__handle_of(ctx, slot).id, per = ctx->K + 1;
+    const uint32_t per = ctx->K + 1;
     float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
-    uint32_t s, i, k;
-    ctx->bound_count = 0;
-    add_subtree(ctx, slot, 0);
-    /* clusters temporarily bound to this one follow with their sub-trees */
-    for (s = 0; s < ctx->desc.max_clusters; s++) {
-        const hair__node *nd = &ctx->nodes[s];
-        if ((nd->flags & HAIR__NODE_ALIVE) && nd->temp_binder == id && s != slot && !hair__is_ancestor(ctx, s, slot) &&
-            !hair__is_ancestor(ctx, slot, s))
-            add_subtree(ctx, s, 1);
-    }
+    hair__walk w;
+    uint32_t i, k;
+    list_followers(ctx, slot, &w);
+    ctx->bound_count = w.count;
     hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
     for (i = 0; i < ctx->bound_count; i++) {
         hair__bound *b = ctx->bound + (size_t)i * per;
@@ -234,7 +277,9 @@ static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_root
     if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
     hair__gc_frames(ctx, slot);
     update_followers(ctx, slot, move_roots);
-    hair__mark_subtree_dirty(ctx, slot);
+    /* only what moved regenerates: the cluster and its followers (a
+     * temporarily bound descendant and its sub-tree stay where they are) */
+    ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
 }
 
 hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
@@ -407,28 +452,34 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
 
 hair_result hair_cluster_bind_temporary(hair_ctx *ctx, hair_cluster binder, const hair_cluster *clusters, uint32_t count)
 {
-    uint32_t b, i, j;
+    uint32_t b, i;
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_bind_temporary")) != HAIR_OK) return r;
-    if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK)
+        return hair__fail(HAIR__MSG(ctx), r, "hair_cluster_bind_temporary: binder = 0x%x is a stale or invalid handle", binder.id);
     if (!clusters && count) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters is NULL");
     if (count > ctx->desc.max_clusters)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: count = %u is more than there are clusters", count);
+    /* binding a cluster the binder follows would make the binder follow
+     * itself; nothing else can: a cluster has one leader (hair.h). The
+     * binder's chain does not pass through any of them, so binding one
+     * cannot change it for the next. */
     for (i = 0; i < count; i++) {
         uint32_t s;
-        if ((r = hair__check_cluster(ctx, clusters[i], &s)) != HAIR_OK) return r;
-        if (s == b || hair__is_ancestor(ctx, s, b) || hair__is_ancestor(ctx, b, s))
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] is the binder or above or below it", i);
-        for (j = 0; j < i; j++) {
-            uint32_t o = hair__slot_of(ctx, clusters[j]);
-            if (o == s || hair__is_ancestor(ctx, o, s) || hair__is_ancestor(ctx, s, o))
-                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] and clusters[%u] share a branch (they need no common ancestor among them)", j, i);
-        }
+        if ((r = hair__check_cluster(ctx, clusters[i], &s)) != HAIR_OK)
+            return hair__fail(HAIR__MSG(ctx), r, "hair_cluster_bind_temporary: clusters[%u] = 0x%x is a stale or invalid handle", i, clusters[i].id);
+        if (s == b)
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_bind_temporary: clusters[%u] = 0x%x is the binder itself", i, clusters[i].id);
+        if (follows(ctx, b, s))
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                              "hair_cluster_bind_temporary: the binder 0x%x follows clusters[%u] = 0x%x (its ancestor or its binder's): bound to it, it would follow itself",
+                              binder.id, i, clusters[i].id);
     }
     hair__journal_open(ctx, 0);
     for (i = 0; i < count; i++) {
         uint32_t s = hair__slot_of(ctx, clusters[i]);
+        if (ctx->nodes[s].temp_binder == binder.id) continue;
         hair__touch(ctx, s);
         ctx->nodes[s].temp_binder = binder.id;
     }
@@ -442,7 +493,10 @@ hair_result hair_cluster_release_temporary(hair_ctx *ctx, hair_cluster binder)
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_release_temporary")) != HAIR_OK) return r;
-    if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK) return r;
+    if ((r = hair__check_cluster(ctx, binder, &b)) != HAIR_OK)
+        return hair__fail(HAIR__MSG(ctx), r, "hair_cluster_release_temporary: binder = 0x%x is a stale or invalid handle", binder.id);
+    /* nothing moves: each released cluster follows its parent from where
+     * it is (the next edit binds it there) */
     hair__journal_open(ctx, 0);
     for (s = 0; s < ctx->desc.max_clusters; s++)
         if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && ctx->nodes[s].temp_binder == binder.id) {

@@ -462,6 +462,27 @@ static hair_result mf_slots(mf_parse *m)
     return HAIR_OK;
 }
 
+/* Every temporary binder is a cluster of the file (slot and generation),
+ * not the node itself. Whether bindings form a cycle needs the slots
+ * indexed, which only the load has room for (binders_acyclic). */
+static hair_result mf_binders(mf_parse *m)
+{
+    size_t o = m->at[CH_NODE] + 8;
+    uint32_t i;
+    for (i = 0; i < m->nodes; i++, o += m->record_bytes) {
+        uint32_t slot = hair__get_u32(m->p + o), binder = hair__get_u32(m->p + o + 8), bs = (binder & 0xFFFFu) - 1u, gen;
+        if (!binder) continue;
+        gen = bs < m->gen_span ? hair__get_u16(m->p + m->at[CH_SLOT] + MF_SLOT + 2u * bs) : 0u;
+        if (bs > MF_MAX_SLOT || !(m->node_bits[bs >> 5] & (1u << (bs & 31u))) || (binder >> 16) != gen)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u temp_binder = 0x%x is not a cluster of this file",
+                              (unsigned)(o + 8), i, binder);
+        if (bs == slot)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: node %u temp_binder = 0x%x is the node itself", (unsigned)(o + 8), i,
+                              binder);
+    }
+    return HAIR_OK;
+}
+
 /* The ancillary 'name' chunk: count, then per entry a node's slot, the
  * name's length and its bytes padded to 4. */
 static hair_result mf_names(mf_parse *m)
@@ -514,6 +535,7 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_scalars(m)) != HAIR_OK) return r;
     if ((r = mf_nodes(m)) != HAIR_OK) return r;
     if ((r = mf_slots(m)) != HAIR_OK) return r;
+    if ((r = mf_binders(m)) != HAIR_OK) return r;
     return mf_names(m);
 }
 
@@ -684,6 +706,40 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
     ctx->journal_lost = 0;
 }
 
+/* No cluster of the file follows itself through temporary bindings (each
+ * follows its binder, else its parent: hair.h). The context's scratch
+ * pools index the file's slots (all below max_clusters, checked): slot_map
+ * holds each one's leader, visit the walk that reached it first. The
+ * model is not touched. */
+static hair_result binders_acyclic(hair_ctx *ctx, const mf_parse *m)
+{
+    const uint32_t C = ctx->desc.max_clusters;
+    uint32_t *leader = ctx->slot_map, *seen = ctx->visit, i, s;
+    size_t o = m->at[CH_NODE] + 8;
+    hair_result r = HAIR_OK;
+    for (s = 0; s < C; s++) {
+        leader[s] = HAIR__NONE;
+        seen[s] = 0;
+    }
+    for (i = 0; i < m->nodes; i++, o += m->record_bytes) {
+        uint32_t binder = hair__get_u32(m->p + o + 8);
+        leader[hair__get_u32(m->p + o)] = binder ? (binder & 0xFFFFu) - 1u : hair__get_u32(m->p + o + 4);
+    }
+    o = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes && r == HAIR_OK; i++, o += m->record_bytes) {
+        /* out-degree one: the walk from a node ends at a root, at a node an
+         * earlier walk reached, or on its own path (a cycle) */
+        for (s = hair__get_u32(m->p + o); s < C && !seen[s]; s = leader[s]) seen[s] = i + 1;
+        if (s < C && seen[s] == i + 1)
+            r = hair__fail(HAIR__MSG(ctx), HAIR_E_FORMAT, "hair_model_load: node %u (slot %u) follows itself through temporary bindings", i,
+                           hair__get_u32(m->p + o));
+    }
+    /* the walks' marks start again from a clean pool */
+    memset(seen, 0, sizeof(uint32_t) * C);
+    ctx->visit_stamp = 0;
+    return r;
+}
+
 hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
 {
     mf_parse m;
@@ -703,6 +759,7 @@ hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
     if (m.strands.segments > ctx->desc.max_segments)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u segments per strand, max_segments = %u", m.strands.segments,
                           ctx->desc.max_segments);
+    if ((r = binders_acyclic(ctx, &m)) != HAIR_OK) return r;
     apply(ctx, &m);
     ctx->message[0] = '\0';
     return HAIR_OK;

@@ -18,15 +18,10 @@
 
 static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
 {
-    uint32_t top = 0, n = 0, c;
-    uint32_t *stack = ctx->stack;
-    for (c = ctx->nodes[slot].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) stack[top++] = c;
-    while (top) {
-        uint32_t s = stack[--top];
-        n++;
-        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) stack[top++] = c;
-    }
-    return n;
+    hair__walk w;
+    hair__walk_begin(ctx, &w, ctx->stack);
+    hair__walk_subtree(ctx, &w, slot);
+    return w.count;
 }
 
 /* A's descendants in breadth-first order (parents before children) into
@@ -35,13 +30,11 @@ static void bind_source(hair_ctx *ctx, uint32_t a)
 {
     const uint32_t K = ctx->K;
     float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
-    uint32_t head = 0, c, i;
-    ctx->bound_count = 0;
-    for (c = ctx->nodes[a].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
-    while (head < ctx->bound_count) {
-        uint32_t s = ctx->bound_slots[head++];
-        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->bound_slots[ctx->bound_count++] = c;
-    }
+    hair__walk w;
+    uint32_t i;
+    hair__walk_begin(ctx, &w, ctx->bound_slots);
+    hair__walk_subtree(ctx, &w, a);
+    ctx->bound_count = w.count;
     hair__curve_samples(&ctx->gcs[a].points[0][0], K, samples);
     for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, a, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (K + 1));
 }
@@ -59,7 +52,8 @@ static float clamp01(float x)
     return x < 0 ? 0 : (x > 1 ? 1 : x);
 }
 
-/* Re-creates the bound copy of source descendant i under its new parent. */
+/* Re-creates the bound copy of source descendant i under its new parent;
+ * a slot is free for it (hair_cluster_paste checked the capacity). */
 static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float world_ratio, float scalp_ratio)
 {
     const uint32_t K = ctx->K, src = ctx->bound_slots[i];
@@ -67,9 +61,12 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     const hair__scalp_contour *as = &ctx->scalp_contours[a], *bs = &ctx->scalp_contours[b], *ds = &ctx->scalp_contours[src];
     uint32_t parent = ctx->nodes[src].parent == a ? b : ctx->slot_map[ctx->nodes[src].parent];
     uint32_t s = hair__slot_alloc(ctx), k, j;
-    hair__scalp_contour *sc = &ctx->scalp_contours[s];
-    hair_gc *g = &ctx->gcs[s];
+    hair__scalp_contour *sc;
+    hair_gc *g;
     float dist, th, rr, sn, cs;
+    if (s == HAIR__NONE) return;
+    sc = &ctx->scalp_contours[s];
+    g = &ctx->gcs[s];
     ctx->slot_map[src] = s;
     /* scalp contour: the same polar place in B's contour as in A's */
     hair__contour_polar(as, ds->center[0], ds->center[1], &dist, &th);
@@ -122,12 +119,12 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
 
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     bind_source(ctx, a);
+    /* every target's old sub-tree is freed before any copy is made, so no
+     * step needs more clusters than the end (checked above) */
     for (i = 0; i < count; i++) {
         uint32_t b = hair__slot_of(ctx, targets[i]), k;
         const hair_gc *ga = &ctx->gcs[a];
         hair_gc *gb = &ctx->gcs[b];
-        float world_ratio = mean_radius(gb, ctx->K) / mean_radius(ga, ctx->K);
-        float scalp_ratio = ctx->scalp_contours[b].radius / ctx->scalp_contours[a].radius;
         hair__touch(ctx, b);
         for (k = 0; k < ctx->K; k++) {
             gb->scale_n[k] = ga->scale_n[k];
@@ -136,6 +133,11 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
         }
         hair__gc_frames(ctx, b);
         hair__free_descendants(ctx, b);
+    }
+    for (i = 0; i < count; i++) {
+        uint32_t b = hair__slot_of(ctx, targets[i]);
+        float world_ratio = mean_radius(&ctx->gcs[b], ctx->K) / mean_radius(&ctx->gcs[a], ctx->K);
+        float scalp_ratio = ctx->scalp_contours[b].radius / ctx->scalp_contours[a].radius;
         for (j = 0; j < ctx->bound_count; j++) recreate(ctx, a, b, j, world_ratio, scalp_ratio);
         hair__mark_subtree_dirty(ctx, b);
     }

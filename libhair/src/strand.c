@@ -199,7 +199,9 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     ctx->frames_todo_count = 0;
     for (s = 0; s < ctx->desc.max_clusters && ctx->frames_stale; s++) {
         const hair__node *nd = &ctx->nodes[s];
-        if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !nd->strand_count)
+        /* one entry per slot at most: the pool holds them all */
+        if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !nd->strand_count &&
+            ctx->frames_todo_count < ctx->desc.max_clusters)
             ctx->frames_todo[ctx->frames_todo_count++] = s;
     }
     ctx->update_open = 1;

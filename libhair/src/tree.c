@@ -60,11 +60,15 @@ void hair__tree_reset(hair_ctx *ctx)
     hair__journal_reset(ctx); /* the slots the history refers to are gone */
 }
 
-/* Takes the first free slot. The caller has checked capacity. */
+/* Takes the first free slot; HAIR__NONE when there is none (the caller
+ * has checked capacity, so that never happens). */
 uint32_t hair__slot_alloc(hair_ctx *ctx)
 {
     uint32_t s = ctx->free_head;
-    hair__node *nd = &ctx->nodes[s];
+    hair__node *nd;
+    HAIR_ASSERT(s < ctx->desc.max_clusters);
+    if (s >= ctx->desc.max_clusters) return HAIR__NONE;
+    nd = &ctx->nodes[s];
     hair__touch(ctx, s);
     ctx->free_head = nd->next_sibling;
     nd->flags = HAIR__NODE_ALIVE | HAIR__NODE_DIRTY;
@@ -151,15 +155,59 @@ int hair__is_ancestor(const hair_ctx *ctx, uint32_t a, uint32_t d)
     return 0;
 }
 
+/* ---- walks ---------------------------------------------------------------------- */
+
+void hair__walk_begin(hair_ctx *ctx, hair__walk *w, uint32_t *pool)
+{
+    w->at = pool;
+    w->count = 0;
+    w->cap = ctx->desc.max_clusters;
+    /* a new stamp makes every slot unseen; after 2^32 walks the marks are
+     * cleared once so that an old stamp can never be taken for the new */
+    if (++ctx->visit_stamp == 0) {
+        memset(ctx->visit, 0, sizeof(uint32_t) * ctx->desc.max_clusters);
+        ctx->visit_stamp = 1;
+    }
+}
+
+int hair__walk_push(hair_ctx *ctx, hair__walk *w, uint32_t slot)
+{
+    if (slot >= ctx->desc.max_clusters || ctx->visit[slot] == ctx->visit_stamp) return 0;
+    /* with every slot listed at most once the pool cannot fill up */
+    HAIR_ASSERT(w->count < w->cap);
+    if (w->count >= w->cap) return 0;
+    ctx->visit[slot] = ctx->visit_stamp;
+    w->at[w->count++] = slot;
+    return 1;
+}
+
+void hair__walk_mark(hair_ctx *ctx, uint32_t slot)
+{
+    if (slot < ctx->desc.max_clusters) ctx->visit[slot] = ctx->visit_stamp;
+}
+
+void hair__walk_push_children(hair_ctx *ctx, hair__walk *w, uint32_t slot)
+{
+    uint32_t c;
+    for (c = ctx->nodes[slot].first_child; hair__walk_push(ctx, w, c); c = ctx->nodes[c].next_sibling) {}
+}
+
+void hair__walk_subtree(hair_ctx *ctx, hair__walk *w, uint32_t slot)
+{
+    uint32_t head = w->count;
+    hair__walk_mark(ctx, slot);
+    hair__walk_push_children(ctx, w, slot);
+    while (head < w->count) hair__walk_push_children(ctx, w, w->at[head++]);
+}
+
 void hair__mark_subtree_dirty(hair_ctx *ctx, uint32_t slot)
 {
-    uint32_t top = 0;
-    ctx->stack[top++] = slot;
-    while (top) {
-        uint32_t s = ctx->stack[--top], c;
-        ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
-        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
-    }
+    hair__walk w;
+    uint32_t i;
+    hair__walk_begin(ctx, &w, ctx->stack);
+    hair__walk_subtree(ctx, &w, slot);
+    ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
+    for (i = 0; i < w.count; i++) ctx->nodes[w.at[i]].flags |= HAIR__NODE_DIRTY;
 }
 
 /* Clears the temporary binding of every cluster whose binder is gone, so a
@@ -178,15 +226,18 @@ void hair__drop_stale_binders(hair_ctx *ctx)
     }
 }
 
-/* Frees every node strictly below slot. */
+/* Frees every node strictly below slot (depth first: the order the free
+ * list takes them back in is part of the model's history). */
 void hair__free_descendants(hair_ctx *ctx, uint32_t slot)
 {
-    uint32_t top = 0, c;
+    hair__walk w;
     hair__touch(ctx, slot);
-    for (c = ctx->nodes[slot].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
-    while (top) {
-        uint32_t s = ctx->stack[--top];
-        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
+    hair__walk_begin(ctx, &w, ctx->stack);
+    hair__walk_mark(ctx, slot);
+    hair__walk_push_children(ctx, &w, slot);
+    while (w.count) {
+        uint32_t s = w.at[--w.count];
+        hair__walk_push_children(ctx, &w, s);
         slot_release(ctx, s, 1);
     }
     ctx->nodes[slot].first_child = HAIR__NONE;
@@ -258,6 +309,10 @@ hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, 
     hair__scalp_contour_box(&sc);
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     s = hair__slot_alloc(ctx);
+    if (s == HAIR__NONE) {
+        hair__journal_discard(ctx);
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_create_root: the free list is empty");
+    }
     ctx->scalp_contours[s] = sc;
     hair__gc_from_scalp(ctx, &sc, d.length, &ctx->gcs[s]);
     hair__gc_frames(ctx, s);
@@ -412,6 +467,16 @@ static void child_gc(hair_ctx *ctx, uint32_t parent, const float center[2], floa
     }
 }
 
+/* Rolls a subdivision back exactly: the n slots taken, the free list and
+ * the random state; drops the open undo record. */
+static void undo_children(hair_ctx *ctx, const uint32_t *slots, uint32_t n, uint32_t saved_free, const hair__rng *saved_rng)
+{
+    while (n-- > 0) slot_release(ctx, slots[n], 0);
+    ctx->free_head = saved_free;
+    ctx->rng = *saved_rng;
+    hair__journal_discard(ctx);
+}
+
 hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_subdivide_desc *desc, hair_cluster *children, uint32_t cap)
 {
     hair_subdivide_desc d;
@@ -458,6 +523,10 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
         hair__scalp_contour *sc;
         float dist, theta, R;
         uint32_t s = slots[i] = hair__slot_alloc(ctx), j;
+        if (s == HAIR__NONE) {
+            undo_children(ctx, slots, i, saved_free, &saved_rng);
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_subdivide: the free list is empty");
+        }
         hair__contour_polar(pc, centers[i][0], centers[i][1], &dist, &theta);
         R = hair__scalp_contour_radius(pc, theta);
         sc = &ctx->scalp_contours[s];
@@ -469,12 +538,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
         child_gc(ctx, slot, centers[i], dist / R, theta, world_scale, &ctx->gcs[s]);
         r = hair__gc_validate(ctx, &ctx->gcs[s], ctx->K, "hair_cluster_subdivide: child");
         if (r) {
-            /* roll back exactly: slots, free list and random state */
-            uint32_t k;
-            for (k = i + 1; k-- > 0;) slot_release(ctx, slots[k], 0);
-            ctx->free_head = saved_free;
-            ctx->rng = saved_rng;
-            hair__journal_discard(ctx);
+            undo_children(ctx, slots, i + 1, saved_free, &saved_rng);
             return r;
         }
     }

@@ -463,8 +463,11 @@ class Cluster:
     def bind_temporary(self, clusters: Iterable["Cluster"]) -> None:
         """Binds clusters to this one (paper §5.1, Figure 12): they follow its edits, not their parents'.
 
-        None may be this cluster, above or below it, or on one branch with
-        another of them. One undo step.
+        Each cluster follows one leader, its binder while bound, else its
+        parent (the rule of hair.h): binding one bound elsewhere moves it
+        here; neither this cluster nor any cluster it follows (its ancestors,
+        its own binder...) may be bound to it (ArgumentError naming both).
+        One undo step.
         """
         m = self._model()
         arr, n = m._handles("clusters", clusters)

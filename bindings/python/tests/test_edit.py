@@ -135,8 +135,16 @@ def test_temporary_binding(small):
     assert not np.array_equal(other.gc.points, before)  # it followed the binder
     binder.release_temporary()
     assert other.temporary_binder is None
-    with pytest.raises(libhair.ArgumentError, match="is the binder or above or below it"):
-        binder.bind_temporary([binder.children[0]])
+    with pytest.raises(libhair.ArgumentError, match="is the binder itself"):
+        binder.bind_temporary([binder])
+    # the binder follows its parent: binding the parent to it would make a cycle
+    child = binder.children[0]
+    with pytest.raises(libhair.ArgumentError, match="follows clusters"):
+        child.bind_temporary([binder])
+    assert binder.temporary_binder is None
+    # a cluster bound below another bound one follows its own binder only
+    other.bind_temporary([binder.children[1]])
+    assert binder.children[1].temporary_binder == other
 
 
 def test_undo_redo_and_handles(small):
