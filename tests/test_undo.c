@@ -36,7 +36,7 @@ static float frand(uint32_t *seed, float lo, float hi)
 static int random_change(hair_ctx *ctx, uint32_t *seed)
 {
     hair_cluster c = random_cluster(ctx, seed), o = random_cluster(ctx, seed);
-    uint32_t op = lcg(seed) % 10;
+    uint32_t op = lcg(seed) % 11;
     hair_result r = HAIR_E_ARGUMENT;
     if (!c.id) op = 8;
     switch (op) {
@@ -91,6 +91,14 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         break;
     }
     case 7: r = hair_cluster_paste(ctx, c, &o, 1); break;
+    case 10: {
+        hair_strand_desc sd;
+        hair_strands_get_desc(ctx, &sd);
+        if (lcg(seed) % 2) sd.count = 500 + lcg(seed) % 2500;
+        else sd.segments = 4 + lcg(seed) % 9;
+        r = hair_strands_configure(ctx, &sd);
+        break;
+    }
     case 8: {
         hair_root_desc rd;
         hair_root_desc_init(&rd);
@@ -330,7 +338,132 @@ static void undo_cancel_after_reassignment(void)
     }
 }
 
+static uint32_t redo_steps(const hair_ctx *ctx)
+{
+    hair_undo_state us;
+    hair_undo_get_state(ctx, &us);
+    return us.redo_steps;
+}
+
+/* Only a change that is recorded clears redo: after curl and undo, calls
+ * that open a record and change nothing keep the redo step, and redo then
+ * brings the curl back exactly. */
+static void undo_nothing_changed_keeps_redo(void)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_root_desc rd;
+    hair_curl_desc cd;
+    hair_edit_desc ed;
+    hair_subdivide_desc sd;
+    hair_strand_desc st;
+    hair_cluster c, d;
+    uint64_t h_curled, h;
+    CHECK(ctx);
+    hair_root_desc_init(&rd);
+    CHECK_OK(hair_cluster_create_root(ctx, &rd, &c));
+    rd.contour.center[0] = 0.2f;
+    CHECK_OK(hair_cluster_create_root(ctx, &rd, &d));
+    hair_curl_desc_init(&cd);
+    CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    h_curled = hair_model_hash(ctx);
+    CHECK_OK(hair_undo(ctx));
+    h = hair_model_hash(ctx);
+    CHECK(redo_steps(ctx) == 1);
+    hair_edit_desc_init(&ed);
+    /* a cancelled edit, with and without steps */
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_cancel(ctx));
+    CHECK_MSG(redo_steps(ctx) == 1, "an empty cancelled edit took the redo step");
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_move(ctx, 1.0f, 2.0f, 3.0f));
+    CHECK_OK(hair_edit_cancel(ctx));
+    CHECK_MSG(redo_steps(ctx) == 1, "a cancelled edit took the redo step");
+    /* edits that changed nothing: no step, an identity step, a step undone by the next */
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_move(ctx, 0.0f, 0.0f, 0.0f));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_edit_begin(ctx, c, &ed));
+    CHECK_OK(hair_edit_move(ctx, 0.0f, 2.0f, 0.0f));
+    CHECK_OK(hair_edit_move(ctx, 0.0f, 0.0f, 0.0f)); /* every step is relative to the begin */
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_MSG(redo_steps(ctx) == 1, "an edit that changed nothing took the redo step");
+    /* releasing with nothing bound, setting what is set, deleting no children, a failed subdivision */
+    CHECK_OK(hair_cluster_release_temporary(ctx, c));
+    CHECK_OK(hair_cluster_set_name(ctx, c, ""));
+    CHECK_OK(hair_cluster_set_color(ctx, c, NULL));
+    CHECK_OK(hair_cluster_delete_children(ctx, c));
+    hair_strands_get_desc(ctx, &st);
+    CHECK_OK(hair_strands_configure(ctx, &st));
+    hair_subdivide_desc_init(&sd);
+    sd.rho_scalp = -1;
+    CHECK(hair_cluster_subdivide(ctx, c, &sd, NULL, 0) == HAIR_E_ARGUMENT);
+    CHECK_MSG(redo_steps(ctx) == 1, "a call that changed nothing took the redo step");
+    CHECK(hair_model_hash(ctx) == h);
+    CHECK_OK(hair_redo(ctx));
+    CHECK(hair_model_hash(ctx) == h_curled);
+    /* a recorded change does clear it */
+    CHECK_OK(hair_undo(ctx));
+    CHECK_OK(hair_cluster_set_name(ctx, d, "fringe"));
+    CHECK(redo_steps(ctx) == 0);
+    CHECK(hair_redo(ctx) == HAIR_E_STATE);
+}
+
+/* An artist who changes the strand count expects undo to bring it back:
+ * hair_strands_configure is one undo step, and the strands after undo and
+ * redo are those of the settings, bit for bit. */
+static void undo_strands_configure(void)
+{
+    hair_ctx *ctx = test_ctx_example_sized(5, 4000, 12);
+    hair_strand_desc st0, st1, now;
+    hair_strands_view v;
+    hair_undo_state us;
+    float *before, *after;
+    size_t b0, b1;
+    uint64_t h0, h1;
+    CHECK(ctx);
+    hair_strands_get_desc(ctx, &st0);
+    hair_strands_get_view(ctx, &v);
+    b0 = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    before = malloc(b0);
+    CHECK(before);
+    memcpy(before, v.positions, b0);
+    h0 = hair_model_hash(ctx);
+    st1 = st0;
+    st1.count = 2500;
+    st1.segments = 7;
+    st1.tip_variation = 0.5f;
+    CHECK_OK(hair_strands_configure(ctx, &st1));
+    h1 = hair_model_hash(ctx);
+    hair_undo_get_state(ctx, &us);
+    CHECK(h1 != h0 && us.undo_steps == 1);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK(v.vertices_per_strand == 8);
+    b1 = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    after = malloc(b1);
+    CHECK(after);
+    memcpy(after, v.positions, b1);
+    CHECK_OK(hair_undo(ctx));
+    hair_strands_get_desc(ctx, &now);
+    CHECK(!memcmp(&now, &st0, sizeof now) && hair_model_hash(ctx) == h0);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand == b0 && !memcmp(v.positions, before, b0));
+    CHECK_OK(hair_redo(ctx));
+    hair_strands_get_desc(ctx, &now);
+    CHECK(!memcmp(&now, &st1, sizeof now) && hair_model_hash(ctx) == h1);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    CHECK(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand == b1 && !memcmp(v.positions, after, b1));
+    free(before);
+    free(after);
+}
+
 const test_case undo_tests[] = {
+    {"undo_nothing_changed_keeps_redo", undo_nothing_changed_keeps_redo},
+    {"undo_strands_configure", undo_strands_configure},
     {"undo_random_sequence_exact", undo_random_sequence_exact},
     {"undo_handles_and_redo_branch", undo_handles_and_redo_branch},
     {"undo_journal_bounded", undo_journal_bounded},

@@ -43,13 +43,16 @@ typedef struct hair__node {
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
 
-/* Context scalars an undo record restores with the slots. */
+/* Context scalars an undo record restores with the slots: the tree's
+ * lists, the random state and the strand settings (hair_strands_configure
+ * is an undo step too). */
 typedef struct hair__scalars {
     uint32_t first_root;
     uint32_t free_head;
     uint32_t live;
     uint32_t pad;
     hair__rng rng;
+    hair_strand_desc strands;
 } hair__scalars;
 
 /* One point bound to the edited cluster (appendix C). */
@@ -134,6 +137,7 @@ struct hair_ctx {
     float *resample;  /* (segments+1) rows of 4 broadcast Catmull-Rom weights */
     uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
     uint32_t resample_run_count;
+    uint32_t resample_segments; /* the segment count the weights are for */
     float *table_weights; /* table_samples rows of HAIR__TW_ROW (gc.c) */
 
     /* undo journal (journal.c) */

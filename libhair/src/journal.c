@@ -13,6 +13,14 @@
  * Layout of a record: header | count x (slot, image) | trailer of 8 bytes
  * holding the record's total size, so undo can walk back from the end and
  * every record starts 8-byte aligned.
+ *
+ * The ring holds, in order: the undo records [0, journal_pos), the redo
+ * records, and while an operation runs its open record [journal_open_at,
+ * journal_used). Only a record that changed something clears redo: when it
+ * closes, the redo records are dropped and it moves down to journal_pos. A
+ * record that changed nothing (a cancelled edit, an edit that ended where
+ * it began, releasing with nothing bound) is dropped and leaves the redo
+ * records as they were.
  */
 #include "journal.h"
 #include "gc.h"
@@ -39,6 +47,11 @@ static size_t image_bytes(uint32_t K)
     size_t b = 4 + sizeof(hair__node) + sizeof(float) * gc_floats(K) + sizeof(hair__scalp_contour);
     return (b + HAIR__REC_ALIGN - 1) & ~(size_t)(HAIR__REC_ALIGN - 1);
 }
+
+/* image_bytes for the most control points. */
+#define HAIR__IMAGE_MAX                                                                                                  \
+    ((4 + sizeof(hair__node) + sizeof(float) * (HAIR_MAX_CONTROL_POINTS * (3 + 1 + HAIR__CS + 3) + 3) + sizeof(hair__scalp_contour) + \
+      HAIR__REC_ALIGN) & ~(size_t)(HAIR__REC_ALIGN - 1))
 
 static void pack_gc(const hair_gc *g, uint32_t K, float *buf)
 {
@@ -118,6 +131,7 @@ static void save_scalars(const hair_ctx *ctx, hair__scalars *s)
     s->free_head = ctx->free_head;
     s->live = ctx->live;
     s->rng = ctx->rng;
+    s->strands = ctx->strands;
 }
 
 static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
@@ -128,7 +142,24 @@ static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
     ctx->free_head = s->free_head;
     ctx->live = s->live;
     ctx->rng = s->rng;
+    if (memcmp(&ctx->strands, &s->strands, sizeof s->strands)) {
+        /* the strand settings come back: roots, owners and the buffer's
+         * layout are made again by the next update (strand.c) */
+        if (ctx->strands.count != s->strands.count || ctx->strands.sampling != s->strands.sampling) ctx->roots_dirty = 1;
+        ctx->strands = s->strands;
+        ctx->owners_dirty = 1;
+    }
     *s = cur;
+}
+
+/* The parts of a node that are model state (not the strand range, the
+ * dirty flags or the journal's stamp). */
+static int same_node(const hair__node *a, const hair__node *b)
+{
+    return a->generation == b->generation && (a->flags & HAIR__NODE_ALIVE) == (b->flags & HAIR__NODE_ALIVE) && a->parent == b->parent &&
+           a->first_child == b->first_child && a->next_sibling == b->next_sibling && a->prev_sibling == b->prev_sibling &&
+           a->depth == b->depth && a->children == b->children && a->temp_binder == b->temp_binder && a->has_color == b->has_color &&
+           !memcmp(a->color, b->color, sizeof a->color) && !memcmp(a->name, b->name, sizeof a->name);
 }
 
 static hair__record *record_at(hair_ctx *ctx, size_t offset)
@@ -136,13 +167,12 @@ static hair__record *record_at(hair_ctx *ctx, size_t offset)
     return (hair__record *)(void *)(ctx->journal + offset);
 }
 
-/* Drops the oldest record; returns 0 when there is none to drop (only the
- * open record is left). */
+/* Drops the oldest undo record; returns 0 when there is none. */
 static int drop_oldest(hair_ctx *ctx)
 {
     size_t first;
     hair__record *r;
-    if (ctx->journal_pos == 0 || (ctx->journal_open && ctx->journal_open_at == 0)) return 0;
+    if (ctx->journal_pos == 0) return 0;
     r = record_at(ctx, 0);
     first = r->bytes;
     memmove(ctx->journal, ctx->journal + first, ctx->journal_used - first);
@@ -153,12 +183,37 @@ static int drop_oldest(hair_ctx *ctx)
     return 1;
 }
 
-/* Makes room for `need` more bytes at the end; 0 if impossible. */
+/* Drops the redo records (the open record, if any, moves down over them). */
+static void drop_redo(hair_ctx *ctx)
+{
+    size_t end = ctx->journal_open ? ctx->journal_open_at : ctx->journal_used, gap = end - ctx->journal_pos;
+    if (gap) {
+        memmove(ctx->journal + ctx->journal_pos, ctx->journal + end, ctx->journal_used - end);
+        ctx->journal_used -= gap;
+        if (ctx->journal_open) ctx->journal_open_at -= gap;
+    }
+    ctx->journal_redo_count = 0;
+}
+
+/* Makes room for `need` more bytes at the end, dropping the oldest undo
+ * records and, last, the redo records; 0 if impossible. */
 static int reserve(hair_ctx *ctx, size_t need)
 {
-    while (ctx->journal_used + need > ctx->journal_bytes)
-        if (!drop_oldest(ctx)) return 0;
+    while (ctx->journal_used + need > ctx->journal_bytes) {
+        if (drop_oldest(ctx)) continue;
+        if (!ctx->journal_redo_count) return 0;
+        drop_redo(ctx);
+    }
     return 1;
+}
+
+/* The only write into the ring: n bytes at `at`, inside it (reserve made
+ * the room). */
+static void put(hair_ctx *ctx, size_t at, const void *src, size_t n)
+{
+    HAIR_ASSERT(at <= ctx->journal_bytes && n <= ctx->journal_bytes - at);
+    if (at > ctx->journal_bytes || n > ctx->journal_bytes - at) return;
+    memcpy(ctx->journal + at, src, n);
 }
 
 void hair__journal_reset(hair_ctx *ctx)
@@ -172,36 +227,37 @@ void hair__journal_reset(hair_ctx *ctx)
 
 void hair__journal_open(hair_ctx *ctx, uint32_t flags)
 {
-    hair__record *r;
+    hair__record r;
     ctx->change_serial++; /* every change of the model comes through here */
     if (ctx->journal_suspended) return;
     if (ctx->journal_open) {
-        record_at(ctx, ctx->journal_open_at)->flags |= flags;
+        /* an overflowed record has no header to mark */
+        if (!ctx->journal_overflow) record_at(ctx, ctx->journal_open_at)->flags |= flags;
         return;
     }
     ctx->journal_serial++;
-    /* a new change makes the redo records meaningless */
-    ctx->journal_used = ctx->journal_pos;
-    ctx->journal_redo_count = 0;
+    /* the redo records stay until the record closes with a change */
     ctx->journal_open = 1;
     ctx->journal_overflow = 0;
+    ctx->journal_open_at = ctx->journal_used;
     if (!ctx->journal_bytes || !reserve(ctx, sizeof(hair__record) + HAIR__TRAILER)) {
+        ctx->journal_open_at = ctx->journal_used;
         ctx->journal_overflow = 1;
         return;
     }
     ctx->journal_open_at = ctx->journal_used;
-    r = record_at(ctx, ctx->journal_used);
-    r->bytes = 0;
-    r->flags = flags;
-    r->count = 0;
-    r->serial = ctx->journal_serial;
-    save_scalars(ctx, &r->scalars);
+    memset(&r, 0, sizeof r);
+    r.flags = flags;
+    r.serial = ctx->journal_serial;
+    save_scalars(ctx, &r.scalars);
+    put(ctx, ctx->journal_used, &r, sizeof r);
     ctx->journal_used += sizeof(hair__record);
 }
 
 void hair__touch(hair_ctx *ctx, uint32_t slot)
 {
-    size_t img = image_bytes(ctx->K);
+    const size_t img = image_bytes(ctx->K);
+    unsigned char buf[HAIR__IMAGE_MAX];
     hair__node *nd = &ctx->nodes[slot];
     if (!ctx->journal_open || ctx->journal_overflow) return;
     if (nd->journal_stamp == ctx->journal_serial) return;
@@ -210,17 +266,42 @@ void hair__touch(hair_ctx *ctx, uint32_t slot)
         ctx->journal_overflow = 1;
         return;
     }
-    image_io(ctx, slot, ctx->journal + ctx->journal_used, 0);
+    memset(buf, 0, img);
+    image_io(ctx, slot, buf, 0);
+    put(ctx, ctx->journal_used, buf, img);
     ctx->journal_used += img;
     record_at(ctx, ctx->journal_open_at)->count++;
+}
+
+/* 1 when the open record's images or scalars differ from the model now:
+ * the operation changed something. */
+static int record_changed(hair_ctx *ctx, const hair__record *r)
+{
+    const size_t img = image_bytes(ctx->K), gbytes = sizeof(float) * gc_floats(ctx->K);
+    const unsigned char *p = (const unsigned char *)(r + 1);
+    unsigned char cur[HAIR__IMAGE_MAX];
+    hair__scalars now;
+    uint32_t i;
+    save_scalars(ctx, &now);
+    if (memcmp(&now, &r->scalars, sizeof now)) return 1;
+    for (i = 0; i < r->count; i++, p += img) {
+        hair__node a, b;
+        uint32_t slot;
+        memcpy(&slot, p, 4);
+        image_io(ctx, slot, cur, 0);
+        memcpy(&a, p + 4, sizeof a);
+        memcpy(&b, cur + 4, sizeof b);
+        if (!same_node(&a, &b) || memcmp(p + 4 + sizeof a, cur + 4 + sizeof b, gbytes + sizeof(hair__scalp_contour))) return 1;
+    }
+    return 0;
 }
 
 void hair__journal_close(hair_ctx *ctx)
 {
     hair__record *r;
+    unsigned char trailer[HAIR__TRAILER];
     uint32_t total;
     if (!ctx->journal_open) return;
-    ctx->journal_open = 0;
     if (ctx->journal_overflow) {
         /* the change was too large for the journal: it stands, but nothing
          * before it can be undone any more (the slots' history is gone) */
@@ -228,14 +309,18 @@ void hair__journal_close(hair_ctx *ctx)
         ctx->journal_lost = 1;
         return;
     }
-    r = record_at(ctx, ctx->journal_open_at);
-    if (r->count == 0 && !(r->flags & HAIR__REC_TOPOLOGY)) {
-        ctx->journal_used = ctx->journal_open_at; /* nothing changed */
+    if (!record_changed(ctx, record_at(ctx, ctx->journal_open_at))) {
+        ctx->journal_open = 0;
+        ctx->journal_used = ctx->journal_open_at; /* nothing changed: redo stays */
         return;
     }
+    drop_redo(ctx); /* the open record moves down over them */
+    ctx->journal_open = 0;
+    r = record_at(ctx, ctx->journal_open_at);
     total = (uint32_t)(ctx->journal_used + HAIR__TRAILER - ctx->journal_open_at);
-    memset(ctx->journal + ctx->journal_used, 0, HAIR__TRAILER);
-    memcpy(ctx->journal + ctx->journal_used, &total, 4);
+    memset(trailer, 0, sizeof trailer);
+    memcpy(trailer, &total, 4);
+    put(ctx, ctx->journal_used, trailer, sizeof trailer);
     ctx->journal_used += HAIR__TRAILER;
     r->bytes = total;
     ctx->journal_pos = ctx->journal_used;
@@ -246,8 +331,9 @@ void hair__journal_discard(hair_ctx *ctx)
 {
     if (!ctx->journal_open) return;
     ctx->journal_open = 0;
-    if (!ctx->journal_overflow) ctx->journal_used = ctx->journal_open_at;
-    else hair__journal_reset(ctx);
+    /* the operation put the model back itself: the history still holds,
+     * even when the record overflowed */
+    ctx->journal_used = ctx->journal_open_at;
 }
 
 /* Swaps a record's images and scalars with the model (undo or redo). */
@@ -283,7 +369,7 @@ int hair__journal_revert(hair_ctx *ctx)
     if (!ctx->journal_open || ctx->journal_overflow) return 0;
     apply_record(ctx, record_at(ctx, ctx->journal_open_at), 1);
     ctx->journal_open = 0;
-    ctx->journal_used = ctx->journal_open_at;
+    ctx->journal_used = ctx->journal_open_at; /* the redo records stay */
     return 1;
 }
 

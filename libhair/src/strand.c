@@ -30,6 +30,7 @@
 #include "strand.h"
 #include "geom.h"
 #include "gc.h"
+#include "journal.h"
 #include "owner.h"
 #include "tree.h"
 
@@ -59,6 +60,7 @@ void hair__strands_resample_weights(hair_ctx *ctx)
         ctx->resample_runs[3 * (runs - 1) + 2] = j + 1;
     }
     ctx->resample_run_count = runs;
+    ctx->resample_segments = S;
 }
 
 /* Generates output strand `index` into out (vertices_per_strand * 3 floats)
@@ -160,9 +162,14 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: tip_variation = %g must be in [0, 1]", (double)d.tip_variation);
     if (d.sampling != HAIR_SAMPLING_UV && d.sampling != HAIR_SAMPLING_AREA)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: sampling = %d is not a HAIR_SAMPLING_* value", (int)d.sampling);
+    if (!memcmp(&d, &ctx->strands, sizeof d)) return HAIR_OK; /* nothing changes: no undo step */
+    /* an undo step of its own: the settings are among the scalars every
+     * record keeps (journal.c), so undo brings the old count back */
+    hair__journal_open(ctx, 0);
     if (d.count != ctx->strands.count || d.sampling != ctx->strands.sampling) ctx->roots_dirty = 1;
     ctx->strands = d;
     ctx->owners_dirty = 1; /* eta and the buffer layout depend on these */
+    hair__journal_close(ctx);
     hair__strands_resample_weights(ctx);
     return HAIR_OK;
 }
@@ -188,6 +195,8 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     if (strand_count) *strand_count = 0;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_update_prepare: an update is already open");
+    /* undo and redo bring strand settings back without this layer */
+    if (ctx->resample_segments != ctx->strands.segments) hair__strands_resample_weights(ctx);
     if (ctx->roots_dirty) hair__sample_roots(ctx);
     ctx->update_changes = ctx->owners_dirty;
     if (ctx->owners_dirty) hair__assign_owners(ctx);

@@ -553,9 +553,11 @@ HAIR_API void hair_strand_desc_init(hair_strand_desc *d);
 /* Sets the strand count and shape. Roots come from a low-discrepancy
  * sequence with a seed-dependent offset, so the first n strands of any
  * count are an even subset of the scalp, and raising the count keeps the
- * existing roots. Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not
- * initialised, segments, tip_variation or sampling out of range),
- * HAIR_E_CAPACITY (count > max_strands), HAIR_E_STATE (busy). */
+ * existing roots. One undo step (none when nothing changes): undo brings
+ * the former settings back and the next update their strands, bit for bit.
+ * Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not initialised,
+ * segments, tip_variation or sampling out of range), HAIR_E_CAPACITY
+ * (count > max_strands), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc);
 HAIR_API void hair_strands_get_desc(const hair_ctx *ctx, hair_strand_desc *out);
 
@@ -780,12 +782,17 @@ HAIR_API hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, cons
 
 /* Every change of the model (creating, subdividing, deleting, setting a
  * GC, a name or a colour, an edit from begin to end, curl, paste,
- * temporary binding) is one undo step, journaled in the context's memory
- * (desc.undo_bytes), the oldest step dropped when full. Undo restores the
- * model byte for byte, handles included; redo re-applies. A new change
- * after undoing drops what could have been redone. Errors:
- * HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (busy, or nothing to undo /
- * redo: no step journaled, or the journal disabled with
+ * temporary binding and release, hair_strands_configure) is one undo step,
+ * journaled in the context's memory (desc.undo_bytes), the oldest step
+ * dropped when full. Undo restores the model byte for byte, handles and
+ * strand settings included; redo re-applies. A new change after undoing
+ * drops what could have been redone; a call that changes nothing (a
+ * cancelled edit, an edit that ends where it began, releasing with nothing
+ * bound, setting a value to what it is) is no step and keeps the redo
+ * steps. Loading a model, building an example and hair_model_clear start a
+ * new history; the scalp (hair_scalp_set_grid, hair_scalp_fit) is not part
+ * of it. Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (busy, or nothing
+ * to undo / redo: no step journaled, or the journal disabled with
  * HAIR_UNDO_DISABLED). */
 HAIR_API hair_result hair_undo(hair_ctx *ctx);
 HAIR_API hair_result hair_redo(hair_ctx *ctx);
