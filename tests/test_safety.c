@@ -124,7 +124,62 @@ static void safety_guards_name_the_pool(void)
 #endif
 }
 
+/* 1 when the model saves (hair_model_save checks its own output). */
+static int saves(hair_ctx *ctx)
+{
+    size_t n = 0, w = 0;
+    unsigned char *b;
+    char msg[256];
+    int ok;
+    if (hair_model_save(ctx, NULL, 0, &n, msg, sizeof msg) != HAIR_OK || !(b = (unsigned char *)malloc(n))) return 0;
+    ok = hair_model_save(ctx, b, n, &w, msg, sizeof msg) == HAIR_OK && w == n;
+    free(b);
+    return ok;
+}
+
+/* Every value a call accepts is one a model file can hold: a GC, a colour
+ * or a scalp point beyond 1e6 is refused, naming it, and a model that
+ * edits scale up step by step stays savable (the step that would pass the
+ * bound is refused). The random API sequences found a set_gc that made a
+ * model no file could hold. */
+static void safety_values_stay_savable(void)
+{
+    hair_ctx *ctx = small_ctx(40);
+    hair_cluster c;
+    hair_gc g;
+    hair_edit_desc ed;
+    float rgb[3] = {2e6f, 0, 0}, grid[27];
+    uint64_t h;
+    int i, refused = 0;
+    CHECK(ctx);
+    c = root_at(ctx, 0.5f, 0.5f);
+    CHECK(c.id);
+    h = hair_model_hash(ctx);
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
+    g.points[3][0] = 2e6f;
+    CHECK(hair_cluster_set_gc(ctx, c, &g) == HAIR_E_ARGUMENT);
+    CHECK_MSG(strstr(hair_ctx_message(ctx), "points[3] (2e+6") != NULL, "%s", hair_ctx_message(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
+    g.scale_n[1] = 3e6f;
+    CHECK(hair_cluster_set_gc(ctx, c, &g) == HAIR_E_ARGUMENT);
+    CHECK_MSG(strstr(hair_ctx_message(ctx), "scale_n[1] = 3e+6") != NULL, "%s", hair_ctx_message(ctx));
+    CHECK(hair_cluster_set_color(ctx, c, rgb) == HAIR_E_ARGUMENT);
+    for (i = 0; i < 27; i++) grid[i] = i == 13 ? 5e6f : (float)(i % 3) + (float)(i / 9);
+    CHECK(hair_scalp_set_grid(ctx, 3, 3, grid) == HAIR_E_ARGUMENT);
+    CHECK(hair_model_hash(ctx) == h);
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    for (i = 0; i < 10 && !refused; i++) {
+        CHECK_OK(hair_edit_begin(ctx, c, &ed));
+        refused = hair_edit_scale(ctx, 100.0f, 1.0f, 1.0f) != HAIR_OK;
+        CHECK_OK(hair_edit_end(ctx));
+        CHECK_MSG(saves(ctx), "after %d edits scaling by 100 the model does not save", i + 1);
+    }
+    CHECK_MSG(refused && strstr(hair_ctx_message(ctx), "scale_n") != NULL, "%s", hair_ctx_message(ctx));
+}
+
 const test_case safety_tests[] = {
+    {"safety_values_stay_savable", safety_values_stay_savable},
     {"safety_guards_name_the_pool", safety_guards_name_the_pool},
     {"safety_nested_temporary_binding", safety_nested_temporary_binding},
     {"safety_paste_several_targets_at_capacity", safety_paste_several_targets_at_capacity},

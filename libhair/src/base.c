@@ -33,6 +33,19 @@ int hair__finite_n(const float *x, uint32_t n)
     return 1;
 }
 
+int hair__within(float x, float limit)
+{
+    return hair__finite(x) && x <= limit && x >= -limit;
+}
+
+int hair__within_n(const float *x, uint32_t n, float limit)
+{
+    uint32_t i;
+    for (i = 0; i < n; i++)
+        if (!hair__within(x[i], limit)) return 0;
+    return 1;
+}
+
 /* ---- random numbers: PCG32 (O'Neill 2014), portable and seedable --------- */
 
 void hair__rng_seed(hair__rng *rng, uint64_t seed)

@@ -59,6 +59,17 @@ size_t hair__float_text(char *out, double x, int digits);
 int hair__finite(float x);
 int hair__finite_n(const float *x, uint32_t n);
 
+/* The bound of every coordinate, radius, scale and colour a model holds
+ * (cm or a factor): far beyond any hairstyle (10 km), and low enough that
+ * nothing derived from it overflows a float. The calls that set them refuse
+ * more and a model file cannot hold more (model_io.c), so every model the
+ * calls make can be saved. */
+#define HAIR__MAX_VALUE 1e6f
+
+/* x finite and |x| <= limit (each of n). */
+int hair__within(float x, float limit);
+int hair__within_n(const float *x, uint32_t n, float limit);
+
 /* ---- random numbers: PCG32, seedable and portable ---------------------------- */
 
 typedef struct hair__rng {

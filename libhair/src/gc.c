@@ -303,22 +303,26 @@ hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, cons
 {
     uint32_t k, j;
     float T[3], P[3], n0[3];
-    if (!hair__finite_n(gc->normal0, 3)) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is not finite", what);
+    /* every value within HAIR__MAX_VALUE, which a model file can hold */
+    if (!hair__within_n(gc->normal0, 3, HAIR__MAX_VALUE))
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 (%g, %g, %g) must be finite, |x| <= 1e6", what, (double)gc->normal0[0],
+                          (double)gc->normal0[1], (double)gc->normal0[2]);
     for (k = 0; k < K; k++) {
-        if (!hair__finite_n(gc->points[k], 3))
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: points[%u] is not finite", what, k);
-        if (!hair__finite(gc->radius[k]) || !(gc->radius[k] > 0))
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: radius[%u] = %g must be finite and > 0", what, k, (double)gc->radius[k]);
-        if (!hair__finite(gc->scale_n[k]) || !(gc->scale_n[k] > 0))
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale_n[%u] = %g must be finite and > 0", what, k, (double)gc->scale_n[k]);
-        if (!hair__finite(gc->scale_b[k]) || !(gc->scale_b[k] > 0))
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale_b[%u] = %g must be finite and > 0", what, k, (double)gc->scale_b[k]);
+        if (!hair__within_n(gc->points[k], 3, HAIR__MAX_VALUE))
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: points[%u] (%g, %g, %g) must be finite, |x| <= 1e6 cm", what, k,
+                              (double)gc->points[k][0], (double)gc->points[k][1], (double)gc->points[k][2]);
+        if (!hair__within(gc->radius[k], HAIR__MAX_VALUE) || !(gc->radius[k] > 0))
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: radius[%u] = %g must be in (0, 1e6] cm", what, k, (double)gc->radius[k]);
+        if (!hair__within(gc->scale_n[k], HAIR__MAX_VALUE) || !(gc->scale_n[k] > 0))
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale_n[%u] = %g must be in (0, 1e6]", what, k, (double)gc->scale_n[k]);
+        if (!hair__within(gc->scale_b[k], HAIR__MAX_VALUE) || !(gc->scale_b[k] > 0))
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: scale_b[%u] = %g must be in (0, 1e6]", what, k, (double)gc->scale_b[k]);
         if (!hair__finite(gc->twist[k]) || gc->twist[k] > 1e4f || gc->twist[k] < -1e4f)
             return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: twist[%u] = %g must be finite, |twist| <= 1e4", what, k, (double)gc->twist[k]);
         for (j = 0; j < HAIR__CS; j++) {
             float o = gc->offsets[k][j];
-            if (!hair__finite(o))
-                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: offsets[%u][%u] is not finite", what, k, j);
+            if (!hair__within(o, HAIR__MAX_VALUE))
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: offsets[%u][%u] = %g must be finite, |x| <= 1e6 cm", what, k, j, (double)o);
             if (!(gc->radius[k] + o > 0))
                 return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: contour %u radius %g + offsets[%u] %g must be > 0", what, k,
                                   (double)gc->radius[k], j, (double)o);

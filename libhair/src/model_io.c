@@ -48,9 +48,9 @@ static const char *const chunk_names[CH_COUNT] = {"INFO", "RAND", "SCLP", "STRD"
 #define MF_CONTOUR_FLOATS (3u + HAIR__CS)
 #define MF_MAX_SLOT 65534u /* handles keep slot + 1 in 16 bits */
 /* Bound of every coordinate, radius, scale and colour (cm or a factor):
- * far beyond any hairstyle (10 km), so no edit reaches it, and low enough
- * that nothing derived from it overflows a float. Twist: radians. */
-#define MF_MAX_VALUE 1e6f
+ * the model's own (base.h), which the calls that set them keep. Twist:
+ * radians. */
+#define MF_MAX_VALUE HAIR__MAX_VALUE
 #define MF_MAX_TWIST 1e7f
 
 /* Fuzzing builds (the libFuzzer convention's macro, set by `make fuzz`)

@@ -83,8 +83,9 @@ hair_result hair_scalp_set_grid(hair_ctx *ctx, uint32_t cols, uint32_t rows, con
     if (cols < 3 || cols > HAIR_MAX_SCALP_GRID || rows < 3 || rows > HAIR_MAX_SCALP_GRID)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_set_grid: grid %u x %u outside 3..32", cols, rows);
     for (i = 0; i < cols * rows * 3; i++)
-        if (!hair__finite(points[i]))
-            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_set_grid: point %u coordinate %u is not finite", i / 3, i % 3);
+        if (!hair__within(points[i], HAIR__MAX_VALUE))
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_scalp_set_grid: point %u coordinate %u = %g must be finite, |x| <= 1e6 cm", i / 3,
+                              i % 3, (double)points[i]);
     ctx->scalp_cols = cols;
     ctx->scalp_rows = rows;
     memcpy(ctx->scalp_points, points, sizeof(float) * 3 * cols * rows);

@@ -725,8 +725,8 @@ hair_result hair_cluster_set_color(hair_ctx *ctx, hair_cluster c, const float rg
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_set_color")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
-    if (rgb && (!hair__finite_n(rgb, 3) || rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0))
-        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_set_color: rgb (%g, %g, %g) must be finite and >= 0", (double)rgb[0],
+    if (rgb && (!hair__within_n(rgb, 3, HAIR__MAX_VALUE) || rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0))
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_set_color: rgb (%g, %g, %g) must be in [0, 1e6]", (double)rgb[0],
                           (double)rgb[1], (double)rgb[2]);
     hair__journal_open(ctx, 0);
     hair__touch(ctx, slot);

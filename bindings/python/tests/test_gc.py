@@ -175,7 +175,8 @@ def test_set_gc_rejects_bad_values_and_changes_nothing(small):
     c = small.leaves()[3]
     h = small.hash
     cases = [
-        ("radius", lambda g: g.radius.__setitem__(2, np.nan), r"radius\[2\] = nan must be finite and > 0"),
+        ("radius", lambda g: g.radius.__setitem__(2, np.nan), r"radius\[2\] = nan must be in \(0, 1e6\] cm"),
+        ("far", lambda g: g.points.__setitem__((3, 0), 2e6), r"points\[3\] \(2e\+6, .*\) must be finite, \|x\| <= 1e6 cm"),
         ("scale_n", lambda g: g.scale_n.__setitem__(0, -1), r"scale_n\[0\] = -1"),
         ("twist", lambda g: g.twist.__setitem__(1, np.inf), r"twist\[1\] = inf"),
         ("points", lambda g: g.points.__setitem__(1, g.points[0]), "coincide"),

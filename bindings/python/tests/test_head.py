@@ -294,7 +294,7 @@ def test_cluster_colors_inherit_and_undo(small):
     assert np.allclose(leaf.color, (0.9, 0.1, 0.1))
     small.undo()
     assert np.allclose(leaf.color, (0, 0, 1))
-    with pytest.raises(libhair.ArgumentError, match=r"hair_cluster_set_color: rgb \(-1, 0, 0\) must be finite and >= 0"):
+    with pytest.raises(libhair.ArgumentError, match=r"hair_cluster_set_color: rgb \(-1, 0, 0\) must be in \[0, 1e6\]"):
         leaf.color = (-1, 0, 0)
     dead = libhair.Model.example(seed=2, roots=2, children=2, strands=50, segments=4).roots[0]
     gc.collect()

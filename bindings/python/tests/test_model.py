@@ -180,7 +180,7 @@ def test_scalp_bad_grid():
         m.scalp.grid = np.zeros((2, 5, 3))
     bad = m.scalp.grid
     bad[1, 1, 2] = np.inf
-    with pytest.raises(libhair.ArgumentError, match="point 10 coordinate 2 is not finite"):
+    with pytest.raises(libhair.ArgumentError, match="point 10 coordinate 2 = inf must be finite"):
         m.scalp.grid = bad
     with pytest.raises(libhair.ArgumentError, match=r"shape \(rows, cols, 3\)"):
         m.scalp.grid = np.zeros((4, 4))
