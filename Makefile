@@ -47,6 +47,8 @@ COMMON_IMAGE  := common/image_png.c common/image_exr.c
 COMMON_TIMING := common/timing.c
 COMMON_HDR    := $(wildcard common/*.h)
 IMAGE_LIBS    := -lpng -lOpenEXRCore -lm
+# the API sequence decoder: the libFuzzer target fuzz_api.c and the C tests' driver
+API_SEQ_SRC := tests/fuzz/api_sequence.c
 
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
@@ -77,7 +79,8 @@ help:
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=$(FUZZ_SECONDS)"
-	@echo "                  (FUZZ_ONLY=\"pen_report hid_recording\" runs only those)"
+	@echo "                  (FUZZ_ONLY=\"pen_report hid_recording\" runs only those; fuzz_api: sequences of API calls,"
+	@echo "                  checked call by call)"
 	@echo "  make install    install header, libraries and hair.pc (PREFIX=$(PREFIX) DESTDIR=)"
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
@@ -244,8 +247,8 @@ bench-demo: deps $(BUILD)/hair-demo
 # tests/run-all.sh runs groups of suites (library, tools, bindings, install,
 # demo) and prints the closing line "N passed, N failed, N skipped".
 
-TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c tests/render_pictures.c
-TEST_HDR := $(wildcard tests/*.h)
+TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c tests/render_pictures.c $(API_SEQ_SRC)
+TEST_HDR := $(wildcard tests/*.h) tests/fuzz/api_sequence.h
 
 $(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
 	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
@@ -347,9 +350,10 @@ bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-devices
 bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench
 
-# ---- fuzzing: every tests/fuzz/fuzz_NAME.c (the library's parsers and the
-# demo's device layer), seeds in tests/fuzz/corpus/NAME, dictionary
-# tests/fuzz/NAME.dict when present; FUZZ_SECONDS each ---------------------
+# ---- fuzzing: every tests/fuzz/fuzz_NAME.c (the library's parsers, sequences
+# of API calls and the demo's device layer), seeds in tests/fuzz/corpus/NAME,
+# dictionary tests/fuzz/NAME.dict and libFuzzer flags tests/fuzz/NAME.options
+# when present; FUZZ_SECONDS each; built with the guard words (HAIR_DEBUG_GUARDS) ----
 FUZZ_SECONDS ?= 30
 FUZZ_SRC := $(if $(FUZZ_ONLY),$(patsubst %,tests/fuzz/fuzz_%.c,$(FUZZ_ONLY)),$(wildcard tests/fuzz/fuzz_*.c))
 
@@ -360,11 +364,13 @@ fuzz:
 	  name=$$(basename $$src .c); short=$${name#fuzz_}; \
 	  echo "== $$name ($(FUZZ_SECONDS) s)"; \
 	  clang -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(LIB_FP) \
-	    -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -Ilibhair/include -Ilibhair/src -Idemo/devices -o $(BUILD)/fuzz/$$name $$src $(LIB_SRC) $(DEVICES_SRC) -lm; \
+	    -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -DHAIR_DEBUG_GUARDS -Ilibhair/include -Ilibhair/src -Idemo/devices \
+	    -o $(BUILD)/fuzz/$$name $$src $(API_SEQ_SRC) $(LIB_SRC) $(DEVICES_SRC) -lm; \
 	  mkdir -p $(BUILD)/fuzz/corpus-$$short; \
 	  dict=""; [ -f tests/fuzz/$$short.dict ] && dict="-dict=tests/fuzz/$$short.dict"; \
 	  seeds=""; [ -d tests/fuzz/corpus/$$short ] && seeds="tests/fuzz/corpus/$$short"; \
-	  $(BUILD)/fuzz/$$name -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz/$$name- $$dict $(BUILD)/fuzz/corpus-$$short $$seeds; \
+	  opts=""; [ -f tests/fuzz/$$short.options ] && opts=$$(cat tests/fuzz/$$short.options); \
+	  $(BUILD)/fuzz/$$name -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(BUILD)/fuzz/$$name- $$dict $$opts $(BUILD)/fuzz/corpus-$$short $$seeds; \
 	done
 
 clean:

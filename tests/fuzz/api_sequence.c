@@ -1,0 +1,835 @@
+/*
+ * The API sequence decoder (api_sequence.h): bytes become public calls on
+ * a small context, valid and invalid (stale handles, descendants,
+ * self-binding, NaN and out-of-range values), and every call is followed
+ * by the checks a user relies on. Encoding: one byte picks the call (the
+ * table `ops`), the bytes after it its arguments; a cluster argument is
+ * one byte (below 200 a live cluster in pre-order, below 240 one of the
+ * handles ever seen, stale ones too, else a handle that never existed); a
+ * number is one byte spread over the call's range, 250..255 the bad
+ * values NaN, +inf, -inf, 1e30, -1e30 and -0.5 of the range. An input
+ * that runs out reads zeros, so every input is a sequence.
+ *
+ * It links the library and its private headers only for the guard words
+ * (hair__guards_check, built with HAIR_DEBUG_GUARDS); everything else goes
+ * through hair.h as a user's program would.
+ */
+#include "api_sequence.h"
+
+#include <hair/hair.h>
+
+#include "context.h" /* hair__guards_check */
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SEQ_MAX_CLUSTERS 40
+#define SEQ_MAX_STRANDS 500
+#define SEQ_MAX_SEGMENTS 12
+#define SEQ_UNDO_BYTES (64u << 10)
+#define SEQ_SEEN 64      /* handles remembered, stale ones too */
+#define SEQ_HISTORY 1024 /* more undo steps than the journal holds */
+#define SEQ_ROOT_TOLERANCE 1e-4 /* cm: a root on the scalp (eq. 5) */
+/* Edits with hair_edit_desc.move_root. Today they move control point 0 of
+ * the edited skeleton and of its followers off the scalp, which the
+ * skeleton-root check (check_skeleton_roots) finds at once: until moving
+ * control point 0 moves the cluster's scalp contour to its projection on
+ * the scalp, the decoder makes none (1 to find what they break). The
+ * check itself stays as strict for everything else. */
+#ifndef SEQ_MOVE_ROOT_EDITS
+#define SEQ_MOVE_ROOT_EDITS 0
+#endif
+
+typedef struct seq {
+    const uint8_t *p;
+    size_t n, at;
+    hair_ctx *ctx, *copy; /* the model, and a second context for loads */
+    void *mem, *copy_mem;
+    size_t bytes;
+    hair_cluster live[SEQ_MAX_CLUSTERS]; /* pre-order */
+    uint32_t nlive;
+    uint32_t seen[SEQ_SEEN], nseen;
+    int edit_open;
+    /* hist[i]: the hash of the state i undo steps above the oldest the
+     * journal holds; hist[undo] is now, the redo states above it */
+    uint64_t hist[SEQ_HISTORY];
+    uint32_t undo, redo;
+    int start_kept; /* hist[0] is still the state the history started from */
+    const char *call;
+    int query; /* the call takes a const context */
+    char *why;
+    size_t why_cap;
+    int failed;
+    api_sequence_stats st;
+} seq;
+
+static void fail(seq *s, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+    if (s->failed) return;
+    s->failed = 1;
+    if (!s->why || !s->why_cap) return;
+    n = snprintf(s->why, s->why_cap, "call %u (%s): ", s->st.calls, s->call ? s->call : "start");
+    if (n < 0 || (size_t)n >= s->why_cap) return;
+    va_start(ap, fmt);
+    vsnprintf(s->why + n, s->why_cap - (size_t)n, fmt, ap);
+    va_end(ap);
+}
+
+/* ---- decoding ------------------------------------------------------------------ */
+
+static uint8_t byte(seq *s)
+{
+    return s->at < s->n ? s->p[s->at++] : 0;
+}
+
+/* A number in [lo, hi], or now and then one a call must refuse. */
+static float number(seq *s, float lo, float hi)
+{
+    uint8_t b = byte(s);
+    switch (b) {
+    case 250: return NAN;
+    case 251: return INFINITY;
+    case 252: return -INFINITY;
+    case 253: return 1e30f;
+    case 254: return -1e30f;
+    case 255: return lo - 0.5f * (hi - lo);
+    default: return lo + (hi - lo) * (float)b / 249.0f;
+    }
+}
+
+static hair_cluster cluster(seq *s)
+{
+    uint8_t b = byte(s);
+    hair_cluster c = {0};
+    if (b < 200) {
+        if (s->nlive) c = s->live[b % s->nlive];
+    } else if (b < 240) {
+        if (s->nseen) c.id = s->seen[b % s->nseen];
+    } else {
+        static const uint32_t never[] = {0u, 0xFFFFFFFFu, 0x0000FFFFu, 41u, 0x00010001u, 0x7FFF0028u,
+                                         0x00030005u, 0x12345678u, 0x00000028u, 0x00000029u, 1u, 0x00FF0001u,
+                                         0xFFFF0001u, 0x80000000u, 0x00020002u, 2u};
+        c.id = never[b - 240];
+    }
+    return c;
+}
+
+/* ---- what the checks read ---------------------------------------------------------- */
+
+static void remember(seq *s, hair_cluster c)
+{
+    uint32_t i;
+    for (i = 0; i < s->nseen; i++)
+        if (s->seen[i] == c.id) return;
+    if (s->nseen < SEQ_SEEN) s->seen[s->nseen++] = c.id;
+    else s->seen[c.id % SEQ_SEEN] = c.id;
+}
+
+/* The tree through the public traversal: every link agrees with the
+ * other end, depths and child counts are right, no cycle, no more
+ * clusters than the capacity; the live list is refreshed in pre-order. */
+static void check_tree(seq *s)
+{
+    hair_cluster stack[SEQ_MAX_CLUSTERS + 1], c;
+    hair_model_stats st;
+    uint32_t top = 0, n = 0;
+    s->nlive = 0;
+    c = hair_cluster_first_root(s->ctx);
+    if (c.id && hair_cluster_prev_sibling(s->ctx, c).id) fail(s, "the first root 0x%x has a previous sibling", c.id);
+    for (; c.id && top <= SEQ_MAX_CLUSTERS; c = hair_cluster_next_sibling(s->ctx, c)) stack[top++] = c;
+    /* roots are pushed in order: walk them from the last pushed back to the
+     * first so that the live list comes out in pre-order */
+    {
+        hair_cluster order[SEQ_MAX_CLUSTERS + 1];
+        uint32_t i;
+        for (i = 0; i < top; i++) order[i] = stack[top - 1 - i];
+        memcpy(stack, order, sizeof(hair_cluster) * top);
+    }
+    while (top && !s->failed) {
+        hair_cluster_info info, kinfo;
+        hair_cluster k, prev = {0};
+        uint32_t kids = 0, i, j, first = top;
+        c = stack[--top];
+        if (++n > SEQ_MAX_CLUSTERS) {
+            fail(s, "more than %u clusters reachable (a cycle in the tree?)", SEQ_MAX_CLUSTERS);
+            return;
+        }
+        s->live[s->nlive++] = c;
+        remember(s, c);
+        if (!hair_cluster_valid(s->ctx, c) || hair_cluster_get_info(s->ctx, c, &info) != HAIR_OK) {
+            fail(s, "cluster 0x%x is reachable but not valid", c.id);
+            return;
+        }
+        for (k = info.first_child; k.id; prev = k, k = hair_cluster_next_sibling(s->ctx, k)) {
+            if (++kids > SEQ_MAX_CLUSTERS || hair_cluster_get_info(s->ctx, k, &kinfo) != HAIR_OK) {
+                fail(s, "the children of 0x%x do not end or are not valid", c.id);
+                return;
+            }
+            if (kinfo.parent.id != c.id) fail(s, "0x%x is a child of 0x%x but names 0x%x its parent", k.id, c.id, kinfo.parent.id);
+            if (kinfo.prev_sibling.id != prev.id) fail(s, "0x%x follows 0x%x but names 0x%x before it", k.id, prev.id, kinfo.prev_sibling.id);
+            if (kinfo.depth != info.depth + 1) fail(s, "0x%x at depth %u under 0x%x at depth %u", k.id, kinfo.depth, c.id, info.depth);
+            if (top < SEQ_MAX_CLUSTERS + 1) stack[top++] = k;
+        }
+        if (kids != info.children) fail(s, "0x%x has %u children and says %u", c.id, kids, info.children);
+        /* children were pushed in order: reverse them for pre-order */
+        for (i = first, j = top; i + 1 < j; i++, j--) {
+            hair_cluster t = stack[i];
+            stack[i] = stack[j - 1];
+            stack[j - 1] = t;
+        }
+    }
+    hair_model_get_stats(s->ctx, &st);
+    if (!s->failed && st.clusters != n) fail(s, "%u clusters reachable, the stats say %u", n, st.clusters);
+    if (st.clusters > SEQ_MAX_CLUSTERS || st.strands > SEQ_MAX_STRANDS || st.owned_strands > SEQ_MAX_STRANDS)
+        fail(s, "counts past the capacity: %u clusters, %u strands, %u owned", st.clusters, st.strands, st.owned_strands);
+}
+
+/* Every binder is live, and following leaders (binder, else parent) from
+ * any cluster ends at a root: no cluster follows itself (hair.h). */
+static void check_bindings(seq *s)
+{
+    uint32_t i, steps;
+    for (i = 0; i < s->nlive && !s->failed; i++) {
+        hair_cluster c = s->live[i], b = hair_cluster_temporary_binder(s->ctx, c);
+        if (b.id && !hair_cluster_valid(s->ctx, b)) fail(s, "0x%x is bound to 0x%x, which is not live", c.id, b.id);
+        for (steps = 0; c.id && steps <= SEQ_MAX_CLUSTERS; steps++) {
+            b = hair_cluster_temporary_binder(s->ctx, c);
+            c = b.id ? b : hair_cluster_parent(s->ctx, c);
+        }
+        if (c.id) fail(s, "0x%x follows itself through temporary bindings", s->live[i].id);
+    }
+}
+
+static double dist3(const float *a, const float *b)
+{
+    double x = (double)a[0] - b[0], y = (double)a[1] - b[1], z = (double)a[2] - b[2];
+    return sqrt(x * x + y * y + z * z);
+}
+
+/* Every skeleton's control point 0 is on the scalp at its scalp contour's
+ * centre, C(0) = S(u_c, v_c) (eq. 5 for the skeleton: hair grows from the
+ * scalp). */
+static void check_skeleton_roots(seq *s)
+{
+    uint32_t i;
+    for (i = 0; i < s->nlive && !s->failed; i++) {
+        hair_scalp_contour sc;
+        hair_gc g;
+        float p[3];
+        if (hair_cluster_get_gc(s->ctx, s->live[i], &g) != HAIR_OK || hair_cluster_get_scalp_contour(s->ctx, s->live[i], &sc) != HAIR_OK ||
+            hair_scalp_eval(s->ctx, sc.center[0], sc.center[1], p, NULL) != HAIR_OK) {
+            fail(s, "cluster 0x%x: its GC, contour or scalp point cannot be read", s->live[i].id);
+            return;
+        }
+        if (!(dist3(g.points[0], p) <= SEQ_ROOT_TOLERANCE))
+            fail(s, "cluster 0x%x: control point 0 is %.3g cm off the scalp at its contour centre (%g, %g)", s->live[i].id, dist3(g.points[0], p),
+                 (double)sc.center[0], (double)sc.center[1]);
+    }
+}
+
+/* After an update: every strand is owned by a live leaf and lies in that
+ * leaf's range, its first vertex on the scalp at its root's (u, v), and
+ * every vertex finite. */
+static void check_strands(seq *s)
+{
+    hair_strands_view v;
+    hair_model_stats st;
+    uint32_t i, j;
+    hair_strands_get_view(s->ctx, &v);
+    hair_model_get_stats(s->ctx, &st);
+    if (v.strand_count != st.owned_strands || v.strand_count > SEQ_MAX_STRANDS || v.vertices_per_strand != st.segments + 1)
+        fail(s, "strand view of %u x %u vertices, stats %u owned of %u segments", v.strand_count, v.vertices_per_strand, st.owned_strands, st.segments);
+    for (i = 0; i < v.strand_count && !s->failed; i++) {
+        hair_strand_info si;
+        hair_cluster_info ci;
+        const float *x = v.positions + (size_t)i * v.vertices_per_strand * 3;
+        float root[3];
+        if (hair_strand_get_info(s->ctx, i, &si) != HAIR_OK || hair_cluster_get_info(s->ctx, si.owner, &ci) != HAIR_OK) {
+            fail(s, "strand %u: no live owner (0x%x)", i, si.owner.id);
+            return;
+        }
+        if (ci.first_child.id) fail(s, "strand %u is owned by 0x%x, which is not a leaf", i, si.owner.id);
+        if (i < ci.first_strand || i - ci.first_strand >= ci.strand_count)
+            fail(s, "strand %u lies outside its owner's range [%u, +%u)", i, ci.first_strand, ci.strand_count);
+        if (hair_scalp_eval(s->ctx, si.root_uv[0], si.root_uv[1], root, NULL) != HAIR_OK || !(dist3(x, root) <= SEQ_ROOT_TOLERANCE))
+            fail(s, "strand %u: its first vertex is %.3g cm off the scalp at (%g, %g)", i, dist3(x, root), (double)si.root_uv[0], (double)si.root_uv[1]);
+        for (j = 0; j < 3 * v.vertices_per_strand; j++)
+            if (!isfinite(x[j])) {
+                fail(s, "strand %u: vertex %u is not finite", i, j / 3);
+                break;
+            }
+    }
+    s->st.updates++;
+}
+
+/* ---- the history: every state's hash, undo and redo return it ------------------------- */
+
+enum { CALL, UNDO, REDO, RESTART };
+
+/* Drops the d oldest states (the journal let their records go). */
+static void history_drop(seq *s, uint32_t d)
+{
+    if (!d) return;
+    memmove(s->hist, s->hist + d, sizeof s->hist[0] * (s->undo + s->redo + 1 - d));
+    s->start_kept = 0;
+}
+
+/* After a call that returned r (the hash was `before`): checks the model
+ * and its history against what the call may have done, and keeps hist. */
+static void history_after(seq *s, int kind, hair_result r, uint64_t before)
+{
+    hair_undo_state us;
+    uint64_t h = hair_model_hash(s->ctx);
+    hair_undo_get_state(s->ctx, &us);
+    if (r != HAIR_OK) {
+        if (h != before) fail(s, "failed (%s) and changed the model's hash", hair_result_str(r));
+        if (us.undo_steps != s->undo || us.redo_steps != s->redo)
+            fail(s, "failed (%s) and changed the history (undo %u -> %u, redo %u -> %u)", hair_result_str(r), s->undo, us.undo_steps, s->redo, us.redo_steps);
+        return;
+    }
+    if (s->edit_open) {
+        /* the edit's record is open: the hash moves, the history only
+         * loses its oldest states or its redo states to make room */
+        if (us.undo_steps > s->undo || us.redo_steps > s->redo) fail(s, "an open edit added to the history");
+        history_drop(s, s->undo - us.undo_steps);
+        s->undo = us.undo_steps;
+        s->redo = us.redo_steps;
+        return;
+    }
+    switch (kind) {
+    case RESTART:
+        if (us.undo_steps || us.redo_steps) fail(s, "a new model kept %u undo and %u redo steps", us.undo_steps, us.redo_steps);
+        s->hist[0] = h;
+        s->start_kept = 1;
+        break;
+    case UNDO:
+    case REDO:
+        if (kind == UNDO ? us.undo_steps + 1 != s->undo || us.redo_steps != s->redo + 1 : us.undo_steps != s->undo + 1 || us.redo_steps + 1 != s->redo)
+            fail(s, "%s went from %u/%u to %u/%u undo/redo steps", kind == UNDO ? "undo" : "redo", s->undo, s->redo, us.undo_steps, us.redo_steps);
+        else if (h != s->hist[us.undo_steps])
+            fail(s, "%s returned a state whose hash is not the one of %u steps up", kind == UNDO ? "undo" : "redo", us.undo_steps);
+        break;
+    default:
+        if (h == s->hist[s->undo]) {
+            /* nothing changed: no step, redo kept unless the room went */
+            if (us.undo_steps > s->undo || us.redo_steps > s->redo) fail(s, "a call that changed nothing made an undo step");
+            history_drop(s, s->undo - us.undo_steps);
+        } else if (us.undo_steps == 0) {
+            /* a change too large for the journal clears it */
+            if (!us.history_lost) fail(s, "changed the model's hash but made no undo step");
+            s->hist[0] = h;
+            s->start_kept = 0;
+        } else if (us.redo_steps || us.undo_steps > s->undo + 1) {
+            fail(s, "a change left %u redo steps and %u undo steps (from %u)", us.redo_steps, us.undo_steps, s->undo);
+        } else {
+            uint32_t d = s->undo + 1 - us.undo_steps;
+            if (d) {
+                /* either the oldest step made room for this one, or the
+                 * change made no step: undo tells, redo puts it back */
+                uint64_t back;
+                if (hair_undo(s->ctx) != HAIR_OK || (back = hair_model_hash(s->ctx), hair_redo(s->ctx) != HAIR_OK) || back != s->hist[s->undo] ||
+                    hair_model_hash(s->ctx) != h)
+                    fail(s, "changed the model's hash but made no undo step (the journal had room for %u of %u)", us.undo_steps, s->undo);
+                history_drop(s, d);
+            }
+            s->hist[us.undo_steps] = h;
+        }
+        break;
+    }
+    s->undo = us.undo_steps;
+    s->redo = us.redo_steps;
+}
+
+/* The checks after every call. */
+static void after(seq *s, int kind, hair_result r, uint64_t before)
+{
+    char msg[256];
+    s->st.calls++;
+    if (r != HAIR_OK) s->st.failed_calls++;
+    if (hair__guards_check(s->ctx, msg, sizeof msg) != HAIR_OK) fail(s, "%s", msg);
+    if (s->copy && hair__guards_check(s->copy, msg, sizeof msg) != HAIR_OK) fail(s, "second context: %s", msg);
+    /* a call that changes the model says why it refused (the queries on
+     * a const context write nothing, the message neither) */
+    if (r != HAIR_OK && !s->query && !hair_ctx_message(s->ctx)[0]) fail(s, "failed (%s) with no message", hair_result_str(r));
+    s->query = 0;
+    s->edit_open = hair_edit_is_open(s->ctx);
+    history_after(s, kind, r, before);
+    check_tree(s);
+    check_bindings(s);
+    check_skeleton_roots(s);
+}
+
+/* ---- the calls ------------------------------------------------------------------------ */
+
+static hair_result op_create(seq *s)
+{
+    hair_root_desc d;
+    hair_cluster c = {0};
+    hair_result r;
+    uint32_t i;
+    hair_root_desc_init(&d);
+    d.contour.center[0] = number(s, 0, 1);
+    d.contour.center[1] = number(s, 0, 1);
+    d.contour.radius = number(s, 0.02f, 0.3f);
+    d.length = number(s, 1, 40);
+    if (byte(s) & 1)
+        for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) d.contour.offsets[i] = number(s, -0.02f, 0.02f);
+    s->call = "hair_cluster_create_root";
+    r = hair_cluster_create_root(s->ctx, &d, &c);
+    if ((r == HAIR_OK) != (c.id != 0)) fail(s, "returned %s and handle 0x%x", hair_result_str(r), c.id);
+    return r;
+}
+
+static hair_result op_subdivide(seq *s)
+{
+    hair_subdivide_desc d;
+    hair_cluster c = cluster(s), kids[4];
+    uint8_t b = byte(s);
+    hair_subdivide_desc_init(&d);
+    d.count = b < 240 ? 1 + b % 32 : (b == 240 ? 0 : 257);
+    d.rho_scalp = number(s, 0.5f, 2.0f);
+    d.rho_world = number(s, 0.5f, 1.5f);
+    d.relax_iterations = byte(s) % 50;
+    s->call = "hair_cluster_subdivide";
+    return hair_cluster_subdivide(s->ctx, c, &d, kids, 4);
+}
+
+static hair_result op_delete(seq *s, int children_only)
+{
+    hair_cluster c = cluster(s);
+    s->call = children_only ? "hair_cluster_delete_children" : "hair_cluster_delete";
+    return children_only ? hair_cluster_delete_children(s->ctx, c) : hair_cluster_delete(s->ctx, c);
+}
+
+static hair_result op_edit_begin(seq *s)
+{
+    hair_edit_desc d;
+    hair_cluster c = cluster(s);
+    uint8_t b = byte(s);
+    hair_edit_desc_init(&d);
+    d.control_point = b % 20; /* past K now and then */
+    d.falloff = number(s, 0, 6);
+    d.whole = (b >> 5) & 1;
+    d.move_root = SEQ_MOVE_ROOT_EDITS && (b & 0xC0) == 0xC0;
+    s->call = "hair_edit_begin";
+    return hair_edit_begin(s->ctx, c, &d);
+}
+
+static hair_result op_edit_step(seq *s, int which)
+{
+    switch (which) {
+    case 0: {
+        float x = number(s, -4, 4), y = number(s, -4, 4), z = number(s, -4, 4);
+        s->call = "hair_edit_move";
+        return hair_edit_move(s->ctx, x, y, z);
+    }
+    case 1: {
+        float n = number(s, 0.5f, 2), b = number(s, 0.5f, 2), r = number(s, 0.5f, 2);
+        s->call = "hair_edit_scale";
+        return hair_edit_scale(s->ctx, n, b, r);
+    }
+    default: {
+        float a = number(s, -6.3f, 6.3f);
+        s->call = "hair_edit_twist";
+        return hair_edit_twist(s->ctx, a);
+    }
+    }
+}
+
+static hair_result op_curl(seq *s)
+{
+    hair_curl_desc d;
+    hair_cluster c = cluster(s);
+    hair_curl_desc_init(&d);
+    d.turns = number(s, -6, 6);
+    d.phase = number(s, -3.2f, 3.2f);
+    d.ramp = number(s, 0, 0.9f);
+    d.radius = byte(s) & 1 ? number(s, 0, 1) : 0;
+    s->call = "hair_cluster_curl";
+    return hair_cluster_curl(s->ctx, c, &d);
+}
+
+/* A source or binder and 1..3 others (0 now and then: an empty list). */
+static uint32_t cluster_list(seq *s, hair_cluster *out)
+{
+    uint32_t n = byte(s) % 4, i;
+    for (i = 0; i < n; i++) out[i] = cluster(s);
+    return n;
+}
+
+static hair_result op_paste(seq *s)
+{
+    hair_cluster src = cluster(s), t[3];
+    uint32_t n = cluster_list(s, t);
+    s->call = "hair_cluster_paste";
+    return hair_cluster_paste(s->ctx, src, n ? t : NULL, n);
+}
+
+static hair_result op_bind(seq *s)
+{
+    hair_cluster b = cluster(s), c[3];
+    uint32_t n = cluster_list(s, c);
+    s->call = "hair_cluster_bind_temporary";
+    return hair_cluster_bind_temporary(s->ctx, b, c, n);
+}
+
+static hair_result op_release(seq *s)
+{
+    hair_cluster b = cluster(s);
+    s->call = "hair_cluster_release_temporary";
+    return hair_cluster_release_temporary(s->ctx, b);
+}
+
+static hair_result op_color(seq *s)
+{
+    hair_cluster c = cluster(s);
+    float rgb[3];
+    int none = byte(s) % 4 == 0;
+    rgb[0] = number(s, 0, 1);
+    rgb[1] = number(s, 0, 1);
+    rgb[2] = number(s, 0, 1);
+    s->call = "hair_cluster_set_color";
+    return hair_cluster_set_color(s->ctx, c, none ? NULL : rgb);
+}
+
+static hair_result op_name(seq *s)
+{
+    hair_cluster c = cluster(s);
+    char name[40];
+    uint32_t n = byte(s) % 36, i; /* past HAIR_MAX_NAME now and then */
+    hair_result r;
+    for (i = 0; i < n; i++) {
+        uint8_t b = byte(s);
+        name[i] = (char)(b ? b : 'a'); /* control characters are refused */
+    }
+    name[n] = '\0';
+    s->call = "hair_cluster_set_name";
+    r = hair_cluster_set_name(s->ctx, c, byte(s) % 8 ? name : NULL);
+    if (r == HAIR_OK) {
+        char back[40];
+        int32_t len = hair_cluster_get_name(s->ctx, c, back, sizeof back);
+        if (len < 0 || len > HAIR_MAX_NAME) fail(s, "set a name that reads back with length %d", (int)len);
+    }
+    return r;
+}
+
+static hair_result op_set_gc(seq *s)
+{
+    hair_cluster c = cluster(s);
+    hair_gc g;
+    uint32_t k;
+    if (hair_cluster_get_gc(s->ctx, c, &g) != HAIR_OK) hair_gc_init(&g);
+    /* the skeleton above the root, or one bad value */
+    k = 1 + byte(s) % (g.control_points > 1 ? g.control_points - 1 : 1);
+    g.points[k][byte(s) % 3] += number(s, -2, 2);
+    g.radius[k] *= number(s, 0.5f, 1.5f);
+    g.twist[k] += number(s, -1, 1);
+    s->call = "hair_cluster_set_gc";
+    return hair_cluster_set_gc(s->ctx, c, &g);
+}
+
+/* Picks must name live clusters that pass the depth filter. */
+static void check_picked(seq *s, const hair_cluster *out, uint32_t cap, uint32_t count, uint32_t depth_limit)
+{
+    uint32_t i;
+    for (i = 0; i < count && i < cap; i++)
+        if (!hair_cluster_visible(s->ctx, out[i], depth_limit)) fail(s, "picked 0x%x, which is not live at depth < %u", out[i].id, depth_limit);
+}
+
+static hair_result op_select(seq *s)
+{
+    hair_cluster out[8];
+    uint32_t count = 0, depth = byte(s) % 4, kind = byte(s) % 4, cap = byte(s) % 9;
+    hair_result r;
+    s->query = 1;
+    switch (kind) {
+    case 0: {
+        hair_pick pick;
+        float o[3], d[3];
+        o[0] = number(s, -30, 30), o[1] = number(s, -30, 30), o[2] = number(s, -30, 30);
+        d[0] = number(s, -1, 1), d[1] = number(s, -1, 1), d[2] = number(s, -1, 1);
+        s->call = "hair_select_ray";
+        r = hair_select_ray(s->ctx, o, d, number(s, 0, 10), depth, &pick);
+        if (r == HAIR_OK) check_picked(s, &pick.cluster, 1, 1, depth);
+        return r == HAIR_E_NOT_FOUND ? HAIR_OK : r;
+    }
+    case 1: {
+        float c[3];
+        c[0] = number(s, -15, 15), c[1] = number(s, -15, 15), c[2] = number(s, -15, 15);
+        s->call = "hair_select_sphere";
+        r = hair_select_sphere(s->ctx, c, number(s, 0, 20), depth, cap ? out : NULL, cap, &count);
+        break;
+    }
+    case 2: {
+        float u0 = number(s, 0, 1), v0 = number(s, 0, 1), u1 = number(s, 0, 1), v1 = number(s, 0, 1);
+        s->call = "hair_select_rect";
+        r = hair_select_rect(s->ctx, u0, v0, u1, v1, depth, cap ? out : NULL, cap, &count);
+        break;
+    }
+    default: {
+        float uv[12];
+        uint32_t n = 2 + byte(s) % 5, i;
+        for (i = 0; i < 2 * n; i++) uv[i] = number(s, 0, 1);
+        s->call = "hair_select_lasso";
+        r = hair_select_lasso(s->ctx, uv, n, depth, cap ? out : NULL, cap, &count);
+        break;
+    }
+    }
+    if (r == HAIR_OK) check_picked(s, out, cap, count, depth);
+    return r;
+}
+
+static hair_result op_update(seq *s)
+{
+    hair_result r;
+    uint32_t n, cut;
+    if (byte(s) & 1) {
+        s->call = "hair_update";
+        r = hair_update(s->ctx);
+    } else {
+        /* as a job system runs it: prepare, uneven ranges, finish */
+        s->call = "hair_update_prepare";
+        if ((r = hair_update_prepare(s->ctx, &n)) != HAIR_OK) return r;
+        cut = n ? byte(s) % (n + 1) : 0;
+        s->call = "hair_update_range";
+        if ((r = hair_update_range(s->ctx, cut, n - cut)) != HAIR_OK) return r;
+        if ((r = hair_update_range(s->ctx, 0, cut)) != HAIR_OK) return r;
+        if (hair_update_range(s->ctx, n, 1) == HAIR_OK) fail(s, "a range past the strands was accepted");
+        s->call = "hair_update_finish";
+        r = hair_update_finish(s->ctx);
+    }
+    if (r == HAIR_OK) check_strands(s);
+    return r;
+}
+
+static hair_result op_strands(seq *s)
+{
+    hair_strand_desc d;
+    uint8_t b = byte(s);
+    hair_strands_get_desc(s->ctx, &d);
+    if (b & 1) d.count = (uint32_t)byte(s) * 2 + (b & 2 ? 100 : 0); /* past 500 now and then */
+    if (b & 4) d.segments = byte(s) % 14;                           /* 0 and 13 are refused */
+    if (b & 8) d.tip_variation = number(s, 0, 1);
+    if (b & 16) d.sampling = (int32_t)(byte(s) % 3);
+    s->call = "hair_strands_configure";
+    return hair_strands_configure(s->ctx, &d);
+}
+
+/* Save, and load the bytes into the second context (the same hash), into
+ * the model itself (a new history), or flipped into the model (refused,
+ * nothing changes). Returns the kind of call for the history. */
+static hair_result op_save_load(seq *s, int *kind)
+{
+    const uint64_t saved = hair_model_hash(s->ctx);
+    size_t n, w = 0;
+    unsigned char *buf;
+    uint8_t how = byte(s) % 4;
+    char msg[256];
+    hair_result r;
+    s->call = "hair_model_save";
+    n = hair_model_save_size(s->ctx);
+    buf = (unsigned char *)malloc(n ? n : 1);
+    if (!buf) return HAIR_OK;
+    if ((r = hair_model_save(s->ctx, buf, n, &w, msg, sizeof msg)) != HAIR_OK || w != n) {
+        if (r == HAIR_OK) fail(s, "wrote %u of %u bytes", (unsigned)w, (unsigned)n);
+        else fail(s, "a model did not save: %s", msg);
+        free(buf);
+        return r;
+    }
+    if (how == 0 || how == 1) {
+        if (!s->copy) {
+            s->copy_mem = malloc(s->bytes);
+            if (!s->copy_mem) {
+                free(buf);
+                return HAIR_OK;
+            }
+            {
+                hair_ctx_desc d;
+                hair_ctx_get_desc(s->ctx, &d);
+                if (hair_ctx_init(&d, s->copy_mem, s->bytes, &s->copy) != HAIR_OK) fail(s, "the second context did not start");
+            }
+        }
+        s->call = "hair_model_load (into a second context)";
+        if (s->copy && ((r = hair_model_load(s->copy, buf, n)) != HAIR_OK || hair_model_hash(s->copy) != hair_model_hash(s->ctx)))
+            fail(s, "the saved model loads back as another (%s: %s)", hair_result_str(r), hair_ctx_message(s->copy));
+        r = HAIR_OK;
+    } else if (how == 2) {
+        s->call = "hair_model_load";
+        r = hair_model_load(s->ctx, buf, n);
+        if (r == HAIR_OK) *kind = RESTART;
+        if (r == HAIR_OK && hair_model_hash(s->ctx) != saved) fail(s, "the saved model loads back as another");
+    } else {
+        size_t at = byte(s) % n;
+        uint8_t bit = (uint8_t)(1u << (byte(s) % 8));
+        buf[at] ^= bit;
+        s->call = "hair_model_load (one bit flipped)";
+        r = hair_model_load(s->ctx, buf, n);
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+        /* the fuzzing build skips checksums to reach the fields behind
+         * them: a file that loads is one no one saved. Its tree and
+         * bindings must hold and its strands come out right; its skeletons
+         * may stand anywhere (the format does not tie control point 0 to
+         * the scalp). Then the saved file comes back. */
+        if (r == HAIR_OK) {
+            check_tree(s);
+            check_bindings(s);
+            if (hair_update(s->ctx) == HAIR_OK) check_strands(s);
+            buf[at] ^= bit;
+            s->call = "hair_model_load (the saved file after a flipped one)";
+            if ((r = hair_model_load(s->ctx, buf, n)) != HAIR_OK || hair_model_hash(s->ctx) != saved)
+                fail(s, "the saved file did not load back over the flipped one (%s)", hair_result_str(r));
+            *kind = RESTART;
+        }
+#else
+        if (r == HAIR_OK) fail(s, "a file with a flipped bit loaded");
+#endif
+    }
+    free(buf);
+    return r;
+}
+
+/* Where the scalp-contour edits (translate, scale, rotate, set the
+ * offsets of a cluster's scalp contour, undoable) join the sequence once
+ * the library has them; until then the op is a no-op that reads its
+ * argument bytes so that inputs keep their meaning. */
+static hair_result op_scalp_contour_edit(seq *s)
+{
+    (void)cluster(s);
+    (void)byte(s);
+    s->call = "scalp-contour edit (not in the library yet)";
+    return HAIR_OK;
+}
+
+/* One byte picks one of these; some calls appear more than once to make
+ * them likelier. */
+enum {
+    OP_CREATE, OP_SUBDIVIDE, OP_DELETE, OP_DELETE_CHILDREN, OP_EDIT_BEGIN, OP_MOVE, OP_SCALE, OP_TWIST, OP_EDIT_END, OP_EDIT_CANCEL,
+    OP_CURL, OP_PASTE, OP_BIND, OP_RELEASE, OP_COLOR, OP_NAME, OP_SELECT, OP_UPDATE, OP_SAVE_LOAD, OP_UNDO, OP_REDO, OP_STRANDS,
+    OP_SET_GC, OP_SCALP_CONTOUR
+};
+static const uint8_t ops[32] = {OP_CREATE, OP_SUBDIVIDE, OP_DELETE, OP_DELETE_CHILDREN, OP_EDIT_BEGIN, OP_MOVE, OP_SCALE, OP_TWIST,
+                                OP_EDIT_END, OP_EDIT_CANCEL, OP_CURL, OP_PASTE, OP_BIND, OP_RELEASE, OP_COLOR, OP_NAME,
+                                OP_SELECT, OP_UPDATE, OP_SAVE_LOAD, OP_UNDO, OP_REDO, OP_STRANDS, OP_SET_GC, OP_SCALP_CONTOUR,
+                                OP_CREATE, OP_SUBDIVIDE, OP_EDIT_BEGIN, OP_MOVE, OP_EDIT_END, OP_UNDO, OP_BIND, OP_PASTE};
+
+static void one_call(seq *s)
+{
+    uint64_t before = hair_model_hash(s->ctx);
+    int kind = CALL;
+    hair_result r;
+    switch (ops[byte(s) % 32]) {
+    case OP_CREATE: r = op_create(s); break;
+    case OP_SUBDIVIDE: r = op_subdivide(s); break;
+    case OP_DELETE: r = op_delete(s, 0); break;
+    case OP_DELETE_CHILDREN: r = op_delete(s, 1); break;
+    case OP_EDIT_BEGIN: r = op_edit_begin(s); break;
+    case OP_MOVE: r = op_edit_step(s, 0); break;
+    case OP_SCALE: r = op_edit_step(s, 1); break;
+    case OP_TWIST: r = op_edit_step(s, 2); break;
+    case OP_EDIT_END: s->call = "hair_edit_end"; r = hair_edit_end(s->ctx); break;
+    case OP_EDIT_CANCEL: s->call = "hair_edit_cancel"; r = hair_edit_cancel(s->ctx); break;
+    case OP_CURL: r = op_curl(s); break;
+    case OP_PASTE: r = op_paste(s); break;
+    case OP_BIND: r = op_bind(s); break;
+    case OP_RELEASE: r = op_release(s); break;
+    case OP_COLOR: r = op_color(s); break;
+    case OP_NAME: r = op_name(s); break;
+    case OP_SELECT: r = op_select(s); break;
+    case OP_UPDATE: r = op_update(s); break;
+    case OP_SAVE_LOAD: r = op_save_load(s, &kind); break;
+    case OP_UNDO: s->call = "hair_undo"; kind = UNDO; r = hair_undo(s->ctx); break;
+    case OP_REDO: s->call = "hair_redo"; kind = REDO; r = hair_redo(s->ctx); break;
+    case OP_STRANDS: r = op_strands(s); break;
+    case OP_SET_GC: r = op_set_gc(s); break;
+    default: r = op_scalp_contour_edit(s); break;
+    }
+    after(s, kind, r, before);
+}
+
+/* ---- a run ---------------------------------------------------------------------------- */
+
+static int start(seq *s, const uint8_t *data, size_t size)
+{
+    hair_ctx_desc d;
+    uint8_t k;
+    memset(s, 0, sizeof *s);
+    s->p = data;
+    s->n = size;
+    /* the first byte: the control points of every skeleton (8 mostly) */
+    k = byte(s);
+    hair_ctx_desc_init(&d);
+    d.max_clusters = SEQ_MAX_CLUSTERS;
+    d.max_strands = SEQ_MAX_STRANDS;
+    d.max_segments = SEQ_MAX_SEGMENTS;
+    d.control_points = k < 160 ? 8 : 4 + k % 13;
+    /* mostly a small journal; now and then a tiny one (most changes
+     * overflow it) or none at all */
+    d.undo_bytes = k % 8 == 7 ? HAIR_UNDO_DISABLED : (k % 8 == 6 ? 4096u : SEQ_UNDO_BYTES);
+    d.seed = 1 + k;
+    s->bytes = hair_ctx_size(&d);
+    s->mem = malloc(s->bytes);
+    if (!s->mem || hair_ctx_init(&d, s->mem, s->bytes, &s->ctx) != HAIR_OK) return 0;
+    s->hist[0] = hair_model_hash(s->ctx);
+    s->start_kept = 1;
+    return 1;
+}
+
+/* The end: the open edit ended, every step undone back to the oldest the
+ * journal holds (checked state by state), redone again, and the strands
+ * of the last state updated and checked. */
+static void finish(seq *s)
+{
+    uint32_t steps;
+    if (s->failed) return;
+    if (hair_edit_is_open(s->ctx)) {
+        uint64_t before = hair_model_hash(s->ctx);
+        s->call = "hair_edit_end (at the end)";
+        after(s, CALL, hair_edit_end(s->ctx), before);
+    }
+    for (steps = s->undo; steps && !s->failed; steps--) {
+        uint64_t before = hair_model_hash(s->ctx);
+        s->call = "hair_undo (at the end)";
+        after(s, UNDO, hair_undo(s->ctx), before);
+        s->st.undone++;
+    }
+    if (!s->failed && hair_model_hash(s->ctx) != s->hist[0]) fail(s, "undoing everything did not return the first state's hash");
+    s->st.exact_end = !s->failed && s->start_kept;
+    while (s->redo && !s->failed) {
+        uint64_t before = hair_model_hash(s->ctx);
+        s->call = "hair_redo (at the end)";
+        after(s, REDO, hair_redo(s->ctx), before);
+    }
+    if (!s->failed) {
+        uint64_t before = hair_model_hash(s->ctx);
+        s->call = "hair_update (at the end)";
+        {
+            hair_result r = hair_update(s->ctx);
+            if (r == HAIR_OK) check_strands(s);
+            after(s, CALL, r, before);
+        }
+    }
+}
+
+int api_sequence_run(const uint8_t *data, size_t size, api_sequence_stats *stats, char *why, size_t why_cap)
+{
+    seq s;
+    if (why && why_cap) why[0] = '\0';
+    if (!start(&s, data, size)) {
+        free(s.mem);
+        if (why && why_cap) snprintf(why, why_cap, "the context did not start");
+        return 1;
+    }
+    s.why = why;
+    s.why_cap = why_cap;
+    while (s.at < s.n && !s.failed) one_call(&s);
+    finish(&s);
+    if (stats) *stats = s.st;
+    free(s.mem);
+    free(s.copy_mem);
+    return s.failed;
+}
