@@ -103,6 +103,11 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(out_sin, float, S);
     HAIR__CARVE(out_theta, float, S);
     HAIR__CARVE(out_eta, float, S);
+    HAIR__CARVE(root_uv, float, S * 2);
+    HAIR__CARVE(root_eta, float, S);
+    HAIR__CARVE(root_r, float, S);
+    HAIR__CARVE(root_theta, float, S);
+    HAIR__CARVE(root_owner, uint32_t, S);
     HAIR__CARVE(positions, float, S * V * 3);
     HAIR__CARVE(resample, float, V * 16);
     HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);

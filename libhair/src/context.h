@@ -164,6 +164,14 @@ struct hair_ctx {
     int32_t update_open;  /* between prepare and finish */
     int32_t update_changes; /* the open update regenerates something */
     uint32_t update_serial; /* updates that changed the strand buffer */
+    /* explicit strand roots (roots.c): with root_count > 0 the strands'
+     * roots are these instead of the sampled sequence (a fitted model) */
+    uint32_t root_count;
+    float *root_uv;       /* 2 per root */
+    float *root_eta;      /* tip length factor */
+    float *root_r;        /* (r, theta) in the GC of root_owner */
+    float *root_theta;
+    uint32_t *root_owner; /* handle id of the leaf (r, theta) belong to, 0 none */
     /* head collision, set by hair_collision_set (strand.c): the CPT is
      * caller-owned and only read, by the update's ranges and edit steps */
     const struct hair_cpt *collider;

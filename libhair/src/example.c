@@ -13,6 +13,7 @@
  * edit the tree once it is built.
  */
 #include "style.h"
+#include "roots.h"
 #include "scalp.h"
 #include "tree.h"
 
@@ -89,6 +90,7 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_example_build: segments = %u exceeds max_segments = %u", d.segments, ctx->desc.max_segments);
 
     hair__tree_reset(ctx);
+    hair__roots_clear(ctx); /* the built-in styles sample their roots */
     /* building is not a sequence of undo steps */
     ctx->journal_suspended = 1;
     r = build(ctx, &d);

@@ -14,6 +14,10 @@ void hair_model_clear(hair_ctx *ctx)
     if (!ctx || ctx->update_open || ctx->edit_open) return;
     hair__tree_reset(ctx);
     hair__journal_reset(ctx);
+    if (ctx->root_count) { /* a bald model samples its roots again (roots.c) */
+        ctx->root_count = 0;
+        ctx->roots_dirty = 1;
+    }
     ctx->owners_dirty = 1;
     ctx->message[0] = '\0';
 }
@@ -43,6 +47,15 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
     h = fnv(h, ctx->scalp_points, sizeof(float) * 3 * ctx->scalp_cols * ctx->scalp_rows);
     h = fnv(h, &ctx->strands, sizeof ctx->strands);
     h = fnv(h, &ctx->first_root, sizeof ctx->first_root);
+    if (ctx->root_count) { /* explicit roots (roots.c); models with sampled roots hash as they always did */
+        const size_t n = ctx->root_count;
+        h = fnv(h, &ctx->root_count, sizeof ctx->root_count);
+        h = fnv(h, ctx->root_uv, sizeof(float) * 2 * n);
+        h = fnv(h, ctx->root_eta, sizeof(float) * n);
+        h = fnv(h, ctx->root_r, sizeof(float) * n);
+        h = fnv(h, ctx->root_theta, sizeof(float) * n);
+        h = fnv(h, ctx->root_owner, sizeof(uint32_t) * n);
+    }
     for (i = 0; i < ctx->desc.max_clusters; i++) {
         const hair__node *n = &ctx->nodes[i];
         const hair_gc *g = &ctx->gcs[i];

@@ -18,6 +18,7 @@
 #include "context.h"
 #include "gc.h"
 #include "journal.h"
+#include "roots.h"
 #include "scalp.h"
 #include "strand.h"
 #include "tree.h"
@@ -32,6 +33,7 @@
 #define TAG_SLOT TAG('S', 'L', 'O', 'T')
 #define TAG_END TAG('E', 'N', 'D', ' ')
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
+#define TAG_ROOT TAG('R', 'O', 'O', 'T') /* explicit strand roots (roots.c): only when the model has them */
 
 enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
 static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
@@ -134,6 +136,7 @@ typedef struct mf_parse {
     uint64_t model_hash, seed;
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
+    size_t root_at, root_size; /* the ROOT chunk's payload, root_at 0 when absent */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
     uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
@@ -233,6 +236,10 @@ static hair_result mf_chunks(mf_parse *m)
             if (m->name_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
             m->name_at = at + MF_CHUNK;
             m->name_size = size;
+        } else if (tag == TAG_ROOT) {
+            if (m->root_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second ROOT chunk", (unsigned)at);
+            m->root_at = at + MF_CHUNK;
+            m->root_size = size;
         } else if (k < CH_COUNT) {
             if (m->at[k]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
@@ -536,7 +543,14 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_nodes(m)) != HAIR_OK) return r;
     if ((r = mf_slots(m)) != HAIR_OK) return r;
     if ((r = mf_binders(m)) != HAIR_OK) return r;
-    return mf_names(m);
+    if ((r = mf_names(m)) != HAIR_OK) return r;
+    if (m->root_at) {
+        char why[160];
+        size_t off;
+        if (hair__roots_check(m->p + m->root_at, m->root_size, m->strands.count, &off, why, sizeof why) != HAIR_OK)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %s", (unsigned)(m->root_at + off), why);
+    }
+    return HAIR_OK;
 }
 
 /* ---- probe and load ---------------------------------------------------------- */
@@ -690,6 +704,8 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
     memset(ctx->scalp_points, 0, sizeof ctx->scalp_points);
     for (i = 0; i < 3u * ctx->scalp_cols * ctx->scalp_rows; i++) ctx->scalp_points[i] = hair__get_f32(p + o + 8 + 4u * i);
     ctx->strands = m->strands;
+    ctx->root_count = 0;
+    if (m->root_at) hair__roots_read(ctx, p + m->root_at);
     o = m->at[CH_RAND];
     ctx->seed = hair__get_u64(p + o);
     ctx->rng.state = hair__get_u64(p + o + 8);
@@ -756,6 +772,9 @@ hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
                           ctx->desc.max_clusters, m.max_slot + 1u);
     if (m.strands.count > ctx->desc.max_strands)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u strands, max_strands = %u", m.strands.count, ctx->desc.max_strands);
+    if (m.root_at && hair__get_u32(m.p + m.root_at) > ctx->desc.max_strands)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u explicit strand roots, max_strands = %u", hair__get_u32(m.p + m.root_at),
+                          ctx->desc.max_strands);
     if (m.strands.segments > ctx->desc.max_segments)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u segments per strand, max_segments = %u", m.strands.segments,
                           ctx->desc.max_segments);
@@ -920,6 +939,12 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 
     write_names(ctx, w);
+
+    if (ctx->root_count) { /* only models with explicit roots: others' files stay as they were */
+        at = chunk_begin(w, TAG_ROOT);
+        hair__roots_write(ctx, w);
+        chunk_end(w, at);
+    }
 
     at = w->at;
     hair__wr_u32(w, TAG_END);

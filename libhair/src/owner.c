@@ -21,6 +21,7 @@
  * strand is chosen at each depth"): distances are compared among siblings.
  */
 #include "owner.h"
+#include "roots.h"
 #include "scalp.h"
 #include "tree.h"
 #include "trig.h"
@@ -124,6 +125,10 @@ void hair__sample_roots(hair_ctx *ctx)
     uint32_t j;
     uint64_t m = 0;
     float amax = 0;
+    if (ctx->root_count) { /* a fitted model's own roots (roots.c) */
+        hair__roots_sample(ctx);
+        return;
+    }
     if (ctx->strands.sampling == HAIR_SAMPLING_AREA) {
         uint32_t i, k;
         for (k = 0; k <= 32; k++)
@@ -189,6 +194,7 @@ void hair__assign_owners(hair_ctx *ctx)
         ctx->out_sin[i] = sn;
         ctx->out_cos[i] = cs;
         ctx->out_eta[i] = 1.0f - k * ctx->sample_xi[j];
+        if (ctx->root_count) hair__roots_apply(ctx, i, j, o);
     }
     ctx->owned = at;
     ctx->owners_dirty = 0;

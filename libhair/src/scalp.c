@@ -16,7 +16,11 @@
 
 void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3])
 {
-    const uint32_t cols = ctx->scalp_cols, rows = ctx->scalp_rows;
+    hair__patch_eval(ctx->scalp_points, ctx->scalp_cols, ctx->scalp_rows, u, v, pos, du, dv);
+}
+
+void hair__patch_eval(const float *points, uint32_t cols, uint32_t rows, float u, float v, float pos[3], float du[3], float dv[3])
+{
     float wu[HAIR_MAX_SCALP_GRID], dwu[HAIR_MAX_SCALP_GRID];
     float wv[HAIR_MAX_SCALP_GRID], dwv[HAIR_MAX_SCALP_GRID];
     float p[3] = {0, 0, 0}, a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
@@ -32,7 +36,7 @@ void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float
     for (j = 0; j < rows; j++) {
         if (wv[j] == 0 && dwv[j] == 0) continue;
         for (i = 0; i < cols; i++) {
-            const float *q = ctx->scalp_points + 3 * (j * cols + i);
+            const float *q = points + 3 * (j * cols + i);
             float w = wu[i] * wv[j], wa = dwu[i] * wv[j], wb = wu[i] * dwv[j];
             if (wu[i] == 0 && dwu[i] == 0) continue;
             for (c = 0; c < 3; c++) {

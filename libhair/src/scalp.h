@@ -11,6 +11,8 @@
 
 /* S(u,v) and its partial derivatives (any output may be NULL). */
 void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3]);
+/* The same patch over any control grid (the fitter's own scalp too). */
+void hair__patch_eval(const float *points, uint32_t cols, uint32_t rows, float u, float v, float pos[3], float du[3], float dv[3]);
 /* The default grid: a cap of a 9 cm sphere. */
 void hair__scalp_default(hair_ctx *ctx);
 /* R^s(theta) of a scalp contour. */

@@ -156,6 +156,9 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
     d.struct_size = (uint32_t)sizeof d;
     if (d.count > ctx->desc.max_strands)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_strands_configure: count = %u exceeds max_strands = %u", d.count, ctx->desc.max_strands);
+    if (ctx->root_count && d.count > ctx->root_count)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: count = %u, but the model's strands have %u explicit roots (hair_strands_set_roots)",
+                          d.count, ctx->root_count);
     if (d.segments < 1 || d.segments > ctx->desc.max_segments)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: segments = %u must be in 1..%u", d.segments, ctx->desc.max_segments);
     if (!hair__finite(d.tip_variation) || d.tip_variation < 0 || d.tip_variation > 1)

@@ -22,6 +22,8 @@
  *                 software preview (§6)
  *   13. example   the built-in styles: the paper's Table 1 load and figures
  *   14. io        model files, exports, imports
+ *   15. fit       hair made elsewhere fitted into an editable hair tree,
+ *                 and the explicit strand roots it needs (§8)
  *
  * Conventions:
  *  - libhair never allocates. Each object (context, mesh, closest point
@@ -1540,6 +1542,51 @@ HAIR_API hair_result hair_import_probe(const void *buf, size_t len, const hair_i
  * positions or first_point), HAIR_E_CAPACITY. */
 HAIR_API hair_result hair_import(const void *buf, size_t len, const hair_import_desc *desc, hair_ref_strands *out, hair_import_info *info,
                                  char *message, size_t message_cap);
+
+/* ====================================================================== */
+/* 15. fit: hair made elsewhere as an editable hair tree (paper §8)       */
+/* ====================================================================== */
+
+/* The paper (§8) names the step of using the multiresolution model as the
+ * back end of hair made with other tools. hair_fit turns strands (a
+ * hair_ref_strands from hair_import, or the caller's own) into a model
+ * whose regenerated strands reproduce them: a scalp (the head mesh's, or
+ * one fitted to the roots), the strands' own roots on it, and a hair tree
+ * clustered top down whose every GC is fitted to the strands below it, so
+ * that the paper's tools edit it at every level like a native model. */
+
+/* ---- explicit strand roots ------------------------------------------- */
+
+/* A model can carry its strands' roots instead of sampling them (§4.3):
+ * strand i has root i. Ownership is FINDOWNEROFHAIRSTRAND as for sampled
+ * roots (appendix B); while a strand's owner is the leaf named in its root,
+ * it takes the root's (r, theta) in that leaf's GC instead of appendix B's
+ * (r_h, theta_h), and always the root's eta. The roots are part of the model
+ * (hashed, saved in model files) but not of the undo history, like the
+ * strand settings. */
+typedef struct hair_strand_root {
+    float uv[2];        /* scalp (u, v) in [0,1]^2 */
+    float eta;          /* tip length factor (§4.3), (0, 1] */
+    float r;            /* (r, theta) in the GC of owner, eq. 4: r in [0, 1e6], */
+    float theta;        /* theta any finite angle (kept reduced into [0, 2 pi)) */
+    hair_cluster owner; /* the leaf (r, theta) belong to; id 0: appendix B's */
+} hair_strand_root;
+
+/* uv (0.5, 0.5), eta 1, r 0, theta 0, no owner. */
+HAIR_API void hair_strand_root_init(hair_strand_root *root);
+
+/* Replaces the sampled roots with count explicit ones and sets the strand
+ * count to count (hair_strands_configure may lower it again: the first
+ * count roots); count 0 returns to sampled roots at the current count.
+ * Errors: HAIR_E_ARGUMENT naming the root and field, HAIR_E_CAPACITY
+ * (count > max_strands), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_strands_set_roots(hair_ctx *ctx, const hair_strand_root *roots, uint32_t count);
+/* The number of explicit roots, 0 for sampled ones. */
+HAIR_API uint32_t hair_strands_root_count(const hair_ctx *ctx);
+/* Copies roots first .. first+count-1 into out. Errors: HAIR_E_ARGUMENT. */
+HAIR_API hair_result hair_strands_get_roots(const hair_ctx *ctx, uint32_t first, uint32_t count, hair_strand_root *out);
+
+/* ---- end of fit ------------------------------------------------------- */
 
 #ifdef __cplusplus
 }
