@@ -38,6 +38,7 @@ const char *hair_format_name(int32_t format)
     case HAIR_FORMAT_USDA: return "USD ASCII .usda";
     case HAIR_FORMAT_TFX: return "TressFX .tfx";
     case HAIR_FORMAT_OBJ: return "OBJ polylines";
+    case HAIR_FORMAT_USC: return "USC-HairSalon .data";
     default: return "unknown";
     }
 }

@@ -2,9 +2,10 @@
  * Imports of hair made by other tools, as reference strands in caller
  * memory: format detection, the desc (units, up axis), and the two passes
  * over the file (validate and count, then fill) through the TressFX
- * (import_tfx.c) or cyHair (import_hair.c) reader, which hand their points
- * to the shared collector (import_strands.c). No paper section: the
- * strands are references to model a style against (§7).
+ * (import_tfx.c), cyHair (import_hair.c) or USC-HairSalon (import_usc.c)
+ * reader, which hand their points to the shared collector
+ * (import_strands.c). No paper section: the strands are references to
+ * model a style against (§7).
  */
 #include "import.h"
 
@@ -38,12 +39,14 @@ int32_t hair_import_detect(const void *buf, size_t len)
     if (len >= 4 && !memcmp(p, "HAIR", 4)) return HAIR_FORMAT_HAIR;
     if (len >= 8 && p[0] == 0x89 && p[1] == 'H' && p[2] == 'M' && p[3] == 'D') return HAIR_FORMAT_MODEL;
     if (hair__tfx_signature(p, len)) return HAIR_FORMAT_TFX;
+    if (hair__usc_detect(p, len)) return HAIR_FORMAT_USC;
     return 0;
 }
 
 static hair_result run(hair__imp *m)
 {
     if (m->d.format == HAIR_FORMAT_TFX) return hair__import_tfx(m);
+    if (m->d.format == HAIR_FORMAT_USC) return hair__import_usc(m);
     return hair__import_hair(m);
 }
 
@@ -77,11 +80,11 @@ static hair_result probe(const void *buf, size_t len, const hair_import_desc *de
     if (m->d.up_axis != HAIR_UP_Y && m->d.up_axis != HAIR_UP_Z)
         return hair__fail(m->msg, m->msg_cap, HAIR_E_ARGUMENT, "import: up_axis = %d is not HAIR_UP_Y or HAIR_UP_Z", (int)m->d.up_axis);
     if (!m->d.format) m->d.format = hair_import_detect(buf, len);
-    if (m->d.format != HAIR_FORMAT_TFX && m->d.format != HAIR_FORMAT_HAIR) {
+    if (m->d.format != HAIR_FORMAT_TFX && m->d.format != HAIR_FORMAT_HAIR && m->d.format != HAIR_FORMAT_USC) {
         if (m->d.format == HAIR_FORMAT_MODEL) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "import: offset 0: a libhair model file, not strands (load it with hair_model_load)");
         if (desc && desc->format)
-            return hair__fail(m->msg, m->msg_cap, HAIR_E_ARGUMENT, "import: format = %d is not HAIR_FORMAT_TFX or HAIR_FORMAT_HAIR", (int)desc->format);
-        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "import: offset 0: neither TressFX (.tfx) nor cyHair (.hair) data");
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_ARGUMENT, "import: format = %d is not HAIR_FORMAT_TFX, HAIR_FORMAT_HAIR or HAIR_FORMAT_USC", (int)desc->format);
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "import: offset 0: neither TressFX (.tfx), cyHair (.hair) nor USC-HairSalon (.data) data");
     }
     m->info.format = m->d.format;
     if ((r = run(m)) != HAIR_OK) return r;

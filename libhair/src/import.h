@@ -39,5 +39,9 @@ hair_result hair__import_hair(hair__imp *m);
 /* The buffer starts like a TressFX file: a 'version' line (ASCII, after
  * white space) or the f32 version 3.0 or 4.0 (binary). */
 int hair__tfx_signature(const unsigned char *p, size_t len);
+/* USC-HairSalon .data (import_usc.c): 1 when the counts account for every
+ * byte (the layout has no signature). */
+int hair__usc_detect(const unsigned char *p, size_t len);
+hair_result hair__import_usc(hair__imp *m);
 
 #endif /* HAIR_IMPORT_H */

@@ -1586,6 +1586,15 @@ HAIR_API uint32_t hair_strands_root_count(const hair_ctx *ctx);
 /* Copies roots first .. first+count-1 into out. Errors: HAIR_E_ARGUMENT. */
 HAIR_API hair_result hair_strands_get_roots(const hair_ctx *ctx, uint32_t first, uint32_t count, hair_strand_root *out);
 
+/* ---- USC-HairSalon strands --------------------------------------------- */
+
+/* The USC-HairSalon database's .data layout (Hu et al. 2015): little-endian
+ * int32 strand count, then per strand an int32 vertex count and that many
+ * float32 x, y, z; a strand of one vertex is a bald root. No signature:
+ * hair_import_detect recognises it when the counts account for every byte
+ * of the file. Imported through hair_import (format HAIR_FORMAT_USC). */
+#define HAIR_FORMAT_USC 6
+
 /* ---- end of fit ------------------------------------------------------- */
 
 #ifdef __cplusplus
