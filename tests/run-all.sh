@@ -130,6 +130,7 @@ for group in "$@"; do
         echo "== tool checks"
         check "hair export/info/validate on its own files" sh tests/check-tool-files.sh "$BUILD/hair"
         check "hair info/validate on hair made by others (shared data)" sh tests/check-tool-data.sh "$BUILD/hair" "$DATA"
+        check "hair fit: strands to a model file, its report, picture and CSV" sh tests/check-tool-fit.sh "$BUILD/hair" "$DATA"
         echo "== tool tests"
         suite "tool tests" "$BUILD/tools-tests" "$BUILD/hair"
         ;;

@@ -19,6 +19,8 @@ int cmd_render(int argc, char **argv);
 int cmd_export(int argc, char **argv);
 int cmd_info(int argc, char **argv);
 int cmd_validate(int argc, char **argv);
+/* hair made elsewhere as an editable model (cmd_fit.c, fit_picture.c) */
+int cmd_fit(int argc, char **argv);
 /* The whole file in a malloc'd buffer (NULL with a message on stderr). */
 unsigned char *tool_read_file(const char *path, size_t *len);
 /* A model file in a new context sized for it (*mem: the block to free). */
