@@ -143,7 +143,7 @@ static void fit_steps_equal_one_call(void)
     /* the same in small steps: the context b is untouched until the finish */
     before = hair_model_hash(b);
     CHECK_OK(hair_fit_begin(&in.s, NULL, &fd, mem, bytes, &job));
-    CHECK(hair_fit_finish(job, b, NULL) == HAIR_E_STATE); /* not done */
+    CHECK(hair_fit_finish(b, job, NULL) == HAIR_E_STATE); /* not done */
     CHECK_MSG(strstr(hair_ctx_message(b), "not done"), "%s", hair_ctx_message(b));
     while (p < 1) {
         CHECK_OK(hair_fit_step(job, 200, &p));
@@ -153,7 +153,7 @@ static void fit_steps_equal_one_call(void)
         CHECK(hair_model_hash(b) == before);
     }
     CHECK(steps > 10); /* a budget of 200 units spreads the fit out */
-    CHECK_OK(hair_fit_finish(job, b, NULL));
+    CHECK_OK(hair_fit_finish(b, job, NULL));
     CHECK(hair_model_hash(b) == hair_model_hash(a)); /* deterministic */
     CHECK_OK(hair_fit_step(job, 10, &p)); /* done: nothing more to do */
     CHECK(p == 1);
@@ -289,9 +289,9 @@ static void fit_bad_arguments_refused(void)
         float p = 0;
         while (p < 1) CHECK_OK(hair_fit_step(job, 1u << 30, &p));
     }
-    CHECK(hair_fit_finish(job, ctx, NULL) == HAIR_E_STATE);
+    CHECK(hair_fit_finish(ctx, job, NULL) == HAIR_E_STATE);
     CHECK_OK(hair_edit_cancel(ctx));
-    CHECK_OK(hair_fit_finish(job, ctx, NULL));
+    CHECK_OK(hair_fit_finish(ctx, job, NULL));
     free(mem);
     test_ctx_free(ctx);
     input_free(&in);

@@ -44,6 +44,12 @@ HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
 HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
 HAIR__STATIC_ASSERT(preview_desc_shadow, offsetof(hair_preview_desc, shadow) == 56);
 HAIR__STATIC_ASSERT(preview_desc_size, sizeof(hair_preview_desc) == (sizeof(void *) == 8 ? 104 : 84));
+/* fit (fit*.c, roots.c) */
+HAIR__STATIC_ASSERT(strand_root_size, sizeof(hair_strand_root) == 24);
+HAIR__STATIC_ASSERT(fit_desc_seed, offsetof(hair_fit_desc, seed) == 40 && sizeof(hair_fit_desc) == 48);
+HAIR__STATIC_ASSERT(fit_strand_size, sizeof(hair_fit_strand) == 32);
+HAIR__STATIC_ASSERT(fit_cluster_size, sizeof(hair_fit_cluster) == 28);
+HAIR__STATIC_ASSERT(fit_report_arrays, offsetof(hair_fit_report, strand_reports) == 104);
 /* mesh, cpt, scalp fitting */
 HAIR__STATIC_ASSERT(mesh_load_desc_size, sizeof(hair_mesh_load_desc) == 64);
 HAIR__STATIC_ASSERT(mesh_info_positions, offsetof(hair_mesh_info, positions) == 56);
@@ -89,6 +95,11 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CPT_STATS: return (uint32_t)sizeof(hair_cpt_stats);
     case HAIR_STRUCT_SCALP_FIT_DESC: return (uint32_t)sizeof(hair_scalp_fit_desc);
     case HAIR_STRUCT_PREVIEW_DESC: return (uint32_t)sizeof(hair_preview_desc);
+    case HAIR_STRUCT_STRAND_ROOT: return (uint32_t)sizeof(hair_strand_root);
+    case HAIR_STRUCT_FIT_DESC: return (uint32_t)sizeof(hair_fit_desc);
+    case HAIR_STRUCT_FIT_STRAND: return (uint32_t)sizeof(hair_fit_strand);
+    case HAIR_STRUCT_FIT_CLUSTER: return (uint32_t)sizeof(hair_fit_cluster);
+    case HAIR_STRUCT_FIT_REPORT: return (uint32_t)sizeof(hair_fit_report);
     default: return 0;
     }
 }
@@ -243,6 +254,64 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_indices),
     HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_triangle_count),
     HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, reserved),
+    /* fit */
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, uv),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, eta),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, r),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, theta),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, owner),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, control_points),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, segments),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, strands_per_leaf),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, roots),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, children),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, min_depth),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, scalp_grid),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, tolerance),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, max_root_distance),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, seed),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, status),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, sample),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, leaf),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, length),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, root_distance),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, mean),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, p95),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, max),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, cluster),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, depth),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, strands),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, mean_length),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, mean),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, p95),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, max),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, struct_size),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, strands),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, fitted),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, left_out),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, clusters),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, roots),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, leaves),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max_depth),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, owner_mismatches),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, control_points),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, segments),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, tolerance),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, mean_length),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, mean),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, p95),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, mean_rel),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, p95_rel),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max_rel),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, root_distance_mean),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, root_distance_max),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, reserved),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, strand_reports),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_cap),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_written),
     /* mesh, cpt, scalp fitting */
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),

@@ -521,7 +521,7 @@ static uint32_t preorder(const hair_fit_job *f, uint32_t *order)
     return n;
 }
 
-hair_result hair_fit_finish(hair_fit_job *f, hair_ctx *ctx, hair_fit_report *report)
+hair_result hair_fit_finish(hair_ctx *ctx, hair_fit_job *f, hair_fit_report *report)
 {
     uint32_t *order, *slot_of, n, i;
     hair_strand_desc sd;
@@ -621,5 +621,5 @@ hair_result hair_fit(hair_ctx *ctx, const hair_ref_strands *strands, const hair_
         r = hair_fit_step(f, 1u << 30, &p);
         if (r) return hair__fail(HAIR__MSG(ctx), r, "%s", f->message);
     }
-    return hair_fit_finish(f, ctx, report);
+    return hair_fit_finish(ctx, f, report);
 }

@@ -68,10 +68,14 @@ from .files import (
     write_atomic,
 )
 from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
+# fit: hair made elsewhere as an editable hair tree
+from .fit import FitReport, fit
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "fit",
+    "FitReport",
     "STYLES",
     "FormatError",
     "ReferenceStrands",

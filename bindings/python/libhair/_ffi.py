@@ -79,6 +79,11 @@ HAIR_STRUCT_CPT_DESC = 42
 HAIR_STRUCT_CPT_STATS = 43
 HAIR_STRUCT_SCALP_FIT_DESC = 44
 HAIR_STRUCT_PREVIEW_DESC = 45
+HAIR_STRUCT_STRAND_ROOT = 46
+HAIR_STRUCT_FIT_DESC = 47
+HAIR_STRUCT_FIT_STRAND = 48
+HAIR_STRUCT_FIT_CLUSTER = 49
+HAIR_STRUCT_FIT_REPORT = 50
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
@@ -135,6 +140,7 @@ FORMAT_HAIR = 2
 FORMAT_USDA = 3
 FORMAT_TFX = 4
 FORMAT_OBJ = 5
+FORMAT_USC = 6
 UP_Y = 0
 UP_Z = 1
 CYHAIR_SEGMENTS = 1
@@ -142,6 +148,14 @@ CYHAIR_POINTS = 2
 CYHAIR_THICKNESS = 4
 CYHAIR_TRANSPARENCY = 8
 CYHAIR_COLORS = 16
+
+# fit
+FIT_OK = 0
+FIT_ONE_VERTEX = 1
+FIT_ZERO_LENGTH = 2
+FIT_NOT_FINITE = 3
+FIT_FAR_FROM_SCALP = 4
+FIT_STATUS_COUNT = 5
 
 # ---- result codes ------------------------------------------------------------------
 
@@ -307,6 +321,16 @@ class hair_strand_info(Structure):
         ("r", c_float),
         ("theta", c_float),
         ("eta", c_float),
+    ]
+
+
+class hair_strand_root(Structure):
+    _fields_ = [
+        ("uv", c_float * 2),
+        ("eta", c_float),
+        ("r", c_float),
+        ("theta", c_float),
+        ("owner", hair_cluster),
     ]
 
 
@@ -578,6 +602,79 @@ class hair_ref_strands(Structure):
     ]
 
 
+# fit
+class hair_fit_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("control_points", c_uint32),
+        ("segments", c_uint32),
+        ("strands_per_leaf", c_uint32),
+        ("roots", c_uint32),
+        ("children", c_uint32),
+        ("min_depth", c_uint32),
+        ("scalp_grid", c_uint32),
+        ("tolerance", c_float),
+        ("max_root_distance", c_float),
+        ("seed", c_uint64),
+    ]
+
+
+class hair_fit_strand(Structure):
+    _fields_ = [
+        ("status", c_uint32),
+        ("sample", c_uint32),
+        ("leaf", hair_cluster),
+        ("length", c_float),
+        ("root_distance", c_float),
+        ("mean", c_float),
+        ("p95", c_float),
+        ("max", c_float),
+    ]
+
+
+class hair_fit_cluster(Structure):
+    _fields_ = [
+        ("cluster", hair_cluster),
+        ("depth", c_uint32),
+        ("strands", c_uint32),
+        ("mean_length", c_float),
+        ("mean", c_float),
+        ("p95", c_float),
+        ("max", c_float),
+    ]
+
+
+class hair_fit_report(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("strands", c_uint32),
+        ("fitted", c_uint32),
+        ("left_out", c_uint32 * FIT_STATUS_COUNT),
+        ("clusters", c_uint32),
+        ("roots", c_uint32),
+        ("leaves", c_uint32),
+        ("max_depth", c_uint32),
+        ("owner_mismatches", c_uint32),
+        ("control_points", c_uint32),
+        ("segments", c_uint32),
+        ("tolerance", c_float),
+        ("mean_length", c_float),
+        ("mean", c_float),
+        ("p95", c_float),
+        ("max", c_float),
+        ("mean_rel", c_float),
+        ("p95_rel", c_float),
+        ("max_rel", c_float),
+        ("root_distance_mean", c_float),
+        ("root_distance_max", c_float),
+        ("reserved", c_uint32),
+        ("strand_reports", c_void_p),  # hair_fit_strand *strand_reports
+        ("cluster_reports", c_void_p),  # hair_fit_cluster *cluster_reports
+        ("cluster_reports_cap", c_uint32),
+        ("cluster_reports_written", c_uint32),
+    ]
+
+
 # The struct table the ABI check walks: C name -> (HAIR_STRUCT_* id, class).
 STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_ctx_desc": (HAIR_STRUCT_CTX_DESC, hair_ctx_desc),
@@ -591,6 +688,7 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_strand_desc": (HAIR_STRUCT_STRAND_DESC, hair_strand_desc),
     "hair_strands_view": (HAIR_STRUCT_STRANDS_VIEW, hair_strands_view),
     "hair_strand_info": (HAIR_STRUCT_STRAND_INFO, hair_strand_info),
+    "hair_strand_root": (HAIR_STRUCT_STRAND_ROOT, hair_strand_root),
     "hair_edit_desc": (HAIR_STRUCT_EDIT_DESC, hair_edit_desc),
     "hair_edit_params": (HAIR_STRUCT_EDIT_PARAMS, hair_edit_params),
     "hair_curl_desc": (HAIR_STRUCT_CURL_DESC, hair_curl_desc),
@@ -611,6 +709,10 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_import_desc": (HAIR_STRUCT_IMPORT_DESC, hair_import_desc),
     "hair_import_info": (HAIR_STRUCT_IMPORT_INFO, hair_import_info),
     "hair_ref_strands": (HAIR_STRUCT_REF_STRANDS, hair_ref_strands),
+    "hair_fit_desc": (HAIR_STRUCT_FIT_DESC, hair_fit_desc),
+    "hair_fit_strand": (HAIR_STRUCT_FIT_STRAND, hair_fit_strand),
+    "hair_fit_cluster": (HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster),
+    "hair_fit_report": (HAIR_STRUCT_FIT_REPORT, hair_fit_report),
 }
 
 # ---- functions ---------------------------------------------------------------------
@@ -687,6 +789,10 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_strands_get_view", None, [c_void_p, POINTER(hair_strands_view)]),
     ("hair_strand_get_info", c_int32, [c_void_p, c_uint32, POINTER(hair_strand_info)]),
     ("hair_strands_find_owner", c_int32, [c_void_p, c_float, c_float, POINTER(hair_cluster), POINTER(c_float), POINTER(c_float)]),
+    ("hair_strand_root_init", None, [POINTER(hair_strand_root)]),
+    ("hair_strands_set_roots", c_int32, [c_void_p, POINTER(hair_strand_root), c_uint32]),
+    ("hair_strands_root_count", c_uint32, [c_void_p]),
+    ("hair_strands_get_roots", c_int32, [c_void_p, c_uint32, c_uint32, POINTER(hair_strand_root)]),
     # edit
     ("hair_edit_desc_init", None, [POINTER(hair_edit_desc)]),
     ("hair_edit_params_init", None, [POINTER(hair_edit_params)]),
@@ -880,6 +986,30 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
         c_char_p,
         c_size_t,
     ]),
+    # fit
+    ("hair_fit_desc_init", None, [POINTER(hair_fit_desc)]),
+    ("hair_fit_report_init", None, [POINTER(hair_fit_report)]),
+    ("hair_fit_size", c_size_t, [POINTER(hair_ref_strands), POINTER(hair_fit_desc), POINTER(hair_ctx_desc)]),
+    ("hair_fit_begin", c_int32, [
+        POINTER(hair_ref_strands),
+        c_void_p,
+        POINTER(hair_fit_desc),
+        c_void_p,
+        c_size_t,
+        POINTER(c_void_p),
+    ]),
+    ("hair_fit_step", c_int32, [c_void_p, c_uint32, POINTER(c_float)]),
+    ("hair_fit_finish", c_int32, [c_void_p, c_void_p, POINTER(hair_fit_report)]),
+    ("hair_fit_message", c_char_p, [c_void_p]),
+    ("hair_fit", c_int32, [
+        c_void_p,
+        POINTER(hair_ref_strands),
+        c_void_p,
+        POINTER(hair_fit_desc),
+        c_void_p,
+        c_size_t,
+        POINTER(hair_fit_report),
+    ]),
 ]
 
 # The object whose message a fallible call leaves on failure: its first
@@ -901,6 +1031,7 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_update_prepare": "hair_ctx",
     "hair_update_finish": "hair_ctx",
     "hair_update": "hair_ctx",
+    "hair_strands_set_roots": "hair_ctx",
     "hair_edit_begin": "hair_ctx",
     "hair_edit_apply": "hair_ctx",
     "hair_edit_move": "hair_ctx",
@@ -925,6 +1056,9 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_preview_render": "hair_raster",
     "hair_example_build": "hair_ctx",
     "hair_model_load": "hair_ctx",
+    "hair_fit_step": "hair_fit_job",
+    "hair_fit_finish": "hair_ctx",
+    "hair_fit": "hair_ctx",
 }
 
 # The calls that leave their message in the context (hair_ctx_message).

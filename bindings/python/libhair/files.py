@@ -227,9 +227,9 @@ def _import_desc(format: Optional[str], scale: float, up: str) -> _ffi.hair_impo
     lib.hair_import_desc_init(byref(d))
     if format is not None:
         key = format.lower().lstrip(".")
-        if key not in ("tfx", "hair"):
-            raise ArgumentError(f"format = {format!r} must be 'tfx', 'hair' or None (detect)")
-        d.format = FORMATS[key]
+        if key not in ("tfx", "hair", "data"):
+            raise ArgumentError(f"format = {format!r} must be 'tfx', 'hair', 'data' (USC-HairSalon) or None (detect)")
+        d.format = _ffi.FORMAT_USC if key == "data" else FORMATS[key]
     d.scale = float(scale)
     d.up_axis = _up(up)
     return d
@@ -260,7 +260,7 @@ def strands_file_info(data: bytes, format: Optional[str] = None, scale: float = 
 
 
 def import_strands(data: bytes, format: Optional[str] = None, scale: float = 1.0, up: str = "y") -> ReferenceStrands:
-    """Reads TressFX (2.0 ASCII, 3.0, 4.0) or cyHair strands as reference strands (hair_import)."""
+    """Reads TressFX (2.0 ASCII, 3.0, 4.0), cyHair or USC-HairSalon .data strands as reference strands (hair_import)."""
     info = strands_file_info(data, format, scale, up)
     d = _import_desc(format, scale, up)
     buf = _buffer(data)

@@ -25,6 +25,7 @@ SECTION_OF = [
     (("hair_lod_", "hair_shade", "hair_shadow_", "hair_order_", "hair_camera_", "hair_raster_", "hair_preview_"), "render"),
     (("hair_example_", "hair_style_"), "example"),
     (("hair_model_", "hair_format_", "hair_export", "hair_import", "hair_ref_strands_"), "io"),
+    (("hair_fit",), "fit"),
 ]
 
 
@@ -46,6 +47,8 @@ def test_every_declaration_sits_in_its_section(header):
     assert misplaced == [], "functions outside their section (name, in, belongs in)"
     for s in header.structs:
         users = {f.section for f in header.functions if any(p.base == s.name for p in f.params)}
+        # or a struct of that section holds it (a report's rows)
+        users |= {o.section for o in header.structs if any(d.base == s.name for d in o.fields)}
         assert s.section in users or s.name == "hair_cluster", f"struct {s.name} is in {s.section}, its calls in {users}"
 
 

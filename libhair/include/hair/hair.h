@@ -10,8 +10,8 @@
  *    4. scalp     the scalp patch, and fitting it to a head mesh (§4.2)
  *    5. tree      clusters: generalized cylinders in a hair tree, their names
  *                 and colours (§3, §4.1, §4.4, appendix A)
- *    6. strands   root sampling, owners, the update, the strand buffer
- *                 (§4.3, §4.4, appendix B)
+ *    6. strands   root sampling (or a model's explicit roots), owners, the
+ *                 update, the strand buffer (§4.3, §4.4, appendix B)
  *    7. edit      edits with bind/update, curl, temporary binding, copy/paste
  *                 (§5.1, §5.2, appendix C)
  *    8. undo      the undo journal
@@ -22,8 +22,7 @@
  *                 software preview (§6)
  *   13. example   the built-in styles: the paper's Table 1 load and figures
  *   14. io        model files, exports, imports
- *   15. fit       hair made elsewhere fitted into an editable hair tree,
- *                 and the explicit strand roots it needs (§8)
+ *   15. fit       hair made elsewhere fitted into an editable hair tree (§8)
  *
  * Conventions:
  *  - libhair never allocates. Each object (context, mesh, closest point
@@ -218,7 +217,7 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 
 /* One id per public struct, for hair_abi_struct_size and
  * hair_abi_struct_offset. Ids are permanent: a struct keeps its id for
- * ever, a new struct takes the next id after the highest (46 next), and an
+ * ever, a new struct takes the next id after the highest (51 next), and an
  * id is never reused (21..31 and 37..39 are unused and stay so). */
 #define HAIR_STRUCT_CTX_DESC 1         /* core */
 #define HAIR_STRUCT_GC 2               /* tree */
@@ -251,6 +250,11 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 #define HAIR_STRUCT_CPT_STATS 43       /* cpt */
 #define HAIR_STRUCT_SCALP_FIT_DESC 44  /* scalp */
 #define HAIR_STRUCT_PREVIEW_DESC 45    /* render */
+#define HAIR_STRUCT_STRAND_ROOT 46     /* fit */
+#define HAIR_STRUCT_FIT_DESC 47        /* fit */
+#define HAIR_STRUCT_FIT_STRAND 48      /* fit */
+#define HAIR_STRUCT_FIT_CLUSTER 49     /* fit */
+#define HAIR_STRUCT_FIT_REPORT 50      /* fit */
 
 /* sizeof the struct of that id as the library was compiled; 0 for an
  * unknown id. */
@@ -646,6 +650,37 @@ HAIR_API hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, h
  * HAIR_E_ARGUMENT (ctx NULL, u or v not finite), HAIR_E_NOT_FOUND (the
  * point is bald). */
 HAIR_API hair_result hair_strands_find_owner(const hair_ctx *ctx, float u, float v, hair_cluster *owner, float *r, float *theta);
+
+/* ---- explicit strand roots (a fitted model's own, §8) ---------------- */
+
+/* A model can carry its strands' roots instead of sampling them (§4.3):
+ * strand i has root i. Ownership is FINDOWNEROFHAIRSTRAND as for sampled
+ * roots (appendix B); while a strand's owner is the leaf named in its root,
+ * it takes the root's (r, theta) in that leaf's GC instead of appendix B's
+ * (r_h, theta_h), and always the root's eta. The roots are part of the model
+ * (hashed, saved in model files) but not of the undo history, like the
+ * strand settings. */
+typedef struct hair_strand_root {
+    float uv[2];        /* scalp (u, v) in [0,1]^2 */
+    float eta;          /* tip length factor (§4.3), (0, 1] */
+    float r;            /* (r, theta) in the GC of owner, eq. 4: r in [0, 1e6], */
+    float theta;        /* theta any finite angle (kept reduced into [0, 2 pi)) */
+    hair_cluster owner; /* the leaf (r, theta) belong to; id 0: appendix B's */
+} hair_strand_root;
+
+/* uv (0.5, 0.5), eta 1, r 0, theta 0, no owner. */
+HAIR_API void hair_strand_root_init(hair_strand_root *root);
+
+/* Replaces the sampled roots with count explicit ones and sets the strand
+ * count to count (hair_strands_configure may lower it again: the first
+ * count roots); count 0 returns to sampled roots at the current count.
+ * Errors: HAIR_E_ARGUMENT naming the root and field, HAIR_E_CAPACITY
+ * (count > max_strands), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_strands_set_roots(hair_ctx *ctx, const hair_strand_root *roots, uint32_t count);
+/* The number of explicit roots, 0 for sampled ones. */
+HAIR_API uint32_t hair_strands_root_count(const hair_ctx *ctx);
+/* Copies roots first .. first+count-1 into out. Errors: HAIR_E_ARGUMENT. */
+HAIR_API hair_result hair_strands_get_roots(const hair_ctx *ctx, uint32_t first, uint32_t count, hair_strand_root *out);
 
 /* ====================================================================== */
 /* 7. edit (paper §5.1, §5.2, appendix C)                                 */
@@ -1408,6 +1443,11 @@ HAIR_API hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
 #define HAIR_FORMAT_USDA 3  /* USD ASCII .usda, one BasisCurves prim */
 #define HAIR_FORMAT_TFX 4   /* AMD TressFX .tfx (export: 4.0 binary) */
 #define HAIR_FORMAT_OBJ 5   /* Wavefront OBJ polylines (l elements) */
+#define HAIR_FORMAT_USC 6   /* USC-HairSalon .data (import only): int32 strand
+                               count, then per strand an int32 vertex count and
+                               that many float32 x, y, z; no signature, so
+                               hair_import_detect takes it when the counts
+                               account for every byte */
 
 /* A static name for a HAIR_FORMAT_* ("cyHair .hair"; "unknown"). */
 HAIR_API const char *hair_format_name(int32_t format);
@@ -1553,47 +1593,13 @@ HAIR_API hair_result hair_import(const void *buf, size_t len, const hair_import_
  * whose regenerated strands reproduce them: a scalp (the head mesh's, or
  * one fitted to the roots), the strands' own roots on it, and a hair tree
  * clustered top down whose every GC is fitted to the strands below it, so
- * that the paper's tools edit it at every level like a native model. */
-
-/* ---- explicit strand roots ------------------------------------------- */
-
-/* A model can carry its strands' roots instead of sampling them (§4.3):
- * strand i has root i. Ownership is FINDOWNEROFHAIRSTRAND as for sampled
- * roots (appendix B); while a strand's owner is the leaf named in its root,
- * it takes the root's (r, theta) in that leaf's GC instead of appendix B's
- * (r_h, theta_h), and always the root's eta. The roots are part of the model
- * (hashed, saved in model files) but not of the undo history, like the
- * strand settings. */
-typedef struct hair_strand_root {
-    float uv[2];        /* scalp (u, v) in [0,1]^2 */
-    float eta;          /* tip length factor (§4.3), (0, 1] */
-    float r;            /* (r, theta) in the GC of owner, eq. 4: r in [0, 1e6], */
-    float theta;        /* theta any finite angle (kept reduced into [0, 2 pi)) */
-    hair_cluster owner; /* the leaf (r, theta) belong to; id 0: appendix B's */
-} hair_strand_root;
-
-/* uv (0.5, 0.5), eta 1, r 0, theta 0, no owner. */
-HAIR_API void hair_strand_root_init(hair_strand_root *root);
-
-/* Replaces the sampled roots with count explicit ones and sets the strand
- * count to count (hair_strands_configure may lower it again: the first
- * count roots); count 0 returns to sampled roots at the current count.
- * Errors: HAIR_E_ARGUMENT naming the root and field, HAIR_E_CAPACITY
- * (count > max_strands), HAIR_E_STATE (busy). */
-HAIR_API hair_result hair_strands_set_roots(hair_ctx *ctx, const hair_strand_root *roots, uint32_t count);
-/* The number of explicit roots, 0 for sampled ones. */
-HAIR_API uint32_t hair_strands_root_count(const hair_ctx *ctx);
-/* Copies roots first .. first+count-1 into out. Errors: HAIR_E_ARGUMENT. */
-HAIR_API hair_result hair_strands_get_roots(const hair_ctx *ctx, uint32_t first, uint32_t count, hair_strand_root *out);
-
-/* ---- USC-HairSalon strands --------------------------------------------- */
-
-/* The USC-HairSalon database's .data layout (Hu et al. 2015): little-endian
- * int32 strand count, then per strand an int32 vertex count and that many
- * float32 x, y, z; a strand of one vertex is a bald root. No signature:
- * hair_import_detect recognises it when the counts account for every byte
- * of the file. Imported through hair_import (format HAIR_FORMAT_USC). */
-#define HAIR_FORMAT_USC 6
+ * that the paper's tools edit it at every level like a native model.
+ *
+ * Threads: a fit job lives in its caller memory and touches nothing else
+ * until hair_fit_finish, so independent jobs run on as many threads as the
+ * caller likes; one job is used by one thread at a time, and
+ * hair_fit_finish needs the context to itself, as every call that changes
+ * it. */
 
 /* ---- fitting ------------------------------------------------------------- */
 
@@ -1717,16 +1723,19 @@ HAIR_API hair_result hair_fit_step(hair_fit_job *fit, uint32_t work, float *prog
 /* Replaces ctx's model with the fitted one (scalp, explicit roots, tree,
  * strand settings; the undo history is cleared, as by hair_model_load),
  * regenerates the strands (hair_update) and fills report (may be NULL).
- * Checked before anything changes: ctx must have the fit's control points
- * (HAIR_E_ARGUMENT) and enough strands, clusters and segments
- * (HAIR_E_CAPACITY; hair_fit_size's needs); HAIR_E_STATE while ctx is busy
- * or the fit is not done. */
-HAIR_API hair_result hair_fit_finish(hair_fit_job *fit, hair_ctx *ctx, hair_fit_report *report);
+ * Everything is checked before anything changes; the message goes into
+ * ctx. Errors: HAIR_E_ARGUMENT (NULL, report not initialised, ctx has
+ * other control points than the fit), HAIR_E_CAPACITY (ctx holds fewer
+ * strands, clusters or segments than hair_fit_size's needs), HAIR_E_STATE
+ * (ctx busy, or the fit not done or failed). */
+HAIR_API hair_result hair_fit_finish(hair_ctx *ctx, hair_fit_job *fit, hair_fit_report *report);
 /* The message of the fit's last failure ("" when none). */
 HAIR_API const char *hair_fit_message(const hair_fit_job *fit);
 
-/* hair_fit_begin, steps until done, hair_fit_finish. A failure before the
- * finish leaves its message in ctx too. */
+/* hair_fit_begin, steps until done, hair_fit_finish, every message in ctx.
+ * Errors: those of the three (HAIR_E_ARGUMENT, HAIR_E_MEMORY when bytes <
+ * hair_fit_size, HAIR_E_CAPACITY, HAIR_E_STATE when no strand can be
+ * fitted or ctx is busy). */
 HAIR_API hair_result hair_fit(hair_ctx *ctx, const hair_ref_strands *strands, const hair_mesh *head, const hair_fit_desc *desc, void *mem, size_t bytes,
                               hair_fit_report *report);
 
