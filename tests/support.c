@@ -70,6 +70,52 @@ hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segme
     return ctx;
 }
 
+hair_ctx *test_ctx_small(uint64_t seed, uint32_t roots, uint32_t children, uint32_t strands, uint32_t segments)
+{
+    hair_ctx_desc d;
+    hair_example_desc ex;
+    hair_ctx *ctx;
+    uint32_t clusters = roots * (children + 1) * 4;
+    hair_ctx_desc_init(&d);
+    d.max_clusters = clusters > 256 ? clusters : 256;
+    d.max_strands = 4 * strands;
+    ctx = test_ctx_new(&d);
+    if (!ctx) return NULL;
+    hair_example_desc_init(&ex);
+    ex.seed = seed;
+    ex.roots = roots;
+    ex.children = children;
+    ex.strands = strands;
+    ex.segments = segments;
+    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+uint32_t test_rd32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+
+void test_wr32(unsigned char *p, uint32_t v)
+{
+    p[0] = (unsigned char)v;
+    p[1] = (unsigned char)(v >> 8);
+    p[2] = (unsigned char)(v >> 16);
+    p[3] = (unsigned char)(v >> 24);
+}
+
+uint32_t test_crc32(const unsigned char *p, size_t n)
+{
+    uint32_t c = 0xFFFFFFFFu;
+    size_t i;
+    int k;
+    for (i = 0; i < n; i++) {
+        c ^= p[i];
+        for (k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+}
+
 hair_ctx *test_ctx_example(uint64_t seed)
 {
     return test_ctx_example_sized(seed, 0, 0);

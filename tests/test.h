@@ -104,6 +104,14 @@ hair_ctx *test_ctx_example(uint64_t seed);
 hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
 /* A root cluster with a round contour at (u, v); id 0 when it fails. */
 hair_cluster test_root_at(hair_ctx *ctx, float u, float v, float radius, float length);
+/* A small built-in model, updated: `roots` roots of `children` children,
+ * in a context of room for 4 x strands and 256 clusters (or more). */
+hair_ctx *test_ctx_small(uint64_t seed, uint32_t roots, uint32_t children, uint32_t strands, uint32_t segments);
+/* Little-endian words and the model file's CRC-32 (IEEE), for tests that
+ * edit saved bytes. */
+uint32_t test_rd32(const unsigned char *p);
+void test_wr32(unsigned char *p, uint32_t v);
+uint32_t test_crc32(const unsigned char *p, size_t n);
 /* Path to the shared data (HAIR_DATA_DIR, else ../shared/data or
  * ../../shared/data), or NULL when absent: use REQUIRE_DATA. */
 const char *test_data_dir(void);

@@ -5,14 +5,9 @@
 #include "test.h"
 #include "export.h"
 
-static uint32_t rd32(const unsigned char *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
-}
-
 static float rdf(const unsigned char *p)
 {
-    uint32_t u = rd32(p);
+    uint32_t u = test_rd32(p);
     float f;
     memcpy(&f, &u, 4);
     return f;
@@ -41,22 +36,7 @@ static unsigned char *export_alloc(hair_ctx *ctx, int32_t format, const hair_exp
 
 static hair_ctx *small_model(void)
 {
-    hair_ctx_desc d;
-    hair_example_desc ex;
-    hair_ctx *ctx;
-    hair_ctx_desc_init(&d);
-    d.max_clusters = 512;
-    d.max_strands = 4000;
-    ctx = test_ctx_new(&d);
-    if (!ctx) return NULL;
-    hair_example_desc_init(&ex);
-    ex.seed = 11;
-    ex.roots = 6;
-    ex.children = 3;
-    ex.strands = 1500;
-    ex.segments = 20;
-    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
-    return ctx;
+    return test_ctx_small(11, 6, 3, 1500, 20);
 }
 
 static void export_float_text_round_trips(void)
@@ -176,10 +156,10 @@ static void export_hair_layout(void)
     b = export_alloc(ctx, HAIR_FORMAT_HAIR, NULL, &n);
     CHECK(b);
     CHECK(!memcmp(b, "HAIR", 4));
-    CHECK(rd32(b + 4) == v.strand_count);
-    CHECK(rd32(b + 8) == v.strand_count * v.vertices_per_strand);
-    CHECK(rd32(b + 12) == HAIR_CYHAIR_POINTS); /* no colours set */
-    CHECK(rd32(b + 16) == v.vertices_per_strand - 1);
+    CHECK(test_rd32(b + 4) == v.strand_count);
+    CHECK(test_rd32(b + 8) == v.strand_count * v.vertices_per_strand);
+    CHECK(test_rd32(b + 12) == HAIR_CYHAIR_POINTS); /* no colours set */
+    CHECK(test_rd32(b + 16) == v.vertices_per_strand - 1);
     CHECK(rdf(b + 20) == 0.01f && rdf(b + 24) == 1.0f);
     CHECK(!strncmp((const char *)b + 40, "libhair export", 14));
     CHECK(n == 128 + 12 * (size_t)v.strand_count * v.vertices_per_strand);
@@ -194,8 +174,8 @@ static void export_hair_layout(void)
         CHECK_OK(hair_cluster_set_color(ctx, root, red));
         b = export_alloc(ctx, HAIR_FORMAT_HAIR, NULL, &n);
         CHECK(b);
-        CHECK(rd32(b + 12) == (HAIR_CYHAIR_POINTS | HAIR_CYHAIR_COLORS));
-        pts = rd32(b + 8);
+        CHECK(test_rd32(b + 12) == (HAIR_CYHAIR_POINTS | HAIR_CYHAIR_COLORS));
+        pts = test_rd32(b + 8);
         CHECK(n == 128 + 24 * (size_t)pts);
         /* the first leaf of the root owns its strands' colour */
         {
@@ -233,8 +213,8 @@ static void export_level_of_detail(void)
     CHECK(expect > 300 && expect <= 500);
     b = export_alloc(ctx, HAIR_FORMAT_HAIR, &d, &n);
     CHECK(b);
-    CHECK(rd32(b + 4) == expect);
-    CHECK(rd32(b + 16) == 7);
+    CHECK(test_rd32(b + 4) == expect);
+    CHECK(test_rd32(b + 16) == 7);
     nv = 8;
     /* roots and tips are kept exactly; inner points lie near the strand */
     for (i = 0; i < v.strand_count; i++) {
@@ -270,7 +250,7 @@ static void export_level_of_detail(void)
     d.max_strands = 0;
     d.segments = 0;
     b = export_alloc(ctx, HAIR_FORMAT_HAIR, &d, &n);
-    CHECK(b && rd32(b + 4) == v.strand_count);
+    CHECK(b && test_rd32(b + 4) == v.strand_count);
     free(b);
 }
 
@@ -342,12 +322,12 @@ static void export_tfx_layout(void)
     b = export_alloc(ctx, HAIR_FORMAT_TFX, NULL, &n); /* 20 segments: 32 vertices */
     CHECK(b);
     CHECK(rdf(b) == 4.0f);
-    CHECK(rd32(b + 4) == v.strand_count);
-    nv = rd32(b + 8);
+    CHECK(test_rd32(b + 4) == v.strand_count);
+    nv = test_rd32(b + 8);
     CHECK(nv == 32);
-    CHECK(rd32(b + 12) == 160);
-    CHECK(rd32(b + 16) == 160 + 16 * v.strand_count * nv);
-    CHECK(rd32(b + 20) == 0 && rd32(b + 24) == 0 && rd32(b + 28) == 0);
+    CHECK(test_rd32(b + 12) == 160);
+    CHECK(test_rd32(b + 16) == 160 + 16 * v.strand_count * nv);
+    CHECK(test_rd32(b + 20) == 0 && test_rd32(b + 24) == 0 && test_rd32(b + 28) == 0);
     CHECK(n == 160 + 16 * (size_t)v.strand_count * nv + 8 * (size_t)v.strand_count);
     for (i = 0; i < v.strand_count; i++) {
         const unsigned char *s = b + 160 + 16 * (size_t)i * nv;
@@ -361,11 +341,11 @@ static void export_tfx_layout(void)
     hair_export_desc_init(&d);
     d.segments = 2;
     b = export_alloc(ctx, HAIR_FORMAT_TFX, &d, &n);
-    CHECK(b && rd32(b + 8) == 4);
+    CHECK(b && test_rd32(b + 8) == 4);
     free(b);
     d.segments = 200;
     b = export_alloc(ctx, HAIR_FORMAT_TFX, &d, &n);
-    CHECK(b && rd32(b + 8) == 64);
+    CHECK(b && test_rd32(b + 8) == 64);
     free(b);
 }
 

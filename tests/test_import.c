@@ -181,22 +181,7 @@ static void import_ponytail_ascii_matches_binary(void)
 
 static hair_ctx *small_model(void)
 {
-    hair_ctx_desc d;
-    hair_example_desc ex;
-    hair_ctx *ctx;
-    hair_ctx_desc_init(&d);
-    d.max_clusters = 256;
-    d.max_strands = 1000;
-    ctx = test_ctx_new(&d);
-    if (!ctx) return NULL;
-    hair_example_desc_init(&ex);
-    ex.seed = 4;
-    ex.roots = 4;
-    ex.children = 2;
-    ex.strands = 120;
-    ex.segments = 6;
-    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
-    return ctx;
+    return test_ctx_small(4, 4, 2, 120, 6);
 }
 
 static unsigned char *export_alloc(hair_ctx *ctx, int32_t format, const hair_export_desc *d, size_t *n)

@@ -10,44 +10,19 @@
 
 /* ---- helpers ------------------------------------------------------------- */
 
-static uint32_t crc32_ref(const unsigned char *p, size_t n)
-{
-    uint32_t c = 0xFFFFFFFFu;
-    size_t i;
-    int k;
-    for (i = 0; i < n; i++) {
-        c ^= p[i];
-        for (k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
-    }
-    return ~c;
-}
-
-static uint32_t rd32(const unsigned char *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
-}
-
-static void wr32(unsigned char *p, uint32_t v)
-{
-    p[0] = (unsigned char)v;
-    p[1] = (unsigned char)(v >> 8);
-    p[2] = (unsigned char)(v >> 16);
-    p[3] = (unsigned char)(v >> 24);
-}
-
 static void wrf(unsigned char *p, float f)
 {
     uint32_t u;
     memcpy(&u, &f, 4);
-    wr32(p, u);
+    test_wr32(p, u);
 }
 
 /* Offset of the payload of chunk `tag` ("NODE"), or 0. */
 static size_t chunk_payload(const unsigned char *b, size_t len, const char *tag)
 {
-    size_t at = rd32(b + 12);
+    size_t at = test_rd32(b + 12);
     while (at + 12 <= len) {
-        uint32_t size = rd32(b + at + 4);
+        uint32_t size = test_rd32(b + at + 4);
         if (!memcmp(b + at, tag, 4)) return at + 12;
         if (!memcmp(b + at, "END ", 4)) return 0;
         at += 12 + size + ((4 - (size & 3)) & 3);
@@ -59,15 +34,15 @@ static size_t chunk_payload(const unsigned char *b, size_t len, const char *tag)
  * the loader's field checks (not the checksum) must catch it. */
 static void fix_crcs(unsigned char *b, size_t len)
 {
-    size_t at = rd32(b + 12);
+    size_t at = test_rd32(b + 12);
     while (at + 12 <= len) {
-        uint32_t size = rd32(b + at + 4);
+        uint32_t size = test_rd32(b + at + 4);
         if (!memcmp(b + at, "END ", 4)) {
-            wr32(b + at + 12, crc32_ref(b, at));
-            wr32(b + at + 8, crc32_ref(b + at + 12, 4));
+            test_wr32(b + at + 12, test_crc32(b, at));
+            test_wr32(b + at + 8, test_crc32(b + at + 12, 4));
             return;
         }
-        wr32(b + at + 8, crc32_ref(b + at + 12, size));
+        test_wr32(b + at + 8, test_crc32(b + at + 12, size));
         at += 12 + size + ((4 - (size & 3)) & 3);
     }
 }
@@ -214,7 +189,7 @@ static void model_io_crc_reference(void)
     CHECK(ctx && back);
     b = save_alloc(ctx, &n);
     CHECK(b);
-    CHECK(crc32_ref((const unsigned char *)"123456789", 9) == 0xCBF43926u);
+    CHECK(test_crc32((const unsigned char *)"123456789", 9) == 0xCBF43926u);
     fix_crcs(b, n); /* rewrites them all with the reference */
     CHECK_OK(hair_model_load(back, b, n));
     CHECK(hair_model_hash(back) == hair_model_hash(ctx));
@@ -467,8 +442,8 @@ static void model_io_bad_fields_named(void)
     info = chunk_payload(f, n, "INFO");
     rand = chunk_payload(f, n, "RAND");
     CHECK(node && strd && sclp && slot && info && rand);
-    CHECK(rd32(f + node) == 4);
-    rec = rd32(f + node + 4);
+    CHECK(test_rd32(f + node) == 4);
+    rec = test_rd32(f + node + 4);
     /* record layout: slot, parent, binder, reserved, contour (35), gc */
 #define REC(i) (node + 8 + (size_t)(i) * rec)
 #define GC(i) (REC(i) + 16 + 4 * 35)
@@ -484,39 +459,39 @@ static void model_io_bad_fields_named(void)
     CHECK_MSG(broken_load(b, f, n, REC(3) + 16, v, 4, "contour value 0", why, sizeof why), "%s", why);
     wrf(v, -1.0f);
     CHECK_MSG(broken_load(b, f, n, REC(1) + rec - 8, v, 4, "color[1] = -1", why, sizeof why), "%s", why);
-    wr32(v, 6);
+    test_wr32(v, 6);
     CHECK_MSG(broken_load(b, f, n, REC(1) + 12, v, 4, "flags = 0x6", why, sizeof why), "%s", why);
     /* tree structure */
-    wr32(v, rd32(f + REC(0)));
+    test_wr32(v, test_rd32(f + REC(0)));
     CHECK_MSG(broken_load(b, f, n, REC(1), v, 4, "is used twice", why, sizeof why), "%s", why);
-    wr32(v, 70000);
+    test_wr32(v, 70000);
     CHECK_MSG(broken_load(b, f, n, REC(2), v, 4, "slot = 70000", why, sizeof why), "%s", why);
-    wr32(v, rd32(f + REC(3)));
+    test_wr32(v, test_rd32(f + REC(3)));
     CHECK_MSG(broken_load(b, f, n, REC(2) + 4, v, 4, "not an earlier node", why, sizeof why), "%s", why);
-    wr32(v, rd32(f + REC(0)));
+    test_wr32(v, test_rd32(f + REC(0)));
     CHECK_MSG(broken_load(b, f, n, REC(2) + 4, v, 4, "not an earlier node", why, sizeof why), "%s", why);
-    wr32(v, 0x30000u);
+    test_wr32(v, 0x30000u);
     CHECK_MSG(broken_load(b, f, n, REC(2) + 8, v, 4, "temp_binder", why, sizeof why), "%s", why);
     /* counts */
-    wr32(v, 5);
+    test_wr32(v, 5);
     CHECK_MSG(broken_load(b, f, n, node, v, 4, "too small for 5 records", why, sizeof why), "%s", why);
-    wr32(v, 17);
+    test_wr32(v, 17);
     CHECK_MSG(broken_load(b, f, n, info, v, 4, "INFO.control_points = 17", why, sizeof why), "%s", why);
-    wr32(v, 0);
+    test_wr32(v, 0);
     CHECK_MSG(broken_load(b, f, n, strd + 4, v, 4, "STRD.segments = 0", why, sizeof why), "%s", why);
-    wr32(v, 9);
+    test_wr32(v, 9);
     CHECK_MSG(broken_load(b, f, n, strd + 12, v, 4, "STRD.sampling = 9", why, sizeof why), "%s", why);
     wrf(v, nan);
     CHECK_MSG(broken_load(b, f, n, strd + 8, v, 4, "STRD.tip_variation", why, sizeof why), "%s", why);
-    wr32(v, 40);
+    test_wr32(v, 40);
     CHECK_MSG(broken_load(b, f, n, sclp, v, 4, "SCLP grid 40 x", why, sizeof why), "%s", why);
     wrf(v, nan);
     CHECK_MSG(broken_load(b, f, n, sclp + 8 + 4 * 7, v, 4, "SCLP point 2 coordinate 1", why, sizeof why), "%s", why);
-    wr32(v, 2);
+    test_wr32(v, 2);
     CHECK_MSG(broken_load(b, f, n, rand + 16, v, 4, "RAND.inc", why, sizeof why), "%s", why);
-    wr32(v, 1000);
+    test_wr32(v, 1000);
     CHECK_MSG(broken_load(b, f, n, slot + 8, v, 4, "cover", why, sizeof why), "%s", why);
-    wr32(v, 99);
+    test_wr32(v, 99);
     CHECK_MSG(broken_load(b, f, n, 8, v, 4, "version = 99", why, sizeof why), "%s", why);
 #undef REC
 #undef GC
@@ -535,12 +510,12 @@ static void model_io_chunks_forward_compatible(void)
     CHECK(f);
     g = (unsigned char *)malloc(n + 20);
     CHECK(g);
-    first = rd32(f + 12);
+    first = test_rd32(f + 12);
     memcpy(g, f, first);
     memcpy(g + first, "colr", 4);
-    wr32(g + first + 4, 5);
+    test_wr32(g + first + 4, 5);
     for (i = 0; i < 8; i++) g[first + 12 + i] = (unsigned char)(i < 5 ? 'a' + i : 0);
-    wr32(g + first + 8, crc32_ref(g + first + 12, 5));
+    test_wr32(g + first + 8, test_crc32(g + first + 12, 5));
     memcpy(g + first + 20, f + first, n - first);
     fix_crcs(g, n + 20);
     CHECK_OK(hair_model_load(b, g, n + 20));
@@ -645,7 +620,7 @@ static void model_io_names(void)
     f = save_alloc(a, &n);
     CHECK(f);
     at = chunk_payload(f, n, "name");
-    CHECK(at != 0 && rd32(f + at) == 2);
+    CHECK(at != 0 && test_rd32(f + at) == 2);
     CHECK(n == n0 + 12 + 4 + (8 + 4) + (8 + 8));
     CHECK_OK(hair_model_load(b, f, n));
     CHECK(hair_model_hash(b) == hair_model_hash(a));
@@ -671,7 +646,7 @@ static void model_io_names(void)
         for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
             uint64_t h = hair_model_hash(b);
             memcpy(g, f, n);
-            wr32(g + at + bad[i].off, bad[i].v);
+            test_wr32(g + at + bad[i].off, bad[i].v);
             fix_crcs(g, n);
             CHECK(hair_model_load(b, g, n) == HAIR_E_FORMAT);
             CHECK_MSG(strstr(hair_ctx_message(b), bad[i].what) != NULL, "%s", hair_ctx_message(b));
@@ -745,18 +720,18 @@ static void model_io_binders_checked(void)
     f = save_alloc(a, &n);
     CHECK(f);
     node = chunk_payload(f, n, "NODE");
-    rec = rd32(f + node + 4);
+    rec = test_rd32(f + node + 4);
 #define REC(i) (node + 8 + (size_t)(i) * rec)
     /* pre-order: r0, r1, then r1's children */
-    CHECK(rd32(f + REC(1)) == (r1.id & 0xFFFFu) - 1 && rd32(f + REC(2)) == (k0.id & 0xFFFFu) - 1);
-    wr32(v, r1.id);
+    CHECK(test_rd32(f + REC(1)) == (r1.id & 0xFFFFu) - 1 && test_rd32(f + REC(2)) == (k0.id & 0xFFFFu) - 1);
+    test_wr32(v, r1.id);
     CHECK_MSG(broken_load(b, f, n, REC(1) + 8, v, 4, "is the node itself", why, sizeof why), "%s", why);
-    wr32(v, (7u << 16) | 1u); /* slot 0 with another generation */
+    test_wr32(v, (7u << 16) | 1u); /* slot 0 with another generation */
     CHECK_MSG(broken_load(b, f, n, REC(1) + 8, v, 4, "is not a cluster of this file", why, sizeof why), "%s", why);
-    wr32(v, 30u); /* a free slot */
+    test_wr32(v, 30u); /* a free slot */
     CHECK_MSG(broken_load(b, f, n, REC(1) + 8, v, 4, "is not a cluster of this file", why, sizeof why), "%s", why);
     /* r1 bound to its own child k0: r1 follows k0, which follows r1 */
-    wr32(v, k0.id);
+    test_wr32(v, k0.id);
     memcpy(f + REC(1) + 8, v, 4);
     fix_crcs(f, n);
     h = hair_model_hash(b);
@@ -764,9 +739,9 @@ static void model_io_binders_checked(void)
     CHECK_MSG(strstr(hair_ctx_message(b), "follows itself") != NULL, "%s", hair_ctx_message(b));
     CHECK(hair_model_hash(b) == h);
     /* r0 bound to k0 is no cycle, and loads */
-    wr32(v, 0);
+    test_wr32(v, 0);
     memcpy(f + REC(1) + 8, v, 4);
-    wr32(v, k0.id);
+    test_wr32(v, k0.id);
     memcpy(f + REC(0) + 8, v, 4);
     fix_crcs(f, n);
     CHECK_OK(hair_model_load(b, f, n));

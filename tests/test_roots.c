@@ -6,60 +6,20 @@
  * when out of range. */
 #include "test.h"
 
-static uint32_t rd32(const unsigned char *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
-}
-
-static void wr32(unsigned char *p, uint32_t v)
-{
-    p[0] = (unsigned char)v;
-    p[1] = (unsigned char)(v >> 8);
-    p[2] = (unsigned char)(v >> 16);
-    p[3] = (unsigned char)(v >> 24);
-}
-
-static uint32_t crc32_ref(const unsigned char *p, size_t n)
-{
-    uint32_t c = 0xFFFFFFFFu;
-    size_t i;
-    int k;
-    for (i = 0; i < n; i++) {
-        c ^= p[i];
-        for (k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
-    }
-    return ~c;
-}
-
 /* Recomputes the chunk at `at` and the END chunk's CRCs after an edit, so
  * that the field checks, not the checksums, must catch it. */
 static void fix_crcs(unsigned char *b, size_t len, size_t at)
 {
     size_t end = len - 16;
-    wr32(b + at + 8, crc32_ref(b + at + 12, rd32(b + at + 4)));
-    wr32(b + end + 12, crc32_ref(b, end));
-    wr32(b + end + 8, crc32_ref(b + end + 12, 4));
+    test_wr32(b + at + 8, test_crc32(b + at + 12, test_rd32(b + at + 4)));
+    test_wr32(b + end + 12, test_crc32(b, end));
+    test_wr32(b + end + 8, test_crc32(b + end + 12, 4));
 }
 
 /* A small built-in model: 4 roots, 2 children each. */
 static hair_ctx *small_model(void)
 {
-    hair_ctx_desc d;
-    hair_example_desc ex;
-    hair_ctx *ctx;
-    hair_ctx_desc_init(&d);
-    d.max_clusters = 256;
-    d.max_strands = 2000;
-    ctx = test_ctx_new(&d);
-    if (!ctx) return NULL;
-    hair_example_desc_init(&ex);
-    ex.seed = 9;
-    ex.roots = 4;
-    ex.children = 2;
-    ex.strands = 300;
-    ex.segments = 8;
-    if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
-    return ctx;
+    return test_ctx_small(9, 4, 2, 300, 8);
 }
 
 /* The output strand whose sample is j, or UINT32_MAX. */
@@ -265,9 +225,9 @@ static unsigned char *save_alloc(hair_ctx *ctx, size_t *n)
 
 static size_t chunk_at(const unsigned char *b, size_t len, const char *tag)
 {
-    size_t at = rd32(b + 12);
+    size_t at = test_rd32(b + 12);
     while (at + 12 <= len) {
-        uint32_t size = rd32(b + at + 4);
+        uint32_t size = test_rd32(b + at + 4);
         if (!memcmp(b + at, tag, 4)) return at;
         if (!memcmp(b + at, "END ", 4)) return 0;
         at += 12 + size + ((4 - (size & 3)) & 3);
@@ -295,7 +255,7 @@ static void roots_model_file_round_trip(void)
     f1 = save_alloc(ctx, &n1);
     CHECK(f1);
     at = chunk_at(f1, n1, "ROOT");
-    CHECK(at && rd32(f1 + at + 4) == 8 + 24 * 120 && rd32(f1 + at + 12) == 120 && rd32(f1 + at + 16) == 24);
+    CHECK(at && test_rd32(f1 + at + 4) == 8 + 24 * 120 && test_rd32(f1 + at + 12) == 120 && test_rd32(f1 + at + 16) == 24);
     hair_ctx_desc_init(&d);
     d.max_clusters = 256;
     d.max_strands = 2000;
@@ -338,7 +298,7 @@ static void roots_model_file_round_trip(void)
         CHECK(hair_model_probe(g, n1, &info, msg, sizeof msg) == HAIR_E_FORMAT);
         CHECK_MSG(strstr(msg, "root 7: eta must be in (0, 1]"), "%s", msg);
         memcpy(g, f1, n1);
-        wr32(g + at + 12, 100); /* fewer roots than STRD.count */
+        test_wr32(g + at + 12, 100); /* fewer roots than STRD.count */
         fix_crcs(g, n1, at);
         CHECK(hair_model_probe(g, n1, &info, msg, sizeof msg) == HAIR_E_FORMAT);
         CHECK_MSG(strstr(msg, "ROOT.count = 100"), "%s", msg);

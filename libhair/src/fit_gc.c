@@ -405,15 +405,6 @@ static float wrap_angle(float x)
     return x;
 }
 
-static float reduce_2pi(float x)
-{
-    float turns = x / HAIR__TWO_PI;
-    int32_t k = (int32_t)turns;
-    if ((float)k > turns) k--;
-    x -= (float)k * HAIR__TWO_PI;
-    return x >= 0 && x < HAIR__TWO_PI ? x : 0.0f;
-}
-
 /* The direction angle of D Rot(W) u(theta) with D = diag(sqrt k, 1/sqrt k). */
 static float predicted_angle(float theta, float W, float sk)
 {
@@ -680,7 +671,7 @@ static void fit_strand_place(hair_fit_job *f, uint32_t s, const section *sc, con
             }
         }
     }
-    theta[s] = reduce_2pi(th);
+    theta[s] = hair__angle_2pi(th);
     for (i = 1; i < K; i++)
         if (v[i - 1]) {
             float u[2];
@@ -852,7 +843,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
                 px += f->obs[2 * ((size_t)s * (K - 1) + i - 1)] / rho[i];
                 py += f->obs[2 * ((size_t)s * (K - 1) + i - 1) + 1] / rho[i];
             }
-        theta[s] = reduce_2pi(hair_atan2f(py, px));
+        theta[s] = hair__angle_2pi(hair_atan2f(py, px));
         r[s] = 1;
     }
     for (i = 0; i < K; i++) {

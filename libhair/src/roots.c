@@ -58,17 +58,6 @@ void hair__roots_apply(hair_ctx *ctx, uint32_t i, uint32_t j, uint32_t o)
     }
 }
 
-/* theta reduced into [0, 2 pi), as the strand generation indexes the
- * contour with it; values off by rounding at the ends go to 0. */
-static float reduce_angle(float th)
-{
-    float turns = th / HAIR__TWO_PI;
-    int32_t k = (int32_t)turns;
-    if ((float)k > turns) k--;
-    th -= (float)k * HAIR__TWO_PI;
-    return th >= 0 && th < HAIR__TWO_PI ? th : 0.0f;
-}
-
 /* The fault of one root, or NULL: the checks shared by the API and the
  * model file. */
 static const char *root_fault(float u, float v, float eta, float r, float theta)
@@ -109,7 +98,7 @@ hair_result hair_strands_set_roots(hair_ctx *ctx, const hair_strand_root *roots,
         ctx->root_uv[2 * j + 1] = roots[j].uv[1];
         ctx->root_eta[j] = roots[j].eta;
         ctx->root_r[j] = roots[j].r;
-        ctx->root_theta[j] = reduce_angle(roots[j].theta);
+        ctx->root_theta[j] = hair__angle_2pi(roots[j].theta);
         ctx->root_owner[j] = roots[j].owner.id;
     }
     ctx->root_count = count;

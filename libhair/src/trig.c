@@ -41,6 +41,15 @@ void hair__sincos(float x, float *s, float *c)
     *c = hair__sin_table[kc] + f * (hair__sin_table[kc + 1] - hair__sin_table[kc]);
 }
 
+float hair__angle_2pi(float x)
+{
+    float turns = x / HAIR__TWO_PI;
+    int32_t k = (int32_t)turns;
+    if ((float)k > turns) k--;
+    x -= (float)k * HAIR__TWO_PI;
+    return x >= 0 && x < HAIR__TWO_PI ? x : 0.0f;
+}
+
 void hair_sincosf(float x, float *s, float *c)
 {
     float ls, lc;

@@ -9,5 +9,8 @@
 
 /* sin and cos of x together, one table lookup each; NaN for a non-finite x. */
 void hair__sincos(float x, float *s, float *c);
+/* x reduced into [0, 2 pi), as a contour is indexed by theta; values off by
+ * rounding at the ends go to 0. */
+float hair__angle_2pi(float x);
 
 #endif /* HAIR_TRIG_H */
