@@ -41,8 +41,8 @@ LIB_OBJ  := $(patsubst libhair/src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 LIB_HDR  := libhair/include/hair/hair.h libhair/src/trig_tables.inc $(wildcard libhair/src/*.h)
 
 # common/: files the tool, the demo and the benches share (atomic writes,
-# PNG and EXR images, timing)
-COMMON_FILES  := common/atomic_file.c
+# the fit-error colours, PNG and EXR images, timing)
+COMMON_FILES  := common/atomic_file.c common/error_ramp.c
 COMMON_IMAGE  := common/image_png.c common/image_exr.c
 COMMON_TIMING := common/timing.c
 COMMON_HDR    := $(wildcard common/*.h)

@@ -45,6 +45,7 @@ int app_load_builtin(app *a, int32_t style)
     ex.style = style;
     snprintf(what, sizeof what, "builtin:%s", hair_style_name(style) ? hair_style_name(style) : "?");
     if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, what);
+    app_fit_forget(a);
     reset_selection(a);
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
@@ -58,6 +59,7 @@ int app_load_builtin(app *a, int32_t style)
 void app_new(app *a)
 {
     hair_model_clear(a->ctx);
+    app_fit_forget(a);
     reset_selection(a);
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
@@ -141,6 +143,10 @@ int app_edit_begin(app *a)
     hair_edit_desc d;
     if (need_sel(a, "edit")) return -1;
     if (hair_edit_is_open(a->ctx)) return 0;
+    if (app_fit_active(a)) { /* mouse, pen, 3D mouse and script alike */
+        app_status(a, "edit: an import as editable hair is running, and its model replaces this one when done (wait, or cancel it)");
+        return -1;
+    }
     /* Bring the strands up to date first: an edit begun while owners are
      * pending (after hair_strands_configure), updated and then cancelled
      * leaves hair_update_range looping (reported; see the demo README). */

@@ -1,8 +1,10 @@
 /*
  * The demo's life cycle: app_init makes the libhair context, the built-in
  * head, the update pool and the default settings; app_shutdown releases
- * them with the head's distance grid and the reference strands. It calls
- * collision.c, reference.c and update_pool.c, none of which calls back.
+ * them with the head's distance grid and the reference strands; a model
+ * the context cannot hold (a fitted one) gets a context made for it. It
+ * calls collision.c, reference.c and update_pool.c, none of which calls
+ * back.
  */
 #include "app.h"
 
@@ -10,15 +12,64 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The demo's context: room for 50,000 strands of 64 segments (or more when
+ * asked) and a deep undo journal. */
+static void demo_desc(hair_ctx_desc *d, uint32_t max_strands)
+{
+    hair_ctx_desc_init(d);
+    d->max_clusters = 4096;
+    d->max_strands = max_strands > 50000 ? max_strands : 50000;
+    d->max_segments = 64;
+    d->control_points = 8;
+    d->undo_bytes = 64u << 20;
+}
+
+static uint32_t at_least(uint32_t x, uint32_t y) { return x > y ? x : y; }
+
+int app_ctx_create(app *a, const hair_ctx_desc *needs, hair_ctx **out, void **mem)
+{
+    hair_ctx_desc d, cur;
+    size_t bytes;
+    demo_desc(&d, needs->max_strands);
+    hair_ctx_get_desc(a->ctx, &cur);
+    /* the current capacities kept, so what fitted before still fits */
+    d.max_clusters = at_least(at_least(cur.max_clusters, needs->max_clusters), d.max_clusters);
+    d.max_strands = at_least(cur.max_strands, d.max_strands);
+    d.max_segments = at_least(at_least(cur.max_segments, needs->max_segments), d.max_segments);
+    d.control_points = needs->control_points ? needs->control_points : cur.control_points;
+    if (d.max_clusters > 65535) d.max_clusters = 65535;
+    *out = NULL;
+    bytes = hair_ctx_size(&d);
+    *mem = bytes ? malloc(bytes) : NULL;
+    if (!*mem || hair_ctx_init(&d, *mem, bytes, out) != HAIR_OK) {
+        app_status(a, "cannot make a context of %zu bytes for %u clusters of %u control points", bytes, d.max_clusters, d.control_points);
+        free(*mem);
+        *mem = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+void app_ctx_replace(app *a, hair_ctx *ctx, void *mem)
+{
+    if (hair_edit_is_open(a->ctx)) hair_edit_cancel(a->ctx);
+    a->dragging = 0;
+    hair_collision_set(a->ctx, NULL, 0);
+    free(a->ctx_mem);
+    a->ctx = ctx;
+    a->ctx_mem = mem;
+    /* head avoidance goes on as it was */
+    if (a->collide_flags && hair_collision_set(a->ctx, a->collider, a->collide_flags) != HAIR_OK) a->collide_flags = 0;
+    a->sel.id = a->copy_source.id = a->binder.id = 0;
+    a->version++;
+}
+
 int app_init(app *a, uint32_t max_strands)
 {
     hair_ctx_desc d;
     size_t bytes;
     memset(a, 0, sizeof *a);
-    hair_ctx_desc_init(&d);
-    d.max_strands = max_strands > 50000 ? max_strands : 50000;
-    d.max_segments = 64;
-    d.undo_bytes = 64u << 20;
+    demo_desc(&d, max_strands);
     bytes = hair_ctx_size(&d);
     a->ctx_mem = malloc(bytes);
     if (!a->ctx_mem || hair_ctx_init(&d, a->ctx_mem, bytes, &a->ctx) != HAIR_OK) {

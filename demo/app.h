@@ -56,10 +56,12 @@ typedef struct render_settings {
     int show_hair, show_head, show_skeletons, show_contours, smooth;
     int show_reference;    /* reference strands from an imported file */
     int order_bins;
+    int fit_error_view;    /* after an import as editable hair: 0 off, 1 per strand, 2 per leaf */
 } render_settings;
 
 struct render_cache; /* render_gl.c */
 struct devices;      /* devices.c: 3D mice and pen tablets */
+typedef struct fit_import fit_import; /* import_fit.c */
 
 typedef struct app {
     hair_ctx *ctx;
@@ -113,6 +115,13 @@ typedef struct app {
     float *ref_lines;
     size_t ref_n;          /* floats */
     uint32_t ref_strands;
+
+    /* import as editable hair (import_fit.c) */
+    fit_import *fit;       /* the fit running across frames; NULL when none */
+    float *fit_error;      /* cm, each model strand's mean fit error (by sample index) */
+    uint32_t fit_error_count;
+    float fit_mean_length; /* cm, of the fitted strands */
+    int fit_outcome;       /* of the last import: 0 running, 1 done, -1 failed, -2 cancelled */
 } app;
 
 /* status.c, the bottom layer every part may call: the clock and the
@@ -120,13 +129,44 @@ typedef struct app {
 double app_now(void);  /* seconds, monotonic */
 void app_status(app *a, const char *fmt, ...);
 
-/* app.c: the life cycle (context, head, update pool, defaults). */
+/* app.c: the life cycle (context, head, update pool, defaults), and the
+ * context replaced by one a model needs. */
 int app_init(app *a, uint32_t max_strands);
 void app_shutdown(app *a);
+/* A context for a model the current one cannot hold (other control
+ * points, more clusters: hair_model_probe's or hair_fit_size's needs),
+ * keeping the current capacities; the status says why on failure.
+ * app_ctx_replace frees the current context and puts ctx in its place
+ * (head avoidance stays as it was; the caller redraws). */
+int app_ctx_create(app *a, const hair_ctx_desc *needs, hair_ctx **out, void **mem);
+void app_ctx_replace(app *a, hair_ctx *ctx, void *mem);
 
-/* reference.c: hair made by others as an overlay (.tfx, .hair) */
+/* reference.c: hair made by others as an overlay (.tfx, .hair, .data) */
 int app_load_reference(app *a, const char *path, float scale, int z_up, int place_on_head);
+/* Reads strands of another tool into rs (positions and first_point
+ * malloc'd, the caller frees them): scaled, turned y up if the file is z up,
+ * and if asked moved onto the head (their box centred over the origin in x
+ * and z, its top 1 cm above the crown). On failure the status says why,
+ * prefixed by what. */
+int app_read_strands(app *a, const char *what, const char *path, float scale, int z_up, int place_on_head, hair_ref_strands *rs);
 void app_clear_reference(app *a);
+/* import_fit.c: strands of another tool (.tfx, .hair, .data) fitted into an
+ * editable hair tree (paper §8), a slice per frame. app_fit_start reads and
+ * checks the file and begins; app_fit_frame does a frame's slice and, when
+ * done, replaces the model; app_fit_wait runs it to the end (scripts);
+ * app_fit_cancel drops it, the model untouched. onto_head: the scalp is laid
+ * on the demo's head, else fitted to the strands' roots. */
+int app_fit_start(app *a, const char *path, float scale, int z_up, int place_on_head, int onto_head);
+int app_fit_frame(app *a);
+int app_fit_wait(app *a);
+void app_fit_cancel(app *a);
+int app_fit_active(const app *a);
+float app_fit_progress(const app *a);
+/* forgets the fit errors (another model was opened) */
+void app_fit_forget(app *a);
+/* fit_view.c: recolours the shaded strands by fit error when
+ * rs.fit_error_view is on (below render_gl.c, which calls it) */
+void app_fit_colour(app *a, float *rgb, uint32_t strands, uint32_t vps);
 /* head avoidance, §5.4 (collision.c): flags HAIR_COLLIDE_*, 0 for off */
 int app_set_collision(app *a, uint32_t flags);
 void app_collision_free(app *a);

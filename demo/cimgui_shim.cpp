@@ -47,6 +47,8 @@ bool igButton(const char *label, const ImVec2 size) { return ImGui::Button(label
 bool igInvisibleButton(const char *id, const ImVec2 size, ImGuiButtonFlags flags) { return ImGui::InvisibleButton(id, size, flags); }
 bool igCheckbox(const char *label, bool *v) { return ImGui::Checkbox(label, v); }
 bool igRadioButton_IntPtr(const char *label, int *v, int b) { return ImGui::RadioButton(label, v, b); }
+bool igIsPopupOpen_Str(const char *id, ImGuiPopupFlags flags) { return ImGui::IsPopupOpen(id, flags); }
+void igProgressBar(float fraction, const ImVec2 size, const char *overlay) { ImGui::ProgressBar(fraction, size, overlay); }
 bool igSliderFloat(const char *l, float *v, float a, float b, const char *f, ImGuiSliderFlags fl) { return ImGui::SliderFloat(l, v, a, b, f, fl); }
 bool igSliderFloat3(const char *l, float v[3], float a, float b, const char *f, ImGuiSliderFlags fl) { return ImGui::SliderFloat3(l, v, a, b, f, fl); }
 bool igSliderInt(const char *l, int *v, int a, int b, const char *f, ImGuiSliderFlags fl) { return ImGui::SliderInt(l, v, a, b, f, fl); }

@@ -102,6 +102,8 @@ bool igButton(const char *label, const ImVec2 size);
 bool igInvisibleButton(const char *str_id, const ImVec2 size, ImGuiButtonFlags flags);
 bool igCheckbox(const char *label, bool *v);
 bool igRadioButton_IntPtr(const char *label, int *v, int v_button);
+bool igIsPopupOpen_Str(const char *str_id, ImGuiPopupFlags flags);
+void igProgressBar(float fraction, const ImVec2 size_arg, const char *overlay);
 bool igSliderFloat(const char *label, float *v, float v_min, float v_max, const char *format, ImGuiSliderFlags flags);
 bool igSliderFloat3(const char *label, float v[3], float v_min, float v_max, const char *format, ImGuiSliderFlags flags);
 bool igSliderInt(const char *label, int *v, int v_min, int v_max, const char *format, ImGuiSliderFlags flags);

@@ -63,21 +63,60 @@ int files_save(app *a, const char *path)
     return 0;
 }
 
+/* Whether the file's model needs another context than the current one
+ * (other control points, more clusters, strands or segments); if so,
+ * needs receives what it needs. A bad file is left to hair_model_load to
+ * name. */
+static int needs_other_ctx(const app *a, const unsigned char *buf, size_t len, hair_ctx_desc *needs)
+{
+    hair_model_file_info info;
+    hair_ctx_desc cur;
+    hair_model_file_info_init(&info);
+    if (hair_model_probe(buf, len, &info, NULL, 0) != HAIR_OK) return 0;
+    hair_ctx_get_desc(a->ctx, &cur);
+    hair_ctx_desc_init(needs);
+    needs->control_points = info.control_points;
+    needs->max_clusters = info.min_max_clusters;
+    needs->max_strands = info.strands;
+    needs->max_segments = info.segments;
+    return info.control_points != cur.control_points || info.min_max_clusters > cur.max_clusters || info.strands > cur.max_strands ||
+           info.segments > cur.max_segments;
+}
+
 int files_open(app *a, const char *path)
 {
     unsigned char *buf;
+    hair_ctx_desc needs;
     size_t len = 0;
     if (read_file(path, &buf, &len)) {
         app_status(a, "open %s: %s", path, strerror(errno));
         return -1;
     }
     if (hair_edit_is_open(a->ctx)) hair_edit_cancel(a->ctx);
-    if (hair_model_load(a->ctx, buf, len) != HAIR_OK) {
+    if (needs_other_ctx(a, buf, len, &needs)) {
+        /* a model the current context cannot hold (a fitted one, say):
+         * loaded into one made for it, which replaces the current one only
+         * once the load succeeded */
+        hair_ctx *ctx;
+        void *mem;
+        if (app_ctx_create(a, &needs, &ctx, &mem)) {
+            free(buf);
+            return -1;
+        }
+        if (hair_model_load(ctx, buf, len) != HAIR_OK) {
+            app_status(a, "open %s: %s", path, hair_ctx_message(ctx));
+            free(mem);
+            free(buf);
+            return -1;
+        }
+        app_ctx_replace(a, ctx, mem);
+    } else if (hair_model_load(a->ctx, buf, len) != HAIR_OK) {
         app_status(a, "open %s: %s", path, hair_ctx_message(a->ctx));
         free(buf);
         return -1;
     }
     free(buf);
+    app_fit_forget(a);
     if (path != a->path) snprintf(a->path, sizeof a->path, "%s", path);
     a->sel.id = a->copy_source.id = a->binder.id = 0;
     a->saved_hash = hair_model_hash(a->ctx);

@@ -118,6 +118,7 @@ static void frame(app *a, int mode)
     glfwPollEvents();
     glfwGetFramebufferSize(g_window, &a->width, &a->height);
     if (a->width < 1 || a->height < 1) return;
+    app_fit_frame(a); /* an import as editable hair: this frame's slice */
     render_prepare(a);
     render_draw(a, a->width, a->height);
     if (a->pending_shot[0]) { /* the back buffer holds the 3D view alone */
@@ -290,6 +291,8 @@ int main(int argc, char **argv)
     render_shutdown(&a);
     glfwDestroyWindow(g_window);
     glfwTerminate();
+    app_fit_cancel(&a); /* a fit still running, and its errors */
+    app_fit_forget(&a);
     app_shutdown(&a);
     return status;
 }

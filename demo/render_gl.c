@@ -32,7 +32,7 @@ typedef struct render_cache {
     int valid_shade, valid_trans, valid_order;
     uint32_t serial_shade, serial_trans, serial_order;
     float eye_shade[3], eye_order[3], light_trans[3], light_shade[3], color_shade[3];
-    int shadows_shade, lod_strands, lod_step;
+    int shadows_shade, lod_strands, lod_step, fit_view_shade;
     /* vertex-array path */
     float *va;
     size_t va_cap;
@@ -134,13 +134,15 @@ void render_prepare(app *a)
     /* shading: per vertex, view dependent */
     t0 = t1;
     if (nv && (!rc->valid_shade || rc->serial_shade != serial || !same3(rc->eye_shade, eye) || !same3(rc->light_shade, a->rs.light) ||
-               !same3(rc->color_shade, a->rs.color) || rc->shadows_shade != a->rs.shadows)) {
+               !same3(rc->color_shade, a->rs.color) || rc->shadows_shade != a->rs.shadows || rc->fit_view_shade != a->rs.fit_error_view)) {
         hair_shade_desc sd;
         hair_shade_desc_init(&sd);
         memcpy(sd.eye, eye, sizeof sd.eye);
         memcpy(sd.light_dir, a->rs.light, sizeof sd.light_dir);
         memcpy(sd.base_color, a->rs.color, sizeof sd.base_color);
         if (hair_shade(a->ctx, &sd, a->rs.shadows ? rc->trans : NULL, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
+            app_fit_colour(a, rc->rgb, v.strand_count, v.vertices_per_strand);
+            rc->fit_view_shade = a->rs.fit_error_view;
             rc->valid_shade = 1;
             rc->serial_shade = serial;
             memcpy(rc->eye_shade, eye, sizeof eye);

@@ -13,7 +13,10 @@
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
- *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N   echo TEXT   quit
+ *   fit FILE [SCALE [ZUP [PLACE [ONHEAD]]]]   (import as editable hair, a slice per frame, to the end)
+ *   fit-start FILE [...] (begins it: `frames N` advance it)   fit-cancel   fit-view off|strand|leaf
+ *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N
+ *   expect fitting 0|1 | expect fitted N (strands with a fit error)   echo TEXT   quit
  *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N
  *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
  */
@@ -111,6 +114,31 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (want(a, c, argc, 1)) return -1;
         return app_load_reference(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && B(3), argc > 4 ? B(4) : 1);
     }
+    if (!strcmp(c, "fit") || !strcmp(c, "fit-start")) { /* fit PATH [SCALE [z-up [place [on-head]]]] */
+        if (want(a, c, argc, 1)) return -1;
+        if (app_fit_start(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && B(3), argc > 4 ? B(4) : 1, argc > 5 && B(5))) return -1;
+        if (!strcmp(c, "fit-start")) return 0;
+        while (app_fit_active(a)) { /* as the window does it: a slice a frame */
+            if (frame) frame(a, 0);
+            else app_fit_frame(a);
+        }
+        return a->fit_outcome == 1 ? 0 : -1;
+    }
+    if (!strcmp(c, "fit-cancel")) {
+        if (!app_fit_active(a)) { app_status(a, "fit-cancel: no fit is running"); return -1; }
+        app_fit_cancel(a);
+        return 0;
+    }
+    if (!strcmp(c, "fit-view")) {
+        static const char *const views[] = {"off", "strand", "leaf"};
+        int v;
+        if (want(a, c, argc, 1)) return -1;
+        for (v = 0; v < 3 && strcmp(argv[1], views[v]); v++) continue;
+        if (v == 3) { app_status(a, "fit-view %s: expected off, strand or leaf", argv[1]); return -1; }
+        if (v && !a->fit_error) { app_status(a, "fit-view %s: the model was not imported as editable hair", argv[1]); return -1; }
+        a->rs.fit_error_view = v;
+        return 0;
+    }
     if (!strcmp(c, "select")) {
         const char *w = argc > 1 ? argv[1] : "";
         if (!strcmp(w, "root")) return want(a, c, argc, 2) ? -1 : app_select_root(a, U(2));
@@ -205,7 +233,9 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else if (!strcmp(argv[1], "clusters")) got = (long)st.clusters;
         else if (!strcmp(argv[1], "selected")) got = a->sel.id != 0;
         else if (!strcmp(argv[1], "reference")) got = (long)a->ref_strands;
-        else { app_status(a, "script: expect modified|clusters|selected|reference"); return -1; }
+        else if (!strcmp(argv[1], "fitting")) got = app_fit_active(a);
+        else if (!strcmp(argv[1], "fitted")) got = (long)a->fit_error_count;
+        else { app_status(a, "script: expect modified|clusters|selected|reference|fitting|fitted"); return -1; }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
     }

@@ -1,7 +1,8 @@
 /*
  * The menu bar, the file dialogs (a path typed in: no native dialog), the
  * confirmation before losing unsaved changes (new, open, quit), the offer
- * of an autosaved recovery file at start, and the status bar.
+ * of an autosaved recovery file at start, the progress of an import as
+ * editable hair (with Cancel), and the status bar.
  */
 #include "app.h"
 #include "imgui_c.h"
@@ -15,12 +16,14 @@
 #define ASK_EXPORT 3
 #define ASK_SHOT 4
 #define ASK_REFERENCE 5
+#define ASK_FIT 6
 
 #define AFTER_NONE 0
 #define AFTER_NEW 1
 #define AFTER_OPEN 2
 #define AFTER_QUIT 3
 #define AFTER_BUILTIN 4
+#define AFTER_FIT 5
 
 static int ask;                 /* which path dialog to open */
 static int32_t after_style;     /* the gallery style of AFTER_BUILTIN */
@@ -48,6 +51,7 @@ static int do_after(app *a, int what)
     case AFTER_NEW: app_new(a); break;
     case AFTER_BUILTIN: app_load_builtin(a, after_style); break;
     case AFTER_OPEN: start_ask(ASK_OPEN, a->path); break;
+    case AFTER_FIT: start_ask(ASK_FIT, "hair.tfx"); break;
     case AFTER_QUIT: files_discard_recovery(a); return 1;
     default: break;
     }
@@ -73,9 +77,10 @@ static void save(app *a)
 int ui_files(app *a, int close_requested)
 {
     int quit = 0;
-    const char *title[] = {"", "Open model", "Save model as", "Export strands", "Screenshot (.exr or .png)", "Reference strands (.tfx .hair)"};
+    const char *title[] = {"", "Open model", "Save model as", "Export strands", "Screenshot (.exr or .png)", "Reference strands (.tfx .hair)",
+                           "Import as editable hair (.tfx .hair .data)"};
     static float ref_scale = 1.0f;
-    static bool ref_z_up = false, ref_place = true;
+    static bool ref_z_up = false, ref_place = true, fit_on_head = false;
     if (igBeginMainMenuBar()) {
         if (igBeginMenu("File", true)) {
             if (igMenuItem_Bool("New (bald)", NULL, false, true)) quit |= guarded(a, AFTER_NEW);
@@ -96,6 +101,7 @@ int ui_files(app *a, int close_requested)
             if (igMenuItem_Bool("Screenshot...", "F12", false, true)) start_ask(ASK_SHOT, "screenshot.exr");
             if (igMenuItem_Bool("Import reference strands (.tfx .hair)...", NULL, false, true)) start_ask(ASK_REFERENCE, "hair.tfx");
             if (igMenuItem_Bool("Hide reference strands", NULL, false, a->ref_n > 0)) app_clear_reference(a);
+            if (igMenuItem_Bool("Import as editable hair (.tfx .hair .data)...", NULL, false, !app_fit_active(a))) quit |= guarded(a, AFTER_FIT);
             igSeparator();
             if (igMenuItem_Bool("Quit", "Ctrl+Q", false, true)) quit |= guarded(a, AFTER_QUIT);
             igEndMenu();
@@ -134,11 +140,12 @@ int ui_files(app *a, int close_requested)
         igText("File:");
         igSetKeyboardFocusHere(0);
         go = igInputText("##path", path_buf, sizeof path_buf, ImGuiInputTextFlags_EnterReturnsTrue, NULL, NULL);
-        if (ask == ASK_REFERENCE) {
+        if (ask == ASK_REFERENCE || ask == ASK_FIT) {
             igSliderFloat("scale", &ref_scale, 0.01f, 100.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
             igCheckbox("the file is z up", &ref_z_up);
             igCheckbox("place on the head", &ref_place);
         }
+        if (ask == ASK_FIT) igCheckbox("lay the scalp on the head (else fit it to the roots)", &fit_on_head);
         go |= igButton("OK", v2(120, 0));
         igSameLine(0, -1);
         if (igButton("Cancel", v2(120, 0))) {
@@ -150,8 +157,26 @@ int ui_files(app *a, int close_requested)
             else if (ask == ASK_EXPORT) files_export_obj(a, path_buf);
             else if (ask == ASK_SHOT) snprintf(a->pending_shot, sizeof a->pending_shot, "%s", path_buf);
             else if (ask == ASK_REFERENCE) app_load_reference(a, path_buf, ref_scale, ref_z_up, ref_place);
+            else if (ask == ASK_FIT) app_fit_start(a, path_buf, ref_scale, ref_z_up, ref_place, fit_on_head);
             ask = ASK_NONE;
             igCloseCurrentPopup();
+        }
+        igEndPopup();
+    }
+    /* the fit runs a slice a frame (main.c); here only its progress */
+    if (app_fit_active(a) && !igIsPopupOpen_Str("Fitting strands", 0)) igOpenPopup_Str("Fitting strands", 0);
+    if (igBeginPopupModal("Fitting strands", NULL, ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (!app_fit_active(a)) igCloseCurrentPopup();
+        else {
+            char pct[32];
+            snprintf(pct, sizeof pct, "%.0f%%", 100.0 * app_fit_progress(a));
+            igText("Fitting a hair tree to the strands;");
+            igText("the model is unchanged until it is done.");
+            igProgressBar(app_fit_progress(a), v2(300, 0), pct);
+            if (igButton("Cancel", v2(120, 0))) {
+                app_fit_cancel(a);
+                igCloseCurrentPopup();
+            }
         }
         igEndPopup();
     }

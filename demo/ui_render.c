@@ -46,6 +46,17 @@ void ui_render(app *a)
         toggle("skeletons", &a->rs.show_skeletons);
         igSameLine(0, -1);
         toggle("contours", &a->rs.show_contours);
+        if (a->fit_error) {
+            /* after an import as editable hair: where the tree misses its input */
+            igText("colour by fit error:");
+            igSameLine(0, -1);
+            igRadioButton_IntPtr("off", &a->rs.fit_error_view, 0);
+            igSameLine(0, -1);
+            igRadioButton_IntPtr("strand", &a->rs.fit_error_view, 1);
+            igSameLine(0, -1);
+            igRadioButton_IntPtr("leaf", &a->rs.fit_error_view, 2);
+            if (a->rs.fit_error_view) igText("blue <= 1%%, green 2.5%%, yellow 4%%, red >= 6%% of %.3g cm", (double)a->fit_mean_length);
+        }
         igSeparator();
         igText("frame %.1f ms (%.1f fps), %u segments", a->stats.frame, a->stats.frame > 0 ? 1000.0 / a->stats.frame : 0.0, a->stats.segments);
         igText("update %.2f (%d threads)  shadows %.2f  shading %.2f", a->stats.update, update_pool_threads(a->pool), a->stats.shadow,

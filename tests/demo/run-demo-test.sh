@@ -84,6 +84,80 @@ if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/galle
 else
     bad "gallery styles load"
 fi
+# import as editable hair: strands of another tool (here a style's own,
+# as cyHair) fitted a slice per frame; Cancel leaves the model as it was
+# (byte-identical when saved); the fitted model is then edited, undone,
+# coloured by fit error, saved and opened like any other
+cat > "$out/fit.script" <<EOF
+load builtin:curly
+strands 1200 16
+export $out/fit-input.hair
+save $out/before-fit.hairmodel
+fit-start $out/fit-input.hair 1 0 0
+expect fitting 1
+frames 2
+screenshot-ui $out/fit-progress.png
+fit-cancel
+expect fitting 0
+expect modified 0
+save $out/after-cancel.hairmodel
+fit $out/fit-input.hair 1 0 0
+expect fitting 0
+expect fitted 1200
+expect modified 1
+screenshot $out/fitted.png
+fit-view strand
+screenshot $out/fit-strand.png
+fit-view leaf
+screenshot $out/fit-leaf.png
+save $out/fitted.hairmodel
+select root 0
+move 0 -4 0
+screenshot $out/fit-moved.png
+undo
+save $out/fitted-undone.hairmodel
+open $out/fitted.hairmodel
+expect fitted 0
+export $out/fitted.tfx
+fit $out/fit-input.hair 1 0 0 1
+expect fitted 1200
+EOF
+if log=$(timeout 300 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/fit.script" 2>&1); then
+    ok "import as editable hair: fit across frames, cancel, fit, colour by error, move, undo, save, open, export"
+else
+    bad "import as editable hair session"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+if cmp -s "$out/before-fit.hairmodel" "$out/after-cancel.hairmodel"; then ok "a cancelled fit leaves the model byte-identical"; else bad "a cancelled fit leaves the model byte-identical"; fi
+if [ -s "$out/fitted.hairmodel" ] && cmp -s "$out/fitted.hairmodel" "$out/fitted-undone.hairmodel"; then
+    ok "moving a fitted root cluster and undoing it gives the fitted model back byte for byte"
+else
+    bad "move + undo on the fitted model is byte-exact"
+fi
+if [ -s "$out/fit-moved.png" ] && ! cmp -s "$out/fitted.png" "$out/fit-moved.png"; then ok "moving a fitted root cluster changes the picture"; else bad "moving a fitted root cluster changes the picture"; fi
+if [ -s "$out/fit-strand.png" ] && [ -s "$out/fit-leaf.png" ] && ! cmp -s "$out/fitted.png" "$out/fit-strand.png" &&
+   ! cmp -s "$out/fit-strand.png" "$out/fit-leaf.png"; then
+    ok "colour by fit error (per strand, per leaf) changes the picture"
+else
+    bad "colour by fit error changes the picture"
+fi
+# the fitted model has 16 control points: a fresh session (8) opens it in a
+# context made for it, saves it byte-identical, and still builds the gallery
+printf 'open %s/fitted.hairmodel\nexpect modified 0\nsave %s/reopened.hairmodel\nload builtin:default\nexpect clusters 1290\nopen %s/before-fit.hairmodel\n' \
+    "$out" "$out" "$out" > "$out/fitopen.script"
+if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/fitopen.script" >/dev/null 2>&1 && cmp -s "$out/fitted.hairmodel" "$out/reopened.hairmodel"; then
+    ok "a fitted model with other control points opens in a new session, saves byte-identical"
+else
+    bad "a fitted model with other control points opens in a new session"
+fi
+if [ -s "$out/fitted.tfx" ] && [ -s "$out/fit-progress.png" ]; then ok "the fitted model exports (.tfx); the progress dialog renders"; else bad "fitted export / progress screenshot"; fi
+printf 'fit %s/no-such-file.tfx\n' "$out" > "$out/fitbad.script"
+fails_with "import as editable hair of a missing file fails, naming it" "$out/fitbad.script" "cannot read $out/no-such-file.tfx"
+printf 'load builtin:curly\nexport %s/busy.hair\nfit-start %s/busy.hair 1 0 0\nselect root 0\nmove 0 1 0\n' "$out" "$out" > "$out/fitbusy.script"
+fails_with "no edit while a fit runs (its model replaces this one)" "$out/fitbusy.script" "an import as editable hair is running"
+printf 'not a strand file\n' > "$out/junk.tfx"
+printf 'load builtin:default\nfit %s/junk.tfx\n' "$out" > "$out/fitjunk.script"
+fails_with "import as editable hair of a file in no known format fails, naming it" "$out/fitjunk.script" "junk.tfx"
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
 # 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)

@@ -7,6 +7,7 @@
  * so the eye goes to where the fit falls short.
  */
 #include "fit_picture.h"
+#include "../../common/error_ramp.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -53,25 +54,6 @@ static void line(float *img, int w, int h, float x0, float y0, float x1, float y
         blend(img, w, h, ix, iy + 1, c, alpha * 0.5f * (1 - fx) * fy);
         blend(img, w, h, ix + 1, iy + 1, c, alpha * 0.5f * fx * fy);
     }
-}
-
-static void error_colour(float rel, float c[3])
-{
-    /* 1% blue, 2.5% green, 4% yellow, 6% red */
-    static const float stops[4][4] = {{0.01f, 0.15f, 0.35f, 0.85f}, {0.025f, 0.1f, 0.65f, 0.2f}, {0.04f, 0.85f, 0.75f, 0.1f}, {0.06f, 0.85f, 0.1f, 0.05f}};
-    int i;
-    if (rel <= stops[0][0]) {
-        memcpy(c, stops[0] + 1, 3 * sizeof(float));
-        return;
-    }
-    for (i = 0; i < 3; i++)
-        if (rel <= stops[i + 1][0]) {
-            float t = (rel - stops[i][0]) / (stops[i + 1][0] - stops[i][0]);
-            int k;
-            for (k = 0; k < 3; k++) c[k] = stops[i][1 + k] + t * (stops[i + 1][1 + k] - stops[i][1 + k]);
-            return;
-        }
-    memcpy(c, stops[3] + 1, 3 * sizeof(float));
 }
 
 static int view_axes(const char *name, float right[3], float up[3])
@@ -144,7 +126,7 @@ float *fit_picture(const hair_ref_strands *in, const hair_ctx *ctx, const hair_f
         si.struct_size = sizeof si;
         memcpy(col, brown, sizeof col);
         if (input_of && hair_strand_get_info(ctx, i, &si) == HAIR_OK && si.sample < rep->fitted && rep->mean_length > 0)
-            error_colour(rep->strand_reports[input_of[si.sample]].mean / rep->mean_length, col);
+            error_ramp(rep->strand_reports[input_of[si.sample]].mean / rep->mean_length, col);
         for (k = 0; k + 1 < sv.vertices_per_strand; k++) {
             float x0, y0, x1, y1;
             project(&v, p + 3 * k, &x0, &y0);
