@@ -501,6 +501,11 @@ static const shared_case shared_cases[] = {
     {"tressfx_ponytail/tail.tfx", 1, 0.02f, 0.06f},
     {"tressfx2_ascii_ruby/ruby_long_hair_16_guide.tfx", 1, 0.02f, 0.06f},
     {"tressfx2_ascii_ruby/ruby_short_hair_16_guide.tfx", 1, 0.025f, 0.06f},
+    /* the ponytail's hair again, in TressFX 2.0 ASCII and split otherwise */
+    {"tressfx2_ascii_ruby/hair_free_16_guide.tfx", 1, 0.03f, 0.075f},
+    {"tressfx2_ascii_ruby/hair_front_16_guide.tfx", 1, 0.03f, 0.09f},
+    {"tressfx2_ascii_ruby/hair_pulled_16_guide.tfx", 1, 0.045f, 0.12f},
+    {"tressfx2_ascii_ruby/hair_tail_16_guide.tfx", 1, 0.02f, 0.06f},
     {"sintel/GEO-sintel_hair_emit.001-sintel_hair.tfx", 1, 0.07f, 0.24f},
     {"tressfx_ratboy/Ratboy_mohawk.tfx", 100, 0.025f, 0.06f},
     {"tressfx_testhair1/TestHair1.tfx", 1, 0.02f, 0.06f},

@@ -158,6 +158,7 @@ static size_t layout(hair_fit_job *f, unsigned char *base, uint32_t N, uint32_t 
     CARVE(rho, float, 2 * (size_t)N);
     CARVE(report_scratch, float, N);
     CARVE(grid_scratch, float, 10 * HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID);
+    CARVE(grid_normal, float, HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID * FIT__GRID_BAND * FIT__GRID_BAND);
     CARVE(vertex_scratch, float, 2 * (size_t)max_vertices + 2);
 #undef CARVE
     return at;

@@ -166,9 +166,14 @@ struct hair_fit_job {
     float *rho;                /* per strand 2: theta and r during a GC fit */
     float *report_scratch;     /* per strand (percentiles) */
     float *grid_scratch;       /* the scalp's least squares: 10 x grid^2 */
+    float *grid_normal;        /* its W^T W, banded: grid^2 x FIT__GRID_BAND^2 */
     float *vertex_scratch;     /* the most vertices of a strand, x 2 */
     uint32_t max_vertices;
 };
+
+/* A root's patch weights span 4 x 4 grid points, so W^T W couples a point
+ * with those up to 3 away in each direction. */
+#define FIT__GRID_BAND 7u
 
 #define FIT__MAGIC 0x54494648u /* "HFIT" */
 

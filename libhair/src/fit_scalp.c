@@ -388,22 +388,48 @@ static void patch_weights(uint32_t G, float u, float v, float *wu, float *wv, ui
     }
 }
 
-/* out = (W^T W + lambda L^T L) x for one coordinate of the grid's offsets:
- * W the roots' patch weights, L the grid's 5-point Laplacian. */
-static void offset_operator(const hair_fit_job *f, const float *x, float lambda, float *out)
+/* W^T W of the roots' patch weights, once for the three coordinates and
+ * every iteration: grid point (i, j)'s row holds its coupling with
+ * (i + di, j + dj), |di|, |dj| <= 3, at (dj + 3) * FIT__GRID_BAND + di + 3. */
+static void assemble_normal(hair_fit_job *f)
 {
-    const uint32_t G = f->grid, n = f->count;
-    float wu[HAIR_MAX_SCALP_GRID], wv[HAIR_MAX_SCALP_GRID], lap[HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID];
-    uint32_t s, i, j, win[4];
-    for (i = 0; i < G * G; i++) out[i] = 0;
+    const uint32_t G = f->grid, B = FIT__GRID_BAND, n = f->count;
+    float wu[HAIR_MAX_SCALP_GRID], wv[HAIR_MAX_SCALP_GRID];
+    uint32_t s, i, j, i2, j2, win[4];
+    for (i = 0; i < G * G * B * B; i++) f->grid_normal[i] = 0;
     for (s = 0; s < n; s++) {
-        float p = 0;
         patch_weights(G, f->strands[s].uv[0], f->strands[s].uv[1], wu, wv, win);
         for (j = win[2]; j < win[3]; j++)
-            for (i = win[0]; i < win[1]; i++) p += wu[i] * wv[j] * x[j * G + i];
-        for (j = win[2]; j < win[3]; j++)
-            for (i = win[0]; i < win[1]; i++) out[j * G + i] += wu[i] * wv[j] * p;
+            for (i = win[0]; i < win[1]; i++) {
+                float *row = f->grid_normal + (size_t)(j * G + i) * B * B, w = wu[i] * wv[j];
+                for (j2 = win[2]; j2 < win[3]; j2++)
+                    for (i2 = win[0]; i2 < win[1]; i2++) row[(j2 + 3 - j) * B + (i2 + 3 - i)] += w * wu[i2] * wv[j2];
+            }
     }
+}
+
+/* out = (W^T W + lambda L^T L) x for one coordinate of the grid's offsets:
+ * W the roots' patch weights (assemble_normal), L the grid's 5-point
+ * Laplacian. */
+static void offset_operator(const hair_fit_job *f, const float *x, float lambda, float *out)
+{
+    const uint32_t G = f->grid, B = FIT__GRID_BAND;
+    float lap[HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID];
+    uint32_t i, j, di, dj;
+    for (j = 0; j < G; j++)
+        for (i = 0; i < G; i++) {
+            const float *row = f->grid_normal + (size_t)(j * G + i) * B * B;
+            float acc = 0;
+            for (dj = 0; dj < B; dj++) {
+                uint32_t jj = j + dj - 3;
+                if (jj >= G) continue; /* unsigned: below 0 wraps past G */
+                for (di = 0; di < B; di++) {
+                    uint32_t ii = i + di - 3;
+                    if (ii < G) acc += row[dj * B + di] * x[jj * G + ii];
+                }
+            }
+            out[j * G + i] = acc;
+        }
     for (j = 0; j < G; j++)
         for (i = 0; i < G; i++) {
             float acc = 0;
@@ -446,6 +472,7 @@ static void fit_grid(hair_fit_job *f)
     for (j = 0; j < G; j++)
         for (i = 0; i < G; i++) grid_base(f, i, j, base + 3 * (j * G + i));
     lambda = GRID_LAMBDA * (float)n / (float)N + 1e-6f;
+    assemble_normal(f);
     for (c = 0; c < 3; c++) {
         double rs = 0;
         /* the right-hand side W^T (root - base patch) */

@@ -540,6 +540,22 @@ done:
     return hair__dot3(r, r);
 }
 
+/* Squared distance from p to the box of triangle abc (0 inside it). */
+static float box_distance2(const float p[3], const float *a, const float *b, const float *c)
+{
+    float d2 = 0;
+    int i;
+    for (i = 0; i < 3; i++) {
+        float lo = a[i] < b[i] ? a[i] : b[i], hi = a[i] > b[i] ? a[i] : b[i], e = 0;
+        lo = c[i] < lo ? c[i] : lo;
+        hi = c[i] > hi ? c[i] : hi;
+        if (p[i] < lo) e = lo - p[i];
+        else if (p[i] > hi) e = p[i] - hi;
+        d2 += e * e;
+    }
+    return d2;
+}
+
 hair_result hair_mesh_closest_point(const hair_mesh *m, const float p[3], float out[3], float normal[3], float *distance)
 {
     float best = HAIR_CPT_FAR, q[3], bq[3] = {0, 0, 0};
@@ -548,8 +564,11 @@ hair_result hair_mesh_closest_point(const hair_mesh *m, const float p[3], float 
     if (!m->triangle_count) return HAIR_E_STATE;
     for (t = 0; t < m->triangle_count; t++) {
         const uint32_t *ix = m->indices + 3 * (size_t)t;
-        float d2 = hair__closest_on_triangle(p, m->positions + 3 * (size_t)ix[0], m->positions + 3 * (size_t)ix[1],
-                                             m->positions + 3 * (size_t)ix[2], q, 0);
+        float d2;
+        /* a triangle whose box is farther than the best so far cannot win:
+         * the answer is the same, most triangles cost a box test only */
+        if (box_distance2(p, m->positions + 3 * (size_t)ix[0], m->positions + 3 * (size_t)ix[1], m->positions + 3 * (size_t)ix[2]) > best) continue;
+        d2 = hair__closest_on_triangle(p, m->positions + 3 * (size_t)ix[0], m->positions + 3 * (size_t)ix[1], m->positions + 3 * (size_t)ix[2], q, 0);
         if (d2 < best) {
             best = d2;
             bt = t;
