@@ -191,7 +191,8 @@ typedef struct shared_file {
 } shared_file;
 
 /* Every hair file of ../shared/data, with the head it was made on (the
- * Ratboy mohawk has none; its metres become cm). */
+ * Ratboy mohawk and the ponytail's copies in Ruby's folder have none; the
+ * mohawk's metres become cm). */
 static const shared_file shared[] = {
     {"ponytail front_top", "tressfx_ponytail/front_top.tfx", "tressfx_ponytail/ponytail_head.obj", 1},
     {"ponytail side", "tressfx_ponytail/side.tfx", "tressfx_ponytail/ponytail_head.obj", 1},
@@ -199,6 +200,11 @@ static const shared_file shared[] = {
     {"ponytail tail", "tressfx_ponytail/tail.tfx", NULL, 1},
     {"Ruby long", "tressfx2_ascii_ruby/ruby_long_hair_16_guide.tfx", "tressfx2_ascii_ruby/ruby_head.obj", 1},
     {"Ruby short", "tressfx2_ascii_ruby/ruby_short_hair_16_guide.tfx", "tressfx2_ascii_ruby/ruby_head.obj", 1},
+    /* the ponytail's hair split otherwise, TressFX 2.0 ASCII; not on Ruby's head */
+    {"Ruby-folder free", "tressfx2_ascii_ruby/hair_free_16_guide.tfx", NULL, 1},
+    {"Ruby-folder front", "tressfx2_ascii_ruby/hair_front_16_guide.tfx", NULL, 1},
+    {"Ruby-folder pulled", "tressfx2_ascii_ruby/hair_pulled_16_guide.tfx", NULL, 1},
+    {"Ruby-folder tail", "tressfx2_ascii_ruby/hair_tail_16_guide.tfx", NULL, 1},
     {"Sintel", "sintel/GEO-sintel_hair_emit.001-sintel_hair.tfx", "sintel/sintel.obj", 1},
     {"Ratboy mohawk", "tressfx_ratboy/Ratboy_mohawk.tfx", NULL, 100},
     {"TestHair1", "tressfx_testhair1/TestHair1.tfx", "tressfx_testhair1/TestObject1.obj", 1},

@@ -20,6 +20,7 @@ typedef struct fit_opts {
     float scale;
     int32_t up;
     hair_fit_desc d;
+    uint32_t panel; /* --picture-size: pixels of each side's square */
     int quiet;
 } fit_opts;
 
@@ -45,7 +46,8 @@ static void usage(void)
 {
     fprintf(stderr, "usage: hair fit INPUT.tfx|.hair|.data -o OUT.hairmodel [--head HEAD.obj] [--scale S] [--up y|z] [--tolerance CM]\n"
                     "                [--strands-per-leaf N] [--control-points K] [--segments S] [--roots N] [--min-depth D]\n"
-                    "                [--max-root-distance CM] [--picture OUT.png [--view front|back|left|right|top]] [--report OUT.csv] [--quiet]\n");
+                    "                [--max-root-distance CM] [--picture OUT.png [--view front|back|left|right|top] [--picture-size PX]]\n"
+                    "                [--report OUT.csv] [--quiet]\n");
 }
 
 static int parse_args(int argc, char **argv, fit_opts *o)
@@ -55,6 +57,7 @@ static int parse_args(int argc, char **argv, fit_opts *o)
     o->scale = 1;
     o->up = HAIR_UP_Y;
     o->view = "front";
+    o->panel = 480;
     hair_fit_desc_init(&o->d);
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -63,6 +66,7 @@ static int parse_args(int argc, char **argv, fit_opts *o)
         else if (!strcmp(a, "--head") && v) o->head = argv[++i];
         else if (!strcmp(a, "--picture") && v) o->picture = argv[++i];
         else if (!strcmp(a, "--view") && v) o->view = argv[++i];
+        else if (!strcmp(a, "--picture-size") && v) bad = parse_u32(argv[++i], &o->panel) || o->panel < 32 || o->panel > 4096;
         else if (!strcmp(a, "--report") && v) o->report = argv[++i];
         else if (!strcmp(a, "--scale") && v) bad = parse_pos(argv[++i], &o->scale) || !(o->scale > 0);
         else if (!strcmp(a, "--up") && v) bad = tool_parse_up(argv[++i], &o->up);
@@ -258,7 +262,7 @@ int cmd_fit(int argc, char **argv)
     if (o.report && write_csv(o.report, &rep)) goto done;
     if (o.picture) {
         int w, h;
-        float *img = fit_picture(&s, ctx, &rep, o.view, 480, &w, &h);
+        float *img = fit_picture(&s, ctx, &rep, o.view, (int)o.panel, &w, &h);
         unsigned char *png = NULL;
         size_t png_len;
         if (!img) {

@@ -14,7 +14,7 @@ static const hair_command commands[] = {
     {"info", "FILE (.hairmodel, .hair, .tfx) [--scale F] [--up y|z]: format, version, strands, points, bounding box, units", cmd_info},
     {"validate", "FILE: exit status 0 when FILE is valid, else 1 and the error", cmd_validate},
     {"fit", "INPUT.tfx|.hair|.data -o OUT.hairmodel [--head HEAD.obj] [--scale S] [--up y|z] [--tolerance CM] [--strands-per-leaf N] "
-            "[--picture OUT.png [--view front|back|left|right|top]] [--report OUT.csv]: a hair tree fitted to the strands, and its error report",
+            "[--picture OUT.png [--view V] [--picture-size PX]] [--report OUT.csv]: a hair tree fitted to the strands, and its error report",
      cmd_fit},
 };
 
