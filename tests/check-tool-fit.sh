@@ -22,6 +22,10 @@ head -c 3000 "$dir/s.hair" > "$dir/cut.hair"
 if "$hair" fit "$dir/cut.hair" -o "$dir/g.hairmodel" 2> "$dir/err"; then exit 1; fi
 grep -q "truncated" "$dir/err"
 test ! -e "$dir/g.hairmodel"
+# USC-HairSalon .data (a fixture written from the documented layout)
+"$hair" info tests/fuzz/corpus/usc/ten-by-100.data | grep -q "^format: USC-HairSalon .data"
+"$hair" fit tests/fuzz/corpus/usc/ten-by-100.data -o "$dir/u.hairmodel" | grep -q "^strands: 10 fitted of 10"
+"$hair" validate "$dir/u.hairmodel" > /dev/null
 # bad options
 if "$hair" fit "$dir/s.hair" -o "$dir/g.hairmodel" --control-points 30 > /dev/null 2>&1; then exit 1; fi
 if "$hair" fit "$dir/s.hair" > /dev/null 2>&1; then exit 1; fi

@@ -1,6 +1,6 @@
 /*
- * hair info FILE: what a model file (.hairmodel), a cyHair .hair or a
- * TressFX .tfx file holds: format and version, strands, points, bounding
+ * hair info FILE: what a model file (.hairmodel), a cyHair .hair, a
+ * TressFX .tfx or a USC-HairSalon .data file holds: format and version, strands, points, bounding
  * box and units. hair validate FILE: the same checks, silent but for the
  * verdict; exit status 0 for a valid file, 1 with the error message.
  */
@@ -88,7 +88,7 @@ static int examine(const char *path, const hair_import_desc *id, file_facts *f, 
         memcpy(f->lo, info.box_min, sizeof f->lo);
         memcpy(f->hi, info.box_max, sizeof f->hi);
         if (id->scale == 1.0f)
-            snprintf(f->units, sizeof f->units, "the file's own (not stated in %s files), %s up", f->format == HAIR_FORMAT_TFX ? "TressFX" : "cyHair",
+            snprintf(f->units, sizeof f->units, "the file's own (not stated in %s files), %s up", f->format == HAIR_FORMAT_TFX ? "TressFX" : f->format == HAIR_FORMAT_USC ? "USC-HairSalon" : "cyHair",
                      id->up_axis == HAIR_UP_Z ? "z turned to y" : "y");
         else
             snprintf(f->units, sizeof f->units, "file units x %g, %s up", (double)id->scale, id->up_axis == HAIR_UP_Z ? "z turned to y" : "y");
@@ -145,6 +145,7 @@ int cmd_info(int argc, char **argv)
     }
     printf("file: %s\n", path);
     if (f.format == HAIR_FORMAT_TFX) printf("format: TressFX %u.0 (%s)\n", f.version, f.version == 2 ? "ASCII" : "binary");
+    else if (f.format == HAIR_FORMAT_USC) printf("format: %s (no version field)\n", hair_format_name(f.format));
     else printf("format: %s, version %u\n", hair_format_name(f.format), f.version);
     if (f.format == HAIR_FORMAT_MODEL)
         printf("model: %u clusters (%u roots, %u leaves, depth %u), %u control points, seed %llu, hash %016llx\n", f.model.clusters, f.model.roots,

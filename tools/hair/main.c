@@ -11,7 +11,7 @@ static const hair_command commands[] = {
     /* files: model save, exports, checks of model and reference-strand files */
     {"export", "MODEL OUT.hair|OUT.usda|OUT.tfx|OUT.obj|OUT.hairmodel [--strands N] [--segments S] [--scale F] [--width CM] [--up y|z]",
      cmd_export},
-    {"info", "FILE (.hairmodel, .hair, .tfx) [--scale F] [--up y|z]: format, version, strands, points, bounding box, units", cmd_info},
+    {"info", "FILE (.hairmodel, .hair, .tfx, .data) [--scale F] [--up y|z]: format, version, strands, points, bounding box, units", cmd_info},
     {"validate", "FILE: exit status 0 when FILE is valid, else 1 and the error", cmd_validate},
     {"fit", "INPUT.tfx|.hair|.data -o OUT.hairmodel [--head HEAD.obj] [--scale S] [--up y|z] [--tolerance CM] [--strands-per-leaf N] "
             "[--picture OUT.png [--view V] [--picture-size PX]] [--report OUT.csv]: a hair tree fitted to the strands, and its error report",
