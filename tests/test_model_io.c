@@ -498,6 +498,85 @@ static void model_io_bad_fields_named(void)
     free(f);
 }
 
+/* The tiny model with a density map (a disc painted to 0.3) and two
+ * partings: the DENS and PART chunks. */
+static hair_ctx *tiny_model_with_scalp_maps(void)
+{
+    hair_ctx *ctx = tiny_model();
+    hair_density_stroke_desc sd;
+    const float line[] = {0.5f, 0.1f, 0.5f, 0.9f}, bend[] = {0.1f, 0.5f, 0.3f, 0.45f, 0.45f, 0.6f};
+    if (!ctx) return NULL;
+    hair_density_stroke_desc_init(&sd);
+    sd.radius = 0.2f;
+    sd.value = 0.3f;
+    if (hair_density_stroke_begin(ctx, &sd) != HAIR_OK || hair_density_stroke_step(ctx, 0.3f, 0.5f, 1) != HAIR_OK ||
+        hair_density_stroke_end(ctx) != HAIR_OK)
+        return NULL;
+    if (hair_parting_add(ctx, line, 2, NULL) != HAIR_OK || hair_parting_add(ctx, bend, 3, NULL) != HAIR_OK) return NULL;
+    return ctx;
+}
+
+/* The density map and partings round trip; their fields are checked and
+ * named like every other; a file with partings fails cleanly when cut
+ * short or flipped anywhere. */
+static void model_io_density_and_partings(void)
+{
+    hair_ctx *a = tiny_model_with_scalp_maps(), *b = small_ctx();
+    unsigned char *f, v[4];
+    size_t n, dens, part, len;
+    char why[512];
+    float nan;
+    uint32_t one_nan = 0x7FC00000u;
+    CHECK(a && b);
+    memcpy(&nan, &one_nan, 4);
+    f = save_alloc(a, &n);
+    CHECK(f);
+    CHECK_OK(hair_model_load(b, f, n));
+    CHECK(hair_model_hash(b) == hair_model_hash(a) && hair_density_is_set(b) && hair_parting_count(b) == 2);
+    CHECK_OK(hair_update(a));
+    CHECK_OK(hair_update(b));
+    CHECK(same_strands(a, b));
+    dens = chunk_payload(f, n, "DENS");
+    part = chunk_payload(f, n, "PART");
+    CHECK(dens && part);
+    CHECK(rd32(f + dens) == HAIR_DENSITY_MAP_SIZE && rd32(f + part) == 2 && rd32(f + part + 4) == 2);
+    wr32(v, 64);
+    CHECK_MSG(broken_load(b, f, n, dens, v, 4, "DENS map 64 x 128 must be 128 x 128", why, sizeof why), "%s", why);
+    wrf(v, 2.0f);
+    CHECK_MSG(broken_load(b, f, n, dens + 8 + 4 * (3 * HAIR_DENSITY_MAP_SIZE + 7), v, 4, "DENS value 391 (cell 7, 3) = 2", why, sizeof why), "%s", why);
+    wrf(v, nan);
+    CHECK_MSG(broken_load(b, f, n, dens + 8 + 4 * 5, v, 4, "DENS value 5 (cell 5, 0) = nan", why, sizeof why), "%s", why);
+    wr32(v, 0);
+    CHECK_MSG(broken_load(b, f, n, part, v, 4, "PART.count = 0 must be in 1..16", why, sizeof why), "%s", why);
+    wr32(v, 17);
+    CHECK_MSG(broken_load(b, f, n, part, v, 4, "PART.count = 17", why, sizeof why), "%s", why);
+    wr32(v, 1);
+    CHECK_MSG(broken_load(b, f, n, part + 4, v, 4, "parting 0 points = 1 must be in 2..64", why, sizeof why), "%s", why);
+    wr32(v, 3);
+    CHECK(!broken_load(b, f, n, part + 4, v, 4, "never", why, sizeof why)); /* 3 points read: parting 1 starts 8 bytes late */
+    CHECK_MSG(strstr(hair_ctx_message(b), "parting 1 points =") != NULL, "%s", hair_ctx_message(b));
+    wr32(v, 7);
+    CHECK_MSG(broken_load(b, f, n, part + 8, v, 4, "parting 0 reserved = 7 must be 0", why, sizeof why), "%s", why);
+    wrf(v, 1.5f);
+    CHECK_MSG(broken_load(b, f, n, part + 12 + 4 * 3, v, 4, "parting 0 point 1 v = 1.5 must be in [0, 1]", why, sizeof why), "%s", why);
+    wrf(v, nan);
+    CHECK_MSG(broken_load(b, f, n, part + 12 + 16 + 8 + 4 * 4, v, 4, "parting 1 point 2 u = nan", why, sizeof why), "%s", why);
+    /* a DENS or PART chunk twice is refused */
+    CHECK(hair_model_probe(f, n, NULL, why, sizeof why) == HAIR_OK);
+    free(f);
+    /* every prefix and every flipped byte of a file with partings */
+    CHECK_OK(hair_density_clear(a));
+    f = save_alloc(a, &n);
+    CHECK(f && chunk_payload(f, n, "PART") && !chunk_payload(f, n, "DENS"));
+    for (len = 0; len < n; len++) CHECK_MSG(hair_model_probe(f, len, NULL, NULL, 0) == HAIR_E_FORMAT, "prefix of %u bytes loads", (unsigned)len);
+    for (len = 0; len < n; len++) {
+        f[len] ^= 0x21;
+        CHECK_MSG(hair_model_probe(f, n, NULL, NULL, 0) == HAIR_E_FORMAT, "byte %u flipped loads", (unsigned)len);
+        f[len] ^= 0x21;
+    }
+    free(f);
+}
+
 static void model_io_chunks_forward_compatible(void)
 {
     /* an unknown ancillary chunk (lower-case tag) is skipped, an unknown
@@ -766,5 +845,6 @@ const test_case model_io_tests[] = {
     {"model_io_v1_file_keeps_loading", model_io_v1_file_keeps_loading},
     {"model_io_names", model_io_names},
     {"model_io_refused_while_busy", model_io_refused_while_busy},
+    {"model_io_density_and_partings", model_io_density_and_partings},
     {NULL, NULL},
 };

@@ -56,6 +56,7 @@ HAIR__STATIC_ASSERT(mesh_info_positions, offsetof(hair_mesh_info, positions) == 
 HAIR__STATIC_ASSERT(cpt_desc_size, sizeof(hair_cpt_desc) == 48);
 HAIR__STATIC_ASSERT(cpt_stats_size, sizeof(hair_cpt_stats) == 64);
 HAIR__STATIC_ASSERT(scalp_fit_desc_points, offsetof(hair_scalp_fit_desc, points) == 40);
+HAIR__STATIC_ASSERT(density_stroke_desc_size, sizeof(hair_density_stroke_desc) == 20);
 
 uint32_t hair_version(void) { return HAIR_VERSION; }
 uint32_t hair_abi_version(void) { return HAIR_ABI_VERSION; }
@@ -100,6 +101,7 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_FIT_STRAND: return (uint32_t)sizeof(hair_fit_strand);
     case HAIR_STRUCT_FIT_CLUSTER: return (uint32_t)sizeof(hair_fit_cluster);
     case HAIR_STRUCT_FIT_REPORT: return (uint32_t)sizeof(hair_fit_report);
+    case HAIR_STRUCT_DENSITY_STROKE_DESC: return (uint32_t)sizeof(hair_density_stroke_desc);
     default: return 0;
     }
 }
@@ -312,6 +314,11 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_cap),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_written),
+    HAIR__F(HAIR_STRUCT_DENSITY_STROKE_DESC, hair_density_stroke_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_DENSITY_STROKE_DESC, hair_density_stroke_desc, radius),
+    HAIR__F(HAIR_STRUCT_DENSITY_STROKE_DESC, hair_density_stroke_desc, value),
+    HAIR__F(HAIR_STRUCT_DENSITY_STROKE_DESC, hair_density_stroke_desc, strength),
+    HAIR__F(HAIR_STRUCT_DENSITY_STROKE_DESC, hair_density_stroke_desc, falloff),
     /* mesh, cpt, scalp fitting */
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),

@@ -3,12 +3,15 @@
  * defaults and checked), the layout of every pool inside the caller's
  * block (docs/architecture.md, "Memory"), and hair_ctx_init, which carves
  * the pools and brings every module to its initial state: an empty tree,
- * the default scalp, the default strand settings and the weight tables of
+ * the default scalp, no density map or partings, the default strand
+ * settings and the weight tables of
  * strand resampling and GC tabulation (§8). It sits at the top of the
  * layers because it calls into all of them.
  */
 #include "context.h"
+#include "density.h"
 #include "gc.h"
+#include "parting.h"
 #include "scalp.h"
 #include "strand.h"
 #include "tree.h"
@@ -111,6 +114,10 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(positions, float, S * V * 3);
     HAIR__CARVE(resample, float, V * 16);
     HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);
+    HAIR__CARVE(density, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
+    HAIR__CARVE(stroke_start, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
+    HAIR__CARVE(stroke_weight, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
+    HAIR__CARVE(partings, hair__parting, HAIR_MAX_PARTINGS);
 #undef HAIR__CARVE
 #undef HAIR__GUARD
     return at;
@@ -190,6 +197,8 @@ static void init_modules(hair_ctx *ctx)
     memset(ctx->visit, 0, sizeof(uint32_t) * d->max_clusters);
     ctx->visit_stamp = 0;
     hair__tree_reset(ctx);
+    hair__density_reset(ctx);
+    hair__partings_reset(ctx);
     hair__scalp_default(ctx);
     hair_strand_desc_init(&sd);
     if (sd.count > d->max_strands) sd.count = d->max_strands;

@@ -44,13 +44,13 @@ typedef struct hair__node {
 } hair__node;
 
 /* Context scalars an undo record restores with the slots: the tree's
- * lists, the random state and the strand settings (hair_strands_configure
- * is an undo step too). */
+ * lists, the random state, the strand settings (hair_strands_configure
+ * is an undo step too) and the number of partings. */
 typedef struct hair__scalars {
     uint32_t first_root;
     uint32_t free_head;
     uint32_t live;
-    uint32_t pad;
+    uint32_t parting_count;
     hair__rng rng;
     hair_strand_desc strands;
 } hair__scalars;
@@ -72,6 +72,26 @@ typedef struct hair__scalp_contour {
     float offsets[HAIR__CS];
     float box[4]; /* u0, v0, u1, v1 */
 } hair__scalp_contour;
+
+/* ---- scalp-space maps: the density map and partings ---------------------- */
+
+/* The density map (density.c) is journaled in bands of rows: a stroke
+ * saves only the bands it paints. */
+#define HAIR__DENSITY_N HAIR_DENSITY_MAP_SIZE
+#define HAIR__DENSITY_BAND_ROWS 4
+#define HAIR__DENSITY_BANDS (HAIR__DENSITY_N / HAIR__DENSITY_BAND_ROWS)
+
+/* A parting (parting.c): its polyline and bounding box in scalp space. */
+typedef struct hair__parting {
+    uint32_t points;
+    uint32_t pad;
+    float box[4]; /* u0, v0, u1, v1 */
+    float uv[HAIR_MAX_PARTING_POINTS][2];
+} hair__parting;
+
+/* The root a density map thins away has this owner (owner.c): none, and
+ * unlike HAIR__NONE (bald) it is no FINDOWNEROFHAIRSTRAND result. */
+#define HAIR__THINNED 0xFFFFFFFEu
 
 /* ---- the context ------------------------------------------------------ */
 
@@ -125,7 +145,8 @@ struct hair_ctx {
     float *sample_uv;    /* 2 per sample */
     float *sample_root;  /* 3 per sample: S(u_h, v_h) */
     float *sample_xi;    /* per sample: the U[0,1) draw behind eta */
-    uint32_t *tmp_owner; /* per sample, during assignment */
+    uint32_t *tmp_owner; /* per sample: its owner at the last assignment
+                            (HAIR__THINNED: thinned by the density map) */
     float *tmp_r, *tmp_theta;
     /* per output strand, sorted by owner */
     uint32_t *out_sample;
@@ -139,6 +160,26 @@ struct hair_ctx {
     uint32_t resample_run_count;
     uint32_t resample_segments; /* the segment count the weights are for */
     float *table_weights; /* table_samples rows of HAIR__TW_ROW (gc.c) */
+
+    /* the density map (density.c): HAIR__DENSITY_N^2 values, row by row;
+     * the cells changed since the last assignment of owners (inclusive
+     * cell ranges, valid while density_dirty), which only the roots near
+     * them need; and the open stroke: each painted band's values at its
+     * begin, and every cell's largest weight so far */
+    float *density;
+    int32_t density_dirty;
+    uint32_t density_rect[4]; /* i0, j0, i1, j1 */
+    uint32_t density_stamp[HAIR__DENSITY_BANDS]; /* journal serial that saved each band */
+    int32_t stroke_open;
+    uint32_t stroke_bands;   /* bit b: band b is painted by the open stroke */
+    hair_density_stroke_desc stroke;
+    float *stroke_start;
+    float *stroke_weight;
+
+    /* partings (parting.c): [0, parting_count) in use */
+    hair__parting *partings;
+    uint32_t parting_count;
+    uint32_t parting_stamp[HAIR_MAX_PARTINGS]; /* journal serial that saved each */
 
     /* undo journal (journal.c) */
     unsigned char *journal;
@@ -184,6 +225,24 @@ struct hair_ctx {
     const char *guard_after[HAIR__GUARD_MAX]; /* the pool each guard follows */
 #endif
 };
+
+/* ---- the density map's changed cells ---------------------------------------------- */
+
+/* Notes cells [i0, i1] x [j0, j1] of the density map changed (density.c,
+ * and undo in journal.c): the next update thins the roots near them again. */
+static inline void hair__density_note(hair_ctx *ctx, uint32_t i0, uint32_t j0, uint32_t i1, uint32_t j1)
+{
+    uint32_t *r = ctx->density_rect;
+    if (!ctx->density_dirty) {
+        r[0] = i0; r[1] = j0; r[2] = i1; r[3] = j1;
+        ctx->density_dirty = 1;
+        return;
+    }
+    if (i0 < r[0]) r[0] = i0;
+    if (j0 < r[1]) r[1] = j0;
+    if (i1 > r[2]) r[2] = i1;
+    if (j1 > r[3]) r[3] = j1;
+}
 
 /* ---- the state guard (state.c) ------------------------------------------------ */
 

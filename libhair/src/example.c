@@ -13,6 +13,8 @@
  * edit the tree once it is built.
  */
 #include "style.h"
+#include "density.h"
+#include "parting.h"
 #include "roots.h"
 #include "scalp.h"
 #include "tree.h"
@@ -91,6 +93,8 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
 
     hair__tree_reset(ctx);
     hair__roots_clear(ctx); /* the built-in styles sample their roots */
+    hair__density_reset(ctx);
+    hair__partings_reset(ctx);
     /* building is not a sequence of undo steps */
     ctx->journal_suspended = 1;
     r = build(ctx, &d);

@@ -61,7 +61,7 @@ hair_result hair__export_begin(const hair_ctx *ctx, const hair_export_desc *desc
     if (d.up_axis != HAIR_UP_Y && d.up_axis != HAIR_UP_Z)
         return hair__fail(msg, msg_cap, HAIR_E_ARGUMENT, "%s: up_axis = %d is not HAIR_UP_Y or HAIR_UP_Z", what, (int)d.up_axis);
     /* exports write the strands as they are: they must be current */
-    if (ctx->roots_dirty || ctx->owners_dirty)
+    if (ctx->roots_dirty || ctx->owners_dirty || ctx->density_dirty)
         return hair__fail(msg, msg_cap, HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
     for (s = 0; s < ctx->desc.max_clusters; s++)
         if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && (ctx->nodes[s].flags & HAIR__NODE_DIRTY) && ctx->nodes[s].first_child == HAIR__NONE &&

@@ -4,15 +4,21 @@
  *
  * Every operation that changes the model opens a record and, before it
  * changes a cluster slot, "touches" it: the slot's whole image (node, GC,
- * scalp contour) is copied into the record once. The record also keeps the
- * context's scalars (root list, free list, random state). Undo swaps every image with the slot's current content, in
- * reverse order, which restores the model byte for byte and leaves the
- * record holding the state to redo; redo swaps again. Handles come back to
- * life too, since generations are part of the image.
+ * scalp contour) is copied into the record once. Scalp-space state is
+ * touched the same way in parts: a band of rows of the density map, one
+ * parting. The record also keeps the context's scalars (root list, free
+ * list, random state, strand settings, parting count). Undo swaps every
+ * image with the current content, which restores the model byte for byte
+ * and leaves the record holding the state to redo; redo swaps again (each
+ * slot and each part appears once in a record, so the order does not
+ * matter). Handles come back to life too, since generations are part of
+ * the image.
  *
- * Layout of a record: header | count x (slot, image) | trailer of 8 bytes
- * holding the record's total size, so undo can walk back from the end and
- * every record starts 8-byte aligned.
+ * Layout of a record: header | count entries | trailer of 8 bytes holding
+ * the record's total size, so undo can walk back from the end and every
+ * record starts 8-byte aligned. An entry is a slot image (its slot index
+ * first) or an area part (HAIR__ENTRY_AREA | kind << 16 | index, its byte
+ * count, the bytes), each padded to 8.
  *
  * The ring holds, in order: the undo records [0, journal_pos), the redo
  * records, and while an operation runs its open record [journal_open_at,
@@ -35,6 +41,7 @@ typedef struct hair__record {
 
 #define HAIR__REC_ALIGN 8
 #define HAIR__TRAILER 8
+#define HAIR__ENTRY_AREA 0x80000000u /* slots are below 65535 */
 
 static size_t gc_floats(uint32_t K)
 {
@@ -46,6 +53,54 @@ static size_t image_bytes(uint32_t K)
 {
     size_t b = 4 + sizeof(hair__node) + sizeof(float) * gc_floats(K) + sizeof(hair__scalp_contour);
     return (b + HAIR__REC_ALIGN - 1) & ~(size_t)(HAIR__REC_ALIGN - 1);
+}
+
+/* The bytes of area part `index` of `kind`, and their count. */
+static unsigned char *area_data(hair_ctx *ctx, uint32_t kind, uint32_t index, size_t *bytes)
+{
+    if (kind == HAIR__AREA_DENSITY) {
+        *bytes = sizeof(float) * HAIR__DENSITY_BAND_ROWS * HAIR__DENSITY_N;
+        return (unsigned char *)(ctx->density + (size_t)index * HAIR__DENSITY_BAND_ROWS * HAIR__DENSITY_N);
+    }
+    *bytes = sizeof(hair__parting);
+    return (unsigned char *)&ctx->partings[index];
+}
+
+static size_t padded(size_t n)
+{
+    return (n + HAIR__REC_ALIGN - 1) & ~(size_t)(HAIR__REC_ALIGN - 1);
+}
+
+/* Bytes of the entry at p: a slot image or an area part. */
+static size_t entry_bytes(const hair_ctx *ctx, const unsigned char *p)
+{
+    uint32_t tag, n;
+    memcpy(&tag, p, 4);
+    if (!(tag & HAIR__ENTRY_AREA)) return image_bytes(ctx->K);
+    memcpy(&n, p + 4, 4);
+    return 8 + padded(n);
+}
+
+/* Swaps an area entry's bytes with the model's (undo or redo) and notes
+ * what the next update must redo. */
+static void area_swap(hair_ctx *ctx, unsigned char *p)
+{
+    uint32_t tag, kind, index, k;
+    size_t n;
+    unsigned char *live;
+    memcpy(&tag, p, 4);
+    kind = (tag >> 16) & 0x7FFFu;
+    index = tag & 0xFFFFu;
+    live = area_data(ctx, kind, index, &n);
+    for (k = 0; k < n; k++) {
+        unsigned char t = live[k];
+        live[k] = p[8 + k];
+        p[8 + k] = t;
+    }
+    if (kind == HAIR__AREA_DENSITY)
+        hair__density_note(ctx, 0, index * HAIR__DENSITY_BAND_ROWS, HAIR__DENSITY_N - 1, index * HAIR__DENSITY_BAND_ROWS + HAIR__DENSITY_BAND_ROWS - 1);
+    else
+        ctx->owners_dirty = 1;
 }
 
 /* image_bytes for the most control points. */
@@ -132,6 +187,7 @@ static void save_scalars(const hair_ctx *ctx, hair__scalars *s)
     s->live = ctx->live;
     s->rng = ctx->rng;
     s->strands = ctx->strands;
+    s->parting_count = ctx->parting_count;
 }
 
 static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
@@ -142,6 +198,10 @@ static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
     ctx->free_head = s->free_head;
     ctx->live = s->live;
     ctx->rng = s->rng;
+    if (ctx->parting_count != s->parting_count) {
+        ctx->parting_count = s->parting_count;
+        ctx->owners_dirty = 1;
+    }
     if (memcmp(&ctx->strands, &s->strands, sizeof s->strands)) {
         /* the strand settings come back: roots, owners and the buffer's
          * layout are made again by the next update (strand.c) */
@@ -273,21 +333,51 @@ void hair__touch(hair_ctx *ctx, uint32_t slot)
     record_at(ctx, ctx->journal_open_at)->count++;
 }
 
+void hair__touch_area(hair_ctx *ctx, uint32_t kind, uint32_t index)
+{
+    uint32_t *stamp = kind == HAIR__AREA_DENSITY ? &ctx->density_stamp[index] : &ctx->parting_stamp[index];
+    uint32_t head[2];
+    size_t n;
+    const unsigned char *data = area_data(ctx, kind, index, &n);
+    static const unsigned char zeros[HAIR__REC_ALIGN] = {0};
+    if (!ctx->journal_open || ctx->journal_overflow) return;
+    if (*stamp == ctx->journal_serial) return;
+    *stamp = ctx->journal_serial;
+    if (!reserve(ctx, 8 + padded(n) + HAIR__TRAILER)) {
+        ctx->journal_overflow = 1;
+        return;
+    }
+    head[0] = HAIR__ENTRY_AREA | (kind << 16) | index;
+    head[1] = (uint32_t)n;
+    put(ctx, ctx->journal_used, head, 8);
+    put(ctx, ctx->journal_used + 8, data, n);
+    put(ctx, ctx->journal_used + 8 + n, zeros, padded(n) - n);
+    ctx->journal_used += 8 + padded(n);
+    record_at(ctx, ctx->journal_open_at)->count++;
+}
+
 /* 1 when the open record's images or scalars differ from the model now:
  * the operation changed something. */
 static int record_changed(hair_ctx *ctx, const hair__record *r)
 {
-    const size_t img = image_bytes(ctx->K), gbytes = sizeof(float) * gc_floats(ctx->K);
+    const size_t gbytes = sizeof(float) * gc_floats(ctx->K);
     const unsigned char *p = (const unsigned char *)(r + 1);
     unsigned char cur[HAIR__IMAGE_MAX];
     hair__scalars now;
     uint32_t i;
     save_scalars(ctx, &now);
     if (memcmp(&now, &r->scalars, sizeof now)) return 1;
-    for (i = 0; i < r->count; i++, p += img) {
+    for (i = 0; i < r->count; p += entry_bytes(ctx, p), i++) {
         hair__node a, b;
         uint32_t slot;
         memcpy(&slot, p, 4);
+        if (slot & HAIR__ENTRY_AREA) {
+            uint32_t n;
+            size_t bytes;
+            memcpy(&n, p + 4, 4);
+            if (memcmp(p + 8, area_data(ctx, (slot >> 16) & 0x7FFFu, slot & 0xFFFFu, &bytes), n)) return 1;
+            continue;
+        }
         image_io(ctx, slot, cur, 0);
         memcpy(&a, p + 4, sizeof a);
         memcpy(&b, cur + 4, sizeof b);
@@ -336,26 +426,25 @@ void hair__journal_discard(hair_ctx *ctx)
     ctx->journal_used = ctx->journal_open_at;
 }
 
-/* Swaps a record's images and scalars with the model (undo or redo). */
-static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
+/* Swaps a record's images, areas and scalars with the model (undo and
+ * redo alike: each slot and area part appears once, so the order does not
+ * matter). */
+static void apply_record(hair_ctx *ctx, hair__record *r)
 {
-    const size_t img = image_bytes(ctx->K);
-    unsigned char *first = (unsigned char *)(r + 1);
+    unsigned char *first = (unsigned char *)(r + 1), *p;
     uint32_t i;
-    for (i = 0; i < r->count; i++) {
-        /* undo restores in reverse order of touching; the order does not
-         * matter for correctness (each slot appears once) but keeps the
-         * swap symmetric */
-        uint32_t idx = undo ? r->count - 1 - i : i, slot;
-        unsigned char *p = first + (size_t)idx * img;
+    for (i = 0, p = first; i < r->count; p += entry_bytes(ctx, p), i++) {
+        uint32_t slot;
         memcpy(&slot, p, 4);
-        image_io(ctx, slot, p, 1);
+        if (slot & HAIR__ENTRY_AREA) area_swap(ctx, p);
+        else image_io(ctx, slot, p, 1);
     }
     swap_scalars(ctx, &r->scalars);
     ctx->change_serial++;
-    for (i = 0; i < r->count; i++) {
+    for (i = 0, p = first; i < r->count; p += entry_bytes(ctx, p), i++) {
         uint32_t slot;
-        memcpy(&slot, first + (size_t)i * img, 4);
+        memcpy(&slot, p, 4);
+        if (slot & HAIR__ENTRY_AREA) continue;
         if (ctx->nodes[slot].flags & HAIR__NODE_ALIVE) {
             ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
             hair__gc_frames(ctx, slot);
@@ -367,7 +456,7 @@ static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
 int hair__journal_revert(hair_ctx *ctx)
 {
     if (!ctx->journal_open || ctx->journal_overflow) return 0;
-    apply_record(ctx, record_at(ctx, ctx->journal_open_at), 1);
+    apply_record(ctx, record_at(ctx, ctx->journal_open_at));
     ctx->journal_open = 0;
     ctx->journal_used = ctx->journal_open_at; /* the redo records stay */
     return 1;
@@ -383,7 +472,7 @@ hair_result hair_undo(hair_ctx *ctx)
     if (!ctx->journal_undo_count) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_undo: nothing to undo");
     memcpy(&total, ctx->journal + ctx->journal_pos - HAIR__TRAILER, 4);
     ctx->journal_pos -= total;
-    apply_record(ctx, record_at(ctx, ctx->journal_pos), 1);
+    apply_record(ctx, record_at(ctx, ctx->journal_pos));
     ctx->journal_undo_count--;
     ctx->journal_redo_count++;
     return HAIR_OK;
@@ -398,7 +487,7 @@ hair_result hair_redo(hair_ctx *ctx)
     if (r) return r;
     if (!ctx->journal_redo_count) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_redo: nothing to redo");
     rec = record_at(ctx, ctx->journal_pos);
-    apply_record(ctx, rec, 0);
+    apply_record(ctx, rec);
     ctx->journal_pos += rec->bytes;
     ctx->journal_undo_count++;
     ctx->journal_redo_count--;
@@ -420,6 +509,6 @@ void hair_undo_get_state(const hair_ctx *ctx, hair_undo_state *out)
 
 void hair_undo_clear(hair_ctx *ctx)
 {
-    if (!ctx || ctx->edit_open) return;
+    if (!ctx || ctx->edit_open || ctx->stroke_open) return;
     hair__journal_reset(ctx);
 }

@@ -1,6 +1,7 @@
 /*
- * The undo journal (journal.c): records of slot images in the context's
- * own memory, opened and closed around every change of the model. Never
+ * The undo journal (journal.c): records of slot images (and of the
+ * scalp-space areas: density map bands, partings) in the context's own
+ * memory, opened and closed around every change of the model. Never
  * installed.
  */
 #ifndef HAIR_JOURNAL_H
@@ -16,6 +17,13 @@ void hair__journal_reset(hair_ctx *ctx);
 void hair__journal_open(hair_ctx *ctx, uint32_t flags);
 /* Saves slot into the open record before it changes (once per record). */
 void hair__touch(hair_ctx *ctx, uint32_t slot);
+/* Areas of scalp-space state a record saves apart from the slots: one band
+ * of HAIR__DENSITY_BAND_ROWS rows of the density map, one parting. */
+#define HAIR__AREA_DENSITY 1u
+#define HAIR__AREA_PARTING 2u
+/* Saves area `kind`'s part `index` into the open record before it changes
+ * (once per record). */
+void hair__touch_area(hair_ctx *ctx, uint32_t kind, uint32_t index);
 void hair__journal_close(hair_ctx *ctx);
 /* Drops the open record: the operation failed and restored itself. */
 void hair__journal_discard(hair_ctx *ctx);

@@ -2,17 +2,22 @@
  * The model as a whole (paper §3: the hair tree over the scalp and the
  * strands it generates): clearing it, its hash (FNV-1a over everything
  * that defines it: random state, seed, scalp grid, strand settings and
- * every live slot's links, colour, name, GC and scalp contour; model files
+ * every live slot's links, colour, name, GC and scalp contour, the density
+ * map and the partings; model files
  * and the tests compare models by it) and its counts.
  */
 #include "context.h"
+#include "density.h"
 #include "journal.h"
+#include "parting.h"
 #include "tree.h"
 
 void hair_model_clear(hair_ctx *ctx)
 {
-    if (!ctx || ctx->update_open || ctx->edit_open) return;
+    if (!ctx || ctx->update_open || ctx->edit_open || ctx->stroke_open) return;
     hair__tree_reset(ctx);
+    hair__density_reset(ctx);
+    hair__partings_reset(ctx);
     hair__journal_reset(ctx);
     if (ctx->root_count) { /* a bald model samples its roots again (roots.c) */
         ctx->root_count = 0;
@@ -55,6 +60,13 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         h = fnv(h, ctx->root_r, sizeof(float) * n);
         h = fnv(h, ctx->root_theta, sizeof(float) * n);
         h = fnv(h, ctx->root_owner, sizeof(uint32_t) * n);
+    }
+    /* scalp-space maps only when there are some: models without hash as before */
+    if (hair__density_active(ctx)) h = fnv(h, ctx->density, sizeof(float) * HAIR__DENSITY_N * HAIR__DENSITY_N);
+    for (i = 0; i < ctx->parting_count; i++) {
+        const hair__parting *pt = &ctx->partings[i];
+        h = fnv(h, &pt->points, sizeof pt->points);
+        h = fnv(h, pt->uv, sizeof(float) * 2 * pt->points);
     }
     for (i = 0; i < ctx->desc.max_clusters; i++) {
         const hair__node *n = &ctx->nodes[i];

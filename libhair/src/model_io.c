@@ -2,7 +2,7 @@
  * Model files: the whole model (scalp, hair tree with every GC parameter of
  * eq. 4 and every scalp contour of §4.2, strand settings, seed and random
  * state, the slot pool with its handle generations and free list, the
- * clusters' colours and names) to and
+ * clusters' colours and names, the density map and partings) to and
  * from a byte buffer, in the little-endian, versioned, chunked format of
  * docs/model-format.md. No paper section: the paper's models are its
  * authors' files; ours must survive every save, crash and bad file.
@@ -16,8 +16,10 @@
  */
 #include "bytes.h"
 #include "context.h"
+#include "density.h"
 #include "gc.h"
 #include "journal.h"
+#include "parting.h"
 #include "roots.h"
 #include "scalp.h"
 #include "strand.h"
@@ -34,6 +36,11 @@
 #define TAG_END TAG('E', 'N', 'D', ' ')
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
 #define TAG_ROOT TAG('R', 'O', 'O', 'T') /* explicit strand roots (roots.c): only when the model has them */
+/* required when present (written only for models that have them): an older
+ * reader refuses the file rather than grow hair where it was painted away
+ * or across a parting */
+#define TAG_DENS TAG('D', 'E', 'N', 'S')
+#define TAG_PART TAG('P', 'A', 'R', 'T')
 
 enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
 static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
@@ -137,6 +144,8 @@ typedef struct mf_parse {
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
     size_t root_at, root_size; /* the ROOT chunk's payload, root_at 0 when absent */
+    size_t dens_at, dens_size; /* the DENS chunk's (density map), at 0 when absent */
+    size_t part_at, part_size; /* the PART chunk's (partings) */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
     uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
@@ -182,6 +191,20 @@ static void tag_text(const unsigned char *p, char out[5])
     out[4] = '\0';
 }
 
+/* The chunks written only for models that have what they hold (names,
+ * explicit roots, the density map, partings): where each one's payload
+ * is, at 0 while none was seen; NULL for another tag. */
+static size_t *optional_chunk(mf_parse *m, uint32_t tag, size_t **size)
+{
+    switch (tag) {
+    case TAG_NAME: *size = &m->name_size; return &m->name_at;
+    case TAG_ROOT: *size = &m->root_size; return &m->root_at;
+    case TAG_DENS: *size = &m->dens_size; return &m->dens_at;
+    case TAG_PART: *size = &m->part_size; return &m->part_at;
+    default: return NULL;
+    }
+}
+
 /* Walks the chunk list: signature, version, every chunk's bounds and CRC,
  * the END chunk's CRC of everything before it. */
 static hair_result mf_chunks(mf_parse *m)
@@ -205,7 +228,7 @@ static hair_result mf_chunks(mf_parse *m)
     at = hdr;
     for (;;) {
         uint32_t tag, size, crc;
-        size_t pad;
+        size_t pad, *opt_at, *opt_size;
         char name[5];
         int k;
         if (m->len - at < MF_CHUNK)
@@ -232,14 +255,10 @@ static hair_result mf_chunks(mf_parse *m)
             break;
         }
         for (k = 0; k < CH_COUNT && chunk_tags[k] != tag; k++) {}
-        if (tag == TAG_NAME) {
-            if (m->name_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
-            m->name_at = at + MF_CHUNK;
-            m->name_size = size;
-        } else if (tag == TAG_ROOT) {
-            if (m->root_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second ROOT chunk", (unsigned)at);
-            m->root_at = at + MF_CHUNK;
-            m->root_size = size;
+        if ((opt_at = optional_chunk(m, tag, &opt_size)) != NULL) {
+            if (*opt_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, name);
+            *opt_at = at + MF_CHUNK;
+            *opt_size = size;
         } else if (k < CH_COUNT) {
             if (m->at[k]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
@@ -529,6 +548,72 @@ static hair_result mf_names(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The DENS chunk: cols, rows (both HAIR_DENSITY_MAP_SIZE), then the values
+ * row by row, each in [0, 1]. */
+static hair_result mf_density(mf_parse *m)
+{
+    const size_t o = m->dens_at;
+    const uint32_t n = HAIR_DENSITY_MAP_SIZE;
+    uint32_t cols, rows, i;
+    if (!o) return HAIR_OK;
+    if (m->dens_size != 8u + 4u * n * n)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: DENS chunk of %u bytes, %u expected (a %u x %u map)", (unsigned)(o - 8),
+                          (unsigned)m->dens_size, 8u + 4u * n * n, n, n);
+    cols = hair__get_u32(m->p + o);
+    rows = hair__get_u32(m->p + o + 4);
+    if (cols != n || rows != n)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: DENS map %u x %u must be %u x %u", (unsigned)o, cols, rows, n, n);
+    for (i = 0; i < n * n; i++) {
+        float v = f32_at(m, o + 8 + 4u * i);
+        if (!hair__finite(v) || v < 0 || v > 1)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: DENS value %u (cell %u, %u) = %g must be in [0, 1]",
+                              (unsigned)(o + 8 + 4u * i), i, i % n, i / n, (double)v);
+    }
+    return HAIR_OK;
+}
+
+/* The PART chunk: count (1..HAIR_MAX_PARTINGS), then per parting its
+ * points (2..HAIR_MAX_PARTING_POINTS), a reserved 0 and (u, v) per point,
+ * each in [0, 1]. */
+static hair_result mf_partings(mf_parse *m)
+{
+    size_t o = m->part_at;
+    const size_t end = m->part_at + m->part_size;
+    uint32_t count, i, j;
+    if (!o) return HAIR_OK;
+    if (m->part_size < 4) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: PART chunk of %u bytes, at least 4 expected", (unsigned)o,
+                                         (unsigned)m->part_size);
+    count = hair__get_u32(m->p + o);
+    if (count < 1 || count > HAIR_MAX_PARTINGS)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: PART.count = %u must be in 1..%u", (unsigned)o, count, (unsigned)HAIR_MAX_PARTINGS);
+    o += 4;
+    for (i = 0; i < count; i++) {
+        uint32_t points;
+        if (end - o < 8) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: PART.count = %u but parting %u is truncated", (unsigned)o, count, i);
+        points = hair__get_u32(m->p + o);
+        if (points < 2 || points > HAIR_MAX_PARTING_POINTS)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: parting %u points = %u must be in 2..%u", (unsigned)o, i, points,
+                              (unsigned)HAIR_MAX_PARTING_POINTS);
+        if (hair__get_u32(m->p + o + 4))
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: parting %u reserved = %u must be 0", (unsigned)(o + 4), i,
+                              hair__get_u32(m->p + o + 4));
+        o += 8;
+        if (end - o < 8u * points)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: parting %u of %u points runs past the end of its chunk", (unsigned)o, i, points);
+        for (j = 0; j < 2u * points; j++) {
+            float v = f32_at(m, o + 4u * j);
+            if (!hair__finite(v) || v < 0 || v > 1)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: parting %u point %u %s = %g must be in [0, 1]", (unsigned)(o + 4u * j), i,
+                                  j / 2, j % 2 ? "v" : "u", (double)v);
+        }
+        o += 8u * points;
+    }
+    if (o != end)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %u bytes after the last of PART.count = %u partings", (unsigned)o,
+                          (unsigned)(end - o), count);
+    return HAIR_OK;
+}
+
 static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *msg, size_t msg_cap)
 {
     hair_result r;
@@ -543,6 +628,8 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_nodes(m)) != HAIR_OK) return r;
     if ((r = mf_slots(m)) != HAIR_OK) return r;
     if ((r = mf_binders(m)) != HAIR_OK) return r;
+    if ((r = mf_density(m)) != HAIR_OK) return r;
+    if ((r = mf_partings(m)) != HAIR_OK) return r;
     if ((r = mf_names(m)) != HAIR_OK) return r;
     if (m->root_at) {
         char why[160];
@@ -697,6 +784,24 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
         }
     }
 
+    /* the density map and the partings: none unless the file has them */
+    hair__density_reset(ctx);
+    if (m->dens_at)
+        for (i = 0; i < (uint32_t)HAIR__DENSITY_N * HAIR__DENSITY_N; i++) ctx->density[i] = hair__get_f32(p + m->dens_at + 8 + 4u * i);
+    hair__partings_reset(ctx);
+    if (m->part_at) {
+        uint32_t count = hair__get_u32(p + m->part_at);
+        o = m->part_at + 4;
+        for (i = 0; i < count; i++) {
+            float uv[2 * HAIR_MAX_PARTING_POINTS];
+            uint32_t points = hair__get_u32(p + o);
+            for (j = 0; j < 2u * points; j++) uv[j] = hair__get_f32(p + o + 8 + 4u * j);
+            hair__parting_make(&ctx->partings[i], uv, points);
+            o += 8 + 8u * points;
+        }
+        ctx->parting_count = count;
+    }
+
     /* scalp, strand settings, seed and random state */
     o = m->at[CH_SCLP];
     ctx->scalp_cols = hair__get_u32(p + o);
@@ -840,6 +945,31 @@ static void write_names(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 }
 
+/* DENS when the map thins the roots, PART when there are partings: files
+ * of models without them stay byte for byte what they were. */
+static void write_scalp_maps(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t i;
+    size_t at;
+    if (hair__density_active(ctx)) {
+        at = chunk_begin(w, TAG_DENS);
+        hair__wr_u32(w, HAIR__DENSITY_N);
+        hair__wr_u32(w, HAIR__DENSITY_N);
+        hair__wr_f32s(w, ctx->density, HAIR__DENSITY_N * HAIR__DENSITY_N);
+        chunk_end(w, at);
+    }
+    if (!ctx->parting_count) return;
+    at = chunk_begin(w, TAG_PART);
+    hair__wr_u32(w, ctx->parting_count);
+    for (i = 0; i < ctx->parting_count; i++) {
+        const hair__parting *pt = &ctx->partings[i];
+        hair__wr_u32(w, pt->points);
+        hair__wr_u32(w, 0);
+        hair__wr_f32s(w, &pt->uv[0][0], 2u * pt->points);
+    }
+    chunk_end(w, at);
+}
+
 static void write_model(const hair_ctx *ctx, hair__wr *w)
 {
     const uint32_t K = ctx->K, C = ctx->desc.max_clusters;
@@ -939,6 +1069,7 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 
     write_names(ctx, w);
+    write_scalp_maps(ctx, w);
 
     if (ctx->root_count) { /* only models with explicit roots: others' files stay as they were */
         at = chunk_begin(w, TAG_ROOT);

@@ -203,6 +203,7 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     if (ctx->roots_dirty) hair__sample_roots(ctx);
     ctx->update_changes = ctx->owners_dirty;
     if (ctx->owners_dirty) hair__assign_owners(ctx);
+    else if (ctx->density_dirty) ctx->update_changes = hair__reassign_thinned(ctx);
     for (s = 0; s < ctx->desc.max_clusters && !ctx->update_changes; s++)
         if ((ctx->nodes[s].flags & (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY)) == (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY) && ctx->nodes[s].strand_count)
             ctx->update_changes = 1;

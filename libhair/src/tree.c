@@ -10,6 +10,7 @@
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
+#include "parting.h"
 #include "scalp.h"
 #include "trig.h"
 
@@ -398,11 +399,22 @@ static void sample_inside(hair_ctx *ctx, const hair__scalp_contour *c, uint32_t 
     }
 }
 
+/* Moves p to q unless that crosses a parting: children stay on their side
+ * (§4.4 Figure 10b, the user-designed tiling). Without partings p = q. */
+static void move_on_side(const hair_ctx *ctx, float p[2], const float q[2])
+{
+    if (ctx->parting_count && hair__parting_crossed(ctx, p[0], p[1], q[0], q[1]) != HAIR__NONE) return;
+    p[0] = q[0];
+    p[1] = q[1];
+}
+
 /* Position relaxation after Turk 1991: every point is pushed away from the
  * neighbours within a repulsion radius (force falling linearly to zero
  * there) and from the parent's boundary, then kept inside. Jacobi steps in a
- * fixed order, so the result does not depend on anything but the input. */
-static void relax(const hair__scalp_contour *c, uint32_t n, uint32_t iterations, float (*p)[2])
+ * fixed order, so the result does not depend on anything but the input.
+ * With partings every point starts and stays on the scalp, and a step that
+ * would take it across a parting is not taken. */
+static void relax(const hair_ctx *ctx, const hair__scalp_contour *c, uint32_t n, uint32_t iterations, float (*p)[2])
 {
     float rr = 2.0f * sqrtf(contour_area(c) / (HAIR__PI * (float)n));
     float step = 0.12f * rr;
@@ -439,9 +451,12 @@ static void relax(const hair__scalp_contour *c, uint32_t n, uint32_t iterations,
             move[i][1] = step * fy;
         }
         for (i = 0; i < n; i++) {
-            p[i][0] += move[i][0];
-            p[i][1] += move[i][1];
-            keep_inside(c, 0.98f, p[i]);
+            float q[2];
+            q[0] = p[i][0] + move[i][0];
+            q[1] = p[i][1] + move[i][1];
+            keep_inside(c, 0.98f, q);
+            if (ctx->parting_count) keep_on_scalp(c, q);
+            move_on_side(ctx, p[i], q);
         }
     }
 }
@@ -514,8 +529,16 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     pc = &ctx->scalp_contours[slot];
     sample_inside(ctx, pc, d.count, centers);
-    relax(pc, d.count, d.relax_iterations, centers);
-    for (i = 0; i < d.count; i++) keep_on_scalp(pc, centers[i]);
+    if (ctx->parting_count)
+        for (i = 0; i < d.count; i++) keep_on_scalp(pc, centers[i]); /* the side each starts on */
+    relax(ctx, pc, d.count, d.relax_iterations, centers);
+    for (i = 0; i < d.count; i++) {
+        float q[2];
+        q[0] = centers[i][0];
+        q[1] = centers[i][1];
+        keep_on_scalp(pc, q);
+        move_on_side(ctx, centers[i], q);
+    }
     scalp_scale = d.rho_scalp / sqrtf((float)d.count);
     world_scale = d.rho_world / sqrtf((float)d.count);
 

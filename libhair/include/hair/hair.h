@@ -7,7 +7,8 @@
  *    1. core      versions, limits, result codes, the objects, the context
  *    2. abi       struct ids, sizes and field offsets, for binding generators
  *    3. trig      tabulated sin, cos, acos, atan2 and exp (paper §8)
- *    4. scalp     the scalp patch, and fitting it to a head mesh (§4.2)
+ *    4. scalp     the scalp patch, fitting it to a head mesh, the density
+ *                 map and partings in scalp space (§4.2, §4.3, §4.4)
  *    5. tree      clusters: generalized cylinders in a hair tree, their names
  *                 and colours (§3, §4.1, §4.4, appendix A)
  *    6. strands   root sampling (or a model's explicit roots), owners, the
@@ -38,8 +39,9 @@
  *    object; calls that only read a context (const) take a message buffer
  *    where they have more to say than the code.
  *  - "Busy": a call that changes the model returns HAIR_E_STATE while an
- *    update is open (hair_update_prepare .. hair_update_finish) or an edit
- *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel).
+ *    update is open (hair_update_prepare .. hair_update_finish), an edit
+ *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel) or a
+ *    density stroke is (hair_density_stroke_begin .. _end or _cancel).
  *  - Clusters are 32-bit handles: slot index + generation. Handle id 0 is
  *    never valid; a stale handle is detected (HAIR_E_HANDLE), never
  *    followed.
@@ -188,12 +190,13 @@ HAIR_API void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out);
  * Valid until the next such call. */
 HAIR_API const char *hair_ctx_message(const hair_ctx *ctx);
 
-/* Removes every cluster (strands become bald) and the undo history; the
- * scalp, strand settings and random generator state are kept. */
+/* Removes every cluster (strands become bald), the density map, the
+ * partings and the undo history; the scalp, strand settings and random
+ * generator state are kept. */
 HAIR_API void hair_model_clear(hair_ctx *ctx);
 
 /* 64-bit FNV-1a hash of the model: scalp, hair tree (topology and every GC
- * parameter), strand settings and random state. Caches, strand buffers and
+ * parameter), strand settings, random state, density map and partings. Caches, strand buffers and
  * handle generations are not included. Equal models hash equal. */
 HAIR_API uint64_t hair_model_hash(const hair_ctx *ctx);
 
@@ -217,7 +220,7 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 
 /* One id per public struct, for hair_abi_struct_size and
  * hair_abi_struct_offset. Ids are permanent: a struct keeps its id for
- * ever, a new struct takes the next id after the highest (51 next), and an
+ * ever, a new struct takes the next id after the highest (52 next), and an
  * id is never reused (21..31 and 37..39 are unused and stay so). */
 #define HAIR_STRUCT_CTX_DESC 1         /* core */
 #define HAIR_STRUCT_GC 2               /* tree */
@@ -255,6 +258,7 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 #define HAIR_STRUCT_FIT_STRAND 48      /* fit */
 #define HAIR_STRUCT_FIT_CLUSTER 49     /* fit */
 #define HAIR_STRUCT_FIT_REPORT 50      /* fit */
+#define HAIR_STRUCT_DENSITY_STROKE_DESC 51 /* scalp */
 
 /* sizeof the struct of that id as the library was compiled; 0 for an
  * unknown id. */
@@ -293,7 +297,7 @@ HAIR_API float hair_atan2f(float y, float x);
 HAIR_API float hair_expf_neg(float x);
 
 /* ====================================================================== */
-/* 4. scalp (paper §4.2)                                                  */
+/* 4. scalp (paper §4.2): the patch, the density map, partings           */
 /* ====================================================================== */
 
 /* The scalp is a tensor-product uniform Catmull-Rom patch S(u,v) over a grid
@@ -357,6 +361,153 @@ HAIR_API void hair_scalp_fit_desc_init(hair_scalp_fit_desc *d);
  * not a mesh, desc NULL or not initialised, a field out of its range, a
  * picked point not finite), HAIR_E_STATE (busy, or the mesh is empty). */
 HAIR_API hair_result hair_scalp_fit(hair_ctx *ctx, const hair_mesh *mesh, const hair_scalp_fit_desc *desc);
+
+/* ---- the density map: how thick the hair grows where (§4.3) ------------- */
+
+/* The model's density map: HAIR_DENSITY_MAP_SIZE x HAIR_DENSITY_MAP_SIZE
+ * values in [0, 1] over scalp space, row by row: cell (i, j) at
+ * values[j * HAIR_DENSITY_MAP_SIZE + i] holds the density at its centre
+ * (u, v) = ((i + 0.5) / N, (j + 0.5) / N), bilinear in between (clamped at
+ * the border). Every model has one; 1 everywhere (a new model's, and
+ * hair_density_clear's) is "no map" and changes nothing, and only a map
+ * with some value below 1 is saved with the model (docs/model-format.md).
+ *
+ * The map thins the sampled roots (§4.3): each root j of the low-discrepancy
+ * sequence carries its own threshold w_j in [0, 1) from a third,
+ * independent low-discrepancy coordinate, and grows a strand only where
+ * w_j < density(u_j, v_j). So hair_strand_desc.count is the number of roots
+ * at density 1, a region painted d keeps a fraction d of its roots, 0 makes
+ * it bald, and every prefix of the root sequence is still evenly spread by
+ * the painted density: the level of detail's first n samples
+ * (hair_lod.max_strands) stay an even subset of the hair. A change of the
+ * map changes only the roots under the cells it changed: the next update
+ * finds the owners of those alone and regenerates only the leaves that
+ * gained or lost strands (without a map the update does no more than
+ * before). A model with explicit strand roots (hair_strands_set_roots, a
+ * fitted model) does not use the map: every one of its roots grows its
+ * strand; it keeps the map (saved, undone) for when it samples again.
+ * Threads: as every call on a context (section "core"). */
+#define HAIR_DENSITY_MAP_SIZE 128
+#define HAIR_DENSITY_MAP_CELLS (HAIR_DENSITY_MAP_SIZE * HAIR_DENSITY_MAP_SIZE)
+
+/* Sets the whole map from count = HAIR_DENSITY_MAP_CELLS values. One undo
+ * step (none when nothing changes). Errors: HAIR_E_ARGUMENT (ctx or values
+ * NULL, count not HAIR_DENSITY_MAP_CELLS, a value not finite or outside
+ * [0, 1], naming its cell and value), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_density_set(hair_ctx *ctx, const float *values, uint32_t count);
+/* Copies the map into values (cap floats, at least HAIR_DENSITY_MAP_CELLS).
+ * Errors: HAIR_E_ARGUMENT (ctx or values NULL), HAIR_E_CAPACITY (cap too
+ * small). */
+HAIR_API hair_result hair_density_get(const hair_ctx *ctx, float *values, uint32_t cap);
+/* Sets the map to 1 everywhere: no map. One undo step (none when it is
+ * already). Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_density_clear(hair_ctx *ctx);
+/* 1 when some value of the map is below 1 (the map thins the roots). */
+HAIR_API int32_t hair_density_is_set(const hair_ctx *ctx);
+/* The map's density at (u, v), bilinear between cell centres; (u, v) are
+ * clamped to [0,1]^2. Errors: HAIR_E_ARGUMENT (ctx or out NULL, u or v not
+ * finite). */
+HAIR_API hair_result hair_density_eval(const hair_ctx *ctx, float u, float v, float *out);
+
+/* Falloff curves of brushes, of x = distance / radius: weight 1 at the
+ * centre, 0 at the rim and outside. */
+#define HAIR_FALLOFF_SMOOTH 0   /* 1 - 3x^2 + 2x^3 */
+#define HAIR_FALLOFF_LINEAR 1   /* 1 - x */
+#define HAIR_FALLOFF_SPHERE 2   /* sqrt(1 - x^2) */
+#define HAIR_FALLOFF_SHARP 3    /* (1 - x)^2 */
+#define HAIR_FALLOFF_CONSTANT 4 /* 1 inside */
+#define HAIR_FALLOFF_COUNT 5
+
+/* A stroke that paints the density map: hair_density_stroke_begin, any
+ * number of hair_density_stroke_step (one dab each, centred at a scalp
+ * point), hair_density_stroke_end. Each dab gives every cell whose centre
+ * lies within `radius` of its centre the weight strength x pressure x
+ * falloff(distance / radius); a cell ends the stroke at
+ * start + W (value - start), W the largest weight any dab of the stroke
+ * gave it. So a stroke paints as an opacity-limited brush: going over a
+ * place again within one stroke adds nothing, and the result does not
+ * depend on how densely the stroke was sampled; strength 1 with the
+ * constant falloff sets the cells to value. Distances are in (u, v): the
+ * brush is a circle in scalp space, as drawn in the demo's scalp panel.
+ * The whole stroke is one undo step; cancel puts the map back bit for bit.
+ * The strands follow at every hair_update, during the stroke too. */
+typedef struct hair_density_stroke_desc {
+    uint32_t struct_size;
+    float radius;    /* scalp (u, v) units; default 0.05, (0, 1] */
+    float value;     /* the density painted; default 0 (bald), [0, 1] */
+    float strength;  /* weight at the brush centre; default 1, [0, 1] */
+    int32_t falloff; /* HAIR_FALLOFF_*; default HAIR_FALLOFF_SMOOTH */
+} hair_density_stroke_desc;
+
+HAIR_API void hair_density_stroke_desc_init(hair_density_stroke_desc *d);
+
+/* Opens a stroke; nothing changes until a step. Errors: HAIR_E_ARGUMENT
+ * (ctx NULL, desc NULL or not initialised, a field out of its range, naming
+ * it and its value), HAIR_E_STATE (busy, or a stroke is already open). */
+HAIR_API hair_result hair_density_stroke_begin(hair_ctx *ctx, const hair_density_stroke_desc *desc);
+/* One dab at (u, v) (it may lie off [0,1]^2: cells within reach are
+ * painted) with pressure in [0, 1] scaling the strength. Errors:
+ * HAIR_E_ARGUMENT (ctx NULL, u, v or pressure not finite, |u|, |v| > 2,
+ * pressure outside [0, 1]), HAIR_E_STATE (no stroke is open, or an update
+ * is). */
+HAIR_API hair_result hair_density_stroke_step(hair_ctx *ctx, float u, float v, float pressure);
+/* Closes the stroke as one undo step (none when it changed nothing).
+ * Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (no stroke is open, or
+ * an update is). */
+HAIR_API hair_result hair_density_stroke_end(hair_ctx *ctx);
+/* Puts the map back as it was at hair_density_stroke_begin, bit for bit,
+ * with or without an undo journal. Errors: HAIR_E_ARGUMENT (ctx NULL),
+ * HAIR_E_STATE (no stroke is open, or an update is). */
+HAIR_API hair_result hair_density_stroke_cancel(hair_ctx *ctx);
+HAIR_API int32_t hair_density_stroke_is_open(const hair_ctx *ctx);
+
+/* ---- partings: lines in scalp space that ownership never crosses -------- */
+
+/* A parting is a polyline of 2..HAIR_MAX_PARTING_POINTS points (u, v) in
+ * [0,1]^2. Hair ownership (§4.4, FINDOWNEROFHAIRSTRAND) never crosses one:
+ * a strand is owned only by a leaf whose scalp contour centre lies on its
+ * side, that is, the straight scalp-space segment from the strand's root to
+ * that centre crosses no parting. At each depth of the owner search the
+ * closest sibling containing the root whose centre is on its side is
+ * chosen (a cluster across the parting only when no sibling on its side
+ * contains the root and it has children, some of which may be on the
+ * root's side); where no leaf on a root's side will do, the root stays bald.
+ * Without partings the search is the paper's. Subdivision keeps the
+ * children on their side: relaxation (Turk) never moves a child's centre
+ * across a parting. A parting touching a root or a centre does not
+ * separate it. Partings are part of the model (hashed, saved, one undo step
+ * per change); they are numbered 0..count-1 in the order they were added,
+ * and removing one renumbers those after it. */
+#define HAIR_MAX_PARTINGS 16
+#define HAIR_MAX_PARTING_POINTS 64
+
+/* Adds a parting from `points` (u, v) pairs (2 * points floats); *index
+ * (may be NULL) receives its number. One undo step. Errors:
+ * HAIR_E_ARGUMENT (ctx or uv NULL, points outside
+ * 2..HAIR_MAX_PARTING_POINTS, a coordinate not finite or outside [0, 1],
+ * naming the point and its value), HAIR_E_CAPACITY (HAIR_MAX_PARTINGS
+ * already), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_parting_add(hair_ctx *ctx, const float *uv, uint32_t points, uint32_t *index);
+/* Replaces parting `index`'s points (an edit: moving its points). One undo
+ * step (none when nothing changes). Errors: those of hair_parting_add but
+ * HAIR_E_CAPACITY, and HAIR_E_ARGUMENT for an index >= hair_parting_count. */
+HAIR_API hair_result hair_parting_set(hair_ctx *ctx, uint32_t index, const float *uv, uint32_t points);
+/* Removes parting `index`; the later ones move down by one. One undo step.
+ * Errors: HAIR_E_ARGUMENT (ctx NULL, index >= hair_parting_count),
+ * HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_parting_remove(hair_ctx *ctx, uint32_t index);
+/* The number of partings (0 for ctx NULL). */
+HAIR_API uint32_t hair_parting_count(const hair_ctx *ctx);
+/* Copies parting `index`'s points into uv (cap points, 2 floats each; uv
+ * may be NULL to ask) and returns its number of points, or HAIR_E_ARGUMENT
+ * (ctx NULL, index >= hair_parting_count) or HAIR_E_CAPACITY (cap too
+ * small: nothing is copied). */
+HAIR_API int32_t hair_parting_get(const hair_ctx *ctx, uint32_t index, float *uv, uint32_t cap);
+/* The first parting (lowest number) the scalp segment from (u0, v0) to
+ * (u1, v1) crosses, or HAIR_E_NOT_FOUND when it crosses none (the two
+ * points are on one side of every parting), or HAIR_E_ARGUMENT (ctx NULL,
+ * a coordinate not finite). */
+HAIR_API int32_t hair_parting_between(const hair_ctx *ctx, float u0, float v0, float u1, float v1);
 
 /* ====================================================================== */
 /* 5. tree (paper §3, §4.1, §4.4, appendix A)                             */
@@ -659,7 +810,8 @@ HAIR_API hair_result hair_strands_find_owner(const hair_ctx *ctx, float u, float
  * it takes the root's (r, theta) in that leaf's GC instead of appendix B's
  * (r_h, theta_h), and always the root's eta. The roots are part of the model
  * (hashed, saved in model files) but not of the undo history, like the
- * strand settings. */
+ * strand settings. The density map does not thin explicit roots; partings
+ * constrain their owners as any root's (section "scalp"). */
 typedef struct hair_strand_root {
     float uv[2];        /* scalp (u, v) in [0,1]^2 */
     float eta;          /* tip length factor (§4.3), (0, 1] */
@@ -819,7 +971,9 @@ HAIR_API hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, cons
 
 /* Every change of the model (creating, subdividing, deleting, setting a
  * GC, a name or a colour, an edit from begin to end, curl, paste,
- * temporary binding and release, hair_strands_configure) is one undo step,
+ * temporary binding and release, hair_strands_configure, setting or
+ * clearing the density map, a density stroke from begin to end, adding,
+ * setting or removing a parting) is one undo step,
  * journaled in the context's memory (desc.undo_bytes), the oldest step
  * dropped when full. Undo restores the model byte for byte, handles and
  * strand settings included; redo re-applies. A new change after undoing
@@ -1354,7 +1508,8 @@ HAIR_API void hair_example_desc_init(hair_example_desc *d);
 
 /* Replaces the model with the built-in style: the default scalp, `roots`
  * root clusters tiling it, hanging under gravity, each subdivided twice into
- * `children` (30 x 6 x 6 = 1080 leaves by default), and the strands; a
+ * `children` (30 x 6 x 6 = 1080 leaves by default), and the strands (no
+ * density map, no partings); a
  * style other than HAIR_STYLE_DEFAULT then makes it that haircut of the
  * gallery with the editing tools (curl, temporary binding, paste, GC
  * edits). The random generator is reseeded with desc->seed and the undo
