@@ -36,7 +36,7 @@ static float frand(uint32_t *seed, float lo, float hi)
 static int random_change(hair_ctx *ctx, uint32_t *seed)
 {
     hair_cluster c = random_cluster(ctx, seed), o = random_cluster(ctx, seed);
-    uint32_t op = lcg(seed) % 11;
+    uint32_t op = lcg(seed) % 14;
     hair_result r = HAIR_E_ARGUMENT;
     if (!c.id) op = 8;
     switch (op) {
@@ -97,6 +97,49 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         if (lcg(seed) % 2) sd.count = 500 + lcg(seed) % 2500;
         else sd.segments = 4 + lcg(seed) % 9;
         r = hair_strands_configure(ctx, &sd);
+        break;
+    }
+    case 11: {
+        /* a density stroke of a few dabs, now and then cancelled */
+        hair_density_stroke_desc sd;
+        int steps = 1 + (int)(lcg(seed) % 4), i, cancel = lcg(seed) % 5 == 0;
+        hair_density_stroke_desc_init(&sd);
+        sd.radius = frand(seed, 0.02f, 0.2f);
+        sd.value = lcg(seed) % 3 == 0 ? 0.0f : frand(seed, 0, 1);
+        sd.strength = frand(seed, 0.2f, 1);
+        sd.falloff = (int32_t)(lcg(seed) % HAIR_FALLOFF_COUNT);
+        if (hair_density_stroke_begin(ctx, &sd) != HAIR_OK) return 0;
+        for (i = 0; i < steps; i++) hair_density_stroke_step(ctx, frand(seed, -0.1f, 1.1f), frand(seed, -0.1f, 1.1f), frand(seed, 0.3f, 1));
+        if (cancel) {
+            hair_density_stroke_cancel(ctx);
+            return 0;
+        }
+        r = hair_density_stroke_end(ctx);
+        break;
+    }
+    case 12: {
+        /* the whole map: cleared, or set to a few random discs */
+        float *m;
+        uint32_t i;
+        if (lcg(seed) % 3 == 0) {
+            r = hair_density_clear(ctx);
+            break;
+        }
+        m = (float *)malloc(sizeof(float) * HAIR_DENSITY_MAP_CELLS);
+        if (!m) return 0;
+        for (i = 0; i < HAIR_DENSITY_MAP_CELLS; i++) m[i] = (i / HAIR_DENSITY_MAP_SIZE) % 32 < 8 ? frand(seed, 0, 1) : 1.0f;
+        r = hair_density_set(ctx, m, HAIR_DENSITY_MAP_CELLS);
+        free(m);
+        break;
+    }
+    case 13: {
+        /* a parting added, moved or removed */
+        float uv[2 * 6];
+        uint32_t n = 2 + lcg(seed) % 5, i, count = hair_parting_count(ctx);
+        for (i = 0; i < 2 * n; i++) uv[i] = frand(seed, 0, 1);
+        if (count && lcg(seed) % 3 == 0) r = hair_parting_remove(ctx, lcg(seed) % count);
+        else if (count && lcg(seed) % 2) r = hair_parting_set(ctx, lcg(seed) % count, uv, n);
+        else r = hair_parting_add(ctx, uv, n, NULL);
         break;
     }
     case 8: {

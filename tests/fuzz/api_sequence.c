@@ -263,6 +263,14 @@ static void check_strands(seq *s)
                 fail(s, "strand %u: vertex %u is not finite", i, j / 3);
                 break;
             }
+        /* ownership never crosses a parting */
+        if (hair_parting_count(s->ctx)) {
+            hair_scalp_contour sc;
+            int32_t k = HAIR_E_HANDLE;
+            if (hair_cluster_get_scalp_contour(s->ctx, si.owner, &sc) != HAIR_OK ||
+                (k = hair_parting_between(s->ctx, si.root_uv[0], si.root_uv[1], sc.center[0], sc.center[1])) != HAIR_E_NOT_FOUND)
+                fail(s, "strand %u at (%g, %g) is owned by 0x%x across parting %d", i, (double)si.root_uv[0], (double)si.root_uv[1], si.owner.id, (int)k);
+        }
     }
     s->st.updates++;
 }
@@ -357,7 +365,7 @@ static void after(seq *s, int kind, hair_result r, uint64_t before)
      * a const context write nothing, the message neither) */
     if (r != HAIR_OK && !s->query && !hair_ctx_message(s->ctx)[0]) fail(s, "failed (%s) with no message", hair_result_str(r));
     s->query = 0;
-    s->edit_open = hair_edit_is_open(s->ctx);
+    s->edit_open = hair_edit_is_open(s->ctx) || hair_density_stroke_is_open(s->ctx); /* a record is open */
     history_after(s, kind, r, before);
     check_tree(s);
     check_bindings(s);
@@ -693,6 +701,93 @@ static hair_result op_save_load(seq *s, int *kind)
     return r;
 }
 
+/* An index into a list of `count`: one of them, now and then one past. */
+static uint32_t list_index(seq *s, uint32_t count)
+{
+    uint8_t b = byte(s);
+    return b >= 240 || !count ? count : b % count;
+}
+
+/* Scalp space: the density map (strokes, the whole map) and partings, with
+ * their queries. One byte picks the call; while a stroke is open, mostly
+ * its next dab. */
+static hair_result op_scalp_space(seq *s)
+{
+    uint8_t which = byte(s) % 10;
+    if (hair_density_stroke_is_open(s->ctx) && which >= 4 && which < 9) which = 1;
+    switch (which) {
+    case 0: {
+        hair_density_stroke_desc d;
+        hair_density_stroke_desc_init(&d);
+        d.radius = number(s, 0.01f, 0.4f);
+        d.value = number(s, 0, 1);
+        d.strength = number(s, 0, 1);
+        d.falloff = (int32_t)(byte(s) % (HAIR_FALLOFF_COUNT + 1)); /* one past now and then */
+        s->call = "hair_density_stroke_begin";
+        return hair_density_stroke_begin(s->ctx, &d);
+    }
+    case 1: {
+        float u = number(s, -0.2f, 1.2f), v = number(s, -0.2f, 1.2f), p = number(s, 0, 1);
+        s->call = "hair_density_stroke_step";
+        return hair_density_stroke_step(s->ctx, u, v, p);
+    }
+    case 2: s->call = "hair_density_stroke_end"; return hair_density_stroke_end(s->ctx);
+    case 3: s->call = "hair_density_stroke_cancel"; return hair_density_stroke_cancel(s->ctx);
+    case 4: {
+        /* the whole map: rows of one byte's value each, one of them maybe bad */
+        float *m = (float *)malloc(sizeof(float) * HAIR_DENSITY_MAP_CELLS);
+        uint32_t i, row_bytes = 1 + byte(s) % 8;
+        hair_result r;
+        if (!m) return HAIR_OK;
+        for (i = 0; i < HAIR_DENSITY_MAP_SIZE; i++) {
+            float v = i < row_bytes ? number(s, 0, 1) : 1.0f;
+            uint32_t k;
+            for (k = 0; k < HAIR_DENSITY_MAP_SIZE; k++) m[i * HAIR_DENSITY_MAP_SIZE + k] = v;
+        }
+        s->call = "hair_density_set";
+        r = hair_density_set(s->ctx, m, byte(s) % 16 ? HAIR_DENSITY_MAP_CELLS : HAIR_DENSITY_MAP_CELLS - 1);
+        free(m);
+        return r;
+    }
+    case 5: s->call = "hair_density_clear"; return hair_density_clear(s->ctx);
+    case 6:
+    case 7: {
+        float uv[2 * (HAIR_MAX_PARTING_POINTS + 1)];
+        uint32_t n = byte(s), i, count = hair_parting_count(s->ctx);
+        n = n < 250 ? 2 + n % 6 : (n == 250 ? 1 : HAIR_MAX_PARTING_POINTS + 1);
+        for (i = 0; i < 2 * n; i++) uv[i] = i < 12 ? number(s, 0, 1) : 0.5f;
+        if (which == 6) {
+            uint32_t index = 99;
+            hair_result r;
+            s->call = "hair_parting_add";
+            r = hair_parting_add(s->ctx, uv, n, &index);
+            if (r == HAIR_OK && index + 1 != hair_parting_count(s->ctx)) fail(s, "added parting %u of %u", index, hair_parting_count(s->ctx));
+            return r;
+        }
+        s->call = "hair_parting_set";
+        return hair_parting_set(s->ctx, list_index(s, count), uv, n);
+    }
+    case 8: {
+        uint32_t count = hair_parting_count(s->ctx);
+        s->call = "hair_parting_remove";
+        return hair_parting_remove(s->ctx, list_index(s, count));
+    }
+    default: {
+        /* the queries on a const context */
+        float u0 = number(s, 0, 1), v0 = number(s, 0, 1), u1 = number(s, 0, 1), v1 = number(s, 0, 1), d = -1;
+        int32_t k;
+        s->query = 1;
+        s->call = "hair_parting_between";
+        k = hair_parting_between(s->ctx, u0, v0, u1, v1);
+        if (k != HAIR_E_NOT_FOUND && k != HAIR_E_ARGUMENT && (k < 0 || (uint32_t)k >= hair_parting_count(s->ctx)))
+            fail(s, "named parting %d of %u", (int)k, hair_parting_count(s->ctx));
+        s->call = "hair_density_eval";
+        if (hair_density_eval(s->ctx, u0, v0, &d) == HAIR_OK && !(d >= 0 && d <= 1)) fail(s, "a density of %g", (double)d);
+        return HAIR_OK;
+    }
+    }
+}
+
 /* Where the scalp-contour edits (translate, scale, rotate, set the
  * offsets of a cluster's scalp contour, undoable) join the sequence once
  * the library has them; until then the op is a no-op that reads its
@@ -710,12 +805,12 @@ static hair_result op_scalp_contour_edit(seq *s)
 enum {
     OP_CREATE, OP_SUBDIVIDE, OP_DELETE, OP_DELETE_CHILDREN, OP_EDIT_BEGIN, OP_MOVE, OP_SCALE, OP_TWIST, OP_EDIT_END, OP_EDIT_CANCEL,
     OP_CURL, OP_PASTE, OP_BIND, OP_RELEASE, OP_COLOR, OP_NAME, OP_SELECT, OP_UPDATE, OP_SAVE_LOAD, OP_UNDO, OP_REDO, OP_STRANDS,
-    OP_SET_GC, OP_SCALP_CONTOUR
+    OP_SET_GC, OP_SCALP_CONTOUR, OP_SCALP_SPACE
 };
 static const uint8_t ops[32] = {OP_CREATE, OP_SUBDIVIDE, OP_DELETE, OP_DELETE_CHILDREN, OP_EDIT_BEGIN, OP_MOVE, OP_SCALE, OP_TWIST,
                                 OP_EDIT_END, OP_EDIT_CANCEL, OP_CURL, OP_PASTE, OP_BIND, OP_RELEASE, OP_COLOR, OP_NAME,
                                 OP_SELECT, OP_UPDATE, OP_SAVE_LOAD, OP_UNDO, OP_REDO, OP_STRANDS, OP_SET_GC, OP_SCALP_CONTOUR,
-                                OP_CREATE, OP_SUBDIVIDE, OP_EDIT_BEGIN, OP_MOVE, OP_EDIT_END, OP_UNDO, OP_BIND, OP_PASTE};
+                                OP_CREATE, OP_SUBDIVIDE, OP_EDIT_BEGIN, OP_MOVE, OP_EDIT_END, OP_UNDO, OP_BIND, OP_SCALP_SPACE};
 
 static void one_call(seq *s)
 {
@@ -746,6 +841,7 @@ static void one_call(seq *s)
     case OP_REDO: s->call = "hair_redo"; kind = REDO; r = hair_redo(s->ctx); break;
     case OP_STRANDS: r = op_strands(s); break;
     case OP_SET_GC: r = op_set_gc(s); break;
+    case OP_SCALP_SPACE: r = op_scalp_space(s); break;
     default: r = op_scalp_contour_edit(s); break;
     }
     after(s, kind, r, before);
@@ -790,6 +886,11 @@ static void finish(seq *s)
         uint64_t before = hair_model_hash(s->ctx);
         s->call = "hair_edit_end (at the end)";
         after(s, CALL, hair_edit_end(s->ctx), before);
+    }
+    if (hair_density_stroke_is_open(s->ctx)) {
+        uint64_t before = hair_model_hash(s->ctx);
+        s->call = "hair_density_stroke_end (at the end)";
+        after(s, CALL, hair_density_stroke_end(s->ctx), before);
     }
     for (steps = s->undo; steps && !s->failed; steps--) {
         uint64_t before = hair_model_hash(s->ctx);

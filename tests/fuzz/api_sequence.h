@@ -23,7 +23,8 @@ typedef struct api_sequence_stats {
  * and now and then a 4 KiB journal or none), checking after every call the
  * context's guard words, that a failed call left the model's hash and
  * history as they were, the tree's links, the temporary bindings, every
- * skeleton root and strand root on the scalp, the strands' owners, and
+ * skeleton root and strand root on the scalp, the strands' owners (never
+ * across a parting), and
  * that undo and redo return each state's hash; at the end, that undoing
  * everything returns the hash the history started from. Returns 0 when
  * every check held; else 1 with the failed check and the call that broke

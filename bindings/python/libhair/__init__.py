@@ -28,9 +28,12 @@ from . import _ffi, trig
 from ._ffi import (
     ABI_VERSION,
     CONTOUR_SAMPLES,
+    DENSITY_MAP_SIZE,
     MAX_CHILDREN,
     MAX_CONTROL_POINTS,
     MAX_DEPTH,
+    MAX_PARTING_POINTS,
+    MAX_PARTINGS,
     MAX_SCALP_GRID,
     MAX_SEGMENTS,
     MIN_CONTROL_POINTS,
@@ -53,6 +56,7 @@ from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
 from .model import STYLES, Cluster, Edit, Model, Scalp
+from .scalp_space import FALLOFFS, DensityStroke
 # files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (
@@ -91,6 +95,8 @@ __all__ = [
     "Model",
     "Cluster",
     "Scalp",
+    "DensityStroke",
+    "FALLOFFS",
     "Edit",
     "Pick",
     "UndoState",
@@ -124,6 +130,9 @@ __all__ = [
     "SAMPLING_UV",
     "SAMPLING_AREA",
     "UNDO_DISABLED",
+    "DENSITY_MAP_SIZE",
+    "MAX_PARTINGS",
+    "MAX_PARTING_POINTS",
 ]
 
 # head meshes, collision, rendering passes, preview pictures

@@ -84,12 +84,25 @@ HAIR_STRUCT_FIT_DESC = 47
 HAIR_STRUCT_FIT_STRAND = 48
 HAIR_STRUCT_FIT_CLUSTER = 49
 HAIR_STRUCT_FIT_REPORT = 50
+HAIR_STRUCT_DENSITY_STROKE_DESC = 51
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
 TRIG_ACOS_MAX_ERROR = 5e-07
 TRIG_ATAN2_MAX_ERROR = 5e-07
 TRIG_EXP_MAX_ERROR = 1e-05
+
+# scalp
+DENSITY_MAP_SIZE = 128
+DENSITY_MAP_CELLS = 16384
+FALLOFF_SMOOTH = 0
+FALLOFF_LINEAR = 1
+FALLOFF_SPHERE = 2
+FALLOFF_SHARP = 3
+FALLOFF_CONSTANT = 4
+FALLOFF_COUNT = 5
+MAX_PARTINGS = 16
+MAX_PARTING_POINTS = 64
 
 # tree
 MAX_NAME = 31
@@ -226,6 +239,16 @@ class hair_scalp_fit_desc(Structure):
         ("side", c_float),
         ("offset", c_float),
         ("points", c_void_p),  # const float *points
+    ]
+
+
+class hair_density_stroke_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("radius", c_float),
+        ("value", c_float),
+        ("strength", c_float),
+        ("falloff", c_int32),
     ]
 
 
@@ -680,6 +703,7 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_ctx_desc": (HAIR_STRUCT_CTX_DESC, hair_ctx_desc),
     "hair_model_stats": (HAIR_STRUCT_MODEL_STATS, hair_model_stats),
     "hair_scalp_fit_desc": (HAIR_STRUCT_SCALP_FIT_DESC, hair_scalp_fit_desc),
+    "hair_density_stroke_desc": (HAIR_STRUCT_DENSITY_STROKE_DESC, hair_density_stroke_desc),
     "hair_scalp_contour": (HAIR_STRUCT_SCALP_CONTOUR, hair_scalp_contour),
     "hair_gc": (HAIR_STRUCT_GC, hair_gc),
     "hair_root_desc": (HAIR_STRUCT_ROOT_DESC, hair_root_desc),
@@ -749,6 +773,23 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_scalp_eval", c_int32, [c_void_p, c_float, c_float, POINTER(c_float), POINTER(c_float)]),
     ("hair_scalp_fit_desc_init", None, [POINTER(hair_scalp_fit_desc)]),
     ("hair_scalp_fit", c_int32, [c_void_p, c_void_p, POINTER(hair_scalp_fit_desc)]),
+    ("hair_density_set", c_int32, [c_void_p, POINTER(c_float), c_uint32]),
+    ("hair_density_get", c_int32, [c_void_p, POINTER(c_float), c_uint32]),
+    ("hair_density_clear", c_int32, [c_void_p]),
+    ("hair_density_is_set", c_int32, [c_void_p]),
+    ("hair_density_eval", c_int32, [c_void_p, c_float, c_float, POINTER(c_float)]),
+    ("hair_density_stroke_desc_init", None, [POINTER(hair_density_stroke_desc)]),
+    ("hair_density_stroke_begin", c_int32, [c_void_p, POINTER(hair_density_stroke_desc)]),
+    ("hair_density_stroke_step", c_int32, [c_void_p, c_float, c_float, c_float]),
+    ("hair_density_stroke_end", c_int32, [c_void_p]),
+    ("hair_density_stroke_cancel", c_int32, [c_void_p]),
+    ("hair_density_stroke_is_open", c_int32, [c_void_p]),
+    ("hair_parting_add", c_int32, [c_void_p, POINTER(c_float), c_uint32, POINTER(c_uint32)]),
+    ("hair_parting_set", c_int32, [c_void_p, c_uint32, POINTER(c_float), c_uint32]),
+    ("hair_parting_remove", c_int32, [c_void_p, c_uint32]),
+    ("hair_parting_count", c_uint32, [c_void_p]),
+    ("hair_parting_get", c_int32, [c_void_p, c_uint32, POINTER(c_float), c_uint32]),
+    ("hair_parting_between", c_int32, [c_void_p, c_float, c_float, c_float, c_float]),
     # tree
     ("hair_scalp_contour_init", None, [POINTER(hair_scalp_contour)]),
     ("hair_gc_init", None, [POINTER(hair_gc)]),
@@ -1020,6 +1061,15 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_scalp_set_grid": "hair_ctx",
     "hair_scalp_set_default": "hair_ctx",
     "hair_scalp_fit": "hair_ctx",
+    "hair_density_set": "hair_ctx",
+    "hair_density_clear": "hair_ctx",
+    "hair_density_stroke_begin": "hair_ctx",
+    "hair_density_stroke_step": "hair_ctx",
+    "hair_density_stroke_end": "hair_ctx",
+    "hair_density_stroke_cancel": "hair_ctx",
+    "hair_parting_add": "hair_ctx",
+    "hair_parting_set": "hair_ctx",
+    "hair_parting_remove": "hair_ctx",
     "hair_cluster_create_root": "hair_ctx",
     "hair_cluster_subdivide": "hair_ctx",
     "hair_cluster_delete": "hair_ctx",

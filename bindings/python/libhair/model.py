@@ -29,6 +29,7 @@ import numpy as np
 
 from . import _ffi
 from . import render as _render
+from . import scalp_space as _scalp_space
 from ._ffi import lib
 from .cluster import Cluster, Edit
 from .collider import Collider
@@ -262,13 +263,13 @@ class Model:
     # ---- model ---------------------------------------------------------------------
 
     def clear(self) -> None:
-        """Removes every cluster (all handles go stale); scalp, strand settings and RNG are kept."""
+        """Removes every cluster (all handles go stale), the density map and the partings; scalp, strand settings and RNG are kept."""
         with self._lock:
             lib.hair_model_clear(self._ctx)
 
     @property
     def hash(self) -> int:
-        """64-bit FNV-1a hash of the model (scalp, tree, GCs, strand settings, RNG state)."""
+        """64-bit FNV-1a hash of the model (scalp, tree, GCs, strand settings, RNG state, density map, partings)."""
         with self._lock:
             return int(lib.hair_model_hash(self._ctx))
 
@@ -637,6 +638,80 @@ class Model:
         background, head_color, bins=2048, update=True, **shade keywords).
         """
         return _render.render(self, *args, **kwargs)
+
+    # ---- scalp space: the density map and partings (through libhair.scalp_space) ---------------
+
+    @property
+    def density(self) -> np.ndarray:
+        """The density map: a (128, 128) float32 copy in [0, 1], density[j, i] at scalp
+        (u, v) = ((i + 0.5) / 128, (j + 0.5) / 128); 1 everywhere is no map.
+
+        A root grows a strand where its own low-discrepancy threshold lies
+        below the density, so a region of density d keeps a fraction d of its
+        roots and 0 is bald. Assigning an array sets it (one undo step).
+        """
+        return _scalp_space.get_density(self)
+
+    @density.setter
+    def density(self, values: Any) -> None:
+        _scalp_space.set_density(self, values)
+
+    def clear_density(self) -> None:
+        """The density map back to 1 everywhere: no map (one undo step)."""
+        self._call(lib.hair_density_clear)
+
+    @property
+    def has_density(self) -> bool:
+        """Whether the density map thins the roots anywhere (some value below 1)."""
+        with self._lock:
+            return bool(lib.hair_density_is_set(self._ctx))
+
+    def density_at(self, u: float, v: float) -> float:
+        """The density at scalp (u, v), bilinear between cell centres."""
+        return _scalp_space.density_at(self, u, v)
+
+    def density_stroke(self, radius: float = 0.05, value: float = 0.0, strength: float = 1.0,
+                       falloff: str = "smooth") -> "_scalp_space.DensityStroke":
+        """A stroke painting the density map (one undo step), as a context manager::
+
+            with model.density_stroke(radius=0.08, value=0.0) as s:
+                s.dab(0.4, 0.5)
+                s.dab(0.45, 0.52, pressure=0.5)
+
+        radius in scalp units (0, 1]; value the density painted [0, 1];
+        strength the weight at the brush centre [0, 1]; falloff "smooth",
+        "linear", "sphere", "sharp" or "constant". See DensityStroke.
+        """
+        return _scalp_space.DensityStroke(self, radius, value, strength, falloff)
+
+    @property
+    def partings(self) -> List[np.ndarray]:
+        """Every parting: (N, 2) float32 arrays of scalp (u, v) points (copies).
+
+        A parting is a polyline hair ownership never crosses: a strand is
+        owned only by a leaf whose scalp contour centre lies on its side.
+        """
+        return _scalp_space.partings(self)
+
+    def parting(self, index: int) -> np.ndarray:
+        """Parting `index`'s (N, 2) points."""
+        return _scalp_space.parting(self, index)
+
+    def add_parting(self, points: Any) -> int:
+        """Adds a parting through (N, 2) scalp points in [0, 1]^2, 2 <= N <= 64; returns its number."""
+        return _scalp_space.add_parting(self, points)
+
+    def set_parting(self, index: int, points: Any) -> None:
+        """Moves parting `index` onto new (N, 2) points."""
+        _scalp_space.set_parting(self, index, points)
+
+    def remove_parting(self, index: int) -> None:
+        """Removes parting `index`; the later ones move down by one."""
+        _scalp_space.remove_parting(self, index)
+
+    def parting_between(self, a: Sequence[float], b: Sequence[float]) -> Optional[int]:
+        """The first parting the scalp segment from a to b crosses, or None."""
+        return _scalp_space.parting_between(self, a, b)
 
     # ---- model files and exports (through libhair.files) -------------------------------------
 
