@@ -98,6 +98,9 @@ int app_init(app *a, uint32_t max_strands)
     a->sub_count = 4;
     a->sub_rho = 1.4f;
     a->curl_turns = 2;
+    hair_density_stroke_desc_init(&a->density);
+    a->density.radius = 0.06f;
+    a->density.strength = 0.8f;
     a->width = 512;
     a->height = 512;
     return 0;

@@ -45,6 +45,12 @@ typedef struct frame_stats {
 #define TOOL_SCALE 1
 #define TOOL_TWIST 2
 
+/* What a drag in the scalp panel does (ui_scalp.c). */
+#define SCALP_SELECT 0   /* a click selects the cluster there */
+#define SCALP_NEW_ROOT 1 /* a drawn outline becomes a root cluster */
+#define SCALP_DENSITY 2  /* paints the density map */
+#define SCALP_PARTING 3  /* draws, moves and removes partings */
+
 typedef struct render_settings {
     float alpha;           /* line opacity */
     int lod_strands;       /* 0 = all */
@@ -92,6 +98,8 @@ typedef struct app {
     float curl_turns, curl_radius;
     hair_cluster copy_source;
     hair_cluster binder;
+    int scalp_tool;                    /* SCALP_* */
+    hair_density_stroke_desc density;  /* the density brush: radius, value, strength, falloff */
     int dragging;          /* an edit is open from a mouse drag */
     float drag_start[2];
 
@@ -203,6 +211,16 @@ int app_redo(app *a);
 int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
 int app_pick(app *a, float px, float py);
+/* scalp_paint.c: density strokes and partings (the scalp panel's tools) */
+int app_density_begin(app *a);
+int app_density_dab(app *a, float u, float v, float pressure);
+int app_density_end(app *a);
+int app_density_stroke(app *a, float u0, float v0, float u1, float v1, uint32_t steps);
+int app_density_clear(app *a);
+int app_parting_add(app *a, const float *uv, uint32_t n); /* a drawn line, simplified to fit */
+int app_parting_remove(app *a, uint32_t index);
+int app_parting_move_point(app *a, uint32_t index, uint32_t point, float u, float v);
+int app_parting_near(const app *a, float u, float v, float reach, int *point);
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
 int app_rename(app *a, hair_cluster c, const char *name); /* the selected cluster's name, saved with the model */
 

@@ -37,8 +37,8 @@ typedef struct render_cache {
     float *va;
     size_t va_cap;
     /* overlays */
-    float *skel, *cont;
-    size_t skel_n, cont_n, skel_cap, cont_cap;
+    float *skel, *cont, *part;
+    size_t skel_n, cont_n, skel_cap, cont_cap, part_n, part_cap;
     uint32_t overlay_version, overlay_serial;
     int overlay_valid;
 } render_cache;
@@ -75,7 +75,7 @@ void render_shutdown(app *a)
     render_cache *rc = a->rc;
     if (!rc) return;
     free(rc->rgb); free(rc->trans); free(rc->order); free(rc->scratch); free(rc->shadow_mem);
-    free(rc->va); free(rc->skel); free(rc->cont);
+    free(rc->va); free(rc->skel); free(rc->cont); free(rc->part);
     free(rc);
     a->rc = NULL;
 }
@@ -267,8 +267,35 @@ static int push(float **buf, size_t *n, size_t *cap, const float *p)
     return 0;
 }
 
-/* Skeletons and contours of the clusters the depth filter shows, as
- * GL_LINES vertex pairs; rebuilt when the model or selection changes. */
+/* The partings on the scalp, a millimetre off it, as GL_LINES vertex
+ * pairs (8 per polyline edge, so they follow the scalp's curve). */
+static void build_partings(app *a)
+{
+    render_cache *rc = a->rc;
+    float uv[2 * HAIR_MAX_PARTING_POINTS];
+    uint32_t i, count = hair_parting_count(a->ctx);
+    for (i = 0; i < count; i++) {
+        int32_t n = hair_parting_get(a->ctx, i, uv, HAIR_MAX_PARTING_POINTS), k, j;
+        float prev[3] = {0, 0, 0};
+        for (k = 0; k + 1 < n; k++)
+            for (j = k ? 1 : 0; j <= 8; j++) {
+                float t = (float)j / 8, p[3], nrm[3], q[3];
+                hair_scalp_eval(a->ctx, uv[2 * k] + t * (uv[2 * k + 2] - uv[2 * k]), uv[2 * k + 1] + t * (uv[2 * k + 3] - uv[2 * k + 1]), p, nrm);
+                q[0] = p[0] + 0.1f * nrm[0];
+                q[1] = p[1] + 0.1f * nrm[1];
+                q[2] = p[2] + 0.1f * nrm[2];
+                if (k || j) {
+                    push(&rc->part, &rc->part_n, &rc->part_cap, prev);
+                    push(&rc->part, &rc->part_n, &rc->part_cap, q);
+                }
+                memcpy(prev, q, sizeof prev);
+            }
+    }
+}
+
+/* Skeletons and contours of the clusters the depth filter shows, and the
+ * partings, as GL_LINES vertex pairs; rebuilt when the model or selection
+ * changes. */
 static void build_overlays(app *a)
 {
     render_cache *rc = a->rc;
@@ -277,7 +304,8 @@ static void build_overlays(app *a)
     int sp = 0;
     uint32_t K, k, i, serial = hair_strands_serial(a->ctx);
     if (rc->overlay_valid && rc->overlay_version == a->version && rc->overlay_serial == serial) return;
-    rc->skel_n = rc->cont_n = 0;
+    rc->skel_n = rc->cont_n = rc->part_n = 0;
+    if (a->rs.show_contours) build_partings(a);
     hair_ctx_get_desc(a->ctx, &d);
     K = d.control_points;
     stack[sp++] = hair_cluster_first_root(a->ctx);
@@ -337,6 +365,7 @@ static void draw_overlays(app *a)
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         if (a->rs.show_contours) draw_lines(rc->cont, rc->cont_n, 0.2f, 0.9f, 0.2f, 0.6f);
+        if (a->rs.show_contours) draw_lines(rc->part, rc->part_n, 1.0f, 0.6f, 0.1f, 1.0f);
         if (a->rs.show_skeletons) draw_lines(rc->skel, rc->skel_n, 1.0f, 0.9f, 0.1f, 0.9f);
         glDisable(GL_BLEND);
     }

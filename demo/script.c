@@ -15,8 +15,13 @@
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
  *   fit FILE [SCALE [ZUP [PLACE [ONHEAD]]]]   (import as editable hair, a slice per frame, to the end)
  *   fit-start FILE [...] (begins it: `frames N` advance it)   fit-cancel   fit-view off|strand|leaf
+ *   density RADIUS VALUE STRENGTH U0 V0 U1 V1 STEPS   (a density stroke of STEPS dabs along a line, the
+ *            strands updated after each) | density clear | density falloff smooth|linear|sphere|sharp|constant
+ *   parting add U0 V0 U1 V1 ... | parting remove N | parting move N K U V   (partings numbered from 1)
+ *   scalp select|root|density|parting   (the scalp panel's tool)
  *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N
- *   expect fitting 0|1 | expect fitted N (strands with a fit error)   echo TEXT   quit
+ *   expect fitting 0|1 | expect fitted N (strands with a fit error) | expect strands N | expect partings N
+ *          | expect density 0|1   echo TEXT   quit
  *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N
  *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
  */
@@ -29,13 +34,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_ARGS 8
+#define MAX_ARGS (3 + 2 * HAIR_MAX_PARTING_POINTS) /* parting add: 64 points */
 
+/* Splits s into argv; -1 when it holds more than MAX_ARGS words. */
 static int tokenize(char *s, char **argv)
 {
     int n = 0;
     char *p = strtok(s, " \t\r\n");
-    while (p && n < MAX_ARGS) {
+    while (p) {
+        if (n == MAX_ARGS) return -1;
         argv[n++] = p;
         p = strtok(NULL, " \t\r\n");
     }
@@ -88,6 +95,10 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     snprintf(buf, sizeof buf, "%s", line);
     if (strchr(buf, '#')) *strchr(buf, '#') = 0;
     argc = tokenize(buf, argv);
+    if (argc < 0) {
+        app_status(a, "script: a line of more than %d words", MAX_ARGS);
+        return -1;
+    }
     if (!argc) return 0;
     c = argv[0];
 #define F(i) ((float)number_arg(a, &bad, argv, (i), ARG_REAL))
@@ -222,6 +233,56 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (frame) frame(a, 0);
         return a->pending_ui_shot[0] ? -1 : 0;
     }
+    if (!strcmp(c, "density")) {
+        static const char *const curves[HAIR_FALLOFF_COUNT] = {"smooth", "linear", "sphere", "sharp", "constant"};
+        if (argc == 2 && !strcmp(argv[1], "clear")) return app_density_clear(a);
+        if (argc == 3 && !strcmp(argv[1], "falloff")) {
+            int k;
+            for (k = 0; k < HAIR_FALLOFF_COUNT; k++)
+                if (!strcmp(argv[2], curves[k])) { a->density.falloff = k; return 0; }
+            app_status(a, "density falloff: '%s' is not smooth, linear, sphere, sharp or constant", argv[2]);
+            return -1;
+        }
+        if (want(a, c, argc, 8)) return -1;
+        a->density.radius = F(1);
+        a->density.value = F(2);
+        a->density.strength = F(3);
+        return app_density_stroke(a, F(4), F(5), F(6), F(7), U(8));
+    }
+    if (!strcmp(c, "parting")) {
+        const char *w = argc > 1 ? argv[1] : "";
+        if (!strcmp(w, "add")) {
+            float uv[2 * HAIR_MAX_PARTING_POINTS];
+            int i, n = argc - 2;
+            if (n < 4 || n % 2 || n > 2 * HAIR_MAX_PARTING_POINTS) {
+                app_status(a, "parting add: give U V pairs, 2..%d points", HAIR_MAX_PARTING_POINTS);
+                return -1;
+            }
+            for (i = 0; i < n; i++) uv[i] = F(2 + i);
+            return app_parting_add(a, uv, (uint32_t)n / 2);
+        }
+        if (!strcmp(w, "remove")) {
+            if (want(a, c, argc, 2)) return -1;
+            if (U(2) < 1) { app_status(a, "parting remove: partings are numbered from 1"); return -1; }
+            return app_parting_remove(a, U(2) - 1);
+        }
+        if (!strcmp(w, "move")) {
+            if (want(a, c, argc, 5)) return -1;
+            if (U(2) < 1) { app_status(a, "parting move: partings are numbered from 1"); return -1; }
+            return app_parting_move_point(a, U(2) - 1, U(3), F(4), F(5));
+        }
+        app_status(a, "script: parting add|remove|move");
+        return -1;
+    }
+    if (!strcmp(c, "scalp")) {
+        static const char *const tools[] = {"select", "root", "density", "parting"};
+        int k;
+        if (want(a, c, argc, 1)) return -1;
+        for (k = 0; k < 4; k++)
+            if (!strcmp(argv[1], tools[k])) { a->scalp_tool = k; return 0; }
+        app_status(a, "script: scalp select|root|density|parting");
+        return -1;
+    }
     if (!strcmp(c, "expect")) {
         long want_v, got;
         hair_model_stats st;
@@ -235,7 +296,10 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else if (!strcmp(argv[1], "reference")) got = (long)a->ref_strands;
         else if (!strcmp(argv[1], "fitting")) got = app_fit_active(a);
         else if (!strcmp(argv[1], "fitted")) got = (long)a->fit_error_count;
-        else { app_status(a, "script: expect modified|clusters|selected|reference|fitting|fitted"); return -1; }
+        else if (!strcmp(argv[1], "strands")) { update_pool_run(a->pool, a->ctx); hair_model_get_stats(a->ctx, &st); got = (long)st.owned_strands; }
+        else if (!strcmp(argv[1], "partings")) got = (long)hair_parting_count(a->ctx);
+        else if (!strcmp(argv[1], "density")) got = hair_density_is_set(a->ctx);
+        else { app_status(a, "script: expect modified|clusters|selected|reference|fitting|fitted|strands|partings|density"); return -1; }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
     }

@@ -2,7 +2,9 @@
 # The demo under Xvfb (Mesa's software GL): runs tests/demo/basic.script
 # headless, then checks its screenshots with compare-shots (hair region not
 # empty, a twist changes it, undo gives the first picture back) and the
-# files it wrote; then tests/demo/devices.script, which replays recorded pen
+# files it wrote; tests/demo/scalp.script, a density stroke and a parting
+# each changing the picture and undone in one step; then
+# tests/demo/devices.script, which replays recorded pen
 # and 3D-mouse streams (tests/demo/*.hid) into the demo, and checks what
 # they did to the model, each undone in one step bit for bit. Usage:
 # run-demo-test.sh BUILD_DIR. Prints "N passed, N failed, N skipped";
@@ -160,6 +162,36 @@ printf 'load builtin:default\nfit %s/junk.tfx\n' "$out" > "$out/fitjunk.script"
 fails_with "import as editable hair of a file in no known format fails, naming it" "$out/fitjunk.script" "junk.tfx"
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
+# the scalp panel's tools: a density stroke and a parting each change the
+# picture and one undo restores it, the model bit for bit too
+sed "s#OUT#$out#g" tests/demo/scalp.script > "$out/scalp.script"
+if log=$(timeout 120 xvfb-run -a -s "-screen 0 1280x1024x24" "$demo" --size 1200x920 --script "$out/scalp.script" 2>&1); then
+    ok "scalp session runs (density stroke, parting, undo, redo, moved point, save and open)"
+else
+    bad "scalp session runs"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+shots "$out/scalp-head.exr" "$out/scalp-before.exr" "$out/scalp-density.exr" "$out/scalp-density-undo.exr" "the density stroke"
+shots "$out/scalp-head.exr" "$out/scalp-before.exr" "$out/scalp-parting.exr" "$out/scalp-parting-undo.exr" "the parting"
+for f in scalp-density-undo scalp-parting-undo; do
+    if [ -s "$out/scalp-before.hairmodel" ] && cmp -s "$out/scalp-before.hairmodel" "$out/$f.hairmodel"; then
+        ok "one undo restores the model bit for bit ($f)"
+    else
+        bad "one undo restores the model bit for bit ($f)"
+    fi
+done
+if [ -s "$out/scalp-painted.hairmodel" ] && grep -q DENS "$out/scalp-painted.hairmodel" && grep -q PART "$out/scalp-painted.hairmodel"; then
+    ok "the painted map and the parting are saved with the model"
+else
+    bad "the painted map and the parting are saved with the model"
+fi
+if [ -s "$out/scalp-panel.png" ]; then ok "the scalp panel draws the map and the parting (screenshot with the panels)"; else bad "the scalp panel draws"; fi
+printf 'load builtin:default\nparting add 0.5 0.1 0.5 nan\n' > "$out/badparting.script"
+fails_with "a bad parting point fails the run, naming its line and text" "$out/badparting.script" "badparting.script:2: script: 'parting' argument 5 = 'nan' is not a number"
+printf 'load builtin:default\nparting add 0.5 0.1 0.5 1.5\n' > "$out/offscalp.script"
+fails_with "a parting off the scalp is refused by the library, naming the point" "$out/offscalp.script" "uv[3] (point 1, v) = 1.5 must be finite and in [0, 1]"
+printf 'load builtin:default\ndensity 0.1 2 1 0.5 0.5 0.5 0.5 1\n' > "$out/baddensity.script"
+fails_with "a density stroke painting 2 is refused, naming the field" "$out/baddensity.script" "value = 2 must be in [0, 1]"
 # 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)
 sed "s#OUT#$out#g" tests/demo/devices.script > "$out/devices.script"
 if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/devices.script" 2>&1); then
