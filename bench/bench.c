@@ -18,6 +18,12 @@
  *                 root cluster with its descendants, and all root clusters
  *                 through one binder
  * edit_begin      binding the followers when a drag starts
+ * density_stroke  one sample of a density stroke (a dab painting a bald path
+ *                 across the crown, then the update it causes: the roots near
+ *                 the dab thinned again, the owners of those found, the
+ *                 leaves that gained or lost strands regenerated), on 1 and
+ *                 2 threads, beside a full regeneration of the same model in
+ *                 the same run
  */
 #define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
@@ -346,6 +352,69 @@ static void bench_edits(hair_ctx *ctx, int runs)
     }
 }
 
+/* Samples of one density stroke, each a dab and the update it causes, the
+ * update on the pool's threads (the calling thread alone without one);
+ * the reference is the full regeneration of the same model, timed in the
+ * same run on the same threads. The stroke is cancelled at the end. */
+static void bench_density_stroke(hair_ctx *ctx, pool *p, int runs)
+{
+    hair_density_stroke_desc sd;
+    hair_strands_view v;
+    double t[64], t_dab[64], full[64], t0;
+    uint32_t pending[64], n, sorted[64];
+    int i, j;
+    for (i = 0; i < runs; i++) full[i] = full_update(ctx, p, NULL);
+    hair_density_stroke_desc_init(&sd);
+    sd.radius = 0.05f;
+    sd.value = 0.0f;
+    sd.strength = 1.0f;
+    must(ctx, hair_density_stroke_begin(ctx, &sd), "density_stroke_begin");
+    for (i = 0; i < runs; i++) {
+        /* across the crown, a fifth of the radius a sample (as the demo
+         * dabs a quarter), so each dab paints new cells */
+        float u = 0.25f + 0.01f * (float)i;
+        t0 = timing_now();
+        must(ctx, hair_density_stroke_step(ctx, u, 0.4f, 1.0f), "density_stroke_step");
+        t_dab[i] = timing_now() - t0;
+        must(ctx, hair_update_prepare(ctx, &n), "prepare");
+        pending[i] = hair_update_pending(ctx);
+        if (p) {
+            p->count = n;
+            pthread_barrier_wait(&p->start);
+            pthread_barrier_wait(&p->done);
+        } else {
+            must(ctx, hair_update_range(ctx, 0, n), "update_range");
+        }
+        must(ctx, hair_update_finish(ctx), "finish");
+        t[i] = timing_now() - t0;
+    }
+    hair_strands_get_view(ctx, &v);
+    must(ctx, hair_density_stroke_cancel(ctx), "density_stroke_cancel");
+    must(ctx, hair_update(ctx), "update");
+    /* the median of the strands each sample regenerated */
+    memcpy(sorted, pending, sizeof(uint32_t) * (size_t)runs);
+    for (i = 1; i < runs; i++)
+        for (j = i; j > 0 && sorted[j - 1] > sorted[j]; j--) {
+            uint32_t x = sorted[j];
+            sorted[j] = sorted[j - 1];
+            sorted[j - 1] = x;
+        }
+    printf("{\"bench\":\"density_stroke\",\"strands\":%u,\"radius\":%.2f,\"update_threads\":%d,\"runs\":%d,\"median_ms\":%.3f,"
+           "\"min_ms\":%.3f,\"dab_median_ms\":%.4f,\"strands_regenerated_median\":%u,\"full_update_median_ms\":%.3f,"
+           "\"ratio_to_full_update\":%.3f,\"target_ms\":2}\n",
+           v.strand_count, (double)sd.radius, p ? p->threads : 1, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs),
+           1e3 * timing_median(t_dab, runs), sorted[runs / 2], 1e3 * timing_median(full, runs), timing_median(t, runs) / timing_median(full, runs));
+}
+
+static void bench_density_strokes(hair_ctx *ctx, int runs)
+{
+    pool p;
+    bench_density_stroke(ctx, NULL, runs);
+    pool_start(&p, ctx, 2);
+    bench_density_stroke(ctx, &p, runs);
+    pool_stop(&p);
+}
+
 /* ---- rendering passes (§6) on the Table 1 load ------------------------------ */
 
 /* One pass of the preview (HAIR_PREVIEW_*), timed; exits on failure. */
@@ -452,6 +521,7 @@ int main(int argc, char **argv)
     bench_one_leaf(ctx, runs);
     bench_owners(ctx, runs);
     bench_edits(ctx, runs);
+    bench_density_strokes(ctx, runs);
     bench_render(ctx, runs);
     bench_build(ctx, runs < 9 ? runs : 9);
     free(mem);
