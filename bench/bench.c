@@ -130,13 +130,15 @@ static void pool_stop(pool *p)
 }
 
 /* hair_update on the pool's threads (or the calling one without a pool);
- * returns the seconds prepare took. */
-static double update_on(hair_ctx *ctx, pool *p)
+ * returns the seconds prepare took, and in *pending (may be NULL) what the
+ * ranges had to do (hair_update_pending). */
+static double update_on(hair_ctx *ctx, pool *p, uint32_t *pending)
 {
     double t0 = timing_now(), t1;
     uint32_t n;
     must(ctx, hair_update_prepare(ctx, &n), "prepare");
     t1 = timing_now();
+    if (pending) *pending = hair_update_pending(ctx);
     if (p) {
         p->count = n;
         pthread_barrier_wait(&p->start);
@@ -154,7 +156,7 @@ static double full_update(hair_ctx *ctx, pool *p, double *prep)
     double t0, t1;
     hair_strands_invalidate(ctx);
     t0 = timing_now();
-    t1 = update_on(ctx, p);
+    t1 = update_on(ctx, p, NULL);
     if (prep) *prep = t1;
     return timing_now() - t0;
 }
@@ -304,7 +306,7 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
         t0 = timing_now();
         must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
         t_apply[i] = timing_now() - t0;
-        update_on(ctx, p);
+        update_on(ctx, p, NULL);
         t[i] = timing_now() - t0;
     }
     hair_model_get_stats(ctx, &st);
@@ -361,7 +363,7 @@ static void bench_density_stroke(hair_ctx *ctx, pool *p, int runs)
     hair_density_stroke_desc sd;
     hair_strands_view v;
     double t[64], t_dab[64], full[64], t0;
-    uint32_t pending[64], n, sorted[64];
+    uint32_t pending[64], sorted[64];
     int i, j;
     for (i = 0; i < runs; i++) full[i] = full_update(ctx, p, NULL);
     hair_density_stroke_desc_init(&sd);
@@ -376,16 +378,7 @@ static void bench_density_stroke(hair_ctx *ctx, pool *p, int runs)
         t0 = timing_now();
         must(ctx, hair_density_stroke_step(ctx, u, 0.4f, 1.0f), "density_stroke_step");
         t_dab[i] = timing_now() - t0;
-        must(ctx, hair_update_prepare(ctx, &n), "prepare");
-        pending[i] = hair_update_pending(ctx);
-        if (p) {
-            p->count = n;
-            pthread_barrier_wait(&p->start);
-            pthread_barrier_wait(&p->done);
-        } else {
-            must(ctx, hair_update_range(ctx, 0, n), "update_range");
-        }
-        must(ctx, hair_update_finish(ctx), "finish");
+        update_on(ctx, p, &pending[i]);
         t[i] = timing_now() - t0;
     }
     hair_strands_get_view(ctx, &v);
