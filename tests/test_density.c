@@ -577,7 +577,44 @@ static void density_saved_and_loaded(void)
     free(back);
 }
 
+/* A model with explicit roots (a fitted one) grows every root's strand
+ * whatever the map says; back on sampled roots the map thins them again. */
+static void density_leaves_explicit_roots_alone(void)
+{
+    hair_ctx *ctx = covered_ctx(2000);
+    hair_strand_root roots[500];
+    float *bald = (float *)calloc(CELLS, sizeof(float));
+    hair_model_stats st;
+    uint32_t j;
+    CHECK(ctx && bald);
+    for (j = 0; j < 500; j++) {
+        hair_strand_root_init(&roots[j]);
+        roots[j].uv[0] = 0.2f + 0.6f * (float)(j % 25) / 24.0f;
+        roots[j].uv[1] = 0.2f + 0.6f * (float)(j / 25) / 19.0f;
+    }
+    CHECK_OK(hair_density_set(ctx, bald, CELLS));
+    CHECK_OK(hair_update(ctx));
+    hair_model_get_stats(ctx, &st);
+    CHECK(st.owned_strands == 0); /* sampled roots: all bald */
+    CHECK_OK(hair_strands_set_roots(ctx, roots, 500));
+    CHECK_OK(hair_update(ctx));
+    hair_model_get_stats(ctx, &st);
+    CHECK_MSG(st.owned_strands == 500, "%u of 500 explicit roots grow under a bald map", st.owned_strands);
+    /* a change of the map changes nothing of them */
+    CHECK_OK(hair_density_clear(ctx));
+    CHECK_OK(hair_density_set(ctx, bald, CELLS));
+    CHECK_OK(hair_update(ctx));
+    hair_model_get_stats(ctx, &st);
+    CHECK(st.owned_strands == 500);
+    CHECK_OK(hair_strands_set_roots(ctx, NULL, 0));
+    CHECK_OK(hair_update(ctx));
+    hair_model_get_stats(ctx, &st);
+    CHECK(st.owned_strands == 0);
+    free(bald);
+}
+
 const test_case density_tests[] = {
+    {"density_leaves_explicit_roots_alone", density_leaves_explicit_roots_alone},
     {"density_map_set_get_and_refused", density_map_set_get_and_refused},
     {"density_stroke_hand_computed", density_stroke_hand_computed},
     {"density_stroke_refused", density_stroke_refused},
