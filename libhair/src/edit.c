@@ -65,11 +65,12 @@ static int follows(const hair_ctx *ctx, uint32_t slot, uint32_t leader)
     return 0;
 }
 
-/* Lists in w every cluster whose chain of leaders reaches slot: its
- * children that are not bound elsewhere and the clusters bound to it, then
- * theirs, breadth first. Every cluster has one leader, so no cluster can
- * be listed twice (and the walk's marks make sure of it). */
-static void list_followers(hair_ctx *ctx, uint32_t slot, hair__walk *w)
+/* Lists in w, from bound_slots[at] on, every cluster whose chain of
+ * leaders reaches slot: its children that are not bound elsewhere and the
+ * clusters bound to it, then theirs, breadth first. Every cluster has one
+ * leader, so no cluster can be listed twice (and the walk's marks make
+ * sure of it). */
+static void list_followers(hair_ctx *ctx, uint32_t slot, uint32_t at, hair__walk *w)
 {
     const uint32_t C = ctx->desc.max_clusters;
     /* scratch while listing: the clusters bound to each binder, as lists
@@ -85,6 +86,8 @@ static void list_followers(hair_ctx *ctx, uint32_t slot, hair__walk *w)
         bound_head[b] = s;
     }
     hair__walk_begin(ctx, w, ctx->bound_slots);
+    w->at = ctx->bound_slots + at;
+    w->cap = C - at;
     hair__walk_mark(ctx, slot);
     for (s = slot;;) {
         uint32_t c;
@@ -120,21 +123,37 @@ static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
            !memcmp(a->twist, b->twist, K * sizeof a->twist[0]);
 }
 
-/* Binds every cluster that follows slot (list_followers) into ctx->bound. */
-static void bind_followers(hair_ctx *ctx, uint32_t slot)
+uint32_t hair__followers_list(hair_ctx *ctx, uint32_t slot, uint32_t at)
+{
+    hair__walk w;
+    list_followers(ctx, slot, at, &w);
+    return w.count;
+}
+
+void hair__followers_bind(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count)
+{
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
+    uint32_t i;
+    if (!count) return;
+    hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
+    for (i = at; i < at + count; i++) hair__follower_rebind(ctx, slot, samples, i);
+}
+
+void hair__follower_rebind(hair_ctx *ctx, uint32_t to, const float *samples, uint32_t i)
 {
     const uint32_t per = ctx->K + 1;
-    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
-    hair__walk w;
-    uint32_t i, k;
-    list_followers(ctx, slot, &w);
-    ctx->bound_count = w.count;
-    hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
-    for (i = 0; i < ctx->bound_count; i++) {
-        hair__bound *b = ctx->bound + (size_t)i * per;
-        hair__bind_cluster(ctx, slot, samples, ctx->bound_slots[i], b);
-        for (k = 0; k < per; k++) hair__gc_offset(ctx, slot, b[k].r, b[k].theta, b[k].t, &b[k].off_n, &b[k].off_b);
-    }
+    hair__bound *b = ctx->bound + (size_t)i * per;
+    uint32_t k;
+    hair__bind_cluster(ctx, to, samples, ctx->bound_slots[i], b);
+    for (k = 0; k < per; k++) hair__gc_offset(ctx, to, b[k].r, b[k].theta, b[k].t, &b[k].off_n, &b[k].off_b);
+}
+
+/* Binds every cluster that follows slot (descendants and temporarily bound
+ * clusters with their descendants) into ctx->bound. */
+static void bind_followers(hair_ctx *ctx, uint32_t slot)
+{
+    ctx->bound_count = hair__followers_list(ctx, slot, 0);
+    hair__followers_bind(ctx, slot, 0, ctx->bound_count);
     ctx->bind_cross_section = ctx->gcs[slot];
 }
 
@@ -164,13 +183,10 @@ void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int mo
     if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
 }
 
-/* Moves the bound clusters to follow slot's current GC (an edit step);
- * their control point 0 too when move_roots. */
-static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
+void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count, int move_roots, int offsets_hold)
 {
-    const int offsets_hold = same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K);
     uint32_t i;
-    for (i = 0; i < ctx->bound_count; i++) {
+    for (i = at; i < at + count; i++) {
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
         hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, offsets_hold, &ctx->gcs[s]);
@@ -180,7 +196,14 @@ static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
          * (a leaf's while its strands are): they were most of a drag step */
         ctx->nodes[s].flags |= HAIR__NODE_FRAMES_STALE | HAIR__NODE_DIRTY;
     }
-    if (ctx->bound_count) ctx->frames_stale = 1;
+    if (count) ctx->frames_stale = 1;
+}
+
+/* Moves the bound clusters to follow slot's current GC (an edit step);
+ * their control point 0 too when move_roots. */
+static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
+{
+    hair__followers_update(ctx, slot, 0, ctx->bound_count, move_roots, same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K));
 }
 
 /* ---- edits ---------------------------------------------------------------- */

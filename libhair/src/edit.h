@@ -1,8 +1,9 @@
 /*
- * Binding a cluster to another's GC and following it (edit.c, paper §5.1,
- * appendix C): what an edit does to the followers of the edited cluster
- * and what paste (paste.c, §5.2) does to the copied sub-tree. Never
- * installed.
+ * Binding clusters to another's GC and following it (edit.c, paper §5.1,
+ * appendix C): what an edit does to the followers of the edited cluster,
+ * what a brush stroke (brush.c) does to the followers of every cluster it
+ * brushes, and what paste (paste.c, §5.2) does to the copied sub-tree.
+ * Never installed.
  */
 #ifndef HAIR_EDIT_H
 #define HAIR_EDIT_H
@@ -17,5 +18,23 @@
  * it had at binding, so the stored offsets of eq. 4 still hold. */
 void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, const float *samples, uint32_t slot, hair__bound *b);
 void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g);
+
+/* The followers of a cluster, in ranges of ctx->bound_slots and ctx->bound
+ * (entry i of one is entry i of the other), so that an edit (one range from
+ * 0) and a brush stroke (one range per brushed cluster) bind alike:
+ *  - hair__followers_list writes slot's followers (the clusters whose
+ *    chain of leaders reaches it, edit.c) to bound_slots from entry `at`
+ *    and returns how many; the caller has room for them (every cluster is
+ *    listed once over all the ranges);
+ *  - hair__followers_bind binds entries [at, at + count) to slot's GC as it
+ *    is now (its frames current), hair__follower_rebind one entry again
+ *    (samples: slot's closest-point samples);
+ *  - hair__followers_update puts them on slot's GC as it is now, touching
+ *    each for the journal and marking it for the update (frames stale,
+ *    dirty), eq. 6 applied to its skeleton with HAIR_COLLIDE_SKELETONS. */
+uint32_t hair__followers_list(hair_ctx *ctx, uint32_t slot, uint32_t at);
+void hair__followers_bind(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count);
+void hair__follower_rebind(hair_ctx *ctx, uint32_t to, const float *samples, uint32_t i);
+void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count, int move_roots, int offsets_hold);
 
 #endif /* HAIR_EDIT_H */
