@@ -31,6 +31,12 @@ HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
+HAIR__STATIC_ASSERT(frizz_size, sizeof(hair_frizz) == 20);
+HAIR__STATIC_ASSERT(brush_desc_frizz, offsetof(hair_brush_desc, frizz) == 32);
+HAIR__STATIC_ASSERT(brush_desc_size, sizeof(hair_brush_desc) == 52);
+HAIR__STATIC_ASSERT(brush_sample_camera, offsetof(hair_brush_sample, camera) == 56);
+HAIR__STATIC_ASSERT(brush_sample_size, sizeof(hair_brush_sample) == (sizeof(void *) == 8 ? 64 : 60));
+HAIR__STATIC_ASSERT(brush_state_size, sizeof(hair_brush_state) == 48);
 /* io (model_io.c) */
 HAIR__STATIC_ASSERT(model_file_info_size, sizeof(hair_model_file_info) == 56);
 HAIR__STATIC_ASSERT(model_file_info_seed, offsetof(hair_model_file_info, seed) == 40);
@@ -79,6 +85,10 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CURL_DESC: return (uint32_t)sizeof(hair_curl_desc);
     case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
     case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
+    case HAIR_STRUCT_FRIZZ: return (uint32_t)sizeof(hair_frizz);
+    case HAIR_STRUCT_BRUSH_DESC: return (uint32_t)sizeof(hair_brush_desc);
+    case HAIR_STRUCT_BRUSH_SAMPLE: return (uint32_t)sizeof(hair_brush_sample);
+    case HAIR_STRUCT_BRUSH_STATE: return (uint32_t)sizeof(hair_brush_state);
     case HAIR_STRUCT_MODEL_FILE_INFO: return (uint32_t)sizeof(hair_model_file_info);
     case HAIR_STRUCT_EXPORT_DESC: return (uint32_t)sizeof(hair_export_desc);
     case HAIR_STRUCT_IMPORT_DESC: return (uint32_t)sizeof(hair_import_desc);
@@ -199,6 +209,44 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, phase),
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, ramp),
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, radius),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, struct_size),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, amplitude),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, frequency),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, ramp),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, seed),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, tool),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, depth),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, strength),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, falloff),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, move_root),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, root_stiffness),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, cut_line),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.amplitude),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.frequency),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.ramp),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.seed),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, flags),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, point),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, dir),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, radius),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, pressure),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, drag),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, camera),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, viewport_height),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, open),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, tool),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, hit),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, center),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, radius),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, samples),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, clusters),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, stroke_clusters),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, followers),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, struct_size),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, undo_steps),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, redo_steps),

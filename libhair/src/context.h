@@ -24,6 +24,23 @@
  * parallel (a leaf's while tabulating it, strand.c); readers in between use
  * hair__frames_get. Always set together with HAIR__NODE_DIRTY. */
 #define HAIR__NODE_FRAMES_STALE 4u
+/* Marks of the open brush stroke (brush.c), cleared when it closes: the
+ * cluster has been brushed, or bound as a follower of one that has. */
+#define HAIR__NODE_BRUSHED 8u
+#define HAIR__NODE_BRUSH_FOLLOWS 16u
+/* Restored by an undo or redo just now (journal.c), for the moment it
+ * takes to mark the leaves below dirty. */
+#define HAIR__NODE_RESTORED 32u
+
+/* A cluster's own frizz (frizz.c): noise added to the strands below it at
+ * generation. All zero (frequency 0): none of its own, the nearest
+ * ancestor's applies. */
+typedef struct hair__frizz {
+    float amplitude; /* cm */
+    float frequency; /* waves over a strand; > 0 for a frizz of its own */
+    float ramp;      /* t where it begins */
+    uint32_t seed;
+} hair__frizz;
 
 typedef struct hair__node {
     uint32_t generation;
@@ -40,6 +57,7 @@ typedef struct hair__node {
     uint32_t has_color;     /* color is set (else inherited) */
     float color[3];
     char name[HAIR_MAX_NAME + 1]; /* the artist's name for it, "" for none */
+    hair__frizz frizz;      /* its own frizz (frizz.c) */
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
 
@@ -158,6 +176,18 @@ struct hair_ctx {
     uint32_t bind_cache_serial; /* while change_serial still equals this */
     uint32_t *bound_slots;    /* max_clusters */
     hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
+
+    /* the open brush stroke (brush.c): the clusters it brushed, first
+     * touched first, each with the range of ctx->bound_slots / ctx->bound
+     * its followers were bound in (brush_bound_at[i] .. brush_bound_at[i+1]) */
+    int32_t brush_open;
+    hair_brush_desc brush_desc;
+    hair_brush_state brush_state;
+    uint32_t brush_count;
+    uint32_t *brush_slots;    /* max_clusters */
+    uint32_t *brush_bound_at; /* max_clusters + 1 */
+    float brush_ray[6];       /* the last sample's ray (a cut along a line) */
+    int32_t brush_has_ray;
 
     int32_t owners_dirty; /* tree or strand set changed: reassign */
     int32_t roots_dirty;  /* scalp or count changed: resample roots */

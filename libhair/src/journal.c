@@ -336,6 +336,24 @@ void hair__journal_discard(hair_ctx *ctx)
     ctx->journal_used = ctx->journal_open_at;
 }
 
+/* The strands below a restored cluster are made again too: what a cluster
+ * gives its whole sub-tree (its frizz, frizz.c) changes theirs without
+ * their slots being in the record. Clears the restored marks. */
+static void mark_restored_subtrees(hair_ctx *ctx)
+{
+    uint32_t s, p, n;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        hair__node *nd = &ctx->nodes[s];
+        if (!(nd->flags & HAIR__NODE_ALIVE) || (nd->flags & HAIR__NODE_DIRTY)) continue;
+        for (p = nd->parent, n = 0; p != HAIR__NONE && n < HAIR_MAX_DEPTH; p = ctx->nodes[p].parent, n++)
+            if (ctx->nodes[p].flags & HAIR__NODE_RESTORED) {
+                nd->flags |= HAIR__NODE_DIRTY;
+                break;
+            }
+    }
+    for (s = 0; s < ctx->desc.max_clusters; s++) ctx->nodes[s].flags &= ~HAIR__NODE_RESTORED;
+}
+
 /* Swaps a record's images and scalars with the model (undo or redo). */
 static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
 {
@@ -357,10 +375,11 @@ static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
         uint32_t slot;
         memcpy(&slot, first + (size_t)i * img, 4);
         if (ctx->nodes[slot].flags & HAIR__NODE_ALIVE) {
-            ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
+            ctx->nodes[slot].flags |= HAIR__NODE_DIRTY | HAIR__NODE_RESTORED;
             hair__gc_frames(ctx, slot);
         }
     }
+    mark_restored_subtrees(ctx);
     if (r->flags & HAIR__REC_TOPOLOGY) ctx->owners_dirty = 1;
 }
 
@@ -420,6 +439,6 @@ void hair_undo_get_state(const hair_ctx *ctx, hair_undo_state *out)
 
 void hair_undo_clear(hair_ctx *ctx)
 {
-    if (!ctx || ctx->edit_open) return;
+    if (!ctx || ctx->edit_open || ctx->brush_open) return;
     hair__journal_reset(ctx);
 }

@@ -2,7 +2,7 @@
  * The model as a whole (paper §3: the hair tree over the scalp and the
  * strands it generates): clearing it, its hash (FNV-1a over everything
  * that defines it: random state, seed, scalp grid, strand settings and
- * every live slot's links, colour, name, GC and scalp contour; model files
+ * every live slot's links, colour, name, frizz, GC and scalp contour; model files
  * and the tests compare models by it) and its counts.
  */
 #include "context.h"
@@ -11,7 +11,7 @@
 
 void hair_model_clear(hair_ctx *ctx)
 {
-    if (!ctx || ctx->update_open || ctx->edit_open) return;
+    if (!ctx || ctx->update_open || ctx->edit_open || ctx->brush_open) return;
     hair__tree_reset(ctx);
     hair__journal_reset(ctx);
     if (ctx->root_count) { /* a bald model samples its roots again (roots.c) */
@@ -67,6 +67,7 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         h = fnv(h, topo, sizeof topo);
         if (n->has_color) h = fnv(h, n->color, sizeof n->color);
         if (n->name[0]) h = fnv(h, n->name, sizeof n->name);
+        if (n->frizz.frequency > 0) h = fnv(h, &n->frizz, sizeof n->frizz);
         h = fnv(h, g->points, sizeof(float) * 3 * K);
         h = fnv(h, g->radius, sizeof(float) * K);
         h = fnv(h, g->offsets, sizeof(float) * HAIR__CS * K);

@@ -2,7 +2,7 @@
  * Model files: the whole model (scalp, hair tree with every GC parameter of
  * eq. 4 and every scalp contour of §4.2, strand settings, seed and random
  * state, the slot pool with its handle generations and free list, the
- * clusters' colours and names) to and
+ * clusters' colours, names and frizz) to and
  * from a byte buffer, in the little-endian, versioned, chunked format of
  * docs/model-format.md. No paper section: the paper's models are its
  * authors' files; ours must survive every save, crash and bad file.
@@ -16,6 +16,7 @@
  */
 #include "bytes.h"
 #include "context.h"
+#include "frizz.h"
 #include "gc.h"
 #include "journal.h"
 #include "roots.h"
@@ -34,6 +35,8 @@
 #define TAG_END TAG('E', 'N', 'D', ' ')
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
 #define TAG_ROOT TAG('R', 'O', 'O', 'T') /* explicit strand roots (roots.c): only when the model has them */
+#define TAG_FRIZ TAG('F', 'R', 'I', 'Z') /* required when present: older readers refuse it */
+#define MF_FRIZ_ENTRY 20u /* slot, amplitude, frequency, ramp, seed */
 
 enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
 static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
@@ -137,6 +140,7 @@ typedef struct mf_parse {
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
     size_t root_at, root_size; /* the ROOT chunk's payload, root_at 0 when absent */
+    size_t frizz_at, frizz_size; /* the 'FRIZ' chunk's payload, 0 when absent */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
     uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
@@ -240,6 +244,10 @@ static hair_result mf_chunks(mf_parse *m)
             if (m->root_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second ROOT chunk", (unsigned)at);
             m->root_at = at + MF_CHUNK;
             m->root_size = size;
+        } else if (tag == TAG_FRIZ) {
+            if (m->frizz_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second FRIZ chunk", (unsigned)at);
+            m->frizz_at = at + MF_CHUNK;
+            m->frizz_size = size;
         } else if (k < CH_COUNT) {
             if (m->at[k]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
@@ -529,6 +537,43 @@ static hair_result mf_names(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The 'FRIZ' chunk: count, then per entry a node's slot and its own frizz
+ * (amplitude, frequency, ramp, seed), in the nodes' pre-order. */
+static hair_result mf_frizz(mf_parse *m)
+{
+    size_t o = m->frizz_at, ro;
+    uint32_t count, i, next = 0;
+    if (!m->frizz_at) return HAIR_OK;
+    if (m->frizz_size < 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: FRIZ chunk of %u bytes, at least 4 expected", (unsigned)o,
+                          (unsigned)m->frizz_size);
+    count = hair__get_u32(m->p + o);
+    if ((uint64_t)count * MF_FRIZ_ENTRY != m->frizz_size - 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: FRIZ.count = %u needs %u bytes of entries, the chunk has %u", (unsigned)o,
+                          count, (unsigned)((uint64_t)count * MF_FRIZ_ENTRY), (unsigned)(m->frizz_size - 4));
+    o += 4;
+    ro = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes && next < count; i++, ro += m->record_bytes) {
+        const float amplitude = f32_at(m, o + 4), frequency = f32_at(m, o + 8), ramp = f32_at(m, o + 12);
+        if (hair__get_u32(m->p + ro) != hair__get_u32(m->p + o)) continue;
+        if (!hair__finite(amplitude) || amplitude < 0 || amplitude > HAIR__FRIZZ_MAX_AMPLITUDE)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u amplitude = %g must be in [0, 100] cm", (unsigned)(o + 4), next,
+                              (double)amplitude);
+        if (!hair__finite(frequency) || !(frequency > 0) || frequency > HAIR__FRIZZ_MAX_FREQUENCY)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u frequency = %g must be in (0, 64]", (unsigned)(o + 8), next,
+                              (double)frequency);
+        if (!hair__finite(ramp) || ramp < 0 || !(ramp < 1))
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u ramp = %g must be in [0, 1)", (unsigned)(o + 12), next,
+                              (double)ramp);
+        next++;
+        o += MF_FRIZ_ENTRY;
+    }
+    if (next < count)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u slot = %u is not a cluster, listed twice or out of the nodes' pre-order",
+                          (unsigned)o, next, hair__get_u32(m->p + o));
+    return HAIR_OK;
+}
+
 static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *msg, size_t msg_cap)
 {
     hair_result r;
@@ -550,7 +595,7 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
         if (hair__roots_check(m->p + m->root_at, m->root_size, m->strands.count, &off, why, sizeof why) != HAIR_OK)
             return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %s", (unsigned)(m->root_at + off), why);
     }
-    return HAIR_OK;
+    return mf_frizz(m);
 }
 
 /* ---- probe and load ---------------------------------------------------------- */
@@ -697,6 +742,19 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
         }
     }
 
+    /* frizz, in the nodes' pre-order */
+    if (m->frizz_at) {
+        uint32_t count = hair__get_u32(p + m->frizz_at);
+        o = m->frizz_at + 4;
+        for (i = 0; i < count; i++, o += MF_FRIZ_ENTRY) {
+            hair__frizz *fz = &ctx->nodes[hair__get_u32(p + o)].frizz;
+            fz->amplitude = hair__get_f32(p + o + 4);
+            fz->frequency = hair__get_f32(p + o + 8);
+            fz->ramp = hair__get_f32(p + o + 12);
+            fz->seed = hair__get_u32(p + o + 16);
+        }
+    }
+
     /* scalp, strand settings, seed and random state */
     o = m->at[CH_SCLP];
     ctx->scalp_cols = hair__get_u32(p + o);
@@ -840,6 +898,30 @@ static void write_names(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 }
 
+/* The 'FRIZ' chunk, only when some cluster has a frizz of its own
+ * (frizz.c): files of models without frizz stay byte for byte what they
+ * were. */
+static void write_frizz(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t s, n = 0, count = 0;
+    size_t at;
+    for (s = ctx->first_root; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++)
+        if (hair__frizz_own(&ctx->nodes[s].frizz)) count++;
+    if (!count) return;
+    at = chunk_begin(w, TAG_FRIZ);
+    hair__wr_u32(w, count);
+    for (s = ctx->first_root, n = 0; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++) {
+        const hair__frizz *fz = &ctx->nodes[s].frizz;
+        if (!hair__frizz_own(fz)) continue;
+        hair__wr_u32(w, s);
+        hair__wr_f32(w, fz->amplitude);
+        hair__wr_f32(w, fz->frequency);
+        hair__wr_f32(w, fz->ramp);
+        hair__wr_u32(w, fz->seed);
+    }
+    chunk_end(w, at);
+}
+
 static void write_model(const hair_ctx *ctx, hair__wr *w)
 {
     const uint32_t K = ctx->K, C = ctx->desc.max_clusters;
@@ -939,6 +1021,7 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 
     write_names(ctx, w);
+    write_frizz(ctx, w);
 
     if (ctx->root_count) { /* only models with explicit roots: others' files stay as they were */
         at = chunk_begin(w, TAG_ROOT);

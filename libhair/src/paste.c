@@ -86,6 +86,7 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
         g->radius[k] *= world_ratio;
         for (j = 0; j < HAIR__CS; j++) g->offsets[k][j] *= world_ratio;
     }
+    ctx->nodes[s].frizz = ctx->nodes[src].frizz; /* a style parameter, copied */
     hair__link_child(ctx, parent, s);
     hair__gc_frames(ctx, s);
 }
@@ -131,6 +132,7 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
             gb->scale_b[k] = ga->scale_b[k];
             gb->twist[k] = ga->twist[k];
         }
+        ctx->nodes[b].frizz = ctx->nodes[a].frizz;
         hair__gc_frames(ctx, b);
         hair__free_descendants(ctx, b);
     }

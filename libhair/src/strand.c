@@ -19,6 +19,9 @@
  * holding each one's even share of [0, owned). Each is written by one range
  * and read by none during the update; finish makes any left.
  *
+ * A leaf with a frizz (its own or an ancestor's, frizz.c) has it added to
+ * each strand's vertices right after the strand is made.
+ *
  * hair_collision_set attaches a head's closest point transform (cpt.c):
  * with HAIR_COLLIDE_STRANDS every generated vertex but the root is pushed
  * out of the head by eq. 6 (§5.4) in the same range that made it.
@@ -28,6 +31,7 @@
  * bit-identical whatever the vector width.
  */
 #include "strand.h"
+#include "frizz.h"
 #include "geom.h"
 #include "gc.h"
 #include "journal.h"
@@ -258,11 +262,14 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
             /* the range holding the leaf's first strand brings its stale
              * frames up to date (one writer, no one else reads them) */
             float *frames_out = i == nd->first_strand ? ctx->frames + (size_t)owner * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS : NULL;
+            const hair__frizz *frizz = hair__frizz_of(ctx, owner);
+            if (frizz && !(frizz->amplitude > 0)) frizz = NULL;
             hair__gc_tabulate(ctx, owner, tab, frames_out);
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (; i < run_end; i++) {
                 float *out = ctx->positions + (size_t)i * vps * 3;
                 strand_generate(ctx, i, tab, out);
+                if (frizz) hair__frizz_apply(frizz, ctx->out_sample[i], out, vps);
                 /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
                  * CPT is only read, so ranges may run at once */
                 if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);

@@ -78,6 +78,7 @@ uint32_t hair__slot_alloc(hair_ctx *ctx)
     nd->has_color = 0;
     memset(nd->color, 0, sizeof nd->color);
     memset(nd->name, 0, sizeof nd->name);
+    memset(&nd->frizz, 0, sizeof nd->frizz);
     ctx->live++;
     return s;
 }

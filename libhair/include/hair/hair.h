@@ -12,8 +12,8 @@
  *                 and colours (§3, §4.1, §4.4, appendix A)
  *    6. strands   root sampling (or a model's explicit roots), owners, the
  *                 update, the strand buffer (§4.3, §4.4, appendix B)
- *    7. edit      edits with bind/update, curl, temporary binding, copy/paste
- *                 (§5.1, §5.2, appendix C)
+ *    7. edit      edits with bind/update, curl, temporary binding, copy/paste,
+ *                 frizz and brush strokes (§5.1, §5.2, appendix C)
  *    8. undo      the undo journal
  *    9. select    picking and selection (§5.3)
  *   10. mesh      head meshes in caller memory (§5.4)
@@ -38,8 +38,9 @@
  *    object; calls that only read a context (const) take a message buffer
  *    where they have more to say than the code.
  *  - "Busy": a call that changes the model returns HAIR_E_STATE while an
- *    update is open (hair_update_prepare .. hair_update_finish) or an edit
- *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel).
+ *    update is open (hair_update_prepare .. hair_update_finish), an edit
+ *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel) or a
+ *    brush stroke is (hair_brush_begin .. hair_brush_end or _cancel).
  *  - Clusters are 32-bit handles: slot index + generation. Handle id 0 is
  *    never valid; a stale handle is detected (HAIR_E_HANDLE), never
  *    followed.
@@ -217,7 +218,7 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 
 /* One id per public struct, for hair_abi_struct_size and
  * hair_abi_struct_offset. Ids are permanent: a struct keeps its id for
- * ever, a new struct takes the next id after the highest (51 next), and an
+ * ever, a new struct takes the next id after the highest (55 next), and an
  * id is never reused (21..31 and 37..39 are unused and stay so). */
 #define HAIR_STRUCT_CTX_DESC 1         /* core */
 #define HAIR_STRUCT_GC 2               /* tree */
@@ -255,6 +256,10 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 #define HAIR_STRUCT_FIT_STRAND 48      /* fit */
 #define HAIR_STRUCT_FIT_CLUSTER 49     /* fit */
 #define HAIR_STRUCT_FIT_REPORT 50      /* fit */
+#define HAIR_STRUCT_FRIZZ 51           /* edit */
+#define HAIR_STRUCT_BRUSH_DESC 52      /* edit */
+#define HAIR_STRUCT_BRUSH_SAMPLE 53    /* edit */
+#define HAIR_STRUCT_BRUSH_STATE 54     /* edit */
 
 /* sizeof the struct of that id as the library was compiled; 0 for an
  * unknown id. */
@@ -804,8 +809,9 @@ HAIR_API hair_cluster hair_cluster_temporary_binder(const hair_ctx *ctx, hair_cl
 /* Copy/paste of a sub-tree style (§5.2): each target's descendants are
  * replaced by the source's, bound to the source and re-created under the
  * target; their contours (world and scalp) are scaled by the ratio of the
- * target's to the source's contour size; the source's scale and twist are
- * duplicated onto the target. A target may not be the source or below it.
+ * target's to the source's contour size; the source's scale, twist and
+ * frizz are duplicated onto the target (and each copy gets the frizz of
+ * the cluster it copies). A target may not be the source or below it.
  * One undo step for all targets. Errors: HAIR_E_ARGUMENT (ctx NULL, no
  * targets, a target the source, above or below it, or two targets on one
  * branch), HAIR_E_HANDLE (the source or a target stale), HAIR_E_CAPACITY
@@ -813,19 +819,207 @@ HAIR_API hair_cluster hair_cluster_temporary_binder(const hair_ctx *ctx, hair_cl
  * (busy). */
 HAIR_API hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cluster *targets, uint32_t count);
 
+/* ---- frizz: noise on the strands, per cluster ---------------------------- */
+
+/* Frizz (hair_cluster_set_frizz, the frizz brush): every strand below a
+ * cluster is displaced, at strand generation, by smooth value noise across
+ * it of `amplitude` cm times the ramp max(0, (t - ramp) / (1 - ramp)) along
+ * it (0 at the root, which stays on the scalp), with `frequency` waves over
+ * the strand; each strand's noise comes from the seed and its root sample
+ * (hair_strand_info.sample), so it is the same on every update and every
+ * machine and follows a strand through a reassignment. A cluster without a
+ * frizz of its own inherits its nearest ancestor's: frizz on a root cluster
+ * frizzes all its strands, one on a leaf overrides it there. */
+typedef struct hair_frizz {
+    uint32_t struct_size;
+    float amplitude; /* cm at the tip; [0, 100] */
+    float frequency; /* waves over a strand; default 6, (0, 64] */
+    float ramp;      /* t where the frizz begins, rising linearly to the tip;
+                        default 0.2, [0, 1) */
+    uint32_t seed;   /* default 1 */
+} hair_frizz;
+
+HAIR_API void hair_frizz_init(hair_frizz *f);
+
+/* Gives c a frizz of its own (amplitude 0: no frizz below c, whatever its
+ * ancestors have); NULL removes it, so that c inherits its ancestors'
+ * again. Only the leaves at and below c are regenerated by the next
+ * update. One undo step (none when nothing changes). Errors:
+ * HAIR_E_ARGUMENT (ctx NULL, f not initialised, a field out of its range),
+ * HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_cluster_set_frizz(hair_ctx *ctx, hair_cluster c, const hair_frizz *f);
+/* c's own frizz (inherited = 0) or the one its strands get (inherited = 1:
+ * its own, else its nearest ancestor's). Errors: HAIR_E_ARGUMENT (out
+ * NULL), HAIR_E_HANDLE (ctx NULL or c stale), HAIR_E_NOT_FOUND (none: out
+ * holds hair_frizz_init's values with amplitude 0). */
+HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c, int32_t inherited, hair_frizz *out);
+
+/* ---- brushes: strokes over the hair tree at any depth -------------------- */
+
+/* A brush stroke (hair_brush_begin, any number of hair_brush_step, then
+ * hair_brush_end) changes the clusters of one depth of the hair tree whose
+ * skeletons pass under the brush: at depth 0 whole root clusters, at the
+ * leaves fine locks. Their descendants (and clusters temporarily bound to
+ * them) follow by bind/update as in an edit (§5.1): bound to a brushed
+ * cluster the first time the stroke touches it, placed again on it after
+ * every step. The whole stroke is one undo step; hair_brush_cancel puts the
+ * model back bit for bit. Every tool is driven by the brush's travel: a
+ * sample that moves the brush by its own radius applies `strength` once
+ * (comb moves the hair by the drag itself), so a stroke does the same at any
+ * sampling rate; a sample that does not move does nothing. Tools:
+ *   COMB    control points move along the drag, weighted by the falloff
+ *           from the brush centre and, over the first root_stiffness of
+ *           the skeleton, from the root (the root stays); then each
+ *           skeleton's segment lengths are restored from the root out, so
+ *           hair does not stretch (skeleton length kept within 1%)
+ *   LENGTH  skeletons under the brush grow (strength > 0) or shrink,
+ *           keeping their shape: 25% per radius travelled at strength 1
+ *   CUT     every cluster whose skeleton enters the brush is trimmed where
+ *           it enters, its control points fitted again on the shorter
+ *           curve (least squares, root and new tip exact) so the shape is
+ *           kept; the leaves below that still reach in are trimmed too.
+ *           With cut_line, samples are rays from one eye and each sample
+ *           cuts along the plane between its ray and the last one (a line
+ *           drawn in the view): every cluster crossing it there is trimmed
+ *           so that no strand reaches past it. Strength and pressure are
+ *           not used
+ *   PUFF    control points near the root rise along the scalp's normal
+ *           (flatten toward it with strength < 0), then lengths restored
+ *   SMOOTH  Laplacian smoothing of control points along each skeleton
+ *           (each toward the mean of its neighbours), then lengths restored
+ *   CLUMP   S_N and S_B scaled down toward the tip, so the children and
+ *           strands of the clusters gather (spread with strength < 0)
+ *   FRIZZ   the clusters' own frizz moves toward desc.frizz (amplitude
+ *           toward 0 with strength < 0); followers are not moved
+ * Control point 0 stays where it is unless move_root (comb, puff, smooth). */
+#define HAIR_BRUSH_COMB 1
+#define HAIR_BRUSH_LENGTH 2
+#define HAIR_BRUSH_CUT 3
+#define HAIR_BRUSH_PUFF 4
+#define HAIR_BRUSH_SMOOTH 5
+#define HAIR_BRUSH_CLUMP 6
+#define HAIR_BRUSH_FRIZZ 7
+#define HAIR_BRUSH_TOOL_COUNT 8 /* tools are 1 .. HAIR_BRUSH_TOOL_COUNT - 1 */
+
+/* hair_brush_desc.depth: the leaves, at whatever depth each is. */
+#define HAIR_BRUSH_LEAVES 0xFFFFFFFFu
+
+/* Falloff curves (hair_brush_desc.falloff) of x = distance / radius:
+ * weight 1 at the centre, 0 at the rim and outside. */
+#define HAIR_FALLOFF_SMOOTH 0   /* 1 - 3x^2 + 2x^3 */
+#define HAIR_FALLOFF_LINEAR 1   /* 1 - x */
+#define HAIR_FALLOFF_SPHERE 2   /* sqrt(1 - x^2) */
+#define HAIR_FALLOFF_SHARP 3    /* (1 - x)^2 */
+#define HAIR_FALLOFF_CONSTANT 4 /* 1 inside */
+#define HAIR_FALLOFF_COUNT 5
+
+/* What a stroke does. Fields appended later (symmetry) keep a desc made by
+ * hair_brush_desc_init meaning what it did. */
+typedef struct hair_brush_desc {
+    uint32_t struct_size;
+    int32_t tool;         /* HAIR_BRUSH_*; default HAIR_BRUSH_COMB */
+    uint32_t depth;       /* the clusters of this depth, and the leaves
+                             shallower than it (the tree cut at that depth);
+                             HAIR_BRUSH_LEAVES every leaf; default 0 */
+    float strength;       /* [-1, 1]; default 0.5; < 0 inverts the tool
+                             (comb, cut: not allowed) */
+    int32_t falloff;      /* HAIR_FALLOFF_*; default HAIR_FALLOFF_SMOOTH */
+    int32_t move_root;    /* 1: control point 0 moves too, sliding over the
+                             scalp (comb, puff, smooth); default 0 */
+    float root_stiffness; /* comb: the weight rises from 0 at the root to 1
+                             at this t; default 0.25, [0, 1] */
+    int32_t cut_line;     /* cut: 1 cuts along the line the samples draw in
+                             the view; default 0 (the brush's sphere) */
+    hair_frizz frizz;     /* frizz: what the brush paints toward (its
+                             amplitude, frequency, ramp and seed) */
+} hair_brush_desc;
+
+HAIR_API void hair_brush_desc_init(hair_brush_desc *d);
+
+/* hair_brush_sample.flags */
+#define HAIR_BRUSH_RAY 1u /* point and dir are a ray from the eye: the brush
+                             sits where it first meets a brushed skeleton */
+
+/* One sample of a stroke: where the brush is, how big, how hard, how far it
+ * moved. */
+typedef struct hair_brush_sample {
+    uint32_t struct_size;
+    uint32_t flags;             /* HAIR_BRUSH_RAY */
+    float point[3];             /* the brush centre (cm), or the ray's origin */
+    float dir[3];               /* the ray's direction (HAIR_BRUSH_RAY; not zero) */
+    float radius;               /* cm; pixels when camera is set; default 2, (0, 1e4] */
+    float pressure;             /* scales strength; default 1, [0, 1] */
+    float drag[3];              /* cm the brush moved since the last sample (world);
+                                   |x| <= 1e4 */
+    uint32_t viewport_height;   /* pixels, with camera */
+    const struct hair_camera *camera; /* with viewport_height: radius in pixels, at the
+                                   brush centre's depth in that view (NULL: cm) */
+} hair_brush_sample;
+
+HAIR_API void hair_brush_sample_init(hair_brush_sample *s);
+
+/* Where the stroke stands. */
+typedef struct hair_brush_state {
+    uint32_t struct_size;
+    int32_t open;              /* a stroke is open */
+    int32_t tool;              /* its tool */
+    int32_t hit;               /* the last sample found a brushed skeleton under it */
+    float center[3];           /* where the last sample put the brush, cm */
+    float radius;              /* its radius there, cm */
+    uint32_t samples;          /* samples of the stroke */
+    uint32_t clusters;         /* clusters the last sample changed */
+    uint32_t stroke_clusters;  /* clusters the stroke has brushed */
+    uint32_t followers;        /* clusters following them */
+} hair_brush_state;
+
+/* Opens a stroke; nothing changes until a step. Errors: HAIR_E_ARGUMENT
+ * (ctx NULL, desc NULL or not initialised, a field out of its range,
+ * naming it), HAIR_E_STATE (busy: an edit, a stroke or an update open). */
+HAIR_API hair_result hair_brush_begin(hair_ctx *ctx, const hair_brush_desc *desc);
+/* One sample: the tool applied to the clusters under the brush, their
+ * followers moved. A sample finding no brushed skeleton under it (a ray
+ * that misses) changes nothing and succeeds (hair_brush_state.hit = 0).
+ * The strands of what changed are regenerated by the next hair_update.
+ * Errors: HAIR_E_ARGUMENT (ctx NULL, s NULL or not initialised, a field out
+ * of its range, a camera without viewport_height), HAIR_E_STATE (no stroke
+ * is open, or an update is). */
+HAIR_API hair_result hair_brush_step(hair_ctx *ctx, const hair_brush_sample *s);
+/* Closes the stroke as one undo step (none when it changed nothing).
+ * Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (no stroke is open). */
+HAIR_API hair_result hair_brush_end(hair_ctx *ctx);
+/* Puts the model back as it was at hair_brush_begin, bit for bit. That
+ * needs the undo journal: a stroke that outgrew it (or a context with
+ * HAIR_UNDO_DISABLED) stands, closed as hair_brush_end would with the
+ * history cleared, and HAIR_E_CAPACITY says so. Errors: HAIR_E_ARGUMENT
+ * (ctx NULL), HAIR_E_STATE (no stroke is open), HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_brush_cancel(hair_ctx *ctx);
+HAIR_API int32_t hair_brush_is_open(const hair_ctx *ctx);
+HAIR_API void hair_brush_get_state(const hair_ctx *ctx, hair_brush_state *out);
+/* Where a sample would put the brush of a stroke desc describes, without a
+ * stroke (to show it before one): its centre and radius in cm. Errors:
+ * HAIR_E_ARGUMENT (a pointer NULL, desc or s not initialised or out of
+ * range), HAIR_E_NOT_FOUND (a ray that meets no skeleton of desc's depth). */
+HAIR_API hair_result hair_brush_locate(const hair_ctx *ctx, const hair_brush_desc *desc, const hair_brush_sample *s, float center[3], float *radius);
+/* "comb", "length", "cut", "puff", "smooth", "clump", "frizz"; NULL for
+ * another value. */
+HAIR_API const char *hair_brush_tool_name(int32_t tool);
+/* The tool of that name, or 0. */
+HAIR_API int32_t hair_brush_tool_from_name(const char *name);
+
 /* ====================================================================== */
 /* 8. undo                                                                */
 /* ====================================================================== */
 
 /* Every change of the model (creating, subdividing, deleting, setting a
  * GC, a name or a colour, an edit from begin to end, curl, paste,
- * temporary binding and release, hair_strands_configure) is one undo step,
- * journaled in the context's memory (desc.undo_bytes), the oldest step
- * dropped when full. Undo restores the model byte for byte, handles and
+ * temporary binding and release, hair_strands_configure, frizz, a brush
+ * stroke from begin to end) is one undo step, journaled in the context's
+ * memory (desc.undo_bytes), the oldest step dropped when full. Undo restores the model byte for byte, handles and
  * strand settings included; redo re-applies. A new change after undoing
  * drops what could have been redone; a call that changes nothing (a
- * cancelled edit, an edit that ends where it began, releasing with nothing
- * bound, setting a value to what it is) is no step and keeps the redo
+ * cancelled edit or stroke, an edit that ends where it began, a stroke
+ * that found nothing, releasing with nothing bound, setting a value to
+ * what it is) is no step and keeps the redo
  * steps. Loading a model, building an example and hair_model_clear start a
  * new history; the scalp (hair_scalp_set_grid, hair_scalp_fit) is not part
  * of it. Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (busy, or nothing
