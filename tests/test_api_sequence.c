@@ -60,7 +60,7 @@ static void api_sequence_random(void)
     uint64_t rng = 0x5eed2026ull;
     unsigned char buf[400];
     char why[512];
-    uint32_t i, j, calls = 0, failed_calls = 0, updates = 0, undone = 0, exact = 0;
+    uint32_t i, j, calls = 0, failed_calls = 0, updates = 0, undone = 0, exact = 0, brushed = 0;
     for (i = 0; i < runs; i++) {
         api_sequence_stats st;
         uint32_t n = 16 + pcg(&rng) % (sizeof buf - 15);
@@ -71,10 +71,11 @@ static void api_sequence_random(void)
         updates += st.updates;
         undone += st.undone;
         exact += st.exact_end;
+        brushed += st.brushed;
     }
     printf("  api sequences: %u random inputs, %u calls (%u refused), %u strand updates checked, %u steps undone at the end,"
-           " %u back to the first state\n",
-           runs, calls, failed_calls, updates, undone, exact);
+           " %u back to the first state, %u brush samples that changed clusters\n",
+           runs, calls, failed_calls, updates, undone, exact, brushed);
 }
 
 const test_case api_sequence_tests[] = {

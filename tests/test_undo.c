@@ -1,5 +1,5 @@
 /* Undo and redo: byte-exact over long random sequences of every kind of
- * change; the journal's bounds. */
+ * change (brush strokes and frizz among them); the journal's bounds. */
 #include "test.h"
 
 static uint32_t lcg(uint32_t *s)
@@ -36,7 +36,7 @@ static float frand(uint32_t *seed, float lo, float hi)
 static int random_change(hair_ctx *ctx, uint32_t *seed)
 {
     hair_cluster c = random_cluster(ctx, seed), o = random_cluster(ctx, seed);
-    uint32_t op = lcg(seed) % 11;
+    uint32_t op = lcg(seed) % 13;
     hair_result r = HAIR_E_ARGUMENT;
     if (!c.id) op = 8;
     switch (op) {
@@ -97,6 +97,42 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         if (lcg(seed) % 2) sd.count = 500 + lcg(seed) % 2500;
         else sd.segments = 4 + lcg(seed) % 9;
         r = hair_strands_configure(ctx, &sd);
+        break;
+    }
+    case 11: {
+        /* a brush stroke: any tool, at depth 0, 1 or the leaves, over a
+         * point of the cluster's skeleton, a few samples dragging about */
+        hair_brush_desc bd;
+        hair_brush_sample bs;
+        float at[3];
+        int samples = 1 + (int)(lcg(seed) % 4), i, k;
+        hair_brush_desc_init(&bd);
+        bd.tool = 1 + (int32_t)(lcg(seed) % (HAIR_BRUSH_TOOL_COUNT - 1));
+        bd.depth = lcg(seed) % 3 == 2 ? HAIR_BRUSH_LEAVES : lcg(seed) % 2;
+        bd.strength = frand(seed, 0.2f, 1);
+        if (lcg(seed) % 3 == 0 && bd.tool != HAIR_BRUSH_COMB && bd.tool != HAIR_BRUSH_CUT && bd.tool != HAIR_BRUSH_SMOOTH) bd.strength = -bd.strength;
+        bd.cut_line = 0;
+        hair_cluster_eval(ctx, c, 0, 0, frand(seed, 0.1f, 1), at);
+        if (hair_brush_begin(ctx, &bd) != HAIR_OK) return 0;
+        for (i = 0; i < samples; i++) {
+            hair_brush_sample_init(&bs);
+            for (k = 0; k < 3; k++) {
+                bs.point[k] = at[k];
+                bs.drag[k] = frand(seed, -2, 2);
+            }
+            bs.radius = frand(seed, 1, 5);
+            bs.pressure = frand(seed, 0.3f, 1);
+            hair_brush_step(ctx, &bs);
+        }
+        r = hair_brush_end(ctx);
+        break;
+    }
+    case 12: {
+        hair_frizz f;
+        hair_frizz_init(&f);
+        f.amplitude = frand(seed, 0, 1);
+        f.seed = lcg(seed);
+        r = hair_cluster_set_frizz(ctx, c, lcg(seed) % 4 ? &f : NULL);
         break;
     }
     case 8: {

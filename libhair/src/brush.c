@@ -535,25 +535,26 @@ static float widest(const hair_gc *g, uint32_t K)
  * for strands outside every contour), their splines and their frizz. */
 static int subtree_near(hair_ctx *ctx, uint32_t slot, const hair__cut_region *rg)
 {
-    uint32_t top = 0, c;
-    ctx->stack[top++] = slot;
-    while (top) {
-        const uint32_t s = ctx->stack[--top];
+    hair__walk w;
+    uint32_t i;
+    hair__walk_begin(ctx, &w, ctx->stack);
+    hair__walk_subtree(ctx, &w, slot);
+    for (i = 0; i <= w.count; i++) {
+        const uint32_t s = i ? w.at[i - 1] : slot;
         const hair__frizz *f = hair__frizz_of(ctx, s);
-        float centre[3], r, w[3];
+        float centre[3], r, v[3];
         bounds(ctx, s, centre, &r);
         r += 2 * widest(&ctx->gcs[s], ctx->K) + (f ? HAIR__FRIZZ_REACH * f->amplitude : 0.0f) + 0.05f;
         if (rg->wedge) {
             float dist;
-            w[0] = centre[0] - rg->apex[0];
-            w[1] = centre[1] - rg->apex[1];
-            w[2] = centre[2] - rg->apex[2];
-            dist = hair__dot3(w, rg->normal);
+            v[0] = centre[0] - rg->apex[0];
+            v[1] = centre[1] - rg->apex[1];
+            v[2] = centre[2] - rg->apex[2];
+            dist = hair__dot3(v, rg->normal);
             if (dist <= r && dist >= -r) return 1;
         } else if (hair__dist2(centre, rg->center) <= (r + rg->radius) * (r + rg->radius)) {
             return 1;
         }
-        for (c = ctx->nodes[s].first_child; c != HAIR__NONE; c = ctx->nodes[c].next_sibling) ctx->stack[top++] = c;
     }
     return 0;
 }

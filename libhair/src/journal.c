@@ -159,7 +159,8 @@ static int same_node(const hair__node *a, const hair__node *b)
     return a->generation == b->generation && (a->flags & HAIR__NODE_ALIVE) == (b->flags & HAIR__NODE_ALIVE) && a->parent == b->parent &&
            a->first_child == b->first_child && a->next_sibling == b->next_sibling && a->prev_sibling == b->prev_sibling &&
            a->depth == b->depth && a->children == b->children && a->temp_binder == b->temp_binder && a->has_color == b->has_color &&
-           !memcmp(a->color, b->color, sizeof a->color) && !memcmp(a->name, b->name, sizeof a->name);
+           !memcmp(a->color, b->color, sizeof a->color) && !memcmp(a->name, b->name, sizeof a->name) &&
+           !memcmp(&a->frizz, &b->frizz, sizeof a->frizz);
 }
 
 static hair__record *record_at(hair_ctx *ctx, size_t offset)

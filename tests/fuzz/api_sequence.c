@@ -2,7 +2,8 @@
  * The API sequence decoder (api_sequence.h): bytes become public calls on
  * a small context, valid and invalid (stale handles, descendants,
  * self-binding, NaN and out-of-range values), and every call is followed
- * by the checks a user relies on. Encoding: one byte picks the call (the
+ * by the checks a user relies on (brush strokes and frizz among the
+ * calls). Encoding: one byte picks the call (the
  * table `ops`), the bytes after it its arguments; a cluster argument is
  * one byte (below 200 a live cluster in pre-order, below 240 one of the
  * handles ever seen, stale ones too, else a handle that never existed); a
@@ -357,7 +358,7 @@ static void after(seq *s, int kind, hair_result r, uint64_t before)
      * a const context write nothing, the message neither) */
     if (r != HAIR_OK && !s->query && !hair_ctx_message(s->ctx)[0]) fail(s, "failed (%s) with no message", hair_result_str(r));
     s->query = 0;
-    s->edit_open = hair_edit_is_open(s->ctx);
+    s->edit_open = hair_edit_is_open(s->ctx) || hair_brush_is_open(s->ctx);
     history_after(s, kind, r, before);
     check_tree(s);
     check_bindings(s);
@@ -693,6 +694,109 @@ static hair_result op_save_load(seq *s, int *kind)
     return r;
 }
 
+/* A brush stroke's calls (brush.c): begin with any tool (0 and 8 are
+ * none), a depth 0..3 or the leaves, a strength that is now and then
+ * negative where the tool has no inverse; samples at a point of a live
+ * cluster's skeleton, as a ray toward it from 40 cm now and then, with a
+ * radius in pixels of a camera now and then; end or cancel. A stroke is
+ * mostly made whole by one op (begin, samples, end); now and then it is
+ * left open for the ops that follow (samples, updates, saves, and the
+ * calls it refuses) until an end op. */
+static hair_result brush_sample(seq *s);
+
+static hair_result op_brush_begin(seq *s)
+{
+    hair_brush_desc d;
+    hair_result r;
+    uint8_t b = byte(s), c = byte(s), n;
+    hair_brush_desc_init(&d);
+    d.tool = b % 9;
+    d.depth = c < 200 ? c % 4u : HAIR_BRUSH_LEAVES;
+    d.cut_line = (b >> 4) & 1;
+    d.strength = number(s, -1, 1);
+    d.falloff = byte(s) % 6;
+    d.root_stiffness = number(s, 0, 1);
+    d.frizz.amplitude = number(s, 0, 3);
+    s->call = "hair_brush_begin";
+    r = hair_brush_begin(s->ctx, &d);
+    if (r != HAIR_OK) return r;
+    for (n = c % 5; n; n--) {
+        /* a refused sample must leave the model as it was (the check after
+         * every call sees only the op as a whole) */
+        const uint64_t before = hair_model_hash(s->ctx);
+        if (brush_sample(s) != HAIR_OK && hair_model_hash(s->ctx) != before) fail(s, "a refused sample changed the model's hash");
+    }
+    if (b >= 240) return HAIR_OK; /* left open */
+    s->call = "hair_brush_end";
+    return hair_brush_end(s->ctx);
+}
+
+static hair_result brush_sample(seq *s)
+{
+    hair_brush_sample p;
+    hair_brush_state st;
+    hair_camera cam;
+    hair_result r;
+    hair_cluster c = cluster(s);
+    uint8_t b = byte(s);
+    float at[3] = {0, 0, 0}, t = number(s, 0, 1);
+    int i;
+    hair_brush_sample_init(&p);
+    if (hair_cluster_eval(s->ctx, c, 0, 0, t, at) != HAIR_OK) at[0] = at[1] = at[2] = 0;
+    for (i = 0; i < 3; i++) {
+        p.point[i] = at[i];
+        p.drag[i] = number(s, -3, 3);
+    }
+    p.radius = number(s, 0.2f, 6);
+    p.pressure = number(s, 0, 1);
+    if (b & 1) {
+        /* from 40 cm off along a direction the byte picks, toward the point */
+        const float dir[3] = {(float)((b >> 1) & 1) - 0.5f, (float)((b >> 2) & 1) - 0.5f, 0.7f};
+        p.flags = HAIR_BRUSH_RAY;
+        for (i = 0; i < 3; i++) {
+            p.point[i] = at[i] + 40 * dir[i];
+            p.dir[i] = -dir[i];
+        }
+    }
+    if (b & 8) {
+        hair_camera_init(&cam);
+        memcpy(cam.target, at, sizeof at);
+        p.camera = &cam;
+        p.viewport_height = b & 16 ? 480 : 0; /* 0: refused */
+        p.radius *= 10;
+    }
+    s->call = "hair_brush_step";
+    r = hair_brush_step(s->ctx, &p);
+    hair_brush_get_state(s->ctx, &st);
+    if (r == HAIR_OK && st.clusters) s->st.brushed++;
+    return r;
+}
+
+static hair_result op_brush_end(seq *s)
+{
+    if (byte(s) & 1) {
+        s->call = "hair_brush_cancel";
+        return hair_brush_cancel(s->ctx);
+    }
+    s->call = "hair_brush_end";
+    return hair_brush_end(s->ctx);
+}
+
+/* A cluster's own frizz (frizz.c), or none (NULL) now and then. */
+static hair_result op_frizz(seq *s)
+{
+    hair_frizz f;
+    hair_cluster c = cluster(s);
+    uint8_t b = byte(s);
+    hair_frizz_init(&f);
+    f.amplitude = number(s, 0, 2);
+    f.frequency = number(s, 0.5f, 20);
+    f.ramp = number(s, 0, 0.9f);
+    f.seed = b;
+    s->call = "hair_cluster_set_frizz";
+    return hair_cluster_set_frizz(s->ctx, c, b < 32 ? NULL : &f);
+}
+
 /* Where the scalp-contour edits (translate, scale, rotate, set the
  * offsets of a cluster's scalp contour, undoable) join the sequence once
  * the library has them; until then the op is a no-op that reads its
@@ -710,12 +814,14 @@ static hair_result op_scalp_contour_edit(seq *s)
 enum {
     OP_CREATE, OP_SUBDIVIDE, OP_DELETE, OP_DELETE_CHILDREN, OP_EDIT_BEGIN, OP_MOVE, OP_SCALE, OP_TWIST, OP_EDIT_END, OP_EDIT_CANCEL,
     OP_CURL, OP_PASTE, OP_BIND, OP_RELEASE, OP_COLOR, OP_NAME, OP_SELECT, OP_UPDATE, OP_SAVE_LOAD, OP_UNDO, OP_REDO, OP_STRANDS,
-    OP_SET_GC, OP_SCALP_CONTOUR
+    OP_SET_GC, OP_SCALP_CONTOUR, OP_BRUSH_BEGIN, OP_BRUSH_STEP, OP_BRUSH_END, OP_FRIZZ
 };
+/* The brush and frizz calls took the places of repeated calls none of the
+ * seed corpus picks (24, 25, 27, 30), so its inputs keep their meaning. */
 static const uint8_t ops[32] = {OP_CREATE, OP_SUBDIVIDE, OP_DELETE, OP_DELETE_CHILDREN, OP_EDIT_BEGIN, OP_MOVE, OP_SCALE, OP_TWIST,
                                 OP_EDIT_END, OP_EDIT_CANCEL, OP_CURL, OP_PASTE, OP_BIND, OP_RELEASE, OP_COLOR, OP_NAME,
                                 OP_SELECT, OP_UPDATE, OP_SAVE_LOAD, OP_UNDO, OP_REDO, OP_STRANDS, OP_SET_GC, OP_SCALP_CONTOUR,
-                                OP_CREATE, OP_SUBDIVIDE, OP_EDIT_BEGIN, OP_MOVE, OP_EDIT_END, OP_UNDO, OP_BIND, OP_PASTE};
+                                OP_FRIZZ, OP_BRUSH_BEGIN, OP_EDIT_BEGIN, OP_BRUSH_STEP, OP_EDIT_END, OP_UNDO, OP_BRUSH_END, OP_PASTE};
 
 static void one_call(seq *s)
 {
@@ -746,6 +852,10 @@ static void one_call(seq *s)
     case OP_REDO: s->call = "hair_redo"; kind = REDO; r = hair_redo(s->ctx); break;
     case OP_STRANDS: r = op_strands(s); break;
     case OP_SET_GC: r = op_set_gc(s); break;
+    case OP_BRUSH_BEGIN: r = op_brush_begin(s); break;
+    case OP_BRUSH_STEP: r = brush_sample(s); break;
+    case OP_BRUSH_END: r = op_brush_end(s); break;
+    case OP_FRIZZ: r = op_frizz(s); break;
     default: r = op_scalp_contour_edit(s); break;
     }
     after(s, kind, r, before);
@@ -790,6 +900,11 @@ static void finish(seq *s)
         uint64_t before = hair_model_hash(s->ctx);
         s->call = "hair_edit_end (at the end)";
         after(s, CALL, hair_edit_end(s->ctx), before);
+    }
+    if (hair_brush_is_open(s->ctx)) {
+        uint64_t before = hair_model_hash(s->ctx);
+        s->call = "hair_brush_end (at the end)";
+        after(s, CALL, hair_brush_end(s->ctx), before);
     }
     for (steps = s->undo; steps && !s->failed; steps--) {
         uint64_t before = hair_model_hash(s->ctx);

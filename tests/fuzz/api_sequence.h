@@ -16,6 +16,7 @@ typedef struct api_sequence_stats {
     uint32_t updates;      /* strand updates checked */
     uint32_t undone;       /* undo steps taken at the end */
     uint32_t exact_end;    /* 1 when the end state was undone to the start's hash */
+    uint32_t brushed;      /* brush samples that changed clusters */
 } api_sequence_stats;
 
 /* Runs the calls `data` encodes on a small context (40 clusters, 500
