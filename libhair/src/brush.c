@@ -69,8 +69,11 @@ int32_t hair_brush_tool_from_name(const char *name)
 {
     int32_t t;
     if (!name) return 0;
-    for (t = 1; t < HAIR_BRUSH_TOOL_COUNT; t++)
-        if (!strcmp(tools[t].name, name)) return t;
+    for (t = 1; t < HAIR_BRUSH_TOOL_COUNT; t++) {
+        const char *a = tools[t].name, *b = name;
+        while (*a && *a == *b) a++, b++;
+        if (*a == *b) return t;
+    }
     return 0;
 }
 
@@ -406,7 +409,7 @@ static int valid(hair_ctx *ctx, const hair_gc *g)
 
 /* ---- the tools' steps ------------------------------------------------------------------ */
 
-static uint32_t shape_step(hair_ctx *ctx, const hair__brush_at *at)
+static uint32_t shape_step(hair_ctx *ctx, const hair__brush_at *at, int *found)
 {
     const hair_brush_desc *d = &ctx->brush_desc;
     uint32_t slot, changed = 0;
@@ -418,6 +421,7 @@ static uint32_t shape_step(hair_ctx *ctx, const hair__brush_at *at)
         if (!in_depth(ctx, slot, d->depth) || (ctx->nodes[slot].flags & HAIR__NODE_BRUSH_FOLLOWS)) continue;
         weigh(ctx, slot, d->falloff, at, &w);
         if (!(w.most > 0)) continue;
+        *found = 1;
         if (d->tool == HAIR_BRUSH_FRIZZ) {
             if (!hair__brush_frizz(ctx, slot, d, at, &w, &fz)) continue;
             adopt(ctx, slot);
@@ -559,7 +563,7 @@ static int subtree_near(hair_ctx *ctx, uint32_t slot, const hair__cut_region *rg
     return 0;
 }
 
-static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg)
+static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg, int *found)
 {
     const hair_brush_desc *d = &ctx->brush_desc;
     uint32_t slot, changed = 0;
@@ -567,10 +571,11 @@ static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg)
         const int leaf = ctx->nodes[slot].first_child == HAIR__NONE;
         hair_gc g;
         int self;
-        uint32_t i;
+        uint32_t i, n;
         if (!in_depth(ctx, slot, d->depth) || (ctx->nodes[slot].flags & HAIR__NODE_BRUSH_FOLLOWS)) continue;
         if (!subtree_near(ctx, slot, rg)) continue;
         self = trim_slot(ctx, slot, rg, leaf, &g);
+        if (self) *found = 1;
         /* a cluster whose sub-tree may reach the cut has its leaves
          * trimmed (trim_followers tests each), even where its own skeleton
          * stays clear of it */
@@ -580,7 +585,9 @@ static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg)
             commit(ctx, i, &g);
             changed++;
         }
-        changed += trim_followers(ctx, i, rg);
+        n = trim_followers(ctx, i, rg);
+        if (n) *found = 1;
+        changed += n;
     }
     return changed;
 }
@@ -642,28 +649,25 @@ hair_result hair_brush_step(hair_ctx *ctx, const hair_brush_sample *sample)
     if ((r = read_sample(HAIR__MSG(ctx), sample, &s, "hair_brush_step")) != HAIR_OK) return r;
     st = &ctx->brush_state;
     st->samples++;
+    st->hit = 0;
     if (ctx->brush_desc.tool == HAIR_BRUSH_CUT && ctx->brush_desc.cut_line) {
         hair__cut_region rg;
         if (!(s.flags & HAIR_BRUSH_RAY))
             return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_brush_step: a cut along a line takes rays (sample.flags HAIR_BRUSH_RAY)");
-        st->hit = line_region(ctx, &s, &rg);
         memcpy(st->center, s.point, sizeof st->center);
         st->radius = 0;
-        if (st->hit) changed = cut_step(ctx, &rg);
-    } else {
-        st->hit = resolve(ctx, &ctx->brush_desc, &s, &at);
-        if (st->hit) {
-            memcpy(st->center, at.center, sizeof st->center);
-            st->radius = at.radius;
-            if (ctx->brush_desc.tool == HAIR_BRUSH_CUT) {
-                hair__cut_region rg;
-                memset(&rg, 0, sizeof rg);
-                memcpy(rg.center, at.center, sizeof rg.center);
-                rg.radius = at.radius;
-                changed = cut_step(ctx, &rg);
-            } else {
-                changed = shape_step(ctx, &at);
-            }
+        if (line_region(ctx, &s, &rg)) changed = cut_step(ctx, &rg, &st->hit);
+    } else if (resolve(ctx, &ctx->brush_desc, &s, &at)) {
+        memcpy(st->center, at.center, sizeof st->center);
+        st->radius = at.radius;
+        if (ctx->brush_desc.tool == HAIR_BRUSH_CUT) {
+            hair__cut_region rg;
+            memset(&rg, 0, sizeof rg);
+            memcpy(rg.center, at.center, sizeof rg.center);
+            rg.radius = at.radius;
+            changed = cut_step(ctx, &rg, &st->hit);
+        } else {
+            changed = shape_step(ctx, &at, &st->hit);
         }
     }
     st->clusters = changed;

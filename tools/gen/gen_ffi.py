@@ -157,9 +157,10 @@ def _evaluate(expr: str, known: Dict[str, object]) -> object:
 
 def _declarator(text: str) -> Decl:
     """One declarator with its type: `const float *positions`,
-    `float points[16][3]`, `hair_ctx **out`, `void`."""
+    `float points[16][3]`, `hair_ctx **out`, `void`, `const struct
+    hair_camera *camera` (a struct defined further down the header)."""
     t = " ".join(text.split())
-    m = re.fullmatch(r"(const\s+)?(\w+)((?:\s*\*\s*(?:const\b\s*)?)*)\s*(\w*)\s*((?:\[\s*\w+\s*\])*)", t)
+    m = re.fullmatch(r"(const\s+)?(?:struct\s+)?(\w+)((?:\s*\*\s*(?:const\b\s*)?)*)\s*(\w*)\s*((?:\[\s*\w+\s*\])*)", t)
     if not m:
         raise HeaderError(f"cannot read the declaration '{t}'")
     const, base, stars, name, dims = m.groups()

@@ -53,6 +53,8 @@ from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
 from .model import STYLES, Cluster, Edit, Model, Scalp
+# brush strokes on the hair tree, frizz
+from .brush import Brush, BrushState, Frizz
 # files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (
@@ -92,6 +94,9 @@ __all__ = [
     "Cluster",
     "Scalp",
     "Edit",
+    "Brush",
+    "BrushState",
+    "Frizz",
     "Pick",
     "UndoState",
     "GC",

@@ -84,6 +84,10 @@ HAIR_STRUCT_FIT_DESC = 47
 HAIR_STRUCT_FIT_STRAND = 48
 HAIR_STRUCT_FIT_CLUSTER = 49
 HAIR_STRUCT_FIT_REPORT = 50
+HAIR_STRUCT_FRIZZ = 51
+HAIR_STRUCT_BRUSH_DESC = 52
+HAIR_STRUCT_BRUSH_SAMPLE = 53
+HAIR_STRUCT_BRUSH_STATE = 54
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
@@ -97,6 +101,24 @@ MAX_NAME = 31
 # strands
 SAMPLING_UV = 0
 SAMPLING_AREA = 1
+
+# edit
+BRUSH_COMB = 1
+BRUSH_LENGTH = 2
+BRUSH_CUT = 3
+BRUSH_PUFF = 4
+BRUSH_SMOOTH = 5
+BRUSH_CLUMP = 6
+BRUSH_FRIZZ = 7
+BRUSH_TOOL_COUNT = 8
+BRUSH_LEAVES = 0xFFFFFFFF
+FALLOFF_SMOOTH = 0
+FALLOFF_LINEAR = 1
+FALLOFF_SPHERE = 2
+FALLOFF_SHARP = 3
+FALLOFF_CONSTANT = 4
+FALLOFF_COUNT = 5
+BRUSH_RAY = 1
 
 # mesh
 MESH_MAX_VERTICES = 1 << 24
@@ -363,6 +385,59 @@ class hair_curl_desc(Structure):
         ("phase", c_float),
         ("ramp", c_float),
         ("radius", c_float),
+    ]
+
+
+class hair_frizz(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("amplitude", c_float),
+        ("frequency", c_float),
+        ("ramp", c_float),
+        ("seed", c_uint32),
+    ]
+
+
+class hair_brush_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("tool", c_int32),
+        ("depth", c_uint32),
+        ("strength", c_float),
+        ("falloff", c_int32),
+        ("move_root", c_int32),
+        ("root_stiffness", c_float),
+        ("cut_line", c_int32),
+        ("frizz", hair_frizz),
+    ]
+
+
+class hair_brush_sample(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("flags", c_uint32),
+        ("point", c_float * 3),
+        ("dir", c_float * 3),
+        ("radius", c_float),
+        ("pressure", c_float),
+        ("drag", c_float * 3),
+        ("viewport_height", c_uint32),
+        ("camera", c_void_p),  # const struct hair_camera *camera
+    ]
+
+
+class hair_brush_state(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("open", c_int32),
+        ("tool", c_int32),
+        ("hit", c_int32),
+        ("center", c_float * 3),
+        ("radius", c_float),
+        ("samples", c_uint32),
+        ("clusters", c_uint32),
+        ("stroke_clusters", c_uint32),
+        ("followers", c_uint32),
     ]
 
 
@@ -692,6 +767,10 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_edit_desc": (HAIR_STRUCT_EDIT_DESC, hair_edit_desc),
     "hair_edit_params": (HAIR_STRUCT_EDIT_PARAMS, hair_edit_params),
     "hair_curl_desc": (HAIR_STRUCT_CURL_DESC, hair_curl_desc),
+    "hair_frizz": (HAIR_STRUCT_FRIZZ, hair_frizz),
+    "hair_brush_desc": (HAIR_STRUCT_BRUSH_DESC, hair_brush_desc),
+    "hair_brush_sample": (HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample),
+    "hair_brush_state": (HAIR_STRUCT_BRUSH_STATE, hair_brush_state),
     "hair_undo_state": (HAIR_STRUCT_UNDO_STATE, hair_undo_state),
     "hair_pick": (HAIR_STRUCT_PICK, hair_pick),
     "hair_mesh_load_desc": (HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc),
@@ -818,6 +897,26 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_cluster_release_temporary", c_int32, [c_void_p, hair_cluster]),
     ("hair_cluster_temporary_binder", hair_cluster, [c_void_p, hair_cluster]),
     ("hair_cluster_paste", c_int32, [c_void_p, hair_cluster, POINTER(hair_cluster), c_uint32]),
+    ("hair_frizz_init", None, [POINTER(hair_frizz)]),
+    ("hair_cluster_set_frizz", c_int32, [c_void_p, hair_cluster, POINTER(hair_frizz)]),
+    ("hair_cluster_get_frizz", c_int32, [c_void_p, hair_cluster, c_int32, POINTER(hair_frizz)]),
+    ("hair_brush_desc_init", None, [POINTER(hair_brush_desc)]),
+    ("hair_brush_sample_init", None, [POINTER(hair_brush_sample)]),
+    ("hair_brush_begin", c_int32, [c_void_p, POINTER(hair_brush_desc)]),
+    ("hair_brush_step", c_int32, [c_void_p, POINTER(hair_brush_sample)]),
+    ("hair_brush_end", c_int32, [c_void_p]),
+    ("hair_brush_cancel", c_int32, [c_void_p]),
+    ("hair_brush_is_open", c_int32, [c_void_p]),
+    ("hair_brush_get_state", None, [c_void_p, POINTER(hair_brush_state)]),
+    ("hair_brush_locate", c_int32, [
+        c_void_p,
+        POINTER(hair_brush_desc),
+        POINTER(hair_brush_sample),
+        POINTER(c_float),
+        POINTER(c_float),
+    ]),
+    ("hair_brush_tool_name", c_char_p, [c_int32]),
+    ("hair_brush_tool_from_name", c_int32, [c_char_p]),
     # undo
     ("hair_undo", c_int32, [c_void_p]),
     ("hair_redo", c_int32, [c_void_p]),
@@ -1043,6 +1142,11 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_cluster_bind_temporary": "hair_ctx",
     "hair_cluster_release_temporary": "hair_ctx",
     "hair_cluster_paste": "hair_ctx",
+    "hair_cluster_set_frizz": "hair_ctx",
+    "hair_brush_begin": "hair_ctx",
+    "hair_brush_step": "hair_ctx",
+    "hair_brush_end": "hair_ctx",
+    "hair_brush_cancel": "hair_ctx",
     "hair_undo": "hair_ctx",
     "hair_redo": "hair_ctx",
     "hair_mesh_set": "hair_mesh",

@@ -30,6 +30,7 @@ import numpy as np
 from . import _ffi
 from . import render as _render
 from ._ffi import lib
+from .brush import Brush, Frizz
 from .cluster import Cluster, Edit
 from .collider import Collider
 from .errors import ArgumentError, HairError, StaleHandleError, StateError, error_for
@@ -753,6 +754,34 @@ class Model:
         """True between Cluster.edit() and the end (or cancel) of that edit."""
         with self._lock:
             return bool(lib.hair_edit_is_open(self._ctx))
+
+    # ---- brush strokes on the hair tree (libhair.brush) -------------------------------
+
+    def brush(self, tool: "str | int", depth: "int | str" = 0, radius: float = 2.0, strength: float = 0.5, **options: Any) -> "Brush":
+        """Opens a brush stroke (libhair.brush.Brush), a context manager taking samples.
+
+        tool: "comb", "length", "cut", "puff", "smooth", "clump" or "frizz";
+        depth: the clusters of that depth (and the leaves above it), or
+        "leaves"; radius in cm (or pixels with camera= and viewport_height=);
+        strength in [-1, 1] (negative inverts length, puff, clump and frizz).
+        options: falloff ("smooth", "linear", "sphere", "sharp",
+        "constant"), move_root, root_stiffness, cut_line, frizz (a
+        libhair.Frizz the frizz brush paints toward), camera (libhair.Camera),
+        viewport_height. Raises ArgumentError (naming the field) or
+        StateError (an edit, a stroke or an update is open).
+
+            with model.brush("comb", depth=0, radius=3) as b:
+                b.stroke(points)
+        """
+        from .brush import Brush
+
+        return Brush(self, tool, depth=depth, radius=radius, strength=strength, **options)
+
+    @property
+    def brush_open(self) -> bool:
+        """True between Model.brush() and the end (or cancel) of that stroke."""
+        with self._lock:
+            return bool(lib.hair_brush_is_open(self._ctx))
 
     # ---- selection (paper §5.3); depth_limit: only depth < limit, 0 = every depth -------
 
