@@ -75,7 +75,8 @@ help:
 	@echo "  make test-demo  the sculpting demo's tests under Xvfb, and its device layer's tests and fuzz slices"
 	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates under TSan"
 	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
-	@echo "  make bench      build $(BUILD)/hair-bench, hair-bench-cpt, hair-bench-fit and hair-bench-devices and run them (one JSON object per line)"
+	@echo "  make bench      build $(BUILD)/hair-bench, hair-bench-brush, hair-bench-cpt, hair-bench-fit and hair-bench-devices and run them"
+	@echo "                  (one JSON object per line)"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=$(FUZZ_SECONDS)"
@@ -292,7 +293,7 @@ render-references: $(BUILD)/gen-render-references
 	$(BUILD)/gen-render-references tests/data/render
 
 CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic \
-                 $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair $(BUILD)/tools-tests
+                 $(BUILD)/hair-bench $(BUILD)/hair-bench-brush $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair $(BUILD)/tools-tests
 # The demo's device layer (demo/devices): its tests (tests/devices, the
 # fixtures in tests/data/devices), plain and under ASan+UBSan, and a bounded
 # slice of each device fuzz target (its seeds and 20,000 fixed mutations,
@@ -331,10 +332,15 @@ test: deps pydeps $(CORE_PROGRAMS) $(DEMO_PROGRAMS)
 
 # ---- bench ----------------------------------------------------------------
 
-$(BUILD)/hair-bench: bench/bench.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
+BENCH_POOL := bench/update_pool.c bench/update_pool.h
+
+$(BUILD)/hair-bench: bench/bench.c $(BENCH_POOL) $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench.c bench/update_pool.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
 
 # CPT build, lookup and avoidance figures (paper §5.4)
+$(BUILD)/hair-bench-brush: bench/bench_brush.c $(BENCH_POOL) $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_brush.c bench/update_pool.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread -lm
+
 $(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
 	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c $(COMMON_TIMING) $(BUILD)/libhair.a
 
@@ -346,8 +352,9 @@ $(BUILD)/hair-bench-fit: bench/bench_fit.c $(COMMON_TIMING) $(COMMON_HDR) $(BUIL
 $(BUILD)/hair-bench-devices: bench/bench_devices.c $(DEVICES_SRC) $(DEVICES_HDR) $(BUILD)/demo/options
 	$(CC) $(DEVICE_CFLAGS) $(HIDAPI_CFLAGS) $(LDFLAGS) -o $@ bench/bench_devices.c $(DEVICES_SRC) $(HIDAPI_LIBS) -lm
 
-bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair-bench-devices
+bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-brush $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair-bench-devices
 	$(BUILD)/hair-bench
+	$(BUILD)/hair-bench-brush
 	$(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench-fit
 	$(BUILD)/hair-bench-devices

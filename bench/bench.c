@@ -19,128 +19,14 @@
  *                 through one binder
  * edit_begin      binding the followers when a drag starts
  */
-#define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
 #include "../common/timing.h"
+#include "update_pool.h"
 
 #include <pthread.h>
-#include <sched.h>
-#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static hair_ctx *new_ctx(void **mem)
-{
-    hair_ctx_desc d;
-    hair_ctx *ctx;
-    size_t bytes;
-    hair_ctx_desc_init(&d);
-    bytes = hair_ctx_size(&d);
-    *mem = malloc(bytes);
-    if (!*mem || hair_ctx_init(&d, *mem, bytes, &ctx) != HAIR_OK) {
-        fprintf(stderr, "hair-bench: cannot make a context\n");
-        exit(1);
-    }
-    return ctx;
-}
-
-static void must(hair_ctx *ctx, hair_result r, const char *what)
-{
-    if (r != HAIR_OK) {
-        fprintf(stderr, "hair-bench: %s: %s: %s\n", what, hair_result_str(r), hair_ctx_message(ctx));
-        exit(1);
-    }
-}
-
-/* ---- a persistent worker pool, as an engine's job system would have ---- */
-
-typedef struct pool {
-    hair_ctx *ctx;
-    int threads;
-    uint32_t count;
-    pthread_barrier_t start, done;
-    pthread_t th[16];
-    int quit;
-} pool;
-
-typedef struct worker_arg {
-    pool *p;
-    int index;
-} worker_arg;
-
-static worker_arg args[16];
-
-/* Each worker on its own core, so figures do not depend on where the
- * scheduler happens to put threads (seen to vary 2.1-3.2 ms unpinned). */
-static void pin_to_cpu(int cpu)
-{
-    cpu_set_t set;
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    CPU_ZERO(&set);
-    CPU_SET(n > 0 ? cpu % (int)n : 0, &set);
-    pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-}
-
-static void *worker(void *a)
-{
-    worker_arg *w = (worker_arg *)a;
-    pool *p = w->p;
-    pin_to_cpu(w->index);
-    for (;;) {
-        uint32_t first, end;
-        pthread_barrier_wait(&p->start);
-        if (p->quit) return NULL;
-        first = (uint32_t)((uint64_t)p->count * (uint64_t)w->index / (uint64_t)p->threads);
-        end = (uint32_t)((uint64_t)p->count * (uint64_t)(w->index + 1) / (uint64_t)p->threads);
-        if (hair_update_range(p->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
-        pthread_barrier_wait(&p->done);
-    }
-}
-
-static void pool_start(pool *p, hair_ctx *ctx, int threads)
-{
-    int i;
-    p->ctx = ctx;
-    p->threads = threads;
-    p->quit = 0;
-    pthread_barrier_init(&p->start, NULL, (unsigned)threads + 1);
-    pthread_barrier_init(&p->done, NULL, (unsigned)threads + 1);
-    for (i = 0; i < threads; i++) {
-        args[i].p = p;
-        args[i].index = i;
-        pthread_create(&p->th[i], NULL, worker, &args[i]);
-    }
-}
-
-static void pool_stop(pool *p)
-{
-    int i;
-    p->quit = 1;
-    pthread_barrier_wait(&p->start);
-    for (i = 0; i < p->threads; i++) pthread_join(p->th[i], NULL);
-    pthread_barrier_destroy(&p->start);
-    pthread_barrier_destroy(&p->done);
-}
-
-/* hair_update on the pool's threads (or the calling one without a pool);
- * returns the seconds prepare took. */
-static double update_on(hair_ctx *ctx, pool *p)
-{
-    double t0 = timing_now(), t1;
-    uint32_t n;
-    must(ctx, hair_update_prepare(ctx, &n), "prepare");
-    t1 = timing_now();
-    if (p) {
-        p->count = n;
-        pthread_barrier_wait(&p->start);
-        pthread_barrier_wait(&p->done);
-    } else {
-        must(ctx, hair_update_range(ctx, 0, n), "update_range");
-    }
-    must(ctx, hair_update_finish(ctx), "finish");
-    return t1 - t0;
-}
 
 /* One full update; returns seconds, and the prepare part in *prep. */
 static double full_update(hair_ctx *ctx, pool *p, double *prep)
@@ -148,7 +34,7 @@ static double full_update(hair_ctx *ctx, pool *p, double *prep)
     double t0, t1;
     hair_strands_invalidate(ctx);
     t0 = timing_now();
-    t1 = update_on(ctx, p);
+    t1 = update_on(ctx, p, NULL);
     if (prep) *prep = t1;
     return timing_now() - t0;
 }
@@ -298,7 +184,7 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
         t0 = timing_now();
         must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
         t_apply[i] = timing_now() - t0;
-        update_on(ctx, p);
+        update_on(ctx, p, NULL);
         t[i] = timing_now() - t0;
     }
     hair_model_get_stats(ctx, &st);

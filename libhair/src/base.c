@@ -72,14 +72,6 @@ float hair__rng_unit(hair__rng *rng)
     return (float)(hair__rng_u32(rng) >> 8) * (1.0f / 16777216.0f);
 }
 
-uint64_t hair__mix64(uint64_t x)
-{
-    x += 0x9E3779B97F4A7C15ull;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    return x ^ (x >> 31);
-}
-
 float hair__hash_unit(uint64_t seed, uint64_t index)
 {
     uint64_t h = hair__mix64(hair__mix64(seed) ^ index);

@@ -80,7 +80,15 @@ typedef struct hair__rng {
 void hair__rng_seed(hair__rng *rng, uint64_t seed);
 uint32_t hair__rng_u32(hair__rng *rng);
 float hair__rng_unit(hair__rng *rng); /* [0,1) */
-uint64_t hair__mix64(uint64_t x);     /* splitmix64 finaliser */
+/* The splitmix64 finaliser; inline, since frizz hashes a strand's noise
+ * lattice with it as the strand is made (frizz.c). */
+static inline uint64_t hair__mix64(uint64_t x)
+{
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
 float hair__hash_unit(uint64_t seed, uint64_t index); /* [0,1), stateless */
 
 #endif /* HAIR_BASE_H */

@@ -445,6 +445,36 @@ static uint32_t shape_step(hair_ctx *ctx, const hair__brush_at *at, int *found)
     return changed;
 }
 
+/* The largest cross-section of g: contour radius times scale. */
+static float widest(const hair_gc *g, uint32_t K)
+{
+    float most = 0;
+    uint32_t k, j;
+    for (k = 0; k < K; k++) {
+        const float s = g->scale_n[k] > g->scale_b[k] ? g->scale_n[k] : g->scale_b[k];
+        for (j = 0; j < HAIR__CS; j++)
+            if ((g->radius[k] + g->offsets[k][j]) * s > most) most = (g->radius[k] + g->offsets[k][j]) * s;
+    }
+    return most;
+}
+
+/* Whether the cut region can reach slot's skeleton or strands: its
+ * bounding sphere grown by its cross-section (twice, for strands outside
+ * every contour), its splines and its frizz. */
+static int near_cut(const hair_ctx *ctx, uint32_t slot, const hair__cut_region *rg)
+{
+    const hair__frizz *f = hair__frizz_of(ctx, slot);
+    float centre[3], r, v[3], dist;
+    bounds(ctx, slot, centre, &r);
+    r += 2 * widest(&ctx->gcs[slot], ctx->K) + (f ? HAIR__FRIZZ_REACH * f->amplitude : 0.0f) + 0.05f;
+    if (!rg->wedge) return hair__dist2(centre, rg->center) <= (r + rg->radius) * (r + rg->radius);
+    v[0] = centre[0] - rg->apex[0];
+    v[1] = centre[1] - rg->apex[1];
+    v[2] = centre[2] - rg->apex[2];
+    dist = hair__dot3(v, rg->normal);
+    return dist <= r && dist >= -r;
+}
+
 /* How far a leaf's strands reach out of its skeleton, in units of its
  * cross-section: the largest r of its strands (strands outside every
  * descendant's contour are owned by the nearest leaf with r > 1, §4.4),
@@ -505,7 +535,7 @@ static uint32_t trim_followers(hair_ctx *ctx, uint32_t i, const hair__cut_region
     for (j = at; j < end; j++) {
         const uint32_t f = ctx->bound_slots[j];
         hair_gc g;
-        if (ctx->nodes[f].first_child != HAIR__NONE) continue;
+        if (ctx->nodes[f].first_child != HAIR__NONE || !near_cut(ctx, f, rg)) continue;
         if (!trim_slot(ctx, f, rg, 1, &g)) continue;
         hair__touch(ctx, f);
         ctx->gcs[f] = g;
@@ -521,45 +551,16 @@ static uint32_t trim_followers(hair_ctx *ctx, uint32_t i, const hair__cut_region
     return n;
 }
 
-/* The largest cross-section of g: contour radius times scale. */
-static float widest(const hair_gc *g, uint32_t K)
-{
-    float most = 0;
-    uint32_t k, j;
-    for (k = 0; k < K; k++) {
-        const float s = g->scale_n[k] > g->scale_b[k] ? g->scale_n[k] : g->scale_b[k];
-        for (j = 0; j < HAIR__CS; j++)
-            if ((g->radius[k] + g->offsets[k][j]) * s > most) most = (g->radius[k] + g->offsets[k][j]) * s;
-    }
-    return most;
-}
-
-/* Whether the cut region can reach anything of slot's sub-tree: the
- * bounding spheres of its clusters, grown by their cross-sections (twice,
- * for strands outside every contour), their splines and their frizz. */
+/* Whether the cut region can reach anything of slot's sub-tree. */
 static int subtree_near(hair_ctx *ctx, uint32_t slot, const hair__cut_region *rg)
 {
     hair__walk w;
     uint32_t i;
+    if (near_cut(ctx, slot, rg)) return 1;
     hair__walk_begin(ctx, &w, ctx->stack);
     hair__walk_subtree(ctx, &w, slot);
-    for (i = 0; i <= w.count; i++) {
-        const uint32_t s = i ? w.at[i - 1] : slot;
-        const hair__frizz *f = hair__frizz_of(ctx, s);
-        float centre[3], r, v[3];
-        bounds(ctx, s, centre, &r);
-        r += 2 * widest(&ctx->gcs[s], ctx->K) + (f ? HAIR__FRIZZ_REACH * f->amplitude : 0.0f) + 0.05f;
-        if (rg->wedge) {
-            float dist;
-            v[0] = centre[0] - rg->apex[0];
-            v[1] = centre[1] - rg->apex[1];
-            v[2] = centre[2] - rg->apex[2];
-            dist = hair__dot3(v, rg->normal);
-            if (dist <= r && dist >= -r) return 1;
-        } else if (hair__dist2(centre, rg->center) <= (r + rg->radius) * (r + rg->radius)) {
-            return 1;
-        }
-    }
+    for (i = 0; i < w.count; i++)
+        if (near_cut(ctx, w.at[i], rg)) return 1;
     return 0;
 }
 

@@ -46,6 +46,21 @@ static float lerp_at(const float *v, uint32_t K, float t)
     return v[i] + a * (v[i + 1] - v[i]);
 }
 
+/* The gap of the skeleton alone at a point of it (gap_at without the
+ * cross-section, from a sample already made). */
+static float point_gap(const hair__cut_region *rg, float side, float margin, const float C[3])
+{
+    float w[3], c0[3], c1[3];
+    if (!rg->wedge) return sqrtf(hair__dist2(C, rg->center)) - rg->radius - margin;
+    w[0] = C[0] - rg->apex[0];
+    w[1] = C[1] - rg->apex[1];
+    w[2] = C[2] - rg->apex[2];
+    hair__cross3(rg->d0, w, c0);
+    hair__cross3(w, rg->d1, c1);
+    if (hair__dot3(c0, rg->normal) < 0 || hair__dot3(c1, rg->normal) < 0) return 1e30f;
+    return side * hair__dot3(w, rg->normal) - margin;
+}
+
 /* How far from the region's edge C(t) lies (> 0 outside: the sphere's
  * outside, the root's side of the plane or outside the wedge), less the
  * cross-section's reach toward it. */
@@ -53,10 +68,16 @@ static float gap_at(const hair_ctx *ctx, const hair_gc *g, const float *frames, 
                     float t)
 {
     const uint32_t K = ctx->K;
-    float C[3], T[3], N[3], B[3], w[3], e = 0, sn, sb, c0[3], c1[3];
-    hair__curve_frame(&g->points[0][0], frames, K, t, C, T, N, B);
-    sn = lerp_at(g->scale_n, K, t);
-    sb = lerp_at(g->scale_b, K, t);
+    float C[3], T[3], N[3], B[3], w[3], e = 0, sn = 1, sb = 1, c0[3], c1[3];
+    /* the frame only where the cross-section counts */
+    if (reach > 0) {
+        hair__curve_frame(&g->points[0][0], frames, K, t, C, T, N, B);
+        sn = lerp_at(g->scale_n, K, t);
+        sb = lerp_at(g->scale_b, K, t);
+    } else {
+        hair__curve_eval(&g->points[0][0], K, t, C, 0);
+        return point_gap(rg, side, margin, C);
+    }
     if (!rg->wedge) {
         if (reach > 0) e = reach * largest_radius(g, K, t) * (sn > sb ? sn : sb);
         return sqrtf(hair__dist2(C, rg->center)) - rg->radius - e - margin;
@@ -77,8 +98,12 @@ static float gap_at(const hair_ctx *ctx, const hair_gc *g, const float *frames, 
 int hair__brush_cut_at(const hair_ctx *ctx, const hair_gc *g, const float *frames, const hair__cut_region *region, float reach, float margin,
                        float *t)
 {
-    const uint32_t K = ctx->K, n = HAIR__CUT_SAMPLES * (K - 1) + 1;
-    float side = 1, lo = 0, hi;
+    const uint32_t K = ctx->K;
+    /* the skeleton alone is scanned at the closest-point samples (8 an
+     * interval, made in one pass); with its cross-section, at 16 frames an
+     * interval */
+    const uint32_t n = reach > 0 ? HAIR__CUT_SAMPLES * (K - 1) + 1 : HAIR__CLOSEST_PER_INTERVAL * (K - 1) + 1;
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES], side = 1, lo = 0, hi;
     uint32_t i, it;
     if (region->wedge) {
         float w[3];
@@ -87,9 +112,12 @@ int hair__brush_cut_at(const hair_ctx *ctx, const hair_gc *g, const float *frame
         w[2] = g->points[0][2] - region->apex[2];
         side = hair__dot3(w, region->normal) < 0 ? -1.0f : 1.0f;
     }
+    if (!(reach > 0)) hair__curve_samples(&g->points[0][0], K, samples);
     for (i = 0; i < n; i++) {
+        const float gap = reach > 0 ? gap_at(ctx, g, frames, region, side, reach, margin, (float)i / (float)(n - 1))
+                                    : point_gap(region, side, margin, samples + 3 * i);
         hi = (float)i / (float)(n - 1);
-        if (gap_at(ctx, g, frames, region, side, reach, margin, hi) > 0) {
+        if (gap > 0) {
             lo = hi;
             continue;
         }

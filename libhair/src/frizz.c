@@ -10,8 +10,11 @@
  * argument, each component in [-1/sqrt 2, 1/sqrt 2], blended between them
  * by 3a^2 - 2a^3, with the part along the strand (its direction at the
  * vertex) taken away, so frizz bends strands without bunching them. The
- * lattice and the phase phi come from the frizz's seed and the strand's
- * root sample alone (splitmix64 hashes), so a strand's frizz is the same on
+ * phase phi is a whole number of vertices, fewer than one wave spans, so
+ * that the strands of a leaf share one table of lattice intervals and
+ * blends (hair__frizz_prepare) and a vertex costs a few multiplies. The
+ * lattice and the phase come from the frizz's seed and the strand's root
+ * sample alone (splitmix64 hashes), so a strand's frizz is the same on
  * every update, after a save and load, and wherever a reassignment puts it.
  * The root (ramp 0) stays on the scalp. A cluster has a frizz of its own
  * when its frequency is set (> 0); an amplitude of 0 then keeps its
@@ -20,10 +23,6 @@
 #include "frizz.h"
 #include "journal.h"
 #include "tree.h"
-
-/* Most lattice points a strand's noise uses: its argument runs over
- * [phi, frequency + phi), phi < 1. */
-#define HAIR__FRIZZ_LATTICE ((uint32_t)HAIR__FRIZZ_MAX_FREQUENCY + 3u)
 
 const hair__frizz *hair__frizz_of(const hair_ctx *ctx, uint32_t slot)
 {
@@ -40,45 +39,78 @@ static float lattice_component(uint64_t h, unsigned shift)
     return 0.70710678f * (2.0f * unit - 1.0f);
 }
 
-void hair__frizz_apply(const hair__frizz *f, uint32_t sample, float *verts, uint32_t count)
+void hair__frizz_prepare(const hair__frizz *f, uint32_t count, hair__frizz_table *t)
 {
-    float lattice[HAIR__FRIZZ_LATTICE][3], prev[3], phi;
-    const uint64_t key = hair__mix64(((uint64_t)f->seed << 32) ^ (uint64_t)sample);
-    const uint32_t points = (uint32_t)f->frequency + 3u;
     const float S = (float)(count - 1), inv_span = 1.0f / (1.0f - f->ramp);
-    uint32_t i, j;
-    int c;
-    if (count < 2) return;
-    for (i = 0; i < points && i < HAIR__FRIZZ_LATTICE; i++) {
+    uint32_t i, j, per_wave;
+    t->count = count;
+    /* a strand's phase: a whole number of vertices, of those one wave spans */
+    per_wave = (uint32_t)(S / f->frequency) + 1;
+    t->phases = per_wave < count ? per_wave : count;
+    for (i = 0; i < count + t->phases - 1; i++) {
+        const float x = f->frequency * ((float)i / S);
+        const uint32_t k = (uint32_t)x;
+        const float a = x - (float)k;
+        t->k[i] = (unsigned char)k;
+        t->s[i] = a * a * (3.0f - 2.0f * a);
+    }
+    t->points = (uint32_t)t->k[count + t->phases - 2] + 2;
+    /* vertex 0, the root, never moves */
+    for (t->first = 1; t->first < count && !((float)t->first / S > f->ramp); t->first++) {}
+    for (j = 0; j < count; j++) t->w[j] = j < t->first ? 0.0f : f->amplitude * (((float)j / S - f->ramp) * inv_span);
+}
+
+void hair__frizz_apply(const hair__frizz *f, const hair__frizz_table *t, uint32_t sample, float *verts)
+{
+    float lattice[HAIR__FRIZZ_LATTICE][3], dx[HAIR_MAX_SEGMENTS + 1], dy[HAIR_MAX_SEGMENTS + 1], dz[HAIR_MAX_SEGMENTS + 1];
+    const uint64_t key = hair__mix64(((uint64_t)f->seed << 32) ^ (uint64_t)sample);
+    const unsigned char *k;
+    const float *s;
+    const int n = (int)t->count - 1, f0 = (int)t->first;
+    uint32_t i;
+    int q;
+    for (i = 0; i < t->points; i++) {
         const uint64_t h = hair__mix64(key + (uint64_t)(i + 1));
         lattice[i][0] = lattice_component(h, 0);
         lattice[i][1] = lattice_component(h, 21);
         lattice[i][2] = lattice_component(h, 42);
     }
-    phi = (float)(hair__mix64(key) >> 40) * (1.0f / 16777216.0f);
-    memcpy(prev, verts, sizeof prev);
-    for (j = 1; j < count; j++) {
-        float *v = verts + 3u * j, t = (float)j / S, w = (t - f->ramp) * inv_span, x, a, s, d[3], T[3], tt;
-        const float *next = j + 1 < count ? v + 3 : v;
-        uint32_t k;
-        /* the strand's direction at j from the vertices before any frizz:
-         * j - 1 (kept in prev) and j + 1 (not displaced yet) */
-        for (c = 0; c < 3; c++) T[c] = next[c] - prev[c];
-        memcpy(prev, v, sizeof prev);
-        if (!(w > 0)) continue;
-        x = f->frequency * t + phi;
-        k = (uint32_t)x;
-        if (k + 1 >= points) k = points - 2;
-        a = x - (float)k;
-        s = a * a * (3.0f - 2.0f * a);
-        for (c = 0; c < 3; c++) d[c] = lattice[k][c] + s * (lattice[k + 1][c] - lattice[k][c]);
-        tt = T[0] * T[0] + T[1] * T[1] + T[2] * T[2];
-        if (tt > 0) {
-            const float along = (d[0] * T[0] + d[1] * T[1] + d[2] * T[2]) / tt;
-            for (c = 0; c < 3; c++) d[c] -= along * T[c];
-        }
-        w *= f->amplitude;
-        for (c = 0; c < 3; c++) v[c] += w * d[c];
+    /* the strand's phase shifts it along the shared table */
+    k = t->k + hair__mix64(key) % t->phases;
+    s = t->s + (k - t->k);
+    /* In passes without a dependency from one vertex to the next: the
+     * noise; the part along the strand taken away (its direction at q from
+     * the vertices before any frizz, q - 1 and q + 1; 1e-30: a zero
+     * direction takes nothing away, its dot being 0 too); the displacement
+     * added. */
+    for (q = f0; q <= n; q++) {
+        const float *l0 = lattice[k[q]], *l1 = lattice[k[q] + 1];
+        dx[q] = t->w[q] * (l0[0] + s[q] * (l1[0] - l0[0]));
+        dy[q] = t->w[q] * (l0[1] + s[q] * (l1[1] - l0[1]));
+        dz[q] = t->w[q] * (l0[2] + s[q] * (l1[2] - l0[2]));
+    }
+    for (q = f0; q < n; q++) {
+        const float *v = verts + 3 * q;
+        const float t0 = v[3] - v[-3], t1 = v[4] - v[-2], t2 = v[5] - v[-1];
+        const float along = (dx[q] * t0 + dy[q] * t1 + dz[q] * t2) / (t0 * t0 + t1 * t1 + t2 * t2 + 1e-30f);
+        dx[q] -= along * t0;
+        dy[q] -= along * t1;
+        dz[q] -= along * t2;
+    }
+    if (f0 <= n) {
+        /* the tip: its direction from the vertex before */
+        const float *v = verts + 3 * n;
+        const float t0 = v[0] - v[-3], t1 = v[1] - v[-2], t2 = v[2] - v[-1];
+        const float along = (dx[n] * t0 + dy[n] * t1 + dz[n] * t2) / (t0 * t0 + t1 * t1 + t2 * t2 + 1e-30f);
+        dx[n] -= along * t0;
+        dy[n] -= along * t1;
+        dz[n] -= along * t2;
+    }
+    for (q = f0; q <= n; q++) {
+        float *v = verts + 3 * q;
+        v[0] += dx[q];
+        v[1] += dy[q];
+        v[2] += dz[q];
     }
 }
 

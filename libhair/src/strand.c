@@ -244,6 +244,7 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
     float tab[HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
+    hair__frizz_table frizz_table;
     uint32_t i, end;
     /* no message: concurrent calls must not write shared state */
     if (!ctx || !ctx->update_open) return ctx ? HAIR_E_STATE : HAIR_E_ARGUMENT;
@@ -264,12 +265,13 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
             float *frames_out = i == nd->first_strand ? ctx->frames + (size_t)owner * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS : NULL;
             const hair__frizz *frizz = hair__frizz_of(ctx, owner);
             if (frizz && !(frizz->amplitude > 0)) frizz = NULL;
+            if (frizz) hair__frizz_prepare(frizz, vps, &frizz_table);
             hair__gc_tabulate(ctx, owner, tab, frames_out);
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (; i < run_end; i++) {
                 float *out = ctx->positions + (size_t)i * vps * 3;
                 strand_generate(ctx, i, tab, out);
-                if (frizz) hair__frizz_apply(frizz, ctx->out_sample[i], out, vps);
+                if (frizz) hair__frizz_apply(frizz, &frizz_table, ctx->out_sample[i], out);
                 /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
                  * CPT is only read, so ranges may run at once */
                 if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
