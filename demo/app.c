@@ -95,6 +95,10 @@ int app_init(app *a, uint32_t max_strands)
     a->sel_cp = 4;
     a->depth_limit = 1;
     a->falloff = 2;
+    a->brush.tool = HAIR_BRUSH_COMB;
+    a->brush.radius_px = 40;
+    a->brush.strength = 0.6f;
+    a->brush.frizz = 0.5f;
     a->sub_count = 4;
     a->sub_rho = 1.4f;
     a->curl_turns = 2;

@@ -59,6 +59,18 @@ typedef struct render_settings {
     int fit_error_view;    /* after an import as editable hair: 0 off, 1 per strand, 2 per leaf */
 } render_settings;
 
+/* The brush of the 3D view (brush_tool.c, ui_brush.c): strokes on the
+ * hair tree through hair_brush_*. */
+typedef struct brush_settings {
+    int on;              /* the 3D view brushes (else it picks and edits) */
+    int tool;            /* HAIR_BRUSH_* */
+    int depth;           /* the clusters of this depth; -1 the leaves */
+    float radius_px;     /* radius on screen, pixels */
+    float strength;      /* [-1, 1] */
+    int cut_line;        /* cut along the line the stroke draws */
+    float frizz;         /* cm the frizz brush paints toward */
+} brush_settings;
+
 struct render_cache; /* render_gl.c */
 struct devices;      /* devices.c: 3D mice and pen tablets */
 typedef struct fit_import fit_import; /* import_fit.c */
@@ -94,6 +106,11 @@ typedef struct app {
     hair_cluster binder;
     int dragging;          /* an edit is open from a mouse drag */
     float drag_start[2];
+    brush_settings brush;
+    int brushing;          /* a stroke is open: BRUSH_BY_* (0: none) */
+    float brush_last[2];   /* window pixels of the stroke's last sample */
+    int brush_shown;       /* the circle under the pointer is valid */
+    float brush_center[3], brush_radius_cm; /* where the brush is, on the hair */
 
     /* files */
     char path[APP_PATH_MAX];     /* "" = untitled */
@@ -188,6 +205,18 @@ int app_edit_step(app *a, const hair_edit_params *p);
 int app_edit_end(app *a);
 /* drag_tool.c: a drag of (dx, dy) pixels from its start as the chosen tool's edit step */
 void drag_tool_params(app *a, float dx, float dy, hair_edit_params *p);
+/* brush_tool.c: a brush stroke from window positions (the mouse, the pen
+ * with pressure in [0, 1], the script), one undo step; the circle the
+ * brush would make at a position (app_brush_hover: a->brush_shown) */
+#define BRUSH_BY_MOUSE 1
+#define BRUSH_BY_PEN 2
+#define BRUSH_BY_SCRIPT 3
+int app_brush_begin(app *a, int by);
+int app_brush_sample(app *a, float px, float py, float pressure);
+int app_brush_end(app *a);
+void app_brush_hover(app *a, float px, float py);
+/* the script's `brush TOOL DEPTH RADIUS STRENGTH x0 y0 x1 y1 STEPS` */
+int app_brush_stroke(app *a, int32_t tool, int depth, float radius_px, float strength, const float from[2], const float to[2], uint32_t steps);
 int app_move(app *a, float dx, float dy, float dz);
 int app_scale(app *a, float sn, float sb, float r);
 int app_twist(app *a, float angle);
@@ -234,6 +263,7 @@ void ui_tree(app *a);
 void ui_tools(app *a);
 void ui_render(app *a);
 void ui_scalp(app *a);
+void ui_brush(app *a);
 int ui_files(app *a, int close_requested);
 void ui_viewport_input(app *a);
 void ui_keys(app *a, int key, int mods);

@@ -2,7 +2,12 @@
  * What the devices do in the demo (paper §5.1 editing, through the same
  * edit path as the mouse):
  *
- * Pen. Touching down where a control point is picks it and begins an edit
+ * Pen, brush mode (the Brush panel): touching down begins a brush stroke
+ * (brush_tool.c) and every report of the pen on the tablet is a sample,
+ * its pressure scaling the brush's strength and, with the device setting,
+ * its radius; lifting ends the stroke, one undo step.
+ *
+ * Pen, otherwise. Touching down where a control point is picks it and begins an edit
  * with the chosen tool (drag_tool.c), as a mouse click does; the stroke's
  * drag is the pen's motion weighted by its pressure (strength), and the
  * edit's falloff follows the stroke's peak pressure (radius: the edit is
@@ -65,6 +70,19 @@ static float pen_falloff(app *a, float peak)
     return floorf(f / FALLOFF_STEP + 0.5f) * FALLOFF_STEP;
 }
 
+/* Brush mode: the pen's pressure scales the strength (pen_strength) and
+ * the radius (pen_radius) of each sample; the radius setting is the
+ * panel's, put back after the sample. */
+static void pen_brush_sample(app *a, const pen_event *e)
+{
+    devices *d = a->devices;
+    const float keep = a->brush.radius_px;
+    a->brush.radius_px = keep * pen_radius(&d->settings.pen, e->pressure);
+    if (a->brush.radius_px < 1) a->brush.radius_px = 1;
+    app_brush_sample(a, d->pen_pos[0], d->pen_pos[1], pen_strength(&d->settings.pen, e->pressure));
+    a->brush.radius_px = keep;
+}
+
 static void pen_down(app *a, int slot, const pen_event *e)
 {
     devices *d = a->devices;
@@ -77,6 +95,13 @@ static void pen_down(app *a, int slot, const pen_event *e)
         return;
     }
     if (d->cursor_follows_pen && d->cursor_over_panel) return; /* the desktop's click goes to the panel */
+    if (a->brush.on) {
+        if (app_brush_begin(a, BRUSH_BY_PEN) == 0) {
+            d->pen_gesture = GESTURE_BRUSH;
+            pen_brush_sample(a, e);
+        }
+        return;
+    }
     if (hair_edit_is_open(a->ctx)) {
         app_status(a, "pen: another edit is open");
         return;
@@ -111,6 +136,7 @@ static void pen_edit_step(app *a, const pen_event *e, const float delta[2])
 static void pen_up(app *a)
 {
     devices *d = a->devices;
+    if (d->pen_gesture == GESTURE_BRUSH && app_brush_end(a) == 0) d->pen_strokes++;
     if (d->pen_gesture == GESTURE_EDIT) {
         if (d->pen_drag[0] == 0 && d->pen_drag[1] == 0) {
             hair_edit_cancel(a->ctx); /* a tap selects: no undo step */
@@ -155,6 +181,7 @@ void sculpt_pen_event(app *a, int slot, const pen_event *e)
     case PEN_PHASE_MOVE:
         if (d->pen_slot != slot) break;
         if (d->pen_gesture == GESTURE_EDIT) pen_edit_step(a, e, delta);
+        if (d->pen_gesture == GESTURE_BRUSH) pen_brush_sample(a, e);
         if (d->pen_gesture == GESTURE_ORBIT) camera_orbit(&a->cam, delta[0], delta[1]);
         if (d->pen_gesture == GESTURE_PAN) camera_pan(&a->cam, a->width, a->height, delta[0], delta[1]);
         break;

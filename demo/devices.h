@@ -51,6 +51,7 @@ typedef struct device_slot {
 #define GESTURE_EDIT 1   /* an edit of the picked control point: one undo step */
 #define GESTURE_ORBIT 2
 #define GESTURE_PAN 3
+#define GESTURE_BRUSH 4  /* a brush stroke (brush mode): one undo step */
 
 typedef struct devices {
     device_slot slot[DEVICES_MAX];

@@ -137,6 +137,7 @@ static void frame(app *a, int mode)
         ui_tools(a);
         ui_render(a);
         ui_scalp(a);
+        ui_brush(a);
         ui_devices(a);
         if (ui_files(a, g_close_requested)) g_quit = 1; /* last: its modals stay on top */
         g_close_requested = 0;

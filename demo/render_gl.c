@@ -328,6 +328,38 @@ static void draw_lines(const float *v, size_t n, float r, float g, float b, floa
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+/* The brush's circle on the hair (brush_tool.c): its radius around where
+ * it is, in the plane facing the eye, drawn over everything. */
+static void draw_brush(app *a)
+{
+    float eye[3], f[3], r[3], u[3], len;
+    int i;
+    camera_eye(&a->cam, eye);
+    for (i = 0; i < 3; i++) f[i] = a->brush_center[i] - eye[i];
+    /* r = f x y (horizontal on screen), u = r x f */
+    len = sqrtf(f[2] * f[2] + f[0] * f[0]);
+    r[0] = len > 1e-6f ? f[2] / len : 1.0f;
+    r[1] = 0;
+    r[2] = len > 1e-6f ? -f[0] / len : 0.0f;
+    u[0] = r[1] * f[2] - r[2] * f[1];
+    u[1] = r[2] * f[0] - r[0] * f[2];
+    u[2] = r[0] * f[1] - r[1] * f[0];
+    len = sqrtf(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (i = 0; i < 3; i++) u[i] /= len > 0 ? len : 1.0f;
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(1, 0.55f, 0.2f, a->brushing ? 0.95f : 0.6f);
+    glBegin(GL_LINE_LOOP);
+    for (i = 0; i < 48; i++) {
+        const float t = 6.2831853f * (float)i / 48.0f, c = a->brush_radius_cm * cosf(t), sn = a->brush_radius_cm * sinf(t);
+        glVertex3f(a->brush_center[0] + c * r[0] + sn * u[0], a->brush_center[1] + c * r[1] + sn * u[1], a->brush_center[2] + c * r[2] + sn * u[2]);
+    }
+    glEnd();
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+}
+
 static void draw_overlays(app *a)
 {
     render_cache *rc = a->rc;
@@ -361,6 +393,7 @@ static void draw_overlays(app *a)
             glEnable(GL_DEPTH_TEST);
         }
     }
+    if (a->brush.on && a->brush_shown) draw_brush(a);
     a->stats.overlay = (app_now() - t0) * 1e3;
 }
 

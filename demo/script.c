@@ -8,6 +8,10 @@
  *   depth N   falloff F   whole 0|1   collide FLAGS (head avoidance: 1 strands, 2 skeletons, 3 both, 0 off)
  *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
  *   copy   paste   binder   bind   release   rename NAME   delete   undo   redo
+ *   brush TOOL DEPTH RADIUS STRENGTH x0 y0 x1 y1 STEPS   (a stroke of STEPS samples from window pixel (x0, y0)
+ *            to (x1, y1): TOOL comb|length|cut|puff|smooth|clump|frizz, DEPTH a depth or "leaves", RADIUS pixels)
+ *   brush-mode 0|1 (the 3D view's mouse and the pen brush)
+ *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM   (the Brush panel)
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
@@ -29,7 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_ARGS 8
+#define MAX_ARGS 12
 
 static int tokenize(char *s, char **argv)
 {
@@ -172,6 +176,33 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "collide")) return want(a, c, argc, 1) ? -1 : app_set_collision(a, U(1));
     if (!strcmp(c, "rename")) return want(a, c, argc, 1) ? -1 : app_rename(a, a->sel, argv[1]);
     if (!strcmp(c, "delete")) return app_delete(a);
+    if (!strcmp(c, "brush")) {
+        float from[2], to[2];
+        int32_t tool;
+        int depth;
+        if (want(a, c, argc, 9)) return -1;
+        if (!(tool = hair_brush_tool_from_name(argv[1]))) {
+            app_status(a, "script: brush %s: no such tool (comb, length, cut, puff, smooth, clump, frizz)", argv[1]);
+            return -1;
+        }
+        depth = !strcmp(argv[2], "leaves") ? -1 : (int)U(2);
+        from[0] = F(5); from[1] = F(6); to[0] = F(7); to[1] = F(8);
+        if (frame) frame(a, 1); /* the view must be current */
+        return app_brush_stroke(a, tool, depth, F(3), F(4), from, to, U(9));
+    }
+    if (!strcmp(c, "brush-mode")) return flag(a, &bad, argc, argv, &a->brush.on);
+    if (!strcmp(c, "brush-option")) { /* what the Brush panel sets */
+        int32_t tool;
+        if (want(a, c, argc, 2)) return -1;
+        if (!strcmp(argv[1], "cut-line")) { a->brush.cut_line = B(2); return 0; }
+        if (!strcmp(argv[1], "frizz")) { a->brush.frizz = F(2); return 0; }
+        if (!strcmp(argv[1], "radius")) { a->brush.radius_px = F(2); return 0; }
+        if (!strcmp(argv[1], "strength")) { a->brush.strength = F(2); return 0; }
+        if (!strcmp(argv[1], "depth")) { a->brush.depth = !strcmp(argv[2], "leaves") ? -1 : (int)U(2); return 0; }
+        if (!strcmp(argv[1], "tool") && (tool = hair_brush_tool_from_name(argv[2])) != 0) { a->brush.tool = tool; return 0; }
+        app_status(a, "script: brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM");
+        return -1;
+    }
     if (!strcmp(c, "undo")) return app_undo(a);
     if (!strcmp(c, "redo")) return app_redo(a);
     if (!strcmp(c, "strands")) return want(a, c, argc, 2) ? -1 : app_configure_strands(a, U(1), U(2));

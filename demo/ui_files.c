@@ -239,4 +239,9 @@ void ui_keys(app *a, int key, int mods)
     else if (key == '1') a->tool = TOOL_MOVE;
     else if (key == '2') a->tool = TOOL_SCALE;
     else if (key == '3') a->tool = TOOL_TWIST;
+    else if (key == 'B' && !a->brushing) {
+        a->brush.on = !a->brush.on;
+        a->brush_shown = 0;
+        app_status(a, a->brush.on ? "brush: left drag strokes with the %s brush (Brush panel)" : "%s brush off: the view picks and edits", hair_brush_tool_name(a->brush.tool));
+    }
 }

@@ -3,8 +3,11 @@
  * under the cursor (hair_select_ray, depth filter applied); dragging it
  * moves, scales or twists its cluster with the chosen tool as one edit
  * (one undo step, drag_tool.c); dragging empty space orbits, the right
- * button pans. While a pen or 3D mouse holds the pointer or an edit
- * (devices.c), clicks here start nothing.
+ * button pans. In brush mode (the Brush panel, key B) a left drag is a
+ * brush stroke (brush_tool.c, one undo step), the brush drawn as a circle
+ * on the hair under the cursor, and the middle button orbits. While a pen
+ * or 3D mouse holds the pointer or an edit (devices.c), clicks here start
+ * nothing.
  */
 #include "app.h"
 #include "devices.h"
@@ -15,6 +18,21 @@
 static int orbiting, panning;
 static float last[2];
 
+/* Brush mode: a left drag strokes; the circle follows the cursor. */
+static void brush_input(app *a, int free_view, const ImVec2 *m)
+{
+    if (igIsMouseClicked(ImGuiMouseButton_Left, false) && free_view && app_brush_begin(a, BRUSH_BY_MOUSE) == 0) app_brush_sample(a, m->x, m->y, 1.0f);
+    if (a->brushing == BRUSH_BY_MOUSE) {
+        if (!igIsMouseDown(ImGuiMouseButton_Left)) app_brush_end(a);
+        else if (m->x != a->brush_last[0] || m->y != a->brush_last[1]) app_brush_sample(a, m->x, m->y, 1.0f);
+    }
+    if (!a->brushing) {
+        if (free_view) app_brush_hover(a, m->x, m->y);
+        else if (!devices_own_pointer(a)) a->brush_shown = 0;
+    }
+    if (igIsMouseClicked(ImGuiMouseButton_Middle, false) && free_view) orbiting = 2;
+}
+
 
 void ui_viewport_input(app *a)
 {
@@ -23,7 +41,8 @@ void ui_viewport_input(app *a)
      * come from the tablet's own reports (device_sculpt.c), not twice */
     int free_view = !igIsWindowHovered(ImGuiHoveredFlags_AnyWindow) && !devices_own_pointer(a);
     igGetMousePos(&m);
-    if (igIsMouseClicked(ImGuiMouseButton_Left, false) && free_view) {
+    if (a->brush.on || a->brushing == BRUSH_BY_MOUSE) brush_input(a, free_view, &m);
+    else if (igIsMouseClicked(ImGuiMouseButton_Left, false) && free_view) {
         if (app_pick(a, m.x, m.y) == 0 && app_edit_begin(a) == 0) {
             a->dragging = 1;
             a->drag_start[0] = m.x;
@@ -52,7 +71,7 @@ void ui_viewport_input(app *a)
         }
     }
     if (orbiting) {
-        if (igIsMouseDown(ImGuiMouseButton_Left)) camera_orbit(&a->cam, m.x - last[0], m.y - last[1]);
+        if (igIsMouseDown(orbiting == 2 ? ImGuiMouseButton_Middle : ImGuiMouseButton_Left)) camera_orbit(&a->cam, m.x - last[0], m.y - last[1]);
         else orbiting = 0;
     }
     if (panning) {

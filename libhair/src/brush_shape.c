@@ -186,11 +186,12 @@ int hair__brush_smooth(const hair_ctx *ctx, const hair_brush_desc *desc, const h
     uint32_t k;
     int moved = 0, c;
     (void)desc;
-    /* one Jacobi step of the umbrella operator, at most halfway: each
-     * interior point toward the mean of its neighbours, the tip toward the
-     * straight continuation of the segment before it */
+    /* one Jacobi step of the umbrella operator, twice per radius travelled
+     * at full strength and at most halfway a sample: each interior point
+     * toward the mean of its neighbours, the tip toward the straight
+     * continuation of the segment before it */
     for (k = 1; k < K; k++) {
-        const float lambda = 0.5f * at->strength * at->travel * w->w[k];
+        const float step = 2 * at->strength * at->travel * w->w[k], lambda = step < 0.5f ? step : 0.5f;
         if (!(lambda > 0)) continue;
         for (c = 0; c < 3; c++) {
             /* K >= 4: the tip has two points before it */

@@ -2,7 +2,9 @@
 # The demo under Xvfb (Mesa's software GL): runs tests/demo/basic.script
 # headless, then checks its screenshots with compare-shots (hair region not
 # empty, a twist changes it, undo gives the first picture back) and the
-# files it wrote; then tests/demo/devices.script, which replays recorded pen
+# files it wrote; then tests/demo/brush.script, a stroke of every brush
+# tool, each changing the picture and undone in one step bit for bit; then
+# tests/demo/devices.script, which replays recorded pen
 # and 3D-mouse streams (tests/demo/*.hid) into the demo, and checks what
 # they did to the model, each undone in one step bit for bit. Usage:
 # run-demo-test.sh BUILD_DIR. Prints "N passed, N failed, N skipped";
@@ -160,6 +162,39 @@ printf 'load builtin:default\nfit %s/junk.tfx\n' "$out" > "$out/fitjunk.script"
 fails_with "import as editable hair of a file in no known format fails, naming it" "$out/fitjunk.script" "junk.tfx"
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
+# brushes on the hair tree: a stroke of each tool from the script, one
+# undo step each, bit for bit; a pen stroke in brush mode (tests/demo/brush.script)
+sed "s#OUT#$out#g" tests/demo/brush.script > "$out/brush.script"
+if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/brush.script" 2>&1); then
+    ok "brush session runs (comb, length, cut, puff, smooth, clump, frizz, a cut along a line, the pen in brush mode)"
+else
+    bad "brush session runs"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+for t in comb length cut puff clump frizz; do
+    shots "$out/brush-head.exr" "$out/brush-before.exr" "$out/brush-$t.exr" "$out/brush-before.exr" "the $t brush"
+done
+shots "$out/brush-head.exr" "$out/brush-kinked.exr" "$out/brush-smooth.exr" "$out/brush-smooth-undo.exr" "the smooth brush"
+for t in comb length cut puff clump frizz line pen; do
+    if [ -s "$out/brush-before.hairmodel" ] && cmp -s "$out/brush-before.hairmodel" "$out/brush-$t-undo.hairmodel"; then
+        ok "one undo after the $t stroke restores the model bit for bit"
+    else
+        bad "one undo after the $t stroke restores the model bit for bit"
+    fi
+done
+if [ -s "$out/brush-kinked.hairmodel" ] && cmp -s "$out/brush-kinked.hairmodel" "$out/brush-smooth-undo.hairmodel"; then
+    ok "one undo after the smooth stroke restores the model bit for bit"
+else
+    bad "one undo after the smooth stroke restores the model bit for bit"
+fi
+differ() { # NAME A B: two models that must not be the same
+    if [ -s "$out/$2" ] && [ -s "$out/$3" ] && ! cmp -s "$out/$2" "$out/$3"; then ok "$1"; else bad "$1"; fi
+}
+differ "a cut along a line drawn in the view changes the model" brush-line.hairmodel brush-before.hairmodel
+differ "the pen's stroke in brush mode changes the model" brush-pen.hairmodel brush-before.hairmodel
+differ "frizz is saved with the model" brush-frizz.hairmodel brush-before.hairmodel
+printf 'load builtin:default\nbrush perm 0 40 1 10 10 20 20 4\n' > "$out/badbrush.script"
+fails_with "an unknown brush tool fails the run, naming the tools" "$out/badbrush.script" "brush perm: no such tool (comb, length"
 # 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)
 sed "s#OUT#$out#g" tests/demo/devices.script > "$out/devices.script"
 if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/devices.script" 2>&1); then
@@ -177,9 +212,6 @@ same_model "one undo after the 3D-mouse twist restores the model bit for bit" "$
 same_model "two 3D-mouse gestures (each back to the centre) are two undo steps" "$out/dev-two-twists-undo.hairmodel"
 same_model "a stroke cut off by unplugging is one undo step" "$out/dev-unplug-undo.hairmodel"
 same_model "one undo after the stroke scaling the radius only too" "$out/dev-pen-radius-undo.hairmodel"
-differ() { # NAME A B: two edited models that must not be the same
-    if [ -s "$out/$2" ] && [ -s "$out/$3" ] && ! cmp -s "$out/$2" "$out/$3"; then ok "$1"; else bad "$1"; fi
-}
 differ "pressure scales the pen's edit strength (strength only vs no scaling)" dev-pen-strength.hairmodel dev-pen-flat.hairmodel
 differ "pressure scales the pen's edit radius (radius only vs no scaling)" dev-pen-radius.hairmodel dev-pen-flat.hairmodel
 differ "strength and radius together edit otherwise than the strength alone" dev-pen.hairmodel dev-pen-strength.hairmodel

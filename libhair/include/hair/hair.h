@@ -883,12 +883,16 @@ HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c,
  *           drawn in the view): every cluster crossing it there is trimmed
  *           so that no strand reaches past it. Strength and pressure are
  *           not used
- *   PUFF    control points near the root rise along the scalp's normal
- *           (flatten toward it with strength < 0), then lengths restored
+ *   PUFF    control points near the root rise along the scalp's normal,
+ *           half the radius per radius travelled at the root and falling as
+ *           (1 - t)^2 (flatten toward it with strength < 0), then lengths
+ *           restored
  *   SMOOTH  Laplacian smoothing of control points along each skeleton
- *           (each toward the mean of its neighbours), then lengths restored
- *   CLUMP   S_N and S_B scaled down toward the tip, so the children and
- *           strands of the clusters gather (spread with strength < 0)
+ *           (each toward the mean of its neighbours, all the way over one
+ *           radius travelled at strength 1), then lengths restored
+ *   CLUMP   S_N and S_B scaled down toward the tip, halved at the tip per
+ *           radius travelled at strength 1, so the children and strands of
+ *           the clusters gather (spread with strength < 0)
  *   FRIZZ   the clusters' own frizz moves toward desc.frizz (amplitude
  *           toward 0 with strength < 0); followers are not moved
  * Control point 0 stays where it is unless move_root (comb, puff, smooth). */
