@@ -984,6 +984,10 @@ static void brush_bad_input(void)
     CHECK(hair_brush_begin(ctx, &d) == HAIR_E_ARGUMENT);
     CHECK(strstr(hair_ctx_message(ctx), "root_stiffness") != NULL);
     d.root_stiffness = 0.25f;
+    d.move_root = 1;
+    CHECK(hair_brush_begin(ctx, &d) == HAIR_E_ARGUMENT);
+    CHECK(strstr(hair_ctx_message(ctx), "move_root") != NULL);
+    d.move_root = 0;
     d.frizz.ramp = 1;
     CHECK(hair_brush_begin(ctx, &d) == HAIR_E_ARGUMENT);
     CHECK(strstr(hair_ctx_message(ctx), "frizz.ramp") != NULL);

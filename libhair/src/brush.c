@@ -124,6 +124,11 @@ static hair_result read_desc(char *msg, size_t cap, const hair_brush_desc *in, h
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: root_stiffness = %g must be in [0, 1]", what, (double)d->root_stiffness);
     if (d->move_root != 0 && d->move_root != 1)
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: move_root = %d must be 0 or 1", what, (int)d->move_root);
+    /* a moved root must slide over the scalp and take its scalp contour
+     * (and its followers' roots and contours) along, or strands would grow
+     * from where the cluster no longer is: until that lands, refused */
+    if (d->move_root)
+        return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: move_root = 1: brushes keep control point 0 on the scalp (roots cannot slide over it yet)", what);
     if (d->cut_line != 0 && d->cut_line != 1)
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: cut_line = %d must be 0 or 1", what, (int)d->cut_line);
     return hair__frizz_check(msg, cap, &d->frizz, what);

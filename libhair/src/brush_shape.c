@@ -122,8 +122,8 @@ int hair__brush_comb(const hair_ctx *ctx, const hair_brush_desc *desc, const hai
     const hair_gc was = *g;
     uint32_t k;
     int moved = 0, c;
-    for (k = desc->move_root ? 0 : 1; k < K; k++) {
-        const float a = at->strength * w->w[k] * (k ? root_weight(t_of(k, K), desc->root_stiffness) : 1.0f);
+    for (k = 1; k < K; k++) { /* the root stays on the scalp */
+        const float a = at->strength * w->w[k] * root_weight(t_of(k, K), desc->root_stiffness);
         if (!(a > 0)) continue;
         for (c = 0; c < 3; c++) g->points[k][c] += a * at->drag[c];
         moved = 1;

@@ -584,7 +584,8 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *   hair_update_range     any threads, disjoint ranges of [0, strand_count):
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
- *                         under 8 KiB) and regenerates its strands in the
+ *                         with a frizzed leaf's noise table: under 16 KiB)
+ *                         and regenerates its strands (their frizz added) in the
  *                         range. It also remakes the reference frames of
  *                         the clusters an edit step moved (a leaf's in the
  *                         range holding its first strand, the others' spread
@@ -895,7 +896,7 @@ HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c,
  *           the clusters gather (spread with strength < 0)
  *   FRIZZ   the clusters' own frizz moves toward desc.frizz (amplitude
  *           toward 0 with strength < 0); followers are not moved
- * Control point 0 stays where it is unless move_root (comb, puff, smooth). */
+ * Control point 0 of every cluster stays where it is on the scalp. */
 #define HAIR_BRUSH_COMB 1
 #define HAIR_BRUSH_LENGTH 2
 #define HAIR_BRUSH_CUT 3
@@ -928,8 +929,9 @@ typedef struct hair_brush_desc {
     float strength;       /* [-1, 1]; default 0.5; < 0 inverts the tool
                              (comb, cut: not allowed) */
     int32_t falloff;      /* HAIR_FALLOFF_*; default HAIR_FALLOFF_SMOOTH */
-    int32_t move_root;    /* 1: control point 0 moves too, sliding over the
-                             scalp (comb, puff, smooth); default 0 */
+    int32_t move_root;    /* 1 (comb): control point 0 moves too, sliding over
+                             the scalp; refused for now (HAIR_E_ARGUMENT):
+                             roots stay; default 0 */
     float root_stiffness; /* comb: the weight rises from 0 at the root to 1
                              at this t; default 0.25, [0, 1] */
     int32_t cut_line;     /* cut: 1 cuts along the line the samples draw in
