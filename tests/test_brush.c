@@ -336,73 +336,89 @@ static void brush_cut_sphere_keeps_shape(void)
     CHECK(worst < 0.05);
 }
 
-/* A cut along a line drawn across the view below the chin: no strand
- * vertex lies past the plane of the line (through the eye), and the hair
- * that reached past it now ends at it. */
+/* The side of the plane through eye and the line from a to b that p is
+ * on: > 0 toward +y (the roots, for a line below the chin). */
+static float plane_side(const float eye[3], const float n[3], const float *p)
+{
+    return (p[0] - eye[0]) * n[0] + (p[1] - eye[1]) * n[1] + (p[2] - eye[2]) * n[2];
+}
+
+/* One cut along the line from (-40, y0, 0) to (40, y1, 0) seen from
+ * (0, 0, 80), drawn in 8 samples at `depth`; how many strand vertices were
+ * past its plane, then the nearest vertex to it and the lowest tip. */
+static void cut_line_case(uint32_t depth, float y0, float y1, uint32_t *past_before, float *worst, float *lowest)
+{
+    hair_ctx *ctx = test_ctx_example(5);
+    const float eye[3] = {0, 0, 80};
+    hair_brush_desc d;
+    hair_brush_sample s;
+    hair_strands_view v;
+    float n[3], d0[3], d1[3], len;
+    uint32_t i, j;
+    *past_before = 0;
+    *worst = *lowest = 1e30f;
+    if (!ctx) return;
+    d0[0] = -40 - eye[0];
+    d0[1] = y0 - eye[1];
+    d0[2] = 0 - eye[2];
+    d1[0] = 40 - eye[0];
+    d1[1] = y1 - eye[1];
+    d1[2] = 0 - eye[2];
+    n[0] = d0[1] * d1[2] - d0[2] * d1[1];
+    n[1] = d0[2] * d1[0] - d0[0] * d1[2];
+    n[2] = d0[0] * d1[1] - d0[1] * d1[0];
+    len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (n[1] < 0 ? -1.0f : 1.0f); /* toward the roots, up */
+    for (i = 0; i < 3; i++) n[i] /= len;
+    hair_strands_get_view(ctx, &v);
+    for (i = 0; i < v.strand_count * v.vertices_per_strand; i++)
+        if (plane_side(eye, n, v.positions + 3 * (size_t)i) < 0) (*past_before)++;
+    hair_brush_desc_init(&d);
+    d.tool = HAIR_BRUSH_CUT;
+    d.cut_line = 1;
+    d.depth = depth;
+    if (hair_brush_begin(ctx, &d) != HAIR_OK) return;
+    for (j = 0; j <= 8; j++) {
+        const float f = (float)j / 8;
+        hair_brush_sample_init(&s);
+        s.flags = HAIR_BRUSH_RAY;
+        memcpy(s.point, eye, sizeof eye);
+        s.dir[0] = d0[0] + f * (d1[0] - d0[0]);
+        s.dir[1] = d0[1] + f * (d1[1] - d0[1]);
+        s.dir[2] = d0[2] + f * (d1[2] - d0[2]);
+        if (hair_brush_step(ctx, &s) != HAIR_OK) return;
+    }
+    if (hair_brush_end(ctx) != HAIR_OK || hair_update(ctx) != HAIR_OK) return;
+    hair_strands_get_view(ctx, &v);
+    for (i = 0; i < v.strand_count * v.vertices_per_strand; i++) {
+        const float side = plane_side(eye, n, v.positions + 3 * (size_t)i);
+        if (side < *worst) *worst = side;
+    }
+    for (i = 0; i < v.strand_count; i++) {
+        const float side = plane_side(eye, n, v.positions + 3 * ((size_t)i * v.vertices_per_strand + v.vertices_per_strand - 1));
+        if (side < *lowest) *lowest = side;
+    }
+}
+
+/* A cut along a line drawn across the view below the chin, level and
+ * slanted: no strand vertex lies past the plane of the line (through the
+ * eye), and the hair that reached past it now ends at it. */
 static void brush_cut_line_leaves_no_strand_past_the_plane(void)
 {
     const uint32_t depths[2] = {0, HAIR_BRUSH_LEAVES};
-    int k;
-    for (k = 0; k < 2; k++) {
-        hair_ctx *ctx = test_ctx_example(5);
-        hair_brush_desc d;
-        hair_brush_sample s;
-        hair_strands_view v;
-        const float eye[3] = {0, 0, 80};
-        float n[3], d0[3], d1[3], worst = 1e30f, lowest = 1e30f;
-        uint32_t i, j, past_before = 0;
-        CHECK(ctx);
-        /* the line from (-40, -14, 0) to (40, -14, 0) seen from the eye */
-        d0[0] = -40 - eye[0], d0[1] = -14 - eye[1], d0[2] = 0 - eye[2];
-        d1[0] = 40 - eye[0], d1[1] = -14 - eye[1], d1[2] = 0 - eye[2];
-        n[0] = d0[1] * d1[2] - d0[2] * d1[1];
-        n[1] = d0[2] * d1[0] - d0[0] * d1[2];
-        n[2] = d0[0] * d1[1] - d0[1] * d1[0];
-        {
-            float len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-            n[0] /= len, n[1] /= len, n[2] /= len;
+    const float lines[2][2] = {{-14, -14}, {-26, -6}};
+    int k, l;
+    for (l = 0; l < 2; l++)
+        for (k = 0; k < 2; k++) {
+            uint32_t past_before;
+            float worst, lowest;
+            cut_line_case(depths[k], lines[l][0], lines[l][1], &past_before, &worst, &lowest);
+            printf("  cut along a %s line at %s: %u strand vertices were past the plane; now the nearest is %.4f cm on the roots' side\n",
+                   l ? "slanted" : "level", k ? "the leaves" : "depth 0", past_before, worst);
+            CHECK_MSG(past_before > 1000, "the test's plane cuts nothing (%u vertices past it)", past_before);
+            CHECK_MSG(worst >= 0, "a strand vertex lies %g cm past the cut plane", (double)-worst);
+            /* and it did cut there, not far above */
+            CHECK_MSG(lowest < 1.5f, "the lowest tip ends %g cm above the plane", (double)lowest);
         }
-        if (n[1] < 0) n[0] = -n[0], n[1] = -n[1], n[2] = -n[2]; /* toward the roots, up */
-        hair_strands_get_view(ctx, &v);
-        for (i = 0; i < v.strand_count * v.vertices_per_strand; i++) {
-            const float *p = v.positions + 3 * (size_t)i;
-            if ((p[0] - eye[0]) * n[0] + (p[1] - eye[1]) * n[1] + (p[2] - eye[2]) * n[2] < 0) past_before++;
-        }
-        CHECK_MSG(past_before > 1000, "the test's plane cuts nothing (%u vertices past it)", past_before);
-        hair_brush_desc_init(&d);
-        d.tool = HAIR_BRUSH_CUT;
-        d.cut_line = 1;
-        d.depth = depths[k];
-        CHECK_OK(hair_brush_begin(ctx, &d));
-        for (j = 0; j <= 8; j++) {
-            float x = -40 + 10 * (float)j;
-            hair_brush_sample_init(&s);
-            s.flags = HAIR_BRUSH_RAY;
-            memcpy(s.point, eye, sizeof eye);
-            s.dir[0] = x - eye[0];
-            s.dir[1] = -14 - eye[1];
-            s.dir[2] = 0 - eye[2];
-            CHECK_OK(hair_brush_step(ctx, &s));
-        }
-        CHECK_OK(hair_brush_end(ctx));
-        CHECK_OK(hair_update(ctx));
-        hair_strands_get_view(ctx, &v);
-        for (i = 0; i < v.strand_count * v.vertices_per_strand; i++) {
-            const float *p = v.positions + 3 * (size_t)i;
-            const float side = (p[0] - eye[0]) * n[0] + (p[1] - eye[1]) * n[1] + (p[2] - eye[2]) * n[2];
-            if (side < worst) worst = side;
-        }
-        for (i = 0; i < v.strand_count; i++) {
-            const float *p = v.positions + 3 * ((size_t)i * v.vertices_per_strand + v.vertices_per_strand - 1);
-            const float side = (p[0] - eye[0]) * n[0] + (p[1] - eye[1]) * n[1] + (p[2] - eye[2]) * n[2];
-            if (side < lowest) lowest = side;
-        }
-        printf("  cut along a line at %s: %u strand vertices were past the plane; now the nearest is %.4f cm on the roots' side\n",
-               k ? "the leaves" : "depth 0", past_before, worst);
-        CHECK_MSG(worst >= 0, "a strand vertex lies %g cm past the cut plane", (double)-worst);
-        /* and it did cut there, not far above */
-        CHECK_MSG(lowest < 1.5f, "the lowest tip ends %g cm above the plane", (double)lowest);
-    }
 }
 
 /* ---- puff ------------------------------------------------------------------------------ */

@@ -60,6 +60,16 @@ void hair__frizz_prepare(const hair__frizz *f, uint32_t count, hair__frizz_table
     for (j = 0; j < count; j++) t->w[j] = j < t->first ? 0.0f : f->amplitude * (((float)j / S - f->ramp) * inv_span);
 }
 
+/* d less its part along the direction t (1e-30: a zero direction takes
+ * nothing away, its dot being 0 too). */
+static inline void take_along(float t0, float t1, float t2, float *dx, float *dy, float *dz)
+{
+    const float along = (*dx * t0 + *dy * t1 + *dz * t2) / (t0 * t0 + t1 * t1 + t2 * t2 + 1e-30f);
+    *dx -= along * t0;
+    *dy -= along * t1;
+    *dz -= along * t2;
+}
+
 void hair__frizz_apply(const hair__frizz *f, const hair__frizz_table *t, uint32_t sample, float *verts)
 {
     float lattice[HAIR__FRIZZ_LATTICE][3], dx[HAIR_MAX_SEGMENTS + 1], dy[HAIR_MAX_SEGMENTS + 1], dz[HAIR_MAX_SEGMENTS + 1];
@@ -80,8 +90,7 @@ void hair__frizz_apply(const hair__frizz *f, const hair__frizz_table *t, uint32_
     s = t->s + (k - t->k);
     /* In passes without a dependency from one vertex to the next: the
      * noise; the part along the strand taken away (its direction at q from
-     * the vertices before any frizz, q - 1 and q + 1; 1e-30: a zero
-     * direction takes nothing away, its dot being 0 too); the displacement
+     * the vertices before any frizz, q - 1 and q + 1); the displacement
      * added. */
     for (q = f0; q <= n; q++) {
         const float *l0 = lattice[k[q]], *l1 = lattice[k[q] + 1];
@@ -91,20 +100,12 @@ void hair__frizz_apply(const hair__frizz *f, const hair__frizz_table *t, uint32_
     }
     for (q = f0; q < n; q++) {
         const float *v = verts + 3 * q;
-        const float t0 = v[3] - v[-3], t1 = v[4] - v[-2], t2 = v[5] - v[-1];
-        const float along = (dx[q] * t0 + dy[q] * t1 + dz[q] * t2) / (t0 * t0 + t1 * t1 + t2 * t2 + 1e-30f);
-        dx[q] -= along * t0;
-        dy[q] -= along * t1;
-        dz[q] -= along * t2;
+        take_along(v[3] - v[-3], v[4] - v[-2], v[5] - v[-1], dx + q, dy + q, dz + q);
     }
     if (f0 <= n) {
         /* the tip: its direction from the vertex before */
         const float *v = verts + 3 * n;
-        const float t0 = v[0] - v[-3], t1 = v[1] - v[-2], t2 = v[2] - v[-1];
-        const float along = (dx[n] * t0 + dy[n] * t1 + dz[n] * t2) / (t0 * t0 + t1 * t1 + t2 * t2 + 1e-30f);
-        dx[n] -= along * t0;
-        dy[n] -= along * t1;
-        dz[n] -= along * t2;
+        take_along(v[0] - v[-3], v[1] - v[-2], v[2] - v[-1], dx + n, dy + n, dz + n);
     }
     for (q = f0; q <= n; q++) {
         float *v = verts + 3 * q;
