@@ -91,6 +91,8 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(bound_slots, uint32_t, C);
     HAIR__CARVE(slot_map, uint32_t, C);
     HAIR__CARVE(bound, hair__bound, C * (K + 1));
+    HAIR__CARVE(brush_slots, uint32_t, C);
+    HAIR__CARVE(brush_bound_at, uint32_t, C + 1);
     HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);
@@ -115,8 +117,8 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(resample, float, V * 16);
     HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);
     HAIR__CARVE(density, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
-    HAIR__CARVE(stroke_start, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
-    HAIR__CARVE(stroke_weight, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
+    HAIR__CARVE(density_start, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
+    HAIR__CARVE(density_weight, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
     HAIR__CARVE(partings, hair__parting, HAIR_MAX_PARTINGS);
 #undef HAIR__CARVE
 #undef HAIR__GUARD

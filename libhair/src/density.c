@@ -16,6 +16,7 @@
  * journal saves each band once per stroke.
  */
 #include "density.h"
+#include "falloff.h"
 #include "journal.h"
 
 #define N HAIR__DENSITY_N
@@ -26,8 +27,8 @@ void hair__density_reset(hair_ctx *ctx)
     uint32_t i;
     for (i = 0; i < N * N; i++) ctx->density[i] = 1.0f;
     ctx->density_dirty = 0;
-    ctx->stroke_open = 0;
-    ctx->stroke_bands = 0;
+    ctx->density_stroke_open = 0;
+    ctx->density_stroke_bands = 0;
 }
 
 int hair__density_active(const hair_ctx *ctx)
@@ -142,18 +143,6 @@ void hair_density_stroke_desc_init(hair_density_stroke_desc *d)
     d->falloff = HAIR_FALLOFF_SMOOTH;
 }
 
-/* The brush's weight at x = distance / radius in [0, 1]. */
-static float falloff(int32_t curve, float x)
-{
-    switch (curve) {
-    case HAIR_FALLOFF_LINEAR: return 1.0f - x;
-    case HAIR_FALLOFF_SPHERE: return sqrtf(1.0f - x * x);
-    case HAIR_FALLOFF_SHARP: return (1.0f - x) * (1.0f - x);
-    case HAIR_FALLOFF_CONSTANT: return 1.0f;
-    default: return 1.0f - x * x * (3.0f - 2.0f * x);
-    }
-}
-
 /* floor(x) for |x| far below 2^31, without libm. */
 static int32_t floor_int(float x)
 {
@@ -163,7 +152,7 @@ static int32_t floor_int(float x)
 
 static hair_result check_stroke_idle(hair_ctx *ctx, const char *what)
 {
-    if (!ctx->stroke_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "%s: no density stroke is open (hair_density_stroke_begin)", what);
+    if (!ctx->density_stroke_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "%s: no density stroke is open (hair_density_stroke_begin)", what);
     if (ctx->update_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "%s: an update is open", what);
     return HAIR_OK;
 }
@@ -188,9 +177,9 @@ hair_result hair_density_stroke_begin(hair_ctx *ctx, const hair_density_stroke_d
     if (d.falloff < 0 || d.falloff >= HAIR_FALLOFF_COUNT)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_density_stroke_begin: falloff = %d is not a HAIR_FALLOFF_* curve", (int)d.falloff);
     hair__journal_open(ctx, 0);
-    ctx->stroke = d;
-    ctx->stroke_open = 1;
-    ctx->stroke_bands = 0;
+    ctx->density_stroke = d;
+    ctx->density_stroke_open = 1;
+    ctx->density_stroke_bands = 0;
     return HAIR_OK;
 }
 
@@ -198,11 +187,11 @@ hair_result hair_density_stroke_begin(hair_ctx *ctx, const hair_density_stroke_d
  * saved into the stroke's undo record. */
 static void stroke_takes_band(hair_ctx *ctx, uint32_t b)
 {
-    if (ctx->stroke_bands & (1u << b)) return;
-    ctx->stroke_bands |= 1u << b;
+    if (ctx->density_stroke_bands & (1u << b)) return;
+    ctx->density_stroke_bands |= 1u << b;
     hair__touch_area(ctx, HAIR__AREA_DENSITY, b);
-    memcpy(ctx->stroke_start + b * BAND_CELLS, ctx->density + b * BAND_CELLS, sizeof(float) * BAND_CELLS);
-    memset(ctx->stroke_weight + b * BAND_CELLS, 0, sizeof(float) * BAND_CELLS);
+    memcpy(ctx->density_start + b * BAND_CELLS, ctx->density + b * BAND_CELLS, sizeof(float) * BAND_CELLS);
+    memset(ctx->density_weight + b * BAND_CELLS, 0, sizeof(float) * BAND_CELLS);
 }
 
 hair_result hair_density_stroke_step(hair_ctx *ctx, float u, float v, float pressure)
@@ -219,7 +208,7 @@ hair_result hair_density_stroke_step(hair_ctx *ctx, float u, float v, float pres
                           (double)v);
     if (!hair__finite(pressure) || pressure < 0 || pressure > 1)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_density_stroke_step: pressure = %g must be in [0, 1]", (double)pressure);
-    d = &ctx->stroke;
+    d = &ctx->density_stroke;
     r2 = d->radius * d->radius;
     /* the cells whose centres (i + 0.5) / N may lie within the radius */
     i0 = floor_int((u - d->radius) * (float)N - 0.5f);
@@ -237,12 +226,12 @@ hair_result hair_density_stroke_step(hair_ctx *ctx, float u, float v, float pres
             const uint32_t at = (uint32_t)j * N + (uint32_t)i;
             float w, s;
             if (q > r2) continue;
-            w = d->strength * pressure * falloff(d->falloff, sqrtf(q) / d->radius);
+            w = d->strength * pressure * hair__falloff(d->falloff, sqrtf(q) / d->radius);
             if (!(w > 0)) continue;
             stroke_takes_band(ctx, (uint32_t)j / HAIR__DENSITY_BAND_ROWS);
-            if (!(w > ctx->stroke_weight[at])) continue;
-            ctx->stroke_weight[at] = w;
-            s = ctx->stroke_start[at];
+            if (!(w > ctx->density_weight[at])) continue;
+            ctx->density_weight[at] = w;
+            s = ctx->density_start[at];
             s = (1.0f - w) * s + w * d->value; /* w = 1 gives value exactly */
             ctx->density[at] = s < 0 ? 0 : (s > 1 ? 1 : s);
             if ((uint32_t)i < ci0) ci0 = (uint32_t)i;
@@ -260,7 +249,7 @@ hair_result hair_density_stroke_end(hair_ctx *ctx)
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = check_stroke_idle(ctx, "hair_density_stroke_end")) != HAIR_OK) return r;
-    ctx->stroke_open = 0;
+    ctx->density_stroke_open = 0;
     hair__journal_close(ctx); /* no step when nothing changed */
     return HAIR_OK;
 }
@@ -272,19 +261,19 @@ hair_result hair_density_stroke_cancel(hair_ctx *ctx)
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = check_stroke_idle(ctx, "hair_density_stroke_cancel")) != HAIR_OK) return r;
     for (b = 0; b < HAIR__DENSITY_BANDS; b++) {
-        if (!(ctx->stroke_bands & (1u << b))) continue;
-        if (memcmp(ctx->density + b * BAND_CELLS, ctx->stroke_start + b * BAND_CELLS, sizeof(float) * BAND_CELLS)) {
-            memcpy(ctx->density + b * BAND_CELLS, ctx->stroke_start + b * BAND_CELLS, sizeof(float) * BAND_CELLS);
+        if (!(ctx->density_stroke_bands & (1u << b))) continue;
+        if (memcmp(ctx->density + b * BAND_CELLS, ctx->density_start + b * BAND_CELLS, sizeof(float) * BAND_CELLS)) {
+            memcpy(ctx->density + b * BAND_CELLS, ctx->density_start + b * BAND_CELLS, sizeof(float) * BAND_CELLS);
             hair__density_note(ctx, 0, b * HAIR__DENSITY_BAND_ROWS, N - 1, b * HAIR__DENSITY_BAND_ROWS + HAIR__DENSITY_BAND_ROWS - 1);
         }
     }
-    ctx->stroke_open = 0;
-    ctx->stroke_bands = 0;
+    ctx->density_stroke_open = 0;
+    ctx->density_stroke_bands = 0;
     hair__journal_discard(ctx); /* the map is as it was: the history holds */
     return HAIR_OK;
 }
 
 int32_t hair_density_stroke_is_open(const hair_ctx *ctx)
 {
-    return ctx ? ctx->stroke_open : 0;
+    return ctx ? ctx->density_stroke_open : 0;
 }

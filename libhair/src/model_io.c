@@ -2,7 +2,7 @@
  * Model files: the whole model (scalp, hair tree with every GC parameter of
  * eq. 4 and every scalp contour of §4.2, strand settings, seed and random
  * state, the slot pool with its handle generations and free list, the
- * clusters' colours and names, the density map and partings) to and
+ * clusters' colours, names and frizz, the density map and partings) to and
  * from a byte buffer, in the little-endian, versioned, chunked format of
  * docs/model-format.md. No paper section: the paper's models are its
  * authors' files; ours must survive every save, crash and bad file.
@@ -17,6 +17,7 @@
 #include "bytes.h"
 #include "context.h"
 #include "density.h"
+#include "frizz.h"
 #include "gc.h"
 #include "journal.h"
 #include "parting.h"
@@ -36,6 +37,8 @@
 #define TAG_END TAG('E', 'N', 'D', ' ')
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
 #define TAG_ROOT TAG('R', 'O', 'O', 'T') /* explicit strand roots (roots.c): only when the model has them */
+#define TAG_FRIZ TAG('F', 'R', 'I', 'Z') /* required when present: older readers refuse it */
+#define MF_FRIZ_ENTRY 20u /* slot, amplitude, frequency, ramp, seed */
 /* required when present (written only for models that have them): an older
  * reader refuses the file rather than grow hair where it was painted away
  * or across a parting */
@@ -144,6 +147,7 @@ typedef struct mf_parse {
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
     size_t root_at, root_size; /* the ROOT chunk's payload, root_at 0 when absent */
+    size_t frizz_at, frizz_size; /* the 'FRIZ' chunk's payload, 0 when absent */
     size_t dens_at, dens_size; /* the DENS chunk's (density map), at 0 when absent */
     size_t part_at, part_size; /* the PART chunk's (partings) */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
@@ -192,13 +196,14 @@ static void tag_text(const unsigned char *p, char out[5])
 }
 
 /* The chunks written only for models that have what they hold (names,
- * explicit roots, the density map, partings): where each one's payload
+ * explicit roots, frizz, the density map, partings): where each one's payload
  * is, at 0 while none was seen; NULL for another tag. */
 static size_t *optional_chunk(mf_parse *m, uint32_t tag, size_t **size)
 {
     switch (tag) {
     case TAG_NAME: *size = &m->name_size; return &m->name_at;
     case TAG_ROOT: *size = &m->root_size; return &m->root_at;
+    case TAG_FRIZ: *size = &m->frizz_size; return &m->frizz_at;
     case TAG_DENS: *size = &m->dens_size; return &m->dens_at;
     case TAG_PART: *size = &m->part_size; return &m->part_at;
     default: return NULL;
@@ -548,6 +553,43 @@ static hair_result mf_names(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The 'FRIZ' chunk: count, then per entry a node's slot and its own frizz
+ * (amplitude, frequency, ramp, seed), in the nodes' pre-order. */
+static hair_result mf_frizz(mf_parse *m)
+{
+    size_t o = m->frizz_at, ro;
+    uint32_t count, i, next = 0;
+    if (!m->frizz_at) return HAIR_OK;
+    if (m->frizz_size < 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: FRIZ chunk of %u bytes, at least 4 expected", (unsigned)o,
+                          (unsigned)m->frizz_size);
+    count = hair__get_u32(m->p + o);
+    if ((uint64_t)count * MF_FRIZ_ENTRY != m->frizz_size - 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: FRIZ.count = %u needs %u bytes of entries, the chunk has %u", (unsigned)o,
+                          count, (unsigned)((uint64_t)count * MF_FRIZ_ENTRY), (unsigned)(m->frizz_size - 4));
+    o += 4;
+    ro = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes && next < count; i++, ro += m->record_bytes) {
+        const float amplitude = f32_at(m, o + 4), frequency = f32_at(m, o + 8), ramp = f32_at(m, o + 12);
+        if (hair__get_u32(m->p + ro) != hair__get_u32(m->p + o)) continue;
+        if (!hair__finite(amplitude) || amplitude < 0 || amplitude > HAIR__FRIZZ_MAX_AMPLITUDE)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u amplitude = %g must be in [0, 100] cm", (unsigned)(o + 4), next,
+                              (double)amplitude);
+        if (!hair__finite(frequency) || !(frequency > 0) || frequency > HAIR__FRIZZ_MAX_FREQUENCY)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u frequency = %g must be in (0, 64]", (unsigned)(o + 8), next,
+                              (double)frequency);
+        if (!hair__finite(ramp) || ramp < 0 || !(ramp < 1))
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u ramp = %g must be in [0, 1)", (unsigned)(o + 12), next,
+                              (double)ramp);
+        next++;
+        o += MF_FRIZ_ENTRY;
+    }
+    if (next < count)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u slot = %u is not a cluster, listed twice or out of the nodes' pre-order",
+                          (unsigned)o, next, hair__get_u32(m->p + o));
+    return HAIR_OK;
+}
+
 /* The DENS chunk: cols, rows (both HAIR_DENSITY_MAP_SIZE), then the values
  * row by row, each in [0, 1]. */
 static hair_result mf_density(mf_parse *m)
@@ -637,7 +679,7 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
         if (hair__roots_check(m->p + m->root_at, m->root_size, m->strands.count, &off, why, sizeof why) != HAIR_OK)
             return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %s", (unsigned)(m->root_at + off), why);
     }
-    return HAIR_OK;
+    return mf_frizz(m);
 }
 
 /* ---- probe and load ---------------------------------------------------------- */
@@ -781,6 +823,19 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
             uint32_t s = hair__get_u32(p + o), len = hair__get_u32(p + o + 4);
             memcpy(ctx->nodes[s].name, p + o + 8, len);
             o += 8 + ((len + 3u) & ~3u);
+        }
+    }
+
+    /* frizz, in the nodes' pre-order */
+    if (m->frizz_at) {
+        uint32_t count = hair__get_u32(p + m->frizz_at);
+        o = m->frizz_at + 4;
+        for (i = 0; i < count; i++, o += MF_FRIZ_ENTRY) {
+            hair__frizz *fz = &ctx->nodes[hair__get_u32(p + o)].frizz;
+            fz->amplitude = hair__get_f32(p + o + 4);
+            fz->frequency = hair__get_f32(p + o + 8);
+            fz->ramp = hair__get_f32(p + o + 12);
+            fz->seed = hair__get_u32(p + o + 16);
         }
     }
 
@@ -945,6 +1000,30 @@ static void write_names(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 }
 
+/* The 'FRIZ' chunk, only when some cluster has a frizz of its own
+ * (frizz.c): files of models without frizz stay byte for byte what they
+ * were. */
+static void write_frizz(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t s, n = 0, count = 0;
+    size_t at;
+    for (s = ctx->first_root; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++)
+        if (hair__frizz_own(&ctx->nodes[s].frizz)) count++;
+    if (!count) return;
+    at = chunk_begin(w, TAG_FRIZ);
+    hair__wr_u32(w, count);
+    for (s = ctx->first_root, n = 0; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++) {
+        const hair__frizz *fz = &ctx->nodes[s].frizz;
+        if (!hair__frizz_own(fz)) continue;
+        hair__wr_u32(w, s);
+        hair__wr_f32(w, fz->amplitude);
+        hair__wr_f32(w, fz->frequency);
+        hair__wr_f32(w, fz->ramp);
+        hair__wr_u32(w, fz->seed);
+    }
+    chunk_end(w, at);
+}
+
 /* DENS when the map thins the roots, PART when there are partings: files
  * of models without them stay byte for byte what they were. */
 static void write_scalp_maps(const hair_ctx *ctx, hair__wr *w)
@@ -1069,6 +1148,7 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 
     write_names(ctx, w);
+    write_frizz(ctx, w);
     write_scalp_maps(ctx, w);
 
     if (ctx->root_count) { /* only models with explicit roots: others' files stay as they were */

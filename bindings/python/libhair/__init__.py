@@ -57,6 +57,8 @@ from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
 from .model import STYLES, Cluster, Edit, Model, Scalp
 from .scalp_space import FALLOFFS, DensityStroke
+# brush strokes on the hair tree, frizz
+from .brush import Brush, BrushState, Frizz
 # files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (
@@ -98,6 +100,9 @@ __all__ = [
     "DensityStroke",
     "FALLOFFS",
     "Edit",
+    "Brush",
+    "BrushState",
+    "Frizz",
     "Pick",
     "UndoState",
     "GC",
