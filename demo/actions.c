@@ -143,10 +143,7 @@ int app_edit_begin(app *a)
     hair_edit_desc d;
     if (need_sel(a, "edit")) return -1;
     if (hair_edit_is_open(a->ctx)) return 0;
-    if (app_fit_active(a)) { /* mouse, pen, 3D mouse and script alike */
-        app_status(a, "edit: an import as editable hair is running, and its model replaces this one when done (wait, or cancel it)");
-        return -1;
-    }
+    if (app_fit_refuses(a, "edit")) return -1; /* mouse, pen, 3D mouse and script alike */
     /* Bring the strands up to date first: an edit begun while owners are
      * pending (after hair_strands_configure), updated and then cancelled
      * leaves hair_update_range looping (reported; see the demo README). */

@@ -186,6 +186,10 @@ int app_fit_frame(app *a);
 int app_fit_wait(app *a);
 void app_fit_cancel(app *a);
 int app_fit_active(const app *a);
+/* While a fit runs its model will replace this one: a change begun now
+ * would be lost. Says so in the status line (what: the change) and returns
+ * 1; 0 when no fit runs. */
+int app_fit_refuses(app *a, const char *what);
 float app_fit_progress(const app *a);
 /* forgets the fit errors (another model was opened) */
 void app_fit_forget(app *a);

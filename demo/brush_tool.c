@@ -56,10 +56,7 @@ int app_brush_begin(app *a, int by)
         app_status(a, "brush: an edit or another stroke is open");
         return -1;
     }
-    if (app_fit_active(a)) {
-        app_status(a, "brush: an import as editable hair is running, and its model replaces this one when done (wait, or cancel it)");
-        return -1;
-    }
+    if (app_fit_refuses(a, "brush")) return -1;
     /* the strands up to date first, as an edit does (actions.c) */
     if (update_pool_run(a->pool, a->ctx) != HAIR_OK) {
         app_status(a, "brush: %s", hair_ctx_message(a->ctx));

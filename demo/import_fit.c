@@ -46,6 +46,13 @@ int app_fit_active(const app *a)
     return a->fit != NULL;
 }
 
+int app_fit_refuses(app *a, const char *what)
+{
+    if (!app_fit_active(a)) return 0;
+    app_status(a, "%s: an import as editable hair is running, and its model replaces this one when done (wait, or cancel it)", what);
+    return 1;
+}
+
 float app_fit_progress(const app *a)
 {
     return a->fit ? a->fit->progress : 0;

@@ -22,6 +22,7 @@ static int fail(app *a, const char *what)
 int app_density_begin(app *a)
 {
     if (hair_density_stroke_is_open(a->ctx)) return 0;
+    if (app_fit_refuses(a, "paint density")) return -1;
     if (hair_edit_is_open(a->ctx)) hair_edit_end(a->ctx);
     if (hair_density_stroke_begin(a->ctx, &a->density) != HAIR_OK) return fail(a, "paint density");
     return 0;
@@ -70,6 +71,7 @@ int app_density_stroke(app *a, float u0, float v0, float u1, float v1, uint32_t 
 
 int app_density_clear(app *a)
 {
+    if (app_fit_refuses(a, "clear density")) return -1;
     if (hair_density_clear(a->ctx) != HAIR_OK) return fail(a, "clear density");
     app_after_change(a);
     app_status(a, "density map cleared: hair grows everywhere its clusters reach");
@@ -133,6 +135,7 @@ int app_parting_add(app *a, const float *uv, uint32_t n)
 {
     float pts[2 * HAIR_MAX_PARTING_POINTS];
     uint32_t m, index;
+    if (app_fit_refuses(a, "parting")) return -1;
     if (n < 2) { app_status(a, "parting: draw a line of two points at least"); return -1; }
     m = fit_parting(uv, n, pts);
     if (hair_parting_add(a->ctx, pts, m, &index) != HAIR_OK) return fail(a, "parting");
@@ -143,6 +146,7 @@ int app_parting_add(app *a, const float *uv, uint32_t n)
 
 int app_parting_remove(app *a, uint32_t index)
 {
+    if (app_fit_refuses(a, "remove parting")) return -1;
     if (hair_parting_remove(a->ctx, index) != HAIR_OK) return fail(a, "remove parting");
     app_after_change(a);
     app_status(a, "parting %u removed", index + 1);
@@ -153,6 +157,7 @@ int app_parting_move_point(app *a, uint32_t index, uint32_t point, float u, floa
 {
     float pts[2 * HAIR_MAX_PARTING_POINTS];
     int32_t n = hair_parting_get(a->ctx, index, pts, HAIR_MAX_PARTING_POINTS);
+    if (app_fit_refuses(a, "move parting point")) return -1;
     if (n < 0) { app_status(a, "move parting point: there is no parting %u", index + 1); return -1; }
     if (point >= (uint32_t)n) { app_status(a, "move parting point: parting %u has %d points", index + 1, (int)n); return -1; }
     pts[2 * point] = u;

@@ -20,7 +20,7 @@ static ImVec2 v2(float x, float y)
 void ui_brush(app *a)
 {
     int32_t t;
-    igSetNextWindowPos(v2(350, 10), ImGuiCond_FirstUseEver, v2(0, 0));
+    igSetNextWindowPos(v2(350, 30), ImGuiCond_FirstUseEver, v2(0, 0));
     igSetNextWindowSize(v2(300, 250), ImGuiCond_FirstUseEver);
     if (igBegin("Brush", NULL, 0)) {
         bool on = a->brush.on != 0;

@@ -613,7 +613,99 @@ static void density_leaves_explicit_roots_alone(void)
     free(bald);
 }
 
+/* The model file's bytes, malloc'd; NULL when it cannot be saved. */
+static unsigned char *model_bytes(const hair_ctx *ctx, size_t *n)
+{
+    size_t cap = hair_model_save_size(ctx);
+    unsigned char *b = (unsigned char *)malloc(cap + 1);
+    if (b && hair_model_save(ctx, b, cap, n, NULL, 0) != HAIR_OK) {
+        free(b);
+        b = NULL;
+    }
+    return b;
+}
+
+/* A brush stroke on the hair tree and a density stroke in scalp space take
+ * turns: while one is open the other is refused, naming it, and neither
+ * changes the model then; each is its own undo step, and undo and redo
+ * walk them back and forth to the model's bytes of each state. */
+static void density_and_brush_strokes_take_turns(void)
+{
+    hair_ctx *ctx = test_ctx_example_sized(3, 4000, 10);
+    static const float line[] = {0.5f, 0.1f, 0.5f, 0.9f};
+    hair_brush_desc bd;
+    hair_brush_sample bs;
+    hair_density_stroke_desc sd;
+    hair_cluster root;
+    unsigned char *file[4];
+    size_t len[4];
+    uint64_t h;
+    int i;
+    CHECK(ctx);
+    root = hair_cluster_first_root(ctx);
+    CHECK(root.id);
+    hair_brush_desc_init(&bd);
+    bd.tool = HAIR_BRUSH_COMB;
+    bd.depth = 0;
+    hair_density_stroke_desc_init(&sd);
+    sd.radius = 0.2f;
+    sd.falloff = HAIR_FALLOFF_CONSTANT;
+    file[0] = model_bytes(ctx, &len[0]);
+    for (i = 1; i < 4; i++) {
+        if (i != 2) {
+            /* a comb stroke through the first root's skeleton */
+            CHECK_OK(hair_brush_begin(ctx, &bd));
+            h = hair_model_hash(ctx);
+            CHECK(hair_density_stroke_begin(ctx, &sd) == HAIR_E_STATE && strstr(hair_ctx_message(ctx), "a brush stroke is open"));
+            CHECK(hair_density_clear(ctx) == HAIR_E_STATE && hair_parting_add(ctx, line, 2, NULL) == HAIR_E_STATE);
+            CHECK(hair_model_hash(ctx) == h && !hair_density_stroke_is_open(ctx));
+            hair_brush_sample_init(&bs);
+            CHECK_OK(hair_cluster_eval(ctx, root, 0, 0, i == 1 ? 0.7f : 0.4f, bs.point));
+            bs.drag[0] = 2.0f;
+            bs.drag[2] = i == 1 ? 1.0f : -1.0f;
+            bs.radius = 4.0f;
+            CHECK_OK(hair_brush_step(ctx, &bs));
+            CHECK_OK(hair_brush_end(ctx));
+        } else {
+            /* a bald disc painted across the crown */
+            CHECK_OK(hair_density_stroke_begin(ctx, &sd));
+            CHECK_OK(hair_density_stroke_step(ctx, 0.45f, 0.5f, 1.0f));
+            h = hair_model_hash(ctx);
+            CHECK(hair_brush_begin(ctx, &bd) == HAIR_E_STATE && strstr(hair_ctx_message(ctx), "a density stroke is open"));
+            CHECK(hair_model_hash(ctx) == h && !hair_brush_is_open(ctx));
+            CHECK_OK(hair_density_stroke_step(ctx, 0.55f, 0.5f, 1.0f));
+            CHECK_OK(hair_density_stroke_end(ctx));
+        }
+        CHECK_OK(hair_update(ctx));
+        file[i] = model_bytes(ctx, &len[i]);
+        CHECK(file[i] && file[i - 1] && (len[i] != len[i - 1] || memcmp(file[i], file[i - 1], len[i])));
+    }
+    {
+        hair_undo_state us;
+        hair_undo_get_state(ctx, &us);
+        CHECK_MSG(us.undo_steps == 3, "3 strokes made %u undo steps", us.undo_steps);
+    }
+    for (i = 2; i >= 0; i--) {
+        unsigned char *now;
+        size_t n;
+        CHECK_OK(hair_undo(ctx));
+        now = model_bytes(ctx, &n);
+        CHECK_MSG(now && n == len[i] && !memcmp(now, file[i], n), "undo to state %d: the model's bytes differ", i);
+        free(now);
+    }
+    for (i = 1; i < 4; i++) {
+        unsigned char *now;
+        size_t n;
+        CHECK_OK(hair_redo(ctx));
+        now = model_bytes(ctx, &n);
+        CHECK_MSG(now && n == len[i] && !memcmp(now, file[i], n), "redo to state %d: the model's bytes differ", i);
+        free(now);
+    }
+    for (i = 0; i < 4; i++) free(file[i]);
+}
+
 const test_case density_tests[] = {
+    {"density_and_brush_strokes_take_turns", density_and_brush_strokes_take_turns},
     {"density_leaves_explicit_roots_alone", density_leaves_explicit_roots_alone},
     {"density_map_set_get_and_refused", density_map_set_get_and_refused},
     {"density_stroke_hand_computed", density_stroke_hand_computed},

@@ -516,6 +516,31 @@ static hair_ctx *tiny_model_with_scalp_maps(void)
     return ctx;
 }
 
+/* A copy of the file with chunk `tag` written twice in a row (CRCs made
+ * right again) is refused by the probe, naming the second one. */
+static int refused_twice(const unsigned char *f, size_t n, const char *tag)
+{
+    const size_t payload = chunk_payload(f, n, tag);
+    size_t whole, at;
+    unsigned char *c;
+    char why[256], want[64];
+    int ok;
+    if (!payload) return 0;
+    at = payload - 12;
+    whole = 12 + test_rd32(f + at + 4);
+    whole += (4 - (whole & 3)) & 3;
+    c = (unsigned char *)malloc(n + whole);
+    if (!c) return 0;
+    memcpy(c, f, at + whole);
+    memcpy(c + at + whole, f + at, n - at);
+    fix_crcs(c, n + whole);
+    snprintf(want, sizeof want, "offset %u: a second %s chunk", (unsigned)(at + whole), tag);
+    ok = hair_model_probe(c, n + whole, NULL, why, sizeof why) == HAIR_E_FORMAT && strstr(why, want);
+    if (!ok) printf("  %s twice: '%s', '%s' expected\n", tag, why, want);
+    free(c);
+    return ok;
+}
+
 /* The density map and partings round trip; their fields are checked and
  * named like every other; a file with partings fails cleanly when cut
  * short or flipped anywhere. */
@@ -561,8 +586,9 @@ static void model_io_density_and_partings(void)
     CHECK_MSG(broken_load(b, f, n, part + 12 + 4 * 3, v, 4, "parting 0 point 1 v = 1.5 must be in [0, 1]", why, sizeof why), "%s", why);
     wrf(v, nan);
     CHECK_MSG(broken_load(b, f, n, part + 12 + 16 + 8 + 4 * 4, v, 4, "parting 1 point 2 u = nan", why, sizeof why), "%s", why);
-    /* a DENS or PART chunk twice is refused */
+    /* a DENS or PART chunk twice is refused, naming it */
     CHECK(hair_model_probe(f, n, NULL, why, sizeof why) == HAIR_OK);
+    CHECK(refused_twice(f, n, "DENS") && refused_twice(f, n, "PART"));
     free(f);
     /* every prefix and every flipped byte of a file with partings */
     CHECK_OK(hair_density_clear(a));
@@ -574,6 +600,34 @@ static void model_io_density_and_partings(void)
         CHECK_MSG(hair_model_probe(f, n, NULL, NULL, 0) == HAIR_E_FORMAT, "byte %u flipped loads", (unsigned)len);
         f[len] ^= 0x21;
     }
+    free(f);
+}
+
+/* Frizz (FRIZ), the density map (DENS) and partings (PART) in one file:
+ * it loads back to the same model and strands, saves again to the same
+ * bytes, and each of the three chunks twice is refused. */
+static void model_io_frizz_density_and_partings_together(void)
+{
+    hair_ctx *a = tiny_model_with_scalp_maps(), *b = small_ctx();
+    hair_frizz fz;
+    unsigned char *f, *again;
+    size_t n, m;
+    CHECK(a && b);
+    hair_frizz_init(&fz);
+    fz.amplitude = 0.4f;
+    fz.seed = 7;
+    CHECK_OK(hair_cluster_set_frizz(a, nth_cluster(a, 1), &fz));
+    f = save_alloc(a, &n);
+    CHECK(f && chunk_payload(f, n, "FRIZ") && chunk_payload(f, n, "DENS") && chunk_payload(f, n, "PART"));
+    CHECK_OK(hair_model_load(b, f, n));
+    CHECK(hair_model_hash(b) == hair_model_hash(a));
+    CHECK_OK(hair_update(a));
+    CHECK_OK(hair_update(b));
+    CHECK(same_strands(a, b));
+    again = save_alloc(b, &m);
+    CHECK(again && m == n && !memcmp(again, f, n));
+    CHECK(refused_twice(f, n, "FRIZ") && refused_twice(f, n, "DENS") && refused_twice(f, n, "PART"));
+    free(again);
     free(f);
 }
 
@@ -846,5 +900,6 @@ const test_case model_io_tests[] = {
     {"model_io_names", model_io_names},
     {"model_io_refused_while_busy", model_io_refused_while_busy},
     {"model_io_density_and_partings", model_io_density_and_partings},
+    {"model_io_frizz_density_and_partings_together", model_io_frizz_density_and_partings_together},
     {NULL, NULL},
 };

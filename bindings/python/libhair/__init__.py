@@ -56,9 +56,9 @@ from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
 from .model import STYLES, Cluster, Edit, Model, Scalp
-from .scalp_space import FALLOFFS, DensityStroke
+from .scalp_space import DensityStroke
 # brush strokes on the hair tree, frizz
-from .brush import Brush, BrushState, Frizz
+from .brush import FALLOFFS, Brush, BrushState, Frizz
 # files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (

@@ -108,6 +108,13 @@ def tool_number(tool: Union[str, int]) -> int:
     raise ArgumentError(f"brush tool {tool!r} is not one of {', '.join(TOOLS)}")
 
 
+def falloff_number(falloff: str) -> int:
+    """HAIR_FALLOFF_* of a curve's name; the density brush takes the same curves."""
+    if falloff not in FALLOFFS:
+        raise ArgumentError(f"falloff {falloff!r} is not one of {', '.join(FALLOFFS)}")
+    return FALLOFFS[falloff]
+
+
 def _depth(depth: Union[int, str]) -> int:
     if depth == LEAVES:
         return _ffi.BRUSH_LEAVES
@@ -142,9 +149,7 @@ class Brush:
         d.tool = tool_number(tool)
         d.depth = _depth(depth)
         d.strength = as_float("strength", strength, finite=True)
-        if falloff not in FALLOFFS:
-            raise ArgumentError(f"falloff {falloff!r} is not one of {', '.join(FALLOFFS)}")
-        d.falloff = FALLOFFS[falloff]
+        d.falloff = falloff_number(falloff)
         d.move_root = 1 if move_root else 0
         d.root_stiffness = as_float("root_stiffness", root_stiffness, finite=True)
         d.cut_line = 1 if cut_line else 0

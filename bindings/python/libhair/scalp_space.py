@@ -25,6 +25,7 @@ import numpy as np
 
 from . import _ffi
 from ._ffi import lib
+from .brush import falloff_number  # the cluster brushes' curves (HAIR_FALLOFF_*)
 from .errors import ArgumentError, StateError
 from .values import as_float
 
@@ -33,14 +34,6 @@ if TYPE_CHECKING:  # pragma: no cover
 
 MAP_SIZE = _ffi.DENSITY_MAP_SIZE
 
-#: Falloff curves of a stroke by name (HAIR_FALLOFF_*).
-FALLOFFS = {
-    "smooth": _ffi.FALLOFF_SMOOTH,
-    "linear": _ffi.FALLOFF_LINEAR,
-    "sphere": _ffi.FALLOFF_SPHERE,
-    "sharp": _ffi.FALLOFF_SHARP,
-    "constant": _ffi.FALLOFF_CONSTANT,
-}
 
 
 def _floats(a: np.ndarray) -> Any:
@@ -105,14 +98,13 @@ class DensityStroke:
     """
 
     def __init__(self, model: "Model", radius: float = 0.05, value: float = 0.0, strength: float = 1.0, falloff: str = "smooth"):
-        if falloff not in FALLOFFS:
-            raise ArgumentError(f"falloff {falloff!r} is not one of {', '.join(FALLOFFS)}")
+        falloff_code = falloff_number(falloff)
         d = _ffi.hair_density_stroke_desc()
         lib.hair_density_stroke_desc_init(byref(d))
         d.radius = as_float("radius", radius)
         d.value = as_float("value", value)
         d.strength = as_float("strength", strength)
-        d.falloff = FALLOFFS[falloff]
+        d.falloff = falloff_code
         self._model = model
         self._desc = d
         self._open = False
