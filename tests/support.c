@@ -130,6 +130,7 @@ hair_cluster test_root_at(hair_ctx *ctx, float u, float v, float radius, float l
     rd.contour.center[1] = v;
     rd.contour.radius = radius;
     rd.length = length;
+    rd.flags = HAIR_ROOT_STRAIGHT; /* the hand-computed checks start from appendix A's line */
     hair_cluster_create_root(ctx, &rd, &c);
     return c;
 }

@@ -102,7 +102,8 @@ void test_ctx_free_all(void);
 hair_ctx *test_ctx_example(uint64_t seed);
 /* The built-in style with another strand count and segments, updated. */
 hair_ctx *test_ctx_example_sized(uint64_t seed, uint32_t strands, uint32_t segments);
-/* A root cluster with a round contour at (u, v); id 0 when it fails. */
+/* A root cluster with a round contour at (u, v), appendix A's straight
+ * skeleton (HAIR_ROOT_STRAIGHT); id 0 when it fails. */
 hair_cluster test_root_at(hair_ctx *ctx, float u, float v, float radius, float length);
 /* A small built-in model, updated: `roots` roots of `children` children,
  * in a context of room for 4 x strands and 256 clusters (or more). */

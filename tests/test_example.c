@@ -1,5 +1,5 @@
 /* The built-in Table 1 model. */
-#include "test.h"
+#include "test_geom.h"
 
 static void example_counts(void)
 {
@@ -17,27 +17,42 @@ static void example_counts(void)
     CHECK(st.dirty_clusters == 0);
 }
 
-/* Strands hang down around the head and stay out of a 9 cm sphere. */
+/* Strands hang down around the head and stay out of the built-in head,
+ * which the default scalp is wrapped over (past the first 2 cm: the roots
+ * lie on the scalp's sphere, and the head's cranium stands out of it by up
+ * to 0.75 cm between the scalp's control points). */
 static void example_shape(void)
 {
     hair_ctx *ctx = test_ctx_example(1);
     hair_strands_view v;
+    hair_cpt_desc cd;
+    hair_cpt *cpt = NULL;
+    void *mb, *cb;
+    hair_mesh *head = test_mesh_default_head(&mb);
     uint32_t i, j, below = 0;
     double inside = 0;
-    CHECK(ctx);
+    CHECK(ctx && head);
+    hair_cpt_desc_init(&cd);
+    cb = malloc(hair_cpt_size(&cd));
+    CHECK(cb && hair_cpt_init(&cd, cb, hair_cpt_size(&cd), &cpt) == HAIR_OK && hair_cpt_build(cpt, head, NULL, NULL) == HAIR_OK);
     hair_strands_get_view(ctx, &v);
     for (i = 0; i < v.strand_count; i++) {
         const float *s = v.positions + 3 * (size_t)i * v.vertices_per_strand;
         const float *tip = s + 3 * (v.vertices_per_strand - 1);
+        double arc = 0;
         if (tip[1] < s[1]) below++;
         for (j = 1; j < v.vertices_per_strand; j++) {
-            const float *p = s + 3 * j;
-            double r = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-            if (9.0 - r > inside) inside = 9.0 - r;
+            const float *p = s + 3 * j, *q = p - 3;
+            float d;
+            arc += sqrt((double)(p[0] - q[0]) * (p[0] - q[0]) + (double)(p[1] - q[1]) * (p[1] - q[1]) + (double)(p[2] - q[2]) * (p[2] - q[2]));
+            hair_cpt_query(cpt, p, &d, NULL);
+            if (arc > 2.0 && -d > inside) inside = -d;
         }
     }
+    free(cb);
+    free(mb);
     CHECK(below > v.strand_count * 9 / 10);
-    CHECK_MSG(inside < 0.5, "a strand vertex is %.3g cm inside the head sphere", inside);
+    CHECK_MSG(inside < 0.5, "a strand vertex is %.3g cm inside the built-in head", inside);
 }
 
 static void example_seeds_differ(void)

@@ -85,6 +85,38 @@ static double interval_f2(const table_rows *r, double rR, uint32_t T, uint32_t j
     return worst;
 }
 
+/* The same largest |f''| measured inside the interval too: second
+ * differences of eq. 4 (hair_cluster_eval) 1/8 of a row apart at the 7
+ * points strictly between row j and j+1 (none across a control point,
+ * where f'' jumps). f'' is not linear there where the frames turn fast (a
+ * skeleton bending round the head), and peaks between the rows. */
+static double interval_f2_inside(const hair_ctx *ctx, const hair_strand_info *in, double rR, uint32_t T, uint32_t j)
+{
+    const double h = 1.0 / (T - 1), e = h / 8;
+    double f[11][3], worst = 0;
+    int n, c;
+    for (n = 0; n < 11; n++) {
+        const double t = j * h + (n - 1) * e;
+        float C[3], V[3];
+        double rn;
+        hair_gc g;
+        if (hair_cluster_get_gc(ctx, in->owner, &g) != HAIR_OK || hair_cluster_eval(ctx, in->owner, 0, in->theta, (float)t, C) != HAIR_OK ||
+            hair_cluster_eval(ctx, in->owner, in->r, in->theta, (float)t, V) != HAIR_OK)
+            return 0;
+        rn = contour_rR(&g, in->r, in->theta, t < 0 ? 0 : t > 1 ? 1 : t);
+        for (c = 0; c < 3; c++) f[n][c] = C[c] + (rn > 0 ? rR / rn : 0) * (V[c] - C[c]);
+    }
+    for (n = 2; n < 9; n++) {
+        double d2 = 0;
+        for (c = 0; c < 3; c++) {
+            const double d = (f[n + 1][c] - 2 * f[n][c] + f[n - 1][c]) / (e * e);
+            d2 += d * d;
+        }
+        if (sqrt(d2) > worst) worst = sqrt(d2);
+    }
+    return worst;
+}
+
 /* With S a multiple of K-1, vertex m*k is spline control point k (the
  * root, k = 0, is S(u_h, v_h), eq. 5). Each must be the lerp of eq. 4
  * evaluated exactly at its two rows, to float rounding: 1e-4 cm, a few
@@ -102,10 +134,12 @@ static void strand_control_points_follow_eq4(void)
     const double h = 1.0 / (T - 1);
     hair_ctx *ctx = test_ctx_example_sized(2, 3000, S);
     hair_strands_view v;
+    hair_strand_desc sd;
     double worst = 0, worst_lerp = 0, bound = 0, worst_excess = -1;
     uint32_t i, k;
     CHECK(ctx);
     hair_strands_get_view(ctx, &v);
+    hair_strands_get_desc(ctx, &sd);
     CHECK(v.vertices_per_strand == S + 1);
     for (i = 0; i < v.strand_count; i += 7) {
         hair_strand_info info;
@@ -113,7 +147,7 @@ static void strand_control_points_follow_eq4(void)
         const float *s = v.positions + 3 * (size_t)i * v.vertices_per_strand;
         float p[3];
         CHECK_OK(hair_strand_get_info(ctx, i, &info));
-        CHECK(info.eta >= 0.8f - 1e-6f && info.eta <= 1.0f);
+        CHECK(info.eta >= 1.0f - sd.tip_variation - 1e-6f && info.eta <= 1.0f);
         CHECK_OK(hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], p, NULL));
         CHECK(s[0] == p[0] && s[1] == p[1] && s[2] == p[2]);
         CHECK_OK(hair_cluster_get_gc(ctx, info.owner, &g));
@@ -135,6 +169,10 @@ static void strand_control_points_follow_eq4(void)
             e_lerp = sqrt(e_lerp);
             e_eq4 = sqrt(e_eq4);
             allowed = h * h / 8 * interval_f2(&rows, rR, T, j);
+            {
+                const double inside = h * h / 8 * interval_f2_inside(ctx, &info, rR, T, j);
+                if (inside > allowed) allowed = inside;
+            }
             CHECK_MSG(e_lerp <= 1e-4, "strand %u control point %u: %.3g cm from the lerp of eq. 4 at the table's rows", i, k, e_lerp);
             CHECK_MSG(e_eq4 <= allowed + 1e-4, "strand %u control point %u: %.4g cm from eq. 4, beyond the table's interpolation error %.4g cm", i,
                       k, e_eq4, allowed);

@@ -35,6 +35,7 @@ static hair_result make_root(hair_ctx *ctx, float u, float v, float radius, floa
         rd.contour.offsets[i] = (float)(radius * (a1 * cos(2 * th + ph) + a2 * sin(3 * th - ph)));
     }
     rd.length = length;
+    rd.flags = HAIR_ROOT_STRAIGHT; /* appendix A's skeleton, which these tests check */
     return hair_cluster_create_root(ctx, &rd, out);
 }
 

@@ -18,7 +18,7 @@ HAIR__STATIC_ASSERT(scalp_contour_size, sizeof(hair_scalp_contour) == 4 * (4 + H
 HAIR__STATIC_ASSERT(gc_size, sizeof(hair_gc) == 8 + 4 * (16 * 3 + 16 + 16 * 32 + 16 * 3 + 3));
 HAIR__STATIC_ASSERT(gc_points, offsetof(hair_gc, points) == 8);
 HAIR__STATIC_ASSERT(gc_normal0, offsetof(hair_gc, normal0) == sizeof(hair_gc) - 12);
-HAIR__STATIC_ASSERT(root_desc_size, sizeof(hair_root_desc) == 4 + sizeof(hair_scalp_contour) + 4);
+HAIR__STATIC_ASSERT(root_desc_size, sizeof(hair_root_desc) == 4 + sizeof(hair_scalp_contour) + 8);
 HAIR__STATIC_ASSERT(subdivide_desc_size, sizeof(hair_subdivide_desc) == 20);
 HAIR__STATIC_ASSERT(cluster_info_size, sizeof(hair_cluster_info) == 36);
 HAIR__STATIC_ASSERT(strand_desc_size, sizeof(hair_strand_desc) == 20);
@@ -146,6 +146,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, contour),
     HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, contour.radius),
     HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, length),
+    HAIR__F(HAIR_STRUCT_ROOT_DESC, hair_root_desc, flags),
     HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, struct_size),
     HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, count),
     HAIR__F(HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc, rho_scalp),

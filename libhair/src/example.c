@@ -4,13 +4,12 @@
  * 1,000 leaves; §8), built from a seed by one call. The bench, the tests,
  * the demo's default style and `builtin:default` all use it.
  *
- * Roots tile the default scalp in a jittered grid of overlapping contours
- * (as a user lays out 10 to 30 root clusters first, §7); their skeletons
- * leave the scalp along its normal and bend down under a simple gravity
- * rule while staying outside a 9 cm head sphere; then every root is
- * subdivided twice. The styles of the gallery (gallery.c) give each root
- * its shape as it is laid out (the gravity rule, then the style's own) and
- * edit the tree once it is built.
+ * Roots tile the context's scalp (the default one, or one fitted to a
+ * head) in a jittered grid of overlapping contours (as a user lays out 10
+ * to 30 root clusters first, §7); the style of the gallery (gallery.c)
+ * lays each skeleton along the head it finds under the scalp (hang.c) as
+ * the root is made; then every root is subdivided twice and the style
+ * edits the built tree.
  */
 #include "style.h"
 #include "roots.h"
@@ -30,10 +29,10 @@ void hair_example_desc_init(hair_example_desc *d)
     d->style = HAIR_STYLE_DEFAULT;
 }
 
-static hair_result add_root(hair_ctx *ctx, int32_t style, float u, float v, float radius, float length)
+static hair_result add_root(hair_ctx *ctx, int32_t style, const hair__head *head, float u, float v, float radius)
 {
-    static const float gravity[3] = {0.0f, -1.0f, -0.35f};
     hair_root_desc rd;
+    hair__root_at at;
     hair_cluster c;
     hair_gc g;
     hair_result r;
@@ -51,15 +50,15 @@ static hair_result add_root(hair_ctx *ctx, int32_t style, float u, float v, floa
             rd.contour.offsets[i] = radius * (a1 * hair_cosf(2 * th + ph) + a2 * hair_sinf(3 * th - ph));
         }
     }
-    rd.length = length;
+    /* appendix A's straight skeleton: the style lays it down */
+    rd.flags = HAIR_ROOT_STRAIGHT;
     r = hair_cluster_create_root(ctx, &rd, &c);
     if (r) return r;
     hair_cluster_get_gc(ctx, c, &g);
-    /* the skeleton keeps most of its contour's radius off the head, so the
-     * strands on its inner side lie on the head rather than in it */
-    hair__style_hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
-                     HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0], gravity);
-    if (style != HAIR_STYLE_DEFAULT) hair__style_root(ctx, style, &g, u, v);
+    at.head = head;
+    at.u = u;
+    at.v = v;
+    hair__style_root(ctx, style, &at, &g);
     return hair_cluster_set_gc(ctx, c, &g);
 }
 
@@ -68,8 +67,9 @@ static hair_result build(hair_ctx *ctx, const hair_example_desc *dp);
 hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
 {
     hair_example_desc d;
+    hair__style_plan plan;
     hair_result r;
-    uint32_t need;
+    uint32_t need, c1, c2;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_example_build")) != HAIR_OK) return r;
     if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: desc is NULL or not initialised");
@@ -81,7 +81,11 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
     if (d.segments < 1) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: segments must be >= 1");
     if (!hair_style_name(d.style))
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_example_build: style = %d is not a HAIR_STYLE_* (0..%d)", d.style, HAIR_STYLE_COUNT - 1);
-    need = d.roots * (1 + d.children + d.children * d.children);
+    hair__style_plan_of(d.style, &plan);
+    c1 = plan.children[0] ? plan.children[0] : d.children;
+    c2 = plan.children[1] ? plan.children[1] : d.children;
+    if (!d.children) c1 = c2 = 0;
+    need = d.roots * (1 + c1 + c1 * c2);
     if (need > ctx->desc.max_clusters)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_example_build: %u clusters needed, max_clusters = %u", need, ctx->desc.max_clusters);
     if (d.strands > ctx->desc.max_strands)
@@ -101,18 +105,27 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
 static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
 {
     const hair_example_desc d = *dp;
+    hair__style_plan plan;
+    hair__head head;
     hair_strand_desc sd;
     hair_subdivide_desc sub;
     hair_result r;
-    uint32_t cols, rows, i, j, made = 0;
-    hair__scalp_default(ctx);
+    uint32_t cols, rows, i, j, level, made = 0;
+    hair__style_plan_of(d.style, &plan);
     ctx->seed = d.seed;
     hair__rng_seed(&ctx->rng, d.seed);
+    /* the roots' sample depends on the seed: drawn again for this one */
+    ctx->roots_dirty = 1;
     hair_strand_desc_init(&sd);
     sd.count = d.strands;
     sd.segments = d.segments;
+    sd.tip_variation = plan.tip_variation;
+    /* as many roots per cm^2 at the crown as anywhere: no bald whorl */
+    sd.sampling = HAIR_SAMPLING_AREA;
     r = hair_strands_configure(ctx, &sd);
     if (r) return r;
+    /* the head the hair lies on: the one the scalp is wrapped over */
+    hair__head_of(ctx, &head);
 
     /* a grid of about 6:5 cells over the scalp, jittered */
     cols = 1;
@@ -124,30 +137,25 @@ static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
             float u = ((float)i + 0.5f + 0.3f * (hair__rng_unit(&ctx->rng) - 0.5f)) * du;
             float v = ((float)j + 0.5f + 0.3f * (hair__rng_unit(&ctx->rng) - 0.5f)) * dv;
             float radius = 0.58f * sqrtf(du * du + dv * dv);
-            /* bangs short at the front hairline, longest at the nape */
-            float length = 12.0f + 16.0f * v + 3.0f * hair__rng_unit(&ctx->rng);
             if (radius > 0.5f) radius = 0.5f;
-            r = add_root(ctx, d.style, u, v, radius, length);
+            r = add_root(ctx, d.style, &head, u, v, radius);
             if (r) return r;
         }
     }
 
     hair_subdivide_desc_init(&sub);
-    sub.count = d.children;
-    if (d.children) {
-        uint32_t level;
-        for (level = 0; level < 2; level++) {
-            uint32_t s;
-            /* subdivide every leaf present now, in slot order */
-            uint32_t n = ctx->desc.max_clusters;
-            for (s = 0; s < n; s++) {
-                const hair__node *nd = &ctx->nodes[s];
-                if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE && nd->depth == level) {
-                    r = hair_cluster_subdivide(ctx, hair__handle_of(ctx, s), &sub, 0, 0);
-                    if (r) return r;
-                }
+    sub.rho_world = plan.rho_world;
+    for (level = 0; level < 2 && d.children; level++) {
+        uint32_t s, n = ctx->desc.max_clusters;
+        sub.count = plan.children[level] ? plan.children[level] : d.children;
+        /* subdivide every leaf present now, in slot order */
+        for (s = 0; s < n; s++) {
+            const hair__node *nd = &ctx->nodes[s];
+            if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE && nd->depth == level) {
+                r = hair_cluster_subdivide(ctx, hair__handle_of(ctx, s), &sub, 0, 0);
+                if (r) return r;
             }
         }
     }
-    return d.style == HAIR_STYLE_DEFAULT ? HAIR_OK : hair__style_finish(ctx, d.style);
+    return hair__style_finish(ctx, d.style, &head);
 }

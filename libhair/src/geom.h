@@ -77,4 +77,8 @@ static inline int hair__cpt_valid(const hair_cpt *c)
     return c && c->magic == HAIR__CPT_MAGIC;
 }
 
+/* The built-in head's implicit surface (head.c) at p: a signed distance
+ * bound, negative inside, close to the distance near the surface. */
+float hair__default_head_sdf(const float p[3]);
+
 #endif /* HAIR_GEOM_H */

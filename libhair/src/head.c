@@ -91,6 +91,11 @@ static float head_sdf(const float p[3])
     return f > s ? f : s;
 }
 
+float hair__default_head_sdf(const float p[3])
+{
+    return head_sdf(p);
+}
+
 /* Kuhn's six tetrahedra: corner bit 0 = +x, bit 1 = +y, bit 2 = +z. */
 static const uint8_t kuhn[6][4] = {
     {0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7},

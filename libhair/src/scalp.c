@@ -102,18 +102,16 @@ hair_result hair_scalp_set_grid(hair_ctx *ctx, uint32_t cols, uint32_t rows, con
  * (sin a, cos a sin e, cos a cos e), a from -80 to 80 degrees across the
  * head, e from 30 degrees above the front (hairline) over the crown to 35
  * degrees below the back (nape). */
-void hair__scalp_default(hair_ctx *ctx)
+static void default_grid(float *points)
 {
-    const uint32_t n = 9;
+    const uint32_t n = HAIR__DEFAULT_SCALP_GRID;
     const float radius = 9.0f, deg = HAIR__PI / 180.0f;
     uint32_t i, j;
-    ctx->scalp_cols = n;
-    ctx->scalp_rows = n;
     for (j = 0; j < n; j++) {
         for (i = 0; i < n; i++) {
             float a = (-80.0f + 160.0f * (float)i / (float)(n - 1)) * deg;
             float e = (30.0f + 185.0f * (float)j / (float)(n - 1)) * deg;
-            float sa, ca, se, ce, *q = ctx->scalp_points + 3 * (j * n + i);
+            float sa, ca, se, ce, *q = points + 3 * (j * n + i);
             hair__sincos(a, &sa, &ca);
             hair__sincos(e, &se, &ce);
             q[0] = radius * sa;
@@ -121,7 +119,21 @@ void hair__scalp_default(hair_ctx *ctx)
             q[2] = radius * ca * ce;
         }
     }
+}
+
+void hair__scalp_default(hair_ctx *ctx)
+{
+    ctx->scalp_cols = ctx->scalp_rows = HAIR__DEFAULT_SCALP_GRID;
+    default_grid(ctx->scalp_points);
     scalp_changed(ctx);
+}
+
+int hair__scalp_is_default(const hair_ctx *ctx)
+{
+    float grid[3 * HAIR__DEFAULT_SCALP_GRID * HAIR__DEFAULT_SCALP_GRID];
+    if (ctx->scalp_cols != HAIR__DEFAULT_SCALP_GRID || ctx->scalp_rows != HAIR__DEFAULT_SCALP_GRID) return 0;
+    default_grid(grid);
+    return !memcmp(grid, ctx->scalp_points, sizeof grid);
 }
 
 hair_result hair_scalp_set_default(hair_ctx *ctx)

@@ -13,8 +13,11 @@
 void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3]);
 /* The same patch over any control grid (the fitter's own scalp too). */
 void hair__patch_eval(const float *points, uint32_t cols, uint32_t rows, float u, float v, float pos[3], float du[3], float dv[3]);
-/* The default grid: a cap of a 9 cm sphere. */
+/* The default grid: a cap of a 9 cm sphere over the built-in head's cranium. */
+#define HAIR__DEFAULT_SCALP_GRID 9
 void hair__scalp_default(hair_ctx *ctx);
+/* Whether the scalp is the default grid, exactly. */
+int hair__scalp_is_default(const hair_ctx *ctx);
 /* R^s(theta) of a scalp contour. */
 float hair__scalp_contour_radius(const hair__scalp_contour *c, float theta);
 /* Sets the contour's bounding box from its centre and offsets. */

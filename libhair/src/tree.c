@@ -9,6 +9,7 @@
 #include "tree.h"
 #include "curve.h"
 #include "gc.h"
+#include "hang.h"
 #include "journal.h"
 #include "scalp.h"
 #include "trig.h"
@@ -286,6 +287,25 @@ void hair_root_desc_init(hair_root_desc *d)
     d->length = 20.0f;
 }
 
+/* A new root's skeleton falls along the head instead of standing off it:
+ * combed back and down, kept half its radius off the head. */
+static void hang_new_root(const hair_ctx *ctx, hair_gc *g, float length)
+{
+    hair__head head;
+    hair__hang_desc hd;
+    memset(&hd, 0, sizeof hd);
+    hair__head_of(ctx, &head);
+    hd.length = length;
+    hd.droop = 0.3f;
+    hd.clearance = 0.5f * g->radius[0];
+    hd.gravity[1] = -1.0f;
+    hd.gravity[2] = -0.3f;
+    hd.lift = 0.3f;
+    hd.stiff = 2.0f;
+    hd.first = g->radius[0]; /* past the footprint: appendix A's contour radius */
+    hair__hang(ctx, &head, g, &hd);
+}
+
 hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, hair_cluster *out)
 {
     hair_root_desc d;
@@ -300,6 +320,8 @@ hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, 
     memcpy(&d, desc, desc->struct_size < sizeof d ? desc->struct_size : sizeof d);
     if (!hair__finite(d.length) || !(d.length > 0) || d.length > 1e4f)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_create_root: length = %g must be in (0, 1e4] cm", (double)d.length);
+    if (d.flags & ~HAIR_ROOT_STRAIGHT)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_create_root: flags = 0x%x has bits other than HAIR_ROOT_STRAIGHT", d.flags);
     r = check_scalp_contour(ctx, &d.contour, "hair_cluster_create_root");
     if (r) return r;
     if (ctx->live >= ctx->desc.max_clusters)
@@ -316,6 +338,7 @@ hair_result hair_cluster_create_root(hair_ctx *ctx, const hair_root_desc *desc, 
     }
     ctx->scalp_contours[s] = sc;
     hair__gc_from_scalp(ctx, &sc, d.length, &ctx->gcs[s]);
+    if (!(d.flags & HAIR_ROOT_STRAIGHT)) hang_new_root(ctx, &ctx->gcs[s], d.length);
     hair__gc_frames(ctx, s);
     hair__link_child(ctx, HAIR__NONE, s);
     hair__journal_close(ctx);

@@ -96,6 +96,7 @@ TRIG_ATAN2_MAX_ERROR = 5e-07
 TRIG_EXP_MAX_ERROR = 1e-05
 
 # tree
+ROOT_STRAIGHT = 1
 MAX_NAME = 31
 
 # strands
@@ -153,7 +154,10 @@ STYLE_PONYTAIL = 2
 STYLE_SPIKES = 3
 STYLE_BANGS = 4
 STYLE_TWISTS = 5
-STYLE_COUNT = 6
+STYLE_BRAID = 6
+STYLE_CURLY_PONYTAIL = 7
+STYLE_LAYERED = 8
+STYLE_COUNT = 9
 
 # io
 MODEL_FORMAT_VERSION = 1
@@ -286,6 +290,7 @@ class hair_root_desc(Structure):
         ("struct_size", c_uint32),
         ("contour", hair_scalp_contour),
         ("length", c_float),
+        ("flags", c_uint32),
     ]
 
 

@@ -163,13 +163,16 @@ class Model:
     ) -> "Model":
         """A new model holding the built-in style (the paper's Table 1 load).
 
-        `roots` root clusters tiling the default scalp, hanging under gravity,
-        each subdivided twice into `children` (30 x 6 x 6 = 1080 leaves by
-        default), and `strands` strands of `segments` segments. `style` picks
-        a haircut of the gallery (STYLES: "default", "curly", "ponytail",
-        "spikes", "bangs", "twists"), made with the editing tools. Capacities
-        are the defaults, raised where the style needs more. The strands are
-        generated unless update is False.
+        `roots` root clusters tiling the default scalp, laid along the head as
+        the style combs them, each subdivided twice into `children` (30 x 6 x
+        6 = 1080 leaves by default; the layered cut 30 x 5 x 5), and `strands`
+        strands of `segments` segments. `style` picks a haircut of the
+        gallery (STYLES: "default", "curly", "ponytail", "spikes", "bangs",
+        "twists", "braid", "curly_ponytail", "layered"), made with the editing
+        tools. Capacities are the defaults, raised where the style needs more.
+        The strands are generated unless update is False. For another head,
+        fit the scalp of a Model to it (and set its collider) and call
+        build_example on it.
         """
         roots = as_u32("roots", roots)
         children = as_u32("children", children)
@@ -196,7 +199,9 @@ class Model:
         segments: int = 40,
         style: "str | int" = "default",
     ) -> None:
-        """Replaces this model with the built-in style (hair_example_build); see example()."""
+        """Replaces this model with the built-in style (hair_example_build) on its
+        scalp as it is (the default one, or one fitted to a head; with a
+        collider set, the style lies on that head's mesh); see example()."""
         e = _ffi.hair_example_desc()
         lib.hair_example_desc_init(byref(e))
         e.style = style_number(style)
@@ -326,6 +331,7 @@ class Model:
         radius: float,
         offsets: Optional[Sequence[float]] = None,
         length: float = 20.0,
+        straight: bool = False,
     ) -> "Cluster":
         """Creates a root cluster from a scalp contour (paper appendix A).
 
@@ -335,9 +341,12 @@ class Model:
             offsets: 32 star-shape offsets at theta_i = 2 pi i / 32 (zeros: a circle);
                 radius + offsets[i] must stay in (0, 1].
             length: skeleton length L in cm, (0, 1e4].
+            straight: appendix A's straight skeleton along the scalp's normal
+                (HAIR_ROOT_STRAIGHT); by default it is laid along the head and
+                down under gravity instead, as hair falls.
 
-        The skeleton leaves the scalp along its normal; roots are appended after
-        the existing ones. Raises ArgumentError, CapacityError.
+        Roots are appended after the existing ones. Raises ArgumentError,
+        CapacityError.
         """
         d = _ffi.hair_root_desc()
         lib.hair_root_desc_init(byref(d))
@@ -346,6 +355,7 @@ class Model:
         )
         contour.fill(d.contour)
         d.length = as_float("length", length)
+        d.flags = _ffi.ROOT_STRAIGHT if straight else 0
         out = _ffi.hair_cluster()
         self._call(lib.hair_cluster_create_root, byref(d), byref(out))
         return Cluster(self, out.id)

@@ -37,6 +37,7 @@ def test_edit_moves_the_subtree_and_is_one_undo_step(small):
 
 def test_steps_are_relative_to_the_start(small):
     leaf = small.leaves()[4]
+    start = leaf.gc.twist.copy()
     with leaf.edit(control_point=4, falloff=1) as e:
         e.apply(translate=(0, -2, 0))
         once = leaf.gc.points.copy()
@@ -44,7 +45,8 @@ def test_steps_are_relative_to_the_start(small):
         assert np.array_equal(leaf.gc.points, once)
         e.apply(translate=(0, 0, 0), twist=1.0, scale_n=1.5)
         g = leaf.gc
-    assert g.twist[4] == pytest.approx(1.0) and g.twist[0] != pytest.approx(1.0)
+    # the twist added to the start's (which turns the frame of a hanging root)
+    assert g.twist[4] - start[4] == pytest.approx(1.0) and g.twist[0] == start[0]
 
 
 def test_an_exception_in_the_block_cancels(small):

@@ -112,7 +112,7 @@ def test_scalp_contour(small):
 def test_create_root_and_subdivide():
     m = libhair.Model(max_clusters=64, max_strands=1000)
     offsets = 0.02 * np.cos(np.arange(32) * 2 * np.pi / 32 * 3)
-    r = m.create_root((0.5, 0.3), 0.12, offsets=offsets, length=25)
+    r = m.create_root((0.5, 0.3), 0.12, offsets=offsets, length=25, straight=True)
     assert m.roots == [r] and r.is_leaf and r.depth == 0
     sc = r.scalp_contour
     assert np.allclose(sc.center, (0.5, 0.3)) and sc.radius == pytest.approx(0.12)

@@ -189,8 +189,9 @@ def test_scalp_bad_grid():
 
 def test_configure_strands(small):
     s = small.strand_settings
-    assert (s.count, s.segments, s.sampling) == (2000, 16, libhair.SAMPLING_UV)
-    assert s.tip_variation == pytest.approx(0.2)
+    # the built-in styles sample their roots per cm^2 of scalp (no bald crown)
+    assert (s.count, s.segments, s.sampling) == (2000, 16, libhair.SAMPLING_AREA)
+    assert s.tip_variation == pytest.approx(0.35)  # the default cut's tapered ends
     small.configure_strands(count=500, segments=8, tip_variation=0.0, sampling="area")
     assert small.strand_settings == libhair.StrandSettings(500, 8, 0.0, libhair.SAMPLING_AREA)
     small.update()

@@ -284,12 +284,14 @@ def test_order_matches_the_raw_call(tiny):
     eye, dirn = (c_float * 3)(*EYE), (c_float * 3)(*vd)
     assert lib.hair_order_segments(tiny._ctx, eye, dirn, 2048, None, raw.ctypes.data_as(UP), raw.size, byref(n), scratch, len(scratch)) == 0
     assert np.array_equal(ids, raw)
-    # far to near: the farther end's depth never increases by more than a bin
+    # far to near: the farther end's depth never increases by more than a
+    # bin, the bins spanning the depths of all the vertices (order.c)
     p = tiny.strands.reshape(-1, 3)
     u = np.asarray(vd, np.float64) / np.linalg.norm(vd)
     first = (ids // S) * (S + 1) + ids % S
     far = np.maximum((p[first] - EYE) @ u, (p[first + 1] - EYE) @ u)
-    assert np.all(np.diff(far) <= (far.max() - far.min()) / 2048 * 1.01 + 1e-4)
+    depth = (p - EYE) @ u
+    assert np.all(np.diff(far) <= (depth.max() - depth.min()) / 2048 * 1.01 + 1e-4)
     fewer = tiny.order(EYE, vd, bins=64, lod=libhair.LOD(max_strands=200, segment_step=4))
     assert 0 < len(fewer) < len(ids) // 3
     with pytest.raises(libhair.ArgumentError, match="view_dir must not be zero"):

@@ -403,18 +403,29 @@ typedef struct hair_gc {
 
 HAIR_API void hair_gc_init(hair_gc *gc);
 
-/* A root cluster made from a scalp contour, exactly as appendix A. */
+/* hair_root_desc.flags */
+#define HAIR_ROOT_STRAIGHT 1u /* appendix A's straight skeleton along the scalp's normal */
+
+/* A root cluster made from a scalp contour (appendix A). */
 typedef struct hair_root_desc {
     uint32_t struct_size;
     hair_scalp_contour contour; /* centre and shape on the scalp */
     float length;               /* skeleton length L in cm; default 20 */
+    uint32_t flags;             /* HAIR_ROOT_*; default 0: the skeleton falls along the head */
 } hair_root_desc;
 
 HAIR_API void hair_root_desc_init(hair_root_desc *d);
 
-/* Creates a root cluster: skeleton P_k = S(u_c,v_c) + k L/(K-1) N_0, world
- * contour from the scalp contour projected on the plane through P_0
- * perpendicular to N_0, copied to every control point. Roots are siblings,
+/* Creates a root cluster: world contour from the scalp contour projected on
+ * the plane through P_0 = S(u_c,v_c) perpendicular to the scalp's normal
+ * N_0, copied to every control point (appendix A). With HAIR_ROOT_STRAIGHT
+ * the skeleton is appendix A's, P_k = P_0 + k L/(K-1) N_0; by default it
+ * is laid from P_0 along the head and down under gravity instead, L long
+ * (hair as it falls, not a stick standing off the head): combed back and
+ * down along the head the scalp is wrapped over (the sphere fitted to the
+ * scalp, or the head's closest point transform when one is attached by
+ * hair_collision_set), kept off it by half the contour's radius; the
+ * contour's theta = 0 stays along the scalp's u at the root. Roots are siblings,
  * appended after the existing ones. One undo step. Errors: HAIR_E_ARGUMENT
  * (ctx NULL, desc NULL or not initialised, non-finite values, radius <= 0,
  * R(theta) <= 0, centre outside [0,1]^2, length outside (0, 1e4]),
@@ -1527,14 +1538,19 @@ HAIR_API hair_result hair_preview_render(hair_raster *r, const hair_camera *cam,
 
 /* Styles of the gallery (hair_example_desc.style): the example model made
  * into hair of the paper's figures with the editing tools (gallery.c). */
-#define HAIR_STYLE_DEFAULT 0  /* long hair hanging under gravity */
-#define HAIR_STYLE_CURLY 1    /* Figure 1: roots and middle clusters curled (W), children spiral */
-#define HAIR_STYLE_PONYTAIL 2 /* Figure 12: gathered at a tie behind the head, every root
-                                 temporarily bound to one binder that moves the tail */
-#define HAIR_STYLE_SPIKES 3   /* short clusters standing off the head, pinched at the tips */
-#define HAIR_STYLE_BANGS 4    /* the front roots cut short and combed over the forehead */
-#define HAIR_STYLE_TWISTS 5   /* Figure 14: a three-strand twist made on one root, pasted onto all */
-#define HAIR_STYLE_COUNT 6
+#define HAIR_STYLE_DEFAULT 0  /* a natural shoulder-length cut: side part, the crown covered,
+                                 falling along the head, tapered ends */
+#define HAIR_STYLE_CURLY 1    /* Figure 1: roots and middle clusters curled, children spiral */
+#define HAIR_STYLE_PONYTAIL 2 /* Figure 12: drawn back to a tie behind the head, a full tail below,
+                                 every root temporarily bound to one binder that moves the tail */
+#define HAIR_STYLE_SPIKES 3   /* Figure 21: a crest of pinched spikes on top, the sides and back short */
+#define HAIR_STYLE_BANGS 4    /* the default cut with a fringe combed over the forehead to the brows */
+#define HAIR_STYLE_TWISTS 5   /* Figure 14: ropes of three twisted locks, made once and pasted onto all */
+#define HAIR_STYLE_BRAID 6    /* Figures 13-14: a three-strand braid made on one root by copy/paste at
+                                 two scales, pasted onto every root */
+#define HAIR_STYLE_CURLY_PONYTAIL 7 /* Figure 20: the ponytail, its tail curled */
+#define HAIR_STYLE_LAYERED 8  /* Figure 18: a layered cut of 930 clusters at three levels */
+#define HAIR_STYLE_COUNT 9
 
 typedef struct hair_example_desc {
     uint32_t struct_size;
@@ -1546,21 +1562,25 @@ typedef struct hair_example_desc {
     int32_t style;        /* HAIR_STYLE_*; default HAIR_STYLE_DEFAULT */
 } hair_example_desc;
 
-/* "default", "curly", "ponytail", "spikes", "bangs", "twists"; NULL for an
- * unknown style. */
+/* "default", "curly", "ponytail", "spikes", "bangs", "twists", "braid",
+ * "curly_ponytail", "layered"; NULL for an unknown style. */
 HAIR_API const char *hair_style_name(int32_t style);
 /* The style of that name, or -1. */
 HAIR_API int32_t hair_style_from_name(const char *name);
 
 HAIR_API void hair_example_desc_init(hair_example_desc *d);
 
-/* Replaces the model with the built-in style: the default scalp, `roots`
- * root clusters tiling it, hanging under gravity, each subdivided twice into
- * `children` (30 x 6 x 6 = 1080 leaves by default), and the strands; a
- * style other than HAIR_STYLE_DEFAULT then makes it that haircut of the
- * gallery with the editing tools (curl, temporary binding, paste, GC
- * edits). The random generator is reseeded with desc->seed and the undo
- * history cleared. The capacity is checked before anything changes.
+/* Replaces the model with the built-in style on the context's scalp as it
+ * is (the default one, or one fitted to a head): `roots` root clusters
+ * tiling it, laid along the head as the style combs them, each subdivided
+ * twice into `children` (30 x 6 x 6 = 1080 leaves by default; the layered
+ * cut 5 x 5), and the strands (sampled per cm^2 of scalp, with the style's
+ * tip variation); the style then edits the tree into its haircut with the
+ * editing tools (curl, taper, temporary binding, paste, GC edits). The head
+ * the hair lies on is the one attached by hair_collision_set when there is
+ * one, else on the default scalp the built-in head, else the sphere fitted
+ * to the scalp. The random generator is reseeded with desc->seed and the
+ * undo history cleared. The capacity is checked before anything changes.
  * Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not initialised, roots,
  * children, segments or style out of range), HAIR_E_CAPACITY (more clusters,
  * strands or segments than the context holds), HAIR_E_STATE (busy). */
