@@ -79,7 +79,7 @@ int cmd_export(int argc, char **argv)
         fprintf(stderr, "hair export: %s: unknown extension '%s' (.hair, .usda, .tfx, .obj or .hairmodel)\n", out, ext);
         return 2;
     }
-    ctx = tool_load_model(model, 0, 0);
+    ctx = tool_load_model(model, 0, 0, NULL);
     if (!ctx) return 1;
     if (format == HAIR_FORMAT_MODEL) {
         need = hair_model_save_size(ctx);

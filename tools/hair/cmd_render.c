@@ -14,7 +14,8 @@
 
 typedef struct render_opts {
     const char *model, *out;
-    int width, height, shadows, deep, head;
+    int width, height, shadows, deep, head, avoid; /* avoid: -1 as the head says */
+    tool_head_desc head_desc;
     float eye[3], target[3], light[3], fov_deg, alpha;
     uint32_t strands, step;
 } render_opts;
@@ -37,6 +38,8 @@ static int parse_args(int argc, char **argv, render_opts *o)
     o->fov_deg = 45;
     o->alpha = 0.4f;
     o->step = 1;
+    o->avoid = -1;
+    tool_head_desc_init(&o->head_desc);
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "-o") && v) o->out = argv[++i];
@@ -46,8 +49,9 @@ static int parse_args(int argc, char **argv, render_opts *o)
                 return -1;
             }
             i++;
-        } else if ((!strcmp(a, "--eye") || !strcmp(a, "--target") || !strcmp(a, "--light")) && v) {
-            float *dst = a[2] == 'e' ? o->eye : (a[2] == 't' ? o->target : o->light);
+        } else if ((!strcmp(a, "--eye") || !strcmp(a, "--target") || !strcmp(a, "--light") || !strcmp(a, "--head-translate") ||
+                    !strcmp(a, "--scalp-center")) && v) {
+            float *dst = a[2] == 'e' ? o->eye : (a[2] == 't' ? o->target : a[2] == 'l' ? o->light : a[2] == 'h' ? o->head_desc.translate : o->head_desc.scalp_center);
             if (!parse3(v, dst)) {
                 fprintf(stderr, "hair render: %s %s: expected X,Y,Z\n", a, v);
                 return -1;
@@ -64,6 +68,12 @@ static int parse_args(int argc, char **argv, render_opts *o)
         else if (!strcmp(a, "--no-shadows")) o->shadows = 0;
         else if (!strcmp(a, "--deep")) o->deep = 1;
         else if (!strcmp(a, "--no-head")) o->head = 0;
+        else if (!strcmp(a, "--head") && v) o->head_desc.path = argv[++i];
+        else if (!strcmp(a, "--head-scale") && v) {
+            o->head_desc.scale = (float)atof(argv[++i]);
+            if (!(o->head_desc.scale > 0 && o->head_desc.scale <= 1e6f)) { fprintf(stderr, "hair render: --head-scale %s: expected (0, 1e6]\n", v); return -1; }
+        } else if (!strcmp(a, "--avoid")) o->avoid = 1;
+        else if (!strcmp(a, "--no-avoid")) o->avoid = 0;
         else if (a[0] != '-' && !o->model) o->model = a;
         else {
             fprintf(stderr, "hair render: unknown or incomplete option '%s'\n", a);
@@ -77,18 +87,6 @@ static int parse_args(int argc, char **argv, render_opts *o)
     return 0;
 }
 
-/* The built-in head the default scalp sits on, in *mem (malloc'd). */
-static hair_mesh *default_head(void **mem)
-{
-    const size_t bytes = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
-    hair_mesh *mesh;
-    *mem = malloc(bytes);
-    if (!*mem || hair_mesh_init(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, *mem, bytes, &mesh) != HAIR_OK ||
-        hair_mesh_build_default_head(mesh, NULL) != HAIR_OK)
-        return NULL;
-    return mesh;
-}
-
 int cmd_render(int argc, char **argv)
 {
     render_opts o;
@@ -99,15 +97,23 @@ int cmd_render(int argc, char **argv)
     hair_camera cam;
     hair_raster *r;
     hair_shadow_desc shd;
-    void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL, *mesh_mem = NULL;
+    tool_head head;
+    void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL;
     unsigned char *img = NULL;
     size_t img_len, raster_bytes, scratch_bytes;
     uint32_t count = 0;
     char err[512];
     int status = 1;
     if (parse_args(argc, argv, &o)) return 2;
-    ctx = tool_load_model(o.model, 0, 0);
-    if (!ctx) return 1;
+    /* a head from a file: the styles lie on it and the strands avoid it */
+    o.head_desc.avoid = o.avoid < 0 ? o.head_desc.path != NULL : o.avoid;
+    if ((o.head || o.head_desc.path || o.head_desc.avoid) && tool_head_load(&o.head_desc, &head) != 0) return 1;
+    if (!(o.head || o.head_desc.path || o.head_desc.avoid)) memset(&head, 0, sizeof head);
+    ctx = tool_load_model(o.model, 0, 0, head.mesh ? &head : NULL);
+    if (!ctx) {
+        tool_head_free(&head);
+        return 1;
+    }
     if (hair_update(ctx) != HAIR_OK) {
         fprintf(stderr, "hair render: %s\n", hair_ctx_message(ctx));
         goto done;
@@ -130,12 +136,7 @@ int cmd_render(int argc, char **argv)
     }
     if (o.head) {
         hair_mesh_info mi;
-        hair_mesh *mesh = default_head(&mesh_mem);
-        if (!mesh) {
-            fprintf(stderr, "hair render: building the head failed\n");
-            goto done;
-        }
-        hair_mesh_get_info(mesh, &mi);
+        hair_mesh_get_info(head.mesh, &mi);
         pd.mesh_positions = mi.positions;
         pd.mesh_vertex_count = mi.vertex_count;
         pd.mesh_indices = mi.indices;
@@ -171,7 +172,7 @@ done:
     free(raster_mem);
     free(shadow_mem);
     free(scratch);
-    free(mesh_mem);
+    tool_head_free(&head);
     free(img);
     return status;
 }

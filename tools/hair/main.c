@@ -6,7 +6,8 @@
 
 static const hair_command commands[] = {
     {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--no-shadows] "
-               "[--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head]",
+               "[--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head] [--head HEAD.obj [--head-scale S] [--head-translate X,Y,Z] "
+               "[--scalp-center X,Y,Z]] [--avoid|--no-avoid]",
      cmd_render},
     /* files: model save, exports, checks of model and reference-strand files */
     {"export", "MODEL OUT.hair|OUT.usda|OUT.tfx|OUT.obj|OUT.hairmodel [--strands N] [--segments S] [--scale F] [--width CM] [--up y|z]",
@@ -21,7 +22,9 @@ static const hair_command commands[] = {
 static void usage(FILE *f)
 {
     size_t i;
-    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:STYLE (default, curly, ponytail, spikes, bangs, twists) or a model file\n");
+    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:STYLE or a model file; the styles:");
+    for (i = 0; i < HAIR_STYLE_COUNT; i++) fprintf(f, " %s", hair_style_name((int32_t)i));
+    fprintf(f, "\n");
     for (i = 0; i < sizeof commands / sizeof commands[0]; i++) fprintf(f, "  hair %s %s\n", commands[i].name, commands[i].usage);
 }
 

@@ -12,7 +12,7 @@ typedef struct loaded {
 
 static loaded slots[4];
 
-hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments)
+hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments, const tool_head *head)
 {
     hair_ctx_desc d;
     hair_ctx *ctx;
@@ -49,6 +49,10 @@ hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments
         }
         if (strands) ex.strands = strands;
         if (segments) ex.segments = segments;
+        if (head && tool_head_prepare(head, ctx, 1) != 0) {
+            free(mem);
+            return NULL;
+        }
         if (hair_example_build(ctx, &ex) != HAIR_OK) {
             fprintf(stderr, "hair: %s: %s\n", model, hair_ctx_message(ctx));
             free(mem);
@@ -59,6 +63,10 @@ hair_ctx *tool_load_model(const char *model, uint32_t strands, uint32_t segments
         free(mem);
         ctx = tool_load_model_file(model, strands, segments, &mem);
         if (!ctx) return NULL;
+        if (head && tool_head_prepare(head, ctx, 0) != 0) {
+            free(mem);
+            return NULL;
+        }
     }
     for (i = 0; i < 4; i++)
         if (!slots[i].ctx) {
