@@ -85,7 +85,7 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
     c1 = plan.children[0] ? plan.children[0] : d.children;
     c2 = plan.children[1] ? plan.children[1] : d.children;
     if (!d.children) c1 = c2 = 0;
-    need = d.roots * (1 + c1 + c1 * c2);
+    need = d.roots * plan.root_factor * (1 + c1 + c1 * c2);
     if (need > ctx->desc.max_clusters)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_example_build: %u clusters needed, max_clusters = %u", need, ctx->desc.max_clusters);
     if (d.strands > ctx->desc.max_strands)
@@ -104,7 +104,7 @@ hair_result hair_example_build(hair_ctx *ctx, const hair_example_desc *desc)
 
 static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
 {
-    const hair_example_desc d = *dp;
+    hair_example_desc d = *dp;
     hair__style_plan plan;
     hair__head head;
     hair_strand_desc sd;
@@ -112,6 +112,7 @@ static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
     hair_result r;
     uint32_t cols, rows, i, j, level, made = 0;
     hair__style_plan_of(d.style, &plan);
+    d.roots *= plan.root_factor;
     ctx->seed = d.seed;
     hair__rng_seed(&ctx->rng, d.seed);
     /* the roots' sample depends on the seed: drawn again for this one */
@@ -127,13 +128,16 @@ static hair_result build(hair_ctx *ctx, const hair_example_desc *dp)
     /* the head the hair lies on: the one the scalp is wrapped over */
     hair__head_of(ctx, &head);
 
-    /* a grid of about 6:5 cells over the scalp, jittered */
+    /* a grid of about 6:5 cells over the scalp, jittered; rows of even
+     * length (the first roots % rows rows one longer), so that a count
+     * that is no multiple of the columns leaves no corner bare */
     cols = 1;
     while ((cols + 1) * (cols + 1) * 5 <= d.roots * 6 + 5) cols++;
     rows = (d.roots + cols - 1) / cols;
     for (j = 0; j < rows && made < d.roots; j++) {
-        for (i = 0; i < cols && made < d.roots; i++, made++) {
-            float du = 1.0f / (float)cols, dv = 1.0f / (float)rows;
+        const uint32_t in_row = d.roots / rows + (j < d.roots % rows);
+        for (i = 0; i < in_row && made < d.roots; i++, made++) {
+            float du = 1.0f / (float)in_row, dv = 1.0f / (float)rows;
             float u = ((float)i + 0.5f + 0.3f * (hair__rng_unit(&ctx->rng) - 0.5f)) * du;
             float v = ((float)j + 0.5f + 0.3f * (hair__rng_unit(&ctx->rng) - 0.5f)) * dv;
             float radius = 0.58f * sqrtf(du * du + dv * dv);

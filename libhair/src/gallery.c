@@ -21,17 +21,19 @@ typedef struct style_entry {
 } style_entry;
 
 /* The layered cut subdivides 5 and 5: 30 + 150 + 750 = 930 clusters at
- * three levels, Figure 18's 940. */
+ * three levels, Figure 18's 940. Spikes lay out twice the roots: short
+ * hair needs small clusters (a root's footprint, some 3 cm across, is most
+ * of its length). */
 static const style_entry styles[HAIR_STYLE_COUNT] = {
-    {"default", {{0, 0}, 0.35f, 2.0f}},
-    {"curly", {{0, 0}, 0.3f, 1.0f}},
-    {"ponytail", {{0, 0}, 0.35f, 1.3f}},
-    {"spikes", {{0, 0}, 0.25f, 1.0f}},
-    {"bangs", {{0, 0}, 0.3f, 1.5f}},
-    {"twists", {{0, 0}, 0.15f, 1.0f}},
-    {"braid", {{0, 0}, 0.1f, 1.0f}},
-    {"curly_ponytail", {{0, 0}, 0.3f, 1.0f}},
-    {"layered", {{5, 5}, 0.4f, 1.3f}},
+    {"default", {1, {0, 0}, 0.35f, 2.0f}},
+    {"curly", {1, {0, 0}, 0.3f, 1.0f}},
+    {"ponytail", {1, {0, 0}, 0.35f, 1.3f}},
+    {"spikes", {2, {0, 0}, 0.5f, 1.3f}},
+    {"bangs", {1, {0, 0}, 0.3f, 1.5f}},
+    {"twists", {1, {0, 0}, 0.15f, 1.0f}},
+    {"braid", {1, {0, 0}, 0.1f, 1.0f}},
+    {"curly_ponytail", {1, {0, 0}, 0.3f, 1.0f}},
+    {"layered", {1, {5, 5}, 0.4f, 1.3f}},
 };
 
 const char *hair_style_name(int32_t style)

@@ -16,6 +16,7 @@
 
 /* The tree and strands a style is made of. */
 typedef struct hair__style_plan {
+    uint32_t root_factor; /* roots laid out per hair_example_desc.roots: short hair needs small ones */
     uint32_t children[2]; /* the roots' and their children's subdivision; 0: hair_example_desc.children */
     float tip_variation;  /* the strands' k (§4.3) */
     float rho_world;      /* the children's world contours, rho/sqrt(N) (§4.4): above 1, clumps overlap */

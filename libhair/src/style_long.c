@@ -42,7 +42,7 @@ static const long_cut natural = {0.3f, 1.2f, 0.3f, 2.05f, 0.5f, 0.3f, 0.7f, {0.2
 /* Curls turn the cross-section round: no flat layer, held off the head by its radius. */
 static const long_cut curls = {0.3f, 1.2f, 0.3f, 2.0f, 0.5f, 0.3f, 0.7f, {1.0f, 1.0f}, 1.3f};
 /* A fringe: combed forward and down over the forehead, ending above the brows. */
-static const long_cut fringe = {0.0f, 0.0f, 0.0f, -0.05f, 0.08f, 0.25f, 0.0f, {0.4f, 0.5f}, 1.7f};
+static const long_cut fringe = {0.0f, 0.0f, 0.0f, -0.05f, 0.08f, 0.25f, 0.0f, {0.25f, 0.3f}, 1.7f};
 
 static float clamp01(float x)
 {
@@ -86,6 +86,12 @@ static void lay_root(hair_ctx *ctx, const hair__root_at *at, hair_gc *g, const l
     hd.clearance = cut->clear * cut->layer[1] * g->radius[0];
     hd.first = g->radius[0]; /* past the footprint: appendix A's contour radius */
     hair__hang(ctx, h, g, &hd);
+    if (forward) {
+        /* a fringe is one curtain: each root's a little wider than its
+         * footprint, so the next root's overlaps it */
+        uint32_t k;
+        for (k = 1; k < ctx->K; k++) g->scale_n[k] *= 1.35f;
+    }
 }
 
 /* Whether a root at q (head radii) is in the fringe: the front of the top. */

@@ -11,12 +11,13 @@
 #include "tree.h"
 #include "vec.h"
 
-/* How much a root at p stands up: 1 over the top, 0 down the sides and back. */
+/* How much a root at p stands up: 1 over the top of the head (where its
+ * normal points up, whatever the head's shape), 0 down the sides and back. */
 static float standing(const hair__head *h, const float p[3])
 {
-    float q[3], top;
-    hair__head_local(h, p, q);
-    top = (q[1] - (q[2] > -0.3f ? 0.5f : 0.6f)) / 0.3f;
+    float n[3], top;
+    hair__head_distance(h, p, n);
+    top = (n[1] - (n[2] > -0.3f ? 0.55f : 0.65f)) / 0.3f;
     return top < 0 ? 0 : (top > 1 ? 1 : top);
 }
 
@@ -29,7 +30,7 @@ void hair__spikes_root(hair_ctx *ctx, const hair__root_at *at, hair_gc *g)
     /* on top they stand off the head, leaning back; on the sides and back
      * they lie down along it, short */
     /* down the back each row lies over the next one's roots */
-    hd.length = (4.5f + 1.5f * up) * (0.85f + 0.3f * hair__rng_unit(&ctx->rng));
+    hd.length = (5.5f + 0.5f * up) * (0.85f + 0.3f * hair__rng_unit(&ctx->rng));
     hd.lift = 0.1f + 1.8f * up;
     hd.comb[2] = -1.0f;
     hd.gravity[1] = -1.0f;
@@ -40,7 +41,7 @@ void hair__spikes_root(hair_ctx *ctx, const hair__root_at *at, hair_gc *g)
     hd.layer[0] = 0.25f + 0.5f * up;
     hd.layer[1] = 0.3f + 0.6f * up;
     /* the cross-section's inner side on the head */
-    hd.clearance = 1.0f * hd.layer[1] * g->radius[0];
+    hd.clearance = 0.3f + hd.layer[1] * g->radius[0];
     hd.first = g->radius[0]; /* past the footprint: appendix A's contour radius */
     hair__hang(ctx, h, g, &hd);
 }
@@ -57,7 +58,7 @@ hair_result hair__spikes_finish(hair_ctx *ctx, const hair__head *h)
         if (!(ctx->nodes[s].flags & HAIR__NODE_ALIVE) || ctx->nodes[s].depth == 0) continue;
         up = standing(h, ctx->gcs[s].points[0]);
         if (ctx->nodes[s].depth == 1) r = hair__style_taper(ctx, hair__handle_of(ctx, s), 0.8f - 0.68f * up);
-        else r = hair__style_taper(ctx, hair__handle_of(ctx, s), 0.8f - 0.4f * up);
+        else r = hair__style_taper(ctx, hair__handle_of(ctx, s), 0.5f - 0.1f * up);
         if (r != HAIR_OK) return r;
     }
     return HAIR_OK;
