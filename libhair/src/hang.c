@@ -190,10 +190,11 @@ static void frame_face(const hair__head *h, float half, float p[3], float d[3])
 
 /* One integration step of the hang from p in direction d (both updated):
  * the direction turns toward gravity, and where the step would come closer
- * to the head than `clearance` (reached over the first 2 cm from the root's
- * own distance `root`, so the root does not kink) it is held off and its direction loses its part into the
- * head: the hair slides along the head where gravity presses it on, and
- * leaves it where the head curves away under it. */
+ * to the head than `clearance` (reached over the first 2 cm from the
+ * root's own distance `root`, so the root does not kink) it is held off
+ * and its direction loses its part into the head: the hair slides along
+ * the head where gravity presses it on, and leaves it where the head
+ * curves away under it. */
 static void hang_step(const hair__head *h, const hair__hang_desc *hd, float root, float s, float ds, float p[3], float d[3])
 {
     float n[3], w = hd->stiff > 0 && s < hd->stiff ? s / hd->stiff : 1.0f, dist, rest, clear, dn;

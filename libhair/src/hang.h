@@ -30,7 +30,7 @@ float hair__head_distance(const hair__head *h, const float p[3], float normal[3]
 /* Moves p out along the head's normal until it is `clearance` cm off it. */
 void hair__head_keep_out(const hair__head *h, float p[3], float clearance);
 
-/* How a skeleton hangs. Zero means none for every field but the first two. */
+/* How a skeleton hangs. Zero means none (or off) for every field but length. */
 typedef struct hair__hang_desc {
     float length;     /* cm of skeleton */
     float droop;      /* how fast the direction turns toward gravity, per cm */
@@ -54,14 +54,15 @@ typedef struct hair__hang_desc {
 } hair__hang_desc;
 
 /* Lays the skeleton of g from its root (points[0]) along the head and down:
- * integrated in fine steps, each turning the direction toward gravity along
- * the head's tangent plane (so hair lies on the head and falls from it, not
- * through it), kept `clearance` off the head, then resampled to the K
- * control points at equal arc length (the first at least `first` along). The frame turns with the first
- * direction (normal0 across it, B along the head's normal, the twist W
- * offset to match), so the footprint on the scalp keeps mapping onto the
- * cross-section: across the comb stays across, and roots upstream of it
- * lie on the outer side of the layer; `layer` sets S_B. */
+ * integrated in fine steps, each turning the direction toward gravity (so
+ * hair slides along the head where gravity presses it on and falls from
+ * it where the head curves away), kept `clearance` off the head, then
+ * resampled to the K control points at equal arc length (the first at
+ * least `first` along). The frame turns with the first direction (normal0
+ * across it, B along the head's normal, the twist W offset to match), so
+ * the footprint on the scalp keeps mapping onto the cross-section: across
+ * the comb stays across, and roots upstream of it lie on the outer side of
+ * the layer; `layer` sets S_B. */
 void hair__hang(const hair_ctx *ctx, const hair__head *h, hair_gc *g, const hair__hang_desc *d);
 /* The frame of hair__hang for a skeleton laid along the head some other
  * way, n the scalp's normal at the root, layer as hair__hang_desc's. */
