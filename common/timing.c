@@ -32,3 +32,12 @@ double timing_min(const double *v, int n)
         if (v[i] < m) m = v[i];
     return m;
 }
+
+double timing_max(const double *v, int n)
+{
+    double m = v[0];
+    int i;
+    for (i = 1; i < n; i++)
+        if (v[i] > m) m = v[i];
+    return m;
+}

@@ -1,6 +1,6 @@
 /*
  * Timing for the benches and the demo's --bench: a monotonic clock and the
- * median and minimum of a set of runs (the figures bench/ reports).
+ * median, minimum and maximum of a set of runs (the figures bench/ reports).
  */
 #ifndef HAIR_COMMON_TIMING_H
 #define HAIR_COMMON_TIMING_H
@@ -9,7 +9,8 @@
 double timing_now(void);
 /* The median of v[0..n) (n >= 1); sorts v in place. */
 double timing_median(double *v, int n);
-/* The smallest of v[0..n) (n >= 1). */
+/* The smallest and the largest of v[0..n) (n >= 1). */
 double timing_min(const double *v, int n);
+double timing_max(const double *v, int n);
 
 #endif
