@@ -45,6 +45,7 @@ LIB_HDR  := libhair/include/hair/hair.h libhair/src/trig_tables.inc $(wildcard l
 COMMON_FILES  := common/atomic_file.c common/error_ramp.c
 COMMON_IMAGE  := common/image_png.c common/image_exr.c
 COMMON_TIMING := common/timing.c
+COMMON_HEAD   := common/head_file.c
 COMMON_HDR    := $(wildcard common/*.h)
 IMAGE_LIBS    := -lpng -lOpenEXRCore -lm
 # the API sequence decoder: the libFuzzer target fuzz_api.c and the C tests' driver
@@ -54,6 +55,8 @@ API_SEQ_SRC := tests/fuzz/api_sequence.c
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
 # the demo (make demo/run/test): GLFW, Dear ImGui with its backends, libepoxy, Xvfb and Mesa for headless runs
 DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
+# the demo's window test drives its real menus with xdotool
+DEB_PACKAGES += xdotool
 # the demo's 3D mice and pen tablets (HIDAPI=0 builds without)
 DEB_PACKAGES += libhidapi-dev
 
@@ -78,7 +81,8 @@ help:
 	@echo "  make bench      build $(BUILD)/hair-bench, hair-bench-brush, hair-bench-cpt, hair-bench-fit and hair-bench-devices and run them"
 	@echo "                  (one JSON object per line)"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
-	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
+	@echo "  make bench-demo frames per second of the demo under Xvfb (JSON lines): the paper's setting (BENCH_STRANDS=40000 for"
+	@echo "                  1.2 M segments), and a drag of the default model with the level of detail on and off"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=$(FUZZ_SECONDS)"
 	@echo "                  (FUZZ_ONLY=\"pen_report hid_recording\" runs only those; fuzz_api: sequences of API calls,"
 	@echo "                  checked call by call)"
@@ -174,7 +178,7 @@ uninstall:
 
 # ---- the command-line tool (outside libhair: it may use stdio, libpng, OpenEXR) ----
 
-TOOLS_SRC := $(wildcard tools/hair/*.c) $(COMMON_FILES) $(COMMON_IMAGE)
+TOOLS_SRC := $(wildcard tools/hair/*.c) $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_HEAD)
 TOOLS_HDR := $(wildcard tools/hair/*.h) $(COMMON_HDR)
 
 tools: deps $(BUILD)/hair
@@ -189,7 +193,7 @@ $(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
 # instead (DIR holding cimgui.h, cimgui_impl.h and libcimgui built with the
 # GLFW and OpenGL 2 backends); the shim is then left out. An optional part
 # adds its sources, flags and libraries to DEMO_SRC, DEMO_CFLAGS, DEMO_LIBS.
-DEMO_SRC := $(wildcard demo/*.c) $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_TIMING)
+DEMO_SRC := $(wildcard demo/*.c) $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_TIMING) $(COMMON_HEAD)
 DEMO_HDR := $(wildcard demo/*.h) $(COMMON_HDR)
 ifeq ($(CIMGUI),)
 DEMO_IMGUI_OBJ := $(BUILD)/demo/cimgui_shim.o
@@ -241,8 +245,12 @@ $(BUILD)/hair-demo: $(DEMO_SRC) $(DEMO_HDR) $(DEMO_IMGUI_OBJ) $(BUILD)/libhair.a
 
 # BENCH_STRANDS=40000 is the 1.2 M-segment setting (30 segments each)
 BENCH_STRANDS ?= 5000
+# paper: the paper's setting, 512 x 512, every frame whole; drag: a drag of
+# the default model (10,000 x 40) at 1280 x 800 with the panels, the level
+# of detail on and off, and how long the still view takes to converge
 bench-demo: deps $(BUILD)/hair-demo
-	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench --bench-strands $(BENCH_STRANDS)
+	xvfb-run -a -s "-screen 0 800x600x24" $(BUILD)/hair-demo --bench paper --bench-strands $(BENCH_STRANDS)
+	xvfb-run -a -s "-screen 0 1920x1200x24" $(BUILD)/hair-demo --bench drag
 
 # ---- tests ----------------------------------------------------------------
 # tests/run-all.sh runs groups of suites (library, tools, bindings, install,
@@ -280,6 +288,11 @@ $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 $(BUILD)/tools-tests: tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_HDR)
 	$(CC) $(APP_CFLAGS) -O1 -g -Wno-missing-prototypes $(LDFLAGS) -o $@ tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(IMAGE_LIBS)
 
+# the demo's level of detail (pure logic) against a simulated renderer
+$(BUILD)/demo/test-view-lod: tests/demo/test_view_lod.c demo/view_lod.c demo/view_lod.h
+	@mkdir -p $(dir $@)
+	$(CC) $(APP_CFLAGS) -O1 -g $(LDFLAGS) -o $@ tests/demo/test_view_lod.c demo/view_lod.c -lm
+
 $(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(COMMON_IMAGE) $(COMMON_HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(APP_CFLAGS) -O1 $(LDFLAGS) -o $@ tests/demo/compare_shots.c $(COMMON_IMAGE) $(IMAGE_LIBS)
@@ -314,7 +327,7 @@ $(BUILD)/fuzz-slice/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/slice_main.c tests/fu
 	@mkdir -p $(dir $@)
 	$(CC) $(DEVICE_CFLAGS) -O1 $(SAN_FLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/slice_main.c $(DEVICES_SRC) -lm
 
-DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/device-tests $(BUILD)/asan/device-tests \
+DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/demo/test-view-lod $(BUILD)/device-tests $(BUILD)/asan/device-tests \
                  $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ))
 RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
 

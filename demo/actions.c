@@ -13,9 +13,44 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The cluster's name for a message (cluster_names.c), in one of a few
+ * rotating buffers so a message can name two. */
+static const char *nm(const app *a, hair_cluster c)
+{
+    static char buf[3][HAIR_MAX_NAME + 64];
+    static int next;
+    char *b = buf[next];
+    next = (next + 1) % 3;
+    return app_cluster_name(a, c, b, sizeof buf[0]);
+}
+
+/* libhair names a cluster by its handle ("cluster 0x9: stale or invalid
+ * handle"); the artist knows it by name, or it is gone. */
+static void readable_message(const app *a, const char *msg, char *out, size_t cap)
+{
+    const char *h = strstr(msg, "cluster 0x");
+    unsigned long id;
+    char *end;
+    if (!h) {
+        snprintf(out, cap, "%s", msg);
+        return;
+    }
+    id = strtoul(h + 10, &end, 16);
+    {
+        hair_cluster c;
+        char name[HAIR_MAX_NAME + 64];
+        c.id = (uint32_t)id;
+        if (c.id && hair_cluster_valid(a->ctx, c)) app_cluster_name(a, c, name, sizeof name);
+        else snprintf(name, sizeof name, "a cluster that is gone (undone or deleted)");
+        snprintf(out, cap, "%.*s%s%s", (int)(h - msg), msg, name, strstr(end, "stale or invalid handle") ? "" : end);
+    }
+}
+
 static int fail(app *a, const char *what)
 {
-    app_status(a, "%s: %s", what, hair_ctx_message(a->ctx)[0] ? hair_ctx_message(a->ctx) : "failed");
+    char msg[512];
+    readable_message(a, hair_ctx_message(a->ctx)[0] ? hair_ctx_message(a->ctx) : "failed", msg, sizeof msg);
+    app_status(a, "%s: %s", what, msg);
     return -1;
 }
 
@@ -46,6 +81,7 @@ int app_load_builtin(app *a, int32_t style)
     snprintf(what, sizeof what, "builtin:%s", hair_style_name(style) ? hair_style_name(style) : "?");
     if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, what);
     app_fit_forget(a);
+    app_scalp_to_head(a); /* the style is built on the default scalp; the head may be another */
     reset_selection(a);
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
@@ -60,6 +96,7 @@ void app_new(app *a)
 {
     hair_model_clear(a->ctx);
     app_fit_forget(a);
+    app_scalp_to_head(a);
     reset_selection(a);
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);
@@ -72,7 +109,7 @@ int app_select(app *a, hair_cluster c, uint32_t cp)
 {
     hair_ctx_desc d;
     if (c.id && !hair_cluster_valid(a->ctx, c)) {
-        app_status(a, "select: cluster %u is gone", c.id);
+        app_status(a, "select: that cluster is gone (undone or deleted)");
         return -1;
     }
     hair_ctx_get_desc(a->ctx, &d);
@@ -134,7 +171,7 @@ int app_subdivide(app *a, uint32_t count, float rho)
     d.rho_scalp = rho;
     if (hair_cluster_subdivide(a->ctx, a->sel, &d, NULL, 0) != HAIR_OK) return fail(a, "subdivide");
     app_after_change(a);
-    app_status(a, "subdivided into %u children (rho %.2f)", count, rho);
+    app_status(a, "subdivided %s into %u children (rho %.2f)", nm(a, a->sel), count, rho);
     return 0;
 }
 
@@ -182,7 +219,7 @@ static int one_step(app *a, const hair_edit_params *p, const char *what)
         return -1;
     }
     if (app_edit_end(a)) return -1;
-    app_status(a, "%s cluster %u at control point %u", what, a->sel.id, a->sel_cp);
+    app_status(a, "%s %s at control point %u", what, nm(a, a->sel), a->sel_cp);
     return 0;
 }
 
@@ -219,7 +256,7 @@ int app_curl(app *a, float turns, float radius)
     d.radius = radius;
     if (hair_cluster_curl(a->ctx, a->sel, &d) != HAIR_OK) return fail(a, "curl");
     app_after_change(a);
-    app_status(a, "curled cluster %u: %.2f turns", a->sel.id, turns);
+    app_status(a, "curled %s: %.2f turns", nm(a, a->sel), turns);
     return 0;
 }
 
@@ -227,7 +264,7 @@ int app_copy(app *a)
 {
     if (need_sel(a, "copy")) return -1;
     a->copy_source = a->sel;
-    app_status(a, "copied the style of cluster %u", a->sel.id);
+    app_status(a, "copied the style of %s", nm(a, a->sel));
     return 0;
 }
 
@@ -237,7 +274,7 @@ int app_paste(app *a)
     if (!a->copy_source.id) { app_status(a, "paste: copy a cluster first"); return -1; }
     if (hair_cluster_paste(a->ctx, a->copy_source, &a->sel, 1) != HAIR_OK) return fail(a, "paste");
     app_after_change(a);
-    app_status(a, "pasted the style of cluster %u onto %u", a->copy_source.id, a->sel.id);
+    app_status(a, "pasted the style of %s onto %s", nm(a, a->copy_source), nm(a, a->sel));
     return 0;
 }
 
@@ -245,7 +282,7 @@ int app_set_binder(app *a)
 {
     if (need_sel(a, "binder")) return -1;
     a->binder = a->sel;
-    app_status(a, "binder: cluster %u; select clusters and press Bind", a->sel.id);
+    app_status(a, "binder: %s; select clusters and press Bind", nm(a, a->sel));
     return 0;
 }
 
@@ -255,7 +292,7 @@ int app_bind_to_binder(app *a)
     if (!a->binder.id) { app_status(a, "bind: choose a binder first"); return -1; }
     if (hair_cluster_bind_temporary(a->ctx, a->binder, &a->sel, 1) != HAIR_OK) return fail(a, "bind");
     app_after_change(a);
-    app_status(a, "cluster %u follows binder %u", a->sel.id, a->binder.id);
+    app_status(a, "%s follows the binder %s", nm(a, a->sel), nm(a, a->binder));
     return 0;
 }
 
@@ -264,15 +301,17 @@ int app_release_binder(app *a)
     if (!a->binder.id) { app_status(a, "release: no binder"); return -1; }
     if (hair_cluster_release_temporary(a->ctx, a->binder) != HAIR_OK) return fail(a, "release");
     app_after_change(a);
-    app_status(a, "released the clusters bound to %u", a->binder.id);
+    app_status(a, "released the clusters bound to %s", nm(a, a->binder));
     return 0;
 }
 
 int app_delete(app *a)
 {
+    char name[HAIR_MAX_NAME + 64];
     if (need_sel(a, "delete")) return -1;
+    app_cluster_name(a, a->sel, name, sizeof name);
     if (hair_cluster_delete(a->ctx, a->sel) != HAIR_OK) return fail(a, "delete");
-    app_status(a, "deleted cluster %u and its sub-tree", a->sel.id);
+    app_status(a, "deleted %s and its sub-tree", name);
     a->sel.id = 0;
     app_after_change(a);
     return 0;
@@ -342,31 +381,33 @@ int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float leng
     if (hair_cluster_create_root(a->ctx, &d, &c) != HAIR_OK) return fail(a, "new root");
     app_select(a, c, a->sel_cp);
     app_after_change(a);
-    app_status(a, "new root cluster %u at (%.2f, %.2f), radius %.3f", c.id, cu, cv, d.contour.radius);
+    app_status(a, "new root cluster %s at (%.2f, %.2f), radius %.3f", nm(a, c), cu, cv, d.contour.radius);
     return 0;
+}
+
+/* Within 10 pixels of the ray (§5.3), the depth filter applied. */
+int app_pick_at(const app *a, float wx, float wy, hair_pick *out)
+{
+    float org[3], dir[3], r[3], u[3];
+    float px = wx * a->fb_scale - (float)a->view_x, py = wy * a->fb_scale - (float)a->view_y;
+    camera_ray(&a->cam, a->view_w, a->view_h, px, py, org, dir);
+    camera_pixel_axes(&a->cam, a->view_w, a->view_h, a->cam.target, r, u);
+    out->struct_size = sizeof *out;
+    return hair_select_ray(a->ctx, org, dir, 10.0f * sqrtf(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), a->depth_limit, out) == HAIR_OK ? 0 : -1;
 }
 
 int app_pick(app *a, float px, float py)
 {
-    float org[3], dir[3], r[3], u[3];
     hair_pick pk;
-    camera_ray(&a->cam, a->width, a->height, px, py, org, dir);
-    camera_pixel_axes(&a->cam, a->width, a->height, a->cam.target, r, u);
-    pk.struct_size = sizeof pk;
-    if (hair_select_ray(a->ctx, org, dir, 10.0f * sqrtf(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), a->depth_limit, &pk) != HAIR_OK) return -1;
+    char name[HAIR_MAX_NAME + 64];
+    if (app_pick_at(a, px, py, &pk)) return -1;
     app_select(a, pk.cluster, pk.control_point);
-    app_status(a, "picked cluster %u, control point %u", pk.cluster.id, pk.control_point);
+    app_status(a, "picked %s, control point %u", app_cluster_name(a, pk.cluster, name, sizeof name), pk.control_point);
     return 0;
 }
 
 /* Cluster names live in the model (hair_cluster_set_name): they are saved,
  * autosaved and undone with everything else. */
-const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap)
-{
-    if (hair_cluster_get_name(a->ctx, c, buf, (uint32_t)cap) <= 0) snprintf(buf, cap, "cluster %u", c.id);
-    return buf;
-}
-
 int app_rename(app *a, hair_cluster c, const char *name)
 {
     if (hair_cluster_set_name(a->ctx, c, name) != HAIR_OK) {
@@ -375,4 +416,49 @@ int app_rename(app *a, hair_cluster c, const char *name)
     }
     app_after_change(a);
     return 0;
+}
+
+/* The views an artist jumps to, and framing (View menu and keys). */
+void app_frame_selection(app *a)
+{
+    hair_gc gc;
+    float lo[3], hi[3], c[3], r = 0;
+    uint32_t k;
+    int i;
+    hair_gc_init(&gc);
+    if (!a->sel.id || hair_cluster_get_gc(a->ctx, a->sel, &gc) != HAIR_OK || !gc.control_points) {
+        app_status(a, "frame selection: select a cluster first");
+        return;
+    }
+    for (i = 0; i < 3; i++) lo[i] = hi[i] = gc.points[0][i];
+    for (k = 1; k < gc.control_points; k++)
+        for (i = 0; i < 3; i++) {
+            if (gc.points[k][i] < lo[i]) lo[i] = gc.points[k][i];
+            if (gc.points[k][i] > hi[i]) hi[i] = gc.points[k][i];
+        }
+    for (i = 0; i < 3; i++) {
+        c[i] = 0.5f * (lo[i] + hi[i]);
+        r += 0.25f * (hi[i] - lo[i]) * (hi[i] - lo[i]);
+    }
+    camera_frame(&a->cam, c, (r > 4 ? sqrtf(r) : 2.0f) + gc.radius[0]);
+}
+
+void app_frame_head(app *a)
+{
+    hair_mesh_info mi;
+    float c[3] = {0, -5, 0};
+    hair_mesh_get_info(a->head, &mi);
+    if (mi.vertex_count) { /* the head from the chin up, and the hair around it */
+        c[0] = 0.5f * (mi.bounds_min[0] + mi.bounds_max[0]);
+        c[2] = 0.5f * (mi.bounds_min[2] + mi.bounds_max[2]);
+        c[1] = mi.bounds_max[1] - 14.0f;
+    }
+    camera_frame(&a->cam, c, 24.0f);
+}
+
+void app_view_preset(app *a, int which)
+{
+    static const char *const names[] = {"front", "left side", "back", "right side", "top"};
+    camera_preset(&a->cam, which);
+    app_status(a, "view: %s", names[which]);
 }

@@ -1,10 +1,10 @@
 /*
- * The demo's life cycle: app_init makes the libhair context, the built-in
- * head, the update pool and the default settings; app_shutdown releases
- * them with the head's distance grid and the reference strands; a model
- * the context cannot hold (a fitted one) gets a context made for it. It
- * calls collision.c, reference.c and update_pool.c, none of which calls
- * back.
+ * The demo's life cycle: app_init makes the libhair context, libhair's
+ * procedural head (main.c then loads the scanned one), the update pool and
+ * the default settings; app_shutdown releases them with the head's
+ * distance grid and the reference strands; a model the context cannot
+ * hold (a fitted one) gets a context made for it. It calls collision.c,
+ * reference.c and update_pool.c, none of which calls back.
  */
 #include "app.h"
 
@@ -76,10 +76,7 @@ int app_init(app *a, uint32_t max_strands)
         fprintf(stderr, "hair-demo: cannot make a context of %zu bytes\n", bytes);
         return -1;
     }
-    bytes = hair_mesh_size(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES);
-    a->head_mem = malloc(bytes);
-    if (!a->head_mem || hair_mesh_init(HAIR_DEFAULT_HEAD_MAX_VERTICES, HAIR_DEFAULT_HEAD_MAX_TRIANGLES, a->head_mem, bytes, &a->head) != HAIR_OK ||
-        hair_mesh_build_default_head(a->head, NULL) != HAIR_OK) {
+    if (app_use_builtin_head(a)) { /* main.c then looks for the scanned head */
         fprintf(stderr, "hair-demo: cannot build the head mesh\n");
         return -1;
     }
@@ -90,7 +87,10 @@ int app_init(app *a, uint32_t max_strands)
     a->rs.shadows = 1;
     a->rs.light[0] = 0.3f; a->rs.light[1] = 0.8f; a->rs.light[2] = 0.52f;
     a->rs.color[0] = 0.36f; a->rs.color[1] = 0.22f; a->rs.color[2] = 0.12f;
-    a->rs.show_hair = a->rs.show_head = a->rs.show_skeletons = a->rs.show_contours = a->rs.smooth = 1;
+    a->rs.show_hair = a->rs.show_head = a->rs.show_skeletons = a->rs.smooth = 1;
+    a->rs.show_contours = 0; /* a cloud of green rings hides the hair: on when asked for */
+    a->rs.draw_path = DRAW_BUFFERS;
+    view_lod_init(&a->lod);
     a->rs.order_bins = 1024;
     a->sel_cp = 4;
     a->depth_limit = 1;

@@ -8,6 +8,8 @@
 
 #include <hair/hair.h>
 #include "update_pool.h"
+#include "view_lod.h"
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -34,12 +36,56 @@ void camera_orbit(camera *c, float dx_px, float dy_px);
 void camera_pan(camera *c, int w, int h, float dx_px, float dy_px);
 void camera_zoom(camera *c, float steps);
 void camera_to_hair(const camera *c, hair_camera *out);
+int camera_project(const camera *c, int w, int h, const float p[3], float *px, float *py);
+/* The head faces +z, so its own left ear is at +x. */
+#define CAMERA_FRONT 0 /* from +z, facing the face */
+#define CAMERA_LEFT 1  /* from +x: the head's left side */
+#define CAMERA_BACK 2
+#define CAMERA_RIGHT 3 /* from -x: the head's right side */
+#define CAMERA_TOP 4
+void camera_preset(camera *c, int which);
+void camera_frame(camera *c, const float center[3], float radius);
 
-/* Times of the stages of the last frame, ms. */
+/* Times of the stages of the last frame, ms, and what it drew. */
 typedef struct frame_stats {
-    double update, shadow, shade, order, draw, overlay, ui, frame;
-    uint32_t segments; /* drawn */
+    double update, shadow, shade, order, draw, head, hair, present, overlay, ui, ui_build, frame;
+    double fps;              /* smoothed over the last frames */
+    uint32_t segments;       /* drawn this frame */
+    uint32_t shown_segments; /* in the picture on screen */
+    uint32_t full_segments;  /* of the full model */
+    int converged;           /* the picture on screen is the full model, current */
 } frame_stats;
+
+/* How the strands are sent to OpenGL (render_settings.draw_path). */
+#define DRAW_IMMEDIATE 0 /* glBegin/glEnd per segment: the paper's path */
+#define DRAW_ARRAYS 1    /* client vertex arrays, glDrawElements */
+#define DRAW_BUFFERS 2   /* vertex buffer objects: positions, colours and the visibility order on the GPU */
+
+/* The docked panels (layout.c). */
+#define PANEL_TREE 0
+#define PANEL_TOOLS 1
+#define PANEL_RENDER 2
+#define PANEL_SCALP 3
+#define PANEL_DEVICES 4 /* at the foot of the left column, a title bar until opened */
+#define PANEL_BRUSH 5   /* at the foot of the right column, the same */
+#define PANEL_COUNT 6
+
+typedef struct ui_layout {
+    /* asked for by the artist (0: from the window's size); remembered */
+    float left_w, right_w;         /* column widths, px */
+    float left_split, right_split; /* the upper panel's share of its column */
+    /* as laid out for the window */
+    int win_w, win_h;
+    float menu_h, status_h;
+    float col_w[2], split[2];
+    float rect[PANEL_COUNT][4];    /* x, y, w, h in window pixels */
+    float view[4];                 /* the 3D view between the columns */
+    float drawn[PANEL_COUNT][4];   /* where ImGui drew each panel last */
+    int foot_shown[2], foot_open[2]; /* each column's foot panel (Devices, Brush) is there, and open */
+    int dirty;
+    unsigned generation, applied[PANEL_COUNT];
+    int settled[PANEL_COUNT];
+} ui_layout;
 
 #define TOOL_MOVE 0
 #define TOOL_SCALE 1
@@ -52,7 +98,7 @@ typedef struct render_settings {
     int shadows;
     float light[3];        /* toward the light */
     float color[3];        /* base hair colour */
-    int vertex_arrays;     /* 0: immediate mode (the paper's path) */
+    int draw_path;         /* DRAW_IMMEDIATE, DRAW_ARRAYS or DRAW_BUFFERS */
     int show_hair, show_head, show_skeletons, show_contours, smooth;
     int show_reference;    /* reference strands from an imported file */
     int order_bins;
@@ -74,6 +120,7 @@ typedef struct brush_settings {
 struct render_cache; /* render_gl.c */
 struct devices;      /* devices.c: 3D mice and pen tablets */
 typedef struct fit_import fit_import; /* import_fit.c */
+struct view_target;  /* view_target.c */
 
 typedef struct app {
     hair_ctx *ctx;
@@ -81,13 +128,24 @@ typedef struct app {
     update_pool *pool;     /* the strand update on every core; NULL: on this thread */
     hair_mesh *head;
     void *head_mem;
+    uint32_t head_version; /* bumped when the head changes */
+    int head_builtin;      /* libhair's procedural head (the default scalp fits it) */
+    char head_path[APP_PATH_MAX]; /* the OBJ it came from, "" for the procedural head */
     hair_cpt *collider;    /* the head's distance grid (collision.c), built on first use */
     void *collider_mem;
-    uint32_t collide_flags; /* HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS */
+    uint32_t collide_flags; /* HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS, in effect */
+    uint32_t collide_wanted; /* asked for (in effect once the grid is built) */
     render_settings rs;
     struct render_cache *rc;
+    struct view_target *vt;
     camera cam;
     int width, height;     /* framebuffer */
+    int win_w, win_h;      /* window (ImGui's coordinates) */
+    float fb_scale;        /* framebuffer pixels per window pixel */
+    int view_x, view_y, view_w, view_h; /* the 3D view in the framebuffer, y from the top */
+    ui_layout layout;
+    view_lod lod;          /* level of detail while interacting (view_lod.c) */
+    int interacting;       /* the artist drags, orbits, brushes or holds a widget (set by the panels each frame) */
     frame_stats stats;
     int headless;
     uint32_t version;      /* bumped by every change of the model or the selection */
@@ -102,6 +160,8 @@ typedef struct app {
     int sub_count;
     float sub_rho;
     float curl_turns, curl_radius;
+    hair_cluster hover;    /* the cluster whose control point is under the cursor */
+    uint32_t hover_cp;
     hair_cluster copy_source;
     hair_cluster binder;
     int dragging;          /* an edit is open from a mouse drag */
@@ -123,6 +183,10 @@ typedef struct app {
     char status[256];            /* the last message for the status bar */
     int recovery_offered;
     int quit_requested;    /* Ctrl+Q: ui_files asks about unsaved changes */
+    int open_requested;    /* Ctrl+O: the same */
+    char last_dir[APP_PATH_MAX]; /* the file browser's last folder ("": the documents folder) */
+    int window_rect[4];    /* x, y, w, h of the window, remembered (w 0: none yet) */
+    int prefs_changed;     /* a remembered setting changed since the last save */
     char pending_shot[APP_PATH_MAX]; /* screenshot of the 3D view at the next frame */
     char pending_ui_shot[APP_PATH_MAX]; /* of the whole window, panels included */
 
@@ -139,7 +203,40 @@ typedef struct app {
     uint32_t fit_error_count;
     float fit_mean_length; /* cm, of the fitted strands */
     int fit_outcome;       /* of the last import: 0 running, 1 done, -1 failed, -2 cancelled */
+    uint32_t ref_version;  /* bumped when they change */
 } app;
+
+/* input_queue.c: the window's input, fed to ImGui one transition per key
+ * and button a frame (no press is lost however slow a frame is) */
+#define INPUT_KEY 1
+#define INPUT_CHAR 2
+#define INPUT_BUTTON 3
+#define INPUT_SCROLL 4
+#define INPUT_MOVE 5
+#define INPUT_RELEASE 0 /* GLFW's actions */
+#define INPUT_PRESS 1
+#define INPUT_REPEAT 2
+typedef struct input_event {
+    int type;
+    int code;          /* key (GLFW_KEY_*) or button */
+    int action;        /* INPUT_PRESS, INPUT_RELEASE, INPUT_REPEAT */
+    int mods;          /* GLFW_MOD_* */
+    unsigned ch;       /* INPUT_CHAR: the code point */
+    float x, y;        /* the cursor (window pixels); INPUT_SCROLL: the wheel */
+    int synthetic;     /* pushed by a script or the bench, not the window system */
+} input_event;
+void input_queue_push(const input_event *e);
+/* A pointer event of a script or the bench (INPUT_MOVE or INPUT_BUTTON). */
+void input_push_pointer(int type, int button, int action, float x, float y);
+/* Before igNewFrame (after the backend's NewFrame): the queued events, in
+ * order, at most one transition per key and button; shortcut() gets each
+ * key press and repeat as it is applied. */
+void input_queue_apply(app *a, void (*shortcut)(app *, int key, int mods));
+unsigned input_queue_pending(void);
+unsigned input_queue_serial(void); /* events pushed so far */
+int input_key_down(int key);
+void input_queue_reset(void);
+void input_queue_synthetic_only(int on); /* headless runs: only the script's pointer counts */
 
 /* status.c, the bottom layer every part may call: the clock and the
  * status line (printed to stderr in headless runs). */
@@ -187,6 +284,19 @@ void app_fit_colour(app *a, float *rgb, uint32_t strands, uint32_t vps);
 /* head avoidance, §5.4 (collision.c): flags HAIR_COLLIDE_*, 0 for off */
 int app_set_collision(app *a, uint32_t flags);
 void app_collision_free(app *a);
+void collision_poll(app *a);               /* each frame: a grid built in the background is attached */
+int collision_building(float *fraction);   /* 1 while a grid is being built */
+void collision_head_changed(app *a);       /* a new head: its grid is built anew */
+void ui_collision_progress(app *a);        /* the build's progress bar, in a panel */
+
+/* head.c: the head sculpted on */
+int app_use_demo_head(app *a, const char *argv0); /* the scanned head of assets/heads/, else the procedural one */
+int app_use_builtin_head(app *a);
+/* Any OBJ: scale (its units to cm), orientation HAIR_MESH_Y_UP,
+ * HAIR_MESH_Y_UP_FACE_NEG_Z or HAIR_MESH_Z_UP, place: the cranium's
+ * centre moved to the origin. Refits the scalp, rebuilds the grid. */
+int app_load_head(app *a, const char *path, float scale, int orientation, int place);
+int app_scalp_to_head(app *a);                 /* the scalp fitted to the head (not the procedural one) */
 
 /* actions.c: every operation of the UI, reporting into a->status. They
  * return 0 on success, -1 on failure (the message in a->status). */
@@ -231,27 +341,81 @@ int app_undo(app *a);
 int app_redo(app *a);
 int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
-int app_pick(app *a, float px, float py);
+/* The control point under (wx, wy), window pixels (where the cursor is):
+ * app_pick selects it, app_pick_at only says which it is. */
+int app_pick(app *a, float wx, float wy);
+int app_pick_at(const app *a, float wx, float wy, hair_pick *out);
+/* cluster_names.c: its own name, else "root 3 / 2 / 5" */
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
-int app_rename(app *a, hair_cluster c, const char *name); /* the selected cluster's name, saved with the model */
+const char *app_cluster_path(const app *a, hair_cluster c, char *buf, size_t cap);
+int app_rename(app *a, hair_cluster c, const char *name);
+void app_view_preset(app *a, int which);  /* CAMERA_FRONT ... CAMERA_TOP */
+void app_frame_selection(app *a);         /* the selected cluster fills the view */
+void app_frame_head(app *a); /* the selected cluster's name, saved with the model */
 
 /* render_gl.c */
 int render_init(app *a);
 void render_shutdown(app *a);
 void render_invalidate(app *a);        /* caches stale (after a load) */
-void render_prepare(app *a);           /* update, shadows, shading, ordering */
-void render_draw(app *a, int w, int h);
+void render_prepare(app *a);           /* the strand update */
+/* The 3D view into the back buffer's view rectangle: the level of detail's
+ * work for this frame (shadows, shading, ordering, drawing), the picture,
+ * the overlays. */
+void render_draw(app *a);
+void render_frame_done(app *a, double frame_ms); /* the frame's cost, for the level of detail */
 int render_screenshot(app *a, const char *path);
+/* render_overlay.c: an RGBA picture as a texture (tex 0: a new one), for a panel to draw */
+unsigned gl_texture_rgba(unsigned tex, int w, int h, const uint8_t *px);
+
+/* layout.c: the panels docked around the 3D view */
+void layout_compute(ui_layout *l, int win_w, int win_h, float menu_h, float status_h);
+bool layout_begin(app *a, int panel, const char *title, int flags); /* igBegin at the panel's place */
+void layout_end(app *a, int panel);                                 /* igEnd, following a resize by the artist */
+void layout_reset(ui_layout *l);
+int layout_inside_window(const app *a);
 
 /* files.c */
 int files_save(app *a, const char *path);
 int files_open(app *a, const char *path);
 int files_export_obj(app *a, const char *path);
+const char *files_documents_dir(void);  /* XDG_DOCUMENTS_DIR, ~/Documents, else home */
 void files_recovery_path(app *a, const char *dir);
 void files_autosave(app *a, double now);
 int files_recovery_available(const app *a);
 int files_recover(app *a);
 void files_discard_recovery(app *a);
+
+/* window.c: the GLFW window; its callbacks queue the input */
+int window_open(app *a, int width, int height, int resizable, int x, int y);
+void window_close(void);
+void window_sizes(app *a);             /* framebuffer and window sizes into a */
+void window_poll(double wait);         /* events; waits up to `wait` s for one when > 0 */
+void window_begin_ui(app *a, void (*shortcut)(app *, int, int)); /* backend frames, the queue, igNewFrame */
+void window_end_ui(void);              /* igRender and its draw data */
+void window_swap(void);
+int window_should_close(void);
+int window_take_close_request(void);   /* the window's close button with unsaved changes */
+int window_focused(void);
+void window_set_size(int w, int h);
+void window_set_pos(int x, int y);
+void window_get_geometry(int *x, int *y, int *w, int *h);
+double window_time(void);
+
+/* frame.c: one frame */
+#define FRAME_UI 0   /* the whole window: the 3D view, the panels, swapped */
+#define FRAME_VIEW 1 /* the 3D view alone over the window, left in the back buffer */
+void run_frame(app *a, int mode);
+int frame_quit_requested(void);        /* File > Quit or Ctrl+Q went through */
+
+/* bench.c: `hair-demo --bench paper|drag` (JSON lines) */
+void bench_paper(app *a, int frames, int strands);
+void bench_drag(app *a, int frames);
+
+/* view_prefs.c: the demo's own preferences (render settings, window and
+ * panels, the last folder) as lines of the preferences file (prefs.c) */
+int view_prefs_parse_line(app *a, const char *line, size_t len, char *msg, size_t cap); /* 1 ours, 0 not, -1 bad */
+size_t view_prefs_format(const app *a, char *buf, size_t cap);
+void view_prefs_frame(app *a, double now); /* saves a second after a change */
 
 /* script.c */
 int script_run_file(app *a, const char *path, void (*frame)(app *, int));

@@ -24,24 +24,27 @@ static void brush_desc(const app *a, hair_brush_desc *d)
     d->frizz.amplitude = a->brush.frizz;
 }
 
-/* A sample at window position (px, py): the ray through it, the radius in
- * the view's pixels; drag from (dx, dy) pixels at the depth of `at`. */
-static void make_sample(app *a, float px, float py, float dx, float dy, const float at[3], float pressure, hair_camera *hc,
+/* A sample at window position (wx, wy): the ray through it, the radius in
+ * window pixels; drag from (dx, dy) window pixels at the depth of `at`.
+ * The 3D view is the part of the window the panels leave (layout.c), in
+ * framebuffer pixels, as picking has it (actions.c). */
+static void make_sample(app *a, float wx, float wy, float dx, float dy, const float at[3], float pressure, hair_camera *hc,
                         hair_brush_sample *s)
 {
     float right[3], up[3];
+    const float px = wx * a->fb_scale - (float)a->view_x, py = wy * a->fb_scale - (float)a->view_y;
     int i;
     hair_brush_sample_init(s);
     s->flags = HAIR_BRUSH_RAY;
-    camera_ray(&a->cam, a->width, a->height, px, py, s->point, s->dir);
+    camera_ray(&a->cam, a->view_w, a->view_h, px, py, s->point, s->dir);
     camera_to_hair(&a->cam, hc);
     s->camera = hc;
-    s->viewport_height = (uint32_t)a->height;
-    s->radius = a->brush.radius_px;
+    s->viewport_height = (uint32_t)a->view_h;
+    s->radius = a->brush.radius_px * a->fb_scale;
     s->pressure = pressure < 0 ? 0 : (pressure > 1 ? 1 : pressure);
     if (at && (dx != 0 || dy != 0)) {
-        camera_pixel_axes(&a->cam, a->width, a->height, at, right, up);
-        for (i = 0; i < 3; i++) s->drag[i] = dx * right[i] - dy * up[i];
+        camera_pixel_axes(&a->cam, a->view_w, a->view_h, at, right, up);
+        for (i = 0; i < 3; i++) s->drag[i] = a->fb_scale * (dx * right[i] - dy * up[i]);
     }
 }
 

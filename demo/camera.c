@@ -126,3 +126,38 @@ void camera_to_hair(const camera *c, hair_camera *out)
     memcpy(out->target, c->target, sizeof out->target);
     out->fov_y = c->fov_y;
 }
+
+/* Window position of p in a w x h view; 0 when p is behind the eye. */
+int camera_project(const camera *c, int w, int h, const float p[3], float *px, float *py)
+{
+    float proj[16], view[16], e[4], q[4];
+    int i;
+    camera_matrices(c, w, h, proj, view);
+    for (i = 0; i < 4; i++) e[i] = view[i] * p[0] + view[4 + i] * p[1] + view[8 + i] * p[2] + view[12 + i];
+    for (i = 0; i < 4; i++) q[i] = proj[i] * e[0] + proj[4 + i] * e[1] + proj[8 + i] * e[2] + proj[12 + i] * e[3];
+    if (q[3] <= 1e-6f) return 0;
+    *px = (q[0] / q[3] * 0.5f + 0.5f) * (float)w;
+    *py = (0.5f - q[1] / q[3] * 0.5f) * (float)h;
+    return 1;
+}
+
+/* The views an artist jumps to: the head seen from the front (+z), a side,
+ * the back, or from above, at the same distance and target. */
+void camera_preset(camera *c, int which)
+{
+    static const float yaw[] = {0.0f, 1.5707963f, 3.1415927f, -1.5707963f, 0.0f};
+    if (which < 0 || which > CAMERA_TOP) return;
+    c->yaw = yaw[which];
+    c->pitch = which == CAMERA_TOP ? 1.5f : 0.0f;
+}
+
+/* Turns to look at a sphere (centre, radius) from where the camera is,
+ * near enough that it fills about two thirds of the view's height. */
+void camera_frame(camera *c, const float center[3], float radius)
+{
+    float d = radius / sinf(0.5f * c->fov_y) * 1.5f;
+    memcpy(c->target, center, sizeof c->target);
+    if (d < 5) d = 5;
+    if (d > 400) d = 400;
+    c->dist = d;
+}

@@ -175,7 +175,7 @@ void sculpt_pen_event(app *a, int slot, const pen_event *e)
     case PEN_PHASE_HOVER: /* a barrel button held turns or pans the view without touching */
         held = (d->pen_buttons & PEN_BARREL) ? d->settings.pen.barrel_action[0] : (d->pen_buttons & PEN_BARREL2) ? d->settings.pen.barrel_action[1] : 0;
         if (held == PEN_ACTION_ORBIT) camera_orbit(&a->cam, delta[0], delta[1]);
-        if (held == PEN_ACTION_PAN) camera_pan(&a->cam, a->width, a->height, delta[0], delta[1]);
+        if (held == PEN_ACTION_PAN) camera_pan(&a->cam, a->view_w, a->view_h, delta[0], delta[1]);
         break;
     case PEN_PHASE_DOWN: pen_down(a, slot, e); break;
     case PEN_PHASE_MOVE:
@@ -183,7 +183,7 @@ void sculpt_pen_event(app *a, int slot, const pen_event *e)
         if (d->pen_gesture == GESTURE_EDIT) pen_edit_step(a, e, delta);
         if (d->pen_gesture == GESTURE_BRUSH) pen_brush_sample(a, e);
         if (d->pen_gesture == GESTURE_ORBIT) camera_orbit(&a->cam, delta[0], delta[1]);
-        if (d->pen_gesture == GESTURE_PAN) camera_pan(&a->cam, a->width, a->height, delta[0], delta[1]);
+        if (d->pen_gesture == GESTURE_PAN) camera_pan(&a->cam, a->view_w, a->view_h, delta[0], delta[1]);
         break;
     case PEN_PHASE_UP:
         if (d->pen_slot == slot) pen_up(a);
@@ -235,7 +235,7 @@ static int sm_begin(app *a)
         d->sm_point[i] = gc.points[a->sel_cp][i];
         d->sm_root[i] = gc.points[0][i];
     }
-    camera_pixel_axes(&a->cam, a->width, a->height, d->sm_point, d->sm_right, d->sm_up);
+    camera_pixel_axes(&a->cam, a->view_w, a->view_h, d->sm_point, d->sm_right, d->sm_up);
     unit(d->sm_right);
     unit(d->sm_up);
     d->sm_back[0] = d->sm_right[1] * d->sm_up[2] - d->sm_right[2] * d->sm_up[1];
@@ -284,7 +284,7 @@ static void sm_end(app *a)
 static void sm_camera_step(app *a, const float *v, float dt)
 {
     camera_orbit(&a->cam, v[4] * ORBIT_RAD_S * dt * ORBIT_PX_RAD, v[3] * ORBIT_RAD_S * dt * ORBIT_PX_RAD);
-    camera_pan(&a->cam, a->width, a->height, v[0] * PAN_PX_S * dt, -v[1] * PAN_PX_S * dt);
+    camera_pan(&a->cam, a->view_w, a->view_h, v[0] * PAN_PX_S * dt, -v[1] * PAN_PX_S * dt);
     camera_zoom(&a->cam, v[2] * ZOOM_STEPS_S * dt);
 }
 

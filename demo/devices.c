@@ -55,6 +55,19 @@ int devices_own_pointer(const app *a)
     return d->pen_gesture != GESTURE_NONE || d->sm_gesture != GESTURE_NONE || (d->pen_seen > 0 && d->now - d->pen_seen < PEN_NEAR_S);
 }
 
+/* 1 while a pen stroke or a 3D mouse's motion is under way: the view
+ * draws its level of detail meanwhile (view_lod.c). */
+int devices_active(const app *a)
+{
+    const devices *d = a->devices;
+    int k;
+    if (!d) return 0;
+    if (d->pen_gesture != GESTURE_NONE || d->sm_gesture != GESTURE_NONE) return 1;
+    for (k = 0; k < SPACEMOUSE_AXES; k++)
+        if (d->sm_axes[k] != 0) return 1;
+    return 0;
+}
+
 void devices_settings_changed(app *a)
 {
     a->devices->settings_changed = 1;

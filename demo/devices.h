@@ -104,6 +104,8 @@ void devices_frame(app *a, double now, double dt, int window_focused);
 /* 1 while a pen is near the tablet or a device holds an edit: the mouse
  * in the 3D view then starts nothing, so nothing happens twice. */
 int devices_own_pointer(const app *a);
+/* 1 while a pen stroke or a 3D mouse's motion is under way. */
+int devices_active(const app *a);
 /* A device found: its slot, set up from its descriptor (NULL: the fixed
  * layouts of the model tables); -1 when no slot is free. */
 int devices_add(app *a, int kind, const char *name, uint16_t vendor, uint16_t product, const uint8_t *descriptor,

@@ -23,7 +23,7 @@ void drag_tool_params(app *a, float dx, float dy, hair_edit_params *p)
             pt[1] = gc.points[a->sel_cp][1];
             pt[2] = gc.points[a->sel_cp][2];
         }
-        camera_pixel_axes(&a->cam, a->width, a->height, pt, r, u);
+        camera_pixel_axes(&a->cam, a->view_w, a->view_h, pt, r, u);
         for (i = 0; i < 3; i++) p->translate[i] = dx * r[i] - dy * u[i];
     } else if (a->tool == TOOL_SCALE) {
         float s = expf(dx * 0.01f);

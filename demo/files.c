@@ -254,3 +254,36 @@ void files_discard_recovery(app *a)
     unlink(meta);
     a->autosaved_hash = 0;
 }
+
+/* Where the file dialogs open: the documents folder of the XDG user
+ * directories (user-dirs.dirs), else ~/Documents, else the home folder;
+ * the working directory only when there is no home. */
+const char *files_documents_dir(void)
+{
+    static char dir[APP_PATH_MAX];
+    const char *home = getenv("HOME"), *cfg = getenv("XDG_CONFIG_HOME");
+    char conf[APP_PATH_MAX], line[APP_PATH_MAX];
+    struct stat st;
+    FILE *f;
+    dir[0] = 0;
+    if (cfg && cfg[0]) snprintf(conf, sizeof conf, "%s/user-dirs.dirs", cfg);
+    else snprintf(conf, sizeof conf, "%s/.config/user-dirs.dirs", home ? home : "");
+    if (home && (f = fopen(conf, "r"))) {
+        while (fgets(line, sizeof line, f)) {
+            char *v = line + strlen("XDG_DOCUMENTS_DIR=\""), *q;
+            if (strncmp(line, "XDG_DOCUMENTS_DIR=\"", strlen("XDG_DOCUMENTS_DIR=\""))) continue;
+            if ((q = strchr(v, '"'))) *q = 0;
+            if (!strncmp(v, "$HOME", 5)) snprintf(dir, sizeof dir, "%s%s", home, v + 5);
+            else snprintf(dir, sizeof dir, "%s", v);
+        }
+        fclose(f);
+        if (dir[0] && stat(dir, &st) == 0 && S_ISDIR(st.st_mode)) return dir;
+    }
+    if (home && home[0]) {
+        snprintf(dir, sizeof dir, "%s/Documents", home);
+        if (stat(dir, &st) == 0 && S_ISDIR(st.st_mode)) return dir;
+        snprintf(dir, sizeof dir, "%s", home);
+        return dir;
+    }
+    return ".";
+}

@@ -2,7 +2,8 @@
  * The demo's preferences file, `preferences` beside the autosave state
  * ($HAIR_DEMO_STATE_DIR, $XDG_STATE_HOME/hair-demo or
  * ~/.local/state/hair-demo): `key = value` lines. It holds the device
- * settings today (devices/device_settings.h); lines it does not know are
+ * settings (devices/device_settings.h) and the demo's own (view_prefs.c:
+ * render settings, window and panel layout); lines it does not know are
  * kept as they were and written back, so a later demo's settings survive
  * this one. A bad line is reported by line number and skipped (the
  * setting keeps its default); the file is rewritten atomically
@@ -17,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define HEADER "# hair-demo preferences: key = value (see demo/devices/device_settings.h)\n"
+#define HEADER "# hair-demo preferences: key = value (see demo/devices/device_settings.h and demo/view_prefs.c)\n"
 
 void prefs_path_beside(app *a, const char *recovery_path)
 {
@@ -65,6 +66,7 @@ int prefs_load(app *a)
             while ((c = fgetc(f)) != EOF && c != '\n') {}
         }
         r = device_settings_parse_line(&d->settings, line, len, msg, sizeof msg);
+        if (r == 0) r = view_prefs_parse_line(a, line, len, msg, sizeof msg);
         if (r < 0) {
             bad++;
             app_status(a, "preferences %s:%u: %s (skipped: the setting keeps its default)", d->prefs_path, n, msg);
@@ -80,8 +82,9 @@ int prefs_load(app *a)
 int prefs_save(app *a)
 {
     devices *d = a->devices;
-    size_t n = device_settings_format(&d->settings, NULL, 0), other = d->prefs_other ? strlen(d->prefs_other) : 0, h = strlen(HEADER);
-    char *buf = malloc(h + n + other + 1), err[256];
+    size_t n = device_settings_format(&d->settings, NULL, 0), v = view_prefs_format(a, NULL, 0), other = d->prefs_other ? strlen(d->prefs_other) : 0,
+           h = strlen(HEADER);
+    char *buf = malloc(h + n + v + other + 1), err[256];
     int rc;
     if (!buf) {
         app_status(a, "preferences: out of memory");
@@ -89,8 +92,9 @@ int prefs_save(app *a)
     }
     memcpy(buf, HEADER, h);
     device_settings_format(&d->settings, buf + h, n + 1);
-    if (other) memcpy(buf + h + n, d->prefs_other, other);
-    rc = atomic_write_file(d->prefs_path, buf, h + n + other, err, sizeof err);
+    view_prefs_format(a, buf + h + n, v + 1);
+    if (other) memcpy(buf + h + n + v, d->prefs_other, other);
+    rc = atomic_write_file(d->prefs_path, buf, h + n + v + other, err, sizeof err);
     free(buf);
     if (rc) {
         app_status(a, "preferences: %s", err);

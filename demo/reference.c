@@ -19,6 +19,7 @@ void app_clear_reference(app *a)
     a->ref_lines = NULL;
     a->ref_n = 0;
     a->ref_strands = 0;
+    a->ref_version++;
 }
 
 static unsigned char *read_all(const char *path, size_t *len)

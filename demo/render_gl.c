@@ -3,13 +3,22 @@
  * as GL_LINES with GL_LINE_SMOOTH and alpha blending, drawn far to near in
  * libhair's visibility order with depth writes off, coloured per vertex by
  * libhair's Kajiya-Kay shading times the opacity-shadow-map transmittance.
- * Immediate mode (glBegin/glEnd, the paper's path) or vertex arrays. Each
- * stage is cached: shadows only when the strands or the light change,
- * shading and ordering when the strands or the view change. Overlays:
- * skeletons (yellow), contours (green), the selected control points.
+ * Three ways to send them: immediate mode (glBegin/glEnd, the paper's
+ * path), client vertex arrays, or vertex buffer objects (the default: the
+ * positions are uploaded when the strands change, the colours when the
+ * shading does, the order as an index buffer).
+ *
+ * What is drawn each frame is view_lod.c's choice: while the artist
+ * interacts, a strand prefix and segment step that hold the frame budget,
+ * drawn whole into the shown picture; when the input stops, larger levels
+ * up to the full model, drawn in slices into the other picture and shown
+ * when complete (view_target.c). Each pass is cached: the shadow maps are
+ * rebuilt only when the strands or the light change (and not while
+ * interacting: the last ones still shade the strands well), the shading
+ * when the strands or the view change, the order per level.
  */
 #define GLFW_INCLUDE_NONE
-#include "app.h"
+#include "render_gl.h"
 #include "../common/atomic_file.h"
 #include "../common/image.h"
 
@@ -19,28 +28,60 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Everything the picture of the 3D view depends on: when this differs
+ * from the shown picture's, the view has changed. Zeroed before it is
+ * filled, so padding compares equal. */
+typedef struct scene_key {
+    float eye[3], target[3], fov;
+    int view_w, view_h;
+    uint32_t serial, strands;
+    render_settings rs;
+    uint32_t head_version, ref_version;
+    uint32_t tint_cluster, tint_cp;
+    float tint_falloff;
+    int tint_whole;
+} scene_key;
+
+/* What the head's picture depends on. */
+typedef struct head_key {
+    float eye[3], target[3], light[3], fov;
+    int view_w, view_h, show_head;
+    uint32_t head_version;
+    unsigned generation;
+} head_key;
+
 typedef struct render_cache {
     float *rgb, *trans;
-    uint32_t *order;
-    size_t rgb_cap, trans_cap, order_cap;
+    uint8_t *rgba;          /* the colours drawn: shading x transmittance, alpha, the twist tint */
+    uint32_t *order, *pairs; /* the level's segments far to near, and their vertex pairs */
+    size_t rgb_cap, trans_cap, rgba_cap, order_cap, pairs_cap;
     void *scratch;
     size_t scratch_bytes;
     void *shadow_mem;
     hair_shadow *shadow;
-    uint32_t order_count;
     /* keys of what the caches were computed for */
-    int valid_shade, valid_trans, valid_order;
-    uint32_t serial_shade, serial_trans, serial_order;
+    int valid_shade, valid_trans, valid_order, valid_rgba;
+    uint32_t serial_shade, serial_trans, serial_order, serial_rgba, trans_count;
     float eye_shade[3], eye_order[3], light_trans[3], light_shade[3], color_shade[3];
-    int shadows_shade, lod_strands, lod_step, fit_view_shade;
-    /* vertex-array path */
-    float *va;
-    size_t va_cap;
-    /* overlays */
-    float *skel, *cont;
-    size_t skel_n, cont_n, skel_cap, cont_cap;
-    uint32_t overlay_version, overlay_serial;
-    int overlay_valid;
+    int shadows_shade, fit_view_shade;
+    unsigned shade_generation, rgba_generation;
+    lod_level order_level;
+    uint32_t order_count;
+    float alpha_rgba;
+    scene_key tint_rgba;
+    /* vertex buffers */
+    GLuint vbo_pos, vbo_col, vbo_idx;
+    uint32_t vbo_pos_serial, vbo_idx_count;
+    unsigned vbo_col_generation, order_generation, vbo_idx_generation;
+    int vbo_pos_valid;
+    /* the picture on screen and this frame's work */
+    scene_key shown_key;
+    int shown_valid, shown_stale;
+    head_key head;
+    int head_valid;
+    lod_frame frame;
+    uint32_t frame_segments;
+    double frame_hair_ms;
 } render_cache;
 
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
@@ -67,15 +108,19 @@ int render_init(app *a)
     bytes = hair_shadow_size(&sd);
     rc->shadow_mem = malloc(bytes);
     if (!rc->scratch || !rc->shadow_mem || hair_shadow_init(&sd, rc->shadow_mem, bytes, &rc->shadow) != HAIR_OK) return -1;
-    return 0;
+    return view_target_init(a);
 }
 
 void render_shutdown(app *a)
 {
     render_cache *rc = a->rc;
     if (!rc) return;
-    free(rc->rgb); free(rc->trans); free(rc->order); free(rc->scratch); free(rc->shadow_mem);
-    free(rc->va); free(rc->skel); free(rc->cont);
+    if (rc->vbo_pos) glDeleteBuffers(1, &rc->vbo_pos);
+    if (rc->vbo_col) glDeleteBuffers(1, &rc->vbo_col);
+    if (rc->vbo_idx) glDeleteBuffers(1, &rc->vbo_idx);
+    view_target_shutdown(a);
+    render_overlays_free(a);
+    free(rc->rgb); free(rc->trans); free(rc->rgba); free(rc->order); free(rc->pairs); free(rc->scratch); free(rc->shadow_mem);
     free(rc);
     a->rc = NULL;
 }
@@ -85,37 +130,77 @@ void render_invalidate(app *a)
     render_cache *rc = a->rc;
     a->version++;
     if (!rc) return;
-    rc->valid_shade = rc->valid_trans = rc->valid_order = rc->overlay_valid = 0;
+    rc->valid_shade = rc->valid_trans = rc->valid_order = rc->valid_rgba = rc->vbo_pos_valid = rc->shown_valid = rc->head_valid = 0;
+    render_overlays_invalidate(a);
 }
 
 static int same3(const float *x, const float *y) { return x[0] == y[0] && x[1] == y[1] && x[2] == y[2]; }
 
-/* Stages 1-4 of a frame, each timed into a->stats. */
+/* The strand update (every frame, before the panels: picking and the
+ * overlays read the strands). */
 void render_prepare(app *a)
+{
+    double t0 = app_now();
+    if (update_pool_run(a->pool, a->ctx) != HAIR_OK) app_status(a, "update: %s", hair_ctx_message(a->ctx));
+    a->stats.update = (app_now() - t0) * 1e3;
+}
+
+/* The twist's region (paper §5.1): while a twist is dragged, the strands
+ * below the edited cluster are tinted by how much each vertex turns, the
+ * weight of libhair's falloff at its control-point position. */
+static int twist_tint_on(const app *a)
+{
+    return a->dragging && a->tool == TOOL_TWIST && a->sel.id && hair_edit_is_open(a->ctx);
+}
+
+static void make_key(const app *a, scene_key *k)
+{
+    hair_strands_view v;
+    memset(k, 0, sizeof *k);
+    camera_eye(&a->cam, k->eye);
+    memcpy(k->target, a->cam.target, sizeof k->target);
+    k->fov = a->cam.fov_y;
+    k->view_w = a->view_w;
+    k->view_h = a->view_h;
+    k->serial = hair_strands_serial(a->ctx);
+    hair_strands_get_view(a->ctx, &v);
+    k->strands = v.strand_count;
+    k->rs = a->rs;
+    k->rs.show_skeletons = k->rs.show_contours = 0; /* overlays: drawn over the picture */
+    k->head_version = a->head_version;
+    k->ref_version = a->ref_version;
+    if (twist_tint_on(a)) {
+        k->tint_cluster = a->sel.id;
+        k->tint_cp = a->sel_cp;
+        k->tint_falloff = a->falloff;
+        k->tint_whole = a->whole;
+    }
+}
+
+/* Shadows, shading and the colours drawn, for the strands as they are.
+ * stale_ok: the last shadow maps may stand in for the moved strands'.
+ * Returns 1 when the transmittance used is not the strands' own. */
+static int shade_pass(app *a, int stale_ok, float alpha)
 {
     render_cache *rc = a->rc;
     hair_strands_view v;
-    hair_lod lod;
-    uint32_t serial;
+    uint32_t serial = hair_strands_serial(a->ctx);
     size_t nv;
-    float eye[3], dir[3];
+    float eye[3];
     double t0 = app_now(), t1;
-    int i;
-    if (update_pool_run(a->pool, a->ctx) != HAIR_OK) app_status(a, "update: %s", hair_ctx_message(a->ctx));
-    t1 = app_now();
-    a->stats.update = (t1 - t0) * 1e3;
     hair_strands_get_view(a->ctx, &v);
-    serial = hair_strands_serial(a->ctx);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
     if (grow((void **)&rc->rgb, &rc->rgb_cap, nv ? nv : 1, 3 * sizeof(float)) ||
-        grow((void **)&rc->trans, &rc->trans_cap, nv ? nv : 1, sizeof(float)))
-        return;
+        grow((void **)&rc->trans, &rc->trans_cap, nv ? nv : 1, sizeof(float)) ||
+        grow((void **)&rc->rgba, &rc->rgba_cap, nv ? nv : 1, 4))
+        return 0;
     camera_eye(&a->cam, eye);
-
-    /* shadows: rebuilt only when the strands or the light changed */
-    t0 = app_now();
+    /* shadows: rebuilt when the strands or the light changed; while the
+     * artist interacts the last maps still shade the moved strands well */
     if (a->rs.shadows && nv) {
-        if (!rc->valid_trans || rc->serial_trans != serial || !same3(rc->light_trans, a->rs.light)) {
+        int stale = !rc->valid_trans || rc->serial_trans != serial || !same3(rc->light_trans, a->rs.light);
+        int usable = rc->valid_trans && rc->trans_count == nv && same3(rc->light_trans, a->rs.light);
+        if (stale && !(stale_ok && usable)) {
             if (hair_shadow_build(rc->shadow, a->ctx, a->rs.light) != HAIR_OK ||
                 hair_shadow_transmittance(rc->shadow, a->ctx, rc->trans, (uint32_t)nv) != HAIR_OK) {
                 app_status(a, "shadows failed");
@@ -123,6 +208,7 @@ void render_prepare(app *a)
             } else {
                 rc->valid_trans = 1;
                 rc->serial_trans = serial;
+                rc->trans_count = (uint32_t)nv;
                 memcpy(rc->light_trans, a->rs.light, sizeof rc->light_trans);
                 rc->valid_shade = 0;
             }
@@ -130,9 +216,6 @@ void render_prepare(app *a)
     }
     t1 = app_now();
     a->stats.shadow = (t1 - t0) * 1e3;
-
-    /* shading: per vertex, view dependent */
-    t0 = t1;
     if (nv && (!rc->valid_shade || rc->serial_shade != serial || !same3(rc->eye_shade, eye) || !same3(rc->light_shade, a->rs.light) ||
                !same3(rc->color_shade, a->rs.color) || rc->shadows_shade != a->rs.shadows || rc->fit_view_shade != a->rs.fit_error_view)) {
         hair_shade_desc sd;
@@ -140,7 +223,7 @@ void render_prepare(app *a)
         memcpy(sd.eye, eye, sizeof sd.eye);
         memcpy(sd.light_dir, a->rs.light, sizeof sd.light_dir);
         memcpy(sd.base_color, a->rs.color, sizeof sd.base_color);
-        if (hair_shade(a->ctx, &sd, a->rs.shadows ? rc->trans : NULL, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
+        if (hair_shade(a->ctx, &sd, a->rs.shadows && rc->valid_trans ? rc->trans : NULL, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
             app_fit_colour(a, rc->rgb, v.strand_count, v.vertices_per_strand);
             rc->fit_view_shade = a->rs.fit_error_view;
             rc->valid_shade = 1;
@@ -149,32 +232,111 @@ void render_prepare(app *a)
             memcpy(rc->light_shade, a->rs.light, sizeof eye);
             memcpy(rc->color_shade, a->rs.color, sizeof eye);
             rc->shadows_shade = a->rs.shadows;
+            rc->shade_generation++;
         }
     }
-    t1 = app_now();
-    a->stats.shade = (t1 - t0) * 1e3;
+    /* the colours drawn: bytes, with the line opacity and the twist tint */
+    if (nv && rc->valid_shade) {
+        scene_key tint;
+        make_key(a, &tint);
+        if (!rc->valid_rgba || rc->rgba_generation != rc->shade_generation || rc->alpha_rgba != alpha ||
+            rc->tint_rgba.tint_cluster != tint.tint_cluster || (tint.tint_cluster && rc->serial_rgba != serial) ||
+            rc->tint_rgba.tint_cp != tint.tint_cp || rc->tint_rgba.tint_falloff != tint.tint_falloff || rc->tint_rgba.tint_whole != tint.tint_whole) {
+            size_t i;
+            uint8_t al = (uint8_t)(alpha <= 0 ? 0 : alpha >= 1 ? 255 : alpha * 255.0f + 0.5f);
+            for (i = 0; i < nv; i++) {
+                int c;
+                for (c = 0; c < 3; c++) {
+                    float x = rc->rgb[3 * i + c];
+                    rc->rgba[4 * i + c] = (uint8_t)(x <= 0 ? 0 : x >= 1 ? 255 : x * 255.0f + 0.5f);
+                }
+                rc->rgba[4 * i + 3] = al;
+            }
+            if (tint.tint_cluster) {
+                hair_cluster stack[HAIR_MAX_DEPTH + 2];
+                hair_ctx_desc d;
+                int sp = 0;
+                uint32_t S = v.vertices_per_strand - 1, K;
+                hair_ctx_get_desc(a->ctx, &d);
+                K = d.control_points;
+                stack[sp++] = a->sel;
+                while (sp > 0) { /* the edited cluster's leaves own its strands */
+                    hair_cluster c = stack[--sp];
+                    hair_cluster_info ci;
+                    ci.struct_size = sizeof ci;
+                    if (!c.id || hair_cluster_get_info(a->ctx, c, &ci) != HAIR_OK) continue;
+                    if (c.id != a->sel.id) stack[sp++] = ci.next_sibling;
+                    if (ci.children && sp <= HAIR_MAX_DEPTH) stack[sp++] = ci.first_child;
+                    if (!ci.children) {
+                        uint32_t s, j;
+                        for (s = ci.first_strand; s < ci.first_strand + ci.strand_count && s < v.strand_count; s++)
+                            for (j = 0; j <= S; j++) {
+                                float at = (float)j / (float)(S ? S : 1) * (float)(K - 1), dist = fabsf(at - (float)a->sel_cp), w;
+                                uint8_t *px = rc->rgba + 4 * ((size_t)s * (S + 1) + j);
+                                w = a->whole ? 1.0f : dist >= a->falloff + 1 ? 0.0f : 0.5f * (1.0f + cosf(3.14159265f * dist / (a->falloff + 1)));
+                                w *= 0.65f;
+                                px[0] = (uint8_t)(px[0] + w * (255 - px[0]));
+                                px[1] = (uint8_t)(px[1] + w * (140 - px[1]));
+                                px[2] = (uint8_t)(px[2] * (1 - w) + w * 30);
+                            }
+                    }
+                }
+            }
+            rc->valid_rgba = 1;
+            rc->rgba_generation = rc->shade_generation;
+            rc->serial_rgba = serial;
+            rc->alpha_rgba = alpha;
+            rc->tint_rgba = tint;
+            rc->vbo_col_generation = 0; /* upload again */
+        }
+    }
+    a->stats.shade = (app_now() - t1) * 1e3;
+    return a->rs.shadows && rc->valid_trans && rc->serial_trans != serial;
+}
 
-    /* visibility order: far to near along the view */
-    t0 = t1;
+/* The level's segments far to near (§6, visibility ordering by depth
+ * bins), as segment ids and as the vertex pairs the array paths draw. */
+static void order_pass(app *a, lod_level level)
+{
+    render_cache *rc = a->rc;
+    hair_strands_view v;
+    hair_lod lod;
+    uint32_t serial = hair_strands_serial(a->ctx), S, k;
+    float eye[3], dir[3];
+    double t0 = app_now();
+    int i;
+    hair_strands_get_view(a->ctx, &v);
+    camera_eye(&a->cam, eye);
+    if (rc->valid_order && rc->serial_order == serial && same3(rc->eye_order, eye) && rc->order_level.strands == level.strands &&
+        rc->order_level.step == level.step) {
+        a->stats.order = 0;
+        return;
+    }
     hair_lod_init(&lod);
-    lod.max_strands = (uint32_t)a->rs.lod_strands;
-    lod.segment_step = (uint32_t)(a->rs.segment_step > 0 ? a->rs.segment_step : 1);
+    lod.max_strands = level.strands;
+    lod.segment_step = level.step ? level.step : 1;
     lod.alpha = a->rs.alpha;
-    if (!rc->valid_order || rc->serial_order != serial || !same3(rc->eye_order, eye) || rc->lod_strands != a->rs.lod_strands ||
-        rc->lod_step != a->rs.segment_step) {
-        uint32_t need = v.strand_count * (v.vertices_per_strand ? v.vertices_per_strand - 1 : 0), count = 0;
+    S = v.vertices_per_strand ? v.vertices_per_strand - 1 : 0;
+    rc->order_count = 0;
+    {
+        uint32_t need = v.strand_count * S, count = 0;
         for (i = 0; i < 3; i++) dir[i] = a->cam.target[i] - eye[i];
-        rc->order_count = 0;
         if (need && !grow((void **)&rc->order, &rc->order_cap, need, sizeof(uint32_t)) &&
+            !grow((void **)&rc->pairs, &rc->pairs_cap, 2 * (size_t)need, sizeof(uint32_t)) &&
             hair_order_segments(a->ctx, eye, dir, (uint32_t)a->rs.order_bins, &lod, rc->order, (uint32_t)rc->order_cap, &count, rc->scratch,
                                 rc->scratch_bytes) == HAIR_OK)
             rc->order_count = count;
-        rc->valid_order = 1;
-        rc->serial_order = serial;
-        memcpy(rc->eye_order, eye, sizeof eye);
-        rc->lod_strands = a->rs.lod_strands;
-        rc->lod_step = a->rs.segment_step;
     }
+    for (k = 0; k < rc->order_count; k++) {
+        uint32_t id = rc->order[k], s = id / S, j = id % S, e = j + lod.segment_step > S ? S : j + lod.segment_step;
+        rc->pairs[2 * k] = s * (S + 1) + j;
+        rc->pairs[2 * k + 1] = s * (S + 1) + e;
+    }
+    rc->valid_order = 1;
+    rc->serial_order = serial;
+    memcpy(rc->eye_order, eye, sizeof eye);
+    rc->order_level = level;
+    rc->order_generation++;
     a->stats.order = (app_now() - t0) * 1e3;
 }
 
@@ -202,17 +364,40 @@ static void draw_head(app *a)
     glDisable(GL_LIGHTING);
 }
 
-static void draw_hair(app *a)
+/* The vertex buffers of the fast path, brought up to date. */
+static void upload_buffers(app *a, const hair_strands_view *v)
+{
+    render_cache *rc = a->rc;
+    size_t nv = (size_t)v->strand_count * v->vertices_per_strand;
+    uint32_t serial = hair_strands_serial(a->ctx);
+    if (!rc->vbo_pos) glGenBuffers(1, &rc->vbo_pos);
+    if (!rc->vbo_col) glGenBuffers(1, &rc->vbo_col);
+    if (!rc->vbo_idx) glGenBuffers(1, &rc->vbo_idx);
+    if (!rc->vbo_pos_valid || rc->vbo_pos_serial != serial) {
+        glBindBuffer(GL_ARRAY_BUFFER, rc->vbo_pos);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(nv * 3 * sizeof(float)), v->positions, GL_STREAM_DRAW);
+        rc->vbo_pos_valid = 1;
+        rc->vbo_pos_serial = serial;
+    }
+    if (rc->vbo_col_generation != rc->rgba_generation + 1) {
+        glBindBuffer(GL_ARRAY_BUFFER, rc->vbo_col);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(nv * 4), rc->rgba, GL_STREAM_DRAW);
+        rc->vbo_col_generation = rc->rgba_generation + 1;
+    }
+    if (rc->vbo_idx_generation != rc->order_generation) {
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, rc->vbo_idx);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(2 * (size_t)rc->order_count * sizeof(uint32_t)), rc->pairs, GL_STREAM_DRAW);
+        rc->vbo_idx_generation = rc->order_generation;
+    }
+}
+
+/* Segments [first, first + n) of the level's order, by the chosen path. */
+static void draw_strands(app *a, uint32_t first, uint32_t n)
 {
     render_cache *rc = a->rc;
     hair_strands_view v;
-    uint32_t S, k, step = (uint32_t)(a->rs.segment_step > 0 ? a->rs.segment_step : 1);
-    const float *P, *C = rc->rgb;
-    float al = a->rs.alpha;
     hair_strands_get_view(a->ctx, &v);
-    if (!v.strand_count || v.vertices_per_strand < 2 || !rc->order_count || !rc->valid_shade) return;
-    S = v.vertices_per_strand - 1;
-    P = v.positions;
+    if (!n || !v.strand_count || v.vertices_per_strand < 2 || !rc->valid_rgba) return;
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -221,216 +406,201 @@ static void draw_hair(app *a)
         glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
     }
     glLineWidth(1.0f);
-    if (!a->rs.vertex_arrays) {
+    if (a->rs.draw_path == DRAW_IMMEDIATE) {
+        const float *P = v.positions;
+        const uint8_t *C = rc->rgba;
+        uint32_t k;
         glBegin(GL_LINES);
-        for (k = 0; k < rc->order_count; k++) {
-            uint32_t id = rc->order[k], s = id / S, i = id % S, j = i + step > S ? S : i + step;
-            size_t p0 = (size_t)s * (S + 1) + i, p1 = (size_t)s * (S + 1) + j;
-            glColor4f(C[3 * p0], C[3 * p0 + 1], C[3 * p0 + 2], al);
-            glVertex3fv(P + 3 * p0);
-            glColor4f(C[3 * p1], C[3 * p1 + 1], C[3 * p1 + 2], al);
-            glVertex3fv(P + 3 * p1);
+        for (k = first; k < first + n; k++) {
+            uint32_t p0 = rc->pairs[2 * k], p1 = rc->pairs[2 * k + 1];
+            glColor4ubv(C + 4 * (size_t)p0);
+            glVertex3fv(P + 3 * (size_t)p0);
+            glColor4ubv(C + 4 * (size_t)p1);
+            glVertex3fv(P + 3 * (size_t)p1);
         }
         glEnd();
-    } else if (!grow((void **)&rc->va, &rc->va_cap, (size_t)rc->order_count * 14, sizeof(float))) {
-        float *o = rc->va;
-        for (k = 0; k < rc->order_count; k++) {
-            uint32_t id = rc->order[k], s = id / S, i = id % S, j = i + step > S ? S : i + step;
-            size_t p0 = (size_t)s * (S + 1) + i, p1 = (size_t)s * (S + 1) + j;
-            memcpy(o, P + 3 * p0, 3 * sizeof(float));
-            memcpy(o + 3, C + 3 * p0, 3 * sizeof(float));
-            o[6] = al;
-            memcpy(o + 7, P + 3 * p1, 3 * sizeof(float));
-            memcpy(o + 10, C + 3 * p1, 3 * sizeof(float));
-            o[13] = al;
-            o += 14;
-        }
+    } else {
+        int buffers = a->rs.draw_path == DRAW_BUFFERS;
+        if (buffers) upload_buffers(a, &v);
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
-        glVertexPointer(3, GL_FLOAT, 7 * sizeof(float), rc->va);
-        glColorPointer(4, GL_FLOAT, 7 * sizeof(float), rc->va + 3);
-        glDrawArrays(GL_LINES, 0, (GLsizei)(2 * rc->order_count));
+        if (buffers) {
+            glBindBuffer(GL_ARRAY_BUFFER, rc->vbo_pos);
+            glVertexPointer(3, GL_FLOAT, 0, (const void *)0);
+            glBindBuffer(GL_ARRAY_BUFFER, rc->vbo_col);
+            glColorPointer(4, GL_UNSIGNED_BYTE, 0, (const void *)0);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, rc->vbo_idx);
+            glDrawElements(GL_LINES, (GLsizei)(2 * n), GL_UNSIGNED_INT, (const void *)(2 * (size_t)first * sizeof(uint32_t)));
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+            glBindBuffer(GL_ARRAY_BUFFER, 0);
+        } else {
+            glVertexPointer(3, GL_FLOAT, 0, v.positions);
+            glColorPointer(4, GL_UNSIGNED_BYTE, 0, rc->rgba);
+            glDrawElements(GL_LINES, (GLsizei)(2 * n), GL_UNSIGNED_INT, rc->pairs + 2 * (size_t)first);
+        }
         glDisableClientState(GL_COLOR_ARRAY);
         glDisableClientState(GL_VERTEX_ARRAY);
     }
     glDisable(GL_LINE_SMOOTH);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
-    a->stats.segments = rc->order_count;
 }
 
-static int push(float **buf, size_t *n, size_t *cap, const float *p)
-{
-    if (grow((void **)buf, cap, *n + 3 < 1024 ? 1024 : (*n + 3) * 2, sizeof(float))) return -1;
-    memcpy(*buf + *n, p, 3 * sizeof(float));
-    *n += 3;
-    return 0;
-}
-
-/* Skeletons and contours of the clusters the depth filter shows, as
- * GL_LINES vertex pairs; rebuilt when the model or selection changes. */
-static void build_overlays(app *a)
+/* The background and the head: drawn into the head's own picture when
+ * the view or the head changed, then copied in. */
+static void begin_picture(app *a, int which)
 {
     render_cache *rc = a->rc;
-    hair_cluster stack[HAIR_MAX_DEPTH + 1];
-    hair_ctx_desc d;
-    int sp = 0;
-    uint32_t K, k, i, serial = hair_strands_serial(a->ctx);
-    if (rc->overlay_valid && rc->overlay_version == a->version && rc->overlay_serial == serial) return;
-    rc->skel_n = rc->cont_n = 0;
-    hair_ctx_get_desc(a->ctx, &d);
-    K = d.control_points;
-    stack[sp++] = hair_cluster_first_root(a->ctx);
-    while (sp > 0) {
-        hair_cluster c = stack[--sp];
-        if (!c.id) continue;
-        stack[sp++] = hair_cluster_next_sibling(a->ctx, c);
-        if (!hair_cluster_visible(a->ctx, c, a->depth_limit) && c.id != a->sel.id) continue;
-        if (a->rs.show_skeletons) {
-            float prev[12], cur[12];
-            uint32_t n = 4 * (K - 1);
-            hair_cluster_eval_frame(a->ctx, c, 0, prev);
-            for (i = 1; i <= n; i++) {
-                hair_cluster_eval_frame(a->ctx, c, (float)i / (float)n, cur);
-                push(&rc->skel, &rc->skel_n, &rc->skel_cap, prev);
-                push(&rc->skel, &rc->skel_n, &rc->skel_cap, cur);
-                memcpy(prev, cur, sizeof prev);
-            }
-        }
-        if (a->rs.show_contours)
-            for (k = 0; k < K; k++) {
-                float t = (float)k / (float)(K - 1), p0[3], p1[3], first[3];
-                hair_cluster_eval(a->ctx, c, 1, 0, t, first);
-                memcpy(p0, first, sizeof p0);
-                for (i = 1; i <= 16; i++) {
-                    if (i < 16) hair_cluster_eval(a->ctx, c, 1, 6.2831853f * (float)i / 16.0f, t, p1);
-                    else memcpy(p1, first, sizeof p1);
-                    push(&rc->cont, &rc->cont_n, &rc->cont_cap, p0);
-                    push(&rc->cont, &rc->cont_n, &rc->cont_cap, p1);
-                    memcpy(p0, p1, sizeof p0);
-                }
-            }
-        if (sp <= HAIR_MAX_DEPTH && (!a->depth_limit || hair_cluster_visible(a->ctx, c, a->depth_limit)))
-            stack[sp++] = hair_cluster_first_child(a->ctx, c);
+    head_key hk;
+    int own = 0;
+    memset(&hk, 0, sizeof hk);
+    camera_eye(&a->cam, hk.eye);
+    memcpy(hk.target, a->cam.target, sizeof hk.target);
+    memcpy(hk.light, a->rs.light, sizeof hk.light);
+    hk.fov = a->cam.fov_y;
+    hk.view_w = a->view_w;
+    hk.view_h = a->view_h;
+    hk.head_version = a->head_version;
+    hk.show_head = a->rs.show_head;
+    hk.generation = view_target_generation(a);
+    if (rc->head_valid && !memcmp(&hk, &rc->head, sizeof hk)) {
+        view_target_copy_head(a, which);
+        gl_load_camera(a);
+        return;
     }
-    rc->overlay_valid = 1;
-    rc->overlay_version = a->version;
-    rc->overlay_serial = serial;
-}
-
-static void draw_lines(const float *v, size_t n, float r, float g, float b, float al)
-{
-    if (!n) return;
-    glColor4f(r, g, b, al);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, v);
-    glDrawArrays(GL_LINES, 0, (GLsizei)(n / 3));
-    glDisableClientState(GL_VERTEX_ARRAY);
-}
-
-/* The brush's circle on the hair (brush_tool.c): its radius around where
- * it is, in the plane facing the eye, drawn over everything. */
-static void draw_brush(app *a)
-{
-    float eye[3], f[3], r[3], u[3], len;
-    int i;
-    camera_eye(&a->cam, eye);
-    for (i = 0; i < 3; i++) f[i] = a->brush_center[i] - eye[i];
-    /* r = f x y (horizontal on screen), u = r x f */
-    len = sqrtf(f[2] * f[2] + f[0] * f[0]);
-    r[0] = len > 1e-6f ? f[2] / len : 1.0f;
-    r[1] = 0;
-    r[2] = len > 1e-6f ? -f[0] / len : 0.0f;
-    u[0] = r[1] * f[2] - r[2] * f[1];
-    u[1] = r[2] * f[0] - r[0] * f[2];
-    u[2] = r[0] * f[1] - r[1] * f[0];
-    len = sqrtf(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    for (i = 0; i < 3; i++) u[i] /= len > 0 ? len : 1.0f;
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glColor4f(1, 0.55f, 0.2f, a->brushing ? 0.95f : 0.6f);
-    glBegin(GL_LINE_LOOP);
-    for (i = 0; i < 48; i++) {
-        const float t = 6.2831853f * (float)i / 48.0f, c = a->brush_radius_cm * cosf(t), sn = a->brush_radius_cm * sinf(t);
-        glVertex3f(a->brush_center[0] + c * r[0] + sn * u[0], a->brush_center[1] + c * r[1] + sn * u[1], a->brush_center[2] + c * r[2] + sn * u[2]);
-    }
-    glEnd();
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-}
-
-static void draw_overlays(app *a)
-{
-    render_cache *rc = a->rc;
-    double t0 = app_now();
-    if (a->rs.show_skeletons || a->rs.show_contours || a->sel.id) {
-        build_overlays(a);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        if (a->rs.show_contours) draw_lines(rc->cont, rc->cont_n, 0.2f, 0.9f, 0.2f, 0.6f);
-        if (a->rs.show_skeletons) draw_lines(rc->skel, rc->skel_n, 1.0f, 0.9f, 0.1f, 0.9f);
-        glDisable(GL_BLEND);
-    }
-    if (a->sel.id && hair_cluster_valid(a->ctx, a->sel)) {
-        hair_gc gc;
-        uint32_t k;
-        hair_gc_init(&gc);
-        if (hair_cluster_get_gc(a->ctx, a->sel, &gc) == HAIR_OK) {
-            glDisable(GL_DEPTH_TEST);
-            glColor3f(1, 1, 1);
-            glBegin(GL_LINE_STRIP);
-            for (k = 0; k < gc.control_points; k++) glVertex3fv(gc.points[k]);
-            glEnd();
-            glPointSize(7.0f);
-            glBegin(GL_POINTS);
-            for (k = 0; k < gc.control_points; k++) {
-                if (k == a->sel_cp) glColor3f(1, 0.1f, 0.1f);
-                else glColor3f(0.2f, 0.6f, 1);
-                glVertex3fv(gc.points[k]);
-            }
-            glEnd();
-            glEnable(GL_DEPTH_TEST);
-        }
-    }
-    if (a->brush.on && a->brush_shown) draw_brush(a);
-    a->stats.overlay = (app_now() - t0) * 1e3;
-}
-
-void render_draw(app *a, int w, int h)
-{
-    float proj[16], view[16];
-    double t0;
-    glViewport(0, 0, w, h);
+    if (view_target_bind_head(a)) own = 1;
     glClearColor(0.16f, 0.17f, 0.19f, 1);
     glClearDepth(1);
+    glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    camera_matrices(&a->cam, w, h, proj, view);
-    glMatrixMode(GL_PROJECTION);
-    glLoadMatrixf(proj);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixf(view);
+    gl_load_camera(a);
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_TRUE);
-    t0 = app_now();
-    a->stats.segments = 0;
     if (a->rs.show_head) draw_head(a);
-    if (a->rs.show_hair) draw_hair(a);
+    if (own) {
+        rc->head = hk;
+        rc->head_valid = 1;
+        view_target_copy_head(a, which);
+    }
+}
+
+static void end_picture(app *a)
+{
     if (a->rs.show_reference && a->ref_n) { /* over the hair, depth-tested against the head */
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_FALSE);
-        draw_lines(a->ref_lines, a->ref_n, 0.35f, 0.65f, 1.0f, 0.5f);
+        gl_lines(a->ref_lines, a->ref_n, 0.35f, 0.65f, 1.0f, 0.5f);
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
     }
-    glFinish();
-    a->stats.draw = (app_now() - t0) * 1e3;
-    if (!a->headless || a->rs.show_skeletons || a->rs.show_contours) draw_overlays(a);
+}
+
+/* The opacity a level draws with (§6: alpha is the third parameter of
+ * the level of detail): a fraction f of the strands drawn at alpha / sqrt(f),
+ * up to opaque, so a sparse quick level still reads as a head of hair. */
+static float level_alpha(const app *a, lod_level level, lod_level full)
+{
+    float al = a->rs.alpha;
+    if (level.strands && level.strands < full.strands) al *= sqrtf((float)full.strands / (float)level.strands);
+    return al > 1 ? 1 : al;
+}
+
+/* The full model: the Render panel's own strands and step. */
+static lod_level full_level(const app *a, uint32_t strand_count)
+{
+    lod_level f;
+    f.strands = a->rs.lod_strands > 0 && (uint32_t)a->rs.lod_strands < strand_count ? (uint32_t)a->rs.lod_strands : strand_count;
+    f.step = a->rs.segment_step > 0 ? (uint32_t)a->rs.segment_step : 1;
+    return f;
+}
+
+void render_draw(app *a)
+{
+    render_cache *rc = a->rc;
+    hair_strands_view v;
+    scene_key key;
+    lod_frame *f = &rc->frame;
+    lod_level full;
+    uint32_t S, first = 0, n = 0;
+    int changed, offscreen, picture_done = 0, stale = 0;
+    double t0 = app_now(), t_hair = 0;
+    hair_strands_get_view(a->ctx, &v);
+    S = v.vertices_per_strand ? v.vertices_per_strand - 1 : 0;
+    full = full_level(a, v.strand_count);
+    make_key(a, &key);
+    changed = !rc->shown_valid || memcmp(&key, &rc->shown_key, sizeof key) != 0;
+    /* the full model drawn during a drag with the last shadow maps: once
+     * the input stops, drawn again with its own */
+    if (!a->interacting && rc->shown_stale) changed = 1;
+    offscreen = view_target_offscreen(a);
+    view_lod_frame(&a->lod, app_now(), a->interacting, changed, full, S, f);
+    if (!offscreen) { /* the back buffer keeps nothing: draw a whole level every frame */
+        if (f->kind == LOD_SHOW) {
+            f->kind = LOD_DRAW_LEVEL;
+            f->level = a->lod.shown.step ? a->lod.shown : full;
+        } else if (f->kind == LOD_DRAW_SLICE) {
+            f->restart = 1;
+            f->count = 0xFFFFFFFFu;
+        }
+    }
+    a->stats.segments = 0;
+    a->stats.shadow = a->stats.shade = a->stats.order = a->stats.hair = a->stats.draw = 0;
+    if (f->kind != LOD_SHOW) {
+        int quick = f->kind == LOD_DRAW_LEVEL && (f->level.strands != full.strands || f->level.step != full.step);
+        stale = shade_pass(a, a->lod.enabled && (a->interacting || quick), level_alpha(a, f->level, full));
+        if (f->kind == LOD_DRAW_LEVEL || f->restart) order_pass(a, f->level);
+        if (f->kind == LOD_DRAW_LEVEL) {
+            first = 0;
+            n = rc->order_count;
+        } else {
+            first = f->restart ? 0 : a->lod.slice_done;
+            if (first > rc->order_count) first = rc->order_count;
+            n = rc->order_count - first < f->count ? rc->order_count - first : f->count;
+        }
+        t_hair = app_now();
+        view_target_bind(a, f->kind == LOD_DRAW_LEVEL ? VIEW_SHOWN : VIEW_WORK);
+        if (f->kind == LOD_DRAW_LEVEL || f->restart) begin_picture(a, f->kind == LOD_DRAW_LEVEL ? VIEW_SHOWN : VIEW_WORK);
+        else gl_load_camera(a);
+        glFinish(); /* the head apart from the strands: the level of detail times only them */
+        a->stats.head = (app_now() - t_hair) * 1e3;
+        t_hair = app_now();
+        if (a->rs.show_hair) draw_strands(a, first, n);
+        glFinish();
+        a->stats.hair = (app_now() - t_hair) * 1e3;
+        picture_done = f->kind == LOD_DRAW_LEVEL || first + n >= rc->order_count;
+        if (picture_done) end_picture(a);
+        if (f->kind == LOD_DRAW_SLICE && picture_done && offscreen) view_target_swap(a);
+        if (picture_done) {
+            rc->shown_key = key;
+            rc->shown_valid = 1;
+            rc->shown_stale = stale && f->level.strands == full.strands && f->level.step == full.step;
+            a->stats.shown_segments = a->rs.show_hair ? rc->order_count : 0;
+        }
+        a->stats.segments = a->rs.show_hair ? n : 0;
+        a->stats.draw = (app_now() - t0) * 1e3;
+    }
+    rc->frame_segments = a->rs.show_hair ? n : 0;
+    rc->frame_hair_ms = a->stats.hair;
+    t0 = app_now();
+    view_target_present(a);
+    a->stats.present = (app_now() - t0) * 1e3;
+    a->stats.full_segments = lod_level_segments(full, S);
+    if (!a->headless || a->rs.show_skeletons || a->rs.show_contours) render_overlays(a);
+}
+
+/* After the frame (panels and swap included): what it cost, for the level
+ * of detail's cost model. */
+void render_frame_done(app *a, double frame_ms)
+{
+    render_cache *rc = a->rc;
+    uint32_t total = rc->order_count;
+    view_lod_drew(&a->lod, &rc->frame, rc->frame_segments, rc->frame_hair_ms, frame_ms, total);
+    /* the picture on screen is the full model's, current */
+    a->stats.converged = rc->shown_valid && !rc->shown_stale && (a->lod.state == LOD_STATE_CONVERGED || !a->lod.enabled || !a->rs.show_hair);
 }
 
 static float srgb_to_linear(float c)
@@ -439,8 +609,9 @@ static float srgb_to_linear(float c)
     return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
 }
 
-/* The 3D view as it is in the back buffer after render_draw, row 0 at the
- * top, as linear RGBA (the encoders turn it back into sRGB for PNG). */
+/* The back buffer as it is after render_draw (the 3D view alone) or after
+ * the panels, row 0 at the top, as linear RGBA (the encoders turn it back
+ * into sRGB for PNG). */
 int render_screenshot(app *a, const char *path)
 {
     int w = a->width, h = a->height, x, y, rc = -1;

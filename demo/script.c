@@ -12,14 +12,23 @@
  *            to (x1, y1): TOOL comb|length|cut|puff|smooth|clump|frizz, DEPTH a depth or "leaves", RADIUS pixels)
  *   brush-mode 0|1 (the 3D view's mouse and the pen brush)
  *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM   (the Brush panel)
- *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
- *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
- *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
+ *   strands COUNT SEGMENTS   alpha A   lod STRANDS (the full model's)   step N   shadows 0|1   light X Y Z
+ *   color R G B   arrays 0|1   path immediate|arrays|buffers   smooth 0|1   show hair|head|skeletons|contours 0|1
+ *   lod on|off   budget MS   (the level of detail while interacting; scripts start with it off)
+ *   camera YAW PITCH DIST   view front|back|left|right|top   frame selection|head
+ *   frames N   converge (frames until the view is the full model)
+ *   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)   window W H (resize)
+ *   drag X0 Y0 X1 Y1 FRAMES [BUTTON [SHOT]]   (the mouse through the input queue, as a real drag;
+ *            SHOT: a picture of the window at its last frame, before the button is let go)
+ *   drag selected DX DY FRAMES   (from the selected cluster's picked control point, where it is on the screen)
+ *   head builtin|demo|FILE [SCALE [ORIENTATION [PLACE]]]   (the head: procedural, the scanned one, any OBJ)
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
  *   fit FILE [SCALE [ZUP [PLACE [ONHEAD]]]]   (import as editable hair, a slice per frame, to the end)
  *   fit-start FILE [...] (begins it: `frames N` advance it)   fit-cancel   fit-view off|strand|leaf
- *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N
+ *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N | expect converged 0|1
+ *   expect full 0|1 (the view shows the full model) | expect panels-inside 1 | expect interactive-lod 1
+ *   expect scalp-on-head 1 (every scalp control point within 0.5 cm of the head) | expect head-vertices N
  *   expect fitting 0|1 | expect fitted N (strands with a fit error)   echo TEXT   quit
  *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N
  *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
@@ -34,6 +43,10 @@
 #include <string.h>
 
 #define MAX_ARGS 12
+
+/* the segments the frames of the last `drag` drew */
+static uint32_t drag_max_segments, drag_min_segments;
+
 
 static int tokenize(char *s, char **argv)
 {
@@ -80,6 +93,34 @@ static int flag(app *a, jmp_buf *bad, int argc, char **argv, int *dst)
     return 0;
 }
 
+/* The selected cluster's picked control point in window pixels. */
+static int selected_point_on_screen(app *a, float *x, float *y)
+{
+    hair_gc gc;
+    float px, py;
+    hair_gc_init(&gc);
+    if (!a->sel.id || hair_cluster_get_gc(a->ctx, a->sel, &gc) != HAIR_OK || a->sel_cp >= gc.control_points ||
+        !camera_project(&a->cam, a->view_w, a->view_h, gc.points[a->sel_cp], &px, &py)) {
+        app_status(a, "drag selected: select a cluster in view first");
+        return -1;
+    }
+    *x = (px + (float)a->view_x) / a->fb_scale;
+    *y = (py + (float)a->view_y) / a->fb_scale;
+    return 0;
+}
+
+/* 1 when every control point of the scalp lies on the head (within 0.5
+ * cm: the fit places them on it, lifted by its offset, 0 here). */
+static long scalp_on_head(const app *a)
+{
+    float grid[3 * HAIR_MAX_SCALP_GRID * HAIR_MAX_SCALP_GRID], d;
+    uint32_t cols, rows, i;
+    if (hair_scalp_get_grid(a->ctx, &cols, &rows, grid, (uint32_t)(sizeof grid / sizeof grid[0])) != HAIR_OK) return 0;
+    for (i = 0; i < cols * rows; i++)
+        if (hair_mesh_closest_point(a->head, grid + 3 * i, NULL, NULL, &d) != HAIR_OK || d > 0.5f) return 0;
+    return 1;
+}
+
 /* Returns 0, -1 on error, 1 for quit. */
 int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
 {
@@ -123,7 +164,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (app_fit_start(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && B(3), argc > 4 ? B(4) : 1, argc > 5 && B(5))) return -1;
         if (!strcmp(c, "fit-start")) return 0;
         while (app_fit_active(a)) { /* as the window does it: a slice a frame */
-            if (frame) frame(a, 0);
+            if (frame) frame(a, FRAME_UI);
             else app_fit_frame(a);
         }
         return a->fit_outcome == 1 ? 0 : -1;
@@ -153,7 +194,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (!strcmp(w, "cp")) return want(a, c, argc, 2) ? -1 : app_select(a, a->sel, U(2));
         if (!strcmp(w, "pick")) {
             if (want(a, c, argc, 3)) return -1;
-            if (frame) frame(a, 1); /* the view must be current */
+            if (frame) frame(a, FRAME_VIEW); /* the view must be current */
             if (app_pick(a, F(2), F(3))) { app_status(a, "select pick: nothing there"); return -1; }
             return 0;
         }
@@ -187,7 +228,7 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         }
         depth = !strcmp(argv[2], "leaves") ? -1 : (int)U(2);
         from[0] = F(5); from[1] = F(6); to[0] = F(7); to[1] = F(8);
-        if (frame) frame(a, 1); /* the view must be current */
+        if (frame) frame(a, FRAME_VIEW); /* the view must be current */
         return app_brush_stroke(a, tool, depth, F(3), F(4), from, to, U(9));
     }
     if (!strcmp(c, "brush-mode")) return flag(a, &bad, argc, argv, &a->brush.on);
@@ -207,10 +248,97 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "redo")) return app_redo(a);
     if (!strcmp(c, "strands")) return want(a, c, argc, 2) ? -1 : app_configure_strands(a, U(1), U(2));
     if (!strcmp(c, "alpha")) { if (want(a, c, argc, 1)) return -1; a->rs.alpha = F(1); return 0; }
-    if (!strcmp(c, "lod")) { if (want(a, c, argc, 1)) return -1; a->rs.lod_strands = (int)U(1); return 0; }
     if (!strcmp(c, "step")) { if (want(a, c, argc, 1)) return -1; a->rs.segment_step = U(1) > 0 ? (int)U(1) : 1; return 0; }
     if (!strcmp(c, "shadows")) return flag(a, &bad, argc, argv, &a->rs.shadows);
-    if (!strcmp(c, "arrays")) return flag(a, &bad, argc, argv, &a->rs.vertex_arrays);
+    if (!strcmp(c, "arrays")) {
+        if (want(a, c, argc, 1)) return -1;
+        a->rs.draw_path = B(1) ? DRAW_ARRAYS : DRAW_IMMEDIATE;
+        return 0;
+    }
+    if (!strcmp(c, "path")) {
+        const char *w = argc > 1 ? argv[1] : "";
+        if (!strcmp(w, "immediate")) a->rs.draw_path = DRAW_IMMEDIATE;
+        else if (!strcmp(w, "arrays")) a->rs.draw_path = DRAW_ARRAYS;
+        else if (!strcmp(w, "buffers")) a->rs.draw_path = DRAW_BUFFERS;
+        else { app_status(a, "script: path immediate|arrays|buffers"); return -1; }
+        return 0;
+    }
+    if (!strcmp(c, "lod")) {
+        if (want(a, c, argc, 1)) return -1;
+        if (!strcmp(argv[1], "on") || !strcmp(argv[1], "off")) { a->lod.enabled = argv[1][1] == 'n'; return 0; }
+        a->rs.lod_strands = (int)U(1); /* the Render panel's own "draw strands" */
+        return 0;
+    }
+    if (!strcmp(c, "budget")) {
+        if (want(a, c, argc, 1)) return -1;
+        a->lod.budget_ms = F(1);
+        if (!(a->lod.budget_ms >= 5 && a->lod.budget_ms <= 5000)) { app_status(a, "script: budget %s: expected 5..5000 ms", argv[1]); return -1; }
+        return 0;
+    }
+    if (!strcmp(c, "view")) {
+        static const char *const names[] = {"front", "left", "back", "right", "top"};
+        int i;
+        for (i = 0; i < 5; i++)
+            if (argc > 1 && !strcmp(argv[1], names[i])) { app_view_preset(a, i); return 0; }
+        app_status(a, "script: view front|back|left|right|top");
+        return -1;
+    }
+    if (!strcmp(c, "frame")) {
+        if (argc > 1 && !strcmp(argv[1], "selection")) { app_frame_selection(a); return a->sel.id ? 0 : -1; }
+        if (argc > 1 && !strcmp(argv[1], "head")) { app_frame_head(a); return 0; }
+        app_status(a, "script: frame selection|head");
+        return -1;
+    }
+    if (!strcmp(c, "head")) {
+        if (want(a, c, argc, 1)) return -1;
+        if (!strcmp(argv[1], "builtin")) { int r = app_use_builtin_head(a); hair_scalp_set_default(a->ctx); app_after_change(a); return r; }
+        if (!strcmp(argv[1], "demo")) return app_use_demo_head(a, NULL);
+        return app_load_head(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 ? (int)U(3) : HAIR_MESH_Y_UP, argc > 4 ? B(4) : 1);
+    }
+    if (!strcmp(c, "window")) { /* a resize, as the window manager does it */
+        if (want(a, c, argc, 2)) return -1;
+        window_set_size((int)U(1), (int)U(2));
+        if (frame) { frame(a, FRAME_UI); frame(a, FRAME_UI); }
+        return 0;
+    }
+    if (!strcmp(c, "drag")) { /* drag X0 Y0 X1 Y1 FRAMES [BUTTON]: window pixels */
+        float x0, y0, x1, y1;
+        uint32_t n, i, button = 0;
+        if (argc > 1 && !strcmp(argv[1], "selected")) { /* drag selected DX DY FRAMES */
+            if (want(a, c, argc, 4)) return -1;
+            if (frame) frame(a, FRAME_UI); /* the view's place in the window */
+            if (selected_point_on_screen(a, &x0, &y0)) return -1;
+            x1 = x0 + F(2);
+            y1 = y0 + F(3);
+            n = U(4);
+        } else {
+            if (want(a, c, argc, 5)) return -1;
+            x0 = F(1); y0 = F(2); x1 = F(3); y1 = F(4); n = U(5);
+            button = argc > 6 ? U(6) : 0;
+        }
+        if (n < 1 || n > 10000 || button > 2) { app_status(a, "script: drag needs 1..10000 frames and a button 0..2"); return -1; }
+        input_push_pointer(INPUT_MOVE, 0, 0, x0, y0);
+        if (frame) frame(a, FRAME_UI);
+        input_push_pointer(INPUT_BUTTON, (int)button, INPUT_PRESS, x0, y0);
+        if (frame) frame(a, FRAME_UI);
+        drag_max_segments = drag_min_segments = 0;
+        for (i = 1; i <= n; i++) {
+            input_push_pointer(INPUT_MOVE, 0, 0, x0 + (x1 - x0) * (float)i / (float)n, y0 + (y1 - y0) * (float)i / (float)n);
+            if (i == n && argc > 7) snprintf(a->pending_ui_shot, sizeof a->pending_ui_shot, "%s", argv[7]);
+            if (frame) frame(a, FRAME_UI);
+            if (a->stats.segments > drag_max_segments) drag_max_segments = a->stats.segments;
+            if (a->stats.segments && (!drag_min_segments || a->stats.segments < drag_min_segments)) drag_min_segments = a->stats.segments;
+        }
+        input_push_pointer(INPUT_BUTTON, (int)button, INPUT_RELEASE, x1, y1);
+        if (frame) frame(a, FRAME_UI);
+        return 0;
+    }
+    if (!strcmp(c, "converge")) {
+        int i;
+        for (i = 0; i < 2000 && frame && !a->stats.converged; i++) frame(a, FRAME_UI);
+        if (!a->stats.converged) { app_status(a, "converge: the view is still not the full model after 2000 frames"); return -1; }
+        return 0;
+    }
     if (!strcmp(c, "smooth")) return flag(a, &bad, argc, argv, &a->rs.smooth);
     if (!strcmp(c, "light") || !strcmp(c, "color")) {
         if (want(a, c, argc, 3)) return -1;
@@ -239,18 +367,24 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         uint32_t i, n;
         if (want(a, c, argc, 1)) return -1;
         n = U(1);
-        for (i = 0; i < n && frame; i++) frame(a, 0);
+        for (i = 0; i < n && frame; i++) frame(a, FRAME_UI);
         return 0;
     }
-    if (!strcmp(c, "screenshot")) {
+    if (!strcmp(c, "screenshot")) { /* the still view: the full model */
+        int i;
         if (want(a, c, argc, 1)) return -1;
-        if (frame) frame(a, 1);
+        for (i = 0; frame && i < 2000; i++) {
+            frame(a, FRAME_VIEW);
+            if (a->stats.converged) break;
+        }
         return render_screenshot(a, argv[1]);
     }
     if (!strcmp(c, "screenshot-ui")) { /* the whole window with its panels */
+        int i;
         if (want(a, c, argc, 1)) return -1;
+        for (i = 0; frame && i < 2000 && !a->stats.converged; i++) frame(a, FRAME_UI);
         snprintf(a->pending_ui_shot, sizeof a->pending_ui_shot, "%s", argv[1]);
-        if (frame) frame(a, 0);
+        if (frame) frame(a, FRAME_UI);
         return a->pending_ui_shot[0] ? -1 : 0;
     }
     if (!strcmp(c, "expect")) {
@@ -266,7 +400,21 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else if (!strcmp(argv[1], "reference")) got = (long)a->ref_strands;
         else if (!strcmp(argv[1], "fitting")) got = app_fit_active(a);
         else if (!strcmp(argv[1], "fitted")) got = (long)a->fit_error_count;
-        else { app_status(a, "script: expect modified|clusters|selected|reference|fitting|fitted"); return -1; }
+        else if (!strcmp(argv[1], "converged")) got = a->stats.converged;
+        else if (!strcmp(argv[1], "full")) got = a->stats.converged && a->stats.shown_segments == a->stats.full_segments;
+        else if (!strcmp(argv[1], "panels-inside")) got = layout_inside_window(a);
+        else if (!strcmp(argv[1], "interactive-lod")) /* the last drag drew fewer segments than the full model, every frame */
+            got = drag_max_segments > 0 && drag_max_segments < a->stats.full_segments;
+        else if (!strcmp(argv[1], "scalp-on-head")) got = scalp_on_head(a);
+        else if (!strcmp(argv[1], "head-vertices")) {
+            hair_mesh_info mi;
+            hair_mesh_get_info(a->head, &mi);
+            got = (long)mi.vertex_count;
+        }
+        else {
+            app_status(a, "script: expect modified|clusters|selected|reference|fitting|fitted|converged|full|panels-inside|interactive-lod|scalp-on-head|head-vertices");
+            return -1;
+        }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
     }

@@ -1,50 +1,40 @@
 /*
- * The Brush panel: the 3D view's brush mode (strokes on the hair tree,
- * brush_tool.c): the tool, the depth it works at (a depth of the tree, or
- * the leaves), its radius on screen (drawn as a circle on the hair), its
- * strength (negative inverts length, puff, clump and frizz), and the cut's
- * line mode. The pen's pressure scales the strength (and the radius, by
- * the device settings).
+ * The Brush panel, at the foot of the right column: the 3D view's brush
+ * mode (strokes on the hair tree, brush_tool.c): the tool, the depth it
+ * works at (a depth of the tree, or the leaves), its radius on screen
+ * (drawn as a circle on the hair), its strength (negative inverts length,
+ * puff, clump and frizz), and the cut's line mode. The pen's pressure
+ * scales the strength (and the radius, by the device settings). A title
+ * bar until opened; turning brush mode on (key B) opens it.
  */
-#include "app.h"
-#include "imgui_c.h"
-
-static ImVec2 v2(float x, float y)
-{
-    ImVec2 r;
-    r.x = x;
-    r.y = y;
-    return r;
-}
+#include "ui.h"
 
 void ui_brush(app *a)
 {
+    static int shown_on = -1;
     int32_t t;
-    igSetNextWindowPos(v2(350, 10), ImGuiCond_FirstUseEver, v2(0, 0));
-    igSetNextWindowSize(v2(300, 250), ImGuiCond_FirstUseEver);
-    if (igBegin("Brush", NULL, 0)) {
+    igSetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    if (shown_on >= 0 && a->brush.on && !shown_on) igSetNextWindowCollapsed(false, ImGuiCond_Always);
+    shown_on = a->brush.on;
+    if (layout_begin(a, PANEL_BRUSH, "Brush (B)", 0)) {
         bool on = a->brush.on != 0;
         hair_model_stats st;
         int leaves = a->brush.depth < 0, depth = a->brush.depth < 0 ? 0 : a->brush.depth;
-        if (igCheckbox("brush in the 3D view (B)", &on)) {
-            a->brush.on = on;
+        ui_push_label_width("strength");
+        if (igCheckbox("brush in the 3D view", &on)) {
+            a->brush.on = shown_on = on;
             a->brush_shown = 0;
         }
-        igText(on ? "left drag strokes, middle drag orbits, right drag pans" : "the 3D view picks and edits control points");
-        for (t = 1; t < HAIR_BRUSH_TOOL_COUNT; t++) {
-            igRadioButton_IntPtr(hair_brush_tool_name(t), &a->brush.tool, t);
-            if (t % 4 != 0 && t + 1 < HAIR_BRUSH_TOOL_COUNT) igSameLine(0, -1);
-        }
+        ui_probe_item("brush in the 3D view");
+        igTextWrapped(on ? "left drag strokes, middle drag orbits, right drag pans" : "the 3D view picks and edits control points");
+        for (t = 1; t < HAIR_BRUSH_TOOL_COUNT; t++) ui_flow_radio(hair_brush_tool_name(t), &a->brush.tool, t, t == 1);
         st.struct_size = sizeof st;
         hair_model_get_stats(a->ctx, &st);
         {
             bool lv = leaves != 0;
             if (igCheckbox("at the leaves", &lv)) leaves = lv;
         }
-        if (!leaves) {
-            igSameLine(0, -1);
-            igSliderInt("depth", &depth, 0, st.max_depth > 0 ? (int)st.max_depth : 1, "%d", 0);
-        }
+        if (!leaves) igSliderInt("depth", &depth, 0, st.max_depth > 0 ? (int)st.max_depth : 1, "%d", 0);
         a->brush.depth = leaves ? -1 : depth;
         igSliderFloat("radius", &a->brush.radius_px, 4, 200, "%.0f px", 0);
         igSliderFloat("strength", &a->brush.strength, a->brush.tool == HAIR_BRUSH_COMB || a->brush.tool == HAIR_BRUSH_SMOOTH ? 0.0f : -1.0f, 1,
@@ -55,6 +45,7 @@ void ui_brush(app *a)
         }
         if (a->brush.tool == HAIR_BRUSH_FRIZZ) igSliderFloat("frizz", &a->brush.frizz, 0, 3, "%.2f cm", 0);
         if (a->brush_shown) igText("on the hair: %.2f cm across", 2 * a->brush_radius_cm);
+        igPopItemWidth();
     }
-    igEnd();
+    layout_end(a, PANEL_BRUSH);
 }

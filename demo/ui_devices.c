@@ -7,17 +7,10 @@
  * source), saved to the preferences file a second after a change.
  */
 #include "devices.h"
-#include "imgui_c.h"
+#include "ui.h"
 
 #include <stdio.h>
 
-static ImVec2 v2(float x, float y)
-{
-    ImVec2 r;
-    r.x = x;
-    r.y = y;
-    return r;
-}
 
 static int toggle_u8(const char *label, uint8_t *v)
 {
@@ -174,9 +167,7 @@ void ui_devices(app *a)
     if (open > shown_open || d->show_panel) igSetNextWindowCollapsed(false, ImGuiCond_Always);
     shown_open = open;
     d->show_panel = 0;
-    igSetNextWindowPos(v2((float)a->width - 660, 30), ImGuiCond_FirstUseEver, v2(0, 0));
-    igSetNextWindowSize(v2(320, 420), ImGuiCond_FirstUseEver);
-    if (igBegin("Devices", NULL, 0)) {
+    if (layout_begin(a, PANEL_DEVICES, "Devices", 0)) {
         igTextUnformatted(d->transport_note, NULL);
         for (i = 0; i < DEVICES_MAX; i++) {
             if (d->slot[i].state == DEVICE_FREE) continue;
@@ -214,6 +205,6 @@ void ui_devices(app *a)
             changed = 1;
         }
     }
-    igEnd();
+    layout_end(a, PANEL_DEVICES);
     if (changed) devices_settings_changed(a);
 }

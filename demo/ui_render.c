@@ -1,23 +1,36 @@
 /*
- * The render panel (paper §6): opacity, level of detail, strand count and
- * segments, shadows, light, colour, the drawing path, overlays, and the
- * frame time by stage.
+ * The render panel (paper §6): opacity, the full model's strands and
+ * segment step, strand count and segments, the level of detail while
+ * interacting (its frame budget, and what the view draws now), shadows,
+ * light, colour, the drawing path, overlays, and the frame time by stage.
  */
-#include "app.h"
-#include "imgui_c.h"
+#include "ui.h"
 
-static ImVec2 v2(float x, float y)
-{
-    ImVec2 r;
-    r.x = x;
-    r.y = y;
-    return r;
-}
+#include <stdio.h>
 
 static void toggle(const char *label, int *v)
 {
     bool b = *v != 0;
     if (igCheckbox(label, &b)) *v = b;
+    ui_probe_item(label);
+}
+
+/* What the 3D view draws now, in two short lines whatever happens (so
+ * the widgets below do not jump while it changes). */
+static void lod_state(const app *a)
+{
+    const view_lod *l = &a->lod;
+    const frame_stats *s = &a->stats;
+    if (s->converged) {
+        igText("still: the full model");
+        igText("%u segments", s->full_segments);
+    } else if (l->state == LOD_STATE_REFINING) {
+        igText("refining: level %d, %.0f%%", l->refine_index, l->refining_total ? 100.0 * l->slice_done / l->refining_total : 0.0);
+        igText("%u strands, step %u", l->refining.strands, l->refining.step);
+    } else {
+        igText("moving: %u strands, step %u", l->shown.strands, l->shown.step);
+        igText("%u of %u segments", s->shown_segments, s->full_segments);
+    }
 }
 
 void ui_render(app *a)
@@ -26,19 +39,34 @@ void ui_render(app *a)
     static int strands = -1, segments = -1;
     hair_strands_get_desc(a->ctx, &sd);
     if (strands < 0) { strands = (int)sd.count; segments = (int)sd.segments; }
-    igSetNextWindowPos(v2((float)a->width - 330, 30), ImGuiCond_FirstUseEver, v2(0, 0));
-    igSetNextWindowSize(v2(320, 420), ImGuiCond_FirstUseEver);
-    if (igBegin("Render", NULL, 0)) {
+    if (layout_begin(a, PANEL_RENDER, "Render", 0)) {
+        int path = a->rs.draw_path;
+        ui_push_label_width("segment step");
         igSliderFloat("alpha", &a->rs.alpha, 0.02f, 1, "%.2f", 0);
         igSliderInt("draw strands", &a->rs.lod_strands, 0, (int)sd.count, a->rs.lod_strands ? "%d" : "all", 0);
         igSliderInt("segment step", &a->rs.segment_step, 1, 8, "%d", 0);
         igSliderInt("strands", &strands, 100, 50000, "%d", ImGuiSliderFlags_Logarithmic);
         igSliderInt("segments", &segments, 2, 64, "%d", 0);
-        if (igButton("Apply strands", v2(0, 0))) app_configure_strands(a, (uint32_t)strands, (uint32_t)segments);
+        if (ui_button("Apply strands")) app_configure_strands(a, (uint32_t)strands, (uint32_t)segments);
+        igSeparator();
+        /* §6: fewer strands and segments while the artist interacts */
+        {
+            bool on = a->lod.enabled != 0;
+            if (igCheckbox("interactive level of detail", &on)) a->lod.enabled = on;
+            ui_probe_item("interactive level of detail");
+        }
+        igSliderFloat("frame budget", &a->lod.budget_ms, 20, 500, "%.0f ms", ImGuiSliderFlags_Logarithmic);
+        lod_state(a);
+        igSeparator();
         toggle("shadows (opacity maps)", &a->rs.shadows);
         igSliderFloat3("light", a->rs.light, -1, 1, "%.2f", 0);
         igColorEdit3("hair colour", a->rs.color, 0);
-        toggle("vertex arrays (else immediate mode)", &a->rs.vertex_arrays);
+        igTextUnformatted("draw the strands from:", NULL);
+        igRadioButton_IntPtr("vertex buffers", &path, DRAW_BUFFERS);
+        igSameLine(0, -1);
+        igRadioButton_IntPtr("arrays", &path, DRAW_ARRAYS);
+        igRadioButton_IntPtr("immediate (the paper's)", &path, DRAW_IMMEDIATE);
+        a->rs.draw_path = path;
         toggle("antialiased lines", &a->rs.smooth);
         toggle("hair", &a->rs.show_hair);
         igSameLine(0, -1);
@@ -58,11 +86,13 @@ void ui_render(app *a)
             if (a->rs.fit_error_view) igText("blue <= 1%%, green 2.5%%, yellow 4%%, red >= 6%% of %.3g cm", (double)a->fit_mean_length);
         }
         igSeparator();
-        igText("frame %.1f ms (%.1f fps), %u segments", a->stats.frame, a->stats.frame > 0 ? 1000.0 / a->stats.frame : 0.0, a->stats.segments);
-        igText("update %.2f (%d threads)  shadows %.2f  shading %.2f", a->stats.update, update_pool_threads(a->pool), a->stats.shadow,
-               a->stats.shade);
-        igText("ordering %.2f  draw %.2f  overlays %.2f  ui %.2f ms", a->stats.order, a->stats.draw, a->stats.overlay, a->stats.ui);
-        igText("orbit: drag empty space; pan: right drag; zoom: wheel");
+        igTextWrapped("frame %.1f ms (%.1f fps), %u segments drawn", a->stats.frame, a->stats.fps, a->stats.segments);
+        igTextWrapped("update %.2f ms (%d threads), shadows %.2f, shading %.2f, ordering %.2f", a->stats.update, update_pool_threads(a->pool),
+                      a->stats.shadow, a->stats.shade, a->stats.order);
+        igTextWrapped("head and strands %.1f ms, copy %.1f, overlays %.1f, panels %.1f", a->stats.draw, a->stats.present, a->stats.overlay,
+                      a->stats.ui);
+        igTextDisabled("orbit: drag empty space; pan: right drag; zoom: wheel");
+        igPopItemWidth();
     }
-    igEnd();
+    layout_end(a, PANEL_RENDER);
 }

@@ -2,22 +2,16 @@
  * The scalp-space view (paper §4.2-4.4, Figures 5, 7 and 10): the unit
  * square of (u, v), the scalp contours of the clusters the depth filter
  * shows, every strand root coloured by its owner; a click selects the
- * cluster there, and in "draw" mode an outline dragged with the mouse
- * becomes a new root cluster (appendix A).
+ * cluster there, and in "draw" mode one outline dragged with the mouse
+ * becomes a new root cluster (appendix A), then the mode ends. The edges
+ * are marked with the head's sides: v = 0 is the front hairline, v = 1
+ * the nape, u runs from the head's right ear (-x) to its left (+x; the
+ * head faces +z).
  */
-#include "app.h"
-#include "imgui_c.h"
+#include "ui.h"
 
 #include <math.h>
 #include <stdlib.h>
-
-static ImVec2 v2(float x, float y)
-{
-    ImVec2 r;
-    r.x = x;
-    r.y = y;
-    return r;
-}
 
 static ImU32 rgba(unsigned r, unsigned g, unsigned b, unsigned al) { return (al << 24) | (b << 16) | (g << 8) | r; }
 
@@ -36,10 +30,52 @@ static uint32_t outline_n;
 static int draw_mode;
 static float new_length = 20.0f;
 
+/* The roots' texture: every root a dot of its owner's colour, drawn on
+ * the CPU when the roots or their owners change (not while a drag only
+ * moves strands) and drawn by ImGui as one picture; ten thousand little
+ * quads cost a software rasteriser more than the rest of the panels. */
+static unsigned roots_tex;
+static uint8_t *tex_px;
+static int tex_size;
+static uint64_t tex_hash, roots_hash;
+
+static void dots_texture(int size)
+{
+    uint32_t i;
+    int x, y;
+    uint8_t *p;
+    if (size != tex_size) {
+        p = realloc(tex_px, (size_t)size * (size_t)size * 4);
+        if (!p) return;
+        tex_px = p;
+    } else if (tex_hash == roots_hash)
+        return;
+    for (i = 0; i < (uint32_t)(size * size); i++) {
+        tex_px[4 * i] = 25;
+        tex_px[4 * i + 1] = 25;
+        tex_px[4 * i + 2] = 30;
+        tex_px[4 * i + 3] = 255;
+    }
+    for (i = 0; i < roots_n; i++) {
+        ImU32 c = roots_col[i];
+        x = (int)(roots_uv[2 * i] * (float)size);
+        y = (int)(roots_uv[2 * i + 1] * (float)size);
+        if (x < 0 || y < 0 || x >= size || y >= size) continue;
+        p = tex_px + 4 * ((size_t)y * (size_t)size + (size_t)x);
+        p[0] = (uint8_t)(c & 255);
+        p[1] = (uint8_t)((c >> 8) & 255);
+        p[2] = (uint8_t)((c >> 16) & 255);
+    }
+    roots_tex = gl_texture_rgba(roots_tex, size, size, tex_px);
+    tex_size = size;
+    tex_hash = roots_hash;
+}
+
 static void refresh_roots(app *a)
 {
     hair_strands_view v;
     uint32_t i, serial = hair_strands_serial(a->ctx);
+    uint64_t h = 1469598103934665603ull;
     if (serial == roots_serial && roots_version == a->version) return;
     hair_strands_get_view(a->ctx, &v);
     if (v.strand_count > roots_cap) {
@@ -60,7 +96,9 @@ static void refresh_roots(app *a)
         roots_uv[2 * roots_n] = si.root_uv[0];
         roots_uv[2 * roots_n + 1] = si.root_uv[1];
         roots_col[roots_n++] = owner_color(si.owner.id);
+        h = (h ^ si.owner.id ^ ((uint64_t)(si.root_uv[0] * 65536.0f) << 20) ^ ((uint64_t)(si.root_uv[1] * 65536.0f) << 40)) * 1099511628211ull;
     }
+    roots_hash = h ^ v.strand_count;
     roots_serial = serial;
     roots_version = a->version;
 }
@@ -80,11 +118,27 @@ static void contour(app *a, ImDrawList *dl, ImVec2 o, float size, hair_cluster c
     ImDrawList_AddPolyline(dl, pts, HAIR_CONTOUR_SAMPLES + 1, col, 0, thick);
 }
 
+/* The sides of the head at the canvas' edges. */
+static void side_marks(ImDrawList *dl, ImVec2 o, float size)
+{
+    static const char *const marks[4] = {"front", "back", "right", "left"};
+    ImU32 col = rgba(230, 230, 160, 235);
+    int i;
+    for (i = 0; i < 4; i++) {
+        ImVec2 t, at;
+        igCalcTextSize(&t, marks[i], NULL, false, -1);
+        if (i == 0) at = v2(o.x + 0.5f * (size - t.x), o.y + 2);
+        else if (i == 1) at = v2(o.x + 0.5f * (size - t.x), o.y + size - t.y - 2);
+        else if (i == 2) at = v2(o.x + 3, o.y + 0.5f * (size - t.y));
+        else at = v2(o.x + size - t.x - 3, o.y + 0.5f * (size - t.y));
+        ImDrawList_AddRectFilled(dl, v2(at.x - 2, at.y), v2(at.x + t.x + 2, at.y + t.y), rgba(25, 25, 30, 190), 2, 0);
+        ImDrawList_AddText_Vec2(dl, at, col, marks[i], NULL);
+    }
+}
+
 void ui_scalp(app *a)
 {
-    igSetNextWindowPos(v2((float)a->width - 330, 460), ImGuiCond_FirstUseEver, v2(0, 0));
-    igSetNextWindowSize(v2(320, 400), ImGuiCond_FirstUseEver);
-    if (igBegin("Scalp", NULL, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    if (layout_begin(a, PANEL_SCALP, "Scalp", ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         ImVec2 o, avail, m;
         ImDrawList *dl;
         float size;
@@ -93,23 +147,24 @@ void ui_scalp(app *a)
         int sp = 0;
         bool dm = draw_mode != 0;
         if (igCheckbox("draw a new root cluster", &dm)) draw_mode = dm;
+        ui_probe_item("draw a new root cluster");
         if (draw_mode) {
-            igSameLine(0, -1);
+            ui_push_label_width("length");
             igSliderFloat("length", &new_length, 2, 60, "%.0f cm", 0);
+            igPopItemWidth();
         }
         igGetCursorScreenPos(&o);
         igGetContentRegionAvail(&avail);
         size = avail.x < avail.y ? avail.x : avail.y;
         if (size < 50) size = 50;
         igInvisibleButton("scalp canvas", v2(size, size), ImGuiButtonFlags_MouseButtonLeft);
+        ui_probe_item("scalp canvas");
         dl = igGetWindowDrawList();
         ImDrawList_AddRectFilled(dl, o, v2(o.x + size, o.y + size), rgba(25, 25, 30, 255), 0, 0);
         ImDrawList_PushClipRect(dl, o, v2(o.x + size, o.y + size), true);
         refresh_roots(a);
-        for (i = 0; i < roots_n; i++) {
-            float x = o.x + size * roots_uv[2 * i], y = o.y + size * roots_uv[2 * i + 1];
-            ImDrawList_AddRectFilled(dl, v2(x - 0.7f, y - 0.7f), v2(x + 0.7f, y + 0.7f), roots_col[i], 0, 0);
-        }
+        dots_texture((int)size);
+        if (roots_tex) ImDrawList_AddImage(dl, (ImTextureID)(uintptr_t)roots_tex, o, v2(o.x + size, o.y + size), v2(0, 0), v2(1, 1), rgba(255, 255, 255, 255));
         stack[sp++] = hair_cluster_first_root(a->ctx);
         while (sp > 0) {
             hair_cluster c = stack[--sp];
@@ -136,8 +191,10 @@ void ui_scalp(app *a)
                 ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * i - 2], o.y + size * outline[2 * i - 1]),
                                    v2(o.x + size * outline[2 * i], o.y + size * outline[2 * i + 1]), rgba(255, 200, 0, 255), 2.0f);
             if (!igIsItemActive() && outline_n) {
+                /* one outline, one root: the mode ends, a click selects again */
                 app_create_root_from_outline(a, outline, outline_n, new_length);
                 outline_n = 0;
+                draw_mode = 0;
             }
         } else if (igIsItemClicked(ImGuiMouseButton_Left)) {
             hair_cluster owner;
@@ -150,7 +207,8 @@ void ui_scalp(app *a)
                 app_select(a, owner, a->sel_cp);
             }
         }
+        side_marks(dl, o, size);
         ImDrawList_PopClipRect(dl);
     }
-    igEnd();
+    layout_end(a, PANEL_SCALP);
 }

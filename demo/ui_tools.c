@@ -2,44 +2,44 @@
  * The tool panel (paper §5): traversal, depth filter, subdivision (N, rho),
  * move/scale/twist around the picked control point with a falloff, curl,
  * copy/paste of sub-tree styles, temporary binding, cluster colour,
- * undo/redo.
+ * undo/redo. Its rows of buttons wrap in a narrow panel.
  */
-#include "app.h"
-#include "imgui_c.h"
+#include "ui.h"
 
 #include <stdio.h>
 
-static ImVec2 v2(float x, float y)
+static void move_buttons(app *a, float step)
 {
-    ImVec2 r;
-    r.x = x;
-    r.y = y;
-    return r;
+    static const char *const labels[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
+    int i;
+    for (i = 0; i < 6; i++)
+        if (ui_flow_button(labels[i], i == 0)) {
+            float d[3] = {0, 0, 0};
+            d[i / 2] = i % 2 ? step : -step;
+            app_move(a, d[0], d[1], d[2]);
+        }
 }
 
 void ui_tools(app *a)
 {
     hair_ctx_desc d;
     hair_undo_state us;
-    int cp, depth, n;
+    int cp, depth;
     static float step_move = 1.0f, step_twist = 0.5f, step_scale = 1.2f;
     static float color[3] = {0.5f, 0.3f, 0.15f};
+    char name[HAIR_MAX_NAME + 64];
     hair_ctx_get_desc(a->ctx, &d);
-    igSetNextWindowPos(v2(10, 370), ImGuiCond_FirstUseEver, v2(0, 0));
-    igSetNextWindowSize(v2(330, 400), ImGuiCond_FirstUseEver);
-    if (igBegin("Tools", NULL, 0)) {
+    if (layout_begin(a, PANEL_TOOLS, "Tools", 0)) {
         hair_cluster_info ci;
         ci.struct_size = sizeof ci;
-        if (a->sel.id && hair_cluster_get_info(a->ctx, a->sel, &ci) == HAIR_OK) {
-            char name[HAIR_MAX_NAME + 16];
-            igText("selected: %s, depth %u, %u children", app_cluster_name(a, a->sel, name, sizeof name), ci.depth, ci.children);
-        } else
-            igText("selected: none (click a control point, the tree or the scalp)");
-        if (igButton("First child", v2(0, 0))) app_select_child(a, 0);
-        igSameLine(0, -1);
-        if (igButton("Next sibling", v2(0, 0))) app_select_next(a);
-        igSameLine(0, -1);
-        if (igButton("Parent", v2(0, 0))) app_select_parent(a);
+        ui_push_label_width("control point");
+        if (a->sel.id && hair_cluster_get_info(a->ctx, a->sel, &ci) == HAIR_OK)
+            igTextWrapped("selected: %s, depth %u, %u children", app_cluster_name(a, a->sel, name, sizeof name), ci.depth, ci.children);
+        else
+            igTextWrapped("selected: none (click a control point, the tree or the scalp)");
+        if (ui_flow_button("First child", 1)) app_select_child(a, 0);
+        if (ui_flow_button("Next sibling", 0)) app_select_next(a);
+        if (ui_flow_button("Parent", 0)) app_select_parent(a);
         depth = (int)a->depth_limit;
         if (igSliderInt("depth filter", &depth, 0, 8, depth ? "depth < %d" : "all", 0)) {
             a->depth_limit = (uint32_t)depth;
@@ -50,9 +50,9 @@ void ui_tools(app *a)
         igSeparator();
         igSliderInt("N", &a->sub_count, 1, 64, "%d", 0);
         igSliderFloat("rho", &a->sub_rho, 0.5f, 3.0f, "%.2f", 0);
-        if (igButton("Subdivide", v2(0, 0))) app_subdivide(a, (uint32_t)a->sub_count, a->sub_rho);
+        if (ui_button("Subdivide")) app_subdivide(a, (uint32_t)a->sub_count, a->sub_rho);
         igSeparator();
-        igText("drag the picked control point (keys 1 2 3):");
+        igTextWrapped("drag the picked control point (keys 1 2 3):");
         igRadioButton_IntPtr("move", &a->tool, TOOL_MOVE);
         igSameLine(0, -1);
         igRadioButton_IntPtr("scale", &a->tool, TOOL_SCALE);
@@ -66,60 +66,45 @@ void ui_tools(app *a)
         {
             /* §5.4: keep strands and dragged skeletons out of the head */
             bool hs = (a->collide_flags & HAIR_COLLIDE_STRANDS) != 0, ks = (a->collide_flags & HAIR_COLLIDE_SKELETONS) != 0;
-            bool ch = igCheckbox("avoid head: strands", &hs);
+            bool ch;
+            igTextUnformatted("avoid the head:", NULL);
+            ch = igCheckbox("strands", &hs);
             igSameLine(0, -1);
             ch |= igCheckbox("skeletons", &ks);
             if (ch) (void)app_set_collision(a, (hs ? HAIR_COLLIDE_STRANDS : 0u) | (ks ? HAIR_COLLIDE_SKELETONS : 0u));
+            ui_collision_progress(a);
         }
-        igSliderFloat("move step cm", &step_move, 0.1f, 5, "%.1f", 0);
-        if (igButton("-x", v2(0, 0))) app_move(a, -step_move, 0, 0);
-        igSameLine(0, -1);
-        if (igButton("+x", v2(0, 0))) app_move(a, step_move, 0, 0);
-        igSameLine(0, -1);
-        if (igButton("-y", v2(0, 0))) app_move(a, 0, -step_move, 0);
-        igSameLine(0, -1);
-        if (igButton("+y", v2(0, 0))) app_move(a, 0, step_move, 0);
-        igSameLine(0, -1);
-        if (igButton("-z", v2(0, 0))) app_move(a, 0, 0, -step_move);
-        igSameLine(0, -1);
-        if (igButton("+z", v2(0, 0))) app_move(a, 0, 0, step_move);
+        igSliderFloat("move step", &step_move, 0.1f, 5, "%.1f cm", 0);
+        move_buttons(a, step_move);
         igSliderFloat("twist step", &step_twist, 0.05f, 3.14f, "%.2f rad", 0);
-        if (igButton("twist -", v2(0, 0))) app_twist(a, -step_twist);
-        igSameLine(0, -1);
-        if (igButton("twist +", v2(0, 0))) app_twist(a, step_twist);
+        if (ui_flow_button("twist -", 1)) app_twist(a, -step_twist);
+        if (ui_flow_button("twist +", 0)) app_twist(a, step_twist);
         igSliderFloat("scale step", &step_scale, 1.01f, 2, "%.2f", 0);
-        if (igButton("shrink", v2(0, 0))) app_scale(a, 1 / step_scale, 1 / step_scale, 1 / step_scale);
-        igSameLine(0, -1);
-        if (igButton("grow", v2(0, 0))) app_scale(a, step_scale, step_scale, step_scale);
+        if (ui_flow_button("shrink", 1)) app_scale(a, 1 / step_scale, 1 / step_scale, 1 / step_scale);
+        if (ui_flow_button("grow", 0)) app_scale(a, step_scale, step_scale, step_scale);
         igSeparator();
         igSliderFloat("turns", &a->curl_turns, -10, 10, "%.2f", 0);
         igSliderFloat("helix radius", &a->curl_radius, 0, 3, "%.2f cm", 0);
-        if (igButton("Curl", v2(0, 0))) app_curl(a, a->curl_turns, a->curl_radius);
+        if (ui_button("Curl")) app_curl(a, a->curl_turns, a->curl_radius);
         igSeparator();
-        if (igButton("Copy", v2(0, 0))) app_copy(a);
-        igSameLine(0, -1);
-        if (igButton("Paste", v2(0, 0))) app_paste(a);
-        igSameLine(0, -1);
-        igText(a->copy_source.id ? "source %u" : "", a->copy_source.id);
-        if (igButton("Set binder", v2(0, 0))) app_set_binder(a);
-        igSameLine(0, -1);
-        if (igButton("Bind to binder", v2(0, 0))) app_bind_to_binder(a);
-        igSameLine(0, -1);
-        if (igButton("Release", v2(0, 0))) app_release_binder(a);
-        if (a->binder.id) igText("binder: cluster %u", a->binder.id);
+        if (ui_flow_button("Copy", 1)) app_copy(a);
+        if (ui_flow_button("Paste", 0)) app_paste(a);
+        if (a->copy_source.id) igTextWrapped("copied: %s", app_cluster_name(a, a->copy_source, name, sizeof name));
+        if (ui_flow_button("Set binder", 1)) app_set_binder(a);
+        if (ui_flow_button("Bind to binder", 0)) app_bind_to_binder(a);
+        if (ui_flow_button("Release", 0)) app_release_binder(a);
+        if (a->binder.id) igTextWrapped("binder: %s", app_cluster_name(a, a->binder, name, sizeof name));
         igColorEdit3("cluster colour", color, 0);
-        if (igButton("Set colour", v2(0, 0)) && a->sel.id) {
+        if (ui_button("Set colour") && a->sel.id) {
             if (hair_cluster_set_color(a->ctx, a->sel, color) == HAIR_OK) app_after_change(a);
         }
         igSeparator();
         us.struct_size = sizeof us;
         hair_undo_get_state(a->ctx, &us);
-        if (igButton("Undo", v2(0, 0))) app_undo(a);
-        igSameLine(0, -1);
-        if (igButton("Redo", v2(0, 0))) app_redo(a);
-        igSameLine(0, -1);
-        n = (int)us.undo_steps;
-        igText("%d undo, %u redo steps", n, us.redo_steps);
+        if (ui_flow_button("Undo", 1)) app_undo(a);
+        if (ui_flow_button("Redo", 0)) app_redo(a);
+        igTextWrapped("%u undo, %u redo steps", us.undo_steps, us.redo_steps);
+        igPopItemWidth();
     }
-    igEnd();
+    layout_end(a, PANEL_TOOLS);
 }

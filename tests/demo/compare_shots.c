@@ -6,12 +6,17 @@
  * first picture back (exactly,
  * or within a small mean difference for GL nondeterminism). Prints one
  * line per check and "N passed, N failed".
+ *   compare_shots --same A.exr B.exr WHAT
+ * checks that two pictures are the same (as undo's check: exactly, or
+ * within GL's nondeterminism): the still view after the level of detail
+ * against the full model drawn whole.
  */
 #include "../../common/image.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static float *load(const char *path, int *w, int *h)
 {
@@ -69,6 +74,22 @@ int main(int argc, char **argv)
     int w[4], h[4], i, n, same;
     double m, fr;
     char changes[160];
+    if (argc == 5 && !strcmp(argv[1], "--same")) {
+        for (i = 0; i < 2; i++) {
+            img[i] = load(argv[i + 2], &w[i], &h[i]);
+            if (!img[i] || w[i] != w[0] || h[i] != h[0]) {
+                printf("FAIL %s: missing, unreadable or of another size\n0 passed, 1 failed\n", argv[i + 2]);
+                return 1;
+            }
+        }
+        diff(img[0], img[1], w[0] * h[0], &m, &fr, &same);
+        snprintf(changes, sizeof changes, "%s (%s)", argv[4], same ? "exactly" : "within tolerance");
+        check(same || (m < 2e-4 && fr < 0.001), changes, m, fr);
+        printf("%d passed, %d failed\n", passed, failed);
+        free(img[0]);
+        free(img[1]);
+        return failed ? 1 : 0;
+    }
     if (argc != 5 && argc != 6) {
         fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT]\n");
         return 2;

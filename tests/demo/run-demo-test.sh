@@ -6,7 +6,11 @@
 # tool, each changing the picture and undone in one step bit for bit; then
 # tests/demo/devices.script, which replays recorded pen
 # and 3D-mouse streams (tests/demo/*.hid) into the demo, and checks what
-# they did to the model, each undone in one step bit for bit. Usage:
+# they did to the model, each undone in one step bit for bit; then the
+# level of detail (tests/demo/lod.script), the panels at three sizes
+# (layout.script), the head (head.script), the demo's level-of-detail
+# logic alone (test-view-lod), and the real window driven by xdotool
+# through its menus with slow frames (window-test.sh). Usage:
 # run-demo-test.sh BUILD_DIR. Prints "N passed, N failed, N skipped";
 # without xvfb-run (`make deps` installs it) the whole suite is one skip,
 # never a pass.
@@ -37,9 +41,10 @@ for f in head.exr before.exr twist.exr undo.exr final.png model.hairmodel strand
     if [ -s "$out/$f" ]; then ok "wrote $f"; else bad "wrote $f"; fi
 done
 if [ -s "$out/strands.obj" ] && [ "$(grep -c '^l ' "$out/strands.obj")" = 5000 ]; then ok "OBJ export has 5000 polylines"; else bad "OBJ export has 5000 polylines"; fi
-# shots HEAD BEFORE AFTER UNDO [WHAT]: compare-shots' checks, added to the totals
-shots() {
-    res=$("$cmp" "$@" 2>&1)
+# tally COMMAND...: a checker's "ok"/"FAIL" lines, and its "N passed, N
+# failed" added to the totals
+tally() {
+    res=$("$@" 2>&1)
     printf '%s\n' "$res" | grep -v 'passed,'
     p=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1/p')
     f=$(printf '%s\n' "$res" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\2/p')
@@ -47,6 +52,7 @@ shots() {
     passed=$((passed + p))
     failed=$((failed + f))
 }
+shots() { tally "$cmp" "$@"; }
 shots "$out/head.exr" "$out/before.exr" "$out/twist.exr" "$out/undo.exr"
 
 # never lose work: an autosave of unsaved changes is recovered by the next
@@ -226,18 +232,29 @@ fi
 # a preferences file with another program's line and a bad one: the good
 # lines load, the other line is kept on saving, the bad one is named
 mkdir -p "$out/prefs-in" "$out/prefs-out"
-printf 'render.alpha = 0.3\npen.position = tablet\n' > "$out/prefs-in/preferences"
+printf 'sculpt.later_setting = 0.3\npen.position = tablet\nrender.alpha = 0.3\nwindow.geometry = 10 20 1100 700\n' > "$out/prefs-in/preferences"
 printf 'device prefs load %s/prefs-in\ndevice prefs save %s/prefs-out\n' "$out" "$out" > "$out/prefs.script"
 if timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/prefs.script" >/dev/null 2>&1 &&
-   grep -q '^render.alpha = 0.3$' "$out/prefs-out/preferences" && grep -q '^pen.position = tablet$' "$out/prefs-out/preferences"; then
+   grep -q '^sculpt.later_setting = 0.3$' "$out/prefs-out/preferences" && grep -q '^pen.position = tablet$' "$out/prefs-out/preferences"; then
     ok "preferences: settings load, lines of other settings are kept"
 else
     bad "preferences: settings load, lines of other settings are kept"
+fi
+# the demo's own: render settings, the window, the panels, read and written back
+if grep -q '^render.alpha = 0.3$' "$out/prefs-out/preferences" && grep -q '^window.geometry = 10 20 1100 700$' "$out/prefs-out/preferences" &&
+   grep -q '^render.path = buffers$' "$out/prefs-out/preferences" && grep -q '^lod.budget_ms = 100$' "$out/prefs-out/preferences"; then
+    ok "preferences: render settings and the window's place are read and written back"
+else
+    bad "preferences: render settings and the window's place are read and written back"
+    sed 's/^/    /' "$out/prefs-out/preferences"
 fi
 printf 'spacemouse.gamma = 1.5\nspacemouse.gamma = 9\n' > "$out/prefs-in/preferences"
 printf 'device prefs load %s/prefs-in\n' "$out" > "$out/badprefs.script"
 fails_with "a bad preferences line is named by file, line and value" "$out/badprefs.script" \
     "prefs-in/preferences:2: spacemouse.gamma: '9' is not in 1..3"
+printf 'render.alpha = 0.3\nrender.light = 1 2\n' > "$out/prefs-in/preferences"
+fails_with "a bad render preference is named by file, line and value" "$out/badprefs.script" \
+    "prefs-in/preferences:2: render.light: takes 3 values, the line has 2"
 printf 'D: 0\nI: 3 046d c626\nE: 0.0 3 03 01 00\nD: 1\nE: 0.01 3 03 00 00\nD: 0\nE: 0.02 3 03 00 00\n' > "$out/multi.hid"
 printf 'device spacemouse %s/multi.hid\ndevice expect reports 2\n' "$out" > "$out/multi.script"
 if timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/multi.script" >/dev/null 2>&1; then
@@ -250,5 +267,51 @@ fails_with "a missing recording fails the run, naming it" "$out/nostream.script"
 printf 'N: x\nE: 0.1 3 01 02\n' > "$out/broken.hid"
 printf 'device spacemouse %s/broken.hid\n' "$out" > "$out/broken.script"
 fails_with "a damaged recording fails the run, naming its line" "$out/broken.script" "line 2: E: the count says 3 bytes, the line holds 2"
-echo "demo: $passed passed, $failed failed, 0 skipped"
+
+# script_ok NAME SCRIPT [ARGS...]: tests/demo/SCRIPT (OUT replaced) runs to its end at 1280 x 800
+script_ok() {
+    name=$1 script=$2
+    shift 2
+    sed "s#OUT#$out#g" "tests/demo/$script" > "$out/$script"
+    if log=$(timeout 240 xvfb-run -a -s "-screen 0 1920x1200x24" "$demo" --script "$out/$script" --size 1280x800 "$@" 2>&1); then
+        ok "$name"
+    else
+        bad "$name"
+        printf '%s\n' "$log" | tail -n 8 | sed 's/^/    /'
+    fi
+}
+# same A B WHAT: compare-shots --same, added to the totals
+same() { shots --same "$out/$1" "$out/$2" "$3"; }
+
+# interactive at every size: a drag draws a strand prefix, the still view
+# converges to the full model, whatever the drawing path
+script_ok "level of detail: a drag draws fewer segments, the still view converges to the full model (tests/demo/lod.script)" lod.script
+same full.exr lod-still.exr "the still view after a drag is the full model drawn whole"
+
+# panels that fit: three sizes and a resize, every panel inside the window
+script_ok "panels lie inside the window at 640x480, 1024x768, 1920x1080 and after a resize (tests/demo/layout.script)" layout.script
+for size in 640x480 1024x768 1920x1080; do
+    if [ -s "$out/ui-$size.png" ]; then ok "wrote the window's picture at $size"; else bad "wrote the window's picture at $size"; fi
+done
+
+# the head: the scanned one at start, any OBJ with its scale and orientation
+awk '$1 == "v" {printf "v %.3f %.3f %.3f\n", 10 * $2, -10 * $4, 10 * $3; next} {print}' assets/heads/lee_perry_smith.obj > "$out/lps-zup-mm.obj"
+script_ok "the scanned head at start and from a z-up file in mm, the scalp fitted each time (tests/demo/head.script)" head.script
+same head-asset.exr head-zup.exr "the head from a z-up file in mm, scaled and turned, is the scanned head"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n' > "$out/bad-head.obj"
+printf 'head %s/bad-head.obj\n' "$out" > "$out/badhead.script"
+fails_with "a bad head file fails, naming the file and its line" "$out/badhead.script" "bad-head.obj: hair_mesh_parse_obj: line 4: malformed face corner"
+
+# the level of detail's choices against a simulated renderer
+tally "$BUILD/demo/test-view-lod"
+
+# no lost input, the real menus: xdotool drives the window
+if command -v xdotool >/dev/null 2>&1; then
+    tally timeout 400 xvfb-run -a -s "-screen 0 1920x1200x24" sh tests/demo/window-test.sh "$BUILD"
+    skipped=0
+else
+    echo "SKIP the window through xdotool: xdotool is not installed (make deps installs it)"
+    skipped=1
+fi
+echo "demo: $passed passed, $failed failed, ${skipped:-0} skipped"
 [ "$failed" -eq 0 ]
