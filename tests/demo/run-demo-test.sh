@@ -252,7 +252,7 @@ printf 'spacemouse.gamma = 1.5\nspacemouse.gamma = 9\n' > "$out/prefs-in/prefere
 printf 'device prefs load %s/prefs-in\n' "$out" > "$out/badprefs.script"
 fails_with "a bad preferences line is named by file, line and value" "$out/badprefs.script" \
     "prefs-in/preferences:2: spacemouse.gamma: '9' is not in 1..3"
-printf 'render.alpha = 0.3\nrender.light = 1 2\n' > "$out/prefs-in/preferences"
+printf 'render.alpha = 0.3\nrender.light = 0.5 0.5\n' > "$out/prefs-in/preferences"
 fails_with "a bad render preference is named by file, line and value" "$out/badprefs.script" \
     "prefs-in/preferences:2: render.light: takes 3 values, the line has 2"
 printf 'D: 0\nI: 3 046d c626\nE: 0.0 3 03 01 00\nD: 1\nE: 0.01 3 03 00 00\nD: 0\nE: 0.02 3 03 00 00\n' > "$out/multi.hid"
