@@ -71,7 +71,7 @@ help:
 	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
 	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim;"
 	@echo "                  HIDAPI=0 builds it without hidapi: no 3D mice or pen tablets but replayed ones)"
-	@echo "  make run        build and open the sculpting demo ($(BUILD)/hair-demo) on the built-in style"
+	@echo "  make run        build and open the sculpting demo ($(BUILD)/hair-demo): the default style on the scanned head"
 	@echo "  make check      build and test the library, the tool and the bindings; installs nothing (no apt, no pip,"
 	@echo "                  no staging install): for packagers and engines"
 	@echo "  make test-core  make check, after installing missing packages (deps, pydeps), plus make install into a staging directory"

@@ -82,6 +82,7 @@ typedef struct ui_layout {
     float view[4];                 /* the 3D view between the columns */
     float drawn[PANEL_COUNT][4];   /* where ImGui drew each panel last */
     int foot_shown[2], foot_open[2]; /* each column's foot panel (Devices, Brush) is there, and open */
+    int foot_forced[2];              /* opened or folded by the demo, not by a click on its title */
     int dirty;
     unsigned generation, applied[PANEL_COUNT];
     int settled[PANEL_COUNT];
@@ -368,6 +369,10 @@ int render_screenshot(app *a, const char *path);
 unsigned gl_texture_rgba(unsigned tex, int w, int h, const uint8_t *px);
 
 /* layout.c: the panels docked around the 3D view */
+/* Whether a column's foot panel (0: Devices, 1: Brush) is drawn, before layout_compute. */
+void layout_show_foot(ui_layout *l, int column_index, int shown);
+/* A foot panel opened or folded by the demo (before layout_compute: laid out this frame). */
+void layout_open_foot(ui_layout *l, int column_index, int open);
 void layout_compute(ui_layout *l, int win_w, int win_h, float menu_h, float status_h);
 bool layout_begin(app *a, int panel, const char *title, int flags); /* igBegin at the panel's place */
 void layout_end(app *a, int panel);                                 /* igEnd, following a resize by the artist */
@@ -428,6 +433,7 @@ void ui_tools(app *a);
 void ui_render(app *a);
 void ui_scalp(app *a);
 void ui_brush(app *a);
+void ui_brush_fold(app *a); /* before the layout: brush mode turned on opens the Brush panel, off folds it */
 int ui_files(app *a, int close_requested);
 void ui_viewport_input(app *a);
 void ui_keys(app *a, int key, int mods);

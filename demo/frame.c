@@ -32,6 +32,9 @@ static void view_rect(app *a, int mode)
         /* the menu bar's height: ImGui knows its font only after a first frame */
         float menu_h = igGetFontSize() > 0 ? igGetFrameHeight() : 19.0f;
         const float *v;
+        layout_show_foot(&a->layout, 0, a->devices != NULL); /* ui_devices draws nothing without them */
+        layout_show_foot(&a->layout, 1, 1);
+        ui_brush_fold(a);
         layout_compute(&a->layout, a->win_w, a->win_h, menu_h, STATUS_BAR_H);
         v = a->layout.view;
         a->view_x = (int)(v[0] * a->fb_scale + 0.5f);

@@ -79,6 +79,21 @@ void layout_compute(ui_layout *l, int win_w, int win_h, float menu_h, float stat
 static int is_foot(int panel) { return panel == PANEL_DEVICES || panel == PANEL_BRUSH; }
 static int column(int panel) { return panel == PANEL_TREE || panel == PANEL_TOOLS || panel == PANEL_DEVICES ? 0 : 1; }
 
+void layout_show_foot(ui_layout *l, int column_index, int shown)
+{
+    if ((l->foot_shown[column_index] != 0) == (shown != 0)) return;
+    l->foot_shown[column_index] = shown != 0;
+    l->dirty = 1;
+}
+
+void layout_open_foot(ui_layout *l, int column_index, int open)
+{
+    if ((l->foot_open[column_index] != 0) == (open != 0)) return;
+    l->foot_open[column_index] = open != 0;
+    l->foot_forced[column_index] = 1; /* ImGui's window follows at layout_begin */
+    l->dirty = 1;
+}
+
 bool layout_begin(app *a, int panel, const char *title, int flags)
 {
     ui_layout *l = &a->layout;
@@ -93,12 +108,12 @@ bool layout_begin(app *a, int panel, const char *title, int flags)
     if (!is_foot(panel)) flags |= ImGuiWindowFlags_NoCollapse;
     else {
         const int c = column(panel);
-        if (!l->foot_shown[c]) { /* it takes its room from the next frame on */
-            l->foot_shown[c] = 1;
-            l->dirty = 1;
-        }
         /* opened, it needs its room: laid out again (its size is for the open panel) */
         if (!l->foot_open[c]) igSetNextWindowSize(v2(r[2], floorf(0.4f * (float)(l->win_h - l->menu_h - l->status_h))), ImGuiCond_Always);
+        if (l->foot_forced[c]) {
+            igSetNextWindowCollapsed(!l->foot_open[c], ImGuiCond_Always);
+            l->foot_forced[c] = 0;
+        }
     }
     open = igBegin(title, NULL, flags | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
     if (is_foot(panel) && igIsWindowCollapsed() == (l->foot_open[column(panel)] != 0)) {

@@ -5,24 +5,33 @@
  * (drawn as a circle on the hair), its strength (negative inverts length,
  * puff, clump and frizz), and the cut's line mode. The pen's pressure
  * scales the strength (and the radius, by the device settings). A title
- * bar until opened; turning brush mode on (key B) opens it.
+ * bar until opened; turning brush mode on (key B) opens it, and off folds
+ * it back.
  */
 #include "ui.h"
 
+static int shown_on; /* brush mode as the panel last showed it (it starts off, app_init) */
+
+void ui_brush_fold(app *a)
+{
+    /* turned on or off by key B, the script or the pen: the Render and
+     * Scalp panels above get their room back when it is off */
+    if ((a->brush.on != 0) == (shown_on != 0)) return;
+    shown_on = a->brush.on != 0;
+    layout_open_foot(&a->layout, 1, shown_on);
+}
+
 void ui_brush(app *a)
 {
-    static int shown_on = -1;
     int32_t t;
     igSetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-    if (shown_on >= 0 && a->brush.on && !shown_on) igSetNextWindowCollapsed(false, ImGuiCond_Always);
-    shown_on = a->brush.on;
     if (layout_begin(a, PANEL_BRUSH, "Brush (B)", 0)) {
         bool on = a->brush.on != 0;
         hair_model_stats st;
         int leaves = a->brush.depth < 0, depth = a->brush.depth < 0 ? 0 : a->brush.depth;
         ui_push_label_width("strength");
-        if (igCheckbox("brush in the 3D view", &on)) {
-            a->brush.on = shown_on = on;
+        if (igCheckbox("brush in the 3D view", &on)) { /* the panel stays as it is */
+            a->brush.on = shown_on = on ? 1 : 0;
             a->brush_shown = 0;
         }
         ui_probe_item("brush in the 3D view");

@@ -88,10 +88,11 @@ void ui_probe_frame_end(app *a)
         if (name[i] == ' ') name[i] = '_';
     n = snprintf(text + used, sizeof text - used,
                  "state modified=%d clusters=%u selected=%u name=%s hash=%016llx segments=%u full_segments=%u converged=%d window=%dx%d "
-                 "view=%d,%d,%d,%d active=%d typing=%d shadows=%d path=%s\n",
+                 "view=%d,%d,%d,%d active=%d typing=%d shadows=%d brush=%d head=%s path=%s\n",
                  a->modified, st.clusters, a->sel.id, a->sel.id ? name : "-", (unsigned long long)hair_model_hash(a->ctx), a->stats.segments,
                  a->stats.full_segments, a->stats.converged, a->win_w, a->win_h, a->view_x, a->view_y, a->view_w, a->view_h,
-                 igIsAnyItemActive(), demo_imgui_want_text_input(), a->rs.shadows, a->path[0] ? a->path : "-");
+                 igIsAnyItemActive(), demo_imgui_want_text_input(), a->rs.shadows, a->brush.on,
+                 a->head_builtin ? "procedural" : a->head_path, a->path[0] ? a->path : "-");
     if (n > 0 && (size_t)n < sizeof text - used) used += (size_t)n;
     n = snprintf(text + used, sizeof text - used, "status %s\n", a->status);
     if (n > 0 && (size_t)n < sizeof text - used) used += (size_t)n;

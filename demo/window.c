@@ -61,24 +61,26 @@ static void on_button(GLFWwindow *w, int button, int action, int mods)
     input_queue_push(&e);
 }
 
-static void on_scroll(GLFWwindow *w, double dx, double dy)
+/* A wheel (dx, dy) or a cursor position (x, y) event. */
+static void push_xy(int type, double x, double y)
 {
     input_event e = {0};
-    (void)w;
-    e.type = INPUT_SCROLL;
-    e.x = (float)dx;
-    e.y = (float)dy;
+    e.type = type;
+    e.x = (float)x;
+    e.y = (float)y;
     input_queue_push(&e);
+}
+
+static void on_scroll(GLFWwindow *w, double dx, double dy)
+{
+    (void)w;
+    push_xy(INPUT_SCROLL, dx, dy);
 }
 
 static void on_cursor(GLFWwindow *w, double x, double y)
 {
-    input_event e = {0};
     (void)w;
-    e.type = INPUT_MOVE;
-    e.x = (float)x;
-    e.y = (float)y;
-    input_queue_push(&e);
+    push_xy(INPUT_MOVE, x, y);
 }
 
 static void on_focus(GLFWwindow *w, int focused)

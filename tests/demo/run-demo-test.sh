@@ -290,7 +290,7 @@ same full.exr lod-still.exr "the still view after a drag is the full model drawn
 
 # panels that fit: three sizes and a resize, every panel inside the window
 script_ok "panels lie inside the window at 640x480, 1024x768, 1920x1080 and after a resize (tests/demo/layout.script)" layout.script
-for size in 640x480 1024x768 1920x1080; do
+for size in 640x480 1024x768 1920x1080 640x480-brush; do
     if [ -s "$out/ui-$size.png" ]; then ok "wrote the window's picture at $size"; else bad "wrote the window's picture at $size"; fi
 done
 

@@ -6,8 +6,10 @@
 # where its widgets are and what state the model is in. Checks: each File
 # menu path that would lose unsaved changes (New, a gallery style, Open...,
 # Quit) asks first and does what the answer says; Enter typed in a text
-# field within one slow frame still saves, opens and renames; the window's
-# size and a render setting are there again at the next start.
+# field within one slow frame still saves, opens and renames; brush mode
+# (key B) strokes with the mouse, one undo step; File > Load head takes an
+# OBJ; the window's size and a render setting are there again at the next
+# start.
 # Usage: window-test.sh BUILD_DIR. Run inside xvfb-run (run-demo-test.sh
 # does); prints "ok"/"FAIL" lines and "N passed, N failed".
 BUILD=${1:-build}
@@ -58,14 +60,31 @@ menu() {
         click "$m"
     done
 }
-# modified: select the first root (key N, over the 3D view) and twist it
+# stroke X0 Y0 X1 Y1: a left-button drag in six steps, each held for a slow frame
+stroke() {
+    xdotool mousemove "$1" "$2"
+    sleep 0.6
+    xdotool mousedown 1
+    sleep 0.6
+    i=1
+    while [ $i -le 6 ]; do
+        xdotool mousemove $(($1 + ($3 - $1) * i / 6)) $(($2 + ($4 - $2) * i / 6))
+        sleep 0.5
+        i=$((i + 1))
+    done
+    xdotool mouseup 1
+    sleep 0.6
+}
+# modified: select the next root (key N, over the 3D view) and twist it
 # once with the Tools panel's button, so the model has unsaved changes
 modify() {
     before=$(state selected)
     xdotool mousemove 640 400
     xdotool key n
     wait_until state_not selected "$before" || { echo "    (key N selected nothing)"; grep "^state" "$probe" | sed 's/^/      /'; return 1; }
-    click "twist_+" && wait_until state_is modified 1
+    h=$(state hash)
+    # the twist done (the model's hash moves), not only marked: the model may be modified already
+    click "twist_+" && wait_until state_not hash "$h" && wait_until state_is modified 1
 }
 
 "$BUILD/hair-demo" --ui-probe "$probe" --state-dir "$out/state" --no-autosave --no-devices --slow-frames "$SLOW" --size 1280x800 \
@@ -139,6 +158,32 @@ else
     grep "^state" "$probe" | sed 's/^/    /'
 fi
 
+# brush mode from the keyboard, a stroke with the mouse over the hair: it
+# changes the model, and one Ctrl+Z gives the saved model back
+xdotool mousemove 640 400
+xdotool key b
+if wait_until state_is brush 1 && stroke 590 240 690 270 && wait_until state_is modified 1 && state_not hash "$saved_hash"; then
+    ok "brush mode (key B): a mouse stroke over the hair changes the model"
+else
+    bad "brush mode (key B): a mouse stroke over the hair changes the model"
+    grep "^state\|^status" "$probe" | sed 's/^/    /'
+fi
+xdotool key ctrl+z
+if wait_until state_is hash "$saved_hash"; then ok "one Ctrl+Z undoes the whole stroke"; else bad "one Ctrl+Z undoes the whole stroke"; fi
+xdotool key b
+wait_until state_is brush 0 || bad "key B again leaves brush mode"
+
+# File > Load head...: any OBJ, the path typed with Enter; the scalp is fitted to it
+moved=$out/head-moved.obj
+awk '$1 == "v" {printf "v %.3f %.3f %.3f\n", $2 + 30, $3 + 5, $4; next} {print}' assets/heads/lee_perry_smith.obj > "$moved"
+if menu "Load_head_(.obj)..." && wait_until has_window Load_head && sleep 1 && xdotool type --delay 30 "$moved" && sleep 1 &&
+   xdotool key Return && wait_until no_window Load_head && wait_until state_is head "$moved" && grep -q "^status head .*the scalp is fitted to it" "$probe"; then
+    ok "File > Load head...: the OBJ typed with Enter is the head, the scalp fitted to it"
+else
+    bad "File > Load head...: the OBJ typed with Enter is the head, the scalp fitted to it"
+    grep "^state\|^status\|^window" "$probe" | sed 's/^/    /'
+fi
+
 # remembered in the preferences: a render setting
 if click "shadows_(opacity_maps)" && wait_until state_is shadows 0; then :; else echo "    (the shadows checkbox did not turn them off)"; grep "^state\|shadows" "$probe" | sed 's/^/      /'; fi
 
@@ -149,6 +194,7 @@ if menu Quit && wait_until has_window Unsaved_changes && click Cancel && wait_un
     ok "File > Quit with unsaved changes asks first; Cancel keeps the demo open"
 else
     bad "File > Quit with unsaved changes asks first; Cancel keeps the demo open"
+    grep "^state\|^status\|^window" "$probe" | sed 's/^/    /'
 fi
 # ... and the window's size
 xdotool windowsize "$(xdotool search --name 'libhair sculpting demo' | head -n 1)" 1200 760
