@@ -79,9 +79,12 @@ int app_load_builtin(app *a, int32_t style)
     hair_example_desc_init(&ex);
     ex.style = style;
     snprintf(what, sizeof what, "builtin:%s", hair_style_name(style) ? hair_style_name(style) : "?");
+    /* hair_example_build keeps the context's scalp and lays the style along
+     * it: the scalp is the head's first (a model opened before may have had
+     * another) */
+    if (app_scalp_to_head(a)) return -1;
     if (hair_example_build(a->ctx, &ex) != HAIR_OK) return fail(a, what);
     app_fit_forget(a);
-    app_scalp_to_head(a); /* the style is built on the default scalp; the head may be another */
     reset_selection(a);
     a->path[0] = 0;
     a->saved_hash = hair_model_hash(a->ctx);

@@ -297,7 +297,7 @@ int app_use_builtin_head(app *a);
  * HAIR_MESH_Y_UP_FACE_NEG_Z or HAIR_MESH_Z_UP, place: the cranium's
  * centre moved to the origin. Refits the scalp, rebuilds the grid. */
 int app_load_head(app *a, const char *path, float scale, int orientation, int place);
-int app_scalp_to_head(app *a);                 /* the scalp fitted to the head (not the procedural one) */
+int app_scalp_to_head(app *a); /* the scalp fitted to the head (the procedural one: the default scalp); the status says why not */
 
 /* actions.c: every operation of the UI, reporting into a->status. They
  * return 0 on success, -1 on failure (the message in a->status). */

@@ -3,9 +3,10 @@
  * Lee Perry-Smith head of assets/heads/ (common/head_file.h), or libhair's
  * procedural head when the assets are not there; File > Load head... any
  * OBJ with its scale and orientation. A head other than the procedural one
- * gets the scalp fitted to it (hair_scalp_fit from its cranium's centre)
- * whenever a model starts from the default scalp (a gallery style, New),
- * and a new head rebuilds the distance grid of head avoidance.
+ * gets the scalp fitted to it (hair_scalp_fit from its cranium's centre),
+ * the procedural one the default scalp, whenever a model starts afresh (a
+ * gallery style, built on that scalp, or New); a new head rebuilds the
+ * distance grid of head avoidance.
  */
 #include "app.h"
 #include "../common/head_file.h"
@@ -29,8 +30,8 @@ static void take_head(app *a, hair_mesh *mesh, void *mem, const char *path, int 
 
 int app_scalp_to_head(app *a)
 {
-    if (a->head_builtin) return 0; /* the default scalp is made for it */
-    if (head_fit_scalp(a->ctx, a->head) != HAIR_OK) {
+    hair_result r = a->head_builtin ? hair_scalp_set_default(a->ctx) /* made for it */ : head_fit_scalp(a->ctx, a->head);
+    if (r != HAIR_OK) {
         app_status(a, "scalp fit: %s", hair_ctx_message(a->ctx));
         return -1;
     }
