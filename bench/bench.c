@@ -170,7 +170,7 @@ static double memset_seconds(size_t bytes, int runs)
     return timing_median(t, runs);
 }
 
-static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
+static void bench_update(hair_ctx *ctx, const char *style, int threads, int runs, double store_s)
 {
     hair_strands_view v;
     hair_model_stats st;
@@ -186,12 +186,12 @@ static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
     med = timing_median(t, runs);
     best = timing_min(t, runs);
     bytes = (double)v.strand_count * v.vertices_per_strand * 3 * sizeof(float);
-    printf("{\"bench\":\"update\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
+    printf("{\"bench\":\"update\",\"style\":\"%s\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
            "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"prepare_ms\":%.3f,"
            "\"strands_per_s\":%.0f,\"paper_strands_per_s\":5000,\"ratio_to_paper\":%.0f,"
            "\"bytes_written\":%.0f,\"bytes_per_strand\":%.0f,\"spline_evals_per_strand\":%u,"
            "\"resample_macs_per_strand\":%u,\"store_bound_strands_per_s\":%.0f,\"fraction_of_store_bound\":%.3f}\n",
-           v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * timing_median(prep, runs),
+           style, v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * timing_median(prep, runs),
            v.strand_count / med, v.strand_count / med / 5000.0, bytes, bytes / v.strand_count, 8u,
            v.vertices_per_strand * 4u * 3u, store_s > 0 ? v.strand_count / store_s : 0.0,
            store_s > 0 ? store_s / med : 0.0);
@@ -447,8 +447,15 @@ int main(int argc, char **argv)
     must(ctx, hair_update(ctx), "update");
     hair_strands_get_view(ctx, &v);
     store = memset_seconds((size_t)v.strand_count * v.vertices_per_strand * 3 * sizeof(float), runs);
-    bench_update(ctx, 1, runs, store);
-    bench_update(ctx, 2, runs, store);
+    bench_update(ctx, "default", 1, runs, store);
+    bench_update(ctx, "default", 2, runs, store);
+    /* the curly style: every strand wound by two curls (curl.c) */
+    ex.style = HAIR_STYLE_CURLY;
+    must(ctx, hair_example_build(ctx, &ex), "example_build");
+    bench_update(ctx, "curly", 1, runs, store);
+    ex.style = HAIR_STYLE_DEFAULT;
+    must(ctx, hair_example_build(ctx, &ex), "example_build");
+    must(ctx, hair_update(ctx), "update");
     bench_one_leaf(ctx, runs);
     bench_owners(ctx, runs);
     bench_edits(ctx, runs);

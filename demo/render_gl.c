@@ -267,6 +267,20 @@ static int push(float **buf, size_t *n, size_t *cap, const float *p)
 
 /* Skeletons and contours of the clusters the depth filter shows, as
  * GL_LINES vertex pairs; rebuilt when the model or selection changes. */
+/* Samples a curled skeleton needs beyond its control intervals' 4 each:
+ * 16 a turn of the curls of its ancestors (and of its own helix), which
+ * wind it between its control points (hair_cluster_curl). */
+static uint32_t skeleton_curl_samples(const hair_ctx *ctx, hair_cluster c)
+{
+    float turns = 0;
+    hair_curl_desc d;
+    hair_cluster k;
+    if (hair_cluster_get_curl(ctx, c, &d) == HAIR_OK && d.radius > 0) turns += (d.turns < 0 ? -d.turns : d.turns) / (1.0f - d.ramp);
+    for (k = hair_cluster_parent(ctx, c); k.id; k = hair_cluster_parent(ctx, k))
+        if (hair_cluster_get_curl(ctx, k, &d) == HAIR_OK) turns += (d.turns < 0 ? -d.turns : d.turns) / (1.0f - d.ramp);
+    return (uint32_t)(16.0f * turns);
+}
+
 static void build_overlays(app *a)
 {
     render_cache *rc = a->rc;
@@ -286,7 +300,7 @@ static void build_overlays(app *a)
         if (!hair_cluster_visible(a->ctx, c, a->depth_limit) && c.id != a->sel.id) continue;
         if (a->rs.show_skeletons) {
             float prev[12], cur[12];
-            uint32_t n = 4 * (K - 1);
+            uint32_t n = 4 * (K - 1) + skeleton_curl_samples(a->ctx, c);
             hair_cluster_eval_frame(a->ctx, c, 0, prev);
             for (i = 1; i <= n; i++) {
                 hair_cluster_eval_frame(a->ctx, c, (float)i / (float)n, cur);

@@ -10,19 +10,19 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int write_ppm(const char *path, const unsigned char *rgb)
+static int write_ppm(const char *path, int size, const unsigned char *rgb)
 {
     FILE *f = fopen(path, "wb");
+    const size_t n = (size_t)size * size * 3;
     int ok;
     if (!f) return -1;
-    ok = fprintf(f, "P6\n%d %d\n255\n", RENDER_PICTURE_SIZE, RENDER_PICTURE_SIZE) > 0 &&
-         fwrite(rgb, 1, RENDER_PICTURE_SIZE * RENDER_PICTURE_SIZE * 3, f) == RENDER_PICTURE_SIZE * RENDER_PICTURE_SIZE * 3;
+    ok = fprintf(f, "P6\n%d %d\n255\n", size, size) > 0 && fwrite(rgb, 1, n, f) == n;
     return fclose(f) == 0 && ok ? 0 : -1;
 }
 
 int main(int argc, char **argv)
 {
-    static unsigned char pic[RENDER_PICTURE_SIZE * RENDER_PICTURE_SIZE * 3];
+    static unsigned char pic[RENDER_PICTURE_MAX_SIZE * RENDER_PICTURE_MAX_SIZE * 3];
     hair_ctx_desc d;
     size_t bytes;
     int i;
@@ -42,11 +42,11 @@ int main(int argc, char **argv)
             return 1;
         }
         snprintf(path, sizeof path, "%s/%s.ppm", argv[1], name);
-        if (render_picture_style(ctx, i) != 0 || render_picture(ctx, pic) != 0) {
+        if (render_picture_style(ctx, i) != 0 || render_picture(ctx, render_picture_sizes[i], pic) != 0) {
             fprintf(stderr, "gen-render-references: %s: %s\n", name, hair_ctx_message(ctx));
             return 1;
         }
-        if (write_ppm(path, pic) != 0) {
+        if (write_ppm(path, render_picture_sizes[i], pic) != 0) {
             fprintf(stderr, "gen-render-references: cannot write %s\n", path);
             return 1;
         }

@@ -1,8 +1,8 @@
 /*
  * The regression pictures of the renderer (paper §6): three styles of the
- * built-in model, each rendered in software at 256 x 256 through
+ * built-in model, each rendered in software at 4 times its size through
  * hair_preview_render (a head, the opacity shadow maps, Kajiya-Kay shading
- * and the visibility order), then averaged to 64 x 64. tests/test_render.c compares them with the pictures
+ * and the visibility order), then averaged to 64 x 64 (curly: 128 x 128). tests/test_render.c compares them with the pictures
  * in tests/data/render, which only tests/gen_render_references.c writes
  * (make render-references).
  */
@@ -18,6 +18,7 @@
 #endif
 
 const char *const render_picture_names[RENDER_PICTURE_STYLES] = {"default", "curly", "spikes"};
+const int render_picture_sizes[RENDER_PICTURE_STYLES] = {64, 128, 64};
 
 int render_picture_style(hair_ctx *ctx, int which)
 {
@@ -27,19 +28,16 @@ int render_picture_style(hair_ctx *ctx, int which)
     hair_example_desc_init(&ex);
     ex.strands = 4000;
     ex.segments = 24;
+    if (which == 1) { /* the gallery's curly: two levels of curls, 3 to 5 turns below 1.5 to 2.5, at the segments they are made for */
+        ex.style = HAIR_STYLE_CURLY;
+        ex.segments = 40;
+    }
     if (which == 2) { /* spikes: roots are the leaves, straight out from the head */
         ex.seed = 3;
         ex.children = 0;
     }
     if (hair_example_build(ctx, &ex)) return -1;
     for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c), n++) {
-        if (which == 1 && n % 2 == 0) {
-            hair_curl_desc cd;
-            hair_curl_desc_init(&cd);
-            cd.turns = 1.5f;
-            cd.ramp = 0.2f;
-            if (hair_cluster_curl(ctx, c, &cd)) return -1;
-        }
         if (which == 2) { /* spikes: every root scaled toward its root point */
             hair_gc g;
             uint32_t k;
@@ -85,9 +83,9 @@ static void sphere_head(float v[3 * 17 * 33], uint32_t t[6 * 16 * 32])
         }
 }
 
-int render_picture(const hair_ctx *ctx, unsigned char *out)
+int render_picture(const hair_ctx *ctx, int S, unsigned char *out)
 {
-    enum { W = 256, S = 64 };
+    const int W = 4 * S;
     hair_shadow_desc shd;
     hair_preview_desc pd;
     hair_lod lod;

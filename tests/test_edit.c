@@ -246,15 +246,16 @@ static void edit_falloff(void)
     CHECK(moved[1] == 0 && moved[7] == 0 && moved[0] == 0);
 }
 
-/* Curl: W(t) follows turns, phase and ramp; the children then spiral about
- * the parent's axis by the same angle. */
+/* Curl: the cluster keeps its GC and carries the curl; its children are
+ * seen turned about its axis by Omega(t) = 2 pi turns max(0, (t - ramp) /
+ * (1 - ramp)) at each control point's t (their own GCs unchanged). */
 static void edit_curl_spirals_children(void)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
     hair_cluster c, kids[8];
     hair_subdivide_desc sd;
-    hair_curl_desc cd;
-    hair_gc g, k0[8];
+    hair_curl_desc cd, got;
+    hair_gc g0, g, k0[8];
     uint32_t i, k;
     CHECK(ctx);
     c = test_root_at(ctx, 0.5f, 0.4f, 0.15f, 24.0f);
@@ -262,47 +263,51 @@ static void edit_curl_spirals_children(void)
     sd.count = 8;
     CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 8));
     for (i = 0; i < 8; i++) CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &k0[i]));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
     hair_curl_desc_init(&cd);
     cd.turns = 1.0f;
     cd.phase = 0.0f;
     cd.ramp = 0.25f;
     CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    CHECK_OK(hair_cluster_get_curl(ctx, c, &got));
+    CHECK(got.turns == 1.0f && got.ramp == 0.25f && got.phase == 0 && got.radius == 0);
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
-    for (k = 0; k < g.control_points; k++) {
-        double t = (double)k / (g.control_points - 1), s = (t - 0.25) / 0.75;
-        CHECK_NEAR(g.twist[k], 2 * M_PI * (s > 0 ? s : 0), 1e-5);
-    }
+    CHECK(memcmp(g.points, g0.points, sizeof g.points) == 0 && memcmp(g.twist, g0.twist, sizeof g.twist) == 0);
     for (i = 0; i < 8; i++) {
         hair_gc kg;
         CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &kg));
+        CHECK(memcmp(kg.points, k0[i].points, sizeof kg.points) == 0);
         for (k = 1; k < kg.control_points; k++) {
-            float r0, th0, t0, r1, th1, t1;
-            double turn, expect;
-            /* bound before the curl (twist 0) and now (theta excludes W) */
-            CHECK_OK(hair_cluster_bind(ctx, c, kg.points[k], &r1, &th1, &t1));
-            (void)r0; (void)th0; (void)t0;
-            /* the child's angle about the axis, W included, turned by W(t) */
-            {
-                float f[12], a[3], b[3];
-                int j;
-                CHECK_OK(hair_cluster_eval_frame(ctx, c, t1, f));
-                for (j = 0; j < 3; j++) {
-                    a[j] = k0[i].points[k][j] - f[j];
-                    b[j] = kg.points[k][j] - f[j];
-                }
-                turn = atan2(f[3] * (a[1] * b[2] - a[2] * b[1]) + f[4] * (a[2] * b[0] - a[0] * b[2]) + f[5] * (a[0] * b[1] - a[1] * b[0]),
-                             a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+            const float t = (float)k / (float)(kg.control_points - 1);
+            float f[12], seen[3], a[3], b[3];
+            double turn, expect, s = ((double)t - 0.25) / 0.75;
+            int j;
+            CHECK_OK(hair_cluster_eval(ctx, kids[i], 0, 0, t, seen));
+            CHECK_OK(hair_cluster_eval_frame(ctx, c, t, f));
+            for (j = 0; j < 3; j++) {
+                a[j] = k0[i].points[k][j] - f[j];
+                b[j] = seen[j] - f[j];
             }
-            {
-                double s = ((double)t1 - 0.25) / 0.75;
-                expect = fmod(2 * M_PI * (s > 0 ? s : 0) + M_PI, 2 * M_PI) - M_PI;
-            }
-            CHECK_MSG(fabs(fmod(turn - expect + 3 * M_PI, 2 * M_PI) - M_PI) < 2e-3, "child %u point %u turned %.4f, W = %.4f", i, k, turn, expect);
+            turn = atan2(f[3] * (a[1] * b[2] - a[2] * b[1]) + f[4] * (a[2] * b[0] - a[0] * b[2]) + f[5] * (a[0] * b[1] - a[1] * b[0]),
+                         a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+            expect = fmod(2 * M_PI * (s > 0 ? s : 0) + M_PI, 2 * M_PI) - M_PI;
+            CHECK_MSG(fabs(fmod(turn - expect + 3 * M_PI, 2 * M_PI) - M_PI) < 2e-3, "child %u point %u turned %.4f, Omega = %.4f", i, k, turn, expect);
+            /* the turn keeps the distance from the axis (S_N = S_B = 1) */
+            CHECK_NEAR(dist3(seen, f), dist3(k0[i].points[k], f), 1e-4);
         }
     }
+    /* zero turns removes it: the children are seen where they are */
+    cd.turns = 0;
+    CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    {
+        float seen[3];
+        CHECK_OK(hair_cluster_eval(ctx, kids[0], 0, 0, 1.0f, seen));
+        CHECK_NEAR(dist3(seen, k0[0].points[7]), 0, 1e-5);
+    }
+    test_ctx_free(ctx);
 }
 
-/* A leaf curled with a radius winds its skeleton into a helix around the old one. */
+/* A leaf curled with a radius winds its axis into a helix around the old one. */
 static void edit_curl_leaf_helix(void)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
@@ -318,8 +323,15 @@ static void edit_curl_leaf_helix(void)
     cd.radius = 0.8f;
     CHECK_OK(hair_cluster_curl(ctx, c, &cd));
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
-    CHECK(memcmp(g1.points[0], g0.points[0], sizeof g0.points[0]) == 0);
-    for (k = 1; k < g1.control_points; k++) CHECK_NEAR(dist3(g1.points[k], g0.points[k]), 0.8, 1e-4);
+    CHECK(memcmp(g1.points, g0.points, sizeof g0.points) == 0);
+    for (k = 0; k < g1.control_points; k++) {
+        float seen[3];
+        CHECK_OK(hair_cluster_eval(ctx, c, 0, 0, (float)k / (float)(g1.control_points - 1), seen));
+        /* the root stays on the scalp; the helix is at full radius from the
+         * second control point on */
+        CHECK_NEAR(dist3(seen, g0.points[k]), k ? 0.8 : 0.0, 1e-4);
+    }
+    test_ctx_free(ctx);
 }
 
 /* Temporary binding: two unrelated roots follow a binder's move together,
@@ -640,6 +652,12 @@ static void edit_paste_three_levels(void)
     CHECK_OK(hair_cluster_get_gc(ctx, a, &ga));
     CHECK_OK(hair_cluster_get_gc(ctx, b, &gb));
     for (k = 0; k < ga.control_points; k++) CHECK(gb.twist[k] == ga.twist[k] && gb.scale_n[k] == ga.scale_n[k]);
+    {
+        hair_curl_desc ca, cb;
+        CHECK_OK(hair_cluster_get_curl(ctx, a, &ca));
+        CHECK_OK(hair_cluster_get_curl(ctx, b, &cb));
+        CHECK(ca.turns == 0.75f && !memcmp(&ca, &cb, sizeof ca));
+    }
     CHECK_OK(hair_cluster_get_scalp_contour(ctx, a, &sa));
     CHECK_OK(hair_cluster_get_scalp_contour(ctx, b, &sb));
     ratio = gb.radius[0] / ga.radius[0];
@@ -662,9 +680,13 @@ static void edit_paste_three_levels(void)
             CHECK(gd.twist[k] == gs.twist[k]);
         }
         for (k = 1; k < gs.control_points; k++) {
-            float r0, t0, th0, r1, t1, th1;
-            CHECK_OK(hair_cluster_bind(ctx, a, gs.points[k], &r0, &th0, &t0));
-            CHECK_OK(hair_cluster_bind(ctx, b, gd.points[k], &r1, &th1, &t1));
+            /* where each is seen (turned by the curl both carry) */
+            const float t = (float)k / (float)(gs.control_points - 1);
+            float r0, t0, th0, r1, t1, th1, ps[3], pd[3];
+            CHECK_OK(hair_cluster_eval(ctx, src[i], 0, 0, t, ps));
+            CHECK_OK(hair_cluster_eval(ctx, dst[i], 0, 0, t, pd));
+            CHECK_OK(hair_cluster_bind(ctx, a, ps, &r0, &th0, &t0));
+            CHECK_OK(hair_cluster_bind(ctx, b, pd, &r1, &th1, &t1));
             CHECK_NEAR(r1, r0, 2e-3);
             CHECK_NEAR(t1, t0, 2e-3);
             CHECK_NEAR(fmod(th1 - th0 + 3 * M_PI, 2 * M_PI) - M_PI, 0.0, 2e-3);

@@ -80,12 +80,12 @@ static void gallery_curly(void)
     CHECK(ctx);
     if (!ctx) return;
     for (r = hair_cluster_first_root(ctx); r.id; r = hair_cluster_next_sibling(ctx, r)) {
-        hair_gc g;
-        CHECK_OK(hair_cluster_get_gc(ctx, r, &g));
-        roots += g.twist[g.control_points - 1] - g.twist[0] >= 2 * M_PI * 1.4;
+        hair_curl_desc cd;
+        CHECK_OK(hair_cluster_get_curl(ctx, r, &cd));
+        roots += cd.turns >= 1.5f && cd.turns <= 2.5f;
         for (c = hair_cluster_first_child(ctx, r); c.id; c = hair_cluster_next_sibling(ctx, c)) {
-            CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
-            middles += g.twist[g.control_points - 1] - g.twist[0] >= 2 * M_PI * 2.9;
+            CHECK_OK(hair_cluster_get_curl(ctx, c, &cd));
+            middles += cd.turns >= 3.0f && cd.turns <= 5.0f;
         }
     }
     CHECK_MSG(roots == 30 && middles == 180, "%u roots and %u middle clusters curled", roots, middles);
@@ -210,14 +210,14 @@ static void gallery_twists(void)
     CHECK(ctx);
     if (!ctx) return;
     for (r = hair_cluster_first_root(ctx); r.id; r = hair_cluster_next_sibling(ctx, r)) {
-        hair_gc g;
+        hair_curl_desc cd;
         uint32_t n = 0, leaves = 0;
-        CHECK_OK(hair_cluster_get_gc(ctx, r, &g));
+        CHECK_OK(hair_cluster_get_curl(ctx, r, &cd));
         for (c = hair_cluster_first_child(ctx, r); c.id; c = hair_cluster_next_sibling(ctx, c)) {
             n++;
             leaves += !hair_cluster_first_child(ctx, c).id;
         }
-        ok += n == 3 && leaves == 3 && g.twist[g.control_points - 1] - g.twist[0] > 2 * M_PI * 2.4;
+        ok += n == 3 && leaves == 3 && cd.turns == 2.5f;
     }
     CHECK_MSG(ok == 30, "%u of 30 roots are three-strand twists", ok);
     test_ctx_free(ctx);

@@ -695,6 +695,81 @@ static void model_io_names(void)
     free(f0);
 }
 
+static void model_io_curls(void)
+{
+    /* curls travel in the CURL chunk, written only when some cluster is
+     * curled; bad entries are named with their offset, the model left alone */
+    hair_ctx *a = tiny_model(), *b = small_ctx();
+    unsigned char *f0, *f, *g;
+    size_t n0, n, at;
+    hair_cluster r0, r1, kid;
+    hair_curl_desc cd, got;
+    CHECK(a && b);
+    f0 = save_alloc(a, &n0);
+    CHECK(f0);
+    CHECK(chunk_payload(f0, n0, "CURL") == 0);
+    r0 = hair_cluster_first_root(a);
+    r1 = hair_cluster_next_sibling(a, r0);
+    kid = hair_cluster_first_child(a, r1);
+    hair_curl_desc_init(&cd);
+    cd.turns = 1.0f; /* 8 segments hold 2 turns per unit of t */
+    CHECK_OK(hair_cluster_curl(a, r1, &cd));
+    cd.turns = -0.5f;
+    cd.ramp = 0.5f;
+    cd.radius = 0.3f;
+    cd.phase = 1.25f;
+    CHECK_OK(hair_cluster_curl(a, kid, &cd));
+    CHECK_OK(hair_update(a));
+    f = save_alloc(a, &n);
+    CHECK(f);
+    at = chunk_payload(f, n, "CURL");
+    CHECK(at != 0 && rd32(f + at) == 2 && n == n0 + 12 + 4 + 2 * 20);
+    CHECK_OK(hair_model_load(b, f, n));
+    CHECK(hair_model_hash(b) == hair_model_hash(a));
+    CHECK_OK(hair_update(b));
+    CHECK(same_strands(a, b));
+    CHECK_OK(hair_cluster_get_curl(b, hair_cluster_first_child(b, hair_cluster_next_sibling(b, hair_cluster_first_root(b))), &got));
+    CHECK(got.turns == -0.5f && got.ramp == 0.5f && got.radius == 0.3f && got.phase == 1.25f);
+    /* a file without curls clears the ones in memory */
+    CHECK_OK(hair_model_load(b, f0, n0));
+    CHECK_OK(hair_cluster_get_curl(b, hair_cluster_next_sibling(b, hair_cluster_first_root(b)), &got));
+    CHECK(got.turns == 0 && got.radius == 0);
+    g = (unsigned char *)malloc(n);
+    CHECK(g);
+    {
+        struct { size_t off; uint32_t v; int as_float; float fv; const char *what; } bad[] = {
+            {0, 3, 0, 0, "CURL.count = 3"},
+            {4, 999, 0, 0, "slot = 999 is not a cluster"},
+            {8, 0, 1, 1000.0f, "turns = 1000"},
+            {8, 0, 2, 0, "turns = nan"},
+            {12, 0, 1, 5000.0f, "phase = 5000"},
+            {16, 0, 1, 1.0f, "ramp = 1 must be in [0, 1)"},
+            {20, 0, 1, -1.0f, "radius = -1"},
+            {8, 0, 1, 0.0f, "winds nothing"},
+            {8, 0, 1, 2.5f, "more than STRD.segments = 8"}, /* 2.5 turns need 10 segments */
+            {24, 0, 0, 0, "out of the nodes' pre-order"}, /* the second entry names slot 0, before the first */
+        };
+        size_t i;
+        for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+            uint64_t h = hair_model_hash(b);
+            memcpy(g, f, n);
+            if (bad[i].as_float == 1) wrf(g + at + bad[i].off, bad[i].fv);
+            else if (bad[i].as_float == 2) wr32(g + at + bad[i].off, 0x7FC00000u);
+            else wr32(g + at + bad[i].off, bad[i].v);
+            if (bad[i].as_float == 1 && bad[i].fv == 0.0f) wrf(g + at + bad[i].off + 12, 0.0f); /* and radius 0 */
+            fix_crcs(g, n);
+            CHECK(hair_model_load(b, g, n) == HAIR_E_FORMAT);
+            CHECK_MSG(strstr(hair_ctx_message(b), bad[i].what) != NULL, "%s: %s", bad[i].what, hair_ctx_message(b));
+            CHECK(hair_model_hash(b) == h);
+        }
+    }
+    free(g);
+    free(f);
+    free(f0);
+    test_ctx_free(a);
+    test_ctx_free(b);
+}
+
 static void model_io_refused_while_busy(void)
 {
     hair_ctx *a = tiny_model(), *b = tiny_model();
@@ -778,6 +853,7 @@ static void model_io_binders_checked(void)
 const test_case model_io_tests[] = {
     {"model_io_binders_checked", model_io_binders_checked},
     {"model_io_crc_reference", model_io_crc_reference},
+    {"model_io_curls", model_io_curls},
     {"model_io_round_trip", model_io_round_trip},
     {"model_io_edits_continue_identically", model_io_edits_continue_identically},
     {"model_io_empty_and_defaults", model_io_empty_and_defaults},

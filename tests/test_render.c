@@ -682,15 +682,15 @@ static void render_exp_table(void)
 
 /* ---- regression pictures (tests/render_pictures.c) ------------------------- */
 
-/* Reads a 64 x 64 binary PPM written by make render-references; 0 on success. */
-static int read_reference(const char *path, unsigned char *ref, size_t n)
+/* Reads a size x size binary PPM written by make render-references; 0 on success. */
+static int read_reference(const char *path, int size, unsigned char *ref, size_t n)
 {
     FILE *f = fopen(path, "rb");
     char magic[3] = {0};
     int w = 0, h = 0, maxv = 0, ok;
     if (!f) return -1;
-    ok = fscanf(f, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 && !strcmp(magic, "P6") && w == RENDER_PICTURE_SIZE &&
-         h == RENDER_PICTURE_SIZE && maxv == 255 && fgetc(f) != EOF && fread(ref, 1, n, f) == n;
+    ok = fscanf(f, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 && !strcmp(magic, "P6") && w == size && h == size && maxv == 255 &&
+         fgetc(f) != EOF && fread(ref, 1, n, f) == n;
     fclose(f);
     return ok ? 0 : -1;
 }
@@ -708,21 +708,23 @@ static int read_reference(const char *path, unsigned char *ref, size_t n)
  * references: make render-references does, in a commit that says why. */
 static void render_regression_pictures(void)
 {
-    unsigned char pic[RENDER_PICTURE_SIZE * RENDER_PICTURE_SIZE * 3], ref[sizeof pic];
+    static unsigned char pic[RENDER_PICTURE_MAX_SIZE * RENDER_PICTURE_MAX_SIZE * 3], ref[sizeof pic];
     int i;
     for (i = 0; i < RENDER_PICTURE_STYLES; i++) {
         const char *name = render_picture_names[i];
+        const int size = render_picture_sizes[i];
+        const size_t bytes = (size_t)size * size * 3;
         hair_ctx *ctx = test_ctx_new(NULL);
         char path[256];
         double se = 0, rms;
         size_t k;
         CHECK(ctx);
         CHECK_MSG(render_picture_style(ctx, i) == 0, "style %s did not build: %s", name, hair_ctx_message(ctx));
-        CHECK(render_picture(ctx, pic) == 0);
+        CHECK(render_picture(ctx, size, pic) == 0);
         snprintf(path, sizeof path, "tests/data/render/%s.ppm", name);
-        CHECK_MSG(read_reference(path, ref, sizeof ref) == 0, "%s: missing or not a 64 x 64 PPM (make render-references writes it)", path);
-        for (k = 0; k < sizeof pic; k++) se += ((double)pic[k] - ref[k]) * ((double)pic[k] - ref[k]);
-        rms = sqrt(se / sizeof pic) / 255.0;
+        CHECK_MSG(read_reference(path, size, ref, bytes) == 0, "%s: missing or not a %d x %d PPM (make render-references writes it)", path, size, size);
+        for (k = 0; k < bytes; k++) se += ((double)pic[k] - ref[k]) * ((double)pic[k] - ref[k]);
+        rms = sqrt(se / bytes) / 255.0;
         printf("  render: %s picture differs from its reference by %.5f RMS\n", name, rms);
         CHECK_MSG(rms <= RENDER_PICTURE_RMS, "%s: RMS difference %.5f from the reference (at most %g)", name, rms, RENDER_PICTURE_RMS);
         test_ctx_free(ctx);

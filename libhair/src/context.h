@@ -25,6 +25,19 @@
  * hair__frames_get. Always set together with HAIR__NODE_DIRTY. */
 #define HAIR__NODE_FRAMES_STALE 4u
 
+/* A cluster's curl (curl.c, §4.1's twist W and §5.1): turns of twist
+ * about its axis rising from t = ramp to the tip, and a helix of `radius`
+ * cm its axis itself winds, starting at angle `phase`. Not a GC parameter
+ * sampled at the control points: the update and every query evaluate it
+ * at their own t, so it winds as many turns as asked. turns = radius = 0:
+ * no curl. */
+typedef struct hair__curl {
+    float turns;
+    float phase;
+    float ramp;
+    float radius;
+} hair__curl;
+
 typedef struct hair__node {
     uint32_t generation;
     uint32_t flags;
@@ -40,6 +53,7 @@ typedef struct hair__node {
     uint32_t has_color;     /* color is set (else inherited) */
     float color[3];
     char name[HAIR_MAX_NAME + 1]; /* the artist's name for it, "" for none */
+    hair__curl curl;        /* its curl (curl.c), winding it and everything below it */
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
 

@@ -25,6 +25,7 @@
  * the update's ranges (strand.c), which remake them in parallel.
  */
 #include "edit.h"
+#include "curl.h"
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
@@ -287,20 +288,29 @@ hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
     hair_edit_params p;
     hair_gc g;
     hair_result r;
-    uint32_t j, i;
+    uint32_t j, i, levels[HAIR_MAX_DEPTH];
+    int curled;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
     if (!params || params->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: params is NULL or not initialised");
     hair_edit_params_init(&p);
     memcpy(&p, params, params->struct_size < sizeof p ? params->struct_size : sizeof p);
     if ((r = check_params(ctx, &p)) != HAIR_OK) return r;
+    curled = hair__curl_chain(ctx, ctx->edit_slot, 0, levels) > 0;
     g = ctx->edit_gc0;
     for (j = 0; j < ctx->K; j++) {
         float w = falloff_weight(&ctx->edit_desc, j), rs = 1.0f + w * (p.radius_scale - 1.0f);
         if (j > 0 || ctx->edit_desc.move_root) {
-            g.points[j][0] += w * p.translate[0];
-            g.points[j][1] += w * p.translate[1];
-            g.points[j][2] += w * p.translate[2];
+            float move[3];
+            move[0] = w * p.translate[0];
+            move[1] = w * p.translate[1];
+            move[2] = w * p.translate[2];
+            /* under curled ancestors the skeleton is seen turned (curl.c):
+             * the point the user drags moves by translate where it is seen */
+            if (curled) hair__curl_base_vector(ctx, ctx->edit_slot, (float)j / (float)(ctx->K - 1), move);
+            g.points[j][0] += move[0];
+            g.points[j][1] += move[1];
+            g.points[j][2] += move[2];
         }
         g.scale_n[j] *= 1.0f + w * (p.scale_n - 1.0f);
         g.scale_b[j] *= 1.0f + w * (p.scale_b - 1.0f);
@@ -385,6 +395,20 @@ hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, const float p
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite_n(p, 3)) return HAIR_E_ARGUMENT;
     hair__bind_point(ctx, s, NULL, p, &b);
+    {
+        /* under curls (curl.c) p is a curled point: undo the curls at the
+         * t found, bind again, until t settles (the curls turn about axes
+         * near the cluster's, so t moves little) */
+        uint32_t levels[HAIR_MAX_DEPTH], iter;
+        if (hair__curl_chain(ctx, s, 1, levels))
+            for (iter = 0; iter < 8; iter++) {
+                float q[3], t0 = b.t;
+                memcpy(q, p, sizeof q);
+                hair__curl_base_point(ctx, s, b.t, 1, q);
+                hair__bind_point(ctx, s, NULL, q, &b);
+                if (b.t - t0 < 1e-6f && t0 - b.t < 1e-6f) break;
+            }
+    }
     if (r) *r = b.r;
     if (theta) *theta = b.theta;
     if (t) *t = b.t;
@@ -404,10 +428,10 @@ void hair_curl_desc_init(hair_curl_desc *d)
 hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_desc *desc)
 {
     hair_curl_desc d;
-    hair_gc g;
-    uint32_t slot, k;
+    hair__curl cu;
+    uint32_t slot;
     hair_result r;
-    const uint32_t K = ctx ? ctx->K : 0;
+    float rate, limit;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_curl")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
@@ -422,29 +446,45 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: ramp = %g must be in [0, 1)", (double)d.ramp);
     if (!hair__finite(d.radius) || d.radius < 0 || d.radius > 1e3f)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: radius = %g must be in [0, 1e3] cm", (double)d.radius);
-    g = ctx->gcs[slot];
-    for (k = 0; k < K; k++) {
-        float t = (float)k / (float)(K - 1), s = (t - d.ramp) / (1.0f - d.ramp);
-        g.twist[k] = d.phase + HAIR__TWO_PI * d.turns * (s > 0 ? s : 0.0f);
+    memset(&cu, 0, sizeof cu);
+    if (d.turns != 0 || d.radius > 0) { /* else no curl: every field 0 */
+        cu.turns = d.turns;
+        cu.phase = d.phase;
+        cu.ramp = d.ramp;
+        cu.radius = d.radius;
     }
-    if (d.radius > 0) {
-        /* a helix around the former skeleton, for clusters too thin to
-         * show a curl by their strands' twist alone */
-        float scratch[HAIR__FRAMES_MAX_FLOATS];
-        const float *frames = hair__frames_get(ctx, slot, scratch);
-        for (k = 1; k < K; k++) {
-            float f[12], sw, cw;
-            int i;
-            hair__curve_frame(&ctx->gcs[slot].points[0][0], frames, K, (float)k / (float)(K - 1), f, f + 3, f + 6, f + 9);
-            hair__sincos(g.twist[k], &sw, &cw);
-            for (i = 0; i < 3; i++) g.points[k][i] = f[i] + d.radius * (cw * f[6 + i] + sw * f[9 + i]);
-        }
-    }
-    if ((r = hair__gc_validate(ctx, &g, K, "hair_cluster_curl")) != HAIR_OK) return r;
+    /* the strands sample every turn they carry: the turns per unit of t
+     * of this curl and of the others on the branch must fit their segments */
+    rate = hair__curl_branch_rate(ctx, slot, &cu);
+    limit = (float)ctx->strands.segments / HAIR__CURL_SEGMENTS_PER_TURN;
+    if (rate > limit)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                          "hair_cluster_curl: turns = %g winds the strands of cluster 0x%x's branch %g turns per unit of length, more than their %u "
+                          "segments hold (%g at %d segments a turn): raise hair_strand_desc.segments to %u or more",
+                          (double)d.turns, c.id, (double)rate, ctx->strands.segments, (double)limit, HAIR__CURL_SEGMENTS_PER_TURN,
+                          (unsigned)(rate * HAIR__CURL_SEGMENTS_PER_TURN + 0.999f));
+    if (!memcmp(&cu, &ctx->nodes[slot].curl, sizeof cu)) return HAIR_OK;
     hair__journal_open(ctx, 0);
-    bind_followers(ctx, slot);
-    commit(ctx, slot, &g, 0);
+    hair__touch(ctx, slot);
+    ctx->nodes[slot].curl = cu;
     hair__journal_close(ctx);
+    hair__mark_subtree_dirty(ctx, slot);
+    return HAIR_OK;
+}
+
+hair_result hair_cluster_get_curl(const hair_ctx *ctx, hair_cluster c, hair_curl_desc *out)
+{
+    uint32_t s = hair__slot_of(ctx, c);
+    const hair__curl *cu;
+    if (!out) return HAIR_E_ARGUMENT;
+    hair_curl_desc_init(out);
+    out->turns = 0;
+    if (s == HAIR__NONE) return HAIR_E_HANDLE;
+    cu = &ctx->nodes[s].curl;
+    out->turns = cu->turns;
+    out->phase = cu->phase;
+    out->ramp = cu->ramp;
+    out->radius = cu->radius;
     return HAIR_OK;
 }
 

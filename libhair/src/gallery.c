@@ -7,8 +7,8 @@
  * children the shape, and edits the built tree (hair__style_finish):
  *
  *   curly     Figure 1, step 2: every root, then every middle cluster,
- *             curled through its twist W(t), so children spiral around
- *             their parent's axis at two scales
+ *             curled (curl.c: 1.5-2.5 and 3-5 turns), so children spiral
+ *             around their parent's axis at two scales
  *   ponytail  §5.1, Figure 12: every root drawn over the head to a tie
  *             behind it and falling from there, narrowed at the tie; all
  *             are temporarily bound to the root nearest the tie, so
@@ -227,16 +227,20 @@ static hair_result curl(hair_ctx *ctx, hair_cluster c, float turns, float ramp)
 }
 
 /* Curling makes and deletes no cluster, so the slots can be walked as
- * they are. */
+ * they are. The turns are made for strands of 40 segments or more: a
+ * branch winds up to 2.5 / 0.85 + 5 / 0.75 = 9.6 turns per unit of length,
+ * which 40 segments draw at 4 a turn (curl.c); fewer segments loosen every
+ * curl in proportion. */
 static hair_result finish_curly(hair_ctx *ctx)
 {
+    const float loosen = ctx->strands.segments >= 40 ? 1.0f : (float)ctx->strands.segments / 40.0f;
     uint32_t depth, s;
     hair_result r;
     for (depth = 0; depth < 2; depth++)
         for (s = 0; s < ctx->desc.max_clusters; s++) {
             if (!(ctx->nodes[s].flags & HAIR__NODE_ALIVE) || ctx->nodes[s].depth != depth) continue;
-            r = depth == 0 ? curl(ctx, hair__handle_of(ctx, s), 1.5f + hair__rng_unit(&ctx->rng), 0.15f)
-                           : curl(ctx, hair__handle_of(ctx, s), 3.0f + 2.0f * hair__rng_unit(&ctx->rng), 0.25f);
+            r = depth == 0 ? curl(ctx, hair__handle_of(ctx, s), loosen * (1.5f + hair__rng_unit(&ctx->rng)), 0.15f)
+                           : curl(ctx, hair__handle_of(ctx, s), loosen * (3.0f + 2.0f * hair__rng_unit(&ctx->rng)), 0.25f);
             if (r) return r;
         }
     return HAIR_OK;

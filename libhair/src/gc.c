@@ -226,7 +226,7 @@ void hair__gc_table_weights(hair_ctx *ctx)
  *  3. the normal at the rows between: the substep row before carried to it
  *     by one double reflection. Every such row is independent of the others;
  *  4. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
-void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
+static void tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out, int with_twist)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t n = ctx->table_samples, K = ctx->K, count = hair__frame_count(K);
@@ -289,13 +289,31 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *fr
         B[3] = 0;
         sn = g->scale_n[ci] + a * (g->scale_n[ci + 1] - g->scale_n[ci]);
         sb = g->scale_b[ci] + a * (g->scale_b[ci + 1] - g->scale_b[ci]);
-        w = g->twist[ci] + a * (g->twist[ci + 1] - g->twist[ci]);
+        w = with_twist ? g->twist[ci] + a * (g->twist[ci + 1] - g->twist[ci]) : 0.0f;
         if (w == 0) { sw = 0; cw = 1; }
         else hair__sincos(w, &sw, &cw);
         for (k = 0; k < 4; k++) {
             e[4 + k] = (cw * sn) * N[k] + (sw * sb) * B[k];
             e[8 + k] = (-sw * sn) * N[k] + (cw * sb) * B[k];
         }
+    }
+}
+
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
+{
+    tabulate(ctx, slot, tab, frames_out, 1);
+}
+
+/* The rows without the twist (U = S_N N, V = S_B B), 1/|U|^2 and 1/|V|^2
+ * in their fourth lanes: the axes a curl turns about (curl.c). */
+void hair__gc_tabulate_axes(const hair_ctx *ctx, uint32_t slot, float *tab)
+{
+    uint32_t j;
+    tabulate(ctx, slot, tab, NULL, 0);
+    for (j = 0; j < ctx->table_samples; j++) {
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE;
+        e[7] = 1.0f / dot4(e + 4, e + 4);
+        e[11] = 1.0f / dot4(e + 8, e + 8);
     }
 }
 

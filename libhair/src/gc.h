@@ -52,6 +52,9 @@ void hair__gc_place(const hair_ctx *ctx, uint32_t slot, float t, float off_n, fl
  * frames are stale and frames_out is not NULL, writes them there (the
  * caller owns that slot's stored frames). */
 void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out);
+/* The table without the twist, for a curl's axes (curl.c): rows of C,
+ * U = S_N N with 1/|U|^2, V = S_B B with 1/|V|^2. Reads ctx only. */
+void hair__gc_tabulate_axes(const hair_ctx *ctx, uint32_t slot, float *tab);
 /* The Catmull-Rom weights of every table sample (ctx->table_weights). */
 void hair__gc_table_weights(hair_ctx *ctx);
 /* Checks a GC given by the caller; the message names `what` and the field. */

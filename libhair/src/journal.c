@@ -152,14 +152,14 @@ static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
     *s = cur;
 }
 
-/* The parts of a node that are model state (not the strand range, the
- * dirty flags or the journal's stamp). */
+/* The parts of a node that are model state, its curl included (not the
+ * strand range, the dirty flags or the journal's stamp). */
 static int same_node(const hair__node *a, const hair__node *b)
 {
     return a->generation == b->generation && (a->flags & HAIR__NODE_ALIVE) == (b->flags & HAIR__NODE_ALIVE) && a->parent == b->parent &&
            a->first_child == b->first_child && a->next_sibling == b->next_sibling && a->prev_sibling == b->prev_sibling &&
            a->depth == b->depth && a->children == b->children && a->temp_binder == b->temp_binder && a->has_color == b->has_color &&
-           !memcmp(a->color, b->color, sizeof a->color) && !memcmp(a->name, b->name, sizeof a->name);
+           !memcmp(a->color, b->color, sizeof a->color) && !memcmp(a->name, b->name, sizeof a->name) && !memcmp(&a->curl, &b->curl, sizeof a->curl);
 }
 
 static hair__record *record_at(hair_ctx *ctx, size_t offset)

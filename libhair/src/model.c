@@ -54,6 +54,7 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         h = fnv(h, topo, sizeof topo);
         if (n->has_color) h = fnv(h, n->color, sizeof n->color);
         if (n->name[0]) h = fnv(h, n->name, sizeof n->name);
+        if (n->curl.turns != 0 || n->curl.radius > 0) h = fnv(h, &n->curl, sizeof n->curl);
         h = fnv(h, g->points, sizeof(float) * 3 * K);
         h = fnv(h, g->radius, sizeof(float) * K);
         h = fnv(h, g->offsets, sizeof(float) * HAIR__CS * K);

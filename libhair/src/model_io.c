@@ -16,6 +16,7 @@
  */
 #include "bytes.h"
 #include "context.h"
+#include "curl.h"
 #include "gc.h"
 #include "journal.h"
 #include "scalp.h"
@@ -32,6 +33,8 @@
 #define TAG_SLOT TAG('S', 'L', 'O', 'T')
 #define TAG_END TAG('E', 'N', 'D', ' ')
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
+#define TAG_CURL TAG('C', 'U', 'R', 'L') /* required when present: older readers refuse it */
+#define MF_CURL_ENTRY 20u /* slot, turns, phase, ramp, radius */
 
 enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
 static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
@@ -134,6 +137,7 @@ typedef struct mf_parse {
     uint64_t model_hash, seed;
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
+    size_t curl_at, curl_size; /* the 'CURL' chunk's payload, 0 when absent */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
     uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
@@ -233,6 +237,10 @@ static hair_result mf_chunks(mf_parse *m)
             if (m->name_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
             m->name_at = at + MF_CHUNK;
             m->name_size = size;
+        } else if (tag == TAG_CURL) {
+            if (m->curl_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second CURL chunk", (unsigned)at);
+            m->curl_at = at + MF_CHUNK;
+            m->curl_size = size;
         } else if (k < CH_COUNT) {
             if (m->at[k]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
@@ -522,6 +530,70 @@ static hair_result mf_names(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The 'CURL' chunk: count, then per entry a node's slot and its curl
+ * (turns, phase, ramp, radius), in the nodes' pre-order. Walks the nodes
+ * alongside, so that every leaf's branch can be checked against the
+ * strands' segments (curl.c: 4 segments a turn). */
+static hair_result mf_curls(mf_parse *m)
+{
+    size_t o = m->curl_at, end = m->curl_at + m->curl_size, ro;
+    uint32_t count, i, next = 0, depth = 0, path[HAIR_MAX_DEPTH];
+    float rate[HAIR_MAX_DEPTH];
+    if (!m->curl_at) return HAIR_OK;
+    if (m->curl_size < 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: CURL chunk of %u bytes, at least 4 expected", (unsigned)o,
+                          (unsigned)m->curl_size);
+    count = hair__get_u32(m->p + o);
+    if ((uint64_t)count * MF_CURL_ENTRY != m->curl_size - 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: CURL.count = %u needs %u bytes of entries, the chunk has %u", (unsigned)o,
+                          count, (unsigned)((uint64_t)count * MF_CURL_ENTRY), (unsigned)(m->curl_size - 4));
+    o += 4;
+    ro = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes; i++, ro += m->record_bytes) {
+        const uint32_t slot = hair__get_u32(m->p + ro), parent = hair__get_u32(m->p + ro + 4);
+        float own = 0, below;
+        if (parent == HAIR__NONE) depth = 0;
+        else
+            while (depth && path[depth - 1] != parent) depth--;
+        below = depth ? rate[depth - 1] : 0.0f;
+        if (next < count && hair__get_u32(m->p + o) == slot) {
+            const float turns = f32_at(m, o + 4), phase = f32_at(m, o + 8), ramp = f32_at(m, o + 12), radius = f32_at(m, o + 16);
+            if (!hair__finite(turns) || turns > 100 || turns < -100)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u turns = %g must be finite, |turns| <= 100", (unsigned)(o + 4),
+                                  next, (double)turns);
+            if (!hair__finite(phase) || phase > 1e3f || phase < -1e3f)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u phase = %g must be finite, |phase| <= 1e3", (unsigned)(o + 8),
+                                  next, (double)phase);
+            if (!hair__finite(ramp) || ramp < 0 || !(ramp < 1))
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u ramp = %g must be in [0, 1)", (unsigned)(o + 12), next,
+                                  (double)ramp);
+            if (!hair__finite(radius) || radius < 0 || radius > 1e3f)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u radius = %g must be in [0, 1e3] cm", (unsigned)(o + 16), next,
+                                  (double)radius);
+            if (turns == 0 && radius == 0)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u of slot %u winds nothing (turns and radius 0)", (unsigned)o, next,
+                                  slot);
+            own = (turns < 0 ? -turns : turns) / (1.0f - ramp);
+            next++;
+            o += MF_CURL_ENTRY;
+        }
+        rate[depth] = below + own;
+        path[depth++] = slot;
+        /* a leaf: its branch's turns must fit the strands' segments */
+        if ((i + 1 == m->nodes || hair__get_u32(m->p + ro + m->record_bytes + 4) != slot) &&
+            rate[depth - 1] * HAIR__CURL_SEGMENTS_PER_TURN > (float)m->strands.segments)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT,
+                              "model file: offset %u: the curls on the branch of node %u (slot %u) wind %g turns per unit of length, more than STRD.segments = "
+                              "%u hold at %d a turn",
+                              (unsigned)m->curl_at, i, slot, (double)rate[depth - 1], m->strands.segments, HAIR__CURL_SEGMENTS_PER_TURN);
+    }
+    if (next < count)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u slot = %u is not a cluster, named twice or out of the nodes' pre-order",
+                          (unsigned)o, next, hair__get_u32(m->p + o));
+    (void)end;
+    return HAIR_OK;
+}
+
 static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *msg, size_t msg_cap)
 {
     hair_result r;
@@ -536,7 +608,8 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_nodes(m)) != HAIR_OK) return r;
     if ((r = mf_slots(m)) != HAIR_OK) return r;
     if ((r = mf_binders(m)) != HAIR_OK) return r;
-    return mf_names(m);
+    if ((r = mf_names(m)) != HAIR_OK) return r;
+    return mf_curls(m);
 }
 
 /* ---- probe and load ---------------------------------------------------------- */
@@ -683,6 +756,19 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
         }
     }
 
+    /* curls, in the nodes' pre-order */
+    if (m->curl_at) {
+        uint32_t count = hair__get_u32(p + m->curl_at);
+        o = m->curl_at + 4;
+        for (i = 0; i < count; i++, o += MF_CURL_ENTRY) {
+            hair__curl *cu = &ctx->nodes[hair__get_u32(p + o)].curl;
+            cu->turns = hair__get_f32(p + o + 4);
+            cu->phase = hair__get_f32(p + o + 8);
+            cu->ramp = hair__get_f32(p + o + 12);
+            cu->radius = hair__get_f32(p + o + 16);
+        }
+    }
+
     /* scalp, strand settings, seed and random state */
     o = m->at[CH_SCLP];
     ctx->scalp_cols = hair__get_u32(p + o);
@@ -821,6 +907,29 @@ static void write_names(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 }
 
+/* The 'CURL' chunk, only when some cluster is curled (curl.c): files of
+ * models without curls stay byte for byte what they were. */
+static void write_curls(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t s, n = 0, count = 0;
+    size_t at;
+    for (s = ctx->first_root; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++)
+        if (hair__curl_active(&ctx->nodes[s].curl)) count++;
+    if (!count) return;
+    at = chunk_begin(w, TAG_CURL);
+    hair__wr_u32(w, count);
+    for (s = ctx->first_root, n = 0; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++) {
+        const hair__curl *cu = &ctx->nodes[s].curl;
+        if (!hair__curl_active(cu)) continue;
+        hair__wr_u32(w, s);
+        hair__wr_f32(w, cu->turns);
+        hair__wr_f32(w, cu->phase);
+        hair__wr_f32(w, cu->ramp);
+        hair__wr_f32(w, cu->radius);
+    }
+    chunk_end(w, at);
+}
+
 static void write_model(const hair_ctx *ctx, hair__wr *w)
 {
     const uint32_t K = ctx->K, C = ctx->desc.max_clusters;
@@ -920,6 +1029,7 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 
     write_names(ctx, w);
+    write_curls(ctx, w);
 
     at = w->at;
     hair__wr_u32(w, TAG_END);

@@ -9,6 +9,7 @@
  * its own descendants or its ancestors (which would delete the source).
  */
 #include "edit.h"
+#include "curl.h"
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
@@ -80,6 +81,7 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     /* GC: the source's, moved onto B by update (root on the scalp, eq. 5),
      * contours scaled */
     *g = ctx->gcs[src];
+    ctx->nodes[s].curl = ctx->nodes[src].curl;
     hair__follow(ctx, b, bd, 0, 0, g);
     hair__scalp_eval(ctx, sc->center[0], sc->center[1], g->points[0], 0, 0);
     for (k = 0; k < K; k++) {
@@ -117,6 +119,20 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_paste: %u copies of %u clusters do not fit (%u of %u in use, %u freed)", count,
                           below_a, ctx->live, ctx->desc.max_clusters, freed);
 
+    {
+        /* the copies carry the source's curls under each target's: their
+         * strands must still sample every turn (curl.c) */
+        const float style = hair__curl_rate(&ctx->nodes[a].curl) + hair__curl_rate_below(ctx, a);
+        const float limit = (float)ctx->strands.segments / HAIR__CURL_SEGMENTS_PER_TURN;
+        for (i = 0; i < count; i++) {
+            const float rate = hair__curl_rate_above(ctx, hair__slot_of(ctx, targets[i])) + style;
+            if (rate > limit)
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                                  "hair_cluster_paste: under targets[%u] the source's curls wind %g turns per unit of length, more than the %u segments "
+                                  "of a strand hold (%g)",
+                                  i, (double)rate, ctx->strands.segments, (double)limit);
+        }
+    }
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     bind_source(ctx, a);
     /* every target's old sub-tree is freed before any copy is made, so no
@@ -131,6 +147,7 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
             gb->scale_b[k] = ga->scale_b[k];
             gb->twist[k] = ga->twist[k];
         }
+        ctx->nodes[b].curl = ctx->nodes[a].curl; /* the curl is the style too (curl.c) */
         hair__gc_frames(ctx, b);
         hair__free_descendants(ctx, b);
     }

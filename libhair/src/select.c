@@ -5,11 +5,20 @@
  * traversal is in tree.c. Every query only reads the model.
  */
 #include "tree.h"
+#include "curl.h"
 #include "vec.h"
 
 static int passes(const hair__node *nd, uint32_t depth_limit)
 {
     return (nd->flags & HAIR__NODE_ALIVE) && (depth_limit == 0 || nd->depth < depth_limit);
+}
+
+/* Control point k of slot where it is seen: turned by the curls of its
+ * branch (curl.c), as hair_cluster_eval draws it. */
+static void seen_point(const hair_ctx *ctx, uint32_t s, uint32_t k, int curled, float p[3])
+{
+    memcpy(p, ctx->gcs[s].points[k], 3 * sizeof(float));
+    if (curled) hair__curl_world_point(ctx, s, (float)k / (float)(ctx->K - 1), 1, p);
 }
 
 int32_t hair_cluster_visible(const hair_ctx *ctx, hair_cluster c, uint32_t depth_limit)
@@ -29,10 +38,13 @@ hair_result hair_select_ray(const hair_ctx *ctx, const float origin[3], const fl
     dd = hair__dot3(dir, dir);
     if (!(dd > 0)) return HAIR_E_ARGUMENT;
     for (s = 0; s < ctx->desc.max_clusters; s++) {
+        uint32_t levels[HAIR_MAX_DEPTH];
+        int curled;
         if (!passes(&ctx->nodes[s], depth_limit)) continue;
+        curled = hair__curl_chain(ctx, s, 1, levels) > 0;
         for (k = 0; k < ctx->K; k++) {
-            const float *p = ctx->gcs[s].points[k];
-            float v[3], t, q[3], d;
+            float p[3], v[3], t, q[3], d;
+            seen_point(ctx, s, k, curled, p);
             v[0] = p[0] - origin[0];
             v[1] = p[1] - origin[1];
             v[2] = p[2] - origin[2];
@@ -73,10 +85,13 @@ hair_result hair_select_sphere(const hair_ctx *ctx, const float center[3], float
     if (!ctx || !center || !count) return HAIR_E_ARGUMENT;
     if (!hair__finite_n(center, 3) || !hair__finite(radius) || radius < 0) return HAIR_E_ARGUMENT;
     for (s = 0; s < ctx->desc.max_clusters; s++) {
+        uint32_t levels[HAIR_MAX_DEPTH];
+        int curled;
         if (!passes(&ctx->nodes[s], depth_limit)) continue;
+        curled = hair__curl_chain(ctx, s, 1, levels) > 0;
         for (k = 0; k < ctx->K; k++) {
-            const float *p = ctx->gcs[s].points[k];
-            float v[3];
+            float p[3], v[3];
+            seen_point(ctx, s, k, curled, p);
             v[0] = p[0] - center[0];
             v[1] = p[1] - center[1];
             v[2] = p[2] - center[2];

@@ -28,6 +28,8 @@
  * bit-identical whatever the vector width.
  */
 #include "strand.h"
+#include "curl.h"
+#include "trig.h"
 #include "geom.h"
 #include "gc.h"
 #include "journal.h"
@@ -132,6 +134,79 @@ static void strand_generate(const hair_ctx *ctx, uint32_t index, const float *ta
     memcpy(out + 3 * S, P[K - 1], 3 * sizeof(float));
 }
 
+/* Winds strands [first, end) by the curl of `level` (curl.c): every vertex
+ * but the root, at its own t = eta v / S, turned about level's axis as its
+ * table of axes (hair__gc_tabulate_axes) gives it. Omega is 0 up to the
+ * curl's ramp (those vertices are skipped when there is no helix) and
+ * linear in v after it, so its cosine and sine are stepped from vertex to
+ * vertex by one turn of Omega's increment: two table lookups a strand, not
+ * one a vertex. */
+static void curl_strands(const hair_ctx *ctx, uint32_t level, const float *tab, uint32_t first, uint32_t end)
+{
+    const hair__curl *cu = &ctx->nodes[level].curl;
+    const uint32_t S = ctx->strands.segments, T = ctx->table_samples, vps = S + 1;
+    float phase_cs[2] = {1, 0};
+    uint32_t i, v;
+    if (cu->radius > 0) hair__sincos(cu->phase, &phase_cs[1], &phase_cs[0]);
+    for (i = first; i < end; i++) {
+        const float step = ctx->out_eta[i] / (float)S;
+        float *out = ctx->positions + (size_t)i * vps * 3, c = 1, s = 0, cd, sd;
+        /* the first vertex past the ramp, and Omega's step per vertex */
+        uint32_t v0 = (uint32_t)(cu->ramp / step) + 1;
+        if (v0 < 1) v0 = 1;
+        hair__sincos(HAIR__TWO_PI * cu->turns * step / (1.0f - cu->ramp), &sd, &cd);
+        if (cu->radius > 0) {
+            for (v = 1; v <= S; v++) {
+                const float t = step * (float)v;
+                hair__curl_at f;
+                if (v == v0) {
+                    const float w = hair__curl_angle(cu, t);
+                    if (w != 0) hair__sincos(w, &s, &c);
+                } else if (v > v0) {
+                    const float cn = c * cd - s * sd;
+                    s = s * cd + c * sd;
+                    c = cn;
+                }
+                hair__curl_at_row(tab, T, t, &f);
+                hair__curl_set_turn(cu, ctx->K, t, c, s, phase_cs, &f);
+                hair__curl_move(&f, out + 3 * v);
+            }
+            continue;
+        }
+        if (v0 <= S) hair__sincos(hair__curl_angle(cu, step * (float)v0), &s, &c);
+        for (v = v0; v <= S; v++) {
+            /* hair__curl_at_row and hair__curl_move, spelled out for the
+             * compiler: 4-lane lerps of the row, then the turn */
+            float u = step * (float)v * (float)(T - 1), a, C[4], U[4], V[4], d[4], x, y, ka, kb, cn;
+            uint32_t r = (uint32_t)u, k;
+            const float *e0, *e1;
+            float *p = out + 3 * v;
+            if (r > T - 2) r = T - 2;
+            a = u - (float)r;
+            e0 = tab + (size_t)r * HAIR__TABLE_STRIDE;
+            e1 = e0 + HAIR__TABLE_STRIDE;
+            for (k = 0; k < 4; k++) {
+                C[k] = e0[k] + a * (e1[k] - e0[k]);
+                U[k] = e0[4 + k] + a * (e1[4 + k] - e0[4 + k]);
+                V[k] = e0[8 + k] + a * (e1[8 + k] - e0[8 + k]);
+            }
+            d[0] = p[0] - C[0];
+            d[1] = p[1] - C[1];
+            d[2] = p[2] - C[2];
+            x = ((d[0] * U[0] + d[1] * U[1]) + d[2] * U[2]) * U[3];
+            y = ((d[0] * V[0] + d[1] * V[1]) + d[2] * V[2]) * V[3];
+            ka = (c - 1.0f) * x - s * y;
+            kb = s * x + (c - 1.0f) * y;
+            p[0] += ka * U[0] + kb * V[0];
+            p[1] += ka * U[1] + kb * V[1];
+            p[2] += ka * U[2] + kb * V[2];
+            cn = c * cd - s * sd;
+            s = s * cd + c * sd;
+            c = cn;
+        }
+    }
+}
+
 /* ---- configuration ---------------------------------------------------------- */
 
 void hair_strand_desc_init(hair_strand_desc *d)
@@ -162,6 +237,15 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: tip_variation = %g must be in [0, 1]", (double)d.tip_variation);
     if (d.sampling != HAIR_SAMPLING_UV && d.sampling != HAIR_SAMPLING_AREA)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: sampling = %d is not a HAIR_SAMPLING_* value", (int)d.sampling);
+    if (d.segments < ctx->strands.segments) {
+        /* fewer segments must still sample every turn of the curls (curl.c) */
+        const float rate = hair__curl_max_rate(ctx);
+        if (rate * HAIR__CURL_SEGMENTS_PER_TURN > (float)d.segments)
+            return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                              "hair_strands_configure: segments = %u cannot hold the curls of the model (%g turns per unit of length on one branch need "
+                              "%u segments at %d a turn)",
+                              d.segments, (double)rate, (unsigned)(rate * HAIR__CURL_SEGMENTS_PER_TURN + 0.999f), HAIR__CURL_SEGMENTS_PER_TURN);
+    }
     if (!memcmp(&d, &ctx->strands, sizeof d)) return HAIR_OK; /* nothing changes: no undo step */
     /* an undo step of its own: the settings are among the scalars every
      * record keeps (journal.c), so undo brings the old count back */
@@ -237,6 +321,9 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
     float tab[HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
+    /* the axes of the curled ancestors last used (curl_strands) */
+    float axes_cache[2][HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
+    uint32_t axes_slot[2] = {HAIR__NONE, HAIR__NONE}, axes_next = 0;
     uint32_t i, end;
     /* no message: concurrent calls must not write shared state */
     if (!ctx || !ctx->update_open) return ctx ? HAIR_E_STATE : HAIR_E_ARGUMENT;
@@ -255,15 +342,33 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
             /* the range holding the leaf's first strand brings its stale
              * frames up to date (one writer, no one else reads them) */
             float *frames_out = i == nd->first_strand ? ctx->frames + (size_t)owner * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS : NULL;
+            uint32_t levels[HAIR_MAX_DEPTH], n_levels = hair__curl_chain(ctx, owner, 1, levels), l, j;
             hair__gc_tabulate(ctx, owner, tab, frames_out);
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
-            for (; i < run_end; i++) {
-                float *out = ctx->positions + (size_t)i * vps * 3;
-                strand_generate(ctx, i, tab, out);
-                /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
-                 * CPT is only read, so ranges may run at once */
-                if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
+            for (j = i; j < run_end; j++) strand_generate(ctx, j, tab, ctx->positions + (size_t)j * vps * 3);
+            /* the curls of the leaf and its ancestors, innermost first,
+             * each from its own axes' table (curl.c); siblings share their
+             * ancestors', so the last two ancestors' tables are kept */
+            for (l = 0; l < n_levels; l++) {
+                const float *axes = tab;
+                if (levels[l] == owner) {
+                    hair__gc_tabulate_axes(ctx, owner, tab);
+                } else {
+                    uint32_t e = axes_slot[0] == levels[l] ? 0u : (axes_slot[1] == levels[l] ? 1u : 2u);
+                    if (e == 2) {
+                        e = axes_next;
+                        axes_next ^= 1u;
+                        axes_slot[e] = levels[l];
+                        hair__gc_tabulate_axes(ctx, levels[l], axes_cache[e]);
+                    }
+                    axes = axes_cache[e];
+                }
+                curl_strands(ctx, levels[l], axes, i, run_end);
             }
+            /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
+             * CPT is only read, so ranges may run at once */
+            if (ctx->collision_flags & HAIR_COLLIDE_STRANDS)
+                for (j = i; j < run_end; j++) hair_cpt_push_out(ctx->collider, ctx->positions + ((size_t)j * vps + 1) * 3, vps - 1, 3);
         }
         i = run_end;
     }

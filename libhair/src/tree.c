@@ -7,6 +7,7 @@
  * recursion.
  */
 #include "tree.h"
+#include "curl.h"
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
@@ -78,6 +79,7 @@ uint32_t hair__slot_alloc(hair_ctx *ctx)
     nd->has_color = 0;
     memset(nd->color, 0, sizeof nd->color);
     memset(nd->name, 0, sizeof nd->name);
+    memset(&nd->curl, 0, sizeof nd->curl);
     ctx->live++;
     return s;
 }
@@ -686,6 +688,7 @@ hair_result hair_cluster_eval(const hair_ctx *ctx, hair_cluster c, float r, floa
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite(r) || !hair__finite(theta) || !hair__finite(t)) return HAIR_E_ARGUMENT;
     hair__gc_eval(ctx, s, r, theta, t, out);
+    hair__curl_world_point(ctx, s, t, 1, out);
     return HAIR_OK;
 }
 
@@ -695,11 +698,7 @@ hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t
     if (!frame) return HAIR_E_ARGUMENT;
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite(t)) return HAIR_E_ARGUMENT;
-    {
-        float scratch[HAIR__FRAMES_MAX_FLOATS];
-        hair__curve_frame(&ctx->gcs[s].points[0][0], hair__frames_get(ctx, s, scratch), ctx->K, t, frame, frame + 3, frame + 6,
-                          frame + 9);
-    }
+    hair__curl_world_frame(ctx, s, t, frame);
     return HAIR_OK;
 }
 

@@ -67,7 +67,7 @@ from .files import (
     strands_file_info,
     write_atomic,
 )
-from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
+from .values import GC, Curl, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
 
 __version__ = "0.1.0"
 
@@ -92,6 +92,7 @@ __all__ = [
     "UndoState",
     "GC",
     "ScalpContour",
+    "Curl",
     "Frame",
     "StrandInfo",
     "StrandSettings",

@@ -708,6 +708,7 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ]),
     ("hair_curl_desc_init", None, [POINTER(hair_curl_desc)]),
     ("hair_cluster_curl", c_int32, [c_void_p, hair_cluster, POINTER(hair_curl_desc)]),
+    ("hair_cluster_get_curl", c_int32, [c_void_p, hair_cluster, POINTER(hair_curl_desc)]),
     ("hair_cluster_bind_temporary", c_int32, [c_void_p, hair_cluster, POINTER(hair_cluster), c_uint32]),
     ("hair_cluster_release_temporary", c_int32, [c_void_p, hair_cluster]),
     ("hair_cluster_temporary_binder", hair_cluster, [c_void_p, hair_cluster]),

@@ -21,7 +21,7 @@ import numpy as np
 from . import _ffi
 from ._ffi import lib
 from .errors import ArgumentError, StaleHandleError, StateError
-from .values import GC, Frame, ScalpContour, as_array, as_float, as_u32
+from .values import GC, Curl, Frame, ScalpContour, as_array, as_float, as_u32
 
 if TYPE_CHECKING:  # pragma: no cover
     from .model import Model
@@ -433,12 +433,16 @@ class Cluster:
         return Edit(self, m._K - 1 if control_point is None else control_point, falloff, whole, move_root)
 
     def curl(self, turns: float = 2.0, phase: float = 0.0, ramp: float = 0.0, radius: float = 0.0) -> None:
-        """Makes this cluster curly through its twist (Figure 1, step 2): one undo step.
+        """Makes this cluster curly (eq. 4's twist, Figure 1 step 2): one undo step.
 
-        W(t) = phase + 2 pi turns max(0, (t - ramp) / (1 - ramp)), so its
-        children spiral around its axis. turns: |turns| <= 100; ramp in [0, 1):
-        where the curl starts; radius (cm): also wind a leaf's skeleton into a
-        helix of that radius.
+        Everything it winds (its strands, its descendants' skeletons and
+        strands) turns about its axis by Omega(t) = 2 pi turns max(0, (t -
+        ramp) / (1 - ramp)) at each point's own t, so it winds exactly
+        `turns` turns; the GCs are unchanged (curl_params reads it back,
+        turns=0 removes it). turns: |turns| <= 100, and a branch's curls may
+        wind at most segments / 4 turns per unit of length; ramp in [0, 1):
+        where the curl starts; radius (cm): also wind the skeleton into a
+        helix of that radius, starting at angle phase.
         """
         d = _ffi.hair_curl_desc()
         lib.hair_curl_desc_init(byref(d))
@@ -447,6 +451,13 @@ class Cluster:
         d.ramp = as_float("ramp", ramp)
         d.radius = as_float("radius", radius)
         self._model()._call(lib.hair_cluster_curl, self._h, byref(d))
+
+    @property
+    def curl_params(self) -> Curl:
+        """This cluster's curl (turns, phase, ramp, radius); all 0 for none."""
+        d = _ffi.hair_curl_desc()
+        self._query(lib.hair_cluster_get_curl, byref(d))
+        return Curl(float(d.turns), float(d.phase), float(d.ramp), float(d.radius))
 
     def paste_onto(self, targets: Iterable["Cluster"]) -> None:
         """Copies this cluster's sub-tree style onto each target (paper §5.2): one undo step.

@@ -165,6 +165,17 @@ class ScalpContour:
         _view(c.offsets)[:] = as_array(name + ".offsets", self.offsets, (_ffi.CONTOUR_SAMPLES,))
 
 
+class Curl(NamedTuple):
+    """A cluster's curl (Cluster.curl): turns of twist rising from t = ramp to
+    the tip, evaluated at every point's own t, and a helix of radius cm
+    starting at angle phase; turns = radius = 0 for none."""
+
+    turns: float
+    phase: float
+    ramp: float
+    radius: float
+
+
 class Frame(NamedTuple):
     """The skeleton and its rotation-minimizing frame at t (orthonormal, B = T x N)."""
 

@@ -91,17 +91,28 @@ def test_bind_inverts_eval(small):
 def test_curl(small):
     root = small.roots[2]
     h = small.hash
+    twist = root.gc.twist
+    kid = root.children[0]
+    ts = (0.5, 0.8, 1.0)
+    before = [kid.eval(0, 0, t) for t in ts]
     root.curl(turns=3, phase=0.5, ramp=0.25)
-    w = root.gc.twist
-    t = np.arange(8) / 7
-    want = 0.5 + 2 * np.pi * 3 * np.maximum(0, (t - 0.25) / 0.75)
-    assert np.allclose(w, want, atol=1e-4)
+    assert root.curl_params == libhair.Curl(3.0, 0.5, 0.25, 0.0)
+    assert np.array_equal(root.gc.twist, twist)  # kept with the cluster, not sampled into W
+    # the child is seen turned about the root's axis by 2 pi 3 (t - 0.25) / 0.75
+    for t, b in zip(ts, before):
+        f = root.frame(t)
+        a0, a1 = (np.arctan2((p - f.position) @ f.binormal, (p - f.position) @ f.normal) for p in (b, kid.eval(0, 0, t)))
+        want = 2 * np.pi * 3 * (t - 0.25) / 0.75
+        assert abs((a1 - a0 - want + np.pi) % (2 * np.pi) - np.pi) < 2e-3
     small.undo()
     assert small.hash == h
+    assert root.curl_params == libhair.Curl(0.0, 0.0, 0.0, 0.0)
     with pytest.raises(libhair.ArgumentError, match="turns = 1000"):
         root.curl(turns=1000)
     with pytest.raises(libhair.ArgumentError, match="ramp"):
         root.curl(ramp=1.0)
+    with pytest.raises(libhair.ArgumentError, match="segments"):
+        root.curl(turns=40)  # 40 segments hold 10 turns
 
 
 def test_paste_copies_the_subtree_style(small):

@@ -14,7 +14,7 @@ SECTION_OF = [
     (("hair_sin", "hair_cos", "hair_acos", "hair_atan2", "hair_expf"), "trig"),
     (("hair_scalp_contour_init",), "tree"),
     (("hair_scalp_",), "scalp"),
-    (("hair_cluster_bind", "hair_cluster_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
+    (("hair_cluster_bind", "hair_cluster_curl", "hair_cluster_get_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
       "hair_cluster_paste", "hair_edit_"), "edit"),
     (("hair_cluster_visible", "hair_select_"), "select"),
     (("hair_cluster_", "hair_gc_", "hair_root_desc_", "hair_subdivide_desc_"), "tree"),

@@ -471,8 +471,9 @@ HAIR_API hair_cluster hair_cluster_first_child(const hair_ctx *ctx, hair_cluster
 HAIR_API hair_cluster hair_cluster_next_sibling(const hair_ctx *ctx, hair_cluster c);
 HAIR_API hair_cluster hair_cluster_prev_sibling(const hair_ctx *ctx, hair_cluster c);
 
-/* Reads every GC parameter. Errors: HAIR_E_ARGUMENT (out NULL),
- * HAIR_E_HANDLE (ctx NULL or c stale). */
+/* Reads every GC parameter (the skeleton before the curls that wind it,
+ * hair_cluster_curl). Errors: HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE
+ * (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_get_gc(const hair_ctx *ctx, hair_cluster c, hair_gc *out);
 
 /* Writes every GC parameter. Validates everything first (finite values,
@@ -489,7 +490,8 @@ HAIR_API hair_result hair_cluster_set_gc(hair_ctx *ctx, hair_cluster c, const ha
 HAIR_API hair_result hair_cluster_get_scalp_contour(const hair_ctx *ctx, hair_cluster c, hair_scalp_contour *out);
 
 /* Equation 4 exactly: V(r,theta,t) = C(t) + r R(theta,t) {cos(th) S_N(t) N(t)
- * + sin(th) S_B(t) B(t)}, th = theta + W(t). For t outside [0,1] the GC
+ * + sin(th) S_B(t) B(t)}, th = theta + W(t), then turned by the curls of
+ * c and its ancestors (hair_cluster_curl) at t. For t outside [0,1] the GC
  * goes on straight along its end tangent with the end's frame, contour,
  * scale and twist (so hair_cluster_bind is exact past the ends too).
  * Errors: HAIR_E_ARGUMENT (out NULL, r, theta or t not finite),
@@ -499,14 +501,17 @@ HAIR_API hair_result hair_cluster_eval(const hair_ctx *ctx, hair_cluster c, floa
 /* The skeleton and its frame at t: frame[0..2] = C(t), [3..5] = T(t),
  * [6..8] = N(t), [9..11] = B(t) (orthonormal, B = T x N). The frame is
  * rotation-minimizing (double reflection, 4 steps per control interval),
- * stored at those steps and carried to t by one more reflection.
+ * stored at those steps and carried to t by one more reflection, then
+ * turned by the curls of c's ancestors; C(t) moves by c's own helix too
+ * (hair_cluster_curl).
  * Errors: HAIR_E_ARGUMENT (frame NULL, t not finite), HAIR_E_HANDLE (ctx
  * NULL or c stale). */
 HAIR_API hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t, float frame[12]);
 
-/* Closest point on the skeleton to p: *t in [0,1] and the distance in cm
- * (a tabulated search refined by Newton steps; appendix C); t and distance
- * may be NULL. Errors: HAIR_E_ARGUMENT (p NULL or not finite),
+/* Closest point on the skeleton's spline through its control points to p
+ * (as hair_cluster_get_gc holds it, before any curl): *t in [0,1] and the
+ * distance in cm (a tabulated search refined by Newton steps; appendix C);
+ * t and distance may be NULL. Errors: HAIR_E_ARGUMENT (p NULL or not finite),
  * HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_closest_point(const hair_ctx *ctx, hair_cluster c, const float p[3], float *t, float *distance);
 
@@ -556,7 +561,8 @@ HAIR_API void hair_strand_desc_init(hair_strand_desc *d);
  * existing roots. One undo step (none when nothing changes): undo brings
  * the former settings back and the next update their strands, bit for bit.
  * Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not initialised,
- * segments, tip_variation or sampling out of range), HAIR_E_CAPACITY
+ * segments, tip_variation or sampling out of range, or fewer segments than
+ * the model's curls need, 4 a turn: hair_cluster_curl), HAIR_E_CAPACITY
  * (count > max_strands), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc);
 HAIR_API void hair_strands_get_desc(const hair_ctx *ctx, hair_strand_desc *out);
@@ -573,8 +579,8 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *   hair_update_range     any threads, disjoint ranges of [0, strand_count):
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
- *                         under 8 KiB) and regenerates its strands in the
- *                         range. It also remakes the reference frames of
+ *                         with the axes of the curls winding it: under 20
+ *                         KiB) and regenerates its strands in the range. It also remakes the reference frames of
  *                         the clusters an edit step moved (a leaf's in the
  *                         range holding its first strand, the others' spread
  *                         evenly over [0, strand_count)), which is most of
@@ -705,7 +711,9 @@ HAIR_API int32_t hair_edit_is_open(const hair_ctx *ctx);
 
 /* (r, theta, t) of a world point relative to a cluster (appendix C):
  * hair_cluster_eval(bind(p)) returns p within 1e-4 cm for points in or near
- * the cluster, and past its ends (t < 0 or > 1 there). theta is corrected
+ * the cluster, and past its ends (t < 0 or > 1 there); under curls, the
+ * curled point's (found by undoing the curls at the t found until t
+ * settles). theta is corrected
  * for S_N, S_B and W; r for the scales too, so the inverse is exact where
  * the paper's r (plain distance over R) is not. Outputs may be NULL.
  * Errors: HAIR_E_ARGUMENT (p NULL or not finite), HAIR_E_HANDLE (ctx NULL
@@ -715,21 +723,37 @@ HAIR_API hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, cons
 typedef struct hair_curl_desc {
     uint32_t struct_size;
     float turns;   /* turns of twist over the skeleton; default 2, |turns| <= 100 */
-    float phase;   /* radians at the start of the curl; |phase| <= 1e3 */
+    float phase;   /* radians: the angle the helix starts at (radius > 0);
+                      |phase| <= 1e3 */
     float ramp;    /* t where the curl starts, rising linearly to the tip; default 0, [0,1) */
     float radius;  /* cm: also wind the skeleton itself into a helix of this
-                      radius around its former self (for a leaf); default 0, [0, 1e3] */
+                      radius around its former self; default 0, [0, 1e3] */
 } hair_curl_desc;
 
 HAIR_API void hair_curl_desc_init(hair_curl_desc *d);
 
-/* Makes a cluster curly through its twist W(t) = phase + 2 pi turns
- * max(0, (t - ramp) / (1 - ramp)), so that its children spiral around its
- * axis (Figure 1, step 2); its followers move with it as in an edit. One
- * undo step. Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not
- * initialised, a field out of its range, or a resulting GC that would not
- * be valid), HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
+/* Makes a cluster curly (eq. 4's twist, Figure 1 step 2): everything it
+ * winds (its own strands, its descendants' skeletons and strands, and with
+ * a radius its own axis, wound into a helix) turns about its axis by
+ * Omega(t) = 2 pi turns max(0, (t - ramp) / (1 - ramp)) at each point's
+ * own t, as binding to it and updating (§5.1) would turn it, so that it
+ * winds exactly `turns` turns however many are asked. The turn is kept
+ * with the cluster, not sampled into its GC: hair_cluster_get_gc and the
+ * descendants' GCs are unchanged (hair_cluster_eval, eval_frame, bind and
+ * the selection see the curled shape), turns = radius = 0 removes it, and
+ * the curls on one branch add up. Roots stay on the scalp (the turn and
+ * the helix start at 0 there). A curl belongs to the sub-tree: clusters
+ * temporarily bound to c follow its edits, not its curl. The strands must
+ * sample every turn: the turns per unit of t of the curls along any branch
+ * through c, sum of |turns| / (1 - ramp), may not exceed segments / 4. One
+ * undo step (none when nothing changes). Errors: HAIR_E_ARGUMENT (ctx
+ * NULL, desc NULL or not initialised, a field out of its range, or more
+ * turns than the strands' segments hold, naming the segments needed),
+ * HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_desc *desc);
+/* The curl of c (turns = radius = 0 for none) into *out. Errors:
+ * HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE (ctx NULL or c stale). */
+HAIR_API hair_result hair_cluster_get_curl(const hair_ctx *ctx, hair_cluster c, hair_curl_desc *out);
 
 /* Temporary binding (§5.1, Figure 12): "these selected clusters are
  * temporarily bound to the binder cluster instead of their parent
