@@ -75,6 +75,7 @@ int app_select(app *a, hair_cluster c, uint32_t cp)
     }
     hair_ctx_get_desc(a->ctx, &d);
     a->sel = c;
+    a->picked_n = 0;
     a->version++;
     a->sel_cp = cp < d.control_points ? cp : d.control_points - 1;
     return 0;
@@ -247,7 +248,9 @@ int app_bind_to_binder(app *a)
 {
     if (need_sel(a, "bind")) return -1;
     if (!a->binder.id) { app_status(a, "bind: choose a binder first"); return -1; }
-    if (hair_cluster_bind_temporary(a->ctx, a->binder, &a->sel, 1) != HAIR_OK) return fail(a, "bind");
+    /* the clusters picked in the scalp panel, or the selected one */
+    if (hair_cluster_bind_temporary(a->ctx, a->binder, a->picked_n ? a->picked : &a->sel, a->picked_n ? a->picked_n : 1) != HAIR_OK)
+        return fail(a, "bind");
     app_after_change(a);
     app_status(a, "cluster %u follows binder %u", a->sel.id, a->binder.id);
     return 0;
@@ -303,13 +306,14 @@ int app_configure_strands(app *a, uint32_t count, uint32_t segments)
 
 /* The contour of a drawn outline: its centroid, and R(theta) where the ray
  * from there at theta last crosses the outline (star-shaped, §4.1). */
-int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length)
+/* A star-shaped contour from a closed outline of n (u,v) points: its
+ * centre the points' mean, R(theta_i) the farthest crossing of the ray
+ * from it at theta_i with the outline. */
+static int contour_from_outline(app *a, const char *what, const float *uv, uint32_t n, hair_scalp_contour *out)
 {
-    hair_root_desc d;
     float cu = 0, cv = 0, R[HAIR_CONTOUR_SAMPLES], sum = 0;
     uint32_t i, j;
-    hair_cluster c;
-    if (n < 3) { app_status(a, "new root: draw a closed outline"); return -1; }
+    if (n < 3) { app_status(a, "%s: draw a closed outline", what); return -1; }
     for (i = 0; i < n; i++) { cu += uv[2 * i]; cv += uv[2 * i + 1]; }
     cu /= (float)n; cv /= (float)n;
     for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) {
@@ -323,21 +327,130 @@ int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float leng
             t = (ax * dy - ay * dx) / den;      /* along the edge */
             if (s > 0 && t >= 0 && t <= 1 && s > best) best = s;
         }
-        if (!(best > 1e-4f)) { app_status(a, "new root: the outline does not surround its centre"); return -1; }
+        if (!(best > 1e-4f)) { app_status(a, "%s: the outline does not surround its centre", what); return -1; }
         R[i] = best;
         sum += best;
     }
+    hair_scalp_contour_init(out);
+    out->center[0] = cu;
+    out->center[1] = cv;
+    out->radius = sum / HAIR_CONTOUR_SAMPLES;
+    for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) out->offsets[i] = R[i] - out->radius;
+    return 0;
+}
+
+int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length)
+{
+    hair_root_desc d;
+    hair_cluster c;
     hair_root_desc_init(&d);
-    d.contour.center[0] = cu;
-    d.contour.center[1] = cv;
-    d.contour.radius = sum / HAIR_CONTOUR_SAMPLES;
-    for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) d.contour.offsets[i] = R[i] - d.contour.radius;
+    if (contour_from_outline(a, "new root", uv, n, &d.contour)) return -1;
     d.length = length;
     if (hair_cluster_create_root(a->ctx, &d, &c) != HAIR_OK) return fail(a, "new root");
     app_select(a, c, a->sel_cp);
     app_after_change(a);
-    app_status(a, "new root cluster %u at (%.2f, %.2f), radius %.3f", c.id, cu, cv, d.contour.radius);
+    app_status(a, "new root cluster %u at (%.2f, %.2f), radius %.3f", c.id, d.contour.center[0], d.contour.center[1], d.contour.radius);
     return 0;
+}
+
+int app_set_contour_from_outline(app *a, const float *uv, uint32_t n)
+{
+    hair_scalp_contour sc;
+    if (need_sel(a, "outline")) return -1;
+    if (contour_from_outline(a, "outline", uv, n, &sc)) return -1;
+    if (hair_cluster_set_scalp_contour(a->ctx, a->sel, &sc) != HAIR_OK) return fail(a, "outline");
+    app_after_change(a);
+    app_status(a, "cluster %u's contour drawn at (%.2f, %.2f), radius %.3f", a->sel.id, sc.center[0], sc.center[1], sc.radius);
+    return 0;
+}
+
+static hair_result contour_edit(app *a, float du, float dv, float scale, float rotate)
+{
+    hair_contour_edit e;
+    hair_contour_edit_init(&e);
+    e.translate[0] = du;
+    e.translate[1] = dv;
+    e.scale = scale;
+    e.rotate = rotate;
+    return hair_cluster_edit_contour(a->ctx, a->sel, &e);
+}
+
+int app_contour_edit(app *a, float du, float dv, float scale, float rotate)
+{
+    if (need_sel(a, "contour")) return -1;
+    if (contour_edit(a, du, dv, scale, rotate) != HAIR_OK) return fail(a, "contour");
+    app_after_change(a);
+    app_status(a, "cluster %u's contour moved by (%.3f, %.3f), scaled %.2f, turned %.2f rad", a->sel.id, du, dv, scale, rotate);
+    return 0;
+}
+
+void app_contour_drag_begin(app *a)
+{
+    a->contour_dragging = 1;
+    a->contour_drag_applied = 0;
+}
+
+int app_contour_drag_step(app *a, float du, float dv, float scale, float rotate)
+{
+    const float *last = a->contour_drag_last;
+    if (!a->contour_dragging || need_sel(a, "contour")) return -1;
+    /* the step standing is replaced: undone, and the whole change from
+     * the start made again (so the drag ends as one undo step) */
+    if (a->contour_drag_applied && hair_undo(a->ctx) != HAIR_OK) return fail(a, "contour");
+    a->contour_drag_applied = 0;
+    if (contour_edit(a, du, dv, scale, rotate) != HAIR_OK) {
+        /* off the scalp: the last step that fitted stands */
+        char why[256];
+        snprintf(why, sizeof why, "%s", hair_ctx_message(a->ctx));
+        if ((last[0] != 0 || last[1] != 0 || last[2] != 1 || last[3] != 0) && contour_edit(a, last[0], last[1], last[2], last[3]) == HAIR_OK)
+            a->contour_drag_applied = 1;
+        app_status(a, "contour: %s", why);
+        app_after_change(a);
+        return -1;
+    }
+    a->contour_drag_applied = du != 0 || dv != 0 || scale != 1 || rotate != 0;
+    a->contour_drag_last[0] = du;
+    a->contour_drag_last[1] = dv;
+    a->contour_drag_last[2] = scale;
+    a->contour_drag_last[3] = rotate;
+    app_after_change(a);
+    return 0;
+}
+
+void app_contour_drag_end(app *a)
+{
+    if (a->contour_dragging && a->contour_drag_applied)
+        app_status(a, "cluster %u's contour moved by (%.3f, %.3f), scaled %.2f, turned %.2f rad", a->sel.id, a->contour_drag_last[0],
+                   a->contour_drag_last[1], a->contour_drag_last[2], a->contour_drag_last[3]);
+    a->contour_dragging = a->contour_drag_applied = 0;
+    a->contour_drag_last[0] = a->contour_drag_last[1] = a->contour_drag_last[3] = 0;
+    a->contour_drag_last[2] = 1;
+}
+
+/* The clusters a scalp selection found become the picked set, the first
+ * the selected cluster. */
+static int picked(app *a, const char *what, hair_result r, uint32_t count)
+{
+    hair_cluster none = {0};
+    if (r != HAIR_OK) return fail(a, what);
+    app_select(a, count ? a->picked[0] : none, a->sel_cp);
+    a->picked_n = count < APP_MAX_PICKED ? count : APP_MAX_PICKED;
+    app_status(a, "%s: %u clusters picked", what, count);
+    return 0;
+}
+
+int app_select_rect(app *a, float u0, float v0, float u1, float v1)
+{
+    uint32_t count = 0;
+    hair_result r = hair_select_rect(a->ctx, u0, v0, u1, v1, a->depth_limit, a->picked, APP_MAX_PICKED, &count);
+    return picked(a, "rectangle", r, count);
+}
+
+int app_select_lasso(app *a, const float *uv, uint32_t n)
+{
+    uint32_t count = 0;
+    hair_result r = hair_select_lasso(a->ctx, uv, n, a->depth_limit, a->picked, APP_MAX_PICKED, &count);
+    return picked(a, "lasso", r, count);
 }
 
 int app_pick(app *a, float px, float py)

@@ -47,6 +47,7 @@ int app_init(app *a, uint32_t max_strands)
     a->sub_count = 4;
     a->sub_rho = 1.4f;
     a->curl_turns = 2;
+    a->contour_drag_last[2] = 1;
     a->width = 512;
     a->height = 512;
     return 0;

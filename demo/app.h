@@ -61,6 +61,8 @@ typedef struct render_settings {
 struct render_cache; /* render_gl.c */
 struct devices;      /* devices.c: 3D mice and pen tablets */
 
+#define APP_MAX_PICKED 1024 /* clusters a rectangle or lasso selection keeps */
+
 typedef struct app {
     hair_ctx *ctx;
     void *ctx_mem;
@@ -90,6 +92,14 @@ typedef struct app {
     float curl_turns, curl_radius;
     hair_cluster copy_source;
     hair_cluster binder;
+    /* clusters picked by a rectangle or lasso in the scalp panel (§5.3);
+     * sel is the first of them */
+    hair_cluster picked[APP_MAX_PICKED];
+    uint32_t picked_n;
+    /* a contour dragged in the scalp panel: each step replaces the last
+     * (undone and done again from the start), so a drag is one undo step */
+    int contour_dragging, contour_drag_applied;
+    float contour_drag_last[4]; /* du, dv, scale, rotate of the step standing */
     int dragging;          /* an edit is open from a mouse drag */
     float drag_start[2];
 
@@ -162,6 +172,19 @@ int app_undo(app *a);
 int app_redo(app *a);
 int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
+/* scalp contours (§4.2 Figure 5, §4.4 Figure 10b): the selected cluster's
+ * moved by (du, dv), scaled and turned about its centre, one undo step;
+ * a drawn outline (n points) made its contour; a drag in the panel as
+ * begin, steps (each the whole change from the start), end */
+int app_contour_edit(app *a, float du, float dv, float scale, float rotate);
+int app_set_contour_from_outline(app *a, const float *uv, uint32_t n);
+void app_contour_drag_begin(app *a);
+int app_contour_drag_step(app *a, float du, float dv, float scale, float rotate);
+void app_contour_drag_end(app *a);
+/* selection in scalp space (§5.3): clusters whose contour centre lies in
+ * the rectangle or inside the lasso of n (u,v) points, depth filter applied */
+int app_select_rect(app *a, float u0, float v0, float u1, float v1);
+int app_select_lasso(app *a, const float *uv, uint32_t n);
 int app_pick(app *a, float px, float py);
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
 int app_rename(app *a, hair_cluster c, const char *name); /* the selected cluster's name, saved with the model */

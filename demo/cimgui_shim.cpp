@@ -94,6 +94,8 @@ void ImDrawList_PushClipRect(ImDrawList *s, ImVec2 a, ImVec2 b, bool in) { s->Pu
 void ImDrawList_PopClipRect(ImDrawList *s) { s->PopClipRect(); }
 
 void ImGuiShim_SetIniFilename(const char *path) { ImGui::GetIO().IniFilename = path; }
+bool ImGuiShim_KeyShift(void) { return ImGui::GetIO().KeyShift; }
+bool ImGuiShim_KeyCtrl(void) { return ImGui::GetIO().KeyCtrl; }
 
 bool cimgui_glfw_init(GLFWwindow *w, bool cb) __asm__("ImGui_ImplGlfw_InitForOpenGL");
 bool cimgui_glfw_init(GLFWwindow *w, bool cb) { return ImGui_ImplGlfw_InitForOpenGL(w, cb); }

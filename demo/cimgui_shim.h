@@ -144,8 +144,11 @@ void ImDrawList_AddPolyline(ImDrawList *self, const ImVec2 *points, int num_poin
 void ImDrawList_PushClipRect(ImDrawList *self, ImVec2 clip_rect_min, ImVec2 clip_rect_max, bool intersect_with_current_clip_rect);
 void ImDrawList_PopClipRect(ImDrawList *self);
 
-/* not in cimgui (which exposes ImGuiIO itself): io.IniFilename = path */
+/* not in cimgui (which exposes ImGuiIO itself): io.IniFilename = path,
+ * and io.KeyShift / io.KeyCtrl */
 void ImGuiShim_SetIniFilename(const char *path);
+bool ImGuiShim_KeyShift(void);
+bool ImGuiShim_KeyCtrl(void);
 
 /* backends (cimgui's imgui_impl_glfw / imgui_impl_opengl2 names) */
 #ifndef CIMGUI_SHIM_DEFINING_BACKENDS /* the shim defines them under asm labels */

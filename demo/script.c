@@ -7,13 +7,19 @@
  *   select root N | child N | parent | next | none | cp K | pick X Y
  *   depth N   falloff F   whole 0|1   collide FLAGS (head avoidance: 1 strands, 2 skeletons, 3 both, 0 off)
  *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
+ *   contour DU DV [SCALE [ROTATE]]   (the selected cluster's scalp contour moved, scaled, turned)
+ *   contour-drag DU DV SCALE ROTATE STEPS   (the same as a drag in the scalp panel: STEPS steps, one undo step)
+ *   outline U V U V U V ...   (the selected cluster's contour drawn: a closed outline of 3..64 points)
+ *   root-outline U V U V U V ...   (a new root cluster of 20 cm drawn so)
+ *   select rect U0 V0 U1 V1 | lasso U V U V U V ...   (clusters picked in scalp space, §5.3)
  *   copy   paste   binder   bind   release   rename NAME   delete   undo   redo
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
- *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N   echo TEXT   quit
+ *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N | expect picked N
+ *   expect undo N (undo steps)   expect contour U V (the selected contour's centre, within 1e-3)   echo TEXT   quit
  *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N
  *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
  */
@@ -26,7 +32,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_ARGS 8
+#define MAX_ARGS 130 /* an outline or a lasso of up to 64 points */
 
 static int tokenize(char *s, char **argv)
 {
@@ -125,8 +131,46 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
             if (app_pick(a, F(2), F(3))) { app_status(a, "select pick: nothing there"); return -1; }
             return 0;
         }
-        app_status(a, "script: select root|child|parent|next|none|cp|pick");
+        if (!strcmp(w, "rect")) return want(a, c, argc, 5) ? -1 : app_select_rect(a, F(2), F(3), F(4), F(5));
+        if (!strcmp(w, "lasso")) {
+            float uv[128];
+            int i;
+            if (argc < 8 || (argc - 2) % 2) {
+                app_status(a, "script: select lasso needs 3 to 64 (u, v) points");
+                return -1;
+            }
+            for (i = 2; i < argc; i++) uv[i - 2] = F(i);
+            return app_select_lasso(a, uv, (uint32_t)(argc - 2) / 2);
+        }
+        app_status(a, "script: select root|child|parent|next|none|cp|pick|rect|lasso");
         return -1;
+    }
+    if (!strcmp(c, "contour")) return want(a, c, argc, 2) ? -1 : app_contour_edit(a, F(1), F(2), argc > 3 ? F(3) : 1.0f, argc > 4 ? F(4) : 0.0f);
+    if (!strcmp(c, "contour-drag")) { /* what a drag in the scalp panel's move mode does */
+        uint32_t n, i;
+        float du, dv, sc, ro;
+        int r = 0;
+        if (want(a, c, argc, 5)) return -1;
+        du = F(1), dv = F(2), sc = F(3), ro = F(4), n = U(5);
+        app_contour_drag_begin(a);
+        for (i = 1; i <= n && !r; i++) {
+            const float w = (float)i / (float)n;
+            r = app_contour_drag_step(a, w * du, w * dv, 1.0f + w * (sc - 1.0f), w * ro);
+            if (frame) frame(a, 0);
+        }
+        app_contour_drag_end(a);
+        return r;
+    }
+    if (!strcmp(c, "outline") || !strcmp(c, "root-outline")) {
+        float uv[128];
+        int i;
+        if (argc < 7 || (argc - 1) % 2) {
+            app_status(a, "script: %s needs 3 to 64 (u, v) points", c);
+            return -1;
+        }
+        for (i = 1; i < argc; i++) uv[i - 1] = F(i);
+        if (!strcmp(c, "root-outline")) return app_create_root_from_outline(a, uv, (uint32_t)(argc - 1) / 2, 20.0f);
+        return app_set_contour_from_outline(a, uv, (uint32_t)(argc - 1) / 2);
     }
     if (!strcmp(c, "depth")) { if (want(a, c, argc, 1)) return -1; a->depth_limit = U(1); render_invalidate(a); return 0; }
     if (!strcmp(c, "falloff")) { if (want(a, c, argc, 1)) return -1; a->falloff = F(1); return 0; }
@@ -194,6 +238,19 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (frame) frame(a, 0);
         return a->pending_ui_shot[0] ? -1 : 0;
     }
+    if (!strcmp(c, "expect") && argc > 1 && !strcmp(argv[1], "contour")) {
+        hair_scalp_contour sc;
+        float u, v;
+        if (want(a, c, argc, 3)) return -1;
+        u = F(2), v = F(3);
+        sc.struct_size = sizeof sc;
+        if (!a->sel.id || hair_cluster_get_scalp_contour(a->ctx, a->sel, &sc) != HAIR_OK) { app_status(a, "expect contour: nothing selected"); return -1; }
+        if (fabsf(sc.center[0] - u) > 1e-3f || fabsf(sc.center[1] - v) > 1e-3f) {
+            app_status(a, "expect contour %g %g: the centre is at (%g, %g)", u, v, sc.center[0], sc.center[1]);
+            return -1;
+        }
+        return 0;
+    }
     if (!strcmp(c, "expect")) {
         long want_v, got;
         hair_model_stats st;
@@ -205,7 +262,12 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else if (!strcmp(argv[1], "clusters")) got = (long)st.clusters;
         else if (!strcmp(argv[1], "selected")) got = a->sel.id != 0;
         else if (!strcmp(argv[1], "reference")) got = (long)a->ref_strands;
-        else { app_status(a, "script: expect modified|clusters|selected|reference"); return -1; }
+        else if (!strcmp(argv[1], "picked")) got = (long)a->picked_n;
+        else if (!strcmp(argv[1], "undo")) {
+            hair_undo_state us;
+            hair_undo_get_state(a->ctx, &us);
+            got = (long)us.undo_steps;
+        } else { app_status(a, "script: expect modified|clusters|selected|reference|picked|undo|contour"); return -1; }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
     }

@@ -1,9 +1,17 @@
 /*
  * The scalp-space view (paper §4.2-4.4, Figures 5, 7 and 10): the unit
  * square of (u, v), the scalp contours of the clusters the depth filter
- * shows, every strand root coloured by its owner; a click selects the
- * cluster there, and in "draw" mode an outline dragged with the mouse
- * becomes a new root cluster (appendix A).
+ * shows, every strand root coloured by its owner. Four modes:
+ *   select   a click selects the cluster there; a drag picks the clusters
+ *            whose contour centre lies in the rectangle (with Shift: in the
+ *            lasso drawn), §5.3
+ *   move     dragging moves the selected cluster's contour over the scalp
+ *            (Figure 5), with Shift scales it, with Ctrl turns it; its
+ *            skeleton, its descendants and the owners follow, and the drag
+ *            is one undo step
+ *   new root an outline drawn becomes a new root cluster (appendix A)
+ *   outline  an outline drawn becomes the selected cluster's contour: the
+ *            user-designed tiling of Figure 10b, drawn by hand
  */
 #include "app.h"
 #include "imgui_c.h"
@@ -33,8 +41,11 @@ static ImU32 *roots_col;
 static uint32_t roots_n, roots_cap, roots_serial = 0xFFFFFFFFu, roots_version;
 static float outline[2 * 4096];
 static uint32_t outline_n;
-static int draw_mode;
+enum { MODE_SELECT, MODE_MOVE, MODE_NEW_ROOT, MODE_OUTLINE };
+static int mode;
 static float new_length = 20.0f;
+static int dragging, lasso;
+static float drag_start[2], drag_last[4];
 
 static void refresh_roots(app *a)
 {
@@ -80,10 +91,104 @@ static void contour(app *a, ImDrawList *dl, ImVec2 o, float size, hair_cluster c
     ImDrawList_AddPolyline(dl, pts, HAIR_CONTOUR_SAMPLES + 1, col, 0, thick);
 }
 
+/* Appends (u,v) to the outline being drawn when it moved far enough. */
+static void add_outline_point(float u, float v)
+{
+    u = u < 0 ? 0 : (u > 1 ? 1 : u);
+    v = v < 0 ? 0 : (v > 1 ? 1 : v);
+    if (outline_n >= 4096) return;
+    if (outline_n && fabsf(u - outline[2 * outline_n - 2]) + fabsf(v - outline[2 * outline_n - 1]) <= 0.004f) return;
+    outline[2 * outline_n] = u;
+    outline[2 * outline_n + 1] = v;
+    outline_n++;
+}
+
+static void draw_outline(ImDrawList *dl, ImVec2 o, float size, int closed)
+{
+    uint32_t i;
+    for (i = 1; i < outline_n; i++)
+        ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * i - 2], o.y + size * outline[2 * i - 1]), v2(o.x + size * outline[2 * i], o.y + size * outline[2 * i + 1]),
+                           rgba(255, 200, 0, 255), 2.0f);
+    if (closed && outline_n > 2)
+        ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * outline_n - 2], o.y + size * outline[2 * outline_n - 1]), v2(o.x + size * outline[0], o.y + size * outline[1]),
+                           rgba(255, 200, 0, 120), 1.0f);
+}
+
+/* A click: the cluster owning the strands there, at the depth shown. */
+static void click_select(app *a, float u, float v)
+{
+    hair_cluster owner;
+    if (hair_strands_find_owner(a->ctx, u, v, &owner, NULL, NULL) == HAIR_OK) {
+        hair_cluster_info ci;
+        ci.struct_size = sizeof ci;
+        while (a->depth_limit && hair_cluster_get_info(a->ctx, owner, &ci) == HAIR_OK && ci.depth >= a->depth_limit) owner = ci.parent;
+        app_select(a, owner, a->sel_cp);
+    }
+}
+
+/* The mouse over the canvas at (u, v) while the canvas item is `active`. */
+static void interact(app *a, ImDrawList *dl, ImVec2 o, float size, float u, float v, int active)
+{
+    if (active && !dragging) {
+        dragging = 1;
+        drag_start[0] = u;
+        drag_start[1] = v;
+        lasso = demo_imgui_shift();
+        outline_n = 0;
+        drag_last[0] = drag_last[1] = drag_last[3] = 0;
+        drag_last[2] = 1;
+        if (mode == MODE_MOVE) app_contour_drag_begin(a);
+    }
+    if (mode == MODE_SELECT && dragging) {
+        if (lasso) {
+            if (active) add_outline_point(u, v);
+            draw_outline(dl, o, size, 1);
+        } else {
+            ImDrawList_AddRect(dl, v2(o.x + size * drag_start[0], o.y + size * drag_start[1]), v2(o.x + size * u, o.y + size * v), rgba(255, 200, 0, 255), 0, 0, 1.5f);
+        }
+        if (!active) {
+            if (fabsf(u - drag_start[0]) + fabsf(v - drag_start[1]) < 0.005f) click_select(a, u, v);
+            else if (lasso && outline_n >= 3) app_select_lasso(a, outline, outline_n);
+            else if (!lasso) app_select_rect(a, drag_start[0], drag_start[1], u, v);
+        }
+    }
+    if (mode == MODE_MOVE && dragging) {
+        /* drag: move; Shift: up and down scale; Ctrl: left and right turn */
+        float du = u - drag_start[0], dv = v - drag_start[1], scale = 1, rotate = 0;
+        if (demo_imgui_shift()) {
+            scale = expf(-4.0f * dv);
+            du = dv = 0;
+        } else if (demo_imgui_ctrl()) {
+            rotate = 6.2831853f * du;
+            du = dv = 0;
+        }
+        if (active && (du != drag_last[0] || dv != drag_last[1] || scale != drag_last[2] || rotate != drag_last[3])) {
+            app_contour_drag_step(a, du, dv, scale, rotate);
+            drag_last[0] = du;
+            drag_last[1] = dv;
+            drag_last[2] = scale;
+            drag_last[3] = rotate;
+        }
+        if (!active) app_contour_drag_end(a);
+    }
+    if ((mode == MODE_NEW_ROOT || mode == MODE_OUTLINE) && dragging) {
+        if (active) add_outline_point(u, v);
+        draw_outline(dl, o, size, 0);
+        if (!active && outline_n) {
+            if (mode == MODE_NEW_ROOT) app_create_root_from_outline(a, outline, outline_n, new_length);
+            else app_set_contour_from_outline(a, outline, outline_n);
+        }
+    }
+    if (!active) {
+        dragging = 0;
+        outline_n = 0;
+    }
+}
+
 void ui_scalp(app *a)
 {
     igSetNextWindowPos(v2((float)a->width - 330, 460), ImGuiCond_FirstUseEver, v2(0, 0));
-    igSetNextWindowSize(v2(320, 400), ImGuiCond_FirstUseEver);
+    igSetNextWindowSize(v2(320, 420), ImGuiCond_FirstUseEver);
     if (igBegin("Scalp", NULL, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         ImVec2 o, avail, m;
         ImDrawList *dl;
@@ -91,12 +196,17 @@ void ui_scalp(app *a)
         uint32_t i;
         hair_cluster stack[HAIR_MAX_DEPTH + 1];
         int sp = 0;
-        bool dm = draw_mode != 0;
-        if (igCheckbox("draw a new root cluster", &dm)) draw_mode = dm;
-        if (draw_mode) {
-            igSameLine(0, -1);
-            igSliderFloat("length", &new_length, 2, 60, "%.0f cm", 0);
-        }
+        igRadioButton_IntPtr("select", &mode, MODE_SELECT);
+        igSameLine(0, -1);
+        igRadioButton_IntPtr("move", &mode, MODE_MOVE);
+        igSameLine(0, -1);
+        igRadioButton_IntPtr("new root", &mode, MODE_NEW_ROOT);
+        igSameLine(0, -1);
+        igRadioButton_IntPtr("outline", &mode, MODE_OUTLINE);
+        if (mode == MODE_SELECT) igText("click: pick; drag: rectangle; Shift: lasso");
+        if (mode == MODE_MOVE) igText("drag: move; Shift: scale; Ctrl: turn");
+        if (mode == MODE_OUTLINE) igText("draw the selected cluster's new contour");
+        if (mode == MODE_NEW_ROOT) igSliderFloat("length", &new_length, 2, 60, "%.0f cm", 0);
         igGetCursorScreenPos(&o);
         igGetContentRegionAvail(&avail);
         size = avail.x < avail.y ? avail.x : avail.y;
@@ -119,37 +229,10 @@ void ui_scalp(app *a)
             contour(a, dl, o, size, c, rgba(60, 220, 60, 200), 1.0f);
             if (sp <= HAIR_MAX_DEPTH) stack[sp++] = hair_cluster_first_child(a->ctx, c);
         }
+        for (i = 0; i < a->picked_n; i++) contour(a, dl, o, size, a->picked[i], rgba(255, 200, 0, 255), 1.5f);
         if (a->sel.id) contour(a, dl, o, size, a->sel, rgba(255, 255, 255, 255), 2.0f);
         igGetMousePos(&m);
-        if (draw_mode) {
-            if (igIsItemActive() && outline_n < 4096) {
-                float u = (m.x - o.x) / size, v = (m.y - o.y) / size;
-                u = u < 0 ? 0 : (u > 1 ? 1 : u);
-                v = v < 0 ? 0 : (v > 1 ? 1 : v);
-                if (!outline_n || fabsf(u - outline[2 * outline_n - 2]) + fabsf(v - outline[2 * outline_n - 1]) > 0.004f) {
-                    outline[2 * outline_n] = u;
-                    outline[2 * outline_n + 1] = v;
-                    outline_n++;
-                }
-            }
-            for (i = 1; i < outline_n; i++)
-                ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * i - 2], o.y + size * outline[2 * i - 1]),
-                                   v2(o.x + size * outline[2 * i], o.y + size * outline[2 * i + 1]), rgba(255, 200, 0, 255), 2.0f);
-            if (!igIsItemActive() && outline_n) {
-                app_create_root_from_outline(a, outline, outline_n, new_length);
-                outline_n = 0;
-            }
-        } else if (igIsItemClicked(ImGuiMouseButton_Left)) {
-            hair_cluster owner;
-            float u = (m.x - o.x) / size, v = (m.y - o.y) / size;
-            if (hair_strands_find_owner(a->ctx, u, v, &owner, NULL, NULL) == HAIR_OK) {
-                hair_cluster_info ci;
-                ci.struct_size = sizeof ci;
-                while (a->depth_limit && hair_cluster_get_info(a->ctx, owner, &ci) == HAIR_OK && ci.depth >= a->depth_limit)
-                    owner = ci.parent;
-                app_select(a, owner, a->sel_cp);
-            }
-        }
+        interact(a, dl, o, size, (m.x - o.x) / size, (m.y - o.y) / size, igIsItemActive());
         ImDrawList_PopClipRect(dl);
     }
     igEnd();

@@ -27,6 +27,7 @@ static void abi_struct_sizes(void)
     CHECK(hair_abi_struct_size(HAIR_STRUCT_EDIT_DESC) == sizeof(hair_edit_desc));
     CHECK(hair_abi_struct_size(HAIR_STRUCT_EDIT_PARAMS) == sizeof(hair_edit_params));
     CHECK(hair_abi_struct_size(HAIR_STRUCT_CURL_DESC) == sizeof(hair_curl_desc));
+    CHECK(hair_abi_struct_size(HAIR_STRUCT_CONTOUR_EDIT) == sizeof(hair_contour_edit));
     CHECK(hair_abi_struct_size(HAIR_STRUCT_UNDO_STATE) == sizeof(hair_undo_state));
     CHECK(hair_abi_struct_size(HAIR_STRUCT_PICK) == sizeof(hair_pick));
     CHECK(hair_abi_struct_size(0) == 0);

@@ -69,60 +69,58 @@ static void edit_bind_round_trip(void)
     CHECK_MSG(worst < 1e-4, "round trip off by %.3g cm", worst);
 }
 
-/* Moving a root's whole skeleton, roots included, moves every descendant's
- * control points and their strands (but for the strand roots, which stay on
- * the scalp by eq. 5, and the first spline segment) by the same vector. */
+/* Moving a root's whole skeleton, roots included (move_root), slides its
+ * root over the scalp and translates the skeleton with it; every
+ * descendant's control points but the root move by the same vector, their
+ * roots slide onto the scalp under their contours' new centres (eq. 5). */
 static void edit_translate_moves_descendants(void)
 {
     hair_ctx *ctx = test_ctx_example(2);
     hair_cluster c, list[64];
-    hair_gc before[64];
+    hair_gc before[64], g0, g1;
     hair_edit_desc ed;
     hair_strands_view v;
-    float *copy;
     const float d[3] = {1.5f, -2.0f, 0.75f};
+    float D[3];
     uint32_t n, i, k, j;
-    size_t fl;
     CHECK(ctx);
     c = first_root_with_children(ctx);
     n = below(ctx, c, list, 64);
     for (i = 0; i < n; i++) CHECK_OK(hair_cluster_get_gc(ctx, list[i], &before[i]));
-    hair_strands_get_view(ctx, &v);
-    fl = (size_t)v.strand_count * v.vertices_per_strand * 3;
-    copy = malloc(fl * sizeof(float));
-    CHECK(copy);
-    memcpy(copy, v.positions, fl * sizeof(float));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
     hair_edit_desc_init(&ed);
     ed.whole = 1;
-    ed.move_root = 1; /* a pure translation of the root's skeleton */
+    ed.move_root = 1;
     CHECK_OK(hair_edit_begin(ctx, c, &ed));
     CHECK_OK(hair_edit_move(ctx, 0.3f, 0.3f, 0.3f)); /* steps do not accumulate */
     CHECK_OK(hair_edit_move(ctx, d[0], d[1], d[2]));
     CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
+    /* the root landed on the scalp; the skeleton went with it */
+    for (j = 0; j < 3; j++) D[j] = g1.points[0][j] - g0.points[0][j];
+    CHECK(dist3(g1.points[0], g0.points[0]) > 1.0);
+    for (k = 1; k < g1.control_points; k++)
+        for (j = 0; j < 3; j++) CHECK_NEAR(g1.points[k][j] - g0.points[k][j], D[j], 1e-4);
     for (i = 0; i < n; i++) {
         hair_gc g;
+        hair_scalp_contour sc;
+        float p[3];
         CHECK_OK(hair_cluster_get_gc(ctx, list[i], &g));
-        for (k = 0; k < g.control_points; k++)
-            for (j = 0; j < 3; j++) CHECK_NEAR(g.points[k][j] - before[i].points[k][j], d[j], 2e-4);
+        for (k = 1; k < g.control_points; k++)
+            for (j = 0; j < 3; j++) CHECK_NEAR(g.points[k][j] - before[i].points[k][j], D[j], 2e-4);
+        CHECK_OK(hair_cluster_get_scalp_contour(ctx, list[i], &sc));
+        CHECK_OK(hair_scalp_eval(ctx, sc.center[0], sc.center[1], p, NULL));
+        CHECK(dist3(p, g.points[0]) < 1e-4);
     }
     CHECK_OK(hair_update(ctx));
     hair_strands_get_view(ctx, &v);
-    for (i = 0; i < n; i++) {
-        hair_cluster_info info;
-        uint32_t s;
-        CHECK_OK(hair_cluster_get_info(ctx, list[i], &info));
-        for (s = info.first_strand; s < info.first_strand + info.strand_count; s++) {
-            const float *a = copy + (size_t)s * v.vertices_per_strand * 3, *b = v.positions + (size_t)s * v.vertices_per_strand * 3;
-            CHECK(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]); /* the root stays on the scalp */
-            /* vertices whose spline window no longer includes the root */
-            for (j = 12; j < v.vertices_per_strand; j++) {
-                CHECK_NEAR(b[3 * j] - a[3 * j], d[0], 5e-4);
-                CHECK_NEAR(b[3 * j + 1] - a[3 * j + 1], d[1], 5e-4);
-                CHECK_NEAR(b[3 * j + 2] - a[3 * j + 2], d[2], 5e-4);
-            }
-        }
+    for (i = 0; i < v.strand_count; i++) {
+        hair_strand_info info;
+        float root[3];
+        CHECK_OK(hair_strand_get_info(ctx, i, &info));
+        CHECK_OK(hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], root, NULL));
+        CHECK(dist3(root, v.positions + (size_t)3 * i * v.vertices_per_strand) < 1e-4);
     }
-    free(copy);
 }
 
 /* A twist of pi/2 rotates the children's offsets from a straight parent's
@@ -342,7 +340,7 @@ static void edit_temporary_binding(void)
     hair_cluster binder, a, b, both[2], kids[4];
     hair_subdivide_desc sd;
     hair_edit_desc ed;
-    hair_gc ga0, gb0, gk0, ga1, gb1, gk1;
+    hair_gc ga0, gb0, gk0, ga1, gb1, gk1, gbinder0, gbinder1;
     uint32_t k;
     int j;
     CHECK(ctx);
@@ -362,15 +360,19 @@ static void edit_temporary_binding(void)
     hair_edit_desc_init(&ed);
     ed.whole = 1;
     ed.move_root = 1;
+    CHECK_OK(hair_cluster_get_gc(ctx, binder, &gbinder0));
     CHECK_OK(hair_edit_begin(ctx, binder, &ed));
     CHECK_OK(hair_edit_move(ctx, 2.0f, -1.0f, 0.5f));
     CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, binder, &gbinder1));
     CHECK_OK(hair_cluster_get_gc(ctx, a, &ga1));
     CHECK_OK(hair_cluster_get_gc(ctx, b, &gb1));
     CHECK_OK(hair_cluster_get_gc(ctx, kids[1], &gk1));
     for (k = 1; k < ga1.control_points; k++)
         for (j = 0; j < 3; j++) {
-            const float d[3] = {2.0f, -1.0f, 0.5f};
+            /* the binder's root slid over the scalp, its skeleton with it */
+            const float d[3] = {gbinder1.points[0][0] - gbinder0.points[0][0], gbinder1.points[0][1] - gbinder0.points[0][1],
+                                gbinder1.points[0][2] - gbinder0.points[0][2]};
             CHECK_NEAR(ga1.points[k][j] - ga0.points[k][j], d[j], 3e-4);
             CHECK_NEAR(gb1.points[k][j] - gb0.points[k][j], d[j], 3e-4);
             CHECK_NEAR(gk1.points[k][j] - gk0.points[k][j], d[j], 3e-4);

@@ -36,7 +36,7 @@ static float frand(uint32_t *seed, float lo, float hi)
 static int random_change(hair_ctx *ctx, uint32_t *seed)
 {
     hair_cluster c = random_cluster(ctx, seed), o = random_cluster(ctx, seed);
-    uint32_t op = lcg(seed) % 11;
+    uint32_t op = lcg(seed) % 13;
     hair_result r = HAIR_E_ARGUMENT;
     if (!c.id) op = 8;
     switch (op) {
@@ -109,12 +109,119 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         r = hair_cluster_create_root(ctx, &rd, NULL);
         break;
     }
+    case 11: {
+        /* a scalp contour moved, scaled and turned (refused when it would
+         * leave the scalp) */
+        hair_contour_edit e;
+        hair_contour_edit_init(&e);
+        e.translate[0] = frand(seed, -0.08f, 0.08f);
+        e.translate[1] = frand(seed, -0.08f, 0.08f);
+        e.scale = frand(seed, 0.8f, 1.25f);
+        e.rotate = frand(seed, -0.8f, 0.8f);
+        r = hair_cluster_edit_contour(ctx, c, &e);
+        break;
+    }
+    case 12: {
+        /* a drawn outline */
+        hair_scalp_contour sc;
+        uint32_t i;
+        hair_scalp_contour_init(&sc);
+        sc.center[0] = frand(seed, 0.2f, 0.8f);
+        sc.center[1] = frand(seed, 0.2f, 0.8f);
+        sc.radius = frand(seed, 0.04f, 0.12f);
+        for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) sc.offsets[i] = sc.radius * frand(seed, -0.3f, 0.3f);
+        r = hair_cluster_set_scalp_contour(ctx, c, &sc);
+        break;
+    }
     default:
         if (lcg(seed) % 2) r = hair_cluster_bind_temporary(ctx, c, &o, 1);
         else r = hair_cluster_release_temporary(ctx, c);
         break;
     }
     return r == HAIR_OK;
+}
+
+/* The largest distance (cm) of a strand's first vertex from S(u,v) at its
+ * root, and of a cluster's control point 0 from S at its contour's centre:
+ * hair grows from the scalp (eq. 5, §4.2). */
+static double roots_off_scalp(hair_ctx *ctx, double *clusters_off)
+{
+    hair_strands_view v;
+    hair_cluster stack[4096], k;
+    uint32_t i, top = 0;
+    double worst = 0, worst_c = 0;
+    hair_strands_get_view(ctx, &v);
+    for (i = 0; i < v.strand_count; i++) {
+        hair_strand_info info;
+        float p[3];
+        const float *q = v.positions + (size_t)3 * i * v.vertices_per_strand;
+        double d;
+        hair_strand_get_info(ctx, i, &info);
+        hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], p, NULL);
+        d = sqrt((double)(p[0] - q[0]) * (p[0] - q[0]) + (double)(p[1] - q[1]) * (p[1] - q[1]) + (double)(p[2] - q[2]) * (p[2] - q[2]));
+        if (d > worst) worst = d;
+    }
+    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k;
+    while (top) {
+        hair_cluster s = stack[--top];
+        hair_scalp_contour sc;
+        hair_gc g;
+        float p[3];
+        double d;
+        hair_cluster_get_scalp_contour(ctx, s, &sc);
+        hair_cluster_get_gc(ctx, s, &g);
+        hair_scalp_eval(ctx, sc.center[0], sc.center[1], p, NULL);
+        d = sqrt((double)(p[0] - g.points[0][0]) * (p[0] - g.points[0][0]) + (double)(p[1] - g.points[0][1]) * (p[1] - g.points[0][1]) +
+                 (double)(p[2] - g.points[0][2]) * (p[2] - g.points[0][2]));
+        if (d > worst_c) worst_c = d;
+        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
+            if (top < 4096) stack[top++] = k;
+    }
+    if (clusters_off) *clusters_off = worst_c;
+    return worst;
+}
+
+/* After every change of a random sequence (and every undo and redo),
+ * updated: every strand's first vertex lies within 1e-4 cm of S(u,v) at
+ * its root, every cluster's control point 0 on S at its contour's centre. */
+static void undo_random_sequence_roots_on_scalp(void)
+{
+    hair_ctx_desc d;
+    hair_ctx *ctx;
+    hair_example_desc ex;
+    uint32_t seed = 20261216u, steps = 0, guard = 0, i;
+    double worst = 0, worst_c = 0, c_off;
+    hair_ctx_desc_init(&d);
+    d.max_clusters = 2000;
+    d.max_strands = 2000;
+    d.max_segments = 12;
+    d.undo_bytes = 128u << 20;
+    ctx = test_ctx_new(&d);
+    CHECK(ctx);
+    hair_example_desc_init(&ex);
+    ex.roots = 8;
+    ex.children = 3;
+    ex.strands = 2000;
+    ex.segments = 12;
+    CHECK_OK(hair_example_build(ctx, &ex));
+    while (steps < 150 && guard++ < 2000) {
+        double w;
+        if (!random_change(ctx, &seed)) continue;
+        steps++;
+        CHECK_OK(hair_update(ctx));
+        w = roots_off_scalp(ctx, &c_off);
+        CHECK_MSG(w < 1e-4 && c_off < 1e-4, "change %u: a strand's root is %g cm off the scalp, a cluster's %g", steps, w, c_off);
+        if (w > worst) worst = w;
+        if (c_off > worst_c) worst_c = c_off;
+    }
+    CHECK(steps >= 100);
+    for (i = 0; i < steps; i++) {
+        if (hair_undo(ctx) != HAIR_OK) break;
+        CHECK_OK(hair_update(ctx));
+        CHECK(roots_off_scalp(ctx, &c_off) < 1e-4 && c_off < 1e-4);
+    }
+    printf("  undo: %u random changes: strand roots within %.2g cm of the scalp, cluster roots within %.2g cm\n", steps, worst, worst_c);
+    test_ctx_free(ctx);
 }
 
 static void undo_random_sequence_exact(void)
@@ -464,6 +571,7 @@ static void undo_strands_configure(void)
 const test_case undo_tests[] = {
     {"undo_nothing_changed_keeps_redo", undo_nothing_changed_keeps_redo},
     {"undo_strands_configure", undo_strands_configure},
+    {"undo_random_sequence_roots_on_scalp", undo_random_sequence_roots_on_scalp},
     {"undo_random_sequence_exact", undo_random_sequence_exact},
     {"undo_handles_and_redo_branch", undo_handles_and_redo_branch},
     {"undo_journal_bounded", undo_journal_bounded},

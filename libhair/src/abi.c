@@ -29,6 +29,7 @@ HAIR__STATIC_ASSERT(model_stats_size, sizeof(hair_model_stats) == 36);
 HAIR__STATIC_ASSERT(edit_desc_size, sizeof(hair_edit_desc) == 20);
 HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
+HAIR__STATIC_ASSERT(contour_edit_size, sizeof(hair_contour_edit) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
 /* io (model_io.c) */
@@ -89,6 +90,7 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CPT_STATS: return (uint32_t)sizeof(hair_cpt_stats);
     case HAIR_STRUCT_SCALP_FIT_DESC: return (uint32_t)sizeof(hair_scalp_fit_desc);
     case HAIR_STRUCT_PREVIEW_DESC: return (uint32_t)sizeof(hair_preview_desc);
+    case HAIR_STRUCT_CONTOUR_EDIT: return (uint32_t)sizeof(hair_contour_edit);
     default: return 0;
     }
 }
@@ -188,6 +190,10 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, phase),
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, ramp),
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, radius),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, struct_size),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, translate),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, scale),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, rotate),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, struct_size),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, undo_steps),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, redo_steps),

@@ -29,6 +29,7 @@
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
+#include "scalp.h"
 #include "tree.h"
 #include "trig.h"
 #include "vec.h"
@@ -165,8 +166,30 @@ void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int mo
     if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
 }
 
+/* Where control point 0 of slot, moved to p by an edit with move_root,
+ * lands: the scalp point nearest to p, searched from slot's contour centre
+ * (hair grows from the scalp, eq. 5, §4.2: a root dragged in 3D slides
+ * over it). p becomes S(uv). */
+static void root_on_scalp(const hair_ctx *ctx, uint32_t slot, float p[3], float uv[2])
+{
+    hair__scalp_project(ctx, p, ctx->scalp_contours[slot].center, uv);
+    hair__scalp_eval(ctx, uv[0], uv[1], p, 0, 0);
+}
+
+/* Moves slot's scalp contour (its shape kept) to centre uv; the slot has
+ * been touched. The strands' owners follow at the next update. */
+static void move_contour(hair_ctx *ctx, uint32_t slot, const float uv[2])
+{
+    hair__scalp_contour *sc = &ctx->scalp_contours[slot];
+    if (uv[0] == sc->center[0] && uv[1] == sc->center[1]) return;
+    sc->center[0] = uv[0];
+    sc->center[1] = uv[1];
+    hair__scalp_contour_box(sc);
+    ctx->owners_dirty = 1;
+}
+
 /* Moves the bound clusters to follow slot's current GC (an edit step);
- * their control point 0 too when move_roots. */
+ * their control point 0 too when move_roots, slid onto the scalp. */
 static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
 {
     const int offsets_hold = same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K);
@@ -175,8 +198,12 @@ static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
         hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, offsets_hold, &ctx->gcs[s]);
-        /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
-        if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[s].points[1], ctx->K - 1, 3);
+        if (move_roots) {
+            float uv[2];
+            root_on_scalp(ctx, s, ctx->gcs[s].points[0], uv);
+            move_contour(ctx, s, uv);
+        }
+        hair__gc_keep_out(ctx, &ctx->gcs[s]); /* §5.4, eq. 6 */
         /* the frames are made again by the update's ranges, in parallel
          * (a leaf's while its strands are): they were most of a drag step */
         ctx->nodes[s].flags |= HAIR__NODE_FRAMES_STALE | HAIR__NODE_DIRTY;
@@ -274,8 +301,7 @@ static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_root
 {
     hair__touch(ctx, slot);
     ctx->gcs[slot] = *g;
-    /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
-    if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
+    hair__gc_keep_out(ctx, &ctx->gcs[slot]); /* §5.4, eq. 6 */
     hair__gc_frames(ctx, slot);
     update_followers(ctx, slot, move_roots);
     /* only what moved regenerates: the cluster and its followers (a
@@ -289,6 +315,7 @@ hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
     hair_gc g;
     hair_result r;
     uint32_t j, i, levels[HAIR_MAX_DEPTH];
+    float uv[2];
     int curled;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
@@ -318,7 +345,25 @@ hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
         for (i = 0; i < HAIR__CS; i++) g.offsets[j][i] *= rs;
         g.twist[j] += w * p.twist;
     }
+    if (ctx->edit_desc.move_root) {
+        /* the root lands on the scalp; the points the edit moves at least
+         * as much as the root go with its landing (so a whole skeleton
+         * dragged by its root keeps its shape), the others in proportion */
+        const float w0 = falloff_weight(&ctx->edit_desc, 0);
+        float want[3], d[3];
+        memcpy(want, g.points[0], sizeof want);
+        root_on_scalp(ctx, ctx->edit_slot, g.points[0], uv);
+        for (i = 0; i < 3; i++) d[i] = g.points[0][i] - want[i];
+        for (j = 1; j < ctx->K && w0 > 0; j++) {
+            const float w = falloff_weight(&ctx->edit_desc, j), f = w >= w0 ? 1.0f : w / w0;
+            for (i = 0; i < 3; i++) g.points[j][i] += f * d[i];
+        }
+    }
     if ((r = hair__gc_validate(ctx, &g, ctx->K, "hair_edit_apply")) != HAIR_OK) return r;
+    if (ctx->edit_desc.move_root) {
+        hair__touch(ctx, ctx->edit_slot);
+        move_contour(ctx, ctx->edit_slot, uv);
+    }
     commit(ctx, ctx->edit_slot, &g, ctx->edit_desc.move_root);
     return HAIR_OK;
 }

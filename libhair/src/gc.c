@@ -23,6 +23,7 @@
  * tabulating it are those hair__gc_frames makes, bit for bit.
  */
 #include "gc.h"
+#include "geom.h"
 #include "trig.h"
 #include "vec.h"
 
@@ -367,6 +368,11 @@ hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, cons
             return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is parallel to the skeleton's first tangent", what);
     }
     return HAIR_OK;
+}
+
+void hair__gc_keep_out(const hair_ctx *ctx, hair_gc *g)
+{
+    if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, g->points[1], ctx->K - 1, 3);
 }
 
 void hair_gc_init(hair_gc *gc)

@@ -57,6 +57,10 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *fr
 void hair__gc_tabulate_axes(const hair_ctx *ctx, uint32_t slot, float *tab);
 /* The Catmull-Rom weights of every table sample (ctx->table_weights). */
 void hair__gc_table_weights(hair_ctx *ctx);
+/* §5.4, eq. 6 on control points k >= 1 when skeleton avoidance is on
+ * (hair_collision_set, HAIR_COLLIDE_SKELETONS): a skeleton made or moved
+ * is kept out of the head; its root stays on the scalp. */
+void hair__gc_keep_out(const hair_ctx *ctx, hair_gc *g);
 /* Checks a GC given by the caller; the message names `what` and the field. */
 hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, const char *what);
 /* Appendix C: (r, theta, t) of p relative to the GC of slot. samples: the

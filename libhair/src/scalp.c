@@ -142,6 +142,40 @@ hair_result hair_scalp_get_grid(const hair_ctx *ctx, uint32_t *cols, uint32_t *r
     return HAIR_OK;
 }
 
+/* The (u,v) of [0,1]^2 whose S(u,v) is nearest to p: Gauss-Newton steps
+ * on |S(u,v) - p|^2 from `start` (the contour's centre before a drag
+ * step: the nearest minimum to it), each clamped into [0,1]^2. */
+void hair__scalp_project(const hair_ctx *ctx, const float p[3], const float start[2], float uv[2])
+{
+    float u = start[0], v = start[1];
+    int it;
+    for (it = 0; it < 16; it++) {
+        float S[3], a[3], b[3], r[3], aa, ab, bb, ra, rb, det, du, dv;
+        hair__scalp_eval(ctx, u, v, S, a, b);
+        r[0] = p[0] - S[0];
+        r[1] = p[1] - S[1];
+        r[2] = p[2] - S[2];
+        aa = hair__dot3(a, a);
+        ab = hair__dot3(a, b);
+        bb = hair__dot3(b, b);
+        ra = hair__dot3(r, a);
+        rb = hair__dot3(r, b);
+        det = aa * bb - ab * ab;
+        if (!(det > 1e-20f)) break;
+        du = (bb * ra - ab * rb) / det;
+        dv = (aa * rb - ab * ra) / det;
+        u += du;
+        v += dv;
+        if (u < 0) u = 0;
+        if (u > 1) u = 1;
+        if (v < 0) v = 0;
+        if (v > 1) v = 1;
+        if (du * du + dv * dv < 1e-14f) break;
+    }
+    uv[0] = u;
+    uv[1] = v;
+}
+
 /* ---- scalp-space contours ---------------------------------------------- */
 
 float hair__scalp_contour_radius(const hair__scalp_contour *c, float theta)
@@ -162,6 +196,28 @@ void hair__scalp_contour_box(hair__scalp_contour *c)
     c->box[3] = c->center[1] + rmax;
 }
 
+/* Appendix A's world contour of a scalp contour at its root: each scalp
+ * sample R_i = S(u_c + R'cos, v_c + R'sin), projected on the plane through
+ * P0 = S(u_c, v_c) with normal N0; R''_i = |R^_i - P0|. */
+void hair__scalp_world_radii(const hair_ctx *ctx, const hair__scalp_contour *sc, float dist[HAIR__CS])
+{
+    float P0[3], Su[3], Sv[3], N0[3];
+    uint32_t i;
+    hair__scalp_eval(ctx, sc->center[0], sc->center[1], P0, Su, Sv);
+    hair__cross3(Su, Sv, N0);
+    hair__normalize3(N0);
+    for (i = 0; i < HAIR__CS; i++) {
+        float th = HAIR__TWO_PI * (float)i / HAIR__CS, s, c, Ri[3], d[3], h;
+        float rs = sc->radius + sc->offsets[i];
+        hair__sincos(th, &s, &c);
+        hair__scalp_eval(ctx, sc->center[0] + rs * c, sc->center[1] + rs * s, Ri, 0, 0);
+        d[0] = Ri[0] - P0[0]; d[1] = Ri[1] - P0[1]; d[2] = Ri[2] - P0[2];
+        h = hair__dot3(d, N0);
+        d[0] -= h * N0[0]; d[1] -= h * N0[1]; d[2] -= h * N0[2];
+        dist[i] = sqrtf(hair__dot3(d, d));
+    }
+}
+
 /* Appendix A: the root cluster's GC from its scalp contour. */
 void hair__gc_from_scalp(const hair_ctx *ctx, const hair__scalp_contour *sc, float length, hair_gc *gc)
 {
@@ -179,19 +235,8 @@ void hair__gc_from_scalp(const hair_ctx *ctx, const hair__scalp_contour *sc, flo
         gc->points[k][1] = P0[1] + step * N0[1];
         gc->points[k][2] = P0[2] + step * N0[2];
     }
-    /* World contour: each scalp sample R_i = S(u_c + R'cos, v_c + R'sin),
-     * projected on the plane through P0 with normal N0; R''_i = |R^_i - P0|. */
-    for (i = 0; i < HAIR__CS; i++) {
-        float th = HAIR__TWO_PI * (float)i / HAIR__CS, s, c, Ri[3], d[3], h;
-        float rs = sc->radius + sc->offsets[i];
-        hair__sincos(th, &s, &c);
-        hair__scalp_eval(ctx, sc->center[0] + rs * c, sc->center[1] + rs * s, Ri, 0, 0);
-        d[0] = Ri[0] - P0[0]; d[1] = Ri[1] - P0[1]; d[2] = Ri[2] - P0[2];
-        h = hair__dot3(d, N0);
-        d[0] -= h * N0[0]; d[1] -= h * N0[1]; d[2] -= h * N0[2];
-        dist[i] = sqrtf(hair__dot3(d, d));
-        mean += dist[i];
-    }
+    hair__scalp_world_radii(ctx, sc, dist);
+    for (i = 0; i < HAIR__CS; i++) mean += dist[i];
     /* decomposed into the global radius s (the mean) and offsets */
     mean /= HAIR__CS;
     for (k = 0; k < K; k++) {

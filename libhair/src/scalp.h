@@ -11,6 +11,9 @@
 
 /* S(u,v) and its partial derivatives (any output may be NULL). */
 void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3]);
+/* The (u,v) in [0,1]^2 of the scalp point nearest to p, searched from
+ * start (a nearby (u,v)). */
+void hair__scalp_project(const hair_ctx *ctx, const float p[3], const float start[2], float uv[2]);
 /* The default grid: a cap of a 9 cm sphere. */
 void hair__scalp_default(hair_ctx *ctx);
 /* R^s(theta) of a scalp contour. */
@@ -36,6 +39,9 @@ static inline int hair__contour_contains(const hair__scalp_contour *c, float u, 
     hair__contour_polar(c, u, v, &d, &th);
     return d <= hair__scalp_contour_radius(c, th);
 }
+/* The world contour appendix A makes of a scalp contour at its root: the
+ * radius R''(theta_i) of each sample, cm. */
+void hair__scalp_world_radii(const hair_ctx *ctx, const hair__scalp_contour *sc, float dist[HAIR__CS]);
 /* World GC of a root cluster from its scalp contour (appendix A). */
 void hair__gc_from_scalp(const hair_ctx *ctx, const hair__scalp_contour *sc, float length, hair_gc *gc);
 

@@ -84,6 +84,17 @@ if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/galle
 else
     bad "gallery styles load"
 fi
+# scalp contours placed and reshaped by hand: moved, dragged (one undo step),
+# drawn anew, the rectangle and lasso selections of the scalp panel
+sed "s#OUT#$out#g" tests/demo/contour.script > "$out/contour.script"
+if log=$(timeout 60 xvfb-run -a -s "-screen 0 1280x1024x24" "$demo" --script "$out/contour.script" --size 1200x900 2>&1) && [ -s "$out/tiling.png" ]; then
+    ok "scalp contours drawn as a tiling, moved, dragged, drawn anew; rectangle and lasso picks (tests/demo/contour.script)"
+else
+    bad "scalp contour script"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+printf 'new\nroot-outline 0.3 0.2 0.7 0.2 0.7 0.4 0.3 0.4\nselect root 0\ncontour 0 -0.25\n' > "$out/offscalp.script"
+fails_with "a contour moved off the scalp is refused, naming the point" "$out/offscalp.script" "leaves the scalp"
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
 # 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)

@@ -79,6 +79,7 @@ HAIR_STRUCT_CPT_DESC = 42
 HAIR_STRUCT_CPT_STATS = 43
 HAIR_STRUCT_SCALP_FIT_DESC = 44
 HAIR_STRUCT_PREVIEW_DESC = 45
+HAIR_STRUCT_CONTOUR_EDIT = 46
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
@@ -274,6 +275,15 @@ class hair_cluster_info(Structure):
         ("children", c_uint32),
         ("first_strand", c_uint32),
         ("strand_count", c_uint32),
+    ]
+
+
+class hair_contour_edit(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("translate", c_float * 2),
+        ("scale", c_float),
+        ("rotate", c_float),
     ]
 
 
@@ -588,6 +598,7 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_root_desc": (HAIR_STRUCT_ROOT_DESC, hair_root_desc),
     "hair_subdivide_desc": (HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc),
     "hair_cluster_info": (HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info),
+    "hair_contour_edit": (HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit),
     "hair_strand_desc": (HAIR_STRUCT_STRAND_DESC, hair_strand_desc),
     "hair_strands_view": (HAIR_STRUCT_STRANDS_VIEW, hair_strands_view),
     "hair_strand_info": (HAIR_STRUCT_STRAND_INFO, hair_strand_info),
@@ -666,6 +677,9 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_cluster_get_gc", c_int32, [c_void_p, hair_cluster, POINTER(hair_gc)]),
     ("hair_cluster_set_gc", c_int32, [c_void_p, hair_cluster, POINTER(hair_gc)]),
     ("hair_cluster_get_scalp_contour", c_int32, [c_void_p, hair_cluster, POINTER(hair_scalp_contour)]),
+    ("hair_contour_edit_init", None, [POINTER(hair_contour_edit)]),
+    ("hair_cluster_edit_contour", c_int32, [c_void_p, hair_cluster, POINTER(hair_contour_edit)]),
+    ("hair_cluster_set_scalp_contour", c_int32, [c_void_p, hair_cluster, POINTER(hair_scalp_contour)]),
     ("hair_cluster_eval", c_int32, [c_void_p, hair_cluster, c_float, c_float, c_float, POINTER(c_float)]),
     ("hair_cluster_eval_frame", c_int32, [c_void_p, hair_cluster, c_float, POINTER(c_float)]),
     ("hair_cluster_closest_point", c_int32, [c_void_p, hair_cluster, POINTER(c_float), POINTER(c_float), POINTER(c_float)]),
@@ -896,6 +910,8 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_cluster_delete": "hair_ctx",
     "hair_cluster_delete_children": "hair_ctx",
     "hair_cluster_set_gc": "hair_ctx",
+    "hair_cluster_edit_contour": "hair_ctx",
+    "hair_cluster_set_scalp_contour": "hair_ctx",
     "hair_cluster_set_name": "hair_ctx",
     "hair_cluster_set_color": "hair_ctx",
     "hair_strands_configure": "hair_ctx",

@@ -303,10 +303,44 @@ class Cluster:
 
     @property
     def scalp_contour(self) -> ScalpContour:
-        """The cluster's contour on the scalp, in (u, v) units."""
+        """The cluster's contour on the scalp, in (u, v) units.
+
+        Set a ScalpContour (a drawn outline, §4.4 Figure 10b) to place and
+        reshape it: one undo step. The skeleton is re-rooted at S(u_c, v_c),
+        its world contours take the outline's shape, the descendants move and
+        scale with the centre and the radius, the owners are found again.
+        The whole contour must lie in [0,1]^2; raises ArgumentError naming
+        the point or field otherwise, and changes nothing.
+        """
         c = _ffi.hair_scalp_contour()
         self._query(lib.hair_cluster_get_scalp_contour, byref(c))
         return ScalpContour.from_struct(c)
+
+    @scalp_contour.setter
+    def scalp_contour(self, value: ScalpContour) -> None:
+        if not isinstance(value, ScalpContour):
+            raise ArgumentError(f"scalp_contour takes a libhair.ScalpContour, got {type(value).__name__}")
+        c = _ffi.hair_scalp_contour()
+        lib.hair_scalp_contour_init(byref(c))
+        value.fill(c)
+        self._model()._call(lib.hair_cluster_set_scalp_contour, self._h, byref(c))
+
+    def edit_contour(self, translate: Sequence[float] = (0.0, 0.0), scale: float = 1.0, rotate: float = 0.0) -> None:
+        """Moves the scalp contour by translate (du, dv), then scales it and
+        turns it (radians, u toward v) about its centre: one undo step.
+
+        What grows from it follows (skeleton re-rooted, world contours
+        reshaped, descendants moved by the same map of scalp space), as for
+        setting scalp_contour. Raises ArgumentError when the contour would
+        leave the scalp [0,1]^2 or a value is not finite or out of range.
+        """
+        e = _ffi.hair_contour_edit()
+        lib.hair_contour_edit_init(byref(e))
+        t = as_array("translate", translate, (2,))
+        e.translate[0], e.translate[1] = float(t[0]), float(t[1])
+        e.scale = as_float("scale", scale)
+        e.rotate = as_float("rotate", rotate)
+        self._model()._call(lib.hair_cluster_edit_contour, self._h, byref(e))
 
     @property
     def color(self) -> Optional[np.ndarray]:

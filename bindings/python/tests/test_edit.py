@@ -217,3 +217,41 @@ def test_select_rect_and_lasso(small):
         small.select_lasso([(0, 0), (1, 1)])
     with pytest.raises(libhair.ArgumentError, match="v1 = nan"):
         small.select_rect(0, 0, 1, float("nan"))
+
+
+def test_scalp_contour_settable(small):
+    """Setting cluster.scalp_contour places and reshapes it (§4.4 Figure 10b):
+    the root follows onto S(u_c, v_c), the children move with it, one undo
+    step; a contour leaving the scalp is refused by name, nothing changed."""
+    root = min(small.roots, key=lambda r: np.linalg.norm(r.scalp_contour.center - 0.5))  # away from the border
+    kid = root.children[0]
+    h = small.hash
+    old, kid_old = root.scalp_contour, kid.scalp_contour
+    new = libhair.ScalpContour(center=old.center + np.float32([0.03, -0.02]), radius=old.radius * 0.8, offsets=old.offsets * 0.8)
+    steps = small.undo_state.undo_steps
+    root.scalp_contour = new
+    got = root.scalp_contour
+    assert np.allclose(got.center, new.center) and np.isclose(got.radius, new.radius) and np.allclose(got.offsets, new.offsets)
+    assert small.undo_state.undo_steps == steps + 1
+    pos, _normal = small.scalp.eval(*got.center)
+    assert np.allclose(root.gc.points[0], pos, atol=1e-4)
+    # the child moved and scaled about the centre as its parent's contour did
+    want = new.center + 0.8 * (kid_old.center - old.center)
+    assert np.allclose(kid.scalp_contour.center, want, atol=1e-5)
+    small.update()
+    assert small.find_owner(*got.center)[0].parent.parent == root  # a leaf of its sub-tree owns the strands there
+    small.undo()
+    assert small.hash == h
+    # edit_contour: moved, scaled and turned about the centre
+    root.edit_contour(translate=(0.02, 0.01), scale=0.9, rotate=0.3)
+    assert np.allclose(root.scalp_contour.center, old.center + np.float32([0.02, 0.01]), atol=1e-6)
+    small.undo()
+    assert small.hash == h
+    with pytest.raises(libhair.ArgumentError, match="leaves the scalp"):
+        root.edit_contour(translate=(0, 0.4))
+    bad = libhair.ScalpContour(center=np.float32([0.5, float("nan")]), radius=0.1)
+    with pytest.raises(libhair.ArgumentError, match="contour.center"):
+        root.scalp_contour = bad
+    with pytest.raises(libhair.ArgumentError, match="ScalpContour"):
+        root.scalp_contour = (0.5, 0.5)
+    assert small.hash == h

@@ -12,7 +12,7 @@ SECTION_OF = [
       "hair_model_get_stats"), "core"),
     (("hair_abi_struct_",), "abi"),
     (("hair_sin", "hair_cos", "hair_acos", "hair_atan2", "hair_expf"), "trig"),
-    (("hair_scalp_contour_init",), "tree"),
+    (("hair_scalp_contour_init", "hair_contour_edit_init"), "tree"),
     (("hair_scalp_",), "scalp"),
     (("hair_cluster_bind", "hair_cluster_curl", "hair_cluster_get_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
       "hair_cluster_paste", "hair_edit_"), "edit"),
