@@ -357,7 +357,76 @@ static void bench_update(const hair_mesh *m)
     free(cmem);
 }
 
-/* hair-bench-cpt [build|lookup|update]: all three groups, or the one named */
+/* Strand segments whose two ends lie outside the head but which pass
+ * through it (§5.4 pushes vertices out, not the segments between them):
+ * each gallery style built and updated with avoidance off, on for strands,
+ * and on for strands and skeletons (subdivision and paste push the
+ * skeletons they make too), each segment between two outside vertices
+ * looked up at 7 points between them (D < 0: inside). */
+static void bench_crossings(const hair_mesh *m)
+{
+    static const uint32_t modes[3] = {0, HAIR_COLLIDE_STRANDS, HAIR_COLLIDE_STRANDS | HAIR_COLLIDE_SKELETONS};
+    static const char *const mode_names[3] = {"off", "strands", "strands+skeletons"};
+    hair_ctx_desc cd;
+    hair_ctx *ctx;
+    void *mem, *cmem;
+    hair_cpt *c = new_cpt(128, &cmem);
+    int32_t style;
+    int mode;
+    hair_ctx_desc_init(&cd);
+    mem = malloc(hair_ctx_size(&cd));
+    if (!c || !mem || hair_ctx_init(&cd, mem, hair_ctx_size(&cd), &ctx) != HAIR_OK || hair_cpt_build(c, m, NULL, NULL) != HAIR_OK) {
+        printf("{\"bench\":\"head_crossings\",\"skipped\":\"no memory\"}\n");
+        free(mem);
+        free(cmem);
+        return;
+    }
+    for (style = 0; style < HAIR_STYLE_COUNT; style++)
+        for (mode = 0; mode < 3; mode++) {
+            hair_example_desc ex;
+            hair_strands_view v;
+            uint32_t i, j, segs = 0, outside = 0, crossing = 0, inside_vertices = 0;
+            double deepest = 0;
+            hair_example_desc_init(&ex);
+            ex.style = style;
+            hair_collision_set(ctx, modes[mode] ? c : NULL, modes[mode]);
+            if (hair_example_build(ctx, &ex) != HAIR_OK || hair_update(ctx) != HAIR_OK) continue;
+            hair_strands_get_view(ctx, &v);
+            for (i = 0; i < v.strand_count; i++) {
+                const float *p = v.positions + (size_t)3 * i * v.vertices_per_strand;
+                for (j = 0; j + 1 < v.vertices_per_strand; j++) {
+                    float d0, d1;
+                    int k, in = 0;
+                    segs++;
+                    hair_cpt_query(c, p + 3 * j, &d0, NULL);
+                    hair_cpt_query(c, p + 3 * j + 3, &d1, NULL);
+                    if (j && d0 < 0) inside_vertices++;
+                    if (d0 < 0 || d1 < 0) continue;
+                    outside++;
+                    for (k = 1; k < 8; k++) {
+                        float q[3], d;
+                        int a;
+                        for (a = 0; a < 3; a++) q[a] = p[3 * j + a] + (float)k / 8.0f * (p[3 * j + 3 + a] - p[3 * j + a]);
+                        hair_cpt_query(c, q, &d, NULL);
+                        if (d < 0) {
+                            in = 1;
+                            if (-d > deepest) deepest = -d;
+                        }
+                    }
+                    crossing += in;
+                }
+            }
+            printf("{\"bench\":\"head_crossings\",\"style\":\"%s\",\"avoidance\":\"%s\",\"segments\":%u,\"between_outside_vertices\":%u,"
+                   "\"through_the_head\":%u,\"fraction\":%.6f,\"deepest_cm\":%.3f,\"vertices_inside\":%u}\n",
+                   hair_style_name(style), mode_names[mode], segs, outside, crossing, outside ? (double)crossing / outside : 0.0, deepest,
+                   inside_vertices);
+        }
+    hair_collision_set(ctx, NULL, 0);
+    free(mem);
+    free(cmem);
+}
+
+/* hair-bench-cpt [build|lookup|update|crossings]: all groups, or the one named */
 int main(int argc, char **argv)
 {
     void *b1, *b2 = NULL;
@@ -372,6 +441,7 @@ int main(int argc, char **argv)
     }
     if (!only || !strcmp(only, "lookup")) bench_lookup(head);
     if (!only || !strcmp(only, "update")) bench_update(head);
+    if (!only || !strcmp(only, "crossings")) bench_crossings(head);
     free(b1);
     free(b2);
     return 0;

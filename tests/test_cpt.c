@@ -598,6 +598,100 @@ static void cpt_collision(void)
     free(mb);
 }
 
+/* The deepest control point k >= 1 of c and everything below it (D < 0
+ * inside), as a positive depth (0 when all are out). */
+static double deepest_skeleton(hair_ctx *ctx, const hair_cpt *c, hair_cluster top, uint32_t *count)
+{
+    hair_cluster stack[256], k;
+    uint32_t n = 0, sp = 0, j;
+    double worst = 0;
+    stack[sp++] = top;
+    while (sp) {
+        hair_cluster s = stack[--sp];
+        hair_gc g;
+        hair_cluster_get_gc(ctx, s, &g);
+        n++;
+        for (j = 1; j < g.control_points; j++) {
+            float d;
+            hair_cpt_query(c, g.points[j], &d, NULL);
+            if (-d > worst) worst = -d;
+        }
+        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
+            if (sp < 256) stack[sp++] = k;
+    }
+    if (count) *count = n;
+    return worst;
+}
+
+/* With skeleton avoidance on, the skeletons subdivision, paste and a
+ * contour's move make are pushed out as edited ones are (§5.4). A root is
+ * first dragged into the head with avoidance off. */
+static void cpt_collision_made_skeletons(void)
+{
+    void *mb, *cb;
+    hair_mesh *m = test_mesh_default_head(&mb);
+    hair_cpt *c;
+    hair_cpt_stats s;
+    hair_ctx *ctx = test_ctx_example(3);
+    hair_cluster root, other;
+    hair_edit_desc ed;
+    hair_subdivide_desc sd;
+    double tol, before;
+    uint32_t n;
+    CHECK(m && ctx);
+    c = cpt_new(m, 64, 2.0f, &cb);
+    CHECK(c);
+    hair_cpt_get_stats(c, &s);
+    tol = HAIR_CPT_TOLERANCE * s.voxel[0];
+    root = hair_cluster_first_root(ctx);
+    other = hair_cluster_next_sibling(ctx, root);
+    CHECK_OK(hair_cluster_delete_children(ctx, root));
+    hair_edit_desc_init(&ed);
+    ed.control_point = 4;
+    ed.whole = 1;
+    {
+        /* the middle of the skeleton pulled most of the way to the head's centre */
+        hair_gc g;
+        CHECK_OK(hair_cluster_get_gc(ctx, root, &g));
+        CHECK_OK(hair_edit_begin(ctx, root, &ed));
+        CHECK_OK(hair_edit_move(ctx, -0.8f * g.points[4][0], -0.8f * g.points[4][1], -0.8f * g.points[4][2]));
+        CHECK_OK(hair_edit_end(ctx));
+    }
+    before = deepest_skeleton(ctx, c, root, NULL);
+    CHECK_MSG(before > 1.0, "the dragged root reaches only %g cm into the head", before);
+    CHECK_OK(hair_collision_set(ctx, c, HAIR_COLLIDE_SKELETONS));
+    /* subdivision: the children follow the root into the head, and are pushed out */
+    hair_subdivide_desc_init(&sd);
+    sd.count = 5;
+    CHECK_OK(hair_cluster_subdivide(ctx, root, &sd, NULL, 0));
+    {
+        hair_cluster k;
+        double worst = 0;
+        for (k = hair_cluster_first_child(ctx, root); k.id; k = hair_cluster_next_sibling(ctx, k)) {
+            double d = deepest_skeleton(ctx, c, k, NULL);
+            if (d > worst) worst = d;
+        }
+        printf("cpt: a root %.2f cm into the head subdivided: children at most %.4f cm in\n", before, worst);
+        CHECK_MSG(worst <= tol, "a child made by subdivision is %g cm in the head", worst);
+    }
+    /* paste: other's style copied onto the root */
+    CHECK_OK(hair_cluster_paste(ctx, other, &root, 1));
+    {
+        hair_cluster k;
+        double worst = 0;
+        for (k = hair_cluster_first_child(ctx, root); k.id; k = hair_cluster_next_sibling(ctx, k)) {
+            double d = deepest_skeleton(ctx, c, k, &n);
+            if (d > worst) worst = d;
+        }
+        printf("cpt: %s pasted onto it: copies at most %.4f cm in\n", "a style", worst);
+        CHECK_MSG(worst <= tol, "a pasted copy is %g cm in the head", worst);
+    }
+    CHECK_OK(hair_collision_set(ctx, NULL, 0));
+    test_ctx_free(ctx);
+    free(cb);
+    free(mb);
+}
+
 static void cpt_query_points_match_single(void)
 {
     /* the array form gives hair_cpt_query's values bit for bit, strided,
@@ -729,6 +823,7 @@ const test_case cpt_tests[] = {
     {"cpt_push_out", cpt_push_out},
     {"cpt_bad_input", cpt_bad_input},
     {"cpt_collision", cpt_collision},
+    {"cpt_collision_made_skeletons", cpt_collision_made_skeletons},
     {"cpt_query_points_match_single", cpt_query_points_match_single},
     {"cpt_query_points_blocks", cpt_query_points_blocks},
     {"cpt_push_out_blocks", cpt_push_out_blocks},

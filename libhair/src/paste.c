@@ -88,6 +88,7 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
         g->radius[k] *= world_ratio;
         for (j = 0; j < HAIR__CS; j++) g->offsets[k][j] *= world_ratio;
     }
+    hair__gc_keep_out(ctx, g); /* §5.4: pasted skeletons too */
     hair__link_child(ctx, parent, s);
     hair__gc_frames(ctx, s);
 }

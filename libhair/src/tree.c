@@ -538,6 +538,7 @@ hair_result hair_cluster_subdivide(hair_ctx *ctx, hair_cluster c, const hair_sub
         for (j = 0; j < HAIR__CS; j++) sc->offsets[j] = pc->offsets[j] * scalp_scale;
         hair__scalp_contour_box(sc);
         child_gc(ctx, slot, centers[i], dist / R, theta, world_scale, &ctx->gcs[s]);
+        hair__gc_keep_out(ctx, &ctx->gcs[s]); /* §5.4: made skeletons too */
         r = hair__gc_validate(ctx, &ctx->gcs[s], ctx->K, "hair_cluster_subdivide: child");
         if (r) {
             undo_children(ctx, slots, i + 1, saved_free, &saved_rng);
