@@ -385,7 +385,7 @@ static void bench_crossings(const hair_mesh *m)
         for (mode = 0; mode < 3; mode++) {
             hair_example_desc ex;
             hair_strands_view v;
-            uint32_t i, j, segs = 0, outside = 0, crossing = 0, inside_vertices = 0;
+            uint32_t i, j, segs = 0, outside = 0, crossing = 0, deep = 0, inside_vertices = 0;
             double deepest = 0;
             hair_example_desc_init(&ex);
             ex.style = style;
@@ -396,7 +396,7 @@ static void bench_crossings(const hair_mesh *m)
                 const float *p = v.positions + (size_t)3 * i * v.vertices_per_strand;
                 for (j = 0; j + 1 < v.vertices_per_strand; j++) {
                     float d0, d1;
-                    int k, in = 0;
+                    int k, in = 0, in_deep = 0;
                     segs++;
                     hair_cpt_query(c, p + 3 * j, &d0, NULL);
                     hair_cpt_query(c, p + 3 * j + 3, &d1, NULL);
@@ -410,15 +410,17 @@ static void bench_crossings(const hair_mesh *m)
                         hair_cpt_query(c, q, &d, NULL);
                         if (d < 0) {
                             in = 1;
+                            if (d < -0.1f) in_deep = 1;
                             if (-d > deepest) deepest = -d;
                         }
                     }
                     crossing += in;
+                    deep += in_deep;
                 }
             }
             printf("{\"bench\":\"head_crossings\",\"style\":\"%s\",\"avoidance\":\"%s\",\"segments\":%u,\"between_outside_vertices\":%u,"
-                   "\"through_the_head\":%u,\"fraction\":%.6f,\"deepest_cm\":%.3f,\"vertices_inside\":%u}\n",
-                   hair_style_name(style), mode_names[mode], segs, outside, crossing, outside ? (double)crossing / outside : 0.0, deepest,
+                   "\"through_the_head\":%u,\"fraction\":%.6f,\"deeper_than_1mm\":%u,\"deepest_cm\":%.3f,\"vertices_inside\":%u}\n",
+                   hair_style_name(style), mode_names[mode], segs, outside, crossing, outside ? (double)crossing / outside : 0.0, deep, deepest,
                    inside_vertices);
         }
     hair_collision_set(ctx, NULL, 0);
