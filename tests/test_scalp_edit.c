@@ -481,7 +481,48 @@ static void scalp_edit_contours_past_the_border(void)
     test_ctx_free(ctx);
 }
 
+/* A contour moved on the Table 1 load: its owners found again, and only
+ * the leaves whose strands changed regenerated (the others' strands moved
+ * to their new place in the buffer), giving the buffer a full
+ * regeneration gives, bit for bit. */
+static void scalp_edit_only_changed_leaves_regenerate(void)
+{
+    hair_ctx *ctx = test_ctx_example(5);
+    hair_cluster c;
+    hair_contour_edit e;
+    hair_strands_view v;
+    uint32_t n, pending;
+    float *kept;
+    size_t bytes;
+    CHECK(ctx);
+    /* a middle cluster well inside the scalp */
+    c = hair_cluster_first_child(ctx, hair_cluster_next_sibling(ctx, hair_cluster_next_sibling(ctx, hair_cluster_first_root(ctx))));
+    hair_contour_edit_init(&e);
+    e.translate[0] = 0.01f;
+    e.translate[1] = 0.005f;
+    e.scale = 0.9f;
+    CHECK_OK(hair_cluster_edit_contour(ctx, c, &e));
+    CHECK_OK(hair_update_prepare(ctx, &n));
+    pending = hair_update_pending(ctx);
+    CHECK_OK(hair_update_range(ctx, 0, n));
+    CHECK_OK(hair_update_finish(ctx));
+    hair_strands_get_view(ctx, &v);
+    bytes = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    kept = malloc(bytes);
+    CHECK(kept);
+    memcpy(kept, v.positions, bytes);
+    hair_strands_invalidate(ctx);
+    CHECK_OK(hair_update(ctx));
+    hair_strands_get_view(ctx, &v);
+    printf("    a contour moved: %u of %u strands regenerated\n", pending, n);
+    CHECK_MSG(pending * 5 < n, "%u of %u strands regenerated", pending, n);
+    CHECK(memcmp(kept, v.positions, bytes) == 0);
+    free(kept);
+    test_ctx_free(ctx);
+}
+
 const test_case scalp_edit_tests[] = {
+    {"scalp_edit_only_changed_leaves_regenerate", scalp_edit_only_changed_leaves_regenerate},
     {"scalp_edit_contours_past_the_border", scalp_edit_contours_past_the_border},
     {"scalp_edit_translate", scalp_edit_translate},
     {"scalp_edit_scale_and_rotate", scalp_edit_scale_and_rotate},

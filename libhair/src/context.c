@@ -194,6 +194,7 @@ static void init_modules(hair_ctx *ctx)
     ctx->owned = 0;
     ctx->roots_dirty = 1;
     ctx->owners_dirty = 1;
+    ctx->owners_full = 1;
     hair__strands_resample_weights(ctx);
     hair__gc_table_weights(ctx);
 }

@@ -146,7 +146,8 @@ struct hair_ctx {
     uint32_t *out_owner;
     float *out_root;  /* 3 per strand: S(u_h, v_h) */
     float *out_r, *out_cos, *out_sin, *out_theta, *out_eta;
-    uint32_t *slot_map; /* max_clusters: old slot -> new slot while pasting */
+    uint32_t *slot_map; /* max_clusters: old slot -> new slot while pasting;
+                           a leaf's first strand before a reassignment (owner.c) */
     float *positions; /* owned * (segments+1) * 3 */
     float *resample;  /* (segments+1) rows of 4 broadcast Catmull-Rom weights */
     uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
@@ -174,6 +175,9 @@ struct hair_ctx {
     hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
 
     int32_t owners_dirty; /* tree or strand set changed: reassign */
+    int32_t owners_full;  /* the roots or the strand settings changed: the
+                             reassignment regenerates every strand (else
+                             only the leaves whose strands changed, owner.c) */
     int32_t roots_dirty;  /* scalp or count changed: resample roots */
     int32_t update_open;  /* between prepare and finish */
     int32_t update_changes; /* the open update regenerates something */

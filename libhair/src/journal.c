@@ -148,6 +148,7 @@ static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
         if (ctx->strands.count != s->strands.count || ctx->strands.sampling != s->strands.sampling) ctx->roots_dirty = 1;
         ctx->strands = s->strands;
         ctx->owners_dirty = 1;
+        ctx->owners_full = 1; /* every strand's shape depends on them */
     }
     *s = cur;
 }

@@ -788,6 +788,7 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
     ctx->owned = 0;
     ctx->roots_dirty = 1;
     ctx->owners_dirty = 1;
+    ctx->owners_full = 1;
     hair__journal_reset(ctx);
     ctx->journal_lost = 0;
 }

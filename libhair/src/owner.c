@@ -152,6 +152,35 @@ void hair__sample_roots(hair_ctx *ctx)
     ctx->sampled = n;
     ctx->roots_dirty = 0;
     ctx->owners_dirty = 1;
+    ctx->owners_full = 1;
+}
+
+/* A leaf whose set of strands the reassignment changes is regenerated. */
+static void strands_changed(hair_ctx *ctx, uint32_t s)
+{
+    if (s != HAIR__NONE && (ctx->nodes[s].flags & HAIR__NODE_ALIVE)) ctx->nodes[s].flags |= HAIR__NODE_DIRTY;
+}
+
+/* The strands of leaves the reassignment left as they were, moved from
+ * their old place in the buffer (slot_map) to their new one: the blocks
+ * keep their order (by slot), so those moving down are moved first, in
+ * ascending order, then those moving up, descending, and no block is
+ * overwritten before it has moved (the regenerated leaves' may be). */
+static void move_kept_strands(hair_ctx *ctx)
+{
+    const size_t per = (size_t)(ctx->strands.segments + 1) * 3;
+    const uint32_t C = ctx->desc.max_clusters;
+    uint32_t s;
+    int pass;
+    for (pass = 0; pass < 2; pass++)
+        for (s = 0; s < C; s++) {
+            const uint32_t i = pass ? C - 1 - s : s;
+            const hair__node *nd = &ctx->nodes[i];
+            const uint32_t was = ctx->slot_map[i];
+            if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY)) != HAIR__NODE_ALIVE || !nd->strand_count || was == nd->first_strand) continue;
+            if ((was > nd->first_strand) != !pass) continue;
+            memmove(ctx->positions + (size_t)nd->first_strand * per, ctx->positions + (size_t)was * per, sizeof(float) * per * nd->strand_count);
+        }
 }
 
 /* Finds every strand's owner and lays the output buffer out sorted by
@@ -161,10 +190,21 @@ void hair__assign_owners(hair_ctx *ctx)
 {
     const uint32_t n = ctx->sampled, C = ctx->desc.max_clusters;
     const float k = ctx->strands.tip_variation;
+    /* tmp_owner keeps the last assignment's owners (the samples are the
+     * same unless owners_full): a leaf whose strands are the same as then,
+     * and that is not dirty, keeps them, moved to its new place */
+    const int full = ctx->owners_full;
     uint32_t j, s, at = 0;
-    for (s = 0; s < C; s++) ctx->nodes[s].strand_count = 0;
+    for (s = 0; s < C; s++) {
+        ctx->slot_map[s] = ctx->nodes[s].first_strand;
+        ctx->nodes[s].strand_count = 0;
+    }
     for (j = 0; j < n; j++) {
         uint32_t o = find_owner(ctx, ctx->sample_uv[2 * j], ctx->sample_uv[2 * j + 1], &ctx->tmp_r[j], &ctx->tmp_theta[j]);
+        if (!full && o != ctx->tmp_owner[j]) {
+            strands_changed(ctx, o);
+            strands_changed(ctx, ctx->tmp_owner[j]);
+        }
         ctx->tmp_owner[j] = o;
         if (o != HAIR__NONE) ctx->nodes[o].strand_count++;
     }
@@ -172,9 +212,10 @@ void hair__assign_owners(hair_ctx *ctx)
         hair__node *nd = &ctx->nodes[s];
         nd->first_strand = at;
         at += nd->strand_count;
-        nd->strand_count = 0; /* refilled below */
-        if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE) nd->flags |= HAIR__NODE_DIRTY;
+        if (full && (nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE) nd->flags |= HAIR__NODE_DIRTY;
     }
+    if (!full) move_kept_strands(ctx);
+    for (s = 0; s < C; s++) ctx->nodes[s].strand_count = 0; /* refilled below */
     for (j = 0; j < n; j++) {
         uint32_t o = ctx->tmp_owner[j], i;
         float sn, cs;
@@ -192,4 +233,5 @@ void hair__assign_owners(hair_ctx *ctx)
     }
     ctx->owned = at;
     ctx->owners_dirty = 0;
+    ctx->owners_full = 0;
 }

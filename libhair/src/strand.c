@@ -253,6 +253,7 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
     if (d.count != ctx->strands.count || d.sampling != ctx->strands.sampling) ctx->roots_dirty = 1;
     ctx->strands = d;
     ctx->owners_dirty = 1; /* eta and the buffer layout depend on these */
+    ctx->owners_full = 1;
     hair__journal_close(ctx);
     hair__strands_resample_weights(ctx);
     return HAIR_OK;
