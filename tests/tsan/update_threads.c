@@ -51,8 +51,11 @@ static int update_threaded(hair_ctx *ctx)
 }
 
 /* The example with every other root bound to the first, dragged `steps`
- * times; returns the context (the caller frees *mem). */
-static hair_ctx *dragged(int threaded, int steps, void **mem)
+ * times; or (curly) the curly style's first root dragged: its curled
+ * middle clusters' frames are left stale to the ranges, which the curls of
+ * the leaves below read (curl.c). Returns the context (the caller frees
+ * *mem). */
+static hair_ctx *dragged(int threaded, int steps, int curly, void **mem)
 {
     hair_ctx_desc d;
     hair_example_desc e;
@@ -68,10 +71,11 @@ static hair_ctx *dragged(int threaded, int steps, void **mem)
     if (!*mem || hair_ctx_init(&d, *mem, bytes, &ctx) != HAIR_OK) return NULL;
     hair_example_desc_init(&e);
     e.strands = 2000; /* TSan is slow; many leaves still own none */
+    if (curly) e.style = HAIR_STYLE_CURLY;
     if (hair_example_build(ctx, &e) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
     binder = hair_cluster_first_root(ctx);
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
-    if (hair_cluster_bind_temporary(ctx, binder, roots, n) != HAIR_OK) return NULL;
+    if (!curly && hair_cluster_bind_temporary(ctx, binder, roots, n) != HAIR_OK) return NULL;
     hair_edit_desc_init(&ed);
     ed.control_point = 4;
     ed.falloff = 3;
@@ -83,24 +87,32 @@ static hair_ctx *dragged(int threaded, int steps, void **mem)
     return hair_edit_end(ctx) == HAIR_OK ? ctx : NULL;
 }
 
-int main(void)
+/* The same drag on one thread and on THREADS: 1 when the strands and the
+ * models are equal. */
+static int same_on_threads(int curly, const char *what)
 {
     void *m1, *m4;
-    hair_ctx *one = dragged(0, 3, &m1), *four = dragged(1, 3, &m4);
+    hair_ctx *one = dragged(0, 3, curly, &m1), *four = dragged(1, 3, curly, &m4);
     hair_strands_view a, b;
     int same;
     if (!one || !four) {
-        printf("update-threads: building or dragging failed\n");
-        return 1;
+        printf("update-threads: building or dragging %s failed\n", what);
+        return 0;
     }
     hair_strands_get_view(one, &a);
     hair_strands_get_view(four, &b);
     same = a.strand_count == b.strand_count && a.vertices_per_strand == b.vertices_per_strand &&
            !memcmp(a.positions, b.positions, sizeof(float) * 3 * (size_t)a.strand_count * a.vertices_per_strand) &&
            hair_model_hash(one) == hair_model_hash(four);
-    printf("update-threads: %u strands after 3 binder drag steps, %d threads %s one\n", a.strand_count, THREADS,
-           same ? "equal to" : "DIFFER from");
+    printf("update-threads: %u strands after 3 %s drag steps, %d threads %s one\n", a.strand_count, what, THREADS, same ? "equal to" : "DIFFER from");
     free(m1);
     free(m4);
-    return same ? 0 : 1;
+    return same;
+}
+
+int main(void)
+{
+    int ok = same_on_threads(0, "binder");
+    ok &= same_on_threads(1, "curly root");
+    return ok ? 0 : 1;
 }
