@@ -137,3 +137,51 @@ float test_rand_in(uint64_t *s, float lo, float hi)
     *s = *s * 6364136223846793005ull + 1442695040888963407ull;
     return lo + (hi - lo) * (float)((*s >> 40) & 0xFFFFFF) / 16777216.0f;
 }
+
+static double dist3(const float *a, const float *b)
+{
+    double d0 = (double)a[0] - b[0], d1 = (double)a[1] - b[1], d2 = (double)a[2] - b[2];
+    return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+}
+
+double test_strand_roots_off_scalp(const hair_ctx *ctx)
+{
+    hair_strands_view v;
+    uint32_t i;
+    double worst = 0;
+    hair_strands_get_view(ctx, &v);
+    for (i = 0; i < v.strand_count; i++) {
+        hair_strand_info info;
+        float p[3];
+        double d;
+        hair_strand_get_info(ctx, i, &info);
+        hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], p, NULL);
+        d = dist3(p, v.positions + (size_t)3 * i * v.vertices_per_strand);
+        if (d > worst) worst = d;
+    }
+    return worst;
+}
+
+double test_cluster_roots_off_scalp(const hair_ctx *ctx)
+{
+    hair_cluster stack[4096], k;
+    uint32_t top = 0;
+    double worst = 0;
+    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k))
+        if (top < 4096) stack[top++] = k;
+    while (top) {
+        hair_cluster s = stack[--top];
+        hair_scalp_contour sc;
+        hair_gc g;
+        float p[3];
+        double d;
+        hair_cluster_get_scalp_contour(ctx, s, &sc);
+        hair_cluster_get_gc(ctx, s, &g);
+        hair_scalp_eval(ctx, sc.center[0], sc.center[1], p, NULL);
+        d = dist3(p, g.points[0]);
+        if (d > worst) worst = d;
+        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
+            if (top < 4096) stack[top++] = k;
+    }
+    return worst;
+}

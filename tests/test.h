@@ -111,6 +111,12 @@ const char *test_data_dir(void);
 unsigned char *test_read_whole_file(const char *path, size_t *n);
 /* A uniform float in [lo, hi) from a 64-bit LCG state (print the seed). */
 float test_rand_in(uint64_t *s, float lo, float hi);
+/* Hair grows from the scalp (eq. 5, §4.2): the largest distance (cm) of a
+ * strand's first vertex from S(u,v) at its root (the last update's
+ * strands), and of a cluster's control point 0 from S at its contour's
+ * centre. */
+double test_strand_roots_off_scalp(const hair_ctx *ctx);
+double test_cluster_roots_off_scalp(const hair_ctx *ctx);
 
 /* ---- tests/reference.c: the paper's formulas in double precision ------- */
 

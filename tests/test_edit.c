@@ -79,7 +79,6 @@ static void edit_translate_moves_descendants(void)
     hair_cluster c, list[64];
     hair_gc before[64], g0, g1;
     hair_edit_desc ed;
-    hair_strands_view v;
     const float d[3] = {1.5f, -2.0f, 0.75f};
     float D[3];
     uint32_t n, i, k, j;
@@ -113,14 +112,8 @@ static void edit_translate_moves_descendants(void)
         CHECK(dist3(p, g.points[0]) < 1e-4);
     }
     CHECK_OK(hair_update(ctx));
-    hair_strands_get_view(ctx, &v);
-    for (i = 0; i < v.strand_count; i++) {
-        hair_strand_info info;
-        float root[3];
-        CHECK_OK(hair_strand_get_info(ctx, i, &info));
-        CHECK_OK(hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], root, NULL));
-        CHECK(dist3(root, v.positions + (size_t)3 * i * v.vertices_per_strand) < 1e-4);
-    }
+    CHECK(test_strand_roots_off_scalp(ctx) < 1e-4);
+    CHECK(test_cluster_roots_off_scalp(ctx) < 1e-4);
 }
 
 /* A twist of pi/2 rotates the children's offsets from a straight parent's

@@ -30,37 +30,7 @@ static hair_ctx *small_ctx(void)
 
 static hair_cluster root_at(hair_ctx *ctx, float u, float v, float radius)
 {
-    hair_root_desc rd;
-    hair_cluster c = {0};
-    hair_root_desc_init(&rd);
-    rd.contour.center[0] = u;
-    rd.contour.center[1] = v;
-    rd.contour.radius = radius;
-    rd.length = 15;
-    hair_cluster_create_root(ctx, &rd, &c);
-    return c;
-}
-
-/* Every cluster's control point 0 is S of its contour's centre. */
-static double worst_root_off_scalp(hair_ctx *ctx)
-{
-    hair_cluster stack[512], k;
-    uint32_t top = 0;
-    double worst = 0;
-    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k;
-    while (top) {
-        hair_cluster s = stack[--top];
-        hair_scalp_contour sc;
-        hair_gc g;
-        float p[3];
-        hair_cluster_get_scalp_contour(ctx, s, &sc);
-        hair_cluster_get_gc(ctx, s, &g);
-        hair_scalp_eval(ctx, sc.center[0], sc.center[1], p, NULL);
-        if (dist3(p, g.points[0]) > worst) worst = dist3(p, g.points[0]);
-        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
-            if (top < 512) stack[top++] = k;
-    }
-    return worst;
+    return test_root_at(ctx, u, v, radius, 15);
 }
 
 /* Moved: the contour, its root and its children's by the same (du, dv);
@@ -100,7 +70,7 @@ static void scalp_edit_translate(void)
         CHECK_NEAR(ka.center[0], kb[i].center[0] + 0.2, 1e-5);
         CHECK_NEAR(ka.center[1], kb[i].center[1] - 0.1, 1e-5);
     }
-    CHECK_MSG(worst_root_off_scalp(ctx) < 1e-5, "a root is %g cm off its contour's centre", worst_root_off_scalp(ctx));
+    CHECK_MSG(test_cluster_roots_off_scalp(ctx) < 1e-5, "a root is %g cm off its contour's centre", test_cluster_roots_off_scalp(ctx));
     /* the skeleton keeps its length and its children their distance to it */
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
     CHECK_NEAR(dist3(g1.points[7], g1.points[0]), dist3(g0.points[7], g0.points[0]), 1e-3);
@@ -193,7 +163,7 @@ static void scalp_edit_scale_and_rotate(void)
             CHECK_MSG(fabs(turn - a) < 0.05, "child %u point %u turned %.3f about the axis, the contour %.3f", i, j, turn, (double)a);
         }
     }
-    CHECK(worst_root_off_scalp(ctx) < 1e-5);
+    CHECK(test_cluster_roots_off_scalp(ctx) < 1e-5);
     test_ctx_free(ctx);
 }
 
@@ -317,7 +287,7 @@ static void scalp_edit_move_root_slides_on_the_scalp(void)
     CHECK_OK(hair_cluster_get_scalp_contour(ctx, c, &after));
     CHECK(after.center[0] > before.center[0] + 0.05f); /* +x is the right ear, +u */
     CHECK(after.radius == before.radius);
-    CHECK_MSG(worst_root_off_scalp(ctx) < 1e-4, "a root is %g cm off its contour's centre", worst_root_off_scalp(ctx));
+    CHECK_MSG(test_cluster_roots_off_scalp(ctx) < 1e-4, "a root is %g cm off its contour's centre", test_cluster_roots_off_scalp(ctx));
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
     {
         float p[3], nrm[3], d[3];
@@ -329,15 +299,10 @@ static void scalp_edit_move_root_slides_on_the_scalp(void)
         CHECK(fabs(d[0]) + fabs(d[1]) + fabs(d[2]) < 1e-4);
     }
     CHECK_OK(hair_update(ctx));
+    CHECK(test_strand_roots_off_scalp(ctx) < 1e-4);
     hair_strands_get_view(ctx, &view);
-    for (i = 0, n = 0; i < view.strand_count; i++, n++) {
-        hair_strand_info info;
-        float root[3];
-        CHECK_OK(hair_strand_get_info(ctx, i, &info));
-        CHECK_OK(hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], root, NULL));
-        CHECK(dist3(root, view.positions + 3 * i * view.vertices_per_strand) < 1e-4);
+    for (i = 0, n = 0; i < view.strand_count; i++, n++)
         first_after += dist3(view.positions + 3 * i * view.vertices_per_strand, view.positions + 3 * (i * view.vertices_per_strand + 1));
-    }
     first_after /= n;
     printf("    move_root: first segments %.3f cm before a 6 cm drag, %.3f cm after\n", first_before, first_after);
     CHECK_MSG(first_after < 1.2 * first_before, "first segment %.3f cm, %.3f before", first_after, first_before);
@@ -476,7 +441,7 @@ static void scalp_edit_contours_past_the_border(void)
     e.translate[0] = -0.05f;
     CHECK(hair_cluster_edit_contour(ctx, c, &e) == HAIR_E_ARGUMENT);
     CHECK(hair_model_hash(ctx) == h);
-    CHECK_MSG(worst_root_off_scalp(ctx) < 1e-5, "%g", worst_root_off_scalp(ctx));
+    CHECK_MSG(test_cluster_roots_off_scalp(ctx) < 1e-5, "%g", test_cluster_roots_off_scalp(ctx));
     CHECK_OK(hair_update(ctx));
     test_ctx_free(ctx);
 }

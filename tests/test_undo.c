@@ -141,46 +141,6 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
     return r == HAIR_OK;
 }
 
-/* The largest distance (cm) of a strand's first vertex from S(u,v) at its
- * root, and of a cluster's control point 0 from S at its contour's centre:
- * hair grows from the scalp (eq. 5, §4.2). */
-static double roots_off_scalp(hair_ctx *ctx, double *clusters_off)
-{
-    hair_strands_view v;
-    hair_cluster stack[4096], k;
-    uint32_t i, top = 0;
-    double worst = 0, worst_c = 0;
-    hair_strands_get_view(ctx, &v);
-    for (i = 0; i < v.strand_count; i++) {
-        hair_strand_info info;
-        float p[3];
-        const float *q = v.positions + (size_t)3 * i * v.vertices_per_strand;
-        double d;
-        hair_strand_get_info(ctx, i, &info);
-        hair_scalp_eval(ctx, info.root_uv[0], info.root_uv[1], p, NULL);
-        d = sqrt((double)(p[0] - q[0]) * (p[0] - q[0]) + (double)(p[1] - q[1]) * (p[1] - q[1]) + (double)(p[2] - q[2]) * (p[2] - q[2]));
-        if (d > worst) worst = d;
-    }
-    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k;
-    while (top) {
-        hair_cluster s = stack[--top];
-        hair_scalp_contour sc;
-        hair_gc g;
-        float p[3];
-        double d;
-        hair_cluster_get_scalp_contour(ctx, s, &sc);
-        hair_cluster_get_gc(ctx, s, &g);
-        hair_scalp_eval(ctx, sc.center[0], sc.center[1], p, NULL);
-        d = sqrt((double)(p[0] - g.points[0][0]) * (p[0] - g.points[0][0]) + (double)(p[1] - g.points[0][1]) * (p[1] - g.points[0][1]) +
-                 (double)(p[2] - g.points[0][2]) * (p[2] - g.points[0][2]));
-        if (d > worst_c) worst_c = d;
-        for (k = hair_cluster_first_child(ctx, s); k.id; k = hair_cluster_next_sibling(ctx, k))
-            if (top < 4096) stack[top++] = k;
-    }
-    if (clusters_off) *clusters_off = worst_c;
-    return worst;
-}
-
 /* After every change of a random sequence (and every undo and redo),
  * updated: every strand's first vertex lies within 1e-4 cm of S(u,v) at
  * its root, every cluster's control point 0 on S at its contour's centre. */
@@ -209,7 +169,8 @@ static void undo_random_sequence_roots_on_scalp(void)
         if (!random_change(ctx, &seed)) continue;
         steps++;
         CHECK_OK(hair_update(ctx));
-        w = roots_off_scalp(ctx, &c_off);
+        w = test_strand_roots_off_scalp(ctx);
+        c_off = test_cluster_roots_off_scalp(ctx);
         CHECK_MSG(w < 1e-4 && c_off < 1e-4, "change %u: a strand's root is %g cm off the scalp, a cluster's %g", steps, w, c_off);
         if (w > worst) worst = w;
         if (c_off > worst_c) worst_c = c_off;
@@ -218,7 +179,7 @@ static void undo_random_sequence_roots_on_scalp(void)
     for (i = 0; i < steps; i++) {
         if (hair_undo(ctx) != HAIR_OK) break;
         CHECK_OK(hair_update(ctx));
-        CHECK(roots_off_scalp(ctx, &c_off) < 1e-4 && c_off < 1e-4);
+        CHECK(test_strand_roots_off_scalp(ctx) < 1e-4 && test_cluster_roots_off_scalp(ctx) < 1e-4);
     }
     printf("  undo: %u random changes: strand roots within %.2g cm of the scalp, cluster roots within %.2g cm\n", steps, worst, worst_c);
     test_ctx_free(ctx);
