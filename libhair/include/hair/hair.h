@@ -790,7 +790,9 @@ HAIR_API void hair_curl_desc_init(hair_curl_desc *d);
  * the selection see the curled shape), turns = radius = 0 removes it, and
  * the curls on one branch add up. Roots stay on the scalp (the turn and
  * the helix start at 0 there). A curl belongs to the sub-tree: clusters
- * temporarily bound to c follow its edits, not its curl. The strands must
+ * temporarily bound to c follow its edits, not its curl, and c's
+ * descendants bound to another binder are still wound by it (so binding
+ * and releasing never change a shape). The strands must
  * sample every turn: the turns per unit of t of the curls along any branch
  * through c, sum of |turns| / (1 - ramp), may not exceed segments / 4. One
  * undo step (none when nothing changes). Errors: HAIR_E_ARGUMENT (ctx
