@@ -464,11 +464,50 @@ static void curl_undo_and_queries(void)
     test_ctx_free(ctx);
 }
 
+/* The calls and the loader sum a branch's turns in one order (from the
+ * root down), so a model the calls accept at the very limit of its
+ * segments saves and loads back. These three rates add up to 1 turn a
+ * unit (all that 4 segments hold) summed from the leaf up, and to one
+ * float more from the root down: the root's curl, the last, is refused,
+ * and the model the calls made loads. */
+static void curl_limit_agrees_with_the_loader(void)
+{
+    hair_ctx *ctx = curl_ctx(4), *other = curl_ctx(4);
+    hair_cluster a, kid, grandkid;
+    hair_subdivide_desc sd;
+    hair_curl_desc cd;
+    size_t n, w = 0;
+    unsigned char *buf;
+    char msg[256];
+    CHECK(ctx && other);
+    a = straight_root(ctx, 0.1f);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 1;
+    CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, &kid, 1));
+    CHECK_OK(hair_cluster_subdivide(ctx, kid, &sd, &grandkid, 1));
+    hair_curl_desc_init(&cd);
+    cd.turns = 0.602681040763855f;
+    CHECK_OK(hair_cluster_curl(ctx, grandkid, &cd));
+    cd.turns = 0.11581375449895859f;
+    CHECK_OK(hair_cluster_curl(ctx, kid, &cd));
+    cd.turns = 0.281505286693573f;
+    CHECK_MSG(hair_cluster_curl(ctx, a, &cd) == HAIR_E_ARGUMENT, "a curl the loader would refuse was taken");
+    n = hair_model_save_size(ctx);
+    buf = malloc(n);
+    CHECK(buf);
+    CHECK_OK(hair_model_save(ctx, buf, n, &w, msg, sizeof msg));
+    CHECK_MSG(hair_model_load(other, buf, w) == HAIR_OK && hair_model_hash(other) == hair_model_hash(ctx), "%s", hair_ctx_message(other));
+    free(buf);
+    test_ctx_free(other);
+    test_ctx_free(ctx);
+}
+
 const test_case curl_tests[] = {
     {"curl_leaf_strands_wind_as_asked", curl_leaf_strands_wind_as_asked},
     {"curl_children_wind_as_asked", curl_children_wind_as_asked},
     {"curl_curly_style_winds_as_asked", curl_curly_style_winds_as_asked},
     {"curl_refuses_what_the_strands_cannot_hold", curl_refuses_what_the_strands_cannot_hold},
     {"curl_undo_and_queries", curl_undo_and_queries},
+    {"curl_limit_agrees_with_the_loader", curl_limit_agrees_with_the_loader},
     {0, 0},
 };

@@ -47,56 +47,58 @@ float hair__curl_rate(const hair__curl *c)
     return n / (1.0f - c->ramp);
 }
 
-/* The rates along the path from slot up to (not including) stop, into
- * *rate; 1 if the path reaches stop (HAIR__NONE: the root's parent). A
- * path is at most HAIR_MAX_DEPTH clusters long, so even a broken tree
- * cannot make it loop. */
-static int path_rate(const hair_ctx *ctx, uint32_t slot, uint32_t stop, float *rate)
+/* Adds to *acc the rates of the clusters on the path from `leaf` up to
+ * (not including) `top`, from the top down: the order in which a model
+ * file's loader sums a branch (model_io.c), so that the calls and the
+ * loader agree to the bit on what the segments hold. 0 when the path does
+ * not reach top (HAIR__NONE: above the root). A path is at most
+ * HAIR_MAX_DEPTH clusters long, so even a broken tree cannot make it loop. */
+static int fold_down(const hair_ctx *ctx, uint32_t leaf, uint32_t top, float *acc)
 {
-    float r = 0;
-    uint32_t n;
-    for (n = 0; slot != stop && n < HAIR_MAX_DEPTH; slot = ctx->nodes[slot].parent, n++) {
-        if (slot >= ctx->desc.max_clusters) break;
-        r += hair__curl_rate(&ctx->nodes[slot].curl);
-    }
-    *rate = r;
-    return slot == stop;
+    uint32_t path[HAIR_MAX_DEPTH], n = 0, s;
+    for (s = leaf; s != top && s < ctx->desc.max_clusters && n < HAIR_MAX_DEPTH; s = ctx->nodes[s].parent) path[n++] = s;
+    if (s != top) return 0;
+    while (n--) *acc += hair__curl_rate(&ctx->nodes[path[n]].curl);
+    return 1;
 }
 
-float hair__curl_rate_above(const hair_ctx *ctx, uint32_t slot)
+float hair__curl_rate_to(const hair_ctx *ctx, uint32_t slot)
 {
-    float r;
-    path_rate(ctx, ctx->nodes[slot].parent, HAIR__NONE, &r);
-    return r;
+    float acc = 0;
+    if (slot != HAIR__NONE) fold_down(ctx, slot, HAIR__NONE, &acc);
+    return acc;
 }
 
-/* The largest rate sum from a leaf up to (not including) stop, over the
- * leaves whose path reaches stop (every leaf for HAIR__NONE). No list of
- * clusters: every live leaf's path up, at most HAIR_MAX_DEPTH steps each. */
-static float worst_path_to(const hair_ctx *ctx, uint32_t stop)
+/* No list of clusters: every live leaf's path up, at most HAIR_MAX_DEPTH
+ * steps each. */
+float hair__curl_worst_below(const hair_ctx *ctx, uint32_t slot, float base)
 {
-    float worst = 0, r;
+    float worst = ctx->nodes[slot].first_child == HAIR__NONE ? base : 0.0f;
     uint32_t s;
-    for (s = 0; s < ctx->desc.max_clusters; s++) {
+    for (s = 0; s < ctx->desc.max_clusters && ctx->nodes[slot].first_child != HAIR__NONE; s++) {
         const hair__node *nd = &ctx->nodes[s];
-        if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE && s != stop && path_rate(ctx, s, stop, &r) && r > worst) worst = r;
+        float acc = base;
+        if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE && s != slot && fold_down(ctx, s, slot, &acc) && acc > worst) worst = acc;
     }
     return worst;
 }
 
-float hair__curl_rate_below(const hair_ctx *ctx, uint32_t slot)
-{
-    return worst_path_to(ctx, slot);
-}
-
 float hair__curl_branch_rate(const hair_ctx *ctx, uint32_t slot, const hair__curl *own)
 {
-    return hair__curl_rate_above(ctx, slot) + hair__curl_rate(own ? own : &ctx->nodes[slot].curl) + hair__curl_rate_below(ctx, slot);
+    const float base = hair__curl_rate_to(ctx, ctx->nodes[slot].parent) + hair__curl_rate(own ? own : &ctx->nodes[slot].curl);
+    return hair__curl_worst_below(ctx, slot, base);
 }
 
 float hair__curl_max_rate(const hair_ctx *ctx)
 {
-    return worst_path_to(ctx, HAIR__NONE);
+    float worst = 0;
+    uint32_t s;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        const hair__node *nd = &ctx->nodes[s];
+        float acc = 0;
+        if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child == HAIR__NONE && fold_down(ctx, s, HAIR__NONE, &acc) && acc > worst) worst = acc;
+    }
+    return worst;
 }
 
 uint32_t hair__curl_chain(const hair_ctx *ctx, uint32_t slot, int include_self, uint32_t *levels)

@@ -36,14 +36,16 @@ static inline int hair__curl_active(const hair__curl *c)
 float hair__curl_angle(const hair__curl *c, float t);
 /* |turns| / (1 - ramp): turns per unit of t where the curl winds. */
 float hair__curl_rate(const hair__curl *c);
-/* Sum of the rates of slot (with its curl replaced by `own` when not NULL)
- * and its ancestors, plus the largest sum along any branch below it: what
- * the strands of the leaves at or below slot must sample. */
+/* Rate sums along branches, each summed from the root down (as a model
+ * file's loader sums them, so both agree to the bit). The largest along
+ * any branch through slot, with slot's curl replaced by `own` when not
+ * NULL: what the strands of the leaves at or below slot must sample. */
 float hair__curl_branch_rate(const hair_ctx *ctx, uint32_t slot, const hair__curl *own);
-/* The rates of slot's ancestors (not slot), and the largest sum along a
- * branch strictly below slot (0 for a leaf). */
-float hair__curl_rate_above(const hair_ctx *ctx, uint32_t slot);
-float hair__curl_rate_below(const hair_ctx *ctx, uint32_t slot);
+/* The sum from the root down to slot, slot included (0 for HAIR__NONE). */
+float hair__curl_rate_to(const hair_ctx *ctx, uint32_t slot);
+/* The largest of `base` (the sum down to slot) carried on down each branch
+ * to a leaf strictly below slot; base itself for a leaf. */
+float hair__curl_worst_below(const hair_ctx *ctx, uint32_t slot, float base);
 /* The largest rate sum from any root to any leaf. */
 float hair__curl_max_rate(const hair_ctx *ctx);
 

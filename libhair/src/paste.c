@@ -123,10 +123,12 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
     {
         /* the copies carry the source's curls under each target's: their
          * strands must still sample every turn (curl.c) */
-        const float style = hair__curl_rate(&ctx->nodes[a].curl) + hair__curl_rate_below(ctx, a);
         const float limit = (float)ctx->strands.segments / HAIR__CURL_SEGMENTS_PER_TURN;
         for (i = 0; i < count; i++) {
-            const float rate = hair__curl_rate_above(ctx, hair__slot_of(ctx, targets[i])) + style;
+            /* summed from the root down, the target's ancestors then the
+             * source's curl (the target's after pasting) and its sub-tree's */
+            const float above = hair__curl_rate_to(ctx, ctx->nodes[hair__slot_of(ctx, targets[i])].parent);
+            const float rate = hair__curl_worst_below(ctx, a, above + hair__curl_rate(&ctx->nodes[a].curl));
             if (rate > limit)
                 return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
                                   "hair_cluster_paste: under targets[%u] the source's curls wind %g turns per unit of length, more than the %u segments "
