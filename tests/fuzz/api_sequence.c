@@ -33,15 +33,16 @@
 #define SEQ_SEEN 64      /* handles remembered, stale ones too */
 #define SEQ_HISTORY 1024 /* more undo steps than the journal holds */
 #define SEQ_ROOT_TOLERANCE 1e-4 /* cm: a root on the scalp (eq. 5) */
-/* Edits with hair_edit_desc.move_root. Today they move control point 0 of
- * the edited skeleton and of its followers off the scalp, which the
- * skeleton-root check (check_skeleton_roots) finds at once: until moving
- * control point 0 moves the cluster's scalp contour to its projection on
- * the scalp, the decoder makes none (1 to find what they break). The
- * check itself stays as strict for everything else. */
+/* Edits with hair_edit_desc.move_root: control point 0 slides over the
+ * scalp and the cluster's scalp contour goes with it, so the skeleton-root
+ * check holds for them as for every other call (0 leaves them out, to
+ * tell whether a failure is theirs). */
 #ifndef SEQ_MOVE_ROOT_EDITS
-#define SEQ_MOVE_ROOT_EDITS 0
+#define SEQ_MOVE_ROOT_EDITS 1
 #endif
+/* The strands sample every turn of the curls: 4 segments a turn of the
+ * curls summed along a branch (hair_cluster_curl). */
+#define SEQ_SEGMENTS_PER_TURN 4
 
 typedef struct seq {
     const uint8_t *p;
@@ -232,6 +233,39 @@ static void check_skeleton_roots(seq *s)
     }
 }
 
+/* The curls every branch carries fit the strands' segments (hair.h: the
+ * turns per unit of t summed from the root down, |turns| / (1 - ramp)
+ * each, at most segments / 4), whatever sequence of curls, pastes, strand
+ * settings, undos, redos and loads made the model; and every live cluster
+ * reads its curl back. rate[i] is live[i]'s sum (pre-order: a parent
+ * comes before its children). */
+static void check_curls(seq *s)
+{
+    float rate[SEQ_MAX_CLUSTERS];
+    hair_strand_desc sd;
+    uint32_t i, j;
+    hair_strands_get_desc(s->ctx, &sd);
+    for (i = 0; i < s->nlive && !s->failed; i++) {
+        hair_curl_desc cd;
+        hair_cluster p = hair_cluster_parent(s->ctx, s->live[i]);
+        float above = 0;
+        if (hair_cluster_get_curl(s->ctx, s->live[i], &cd) != HAIR_OK) {
+            fail(s, "cluster 0x%x: its curl cannot be read", s->live[i].id);
+            return;
+        }
+        for (j = 0; j < i && p.id; j++)
+            if (s->live[j].id == p.id) {
+                above = rate[j];
+                break;
+            }
+        /* summed from the root down, as the library does */
+        rate[i] = above + (cd.turns < 0 ? -cd.turns : cd.turns) / (1.0f - cd.ramp);
+        if (!hair_cluster_first_child(s->ctx, s->live[i]).id && rate[i] * SEQ_SEGMENTS_PER_TURN > (float)sd.segments)
+            fail(s, "the branch to leaf 0x%x winds %g turns per unit of t, more than %u segments hold at %d a turn", s->live[i].id, (double)rate[i],
+                 sd.segments, SEQ_SEGMENTS_PER_TURN);
+    }
+}
+
 /* After an update: every strand is owned by a live leaf and lies in that
  * leaf's range, its first vertex on the scalp at its root's (u, v), and
  * every vertex finite. */
@@ -362,6 +396,7 @@ static void after(seq *s, int kind, hair_result r, uint64_t before)
     check_tree(s);
     check_bindings(s);
     check_skeleton_roots(s);
+    check_curls(s);
 }
 
 /* ---- the calls ------------------------------------------------------------------------ */
@@ -416,7 +451,7 @@ static hair_result op_edit_begin(seq *s)
     d.falloff = number(s, 0, 6);
     d.whole = (b >> 5) & 1;
     d.move_root = SEQ_MOVE_ROOT_EDITS && (b & 0xC0) == 0xC0;
-    s->call = "hair_edit_begin";
+    s->call = d.move_root ? "hair_edit_begin (move_root)" : "hair_edit_begin";
     return hair_edit_begin(s->ctx, c, &d);
 }
 
@@ -441,17 +476,56 @@ static hair_result op_edit_step(seq *s, int which)
     }
 }
 
+/* 1 when two curls are the same to the bit. */
+static int same_curl(const hair_curl_desc *a, const hair_curl_desc *b)
+{
+    return !memcmp(&a->turns, &b->turns, sizeof a->turns) && !memcmp(&a->phase, &b->phase, sizeof a->phase) &&
+           !memcmp(&a->ramp, &b->ramp, sizeof a->ramp) && !memcmp(&a->radius, &b->radius, sizeof a->radius);
+}
+
+/* hair_cluster_curl, then hair_cluster_get_curl: a curl set reads back as
+ * set (one that winds nothing as no curl, every field 0), a refused one
+ * leaves the curl that was; a stale handle or a NULL output is refused by
+ * the query too. */
+static hair_result curl_and_read_back(seq *s, hair_cluster c, const hair_curl_desc *d)
+{
+    hair_curl_desc was, now, want;
+    const int live = hair_cluster_get_curl(s->ctx, c, &was) == HAIR_OK;
+    hair_result r = hair_cluster_curl(s->ctx, c, d);
+    if (live != hair_cluster_valid(s->ctx, c)) fail(s, "hair_cluster_get_curl and hair_cluster_valid disagree on 0x%x", c.id);
+    if (hair_cluster_get_curl(s->ctx, c, NULL) != HAIR_E_ARGUMENT) fail(s, "hair_cluster_get_curl took a NULL output");
+    if (hair_cluster_get_curl(NULL, c, &now) != HAIR_E_HANDLE) fail(s, "hair_cluster_get_curl took a NULL context");
+    if (!live) {
+        if (hair_cluster_get_curl(s->ctx, c, &now) != HAIR_E_HANDLE) fail(s, "hair_cluster_get_curl read a curl of stale 0x%x", c.id);
+        return r;
+    }
+    if (hair_cluster_get_curl(s->ctx, c, &now) != HAIR_OK) {
+        fail(s, "the curl of live 0x%x cannot be read", c.id);
+        return r;
+    }
+    want = was;
+    if (r == HAIR_OK) {
+        want = *d;
+        if (d->turns == 0 && d->radius == 0) want.phase = want.ramp = 0; /* no curl */
+    }
+    if (!same_curl(&now, &want))
+        fail(s, "%s, and 0x%x reads back turns %g phase %g ramp %g radius %g (expected %g %g %g %g)", r == HAIR_OK ? "curled" : "refused", c.id,
+             (double)now.turns, (double)now.phase, (double)now.ramp, (double)now.radius, (double)want.turns, (double)want.phase, (double)want.ramp,
+             (double)want.radius);
+    return r;
+}
+
 static hair_result op_curl(seq *s)
 {
     hair_curl_desc d;
     hair_cluster c = cluster(s);
     hair_curl_desc_init(&d);
-    d.turns = number(s, -6, 6);
+    d.turns = number(s, -3, 3); /* 12 segments hold 3 turns a branch */
     d.phase = number(s, -3.2f, 3.2f);
     d.ramp = number(s, 0, 0.9f);
     d.radius = byte(s) & 1 ? number(s, 0, 1) : 0;
     s->call = "hair_cluster_curl";
-    return hair_cluster_curl(s->ctx, c, &d);
+    return curl_and_read_back(s, c, &d);
 }
 
 /* A source or binder and 1..3 others (0 now and then: an empty list). */
@@ -584,11 +658,77 @@ static hair_result op_select(seq *s)
     return r;
 }
 
+/* The second context, made on first use with the model's desc (NULL when
+ * it cannot be). */
+static hair_ctx *second_ctx(seq *s)
+{
+    hair_ctx_desc d;
+    if (s->copy) return s->copy;
+    if (!(s->copy_mem = malloc(s->bytes))) return NULL;
+    hair_ctx_get_desc(s->ctx, &d);
+    if (hair_ctx_init(&d, s->copy_mem, s->bytes, &s->copy) != HAIR_OK) fail(s, "the second context did not start");
+    return s->copy;
+}
+
+/* The model's bytes as a file (malloc'd, NULL when it did not save). */
+static unsigned char *saved_model(seq *s, size_t *n)
+{
+    size_t w = 0;
+    char msg[256];
+    unsigned char *buf;
+    hair_result r;
+    *n = hair_model_save_size(s->ctx);
+    if (!(buf = (unsigned char *)malloc(*n ? *n : 1))) return NULL;
+    if ((r = hair_model_save(s->ctx, buf, *n, &w, msg, sizeof msg)) != HAIR_OK || w != *n) {
+        if (r == HAIR_OK) fail(s, "wrote %u of %u bytes", (unsigned)w, (unsigned)*n);
+        else fail(s, "a model did not save: %s", msg);
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
+/* The strands just updated are those a whole regeneration makes: the
+ * model loaded into the second context (which regenerates every strand)
+ * and updated there gives the same buffer to the bit, however few leaves
+ * the updates since regenerated (owner.c keeps the others' strands). */
+static void check_full_regeneration(seq *s)
+{
+    hair_strands_view a, b;
+    hair_ctx *copy = second_ctx(s);
+    unsigned char *buf;
+    size_t n;
+    hair_result r;
+    if (!copy || !(buf = saved_model(s, &n))) return;
+    r = hair_model_load(copy, buf, n);
+    free(buf);
+    if (r != HAIR_OK || (r = hair_update(copy)) != HAIR_OK) {
+        fail(s, "the model did not load and update in the second context (%s: %s)", hair_result_str(r), hair_ctx_message(copy));
+        return;
+    }
+    hair_strands_get_view(s->ctx, &a);
+    hair_strands_get_view(copy, &b);
+    if (a.strand_count != b.strand_count || a.vertices_per_strand != b.vertices_per_strand) {
+        fail(s, "%u strands of %u vertices, a whole regeneration makes %u of %u", a.strand_count, a.vertices_per_strand, b.strand_count,
+             b.vertices_per_strand);
+        return;
+    }
+    for (n = 0; n < (size_t)a.strand_count * a.vertices_per_strand * 3; n++)
+        if (memcmp(&a.positions[n], &b.positions[n], sizeof a.positions[n])) {
+            hair_strand_info si;
+            hair_strand_get_info(s->ctx, (uint32_t)(n / (3 * a.vertices_per_strand)), &si);
+            fail(s, "strand %u (owner 0x%x) vertex %u: %g, a whole regeneration makes %g", (unsigned)(n / (3 * a.vertices_per_strand)),
+                 si.owner.id, (unsigned)(n / 3 % a.vertices_per_strand), (double)a.positions[n], (double)b.positions[n]);
+            return;
+        }
+}
+
 static hair_result op_update(seq *s)
 {
     hair_result r;
     uint32_t n, cut;
-    if (byte(s) & 1) {
+    const uint8_t how = byte(s);
+    if (how & 1) {
         s->call = "hair_update";
         r = hair_update(s->ctx);
     } else {
@@ -604,6 +744,7 @@ static hair_result op_update(seq *s)
         r = hair_update_finish(s->ctx);
     }
     if (r == HAIR_OK) check_strands(s);
+    if (r == HAIR_OK && (how & 2)) check_full_regeneration(s);
     return r;
 }
 
@@ -626,33 +767,16 @@ static hair_result op_strands(seq *s)
 static hair_result op_save_load(seq *s, int *kind)
 {
     const uint64_t saved = hair_model_hash(s->ctx);
-    size_t n, w = 0;
+    size_t n;
     unsigned char *buf;
     uint8_t how = byte(s) % 4;
-    char msg[256];
     hair_result r;
     s->call = "hair_model_save";
-    n = hair_model_save_size(s->ctx);
-    buf = (unsigned char *)malloc(n ? n : 1);
-    if (!buf) return HAIR_OK;
-    if ((r = hair_model_save(s->ctx, buf, n, &w, msg, sizeof msg)) != HAIR_OK || w != n) {
-        if (r == HAIR_OK) fail(s, "wrote %u of %u bytes", (unsigned)w, (unsigned)n);
-        else fail(s, "a model did not save: %s", msg);
-        free(buf);
-        return r;
-    }
+    if (!(buf = saved_model(s, &n))) return HAIR_OK;
     if (how == 0 || how == 1) {
-        if (!s->copy) {
-            s->copy_mem = malloc(s->bytes);
-            if (!s->copy_mem) {
-                free(buf);
-                return HAIR_OK;
-            }
-            {
-                hair_ctx_desc d;
-                hair_ctx_get_desc(s->ctx, &d);
-                if (hair_ctx_init(&d, s->copy_mem, s->bytes, &s->copy) != HAIR_OK) fail(s, "the second context did not start");
-            }
+        if (!second_ctx(s)) {
+            free(buf);
+            return HAIR_OK;
         }
         s->call = "hair_model_load (into a second context)";
         if (s->copy && ((r = hair_model_load(s->copy, buf, n)) != HAIR_OK || hair_model_hash(s->copy) != hair_model_hash(s->ctx)))
@@ -693,16 +817,55 @@ static hair_result op_save_load(seq *s, int *kind)
     return r;
 }
 
-/* Where the scalp-contour edits (translate, scale, rotate, set the
- * offsets of a cluster's scalp contour, undoable) join the sequence once
- * the library has them; until then the op is a no-op that reads its
- * argument bytes so that inputs keep their meaning. */
+/* A cluster's scalp contour moved, scaled and turned
+ * (hair_cluster_edit_contour) or replaced by a drawn outline
+ * (hair_cluster_set_scalp_contour), now and then with a NULL or
+ * uninitialised argument, values off the scalp, outlines that cross their
+ * centre, NaN and infinities. A change that is taken reads back: the centre
+ * where it was sent, an outline as drawn. (The root-on-scalp and owner
+ * checks after it are the common ones.) */
 static hair_result op_scalp_contour_edit(seq *s)
 {
-    (void)cluster(s);
-    (void)byte(s);
-    s->call = "scalp-contour edit (not in the library yet)";
-    return HAIR_OK;
+    hair_cluster c = cluster(s);
+    const uint8_t b = byte(s);
+    const int broken = (b & 0x1C) == 0x1C; /* NULL or struct_size 0 */
+    hair_scalp_contour was, now;
+    const int live = hair_cluster_get_scalp_contour(s->ctx, c, &was) == HAIR_OK;
+    hair_result r;
+    uint32_t i;
+    if (!(b & 1)) {
+        hair_contour_edit e;
+        hair_contour_edit_init(&e);
+        e.translate[0] = number(s, -0.3f, 0.3f);
+        e.translate[1] = number(s, -0.3f, 0.3f);
+        e.scale = number(s, 0.5f, 2.0f);
+        e.rotate = number(s, -3.2f, 3.2f);
+        if (broken && (b & 0x20)) e.struct_size = 0;
+        s->call = "hair_cluster_edit_contour";
+        r = hair_cluster_edit_contour(s->ctx, c, broken && !(b & 0x20) ? NULL : &e);
+        if (r == HAIR_OK && live && hair_cluster_get_scalp_contour(s->ctx, c, &now) == HAIR_OK &&
+            (fabsf(now.center[0] - (was.center[0] + e.translate[0])) > 1e-6f || fabsf(now.center[1] - (was.center[1] + e.translate[1])) > 1e-6f))
+            fail(s, "moved 0x%x's contour by (%g, %g) from (%g, %g) to (%g, %g)", c.id, (double)e.translate[0], (double)e.translate[1],
+                 (double)was.center[0], (double)was.center[1], (double)now.center[0], (double)now.center[1]);
+    } else {
+        hair_scalp_contour d;
+        hair_scalp_contour_init(&d);
+        d.center[0] = number(s, 0, 1);
+        d.center[1] = number(s, 0, 1);
+        d.radius = number(s, 0.02f, 0.4f);
+        if (b & 2)
+            for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) d.offsets[i] = d.radius * number(s, -0.6f, 0.6f);
+        if (broken && (b & 0x20)) d.struct_size = 0;
+        s->call = "hair_cluster_set_scalp_contour";
+        r = hair_cluster_set_scalp_contour(s->ctx, c, broken && !(b & 0x20) ? NULL : &d);
+        if (r == HAIR_OK && hair_cluster_get_scalp_contour(s->ctx, c, &now) == HAIR_OK &&
+            (memcmp(now.center, d.center, sizeof d.center) || memcmp(&now.radius, &d.radius, sizeof d.radius) ||
+             memcmp(now.offsets, d.offsets, sizeof d.offsets)))
+            fail(s, "0x%x's outline reads back otherwise than it was drawn (centre (%g, %g), radius %g; drawn (%g, %g), %g)", c.id,
+                 (double)now.center[0], (double)now.center[1], (double)now.radius, (double)d.center[0], (double)d.center[1], (double)d.radius);
+    }
+    if (r == HAIR_OK && !live) fail(s, "edited the contour of 0x%x, which is not live", c.id);
+    return r;
 }
 
 /* One byte picks one of these; some calls appear more than once to make
