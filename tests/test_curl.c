@@ -464,6 +464,86 @@ static void curl_undo_and_queries(void)
     test_ctx_free(ctx);
 }
 
+/* Curls and strand segments stay together through undo and redo: setting
+ * the segments is an undo step, so lowering them after undoing a curl
+ * they could not hold drops the redo step that would bring the curl back,
+ * and undo and redo take the segments and the curls that need them back
+ * and forth in one order. Every state reached holds its curls. */
+static void curl_segments_undo_redo_together(void)
+{
+    hair_ctx *ctx = curl_ctx(40);
+    hair_cluster a;
+    hair_curl_desc cd, back;
+    hair_strand_desc st;
+    hair_undo_state us;
+    uint64_t h;
+    CHECK(ctx);
+    a = straight_root(ctx, 0.1f);
+    hair_curl_desc_init(&cd);
+    cd.turns = 10; /* all that 40 segments hold */
+    CHECK_OK(hair_cluster_curl(ctx, a, &cd));
+    CHECK_OK(hair_undo(ctx));
+    hair_undo_get_state(ctx, &us);
+    CHECK(us.redo_steps == 1);
+    /* lowered with nothing curled: taken, and the curl's redo is gone */
+    hair_strands_get_desc(ctx, &st);
+    st.segments = 20;
+    CHECK_OK(hair_strands_configure(ctx, &st));
+    hair_undo_get_state(ctx, &us);
+    CHECK_MSG(us.redo_steps == 0, "%u redo steps after the segments were lowered", us.redo_steps);
+    h = hair_model_hash(ctx);
+    CHECK(hair_redo(ctx) == HAIR_E_STATE && hair_model_hash(ctx) == h);
+    CHECK_OK(hair_cluster_get_curl(ctx, a, &back));
+    CHECK(back.turns == 0);
+    /* the segments come back by undo, the curl no more */
+    CHECK_OK(hair_undo(ctx));
+    hair_strands_get_desc(ctx, &st);
+    hair_undo_get_state(ctx, &us);
+    CHECK(st.segments == 40 && us.redo_steps == 1);
+    CHECK_OK(hair_redo(ctx));
+    hair_strands_get_desc(ctx, &st);
+    CHECK_OK(hair_cluster_get_curl(ctx, a, &back));
+    CHECK(st.segments == 20 && back.turns == 0 && hair_redo(ctx) == HAIR_E_STATE);
+    /* raised, then curled as far as they now hold: undone both, redone in
+     * the same order, each state holding its curls */
+    st.segments = 64;
+    CHECK_OK(hair_strands_configure(ctx, &st));
+    cd.turns = 16;
+    CHECK_OK(hair_cluster_curl(ctx, a, &cd));
+    h = hair_model_hash(ctx);
+    st.segments = 40;
+    CHECK(hair_strands_configure(ctx, &st) == HAIR_E_ARGUMENT); /* 16 turns need 64 */
+    CHECK(hair_model_hash(ctx) == h);
+    CHECK_OK(hair_undo(ctx));
+    CHECK_OK(hair_undo(ctx));
+    hair_strands_get_desc(ctx, &st);
+    CHECK_OK(hair_cluster_get_curl(ctx, a, &back));
+    CHECK(st.segments == 20 && back.turns == 0);
+    CHECK_OK(hair_update(ctx));
+    CHECK_OK(hair_redo(ctx));
+    hair_strands_get_desc(ctx, &st);
+    CHECK_OK(hair_cluster_get_curl(ctx, a, &back));
+    CHECK(st.segments == 64 && back.turns == 0);
+    CHECK_OK(hair_redo(ctx));
+    hair_strands_get_desc(ctx, &st);
+    CHECK_OK(hair_cluster_get_curl(ctx, a, &back));
+    CHECK(st.segments == 64 && back.turns == 16 && hair_model_hash(ctx) == h);
+    CHECK_OK(hair_update(ctx));
+    /* and the model saved there loads back */
+    {
+        size_t n = hair_model_save_size(ctx), w = 0;
+        unsigned char *buf = malloc(n);
+        char msg[256];
+        hair_ctx *other = curl_ctx(8);
+        CHECK(buf && other);
+        CHECK_OK(hair_model_save(ctx, buf, n, &w, msg, sizeof msg));
+        CHECK_MSG(hair_model_load(other, buf, w) == HAIR_OK && hair_model_hash(other) == h, "%s", hair_ctx_message(other));
+        free(buf);
+        test_ctx_free(other);
+    }
+    test_ctx_free(ctx);
+}
+
 /* The calls and the loader sum a branch's turns in one order (from the
  * root down), so a model the calls accept at the very limit of its
  * segments saves and loads back. These three rates add up to 1 turn a
@@ -508,6 +588,7 @@ const test_case curl_tests[] = {
     {"curl_curly_style_winds_as_asked", curl_curly_style_winds_as_asked},
     {"curl_refuses_what_the_strands_cannot_hold", curl_refuses_what_the_strands_cannot_hold},
     {"curl_undo_and_queries", curl_undo_and_queries},
+    {"curl_segments_undo_redo_together", curl_segments_undo_redo_together},
     {"curl_limit_agrees_with_the_loader", curl_limit_agrees_with_the_loader},
     {0, 0},
 };
