@@ -582,6 +582,78 @@ static void curl_limit_agrees_with_the_loader(void)
     test_ctx_free(ctx);
 }
 
+/* The largest difference between the strands the last update left and
+ * those a whole regeneration makes (which then stand). */
+static double off_whole_regeneration(hair_ctx *ctx)
+{
+    hair_strands_view v;
+    size_t n, i;
+    float *kept;
+    double worst = 0;
+    hair_strands_get_view(ctx, &v);
+    n = (size_t)3 * v.strand_count * v.vertices_per_strand;
+    kept = malloc(sizeof(float) * (n ? n : 1));
+    if (!kept) return 1e30;
+    memcpy(kept, v.positions, sizeof(float) * n);
+    hair_strands_invalidate(ctx);
+    if (hair_update(ctx) != HAIR_OK) worst = 1e30;
+    hair_strands_get_view(ctx, &v);
+    for (i = 0; i < n && worst < 1e30; i++) {
+        double d = fabs((double)kept[i] - v.positions[i]);
+        if (d > worst) worst = d;
+    }
+    free(kept);
+    return worst;
+}
+
+/* A curl winds everything below the curled cluster, so whatever moves the
+ * cluster or changes its curl regenerates every strand below it: undo
+ * and redo of the curl (the record holds only the curled cluster), and an
+ * edit of the curled cluster whose leaf is bound to another binder (it
+ * does not follow the edit, but is wound about the moved axis). */
+static void curl_changes_regenerate_what_they_wind(void)
+{
+    hair_ctx *ctx = curl_ctx(40);
+    hair_cluster a, other, kids[4];
+    hair_subdivide_desc sd;
+    hair_curl_desc cd;
+    hair_edit_desc ed;
+    double off;
+    CHECK(ctx);
+    a = straight_root(ctx, 0.2f);
+    other = test_root_at(ctx, 0.15f, 0.7f, 0.08f, 20.0f);
+    hair_subdivide_desc_init(&sd);
+    CHECK_OK(hair_cluster_subdivide(ctx, a, &sd, kids, 4));
+    CHECK_OK(hair_update(ctx));
+    hair_curl_desc_init(&cd);
+    cd.turns = 2;
+    CHECK_OK(hair_cluster_curl(ctx, a, &cd));
+    CHECK_OK(hair_update(ctx));
+    CHECK_OK(hair_undo(ctx));
+    CHECK_OK(hair_update(ctx));
+    off = off_whole_regeneration(ctx);
+    CHECK_MSG(off == 0, "after undoing the curl the strands are up to %g cm off a whole regeneration", off);
+    CHECK_OK(hair_redo(ctx));
+    CHECK_OK(hair_update(ctx));
+    off = off_whole_regeneration(ctx);
+    CHECK_MSG(off == 0, "after redoing the curl the strands are up to %g cm off a whole regeneration", off);
+    /* kids[1] follows the other root now, not a's edits, but a's curl winds it */
+    CHECK_OK(hair_cluster_bind_temporary(ctx, other, &kids[1], 1));
+    hair_edit_desc_init(&ed);
+    ed.whole = 1;
+    CHECK_OK(hair_edit_begin(ctx, a, &ed));
+    CHECK_OK(hair_edit_move(ctx, 2.0f, 0, 1.0f));
+    CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_update(ctx));
+    off = off_whole_regeneration(ctx);
+    CHECK_MSG(off == 0, "after an edit of the curled cluster the strands are up to %g cm off a whole regeneration", off);
+    CHECK_OK(hair_undo(ctx));
+    CHECK_OK(hair_update(ctx));
+    off = off_whole_regeneration(ctx);
+    CHECK_MSG(off == 0, "after undoing the edit the strands are up to %g cm off a whole regeneration", off);
+    test_ctx_free(ctx);
+}
+
 const test_case curl_tests[] = {
     {"curl_leaf_strands_wind_as_asked", curl_leaf_strands_wind_as_asked},
     {"curl_children_wind_as_asked", curl_children_wind_as_asked},
@@ -590,5 +662,6 @@ const test_case curl_tests[] = {
     {"curl_undo_and_queries", curl_undo_and_queries},
     {"curl_segments_undo_redo_together", curl_segments_undo_redo_together},
     {"curl_limit_agrees_with_the_loader", curl_limit_agrees_with_the_loader},
+    {"curl_changes_regenerate_what_they_wind", curl_changes_regenerate_what_they_wind},
     {0, 0},
 };

@@ -24,6 +24,9 @@
  * parallel (a leaf's while tabulating it, strand.c); readers in between use
  * hair__frames_get. Always set together with HAIR__NODE_DIRTY. */
 #define HAIR__NODE_FRAMES_STALE 4u
+/* The cluster's curl was changed by undo or redo (journal.c): the strands
+ * of every leaf below it are regenerated (strand.c, hair__leaf_stale). */
+#define HAIR__NODE_CURL_CHANGED 8u
 
 /* A cluster's curl (curl.c, §4.1's twist W and §5.1): turns of twist
  * about its axis rising from t = ramp to the tip, and a helix of `radius`

@@ -9,6 +9,7 @@
  * other tools.
  */
 #include "export.h"
+#include "strand.h"
 #include "tree.h"
 
 void hair_export_desc_init(hair_export_desc *d)
@@ -64,8 +65,8 @@ hair_result hair__export_begin(const hair_ctx *ctx, const hair_export_desc *desc
     if (ctx->roots_dirty || ctx->owners_dirty)
         return hair__fail(msg, msg_cap, HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
     for (s = 0; s < ctx->desc.max_clusters; s++)
-        if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && (ctx->nodes[s].flags & HAIR__NODE_DIRTY) && ctx->nodes[s].first_child == HAIR__NONE &&
-            ctx->nodes[s].strand_count)
+        if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && ctx->nodes[s].first_child == HAIR__NONE && ctx->nodes[s].strand_count &&
+            hair__leaf_stale(ctx, s))
             return hair__fail(msg, msg_cap, HAIR_E_STATE, "%s: the strands are out of date (call hair_update first)", what);
     e->ctx = ctx;
     e->d = d;

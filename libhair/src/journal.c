@@ -356,9 +356,14 @@ static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
     ctx->change_serial++;
     for (i = 0; i < r->count; i++) {
         uint32_t slot;
+        hair__node was;
         memcpy(&slot, first + (size_t)i * img, 4);
+        memcpy(&was, first + (size_t)i * img + 4, sizeof was); /* the state swapped out */
         if (ctx->nodes[slot].flags & HAIR__NODE_ALIVE) {
             ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
+            /* a curl winds everything below it, which the record may not
+             * hold: the update regenerates it (strand.c) */
+            if (memcmp(&was.curl, &ctx->nodes[slot].curl, sizeof was.curl)) ctx->nodes[slot].flags |= HAIR__NODE_CURL_CHANGED;
             hair__gc_frames(ctx, slot);
         }
     }

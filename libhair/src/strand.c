@@ -274,6 +274,31 @@ void hair_strands_invalidate(hair_ctx *ctx)
 
 /* ---- update ---------------------------------------------------------------- */
 
+int hair__leaf_stale(const hair_ctx *ctx, uint32_t leaf)
+{
+    const uint32_t C = ctx->desc.max_clusters;
+    uint32_t a, n;
+    if (ctx->nodes[leaf].flags & HAIR__NODE_DIRTY) return 1;
+    /* a branch is at most HAIR_MAX_DEPTH clusters long */
+    for (a = ctx->nodes[leaf].parent, n = 0; a < C && n < HAIR_MAX_DEPTH; a = ctx->nodes[a].parent, n++) {
+        const hair__node *an = &ctx->nodes[a];
+        if ((an->flags & HAIR__NODE_CURL_CHANGED) || ((an->flags & HAIR__NODE_DIRTY) && hair__curl_active(&an->curl))) return 1;
+    }
+    return 0;
+}
+
+/* Marks dirty every leaf hair__leaf_stale finds, before the owners are
+ * assigned (they keep the strands of the leaves that are not). */
+static void mark_stale_leaves(hair_ctx *ctx)
+{
+    uint32_t s;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        hair__node *nd = &ctx->nodes[s];
+        if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY)) == HAIR__NODE_ALIVE && nd->first_child == HAIR__NONE && hair__leaf_stale(ctx, s))
+            nd->flags |= HAIR__NODE_DIRTY;
+    }
+}
+
 hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
 {
     uint32_t s;
@@ -283,6 +308,7 @@ hair_result hair_update_prepare(hair_ctx *ctx, uint32_t *strand_count)
     /* undo and redo bring strand settings back without this layer */
     if (ctx->resample_segments != ctx->strands.segments) hair__strands_resample_weights(ctx);
     if (ctx->roots_dirty) hair__sample_roots(ctx);
+    mark_stale_leaves(ctx);
     ctx->update_changes = ctx->owners_dirty;
     if (ctx->owners_dirty) hair__assign_owners(ctx);
     for (s = 0; s < ctx->desc.max_clusters && !ctx->update_changes; s++)
@@ -391,7 +417,7 @@ hair_result hair_update_finish(hair_ctx *ctx)
         if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !ctx->frames_made[s])
             hair__gc_frames(ctx, s);
         ctx->frames_made[s] = 0;
-        nd->flags &= ~(HAIR__NODE_DIRTY | HAIR__NODE_FRAMES_STALE);
+        nd->flags &= ~(HAIR__NODE_DIRTY | HAIR__NODE_FRAMES_STALE | HAIR__NODE_CURL_CHANGED);
     }
     ctx->frames_todo_count = 0;
     ctx->frames_stale = 0;
