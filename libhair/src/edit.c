@@ -122,6 +122,18 @@ static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
            !memcmp(a->twist, b->twist, K * sizeof a->twist[0]);
 }
 
+void hair__bind_descendants(hair_ctx *ctx, uint32_t slot)
+{
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
+    hair__walk w;
+    uint32_t i;
+    hair__walk_begin(ctx, &w, ctx->bound_slots);
+    hair__walk_subtree(ctx, &w, slot);
+    ctx->bound_count = w.count;
+    hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
+    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, slot, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (ctx->K + 1));
+}
+
 /* Binds every cluster that follows slot (list_followers) into ctx->bound. */
 static void bind_followers(hair_ctx *ctx, uint32_t slot)
 {

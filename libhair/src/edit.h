@@ -17,5 +17,9 @@
  * it had at binding, so the stored offsets of eq. 4 still hold. */
 void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, const float *samples, uint32_t slot, hair__bound *b);
 void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g);
+/* Every descendant of slot, breadth first (parents before children), into
+ * ctx->bound_slots (a bounded walk, tree.c), each bound to slot into
+ * ctx->bound: what paste copies and what a scalp-contour edit carries. */
+void hair__bind_descendants(hair_ctx *ctx, uint32_t slot);
 
 #endif /* HAIR_EDIT_H */

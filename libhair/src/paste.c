@@ -25,21 +25,6 @@ static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
     return w.count;
 }
 
-/* A's descendants in breadth-first order (parents before children) into
- * ctx->bound_slots, each bound to A: control points, then normal tip. */
-static void bind_source(hair_ctx *ctx, uint32_t a)
-{
-    const uint32_t K = ctx->K;
-    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
-    hair__walk w;
-    uint32_t i;
-    hair__walk_begin(ctx, &w, ctx->bound_slots);
-    hair__walk_subtree(ctx, &w, a);
-    ctx->bound_count = w.count;
-    hair__curve_samples(&ctx->gcs[a].points[0][0], K, samples);
-    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, a, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (K + 1));
-}
-
 static float mean_radius(const hair_gc *g, uint32_t K)
 {
     float s = 0;
@@ -137,7 +122,7 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
         }
     }
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
-    bind_source(ctx, a);
+    hair__bind_descendants(ctx, a);
     /* every target's old sub-tree is freed before any copy is made, so no
      * step needs more clusters than the end (checked above) */
     for (i = 0; i < count; i++) {

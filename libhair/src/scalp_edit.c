@@ -212,20 +212,6 @@ static void reroot(const hair_ctx *ctx, const hair__scalp_contour *was, const ha
     hair__perpendicular(t, g->normal0, g->normal0);
 }
 
-/* Binds every descendant of slot to it (into ctx->bound, slots in
- * ctx->bound_slots) before the change. */
-static void bind_descendants(hair_ctx *ctx, uint32_t slot)
-{
-    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
-    hair__walk w;
-    uint32_t i;
-    hair__walk_begin(ctx, &w, ctx->bound_slots);
-    hair__walk_subtree(ctx, &w, slot);
-    ctx->bound_count = w.count;
-    hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
-    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, slot, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (ctx->K + 1));
-}
-
 /* Puts the bound descendants back on slot's changed GC, turned about its
  * axis by m->rotate (as a twist of it would turn them), each re-rooted at
  * its mapped centre with its contours mapped. */
@@ -284,7 +270,7 @@ static hair_result apply(hair_ctx *ctx, uint32_t slot, const hair__scalp_contour
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
     /* the edited cluster's frames are read by binding (appendix C) */
     if (ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE) hair__gc_frames(ctx, slot);
-    bind_descendants(ctx, slot);
+    hair__bind_descendants(ctx, slot); /* before the change */
     hair__touch(ctx, slot);
     ctx->gcs[slot] = g;
     ctx->scalp_contours[slot] = sc;
