@@ -486,6 +486,76 @@ static void scalp_edit_only_changed_leaves_regenerate(void)
     test_ctx_free(ctx);
 }
 
+/* The strands' owners, strand by strand (ids, malloc'd; *n of them). */
+static uint32_t *strand_owners(const hair_ctx *ctx, uint32_t *n)
+{
+    hair_strands_view v;
+    uint32_t *own, i;
+    hair_strands_get_view(ctx, &v);
+    *n = v.strand_count;
+    own = malloc(sizeof(uint32_t) * (v.strand_count ? v.strand_count : 1));
+    for (i = 0; own && i < v.strand_count; i++) {
+        hair_strand_info si;
+        hair_strand_get_info(ctx, i, &si);
+        own[i] = si.owner.id;
+    }
+    return own;
+}
+
+/* Undoing (or cancelling) a drag that moved a child's root and contour
+ * puts the contour back, and the owners with it: the strands are again
+ * those before the drag, owner for owner and bit for bit. */
+static void scalp_edit_undo_of_move_root_finds_owners_again(void)
+{
+    hair_ctx *ctx = small_ctx();
+    hair_cluster c, kids[4];
+    hair_subdivide_desc sd;
+    hair_edit_desc ed;
+    hair_strands_view v;
+    uint32_t *before, *after, n0, n1, differ = 0, i;
+    float *kept;
+    size_t bytes;
+    int pass;
+    CHECK(ctx);
+    c = root_at(ctx, 0.5f, 0.45f, 0.2f);
+    hair_subdivide_desc_init(&sd);
+    sd.count = 4;
+    CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 4));
+    CHECK_OK(hair_update(ctx));
+    before = strand_owners(ctx, &n0);
+    hair_strands_get_view(ctx, &v);
+    bytes = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;
+    kept = malloc(bytes);
+    CHECK(before && kept);
+    memcpy(kept, v.positions, bytes);
+    for (pass = 0; pass < 2; pass++) {
+        hair_edit_desc_init(&ed);
+        ed.whole = 1;
+        ed.move_root = 1;
+        CHECK_OK(hair_edit_begin(ctx, kids[0], &ed));
+        CHECK_OK(hair_edit_move(ctx, 3.0f, 0, 0));
+        if (pass == 0) {
+            CHECK_OK(hair_edit_end(ctx));
+            CHECK_OK(hair_update(ctx));
+            CHECK_OK(hair_undo(ctx));
+        } else {
+            CHECK_OK(hair_update(ctx)); /* the open edit's strands, then cancelled */
+            CHECK_OK(hair_edit_cancel(ctx));
+        }
+        CHECK_OK(hair_update(ctx));
+        after = strand_owners(ctx, &n1);
+        CHECK(after && n1 == n0);
+        for (i = 0, differ = 0; i < n0; i++) differ += before[i] != after[i];
+        hair_strands_get_view(ctx, &v);
+        CHECK_MSG(differ == 0 && !memcmp(kept, v.positions, bytes), "%s: %u of %u strands with another owner than before the drag",
+                  pass ? "cancelled" : "undone", differ, n0);
+        free(after);
+    }
+    free(before);
+    free(kept);
+    test_ctx_free(ctx);
+}
+
 const test_case scalp_edit_tests[] = {
     {"scalp_edit_only_changed_leaves_regenerate", scalp_edit_only_changed_leaves_regenerate},
     {"scalp_edit_contours_past_the_border", scalp_edit_contours_past_the_border},
@@ -494,6 +564,7 @@ const test_case scalp_edit_tests[] = {
     {"scalp_edit_set_outline", scalp_edit_set_outline},
     {"scalp_edit_tiling_by_hand", scalp_edit_tiling_by_hand},
     {"scalp_edit_move_root_slides_on_the_scalp", scalp_edit_move_root_slides_on_the_scalp},
+    {"scalp_edit_undo_of_move_root_finds_owners_again", scalp_edit_undo_of_move_root_finds_owners_again},
     {"scalp_edit_bad_input", scalp_edit_bad_input},
     {0, 0},
 };

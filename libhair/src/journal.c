@@ -340,7 +340,7 @@ void hair__journal_discard(hair_ctx *ctx)
 /* Swaps a record's images and scalars with the model (undo or redo). */
 static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
 {
-    const size_t img = image_bytes(ctx->K);
+    const size_t img = image_bytes(ctx->K), contour_at = 4 + sizeof(hair__node) + sizeof(float) * gc_floats(ctx->K);
     unsigned char *first = (unsigned char *)(r + 1);
     uint32_t i;
     for (i = 0; i < r->count; i++) {
@@ -366,6 +366,9 @@ static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
             if (memcmp(&was.curl, &ctx->nodes[slot].curl, sizeof was.curl)) ctx->nodes[slot].flags |= HAIR__NODE_CURL_CHANGED;
             hair__gc_frames(ctx, slot);
         }
+        /* a scalp contour moved back (an edit that moved roots, a contour
+         * edit): the strands' owners are found again */
+        if (memcmp(first + (size_t)i * img + contour_at, &ctx->scalp_contours[slot], sizeof(hair__scalp_contour))) ctx->owners_dirty = 1;
     }
     if (r->flags & HAIR__REC_TOPOLOGY) ctx->owners_dirty = 1;
 }
