@@ -744,7 +744,7 @@ static hair_result op_update(seq *s)
         r = hair_update_finish(s->ctx);
     }
     if (r == HAIR_OK) check_strands(s);
-    if (r == HAIR_OK && (how & 2)) check_full_regeneration(s);
+    if (r == HAIR_OK) check_full_regeneration(s);
     return r;
 }
 
@@ -944,7 +944,8 @@ static int start(seq *s, const uint8_t *data, size_t size)
 
 /* The end: the open edit ended, every step undone back to the oldest the
  * journal holds (checked state by state), redone again, and the strands
- * of the last state updated and checked. */
+ * of the last state updated and checked, against a whole regeneration
+ * too. */
 static void finish(seq *s)
 {
     uint32_t steps;
@@ -973,6 +974,9 @@ static void finish(seq *s)
         {
             hair_result r = hair_update(s->ctx);
             if (r == HAIR_OK) check_strands(s);
+            /* every undo and redo above marked what it changed: the
+             * strands are those of the state, not of the last update */
+            if (r == HAIR_OK && !s->failed) check_full_regeneration(s);
             after(s, CALL, r, before);
         }
     }

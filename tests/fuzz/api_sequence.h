@@ -25,8 +25,8 @@ typedef struct api_sequence_stats {
  * history as they were, the tree's links, the temporary bindings, every
  * skeleton root and strand root on the scalp (after edits that move roots
  * and scalp-contour edits too), that every branch's curls fit the strands'
- * segments and read back as set, the strands' owners, now and then that
- * the updated strands are those a whole regeneration makes, and that
+ * segments and read back as set, the strands' owners, that the updated
+ * strands are those a whole regeneration makes, and that
  * undo and redo return each state's hash; at the end, that undoing
  * everything returns the hash the history started from. Returns 0 when
  * every check held; else 1 with the failed check and the call that broke
