@@ -288,10 +288,19 @@ int hair__leaf_stale(const hair_ctx *ctx, uint32_t leaf)
 }
 
 /* Marks dirty every leaf hair__leaf_stale finds, before the owners are
- * assigned (they keep the strands of the leaves that are not). */
+ * assigned (they keep the strands of the leaves that are not). Most
+ * updates (a drag without curls) find no changed curl in one pass and
+ * walk no branch. */
 static void mark_stale_leaves(hair_ctx *ctx)
 {
     uint32_t s;
+    for (s = 0; s < ctx->desc.max_clusters; s++) {
+        const hair__node *nd = &ctx->nodes[s];
+        if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child != HAIR__NONE &&
+            ((nd->flags & HAIR__NODE_CURL_CHANGED) || ((nd->flags & HAIR__NODE_DIRTY) && hair__curl_active(&nd->curl))))
+            break;
+    }
+    if (s == ctx->desc.max_clusters) return;
     for (s = 0; s < ctx->desc.max_clusters; s++) {
         hair__node *nd = &ctx->nodes[s];
         if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_DIRTY)) == HAIR__NODE_ALIVE && nd->first_child == HAIR__NONE && hair__leaf_stale(ctx, s))
