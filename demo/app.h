@@ -56,10 +56,24 @@ typedef struct render_settings {
     int show_hair, show_head, show_skeletons, show_contours, smooth;
     int show_reference;    /* reference strands from an imported file */
     int order_bins;
+    int fit_error_view;    /* after an import as editable hair: 0 off, 1 per strand, 2 per leaf */
 } render_settings;
+
+/* The brush of the 3D view (brush_tool.c, ui_brush.c): strokes on the
+ * hair tree through hair_brush_*. */
+typedef struct brush_settings {
+    int on;              /* the 3D view brushes (else it picks and edits) */
+    int tool;            /* HAIR_BRUSH_* */
+    int depth;           /* the clusters of this depth; -1 the leaves */
+    float radius_px;     /* radius on screen, pixels */
+    float strength;      /* [-1, 1] */
+    int cut_line;        /* cut along the line the stroke draws */
+    float frizz;         /* cm the frizz brush paints toward */
+} brush_settings;
 
 struct render_cache; /* render_gl.c */
 struct devices;      /* devices.c: 3D mice and pen tablets */
+typedef struct fit_import fit_import; /* import_fit.c */
 
 #define APP_MAX_PICKED 1024 /* clusters a rectangle or lasso selection keeps */
 
@@ -102,6 +116,11 @@ typedef struct app {
     float contour_drag_last[4]; /* du, dv, scale, rotate of the step standing */
     int dragging;          /* an edit is open from a mouse drag */
     float drag_start[2];
+    brush_settings brush;
+    int brushing;          /* a stroke is open: BRUSH_BY_* (0: none) */
+    float brush_last[2];   /* window pixels of the stroke's last sample */
+    int brush_shown;       /* the circle under the pointer is valid */
+    float brush_center[3], brush_radius_cm; /* where the brush is, on the hair */
 
     /* files */
     char path[APP_PATH_MAX];     /* "" = untitled */
@@ -123,6 +142,13 @@ typedef struct app {
     float *ref_lines;
     size_t ref_n;          /* floats */
     uint32_t ref_strands;
+
+    /* import as editable hair (import_fit.c) */
+    fit_import *fit;       /* the fit running across frames; NULL when none */
+    float *fit_error;      /* cm, each model strand's mean fit error (by sample index) */
+    uint32_t fit_error_count;
+    float fit_mean_length; /* cm, of the fitted strands */
+    int fit_outcome;       /* of the last import: 0 running, 1 done, -1 failed, -2 cancelled */
 } app;
 
 /* status.c, the bottom layer every part may call: the clock and the
@@ -130,13 +156,44 @@ typedef struct app {
 double app_now(void);  /* seconds, monotonic */
 void app_status(app *a, const char *fmt, ...);
 
-/* app.c: the life cycle (context, head, update pool, defaults). */
+/* app.c: the life cycle (context, head, update pool, defaults), and the
+ * context replaced by one a model needs. */
 int app_init(app *a, uint32_t max_strands);
 void app_shutdown(app *a);
+/* A context for a model the current one cannot hold (other control
+ * points, more clusters: hair_model_probe's or hair_fit_size's needs),
+ * keeping the current capacities; the status says why on failure.
+ * app_ctx_replace frees the current context and puts ctx in its place
+ * (head avoidance stays as it was; the caller redraws). */
+int app_ctx_create(app *a, const hair_ctx_desc *needs, hair_ctx **out, void **mem);
+void app_ctx_replace(app *a, hair_ctx *ctx, void *mem);
 
-/* reference.c: hair made by others as an overlay (.tfx, .hair) */
+/* reference.c: hair made by others as an overlay (.tfx, .hair, .data) */
 int app_load_reference(app *a, const char *path, float scale, int z_up, int place_on_head);
+/* Reads strands of another tool into rs (positions and first_point
+ * malloc'd, the caller frees them): scaled, turned y up if the file is z up,
+ * and if asked moved onto the head (their box centred over the origin in x
+ * and z, its top 1 cm above the crown). On failure the status says why,
+ * prefixed by what. */
+int app_read_strands(app *a, const char *what, const char *path, float scale, int z_up, int place_on_head, hair_ref_strands *rs);
 void app_clear_reference(app *a);
+/* import_fit.c: strands of another tool (.tfx, .hair, .data) fitted into an
+ * editable hair tree (paper §8), a slice per frame. app_fit_start reads and
+ * checks the file and begins; app_fit_frame does a frame's slice and, when
+ * done, replaces the model; app_fit_wait runs it to the end (scripts);
+ * app_fit_cancel drops it, the model untouched. onto_head: the scalp is laid
+ * on the demo's head, else fitted to the strands' roots. */
+int app_fit_start(app *a, const char *path, float scale, int z_up, int place_on_head, int onto_head);
+int app_fit_frame(app *a);
+int app_fit_wait(app *a);
+void app_fit_cancel(app *a);
+int app_fit_active(const app *a);
+float app_fit_progress(const app *a);
+/* forgets the fit errors (another model was opened) */
+void app_fit_forget(app *a);
+/* fit_view.c: recolours the shaded strands by fit error when
+ * rs.fit_error_view is on (below render_gl.c, which calls it) */
+void app_fit_colour(app *a, float *rgb, uint32_t strands, uint32_t vps);
 /* head avoidance, §5.4 (collision.c): flags HAIR_COLLIDE_*, 0 for off */
 int app_set_collision(app *a, uint32_t flags);
 void app_collision_free(app *a);
@@ -158,6 +215,18 @@ int app_edit_step(app *a, const hair_edit_params *p);
 int app_edit_end(app *a);
 /* drag_tool.c: a drag of (dx, dy) pixels from its start as the chosen tool's edit step */
 void drag_tool_params(app *a, float dx, float dy, hair_edit_params *p);
+/* brush_tool.c: a brush stroke from window positions (the mouse, the pen
+ * with pressure in [0, 1], the script), one undo step; the circle the
+ * brush would make at a position (app_brush_hover: a->brush_shown) */
+#define BRUSH_BY_MOUSE 1
+#define BRUSH_BY_PEN 2
+#define BRUSH_BY_SCRIPT 3
+int app_brush_begin(app *a, int by);
+int app_brush_sample(app *a, float px, float py, float pressure);
+int app_brush_end(app *a);
+void app_brush_hover(app *a, float px, float py);
+/* the script's `brush TOOL DEPTH RADIUS STRENGTH x0 y0 x1 y1 STEPS` */
+int app_brush_stroke(app *a, int32_t tool, int depth, float radius_px, float strength, const float from[2], const float to[2], uint32_t steps);
 int app_move(app *a, float dx, float dy, float dz);
 int app_scale(app *a, float sn, float sb, float r);
 int app_twist(app *a, float angle);
@@ -217,6 +286,7 @@ void ui_tree(app *a);
 void ui_tools(app *a);
 void ui_render(app *a);
 void ui_scalp(app *a);
+void ui_brush(app *a);
 int ui_files(app *a, int close_requested);
 void ui_viewport_input(app *a);
 void ui_keys(app *a, int key, int mods);

@@ -13,13 +13,20 @@
  *   root-outline U V U V U V ...   (a new root cluster of 20 cm drawn so)
  *   select rect U0 V0 U1 V1 | lasso U V U V U V ...   (clusters picked in scalp space, §5.3)
  *   copy   paste   binder   bind   release   rename NAME   delete   undo   redo
+ *   brush TOOL DEPTH RADIUS STRENGTH x0 y0 x1 y1 STEPS   (a stroke of STEPS samples from window pixel (x0, y0)
+ *            to (x1, y1): TOOL comb|length|cut|puff|smooth|clump|frizz, DEPTH a depth or "leaves", RADIUS pixels)
+ *   brush-mode 0|1 (the 3D view's mouse and the pen brush)
+ *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM   (the Brush panel)
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
+ *   fit FILE [SCALE [ZUP [PLACE [ONHEAD]]]]   (import as editable hair, a slice per frame, to the end)
+ *   fit-start FILE [...] (begins it: `frames N` advance it)   fit-cancel   fit-view off|strand|leaf
  *   expect modified 0|1 | expect clusters N | expect selected 0|1 | expect reference N | expect picked N
- *   expect undo N (undo steps)   expect contour U V (the selected contour's centre, within 1e-3)   echo TEXT   quit
+ *   expect undo N (undo steps)   expect contour U V (the selected contour's centre, within 1e-3)
+ *   expect fitting 0|1 | expect fitted N (strands with a fit error)   echo TEXT   quit
  *   device pen|spacemouse FILE | set KEY = VALUE | mode camera|edit | prefs save|load DIR | panel | expect WHAT N
  *            (3D mice and pen tablets: a recorded stream replayed, settings; devices.c)
  */
@@ -117,6 +124,31 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         if (want(a, c, argc, 1)) return -1;
         return app_load_reference(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && B(3), argc > 4 ? B(4) : 1);
     }
+    if (!strcmp(c, "fit") || !strcmp(c, "fit-start")) { /* fit PATH [SCALE [z-up [place [on-head]]]] */
+        if (want(a, c, argc, 1)) return -1;
+        if (app_fit_start(a, argv[1], argc > 2 ? F(2) : 1.0f, argc > 3 && B(3), argc > 4 ? B(4) : 1, argc > 5 && B(5))) return -1;
+        if (!strcmp(c, "fit-start")) return 0;
+        while (app_fit_active(a)) { /* as the window does it: a slice a frame */
+            if (frame) frame(a, 0);
+            else app_fit_frame(a);
+        }
+        return a->fit_outcome == 1 ? 0 : -1;
+    }
+    if (!strcmp(c, "fit-cancel")) {
+        if (!app_fit_active(a)) { app_status(a, "fit-cancel: no fit is running"); return -1; }
+        app_fit_cancel(a);
+        return 0;
+    }
+    if (!strcmp(c, "fit-view")) {
+        static const char *const views[] = {"off", "strand", "leaf"};
+        int v;
+        if (want(a, c, argc, 1)) return -1;
+        for (v = 0; v < 3 && strcmp(argv[1], views[v]); v++) continue;
+        if (v == 3) { app_status(a, "fit-view %s: expected off, strand or leaf", argv[1]); return -1; }
+        if (v && !a->fit_error) { app_status(a, "fit-view %s: the model was not imported as editable hair", argv[1]); return -1; }
+        a->rs.fit_error_view = v;
+        return 0;
+    }
     if (!strcmp(c, "select")) {
         const char *w = argc > 1 ? argv[1] : "";
         if (!strcmp(w, "root")) return want(a, c, argc, 2) ? -1 : app_select_root(a, U(2));
@@ -188,6 +220,33 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "collide")) return want(a, c, argc, 1) ? -1 : app_set_collision(a, U(1));
     if (!strcmp(c, "rename")) return want(a, c, argc, 1) ? -1 : app_rename(a, a->sel, argv[1]);
     if (!strcmp(c, "delete")) return app_delete(a);
+    if (!strcmp(c, "brush")) {
+        float from[2], to[2];
+        int32_t tool;
+        int depth;
+        if (want(a, c, argc, 9)) return -1;
+        if (!(tool = hair_brush_tool_from_name(argv[1]))) {
+            app_status(a, "script: brush %s: no such tool (comb, length, cut, puff, smooth, clump, frizz)", argv[1]);
+            return -1;
+        }
+        depth = !strcmp(argv[2], "leaves") ? -1 : (int)U(2);
+        from[0] = F(5); from[1] = F(6); to[0] = F(7); to[1] = F(8);
+        if (frame) frame(a, 1); /* the view must be current */
+        return app_brush_stroke(a, tool, depth, F(3), F(4), from, to, U(9));
+    }
+    if (!strcmp(c, "brush-mode")) return flag(a, &bad, argc, argv, &a->brush.on);
+    if (!strcmp(c, "brush-option")) { /* what the Brush panel sets */
+        int32_t tool;
+        if (want(a, c, argc, 2)) return -1;
+        if (!strcmp(argv[1], "cut-line")) { a->brush.cut_line = B(2); return 0; }
+        if (!strcmp(argv[1], "frizz")) { a->brush.frizz = F(2); return 0; }
+        if (!strcmp(argv[1], "radius")) { a->brush.radius_px = F(2); return 0; }
+        if (!strcmp(argv[1], "strength")) { a->brush.strength = F(2); return 0; }
+        if (!strcmp(argv[1], "depth")) { a->brush.depth = !strcmp(argv[2], "leaves") ? -1 : (int)U(2); return 0; }
+        if (!strcmp(argv[1], "tool") && (tool = hair_brush_tool_from_name(argv[2])) != 0) { a->brush.tool = tool; return 0; }
+        app_status(a, "script: brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM");
+        return -1;
+    }
     if (!strcmp(c, "undo")) return app_undo(a);
     if (!strcmp(c, "redo")) return app_redo(a);
     if (!strcmp(c, "strands")) return want(a, c, argc, 2) ? -1 : app_configure_strands(a, U(1), U(2));
@@ -263,11 +322,13 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         else if (!strcmp(argv[1], "selected")) got = a->sel.id != 0;
         else if (!strcmp(argv[1], "reference")) got = (long)a->ref_strands;
         else if (!strcmp(argv[1], "picked")) got = (long)a->picked_n;
+        else if (!strcmp(argv[1], "fitting")) got = app_fit_active(a);
+        else if (!strcmp(argv[1], "fitted")) got = (long)a->fit_error_count;
         else if (!strcmp(argv[1], "undo")) {
             hair_undo_state us;
             hair_undo_get_state(a->ctx, &us);
             got = (long)us.undo_steps;
-        } else { app_status(a, "script: expect modified|clusters|selected|reference|picked|undo|contour"); return -1; }
+        } else { app_status(a, "script: expect modified|clusters|selected|reference|picked|undo|contour|fitting|fitted"); return -1; }
         if (got != want_v) { app_status(a, "expect %s %ld: got %ld", argv[1], want_v, got); return -1; }
         return 0;
     }

@@ -88,6 +88,8 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(bound_slots, uint32_t, C);
     HAIR__CARVE(slot_map, uint32_t, C);
     HAIR__CARVE(bound, hair__bound, C * (K + 1));
+    HAIR__CARVE(brush_slots, uint32_t, C);
+    HAIR__CARVE(brush_bound_at, uint32_t, C + 1);
     HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);
@@ -103,6 +105,11 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(out_sin, float, S);
     HAIR__CARVE(out_theta, float, S);
     HAIR__CARVE(out_eta, float, S);
+    HAIR__CARVE(root_uv, float, S * 2);
+    HAIR__CARVE(root_eta, float, S);
+    HAIR__CARVE(root_r, float, S);
+    HAIR__CARVE(root_theta, float, S);
+    HAIR__CARVE(root_owner, uint32_t, S);
     HAIR__CARVE(positions, float, S * V * 3);
     HAIR__CARVE(resample, float, V * 16);
     HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);

@@ -24,9 +24,13 @@
  * parallel (a leaf's while tabulating it, strand.c); readers in between use
  * hair__frames_get. Always set together with HAIR__NODE_DIRTY. */
 #define HAIR__NODE_FRAMES_STALE 4u
-/* The cluster's curl was changed by undo or redo (journal.c): the strands
- * of every leaf below it are regenerated (strand.c, hair__leaf_stale). */
-#define HAIR__NODE_CURL_CHANGED 8u
+/* Marks of the open brush stroke (brush.c), cleared when it closes: the
+ * cluster has been brushed, or bound as a follower of one that has. */
+#define HAIR__NODE_BRUSHED 8u
+#define HAIR__NODE_BRUSH_FOLLOWS 16u
+/* Restored by an undo or redo just now (journal.c), for the moment it
+ * takes to mark the leaves below dirty. */
+#define HAIR__NODE_RESTORED 32u
 
 /* A cluster's curl (curl.c, §4.1's twist W and §5.1): turns of twist
  * about its axis rising from t = ramp to the tip, and a helix of `radius`
@@ -40,6 +44,16 @@ typedef struct hair__curl {
     float ramp;
     float radius;
 } hair__curl;
+
+/* A cluster's own frizz (frizz.c): noise added to the strands below it at
+ * generation. All zero (frequency 0): none of its own, the nearest
+ * ancestor's applies. */
+typedef struct hair__frizz {
+    float amplitude; /* cm */
+    float frequency; /* waves over a strand; > 0 for a frizz of its own */
+    float ramp;      /* t where it begins */
+    uint32_t seed;
+} hair__frizz;
 
 typedef struct hair__node {
     uint32_t generation;
@@ -57,6 +71,7 @@ typedef struct hair__node {
     float color[3];
     char name[HAIR_MAX_NAME + 1]; /* the artist's name for it, "" for none */
     hair__curl curl;        /* its curl (curl.c), winding it and everything below it */
+    hair__frizz frizz;      /* its own frizz (frizz.c) */
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
 
@@ -177,6 +192,18 @@ struct hair_ctx {
     uint32_t *bound_slots;    /* max_clusters */
     hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
 
+    /* the open brush stroke (brush.c): the clusters it brushed, first
+     * touched first, each with the range of ctx->bound_slots / ctx->bound
+     * its followers were bound in (brush_bound_at[i] .. brush_bound_at[i+1]) */
+    int32_t brush_open;
+    hair_brush_desc brush_desc;
+    hair_brush_state brush_state;
+    uint32_t brush_count;
+    uint32_t *brush_slots;    /* max_clusters */
+    uint32_t *brush_bound_at; /* max_clusters + 1 */
+    float brush_ray[6];       /* the last sample's ray (a cut along a line) */
+    int32_t brush_has_ray;
+
     int32_t owners_dirty; /* tree or strand set changed: reassign */
     int32_t owners_full;  /* the roots or the strand settings changed: the
                              reassignment regenerates every strand (else
@@ -185,6 +212,14 @@ struct hair_ctx {
     int32_t update_open;  /* between prepare and finish */
     int32_t update_changes; /* the open update regenerates something */
     uint32_t update_serial; /* updates that changed the strand buffer */
+    /* explicit strand roots (roots.c): with root_count > 0 the strands'
+     * roots are these instead of the sampled sequence (a fitted model) */
+    uint32_t root_count;
+    float *root_uv;       /* 2 per root */
+    float *root_eta;      /* tip length factor */
+    float *root_r;        /* (r, theta) in the GC of root_owner */
+    float *root_theta;
+    uint32_t *root_owner; /* handle id of the leaf (r, theta) belong to, 0 none */
     /* head collision, set by hair_collision_set (strand.c): the CPT is
      * caller-owned and only read, by the update's ranges and edit steps */
     const struct hair_cpt *collider;

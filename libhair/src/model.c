@@ -2,7 +2,7 @@
  * The model as a whole (paper §3: the hair tree over the scalp and the
  * strands it generates): clearing it, its hash (FNV-1a over everything
  * that defines it: random state, seed, scalp grid, strand settings and
- * every live slot's links, colour, name, GC and scalp contour; model files
+ * every live slot's links, colour, name, frizz, GC and scalp contour; model files
  * and the tests compare models by it) and its counts.
  */
 #include "context.h"
@@ -11,9 +11,13 @@
 
 void hair_model_clear(hair_ctx *ctx)
 {
-    if (!ctx || ctx->update_open || ctx->edit_open) return;
+    if (!ctx || ctx->update_open || ctx->edit_open || ctx->brush_open) return;
     hair__tree_reset(ctx);
     hair__journal_reset(ctx);
+    if (ctx->root_count) { /* a bald model samples its roots again (roots.c) */
+        ctx->root_count = 0;
+        ctx->roots_dirty = 1;
+    }
     ctx->owners_dirty = 1;
     ctx->message[0] = '\0';
 }
@@ -43,6 +47,15 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
     h = fnv(h, ctx->scalp_points, sizeof(float) * 3 * ctx->scalp_cols * ctx->scalp_rows);
     h = fnv(h, &ctx->strands, sizeof ctx->strands);
     h = fnv(h, &ctx->first_root, sizeof ctx->first_root);
+    if (ctx->root_count) { /* explicit roots (roots.c); models with sampled roots hash as they always did */
+        const size_t n = ctx->root_count;
+        h = fnv(h, &ctx->root_count, sizeof ctx->root_count);
+        h = fnv(h, ctx->root_uv, sizeof(float) * 2 * n);
+        h = fnv(h, ctx->root_eta, sizeof(float) * n);
+        h = fnv(h, ctx->root_r, sizeof(float) * n);
+        h = fnv(h, ctx->root_theta, sizeof(float) * n);
+        h = fnv(h, ctx->root_owner, sizeof(uint32_t) * n);
+    }
     for (i = 0; i < ctx->desc.max_clusters; i++) {
         const hair__node *n = &ctx->nodes[i];
         const hair_gc *g = &ctx->gcs[i];
@@ -55,6 +68,7 @@ uint64_t hair_model_hash(const hair_ctx *ctx)
         if (n->has_color) h = fnv(h, n->color, sizeof n->color);
         if (n->name[0]) h = fnv(h, n->name, sizeof n->name);
         if (n->curl.turns != 0 || n->curl.radius > 0) h = fnv(h, &n->curl, sizeof n->curl);
+        if (n->frizz.frequency > 0) h = fnv(h, &n->frizz, sizeof n->frizz);
         h = fnv(h, g->points, sizeof(float) * 3 * K);
         h = fnv(h, g->radius, sizeof(float) * K);
         h = fnv(h, g->offsets, sizeof(float) * HAIR__CS * K);

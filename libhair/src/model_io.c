@@ -2,7 +2,7 @@
  * Model files: the whole model (scalp, hair tree with every GC parameter of
  * eq. 4 and every scalp contour of §4.2, strand settings, seed and random
  * state, the slot pool with its handle generations and free list, the
- * clusters' colours and names) to and
+ * clusters' colours, names and frizz) to and
  * from a byte buffer, in the little-endian, versioned, chunked format of
  * docs/model-format.md. No paper section: the paper's models are its
  * authors' files; ours must survive every save, crash and bad file.
@@ -17,8 +17,10 @@
 #include "bytes.h"
 #include "context.h"
 #include "curl.h"
+#include "frizz.h"
 #include "gc.h"
 #include "journal.h"
+#include "roots.h"
 #include "scalp.h"
 #include "strand.h"
 #include "tree.h"
@@ -35,6 +37,9 @@
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
 #define TAG_CURL TAG('C', 'U', 'R', 'L') /* required when present: older readers refuse it */
 #define MF_CURL_ENTRY 20u /* slot, turns, phase, ramp, radius */
+#define TAG_ROOT TAG('R', 'O', 'O', 'T') /* explicit strand roots (roots.c): only when the model has them */
+#define TAG_FRIZ TAG('F', 'R', 'I', 'Z') /* required when present: older readers refuse it */
+#define MF_FRIZ_ENTRY 20u /* slot, amplitude, frequency, ramp, seed */
 
 enum { CH_INFO, CH_RAND, CH_SCLP, CH_STRD, CH_NODE, CH_SLOT, CH_COUNT };
 static const uint32_t chunk_tags[CH_COUNT] = {TAG_INFO, TAG_RAND, TAG_SCLP, TAG_STRD, TAG_NODE, TAG_SLOT};
@@ -138,6 +143,8 @@ typedef struct mf_parse {
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
     size_t curl_at, curl_size; /* the 'CURL' chunk's payload, 0 when absent */
+    size_t root_at, root_size; /* the ROOT chunk's payload, root_at 0 when absent */
+    size_t frizz_at, frizz_size; /* the 'FRIZ' chunk's payload, 0 when absent */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
     uint32_t node_bits[2048]; /* slots of NODE records not yet named */
 } mf_parse;
@@ -241,6 +248,14 @@ static hair_result mf_chunks(mf_parse *m)
             if (m->curl_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second CURL chunk", (unsigned)at);
             m->curl_at = at + MF_CHUNK;
             m->curl_size = size;
+        } else if (tag == TAG_ROOT) {
+            if (m->root_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second ROOT chunk", (unsigned)at);
+            m->root_at = at + MF_CHUNK;
+            m->root_size = size;
+        } else if (tag == TAG_FRIZ) {
+            if (m->frizz_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second FRIZ chunk", (unsigned)at);
+            m->frizz_at = at + MF_CHUNK;
+            m->frizz_size = size;
         } else if (k < CH_COUNT) {
             if (m->at[k]) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second %s chunk", (unsigned)at, chunk_names[k]);
             m->at[k] = at + MF_CHUNK;
@@ -594,6 +609,43 @@ static hair_result mf_curls(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The 'FRIZ' chunk: count, then per entry a node's slot and its own frizz
+ * (amplitude, frequency, ramp, seed), in the nodes' pre-order. */
+static hair_result mf_frizz(mf_parse *m)
+{
+    size_t o = m->frizz_at, ro;
+    uint32_t count, i, next = 0;
+    if (!m->frizz_at) return HAIR_OK;
+    if (m->frizz_size < 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: FRIZ chunk of %u bytes, at least 4 expected", (unsigned)o,
+                          (unsigned)m->frizz_size);
+    count = hair__get_u32(m->p + o);
+    if ((uint64_t)count * MF_FRIZ_ENTRY != m->frizz_size - 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: FRIZ.count = %u needs %u bytes of entries, the chunk has %u", (unsigned)o,
+                          count, (unsigned)((uint64_t)count * MF_FRIZ_ENTRY), (unsigned)(m->frizz_size - 4));
+    o += 4;
+    ro = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes && next < count; i++, ro += m->record_bytes) {
+        const float amplitude = f32_at(m, o + 4), frequency = f32_at(m, o + 8), ramp = f32_at(m, o + 12);
+        if (hair__get_u32(m->p + ro) != hair__get_u32(m->p + o)) continue;
+        if (!hair__finite(amplitude) || amplitude < 0 || amplitude > HAIR__FRIZZ_MAX_AMPLITUDE)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u amplitude = %g must be in [0, 100] cm", (unsigned)(o + 4), next,
+                              (double)amplitude);
+        if (!hair__finite(frequency) || !(frequency > 0) || frequency > HAIR__FRIZZ_MAX_FREQUENCY)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u frequency = %g must be in (0, 64]", (unsigned)(o + 8), next,
+                              (double)frequency);
+        if (!hair__finite(ramp) || ramp < 0 || !(ramp < 1))
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u ramp = %g must be in [0, 1)", (unsigned)(o + 12), next,
+                              (double)ramp);
+        next++;
+        o += MF_FRIZ_ENTRY;
+    }
+    if (next < count)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: frizz %u slot = %u is not a cluster, listed twice or out of the nodes' pre-order",
+                          (unsigned)o, next, hair__get_u32(m->p + o));
+    return HAIR_OK;
+}
+
 static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *msg, size_t msg_cap)
 {
     hair_result r;
@@ -609,7 +661,14 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_slots(m)) != HAIR_OK) return r;
     if ((r = mf_binders(m)) != HAIR_OK) return r;
     if ((r = mf_names(m)) != HAIR_OK) return r;
-    return mf_curls(m);
+    if ((r = mf_curls(m)) != HAIR_OK) return r;
+    if (m->root_at) {
+        char why[160];
+        size_t off;
+        if (hair__roots_check(m->p + m->root_at, m->root_size, m->strands.count, &off, why, sizeof why) != HAIR_OK)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: %s", (unsigned)(m->root_at + off), why);
+    }
+    return mf_frizz(m);
 }
 
 /* ---- probe and load ---------------------------------------------------------- */
@@ -769,6 +828,19 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
         }
     }
 
+    /* frizz, in the nodes' pre-order */
+    if (m->frizz_at) {
+        uint32_t count = hair__get_u32(p + m->frizz_at);
+        o = m->frizz_at + 4;
+        for (i = 0; i < count; i++, o += MF_FRIZ_ENTRY) {
+            hair__frizz *fz = &ctx->nodes[hair__get_u32(p + o)].frizz;
+            fz->amplitude = hair__get_f32(p + o + 4);
+            fz->frequency = hair__get_f32(p + o + 8);
+            fz->ramp = hair__get_f32(p + o + 12);
+            fz->seed = hair__get_u32(p + o + 16);
+        }
+    }
+
     /* scalp, strand settings, seed and random state */
     o = m->at[CH_SCLP];
     ctx->scalp_cols = hair__get_u32(p + o);
@@ -776,6 +848,8 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
     memset(ctx->scalp_points, 0, sizeof ctx->scalp_points);
     for (i = 0; i < 3u * ctx->scalp_cols * ctx->scalp_rows; i++) ctx->scalp_points[i] = hair__get_f32(p + o + 8 + 4u * i);
     ctx->strands = m->strands;
+    ctx->root_count = 0;
+    if (m->root_at) hair__roots_read(ctx, p + m->root_at);
     o = m->at[CH_RAND];
     ctx->seed = hair__get_u64(p + o);
     ctx->rng.state = hair__get_u64(p + o + 8);
@@ -843,6 +917,9 @@ hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
                           ctx->desc.max_clusters, m.max_slot + 1u);
     if (m.strands.count > ctx->desc.max_strands)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u strands, max_strands = %u", m.strands.count, ctx->desc.max_strands);
+    if (m.root_at && hair__get_u32(m.p + m.root_at) > ctx->desc.max_strands)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u explicit strand roots, max_strands = %u", hair__get_u32(m.p + m.root_at),
+                          ctx->desc.max_strands);
     if (m.strands.segments > ctx->desc.max_segments)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_model_load: the file has %u segments per strand, max_segments = %u", m.strands.segments,
                           ctx->desc.max_segments);
@@ -927,6 +1004,30 @@ static void write_curls(const hair_ctx *ctx, hair__wr *w)
         hair__wr_f32(w, cu->phase);
         hair__wr_f32(w, cu->ramp);
         hair__wr_f32(w, cu->radius);
+    }
+    chunk_end(w, at);
+}
+
+/* The 'FRIZ' chunk, only when some cluster has a frizz of its own
+ * (frizz.c): files of models without frizz stay byte for byte what they
+ * were. */
+static void write_frizz(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t s, n = 0, count = 0;
+    size_t at;
+    for (s = ctx->first_root; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++)
+        if (hair__frizz_own(&ctx->nodes[s].frizz)) count++;
+    if (!count) return;
+    at = chunk_begin(w, TAG_FRIZ);
+    hair__wr_u32(w, count);
+    for (s = ctx->first_root, n = 0; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++) {
+        const hair__frizz *fz = &ctx->nodes[s].frizz;
+        if (!hair__frizz_own(fz)) continue;
+        hair__wr_u32(w, s);
+        hair__wr_f32(w, fz->amplitude);
+        hair__wr_f32(w, fz->frequency);
+        hair__wr_f32(w, fz->ramp);
+        hair__wr_u32(w, fz->seed);
     }
     chunk_end(w, at);
 }
@@ -1031,6 +1132,13 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
 
     write_names(ctx, w);
     write_curls(ctx, w);
+    write_frizz(ctx, w);
+
+    if (ctx->root_count) { /* only models with explicit roots: others' files stay as they were */
+        at = chunk_begin(w, TAG_ROOT);
+        hair__roots_write(ctx, w);
+        chunk_end(w, at);
+    }
 
     at = w->at;
     hair__wr_u32(w, TAG_END);

@@ -66,7 +66,8 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     /* GC: the source's, moved onto B by update (root on the scalp, eq. 5),
      * contours scaled */
     *g = ctx->gcs[src];
-    ctx->nodes[s].curl = ctx->nodes[src].curl;
+    ctx->nodes[s].curl = ctx->nodes[src].curl; /* style parameters, copied */
+    ctx->nodes[s].frizz = ctx->nodes[src].frizz;
     hair__follow(ctx, b, bd, 0, 0, g);
     hair__scalp_eval(ctx, sc->center[0], sc->center[1], g->points[0], 0, 0);
     for (k = 0; k < K; k++) {
@@ -136,6 +137,7 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
             gb->twist[k] = ga->twist[k];
         }
         ctx->nodes[b].curl = ctx->nodes[a].curl; /* the curl is the style too (curl.c) */
+        ctx->nodes[b].frizz = ctx->nodes[a].frizz;
         hair__gc_frames(ctx, b);
         hair__free_descendants(ctx, b);
     }

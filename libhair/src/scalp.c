@@ -16,7 +16,11 @@
 
 void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3])
 {
-    const uint32_t cols = ctx->scalp_cols, rows = ctx->scalp_rows;
+    hair__patch_eval(ctx->scalp_points, ctx->scalp_cols, ctx->scalp_rows, u, v, pos, du, dv);
+}
+
+void hair__patch_eval(const float *points, uint32_t cols, uint32_t rows, float u, float v, float pos[3], float du[3], float dv[3])
+{
     float wu[HAIR_MAX_SCALP_GRID], dwu[HAIR_MAX_SCALP_GRID];
     float wv[HAIR_MAX_SCALP_GRID], dwv[HAIR_MAX_SCALP_GRID];
     float p[3] = {0, 0, 0}, a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
@@ -32,7 +36,7 @@ void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float
     for (j = 0; j < rows; j++) {
         if (wv[j] == 0 && dwv[j] == 0) continue;
         for (i = 0; i < cols; i++) {
-            const float *q = ctx->scalp_points + 3 * (j * cols + i);
+            const float *q = points + 3 * (j * cols + i);
             float w = wu[i] * wv[j], wa = dwu[i] * wv[j], wb = wu[i] * dwv[j];
             if (wu[i] == 0 && dwu[i] == 0) continue;
             for (c = 0; c < 3; c++) {
@@ -142,16 +146,20 @@ hair_result hair_scalp_get_grid(const hair_ctx *ctx, uint32_t *cols, uint32_t *r
     return HAIR_OK;
 }
 
-/* The (u,v) of [0,1]^2 whose S(u,v) is nearest to p: Gauss-Newton steps
- * on |S(u,v) - p|^2 from `start` (the contour's centre before a drag
- * step: the nearest minimum to it), each clamped into [0,1]^2. */
 void hair__scalp_project(const hair_ctx *ctx, const float p[3], const float start[2], float uv[2])
+{
+    hair__patch_project(ctx->scalp_points, ctx->scalp_cols, ctx->scalp_rows, p, start, uv);
+}
+
+/* Gauss-Newton steps on |S(u,v) - p|^2 from `start` (the nearest minimum to
+ * it), each clamped into [0,1]^2. */
+void hair__patch_project(const float *points, uint32_t cols, uint32_t rows, const float p[3], const float start[2], float uv[2])
 {
     float u = start[0], v = start[1];
     int it;
     for (it = 0; it < 16; it++) {
         float S[3], a[3], b[3], r[3], aa, ab, bb, ra, rb, det, du, dv;
-        hair__scalp_eval(ctx, u, v, S, a, b);
+        hair__patch_eval(points, cols, rows, u, v, S, a, b);
         r[0] = p[0] - S[0];
         r[1] = p[1] - S[1];
         r[2] = p[2] - S[2];

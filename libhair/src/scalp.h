@@ -14,6 +14,10 @@ void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float
 /* The (u,v) in [0,1]^2 of the scalp point nearest to p, searched from
  * start (a nearby (u,v)). */
 void hair__scalp_project(const hair_ctx *ctx, const float p[3], const float start[2], float uv[2]);
+/* The same patch over any control grid (the fitter's own scalp too), and
+ * the point of it nearest to p. */
+void hair__patch_eval(const float *points, uint32_t cols, uint32_t rows, float u, float v, float pos[3], float du[3], float dv[3]);
+void hair__patch_project(const float *points, uint32_t cols, uint32_t rows, const float p[3], const float start[2], float uv[2]);
 /* The default grid: a cap of a 9 cm sphere. */
 void hair__scalp_default(hair_ctx *ctx);
 /* R^s(theta) of a scalp contour. */

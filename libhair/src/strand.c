@@ -19,6 +19,9 @@
  * holding each one's even share of [0, owned). Each is written by one range
  * and read by none during the update; finish makes any left.
  *
+ * A leaf with a frizz (its own or an ancestor's, frizz.c) has it added to
+ * each strand's vertices right after the strand is made and curled.
+ *
  * hair_collision_set attaches a head's closest point transform (cpt.c):
  * with HAIR_COLLIDE_STRANDS every generated vertex but the root is pushed
  * out of the head by eq. 6 (§5.4) in the same range that made it.
@@ -29,6 +32,7 @@
  */
 #include "strand.h"
 #include "curl.h"
+#include "frizz.h"
 #include "trig.h"
 #include "geom.h"
 #include "gc.h"
@@ -231,6 +235,9 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
     d.struct_size = (uint32_t)sizeof d;
     if (d.count > ctx->desc.max_strands)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_strands_configure: count = %u exceeds max_strands = %u", d.count, ctx->desc.max_strands);
+    if (ctx->root_count && d.count > ctx->root_count)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: count = %u, but the model's strands have %u explicit roots (hair_strands_set_roots)",
+                          d.count, ctx->root_count);
     if (d.segments < 1 || d.segments > ctx->desc.max_segments)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: segments = %u must be in 1..%u", d.segments, ctx->desc.max_segments);
     if (!hair__finite(d.tip_variation) || d.tip_variation < 0 || d.tip_variation > 1)
@@ -282,7 +289,7 @@ int hair__leaf_stale(const hair_ctx *ctx, uint32_t leaf)
     /* a branch is at most HAIR_MAX_DEPTH clusters long */
     for (a = ctx->nodes[leaf].parent, n = 0; a < C && n < HAIR_MAX_DEPTH; a = ctx->nodes[a].parent, n++) {
         const hair__node *an = &ctx->nodes[a];
-        if ((an->flags & HAIR__NODE_CURL_CHANGED) || ((an->flags & HAIR__NODE_DIRTY) && hair__curl_active(&an->curl))) return 1;
+        if ((an->flags & HAIR__NODE_DIRTY) && hair__curl_active(&an->curl)) return 1;
     }
     return 0;
 }
@@ -297,7 +304,7 @@ static void mark_stale_leaves(hair_ctx *ctx)
     for (s = 0; s < ctx->desc.max_clusters; s++) {
         const hair__node *nd = &ctx->nodes[s];
         if ((nd->flags & HAIR__NODE_ALIVE) && nd->first_child != HAIR__NONE &&
-            ((nd->flags & HAIR__NODE_CURL_CHANGED) || ((nd->flags & HAIR__NODE_DIRTY) && hair__curl_active(&nd->curl))))
+            (nd->flags & HAIR__NODE_DIRTY) && hair__curl_active(&nd->curl))
             break;
     }
     if (s == ctx->desc.max_clusters) return;
@@ -360,6 +367,7 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
     /* the axes of the curled ancestors last used (curl_strands) */
     float axes_cache[2][HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
     uint32_t axes_slot[2] = {HAIR__NONE, HAIR__NONE}, axes_next = 0;
+    hair__frizz_table frizz_table;
     uint32_t i, end;
     /* no message: concurrent calls must not write shared state */
     if (!ctx || !ctx->update_open) return ctx ? HAIR_E_STATE : HAIR_E_ARGUMENT;
@@ -379,6 +387,9 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
              * frames up to date (one writer, no one else reads them) */
             float *frames_out = i == nd->first_strand ? ctx->frames + (size_t)owner * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS : NULL;
             uint32_t levels[HAIR_MAX_DEPTH], n_levels = hair__curl_chain(ctx, owner, 1, levels), l, j;
+            const hair__frizz *frizz = hair__frizz_of(ctx, owner);
+            if (frizz && !(frizz->amplitude > 0)) frizz = NULL;
+            if (frizz) hair__frizz_prepare(frizz, vps, &frizz_table);
             hair__gc_tabulate(ctx, owner, tab, frames_out);
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (j = i; j < run_end; j++) strand_generate(ctx, j, tab, ctx->positions + (size_t)j * vps * 3);
@@ -401,10 +412,14 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
                 }
                 curl_strands(ctx, levels[l], axes, i, run_end);
             }
-            /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
-             * CPT is only read, so ranges may run at once */
-            if (ctx->collision_flags & HAIR_COLLIDE_STRANDS)
-                for (j = i; j < run_end; j++) hair_cpt_push_out(ctx->collider, ctx->positions + ((size_t)j * vps + 1) * 3, vps - 1, 3);
+            for (j = i; j < run_end; j++) {
+                float *out = ctx->positions + (size_t)j * vps * 3;
+                /* the frizz on the curled strand, its noise across it */
+                if (frizz) hair__frizz_apply(frizz, &frizz_table, ctx->out_sample[j], out);
+                /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
+                 * CPT is only read, so ranges may run at once */
+                if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
+            }
         }
         i = run_end;
     }
@@ -426,7 +441,7 @@ hair_result hair_update_finish(hair_ctx *ctx)
         if ((nd->flags & (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE)) == (HAIR__NODE_ALIVE | HAIR__NODE_FRAMES_STALE) && !ctx->frames_made[s])
             hair__gc_frames(ctx, s);
         ctx->frames_made[s] = 0;
-        nd->flags &= ~(HAIR__NODE_DIRTY | HAIR__NODE_FRAMES_STALE | HAIR__NODE_CURL_CHANGED);
+        nd->flags &= ~(HAIR__NODE_DIRTY | HAIR__NODE_FRAMES_STALE);
     }
     ctx->frames_todo_count = 0;
     ctx->frames_stale = 0;

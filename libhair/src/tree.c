@@ -80,6 +80,7 @@ uint32_t hair__slot_alloc(hair_ctx *ctx)
     memset(nd->color, 0, sizeof nd->color);
     memset(nd->name, 0, sizeof nd->name);
     memset(&nd->curl, 0, sizeof nd->curl);
+    memset(&nd->frizz, 0, sizeof nd->frizz);
     ctx->live++;
     return s;
 }

@@ -79,7 +79,16 @@ HAIR_STRUCT_CPT_DESC = 42
 HAIR_STRUCT_CPT_STATS = 43
 HAIR_STRUCT_SCALP_FIT_DESC = 44
 HAIR_STRUCT_PREVIEW_DESC = 45
-HAIR_STRUCT_CONTOUR_EDIT = 46
+HAIR_STRUCT_STRAND_ROOT = 46
+HAIR_STRUCT_FIT_DESC = 47
+HAIR_STRUCT_FIT_STRAND = 48
+HAIR_STRUCT_FIT_CLUSTER = 49
+HAIR_STRUCT_FIT_REPORT = 50
+HAIR_STRUCT_FRIZZ = 51
+HAIR_STRUCT_BRUSH_DESC = 52
+HAIR_STRUCT_BRUSH_SAMPLE = 53
+HAIR_STRUCT_BRUSH_STATE = 54
+HAIR_STRUCT_CONTOUR_EDIT = 55
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
@@ -93,6 +102,24 @@ MAX_NAME = 31
 # strands
 SAMPLING_UV = 0
 SAMPLING_AREA = 1
+
+# edit
+BRUSH_COMB = 1
+BRUSH_LENGTH = 2
+BRUSH_CUT = 3
+BRUSH_PUFF = 4
+BRUSH_SMOOTH = 5
+BRUSH_CLUMP = 6
+BRUSH_FRIZZ = 7
+BRUSH_TOOL_COUNT = 8
+BRUSH_LEAVES = 0xFFFFFFFF
+FALLOFF_SMOOTH = 0
+FALLOFF_LINEAR = 1
+FALLOFF_SPHERE = 2
+FALLOFF_SHARP = 3
+FALLOFF_CONSTANT = 4
+FALLOFF_COUNT = 5
+BRUSH_RAY = 1
 
 # mesh
 MESH_MAX_VERTICES = 1 << 24
@@ -136,6 +163,7 @@ FORMAT_HAIR = 2
 FORMAT_USDA = 3
 FORMAT_TFX = 4
 FORMAT_OBJ = 5
+FORMAT_USC = 6
 UP_Y = 0
 UP_Z = 1
 CYHAIR_SEGMENTS = 1
@@ -143,6 +171,14 @@ CYHAIR_POINTS = 2
 CYHAIR_THICKNESS = 4
 CYHAIR_TRANSPARENCY = 8
 CYHAIR_COLORS = 16
+
+# fit
+FIT_OK = 0
+FIT_ONE_VERTEX = 1
+FIT_ZERO_LENGTH = 2
+FIT_NOT_FINITE = 3
+FIT_FAR_FROM_SCALP = 4
+FIT_STATUS_COUNT = 5
 
 # ---- result codes ------------------------------------------------------------------
 
@@ -320,6 +356,16 @@ class hair_strand_info(Structure):
     ]
 
 
+class hair_strand_root(Structure):
+    _fields_ = [
+        ("uv", c_float * 2),
+        ("eta", c_float),
+        ("r", c_float),
+        ("theta", c_float),
+        ("owner", hair_cluster),
+    ]
+
+
 # edit
 class hair_edit_desc(Structure):
     _fields_ = [
@@ -349,6 +395,59 @@ class hair_curl_desc(Structure):
         ("phase", c_float),
         ("ramp", c_float),
         ("radius", c_float),
+    ]
+
+
+class hair_frizz(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("amplitude", c_float),
+        ("frequency", c_float),
+        ("ramp", c_float),
+        ("seed", c_uint32),
+    ]
+
+
+class hair_brush_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("tool", c_int32),
+        ("depth", c_uint32),
+        ("strength", c_float),
+        ("falloff", c_int32),
+        ("move_root", c_int32),
+        ("root_stiffness", c_float),
+        ("cut_line", c_int32),
+        ("frizz", hair_frizz),
+    ]
+
+
+class hair_brush_sample(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("flags", c_uint32),
+        ("point", c_float * 3),
+        ("dir", c_float * 3),
+        ("radius", c_float),
+        ("pressure", c_float),
+        ("drag", c_float * 3),
+        ("viewport_height", c_uint32),
+        ("camera", c_void_p),  # const struct hair_camera *camera
+    ]
+
+
+class hair_brush_state(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("open", c_int32),
+        ("tool", c_int32),
+        ("hit", c_int32),
+        ("center", c_float * 3),
+        ("radius", c_float),
+        ("samples", c_uint32),
+        ("clusters", c_uint32),
+        ("stroke_clusters", c_uint32),
+        ("followers", c_uint32),
     ]
 
 
@@ -588,6 +687,79 @@ class hair_ref_strands(Structure):
     ]
 
 
+# fit
+class hair_fit_desc(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("control_points", c_uint32),
+        ("segments", c_uint32),
+        ("strands_per_leaf", c_uint32),
+        ("roots", c_uint32),
+        ("children", c_uint32),
+        ("min_depth", c_uint32),
+        ("scalp_grid", c_uint32),
+        ("tolerance", c_float),
+        ("max_root_distance", c_float),
+        ("seed", c_uint64),
+    ]
+
+
+class hair_fit_strand(Structure):
+    _fields_ = [
+        ("status", c_uint32),
+        ("sample", c_uint32),
+        ("leaf", hair_cluster),
+        ("length", c_float),
+        ("root_distance", c_float),
+        ("mean", c_float),
+        ("p95", c_float),
+        ("max", c_float),
+    ]
+
+
+class hair_fit_cluster(Structure):
+    _fields_ = [
+        ("cluster", hair_cluster),
+        ("depth", c_uint32),
+        ("strands", c_uint32),
+        ("mean_length", c_float),
+        ("mean", c_float),
+        ("p95", c_float),
+        ("max", c_float),
+    ]
+
+
+class hair_fit_report(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("strands", c_uint32),
+        ("fitted", c_uint32),
+        ("left_out", c_uint32 * FIT_STATUS_COUNT),
+        ("clusters", c_uint32),
+        ("roots", c_uint32),
+        ("leaves", c_uint32),
+        ("max_depth", c_uint32),
+        ("owner_mismatches", c_uint32),
+        ("control_points", c_uint32),
+        ("segments", c_uint32),
+        ("tolerance", c_float),
+        ("mean_length", c_float),
+        ("mean", c_float),
+        ("p95", c_float),
+        ("max", c_float),
+        ("mean_rel", c_float),
+        ("p95_rel", c_float),
+        ("max_rel", c_float),
+        ("root_distance_mean", c_float),
+        ("root_distance_max", c_float),
+        ("reserved", c_uint32),
+        ("strand_reports", c_void_p),  # hair_fit_strand *strand_reports
+        ("cluster_reports", c_void_p),  # hair_fit_cluster *cluster_reports
+        ("cluster_reports_cap", c_uint32),
+        ("cluster_reports_written", c_uint32),
+    ]
+
+
 # The struct table the ABI check walks: C name -> (HAIR_STRUCT_* id, class).
 STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_ctx_desc": (HAIR_STRUCT_CTX_DESC, hair_ctx_desc),
@@ -602,9 +774,14 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_strand_desc": (HAIR_STRUCT_STRAND_DESC, hair_strand_desc),
     "hair_strands_view": (HAIR_STRUCT_STRANDS_VIEW, hair_strands_view),
     "hair_strand_info": (HAIR_STRUCT_STRAND_INFO, hair_strand_info),
+    "hair_strand_root": (HAIR_STRUCT_STRAND_ROOT, hair_strand_root),
     "hair_edit_desc": (HAIR_STRUCT_EDIT_DESC, hair_edit_desc),
     "hair_edit_params": (HAIR_STRUCT_EDIT_PARAMS, hair_edit_params),
     "hair_curl_desc": (HAIR_STRUCT_CURL_DESC, hair_curl_desc),
+    "hair_frizz": (HAIR_STRUCT_FRIZZ, hair_frizz),
+    "hair_brush_desc": (HAIR_STRUCT_BRUSH_DESC, hair_brush_desc),
+    "hair_brush_sample": (HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample),
+    "hair_brush_state": (HAIR_STRUCT_BRUSH_STATE, hair_brush_state),
     "hair_undo_state": (HAIR_STRUCT_UNDO_STATE, hair_undo_state),
     "hair_pick": (HAIR_STRUCT_PICK, hair_pick),
     "hair_mesh_load_desc": (HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc),
@@ -622,6 +799,10 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_import_desc": (HAIR_STRUCT_IMPORT_DESC, hair_import_desc),
     "hair_import_info": (HAIR_STRUCT_IMPORT_INFO, hair_import_info),
     "hair_ref_strands": (HAIR_STRUCT_REF_STRANDS, hair_ref_strands),
+    "hair_fit_desc": (HAIR_STRUCT_FIT_DESC, hair_fit_desc),
+    "hair_fit_strand": (HAIR_STRUCT_FIT_STRAND, hair_fit_strand),
+    "hair_fit_cluster": (HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster),
+    "hair_fit_report": (HAIR_STRUCT_FIT_REPORT, hair_fit_report),
 }
 
 # ---- functions ---------------------------------------------------------------------
@@ -701,6 +882,10 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_strands_get_view", None, [c_void_p, POINTER(hair_strands_view)]),
     ("hair_strand_get_info", c_int32, [c_void_p, c_uint32, POINTER(hair_strand_info)]),
     ("hair_strands_find_owner", c_int32, [c_void_p, c_float, c_float, POINTER(hair_cluster), POINTER(c_float), POINTER(c_float)]),
+    ("hair_strand_root_init", None, [POINTER(hair_strand_root)]),
+    ("hair_strands_set_roots", c_int32, [c_void_p, POINTER(hair_strand_root), c_uint32]),
+    ("hair_strands_root_count", c_uint32, [c_void_p]),
+    ("hair_strands_get_roots", c_int32, [c_void_p, c_uint32, c_uint32, POINTER(hair_strand_root)]),
     # edit
     ("hair_edit_desc_init", None, [POINTER(hair_edit_desc)]),
     ("hair_edit_params_init", None, [POINTER(hair_edit_params)]),
@@ -727,6 +912,26 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_cluster_release_temporary", c_int32, [c_void_p, hair_cluster]),
     ("hair_cluster_temporary_binder", hair_cluster, [c_void_p, hair_cluster]),
     ("hair_cluster_paste", c_int32, [c_void_p, hair_cluster, POINTER(hair_cluster), c_uint32]),
+    ("hair_frizz_init", None, [POINTER(hair_frizz)]),
+    ("hair_cluster_set_frizz", c_int32, [c_void_p, hair_cluster, POINTER(hair_frizz)]),
+    ("hair_cluster_get_frizz", c_int32, [c_void_p, hair_cluster, c_int32, POINTER(hair_frizz)]),
+    ("hair_brush_desc_init", None, [POINTER(hair_brush_desc)]),
+    ("hair_brush_sample_init", None, [POINTER(hair_brush_sample)]),
+    ("hair_brush_begin", c_int32, [c_void_p, POINTER(hair_brush_desc)]),
+    ("hair_brush_step", c_int32, [c_void_p, POINTER(hair_brush_sample)]),
+    ("hair_brush_end", c_int32, [c_void_p]),
+    ("hair_brush_cancel", c_int32, [c_void_p]),
+    ("hair_brush_is_open", c_int32, [c_void_p]),
+    ("hair_brush_get_state", None, [c_void_p, POINTER(hair_brush_state)]),
+    ("hair_brush_locate", c_int32, [
+        c_void_p,
+        POINTER(hair_brush_desc),
+        POINTER(hair_brush_sample),
+        POINTER(c_float),
+        POINTER(c_float),
+    ]),
+    ("hair_brush_tool_name", c_char_p, [c_int32]),
+    ("hair_brush_tool_from_name", c_int32, [c_char_p]),
     # undo
     ("hair_undo", c_int32, [c_void_p]),
     ("hair_redo", c_int32, [c_void_p]),
@@ -895,6 +1100,30 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
         c_char_p,
         c_size_t,
     ]),
+    # fit
+    ("hair_fit_desc_init", None, [POINTER(hair_fit_desc)]),
+    ("hair_fit_report_init", None, [POINTER(hair_fit_report)]),
+    ("hair_fit_size", c_size_t, [POINTER(hair_ref_strands), POINTER(hair_fit_desc), POINTER(hair_ctx_desc)]),
+    ("hair_fit_begin", c_int32, [
+        POINTER(hair_ref_strands),
+        c_void_p,
+        POINTER(hair_fit_desc),
+        c_void_p,
+        c_size_t,
+        POINTER(c_void_p),
+    ]),
+    ("hair_fit_step", c_int32, [c_void_p, c_uint32, POINTER(c_float)]),
+    ("hair_fit_finish", c_int32, [c_void_p, c_void_p, POINTER(hair_fit_report)]),
+    ("hair_fit_message", c_char_p, [c_void_p]),
+    ("hair_fit", c_int32, [
+        c_void_p,
+        POINTER(hair_ref_strands),
+        c_void_p,
+        POINTER(hair_fit_desc),
+        c_void_p,
+        c_size_t,
+        POINTER(hair_fit_report),
+    ]),
 ]
 
 # The object whose message a fallible call leaves on failure: its first
@@ -918,6 +1147,7 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_update_prepare": "hair_ctx",
     "hair_update_finish": "hair_ctx",
     "hair_update": "hair_ctx",
+    "hair_strands_set_roots": "hair_ctx",
     "hair_edit_begin": "hair_ctx",
     "hair_edit_apply": "hair_ctx",
     "hair_edit_move": "hair_ctx",
@@ -929,6 +1159,11 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_cluster_bind_temporary": "hair_ctx",
     "hair_cluster_release_temporary": "hair_ctx",
     "hair_cluster_paste": "hair_ctx",
+    "hair_cluster_set_frizz": "hair_ctx",
+    "hair_brush_begin": "hair_ctx",
+    "hair_brush_step": "hair_ctx",
+    "hair_brush_end": "hair_ctx",
+    "hair_brush_cancel": "hair_ctx",
     "hair_undo": "hair_ctx",
     "hair_redo": "hair_ctx",
     "hair_mesh_set": "hair_mesh",
@@ -942,6 +1177,9 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_preview_render": "hair_raster",
     "hair_example_build": "hair_ctx",
     "hair_model_load": "hair_ctx",
+    "hair_fit_step": "hair_fit_job",
+    "hair_fit_finish": "hair_ctx",
+    "hair_fit": "hair_ctx",
 }
 
 # The calls that leave their message in the context (hair_ctx_message).

@@ -15,7 +15,7 @@ SECTION_OF = [
     (("hair_scalp_contour_init", "hair_contour_edit_init"), "tree"),
     (("hair_scalp_",), "scalp"),
     (("hair_cluster_bind", "hair_cluster_curl", "hair_cluster_get_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
-      "hair_cluster_paste", "hair_edit_"), "edit"),
+      "hair_cluster_paste", "hair_edit_", "hair_cluster_set_frizz", "hair_cluster_get_frizz", "hair_frizz_", "hair_brush_"), "edit"),
     (("hair_cluster_visible", "hair_select_"), "select"),
     (("hair_cluster_", "hair_gc_", "hair_root_desc_", "hair_subdivide_desc_"), "tree"),
     (("hair_strand", "hair_update"), "strands"),
@@ -25,6 +25,7 @@ SECTION_OF = [
     (("hair_lod_", "hair_shade", "hair_shadow_", "hair_order_", "hair_camera_", "hair_raster_", "hair_preview_"), "render"),
     (("hair_example_", "hair_style_"), "example"),
     (("hair_model_", "hair_format_", "hair_export", "hair_import", "hair_ref_strands_"), "io"),
+    (("hair_fit",), "fit"),
 ]
 
 
@@ -46,6 +47,8 @@ def test_every_declaration_sits_in_its_section(header):
     assert misplaced == [], "functions outside their section (name, in, belongs in)"
     for s in header.structs:
         users = {f.section for f in header.functions if any(p.base == s.name for p in f.params)}
+        # or a struct of that section holds it (a report's rows)
+        users |= {o.section for o in header.structs if any(d.base == s.name for d in o.fields)}
         assert s.section in users or s.name == "hair_cluster", f"struct {s.name} is in {s.section}, its calls in {users}"
 
 
