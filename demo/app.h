@@ -68,6 +68,7 @@ typedef struct brush_settings {
     float radius_px;     /* radius on screen, pixels */
     float strength;      /* [-1, 1] */
     int cut_line;        /* cut along the line the stroke draws */
+    int move_root;       /* comb: the roots slide over the scalp */
     float frizz;         /* cm the frizz brush paints toward */
 } brush_settings;
 

@@ -21,6 +21,7 @@ static void brush_desc(const app *a, hair_brush_desc *d)
     d->depth = a->brush.depth < 0 ? HAIR_BRUSH_LEAVES : (uint32_t)a->brush.depth;
     d->strength = a->brush.strength;
     d->cut_line = a->brush.tool == HAIR_BRUSH_CUT && a->brush.cut_line;
+    d->move_root = a->brush.tool == HAIR_BRUSH_COMB && a->brush.move_root;
     d->frizz.amplitude = a->brush.frizz;
 }
 

@@ -16,7 +16,7 @@
  *   brush TOOL DEPTH RADIUS STRENGTH x0 y0 x1 y1 STEPS   (a stroke of STEPS samples from window pixel (x0, y0)
  *            to (x1, y1): TOOL comb|length|cut|puff|smooth|clump|frizz, DEPTH a depth or "leaves", RADIUS pixels)
  *   brush-mode 0|1 (the 3D view's mouse and the pen brush)
- *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM   (the Brush panel)
+ *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | move-root 0|1 | frizz CM   (the Brush panel)
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
@@ -239,12 +239,13 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         int32_t tool;
         if (want(a, c, argc, 2)) return -1;
         if (!strcmp(argv[1], "cut-line")) { a->brush.cut_line = B(2); return 0; }
+        if (!strcmp(argv[1], "move-root")) { a->brush.move_root = B(2); return 0; }
         if (!strcmp(argv[1], "frizz")) { a->brush.frizz = F(2); return 0; }
         if (!strcmp(argv[1], "radius")) { a->brush.radius_px = F(2); return 0; }
         if (!strcmp(argv[1], "strength")) { a->brush.strength = F(2); return 0; }
         if (!strcmp(argv[1], "depth")) { a->brush.depth = !strcmp(argv[2], "leaves") ? -1 : (int)U(2); return 0; }
         if (!strcmp(argv[1], "tool") && (tool = hair_brush_tool_from_name(argv[2])) != 0) { a->brush.tool = tool; return 0; }
-        app_status(a, "script: brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM");
+        app_status(a, "script: brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | move-root 0|1 | frizz CM");
         return -1;
     }
     if (!strcmp(c, "undo")) return app_undo(a);

@@ -53,6 +53,10 @@ void ui_brush(app *a)
             bool cl = a->brush.cut_line != 0;
             if (igCheckbox("cut along the line drawn", &cl)) a->brush.cut_line = cl;
         }
+        if (a->brush.tool == HAIR_BRUSH_COMB) {
+            bool mr = a->brush.move_root != 0;
+            if (igCheckbox("roots slide over the scalp", &mr)) a->brush.move_root = mr;
+        }
         if (a->brush.tool == HAIR_BRUSH_FRIZZ) igSliderFloat("frizz", &a->brush.frizz, 0, 3, "%.2f cm", 0);
         if (a->brush_shown) igText("on the hair: %.2f cm across", 2 * a->brush_radius_cm);
     }

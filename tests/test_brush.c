@@ -244,6 +244,115 @@ static void brush_comb_follows_the_drag(void)
     CHECK(g1.points[4][0] - g0.points[4][0] > g1.points[1][0] - g0.points[1][0]);
 }
 
+static double distance3(const float a[3], const float b[3])
+{
+    return sqrt((double)(a[0] - b[0]) * (a[0] - b[0]) + (double)(a[1] - b[1]) * (a[1] - b[1]) + (double)(a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/* Comb with move_root slides the roots under the brush over the scalp: the
+ * brushed root cluster's control point 0 moves by centimetres and its
+ * scalp contour with it, while control point 0 of every cluster and the
+ * first vertex of every strand stay on the scalp (eq. 5) within 1e-4 cm
+ * and the skeleton keeps its length; one undo gives the model back bit for
+ * bit. The same stroke without move_root leaves the root where it was. */
+static void brush_comb_move_root_slides_roots(void)
+{
+    hair_ctx *ctx = test_ctx_example(3);
+    hair_brush_desc d;
+    hair_scalp_contour sc0, sc1;
+    hair_gc g0, g1;
+    float from[3], to[3];
+    hair_cluster c;
+    uint64_t h0;
+    double len0, moved;
+    int pass;
+    CHECK(ctx);
+    if (!ctx) return;
+    CHECK_OK(hair_update(ctx));
+    c = a_root(ctx, 0.05f, from);
+    CHECK(c.id != 0);
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
+    CHECK_OK(hair_cluster_get_scalp_contour(ctx, c, &sc0));
+    len0 = skeleton_length(ctx, c);
+    h0 = hair_model_hash(ctx);
+    memcpy(to, from, sizeof to);
+    to[0] += 3;
+    for (pass = 0; pass < 2; pass++) {
+        hair_brush_desc_init(&d);
+        d.strength = 1;
+        d.move_root = pass == 0;
+        CHECK_OK(stroke(ctx, &d, from, to, 12, 2.5f));
+        CHECK_OK(hair_update(ctx));
+        CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
+        CHECK_OK(hair_cluster_get_scalp_contour(ctx, c, &sc1));
+        moved = distance3(g0.points[0], g1.points[0]);
+        if (pass == 0) {
+            printf("  comb with move_root: the root slid %.2f cm, contour centre (%.3f, %.3f) -> (%.3f, %.3f), length %.3f%% off; "
+                   "roots off the scalp: clusters %.2g cm, strands %.2g cm\n",
+                   moved, (double)sc0.center[0], (double)sc0.center[1], (double)sc1.center[0], (double)sc1.center[1],
+                   100 * fabs(skeleton_length(ctx, c) / len0 - 1), test_cluster_roots_off_scalp(ctx), test_strand_roots_off_scalp(ctx));
+            CHECK_MSG(moved > 0.5, "the root slid %.3f cm only", moved);
+            CHECK(sc1.center[0] != sc0.center[0] || sc1.center[1] != sc0.center[1]);
+            CHECK(fabs(skeleton_length(ctx, c) / len0 - 1) < 0.01);
+            CHECK_MSG(test_cluster_roots_off_scalp(ctx) < 1e-4, "a cluster's root is %g cm off the scalp", test_cluster_roots_off_scalp(ctx));
+            CHECK_MSG(test_strand_roots_off_scalp(ctx) < 1e-4, "a strand's root is %g cm off the scalp", test_strand_roots_off_scalp(ctx));
+        } else {
+            CHECK(!memcmp(g0.points[0], g1.points[0], sizeof g0.points[0]));
+            CHECK(!memcmp(sc0.center, sc1.center, sizeof sc0.center));
+        }
+        CHECK_OK(hair_undo(ctx));
+        CHECK(hair_model_hash(ctx) == h0);
+    }
+}
+
+/* A comb stroke over a curled cluster (its own curl and its ancestors'
+ * wind the strands, curl.c), with and without move_root, at depth 0 and
+ * at the leaves: the strands the update regenerates (and those it keeps,
+ * moved to the new owners' places) are, to the bit, those a regeneration
+ * of every strand makes. */
+static void brush_on_curled_hair_regenerates_as_a_whole(void)
+{
+    const uint32_t depths[2] = {0, HAIR_BRUSH_LEAVES};
+    int k;
+    for (k = 0; k < 4; k++) {
+        hair_ctx *ctx = test_ctx_example(4);
+        hair_curl_desc cd;
+        hair_brush_desc d;
+        float from[3], to[3], *after;
+        size_t floats;
+        hair_cluster c;
+        CHECK(ctx);
+        if (!ctx) return;
+        c = a_root(ctx, 0.6f, from);
+        hair_curl_desc_init(&cd);
+        cd.turns = 2;
+        cd.radius = 0.4f;
+        CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+        cd.turns = -3;
+        cd.radius = 0;
+        CHECK_OK(hair_cluster_curl(ctx, hair_cluster_first_child(ctx, c), &cd));
+        CHECK_OK(hair_update(ctx));
+        /* with move_root near the root, which slides (strands change owner) */
+        skeleton_at(ctx, c, k >> 1 ? 0.05f : 0.6f, from);
+        memcpy(to, from, sizeof to);
+        to[0] += 3;
+        to[1] -= 2;
+        hair_brush_desc_init(&d);
+        d.depth = depths[k & 1];
+        d.strength = 1;
+        d.move_root = k >> 1;
+        CHECK_OK(stroke(ctx, &d, from, to, 10, 3));
+        CHECK_OK(hair_update(ctx));
+        after = copy_strands(ctx, &floats);
+        CHECK(after != NULL);
+        hair_strands_invalidate(ctx);
+        CHECK_OK(hair_update(ctx));
+        CHECK_MSG(after && same_strands(ctx, after, floats), "a comb at %s%s: the updated strands differ from a whole regeneration",
+                  k & 1 ? "the leaves" : "depth 0", k >> 1 ? " with move_root" : "");
+        free(after);
+    }
+}
+
 /* ---- length ------------------------------------------------------------------------ */
 
 static void brush_length_grows_and_shrinks(void)
@@ -1000,9 +1109,9 @@ static void brush_bad_input(void)
     CHECK(hair_brush_begin(ctx, &d) == HAIR_E_ARGUMENT);
     CHECK(strstr(hair_ctx_message(ctx), "root_stiffness") != NULL);
     d.root_stiffness = 0.25f;
-    d.move_root = 1;
+    d.move_root = 2;
     CHECK(hair_brush_begin(ctx, &d) == HAIR_E_ARGUMENT);
-    CHECK(strstr(hair_ctx_message(ctx), "move_root") != NULL);
+    CHECK(strstr(hair_ctx_message(ctx), "move_root = 2") != NULL);
     d.move_root = 0;
     d.frizz.ramp = 1;
     CHECK(hair_brush_begin(ctx, &d) == HAIR_E_ARGUMENT);
@@ -1070,6 +1179,8 @@ static void brush_bad_input(void)
 const test_case brush_tests[] = {
     {"brush_comb_keeps_lengths_and_roots", brush_comb_keeps_lengths_and_roots},
     {"brush_comb_follows_the_drag", brush_comb_follows_the_drag},
+    {"brush_comb_move_root_slides_roots", brush_comb_move_root_slides_roots},
+    {"brush_on_curled_hair_regenerates_as_a_whole", brush_on_curled_hair_regenerates_as_a_whole},
     {"brush_length_grows_and_shrinks", brush_length_grows_and_shrinks},
     {"brush_cut_sphere_keeps_shape", brush_cut_sphere_keeps_shape},
     {"brush_cut_line_leaves_no_strand_past_the_plane", brush_cut_line_leaves_no_strand_past_the_plane},

@@ -112,6 +112,7 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         bd.strength = frand(seed, 0.2f, 1);
         if (lcg(seed) % 3 == 0 && bd.tool != HAIR_BRUSH_COMB && bd.tool != HAIR_BRUSH_CUT && bd.tool != HAIR_BRUSH_SMOOTH) bd.strength = -bd.strength;
         bd.cut_line = 0;
+        bd.move_root = lcg(seed) % 2; /* the comb's roots slide over the scalp */
         hair_cluster_eval(ctx, c, 0, 0, frand(seed, 0.1f, 1), at);
         if (hair_brush_begin(ctx, &bd) != HAIR_OK) return 0;
         for (i = 0; i < samples; i++) {

@@ -124,11 +124,6 @@ static hair_result read_desc(char *msg, size_t cap, const hair_brush_desc *in, h
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: root_stiffness = %g must be in [0, 1]", what, (double)d->root_stiffness);
     if (d->move_root != 0 && d->move_root != 1)
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: move_root = %d must be 0 or 1", what, (int)d->move_root);
-    /* a moved root must slide over the scalp and take its scalp contour
-     * (and its followers' roots and contours) along, or strands would grow
-     * from where the cluster no longer is: until that lands, refused */
-    if (d->move_root)
-        return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: move_root = 1: brushes keep control point 0 on the scalp (roots cannot slide over it yet)", what);
     if (d->cut_line != 0 && d->cut_line != 1)
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: cut_line = %d must be 0 or 1", what, (int)d->cut_line);
     return hair__frizz_check(msg, cap, &d->frizz, what);
@@ -365,13 +360,21 @@ static uint32_t adopt(hair_ctx *ctx, uint32_t slot)
     return i;
 }
 
-/* Writes brushed cluster i's new GC and carries its followers. */
+/* Writes brushed cluster i's new GC and carries its followers. A root the
+ * comb slid over the scalp (move_root) takes the cluster's scalp contour
+ * with it, and the followers' roots follow it over the scalp too. */
 static void commit(hair_ctx *ctx, uint32_t i, const hair_gc *g)
 {
     const uint32_t slot = ctx->brush_slots[i], at = ctx->brush_bound_at[i], n = ctx->brush_bound_at[i + 1] - at;
     hair__node *nd = &ctx->nodes[slot];
+    const int root_moved = memcmp(g->points[0], ctx->gcs[slot].points[0], sizeof g->points[0]) != 0;
     hair__touch(ctx, slot);
     ctx->gcs[slot] = *g;
+    if (root_moved) {
+        float uv[2];
+        hair__root_on_scalp(ctx, slot, ctx->gcs[slot].points[0], uv);
+        hair__move_contour(ctx, slot, uv);
+    }
     /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
     if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
     if (n) {
@@ -379,7 +382,7 @@ static void commit(hair_ctx *ctx, uint32_t i, const hair_gc *g)
         /* the followers are placed on its frames: made now */
         hair__gc_frames(ctx, slot);
         if (!tool->restores_lengths) {
-            hair__followers_update(ctx, slot, at, n, 0, tool->keeps_cross_section);
+            hair__followers_update(ctx, slot, at, n, root_moved, tool->keeps_cross_section);
         } else {
             /* bent, the cluster would stretch the hair bound on the outside
              * of the bend and crowd that on the inside: each follower, placed
@@ -388,7 +391,7 @@ static void commit(hair_ctx *ctx, uint32_t i, const hair_gc *g)
             for (j = at; j < at + n; j++) {
                 hair_gc *f = &ctx->gcs[ctx->bound_slots[j]];
                 const hair_gc before = *f;
-                hair__followers_update(ctx, slot, j, 1, 0, tool->keeps_cross_section);
+                hair__followers_update(ctx, slot, j, 1, root_moved, tool->keeps_cross_section);
                 hair__brush_restore_lengths(f, ctx->K, &before);
             }
         }
@@ -436,7 +439,7 @@ static uint32_t shape_step(hair_ctx *ctx, const hair__brush_at *at, int *found)
         }
         g = ctx->gcs[slot];
         switch (d->tool) {
-        case HAIR_BRUSH_COMB: did = hair__brush_comb(ctx, d, at, &w, &g); break;
+        case HAIR_BRUSH_COMB: did = hair__brush_comb(ctx, slot, d, at, &w, &g); break;
         case HAIR_BRUSH_LENGTH: did = hair__brush_length(ctx, at, &w, &g); break;
         case HAIR_BRUSH_PUFF: did = hair__brush_puff(ctx, slot, d, at, &w, &g); break;
         case HAIR_BRUSH_SMOOTH: did = hair__brush_smooth(ctx, d, at, &w, &g); break;

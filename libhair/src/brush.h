@@ -37,8 +37,11 @@ float hair__brush_falloff(int32_t curve, float x);
  * without stretching: its length stays within a few parts in 10^4. */
 void hair__brush_restore_lengths(hair_gc *g, uint32_t K, const hair_gc *was);
 /* Each tool changes g, a copy of slot's GC, for one sample (desc: the
- * stroke's); returns 1 when it changed something. */
-int hair__brush_comb(const hair_ctx *ctx, const hair_brush_desc *desc, const hair__brush_at *at, const hair__brush_weights *w, hair_gc *g);
+ * stroke's); returns 1 when it changed something. The comb with move_root
+ * moves control point 0 too, slid over the scalp (g's root then at S(u, v)
+ * of the point it landed on; the caller moves slot's scalp contour there). */
+int hair__brush_comb(const hair_ctx *ctx, uint32_t slot, const hair_brush_desc *desc, const hair__brush_at *at, const hair__brush_weights *w,
+                     hair_gc *g);
 int hair__brush_length(const hair_ctx *ctx, const hair__brush_at *at, const hair__brush_weights *w, hair_gc *g);
 int hair__brush_puff(const hair_ctx *ctx, uint32_t slot, const hair_brush_desc *desc, const hair__brush_at *at, const hair__brush_weights *w, hair_gc *g);
 int hair__brush_smooth(const hair_ctx *ctx, const hair_brush_desc *desc, const hair__brush_at *at, const hair__brush_weights *w, hair_gc *g);

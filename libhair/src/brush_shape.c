@@ -13,6 +13,7 @@
  */
 #include "brush.h"
 #include "curve.h"
+#include "edit.h"
 #include "frizz.h"
 #include "scalp.h"
 #include "vec.h"
@@ -116,19 +117,37 @@ static float root_weight(float t, float stiffness)
     return x >= 1 ? 1 : x * x * (3 - 2 * x);
 }
 
-int hair__brush_comb(const hair_ctx *ctx, const hair_brush_desc *desc, const hair__brush_at *at, const hair__brush_weights *w, hair_gc *g)
+int hair__brush_comb(const hair_ctx *ctx, uint32_t slot, const hair_brush_desc *desc, const hair__brush_at *at, const hair__brush_weights *w,
+                     hair_gc *g)
 {
     const uint32_t K = ctx->K;
     const hair_gc was = *g;
+    float a[HAIR_MAX_CONTROL_POINTS];
     uint32_t k;
     int moved = 0, c;
-    for (k = 1; k < K; k++) { /* the root stays on the scalp */
-        const float a = at->strength * w->w[k] * root_weight(t_of(k, K), desc->root_stiffness);
-        if (!(a > 0)) continue;
-        for (c = 0; c < 3; c++) g->points[k][c] += a * at->drag[c];
+    for (k = 0; k < K; k++) {
+        /* the root stays on the scalp, the hair near it held by the
+         * stiffness; with move_root nothing holds it: every point takes the
+         * falloff's weight and the root slides over the scalp (below) */
+        a[k] = desc->move_root ? at->strength * w->w[k] : k ? at->strength * w->w[k] * root_weight(t_of(k, K), desc->root_stiffness) : 0.0f;
+        if (!(a[k] > 0)) continue;
+        for (c = 0; c < 3; c++) g->points[k][c] += a[k] * at->drag[c];
         moved = 1;
     }
     if (!moved) return 0;
+    if (a[0] > 0) {
+        /* the root lands on the scalp (eq. 5, §4.2); the points combed at
+         * least as much as the root go with its landing, the others in
+         * proportion (as an edit with move_root does, edit.c) */
+        float want[3], d[3], uv[2];
+        memcpy(want, g->points[0], sizeof want);
+        hair__root_on_scalp(ctx, slot, g->points[0], uv);
+        for (c = 0; c < 3; c++) d[c] = g->points[0][c] - want[c];
+        for (k = 1; k < K; k++) {
+            const float f = a[k] >= a[0] ? 1.0f : (a[k] > 0 ? a[k] / a[0] : 0.0f);
+            for (c = 0; c < 3; c++) g->points[k][c] += f * d[c];
+        }
+    }
     hair__brush_restore_lengths(g, K, &was);
     return 1;
 }

@@ -177,7 +177,7 @@ fails_with "an unknown built-in style fails the run, naming the styles" "$out/no
 # undo step each, bit for bit; a pen stroke in brush mode (tests/demo/brush.script)
 sed "s#OUT#$out#g" tests/demo/brush.script > "$out/brush.script"
 if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/brush.script" 2>&1); then
-    ok "brush session runs (comb, length, cut, puff, smooth, clump, frizz, a cut along a line, the pen in brush mode)"
+    ok "brush session runs (comb, length, cut, puff, a comb sliding roots, smooth, clump, frizz, a cut along a line, the pen in brush mode)"
 else
     bad "brush session runs"
     printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
@@ -186,7 +186,7 @@ for t in comb length cut puff clump frizz; do
     shots "$out/brush-head.exr" "$out/brush-before.exr" "$out/brush-$t.exr" "$out/brush-before.exr" "the $t brush"
 done
 shots "$out/brush-head.exr" "$out/brush-kinked.exr" "$out/brush-smooth.exr" "$out/brush-smooth-undo.exr" "the smooth brush"
-for t in comb length cut puff clump frizz line pen; do
+for t in comb length cut puff root clump frizz line pen; do
     if [ -s "$out/brush-before.hairmodel" ] && cmp -s "$out/brush-before.hairmodel" "$out/brush-$t-undo.hairmodel"; then
         ok "one undo after the $t stroke restores the model bit for bit"
     else
@@ -203,6 +203,7 @@ differ() { # NAME A B: two models that must not be the same
 }
 differ "a cut along a line drawn in the view changes the model" brush-line.hairmodel brush-before.hairmodel
 differ "the pen's stroke in brush mode changes the model" brush-pen.hairmodel brush-before.hairmodel
+differ "a comb whose roots slide over the scalp changes the model" brush-root.hairmodel brush-before.hairmodel
 differ "frizz is saved with the model" brush-frizz.hairmodel brush-before.hairmodel
 printf 'load builtin:default\nbrush perm 0 40 1 10 10 20 20 4\n' > "$out/badbrush.script"
 fails_with "an unknown brush tool fails the run, naming the tools" "$out/badbrush.script" "brush perm: no such tool (comb, length"

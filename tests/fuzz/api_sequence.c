@@ -822,7 +822,8 @@ static hair_result op_save_load(seq *s, int *kind)
  * none), a depth 0..3 or the leaves, a strength that is now and then
  * negative where the tool has no inverse; samples at a point of a live
  * cluster's skeleton, as a ray toward it from 40 cm now and then, with a
- * radius in pixels of a camera now and then; end or cancel. A stroke is
+ * radius in pixels of a camera now and then; with move_root half the
+ * time (the comb's roots slide over the scalp); end or cancel. A stroke is
  * mostly made whole by one op (begin, samples, end); now and then it is
  * left open for the ops that follow (samples, updates, saves, and the
  * calls it refuses) until an end op. */
@@ -837,6 +838,7 @@ static hair_result op_brush_begin(seq *s)
     d.tool = b % 9;
     d.depth = c < 200 ? c % 4u : HAIR_BRUSH_LEAVES;
     d.cut_line = (b >> 4) & 1;
+    d.move_root = (b >> 5) & 1;
     d.strength = number(s, -1, 1);
     d.falloff = byte(s) % 6;
     d.root_stiffness = number(s, 0, 1);

@@ -765,7 +765,8 @@ class Model:
         "leaves"; radius in cm (or pixels with camera= and viewport_height=);
         strength in [-1, 1] (negative inverts length, puff, clump and frizz).
         options: falloff ("smooth", "linear", "sphere", "sharp",
-        "constant"), root_stiffness, cut_line, frizz (a
+        "constant"), root_stiffness, move_root (comb: the roots slide
+        over the scalp, their scalp contours with them), cut_line, frizz (a
         libhair.Frizz the frizz brush paints toward), camera (libhair.Camera),
         viewport_height. Raises ArgumentError (naming the field) or
         StateError (an edit, a stroke or an update is open).

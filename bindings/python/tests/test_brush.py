@@ -79,6 +79,21 @@ def test_comb_keeps_the_length_and_the_root(small):
     assert np.abs(gc1.points - gc0.points).max() > 2.0
 
 
+def test_comb_with_move_root_slides_the_root_over_the_scalp(small):
+    root = small.roots[3]
+    gc0, sc0 = root.gc, root.scalp_contour
+    before = small.hash
+    p = root.eval(0, 0, 0.05)
+    with small.brush("comb", radius=3.0, strength=1.0, move_root=True) as b:
+        b.stroke(p + np.linspace(0, 1, 12)[:, None] * np.array([3.0, 0.0, 0.0], np.float32))
+    gc1, sc1 = root.gc, root.scalp_contour
+    assert np.linalg.norm(gc1.points[0] - gc0.points[0]) > 0.5  # the root moved...
+    assert not np.array_equal(sc1.center, sc0.center)  # ...and its contour with it
+    small.update()
+    small.undo()
+    assert small.hash == before
+
+
 def test_rays_and_pixels(small):
     root = small.roots[1]
     p = root.eval(0, 0, 0.5)

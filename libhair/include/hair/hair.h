@@ -946,7 +946,14 @@ HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c,
  *           from the brush centre and, over the first root_stiffness of
  *           the skeleton, from the root (the root stays); then each
  *           skeleton's segment lengths are restored from the root out, so
- *           hair does not stretch (skeleton length kept within 1%)
+ *           hair does not stretch (skeleton length kept within 1%). With
+ *           move_root the root is not held: every control point takes the
+ *           falloff's weight, and the root slides over the scalp to the
+ *           scalp point nearest to where the drag takes it, the cluster's
+ *           scalp contour with it (its shape kept); the clusters following
+ *           it slide their roots and contours the same way, and the next
+ *           update finds the strands' owners again (eq. 5: every strand
+ *           still grows from the scalp)
  *   LENGTH  skeletons under the brush grow (strength > 0) or shrink,
  *           keeping their shape: 25% per radius travelled at strength 1
  *   CUT     every cluster whose skeleton enters the brush is trimmed where
@@ -970,7 +977,8 @@ HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c,
  *           the clusters gather (spread with strength < 0)
  *   FRIZZ   the clusters' own frizz moves toward desc.frizz (amplitude
  *           toward 0 with strength < 0); followers are not moved
- * Control point 0 of every cluster stays where it is on the scalp. */
+ * Control point 0 of every cluster stays where it is on the scalp, but
+ * for the comb with move_root, which slides it over the scalp. */
 #define HAIR_BRUSH_COMB 1
 #define HAIR_BRUSH_LENGTH 2
 #define HAIR_BRUSH_CUT 3
@@ -1004,8 +1012,9 @@ typedef struct hair_brush_desc {
                              (comb, cut: not allowed) */
     int32_t falloff;      /* HAIR_FALLOFF_*; default HAIR_FALLOFF_SMOOTH */
     int32_t move_root;    /* 1 (comb): control point 0 moves too, sliding over
-                             the scalp; refused for now (HAIR_E_ARGUMENT):
-                             roots stay; default 0 */
+                             the scalp with the cluster's scalp contour (and
+                             its followers'); other tools keep roots where
+                             they are; default 0 (roots stay) */
     float root_stiffness; /* comb: the weight rises from 0 at the root to 1
                              at this t; default 0.25, [0, 1] */
     int32_t cut_line;     /* cut: 1 cuts along the line the samples draw in
