@@ -141,6 +141,7 @@ static hair_cluster straight_root(hair_ctx *ctx, float radius)
     rd.contour.center[1] = 0.45f;
     rd.contour.radius = radius;
     rd.length = 24.0f;
+    rd.flags = HAIR_ROOT_STRAIGHT; /* appendix A's line, not hung along the head */
     hair_cluster_create_root(ctx, &rd, &c);
     return c;
 }

@@ -191,6 +191,7 @@ static void scalp_edit_set_outline(void)
     hair_root_desc_init(&rd);
     rd.contour = outline;
     rd.length = 15;
+    rd.flags = HAIR_ROOT_STRAIGHT; /* as root_at makes them */
     CHECK_OK(hair_cluster_create_root(ctx, &rd, &fresh));
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
     CHECK_OK(hair_cluster_get_gc(ctx, fresh, &gf));
