@@ -397,7 +397,7 @@ int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float leng
     if (hair_cluster_create_root(a->ctx, &d, &c) != HAIR_OK) return fail(a, "new root");
     app_select(a, c, a->sel_cp);
     app_after_change(a);
-    app_status(a, "new root cluster %s at (%.2f, %.2f), radius %.3f", nm(a, c), cu, cv, d.contour.radius);
+    app_status(a, "new root cluster %s at (%.2f, %.2f), radius %.3f", nm(a, c), d.contour.center[0], d.contour.center[1], d.contour.radius);
     return 0;
 }
 
