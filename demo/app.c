@@ -105,6 +105,7 @@ int app_init(app *a, uint32_t max_strands)
     hair_density_stroke_desc_init(&a->density);
     a->density.radius = 0.06f;
     a->density.strength = 0.8f;
+    a->contour_drag_last[2] = 1;
     a->width = 512;
     a->height = 512;
     return 0;

@@ -92,11 +92,15 @@ typedef struct ui_layout {
 #define TOOL_SCALE 1
 #define TOOL_TWIST 2
 
-/* What a drag in the scalp panel does (ui_scalp.c). */
-#define SCALP_SELECT 0   /* a click selects the cluster there */
-#define SCALP_NEW_ROOT 1 /* a drawn outline becomes a root cluster */
-#define SCALP_DENSITY 2  /* paints the density map */
-#define SCALP_PARTING 3  /* draws, moves and removes partings */
+/* What a drag in the scalp panel does (ui_scalp.c); the script's
+ * `scalp MODE` names them in this order. */
+#define SCALP_SELECT 0   /* a click selects the cluster there, a drag picks by rectangle or lasso */
+#define SCALP_MOVE 1     /* a drag moves, scales or turns the selected cluster's contour */
+#define SCALP_NEW_ROOT 2 /* a drawn outline becomes a root cluster */
+#define SCALP_OUTLINE 3  /* a drawn outline becomes the selected cluster's contour */
+#define SCALP_DENSITY 4  /* paints the density map */
+#define SCALP_PARTING 5  /* draws, moves and removes partings */
+#define SCALP_MODE_COUNT 6
 
 typedef struct render_settings {
     float alpha;           /* line opacity */
@@ -121,6 +125,7 @@ typedef struct brush_settings {
     float radius_px;     /* radius on screen, pixels */
     float strength;      /* [-1, 1] */
     int cut_line;        /* cut along the line the stroke draws */
+    int move_root;       /* comb: the roots slide over the scalp */
     float frizz;         /* cm the frizz brush paints toward */
 } brush_settings;
 
@@ -128,6 +133,8 @@ struct render_cache; /* render_gl.c */
 struct devices;      /* devices.c: 3D mice and pen tablets */
 typedef struct fit_import fit_import; /* import_fit.c */
 struct view_target;  /* view_target.c */
+
+#define APP_MAX_PICKED 1024 /* clusters a rectangle or lasso selection keeps */
 
 typedef struct app {
     hair_ctx *ctx;
@@ -173,6 +180,14 @@ typedef struct app {
     hair_cluster binder;
     int scalp_tool;                    /* SCALP_* */
     hair_density_stroke_desc density;  /* the density brush: radius, value, strength, falloff */
+    /* clusters picked by a rectangle or lasso in the scalp panel (§5.3);
+     * sel is the first of them */
+    hair_cluster picked[APP_MAX_PICKED];
+    uint32_t picked_n;
+    /* a contour dragged in the scalp panel: each step replaces the last
+     * (undone and done again from the start), so a drag is one undo step */
+    int contour_dragging, contour_drag_applied;
+    float contour_drag_last[4]; /* du, dv, scale, rotate of the step standing */
     int dragging;          /* an edit is open from a mouse drag */
     float drag_start[2];
     brush_settings brush;
@@ -354,6 +369,19 @@ int app_undo(app *a);
 int app_redo(app *a);
 int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
+/* scalp contours (§4.2 Figure 5, §4.4 Figure 10b): the selected cluster's
+ * moved by (du, dv), scaled and turned about its centre, one undo step;
+ * a drawn outline (n points) made its contour; a drag in the panel as
+ * begin, steps (each the whole change from the start), end */
+int app_contour_edit(app *a, float du, float dv, float scale, float rotate);
+int app_set_contour_from_outline(app *a, const float *uv, uint32_t n);
+void app_contour_drag_begin(app *a);
+int app_contour_drag_step(app *a, float du, float dv, float scale, float rotate);
+void app_contour_drag_end(app *a);
+/* selection in scalp space (§5.3): clusters whose contour centre lies in
+ * the rectangle or inside the lasso of n (u,v) points, depth filter applied */
+int app_select_rect(app *a, float u0, float v0, float u1, float v1);
+int app_select_lasso(app *a, const float *uv, uint32_t n);
 /* The control point under (wx, wy), window pixels (where the cursor is):
  * app_pick selects it, app_pick_at only says which it is. */
 int app_pick(app *a, float wx, float wy);

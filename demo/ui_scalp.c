@@ -2,15 +2,26 @@
  * The scalp-space view (paper §4.2-4.4, Figures 5, 7 and 10): the unit
  * square of (u, v), the scalp contours of the clusters the depth filter
  * shows, every strand root coloured by its owner, the density map (red
- * where it thins the hair) and the partings (orange). Its tools
- * (app.scalp_tool): select (a click selects the cluster there), new root (a
- * dragged outline becomes a root cluster, appendix A), density (the brush,
- * its circle under the mouse, paints the density map as you drag; the
- * strands follow every frame) and parting (a dragged line becomes a
- * parting, dragging one of its points moves it, a right click removes it).
+ * where it thins the hair) and the partings (orange). Six modes
+ * (app.scalp_tool, SCALP_*):
+ *   select   a click selects the cluster there; a drag picks the clusters
+ *            whose contour centre lies in the rectangle (with Shift: in the
+ *            lasso drawn), §5.3
+ *   move     dragging moves the selected cluster's contour over the scalp
+ *            (Figure 5), with Shift scales it, with Ctrl turns it; its
+ *            skeleton, its descendants and the owners follow, and the drag
+ *            is one undo step
+ *   new root an outline drawn becomes a new root cluster (appendix A)
+ *   outline  an outline drawn becomes the selected cluster's contour: the
+ *            user-designed tiling of Figure 10b, drawn by hand
+ *   density  the brush, its circle under the mouse, paints the density map
+ *            as you drag (one undo step a stroke); the strands follow every
+ *            frame
+ *   parting  a dragged line becomes a parting, dragging one of its points
+ *            moves it, a right click on one removes it
  * The edges are marked with the head's sides: v = 0 is the front hairline,
  * v = 1 the nape, u runs from the head's right ear (-x) to its left (+x;
- * the head faces +z).
+ * the head faces +z). A drawn outline ends its mode (back to select).
  */
 #include "ui.h"
 
@@ -32,6 +43,8 @@ static uint32_t roots_n, roots_cap, roots_serial = 0xFFFFFFFFu, roots_version;
 static float outline[2 * 4096];
 static uint32_t outline_n;
 static float new_length = 20.0f;
+static int dragging, lasso;
+static float drag_start[2], drag_last[4];
 static float density_map[HAIR_DENSITY_MAP_CELLS];
 static float last_dab[2];
 static int drag_parting = -1, drag_point = -1; /* a parting point being moved */
@@ -125,6 +138,29 @@ static void contour(app *a, ImDrawList *dl, ImVec2 o, float size, hair_cluster c
     ImDrawList_AddPolyline(dl, pts, HAIR_CONTOUR_SAMPLES + 1, col, 0, thick);
 }
 
+/* Appends (u,v) to the outline being drawn when it moved far enough. */
+static void add_outline_point(float u, float v)
+{
+    u = u < 0 ? 0 : (u > 1 ? 1 : u);
+    v = v < 0 ? 0 : (v > 1 ? 1 : v);
+    if (outline_n >= 4096) return;
+    if (outline_n && fabsf(u - outline[2 * outline_n - 2]) + fabsf(v - outline[2 * outline_n - 1]) <= 0.004f) return;
+    outline[2 * outline_n] = u;
+    outline[2 * outline_n + 1] = v;
+    outline_n++;
+}
+
+static void draw_outline(ImDrawList *dl, ImVec2 o, float size, int closed)
+{
+    uint32_t i;
+    for (i = 1; i < outline_n; i++)
+        ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * i - 2], o.y + size * outline[2 * i - 1]), v2(o.x + size * outline[2 * i], o.y + size * outline[2 * i + 1]),
+                           rgba(255, 200, 0, 255), 2.0f);
+    if (closed && outline_n > 2)
+        ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * outline_n - 2], o.y + size * outline[2 * outline_n - 1]), v2(o.x + size * outline[0], o.y + size * outline[1]),
+                           rgba(255, 200, 0, 120), 1.0f);
+}
+
 /* The density map where it is below 1: per row, runs of equal shade (16
  * levels), red the thinner the hair. */
 static void draw_density(app *a, ImDrawList *dl, ImVec2 o, float size)
@@ -173,50 +209,6 @@ static void brush_circle(ImDrawList *dl, ImVec2 m, float r)
     ImDrawList_AddPolyline(dl, pts, 49, rgba(255, 255, 255, 200), 0, 1.0f);
 }
 
-static void tool_settings(app *a)
-{
-    static const char *falloffs[] = {"smooth", "linear", "sphere", "sharp", "constant"};
-    int t = a->scalp_tool, f;
-    ui_flow_radio("select", &t, SCALP_SELECT, 1);
-    ui_flow_radio("root", &t, SCALP_NEW_ROOT, 0);
-    ui_flow_radio("density", &t, SCALP_DENSITY, 0);
-    ui_flow_radio("parting", &t, SCALP_PARTING, 0);
-    a->scalp_tool = t;
-    switch (a->scalp_tool) {
-    case SCALP_NEW_ROOT:
-        igTextWrapped("draw the outline of a new root cluster");
-        ui_push_label_width("length");
-        igSliderFloat("length", &new_length, 2, 60, "%.0f cm", 0);
-        igPopItemWidth();
-        break;
-    case SCALP_DENSITY:
-        ui_push_label_width("strength");
-        igSliderFloat("radius", &a->density.radius, 0.01f, 0.3f, "%.3f", 0);
-        igSliderFloat("density", &a->density.value, 0, 1, "%.2f (0: bald)", 0);
-        igSliderFloat("strength", &a->density.strength, 0, 1, "%.2f", 0);
-        igPopItemWidth();
-        f = a->density.falloff;
-        for (t = 0; t < HAIR_FALLOFF_COUNT; t++) ui_flow_radio(falloffs[t], &f, t, t == 0);
-        a->density.falloff = f;
-        if (ui_button("clear the map")) app_density_clear(a);
-        break;
-    case SCALP_PARTING: {
-        uint32_t i, count = hair_parting_count(a->ctx);
-        igTextWrapped("drag: draw one; drag a point: move it; right click on one: remove it");
-        for (i = 0; i < count; i++) {
-            igPushID_Int((int)i);
-            if (i) igSameLine(0, -1);
-            if (igButton("remove", v2(0, 0))) app_parting_remove(a, i);
-            igSameLine(0, -1);
-            igText("%u (%d points)", i + 1, (int)hair_parting_get(a->ctx, i, NULL, 0));
-            igPopID();
-        }
-        break;
-    }
-    default: break;
-    }
-}
-
 /* The density tool: a stroke from press to release, a dab wherever the
  * mouse has moved a quarter of the radius. */
 static void paint(app *a, float u, float v)
@@ -255,13 +247,7 @@ static void parting_tool(app *a, float u, float v, float reach)
             drag_uv[0] = u < 0 ? 0 : (u > 1 ? 1 : u);
             drag_uv[1] = v < 0 ? 0 : (v > 1 ? 1 : v);
         } else {
-            /* the mouse may leave the canvas: the line stays on its border */
-            const float cu = u < 0 ? 0 : (u > 1 ? 1 : u), cv = v < 0 ? 0 : (v > 1 ? 1 : v);
-            if (outline_n < 2048 && (!outline_n || fabsf(cu - outline[2 * outline_n - 2]) + fabsf(cv - outline[2 * outline_n - 1]) > 0.004f)) {
-                outline[2 * outline_n] = cu;
-                outline[2 * outline_n + 1] = cv;
-                outline_n++;
-            }
+            add_outline_point(u, v); /* the mouse may leave the canvas: the line stays on its border */
         }
         return;
     }
@@ -270,6 +256,126 @@ static void parting_tool(app *a, float u, float v, float reach)
         drag_parting = drag_point = -1;
     } else if (outline_n) {
         app_parting_add(a, outline, outline_n);
+        outline_n = 0;
+    }
+}
+
+static void tool_settings(app *a)
+{
+    static const char *falloffs[] = {"smooth", "linear", "sphere", "sharp", "constant"};
+    int f, t;
+    ui_flow_radio("select", &a->scalp_tool, SCALP_SELECT, 1);
+    ui_flow_radio("move", &a->scalp_tool, SCALP_MOVE, 0);
+    ui_flow_radio("new root", &a->scalp_tool, SCALP_NEW_ROOT, 0);
+    ui_flow_radio("outline", &a->scalp_tool, SCALP_OUTLINE, 0);
+    ui_flow_radio("density", &a->scalp_tool, SCALP_DENSITY, 0);
+    ui_flow_radio("parting", &a->scalp_tool, SCALP_PARTING, 0);
+    switch (a->scalp_tool) {
+    case SCALP_SELECT: igTextWrapped("click: pick; drag: rectangle; Shift: lasso"); break;
+    case SCALP_MOVE: igTextWrapped("drag: move; Shift: scale; Ctrl: turn"); break;
+    case SCALP_OUTLINE: igTextWrapped("draw the selected cluster's new contour"); break;
+    case SCALP_NEW_ROOT:
+        igTextWrapped("draw the outline of a new root cluster");
+        ui_push_label_width("length");
+        igSliderFloat("length", &new_length, 2, 60, "%.0f cm", 0);
+        igPopItemWidth();
+        break;
+    case SCALP_DENSITY:
+        ui_push_label_width("strength");
+        igSliderFloat("radius", &a->density.radius, 0.01f, 0.3f, "%.3f", 0);
+        igSliderFloat("density", &a->density.value, 0, 1, "%.2f (0: bald)", 0);
+        igSliderFloat("strength", &a->density.strength, 0, 1, "%.2f", 0);
+        igPopItemWidth();
+        f = a->density.falloff;
+        for (t = 0; t < HAIR_FALLOFF_COUNT; t++) ui_flow_radio(falloffs[t], &f, t, t == 0);
+        a->density.falloff = f;
+        if (ui_button("clear the map")) app_density_clear(a);
+        break;
+    case SCALP_PARTING: {
+        uint32_t i, count = hair_parting_count(a->ctx);
+        igTextWrapped("drag: draw one; drag a point: move it; right click on one: remove it");
+        for (i = 0; i < count; i++) {
+            igPushID_Int((int)i);
+            if (i) igSameLine(0, -1);
+            if (igButton("remove", v2(0, 0))) app_parting_remove(a, i);
+            igSameLine(0, -1);
+            igText("%u (%d points)", i + 1, (int)hair_parting_get(a->ctx, i, NULL, 0));
+            igPopID();
+        }
+        break;
+    }
+    default: break;
+    }
+}
+
+/* A click: the cluster owning the strands there, at the depth shown. */
+static void click_select(app *a, float u, float v)
+{
+    hair_cluster owner;
+    if (hair_strands_find_owner(a->ctx, u, v, &owner, NULL, NULL) == HAIR_OK) {
+        hair_cluster_info ci;
+        ci.struct_size = sizeof ci;
+        while (a->depth_limit && hair_cluster_get_info(a->ctx, owner, &ci) == HAIR_OK && ci.depth >= a->depth_limit) owner = ci.parent;
+        app_select(a, owner, a->sel_cp);
+    }
+}
+
+/* The mouse over the canvas at (u, v) while the canvas item is `active`. */
+static void interact(app *a, ImDrawList *dl, ImVec2 o, float size, float u, float v, int active)
+{
+    if (active && !dragging) {
+        dragging = 1;
+        drag_start[0] = u;
+        drag_start[1] = v;
+        lasso = demo_imgui_shift();
+        outline_n = 0;
+        drag_last[0] = drag_last[1] = drag_last[3] = 0;
+        drag_last[2] = 1;
+        if (a->scalp_tool == SCALP_MOVE) app_contour_drag_begin(a);
+    }
+    if (a->scalp_tool == SCALP_SELECT && dragging) {
+        if (lasso) {
+            if (active) add_outline_point(u, v);
+            draw_outline(dl, o, size, 1);
+        } else {
+            ImDrawList_AddRect(dl, v2(o.x + size * drag_start[0], o.y + size * drag_start[1]), v2(o.x + size * u, o.y + size * v), rgba(255, 200, 0, 255), 0, 0, 1.5f);
+        }
+        if (!active) {
+            if (fabsf(u - drag_start[0]) + fabsf(v - drag_start[1]) < 0.005f) click_select(a, u, v);
+            else if (lasso && outline_n >= 3) app_select_lasso(a, outline, outline_n);
+            else if (!lasso) app_select_rect(a, drag_start[0], drag_start[1], u, v);
+        }
+    }
+    if (a->scalp_tool == SCALP_MOVE && dragging) {
+        /* drag: move; Shift: up and down scale; Ctrl: left and right turn */
+        float du = u - drag_start[0], dv = v - drag_start[1], scale = 1, rotate = 0;
+        if (demo_imgui_shift()) {
+            scale = expf(-4.0f * dv);
+            du = dv = 0;
+        } else if (demo_imgui_ctrl()) {
+            rotate = 6.2831853f * du;
+            du = dv = 0;
+        }
+        if (active && (du != drag_last[0] || dv != drag_last[1] || scale != drag_last[2] || rotate != drag_last[3])) {
+            app_contour_drag_step(a, du, dv, scale, rotate);
+            drag_last[0] = du;
+            drag_last[1] = dv;
+            drag_last[2] = scale;
+            drag_last[3] = rotate;
+        }
+        if (!active) app_contour_drag_end(a);
+    }
+    if ((a->scalp_tool == SCALP_NEW_ROOT || a->scalp_tool == SCALP_OUTLINE) && dragging) {
+        if (active) add_outline_point(u, v);
+        draw_outline(dl, o, size, 0);
+        if (!active && outline_n) {
+            if (a->scalp_tool == SCALP_NEW_ROOT) app_create_root_from_outline(a, outline, outline_n, new_length);
+            else app_set_contour_from_outline(a, outline, outline_n);
+            a->scalp_tool = SCALP_SELECT; /* one outline, one change: a click selects again */
+        }
+    }
+    if (!active) {
+        dragging = 0;
         outline_n = 0;
     }
 }
@@ -311,17 +417,17 @@ void ui_scalp(app *a)
         igGetMousePos(&m);
         u = (m.x - o.x) / size;
         v = (m.y - o.y) / size;
-        /* the tools first, so the picture shows what they did this frame */
+        /* the painting tools first, so the picture shows what they did this frame */
         if (a->scalp_tool == SCALP_DENSITY) paint(a, u, v);
         else if (hair_density_stroke_is_open(a->ctx)) app_density_end(a); /* the tool changed mid-stroke */
         if (a->scalp_tool == SCALP_PARTING) parting_tool(a, u, v, 6.0f / size);
         dl = igGetWindowDrawList();
         ImDrawList_AddRectFilled(dl, o, v2(o.x + size, o.y + size), rgba(25, 25, 30, 255), 0, 0);
         ImDrawList_PushClipRect(dl, o, v2(o.x + size, o.y + size), true);
-        draw_density(a, dl, o, size);
         refresh_roots(a);
         dots_texture((int)size);
         if (roots_tex) ImDrawList_AddImage(dl, (ImTextureID)(uintptr_t)roots_tex, o, v2(o.x + size, o.y + size), v2(0, 0), v2(1, 1), rgba(255, 255, 255, 255));
+        draw_density(a, dl, o, size); /* over the roots' picture, which is opaque */
         stack[sp++] = hair_cluster_first_root(a->ctx);
         while (sp > 0) {
             hair_cluster c = stack[--sp];
@@ -331,38 +437,12 @@ void ui_scalp(app *a)
             contour(a, dl, o, size, c, rgba(60, 220, 60, 200), 1.0f);
             if (sp <= HAIR_MAX_DEPTH) stack[sp++] = hair_cluster_first_child(a->ctx, c);
         }
+        for (i = 0; i < a->picked_n; i++) contour(a, dl, o, size, a->picked[i], rgba(255, 200, 0, 255), 1.5f);
         if (a->sel.id) contour(a, dl, o, size, a->sel, rgba(255, 255, 255, 255), 2.0f);
         draw_partings(a, dl, o, size);
-        if ((a->scalp_tool == SCALP_NEW_ROOT || a->scalp_tool == SCALP_PARTING) && drag_parting < 0)
-            for (i = 1; i < outline_n; i++)
-                ImDrawList_AddLine(dl, v2(o.x + size * outline[2 * i - 2], o.y + size * outline[2 * i - 1]),
-                                   v2(o.x + size * outline[2 * i], o.y + size * outline[2 * i + 1]), rgba(255, 200, 0, 255), 2.0f);
+        if (a->scalp_tool == SCALP_PARTING && drag_parting < 0) draw_outline(dl, o, size, 0);
         if (a->scalp_tool == SCALP_DENSITY && (igIsItemHovered(0) || igIsItemActive())) brush_circle(dl, m, a->density.radius * size);
-        if (a->scalp_tool == SCALP_NEW_ROOT) {
-            if (igIsItemActive() && outline_n < 4096) {
-                float cu = u < 0 ? 0 : (u > 1 ? 1 : u), cv = v < 0 ? 0 : (v > 1 ? 1 : v);
-                if (!outline_n || fabsf(cu - outline[2 * outline_n - 2]) + fabsf(cv - outline[2 * outline_n - 1]) > 0.004f) {
-                    outline[2 * outline_n] = cu;
-                    outline[2 * outline_n + 1] = cv;
-                    outline_n++;
-                }
-            }
-            if (!igIsItemActive() && outline_n) {
-                /* one outline, one root: the mode ends, a click selects again */
-                app_create_root_from_outline(a, outline, outline_n, new_length);
-                outline_n = 0;
-                a->scalp_tool = SCALP_SELECT;
-            }
-        } else if (a->scalp_tool == SCALP_SELECT && igIsItemClicked(ImGuiMouseButton_Left)) {
-            hair_cluster owner;
-            if (hair_strands_find_owner(a->ctx, u, v, &owner, NULL, NULL) == HAIR_OK) {
-                hair_cluster_info ci;
-                ci.struct_size = sizeof ci;
-                while (a->depth_limit && hair_cluster_get_info(a->ctx, owner, &ci) == HAIR_OK && ci.depth >= a->depth_limit)
-                    owner = ci.parent;
-                app_select(a, owner, a->sel_cp);
-            }
-        }
+        if (a->scalp_tool != SCALP_DENSITY && a->scalp_tool != SCALP_PARTING) interact(a, dl, o, size, u, v, igIsItemActive());
         side_marks(dl, o, size);
         ImDrawList_PopClipRect(dl);
     }

@@ -69,60 +69,51 @@ static void edit_bind_round_trip(void)
     CHECK_MSG(worst < 1e-4, "round trip off by %.3g cm", worst);
 }
 
-/* Moving a root's whole skeleton, roots included, moves every descendant's
- * control points and their strands (but for the strand roots, which stay on
- * the scalp by eq. 5, and the first spline segment) by the same vector. */
+/* Moving a root's whole skeleton, roots included (move_root), slides its
+ * root over the scalp and translates the skeleton with it; every
+ * descendant's control points but the root move by the same vector, their
+ * roots slide onto the scalp under their contours' new centres (eq. 5). */
 static void edit_translate_moves_descendants(void)
 {
     hair_ctx *ctx = test_ctx_example(2);
     hair_cluster c, list[64];
-    hair_gc before[64];
+    hair_gc before[64], g0, g1;
     hair_edit_desc ed;
-    hair_strands_view v;
-    float *copy;
     const float d[3] = {1.5f, -2.0f, 0.75f};
+    float D[3];
     uint32_t n, i, k, j;
-    size_t fl;
     CHECK(ctx);
     c = first_root_with_children(ctx);
     n = below(ctx, c, list, 64);
     for (i = 0; i < n; i++) CHECK_OK(hair_cluster_get_gc(ctx, list[i], &before[i]));
-    hair_strands_get_view(ctx, &v);
-    fl = (size_t)v.strand_count * v.vertices_per_strand * 3;
-    copy = malloc(fl * sizeof(float));
-    CHECK(copy);
-    memcpy(copy, v.positions, fl * sizeof(float));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
     hair_edit_desc_init(&ed);
     ed.whole = 1;
-    ed.move_root = 1; /* a pure translation of the root's skeleton */
+    ed.move_root = 1;
     CHECK_OK(hair_edit_begin(ctx, c, &ed));
     CHECK_OK(hair_edit_move(ctx, 0.3f, 0.3f, 0.3f)); /* steps do not accumulate */
     CHECK_OK(hair_edit_move(ctx, d[0], d[1], d[2]));
     CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
+    /* the root landed on the scalp; the skeleton went with it */
+    for (j = 0; j < 3; j++) D[j] = g1.points[0][j] - g0.points[0][j];
+    CHECK(dist3(g1.points[0], g0.points[0]) > 1.0);
+    for (k = 1; k < g1.control_points; k++)
+        for (j = 0; j < 3; j++) CHECK_NEAR(g1.points[k][j] - g0.points[k][j], D[j], 1e-4);
     for (i = 0; i < n; i++) {
         hair_gc g;
+        hair_scalp_contour sc;
+        float p[3];
         CHECK_OK(hair_cluster_get_gc(ctx, list[i], &g));
-        for (k = 0; k < g.control_points; k++)
-            for (j = 0; j < 3; j++) CHECK_NEAR(g.points[k][j] - before[i].points[k][j], d[j], 2e-4);
+        for (k = 1; k < g.control_points; k++)
+            for (j = 0; j < 3; j++) CHECK_NEAR(g.points[k][j] - before[i].points[k][j], D[j], 2e-4);
+        CHECK_OK(hair_cluster_get_scalp_contour(ctx, list[i], &sc));
+        CHECK_OK(hair_scalp_eval(ctx, sc.center[0], sc.center[1], p, NULL));
+        CHECK(dist3(p, g.points[0]) < 1e-4);
     }
     CHECK_OK(hair_update(ctx));
-    hair_strands_get_view(ctx, &v);
-    for (i = 0; i < n; i++) {
-        hair_cluster_info info;
-        uint32_t s;
-        CHECK_OK(hair_cluster_get_info(ctx, list[i], &info));
-        for (s = info.first_strand; s < info.first_strand + info.strand_count; s++) {
-            const float *a = copy + (size_t)s * v.vertices_per_strand * 3, *b = v.positions + (size_t)s * v.vertices_per_strand * 3;
-            CHECK(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]); /* the root stays on the scalp */
-            /* vertices whose spline window no longer includes the root */
-            for (j = 12; j < v.vertices_per_strand; j++) {
-                CHECK_NEAR(b[3 * j] - a[3 * j], d[0], 5e-4);
-                CHECK_NEAR(b[3 * j + 1] - a[3 * j + 1], d[1], 5e-4);
-                CHECK_NEAR(b[3 * j + 2] - a[3 * j + 2], d[2], 5e-4);
-            }
-        }
-    }
-    free(copy);
+    CHECK(test_strand_roots_off_scalp(ctx) < 1e-4);
+    CHECK(test_cluster_roots_off_scalp(ctx) < 1e-4);
 }
 
 /* A twist of pi/2 rotates the children's offsets from a straight parent's
@@ -246,15 +237,16 @@ static void edit_falloff(void)
     CHECK(moved[1] == 0 && moved[7] == 0 && moved[0] == 0);
 }
 
-/* Curl: W(t) follows turns, phase and ramp; the children then spiral about
- * the parent's axis by the same angle. */
+/* Curl: the cluster keeps its GC and carries the curl; its children are
+ * seen turned about its axis by Omega(t) = 2 pi turns max(0, (t - ramp) /
+ * (1 - ramp)) at each control point's t (their own GCs unchanged). */
 static void edit_curl_spirals_children(void)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
     hair_cluster c, kids[8];
     hair_subdivide_desc sd;
-    hair_curl_desc cd;
-    hair_gc g, k0[8];
+    hair_curl_desc cd, got;
+    hair_gc g0, g, k0[8];
     uint32_t i, k;
     CHECK(ctx);
     c = test_root_at(ctx, 0.5f, 0.4f, 0.15f, 24.0f);
@@ -262,47 +254,51 @@ static void edit_curl_spirals_children(void)
     sd.count = 8;
     CHECK_OK(hair_cluster_subdivide(ctx, c, &sd, kids, 8));
     for (i = 0; i < 8; i++) CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &k0[i]));
+    CHECK_OK(hair_cluster_get_gc(ctx, c, &g0));
     hair_curl_desc_init(&cd);
     cd.turns = 1.0f;
     cd.phase = 0.0f;
     cd.ramp = 0.25f;
     CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    CHECK_OK(hair_cluster_get_curl(ctx, c, &got));
+    CHECK(got.turns == 1.0f && got.ramp == 0.25f && got.phase == 0 && got.radius == 0);
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
-    for (k = 0; k < g.control_points; k++) {
-        double t = (double)k / (g.control_points - 1), s = (t - 0.25) / 0.75;
-        CHECK_NEAR(g.twist[k], 2 * M_PI * (s > 0 ? s : 0), 1e-5);
-    }
+    CHECK(memcmp(g.points, g0.points, sizeof g.points) == 0 && memcmp(g.twist, g0.twist, sizeof g.twist) == 0);
     for (i = 0; i < 8; i++) {
         hair_gc kg;
         CHECK_OK(hair_cluster_get_gc(ctx, kids[i], &kg));
+        CHECK(memcmp(kg.points, k0[i].points, sizeof kg.points) == 0);
         for (k = 1; k < kg.control_points; k++) {
-            float r0, th0, t0, r1, th1, t1;
-            double turn, expect;
-            /* bound before the curl (twist 0) and now (theta excludes W) */
-            CHECK_OK(hair_cluster_bind(ctx, c, kg.points[k], &r1, &th1, &t1));
-            (void)r0; (void)th0; (void)t0;
-            /* the child's angle about the axis, W included, turned by W(t) */
-            {
-                float f[12], a[3], b[3];
-                int j;
-                CHECK_OK(hair_cluster_eval_frame(ctx, c, t1, f));
-                for (j = 0; j < 3; j++) {
-                    a[j] = k0[i].points[k][j] - f[j];
-                    b[j] = kg.points[k][j] - f[j];
-                }
-                turn = atan2(f[3] * (a[1] * b[2] - a[2] * b[1]) + f[4] * (a[2] * b[0] - a[0] * b[2]) + f[5] * (a[0] * b[1] - a[1] * b[0]),
-                             a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+            const float t = (float)k / (float)(kg.control_points - 1);
+            float f[12], seen[3], a[3], b[3];
+            double turn, expect, s = ((double)t - 0.25) / 0.75;
+            int j;
+            CHECK_OK(hair_cluster_eval(ctx, kids[i], 0, 0, t, seen));
+            CHECK_OK(hair_cluster_eval_frame(ctx, c, t, f));
+            for (j = 0; j < 3; j++) {
+                a[j] = k0[i].points[k][j] - f[j];
+                b[j] = seen[j] - f[j];
             }
-            {
-                double s = ((double)t1 - 0.25) / 0.75;
-                expect = fmod(2 * M_PI * (s > 0 ? s : 0) + M_PI, 2 * M_PI) - M_PI;
-            }
-            CHECK_MSG(fabs(fmod(turn - expect + 3 * M_PI, 2 * M_PI) - M_PI) < 2e-3, "child %u point %u turned %.4f, W = %.4f", i, k, turn, expect);
+            turn = atan2(f[3] * (a[1] * b[2] - a[2] * b[1]) + f[4] * (a[2] * b[0] - a[0] * b[2]) + f[5] * (a[0] * b[1] - a[1] * b[0]),
+                         a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+            expect = fmod(2 * M_PI * (s > 0 ? s : 0) + M_PI, 2 * M_PI) - M_PI;
+            CHECK_MSG(fabs(fmod(turn - expect + 3 * M_PI, 2 * M_PI) - M_PI) < 2e-3, "child %u point %u turned %.4f, Omega = %.4f", i, k, turn, expect);
+            /* the turn keeps the distance from the axis (S_N = S_B = 1) */
+            CHECK_NEAR(dist3(seen, f), dist3(k0[i].points[k], f), 1e-4);
         }
     }
+    /* zero turns removes it: the children are seen where they are */
+    cd.turns = 0;
+    CHECK_OK(hair_cluster_curl(ctx, c, &cd));
+    {
+        float seen[3];
+        CHECK_OK(hair_cluster_eval(ctx, kids[0], 0, 0, 1.0f, seen));
+        CHECK_NEAR(dist3(seen, k0[0].points[7]), 0, 1e-5);
+    }
+    test_ctx_free(ctx);
 }
 
-/* A leaf curled with a radius winds its skeleton into a helix around the old one. */
+/* A leaf curled with a radius winds its axis into a helix around the old one. */
 static void edit_curl_leaf_helix(void)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
@@ -318,8 +314,15 @@ static void edit_curl_leaf_helix(void)
     cd.radius = 0.8f;
     CHECK_OK(hair_cluster_curl(ctx, c, &cd));
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
-    CHECK(memcmp(g1.points[0], g0.points[0], sizeof g0.points[0]) == 0);
-    for (k = 1; k < g1.control_points; k++) CHECK_NEAR(dist3(g1.points[k], g0.points[k]), 0.8, 1e-4);
+    CHECK(memcmp(g1.points, g0.points, sizeof g0.points) == 0);
+    for (k = 0; k < g1.control_points; k++) {
+        float seen[3];
+        CHECK_OK(hair_cluster_eval(ctx, c, 0, 0, (float)k / (float)(g1.control_points - 1), seen));
+        /* the root stays on the scalp; the helix is at full radius from the
+         * second control point on */
+        CHECK_NEAR(dist3(seen, g0.points[k]), k ? 0.8 : 0.0, 1e-4);
+    }
+    test_ctx_free(ctx);
 }
 
 /* Temporary binding: two unrelated roots follow a binder's move together,
@@ -330,7 +333,7 @@ static void edit_temporary_binding(void)
     hair_cluster binder, a, b, both[2], kids[4];
     hair_subdivide_desc sd;
     hair_edit_desc ed;
-    hair_gc ga0, gb0, gk0, ga1, gb1, gk1;
+    hair_gc ga0, gb0, gk0, ga1, gb1, gk1, gbinder0, gbinder1;
     uint32_t k;
     int j;
     CHECK(ctx);
@@ -350,15 +353,19 @@ static void edit_temporary_binding(void)
     hair_edit_desc_init(&ed);
     ed.whole = 1;
     ed.move_root = 1;
+    CHECK_OK(hair_cluster_get_gc(ctx, binder, &gbinder0));
     CHECK_OK(hair_edit_begin(ctx, binder, &ed));
     CHECK_OK(hair_edit_move(ctx, 2.0f, -1.0f, 0.5f));
     CHECK_OK(hair_edit_end(ctx));
+    CHECK_OK(hair_cluster_get_gc(ctx, binder, &gbinder1));
     CHECK_OK(hair_cluster_get_gc(ctx, a, &ga1));
     CHECK_OK(hair_cluster_get_gc(ctx, b, &gb1));
     CHECK_OK(hair_cluster_get_gc(ctx, kids[1], &gk1));
     for (k = 1; k < ga1.control_points; k++)
         for (j = 0; j < 3; j++) {
-            const float d[3] = {2.0f, -1.0f, 0.5f};
+            /* the binder's root slid over the scalp, its skeleton with it */
+            const float d[3] = {gbinder1.points[0][0] - gbinder0.points[0][0], gbinder1.points[0][1] - gbinder0.points[0][1],
+                                gbinder1.points[0][2] - gbinder0.points[0][2]};
             CHECK_NEAR(ga1.points[k][j] - ga0.points[k][j], d[j], 3e-4);
             CHECK_NEAR(gb1.points[k][j] - gb0.points[k][j], d[j], 3e-4);
             CHECK_NEAR(gk1.points[k][j] - gk0.points[k][j], d[j], 3e-4);
@@ -640,6 +647,12 @@ static void edit_paste_three_levels(void)
     CHECK_OK(hair_cluster_get_gc(ctx, a, &ga));
     CHECK_OK(hair_cluster_get_gc(ctx, b, &gb));
     for (k = 0; k < ga.control_points; k++) CHECK(gb.twist[k] == ga.twist[k] && gb.scale_n[k] == ga.scale_n[k]);
+    {
+        hair_curl_desc ca, cb;
+        CHECK_OK(hair_cluster_get_curl(ctx, a, &ca));
+        CHECK_OK(hair_cluster_get_curl(ctx, b, &cb));
+        CHECK(ca.turns == 0.75f && !memcmp(&ca, &cb, sizeof ca));
+    }
     CHECK_OK(hair_cluster_get_scalp_contour(ctx, a, &sa));
     CHECK_OK(hair_cluster_get_scalp_contour(ctx, b, &sb));
     ratio = gb.radius[0] / ga.radius[0];
@@ -662,9 +675,13 @@ static void edit_paste_three_levels(void)
             CHECK(gd.twist[k] == gs.twist[k]);
         }
         for (k = 1; k < gs.control_points; k++) {
-            float r0, t0, th0, r1, t1, th1;
-            CHECK_OK(hair_cluster_bind(ctx, a, gs.points[k], &r0, &th0, &t0));
-            CHECK_OK(hair_cluster_bind(ctx, b, gd.points[k], &r1, &th1, &t1));
+            /* where each is seen (turned by the curl both carry) */
+            const float t = (float)k / (float)(gs.control_points - 1);
+            float r0, t0, th0, r1, t1, th1, ps[3], pd[3];
+            CHECK_OK(hair_cluster_eval(ctx, src[i], 0, 0, t, ps));
+            CHECK_OK(hair_cluster_eval(ctx, dst[i], 0, 0, t, pd));
+            CHECK_OK(hair_cluster_bind(ctx, a, ps, &r0, &th0, &t0));
+            CHECK_OK(hair_cluster_bind(ctx, b, pd, &r1, &th1, &t1));
             CHECK_NEAR(r1, r0, 2e-3);
             CHECK_NEAR(t1, t0, 2e-3);
             CHECK_NEAR(fmod(th1 - th0 + 3 * M_PI, 2 * M_PI) - M_PI, 0.0, 2e-3);

@@ -352,12 +352,12 @@ static void gallery_curly(void)
     uint32_t roots = 0, middles = 0;
     CHECK(ctx);
     for (r = hair_cluster_first_root(ctx); r.id; r = hair_cluster_next_sibling(ctx, r)) {
-        hair_gc g;
-        CHECK_OK(hair_cluster_get_gc(ctx, r, &g));
-        roots += g.twist[g.control_points - 1] - g.twist[0] >= 2 * M_PI * 1.4;
+        hair_curl_desc cd;
+        CHECK_OK(hair_cluster_get_curl(ctx, r, &cd));
+        roots += cd.turns >= 1.5f && cd.turns <= 2.5f;
         for (c = hair_cluster_first_child(ctx, r); c.id; c = hair_cluster_next_sibling(ctx, c)) {
-            CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
-            middles += g.twist[g.control_points - 1] - g.twist[0] >= 2 * M_PI * 2.9;
+            CHECK_OK(hair_cluster_get_curl(ctx, c, &cd));
+            middles += cd.turns >= 3.0f && cd.turns <= 5.0f;
         }
     }
     CHECK_MSG(roots == 30 && middles == 180, "%u roots and %u middle clusters curled", roots, middles);
@@ -445,11 +445,15 @@ static void gallery_curly_ponytail(void)
     CHECK(ctx);
     for (r = hair_cluster_first_root(ctx); r.id; r = hair_cluster_next_sibling(ctx, r))
         for (c = hair_cluster_first_child(ctx, r); c.id; c = hair_cluster_next_sibling(ctx, c)) {
-            hair_gc g;
+            hair_curl_desc cd;
             const uint32_t m = hair__tail_tie_index(ctx);
-            CHECK_OK(hair_cluster_get_gc(ctx, c, &g));
+            /* 3 to 4.5 turns from the tie down (curl.c: wound at every strand
+             * vertex), loosened alike when 4.5 turns over what is left below
+             * the tie need more than 98% of the 40 segments at 4 a turn */
+            const float ramp = (float)m / (float)(ctx->K - 1), need = 4 * 4.5f / (1 - ramp), loosen = need > 0.98f * 40 ? 0.98f * 40 / need : 1;
+            CHECK_OK(hair_cluster_get_curl(ctx, c, &cd));
             middles++;
-            curled += g.twist[m] == g.twist[0] && g.twist[g.control_points - 1] - g.twist[m] >= 2 * M_PI * 2.9;
+            curled += cd.turns >= 3.0f * loosen * 0.999f && cd.turns <= 4.5f * loosen * 1.001f && cd.ramp == ramp;
         }
     CHECK_MSG(middles == 180 && curled == middles, "%u of %u middle clusters curled below the tie", curled, middles);
     test_ctx_free(ctx);

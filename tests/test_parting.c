@@ -1,6 +1,7 @@
 /* Partings (parting.c) and the ownership they constrain (owner.c): no
  * strand is owned across one, hand-computed crossings, subdivision keeps
- * the children on their side, bad input is refused by field and value,
+ * the children on their side, a new parting regenerates only the leaves
+ * whose strands it moves, bad input is refused by field and value,
  * every change undoes byte-exactly, and partings survive a save. */
 #include "test.h"
 
@@ -197,6 +198,44 @@ static void parting_subdivision_keeps_sides(void)
     CHECK(owned_across(ctx) == 0);
 }
 
+/* A parting added to an updated model regenerates the leaves whose
+ * strands it moves to another owner, and those alone (owner.c keeps the
+ * others' strands, moved to their new place): fewer strands than the
+ * model's are regenerated, yet the buffer is, to the bit, the one a whole
+ * regeneration of the same model makes in another context. */
+static void parting_regenerates_changed_owners(void)
+{
+    hair_ctx *ctx = test_ctx_example_sized(11, 10000, 12), *other = test_ctx_new(NULL);
+    hair_strands_view a, b;
+    hair_model_stats st;
+    unsigned char *buf;
+    size_t n, w;
+    uint32_t count, pending;
+    char msg[256];
+    CHECK(ctx && other);
+    CHECK_OK(hair_update(ctx));
+    CHECK_OK(hair_parting_add(ctx, swoop, 5, NULL));
+    CHECK_OK(hair_update_prepare(ctx, &count));
+    pending = hair_update_pending(ctx);
+    CHECK_OK(hair_update_range(ctx, 0, count));
+    CHECK_OK(hair_update_finish(ctx));
+    hair_model_get_stats(ctx, &st);
+    printf("  parting: %u of %u strands regenerated for a new parting\n", pending, st.owned_strands);
+    CHECK_MSG(pending > 0 && pending < st.owned_strands / 2, "%u of %u strands regenerated", pending, st.owned_strands);
+    CHECK(owned_across(ctx) == 0);
+    n = hair_model_save_size(ctx);
+    buf = (unsigned char *)malloc(n);
+    CHECK(buf && hair_model_save(ctx, buf, n, &w, msg, sizeof msg) == HAIR_OK);
+    CHECK_OK(hair_model_load(other, buf, n));
+    free(buf);
+    CHECK_OK(hair_update(other));
+    hair_strands_get_view(ctx, &a);
+    hair_strands_get_view(other, &b);
+    CHECK(a.strand_count == b.strand_count && a.vertices_per_strand == b.vertices_per_strand);
+    CHECK_MSG(!memcmp(a.positions, b.positions, sizeof(float) * 3 * a.strand_count * a.vertices_per_strand),
+              "the strands after the parting differ from a whole regeneration's");
+}
+
 /* Every change of the partings is one undo step, byte-exact both ways,
  * the strands too. */
 static void parting_undo_byte_exact(void)
@@ -290,6 +329,7 @@ const test_case parting_tests[] = {
     {"parting_refused_by_field", parting_refused_by_field},
     {"parting_ownership_never_crosses", parting_ownership_never_crosses},
     {"parting_subdivision_keeps_sides", parting_subdivision_keeps_sides},
+    {"parting_regenerates_changed_owners", parting_regenerates_changed_owners},
     {"parting_undo_byte_exact", parting_undo_byte_exact},
     {"parting_saved_and_loaded", parting_saved_and_loaded},
     {NULL, NULL},

@@ -29,6 +29,7 @@ HAIR__STATIC_ASSERT(model_stats_size, sizeof(hair_model_stats) == 36);
 HAIR__STATIC_ASSERT(edit_desc_size, sizeof(hair_edit_desc) == 20);
 HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
+HAIR__STATIC_ASSERT(contour_edit_size, sizeof(hair_contour_edit) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
 HAIR__STATIC_ASSERT(frizz_size, sizeof(hair_frizz) == 20);
@@ -111,6 +112,7 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_FIT_STRAND: return (uint32_t)sizeof(hair_fit_strand);
     case HAIR_STRUCT_FIT_CLUSTER: return (uint32_t)sizeof(hair_fit_cluster);
     case HAIR_STRUCT_FIT_REPORT: return (uint32_t)sizeof(hair_fit_report);
+    case HAIR_STRUCT_CONTOUR_EDIT: return (uint32_t)sizeof(hair_contour_edit);
     case HAIR_STRUCT_DENSITY_STROKE_DESC: return (uint32_t)sizeof(hair_density_stroke_desc);
     default: return 0;
     }
@@ -250,6 +252,10 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, clusters),
     HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, stroke_clusters),
     HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, followers),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, struct_size),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, translate),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, scale),
+    HAIR__F(HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit, rotate),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, struct_size),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, undo_steps),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, redo_steps),

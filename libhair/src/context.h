@@ -32,6 +32,19 @@
  * takes to mark the leaves below dirty. */
 #define HAIR__NODE_RESTORED 32u
 
+/* A cluster's curl (curl.c, §4.1's twist W and §5.1): turns of twist
+ * about its axis rising from t = ramp to the tip, and a helix of `radius`
+ * cm its axis itself winds, starting at angle `phase`. Not a GC parameter
+ * sampled at the control points: the update and every query evaluate it
+ * at their own t, so it winds as many turns as asked. turns = radius = 0:
+ * no curl. */
+typedef struct hair__curl {
+    float turns;
+    float phase;
+    float ramp;
+    float radius;
+} hair__curl;
+
 /* A cluster's own frizz (frizz.c): noise added to the strands below it at
  * generation. All zero (frequency 0): none of its own, the nearest
  * ancestor's applies. */
@@ -57,6 +70,7 @@ typedef struct hair__node {
     uint32_t has_color;     /* color is set (else inherited) */
     float color[3];
     char name[HAIR_MAX_NAME + 1]; /* the artist's name for it, "" for none */
+    hair__curl curl;        /* its curl (curl.c), winding it and everything below it */
     hair__frizz frizz;      /* its own frizz (frizz.c) */
     uint32_t journal_stamp; /* serial of the undo record that saved this slot */
 } hair__node;
@@ -171,7 +185,8 @@ struct hair_ctx {
     uint32_t *out_owner;
     float *out_root;  /* 3 per strand: S(u_h, v_h) */
     float *out_r, *out_cos, *out_sin, *out_theta, *out_eta;
-    uint32_t *slot_map; /* max_clusters: old slot -> new slot while pasting */
+    uint32_t *slot_map; /* max_clusters: old slot -> new slot while pasting;
+                           a leaf's first strand before a reassignment (owner.c) */
     float *positions; /* owned * (segments+1) * 3 */
     float *resample;  /* (segments+1) rows of 4 broadcast Catmull-Rom weights */
     uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
@@ -231,6 +246,9 @@ struct hair_ctx {
     int32_t brush_has_ray;
 
     int32_t owners_dirty; /* tree or strand set changed: reassign */
+    int32_t owners_full;  /* the roots or the strand settings changed: the
+                             reassignment regenerates every strand (else
+                             only the leaves whose strands changed, owner.c) */
     int32_t roots_dirty;  /* scalp or count changed: resample roots */
     int32_t update_open;  /* between prepare and finish */
     int32_t update_changes; /* the open update regenerates something */

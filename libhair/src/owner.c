@@ -195,6 +195,7 @@ void hair__sample_roots(hair_ctx *ctx)
     ctx->sampled = n;
     ctx->roots_dirty = 0;
     ctx->owners_dirty = 1;
+    ctx->owners_full = 1;
 }
 
 /* ---- thinning by the density map ------------------------------------------------ */
@@ -299,17 +300,30 @@ static void lay_out(hair_ctx *ctx, int full)
     ctx->owned = at;
 }
 
-/* Finds every strand's owner (thinned by the density map) and lays the
- * buffer out again; every strand is regenerated. */
+/* Finds every strand's owner (thinned by the density map, never across a
+ * parting) and lays the buffer out again. tmp_owner keeps the last
+ * assignment's owners (the samples are the same unless owners_full): a
+ * strand whose owner changes, across a new parting, by a thinning or by an
+ * edit of the tree, regenerates both leaves, its old and its new owner; a
+ * leaf whose strands are the same as then, and that is not dirty, keeps
+ * them, moved to its new place. */
 void hair__assign_owners(hair_ctx *ctx)
 {
     const uint32_t n = ctx->sampled;
-    const int thin = thins(ctx);
+    const int thin = thins(ctx), full = ctx->owners_full;
     const double offset = threshold_offset(ctx);
     uint32_t j;
-    for (j = 0; j < n; j++) ctx->tmp_owner[j] = owner_of(ctx, j, thin, offset);
-    lay_out(ctx, 1);
+    for (j = 0; j < n; j++) {
+        const uint32_t o = owner_of(ctx, j, thin, offset);
+        if (!full && o != ctx->tmp_owner[j]) {
+            strands_changed(ctx, o);
+            strands_changed(ctx, ctx->tmp_owner[j]);
+        }
+        ctx->tmp_owner[j] = o;
+    }
+    lay_out(ctx, full);
     ctx->owners_dirty = 0;
+    ctx->owners_full = 0;
     ctx->density_dirty = 0;
 }
 

@@ -43,6 +43,7 @@ void hair__roots_sample(hair_ctx *ctx)
     ctx->sampled = n;
     ctx->roots_dirty = 0;
     ctx->owners_dirty = 1;
+    ctx->owners_full = 1; /* new roots: no strand keeps its last shape (owner.c) */
 }
 
 void hair__roots_apply(hair_ctx *ctx, uint32_t i, uint32_t j, uint32_t o)

@@ -41,6 +41,11 @@ hair_result hair__style_finish(hair_ctx *ctx, int32_t style, const hair__head *h
 uint32_t hair__clusters_at_depth(const hair_ctx *ctx, uint32_t depth, hair_cluster *out, uint32_t cap);
 /* hair_cluster_curl from the cluster's present twist at its root. */
 hair_result hair__style_curl(hair_ctx *ctx, hair_cluster c, float turns, float ramp, float radius);
+/* What a style's curls are multiplied by so the strands can draw them: 1
+ * when their segments hold `turns_per_length` (the most a branch of the
+ * style winds per unit of t, curl.c: 4 segments a turn), less in
+ * proportion when they do not (the style then still builds, looser). */
+float hair__style_loosen(const hair_ctx *ctx, float turns_per_length);
 /* c's cross-section narrowed toward its tip to `tip` of its size, its
  * followers with it: the edit an artist makes picking the last control
  * point and scaling it down, the falloff reaching the root (§5.1). */

@@ -221,7 +221,7 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 
 /* One id per public struct, for hair_abi_struct_size and
  * hair_abi_struct_offset. Ids are permanent: a struct keeps its id for
- * ever, a new struct takes the next id after the highest (56 next), and an
+ * ever, a new struct takes the next id after the highest (57 next), and an
  * id is never reused (21..31 and 37..39 are unused and stay so). */
 #define HAIR_STRUCT_CTX_DESC 1         /* core */
 #define HAIR_STRUCT_GC 2               /* tree */
@@ -263,7 +263,8 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 #define HAIR_STRUCT_BRUSH_DESC 52      /* edit */
 #define HAIR_STRUCT_BRUSH_SAMPLE 53    /* edit */
 #define HAIR_STRUCT_BRUSH_STATE 54     /* edit */
-#define HAIR_STRUCT_DENSITY_STROKE_DESC 55 /* scalp */
+#define HAIR_STRUCT_CONTOUR_EDIT 55    /* tree */
+#define HAIR_STRUCT_DENSITY_STROKE_DESC 56 /* scalp */
 
 /* sizeof the struct of that id as the library was compiled; 0 for an
  * unknown id. */
@@ -636,8 +637,9 @@ HAIR_API hair_cluster hair_cluster_first_child(const hair_ctx *ctx, hair_cluster
 HAIR_API hair_cluster hair_cluster_next_sibling(const hair_ctx *ctx, hair_cluster c);
 HAIR_API hair_cluster hair_cluster_prev_sibling(const hair_ctx *ctx, hair_cluster c);
 
-/* Reads every GC parameter. Errors: HAIR_E_ARGUMENT (out NULL),
- * HAIR_E_HANDLE (ctx NULL or c stale). */
+/* Reads every GC parameter (the skeleton before the curls that wind it,
+ * hair_cluster_curl). Errors: HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE
+ * (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_get_gc(const hair_ctx *ctx, hair_cluster c, hair_gc *out);
 
 /* Writes every GC parameter. Validates everything first (finite values,
@@ -653,8 +655,51 @@ HAIR_API hair_result hair_cluster_set_gc(hair_ctx *ctx, hair_cluster c, const ha
 /* Errors: HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_get_scalp_contour(const hair_ctx *ctx, hair_cluster c, hair_scalp_contour *out);
 
+/* ---- placing and reshaping scalp contours (§4.2 Figure 5, §4.4 Figure 10b) */
+
+/* A change of a cluster's scalp contour relative to where it is: moved by
+ * translate in (u, v), then scaled by `scale` and turned by `rotate` about
+ * its new centre. */
+typedef struct hair_contour_edit {
+    uint32_t struct_size;
+    float translate[2]; /* (du, dv); |du|, |dv| <= 1 */
+    float scale;        /* factor on the contour; default 1, (0, 100] */
+    float rotate;       /* radians, from u toward v; |rotate| <= 1e3 */
+} hair_contour_edit;
+
+HAIR_API void hair_contour_edit_init(hair_contour_edit *e);
+
+/* Places and reshapes c's scalp contour (the user-designed tiling of
+ * Figure 10b, the basis of partings), by a change relative to where it is
+ * (edit) or a whole new contour (set: a drawn outline; its centre and the
+ * ratio of its radius to the old one move and scale the descendants). The
+ * cluster's skeleton follows its root: C(0) = S(u_c, v_c), turned by the
+ * change of the scalp's normal there; its world contours (eq. 4) scale
+ * with the scalp contour and turn with it (set: take the new outline's
+ * shape, as appendix A makes it, in proportion). Its descendants are moved
+ * by the same map of scalp space (their contours' centres, sizes and
+ * turns; their skeletons follow the cluster as in an edit, turned about its
+ * axis by `rotate`, roots on the scalp at their new centres, eq. 5).
+ * Clusters temporarily bound to c do not move. The strands' owners are
+ * found again at the next update; only the leaves whose strands changed
+ * are regenerated. The contour may not leave the scalp: its centre must
+ * be in [0,1]^2 and no sample point c + R(theta_i)(cos, sin) may lie
+ * further outside [0,1]^2, along u or v, than the same point of the
+ * contour it replaces (a contour on the scalp stays on it; one reaching
+ * past the border, as tilings that cover the edges do, may move along or
+ * in); R(theta_i) must be in (0, 1] (so that it never crosses itself or
+ * its centre: a star-shaped contour, §4.1); every descendant's centre must
+ * stay in [0,1]^2. One undo step. Errors:
+ * HAIR_E_ARGUMENT (ctx, e or contour NULL or not initialised, a value not
+ * finite or out of its range, a contour point or a descendant's centre
+ * leaving [0,1]^2, naming it), HAIR_E_HANDLE (c stale), HAIR_E_STATE
+ * (busy). */
+HAIR_API hair_result hair_cluster_edit_contour(hair_ctx *ctx, hair_cluster c, const hair_contour_edit *e);
+HAIR_API hair_result hair_cluster_set_scalp_contour(hair_ctx *ctx, hair_cluster c, const hair_scalp_contour *contour);
+
 /* Equation 4 exactly: V(r,theta,t) = C(t) + r R(theta,t) {cos(th) S_N(t) N(t)
- * + sin(th) S_B(t) B(t)}, th = theta + W(t). For t outside [0,1] the GC
+ * + sin(th) S_B(t) B(t)}, th = theta + W(t), then turned by the curls of
+ * c and its ancestors (hair_cluster_curl) at t. For t outside [0,1] the GC
  * goes on straight along its end tangent with the end's frame, contour,
  * scale and twist (so hair_cluster_bind is exact past the ends too).
  * Errors: HAIR_E_ARGUMENT (out NULL, r, theta or t not finite),
@@ -664,14 +709,17 @@ HAIR_API hair_result hair_cluster_eval(const hair_ctx *ctx, hair_cluster c, floa
 /* The skeleton and its frame at t: frame[0..2] = C(t), [3..5] = T(t),
  * [6..8] = N(t), [9..11] = B(t) (orthonormal, B = T x N). The frame is
  * rotation-minimizing (double reflection, 4 steps per control interval),
- * stored at those steps and carried to t by one more reflection.
+ * stored at those steps and carried to t by one more reflection, then
+ * turned by the curls of c's ancestors; C(t) moves by c's own helix too
+ * (hair_cluster_curl).
  * Errors: HAIR_E_ARGUMENT (frame NULL, t not finite), HAIR_E_HANDLE (ctx
  * NULL or c stale). */
 HAIR_API hair_result hair_cluster_eval_frame(const hair_ctx *ctx, hair_cluster c, float t, float frame[12]);
 
-/* Closest point on the skeleton to p: *t in [0,1] and the distance in cm
- * (a tabulated search refined by Newton steps; appendix C); t and distance
- * may be NULL. Errors: HAIR_E_ARGUMENT (p NULL or not finite),
+/* Closest point on the skeleton's spline through its control points to p
+ * (as hair_cluster_get_gc holds it, before any curl): *t in [0,1] and the
+ * distance in cm (a tabulated search refined by Newton steps; appendix C);
+ * t and distance may be NULL. Errors: HAIR_E_ARGUMENT (p NULL or not finite),
  * HAIR_E_HANDLE (ctx NULL or c stale). */
 HAIR_API hair_result hair_cluster_closest_point(const hair_ctx *ctx, hair_cluster c, const float p[3], float *t, float *distance);
 
@@ -721,7 +769,8 @@ HAIR_API void hair_strand_desc_init(hair_strand_desc *d);
  * existing roots. One undo step (none when nothing changes): undo brings
  * the former settings back and the next update their strands, bit for bit.
  * Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not initialised,
- * segments, tip_variation or sampling out of range), HAIR_E_CAPACITY
+ * segments, tip_variation or sampling out of range, or fewer segments than
+ * the model's curls need, 4 a turn: hair_cluster_curl), HAIR_E_CAPACITY
  * (count > max_strands), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc);
 HAIR_API void hair_strands_get_desc(const hair_ctx *ctx, hair_strand_desc *out);
@@ -738,9 +787,10 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *   hair_update_range     any threads, disjoint ranges of [0, strand_count):
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
- *                         with a frizzed leaf's noise table: under 16 KiB)
- *                         and regenerates its strands (their frizz added) in the
- *                         range. It also remakes the reference frames of
+ *                         with the axes of the curls winding it and a
+ *                         frizzed leaf's noise: under 25 KiB) and
+ *                         regenerates its strands (curled, their frizz
+ *                         added) in the range. It also remakes the reference frames of
  *                         the clusters an edit step moved (a leaf's in the
  *                         range holding its first strand, the others' spread
  *                         evenly over [0, strand_count)), which is most of
@@ -855,7 +905,8 @@ HAIR_API hair_result hair_strands_get_roots(const hair_ctx *ctx, uint32_t first,
  * and moves every bound point to V'(r, theta, t) (update). Strands of the
  * leaves below are regenerated by the next hair_update. hair_edit_end
  * closes the undo record; hair_edit_cancel puts everything back.
- * Control point 0 of every cluster stays on the scalp unless move_root. */
+ * Control point 0 of every cluster stays where it is on the scalp unless
+ * move_root, which slides it over the scalp with its contour. */
 typedef struct hair_edit_desc {
     uint32_t struct_size;
     uint32_t control_point; /* the picked control point k, 0..K-1 */
@@ -863,7 +914,10 @@ typedef struct hair_edit_desc {
                                weight falling smoothly to 0; default 2, 0..16 */
     int32_t whole;          /* 1: the whole skeleton follows with weight 1 */
     int32_t move_root;      /* 1: control point 0 of the edited cluster and of
-                               its followers may leave the scalp */
+                               its followers moves too, sliding over the
+                               scalp: it lands on the scalp point nearest to
+                               where the edit puts it, and the cluster's
+                               scalp contour moves there (eq. 5) */
 } hair_edit_desc;
 
 HAIR_API void hair_edit_desc_init(hair_edit_desc *d);
@@ -903,7 +957,9 @@ HAIR_API int32_t hair_edit_is_open(const hair_ctx *ctx);
 
 /* (r, theta, t) of a world point relative to a cluster (appendix C):
  * hair_cluster_eval(bind(p)) returns p within 1e-4 cm for points in or near
- * the cluster, and past its ends (t < 0 or > 1 there). theta is corrected
+ * the cluster, and past its ends (t < 0 or > 1 there); under curls, the
+ * curled point's (found by undoing the curls at the t found until t
+ * settles). theta is corrected
  * for S_N, S_B and W; r for the scales too, so the inverse is exact where
  * the paper's r (plain distance over R) is not. Outputs may be NULL.
  * Errors: HAIR_E_ARGUMENT (p NULL or not finite), HAIR_E_HANDLE (ctx NULL
@@ -913,21 +969,39 @@ HAIR_API hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, cons
 typedef struct hair_curl_desc {
     uint32_t struct_size;
     float turns;   /* turns of twist over the skeleton; default 2, |turns| <= 100 */
-    float phase;   /* radians at the start of the curl; |phase| <= 1e3 */
+    float phase;   /* radians: the angle the helix starts at (radius > 0);
+                      |phase| <= 1e3 */
     float ramp;    /* t where the curl starts, rising linearly to the tip; default 0, [0,1) */
     float radius;  /* cm: also wind the skeleton itself into a helix of this
-                      radius around its former self (for a leaf); default 0, [0, 1e3] */
+                      radius around its former self; default 0, [0, 1e3] */
 } hair_curl_desc;
 
 HAIR_API void hair_curl_desc_init(hair_curl_desc *d);
 
-/* Makes a cluster curly through its twist W(t) = phase + 2 pi turns
- * max(0, (t - ramp) / (1 - ramp)), so that its children spiral around its
- * axis (Figure 1, step 2); its followers move with it as in an edit. One
- * undo step. Errors: HAIR_E_ARGUMENT (ctx NULL, desc NULL or not
- * initialised, a field out of its range, or a resulting GC that would not
- * be valid), HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
+/* Makes a cluster curly (eq. 4's twist, Figure 1 step 2): everything it
+ * winds (its own strands, its descendants' skeletons and strands, and with
+ * a radius its own axis, wound into a helix) turns about its axis by
+ * Omega(t) = 2 pi turns max(0, (t - ramp) / (1 - ramp)) at each point's
+ * own t, as binding to it and updating (§5.1) would turn it, so that it
+ * winds exactly `turns` turns however many are asked. The turn is kept
+ * with the cluster, not sampled into its GC: hair_cluster_get_gc and the
+ * descendants' GCs are unchanged (hair_cluster_eval, eval_frame, bind and
+ * the selection see the curled shape), turns = radius = 0 removes it, and
+ * the curls on one branch add up. Roots stay on the scalp (the turn and
+ * the helix start at 0 there). A curl belongs to the sub-tree: clusters
+ * temporarily bound to c follow its edits, not its curl, and c's
+ * descendants bound to another binder are still wound by it (so binding
+ * and releasing never change a shape). The strands must
+ * sample every turn: the turns per unit of t of the curls along any branch
+ * through c, sum of |turns| / (1 - ramp), may not exceed segments / 4. One
+ * undo step (none when nothing changes). Errors: HAIR_E_ARGUMENT (ctx
+ * NULL, desc NULL or not initialised, a field out of its range, or more
+ * turns than the strands' segments hold, naming the segments needed),
+ * HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
 HAIR_API hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_desc *desc);
+/* The curl of c (turns = radius = 0 for none) into *out. Errors:
+ * HAIR_E_ARGUMENT (out NULL), HAIR_E_HANDLE (ctx NULL or c stale). */
+HAIR_API hair_result hair_cluster_get_curl(const hair_ctx *ctx, hair_cluster c, hair_curl_desc *out);
 
 /* Temporary binding (§5.1, Figure 12): "these selected clusters are
  * temporarily bound to the binder cluster instead of their parent
@@ -1027,7 +1101,14 @@ HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c,
  *           from the brush centre and, over the first root_stiffness of
  *           the skeleton, from the root (the root stays); then each
  *           skeleton's segment lengths are restored from the root out, so
- *           hair does not stretch (skeleton length kept within 1%)
+ *           hair does not stretch (skeleton length kept within 1%). With
+ *           move_root the root is not held: every control point takes the
+ *           falloff's weight, and the root slides over the scalp to the
+ *           scalp point nearest to where the drag takes it, the cluster's
+ *           scalp contour with it (its shape kept); the clusters following
+ *           it slide their roots and contours the same way, and the next
+ *           update finds the strands' owners again (eq. 5: every strand
+ *           still grows from the scalp)
  *   LENGTH  skeletons under the brush grow (strength > 0) or shrink,
  *           keeping their shape: 25% per radius travelled at strength 1
  *   CUT     every cluster whose skeleton enters the brush is trimmed where
@@ -1051,7 +1132,8 @@ HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c,
  *           the clusters gather (spread with strength < 0)
  *   FRIZZ   the clusters' own frizz moves toward desc.frizz (amplitude
  *           toward 0 with strength < 0); followers are not moved
- * Control point 0 of every cluster stays where it is on the scalp. */
+ * Control point 0 of every cluster stays where it is on the scalp, but
+ * for the comb with move_root, which slides it over the scalp. */
 #define HAIR_BRUSH_COMB 1
 #define HAIR_BRUSH_LENGTH 2
 #define HAIR_BRUSH_CUT 3
@@ -1086,8 +1168,9 @@ typedef struct hair_brush_desc {
                              (comb, cut: not allowed) */
     int32_t falloff;      /* HAIR_FALLOFF_*; default HAIR_FALLOFF_SMOOTH */
     int32_t move_root;    /* 1 (comb): control point 0 moves too, sliding over
-                             the scalp; refused for now (HAIR_E_ARGUMENT):
-                             roots stay; default 0 */
+                             the scalp with the cluster's scalp contour (and
+                             its followers'); other tools keep roots where
+                             they are; default 0 (roots stay) */
     float root_stiffness; /* comb: the weight rises from 0 at the root to 1
                              at this t; default 0.25, [0, 1] */
     int32_t cut_line;     /* cut: 1 cuts along the line the samples draw in
