@@ -127,7 +127,7 @@ static uint32_t leaf_budget(const hair_fit_desc *d, uint32_t n)
 static size_t layout(hair_fit_job *f, unsigned char *base, uint32_t N, uint32_t K, uint32_t max_vertices, uint32_t node_cap)
 {
     size_t at = sizeof(hair_fit_job);
-    const size_t dims = 3u * K, M = FIT__MEAN_PER_INTERVAL * (K - 1) + 1, J = FIT__SAMPLES * (K - 1) + 1;
+    const size_t dims = 3u * K, J = FIT__SAMPLES * (K - 1) + 1;
 #define CARVE(field, type, count)                                 \
     do {                                                          \
         at = (at + HAIR__ALIGN - 1) & ~(size_t)(HAIR__ALIGN - 1); \
@@ -140,6 +140,7 @@ static size_t layout(hair_fit_job *f, unsigned char *base, uint32_t N, uint32_t 
     CARVE(input_distance, float, N);
     CARVE(strands, hair__fit_strand, N);
     CARVE(features, float, dims * N);
+    CARVE(sampled, float, 3 * J * N);
     CARVE(members, uint32_t, N);
     CARVE(labels, uint32_t, N);
     CARVE(scratch_u32, uint32_t, N);
@@ -148,9 +149,8 @@ static size_t layout(hair_fit_job *f, unsigned char *base, uint32_t N, uint32_t 
     CARVE(node_slot, uint32_t, node_cap);
     CARVE(centroids, float, FIT__MAX_SPLIT * dims);
     CARVE(sizes, uint32_t, FIT__MAX_SPLIT);
-    CARVE(lsq, float, (K - 1) * M);
-    CARVE(lsq_w0, float, M + J);
-    CARVE(strand_lsq, float, (K - 1) * J);
+    CARVE(lsq, float, (K - 1) * J);
+    CARVE(lsq_w0, float, J);
     CARVE(rows, float, FIT__MAX_ROWS * 9);
     CARVE(obs, float, 2 * (size_t)(K - 1) * N);
     CARVE(obs_valid, unsigned char, (size_t)(K - 1) * N);
@@ -243,7 +243,8 @@ static uint32_t phase_strands(hair_fit_job *f)
             memset(s, 0, sizeof *s);
             s->input = i;
             s->length = length;
-            hair__fit_strand_features(f, &l, length, f->features + (size_t)f->count * f->dims);
+            hair__fit_resample(&l, length, f->samples, f->sampled + 3 * (size_t)f->count * f->samples);
+            hair__fit_strand_features(f, hair__fit_sampled(f, f->count), f->features + (size_t)f->count * f->dims);
             f->count++;
         }
     }
@@ -261,7 +262,7 @@ static uint32_t phase_strands(hair_fit_job *f)
         }
         f->cursor = 0;
     }
-    return (end - f->cursor + 1) * f->strand_samples / 8 + CHUNK;
+    return (end - f->cursor + 1) * f->samples / 8 + CHUNK;
 }
 
 static uint32_t phase_uv(hair_fit_job *f)
@@ -293,7 +294,10 @@ static uint32_t phase_uv(hair_fit_job *f)
                 far++;
                 continue;
             }
-            if (kept != s) memcpy(f->features + (size_t)kept * f->dims, f->features + (size_t)s * f->dims, sizeof(float) * f->dims);
+            if (kept != s) {
+                memcpy(f->features + (size_t)kept * f->dims, f->features + (size_t)s * f->dims, sizeof(float) * f->dims);
+                memcpy(f->sampled + 3 * (size_t)kept * f->samples, hair__fit_sampled(f, s), 3 * sizeof(float) * f->samples);
+            }
             f->strands[kept++] = st;
             len += st.length;
         }

@@ -26,15 +26,12 @@
 /* A skeleton's dense table: rows per control interval. */
 #define FIT__ROWS 16u
 #define FIT__MAX_ROWS (FIT__ROWS * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Samples along a strand where it meets the skeleton's planes. */
+/* Samples per control interval of a strand resampled by arc length, once
+ * (fit_strands.c): its least-squares control points, where it meets the
+ * skeleton's planes, the cluster's mean curve and the error estimate all
+ * read them. */
 #define FIT__SAMPLES 4u
 #define FIT__MAX_SAMPLES (FIT__SAMPLES * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Samples of a strand and its regeneration in the fit's error estimate. */
-#define FIT__ERROR_PER_INTERVAL 4u
-#define FIT__MAX_ERROR_SAMPLES (FIT__ERROR_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Samples of a cluster's mean curve for the skeleton's least squares. */
-#define FIT__MEAN_PER_INTERVAL 4u
-#define FIT__MAX_MEAN (FIT__MEAN_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
 
 /* ---- fit_strands.c: the input, read where it lies ------------------------ */
 
@@ -119,6 +116,7 @@ struct hair_fit_job {
     uint32_t count;            /* strands kept */
     hair__fit_strand *strands;      /* count of them */
     float *features;           /* dims per kept strand: least-squares control points */
+    float *sampled;            /* 3 x samples per kept strand: resampled by arc length */
     uint32_t *members;         /* strand indices, each node's a range */
     uint32_t *labels;          /* per strand during a split */
     uint32_t *scratch_u32;     /* per strand */
@@ -149,15 +147,12 @@ struct hair_fit_job {
     uint32_t *sizes;           /* FIT__MAX_SPLIT */
     uint32_t work_units_done;
 
-    /* the skeleton least squares, the same for every cluster: the weights of
-     * the mean curve's samples and the solve (fit_gc.c) */
-    uint32_t mean_samples;
-    float *lsq;                /* (K-1) x mean_samples: P[1..K-1] = lsq * (mean - w0 P0) */
-    float *lsq_w0;             /* mean_samples: weight of P0 at each sample */
-    float *strand_lsq;         /* (K-1) x FIT__MAX_SAMPLES: a strand's own control points */
-    uint32_t strand_samples;
-    uint32_t error_samples;
-    float error_weights[5 * FIT__MAX_ERROR_SAMPLES];
+    /* a curve's least squares through its samples, the same for a strand
+     * and a cluster's mean curve (fit_gc.c) */
+    uint32_t samples;          /* per strand: FIT__SAMPLES (K - 1) + 1 */
+    float *lsq;                /* (K-1) x samples: P[1..K-1] = lsq * (y - w0 P0) */
+    float *lsq_w0;             /* samples: weight of P0 at each sample */
+    float error_weights[5 * FIT__MAX_SAMPLES];
     /* scratch of one GC fit, sized for the largest cluster */
     float *rows;               /* a skeleton's dense table: FIT__MAX_ROWS x 9 */
     float *obs;                /* per strand (K-1) x 2 offsets */
@@ -210,8 +205,9 @@ uint32_t hair__fit_find_leaf(const hair_fit_job *f, float u, float v);
 
 /* Precomputes the least-squares solves shared by every cluster. */
 void hair__fit_gc_setup(hair_fit_job *f);
-/* A strand's own least-squares control points (its feature vector). */
-void hair__fit_strand_features(const hair_fit_job *f, const hair__fit_line *l, float length, float *out);
+/* A strand's own least-squares control points (its feature vector) from
+ * its samples. */
+void hair__fit_strand_features(const hair_fit_job *f, const float *sampled, float *out);
 /* Fits node's GC to its strands (and their eta, r, theta, err). */
 void hair__fit_gc_fit(hair_fit_job *f, uint32_t node);
 
@@ -223,7 +219,13 @@ float hair__fit_select(float *a, uint32_t n, uint32_t k);
 /* The report of the fitted model in ctx (updated). */
 void hair__fit_report(hair_fit_job *f, hair_ctx *ctx, const uint32_t *slot_of_node, hair_fit_report *report);
 
-/* The input line of kept strand s. */
+/* The samples of kept strand s. */
+static inline const float *hair__fit_sampled(const hair_fit_job *f, uint32_t s)
+{
+    return f->sampled + 3 * (size_t)s * f->samples;
+}
+
+/* The input line of input strand i. */
 static inline hair__fit_line hair__fit_line_of(const hair_fit_job *f, uint32_t input)
 {
     hair__fit_line l;

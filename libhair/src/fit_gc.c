@@ -134,18 +134,15 @@ static void lsq_operator(uint32_t K, uint32_t count, float *out, float *w0)
 void hair__fit_gc_setup(hair_fit_job *f)
 {
     const uint32_t K = f->K;
-    f->mean_samples = FIT__MEAN_PER_INTERVAL * (K - 1) + 1;
-    f->strand_samples = FIT__SAMPLES * (K - 1) + 1;
-    lsq_operator(K, f->mean_samples, f->lsq, f->lsq_w0);
-    lsq_operator(K, f->strand_samples, f->strand_lsq, f->lsq_w0 + f->mean_samples);
+    f->samples = FIT__SAMPLES * (K - 1) + 1;
+    lsq_operator(K, f->samples, f->lsq, f->lsq_w0);
     /* the Catmull-Rom weights of the error estimate's samples: first
      * control point of the window, then its 4 weights */
     {
         uint32_t j, m;
         float w[HAIR_MAX_CONTROL_POINTS];
-        f->error_samples = FIT__ERROR_PER_INTERVAL * (K - 1) + 1;
-        for (j = 0; j < f->error_samples; j++) {
-            float u = (float)(K - 1) * (float)j / (float)(f->error_samples - 1), *row = f->error_weights + 5 * j;
+        for (j = 0; j < f->samples; j++) {
+            float u = (float)(K - 1) * (float)j / (float)(f->samples - 1), *row = f->error_weights + 5 * j;
             uint32_t seg = (uint32_t)u, first;
             if (seg > K - 2) seg = K - 2;
             first = seg == 0 ? 0 : (seg - 1 > K - 4 ? K - 4 : seg - 1);
@@ -170,12 +167,10 @@ static void apply_lsq(const float *op, const float *w0, uint32_t K, uint32_t cou
     }
 }
 
-void hair__fit_strand_features(const hair_fit_job *f, const hair__fit_line *l, float length, float *out)
+void hair__fit_strand_features(const hair_fit_job *f, const float *y, float *out)
 {
-    float y[FIT__MAX_SAMPLES * 3];
-    hair__fit_resample(l, length, f->strand_samples, y);
-    memcpy(out, l->p, 3 * sizeof(float));
-    apply_lsq(f->strand_lsq, f->lsq_w0 + f->mean_samples, f->K, f->strand_samples, y, (float(*)[3])out);
+    memcpy(out, y, 3 * sizeof(float));
+    apply_lsq(f->lsq, f->lsq_w0, f->K, f->samples, y, (float(*)[3])out);
     {
         int c;
         for (c = 0; c < 3; c++) out[c] *= ROOT_WEIGHT;
@@ -230,13 +225,13 @@ static void table_frame(const table *t, float tau, float X[3], float N[3], float
 
 /* ---- the strands' mean curve and the skeleton ----------------------------------- */
 
-/* The last nonzero segment's direction of a strand (where it goes on). */
-static void end_direction(const hair__fit_line *l, float d[3])
+/* The direction a strand's samples end in (where it goes on). */
+static void end_direction(const float *x, uint32_t J, float d[3])
 {
     uint32_t j;
-    for (j = l->n - 1; j > 0; j--) {
+    for (j = J - 1; j > 0; j--) {
         int c;
-        for (c = 0; c < 3; c++) d[c] = l->p[3 * j + c] - l->p[3 * (j - 1) + c];
+        for (c = 0; c < 3; c++) d[c] = x[3 * j + c] - x[3 * (j - 1) + c];
         if (hair__normalize3(d) > 0) return;
     }
     d[0] = 0;
@@ -246,28 +241,33 @@ static void end_direction(const hair__fit_line *l, float d[3])
 
 static void skeleton(hair_fit_job *f, const hair__fit_node *nd, float Lc, float P[][3])
 {
-    const uint32_t M = f->mean_samples, K = f->K;
-    float mean[FIT__MAX_MEAN * 3];
-    double acc[FIT__MAX_MEAN * 3];
+    const uint32_t J = f->samples, K = f->K;
+    float mean[FIT__MAX_SAMPLES * 3];
+    double acc[FIT__MAX_SAMPLES * 3];
     uint32_t i, j;
     int c;
-    memset(acc, 0, sizeof(double) * 3 * M);
+    memset(acc, 0, sizeof(double) * 3 * J);
     for (i = 0; i < nd->count; i++) {
-        const hair__fit_strand *st = &f->strands[f->members[nd->first + i]];
-        hair__fit_line l = hair__fit_line_of(f, st->input);
-        uint32_t seg = 0;
-        float at = 0, q[3], dir[3];
-        end_direction(&l, dir);
-        for (j = 0; j < M; j++) {
-            float s = Lc * (float)j / (float)(M - 1);
-            hair__fit_walk(&l, s, &seg, &at, q);
-            if (s > st->length)
-                for (c = 0; c < 3; c++) q[c] += (s - st->length) * dir[c];
-            for (c = 0; c < 3; c++) acc[3 * j + c] += q[c];
+        const uint32_t s = f->members[nd->first + i];
+        const float *x = hair__fit_sampled(f, s), per = (float)(J - 1) / f->strands[s].length;
+        float dir[3];
+        end_direction(x, J, dir);
+        for (j = 0; j < J; j++) {
+            /* the point at arc length Lc j / (J - 1), between two samples,
+             * or on straight past the tip */
+            const float at = Lc * (float)j / (float)(J - 1) * per;
+            uint32_t q = (uint32_t)at;
+            if (q >= J - 1) {
+                const float past = (at - (float)(J - 1)) / per;
+                for (c = 0; c < 3; c++) acc[3 * j + c] += x[3 * (J - 1) + c] + past * dir[c];
+            } else {
+                const float a = at - (float)q;
+                for (c = 0; c < 3; c++) acc[3 * j + c] += x[3 * q + c] + a * (x[3 * q + 3 + c] - x[3 * q + c]);
+            }
         }
     }
-    for (j = 0; j < 3 * M; j++) mean[j] = (float)(acc[j] / nd->count);
-    apply_lsq(f->lsq, f->lsq_w0, K, M, mean, P);
+    for (j = 0; j < 3 * J; j++) mean[j] = (float)(acc[j] / nd->count);
+    apply_lsq(f->lsq, f->lsq_w0, K, J, mean, P);
 }
 
 /* Keeps consecutive control points apart (a GC needs them distinct). */
@@ -329,17 +329,16 @@ static float bind_tau(const table *t, const float x[3], uint32_t *q)
 
 /* The strand's offsets where it crosses the planes at the control points
  * (obs, valid) and its eta. */
-static float crossings(const hair_fit_job *f, const table *t, const hair__fit_strand *st, float lc, float *obs, unsigned char *valid)
+static float crossings(const hair_fit_job *f, const table *t, const hair__fit_strand *st, const float *sampled, float lc, float *obs, unsigned char *valid)
 {
-    const uint32_t K = f->K, J = f->strand_samples;
-    hair__fit_line l = hair__fit_line_of(f, st->input);
-    uint32_t seg = 0, q = 0, j, i = 1;
-    float at = 0, prev[3], prev_tau = 0, x[3], tau = 0, eta;
+    const uint32_t K = f->K, J = f->samples;
+    uint32_t q = 0, j, i = 1;
+    float prev[3], prev_tau = 0, x[3], tau = 0, eta;
     int c;
     memset(valid, 0, K - 1);
-    memcpy(prev, l.p, sizeof prev);
+    memcpy(prev, sampled, sizeof prev);
     for (j = 0; j < J; j++) {
-        hair__fit_walk(&l, st->length * (float)j / (float)(J - 1), &seg, &at, x);
+        memcpy(x, sampled + 3 * j, sizeof x);
         tau = j ? bind_tau(t, x, &q) : 0.0f;
         /* a strand leaving the skeleton's way crosses its planes slowly or
          * not at all: it advances at least PROGRESS of its arc length, its
@@ -719,8 +718,8 @@ static void strand_controls(const hair_fit_job *f, const table *t, const section
  * count of evenly spaced parameters and resampled by arc length. */
 static float strand_error(const hair_fit_job *f, const float *x, const float P[][3])
 {
-    const uint32_t E = f->error_samples;
-    float curve[FIT__MAX_ERROR_SAMPLES * 3], len = 0, sum = 0, at = 0;
+    const uint32_t E = f->samples;
+    float curve[FIT__MAX_SAMPLES * 3], len = 0, sum = 0, at = 0;
     hair__fit_line g;
     uint32_t j, seg = 0;
     int c;
@@ -786,7 +785,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
         make_table(P, K, normal0, &t);
         for (s = 0; s < m; s++) {
             hair__fit_strand *st = &f->strands[f->members[nd->first + s]];
-            st->eta = crossings(f, &t, st, Lc, f->obs + 2 * (size_t)s * (K - 1), f->obs_valid + (size_t)s * (K - 1));
+            st->eta = crossings(f, &t, st, hair__fit_sampled(f, f->members[nd->first + s]), Lc, f->obs + 2 * (size_t)s * (K - 1), f->obs_valid + (size_t)s * (K - 1));
         }
         if (pass) break;
         /* the skeleton through the strands' mean crossing at each control
@@ -912,9 +911,8 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
     rmax = 0;
     for (s = 0; s < m; s++) {
         hair__fit_strand *st = &f->strands[f->members[nd->first + s]];
-        float Pc[HAIR_MAX_CONTROL_POINTS][3], e, e0, x[FIT__MAX_ERROR_SAMPLES * 3];
-        hair__fit_line l = hair__fit_line_of(f, st->input);
-        hair__fit_resample(&l, st->length, f->error_samples, x);
+        const float *x = hair__fit_sampled(f, f->members[nd->first + s]);
+        float Pc[HAIR_MAX_CONTROL_POINTS][3], e, e0;
         strand_controls(f, &t, &sc, st->scalp, r[s], theta[s], st->eta, Pc);
         e = strand_error(f, x, (const float(*)[3])Pc);
         strand_controls(f, &t, &sc, st->scalp, 0, theta[s], st->eta, Pc);
