@@ -554,8 +554,11 @@ void hair__fit_scalp_grid(hair_fit_job *f)
     /* a cap wider than 100 degrees about the pole: the disc onto the square
      * (its corners would reach past the far side of the sphere) */
     f->concentric = !f->planar && sqrtf(widest) > 0.55f * HAIR__PI * f->sphere_r;
-    /* a wide cap needs the finer grid */
-    if (!f->grid) f->grid = f->concentric ? HAIR_MAX_SCALP_GRID : 16;
+    /* the finest grid: the roots of guide strands lie within a few mm of
+     * a head's surface, which a grid of 16 a side misses by a cm where the
+     * head curves most (the Ratboy mohawk: roots 1.1% of the strand length
+     * from the scalp on average at 16, 0.2% at 32) */
+    if (!f->grid) f->grid = HAIR_MAX_SCALP_GRID;
     G = f->grid;
     if (f->concentric) {
         float cover = 1.12f * sqrtf(widest);

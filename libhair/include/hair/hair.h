@@ -1621,13 +1621,12 @@ typedef struct hair_fit_desc {
                                   default 8, 1..65536 */
     uint32_t roots;            /* root clusters; 0 = the cube root of the strand count
                                   (10..30 for a full head of guides), 1..64 */
-    uint32_t children;         /* clusters one split makes; default 4, 2..64 */
+    uint32_t children;         /* clusters one split makes; default 2, 2..64 */
     uint32_t min_depth;        /* clusters are split down to this depth where the
                                   strands and the leaf budget allow, whatever their
                                   error (root clusters stay handles); default 2, 0..16 */
-    uint32_t scalp_grid;       /* control points a side of the scalp; 0 = 16, or 32
-                                  for roots around more than 100 degrees of
-                                  their sphere; 4..HAIR_MAX_SCALP_GRID */
+    uint32_t scalp_grid;       /* control points a side of the scalp; 0 =
+                                  HAIR_MAX_SCALP_GRID (32); 4..HAIR_MAX_SCALP_GRID */
     float tolerance;           /* cm: a cluster whose strands' mean error is below
                                   this (and none above 4x it) is not split;
                                   0 = 1% of the mean strand length */
