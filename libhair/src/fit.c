@@ -12,11 +12,16 @@
  *            (fit_scalp.c); every root's (u, v) and distance, roots far
  *            from the scalp left out;
  *   roots    the root clusters: a split of every strand (fit_cluster.c);
- *   build    each new cluster's GC fitted to its strands (fit_gc.c), then
- *            the leaf with the largest error split, top down: first down
- *            to desc.min_depth everywhere, then where the error is above
- *            the tolerance, until the leaf budget (strands /
- *            strands_per_leaf) is spent;
+ *   build    each new cluster's GC fitted to its strands, quickly
+ *            (fit_gc.c), then the leaf with the largest error split, top
+ *            down: first down to desc.min_depth everywhere, then where the
+ *            error is above the tolerance, until the leaf budget (strands
+ *            / strands_per_leaf) is spent. A leaf is split in each of a
+ *            few ways (by shape, or its worst strands set apart; by root
+ *            position), every candidate's children fitted, and the one
+ *            that takes away the most error per leaf it adds is kept;
+ *   refine   every leaf fitted again in full, each strand's (r, theta,
+ *            eta) refined on its own error;
  *   finish   the tree, scalp, explicit roots and strand settings written
  *            into the context, the strands regenerated and the error
  *            report made (fit_report.c).
@@ -144,6 +149,9 @@ static size_t layout(hair_fit_job *f, unsigned char *base, uint32_t N, uint32_t 
     CARVE(members, uint32_t, N);
     CARVE(labels, uint32_t, N);
     CARVE(scratch_u32, uint32_t, N);
+    CARVE(cand_members, uint32_t, N);
+    CARVE(cand_strands, hair__fit_strand, N);
+    CARVE(cand_nodes, hair__fit_node, FIT__MAX_SPLIT);
     CARVE(nodes, hair__fit_node, node_cap);
     CARVE(node_order, uint32_t, node_cap);
     CARVE(node_slot, uint32_t, node_cap);
@@ -340,7 +348,7 @@ static uint32_t phase_roots(hair_fit_job *f)
         if (k > f->budget) k = f->budget;
         if (k > f->count) k = f->count;
         if (k < 1) k = 1;
-        hair__fit_split_begin(f, FIT__NONE, 0, f->count, k, 0, 0);
+        hair__fit_split_begin(f, FIT__NONE, 0, f->count, k, 0, FIT__SPLIT_SHAPE);
         return f->count * k / 16 + 1;
     }
     if (hair__fit_split_step(f, &cost)) {
@@ -357,30 +365,28 @@ static uint32_t phase_roots(hair_fit_job *f)
  * tolerance. FIT__NONE when none is left or the budget is spent. */
 static uint32_t next_split(hair_fit_job *f, uint32_t *k)
 {
-    uint32_t i, best = FIT__NONE, forced = 0;
-    float best_err = -1;
-    if (f->leaves >= f->budget) return FIT__NONE;
-    for (i = 0; i < f->node_count; i++) {
-        const hair__fit_node *nd = &f->nodes[i];
-        if (nd->flags & (FIT__NODE_SPLIT | FIT__NODE_FINAL) || nd->count < 2) continue;
-        if (nd->depth < f->d.min_depth) {
-            /* the largest first, so the budget is spread over the strands */
-            if (!forced || nd->count > f->nodes[best].count) {
-                best = i;
-                forced = 1;
+    while (f->leaves < f->budget) {
+        uint32_t i, best = FIT__NONE, forced = 0, kk = f->d.children;
+        float best_err = -1;
+        for (i = 0; i < f->node_count; i++) {
+            const hair__fit_node *nd = &f->nodes[i];
+            if (nd->flags & (FIT__NODE_SPLIT | FIT__NODE_FINAL) || nd->count < 2) continue;
+            if (nd->depth < f->d.min_depth) {
+                /* the largest first, so the budget is spread over the strands */
+                if (!forced || nd->count > f->nodes[best].count) {
+                    best = i;
+                    forced = 1;
+                }
+                continue;
             }
-            continue;
+            if (forced) continue;
+            if (nd->err_sum <= f->tolerance * (float)nd->count && nd->err_max <= 4 * f->tolerance) continue;
+            if (nd->err_sum > best_err) {
+                best_err = nd->err_sum;
+                best = i;
+            }
         }
-        if (forced) continue;
-        if (nd->err_sum <= f->tolerance * (float)nd->count && nd->err_max <= 4 * f->tolerance) continue;
-        if (nd->err_sum > best_err) {
-            best_err = nd->err_sum;
-            best = i;
-        }
-    }
-    if (best == FIT__NONE) return FIT__NONE;
-    {
-        uint32_t kk = f->d.children;
+        if (best == FIT__NONE) return FIT__NONE;
         if (forced) {
             /* children enough for every root to reach min_depth within half
              * the budget (the other half goes where the error is):
@@ -397,54 +403,153 @@ static uint32_t next_split(hair_fit_job *f, uint32_t *k)
         }
         if (kk > f->nodes[best].count) kk = f->nodes[best].count;
         if (kk > f->budget - f->leaves + 1) kk = f->budget - f->leaves + 1;
-        if (kk < 2) {
-            f->nodes[best].flags |= FIT__NODE_FINAL;
-            return next_split(f, k);
+        if (kk >= 2) {
+            *k = kk;
+            return best;
         }
-        *k = kk;
+        f->nodes[best].flags |= FIT__NODE_FINAL;
     }
-    return best;
+    return FIT__NONE;
+}
+
+/* ---- splits tried in several ways ---------------------------------------------------- */
+
+/* Candidate i of the split of leaf f->cand_node into f->cand_k clusters:
+ * its mode and k, 0 when there is none. 0: its worst strands each alone
+ * when a few carry most of its error, else by shape (roots weighted in);
+ * 1: by root position alone, which keeps the children's roots compact
+ * (strands rooted down a cluster's flow fit its planes badly, and a split
+ * by shape whose roots interleave is far from the one ownership gives
+ * back). */
+static uint32_t candidate(const hair_fit_job *f, uint32_t i, uint32_t *mode)
+{
+    const hair__fit_node *nd = &f->nodes[f->cand_node];
+    uint32_t k;
+    switch (i) {
+    case 0:
+        *mode = f->cand_outliers ? FIT__SPLIT_OUTLIERS : FIT__SPLIT_SHAPE;
+        k = f->cand_outliers ? f->cand_outliers + 1 : f->cand_k;
+        break;
+    case 1:
+        *mode = FIT__SPLIT_UV;
+        k = f->cand_k;
+        break;
+    default: return 0;
+    }
+    if (k > nd->count) k = nd->count;
+    if (k > f->budget - f->leaves + 1) k = f->budget - f->leaves + 1;
+    if (f->node_count + k > f->node_cap) return 0;
+    return k >= 2 ? k : 0;
+}
+
+/* Starts the next candidate; returns its cost, 0 when none is left. */
+static uint32_t begin_candidate(hair_fit_job *f)
+{
+    const hair__fit_node *nd = &f->nodes[f->cand_node];
+    for (; f->cand_index < FIT__CANDIDATES; f->cand_index++) {
+        uint32_t mode = 0, k = candidate(f, f->cand_index, &mode);
+        if (!k) continue;
+        f->cand_before = f->node_count;
+        hair__fit_split_begin(f, f->cand_node, nd->first, nd->count, k, nd->depth + 1, mode);
+        return nd->count * k / 16 + 1;
+    }
+    return 0;
+}
+
+/* The candidate's children are fitted: it is kept (children, members'
+ * order, the strands' fitted values) when it takes away more error per
+ * leaf added than those before it, then taken back. */
+static void score_candidate(hair_fit_job *f)
+{
+    hair__fit_node *nd = &f->nodes[f->cand_node];
+    const uint32_t made = f->node_count - f->cand_before;
+    uint32_t c, i;
+    if (made >= 2) {
+        float err = 0, gain;
+        for (c = f->cand_before; c < f->node_count; c++) err += f->nodes[c].err_sum;
+        gain = (nd->err_sum - err) / (float)(made - 1);
+        if (!f->cand_best_made || gain > f->cand_best_gain) {
+            f->cand_best_gain = gain;
+            f->cand_best_made = made;
+            memcpy(f->cand_nodes, f->nodes + f->cand_before, made * sizeof(hair__fit_node));
+            memcpy(f->cand_members, f->members + nd->first, nd->count * sizeof(uint32_t));
+            for (i = 0; i < nd->count; i++) f->cand_strands[i] = f->strands[f->members[nd->first + i]];
+        }
+    }
+    f->node_count = f->fit_queue_first = f->cand_before;
+    nd->first_child = FIT__NONE;
+}
+
+/* The best candidate made for good (the leaf final when none split it). */
+static void keep_best(hair_fit_job *f)
+{
+    hair__fit_node *nd = &f->nodes[f->cand_node];
+    uint32_t i;
+    f->cand_open = 0;
+    if (!f->cand_best_made) {
+        nd->flags |= FIT__NODE_FINAL;
+        return;
+    }
+    memcpy(f->nodes + f->node_count, f->cand_nodes, f->cand_best_made * sizeof(hair__fit_node));
+    memcpy(f->members + nd->first, f->cand_members, nd->count * sizeof(uint32_t));
+    for (i = 0; i < nd->count; i++) f->strands[f->members[nd->first + i]] = f->cand_strands[i];
+    nd->first_child = f->node_count;
+    f->node_count += f->cand_best_made;
+    f->fit_queue_first = f->node_count;
+    nd->flags |= FIT__NODE_SPLIT;
+    f->leaves += f->cand_best_made - 1;
 }
 
 static uint32_t phase_build(hair_fit_job *f)
 {
-    uint32_t cost = 0, node, k;
+    uint32_t cost, node, k;
     if (f->fit_queue_first < f->node_count) {
         node = f->fit_queue_first++;
-        hair__fit_gc_fit(f, node);
+        hair__fit_gc_fit(f, node, 0);
         f->work_units_done += f->nodes[node].count;
         return f->nodes[node].count * f->K;
     }
     if (f->split_open) {
-        uint32_t before = f->node_count;
-        if (hair__fit_split_step(f, &cost)) {
-            hair__fit_node *nd = &f->nodes[f->split.node];
-            if (f->node_count - before >= 2) {
-                nd->flags |= FIT__NODE_SPLIT;
-                f->leaves += f->node_count - before - 1;
-            } else {
-                nd->flags |= FIT__NODE_FINAL;
-                f->node_count = before;
-            }
-        }
+        cost = 0;
+        hair__fit_split_step(f, &cost);
         return cost;
+    }
+    if (f->cand_open) {
+        /* the last candidate's children are fitted */
+        score_candidate(f);
+        f->cand_index++;
+        if ((cost = begin_candidate(f)) != 0) return cost;
+        keep_best(f);
+        return 1;
     }
     node = next_split(f, &k);
     if (node == FIT__NONE) {
+        f->phase = FIT__PH_REFINE;
+        f->cursor = 0;
+        return 1;
+    }
+    f->cand_open = 1;
+    f->cand_node = node;
+    f->cand_index = 0;
+    f->cand_k = k;
+    /* below min_depth every split is by shape */
+    f->cand_outliers = f->nodes[node].depth >= f->d.min_depth ? hair__fit_outliers(f, node, k) : 0;
+    f->cand_best_made = 0;
+    if ((cost = begin_candidate(f)) != 0) return cost;
+    keep_best(f);
+    return 1;
+}
+
+/* Each leaf fitted again in full. */
+static uint32_t phase_refine(hair_fit_job *f)
+{
+    while (f->cursor < f->node_count && f->nodes[f->cursor].first_child != FIT__NONE) f->cursor++;
+    if (f->cursor >= f->node_count) {
         f->phase = FIT__PH_DONE;
         return 1;
     }
-    if (f->node_count + k > f->node_cap) {
-        f->nodes[node].flags |= FIT__NODE_FINAL;
-        return 1;
-    }
-    {
-        /* below min_depth: where a few strands carry most of a leaf's error,
-         * they are set apart; elsewhere a split by shape */
-        uint32_t j = f->nodes[node].depth >= f->d.min_depth ? hair__fit_outliers(f, node, k) : 0;
-        hair__fit_split_begin(f, node, f->nodes[node].first, f->nodes[node].count, j ? j + 1 : k, f->nodes[node].depth + 1, j != 0);
-    }
-    return f->nodes[node].count * k / 16 + 1;
+    hair__fit_gc_fit(f, f->cursor, 1);
+    return f->nodes[f->cursor++].count * f->K * 4;
 }
 
 static float estimate_progress(const hair_fit_job *f)
@@ -456,18 +561,19 @@ static float estimate_progress(const hair_fit_job *f)
     case FIT__PH_UV: return 0.05f + 0.05f * (float)f->cursor / n;
     case FIT__PH_ROOTS: return 0.10f;
     case FIT__PH_BUILD: {
-        /* each strand is fitted about once per level: the levels to the
-         * budget's leaves */
+        /* each strand is fitted about once per level and candidate: the
+         * levels to the budget's leaves */
         float levels = 1 + (float)f->d.min_depth, p;
         uint32_t b = f->budget, l = f->roots_made ? f->roots_made : 1;
         while (l < b && levels < 40) {
             l *= f->d.children;
             levels += 1;
         }
-        p = (float)f->work_units_done / (n * levels);
+        p = (float)f->work_units_done / (n * levels * FIT__CANDIDATES);
         if (p > 0.99f) p = 0.99f;
-        return 0.10f + 0.88f * p;
+        return 0.10f + 0.70f * p;
     }
+    case FIT__PH_REFINE: return 0.80f + 0.19f * (float)f->cursor / (float)(f->node_count ? f->node_count : 1);
     case FIT__PH_DONE: return 1.0f;
     default: return 0;
     }
@@ -492,6 +598,7 @@ hair_result hair_fit_step(hair_fit_job *f, uint32_t work, float *progress)
         case FIT__PH_UV: c = phase_uv(f); break;
         case FIT__PH_ROOTS: c = phase_roots(f); break;
         case FIT__PH_BUILD: c = phase_build(f); break;
+        case FIT__PH_REFINE: c = phase_refine(f); break;
         default: break;
         }
         spent += c ? c : 1;

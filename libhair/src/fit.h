@@ -81,8 +81,9 @@ typedef struct hair__fit_node {
 #define FIT__PH_UV 2
 #define FIT__PH_ROOTS 3
 #define FIT__PH_BUILD 4
-#define FIT__PH_DONE 5
-#define FIT__PH_FAILED 6
+#define FIT__PH_REFINE 5
+#define FIT__PH_DONE 6
+#define FIT__PH_FAILED 7
 
 /* A split under way: k-means iterations are steps of their own. */
 typedef struct hair__fit_split {
@@ -91,7 +92,18 @@ typedef struct hair__fit_split {
     uint32_t iteration;
     uint32_t first, count; /* the strands split (members[first ..]) */
     uint32_t depth;        /* of the clusters it makes */
+    uint32_t mode;         /* FIT__SPLIT_* */
 } hair__fit_split;
+
+/* How a split groups the strands: k-means on their shapes (each strand's
+ * least-squares control points, its root weighted in); the k - 1 strands of
+ * largest error each alone and the rest together; k-means on the roots'
+ * (u, v) alone. */
+#define FIT__SPLIT_SHAPE 0u
+#define FIT__SPLIT_OUTLIERS 1u
+#define FIT__SPLIT_UV 2u
+/* The ways each leaf's split is tried (fit.c). */
+#define FIT__CANDIDATES 2u
 
 struct hair_fit_job {
     uint32_t magic;
@@ -146,6 +158,13 @@ struct hair_fit_job {
     float *centroids;          /* FIT__MAX_SPLIT * dims */
     uint32_t *sizes;           /* FIT__MAX_SPLIT */
     uint32_t work_units_done;
+    /* the split of one leaf tried in each way, the best kept (fit.c) */
+    int32_t cand_open;
+    uint32_t cand_node, cand_k, cand_outliers, cand_index, cand_before, cand_best_made;
+    float cand_best_gain;
+    hair__fit_node *cand_nodes;        /* FIT__MAX_SPLIT: the best's children */
+    uint32_t *cand_members;            /* the leaf's members in the best's order */
+    hair__fit_strand *cand_strands;    /* their values in the best's children */
 
     /* a curve's least squares through its samples, the same for a strand
      * and a cluster's mean curve (fit_gc.c) */
@@ -188,10 +207,9 @@ void hair__fit_scalp_uv(const hair_fit_job *f, const float root[3], float uv[2],
 
 /* ---- fit_cluster.c ------------------------------------------------------------ */
 
-/* Starts a split of members[first .. first+count) into k clusters: by
- * k-means on their shapes, or, with outliers, the k - 1 strands of largest
- * error each into a cluster of its own and the rest into one. */
-void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint32_t count, uint32_t k, uint32_t depth, int outliers);
+/* Starts a split of members[first .. first+count) into k clusters the way
+ * mode says (FIT__SPLIT_*). */
+void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint32_t count, uint32_t k, uint32_t depth, uint32_t mode);
 /* How many of node's strands a split should set apart as outliers (their
  * error dominating the node's), at most k - 1; 0 for a k-means split. */
 uint32_t hair__fit_outliers(hair_fit_job *f, uint32_t node, uint32_t k);
@@ -208,8 +226,9 @@ void hair__fit_gc_setup(hair_fit_job *f);
 /* A strand's own least-squares control points (its feature vector) from
  * its samples. */
 void hair__fit_strand_features(const hair_fit_job *f, const float *sampled, float *out);
-/* Fits node's GC to its strands (and their eta, r, theta, err). */
-void hair__fit_gc_fit(hair_fit_job *f, uint32_t node);
+/* Fits node's GC to its strands (and their eta, r, theta, err): quickly
+ * (a cluster on the tree's way down), or in full (a leaf of the result). */
+void hair__fit_gc_fit(hair_fit_job *f, uint32_t node, int full);
 
 /* The k-th smallest of a[0..n) (reorders a). */
 float hair__fit_select(float *a, uint32_t n, uint32_t k);

@@ -3,7 +3,8 @@
  * k-means (k-means++ seeding from the fit's own generator, Lloyd steps) on
  * their shapes, each strand's least-squares control points with its root
  * among them, so that strands that part ways fall apart even where their
- * roots are neighbours.
+ * roots are neighbours; or on their roots' (u, v) alone; or the strands of
+ * largest error are set apart, each in a cluster of its own.
  *
  * The split must be one that ownership reproduces: the model decides every
  * strand's leaf by FINDOWNEROFHAIRSTRAND (§4.4, appendix B), which descends
@@ -44,16 +45,22 @@ static float feature_d2(const float *a, const float *b, uint32_t dims)
     return d;
 }
 
+/* What the open split's k-means compares of strand s, and how many floats. */
 static const float *features_of(const hair_fit_job *f, uint32_t s)
 {
-    return f->features + (size_t)s * f->dims;
+    return f->split.mode == FIT__SPLIT_UV ? f->strands[s].uv : f->features + (size_t)s * f->dims;
+}
+
+static uint32_t split_dims(const hair_fit_job *f)
+{
+    return f->split.mode == FIT__SPLIT_UV ? 2 : f->dims;
 }
 
 /* k-means++ seeding of the split's k centroids. */
 static void seed_centroids(hair_fit_job *f)
 {
     const hair__fit_split *sp = &f->split;
-    const uint32_t *mem = f->members + sp->first, dims = f->dims;
+    const uint32_t *mem = f->members + sp->first, dims = split_dims(f);
     float *d2 = f->report_scratch;
     uint32_t i, c;
     memcpy(f->centroids, features_of(f, mem[hair__rng_u32(&f->rng) % sp->count]), sizeof(float) * dims);
@@ -86,13 +93,14 @@ static void seed_centroids(hair_fit_job *f)
 static uint32_t assign(hair_fit_job *f)
 {
     const hair__fit_split *sp = &f->split;
+    const uint32_t dims = split_dims(f);
     uint32_t i, c, changed = 0;
     for (i = 0; i < sp->count; i++) {
         const float *x = features_of(f, f->members[sp->first + i]);
         float best = 3.4e38f;
         uint32_t bc = 0;
         for (c = 0; c < sp->k; c++) {
-            float e = feature_d2(x, f->centroids + (size_t)c * f->dims, f->dims);
+            float e = feature_d2(x, f->centroids + (size_t)c * dims, dims);
             if (e < best) {
                 best = e;
                 bc = c;
@@ -107,7 +115,7 @@ static uint32_t assign(hair_fit_job *f)
 static void update_centroids(hair_fit_job *f)
 {
     const hair__fit_split *sp = &f->split;
-    const uint32_t dims = f->dims;
+    const uint32_t dims = split_dims(f);
     uint32_t i, c, j;
     for (c = 0; c < sp->k; c++) f->sizes[c] = 0;
     for (i = 0; i < sp->count; i++) f->sizes[f->labels[i]]++;
@@ -281,10 +289,11 @@ uint32_t hair__fit_outliers(hair_fit_job *f, uint32_t node, uint32_t k)
     return j;
 }
 
-void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint32_t count, uint32_t k, uint32_t depth, int outliers)
+void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint32_t count, uint32_t k, uint32_t depth, uint32_t mode)
 {
     hair__fit_split *sp = &f->split;
     uint32_t i;
+    sp->mode = mode;
     sp->node = node;
     sp->first = first;
     sp->count = count;
@@ -293,7 +302,7 @@ void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint3
     sp->iteration = 0;
     sp->depth = depth;
     for (i = 0; i < count; i++) f->labels[i] = FIT__NONE;
-    if (outliers) {
+    if (mode == FIT__SPLIT_OUTLIERS) {
         /* the k - 1 worst strands each alone (a contour centred on its own
          * root wins it under the closest-centre rule), the rest together */
         float cut = kth_largest_error(f, first, count, sp->k - 2);
@@ -355,7 +364,7 @@ int hair__fit_split_step(hair_fit_job *f, uint32_t *cost)
         update_centroids(f);
         changed = assign(f);
         sp->iteration = changed ? sp->iteration + 1 : LLOYD_STEPS;
-        *cost = 1 + sp->count * sp->k * f->dims / 64;
+        *cost = 1 + sp->count * sp->k * split_dims(f) / 64;
         return 0;
     }
     /* the k-means clusters made realisable by ownership */

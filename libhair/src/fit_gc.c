@@ -41,11 +41,26 @@
  *    r scaled so that the outermost strand has r = 1 (the contour is the
  *    cluster's boundary).
  * A strand the fit places worse than the skeleton itself gets r = 0.
+ *
+ * Quick and full fits. Every cluster the tree passes through on its way
+ * down is fitted quickly (one round, kappa = 1), enough to score the splits
+ * made from it and as the handle an artist edits; the leaves, whose GCs
+ * make the strands, are fitted again in full (the rounds above with the
+ * kappa search), and then each strand's (r, theta, eta) is refined on its
+ * own error: the placement above matches offsets at the control points,
+ * the refinement the strand the model makes from them (coordinate steps,
+ * each kept when it lowers the error).
  */
 #include "fit.h"
 
 #define NS HAIR_CONTOUR_SAMPLES
 #define ROUNDS 3
+/* the refinement's passes and first steps: theta, r (a factor), eta */
+#define REFINE_PASSES 4
+#define REFINE_THETA (HAIR__TWO_PI / 64)
+#define REFINE_R 0.1f
+#define REFINE_ETA 0.05f
+#define REFINE_SHRINK 0.6f
 #define THETA_CANDIDATES 32
 #define KAPPAS 7
 /* regularisation, relative to the data's own weight: contours smooth
@@ -740,6 +755,37 @@ static float strand_error(const hair_fit_job *f, const float *x, const float P[]
 }
 
 
+/* Refines strand (r, theta, eta), whose error is e, on its own error:
+ * returns the error reached. */
+static float refine_strand(const hair_fit_job *f, const table *t, const section *sc, const float *x, const float root[3], float e, float *r, float *theta,
+                           float *eta)
+{
+    float step[3] = {REFINE_THETA, REFINE_R, REFINE_ETA};
+    uint32_t pass, par;
+    for (pass = 0; pass < REFINE_PASSES; pass++) {
+        for (par = 0; par < 3; par++) {
+            int dir;
+            for (dir = -1; dir <= 1; dir += 2) {
+                float P[HAIR_MAX_CONTROL_POINTS][3], th = *theta, rr = *r, et = *eta, e2;
+                if (par == 0) th = hair__angle_2pi(th + (float)dir * step[0]);
+                else if (par == 1) rr = rr > 0 ? rr * (1 + (float)dir * step[1]) : (dir > 0 ? step[1] : 0);
+                else et = et + (float)dir * step[2] > 1 ? 1 : (et + (float)dir * step[2] < 1e-3f ? 1e-3f : et + (float)dir * step[2]);
+                strand_controls(f, t, sc, root, rr, th, et, P);
+                e2 = strand_error(f, x, (const float(*)[3])P);
+                if (e2 < e) {
+                    e = e2;
+                    *theta = th;
+                    *r = rr;
+                    *eta = et;
+                    break;
+                }
+            }
+        }
+        for (par = 0; par < 3; par++) step[par] *= REFINE_SHRINK;
+    }
+    return e;
+}
+
 /* ---- the fit ------------------------------------------------------------------------------ */
 
 static void frame_normal(const hair_fit_job *f, const hair__fit_node *nd, float P[][3], float normal0[3])
@@ -762,7 +808,7 @@ static void frame_normal(const hair_fit_job *f, const hair__fit_node *nd, float 
     hair__perpendicular(T, q, normal0);
 }
 
-void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
+void hair__fit_gc_fit(hair_fit_job *f, uint32_t node, int full)
 {
     hair__fit_node *nd = &f->nodes[node];
     const uint32_t K = f->K, m = nd->count;
@@ -771,6 +817,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
     table t;
     section sc;
     uint32_t s, i, j, pass, round;
+    const uint32_t rounds = full ? ROUNDS : 1;
     int c;
     t.r = (float(*)[9])f->rows;
     for (s = 0; s < m; s++) {
@@ -863,7 +910,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
             if (!n) continue;
             /* the ratio of the scales is searched in the first and the last
              * round, the twist follows the strands in every round */
-            fit_twist(f, nd, theta, i, &sc, have, prevW, round == 0 || round == ROUNDS);
+            fit_twist(f, nd, theta, i, &sc, have, prevW, full && (round == 0 || round == rounds));
             prevW = sc.W[i];
             have = 1;
         }
@@ -882,7 +929,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
         for (i = 1; i < K; i++)
             for (j = 0; j < NS; j++)
                 if (!(sc.R[i][j] > 1e-4f * typical)) sc.R[i][j] = 1e-4f * typical;
-        if (round == ROUNDS) break;
+        if (round == rounds) break;
         for (i = 1; i < K; i++)
             for (j = 0; j < THETA_CANDIDATES; j++)
                 pred[i][j] = predicted_angle((float)j * (HAIR__TWO_PI / THETA_CANDIDATES), sc.W[i], sqrtf(sc.kap[i]));
@@ -921,6 +968,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
             e = e0;
             r[s] = 0;
         }
+        if (full) e = refine_strand(f, &t, &sc, x, st->scalp, e, &r[s], &theta[s], &st->eta);
         st->r = r[s];
         st->theta = theta[s];
         st->err = e;
