@@ -434,7 +434,8 @@ static void fit_then_edit_like_native(void)
     input_free(&in);
 }
 
-/* A head: the fitted scalp lies on it, far roots are left out. */
+/* A head: the fitted scalp lies on it; a far root is moved onto it and
+ * reported, or, with max_root_distance, left out. */
 static void fit_onto_a_head(void)
 {
     input in;
@@ -475,10 +476,28 @@ static void fit_onto_a_head(void)
     }
     printf("  fit: onto the built-in head: %u of %u strands, roots up to %.3g cm from the scalp, error mean %.2f%%\n", rep.fitted, rep.strands,
            (double)rep.root_distance_max, 100 * (double)rep.mean_rel);
-    CHECK(rep.fitted >= 450 && rep.owner_mismatches == 0);
-    CHECK_MSG(sr[40].status == HAIR_FIT_FAR_FROM_SCALP && sr[40].root_distance > 15, "strand 40: status %u, root distance %g", sr[40].status,
-              (double)sr[40].root_distance);
-    CHECK(rep.left_out[HAIR_FIT_FAR_FROM_SCALP] >= 1);
+    CHECK(rep.owner_mismatches == 0);
+    /* every strand kept: the far root moved onto the scalp, its distance
+     * reported and counted, the move part of its error */
+    CHECK_MSG(rep.fitted == rep.strands && sr[40].status == HAIR_FIT_OK && sr[40].root_distance > 15, "%u of %u fitted; strand 40: status %u, root distance %g",
+              rep.fitted, rep.strands, sr[40].status, (double)sr[40].root_distance);
+    CHECK(rep.far_roots >= 1 && rep.root_distance_max >= sr[40].root_distance && sr[40].max >= 0.9f * sr[40].root_distance);
+    {
+        hair_strands_view v;
+        float q[3], d;
+        hair_strands_get_view(ctx, &v);
+        CHECK(sr[40].sample < v.strand_count);
+        CHECK_OK(hair_mesh_closest_point(head, v.positions + 3 * (size_t)sr[40].sample * v.vertices_per_strand, q, NULL, &d));
+        CHECK_MSG(d < 1e-2f, "the regenerated root of strand 40 is %g cm off the head", (double)d);
+    }
+    /* with a limit the far root is left out, named with its reason */
+    fd.max_root_distance = 5;
+    hair_fit_report_init(&rep);
+    rep.strand_reports = sr;
+    CHECK_MSG(hair_fit(ctx, &in.s, head, &fd, mem, bytes, &rep) == HAIR_OK, "%s", hair_ctx_message(ctx));
+    CHECK_MSG(sr[40].status == HAIR_FIT_FAR_FROM_SCALP && sr[40].sample == UINT32_MAX && sr[40].root_distance > 15, "strand 40: status %u, root distance %g",
+              sr[40].status, (double)sr[40].root_distance);
+    CHECK(rep.left_out[HAIR_FIT_FAR_FROM_SCALP] >= 1 && rep.fitted == rep.strands - rep.left_out[HAIR_FIT_FAR_FROM_SCALP] && rep.fitted >= 490);
     free(mem);
     free(head_mem);
     test_ctx_free(ctx);

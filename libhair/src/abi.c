@@ -307,7 +307,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max_rel),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, root_distance_mean),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, root_distance_max),
-    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, reserved),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, far_roots),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, strand_reports),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_cap),

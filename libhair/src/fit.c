@@ -288,9 +288,10 @@ static uint32_t phase_uv(hair_fit_job *f)
     }
     f->cursor = end;
     if (end == f->count) {
-        /* strands whose root is far from the scalp are left out */
-        const float limit = f->d.max_root_distance > 0 ? f->d.max_root_distance : 0.1f * f->median_length;
-        uint32_t kept = 0, far = 0;
+        /* every root is kept, moved onto the scalp (the report says how
+         * far), unless the caller set a limit */
+        const float limit = f->d.max_root_distance > 0 ? f->d.max_root_distance : 3.4e38f;
+        uint32_t kept = 0;
         double len = 0;
         float nearest = 3.4e38f;
         f->max_root_distance = limit;
@@ -299,7 +300,6 @@ static uint32_t phase_uv(hair_fit_job *f)
             if (st.root_distance > limit) {
                 f->status[st.input] = HAIR_FIT_FAR_FROM_SCALP;
                 if (st.root_distance < nearest) nearest = st.root_distance;
-                far++;
                 continue;
             }
             if (kept != s) {
@@ -324,7 +324,6 @@ static uint32_t phase_uv(hair_fit_job *f)
         for (s = 0; s < kept; s++) f->members[s] = s;
         f->cursor = 0;
         f->phase = FIT__PH_ROOTS;
-        (void)far;
     }
     return CHUNK * 8;
 }

@@ -20,6 +20,9 @@
 #include "vec.h"
 
 #define FIT__NONE 0xFFFFFFFFu
+/* A root this far from the scalp, over the median strand length, is
+ * counted as far in the report (hair_fit_report.far_roots). */
+#define FIT__FAR_ROOT 0.1f
 #define FIT__MAX_STRANDS (1u << 22)
 /* The largest k of a split, and of the root clusters. */
 #define FIT__MAX_SPLIT 64u

@@ -54,7 +54,7 @@ void hair__fit_report(hair_fit_job *f, hair_ctx *ctx, const uint32_t *slot_of_no
     float *mean_of = f->report_scratch, *max_of = f->rho, *len_of = f->rho + f->count, *copy = f->obs;
     double sum = 0, sum_len = 0, sum_root = 0;
     float worst = 0, root_max = 0;
-    uint32_t i, mismatches = 0;
+    uint32_t i, mismatches = 0, far = 0;
     hair_fit_report out;
     hair_model_stats stats;
     if (!rep) return;
@@ -94,6 +94,7 @@ void hair__fit_report(hair_fit_job *f, hair_ctx *ctx, const uint32_t *slot_of_no
         sum += mean_of[i];
         sum_len += st->length;
         sum_root += st->root_distance;
+        if (st->root_distance > FIT__FAR_ROOT * f->median_length) far++;
         if (mx > worst) worst = mx;
         if (st->root_distance > root_max) root_max = st->root_distance;
         if (ctx->out_owner[i] != slot_of_node[st->node]) mismatches++;
@@ -112,6 +113,7 @@ void hair__fit_report(hair_fit_job *f, hair_ctx *ctx, const uint32_t *slot_of_no
     out.leaves = stats.leaves;
     out.max_depth = stats.max_depth;
     out.owner_mismatches = mismatches + (f->count - n);
+    out.far_roots = far;
     out.control_points = f->K;
     out.segments = f->segments;
     out.tolerance = f->tolerance;

@@ -173,7 +173,9 @@ static void print_report(const hair_fit_report *r, double seconds)
     printf("strands: %u fitted of %u", r->fitted, r->strands);
     for (i = 1; i < HAIR_FIT_STATUS_COUNT; i++)
         if (r->left_out[i]) printf(", %u left out: %s", r->left_out[i], status_name(i));
-    printf("\nroots: %.3g cm from the scalp on average, %.3g at most\n", (double)r->root_distance_mean, (double)r->root_distance_max);
+    printf("\nroots: %.3g cm from the scalp on average, %.3g at most", (double)r->root_distance_mean, (double)r->root_distance_max);
+    if (r->far_roots) printf("; %u farther than 10%% of the median strand length, moved onto it", r->far_roots);
+    printf("\n");
     printf("error (distance to the regenerated strand, both resampled by arc length):\n");
     printf("  mean %.4g cm (%.2f%% of the mean strand length %.4g cm), p95 %.4g cm (%.2f%%), max %.4g cm (%.1f%%)\n", (double)r->mean,
            100 * (double)r->mean_rel, (double)r->mean_length, (double)r->p95, 100 * (double)r->p95_rel, (double)r->max, 100 * (double)r->max_rel);

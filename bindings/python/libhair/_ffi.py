@@ -667,7 +667,7 @@ class hair_fit_report(Structure):
         ("max_rel", c_float),
         ("root_distance_mean", c_float),
         ("root_distance_max", c_float),
-        ("reserved", c_uint32),
+        ("far_roots", c_uint32),
         ("strand_reports", c_void_p),  # hair_fit_strand *strand_reports
         ("cluster_reports", c_void_p),  # hair_fit_cluster *cluster_reports
         ("cluster_reports_cap", c_uint32),

@@ -38,7 +38,9 @@ class FitReport:
     leaves, max_depth, owner_mismatches, control_points, segments, tolerance,
     mean_length, mean, p95, max (cm: mean and 95th percentile of the strands'
     mean errors, the largest vertex distance), mean_rel, p95_rel, max_rel (the
-    same over mean_length), root_distance_mean, root_distance_max.
+    same over mean_length), root_distance_mean, root_distance_max, far_roots
+    (fitted strands whose root lay farther than 10% of the median strand
+    length from the scalp: moved onto it, the move part of their error).
 
     Per input strand, numpy arrays: status (HAIR_FIT_*), sample (the model's
     strand, -1 when left out), leaf (cluster handle id, 0 when left out),
@@ -131,7 +133,9 @@ def fit(
     tolerance: cm; a cluster whose strands' mean error is below it is not
     split (0: 1% of the mean strand length). strands_per_leaf: the tree has
     at most fitted / this leaves. control_points, segments, roots: 0 picks
-    them from the strands. progress(fraction) is called as the fit goes (in
+    them from the strands. max_root_distance: cm; strands whose root lies
+    farther from the scalp are left out (0: every root is kept, moved onto
+    the scalp, report.root_distance says how far). progress(fraction) is called as the fit goes (in
     steps of the library's step API); returning True cancels it
     (StateError, no model). Raises ArgumentError, CapacityError, StateError
     (nothing to fit: the message says why) with the library's message.

@@ -71,6 +71,17 @@ def test_bad_strands_are_left_out_and_named():
         libhair.fit(strands, control_points=3)
 
 
+def test_a_far_root_is_kept_or_left_out():
+    strands = native_strands(300, 10, 12)
+    strands[5] = strands[5] + np.array([0.0, 30.0, 0.0], np.float32)  # lifted 30 cm off the head
+    head = libhair.Mesh.default_head()
+    model, report = libhair.fit(strands, head=head)
+    assert report.fitted == len(strands) and report.far_roots >= 1 and report.root_distance[5] > 10
+    assert report.strand_max[5] >= 0.9 * report.root_distance[5]  # moved onto the scalp: its error says so
+    model, report = libhair.fit(strands, head=head, max_root_distance=5.0)
+    assert report.left_out["far from the scalp"] >= 1 and report.sample[5] == -1 and report.status[5] == 4
+
+
 def test_progress_and_cancel():
     strands = native_strands(600, 12, 8)
     seen = []

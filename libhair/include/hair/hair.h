@@ -1631,7 +1631,9 @@ typedef struct hair_fit_desc {
                                   this (and none above 4x it) is not split;
                                   0 = 1% of the mean strand length */
     float max_root_distance;   /* cm: strands whose root lies farther from the scalp
-                                  are left out; 0 = 10% of the median strand length */
+                                  are left out (HAIR_FIT_FAR_FROM_SCALP); 0 = none:
+                                  every root is kept, moved onto the scalp, its
+                                  distance reported */
     uint64_t seed;             /* of the clustering's random choices; default 1 */
 } hair_fit_desc;
 
@@ -1679,7 +1681,9 @@ typedef struct hair_fit_report {
                                   mean errors, the largest vertex distance of any */
     float mean_rel, p95_rel, max_rel; /* the same divided by mean_length */
     float root_distance_mean, root_distance_max; /* cm, of the fitted strands */
-    uint32_t reserved;
+    uint32_t far_roots;        /* fitted strands whose root lay farther than 10% of
+                                  the median strand length from the scalp: moved
+                                  onto it, the move part of their error */
     hair_fit_strand *strand_reports;   /* optional, strands entries */
     hair_fit_cluster *cluster_reports; /* optional, cluster_reports_cap entries */
     uint32_t cluster_reports_cap;
