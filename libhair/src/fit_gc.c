@@ -64,9 +64,13 @@
 #define THETA_CANDIDATES 32
 #define KAPPAS 7
 /* regularisation, relative to the data's own weight: contours smooth
- * around theta and along t, ratios of the scales near 1 */
-#define LAMBDA_THETA 1e-2f
-#define LAMBDA_T 5e-2f
+ * around theta and along t, ratios of the scales near 1. Lighter than the
+ * first choice (1e-2, 5e-2): a leaf of eight guide strands needs its
+ * contour to follow each of them from one control point to the next, and
+ * on the shared hair files the mean error fell on 12 of 13 (by 6% of
+ * itself on average), the contours still smooth */
+#define LAMBDA_THETA 3e-3f
+#define LAMBDA_T 1e-2f
 #define LAMBDA_KAPPA 0.05f
 /* the root's weight among a strand's control points in the clustering's
  * distances (the scalp position weighted in) */
