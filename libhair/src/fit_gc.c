@@ -703,32 +703,51 @@ static void fit_strand_place(hair_fit_job *f, uint32_t s, const section *sc, con
 
 /* ---- regeneration and its error (the decisions' estimate) ----------------------------- */
 
-/* Control points of strand (r, theta, eta) in the GC: eq. 4 at eta t_k,
- * the root given (eq. 5). */
-static void strand_controls(const hair_fit_job *f, const table *t, const section *sc, const float root[3], float r, float theta, float eta,
-                            float P[][3])
+/* What a strand's control points take from the GC at eta t_k whatever its
+ * (r, theta): the skeleton's point and frame, the control interval and the
+ * scales and twist there (the refinement steps theta and r twice as often
+ * as eta, and these are most of the work). */
+typedef struct strand_frames {
+    float X[HAIR_MAX_CONTROL_POINTS][3], N[HAIR_MAX_CONTROL_POINTS][3], B[HAIR_MAX_CONTROL_POINTS][3];
+    float a[HAIR_MAX_CONTROL_POINTS], sn[HAIR_MAX_CONTROL_POINTS], sb[HAIR_MAX_CONTROL_POINTS], W[HAIR_MAX_CONTROL_POINTS];
+    uint32_t i[HAIR_MAX_CONTROL_POINTS];
+} strand_frames;
+
+static void strand_frames_at(const hair_fit_job *f, const table *t, const section *sc, float eta, strand_frames *fr)
+{
+    const uint32_t K = f->K;
+    uint32_t k;
+    for (k = 1; k < K; k++) {
+        float tau = eta * (float)k / (float)(K - 1), u = tau * (float)(K - 1), a;
+        uint32_t i = (uint32_t)u;
+        if (i > K - 2) i = K - 2;
+        a = u - (float)i;
+        table_frame(t, tau, fr->X[k], fr->N[k], fr->B[k]);
+        /* scale and twist linear in t (§4.1), as the strands' tables */
+        fr->i[k] = i;
+        fr->a[k] = a;
+        fr->sn[k] = sqrtf(sc->kap[i]) + a * (sqrtf(sc->kap[i + 1]) - sqrtf(sc->kap[i]));
+        fr->sb[k] = 1 / sqrtf(sc->kap[i]) + a * (1 / sqrtf(sc->kap[i + 1]) - 1 / sqrtf(sc->kap[i]));
+        fr->W[k] = sc->W[i] + a * (sc->W[i + 1] - sc->W[i]);
+    }
+}
+
+/* Control points of strand (r, theta) in the GC at the frames of its eta:
+ * eq. 4 at eta t_k, the root given (eq. 5). */
+static void strand_controls(const hair_fit_job *f, const strand_frames *fr, const section *sc, const float root[3], float r, float theta, float P[][3])
 {
     const uint32_t K = f->K;
     uint32_t k;
     memcpy(P[0], root, 3 * sizeof(float));
     for (k = 1; k < K; k++) {
-        float tau = eta * (float)k / (float)(K - 1), X[3], N[3], B[3], u = tau * (float)(K - 1), a, o0[2];
-        uint32_t i = (uint32_t)u;
+        const uint32_t i = fr->i[k];
+        /* the contour linear in t too */
+        float R0 = r * contour_at(sc->R[i], theta), R1 = r * contour_at(sc->R[i + 1], theta), rr = R0 + fr->a[k] * (R1 - R0), s_, c_, o0[2];
         int c;
-        if (i > K - 2) i = K - 2;
-        a = u - (float)i;
-        table_frame(t, tau, X, N, B);
-        /* contour, scale and twist linear in t (§4.1), as the strands' tables */
-        {
-            float R0 = r * contour_at(sc->R[i], theta), R1 = r * contour_at(sc->R[i + 1], theta), rr = R0 + a * (R1 - R0);
-            float sn = sqrtf(sc->kap[i]) + a * (sqrtf(sc->kap[i + 1]) - sqrtf(sc->kap[i]));
-            float sb = 1 / sqrtf(sc->kap[i]) + a * (1 / sqrtf(sc->kap[i + 1]) - 1 / sqrtf(sc->kap[i]));
-            float W = sc->W[i] + a * (sc->W[i + 1] - sc->W[i]), s_, c_;
-            hair__sincos(theta + W, &s_, &c_);
-            o0[0] = rr * sn * c_;
-            o0[1] = rr * sb * s_;
-        }
-        for (c = 0; c < 3; c++) P[k][c] = X[c] + o0[0] * N[c] + o0[1] * B[c];
+        hair__sincos(theta + fr->W[k], &s_, &c_);
+        o0[0] = rr * fr->sn[k] * c_;
+        o0[1] = rr * fr->sb[k] * s_;
+        for (c = 0; c < 3; c++) P[k][c] = fr->X[k][c] + o0[0] * fr->N[k][c] + o0[1] * fr->B[k][c];
     }
 }
 
@@ -759,13 +778,15 @@ static float strand_error(const hair_fit_job *f, const float *x, const float P[]
 }
 
 
-/* Refines strand (r, theta, eta), whose error is e, on its own error:
- * returns the error reached. */
+/* Refines strand (r, theta, eta), whose error is e and whose frames at
+ * eta are fr, on its own error: returns the error reached (fr is left at
+ * the eta reached). */
 static float refine_strand(const hair_fit_job *f, const table *t, const section *sc, const float *x, const float root[3], float e, float *r, float *theta,
-                           float *eta)
+                           float *eta, strand_frames *fr)
 {
     float step[3] = {REFINE_THETA, REFINE_R, REFINE_ETA};
     uint32_t pass, par;
+    strand_frames moved;
     for (pass = 0; pass < REFINE_PASSES; pass++) {
         for (par = 0; par < 3; par++) {
             int dir;
@@ -774,13 +795,15 @@ static float refine_strand(const hair_fit_job *f, const table *t, const section 
                 if (par == 0) th = hair__angle_2pi(th + (float)dir * step[0]);
                 else if (par == 1) rr = rr > 0 ? rr * (1 + (float)dir * step[1]) : (dir > 0 ? step[1] : 0);
                 else et = et + (float)dir * step[2] > 1 ? 1 : (et + (float)dir * step[2] < 1e-3f ? 1e-3f : et + (float)dir * step[2]);
-                strand_controls(f, t, sc, root, rr, th, et, P);
+                if (par == 2) strand_frames_at(f, t, sc, et, &moved);
+                strand_controls(f, par == 2 ? &moved : fr, sc, root, rr, th, (float(*)[3])P);
                 e2 = strand_error(f, x, (const float(*)[3])P);
                 if (e2 < e) {
                     e = e2;
                     *theta = th;
                     *r = rr;
                     *eta = et;
+                    if (par == 2) *fr = moved;
                     break;
                 }
             }
@@ -964,15 +987,17 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node, int full)
         hair__fit_strand *st = &f->strands[f->members[nd->first + s]];
         const float *x = hair__fit_sampled(f, f->members[nd->first + s]);
         float Pc[HAIR_MAX_CONTROL_POINTS][3], e, e0;
-        strand_controls(f, &t, &sc, st->scalp, r[s], theta[s], st->eta, Pc);
+        strand_frames fr;
+        strand_frames_at(f, &t, &sc, st->eta, &fr);
+        strand_controls(f, &fr, &sc, st->scalp, r[s], theta[s], Pc);
         e = strand_error(f, x, (const float(*)[3])Pc);
-        strand_controls(f, &t, &sc, st->scalp, 0, theta[s], st->eta, Pc);
+        strand_controls(f, &fr, &sc, st->scalp, 0, theta[s], Pc);
         e0 = strand_error(f, x, (const float(*)[3])Pc);
         if (e0 < e) {
             e = e0;
             r[s] = 0;
         }
-        if (full) e = refine_strand(f, &t, &sc, x, st->scalp, e, &r[s], &theta[s], &st->eta);
+        if (full) e = refine_strand(f, &t, &sc, x, st->scalp, e, &r[s], &theta[s], &st->eta, &fr);
         st->r = r[s];
         st->theta = theta[s];
         st->err = e;
