@@ -143,6 +143,8 @@ void ImDrawList_AddImage(ImDrawList *s, ImTextureID t, const ImVec2 a, const ImV
 void ImDrawList_AddText_Vec2(ImDrawList *s, const ImVec2 p, ImU32 c, const char *b, const char *e) { s->AddText(p, c, b, e); }
 
 void ImGuiShim_SetIniFilename(const char *path) { ImGui::GetIO().IniFilename = path; }
+bool ImGuiShim_KeyShift(void) { return ImGui::GetIO().KeyShift; }
+bool ImGuiShim_KeyCtrl(void) { return ImGui::GetIO().KeyCtrl; }
 void ImGuiShim_SetKey(int key, bool down)
 {
     ImGuiIO &io = ImGui::GetIO();

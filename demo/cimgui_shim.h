@@ -190,6 +190,8 @@ void ImDrawList_AddText_Vec2(ImDrawList *self, const ImVec2 pos, ImU32 col, cons
  * through igGetIO() there): io.IniFilename = path, and the input fields the
  * demo's event queue (input_queue.c) sets one transition at a time */
 void ImGuiShim_SetIniFilename(const char *path);
+bool ImGuiShim_KeyShift(void);
+bool ImGuiShim_KeyCtrl(void);
 void ImGuiShim_SetKey(int key, bool down);
 void ImGuiShim_SetModifiers(bool ctrl, bool shift, bool alt, bool super_key);
 void ImGuiShim_SetMouseButton(int button, bool down);

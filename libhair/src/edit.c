@@ -25,9 +25,11 @@
  * the update's ranges (strand.c), which remake them in parallel.
  */
 #include "edit.h"
+#include "curl.h"
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
+#include "scalp.h"
 #include "tree.h"
 #include "trig.h"
 #include "vec.h"
@@ -123,6 +125,18 @@ static int same_cross_section(const hair_gc *a, const hair_gc *b, uint32_t K)
            !memcmp(a->twist, b->twist, K * sizeof a->twist[0]);
 }
 
+void hair__bind_descendants(hair_ctx *ctx, uint32_t slot)
+{
+    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
+    hair__walk w;
+    uint32_t i;
+    hair__walk_begin(ctx, &w, ctx->bound_slots);
+    hair__walk_subtree(ctx, &w, slot);
+    ctx->bound_count = w.count;
+    hair__curve_samples(&ctx->gcs[slot].points[0][0], ctx->K, samples);
+    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, slot, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (ctx->K + 1));
+}
+
 uint32_t hair__followers_list(hair_ctx *ctx, uint32_t slot, uint32_t at)
 {
     hair__walk w;
@@ -183,6 +197,22 @@ void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int mo
     if (hair__normalize3(n) > 1e-6f) memcpy(g->normal0, n, sizeof n);
 }
 
+void hair__root_on_scalp(const hair_ctx *ctx, uint32_t slot, float p[3], float uv[2])
+{
+    hair__scalp_project(ctx, p, ctx->scalp_contours[slot].center, uv);
+    hair__scalp_eval(ctx, uv[0], uv[1], p, 0, 0);
+}
+
+void hair__move_contour(hair_ctx *ctx, uint32_t slot, const float uv[2])
+{
+    hair__scalp_contour *sc = &ctx->scalp_contours[slot];
+    if (uv[0] == sc->center[0] && uv[1] == sc->center[1]) return;
+    sc->center[0] = uv[0];
+    sc->center[1] = uv[1];
+    hair__scalp_contour_box(sc);
+    ctx->owners_dirty = 1;
+}
+
 void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count, int move_roots, int offsets_hold)
 {
     uint32_t i;
@@ -190,8 +220,12 @@ void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t 
         uint32_t s = ctx->bound_slots[i];
         hair__touch(ctx, s);
         hair__follow(ctx, slot, ctx->bound + (size_t)i * (ctx->K + 1), move_roots, offsets_hold, &ctx->gcs[s]);
-        /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
-        if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[s].points[1], ctx->K - 1, 3);
+        if (move_roots) {
+            float uv[2];
+            hair__root_on_scalp(ctx, s, ctx->gcs[s].points[0], uv);
+            hair__move_contour(ctx, s, uv);
+        }
+        hair__gc_keep_out(ctx, &ctx->gcs[s]); /* §5.4, eq. 6 */
         /* the frames are made again by the update's ranges, in parallel
          * (a leaf's while its strands are): they were most of a drag step */
         ctx->nodes[s].flags |= HAIR__NODE_FRAMES_STALE | HAIR__NODE_DIRTY;
@@ -200,7 +234,7 @@ void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t 
 }
 
 /* Moves the bound clusters to follow slot's current GC (an edit step);
- * their control point 0 too when move_roots. */
+ * their control point 0 too when move_roots, slid onto the scalp. */
 static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
 {
     hair__followers_update(ctx, slot, 0, ctx->bound_count, move_roots, same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K));
@@ -296,8 +330,7 @@ static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_root
 {
     hair__touch(ctx, slot);
     ctx->gcs[slot] = *g;
-    /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
-    if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
+    hair__gc_keep_out(ctx, &ctx->gcs[slot]); /* §5.4, eq. 6 */
     hair__gc_frames(ctx, slot);
     update_followers(ctx, slot, move_roots);
     /* only what moved regenerates: the cluster and its followers (a
@@ -310,20 +343,30 @@ hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
     hair_edit_params p;
     hair_gc g;
     hair_result r;
-    uint32_t j, i;
+    uint32_t j, i, levels[HAIR_MAX_DEPTH];
+    float uv[2];
+    int curled;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
     if (!params || params->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: params is NULL or not initialised");
     hair_edit_params_init(&p);
     memcpy(&p, params, params->struct_size < sizeof p ? params->struct_size : sizeof p);
     if ((r = check_params(ctx, &p)) != HAIR_OK) return r;
+    curled = hair__curl_chain(ctx, ctx->edit_slot, 0, levels) > 0;
     g = ctx->edit_gc0;
     for (j = 0; j < ctx->K; j++) {
         float w = falloff_weight(&ctx->edit_desc, j), rs = 1.0f + w * (p.radius_scale - 1.0f);
         if (j > 0 || ctx->edit_desc.move_root) {
-            g.points[j][0] += w * p.translate[0];
-            g.points[j][1] += w * p.translate[1];
-            g.points[j][2] += w * p.translate[2];
+            float move[3];
+            move[0] = w * p.translate[0];
+            move[1] = w * p.translate[1];
+            move[2] = w * p.translate[2];
+            /* under curled ancestors the skeleton is seen turned (curl.c):
+             * the point the user drags moves by translate where it is seen */
+            if (curled) hair__curl_base_vector(ctx, ctx->edit_slot, (float)j / (float)(ctx->K - 1), move);
+            g.points[j][0] += move[0];
+            g.points[j][1] += move[1];
+            g.points[j][2] += move[2];
         }
         g.scale_n[j] *= 1.0f + w * (p.scale_n - 1.0f);
         g.scale_b[j] *= 1.0f + w * (p.scale_b - 1.0f);
@@ -331,7 +374,25 @@ hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
         for (i = 0; i < HAIR__CS; i++) g.offsets[j][i] *= rs;
         g.twist[j] += w * p.twist;
     }
+    if (ctx->edit_desc.move_root) {
+        /* the root lands on the scalp; the points the edit moves at least
+         * as much as the root go with its landing (so a whole skeleton
+         * dragged by its root keeps its shape), the others in proportion */
+        const float w0 = falloff_weight(&ctx->edit_desc, 0);
+        float want[3], d[3];
+        memcpy(want, g.points[0], sizeof want);
+        hair__root_on_scalp(ctx, ctx->edit_slot, g.points[0], uv);
+        for (i = 0; i < 3; i++) d[i] = g.points[0][i] - want[i];
+        for (j = 1; j < ctx->K && w0 > 0; j++) {
+            const float w = falloff_weight(&ctx->edit_desc, j), f = w >= w0 ? 1.0f : w / w0;
+            for (i = 0; i < 3; i++) g.points[j][i] += f * d[i];
+        }
+    }
     if ((r = hair__gc_validate(ctx, &g, ctx->K, "hair_edit_apply")) != HAIR_OK) return r;
+    if (ctx->edit_desc.move_root) {
+        hair__touch(ctx, ctx->edit_slot);
+        hair__move_contour(ctx, ctx->edit_slot, uv);
+    }
     commit(ctx, ctx->edit_slot, &g, ctx->edit_desc.move_root);
     return HAIR_OK;
 }
@@ -408,6 +469,20 @@ hair_result hair_cluster_bind(const hair_ctx *ctx, hair_cluster c, const float p
     if (s == HAIR__NONE) return HAIR_E_HANDLE;
     if (!hair__finite_n(p, 3)) return HAIR_E_ARGUMENT;
     hair__bind_point(ctx, s, NULL, p, &b);
+    {
+        /* under curls (curl.c) p is a curled point: undo the curls at the
+         * t found, bind again, until t settles (the curls turn about axes
+         * near the cluster's, so t moves little) */
+        uint32_t levels[HAIR_MAX_DEPTH], iter;
+        if (hair__curl_chain(ctx, s, 1, levels))
+            for (iter = 0; iter < 8; iter++) {
+                float q[3], t0 = b.t;
+                memcpy(q, p, sizeof q);
+                hair__curl_base_point(ctx, s, b.t, 1, q);
+                hair__bind_point(ctx, s, NULL, q, &b);
+                if (b.t - t0 < 1e-6f && t0 - b.t < 1e-6f) break;
+            }
+    }
     if (r) *r = b.r;
     if (theta) *theta = b.theta;
     if (t) *t = b.t;
@@ -427,10 +502,10 @@ void hair_curl_desc_init(hair_curl_desc *d)
 hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_desc *desc)
 {
     hair_curl_desc d;
-    hair_gc g;
-    uint32_t slot, k;
+    hair__curl cu;
+    uint32_t slot;
     hair_result r;
-    const uint32_t K = ctx ? ctx->K : 0;
+    float rate, limit;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_curl")) != HAIR_OK) return r;
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
@@ -445,29 +520,45 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: ramp = %g must be in [0, 1)", (double)d.ramp);
     if (!hair__finite(d.radius) || d.radius < 0 || d.radius > 1e3f)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_curl: radius = %g must be in [0, 1e3] cm", (double)d.radius);
-    g = ctx->gcs[slot];
-    for (k = 0; k < K; k++) {
-        float t = (float)k / (float)(K - 1), s = (t - d.ramp) / (1.0f - d.ramp);
-        g.twist[k] = d.phase + HAIR__TWO_PI * d.turns * (s > 0 ? s : 0.0f);
+    memset(&cu, 0, sizeof cu);
+    if (d.turns != 0 || d.radius > 0) { /* else no curl: every field 0 */
+        cu.turns = d.turns;
+        cu.phase = d.phase;
+        cu.ramp = d.ramp;
+        cu.radius = d.radius;
     }
-    if (d.radius > 0) {
-        /* a helix around the former skeleton, for clusters too thin to
-         * show a curl by their strands' twist alone */
-        float scratch[HAIR__FRAMES_MAX_FLOATS];
-        const float *frames = hair__frames_get(ctx, slot, scratch);
-        for (k = 1; k < K; k++) {
-            float f[12], sw, cw;
-            int i;
-            hair__curve_frame(&ctx->gcs[slot].points[0][0], frames, K, (float)k / (float)(K - 1), f, f + 3, f + 6, f + 9);
-            hair__sincos(g.twist[k], &sw, &cw);
-            for (i = 0; i < 3; i++) g.points[k][i] = f[i] + d.radius * (cw * f[6 + i] + sw * f[9 + i]);
-        }
-    }
-    if ((r = hair__gc_validate(ctx, &g, K, "hair_cluster_curl")) != HAIR_OK) return r;
+    /* the strands sample every turn they carry: the turns per unit of t
+     * of this curl and of the others on the branch must fit their segments */
+    rate = hair__curl_branch_rate(ctx, slot, &cu);
+    limit = (float)ctx->strands.segments / HAIR__CURL_SEGMENTS_PER_TURN;
+    if (rate > limit)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                          "hair_cluster_curl: turns = %g winds the strands of cluster 0x%x's branch %g turns per unit of length, more than their %u "
+                          "segments hold (%g at %d segments a turn): raise hair_strand_desc.segments to %u or more",
+                          (double)d.turns, c.id, (double)rate, ctx->strands.segments, (double)limit, HAIR__CURL_SEGMENTS_PER_TURN,
+                          (unsigned)(rate * HAIR__CURL_SEGMENTS_PER_TURN + 0.999f));
+    if (!memcmp(&cu, &ctx->nodes[slot].curl, sizeof cu)) return HAIR_OK;
     hair__journal_open(ctx, 0);
-    bind_followers(ctx, slot);
-    commit(ctx, slot, &g, 0);
+    hair__touch(ctx, slot);
+    ctx->nodes[slot].curl = cu;
     hair__journal_close(ctx);
+    hair__mark_subtree_dirty(ctx, slot);
+    return HAIR_OK;
+}
+
+hair_result hair_cluster_get_curl(const hair_ctx *ctx, hair_cluster c, hair_curl_desc *out)
+{
+    uint32_t s = hair__slot_of(ctx, c);
+    const hair__curl *cu;
+    if (!out) return HAIR_E_ARGUMENT;
+    hair_curl_desc_init(out);
+    out->turns = 0;
+    if (s == HAIR__NONE) return HAIR_E_HANDLE;
+    cu = &ctx->nodes[s].curl;
+    out->turns = cu->turns;
+    out->phase = cu->phase;
+    out->ramp = cu->ramp;
+    out->radius = cu->radius;
     return HAIR_OK;
 }
 

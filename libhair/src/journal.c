@@ -148,19 +148,20 @@ static void swap_scalars(hair_ctx *ctx, hair__scalars *s)
         if (ctx->strands.count != s->strands.count || ctx->strands.sampling != s->strands.sampling) ctx->roots_dirty = 1;
         ctx->strands = s->strands;
         ctx->owners_dirty = 1;
+        ctx->owners_full = 1; /* every strand's shape depends on them */
     }
     *s = cur;
 }
 
-/* The parts of a node that are model state (not the strand range, the
- * dirty flags or the journal's stamp). */
+/* The parts of a node that are model state, its curl included (not the
+ * strand range, the dirty flags or the journal's stamp). */
 static int same_node(const hair__node *a, const hair__node *b)
 {
     return a->generation == b->generation && (a->flags & HAIR__NODE_ALIVE) == (b->flags & HAIR__NODE_ALIVE) && a->parent == b->parent &&
            a->first_child == b->first_child && a->next_sibling == b->next_sibling && a->prev_sibling == b->prev_sibling &&
            a->depth == b->depth && a->children == b->children && a->temp_binder == b->temp_binder && a->has_color == b->has_color &&
            !memcmp(a->color, b->color, sizeof a->color) && !memcmp(a->name, b->name, sizeof a->name) &&
-           !memcmp(&a->frizz, &b->frizz, sizeof a->frizz);
+           !memcmp(&a->curl, &b->curl, sizeof a->curl) && !memcmp(&a->frizz, &b->frizz, sizeof a->frizz);
 }
 
 static hair__record *record_at(hair_ctx *ctx, size_t offset)
@@ -338,7 +339,7 @@ void hair__journal_discard(hair_ctx *ctx)
 }
 
 /* The strands below a restored cluster are made again too: what a cluster
- * gives its whole sub-tree (its frizz, frizz.c) changes theirs without
+ * gives its whole sub-tree (its curl, curl.c; its frizz, frizz.c) changes theirs without
  * their slots being in the record. Clears the restored marks. */
 static void mark_restored_subtrees(hair_ctx *ctx)
 {
@@ -358,7 +359,7 @@ static void mark_restored_subtrees(hair_ctx *ctx)
 /* Swaps a record's images and scalars with the model (undo or redo). */
 static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
 {
-    const size_t img = image_bytes(ctx->K);
+    const size_t img = image_bytes(ctx->K), contour_at = 4 + sizeof(hair__node) + sizeof(float) * gc_floats(ctx->K);
     unsigned char *first = (unsigned char *)(r + 1);
     uint32_t i;
     for (i = 0; i < r->count; i++) {
@@ -379,6 +380,9 @@ static void apply_record(hair_ctx *ctx, hair__record *r, int undo)
             ctx->nodes[slot].flags |= HAIR__NODE_DIRTY | HAIR__NODE_RESTORED;
             hair__gc_frames(ctx, slot);
         }
+        /* a scalp contour moved back (an edit that moved roots, a contour
+         * edit): the strands' owners are found again */
+        if (memcmp(first + (size_t)i * img + contour_at, &ctx->scalp_contours[slot], sizeof(hair__scalp_contour))) ctx->owners_dirty = 1;
     }
     mark_restored_subtrees(ctx);
     if (r->flags & HAIR__REC_TOPOLOGY) ctx->owners_dirty = 1;

@@ -148,16 +148,19 @@ static hair_result flick_ends(hair_ctx *ctx, const hair__head *h)
 }
 
 /* Curly: every root, then every middle cluster, curled, so children
- * spiral around their parent's axis at two scales. */
+ * spiral around their parent's axis at two scales. A branch winds up to
+ * 2.5 / 0.85 + 5 / 0.75 = 9.6 turns per unit of length, which 40 segments
+ * draw; fewer segments loosen every curl in proportion. */
 static hair_result finish_curly(hair_ctx *ctx)
 {
+    const float loosen = hair__style_loosen(ctx, 2.5f / 0.85f + 5.0f / 0.75f);
     uint32_t depth, s;
     hair_result r;
     for (depth = 0; depth < 2; depth++)
         for (s = 0; s < ctx->desc.max_clusters; s++) {
             if (!(ctx->nodes[s].flags & HAIR__NODE_ALIVE) || ctx->nodes[s].depth != depth) continue;
-            r = depth == 0 ? hair__style_curl(ctx, hair__handle_of(ctx, s), 1.5f + hair__rng_unit(&ctx->rng), 0.15f, 0)
-                           : hair__style_curl(ctx, hair__handle_of(ctx, s), 3.0f + 2.0f * hair__rng_unit(&ctx->rng), 0.25f, 0);
+            r = depth == 0 ? hair__style_curl(ctx, hair__handle_of(ctx, s), loosen * (1.5f + hair__rng_unit(&ctx->rng)), 0.15f, 0)
+                           : hair__style_curl(ctx, hair__handle_of(ctx, s), loosen * (3.0f + 2.0f * hair__rng_unit(&ctx->rng)), 0.25f, 0);
             if (r) return r;
         }
     return HAIR_OK;

@@ -92,13 +92,25 @@ if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/galle
 else
     bad "gallery styles load"
 fi
+# scalp contours placed and reshaped by hand: moved, dragged (one undo step),
+# drawn anew, the rectangle and lasso selections of the scalp panel
+sed "s#OUT#$out#g" tests/demo/contour.script > "$out/contour.script"
+if log=$(timeout 60 xvfb-run -a -s "-screen 0 1280x1024x24" "$demo" --script "$out/contour.script" --size 1200x900 2>&1) && [ -s "$out/tiling.png" ]; then
+    ok "scalp contours drawn as a tiling, moved, dragged, drawn anew; rectangle and lasso picks (tests/demo/contour.script)"
+else
+    bad "scalp contour script"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+printf 'new\nroot-outline 0.3 0.2 0.7 0.2 0.7 0.4 0.3 0.4\nselect root 0\ncontour 0 -0.25\n' > "$out/offscalp.script"
+fails_with "a contour moved off the scalp is refused, naming the point" "$out/offscalp.script" "leaves the scalp"
 # import as editable hair: strands of another tool (here a style's own,
 # as cyHair) fitted a slice per frame; Cancel leaves the model as it was
 # (byte-identical when saved); the fitted model is then edited, undone,
-# coloured by fit error, saved and opened like any other
+# coloured by fit error, saved and opened like any other (the curly style at
+# 40 segments: fewer cannot draw its curls, and the strands are refused)
 cat > "$out/fit.script" <<EOF
 load builtin:curly
-strands 1200 16
+strands 1200 40
 export $out/fit-input.hair
 save $out/before-fit.hairmodel
 fit-start $out/fit-input.hair 1 0 0
@@ -172,7 +184,7 @@ fails_with "an unknown built-in style fails the run, naming the styles" "$out/no
 # undo step each, bit for bit; a pen stroke in brush mode (tests/demo/brush.script)
 sed "s#OUT#$out#g" tests/demo/brush.script > "$out/brush.script"
 if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/brush.script" 2>&1); then
-    ok "brush session runs (comb, length, cut, puff, smooth, clump, frizz, a cut along a line, the pen in brush mode)"
+    ok "brush session runs (comb, length, cut, puff, a comb sliding roots, smooth, clump, frizz, a cut along a line, the pen in brush mode)"
 else
     bad "brush session runs"
     printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
@@ -181,7 +193,7 @@ for t in comb length cut puff clump frizz; do
     shots "$out/brush-head.exr" "$out/brush-before.exr" "$out/brush-$t.exr" "$out/brush-before.exr" "the $t brush"
 done
 shots "$out/brush-head.exr" "$out/brush-kinked.exr" "$out/brush-smooth.exr" "$out/brush-smooth-undo.exr" "the smooth brush"
-for t in comb length cut puff clump frizz line pen; do
+for t in comb length cut puff root clump frizz line pen; do
     if [ -s "$out/brush-before.hairmodel" ] && cmp -s "$out/brush-before.hairmodel" "$out/brush-$t-undo.hairmodel"; then
         ok "one undo after the $t stroke restores the model bit for bit"
     else
@@ -198,6 +210,7 @@ differ() { # NAME A B: two models that must not be the same
 }
 differ "a cut along a line drawn in the view changes the model" brush-line.hairmodel brush-before.hairmodel
 differ "the pen's stroke in brush mode changes the model" brush-pen.hairmodel brush-before.hairmodel
+differ "a comb whose roots slide over the scalp changes the model" brush-root.hairmodel brush-before.hairmodel
 differ "frizz is saved with the model" brush-frizz.hairmodel brush-before.hairmodel
 printf 'load builtin:default\nbrush perm 0 40 1 10 10 20 20 4\n' > "$out/badbrush.script"
 fails_with "an unknown brush tool fails the run, naming the tools" "$out/badbrush.script" "brush perm: no such tool (comb, length"

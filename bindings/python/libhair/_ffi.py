@@ -88,6 +88,7 @@ HAIR_STRUCT_FRIZZ = 51
 HAIR_STRUCT_BRUSH_DESC = 52
 HAIR_STRUCT_BRUSH_SAMPLE = 53
 HAIR_STRUCT_BRUSH_STATE = 54
+HAIR_STRUCT_CONTOUR_EDIT = 55
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
@@ -315,6 +316,15 @@ class hair_cluster_info(Structure):
         ("children", c_uint32),
         ("first_strand", c_uint32),
         ("strand_count", c_uint32),
+    ]
+
+
+class hair_contour_edit(Structure):
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("translate", c_float * 2),
+        ("scale", c_float),
+        ("rotate", c_float),
     ]
 
 
@@ -765,6 +775,7 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_root_desc": (HAIR_STRUCT_ROOT_DESC, hair_root_desc),
     "hair_subdivide_desc": (HAIR_STRUCT_SUBDIVIDE_DESC, hair_subdivide_desc),
     "hair_cluster_info": (HAIR_STRUCT_CLUSTER_INFO, hair_cluster_info),
+    "hair_contour_edit": (HAIR_STRUCT_CONTOUR_EDIT, hair_contour_edit),
     "hair_strand_desc": (HAIR_STRUCT_STRAND_DESC, hair_strand_desc),
     "hair_strands_view": (HAIR_STRUCT_STRANDS_VIEW, hair_strands_view),
     "hair_strand_info": (HAIR_STRUCT_STRAND_INFO, hair_strand_info),
@@ -852,6 +863,9 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_cluster_get_gc", c_int32, [c_void_p, hair_cluster, POINTER(hair_gc)]),
     ("hair_cluster_set_gc", c_int32, [c_void_p, hair_cluster, POINTER(hair_gc)]),
     ("hair_cluster_get_scalp_contour", c_int32, [c_void_p, hair_cluster, POINTER(hair_scalp_contour)]),
+    ("hair_contour_edit_init", None, [POINTER(hair_contour_edit)]),
+    ("hair_cluster_edit_contour", c_int32, [c_void_p, hair_cluster, POINTER(hair_contour_edit)]),
+    ("hair_cluster_set_scalp_contour", c_int32, [c_void_p, hair_cluster, POINTER(hair_scalp_contour)]),
     ("hair_cluster_eval", c_int32, [c_void_p, hair_cluster, c_float, c_float, c_float, POINTER(c_float)]),
     ("hair_cluster_eval_frame", c_int32, [c_void_p, hair_cluster, c_float, POINTER(c_float)]),
     ("hair_cluster_closest_point", c_int32, [c_void_p, hair_cluster, POINTER(c_float), POINTER(c_float), POINTER(c_float)]),
@@ -898,6 +912,7 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ]),
     ("hair_curl_desc_init", None, [POINTER(hair_curl_desc)]),
     ("hair_cluster_curl", c_int32, [c_void_p, hair_cluster, POINTER(hair_curl_desc)]),
+    ("hair_cluster_get_curl", c_int32, [c_void_p, hair_cluster, POINTER(hair_curl_desc)]),
     ("hair_cluster_bind_temporary", c_int32, [c_void_p, hair_cluster, POINTER(hair_cluster), c_uint32]),
     ("hair_cluster_release_temporary", c_int32, [c_void_p, hair_cluster]),
     ("hair_cluster_temporary_binder", hair_cluster, [c_void_p, hair_cluster]),
@@ -1129,6 +1144,8 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_cluster_delete": "hair_ctx",
     "hair_cluster_delete_children": "hair_ctx",
     "hair_cluster_set_gc": "hair_ctx",
+    "hair_cluster_edit_contour": "hair_ctx",
+    "hair_cluster_set_scalp_contour": "hair_ctx",
     "hair_cluster_set_name": "hair_ctx",
     "hair_cluster_set_color": "hair_ctx",
     "hair_strands_configure": "hair_ctx",
