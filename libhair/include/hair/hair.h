@@ -2074,18 +2074,19 @@ typedef struct hair_fit_desc {
                                   default 8, 1..65536 */
     uint32_t roots;            /* root clusters; 0 = the cube root of the strand count
                                   (10..30 for a full head of guides), 1..64 */
-    uint32_t children;         /* clusters one split makes; default 4, 2..64 */
+    uint32_t children;         /* clusters one split makes; default 2, 2..64 */
     uint32_t min_depth;        /* clusters are split down to this depth where the
                                   strands and the leaf budget allow, whatever their
                                   error (root clusters stay handles); default 2, 0..16 */
-    uint32_t scalp_grid;       /* control points a side of the scalp; 0 = 16, or 32
-                                  for roots around more than 100 degrees of
-                                  their sphere; 4..HAIR_MAX_SCALP_GRID */
+    uint32_t scalp_grid;       /* control points a side of the scalp; 0 =
+                                  HAIR_MAX_SCALP_GRID (32); 4..HAIR_MAX_SCALP_GRID */
     float tolerance;           /* cm: a cluster whose strands' mean error is below
                                   this (and none above 4x it) is not split;
                                   0 = 1% of the mean strand length */
     float max_root_distance;   /* cm: strands whose root lies farther from the scalp
-                                  are left out; 0 = 10% of the median strand length */
+                                  are left out (HAIR_FIT_FAR_FROM_SCALP); 0 = none:
+                                  every root is kept, moved onto the scalp, its
+                                  distance reported */
     uint64_t seed;             /* of the clustering's random choices; default 1 */
 } hair_fit_desc;
 
@@ -2133,7 +2134,9 @@ typedef struct hair_fit_report {
                                   mean errors, the largest vertex distance of any */
     float mean_rel, p95_rel, max_rel; /* the same divided by mean_length */
     float root_distance_mean, root_distance_max; /* cm, of the fitted strands */
-    uint32_t reserved;
+    uint32_t far_roots;        /* fitted strands whose root lay farther than 10% of
+                                  the median strand length from the scalp: moved
+                                  onto it, the move part of their error */
     hair_fit_strand *strand_reports;   /* optional, strands entries */
     hair_fit_cluster *cluster_reports; /* optional, cluster_reports_cap entries */
     uint32_t cluster_reports_cap;
