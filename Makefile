@@ -58,7 +58,7 @@ DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dr
 DEB_PACKAGES += libhidapi-dev
 
 .PHONY: all lib tools demo run install uninstall check test test-core test-demo bench bench-python bench-demo \
-        fuzz tables render-references deps pydeps help clean FORCE
+        fuzz tables render-references pictures deps pydeps help clean FORCE
 
 all: lib
 
@@ -85,6 +85,7 @@ help:
 	@echo "  make uninstall  remove what install put there"
 	@echo "  make tables     regenerate libhair/src/trig_tables.inc"
 	@echo "  make render-references  rewrite the regression pictures in tests/data/render (the tests only read them)"
+	@echo "  make pictures   redraw the README's pictures in docs/images with build/hair render (gallery, Figure 1, edits, lights)"
 	@echo "  make deps       install missing Debian packages ($(DEB_PACKAGES))"
 	@echo "  make pydeps     install numpy, pytest (and usd-core, optional) with pip for $(PYTHON) when they are missing"
 	@echo "  pip install ./bindings/python   the Python package libhair (builds libhair.so into it)"
@@ -179,7 +180,7 @@ TOOLS_HDR := $(wildcard tools/hair/*.h) $(COMMON_HDR)
 tools: deps $(BUILD)/hair
 
 $(BUILD)/hair: $(TOOLS_SRC) $(TOOLS_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ $(TOOLS_SRC) $(BUILD)/libhair.a $(IMAGE_LIBS)
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ $(TOOLS_SRC) $(BUILD)/libhair.a $(IMAGE_LIBS) -pthread
 
 # ---- the sculpting demo (demo/) --------------------------------------------
 # C99 + GLFW 3 + libepoxy + OpenGL 2.1; Dear ImGui (Debian's libimgui, which
@@ -247,7 +248,8 @@ bench-demo: deps $(BUILD)/hair-demo
 # tests/run-all.sh runs groups of suites (library, tools, bindings, install,
 # demo) and prints the closing line "N passed, N failed, N skipped".
 
-TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c tests/render_pictures.c $(API_SEQ_SRC)
+TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c tests/render_pictures.c \
+            tests/raster_reference.c $(API_SEQ_SRC)
 TEST_HDR := $(wildcard tests/*.h) tests/fuzz/api_sequence.h
 
 $(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
@@ -273,6 +275,11 @@ $(BUILD)/tsan/update-threads: tests/tsan/update_threads.c $(LIB_SRC) $(LIB_HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(APP_CFLAGS) -O1 -g $(LIB_FP) -fsanitize=thread $(LDFLAGS) -o $@ tests/tsan/update_threads.c $(LIB_SRC) -lpthread
 
+# A preview's tiles drawn on 4 threads, under ThreadSanitizer.
+$(BUILD)/tsan/raster-tiles: tests/tsan/raster_tiles.c $(LIB_SRC) $(LIB_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(APP_CFLAGS) -O1 -g $(LIB_FP) -fsanitize=thread $(LDFLAGS) -o $@ tests/tsan/raster_tiles.c $(LIB_SRC) -lpthread
+
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 	$(CC) $(BASE_CFLAGS) -O2 $(LDFLAGS) -o $@ $< $(BUILD)/libhair.a
 
@@ -285,14 +292,22 @@ $(BUILD)/demo/compare-shots: tests/demo/compare_shots.c $(COMMON_IMAGE) $(COMMON
 
 # The regression pictures the render tests compare against; written only
 # here, on purpose, in a commit that says why the new pictures are right.
+# --check compares a build with them (tests/check-picture-mutations.sh).
 $(BUILD)/gen-render-references: tests/gen_render_references.c tests/render_pictures.c tests/render_pictures.h $(BUILD)/libhair.a
 	$(CC) $(APP_CFLAGS) -Itests $(LDFLAGS) -o $@ tests/gen_render_references.c tests/render_pictures.c $(BUILD)/libhair.a -lm
 
 render-references: $(BUILD)/gen-render-references
 	$(BUILD)/gen-render-references tests/data/render
 
-CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic \
-                 $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair $(BUILD)/tools-tests
+# The README's pictures in docs/images, drawn by `hair render` (the list is
+# in tools/gen/make_pictures.sh); checked in, and compared with fresh ones by
+# the bindings' test_pictures.py.
+pictures: pydeps $(BUILD)/hair $(BUILD)/libhair.so
+	PYTHON="$(PYTHON)" sh tools/gen/make_pictures.sh $(BUILD) docs/images
+
+CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/tsan/raster-tiles \
+                 $(BUILD)/example-basic $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair \
+                 $(BUILD)/tools-tests $(BUILD)/gen-render-references
 # The demo's device layer (demo/devices): its tests (tests/devices, the
 # fixtures in tests/data/devices), plain and under ASan+UBSan, and a bounded
 # slice of each device fuzz target (its seeds and 20,000 fixed mutations,
@@ -315,7 +330,7 @@ $(BUILD)/fuzz-slice/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/slice_main.c tests/fu
 
 DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/device-tests $(BUILD)/asan/device-tests \
                  $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ))
-RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
+RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" LIB_CFLAGS="$(LIB_CFLAGS)" sh tests/run-all.sh
 
 check: $(CORE_PROGRAMS)
 	@$(RUN_TESTS) library tools bindings
@@ -331,8 +346,9 @@ test: deps pydeps $(CORE_PROGRAMS) $(DEMO_PROGRAMS)
 
 # ---- bench ----------------------------------------------------------------
 
-$(BUILD)/hair-bench: bench/bench.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
+# (the preview's draw beside tests/raster_reference.c's renderers)
+$(BUILD)/hair-bench: bench/bench.c $(COMMON_TIMING) $(COMMON_HDR) tests/raster_reference.c tests/raster_reference.h $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) -Itests $(LDFLAGS) -o $@ bench/bench.c tests/raster_reference.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread -lm
 
 # CPT build, lookup and avoidance figures (paper §5.4)
 $(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a

@@ -18,10 +18,19 @@
  *                 root cluster with its descendants, and all root clusters
  *                 through one binder
  * edit_begin      binding the followers when a drag starts
+ * shade, visibility_order, opacity_shadow_maps
+ *                 the preview's passes on the Table 1 load (paper §6)
+ * preview_draw    the strands of the Table 1 load drawn at 512 x 512 on one
+ *                 thread (bin + tiles), beside the Wu lines of the renderer
+ *                 before in the same run; preview_draw_threads the tiles on
+ *                 every core (and whether the picture is bit for bit the
+ *                 one thread's); preview_rms the picture against the 4 x 4-
+ *                 supersampled reference
  */
 #define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
 #include "../common/timing.h"
+#include "raster_reference.h"
 
 #include <pthread.h>
 #include <sched.h>
@@ -55,10 +64,13 @@ static void must(hair_ctx *ctx, hair_result r, const char *what)
 
 /* ---- a persistent worker pool, as an engine's job system would have ---- */
 
+/* Worker `index` of `threads` does its share of a job. */
+typedef void (*pool_job)(void *arg, int index, int threads);
+
 typedef struct pool {
-    hair_ctx *ctx;
+    pool_job job;
+    void *arg;
     int threads;
-    uint32_t count;
     pthread_barrier_t start, done;
     pthread_t th[16];
     int quit;
@@ -88,20 +100,16 @@ static void *worker(void *a)
     pool *p = w->p;
     pin_to_cpu(w->index);
     for (;;) {
-        uint32_t first, end;
         pthread_barrier_wait(&p->start);
         if (p->quit) return NULL;
-        first = (uint32_t)((uint64_t)p->count * (uint64_t)w->index / (uint64_t)p->threads);
-        end = (uint32_t)((uint64_t)p->count * (uint64_t)(w->index + 1) / (uint64_t)p->threads);
-        if (hair_update_range(p->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
+        p->job(p->arg, w->index, p->threads);
         pthread_barrier_wait(&p->done);
     }
 }
 
-static void pool_start(pool *p, hair_ctx *ctx, int threads)
+static void pool_start(pool *p, int threads)
 {
     int i;
-    p->ctx = ctx;
     p->threads = threads;
     p->quit = 0;
     pthread_barrier_init(&p->start, NULL, (unsigned)threads + 1);
@@ -111,6 +119,15 @@ static void pool_start(pool *p, hair_ctx *ctx, int threads)
         args[i].index = i;
         pthread_create(&p->th[i], NULL, worker, &args[i]);
     }
+}
+
+/* The job on every worker; returns when all are done. */
+static void pool_run(pool *p, pool_job job, void *arg)
+{
+    p->job = job;
+    p->arg = arg;
+    pthread_barrier_wait(&p->start);
+    pthread_barrier_wait(&p->done);
 }
 
 static void pool_stop(pool *p)
@@ -123,6 +140,20 @@ static void pool_stop(pool *p)
     pthread_barrier_destroy(&p->done);
 }
 
+/* The update's ranges: worker i of n takes the i-th n-th of the strands. */
+typedef struct update_job {
+    hair_ctx *ctx;
+    uint32_t count;
+} update_job;
+
+static void update_share(void *arg, int index, int threads)
+{
+    const update_job *u = (const update_job *)arg;
+    const uint32_t first = (uint32_t)((uint64_t)u->count * (uint64_t)index / (uint64_t)threads);
+    const uint32_t end = (uint32_t)((uint64_t)u->count * (uint64_t)(index + 1) / (uint64_t)threads);
+    if (hair_update_range(u->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
+}
+
 /* hair_update on the pool's threads (or the calling one without a pool);
  * returns the seconds prepare took. */
 static double update_on(hair_ctx *ctx, pool *p)
@@ -132,9 +163,10 @@ static double update_on(hair_ctx *ctx, pool *p)
     must(ctx, hair_update_prepare(ctx, &n), "prepare");
     t1 = timing_now();
     if (p) {
-        p->count = n;
-        pthread_barrier_wait(&p->start);
-        pthread_barrier_wait(&p->done);
+        update_job u;
+        u.ctx = ctx;
+        u.count = n;
+        pool_run(p, update_share, &u);
     } else {
         must(ctx, hair_update_range(ctx, 0, n), "update_range");
     }
@@ -178,7 +210,7 @@ static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
     pool p;
     int i;
     hair_model_get_stats(ctx, &st);
-    if (threads > 1) pool_start(&p, ctx, threads);
+    if (threads > 1) pool_start(&p, threads);
     full_update(ctx, threads > 1 ? &p : NULL, NULL); /* warm caches */
     for (i = 0; i < runs; i++) t[i] = full_update(ctx, threads > 1 ? &p : NULL, &prep[i]);
     if (threads > 1) pool_stop(&p);
@@ -337,7 +369,7 @@ static void bench_edits(hair_ctx *ctx, int runs)
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
     for (threads = 1; threads <= 2; threads++) {
         pool *pp = threads > 1 ? &p : NULL;
-        if (pp) pool_start(pp, ctx, threads);
+        if (pp) pool_start(pp, threads);
         bench_edit(ctx, binder, "root_with_descendants", pp, runs);
         must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
         bench_edit(ctx, binder, "all_roots_through_binder", pp, runs);
@@ -361,6 +393,95 @@ static double preview_pass(hair_raster *r, const hair_camera *cam, const hair_ct
     return timing_now() - t0;
 }
 
+/* The tiles of a raster on the pool, as an engine's job system would draw
+ * them: worker i of n draws every n-th tile from the i-th. */
+typedef struct tiles_job {
+    hair_raster *r;
+    uint32_t tiles;
+} tiles_job;
+
+static void tiles_share(void *arg, int index, int threads)
+{
+    const tiles_job *j = (const tiles_job *)arg;
+    uint32_t t;
+    for (t = (uint32_t)index; t < j->tiles; t += (uint32_t)threads)
+        if (hair_raster_draw_tiles(j->r, t, 1) != HAIR_OK) fprintf(stderr, "hair-bench: draw_tiles failed\n");
+}
+
+/* The preview's draw pass three ways in one run: Wu's lines of the
+ * renderer before (tests/raster_reference.c), the tiled draw on one
+ * thread (bin + tiles, as hair_preview_render), and its tiles on `threads`
+ * workers; and the picture against the 4 x 4-supersampled reference. */
+static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera *cam, hair_preview_desc *pd, void *scratch,
+                               size_t scratch_bytes, int runs, int threads)
+{
+    const size_t px = 512 * 512;
+    hair_strands_view v;
+    hair_shade_desc sd;
+    pool tp;
+    tiles_job tj;
+    float *rgb, *old, *mt, *ref, *depth, dir[3];
+    uint32_t *order, count = 0, tiles = 0, i;
+    void *sort;
+    double t_old[64], t_one[64], t_bin[64], t_mt[64], rms, old_rms;
+    int k, identical = 1;
+    hair_strands_get_view(ctx, &v);
+    rgb = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
+    order = malloc(sizeof(uint32_t) * v.strand_count * v.vertices_per_strand);
+    old = malloc(sizeof(float) * 4 * px);
+    mt = malloc(sizeof(float) * 4 * px);
+    ref = malloc(sizeof(float) * 4 * px);
+    depth = malloc(sizeof(float) * px);
+    sort = malloc(hair_order_scratch_size(pd->order_bins));
+    if (!rgb || !order || !old || !mt || !ref || !depth || !sort) exit(1);
+    /* the colours and order the preview's scratch holds, for the old draw */
+    hair_shade_desc_init(&sd);
+    memcpy(sd.eye, cam->eye, sizeof sd.eye);
+    must(ctx, hair_shade(ctx, &sd, rgb, 3 * v.strand_count * v.vertices_per_strand), "shade");
+    for (k = 0; k < 3; k++) dir[k] = cam->target[k] - cam->eye[k];
+    must(ctx, hair_order_segments(ctx, cam->eye, dir, pd->order_bins, pd->lod, order, v.strand_count * v.vertices_per_strand, &count, sort,
+                                  hair_order_scratch_size(pd->order_bins)), "order");
+    pd->shadow = NULL; /* the draw pass alone: the scratch's colours without shadows */
+    preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_SHADE | HAIR_PREVIEW_ORDER, scratch, scratch_bytes, NULL);
+    for (i = 0; i < px; i++) depth[i] = 3.4e38f;
+    pool_start(&tp, threads);
+    for (k = 0; k < runs; k++) {
+        double t0;
+        for (i = 0; i < px; i++) memcpy(old + 4 * i, pd->background, sizeof(float) * 4);
+        t0 = timing_now();
+        reference_wu(old, depth, 512, 512, cam, &v, rgb, order, count, pd->lod);
+        t_old[k] = timing_now() - t0;
+        t_one[k] = preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
+        memcpy(ref, hair_raster_pixels(r), sizeof(float) * 4 * px);
+        t0 = timing_now();
+        pd->passes = HAIR_PREVIEW_DRAW;
+        if (hair_preview_begin(r, cam, ctx, pd, scratch, scratch_bytes, NULL, &tiles) != HAIR_OK) exit(1);
+        t_bin[k] = timing_now() - t0;
+        tj.r = r;
+        tj.tiles = tiles;
+        pool_run(&tp, tiles_share, &tj);
+        t_mt[k] = timing_now() - t0;
+        identical &= !memcmp(ref, hair_raster_pixels(r), sizeof(float) * 4 * px);
+    }
+    pool_stop(&tp);
+    memcpy(mt, hair_raster_pixels(r), sizeof(float) * 4 * px);
+    for (i = 0; i < px; i++) memcpy(ref + 4 * i, pd->background, sizeof(float) * 4);
+    reference_supersampled(ref, depth, 512, 512, cam, &v, rgb, order, count, pd->lod);
+    rms = reference_rms(mt, ref, 512, 512);
+    old_rms = reference_rms(old, ref, 512, 512);
+    printf("{\"bench\":\"preview_draw\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,"
+           "\"bin_median_ms\":%.3f,\"old_wu_median_ms\":%.3f,\"speedup_vs_old\":%.2f,\"target_ms\":20}\n",
+           count, (double)pd->lod->alpha, runs, 1e3 * timing_median(t_one, runs), 1e3 * timing_min(t_one, runs), 1e3 * timing_median(t_bin, runs),
+           1e3 * timing_median(t_old, runs), timing_median(t_old, runs) / timing_median(t_one, runs));
+    printf("{\"bench\":\"preview_draw_threads\",\"threads\":%d,\"tiles\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"one_thread_median_ms\":%.3f,"
+           "\"speedup\":%.2f,\"bit_identical\":%s}\n",
+           threads, tiles, runs, 1e3 * timing_median(t_mt, runs), 1e3 * timing_min(t_mt, runs), 1e3 * timing_median(t_one, runs),
+           timing_median(t_one, runs) / timing_median(t_mt, runs), identical ? "true" : "false");
+    printf("{\"bench\":\"preview_rms\",\"width\":512,\"height\":512,\"reference\":\"4x4 supersampled\",\"rms\":%.5f,\"old_wu_rms\":%.5f}\n", rms,
+           old_rms);
+    free(rgb); free(order); free(old); free(mt); free(ref); free(depth); free(sort);
+}
+
 static void bench_render(hair_ctx *ctx, int runs)
 {
     hair_strands_view v;
@@ -370,10 +491,11 @@ static void bench_render(hair_ctx *ctx, int runs)
     hair_camera cam;
     hair_raster *r;
     const float bg[4] = {0, 0, 0, 0};
-    double ts[64], to[64], tb[64], tt[64], tr[64];
+    double ts[64], to[64], tb[64], tt[64];
     void *shadow_mem, *scratch, *raster_mem;
     uint32_t count = 0;
     size_t nv, scratch_bytes;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
     int i;
     hair_strands_get_view(ctx, &v);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
@@ -400,12 +522,11 @@ static void bench_render(hair_ctx *ctx, int runs)
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
         must(ctx, hair_update(ctx), "update");
         t0 = timing_now();
-        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "shadow_build");
+        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir, pd.lod), "shadow_build");
         tb[i] = timing_now() - t0;
         tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
         ts[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADE, scratch, scratch_bytes, NULL);
         to[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_ORDER, scratch, scratch_bytes, &count);
-        tr[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
     }
     printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",
            nv, runs, 1e3 * timing_median(ts, runs), 1e3 * timing_min(ts, runs), 1.2 / timing_median(ts, runs));
@@ -415,8 +536,7 @@ static void bench_render(hair_ctx *ctx, int runs)
            "\"total_median_ms\":%.3f,\"target_ms\":15,\"paper_ms\":5880,\"ratio_to_paper\":%.0f}\n",
            nv, runs, 1e3 * timing_median(tb, runs), 1e3 * timing_median(tt, runs), 1e3 * (timing_median(tb, runs) + timing_median(tt, runs)),
            5.88 / (timing_median(tb, runs) + timing_median(tt, runs)));
-    printf("{\"bench\":\"preview_render\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           count, (double)lod.alpha, runs, 1e3 * timing_median(tr, runs), 1e3 * timing_min(tr, runs));
+    bench_preview_draw(ctx, r, &cam, &pd, scratch, scratch_bytes, runs, cores > 1 ? (int)(cores < 16 ? cores : 16) : 2);
     free(shadow_mem);
     free(scratch);
     free(raster_mem);

@@ -89,6 +89,9 @@ int app_init(app *a, uint32_t max_strands)
     a->rs.segment_step = 1;
     a->rs.shadows = 1;
     a->rs.light[0] = 0.3f; a->rs.light[1] = 0.8f; a->rs.light[2] = 0.52f;
+    a->rs.light_color[0] = a->rs.light_color[1] = a->rs.light_color[2] = 1.0f;
+    a->rs.fill_dir[0] = -0.8f; a->rs.fill_dir[1] = 0.2f; a->rs.fill_dir[2] = 0.4f; /* from the other side, low */
+    a->rs.fill_color[0] = a->rs.fill_color[1] = 0.3f; a->rs.fill_color[2] = 0.36f;
     a->rs.color[0] = 0.36f; a->rs.color[1] = 0.22f; a->rs.color[2] = 0.12f;
     a->rs.show_hair = a->rs.show_head = a->rs.show_skeletons = a->rs.show_contours = a->rs.smooth = 1;
     a->rs.order_bins = 1024;

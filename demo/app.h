@@ -49,8 +49,12 @@ typedef struct render_settings {
     float alpha;           /* line opacity */
     int lod_strands;       /* 0 = all */
     int segment_step;      /* draw every n-th vertex */
-    int shadows;
-    float light[3];        /* toward the light */
+    int shadows;           /* opacity shadow maps, one set per light */
+    float light[3];        /* toward the key light */
+    float light_color[3];  /* its RGB intensity */
+    int fill;              /* a second, fill light */
+    float fill_dir[3];     /* toward it */
+    float fill_color[3];
     float color[3];        /* base hair colour */
     int vertex_arrays;     /* 0: immediate mode (the paper's path) */
     int show_hair, show_head, show_skeletons, show_contours, smooth;

@@ -2,10 +2,12 @@
  * The demo's OpenGL 2.1 renderer (paper §6): the head lit, then the strands
  * as GL_LINES with GL_LINE_SMOOTH and alpha blending, drawn far to near in
  * libhair's visibility order with depth writes off, coloured per vertex by
- * libhair's Kajiya-Kay shading times the opacity-shadow-map transmittance.
+ * libhair's Kajiya-Kay shading under a key and an optional fill light, each
+ * times the transmittance of its own opacity shadow maps.
  * Immediate mode (glBegin/glEnd, the paper's path) or vertex arrays. Each
- * stage is cached: shadows only when the strands or the light change,
- * shading and ordering when the strands or the view change. Overlays:
+ * stage is cached: shadows only when the strands, the level of detail or
+ * their light change, shading and ordering when the strands, the view or
+ * the lights change. Overlays:
  * skeletons (yellow), contours (green), the selected control points.
  */
 #define GLFW_INCLUDE_NONE
@@ -19,20 +21,36 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* One light's shadow maps and transmittance, rebuilt only when the
+ * strands, the level of detail or the light changed. */
+typedef struct light_shadow {
+    void *mem;
+    hair_shadow *maps;
+    float *trans;
+    size_t trans_cap;
+    int valid;
+    uint32_t serial;
+    float dir[3];
+    int lod_strands, lod_step;
+} light_shadow;
+
+#define KEY 0
+#define FILL 1
+
 typedef struct render_cache {
-    float *rgb, *trans;
+    float *rgb;
     uint32_t *order;
-    size_t rgb_cap, trans_cap, order_cap;
+    size_t rgb_cap, order_cap;
     void *scratch;
     size_t scratch_bytes;
-    void *shadow_mem;
-    hair_shadow *shadow;
+    light_shadow light[2]; /* KEY, FILL */
     uint32_t order_count;
     /* keys of what the caches were computed for */
-    int valid_shade, valid_trans, valid_order;
-    uint32_t serial_shade, serial_trans, serial_order;
-    float eye_shade[3], eye_order[3], light_trans[3], light_shade[3], color_shade[3];
-    int shadows_shade, lod_strands, lod_step, fit_view_shade;
+    int valid_shade, valid_order;
+    uint32_t serial_shade, serial_order;
+    render_settings rs_shade; /* the settings the colours were shaded with */
+    float eye_shade[3], eye_order[3];
+    int lod_strands, lod_step;
     /* vertex-array path */
     float *va;
     size_t va_cap;
@@ -58,23 +76,32 @@ int render_init(app *a)
 {
     hair_shadow_desc sd;
     size_t bytes;
+    int k;
     render_cache *rc = calloc(1, sizeof *rc);
     if (!rc) return -1;
     a->rc = rc;
     rc->scratch_bytes = hair_order_scratch_size(4096);
     rc->scratch = malloc(rc->scratch_bytes);
+    if (!rc->scratch) return -1;
     hair_shadow_desc_init(&sd);
     bytes = hair_shadow_size(&sd);
-    rc->shadow_mem = malloc(bytes);
-    if (!rc->scratch || !rc->shadow_mem || hair_shadow_init(&sd, rc->shadow_mem, bytes, &rc->shadow) != HAIR_OK) return -1;
+    for (k = 0; k < 2; k++) {
+        rc->light[k].mem = malloc(bytes);
+        if (!rc->light[k].mem || hair_shadow_init(&sd, rc->light[k].mem, bytes, &rc->light[k].maps) != HAIR_OK) return -1;
+    }
     return 0;
 }
 
 void render_shutdown(app *a)
 {
     render_cache *rc = a->rc;
+    int k;
     if (!rc) return;
-    free(rc->rgb); free(rc->trans); free(rc->order); free(rc->scratch); free(rc->shadow_mem);
+    for (k = 0; k < 2; k++) {
+        free(rc->light[k].mem);
+        free(rc->light[k].trans);
+    }
+    free(rc->rgb); free(rc->order); free(rc->scratch);
     free(rc->va); free(rc->skel); free(rc->cont);
     free(rc);
     a->rc = NULL;
@@ -85,10 +112,20 @@ void render_invalidate(app *a)
     render_cache *rc = a->rc;
     a->version++;
     if (!rc) return;
-    rc->valid_shade = rc->valid_trans = rc->valid_order = rc->overlay_valid = 0;
+    rc->valid_shade = rc->valid_order = rc->overlay_valid = 0;
+    rc->light[KEY].valid = rc->light[FILL].valid = 0;
 }
 
 static int same3(const float *x, const float *y) { return x[0] == y[0] && x[1] == y[1] && x[2] == y[2]; }
+
+/* The settings the shading reads are the same (the fit's error view
+ * recolours the shaded strands). */
+static int same_lighting(const render_settings *x, const render_settings *y)
+{
+    return same3(x->light, y->light) && same3(x->light_color, y->light_color) && x->fill == y->fill && same3(x->fill_dir, y->fill_dir) &&
+           same3(x->fill_color, y->fill_color) && same3(x->color, y->color) && x->shadows == y->shadows &&
+           x->fit_error_view == y->fit_error_view;
+}
 
 /* Stages 1-4 of a frame, each timed into a->stats. */
 void render_prepare(app *a)
@@ -107,25 +144,35 @@ void render_prepare(app *a)
     hair_strands_get_view(a->ctx, &v);
     serial = hair_strands_serial(a->ctx);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
-    if (grow((void **)&rc->rgb, &rc->rgb_cap, nv ? nv : 1, 3 * sizeof(float)) ||
-        grow((void **)&rc->trans, &rc->trans_cap, nv ? nv : 1, sizeof(float)))
-        return;
+    if (grow((void **)&rc->rgb, &rc->rgb_cap, nv ? nv : 1, 3 * sizeof(float))) return;
     camera_eye(&a->cam, eye);
 
-    /* shadows: rebuilt only when the strands or the light changed */
+    /* shadows of each light: rebuilt only when the strands, the level of
+     * detail or the light changed */
     t0 = app_now();
+    hair_lod_init(&lod);
+    lod.max_strands = (uint32_t)a->rs.lod_strands;
+    lod.segment_step = (uint32_t)(a->rs.segment_step > 0 ? a->rs.segment_step : 1);
+    lod.alpha = a->rs.alpha;
     if (a->rs.shadows && nv) {
-        if (!rc->valid_trans || rc->serial_trans != serial || !same3(rc->light_trans, a->rs.light)) {
-            if (hair_shadow_build(rc->shadow, a->ctx, a->rs.light) != HAIR_OK ||
-                hair_shadow_transmittance(rc->shadow, a->ctx, rc->trans, (uint32_t)nv) != HAIR_OK) {
-                app_status(a, "shadows failed");
+        for (i = 0; i < (a->rs.fill ? 2 : 1); i++) {
+            light_shadow *ls = &rc->light[i];
+            const float *toward = i == KEY ? a->rs.light : a->rs.fill_dir;
+            if (ls->valid && ls->serial == serial && same3(ls->dir, toward) && ls->lod_strands == a->rs.lod_strands &&
+                ls->lod_step == a->rs.segment_step)
+                continue;
+            if (grow((void **)&ls->trans, &ls->trans_cap, nv, sizeof(float)) || hair_shadow_build(ls->maps, a->ctx, toward, &lod) != HAIR_OK ||
+                hair_shadow_transmittance(ls->maps, a->ctx, ls->trans, (uint32_t)nv) != HAIR_OK) {
+                app_status(a, "shadows failed: %s", hair_shadow_message(ls->maps));
                 a->rs.shadows = 0;
-            } else {
-                rc->valid_trans = 1;
-                rc->serial_trans = serial;
-                memcpy(rc->light_trans, a->rs.light, sizeof rc->light_trans);
-                rc->valid_shade = 0;
+                break;
             }
+            ls->valid = 1;
+            ls->serial = serial;
+            memcpy(ls->dir, toward, sizeof ls->dir);
+            ls->lod_strands = a->rs.lod_strands;
+            ls->lod_step = a->rs.segment_step;
+            rc->valid_shade = 0;
         }
     }
     t1 = app_now();
@@ -133,22 +180,28 @@ void render_prepare(app *a)
 
     /* shading: per vertex, view dependent */
     t0 = t1;
-    if (nv && (!rc->valid_shade || rc->serial_shade != serial || !same3(rc->eye_shade, eye) || !same3(rc->light_shade, a->rs.light) ||
-               !same3(rc->color_shade, a->rs.color) || rc->shadows_shade != a->rs.shadows || rc->fit_view_shade != a->rs.fit_error_view)) {
+    if (nv && (!rc->valid_shade || rc->serial_shade != serial || !same3(rc->eye_shade, eye) || !same_lighting(&rc->rs_shade, &a->rs))) {
         hair_shade_desc sd;
         hair_shade_desc_init(&sd);
         memcpy(sd.eye, eye, sizeof sd.eye);
-        memcpy(sd.light_dir, a->rs.light, sizeof sd.light_dir);
         memcpy(sd.base_color, a->rs.color, sizeof sd.base_color);
-        if (hair_shade(a->ctx, &sd, a->rs.shadows ? rc->trans : NULL, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
+        memcpy(sd.lights[KEY].dir, a->rs.light, sizeof sd.lights[KEY].dir);
+        memcpy(sd.lights[KEY].color, a->rs.light_color, sizeof sd.lights[KEY].color);
+        sd.lights[KEY].transmittance = a->rs.shadows ? rc->light[KEY].trans : NULL;
+        if (a->rs.fill) {
+            sd.light_count = 2;
+            memcpy(sd.lights[FILL].dir, a->rs.fill_dir, sizeof sd.lights[FILL].dir);
+            memcpy(sd.lights[FILL].color, a->rs.fill_color, sizeof sd.lights[FILL].color);
+            sd.lights[FILL].transmittance = a->rs.shadows ? rc->light[FILL].trans : NULL;
+        }
+        if (hair_shade(a->ctx, &sd, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
             app_fit_colour(a, rc->rgb, v.strand_count, v.vertices_per_strand);
-            rc->fit_view_shade = a->rs.fit_error_view;
             rc->valid_shade = 1;
             rc->serial_shade = serial;
             memcpy(rc->eye_shade, eye, sizeof eye);
-            memcpy(rc->light_shade, a->rs.light, sizeof eye);
-            memcpy(rc->color_shade, a->rs.color, sizeof eye);
-            rc->shadows_shade = a->rs.shadows;
+            rc->rs_shade = a->rs;
+        } else {
+            app_status(a, "shading: a light is zero or a colour negative");
         }
     }
     t1 = app_now();
@@ -156,10 +209,6 @@ void render_prepare(app *a)
 
     /* visibility order: far to near along the view */
     t0 = t1;
-    hair_lod_init(&lod);
-    lod.max_strands = (uint32_t)a->rs.lod_strands;
-    lod.segment_step = (uint32_t)(a->rs.segment_step > 0 ? a->rs.segment_step : 1);
-    lod.alpha = a->rs.alpha;
     if (!rc->valid_order || rc->serial_order != serial || !same3(rc->eye_order, eye) || rc->lod_strands != a->rs.lod_strands ||
         rc->lod_step != a->rs.segment_step) {
         uint32_t need = v.strand_count * (v.vertices_per_strand ? v.vertices_per_strand - 1 : 0), count = 0;

@@ -8,8 +8,8 @@
  *   depth N   falloff F   whole 0|1   collide FLAGS (head avoidance: 1 strands, 2 skeletons, 3 both, 0 off)
  *   subdivide N RHO   move DX DY DZ   scale SN SB R   twist RADIANS   curl TURNS [RADIUS]
  *   copy   paste   binder   bind   release   rename NAME   delete   undo   redo
- *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
- *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
+ *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z   light_color R G B
+ *   fill X Y Z (turns the fill light on) | fill 0|1   fill_color R G B   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
  *   autosave DIR   recover DIR   (the autosave timer and the start-up recovery, now)
  *   reference FILE [SCALE [ZUP [PLACE]]]   (hair made by others as an overlay)
@@ -181,10 +181,14 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
     if (!strcmp(c, "shadows")) return flag(a, &bad, argc, argv, &a->rs.shadows);
     if (!strcmp(c, "arrays")) return flag(a, &bad, argc, argv, &a->rs.vertex_arrays);
     if (!strcmp(c, "smooth")) return flag(a, &bad, argc, argv, &a->rs.smooth);
-    if (!strcmp(c, "light") || !strcmp(c, "color")) {
+    if (!strcmp(c, "fill") && argc == 2) return flag(a, &bad, argc, argv, &a->rs.fill);
+    if (!strcmp(c, "light") || !strcmp(c, "color") || !strcmp(c, "light_color") || !strcmp(c, "fill") || !strcmp(c, "fill_color")) {
+        float *dst = !strcmp(c, "light") ? a->rs.light : !strcmp(c, "color") ? a->rs.color : !strcmp(c, "light_color") ? a->rs.light_color
+                     : !strcmp(c, "fill") ? a->rs.fill_dir : a->rs.fill_color;
         if (want(a, c, argc, 3)) return -1;
         f[0] = F(1); f[1] = F(2); f[2] = F(3);
-        memcpy(c[0] == 'l' ? a->rs.light : a->rs.color, f, sizeof f);
+        memcpy(dst, f, sizeof f);
+        if (!strcmp(c, "fill")) a->rs.fill = 1;
         return 0;
     }
     if (!strcmp(c, "show")) {

@@ -1,7 +1,7 @@
 /*
  * The render panel (paper §6): opacity, level of detail, strand count and
- * segments, shadows, light, colour, the drawing path, overlays, and the
- * frame time by stage.
+ * segments, shadows, the key and fill lights with their colours, the hair
+ * colour, the drawing path, overlays, and the frame time by stage.
  */
 #include "app.h"
 #include "imgui_c.h"
@@ -35,8 +35,14 @@ void ui_render(app *a)
         igSliderInt("strands", &strands, 100, 50000, "%d", ImGuiSliderFlags_Logarithmic);
         igSliderInt("segments", &segments, 2, 64, "%d", 0);
         if (igButton("Apply strands", v2(0, 0))) app_configure_strands(a, (uint32_t)strands, (uint32_t)segments);
-        toggle("shadows (opacity maps)", &a->rs.shadows);
-        igSliderFloat3("light", a->rs.light, -1, 1, "%.2f", 0);
+        toggle("shadows (opacity maps, one per light)", &a->rs.shadows);
+        igSliderFloat3("key light", a->rs.light, -1, 1, "%.2f", 0);
+        igColorEdit3("key colour", a->rs.light_color, 0);
+        toggle("fill light", &a->rs.fill);
+        if (a->rs.fill) {
+            igSliderFloat3("fill light", a->rs.fill_dir, -1, 1, "%.2f", 0);
+            igColorEdit3("fill colour", a->rs.fill_color, 0);
+        }
         igColorEdit3("hair colour", a->rs.color, 0);
         toggle("vertex arrays (else immediate mode)", &a->rs.vertex_arrays);
         toggle("antialiased lines", &a->rs.smooth);

@@ -3,7 +3,8 @@
 # prints the total as the closing line "N passed, N failed, N skipped". Each
 # suite prints its own closing line. Groups:
 #   library   header, symbol, table and layer checks, the example, TSan,
-#             the C tests, the C tests under ASan+UBSan
+#             the picture mutations, the C tests, the C tests under
+#             ASan+UBSan
 #   tools     the hair tool's file commands, on hair made by others too,
 #             and its unit tests
 #   bindings  pytest on bindings/python
@@ -121,6 +122,17 @@ for group in "$@"; do
         check "libhair/src follows the layers of docs/architecture.md" sh tests/check-layers.sh "$BUILD"
         check "example program runs" "$BUILD/example-basic"
         check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
+        check "a preview's tiles drawn on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/raster-tiles"
+        # the render test's pictures against a broken renderer (one line
+        # each, with the difference it made): passes when every mutant fails
+        if out=$(sh tests/check-picture-mutations.sh "$BUILD" "$CC" 2>&1); then
+            add "picture mutations" 1 0 0
+            printf '%s\n' "$out" | grep -v 'passed,' | sed 's/^ok   /  picture mutation: /'
+        else
+            echo "FAIL the render pictures catch no shadows, -20% diffuse, 2x kappa, half the strands, the old specular sign"
+            printf '%s\n' "$out" | sed 's/^/    /'
+            add "picture mutations" 0 1 0
+        fi
         echo "== C tests"
         suite "C tests" "$BUILD/hair-tests"
         echo "== C tests under ASan+UBSan"

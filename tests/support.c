@@ -116,6 +116,19 @@ uint32_t test_crc32(const unsigned char *p, size_t n)
     return ~c;
 }
 
+hair_result test_flat_scalp(hair_ctx *ctx, float height, int down)
+{
+    float grid[4 * 4 * 3];
+    int i, j;
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 4; i++) { /* z runs the other way for the normal -y */
+            grid[3 * (4 * j + i)] = -6.0f + 4.0f * (float)i;
+            grid[3 * (4 * j + i) + 1] = height;
+            grid[3 * (4 * j + i) + 2] = down ? -6.0f + 4.0f * (float)j : 6.0f - 4.0f * (float)j;
+        }
+    return hair_scalp_set_grid(ctx, 4, 4, grid);
+}
+
 hair_ctx *test_ctx_example(uint64_t seed)
 {
     return test_ctx_example_sized(seed, 0, 0);

@@ -112,6 +112,9 @@ hair_ctx *test_ctx_small(uint64_t seed, uint32_t roots, uint32_t children, uint3
 uint32_t test_rd32(const unsigned char *p);
 void test_wr32(unsigned char *p, uint32_t v);
 uint32_t test_crc32(const unsigned char *p, size_t n);
+/* A flat 12 x 12 cm scalp in the plane y = height, centred on the y axis,
+ * its normal +y (or -y with down); HAIR_OK or the scalp call's code. */
+hair_result test_flat_scalp(hair_ctx *ctx, float height, int down);
 /* Path to the shared data (HAIR_DATA_DIR, else ../shared/data or
  * ../../shared/data), or NULL when absent: use REQUIRE_DATA. */
 const char *test_data_dir(void);

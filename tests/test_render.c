@@ -9,52 +9,176 @@ static void unit(double v[3])
     v[0] /= l; v[1] /= l; v[2] /= l;
 }
 
-/* The shading equals the closed form computed here in double precision. */
+/* The Kajiya-Kay terms of one light at one vertex, in double precision:
+ * sin(T,L), and the specular base sin(T,L) sin(T,E) - (T.L)(T.E). */
+static void kk_terms(const double T[3], const double L[3], const double E[3], double *sl, double *spec)
+{
+    double tl = T[0] * L[0] + T[1] * L[1] + T[2] * L[2], te = T[0] * E[0] + T[1] * E[1] + T[2] * E[2];
+    double se = sqrt(fmax(0, 1 - te * te));
+    *sl = sqrt(fmax(0, 1 - tl * tl));
+    *spec = fmax(0, *sl * se - tl * te);
+}
+
+/* The shading equals the closed form computed here in double precision,
+ * with two coloured lights, each with its own transmittance. */
 static void render_shade_closed_form(void)
 {
     hair_ctx *ctx = test_ctx_example_sized(1, 2000, 20);
     hair_shade_desc sd;
     hair_strands_view v;
-    float *rgb, *tr;
+    float *rgb, *tr0, *tr1;
     size_t nv, i;
     double worst = 0;
     CHECK(ctx);
     hair_strands_get_view(ctx, &v);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
     rgb = malloc(sizeof(float) * 3 * nv);
-    tr = malloc(sizeof(float) * nv);
-    CHECK(rgb && tr);
-    for (i = 0; i < nv; i++) tr[i] = (float)(i % 7) / 6.0f;
+    tr0 = malloc(sizeof(float) * nv);
+    tr1 = malloc(sizeof(float) * nv);
+    CHECK(rgb && tr0 && tr1);
+    for (i = 0; i < nv; i++) {
+        tr0[i] = (float)(i % 7) / 6.0f;
+        tr1[i] = (float)(i % 5) / 4.0f;
+    }
     hair_shade_desc_init(&sd);
     sd.shininess = 13;
-    CHECK_OK(hair_shade(ctx, &sd, tr, rgb, (uint32_t)(3 * nv)));
+    sd.light_count = 2;
+    sd.lights[0].transmittance = tr0;
+    sd.lights[1].dir[0] = -0.7f;
+    sd.lights[1].dir[1] = 0.1f;
+    sd.lights[1].dir[2] = 0.4f;
+    sd.lights[1].color[0] = 0.2f;
+    sd.lights[1].color[1] = 0.3f;
+    sd.lights[1].color[2] = 0.5f;
+    sd.lights[1].transmittance = tr1;
+    CHECK_OK(hair_shade(ctx, &sd, rgb, (uint32_t)(3 * nv)));
     for (i = 0; i < nv; i += 37) {
         size_t s = i / v.vertices_per_strand, j = i % v.vertices_per_strand, vps = v.vertices_per_strand;
         const float *p = v.positions + 3 * s * vps;
         size_t ja = j ? j - 1 : 0, jb = j + 1 < vps ? j + 1 : j;
-        double T[3], L[3], E[3], tl, te, sl, se, spec, diff;
-        int c;
+        double T[3], E[3], L[2][3], sl[2], spec[2], want[3];
+        int c, k;
         for (c = 0; c < 3; c++) {
             T[c] = (double)p[3 * jb + c] - p[3 * ja + c];
-            L[c] = sd.light_dir[c];
             E[c] = (double)sd.eye[c] - p[3 * j + c];
+            for (k = 0; k < 2; k++) L[k][c] = sd.lights[k].dir[c];
         }
-        unit(T); unit(L); unit(E);
-        tl = T[0] * L[0] + T[1] * L[1] + T[2] * L[2];
-        te = T[0] * E[0] + T[1] * E[1] + T[2] * E[2];
-        sl = sqrt(fmax(0, 1 - tl * tl));
-        se = sqrt(fmax(0, 1 - te * te));
-        diff = sd.diffuse * sl;
-        spec = tl * te + sl * se;
-        spec = spec > 0 ? sd.specular * pow(spec, 13) : 0;
+        unit(T); unit(E); unit(L[0]); unit(L[1]);
+        for (k = 0; k < 2; k++) kk_terms(T, L[k], E, &sl[k], &spec[k]);
         for (c = 0; c < 3; c++) {
-            double want = sd.base_color[c] * (sd.ambient + diff * tr[i]) + sd.light_color[c] * spec * tr[i];
-            if (fabs(want - rgb[3 * i + c]) > worst) worst = fabs(want - rgb[3 * i + c]);
+            want[c] = sd.base_color[c] * sd.ambient;
+            for (k = 0; k < 2; k++) {
+                double s_k = (k ? tr1 : tr0)[i];
+                want[c] += sd.lights[k].color[c] * s_k * (sd.base_color[c] * sd.diffuse * sl[k] + sd.specular * pow(spec[k], 13));
+            }
+            if (fabs(want[c] - rgb[3 * i + c]) > worst) worst = fabs(want[c] - rgb[3 * i + c]);
         }
     }
     CHECK_MSG(worst < 1e-4, "shading differs from the closed form by %.3g", worst);
+    /* bad lights are refused */
+    sd.light_count = 0;
+    CHECK(hair_shade(ctx, &sd, rgb, (uint32_t)(3 * nv)) == HAIR_E_ARGUMENT);
+    sd.light_count = HAIR_MAX_LIGHTS + 1;
+    CHECK(hair_shade(ctx, &sd, rgb, (uint32_t)(3 * nv)) == HAIR_E_ARGUMENT);
+    sd.light_count = 2;
+    sd.lights[1].color[1] = -0.1f;
+    CHECK(hair_shade(ctx, &sd, rgb, (uint32_t)(3 * nv)) == HAIR_E_ARGUMENT);
+    sd.lights[1].color[1] = 0.3f;
+    sd.lights[1].dir[0] = sd.lights[1].dir[1] = sd.lights[1].dir[2] = 0;
+    CHECK(hair_shade(ctx, &sd, rgb, (uint32_t)(3 * nv)) == HAIR_E_ARGUMENT);
     free(rgb);
-    free(tr);
+    free(tr0);
+    free(tr1);
+}
+
+/* A slab of straight strands (defined below): up from a flat scalp at y = 0
+ * (normal +y), or down from one at y = 10 (normal -y). */
+static hair_ctx *slab_dir(int down, uint32_t count, uint32_t segments, float tip_variation);
+
+/* The specular term of every vertex of a slab lit from L and seen from
+ * far along E (the eye 10^4 cm away): the colour with Ks = 1, p = `p`
+ * minus the colour with Ks = 0, under a white light, over the vertices
+ * where the strands are straight, 4 cm and more from the roots (a root
+ * lies on the scalp, eq. 5, and its strand bends into the cylinder over
+ * the first 3 cm). Its spread over them (E varies by 10^-3 rad over the
+ * slab) goes to *spread. */
+static double slab_specular(hair_ctx *ctx, const double L[3], const double E[3], uint32_t p, double *spread)
+{
+    hair_shade_desc sd;
+    hair_strands_view v;
+    float *a, *b;
+    size_t n, i, m = 0;
+    double lo = 1e30, hi = -1e30, sum = 0;
+    int c;
+    hair_strands_get_view(ctx, &v);
+    n = (size_t)v.strand_count * v.vertices_per_strand;
+    a = malloc(sizeof(float) * 3 * n);
+    b = malloc(sizeof(float) * 3 * n);
+    if (!a || !b) return -1;
+    hair_shade_desc_init(&sd);
+    for (c = 0; c < 3; c++) {
+        sd.eye[c] = (float)((c == 1 ? 5.0 : 0.0) + 1e4 * E[c]);
+        sd.lights[0].dir[c] = (float)L[c];
+    }
+    sd.shininess = p;
+    sd.specular = 1.0f;
+    if (hair_shade(ctx, &sd, a, (uint32_t)(3 * n))) return -1;
+    sd.specular = 0.0f;
+    if (hair_shade(ctx, &sd, b, (uint32_t)(3 * n))) return -1;
+    for (i = 0; i < n; i++) {
+        double sp = (double)a[3 * i] - b[3 * i];
+        if (5 * (i % v.vertices_per_strand) < 2 * (v.vertices_per_strand - 1)) continue; /* the bend from the root into the cylinder */
+        if (sp < lo) lo = sp;
+        if (sp > hi) hi = sp;
+        sum += sp;
+        m++;
+    }
+    free(a);
+    free(b);
+    *spread = hi - lo;
+    return sum / (double)m;
+}
+
+/* The highlight is on the mirror cone, checked against values worked out
+ * by hand for strands along y (T = (0, +-1, 0)), p = 1 unless said:
+ *  - T at 45 degrees to L = (0, 1, 1)/sqrt 2: on the mirror direction
+ *    E = (0, -1, 1)/sqrt 2, sin sin - cos cos = 1/2 + 1/2 = 1; at E = L,
+ *    1/2 - 1/2 = 0 (the old sum gave 1 there, for every tangent);
+ *    anywhere else on the cone, E = (1, -1, 0)/sqrt 2: 1 again.
+ *  - T at 60 degrees to L = (0, 1/2, sqrt 3/2): at E = L, 3/4 - 1/4 = 1/2;
+ *    with p = 8, 1/256; on the mirror E = (0, -1/2, sqrt 3/2): 1.
+ *  - T at 90 degrees to L = (0, 0, 1): the cone is the plane across T, so
+ *    E = (1, 0, 0) gives 1 and E = L gives 1 too (a strand across the
+ *    light glints straight back); E = (0, 1, 1)/sqrt 2, 45 degrees off the
+ *    cone: 1 x 1/sqrt 2 - 0 = 0.7071.
+ *  - Flipping T (strands hanging down instead of standing up) changes none
+ *    of these. */
+static void render_shade_mirror_cone(void)
+{
+    const double r2 = sqrt(0.5), r3 = sqrt(3.0) / 2;
+    const struct {
+        double L[3], E[3];
+        uint32_t p;
+        double want;
+    } cases[] = {
+        {{0, r2, r2}, {0, -r2, r2}, 1, 1.0},        {{0, r2, r2}, {0, r2, r2}, 1, 0.0},
+        {{0, r2, r2}, {r2, -r2, 0}, 1, 1.0},        {{0, 0.5, r3}, {0, 0.5, r3}, 1, 0.5},
+        {{0, 0.5, r3}, {0, 0.5, r3}, 8, 1.0 / 256}, {{0, 0.5, r3}, {0, -0.5, r3}, 1, 1.0},
+        {{0, 0, 1}, {1, 0, 0}, 1, 1.0},             {{0, 0, 1}, {0, 0, 1}, 1, 1.0},
+        {{0, 0, 1}, {0, r2, r2}, 1, 0.70710678},
+    };
+    int down, k;
+    for (down = 0; down < 2; down++) {
+        hair_ctx *ctx = slab_dir(down, 400, 20, 0);
+        CHECK_MSG(ctx, "slab (down = %d) did not build", down);
+        for (k = 0; k < (int)(sizeof cases / sizeof cases[0]); k++) {
+            double spread = 1, got = slab_specular(ctx, cases[k].L, cases[k].E, cases[k].p, &spread);
+            CHECK_MSG(fabs(got - cases[k].want) < 3e-3 && spread < 6e-3,
+                      "%s strands, case %d: specular %.5f (spread %.2g), by hand %.5f", down ? "hanging" : "standing", k, got, spread,
+                      cases[k].want);
+        }
+        test_ctx_free(ctx);
+    }
 }
 
 /* Cluster colours are inherited; a colour map overrides them. */
@@ -81,14 +205,14 @@ static void render_shade_colors(void)
     CHECK(got[0] == 1 && got[1] == 0);
     hair_shade_desc_init(&sd);
     sd.specular = 0;
-    CHECK_OK(hair_shade(ctx, &sd, NULL, rgb, n));
+    CHECK_OK(hair_shade(ctx, &sd, rgb, n));
     CHECK(rgb[1] == 0 && rgb[2] == 0 && rgb[0] > 0); /* strand 0 is red */
     for (i = 0; i < 12; i++) map[i] = (i % 3 == 2) ? 1.0f : 0.0f; /* all blue */
     sd.color_map = map;
     sd.color_map_width = sd.color_map_height = 2;
-    CHECK_OK(hair_shade(ctx, &sd, NULL, rgb, n));
+    CHECK_OK(hair_shade(ctx, &sd, rgb, n));
     CHECK(rgb[0] == 0 && rgb[1] == 0 && rgb[2] > 0);
-    CHECK(hair_shade(ctx, &sd, NULL, rgb, n - 1) == HAIR_E_CAPACITY);
+    CHECK(hair_shade(ctx, &sd, rgb, n - 1) == HAIR_E_CAPACITY);
     CHECK_OK(hair_undo(ctx)); /* the colour was one undo step */
     CHECK(hair_cluster_get_color(ctx, info.owner, got) == HAIR_E_NOT_FOUND);
     free(rgb);
@@ -100,18 +224,9 @@ static void render_shade_colors(void)
 static hair_ctx *flat(float center_u, float center_v, float radius, uint32_t count, uint32_t segments)
 {
     hair_ctx *ctx = test_ctx_new(NULL);
-    float grid[4 * 4 * 3];
     hair_root_desc rd;
     hair_strand_desc sd;
-    int i, j;
-    if (!ctx) return NULL;
-    for (j = 0; j < 4; j++)
-        for (i = 0; i < 4; i++) {
-            grid[3 * (4 * j + i)] = -6.0f + 4.0f * (float)i;
-            grid[3 * (4 * j + i) + 1] = 0;
-            grid[3 * (4 * j + i) + 2] = 6.0f - 4.0f * (float)j;
-        }
-    if (hair_scalp_set_grid(ctx, 4, 4, grid) != HAIR_OK) return NULL;
+    if (!ctx || test_flat_scalp(ctx, 0.0f, 0) != HAIR_OK) return NULL;
     hair_root_desc_init(&rd);
     rd.contour.center[0] = center_u;
     rd.contour.center[1] = center_v;
@@ -126,6 +241,42 @@ static hair_ctx *flat(float center_u, float center_v, float radius, uint32_t cou
     return ctx;
 }
 
+/* A slab of vertical strands over a 12 x 12 cm flat scalp: up from y = 0
+ * (normal +y), or down from y = 10 (normal -y), 10 cm long; a cylinder of
+ * the root's cross-section, so the strands are straight beyond their
+ * roots. */
+static hair_ctx *slab_dir(int down, uint32_t count, uint32_t segments, float tip_variation)
+{
+    hair_ctx *ctx = test_ctx_new(NULL);
+    hair_root_desc rd;
+    hair_strand_desc sd;
+    hair_cluster root;
+    hair_gc gc;
+    uint32_t k;
+    if (!ctx || test_flat_scalp(ctx, down ? 10.0f : 0.0f, down) != HAIR_OK) return NULL;
+    hair_root_desc_init(&rd);
+    rd.contour.radius = 1.0f; /* covers the scalp */
+    rd.length = 10.0f;
+    if (hair_cluster_create_root(ctx, &rd, &root) != HAIR_OK) return NULL;
+    /* a cylinder: the root's cross-section all along, so strands are straight */
+    hair_gc_init(&gc);
+    if (hair_cluster_get_gc(ctx, root, &gc) != HAIR_OK) return NULL;
+    for (k = 1; k < gc.control_points; k++) {
+        gc.radius[k] = gc.radius[0];
+        memcpy(gc.offsets[k], gc.offsets[0], sizeof gc.offsets[k]);
+        gc.scale_n[k] = gc.scale_n[0];
+        gc.scale_b[k] = gc.scale_b[0];
+        gc.twist[k] = gc.twist[0];
+    }
+    if (hair_cluster_set_gc(ctx, root, &gc) != HAIR_OK) return NULL;
+    hair_strand_desc_init(&sd);
+    sd.count = count;
+    sd.segments = segments;
+    sd.tip_variation = tip_variation;
+    if (hair_strands_configure(ctx, &sd) != HAIR_OK || hair_update(ctx) != HAIR_OK) return NULL;
+    return ctx;
+}
+
 /* A dense slab: 8000 strands of 20 segments, the contour covering the scalp. */
 static hair_ctx *slab(void)
 {
@@ -133,7 +284,7 @@ static hair_ctx *slab(void)
 }
 
 /* A dense slab of straight vertical strands lit from above: opacity grows
- * with depth, and matches a brute-force sum over the vertices in front. */
+ * with depth, and matches a brute-force sum over the strand in front. */
 static void render_shadow_slab(void)
 {
     hair_ctx *ctx = slab();
@@ -155,7 +306,7 @@ static void render_shadow_slab(void)
         mem = malloc(hair_shadow_size(&d));
         CHECK(mem);
         CHECK_OK(hair_shadow_init(&d, mem, hair_shadow_size(&d), &sh));
-        CHECK_OK(hair_shadow_build(sh, ctx, light));
+        CHECK_OK(hair_shadow_build(sh, ctx, light, NULL));
         /* down the middle of the slab the opacity never decreases */
         prev = -1;
         for (k = 0; k <= 40; k++) {
@@ -165,7 +316,8 @@ static void render_shadow_slab(void)
             prev = o;
         }
         CHECK(prev > 1.0); /* deep inside, many strands are in front */
-        /* against brute force: each vertex in front adds its opacity with
+        /* against brute force: each vertex in front adds the opacity of the
+         * strand length it stands for (half of each segment beside it) with
          * the same bilinear footprint the maps use (a tent one pixel wide);
          * the maps resolve depth to a slice: 10 cm / 40 maps, or the deep
          * maps' layer spacing from the first hair (the tips at y = 10) */
@@ -185,8 +337,11 @@ static void render_shadow_slab(void)
                 double ref = 0;
                 for (i = 0; i < n; i++) {
                     const float *q = v.positions + 3 * i;
-                    double du = fabs(q[0] - p[0]) / pix, dv = fabs(q[2] - p[2]) / pix;
-                    if (q[1] > p[1] && du < 1 && dv < 1) ref += d.vertex_opacity * (1 - du) * (1 - dv);
+                    const uint32_t j = i % v.vertices_per_strand, last = v.vertices_per_strand - 1;
+                    double du = fabs(q[0] - p[0]) / pix, dv = fabs(q[2] - p[2]) / pix, len = 0;
+                    if (j > 0) len += 0.5 * sqrt(pow(q[0] - q[-3], 2) + pow(q[1] - q[-2], 2) + pow(q[2] - q[-1], 2));
+                    if (j < last) len += 0.5 * sqrt(pow(q[3] - q[0], 2) + pow(q[4] - q[1], 2) + pow(q[5] - q[2], 2));
+                    if (q[1] > p[1] && du < 1 && dv < 1) ref += d.opacity_per_cm * len * (1 - du) * (1 - dv);
                 }
                 /* one slice's worth of opacity is the resolution of the maps */
                 slice = ref / (10.0 - p[1]) * thickness * 1.5;
@@ -228,27 +383,31 @@ static hair_shadow *shadow_above(const hair_ctx *ctx, const hair_shadow_desc *d,
     const float light[3] = {0, 1, 0};
     hair_shadow *sh;
     *mem = malloc(hair_shadow_size(d));
-    if (!*mem || hair_shadow_init(d, *mem, hair_shadow_size(d), &sh) != HAIR_OK || hair_shadow_build(sh, ctx, light) != HAIR_OK)
+    if (!*mem || hair_shadow_init(d, *mem, hair_shadow_size(d), &sh) != HAIR_OK || hair_shadow_build(sh, ctx, light, NULL) != HAIR_OK)
         return NULL;
     return sh;
 }
 
 /* Hand-computed opacities and transmittances, exp(-kappa sigma), of one
- * strand lit along its length, every vertex adding 0.1, kappa = 2. The
- * vertices lie on one line within 1.2e-6 cm, a thousandth of a pixel of
- * maps as wide as their 2e-3 cm margin: the splats spread by that much, so
- * sigma is hand-computed to 2e-3.
+ * strand lit along its length, 0.1 opacity per cm, kappa = 2. Its vertices
+ * are 1 cm apart, so each inner vertex stands for 1 cm of strand and
+ * deposits 0.1, the root and the tip 0.5 cm each, 0.05. The vertices lie
+ * on one line within 1.2e-6 cm, a thousandth of a pixel of maps as wide as
+ * their 2e-3 cm margin: the splats spread by that much, so sigma is
+ * hand-computed to 2e-3.
  * - Opacity maps, 10 slices over the strand's depth (and the 2% margin
- *   each side): the root lies in the last slice, behind the 10 other
- *   vertices, so sigma = 1.0 and t = exp(-2); with kappa 0, t = 1.
+ *   each side): the root lies in the last slice, behind the 9 inner
+ *   vertices and the tip, so sigma = 0.95 and t = exp(-1.9); with kappa 0,
+ *   t = 1.
  * - Deep opacity maps (40), layers 0.73 cm apart from the tip down: a
  *   point 3 cm below the root is 17.8 layers down, behind all 11 vertices:
- *   sigma = 1.1; the root is 10 / 0.73 = 13.70 layers down, between the map
- *   after 13 layers (the 10 vertices in front) and the next (all 11), 0.70
- *   of the way: sigma = 1.070; a point 2.2 cm below the tip lies between
- *   the planes 3 and 4 layers down (2.19 and 2.92 cm), which both have the
- *   3 vertices above it in front and no other: sigma = 0.3 (layers twice as
- *   thick would give 0.25); a point above the tip sees no hair, sigma = 0.
+ *   sigma = 1.0; the root is 10 / 0.73 = 13.70 layers down, between the map
+ *   after 13 layers (the 10 vertices in front, 0.95) and the next (all 11,
+ *   1.0), 0.70 of the way: sigma = 0.985; a point 2.2 cm below the tip lies
+ *   between the planes 3 and 4 layers down (2.19 and 2.92 cm), which both
+ *   have the tip and the 2 vertices below it in front and no other:
+ *   sigma = 0.25 (layers twice as thick would give 0.15); a point above
+ *   the tip sees no hair, sigma = 0.
  * In both, every vertex's t is exp(-kappa sigma) of hair_shadow_opacity. */
 /* The strand of one_strand lies on one vertical line, its vertices 1 cm
  * apart; the root and the tip, then. */
@@ -294,13 +453,13 @@ static void render_transmittance_hand_computed(void)
     hair_shadow_desc_init(&d);
     d.maps = 10;
     d.width = d.height = 3;
-    d.vertex_opacity = 0.1f;
+    d.opacity_per_cm = 0.1f;
     d.kappa = 2.0f;
     sh = shadow_above(ctx, &d, &mem);
     CHECK(sh);
-    CHECK_NEAR(hair_shadow_opacity(sh, root), 1.0, 2e-3);
+    CHECK_NEAR(hair_shadow_opacity(sh, root), 0.95, 2e-3);
     CHECK_OK(hair_shadow_transmittance(sh, ctx, t, 11));
-    CHECK_NEAR(t[0], exp(-2.0), 1e-3);
+    CHECK_NEAR(t[0], exp(-1.9), 1e-3);
     CHECK(t[10] > t[0]);
     CHECK(transmittance_is_exp(sh, ctx, 2.0));
     free(mem);
@@ -333,16 +492,85 @@ static void render_deep_maps_hand_computed(void)
     d.deep = 1;
     d.layer_spacing = 0.73f;
     d.width = d.height = 3;
-    d.vertex_opacity = 0.1f;
+    d.opacity_per_cm = 0.1f;
     d.kappa = 2.0f;
     sh = shadow_above(ctx, &d, &mem);
     CHECK(sh);
-    CHECK_NEAR(hair_shadow_opacity(sh, below), 1.1, 2e-3);
-    CHECK_NEAR(hair_shadow_opacity(sh, root), 1.0 + 0.1 * (10 / 0.73 - 13), 2e-3);
-    CHECK_NEAR(hair_shadow_opacity(sh, mid), 0.3, 2e-3);
+    CHECK_NEAR(hair_shadow_opacity(sh, below), 1.0, 2e-3);
+    CHECK_NEAR(hair_shadow_opacity(sh, root), 0.95 + 0.05 * (10 / 0.73 - 13), 2e-3);
+    CHECK_NEAR(hair_shadow_opacity(sh, mid), 0.25, 2e-3);
     CHECK(hair_shadow_opacity(sh, above) == 0.0f);
     CHECK(transmittance_is_exp(sh, ctx, 2.0));
     free(mem);
+}
+
+/* The mean transmittance of every strand vertex of ctx under the default
+ * shadow maps (40 of 200 x 200) built at a level of detail. */
+static double mean_transmittance(const hair_ctx *ctx, const hair_lod *lod)
+{
+    hair_shadow_desc d;
+    hair_shadow *sh;
+    hair_strands_view v;
+    const float light[3] = {0.3f, 0.8f, 0.52f};
+    float *t;
+    void *mem;
+    double sum = 0;
+    size_t i, n;
+    hair_shadow_desc_init(&d);
+    hair_strands_get_view(ctx, &v);
+    n = (size_t)v.strand_count * v.vertices_per_strand;
+    mem = malloc(hair_shadow_size(&d));
+    t = malloc(sizeof(float) * n);
+    if (!mem || !t || hair_shadow_init(&d, mem, hair_shadow_size(&d), &sh) || hair_shadow_build(sh, ctx, light, lod) ||
+        hair_shadow_transmittance(sh, ctx, t, (uint32_t)n))
+        return -1;
+    for (i = 0; i < n; i++) sum += t[i];
+    free(mem);
+    free(t);
+    return sum / (double)n;
+}
+
+/* The maps measure hair, not vertices: the same hair at 16, 40 and 64
+ * segments, and at segment steps 1, 2 and 4, has the same mean
+ * transmittance within 2% (a constant opacity per vertex gave 0.920,
+ * 0.855 and 0.787 at 20, 40 and 64 segments); drawing half the strands
+ * keeps it within 2% too (the drawn strands stand for the others). */
+static void render_shadow_lod_invariant(void)
+{
+    const uint32_t segments[3] = {16, 40, 64}, steps[3] = {1, 2, 4};
+    double m[3], lo, hi, half;
+    hair_lod lod;
+    int k;
+    for (k = 0; k < 3; k++) {
+        hair_ctx *ctx = test_ctx_example_sized(21, 4000, segments[k]);
+        CHECK(ctx);
+        m[k] = mean_transmittance(ctx, NULL);
+        CHECK(m[k] > 0 && m[k] < 0.97); /* there is shadow to measure */
+        test_ctx_free(ctx);
+    }
+    lo = fmin(m[0], fmin(m[1], m[2]));
+    hi = fmax(m[0], fmax(m[1], m[2]));
+    printf("  render: mean transmittance at 16, 40, 64 segments: %.4f %.4f %.4f (%.2f%% apart)\n", m[0], m[1], m[2], 100 * (hi / lo - 1));
+    CHECK_MSG(hi / lo - 1 < 0.02, "the mean transmittance moves %.2f%% with the segment count", 100 * (hi / lo - 1));
+    {
+        hair_ctx *ctx = test_ctx_example_sized(21, 4000, 64);
+        CHECK(ctx);
+        hair_lod_init(&lod);
+        for (k = 0; k < 3; k++) {
+            lod.segment_step = steps[k];
+            m[k] = mean_transmittance(ctx, &lod);
+        }
+        lo = fmin(m[0], fmin(m[1], m[2]));
+        hi = fmax(m[0], fmax(m[1], m[2]));
+        printf("  render: mean transmittance at segment steps 1, 2, 4: %.4f %.4f %.4f (%.2f%% apart)\n", m[0], m[1], m[2], 100 * (hi / lo - 1));
+        CHECK_MSG(hi / lo - 1 < 0.02, "the mean transmittance moves %.2f%% with the segment step", 100 * (hi / lo - 1));
+        lod.segment_step = 1;
+        lod.max_strands = 2000;
+        half = mean_transmittance(ctx, &lod);
+        printf("  render: mean transmittance with half the strands drawn: %.4f (all: %.4f)\n", half, m[0]);
+        CHECK_MSG(fabs(half / m[0] - 1) < 0.02, "half the strands drawn: mean transmittance %.4f, all %.4f", half, m[0]);
+        test_ctx_free(ctx);
+    }
 }
 
 /* Far to near exactly at bin granularity; every drawn segment once. */
@@ -558,11 +786,12 @@ static void render_preview_is_the_passes(void)
     bins = malloc(hair_order_scratch_size(300));
     mem = malloc(hair_raster_size(128, 128));
     CHECK(rgb && tr && order && bins && mem);
-    CHECK_OK(hair_shadow_build(sh2, ctx, pd.light_dir));
+    CHECK_OK(hair_shadow_build(sh2, ctx, pd.light_dir, &lod));
     CHECK_OK(hair_shadow_transmittance(sh2, ctx, tr, (uint32_t)nv));
     memcpy(sd.eye, cam.eye, sizeof sd.eye);
-    memcpy(sd.light_dir, pd.light_dir, sizeof sd.light_dir);
-    CHECK_OK(hair_shade(ctx, &sd, tr, rgb, (uint32_t)(3 * nv)));
+    memcpy(sd.lights[0].dir, pd.light_dir, sizeof sd.lights[0].dir);
+    sd.lights[0].transmittance = tr;
+    CHECK_OK(hair_shade(ctx, &sd, rgb, (uint32_t)(3 * nv)));
     for (c = 0; c < 3; c++) dir[c] = cam.target[c] - cam.eye[c];
     CHECK_OK(hair_order_segments(ctx, cam.eye, dir, 300, &lod, order, (uint32_t)nv, &count, bins, hair_order_scratch_size(300)));
     CHECK_OK(hair_raster_init(128, 128, mem, hair_raster_size(128, 128), &r));
@@ -646,7 +875,7 @@ static void render_preview_errors(void)
     hair_camera_init(&cam);
     cam.fov_y = 5; /* rejected by the rasterizer, which words it */
     CHECK(hair_preview_render(r, &cam, ctx, &pd, scratch, bytes, NULL) == HAIR_E_ARGUMENT);
-    CHECK(strstr(hair_raster_message(r), "hair_raster_strands: bad camera") != NULL);
+    CHECK(strstr(hair_raster_message(r), "hair_raster_bin_strands: bad camera") != NULL);
     hair_camera_init(&cam);
     /* passes out of order on a fresh scratch, then after the strands changed */
     memset(scratch, 0, bytes);
@@ -680,51 +909,33 @@ static void render_exp_table(void)
     CHECK(isnan(hair_expf_neg(NAN)));
 }
 
-/* ---- regression pictures (tests/render_pictures.c) ------------------------- */
+/* ---- regression pictures ---------------------------------------------------- */
 
-/* Reads a 64 x 64 binary PPM written by make render-references; 0 on success. */
-static int read_reference(const char *path, unsigned char *ref, size_t n)
-{
-    FILE *f = fopen(path, "rb");
-    char magic[3] = {0};
-    int w = 0, h = 0, maxv = 0, ok;
-    if (!f) return -1;
-    ok = fscanf(f, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 && !strcmp(magic, "P6") && w == RENDER_PICTURE_SIZE &&
-         h == RENDER_PICTURE_SIZE && maxv == 255 && fgetc(f) != EOF && fread(ref, 1, n, f) == n;
-    fclose(f);
-    return ok ? 0 : -1;
-}
-
-/* The pictures are deterministic (no FMA contraction, tabulated trig: the
- * same bits on every run and target), so the only difference a change that
- * keeps the behaviour may make is a rounding flip of a byte by one level
- * where it reorders float operations: one such byte is 3.5e-5 RMS, and
- * 2e-4 allows about 30 of the 12,288. A change of 2% in the shadow maps'
- * opacity gives 5e-4; 3 times the opacity gave 0.012 to 0.016, which the
- * earlier bound of 0.02 let pass. */
-#define RENDER_PICTURE_RMS 2e-4
-
-/* Each picture against its reference. The test never writes the
- * references: make render-references does, in a commit that says why. */
+/* Four scenes (tests/render_pictures.c) against tests/data/render/NAME.ppm at
+ * full resolution, with the bound a deterministic renderer allows
+ * (render_pictures.h); make render-references writes the references, never
+ * this test. tests/check-picture-mutations.sh shows that a missing shadow
+ * pass, 20% less diffuse, twice the kappa, half the strands or the old
+ * specular sign each fail it. */
 static void render_regression_pictures(void)
 {
-    unsigned char pic[RENDER_PICTURE_SIZE * RENDER_PICTURE_SIZE * 3], ref[sizeof pic];
+    static unsigned char pic[RENDER_PICTURE_BYTES], ref[RENDER_PICTURE_BYTES];
     int i;
     for (i = 0; i < RENDER_PICTURE_STYLES; i++) {
-        const char *name = render_picture_names[i];
         hair_ctx *ctx = test_ctx_new(NULL);
         char path[256];
-        double se = 0, rms;
-        size_t k;
+        double rms;
+        int levels, same;
         CHECK(ctx);
-        CHECK_MSG(render_picture_style(ctx, i) == 0, "style %s did not build: %s", name, hair_ctx_message(ctx));
-        CHECK(render_picture(ctx, pic) == 0);
-        snprintf(path, sizeof path, "tests/data/render/%s.ppm", name);
-        CHECK_MSG(read_reference(path, ref, sizeof ref) == 0, "%s: missing or not a 64 x 64 PPM (make render-references writes it)", path);
-        for (k = 0; k < sizeof pic; k++) se += ((double)pic[k] - ref[k]) * ((double)pic[k] - ref[k]);
-        rms = sqrt(se / sizeof pic) / 255.0;
-        printf("  render: %s picture differs from its reference by %.5f RMS\n", name, rms);
-        CHECK_MSG(rms <= RENDER_PICTURE_RMS, "%s: RMS difference %.5f from the reference (at most %g)", name, rms, RENDER_PICTURE_RMS);
+        CHECK_MSG(render_picture_style(ctx, i) == 0, "scene %s did not build: %s", render_picture_names[i], hair_ctx_message(ctx));
+        CHECK(render_picture(ctx, i, pic) == 0);
+        snprintf(path, sizeof path, "tests/data/render/%s.ppm", render_picture_names[i]);
+        CHECK_MSG(render_picture_read(path, ref) == 0, "%s: missing or not a %d x %d PPM (make render-references writes it)", path,
+                  RENDER_PICTURE_SIZE, RENDER_PICTURE_SIZE);
+        same = render_picture_compare(pic, ref, &rms, &levels);
+        printf("  render: %s picture differs from its reference by %.6f RMS, %d levels at most\n", render_picture_names[i], rms, levels);
+        CHECK_MSG(same, "%s: RMS %.6f, %d levels from the reference (bound %g, %d)", render_picture_names[i], rms, levels, RENDER_PICTURE_RMS,
+                  RENDER_PICTURE_MAX_LEVELS);
         test_ctx_free(ctx);
     }
 }
@@ -770,9 +981,9 @@ static void render_bad_input(void)
     CHECK(smem);
     CHECK_OK(hair_shadow_init(&sd, smem, hair_shadow_size(&sd), &sh));
     CHECK(hair_shadow_opacity(NULL, p) == 0.0f);
-    CHECK(hair_shadow_build(sh, a, (float[3]){0, 0, 0}) == HAIR_E_ARGUMENT);
+    CHECK(hair_shadow_build(sh, a, (float[3]){0, 0, 0}, NULL) == HAIR_E_ARGUMENT);
     CHECK(strstr(hair_shadow_message(sh), "light_dir") != NULL);
-    CHECK_OK(hair_shadow_build(sh, a, light));
+    CHECK_OK(hair_shadow_build(sh, a, light, NULL));
     {
         hair_strands_view v;
         hair_strands_get_view(a, &v); /* a point deep in a's hair: the root of a strand */
@@ -780,9 +991,9 @@ static void render_bad_input(void)
     }
     oa = hair_shadow_opacity(sh, p);
     CHECK(hair_strands_serial(a) == hair_strands_serial(b)); /* equal serials: the cache must not be fooled */
-    CHECK_OK(hair_shadow_build(sh, b, light));
+    CHECK_OK(hair_shadow_build(sh, b, light, NULL));
     ob = hair_shadow_opacity(sh, p);
-    CHECK_OK(hair_shadow_build(sh, a, light));
+    CHECK_OK(hair_shadow_build(sh, a, light, NULL));
     CHECK(hair_shadow_opacity(sh, p) == oa);
     CHECK(oa != ob); /* b's maps were built for b */
     free(mem);
@@ -791,8 +1002,10 @@ static void render_bad_input(void)
 
 const test_case render_tests[] = {
     {"render_shade_closed_form", render_shade_closed_form},
+    {"render_shade_mirror_cone", render_shade_mirror_cone},
     {"render_shade_colors", render_shade_colors},
     {"render_shadow_slab", render_shadow_slab},
+    {"render_shadow_lod_invariant", render_shadow_lod_invariant},
     {"render_transmittance_hand_computed", render_transmittance_hand_computed},
     {"render_deep_maps_hand_computed", render_deep_maps_hand_computed},
     {"render_order_bins", render_order_bins},

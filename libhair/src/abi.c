@@ -43,7 +43,12 @@ HAIR__STATIC_ASSERT(lod_size, sizeof(hair_lod) == 16);
 HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
 HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
 HAIR__STATIC_ASSERT(preview_desc_shadow, offsetof(hair_preview_desc, shadow) == 56);
-HAIR__STATIC_ASSERT(preview_desc_size, sizeof(hair_preview_desc) == (sizeof(void *) == 8 ? 104 : 84));
+HAIR__STATIC_ASSERT(preview_desc_fill, offsetof(hair_preview_desc, fill) == (sizeof(void *) == 8 ? 120 : 100));
+HAIR__STATIC_ASSERT(preview_desc_size, sizeof(hair_preview_desc) == (sizeof(void *) == 8 ? 216 : 184));
+HAIR__STATIC_ASSERT(light_size, sizeof(hair_light) == 24 + sizeof(void *));
+HAIR__STATIC_ASSERT(preview_light_size, sizeof(hair_preview_light) == 24 + sizeof(void *));
+HAIR__STATIC_ASSERT(shade_desc_lights, offsetof(hair_shade_desc, lights) == 48);
+HAIR__STATIC_ASSERT(shade_desc_size, sizeof(hair_shade_desc) == (sizeof(void *) == 8 ? 192 : 172));
 /* fit (fit*.c, roots.c) */
 HAIR__STATIC_ASSERT(strand_root_size, sizeof(hair_strand_root) == 24);
 HAIR__STATIC_ASSERT(fit_desc_seed, offsetof(hair_fit_desc, seed) == 40 && sizeof(hair_fit_desc) == 48);
@@ -100,6 +105,8 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_FIT_STRAND: return (uint32_t)sizeof(hair_fit_strand);
     case HAIR_STRUCT_FIT_CLUSTER: return (uint32_t)sizeof(hair_fit_cluster);
     case HAIR_STRUCT_FIT_REPORT: return (uint32_t)sizeof(hair_fit_report);
+    case HAIR_STRUCT_LIGHT: return (uint32_t)sizeof(hair_light);
+    case HAIR_STRUCT_PREVIEW_LIGHT: return (uint32_t)sizeof(hair_preview_light);
     default: return 0;
     }
 }
@@ -214,15 +221,18 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_LOD, hair_lod, max_strands),
     HAIR__F(HAIR_STRUCT_LOD, hair_lod, segment_step),
     HAIR__F(HAIR_STRUCT_LOD, hair_lod, alpha),
+    HAIR__F(HAIR_STRUCT_LIGHT, hair_light, dir),
+    HAIR__F(HAIR_STRUCT_LIGHT, hair_light, color),
+    HAIR__F(HAIR_STRUCT_LIGHT, hair_light, transmittance),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, struct_size),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, eye),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_dir),
-    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_color),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, ambient),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, diffuse),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, specular),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, shininess),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, base_color),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, light_count),
+    HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, lights),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_width),
     HAIR__F(HAIR_STRUCT_SHADE_DESC, hair_shade_desc, color_map_height),
@@ -231,7 +241,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, width),
     HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, height),
     HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, kappa),
-    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, vertex_opacity),
+    HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, opacity_per_cm),
     HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, deep),
     HAIR__F(HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc, layer_spacing),
     HAIR__F(HAIR_STRUCT_CAMERA, hair_camera, struct_size),
@@ -312,6 +322,12 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_cap),
     HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_written),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, light_color),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, fill_count),
+    HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, fill),
+    HAIR__F(HAIR_STRUCT_PREVIEW_LIGHT, hair_preview_light, dir),
+    HAIR__F(HAIR_STRUCT_PREVIEW_LIGHT, hair_preview_light, color),
+    HAIR__F(HAIR_STRUCT_PREVIEW_LIGHT, hair_preview_light, shadow),
     /* mesh, cpt, scalp fitting */
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),

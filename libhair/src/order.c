@@ -23,8 +23,7 @@ void hair_lod_init(hair_lod *l)
     l->alpha = 0.5f;
 }
 
-/* Output strand `strand` is drawn at this level of detail. */
-static int lod_keep(const hair_ctx *ctx, const hair_lod *lod, uint32_t strand)
+int hair__lod_keep(const hair_ctx *ctx, const hair_lod *lod, uint32_t strand)
 {
     return !lod || !lod->max_strands || ctx->out_sample[strand] < lod->max_strands;
 }
@@ -54,7 +53,7 @@ hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const f
     /* depth range of the segment ends that are drawn */
     for (i = 0; i < ctx->owned; i++) {
         const float *p = ctx->positions + (size_t)i * vps * 3;
-        if (!lod_keep(ctx, lod, i)) continue;
+        if (!hair__lod_keep(ctx, lod, i)) continue;
         /* depth along the view direction up to a constant (the eye's),
          * which the bins do not need */
         for (j = 0; j < vps; j++) {
@@ -78,7 +77,7 @@ hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3], const f
         for (i = 0; i < ctx->owned; i++) {
             const float *p = ctx->positions + (size_t)i * vps * 3;
             float depth[HAIR_MAX_SEGMENTS + 1];
-            if (!lod_keep(ctx, lod, i)) continue;
+            if (!hair__lod_keep(ctx, lod, i)) continue;
             for (j = 0; j < vps; j++) {
                 const float *q = p + 3 * j;
                 depth[j] = q[0] * dir[0] + q[1] * dir[1] + q[2] * dir[2];

@@ -29,14 +29,22 @@ typedef struct preview_frame {
     uint32_t segments;      /* segment ids the order pass wrote */
 } preview_frame;
 
+/* The lights of a desc: the key, then the fills. */
+typedef struct preview_lights {
+    uint32_t count;
+    hair_preview_light light[HAIR_MAX_LIGHTS];
+} preview_lights;
+
 /* The buffers of a frame inside a scratch block. */
 typedef struct preview_layout {
     preview_frame *frame;
-    float *transmittance;  /* vertices */
+    float *transmittance[HAIR_MAX_LIGHTS]; /* vertices each, for the lights in use */
     float *rgb;            /* 3 x vertices */
     uint32_t *order;       /* max_segments */
     void *bins;            /* the order's counting sort */
     size_t bins_bytes;
+    void *tiles;           /* the draw's tiles (hair_raster_bin_strands) */
+    size_t tiles_bytes;
     uint32_t vertices;     /* of the model's strand buffer */
     uint32_t max_segments; /* every segment of every strand */
     size_t total;          /* bytes from the unaligned start */
@@ -44,6 +52,7 @@ typedef struct preview_layout {
 
 void hair_preview_desc_init(hair_preview_desc *d)
 {
+    uint32_t i;
     if (!d) return;
     memset(d, 0, sizeof *d);
     d->struct_size = (uint32_t)sizeof *d;
@@ -59,11 +68,24 @@ void hair_preview_desc_init(hair_preview_desc *d)
     d->mesh_color[0] = 0.86f;
     d->mesh_color[1] = 0.66f;
     d->mesh_color[2] = 0.55f;
+    d->light_color[0] = d->light_color[1] = d->light_color[2] = 1.0f;
+    for (i = 0; i < HAIR_MAX_FILL_LIGHTS; i++) d->fill[i].color[0] = d->fill[i].color[1] = d->fill[i].color[2] = 1.0f;
+}
+
+static int light_ok(const float dir[3], const float color[3])
+{
+    return hair__finite_n(dir, 3) && hair__dot3(dir, dir) > 0 && hair__finite_n(color, 3) && color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
 }
 
 /* The desc with the defaults filled in; NULL when valid, else what is wrong. */
 static const char *resolve(const hair_preview_desc *in, hair_preview_desc *d)
 {
+    static const char *const bad_fill[HAIR_MAX_FILL_LIGHTS] = {
+        "fill[0].dir must be finite and not zero, its color finite and >= 0",
+        "fill[1].dir must be finite and not zero, its color finite and >= 0",
+        "fill[2].dir must be finite and not zero, its color finite and >= 0",
+    };
+    uint32_t i;
     hair_preview_desc_init(d);
     if (in) {
         if (in->struct_size < 8) return "desc is not initialised (hair_preview_desc_init)";
@@ -75,11 +97,25 @@ static const char *resolve(const hair_preview_desc *in, hair_preview_desc *d)
     if (d->passes & ~HAIR_PREVIEW_ALL) return "passes has bits other than HAIR_PREVIEW_*";
     if (d->order_bins > (1u << 24)) return "order_bins must be in 1..2^24";
     if (!hair__finite_n(d->light_dir, 3) || !(hair__dot3(d->light_dir, d->light_dir) > 0)) return "light_dir must be finite and not zero";
+    if (!light_ok(d->light_dir, d->light_color)) return "light_color must be finite and >= 0";
+    if (d->fill_count > HAIR_MAX_FILL_LIGHTS) return "fill_count must be in 0..3 (HAIR_MAX_FILL_LIGHTS)";
+    for (i = 0; i < d->fill_count; i++)
+        if (!light_ok(d->fill[i].dir, d->fill[i].color)) return bad_fill[i];
     if (!hair__finite_n(d->background, 4)) return "background is not finite";
     if (!hair__finite_n(d->mesh_color, 3)) return "mesh_color is not finite";
     if ((d->mesh_vertex_count && !d->mesh_positions) || (d->mesh_triangle_count && !d->mesh_indices))
         return "mesh_positions or mesh_indices is NULL with a count above 0";
     return 0;
+}
+
+static void lights_of(const hair_preview_desc *d, preview_lights *l)
+{
+    uint32_t i;
+    memcpy(l->light[0].dir, d->light_dir, sizeof l->light[0].dir);
+    memcpy(l->light[0].color, d->light_color, sizeof l->light[0].color);
+    l->light[0].shadow = d->shadow;
+    for (i = 0; i < d->fill_count; i++) l->light[i + 1] = d->fill[i];
+    l->count = 1 + d->fill_count;
 }
 
 static size_t align_up(size_t x)
@@ -92,22 +128,34 @@ static size_t align_up(size_t x)
 static void layout(const hair_ctx *ctx, const hair_preview_desc *d, void *base, preview_layout *l)
 {
     const uintptr_t first = base ? ((uintptr_t)base + HAIR__ALIGN - 1) & ~(uintptr_t)(HAIR__ALIGN - 1) : 0;
+    preview_lights lights;
     hair_strands_view v;
     size_t at;
+    uint32_t i;
     hair_strands_get_view(ctx, &v);
+    lights_of(d, &lights);
     l->vertices = v.strand_count * v.vertices_per_strand;
     l->max_segments = v.strand_count * (v.vertices_per_strand ? v.vertices_per_strand - 1 : 0);
     l->frame = (preview_frame *)first;
     at = align_up(sizeof(preview_frame));
-    l->transmittance = (float *)(first + at);
-    at = align_up(at + sizeof(float) * l->vertices);
+    /* a transmittance for every light in use, shadowed or not, so the
+     * size does not change when shadow maps are attached */
+    for (i = 0; i < HAIR_MAX_LIGHTS; i++) {
+        l->transmittance[i] = 0;
+        if (i >= lights.count) continue;
+        l->transmittance[i] = (float *)(first + at);
+        at = align_up(at + sizeof(float) * l->vertices);
+    }
     l->rgb = (float *)(first + at);
     at = align_up(at + sizeof(float) * 3 * l->vertices);
     l->order = (uint32_t *)(first + at);
     at = align_up(at + sizeof(uint32_t) * l->max_segments);
     l->bins = (void *)(first + at);
     l->bins_bytes = hair_order_scratch_size(d->order_bins);
-    l->total = HAIR__ALIGN - 1 + at + l->bins_bytes;
+    at = align_up(at + l->bins_bytes);
+    l->tiles = (void *)(first + at);
+    l->tiles_bytes = hair_raster_bins_size(ctx);
+    l->total = HAIR__ALIGN - 1 + at + l->tiles_bytes;
 }
 
 size_t hair_preview_scratch_size(const hair_ctx *ctx, const hair_preview_desc *desc)
@@ -135,19 +183,30 @@ static void frame_begin(preview_frame *f, const hair_ctx *ctx, const preview_lay
     }
 }
 
+/* Every light's shadow maps built at the level of detail, and its
+ * transmittance per vertex. */
 static hair_result shadows_pass(hair_raster *r, const hair_ctx *ctx, const hair_preview_desc *d, const preview_layout *l)
 {
-    hair_result rc;
-    if (!d->shadow) return HAIR_OK;
-    rc = hair_shadow_build(d->shadow, ctx, d->light_dir);
-    if (rc == HAIR_OK) rc = hair_shadow_transmittance(d->shadow, ctx, l->transmittance, l->vertices);
-    if (rc != HAIR_OK) return hair__fail(HAIR__MSG(r), rc, "hair_preview_render: shadows: %s", hair_shadow_message(d->shadow));
+    preview_lights lights;
+    uint32_t i;
+    lights_of(d, &lights);
+    for (i = 0; i < lights.count; i++) {
+        hair_shadow *s = lights.light[i].shadow;
+        hair_result rc;
+        if (!s) continue;
+        rc = hair_shadow_build(s, ctx, lights.light[i].dir, d->lod);
+        if (rc == HAIR_OK) rc = hair_shadow_transmittance(s, ctx, l->transmittance[i], l->vertices);
+        if (rc != HAIR_OK)
+            return hair__fail(HAIR__MSG(r), rc, "hair_preview_render: shadows of %s: %s", i ? "a fill light" : "the key light", hair_shadow_message(s));
+    }
     return HAIR_OK;
 }
 
 static hair_result shade_pass(hair_raster *r, const hair_ctx *ctx, const hair_camera *cam, const hair_preview_desc *d, const preview_layout *l)
 {
     hair_shade_desc sd;
+    preview_lights lights;
+    uint32_t i;
     hair_shade_desc_init(&sd);
     if (d->shade) {
         if (d->shade->struct_size < 8) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_preview_render: shade is not initialised (hair_shade_desc_init)");
@@ -155,8 +214,14 @@ static hair_result shade_pass(hair_raster *r, const hair_ctx *ctx, const hair_ca
         sd.struct_size = (uint32_t)sizeof sd;
     }
     memcpy(sd.eye, cam->eye, sizeof sd.eye);
-    memcpy(sd.light_dir, d->light_dir, sizeof sd.light_dir);
-    if (hair_shade(ctx, &sd, d->shadow ? l->transmittance : 0, l->rgb, 3 * l->vertices) != HAIR_OK)
+    lights_of(d, &lights);
+    sd.light_count = lights.count;
+    for (i = 0; i < lights.count; i++) {
+        memcpy(sd.lights[i].dir, lights.light[i].dir, sizeof sd.lights[i].dir);
+        memcpy(sd.lights[i].color, lights.light[i].color, sizeof sd.lights[i].color);
+        sd.lights[i].transmittance = lights.light[i].shadow ? l->transmittance[i] : 0;
+    }
+    if (hair_shade(ctx, &sd, l->rgb, 3 * l->vertices) != HAIR_OK)
         return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_preview_render: shade: a value is not finite or shininess > 100000");
     return HAIR_OK;
 }
@@ -173,7 +238,10 @@ static hair_result order_pass(hair_raster *r, const hair_ctx *ctx, const hair_ca
     return HAIR_OK;
 }
 
-static hair_result draw_pass(hair_raster *r, const hair_ctx *ctx, const hair_camera *cam, const hair_preview_desc *d, const preview_layout *l)
+/* The draw up to the strands, which it bins into tiles for
+ * hair_raster_draw_tiles. */
+static hair_result draw_pass(hair_raster *r, const hair_ctx *ctx, const hair_camera *cam, const hair_preview_desc *d, const preview_layout *l,
+                             uint32_t *tiles)
 {
     hair_result rc;
     hair_raster_clear(r, d->background);
@@ -182,18 +250,30 @@ static hair_result draw_pass(hair_raster *r, const hair_ctx *ctx, const hair_cam
                                    d->light_dir);
         if (rc != HAIR_OK) return rc; /* the raster holds the message */
     }
-    return hair_raster_strands(r, cam, ctx, l->rgb, 3 * l->vertices, l->order, l->frame->segments, d->lod);
+    return hair_raster_bin_strands(r, cam, ctx, l->rgb, 3 * l->vertices, l->order, l->frame->segments, d->lod, l->tiles, l->tiles_bytes, tiles);
 }
 
-hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const hair_preview_desc *desc, void *scratch,
-                                size_t scratch_bytes, uint32_t *segments)
+/* The lights whose transmittance the shading reads. */
+static int has_shadows(const hair_preview_desc *d)
+{
+    preview_lights lights;
+    uint32_t i;
+    lights_of(d, &lights);
+    for (i = 0; i < lights.count; i++)
+        if (lights.light[i].shadow) return 1;
+    return 0;
+}
+
+hair_result hair_preview_begin(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const hair_preview_desc *desc, void *scratch,
+                               size_t scratch_bytes, uint32_t *segments, uint32_t *tiles)
 {
     hair_preview_desc d;
     preview_layout l;
     const char *why;
-    uint32_t need;
+    uint32_t need, n = 0;
     hair_result rc;
     if (segments) *segments = 0;
+    if (tiles) *tiles = 0;
     if (!hair_raster_pixels(r)) return HAIR_E_ARGUMENT; /* not a raster: nowhere for a message */
     if (!cam || !ctx) return hair__fail(HAIR__MSG(r), HAIR_E_ARGUMENT, "hair_preview_render: %s is NULL", !cam ? "cam" : "ctx");
     if (!hair__finite_n(cam->eye, 3) || !hair__finite_n(cam->target, 3))
@@ -208,7 +288,7 @@ hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const ha
     /* a pass reads the output of the passes before it: from this call or,
      * for the same strands, from an earlier call on this scratch */
     need = 0;
-    if ((d.passes & HAIR_PREVIEW_SHADE) && d.shadow && !(d.passes & HAIR_PREVIEW_SHADOWS)) need |= HAIR_PREVIEW_SHADOWS;
+    if ((d.passes & HAIR_PREVIEW_SHADE) && has_shadows(&d) && !(d.passes & HAIR_PREVIEW_SHADOWS)) need |= HAIR_PREVIEW_SHADOWS;
     if ((d.passes & HAIR_PREVIEW_DRAW) && !(d.passes & HAIR_PREVIEW_SHADE)) need |= HAIR_PREVIEW_SHADE;
     if ((d.passes & HAIR_PREVIEW_DRAW) && !(d.passes & HAIR_PREVIEW_ORDER)) need |= HAIR_PREVIEW_ORDER;
     if ((l.frame->done & need) != need)
@@ -217,7 +297,7 @@ hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const ha
     if (d.passes & HAIR_PREVIEW_SHADOWS) {
         l.frame->done &= ~(HAIR_PREVIEW_SHADOWS | HAIR_PREVIEW_SHADE);
         if ((rc = shadows_pass(r, ctx, &d, &l)) != HAIR_OK) return rc;
-        if (d.shadow) l.frame->done |= HAIR_PREVIEW_SHADOWS; /* a transmittance to shade with */
+        if (has_shadows(&d)) l.frame->done |= HAIR_PREVIEW_SHADOWS; /* a transmittance to shade with */
     }
     if (d.passes & HAIR_PREVIEW_SHADE) {
         l.frame->done &= ~HAIR_PREVIEW_SHADE;
@@ -230,8 +310,18 @@ hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const ha
         l.frame->done |= HAIR_PREVIEW_ORDER;
     }
     if (d.passes & HAIR_PREVIEW_DRAW) {
-        if ((rc = draw_pass(r, ctx, cam, &d, &l)) != HAIR_OK) return rc;
+        if ((rc = draw_pass(r, ctx, cam, &d, &l, &n)) != HAIR_OK) return rc;
     }
     if (segments) *segments = l.frame->segments;
+    if (tiles) *tiles = n;
     return HAIR_OK;
+}
+
+hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const hair_preview_desc *desc, void *scratch,
+                                size_t scratch_bytes, uint32_t *segments)
+{
+    uint32_t tiles = 0;
+    hair_result rc = hair_preview_begin(r, cam, ctx, desc, scratch, scratch_bytes, segments, &tiles);
+    if (rc == HAIR_OK && tiles) rc = hair_raster_draw_tiles(r, 0, tiles);
+    return rc;
 }

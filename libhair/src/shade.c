@@ -1,32 +1,35 @@
 /*
  * Shading (paper §6): the anisotropic model of Kajiya and Kay (1989) per
  * strand vertex, computed in software as the paper does with OpenGL's
- * lighting off. With T the strand tangent, L the direction to the light
- * and E the direction to the eye:
+ * lighting off. With T the strand tangent, L the direction to a light and
+ * E the direction to the eye (all unit; hair.h states the conventions):
  *
- *   diffuse  = Kd sin(T, L)                      = Kd sqrt(1 - (T.L)^2)
- *   specular = Ks (cos(T,L) cos(T,E) + sin(T,L) sin(T,E))^p
- *            = Ks ((T.L)(T.E) + sqrt(1-(T.L)^2) sqrt(1-(T.E)^2))^p
+ *   diffuse  = Kd sin(T, L)                       = Kd sqrt(1 - (T.L)^2)
+ *   specular = Ks cos(theta_L + theta_E - pi)^p
+ *            = Ks (sqrt(1-(T.L)^2) sqrt(1-(T.E)^2) - (T.L)(T.E))^p
  *
- * colour = base (ambient + diffuse s) + light specular s, s the
- * transmittance from the shadow pass (1 without shadows). The hair colour
- * comes from the owner cluster (inherited from its ancestors, else the
- * desc's base colour) or from a colour map over scalp space. The power p is
- * an integer, raised by repeated squaring: no libm.
+ * The specular peaks on the mirror cone T.E = -T.L: a thin cylinder lit
+ * from L reflects into the cone of directions making the same angle with
+ * -T as L makes with T. (The sum (T.L)(T.E) + sin sin, cos(theta_L -
+ * theta_E), peaks with the eye on the light's side instead: retro-
+ * reflection, a highlight on every strand when the light is at the eye.)
+ *
+ * colour = base ambient + sum over the lights of color s (base diffuse +
+ * specular), s the light's transmittance from its shadow maps (1 without).
+ * The hair colour comes from the owner cluster (inherited from its
+ * ancestors, else the desc's base colour) or from a colour map over scalp
+ * space. The power p is an integer, raised by repeated squaring: no libm.
  */
 #include "context.h"
 #include "vec.h"
 
 void hair_shade_desc_init(hair_shade_desc *d)
 {
+    uint32_t i;
     if (!d) return;
     memset(d, 0, sizeof *d);
     d->struct_size = (uint32_t)sizeof *d;
     d->eye[2] = 60.0f;
-    d->light_dir[0] = 0.3f;
-    d->light_dir[1] = 0.8f;
-    d->light_dir[2] = 0.52f;
-    d->light_color[0] = d->light_color[1] = d->light_color[2] = 1.0f;
     d->ambient = 0.15f;
     d->diffuse = 0.75f;
     d->specular = 0.35f;
@@ -34,6 +37,11 @@ void hair_shade_desc_init(hair_shade_desc *d)
     d->base_color[0] = 0.36f;
     d->base_color[1] = 0.22f;
     d->base_color[2] = 0.12f;
+    d->light_count = 1;
+    d->lights[0].dir[0] = 0.3f;
+    d->lights[0].dir[1] = 0.8f;
+    d->lights[0].dir[2] = 0.52f;
+    for (i = 0; i < HAIR_MAX_LIGHTS; i++) d->lights[i].color[0] = d->lights[i].color[1] = d->lights[i].color[2] = 1.0f;
 }
 
 /* The colour of output strand i: the colour map at its root, else the
@@ -71,78 +79,117 @@ static void strand_color(const hair_ctx *ctx, const hair_shade_desc *d, uint32_t
 
 static hair_result check_desc(const hair_shade_desc *d)
 {
+    uint32_t i;
     if (!d || d->struct_size != sizeof *d) return HAIR_E_ARGUMENT;
-    if (!hair__finite_n(d->eye, 3) || !hair__finite_n(d->light_dir, 3) || !hair__finite_n(d->light_color, 3) ||
-        !hair__finite_n(d->base_color, 3) || !hair__finite(d->ambient) || !hair__finite(d->diffuse) || !hair__finite(d->specular))
+    if (!hair__finite_n(d->eye, 3) || !hair__finite_n(d->base_color, 3) || !hair__finite(d->ambient) || !hair__finite(d->diffuse) ||
+        !hair__finite(d->specular) || d->shininess > 100000)
         return HAIR_E_ARGUMENT;
-    if (!(hair__dot3(d->light_dir, d->light_dir) > 0) || d->shininess > 100000) return HAIR_E_ARGUMENT;
+    if (d->light_count < 1 || d->light_count > HAIR_MAX_LIGHTS) return HAIR_E_ARGUMENT;
+    for (i = 0; i < d->light_count; i++) {
+        const hair_light *l = &d->lights[i];
+        if (!hair__finite_n(l->dir, 3) || !(hair__dot3(l->dir, l->dir) > 0) || !hair__finite_n(l->color, 3)) return HAIR_E_ARGUMENT;
+        if (l->color[0] < 0 || l->color[1] < 0 || l->color[2] < 0) return HAIR_E_ARGUMENT;
+    }
     return HAIR_OK;
 }
 
-hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const float *transmittance, float *rgb, uint32_t rgb_floats)
+/* x^p for every vertex by repeated squaring, the same steps for all (x is
+ * consumed). */
+static void power(float *x, float *out, uint32_t n, uint32_t p)
+{
+    uint32_t j;
+    for (j = 0; j < n; j++) out[j] = 1.0f;
+    for (; p; p >>= 1) {
+        if (p & 1u)
+            for (j = 0; j < n; j++) out[j] *= x[j];
+        for (j = 0; j < n; j++) x[j] *= x[j];
+    }
+}
+
+/* Unit tangents by central differences along the polyline (one-sided at
+ * the ends) and unit directions to the eye, in structure-of-arrays form so
+ * the per-vertex arithmetic (square roots and divisions included)
+ * vectorises; then T.E and sin(T,E), which no light changes. */
+typedef struct strand_frame {
+    float tx[HAIR_MAX_SEGMENTS + 1], ty[HAIR_MAX_SEGMENTS + 1], tz[HAIR_MAX_SEGMENTS + 1];
+    float ce[HAIR_MAX_SEGMENTS + 1], se[HAIR_MAX_SEGMENTS + 1];
+} strand_frame;
+
+static void strand_frame_of(const float *p, uint32_t vps, const float eye[3], strand_frame *f)
+{
+    uint32_t j;
+    f->tx[0] = p[3] - p[0];
+    f->ty[0] = p[4] - p[1];
+    f->tz[0] = p[5] - p[2];
+    for (j = 1; j + 1 < vps; j++) {
+        f->tx[j] = p[3 * j + 3] - p[3 * j - 3];
+        f->ty[j] = p[3 * j + 4] - p[3 * j - 2];
+        f->tz[j] = p[3 * j + 5] - p[3 * j - 1];
+    }
+    f->tx[vps - 1] = p[3 * vps - 3] - p[3 * vps - 6];
+    f->ty[vps - 1] = p[3 * vps - 2] - p[3 * vps - 5];
+    f->tz[vps - 1] = p[3 * vps - 1] - p[3 * vps - 4];
+    for (j = 0; j < vps; j++) {
+        float tx = f->tx[j], ty = f->ty[j], tz = f->tz[j];
+        float ex = eye[0] - p[3 * j], ey = eye[1] - p[3 * j + 1], ez = eye[2] - p[3 * j + 2];
+        /* the tiny term keeps a zero-length tangent finite without a branch */
+        float it = 1.0f / sqrtf(tx * tx + ty * ty + tz * tz + 1e-30f), ie = 1.0f / sqrtf(ex * ex + ey * ey + ez * ez + 1e-30f);
+        float ce = (tx * ex + ty * ey + tz * ez) * it * ie, se = 1.0f - ce * ce;
+        f->tx[j] = tx * it;
+        f->ty[j] = ty * it;
+        f->tz[j] = tz * it;
+        f->ce[j] = ce;
+        f->se[j] = sqrtf(se > 0 ? se : 0.0f);
+    }
+}
+
+hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, float *rgb, uint32_t rgb_floats)
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
-    /* one strand at a time in structure-of-arrays form, so the per-vertex
-     * arithmetic (square roots and divisions included) vectorises */
-    float px[HAIR_MAX_SEGMENTS + 1], py[HAIR_MAX_SEGMENTS + 1], pz[HAIR_MAX_SEGMENTS + 1];
-    float tl[HAIR_MAX_SEGMENTS + 1], te[HAIR_MAX_SEGMENTS + 1], sh[HAIR_MAX_SEGMENTS + 1]; /* scratch */
-    float dif[HAIR_MAX_SEGMENTS + 1], spc[HAIR_MAX_SEGMENTS + 1];
-    float L[3];
-    uint32_t i, j;
+    strand_frame f;
+    /* per vertex: the lights' diffuse and specular sums per channel */
+    float dr[HAIR_MAX_SEGMENTS + 1], dg[HAIR_MAX_SEGMENTS + 1], db[HAIR_MAX_SEGMENTS + 1];
+    float sr[HAIR_MAX_SEGMENTS + 1], sg[HAIR_MAX_SEGMENTS + 1], sb[HAIR_MAX_SEGMENTS + 1];
+    float sl[HAIR_MAX_SEGMENTS + 1], sp[HAIR_MAX_SEGMENTS + 1], pw[HAIR_MAX_SEGMENTS + 1];
+    float L[HAIR_MAX_LIGHTS][3];
+    uint32_t i, j, k;
     if (!ctx || !rgb || check_desc(d)) return HAIR_E_ARGUMENT;
     if ((uint64_t)ctx->owned * vps * 3 > rgb_floats) return HAIR_E_CAPACITY;
-    memcpy(L, d->light_dir, sizeof L);
-    hair__normalize3(L);
+    for (k = 0; k < d->light_count; k++) {
+        memcpy(L[k], d->lights[k].dir, sizeof L[k]);
+        hair__normalize3(L[k]);
+    }
     for (i = 0; i < ctx->owned; i++) {
         const float *p = ctx->positions + (size_t)i * vps * 3;
         float *out = rgb + (size_t)i * vps * 3, base[3];
-        uint32_t bit;
         strand_color(ctx, d, i, base);
-        for (j = 0; j < vps; j++) {
-            px[j] = p[3 * j];
-            py[j] = p[3 * j + 1];
-            pz[j] = p[3 * j + 2];
-            sh[j] = transmittance ? transmittance[(size_t)i * vps + j] : 1.0f;
-        }
-        /* tangents by central differences along the polyline (one-sided at
-         * the ends), kept in tl/te until the cosines replace them */
-        dif[0] = px[1] - px[0];
-        tl[0] = py[1] - py[0];
-        te[0] = pz[1] - pz[0];
-        for (j = 1; j + 1 < vps; j++) {
-            dif[j] = px[j + 1] - px[j - 1];
-            tl[j] = py[j + 1] - py[j - 1];
-            te[j] = pz[j + 1] - pz[j - 1];
-        }
-        dif[vps - 1] = px[vps - 1] - px[vps - 2];
-        tl[vps - 1] = py[vps - 1] - py[vps - 2];
-        te[vps - 1] = pz[vps - 1] - pz[vps - 2];
-        for (j = 0; j < vps; j++) {
-            float tx = dif[j], ty = tl[j], tz = te[j];
-            float ex = d->eye[0] - px[j], ey = d->eye[1] - py[j], ez = d->eye[2] - pz[j];
-            /* the tiny term keeps a zero-length tangent finite without a branch */
-            float it = 1.0f / sqrtf(tx * tx + ty * ty + tz * tz + 1e-30f), ie = 1.0f / sqrtf(ex * ex + ey * ey + ez * ez + 1e-30f);
-            float cl = (tx * L[0] + ty * L[1] + tz * L[2]) * it;
-            float ce = (tx * ex + ty * ey + tz * ez) * it * ie;
-            float sl = 1.0f - cl * cl, se = 1.0f - ce * ce, sp;
-            sl = sqrtf(sl > 0 ? sl : 0.0f);
-            se = sqrtf(se > 0 ? se : 0.0f);
-            sp = cl * ce + sl * se;
-            dif[j] = d->diffuse * sl;
-            spc[j] = sp > 0 ? sp : 0.0f;
-        }
-        /* spc^p by repeated squaring, the same steps for every vertex */
-        for (j = 0; j < vps; j++) te[j] = 1.0f;
-        for (bit = d->shininess; bit; bit >>= 1) {
-            if (bit & 1u)
-                for (j = 0; j < vps; j++) te[j] *= spc[j];
-            for (j = 0; j < vps; j++) spc[j] *= spc[j];
+        strand_frame_of(p, vps, d->eye, &f);
+        for (j = 0; j < vps; j++) dr[j] = dg[j] = db[j] = sr[j] = sg[j] = sb[j] = 0.0f;
+        for (k = 0; k < d->light_count; k++) {
+            const hair_light *l = &d->lights[k];
+            const float *tr = l->transmittance ? l->transmittance + (size_t)i * vps : 0;
+            for (j = 0; j < vps; j++) {
+                float cl = f.tx[j] * L[k][0] + f.ty[j] * L[k][1] + f.tz[j] * L[k][2], s = 1.0f - cl * cl, m;
+                s = sqrtf(s > 0 ? s : 0.0f);
+                m = s * f.se[j] - cl * f.ce[j]; /* cos(theta_L + theta_E - pi): 1 on the mirror cone */
+                sl[j] = s;
+                sp[j] = m > 0 ? m : 0.0f;
+            }
+            power(sp, pw, vps, d->shininess);
+            for (j = 0; j < vps; j++) {
+                float s = tr ? tr[j] : 1.0f, dif = d->diffuse * sl[j] * s, spec = d->specular * pw[j] * s;
+                dr[j] += l->color[0] * dif;
+                dg[j] += l->color[1] * dif;
+                db[j] += l->color[2] * dif;
+                sr[j] += l->color[0] * spec;
+                sg[j] += l->color[1] * spec;
+                sb[j] += l->color[2] * spec;
+            }
         }
         for (j = 0; j < vps; j++) {
-            float s = sh[j], spec = d->specular * te[j] * s, diff = d->ambient + dif[j] * s;
-            out[3 * j] = base[0] * diff + d->light_color[0] * spec;
-            out[3 * j + 1] = base[1] * diff + d->light_color[1] * spec;
-            out[3 * j + 2] = base[2] * diff + d->light_color[2] * spec;
+            out[3 * j] = base[0] * (d->ambient + dr[j]) + sr[j];
+            out[3 * j + 1] = base[1] * (d->ambient + dg[j]) + sg[j];
+            out[3 * j + 2] = base[2] * (d->ambient + db[j]) + sb[j];
         }
     }
     return HAIR_OK;

@@ -1,20 +1,26 @@
 /*
  * Self-shadowing (paper §6) by opacity shadow maps (Kim & Neumann 2001):
  * N maps sliced perpendicular to the light across the hair's depth range;
- * map i holds the opacity of all hair in front of its plane. Every strand
- * vertex splats its opacity into the slice it falls in (bilinearly over
- * the map's pixels); a prefix sum over the slices turns them into maps. A
- * point's opacity sigma is interpolated between the two maps around its
- * depth, and its transmittance is exp(-kappa sigma) (tabulated exp).
+ * map i holds the opacity of all hair in front of its plane. Every drawn
+ * strand vertex splats the opacity of the length of strand it stands for
+ * (opacity_per_cm times half the strand to its drawn neighbours) into the
+ * slice it falls in (bilinearly over the map's pixels), so the maps measure
+ * hair, not vertices: they stay the same when the strands have more
+ * segments or the level of detail skips some. A level of detail that
+ * draws fewer strands scales each one's deposit by strands / drawn. A
+ * prefix sum over the slices turns the slices into maps. A point's opacity
+ * sigma is interpolated between the two maps around its depth, and its
+ * transmittance is exp(-kappa sigma) (tabulated exp).
  *
  * Deep opacity maps (Yuksel & Keyser 2008) as an option: the slices start
  * at the depth of the first hair seen from the light through each pixel
  * and are `layer_spacing` apart, so the few layers follow the hair.
  *
  * The maps are cached: built again only when the strands (their update
- * serial) or the light changed. One hair_shadow per light.
+ * serial), the level of detail or the light changed. One hair_shadow per
+ * light.
  */
-#include "context.h"
+#include "order.h"
 #include "vec.h"
 
 struct hair_shadow {
@@ -26,6 +32,7 @@ struct hair_shadow {
     float scale[3];  /* pixels per unit of u and v, slices per unit of w */
     uint32_t serial; /* strands serial the maps were built from */
     const hair_ctx *source; /* and the model */
+    uint32_t lod_strands, lod_step; /* and the level of detail */
     int32_t built;
     char message[HAIR__MESSAGE_BYTES];
     float *maps;     /* maps x width x height */
@@ -42,7 +49,7 @@ void hair_shadow_desc_init(hair_shadow_desc *d)
     d->maps = 40;
     d->width = d->height = 200;
     d->kappa = 1.0f;
-    d->vertex_opacity = 0.02f;
+    d->opacity_per_cm = 0.04f;
     d->layer_spacing = 1.0f;
 }
 
@@ -55,7 +62,7 @@ static const char *resolve(const hair_shadow_desc *in, hair_shadow_desc *d)
     if (d->maps < 1 || d->maps > 1024) return "maps must be in 1..1024";
     if (d->width < 2 || d->width > 8192 || d->height < 2 || d->height > 8192) return "width and height must be in 2..8192";
     if (!hair__finite(d->kappa) || d->kappa < 0) return "kappa must be finite and >= 0";
-    if (!hair__finite(d->vertex_opacity) || d->vertex_opacity < 0) return "vertex_opacity must be finite and >= 0";
+    if (!hair__finite(d->opacity_per_cm) || d->opacity_per_cm < 0) return "opacity_per_cm must be finite and >= 0";
     if (!hair__finite(d->layer_spacing) || !(d->layer_spacing > 0)) return "layer_spacing must be > 0";
     return 0;
 }
@@ -151,19 +158,93 @@ const char *hair_shadow_message(const hair_shadow *s)
     return s && s->magic == HAIR__SHADOW_MAGIC ? s->message : "not a hair_shadow";
 }
 
-hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3])
+/* The length of strand each drawn vertex of one strand stands for: half
+ * the full polyline to the drawn vertex before it and half to the one after
+ * (drawn: every step-th vertex and the tip, as order.c draws them). */
+static void vertex_lengths(const float *p, uint32_t S, uint32_t step, float *len)
 {
-    const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
+    float run = 0.0f; /* full polyline length from the previous drawn vertex */
+    uint32_t j, prev = 0;
+    len[0] = 0.0f;
+    for (j = 1; j <= S; j++) {
+        const float *a = p + 3 * (j - 1), *b = p + 3 * j;
+        float dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+        run += sqrtf(dx * dx + dy * dy + dz * dz);
+        if (j % step == 0 || j == S) {
+            len[prev] += 0.5f * run;
+            len[j] = 0.5f * run;
+            prev = j;
+            run = 0.0f;
+        }
+    }
+}
+
+/* The first hair depth through every pixel (deep opacity maps), spread by
+ * one pixel: a pixel's neighbours may see hair it does not, and splats near
+ * it must not land in front of it. */
+static void first_depths(hair_shadow *s, const hair_ctx *ctx, size_t nv)
+{
+    const uint32_t W = s->desc.width, H = s->desc.height;
+    size_t v, px = (size_t)W * H;
+    uint32_t i;
+    for (v = 0; v < px; v++) s->first[v] = s->box[5];
+    for (v = 0; v < nv; v++) {
+        float q[3], x, y;
+        size_t at;
+        to_light(s, ctx->positions + 3 * v, q);
+        to_pixel(s, q, &x, &y);
+        at = (size_t)(uint32_t)(y + 0.5f) * W + (uint32_t)(x + 0.5f);
+        if (q[2] < s->first[at]) s->first[at] = q[2];
+    }
+    for (i = 0; i < 2; i++) {
+        uint32_t x, y;
+        for (y = 0; y < H; y++)
+            for (x = 0; x < W; x++) {
+                float *f = &s->first[(size_t)y * W + x];
+                if (x + 1 < W && f[1] < *f) *f = f[1];
+                if (y + 1 < H && f[W] < *f) *f = f[W];
+                if (x > 0 && f[-1] < *f) *f = f[-1];
+                if (y > 0 && f[-(ptrdiff_t)W] < *f) *f = f[-(ptrdiff_t)W];
+            }
+    }
+}
+
+/* Opacity a into the slice behind point p, bilinearly over the pixels. */
+static void splat(hair_shadow *s, const float p[3], float a)
+{
+    const uint32_t W = s->desc.width;
+    float q[3], x, y, fx, fy, sl;
+    uint32_t x0, y0, layer;
+    float *m;
+    to_light(s, p, q);
+    to_pixel(s, q, &x, &y);
+    pixel_cell(s, x, y, &x0, &y0, &fx, &fy);
+    sl = slice_of(s, q[2], (uint32_t)(x + 0.5f), (uint32_t)(y + 0.5f));
+    /* a vertex in slice k counts for the maps behind its plane: k+1.. */
+    layer = sl < 0 ? 0u : (uint32_t)sl + 1;
+    if (layer >= s->desc.maps) return;
+    m = s->maps + (size_t)W * s->desc.height * layer + (size_t)y0 * W + x0;
+    m[0] += a * (1 - fx) * (1 - fy);
+    m[1] += a * fx * (1 - fy);
+    m[W] += a * (1 - fx) * fy;
+    m[W + 1] += a * fx * fy;
+}
+
+hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3], const hair_lod *lod)
+{
+    const uint32_t S = ctx ? ctx->strands.segments : 0, vps = S + 1, step = hair__lod_step(lod), lod_strands = lod ? lod->max_strands : 0;
+    float len[HAIR_MAX_SEGMENTS + 1], per_cm;
     size_t px, v, nv;
-    uint32_t W, H, N, k, i;
+    uint32_t W, H, N, k, i, j, drawn = 0;
     if (!s || s->magic != HAIR__SHADOW_MAGIC) return HAIR_E_ARGUMENT;
     s->message[0] = '\0';
     if (!ctx || !light_dir) return hair__fail(HAIR__MSG(s), HAIR_E_ARGUMENT, "hair_shadow_build: ctx or light_dir is NULL");
     if (!hair__finite_n(light_dir, 3) || !(hair__dot3(light_dir, light_dir) > 0))
         return hair__fail(HAIR__MSG(s), HAIR_E_ARGUMENT, "hair_shadow_build: light_dir (%g, %g, %g) must be finite and not zero",
                           (double)light_dir[0], (double)light_dir[1], (double)light_dir[2]);
-    if (s->built && s->source == ctx && s->serial == ctx->update_serial && !memcmp(s->light, light_dir, sizeof s->light))
-        return HAIR_OK; /* cached: the same model, strands and light */
+    if (s->built && s->source == ctx && s->serial == ctx->update_serial && !memcmp(s->light, light_dir, sizeof s->light) &&
+        s->lod_strands == lod_strands && s->lod_step == step)
+        return HAIR_OK; /* cached: the same model, strands, level of detail and light */
     W = s->desc.width;
     H = s->desc.height;
     N = s->desc.maps;
@@ -171,7 +252,8 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
     nv = (size_t)ctx->owned * vps;
     memcpy(s->light, light_dir, sizeof s->light);
     light_basis(light_dir, s->basis);
-    /* light-space bounds of the hair, a pixel's margin around */
+    /* light-space bounds of all the hair, drawn or not (the same maps at
+     * every level of detail), a pixel's margin around */
     s->box[0] = s->box[1] = s->box[2] = 3.4e38f;
     s->box[3] = s->box[4] = s->box[5] = -3.4e38f;
     for (v = 0; v < nv; v++) {
@@ -194,47 +276,18 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
     s->scale[1] = (float)(H - 1) / (s->box[4] - s->box[1]);
     s->scale[2] = s->desc.deep ? 1.0f / s->desc.layer_spacing : (float)N / (s->box[5] - s->box[2]);
     memset(s->maps, 0, sizeof(float) * px * N);
-    if (s->desc.deep) { /* the first hair through every pixel */
-        for (v = 0; v < px; v++) s->first[v] = s->box[5];
-        for (v = 0; v < nv; v++) {
-            float q[3], x, y;
-            size_t at;
-            to_light(s, ctx->positions + 3 * v, q);
-            to_pixel(s, q, &x, &y);
-            at = (size_t)(uint32_t)(y + 0.5f) * W + (uint32_t)(x + 0.5f);
-            if (q[2] < s->first[at]) s->first[at] = q[2];
-        }
-        /* a pixel's neighbours may see hair it does not: spread the first
-         * depth by one pixel so splats near it are not in front of it */
-        for (i = 0; i < 2; i++) {
-            uint32_t x, y;
-            for (y = 0; y < H; y++)
-                for (x = 0; x < W; x++) {
-                    float *f = &s->first[(size_t)y * W + x];
-                    if (x + 1 < W && f[1] < *f) *f = f[1];
-                    if (y + 1 < H && f[W] < *f) *f = f[W];
-                    if (x > 0 && f[-1] < *f) *f = f[-1];
-                    if (y > 0 && f[-(ptrdiff_t)W] < *f) *f = f[-(ptrdiff_t)W];
-                }
-        }
-    }
-    /* splat every vertex into the slice behind it */
-    for (v = 0; v < nv; v++) {
-        float q[3], x, y, fx, fy, a = s->desc.vertex_opacity, sl;
-        uint32_t x0, y0, layer;
-        to_light(s, ctx->positions + 3 * v, q);
-        to_pixel(s, q, &x, &y);
-        pixel_cell(s, x, y, &x0, &y0, &fx, &fy);
-        sl = slice_of(s, q[2], (uint32_t)(x + 0.5f), (uint32_t)(y + 0.5f));
-        /* a vertex in slice k counts for the maps behind its plane: k+1.. */
-        layer = sl < 0 ? 0u : (uint32_t)sl + 1;
-        if (layer >= N) continue;
-        {
-            float *m = s->maps + px * layer + (size_t)y0 * W + x0;
-            m[0] += a * (1 - fx) * (1 - fy);
-            m[1] += a * fx * (1 - fy);
-            m[W] += a * (1 - fx) * fy;
-            m[W + 1] += a * fx * fy;
+    if (s->desc.deep) first_depths(s, ctx, nv);
+    /* the drawn strands stand for all: each deposits strands / drawn */
+    for (i = 0; i < ctx->owned; i++) drawn += hair__lod_keep(ctx, lod, i);
+    per_cm = drawn ? s->desc.opacity_per_cm * ((float)ctx->owned / (float)drawn) : 0.0f;
+    /* splat every drawn vertex into the slice behind it */
+    for (i = 0; i < ctx->owned; i++) {
+        const float *p = ctx->positions + (size_t)i * vps * 3;
+        if (!hair__lod_keep(ctx, lod, i)) continue;
+        vertex_lengths(p, S, step, len);
+        for (j = 0;; j = j + step < S ? j + step : S) {
+            splat(s, p + 3 * j, per_cm * len[j]);
+            if (j == S) break;
         }
     }
     /* prefix sum over slices: map k holds everything in front of plane k */
@@ -244,6 +297,8 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
     }
     s->serial = ctx->update_serial;
     s->source = ctx;
+    s->lod_strands = lod_strands;
+    s->lod_step = step;
     s->built = 1;
     return HAIR_OK;
 }

@@ -4,14 +4,18 @@
  * the hair region (pixels where BEFORE differs from the head alone) is not
  * empty; the twist (or WHAT: "the pen stroke") changes it; undo gives the
  * first picture back (exactly,
- * or within a small mean difference for GL nondeterminism). Prints one
- * line per check and "N passed, N failed".
+ * or within a small mean difference for GL nondeterminism).
+ *   compare_shots --fill BEFORE.exr FILL.exr
+ * a fill light (FILL: the BEFORE picture with one) only adds light: many
+ * pixels lighter, next to none darker. Prints one line per check and
+ * "N passed, N failed".
  */
 #include "../../common/image.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static float *load(const char *path, int *w, int *h)
 {
@@ -63,14 +67,40 @@ static void check(int ok, const char *what, double m, double fr)
     else failed++;
 }
 
+/* FILL is BEFORE with a fill light turned on. */
+static int fill_check(const char *before, const char *fill)
+{
+    int w[2], h[2], i, n, same;
+    long darker = 0, lighter = 0;
+    double m, fr;
+    float *a = load(before, &w[0], &h[0]), *b = load(fill, &w[1], &h[1]);
+    if (!a || !b || w[0] != w[1] || h[0] != h[1]) {
+        printf("FAIL %s, %s: missing, unreadable or of other sizes\n0 passed, 1 failed\n", before, fill);
+        return 1;
+    }
+    n = w[0] * h[0];
+    for (i = 0; i < n; i++) {
+        float d = (b[4 * i] + b[4 * i + 1] + b[4 * i + 2]) - (a[4 * i] + a[4 * i + 1] + a[4 * i + 2]);
+        darker += d < -0.02f;
+        lighter += d > 0.02f;
+    }
+    diff(a, b, n, &m, &fr, &same);
+    check(fr > 0.01 && lighter > 20 * (darker + 1), "the fill light lights the hair, and darkens nothing", m, fr);
+    printf("%d passed, %d failed\n", passed, failed);
+    free(a);
+    free(b);
+    return failed ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
     float *img[4];
     int w[4], h[4], i, n, same;
     double m, fr;
     char changes[160];
+    if (argc == 4 && !strcmp(argv[1], "--fill")) return fill_check(argv[2], argv[3]);
     if (argc != 5 && argc != 6) {
-        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT]\n");
+        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT] | --fill BEFORE.exr FILL.exr\n");
         return 2;
     }
     for (i = 0; i < 4; i++) {

@@ -31,11 +31,11 @@ else
     bad "scripted session runs"
     printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
 fi
-for f in head.exr before.exr twist.exr undo.exr final.png model.hairmodel strands.obj; do
+for f in head.exr before.exr twist.exr undo.exr fill.exr final.png model.hairmodel strands.obj; do
     if [ -s "$out/$f" ]; then ok "wrote $f"; else bad "wrote $f"; fi
 done
 if [ -s "$out/strands.obj" ] && [ "$(grep -c '^l ' "$out/strands.obj")" = 5000 ]; then ok "OBJ export has 5000 polylines"; else bad "OBJ export has 5000 polylines"; fi
-# shots HEAD BEFORE AFTER UNDO [WHAT]: compare-shots' checks, added to the totals
+# shots HEAD BEFORE AFTER UNDO [WHAT] | shots --fill BEFORE FILL: compare-shots' checks, added to the totals
 shots() {
     res=$("$cmp" "$@" 2>&1)
     printf '%s\n' "$res" | grep -v 'passed,'
@@ -46,6 +46,7 @@ shots() {
     failed=$((failed + f))
 }
 shots "$out/head.exr" "$out/before.exr" "$out/twist.exr" "$out/undo.exr"
+shots --fill "$out/before.exr" "$out/fill.exr"
 
 # never lose work: an autosave of unsaved changes is recovered by the next
 # session as the same model, still marked unsaved

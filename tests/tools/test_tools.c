@@ -149,8 +149,9 @@ static unsigned char *slurp(const char *path, size_t *len)
 }
 
 /* hair render builtin:default: the hair covers a good part of the picture
- * in hair colours, a picture without shadows is lighter, and the same
- * picture as PNG is the EXR's in sRGB. */
+ * in hair colours, a picture without shadows is lighter, the same picture
+ * as PNG is the EXR's in sRGB, a fill light lightens it, --front-back puts
+ * two views side by side, and `hair styles` names the gallery. */
 static void render_command(const char *tool)
 {
     char cmd[1024], path[512], path2[512], err[256];
@@ -199,6 +200,25 @@ static void render_command(const char *tool)
     free(png);
     printf("  tools: hair render's PNG differs from its EXR in sRGB by at most %d of 255\n", worst);
     CHECK(worst <= 2);
+    /* a fill light adds light; --front-back puts the view from behind beside it */
+    snprintf(path2, sizeof path2, "%s/r3.exr", dir);
+    snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s --size 128x128 --fill -0.8,0.2,0.4 --front-back --threads 3 > /dev/null", tool, path2);
+    CHECK(system(cmd) == 0);
+    free(px2);
+    b = slurp(path2, &n);
+    CHECK(b && image_decode_exr(b, n, &px2, &W, &H, err, sizeof err) == 0);
+    free(b);
+    CHECK(W == 256 && H == 128);
+    sum2 = 0;
+    for (i = 0; i < 128; i++) {
+        size_t x;
+        for (x = 0; x < 128; x++) sum2 += px2[4 * (i * 256 + x)] + px2[4 * (i * 256 + x) + 1] + px2[4 * (i * 256 + x) + 2];
+    }
+    CHECK(sum2 > sum); /* the front half, lit by the key and the fill */
+    snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s --fill 0,0,0 2> /dev/null", tool, path2);
+    CHECK(system(cmd) != 0);
+    snprintf(cmd, sizeof cmd, "%s styles | grep -qx ponytail", tool);
+    CHECK(system(cmd) == 0);
     snprintf(cmd, sizeof cmd, "%s render builtin:default -o %s/x.tga 2> /dev/null", tool, dir);
     CHECK(system(cmd) != 0);
     snprintf(cmd, sizeof cmd, "%s render 2> /dev/null", tool);

@@ -1,21 +1,31 @@
 /*
  * hair render MODEL -o OUT.png|OUT.exr: the software preview of libhair
- * (paper §6): the head, then the strands shaded (Kajiya-Kay), shadowed
- * (opacity shadow maps) and drawn as antialiased lines in visibility order.
+ * (paper §6): the head, then the strands shaded (Kajiya-Kay) by a key and
+ * an optional fill light, each shadowed by its own opacity shadow maps,
+ * and drawn as antialiased lines in visibility order, the picture's tiles
+ * on every core (hair_preview_begin, then hair_raster_draw_tiles on a
+ * thread each; the picture is bit for bit the one thread's). --front-back
+ * puts the view from behind (the eye and the lights turned half way round
+ * the target's vertical, so the back is lit as the front is) beside the
+ * view asked for, in one picture twice as wide.
  */
 #include "commands.h"
 #include "../../common/atomic_file.h"
 #include "../../common/image.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+#define MAX_THREADS 64
 
 typedef struct render_opts {
     const char *model, *out;
-    int width, height, shadows, deep, head;
-    float eye[3], target[3], light[3], fov_deg, alpha;
+    int width, height, shadows, deep, head, fill, threads, front_back;
+    float eye[3], target[3], light[3], light_color[3], fill_dir[3], fill_color[3], fov_deg, alpha;
     uint32_t strands, step;
 } render_opts;
 
@@ -34,6 +44,9 @@ static int parse_args(int argc, char **argv, render_opts *o)
     o->eye[0] = 28; o->eye[1] = 8; o->eye[2] = 48;
     o->target[1] = -6;
     o->light[0] = 0.3f; o->light[1] = 0.8f; o->light[2] = 0.52f;
+    o->light_color[0] = o->light_color[1] = o->light_color[2] = 1.0f;
+    o->fill_color[0] = o->fill_color[1] = 0.3f; /* a dim, cool fill when --fill is given */
+    o->fill_color[2] = 0.36f;
     o->fov_deg = 45;
     o->alpha = 0.4f;
     o->step = 1;
@@ -46,13 +59,30 @@ static int parse_args(int argc, char **argv, render_opts *o)
                 return -1;
             }
             i++;
-        } else if ((!strcmp(a, "--eye") || !strcmp(a, "--target") || !strcmp(a, "--light")) && v) {
-            float *dst = a[2] == 'e' ? o->eye : (a[2] == 't' ? o->target : o->light);
+        } else if ((!strcmp(a, "--eye") || !strcmp(a, "--target") || !strcmp(a, "--light") || !strcmp(a, "--fill")) && v) {
+            float *dst = !strcmp(a, "--eye") ? o->eye : !strcmp(a, "--target") ? o->target : !strcmp(a, "--light") ? o->light : o->fill_dir;
             if (!parse3(v, dst)) {
                 fprintf(stderr, "hair render: %s %s: expected X,Y,Z\n", a, v);
                 return -1;
             }
+            if (!strcmp(a, "--fill")) o->fill = 1;
+            if ((!strcmp(a, "--light") || !strcmp(a, "--fill")) && dst[0] == 0 && dst[1] == 0 && dst[2] == 0) {
+                fprintf(stderr, "hair render: %s %s: a direction toward the light, not zero\n", a, v);
+                return -1;
+            }
             i++;
+        } else if ((!strcmp(a, "--light-color") || !strcmp(a, "--fill-color")) && v) {
+            float *dst = a[2] == 'l' ? o->light_color : o->fill_color;
+            if (!parse3(v, dst) || dst[0] < 0 || dst[1] < 0 || dst[2] < 0) {
+                fprintf(stderr, "hair render: %s %s: expected R,G,B, each >= 0\n", a, v);
+                return -1;
+            }
+            i++;
+        } else if (!strcmp(a, "--threads") && v) {
+            char *end;
+            long n = strtol(argv[++i], &end, 10);
+            if (*end || n < 1 || n > MAX_THREADS) { fprintf(stderr, "hair render: --threads %s: expected 1..%d\n", v, MAX_THREADS); return -1; }
+            o->threads = (int)n;
         } else if (!strcmp(a, "--fov") && v) {
             o->fov_deg = (float)atof(argv[++i]);
             if (!(o->fov_deg > 1 && o->fov_deg < 170)) { fprintf(stderr, "hair render: --fov %s: expected 1..170 degrees\n", v); return -1; }
@@ -62,6 +92,7 @@ static int parse_args(int argc, char **argv, render_opts *o)
         } else if (!strcmp(a, "--strands") && v) o->strands = (uint32_t)strtoul(argv[++i], NULL, 10);
         else if (!strcmp(a, "--segment-step") && v) o->step = (uint32_t)strtoul(argv[++i], NULL, 10);
         else if (!strcmp(a, "--no-shadows")) o->shadows = 0;
+        else if (!strcmp(a, "--front-back")) o->front_back = 1;
         else if (!strcmp(a, "--deep")) o->deep = 1;
         else if (!strcmp(a, "--no-head")) o->head = 0;
         else if (a[0] != '-' && !o->model) o->model = a;
@@ -89,6 +120,60 @@ static hair_mesh *default_head(void **mem)
     return mesh;
 }
 
+/* Shadow maps in *mem (malloc'd), NULL when out of memory. */
+static hair_shadow *new_shadow(int deep, void **mem)
+{
+    hair_shadow_desc shd;
+    hair_shadow *s;
+    hair_shadow_desc_init(&shd);
+    shd.deep = deep;
+    *mem = malloc(hair_shadow_size(&shd));
+    if (!*mem || hair_shadow_init(&shd, *mem, hair_shadow_size(&shd), &s) != HAIR_OK) return NULL;
+    return s;
+}
+
+/* The picture's tiles, every threads-th from `first`, on one thread. */
+typedef struct tile_range {
+    hair_raster *r;
+    uint32_t tiles, first, stride;
+    hair_result rc;
+} tile_range;
+
+static void *draw_tiles(void *p)
+{
+    tile_range *t = p;
+    uint32_t i;
+    t->rc = HAIR_OK;
+    for (i = t->first; i < t->tiles && t->rc == HAIR_OK; i += t->stride) t->rc = hair_raster_draw_tiles(t->r, i, 1);
+    return NULL;
+}
+
+/* The tiles of the begun preview on `threads` threads (the calling one
+ * among them). */
+static hair_result draw_on_threads(hair_raster *r, uint32_t tiles, int threads)
+{
+    pthread_t th[MAX_THREADS];
+    tile_range ranges[MAX_THREADS];
+    int k, started = 0;
+    hair_result rc = HAIR_OK;
+    if (threads > (int)tiles) threads = tiles ? (int)tiles : 1;
+    for (k = 0; k < threads; k++) {
+        ranges[k].r = r;
+        ranges[k].tiles = tiles;
+        ranges[k].first = (uint32_t)k;
+        ranges[k].stride = (uint32_t)threads;
+    }
+    for (k = 1; k < threads; k++, started++)
+        if (pthread_create(&th[k], NULL, draw_tiles, &ranges[k])) break;
+    if (started < threads - 1) /* no more threads: the rest on this one */
+        for (k = started + 1; k < threads; k++) draw_tiles(&ranges[k]);
+    draw_tiles(&ranges[0]);
+    for (k = 1; k <= started; k++) pthread_join(th[k], NULL);
+    for (k = 0; k < threads; k++)
+        if (ranges[k].rc != HAIR_OK) rc = ranges[k].rc;
+    return rc;
+}
+
 int cmd_render(int argc, char **argv)
 {
     render_opts o;
@@ -98,14 +183,19 @@ int cmd_render(int argc, char **argv)
     hair_lod lod;
     hair_camera cam;
     hair_raster *r;
-    hair_shadow_desc shd;
-    void *raster_mem = NULL, *shadow_mem = NULL, *scratch = NULL, *mesh_mem = NULL;
+    void *raster_mem = NULL, *shadow_mem = NULL, *fill_shadow_mem = NULL, *scratch = NULL, *mesh_mem = NULL;
     unsigned char *img = NULL;
+    float *picture = NULL;
     size_t img_len, raster_bytes, scratch_bytes;
-    uint32_t count = 0;
+    uint32_t count = 0, tiles = 0;
     char err[512];
-    int status = 1;
+    int status = 1, views = 1, k;
+    hair_result rc;
     if (parse_args(argc, argv, &o)) return 2;
+    if (!o.threads) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        o.threads = n < 1 ? 1 : n > MAX_THREADS ? MAX_THREADS : (int)n;
+    }
     ctx = tool_load_model(o.model, 0, 0);
     if (!ctx) return 1;
     if (hair_update(ctx) != HAIR_OK) {
@@ -114,16 +204,19 @@ int cmd_render(int argc, char **argv)
     }
     hair_preview_desc_init(&pd); /* background, head colour and bins as the defaults say */
     memcpy(pd.light_dir, o.light, sizeof pd.light_dir);
+    memcpy(pd.light_color, o.light_color, sizeof pd.light_color);
+    if (o.fill) {
+        pd.fill_count = 1;
+        memcpy(pd.fill[0].dir, o.fill_dir, sizeof pd.fill[0].dir);
+        memcpy(pd.fill[0].color, o.fill_color, sizeof pd.fill[0].color);
+    }
     hair_lod_init(&lod);
     lod.alpha = o.alpha;
     lod.max_strands = o.strands;
     lod.segment_step = o.step ? o.step : 1;
     pd.lod = &lod;
-    if (o.shadows) {
-        hair_shadow_desc_init(&shd);
-        shd.deep = o.deep;
-        shadow_mem = malloc(hair_shadow_size(&shd));
-        if (!shadow_mem || hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow) != HAIR_OK) {
+    if (o.shadows) { /* each light its own maps */
+        if (!(pd.shadow = new_shadow(o.deep, &shadow_mem)) || (o.fill && !(pd.fill[0].shadow = new_shadow(o.deep, &fill_shadow_mem)))) {
             fprintf(stderr, "hair render: out of memory for the shadow maps\n");
             goto done;
         }
@@ -149,29 +242,53 @@ int cmd_render(int argc, char **argv)
     scratch_bytes = hair_preview_scratch_size(ctx, &pd);
     raster_mem = malloc(raster_bytes);
     scratch = malloc(scratch_bytes);
-    if (!raster_mem || !scratch || hair_raster_init((uint32_t)o.width, (uint32_t)o.height, raster_mem, raster_bytes, &r) != HAIR_OK) {
-        fprintf(stderr, "hair render: out of memory for a %d x %d picture\n", o.width, o.height);
+    views = o.front_back ? 2 : 1;
+    picture = malloc(sizeof(float) * 4 * (size_t)o.width * (size_t)o.height * (size_t)views);
+    if (!raster_mem || !scratch || !picture ||
+        hair_raster_init((uint32_t)o.width, (uint32_t)o.height, raster_mem, raster_bytes, &r) != HAIR_OK) {
+        fprintf(stderr, "hair render: out of memory for a %d x %d picture\n", o.width * views, o.height);
         goto done;
     }
-    if (hair_preview_render(r, &cam, ctx, &pd, scratch, scratch_bytes, &count) != HAIR_OK) {
-        fprintf(stderr, "hair render: %s\n", hair_raster_message(r));
-        goto done;
+    for (k = 0; k < views; k++) {
+        int y;
+        if (k == 1) { /* from behind: the eye and the lights half way round the target's vertical */
+            cam.eye[0] = 2 * cam.target[0] - o.eye[0];
+            cam.eye[2] = 2 * cam.target[2] - o.eye[2];
+            pd.light_dir[0] = -pd.light_dir[0];
+            pd.light_dir[2] = -pd.light_dir[2];
+            pd.fill[0].dir[0] = -pd.fill[0].dir[0];
+            pd.fill[0].dir[2] = -pd.fill[0].dir[2];
+        }
+        if (hair_preview_begin(r, &cam, ctx, &pd, scratch, scratch_bytes, &count, &tiles) != HAIR_OK) {
+            fprintf(stderr, "hair render: %s\n", hair_raster_message(r));
+            goto done;
+        }
+        if ((rc = draw_on_threads(r, tiles, o.threads)) != HAIR_OK) {
+            fprintf(stderr, "hair render: drawing the tiles: %s\n", hair_result_str(rc));
+            goto done;
+        }
+        for (y = 0; y < o.height; y++) /* the views side by side */
+            memcpy(picture + 4 * ((size_t)y * (size_t)(o.width * views) + (size_t)(k * o.width)),
+                   hair_raster_pixels(r) + 4 * (size_t)y * (size_t)o.width, sizeof(float) * 4 * (size_t)o.width);
     }
-    if (image_encode_by_name(o.out, hair_raster_pixels(r), o.width, o.height, &img, &img_len, err, sizeof err) ||
+    if (image_encode_by_name(o.out, picture, o.width * views, o.height, &img, &img_len, err, sizeof err) ||
         atomic_write_file(o.out, img, img_len, err, sizeof err)) {
         fprintf(stderr, "hair render: %s\n", err);
         goto done;
     }
     hair_strands_get_view(ctx, &v);
-    printf("%s: %d x %d, %u strands, %u segments drawn%s\n", o.out, o.width, o.height, v.strand_count, count,
-           o.shadows ? (o.deep ? ", deep opacity maps" : ", opacity shadow maps") : "");
+    printf("%s: %d x %d%s, %u strands, %u segments drawn%s%s\n", o.out, o.width * views, o.height, views == 2 ? " (front and back)" : "",
+           v.strand_count, count, o.shadows ? (o.deep ? ", deep opacity maps" : ", opacity shadow maps") : "",
+           o.fill ? ", key and fill light" : "");
     status = 0;
 done:
     tool_free_model(ctx);
     free(raster_mem);
     free(shadow_mem);
+    free(fill_shadow_mem);
     free(scratch);
     free(mesh_mem);
+    free(picture);
     free(img);
     return status;
 }

@@ -1,12 +1,15 @@
-/* hair: command-line access to libhair (render, export, info, validate). */
+/* hair: command-line access to libhair (render, export, info, validate, styles). */
 #include "commands.h"
 
 #include <stdio.h>
 #include <string.h>
 
+static int cmd_styles(int argc, char **argv);
+
 static const hair_command commands[] = {
-    {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--no-shadows] "
-               "[--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head]",
+    {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--light-color R,G,B] "
+               "[--fill X,Y,Z] [--fill-color R,G,B] [--no-shadows] [--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head] "
+               "[--threads N] [--front-back]",
      cmd_render},
     /* files: model save, exports, checks of model and reference-strand files */
     {"export", "MODEL OUT.hair|OUT.usda|OUT.tfx|OUT.obj|OUT.hairmodel [--strands N] [--segments S] [--scale F] [--width CM] [--up y|z]",
@@ -16,7 +19,22 @@ static const hair_command commands[] = {
     {"fit", "INPUT.tfx|.hair|.data -o OUT.hairmodel [--head HEAD.obj] [--scale S] [--up y|z] [--tolerance CM] [--strands-per-leaf N] "
             "[--picture OUT.png [--view V] [--picture-size PX]] [--report OUT.csv]: a hair tree fitted to the strands, and its error report",
      cmd_fit},
+    {"styles", ": the built-in styles of the gallery (MODEL builtin:STYLE), one a line", cmd_styles},
 };
+
+/* hair styles: the gallery's names, for scripts that make a picture of
+ * each (make pictures). */
+static int cmd_styles(int argc, char **argv)
+{
+    int32_t s;
+    (void)argv;
+    if (argc) {
+        fprintf(stderr, "hair styles: takes no arguments\n");
+        return 2;
+    }
+    for (s = 0; s < HAIR_STYLE_COUNT; s++) printf("%s\n", hair_style_name(s));
+    return 0;
+}
 
 static void usage(FILE *f)
 {

@@ -51,7 +51,7 @@ from .errors import (
 from .collider import CPT, CPT_FAR, Collider, ColliderStats
 from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
-from .render import LOD, Camera, Raster, Shadow
+from .render import LOD, Camera, Light, Raster, Shadow
 from .model import STYLES, Cluster, Edit, Model, Scalp
 # files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
@@ -127,7 +127,7 @@ __all__ = [
 ]
 
 # head meshes, collision, rendering passes, preview pictures
-__all__ += [name for name in ("Mesh", "MeshInfo", "Collider", "CPT", "ColliderStats", "CPT_FAR", "Shadow", "Raster", "Camera",
+__all__ += [name for name in ("Mesh", "MeshInfo", "Collider", "CPT", "ColliderStats", "CPT_FAR", "Shadow", "Raster", "Camera", "Light",
                               "LOD", "encode_png", "write_png") if name not in __all__]
 
 

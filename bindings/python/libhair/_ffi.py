@@ -29,7 +29,7 @@ from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple, Ty
 from . import _library
 
 # The ABI version of hair.h these declarations were made from.
-ABI_VERSION = 2
+ABI_VERSION = 3
 
 # ---- constants, by section ---------------------------------------------------------
 
@@ -84,6 +84,8 @@ HAIR_STRUCT_FIT_DESC = 47
 HAIR_STRUCT_FIT_STRAND = 48
 HAIR_STRUCT_FIT_CLUSTER = 49
 HAIR_STRUCT_FIT_REPORT = 50
+HAIR_STRUCT_LIGHT = 51
+HAIR_STRUCT_PREVIEW_LIGHT = 52
 
 # trig
 TRIG_SINCOS_MAX_ERROR = 5e-07
@@ -118,6 +120,9 @@ COLLIDE_SKELETONS = 2
 CPT_TOLERANCE = 0.05
 
 # render
+MAX_LIGHTS = 4
+MAX_FILL_LIGHTS = 3
+RASTER_TILE = 64
 PREVIEW_SHADOWS = 1
 PREVIEW_SHADE = 2
 PREVIEW_ORDER = 4
@@ -458,17 +463,25 @@ class hair_lod(Structure):
     ]
 
 
+class hair_light(Structure):
+    _fields_ = [
+        ("dir", c_float * 3),
+        ("color", c_float * 3),
+        ("transmittance", c_void_p),  # const float *transmittance
+    ]
+
+
 class hair_shade_desc(Structure):
     _fields_ = [
         ("struct_size", c_uint32),
         ("eye", c_float * 3),
-        ("light_dir", c_float * 3),
-        ("light_color", c_float * 3),
         ("ambient", c_float),
         ("diffuse", c_float),
         ("specular", c_float),
         ("shininess", c_uint32),
         ("base_color", c_float * 3),
+        ("light_count", c_uint32),
+        ("lights", hair_light * MAX_LIGHTS),
         ("color_map", c_void_p),  # const float *color_map
         ("color_map_width", c_uint32),
         ("color_map_height", c_uint32),
@@ -482,7 +495,7 @@ class hair_shadow_desc(Structure):
         ("width", c_uint32),
         ("height", c_uint32),
         ("kappa", c_float),
-        ("vertex_opacity", c_float),
+        ("opacity_per_cm", c_float),
         ("deep", c_int32),
         ("layer_spacing", c_float),
     ]
@@ -496,6 +509,14 @@ class hair_camera(Structure):
         ("up", c_float * 3),
         ("fov_y", c_float),
         ("znear", c_float),
+    ]
+
+
+class hair_preview_light(Structure):
+    _fields_ = [
+        ("dir", c_float * 3),
+        ("color", c_float * 3),
+        ("shadow", c_void_p),  # hair_shadow *shadow
     ]
 
 
@@ -515,6 +536,9 @@ class hair_preview_desc(Structure):
         ("mesh_indices", c_void_p),  # const uint32_t *mesh_indices
         ("mesh_triangle_count", c_uint32),
         ("reserved", c_uint32),
+        ("light_color", c_float * 3),
+        ("fill_count", c_uint32),
+        ("fill", hair_preview_light * MAX_FILL_LIGHTS),
     ]
 
 
@@ -699,9 +723,11 @@ STRUCTS: Dict[str, Tuple[int, Type[Structure]]] = {
     "hair_cpt_desc": (HAIR_STRUCT_CPT_DESC, hair_cpt_desc),
     "hair_cpt_stats": (HAIR_STRUCT_CPT_STATS, hair_cpt_stats),
     "hair_lod": (HAIR_STRUCT_LOD, hair_lod),
+    "hair_light": (HAIR_STRUCT_LIGHT, hair_light),
     "hair_shade_desc": (HAIR_STRUCT_SHADE_DESC, hair_shade_desc),
     "hair_shadow_desc": (HAIR_STRUCT_SHADOW_DESC, hair_shadow_desc),
     "hair_camera": (HAIR_STRUCT_CAMERA, hair_camera),
+    "hair_preview_light": (HAIR_STRUCT_PREVIEW_LIGHT, hair_preview_light),
     "hair_preview_desc": (HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc),
     "hair_example_desc": (HAIR_STRUCT_EXAMPLE_DESC, hair_example_desc),
     "hair_model_file_info": (HAIR_STRUCT_MODEL_FILE_INFO, hair_model_file_info),
@@ -890,12 +916,12 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     # render
     ("hair_lod_init", None, [POINTER(hair_lod)]),
     ("hair_shade_desc_init", None, [POINTER(hair_shade_desc)]),
-    ("hair_shade", c_int32, [c_void_p, POINTER(hair_shade_desc), POINTER(c_float), POINTER(c_float), c_uint32]),
+    ("hair_shade", c_int32, [c_void_p, POINTER(hair_shade_desc), POINTER(c_float), c_uint32]),
     ("hair_shadow_desc_init", None, [POINTER(hair_shadow_desc)]),
     ("hair_shadow_desc_error", c_char_p, [POINTER(hair_shadow_desc)]),
     ("hair_shadow_size", c_size_t, [POINTER(hair_shadow_desc)]),
     ("hair_shadow_init", c_int32, [POINTER(hair_shadow_desc), c_void_p, c_size_t, POINTER(c_void_p)]),
-    ("hair_shadow_build", c_int32, [c_void_p, c_void_p, POINTER(c_float)]),
+    ("hair_shadow_build", c_int32, [c_void_p, c_void_p, POINTER(c_float), POINTER(hair_lod)]),
     ("hair_shadow_opacity", c_float, [c_void_p, POINTER(c_float)]),
     ("hair_shadow_transmittance", c_int32, [c_void_p, c_void_p, POINTER(c_float), c_uint32]),
     ("hair_shadow_message", c_char_p, [c_void_p]),
@@ -938,6 +964,21 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ]),
     ("hair_raster_pixels", c_void_p, [c_void_p]),
     ("hair_raster_message", c_char_p, [c_void_p]),
+    ("hair_raster_bins_size", c_size_t, [c_void_p]),
+    ("hair_raster_bin_strands", c_int32, [
+        c_void_p,
+        POINTER(hair_camera),
+        c_void_p,
+        POINTER(c_float),
+        c_uint32,
+        POINTER(c_uint32),
+        c_uint32,
+        POINTER(hair_lod),
+        c_void_p,
+        c_size_t,
+        POINTER(c_uint32),
+    ]),
+    ("hair_raster_draw_tiles", c_int32, [c_void_p, c_uint32, c_uint32]),
     ("hair_preview_desc_init", None, [POINTER(hair_preview_desc)]),
     ("hair_preview_scratch_size", c_size_t, [c_void_p, POINTER(hair_preview_desc)]),
     ("hair_preview_render", c_int32, [
@@ -947,6 +988,16 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
         POINTER(hair_preview_desc),
         c_void_p,
         c_size_t,
+        POINTER(c_uint32),
+    ]),
+    ("hair_preview_begin", c_int32, [
+        c_void_p,
+        POINTER(hair_camera),
+        c_void_p,
+        POINTER(hair_preview_desc),
+        c_void_p,
+        c_size_t,
+        POINTER(c_uint32),
         POINTER(c_uint32),
     ]),
     # example
@@ -1053,7 +1104,10 @@ MESSAGE_IN: Dict[str, str] = {
     "hair_shadow_build": "hair_shadow",
     "hair_raster_triangles": "hair_raster",
     "hair_raster_strands": "hair_raster",
+    "hair_raster_bin_strands": "hair_raster",
+    "hair_raster_draw_tiles": "hair_raster",
     "hair_preview_render": "hair_raster",
+    "hair_preview_begin": "hair_raster",
     "hair_example_build": "hair_ctx",
     "hair_model_load": "hair_ctx",
     "hair_fit_step": "hair_fit_job",

@@ -616,9 +616,10 @@ class Model:
     def shade(self, *args: Any, **kwargs: Any) -> np.ndarray:
         """Kajiya-Kay colours of every strand vertex: (strands, S + 1, 3) float32; see libhair.render.shade.
 
-        Keywords: eye, light (toward the light), light_color, ambient,
+        Keywords: eye, light (toward the key light), light_color, ambient,
         diffuse, specular, shininess, base_color, color_map (H, W, 3),
-        transmittance (strands, S + 1) or shadow (a built Shadow).
+        transmittance (strands, S + 1) or shadow (a built Shadow) for the
+        key light, fills (up to three libhair.Light).
         """
         return _render.shade(self, *args, **kwargs)
 
@@ -634,7 +635,8 @@ class Model:
 
         render(width=512, height=512, camera=Camera(), light=(0.3, 0.8, 0.52),
         shadows=True, deep=False, head=None (a Mesh), lod=LOD(alpha=0.4),
-        background, head_color, bins=2048, update=True, **shade keywords).
+        background, head_color, bins=2048, update=True, light_color=(1, 1, 1),
+        fills=() (libhair.Light), threads=None (every core), **shade keywords).
         """
         return _render.render(self, *args, **kwargs)
 

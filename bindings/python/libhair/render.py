@@ -7,7 +7,8 @@ the colours and the order and draws lines itself):
 
     shadow = libhair.Shadow(maps=40, size=200)          # opacity shadow maps, one per light
     shadow.build(model, light=(0.3, 0.8, 0.52))
-    rgb = model.shade(eye=(28, 8, 48), light=(0.3, 0.8, 0.52), shadow=shadow)  # (strands, S+1, 3)
+    fill = libhair.Light((-0.8, 0.2, 0.4), color=(0.3, 0.3, 0.36))  # a dim fill, unshadowed
+    rgb = model.shade(eye=(28, 8, 48), light=(0.3, 0.8, 0.52), shadow=shadow, fills=[fill])  # (strands, S+1, 3)
     order = model.order(eye=(28, 8, 48), view_dir=(-28, -14, -48))            # segment ids, far to near
     raster = libhair.Raster(512, 512)
     raster.clear((0.92, 0.92, 0.94, 1))
@@ -15,8 +16,10 @@ the colours and the order and draws lines itself):
     raster.draw_strands(model, camera, rgb, order, libhair.LOD(alpha=0.4))
     picture = raster.pixels                                 # (512, 512, 4) float32, row 0 at the top
 
-model.render(...) does all of that in one call (hair_preview_render), as
-`hair render` does.
+model.render(...) does all of that in one call (hair_preview_begin, then
+the picture's tiles on every core through hair_raster_draw_tiles: ctypes
+lets go of the GIL in each call), as `hair render` does; the picture is bit
+for bit the one thread's.
 
 Objects here own their memory (ctypes buffers): a Shadow, a Raster and the
 arrays they return stay valid whatever happens to the models they were used
@@ -29,7 +32,9 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import math
+import os
 import threading
+from concurrent.futures import ThreadPoolExecutor
 from ctypes import byref, c_float, c_uint32, c_void_p
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Optional, Sequence, Tuple, Union
@@ -46,7 +51,7 @@ from .values import as_array, as_float, as_u32
 if TYPE_CHECKING:  # pragma: no cover
     from .model import Model
 
-__all__ = ["LOD", "Camera", "Shadow", "Raster", "shade", "order", "render", "RENDER_DEFAULTS"]
+__all__ = ["LOD", "Camera", "Light", "Shadow", "Raster", "shade", "order", "render", "RENDER_DEFAULTS"]
 
 _FP = ctypes.POINTER(c_float)
 _UP = ctypes.POINTER(c_uint32)
@@ -57,6 +62,7 @@ RENDER_DEFAULTS = {
     "target": (0.0, -6.0, 0.0),
     "fov_degrees": 45.0,
     "light": (0.3, 0.8, 0.52),
+    "fill_color": (0.3, 0.3, 0.36),
     "alpha": 0.4,
     "background": (0.92, 0.92, 0.94, 1.0),
     "head_color": (0.86, 0.66, 0.55),
@@ -165,6 +171,47 @@ def _camera(camera: Optional[Camera]) -> Camera:
 # ---- shading -----------------------------------------------------------------------------
 
 
+@dataclass(frozen=True)
+class Light:
+    """A directional light beside the key light (a fill): dir points toward it
+    (need not be unit, not zero), color is its RGB intensity (each >= 0).
+
+    shadow: its own opacity shadow maps (a Shadow) or None. shade() reads a
+    built Shadow's transmittance; render() builds it (or, with shadows on and
+    no Shadow given, makes one for the light).
+    """
+
+    dir: Tuple[float, float, float]
+    color: Tuple[float, float, float] = (1.0, 1.0, 1.0)
+    shadow: Optional["Shadow"] = None
+
+    def checked(self, name: str, color_name: Optional[str] = None) -> "Light":
+        """The light with its values as floats, checked; errors name `name` (its dir) and color_name."""
+        color_name = color_name or name + ".color"
+        d = _vec3(name if color_name != name + ".color" else name + ".dir", self.dir, nonzero=True)
+        c = _vec3(color_name, self.color)
+        if min(c) < 0:
+            raise ArgumentError(f"{color_name} = {self.color!r} must be >= 0 in each channel")
+        if self.shadow is not None and not isinstance(self.shadow, Shadow):
+            raise ArgumentError(f"{name}.shadow must be a libhair.Shadow or None, got {type(self.shadow).__name__}")
+        return Light(d, c, self.shadow)
+
+
+def _fills(fills: Any) -> Tuple[Light, ...]:
+    if isinstance(fills, Light):
+        fills = (fills,)
+    try:
+        out = tuple(fills)
+    except TypeError:
+        raise ArgumentError(f"fills must be a sequence of libhair.Light, got {type(fills).__name__}") from None
+    if len(out) > _ffi.MAX_FILL_LIGHTS:
+        raise ArgumentError(f"fills: at most {_ffi.MAX_FILL_LIGHTS} fill lights beside the key light, got {len(out)}")
+    for i, f in enumerate(out):
+        if not isinstance(f, Light):
+            raise ArgumentError(f"fills[{i}] must be a libhair.Light, got {type(f).__name__}")
+    return tuple(f.checked(f"fills[{i}]") for i, f in enumerate(out))
+
+
 def _shade_desc(
     eye: Sequence[float] = RENDER_DEFAULTS["eye"],
     light: Sequence[float] = RENDER_DEFAULTS["light"],
@@ -175,14 +222,20 @@ def _shade_desc(
     shininess: int = 40,
     base_color: Optional[Sequence[float]] = None,
     color_map: Any = None,
-) -> Tuple[_ffi.hair_shade_desc, Optional[np.ndarray]]:
-    """The shading desc of shade()'s keywords, and the colour map array it points
-    into (keep it alive while the desc is used)."""
+    fills: Any = (),
+) -> Tuple[_ffi.hair_shade_desc, Optional[np.ndarray], Tuple[Light, ...]]:
+    """The shading desc of shade()'s keywords (the key light and the fills, no
+    transmittance yet), the colour map array it points into (keep it alive
+    while the desc is used) and the fills, checked."""
     d = _ffi.hair_shade_desc()
     lib.hair_shade_desc_init(byref(d))
-    for name, value, field in (("eye", eye, d.eye), ("light", light, d.light_dir), ("light_color", light_color, d.light_color)):
-        v = _vec3(name, value, nonzero=name == "light")
-        field[0], field[1], field[2] = v
+    d.eye[:] = _vec3("eye", eye)
+    key = Light(light, light_color).checked("light", "light_color")
+    lights = (key,) + _fills(fills)
+    d.light_count = len(lights)
+    for i, l in enumerate(lights):
+        d.lights[i].dir[:] = l.dir
+        d.lights[i].color[:] = l.color
     if base_color is not None:
         d.base_color[0], d.base_color[1], d.base_color[2] = _vec3("base_color", base_color)
     d.ambient = as_float("ambient", ambient, finite=True)
@@ -201,7 +254,7 @@ def _shade_desc(
             raise ArgumentError("color_map has a value that is not finite")
         d.color_map = cmap.ctypes.data
         d.color_map_height, d.color_map_width = cmap.shape[0], cmap.shape[1]
-    return d, cmap
+    return d, cmap, lights[1:]
 
 
 def shade(
@@ -217,17 +270,22 @@ def shade(
     color_map: Any = None,
     transmittance: Any = None,
     shadow: Optional["Shadow"] = None,
+    fills: Any = (),
 ) -> np.ndarray:
     """Kajiya-Kay colours of every strand vertex (hair_shade): (strands, S + 1, 3) float32.
 
-    light is the direction toward a directional light (need not be unit);
-    the hair colour is the owner cluster's (Cluster.color, inherited), else
-    base_color (the library's brown when None), or color_map, an (H, W, 3)
-    RGB image over scalp space (row 0 at v = 0) sampled at each strand's
-    root. transmittance: (strands, S + 1) from a shadow pass, or give the
-    Shadow itself (built) as shadow=.
+    light is the direction toward the key light (need not be unit), of
+    RGB intensity light_color; fills are up to three more lights
+    (libhair.Light), each with its colour and, when its shadow is a built
+    Shadow, its own shadows. The specular highlight lies on the mirror cone
+    of each light (hair.h states the vectors). The hair colour is the owner
+    cluster's (Cluster.color, inherited), else base_color (the library's
+    brown when None), or color_map, an (H, W, 3) RGB image over scalp space
+    (row 0 at v = 0) sampled at each strand's root. The key light's shadow:
+    transmittance (strands, S + 1) from a shadow pass, or the Shadow itself
+    (built) as shadow=.
     """
-    d, _cmap = _shade_desc(eye, light, light_color, ambient, diffuse, specular, shininess, base_color, color_map)
+    d, _cmap, fill_lights = _shade_desc(eye, light, light_color, ambient, diffuse, specular, shininess, base_color, color_map, fills)
     if shadow is not None and transmittance is not None:
         raise ArgumentError("give transmittance or shadow, not both")
     with model._lock:
@@ -236,14 +294,20 @@ def shade(
             if not isinstance(shadow, Shadow):
                 raise ArgumentError(f"shadow must be a libhair.Shadow, got {type(shadow).__name__}")
             transmittance = shadow.transmittance(model)
-        tptr = None
+        keep = []  # the transmittance arrays the desc points into
         if transmittance is not None:
             t = np.ascontiguousarray(np.asarray(transmittance, dtype=np.float32))
             if t.shape != (n, vps):
                 raise ArgumentError(f"transmittance must have shape {(n, vps)} (strands, vertices per strand), got {t.shape}")
-            tptr = t.ctypes.data_as(_FP)
+            keep.append(t)
+            d.lights[0].transmittance = t.ctypes.data
+        for i, f in enumerate(fill_lights):
+            if f.shadow is not None:
+                t = f.shadow.transmittance(model)
+                keep.append(t)
+                d.lights[i + 1].transmittance = t.ctypes.data
         rgb = np.empty((n, vps, 3), np.float32)
-        rc = lib.hair_shade(model._ctx, byref(d), tptr, rgb.ctypes.data_as(_FP), rgb.size)
+        rc = lib.hair_shade(model._ctx, byref(d), rgb.ctypes.data_as(_FP), rgb.size)
         _fail(rc, "hair_shade")
     return rgb
 
@@ -300,7 +364,9 @@ class Shadow:
         maps: slices along the light, 1..1024.
         size: map width and height in pixels, an int or (width, height), 2..8192.
         kappa: transmittance = exp(-kappa opacity), >= 0.
-        vertex_opacity: opacity each strand vertex adds, >= 0.
+        opacity_per_cm: opacity one centimetre of strand adds, >= 0: the maps
+            measure hair, not vertices, so they do not change with the
+            segment count or the level of detail (hair.h says how).
         deep: deep opacity maps (Yuksel & Keyser 2008): the layers start at the
             first hair seen from the light through each pixel.
         layer_spacing: deep maps: cm between layers, > 0.
@@ -316,7 +382,7 @@ class Shadow:
         maps: int = 40,
         size: Union[int, Sequence[int]] = 200,
         kappa: float = 1.0,
-        vertex_opacity: float = 0.02,
+        opacity_per_cm: float = 0.04,
         deep: bool = False,
         layer_spacing: float = 1.0,
     ):
@@ -333,7 +399,7 @@ class Shadow:
         d.width = as_u32("size (width)", w)
         d.height = as_u32("size (height)", h)
         d.kappa = as_float("kappa", kappa, finite=True)
-        d.vertex_opacity = as_float("vertex_opacity", vertex_opacity, finite=True)
+        d.opacity_per_cm = as_float("opacity_per_cm", opacity_per_cm, finite=True)
         d.deep = 1 if deep else 0
         d.layer_spacing = as_float("layer_spacing", layer_spacing, finite=True)
         why = lib.hair_shadow_desc_error(byref(d))
@@ -371,6 +437,11 @@ class Shadow:
         return self._desc.kappa
 
     @property
+    def opacity_per_cm(self) -> float:
+        """Opacity one centimetre of strand adds to the maps."""
+        return self._desc.opacity_per_cm
+
+    @property
     def nbytes(self) -> int:
         """Bytes of the memory block the maps live in (hair_shadow_size)."""
         return self._size
@@ -388,18 +459,21 @@ class Shadow:
         kind = "deep opacity maps" if self.deep else "opacity shadow maps"
         return f"<libhair.Shadow {self.maps} {kind} of {self.size[0]}x{self.size[1]}{'' if self.built else ', not built'}>"
 
-    def build(self, model: "Model", light: Sequence[float] = RENDER_DEFAULTS["light"]) -> None:
+    def build(self, model: "Model", light: Sequence[float] = RENDER_DEFAULTS["light"], lod: Optional[LOD] = None) -> None:
         """Builds the maps for the model's strands (as of its last update) and a light direction.
 
-        light points toward a directional light (need not be unit).
+        light points toward a directional light (need not be unit); lod: the
+        strands and vertices that deposit opacity (None: all); fewer strands
+        stand for the rest, so the hair is as dark at any level of detail.
         """
         lf = (c_float * 3)(*_vec3("light", light, nonzero=True))
+        ls = _lod(lod)
         with model._lock, self._lock:  # always a model before its shadow
             if self._for is not None and self._for is not model._ref:
                 # the library caches by the strands' update serial, which two
                 # models can share: start afresh for another model
                 self._init()
-            rc = lib.hair_shadow_build(self._s, model._ctx, lf)
+            rc = lib.hair_shadow_build(self._s, model._ctx, lf, byref(ls) if ls is not None else None)
             _fail(rc, "hair_shadow_build")
             self._for = model._ref
             self._light = (lf[0], lf[1], lf[2])
@@ -565,6 +639,32 @@ class Raster:
 # ---- the preview, as `hair render` makes it ----------------------------------------------
 
 
+def _threads(threads: Optional[int]) -> int:
+    if threads is None:
+        return max(1, min(64, os.cpu_count() or 1))
+    return as_u32("threads", threads, 1, 64)
+
+
+def _draw_tiles(raster: Raster, tiles: int, threads: int) -> None:
+    """The begun preview's tiles on `threads` threads (every threads-th tile
+    each); ctypes releases the GIL in each call, so they run at once."""
+
+    def draw(first: int) -> int:
+        for t in range(first, tiles, threads):
+            rc = lib.hair_raster_draw_tiles(raster._r, t, 1)
+            if rc:
+                return rc
+        return 0
+
+    if threads <= 1 or tiles <= 1:
+        codes = [draw(0)]
+    else:
+        with ThreadPoolExecutor(max_workers=min(threads, tiles)) as pool:
+            codes = list(pool.map(draw, range(min(threads, tiles))))
+    for rc in codes:
+        _fail(rc, "hair_raster_draw_tiles")
+
+
 def render(
     model: "Model",
     width: int = 512,
@@ -579,18 +679,24 @@ def render(
     head_color: Sequence[float] = RENDER_DEFAULTS["head_color"],
     bins: int = RENDER_DEFAULTS["bins"],
     update: bool = True,
+    light_color: Sequence[float] = (1.0, 1.0, 1.0),
+    fills: Any = (),
+    threads: Optional[int] = None,
     **shading: Any,
 ) -> np.ndarray:
     """The software preview: (height, width, 4) float32 linear RGBA, row 0 at the top.
 
-    What `hair render` does, in one call of hair_preview_render: update the
-    strands, build opacity shadow maps (default Shadow(), deep=True for deep
-    opacity maps; or pass a Shadow as shadows; False for none), shade
-    (Kajiya-Kay; extra keywords go to Model.shade: base_color, color_map,
-    specular ...), order the segments far to near, clear to background, draw
-    the head mesh (if any) and the strands as antialiased lines with the
-    level of detail (default LOD(alpha=0.4)). The array is a view of the
-    picture's own memory.
+    What `hair render` does: update the strands, build opacity shadow maps
+    for the key light (default Shadow(), deep=True for deep opacity maps; or
+    pass a Shadow as shadows; False for none) and for each fill light (its
+    Light.shadow, else, with shadows on, a Shadow of its own), shade
+    (Kajiya-Kay under the key light of colour light_color and the fills;
+    extra keywords go to Model.shade: base_color, color_map, specular ...),
+    order the segments far to near, clear to background, draw the head mesh
+    (if any, lit by the key light) and the strands as antialiased lines with
+    the level of detail (default LOD(alpha=0.4)), the picture's tiles on
+    `threads` threads (None: every core; the picture is bit for bit the one
+    thread's). The array is a view of the picture's own memory.
     """
     cam = _camera(camera)
     camera_struct = cam.to_struct()
@@ -598,12 +704,14 @@ def render(
     if lod is None:
         lod = LOD(alpha=RENDER_DEFAULTS["alpha"])
     ls = _lod(lod)
+    nthreads = _threads(threads)
     if head is not None and not isinstance(head, Mesh):
         raise ArgumentError(f"head must be a libhair.Mesh or None, got {type(head).__name__}")
-    sd, _cmap = _shade_desc(eye=cam.eye, light=lf, **shading)
+    sd, _cmap, fill_lights = _shade_desc(eye=cam.eye, light=lf, light_color=light_color, fills=fills, **shading)
     d = _ffi.hair_preview_desc()
     lib.hair_preview_desc_init(byref(d))
     d.light_dir[:] = lf
+    d.light_color[:] = sd.lights[0].color[:]
     d.order_bins = as_u32("bins", bins, 1, 1 << 24)
     d.background[:] = as_array("background", background, (4,), finite=True).tolist()
     d.mesh_color[:] = _vec3("head_color", head_color)
@@ -621,13 +729,30 @@ def render(
         shadow = None
         if shadows is not False and shadows is not None:
             shadow = shadows if isinstance(shadows, Shadow) else Shadow(deep=deep)
-            shadow.build(model, lf)  # the preview's own build then finds the maps current
-        with raster._lock, (shadow._lock if shadow is not None else contextlib.nullcontext()):
+        # each light's maps: the key's, then the fills' (their own, or new ones)
+        light_shadows = [shadow] + [f.shadow if f.shadow is not None else (Shadow(deep=deep) if shadow is not None else None)
+                                    for f in fill_lights]
+        d.fill_count = len(fill_lights)
+        for i, f in enumerate(fill_lights):
+            d.fill[i].dir[:] = f.dir
+            d.fill[i].color[:] = f.color
+        dirs = [lf] + [f.dir for f in fill_lights]
+        for s, dr in zip(light_shadows, dirs):
+            if s is not None:
+                s.build(model, dr, lod)  # the preview's own build then finds the maps current
+        locks = [s._lock for s in dict.fromkeys(x for x in light_shadows if x is not None)]
+        with raster._lock, contextlib.ExitStack() as stack:
+            for lk in locks:
+                stack.enter_context(lk)
             d.shadow = shadow._s.value if shadow is not None else None
+            for i, s in enumerate(light_shadows[1:]):
+                d.fill[i].shadow = s._s.value if s is not None else None
             scratch_bytes = lib.hair_preview_scratch_size(model._ctx, byref(d))
             scratch = ctypes.create_string_buffer(max(scratch_bytes, 1))
-            rc = lib.hair_preview_render(raster._r, byref(camera_struct), model._ctx, byref(d), scratch, scratch_bytes, None)
+            tiles = c_uint32()
+            rc = lib.hair_preview_begin(raster._r, byref(camera_struct), model._ctx, byref(d), scratch, scratch_bytes, None, byref(tiles))
             if rc:
                 why = lib.hair_raster_message(raster._r).decode("utf-8", "replace")
                 raise error_for(rc, why or f"hair_preview_render: {_ffi.result_str(rc)}", "hair_preview_render")
+            _draw_tiles(raster, tiles.value, nthreads)
     return raster._pixels(True)

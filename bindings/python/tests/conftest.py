@@ -5,8 +5,11 @@ the C example program of the same build when they are there."""
 import importlib.util
 import os
 import pathlib
+import struct
 import sys
+import zlib
 
+import numpy as np
 import pytest
 
 import libhair
@@ -61,3 +64,51 @@ def header(header_text, gen_ffi):
 def build_dir():
     """The folder of the loaded libhair.so (the C programs of the same build lie beside it)."""
     return pathlib.Path(os.path.dirname(os.path.abspath(libhair.library_path())))
+
+
+def _decode_png(data):
+    """8-bit RGB(A), non-interlaced PNG -> (h, w, channels) uint8, every filter type (libpng's output)."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, hdr = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos : pos + 8])
+        body = data[pos + 8 : pos + 8 + n]
+        assert zlib.crc32(kind + body) & 0xFFFFFFFF == struct.unpack(">I", data[pos + 8 + n : pos + 12 + n])[0]
+        pos += 12 + n
+        if kind == b"IHDR":
+            hdr = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+    w, h, depth, ctype, _c, _f, interlace = hdr
+    assert depth == 8 and interlace == 0 and ctype in (2, 6)
+    ch = 4 if ctype == 6 else 3
+    raw, stride = zlib.decompress(idat), w * ch
+    out, prev = [], [0] * stride
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = raw[y * (stride + 1) + 1 : (y + 1) * (stride + 1)]
+        cur = [0] * stride
+        for x in range(stride):
+            a = cur[x - ch] if x >= ch else 0
+            b, c = prev[x], (prev[x - ch] if x >= ch else 0)
+            if f == 0:
+                p = 0
+            elif f == 1:
+                p = a
+            elif f == 2:
+                p = b
+            elif f == 3:
+                p = (a + b) // 2
+            else:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                p = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+            cur[x] = (line[x] + p) & 255
+        out.append(cur)
+        prev = cur
+    return np.array(out, np.uint8).reshape(h, w, ch)
+
+
+@pytest.fixture(scope="session")
+def decode_png():
+    """A PNG decoder for the tests (8-bit RGB(A), every filter type): bytes -> (h, w, channels) uint8."""
+    return _decode_png

@@ -5,9 +5,7 @@ calls and against `hair render` itself."""
 import ctypes
 import gc
 import math
-import struct
 import subprocess
-import zlib
 from ctypes import byref, c_float, c_uint32, c_void_p
 
 import numpy as np
@@ -34,48 +32,6 @@ def tiny():
     return libhair.Model.example(seed=5, roots=6, children=2, strands=600, segments=12)
 
 
-def decode_png(data):
-    """8-bit RGB(A), non-interlaced PNG -> (h, w, channels) uint8, every filter type (libpng's output)."""
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat, hdr = 8, b"", None
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos : pos + 8])
-        body = data[pos + 8 : pos + 8 + n]
-        assert zlib.crc32(kind + body) & 0xFFFFFFFF == struct.unpack(">I", data[pos + 8 + n : pos + 12 + n])[0]
-        pos += 12 + n
-        if kind == b"IHDR":
-            hdr = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            idat += body
-    w, h, depth, ctype, _c, _f, interlace = hdr
-    assert depth == 8 and interlace == 0 and ctype in (2, 6)
-    ch = 4 if ctype == 6 else 3
-    raw, stride = zlib.decompress(idat), w * ch
-    out, prev = [], [0] * stride
-    for y in range(h):
-        f = raw[y * (stride + 1)]
-        line = raw[y * (stride + 1) + 1 : (y + 1) * (stride + 1)]
-        cur = [0] * stride
-        for x in range(stride):
-            a = cur[x - ch] if x >= ch else 0
-            b, c = prev[x], (prev[x - ch] if x >= ch else 0)
-            if f == 0:
-                p = 0
-            elif f == 1:
-                p = a
-            elif f == 2:
-                p = b
-            elif f == 3:
-                p = (a + b) // 2
-            else:
-                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
-                p = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-            cur[x] = (line[x] + p) & 255
-        out.append(cur)
-        prev = cur
-    return np.array(out, np.uint8).reshape(h, w, ch)
-
-
 def raw_render(model, width, height, head=None, shadows=True):
     """tools/hair/cmd_render.c step by step through raw _ffi calls."""
     ctx = model._ctx
@@ -92,16 +48,18 @@ def raw_render(model, width, height, head=None, shadows=True):
         mem = ctypes.create_string_buffer(lib.hair_shadow_size(byref(sd)))
         sh = c_void_p()
         assert lib.hair_shadow_init(byref(sd), mem, len(mem), byref(sh)) == 0
-        assert lib.hair_shadow_build(sh, ctx, light) == 0
+    lod = _ffi.hair_lod()
+    lib.hair_lod_init(byref(lod))
+    lod.alpha = 0.4
+    if shadows:
+        assert lib.hair_shadow_build(sh, ctx, light, byref(lod)) == 0
         assert lib.hair_shadow_transmittance(sh, ctx, trans, nvtx) == 0
     d = _ffi.hair_shade_desc()
     lib.hair_shade_desc_init(byref(d))
     d.eye[:] = EYE
-    d.light_dir[:] = LIGHT
-    assert lib.hair_shade(ctx, byref(d), trans if shadows else None, rgb, 3 * nvtx) == 0
-    lod = _ffi.hair_lod()
-    lib.hair_lod_init(byref(lod))
-    lod.alpha = 0.4
+    d.lights[0].dir[:] = LIGHT
+    d.lights[0].transmittance = ctypes.addressof(trans) if shadows else None
+    assert lib.hair_shade(ctx, byref(d), rgb, 3 * nvtx) == 0
     eye = (c_float * 3)(*EYE)
     vd = (c_float * 3)(*(t - e for t, e in zip(TARGET, EYE)))
     scratch = ctypes.create_string_buffer(lib.hair_order_scratch_size(2048))
@@ -141,7 +99,7 @@ def test_render_is_the_raw_pipeline(tiny, head):
     assert np.allclose(img[0, 0], (0.92, 0.92, 0.94, 1.0))
 
 
-def test_render_equals_hair_render(example, build_dir, tmp_path, head):
+def test_render_equals_hair_render(example, build_dir, tmp_path, head, decode_png):
     tool = build_dir / "hair"
     if not tool.exists():
         pytest.skip("build/hair is not built (make tools)")
@@ -175,6 +133,28 @@ def test_render_options(tiny):
         tiny.render(8, 8, lod=libhair.LOD(alpha=2))
     with pytest.raises(libhair.ArgumentError, match="head must be a libhair.Mesh"):
         tiny.render(8, 8, head="head")
+    with pytest.raises(libhair.ArgumentError, match="threads"):
+        tiny.render(8, 8, threads=0)
+
+
+def test_render_threads_and_fills(tiny, head):
+    # the tiles on every core make the one thread's picture, bit for bit
+    one = tiny.render(150, 130, head=head, threads=1).copy()
+    assert np.array_equal(one, tiny.render(150, 130, head=head, threads=4))
+    assert np.array_equal(one, tiny.render(150, 130, head=head))
+    # a fill light, shadowed by maps of its own, lights the hair and darkens nothing
+    fill = libhair.Light((-0.8, 0.2, 0.4), color=(0.3, 0.3, 0.36))
+    lit = tiny.render(150, 130, head=head, fills=[fill])
+    hair = np.any(one != one[0, 0], axis=2)
+    gain = (lit[..., :3] - one[..., :3]).sum(axis=2)
+    assert gain[hair].mean() > 0.01 and gain.min() > -1e-6
+    # its own Shadow, given, is used and built
+    own = libhair.Shadow()
+    again = tiny.render(150, 130, head=head, fills=[libhair.Light(fill.dir, fill.color, own)])
+    assert own.built and np.array_equal(lit, again)
+    # without shadows the fill is unshadowed: lighter still
+    flat = tiny.render(150, 130, head=head, fills=[fill], shadows=False)
+    assert flat[..., :3].sum() > lit[..., :3].sum()
 
 
 # ---- the passes one by one ------------------------------------------------------------------
@@ -188,10 +168,21 @@ def test_shade_matches_the_raw_call(tiny):
     d = _ffi.hair_shade_desc()
     lib.hair_shade_desc_init(byref(d))
     d.eye[:] = EYE
-    d.light_dir[:] = LIGHT
+    d.lights[0].dir[:] = LIGHT
     raw = np.empty_like(rgb)
-    assert lib.hair_shade(tiny._ctx, byref(d), None, raw.ctypes.data_as(FP), raw.size) == 0
+    assert lib.hair_shade(tiny._ctx, byref(d), raw.ctypes.data_as(FP), raw.size) == 0
     assert np.array_equal(rgb, raw)
+    # a fill light adds its own light: the sum of the two lights alone, less one ambient
+    fill = libhair.Light((-0.8, 0.2, 0.4), color=(0.3, 0.4, 0.5))
+    both = tiny.shade(eye=EYE, light=LIGHT, fills=[fill], base_color=(0.4, 0.3, 0.2))
+    key = tiny.shade(eye=EYE, light=LIGHT, base_color=(0.4, 0.3, 0.2))
+    alone = tiny.shade(eye=EYE, light=fill.dir, light_color=fill.color, base_color=(0.4, 0.3, 0.2))
+    ambient = 0.15 * np.array((0.4, 0.3, 0.2), np.float32)
+    assert np.allclose(both, key + alone - ambient, atol=2e-6)
+    with pytest.raises(libhair.ArgumentError, match=r"fills\[0\].color = .* must be >= 0"):
+        tiny.shade(fills=[libhair.Light((0, 1, 0), color=(1, -1, 1))])
+    with pytest.raises(libhair.ArgumentError, match="at most 3 fill lights"):
+        tiny.shade(fills=[fill] * 4)
     # colours: a cluster's own, inherited by its strands
     root = tiny.roots[0]
     root.color = (0.1, 0.8, 0.1)
@@ -229,7 +220,7 @@ def test_shadow_maps(tiny):
     mem = ctypes.create_string_buffer(lib.hair_shadow_size(byref(sd)))
     sh = c_void_p()
     assert lib.hair_shadow_init(byref(sd), mem, len(mem), byref(sh)) == 0
-    assert lib.hair_shadow_build(sh, tiny._ctx, (c_float * 3)(*LIGHT)) == 0
+    assert lib.hair_shadow_build(sh, tiny._ctx, (c_float * 3)(*LIGHT), None) == 0
     raw = np.empty_like(t)
     assert lib.hair_shadow_transmittance(sh, tiny._ctx, raw.ctypes.data_as(FP), raw.size) == 0
     assert np.array_equal(t, raw)
@@ -255,6 +246,14 @@ def test_shadow_maps(tiny):
         libhair.Shadow(maps=2000)
     with pytest.raises(libhair.ArgumentError, match="width and height must be in 2..8192"):
         libhair.Shadow(size=(1, 10))
+    with pytest.raises(libhair.ArgumentError, match="opacity_per_cm must be finite and >= 0"):
+        libhair.Shadow(opacity_per_cm=-1)
+    # opacity per centimetre of strand: twice the density, about twice the opacity
+    assert s.opacity_per_cm == pytest.approx(0.04)
+    dense = libhair.Shadow(maps=16, size=64, opacity_per_cm=0.08)
+    dense.build(tiny, LIGHT)
+    o1, o2 = s.opacity(tiny.strands[:, 0]), dense.opacity(tiny.strands[:, 0])
+    assert np.allclose(o2, 2 * o1, rtol=1e-5, atol=1e-7) and o1.max() > 0
 
 
 def test_one_shadow_for_two_models():
@@ -354,7 +353,7 @@ def test_pictures_and_shadows_outlive_their_model():
 # ---- PNG ----------------------------------------------------------------------------------
 
 
-def test_png_writer(tmp_path):
+def test_png_writer(tmp_path, decode_png):
     img = np.zeros((3, 5, 4), np.float32)
     img[..., 0] = np.linspace(0, 1, 5)
     img[..., 1] = 0.5

@@ -47,8 +47,9 @@
  *    share state. A call that takes an object const only reads it: any
  *    number of threads may make such calls on one object at once while no
  *    thread is in a call that takes it non-const, which needs the object
- *    to itself. The one exception is hair_update_range, which several
- *    threads run at once on disjoint ranges of one context (strands).
+ *    to itself. The exceptions are hair_update_range, which several
+ *    threads run at once on disjoint ranges of one context (strands), and
+ *    hair_raster_draw_tiles, on disjoint tiles of one raster (render).
  *  - Determinism: the same calls with the same seed give bit-identical
  *    strand buffers on one build. The library is compiled with
  *    -ffp-contract=off so that FMA contraction cannot change the bits
@@ -71,6 +72,21 @@
  *      into the context. Added hair_preview_desc (struct id 45),
  *      HAIR_PREVIEW_*, hair_preview_desc_init, hair_preview_scratch_size
  *      and hair_preview_render.
+ *   3  Shading takes up to HAIR_MAX_LIGHTS lights, each with its colour and
+ *      its own transmittance: hair_shade_desc holds light_count and
+ *      lights[] (hair_light, struct id 51) instead of light_dir and
+ *      light_color, its fields in a new order, and hair_shade(ctx, d, rgb,
+ *      rgb_floats) lost its transmittance argument; its specular term is
+ *      now on the mirror cone (it peaked at the light's side). The shadow
+ *      maps deposit opacity per centimetre of strand: hair_shadow_desc's
+ *      vertex_opacity became opacity_per_cm, and hair_shadow_build takes
+ *      the level of detail (lod) the maps are built at. hair_preview_desc
+ *      gained light_color, fill_count and fill[] (hair_preview_light,
+ *      struct id 52) after its last field. Added HAIR_RASTER_TILE,
+ *      hair_raster_bins_size, hair_raster_bin_strands,
+ *      hair_raster_draw_tiles and hair_preview_begin (the strands drawn
+ *      tile by tile on several threads). Lines are drawn half-open with a
+ *      box filter one pixel wide (pictures differ from ABI 2's).
  */
 #ifndef HAIR_HAIR_H
 #define HAIR_HAIR_H
@@ -101,7 +117,7 @@ extern "C" {
 #define HAIR_VERSION_MINOR 1
 #define HAIR_VERSION_PATCH 0
 #define HAIR_VERSION ((HAIR_VERSION_MAJOR << 16) | (HAIR_VERSION_MINOR << 8) | HAIR_VERSION_PATCH)
-#define HAIR_ABI_VERSION 2
+#define HAIR_ABI_VERSION 3
 
 /* Fixed sizes of the model (paper §4.1: N = 32 contour samples). */
 #define HAIR_CONTOUR_SAMPLES 32
@@ -255,6 +271,8 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 #define HAIR_STRUCT_FIT_STRAND 48      /* fit */
 #define HAIR_STRUCT_FIT_CLUSTER 49     /* fit */
 #define HAIR_STRUCT_FIT_REPORT 50      /* fit */
+#define HAIR_STRUCT_LIGHT 51           /* render */
+#define HAIR_STRUCT_PREVIEW_LIGHT 52   /* render */
 
 /* sizeof the struct of that id as the library was compiled; 0 for an
  * unknown id. */
@@ -1124,7 +1142,8 @@ HAIR_API hair_result hair_collision_set(hair_ctx *ctx, const hair_cpt *cpt, uint
  * the segments far to near, and a renderer draws them as blended lines (a
  * GPU, or hair_raster here). hair_preview_render runs all four in one call.
  * Threads: the passes only read the model; shadow maps are written by their
- * build and read by the rest, a raster is written by every draw. */
+ * build and read by the rest, a raster is written by every draw (its tiles
+ * by several threads at once: hair_raster_draw_tiles). */
 
 /* Level of detail (§6): which strands, how many segments, how opaque. */
 typedef struct hair_lod {
@@ -1137,43 +1156,84 @@ typedef struct hair_lod {
 
 HAIR_API void hair_lod_init(hair_lod *l);
 
-/* Kajiya-Kay shading per strand vertex (diffuse Kd sin(T,L), specular
- * Ks (cos(T,L)cos(T,E) + sin(T,L)sin(T,E))^p), times the transmittance
- * from the shadow pass when given. */
+/* At most this many directional lights per shading call: a key light and
+ * up to three fills (the preview's fill[]). */
+#define HAIR_MAX_LIGHTS 4
+#define HAIR_MAX_FILL_LIGHTS (HAIR_MAX_LIGHTS - 1)
+
+/* Kajiya-Kay shading (Kajiya & Kay 1989, paper §6) per strand vertex p.
+ * The vectors, all unit length:
+ *   T  the strand's tangent at p (the polyline's central difference; its
+ *      sign does not matter: every term below is even in T),
+ *   L  from p toward a directional light (hair_light.dir),
+ *   E  from p toward the eye (eye - p),
+ *   sin(T,X) = sqrt(1 - (T.X)^2), the sine of the angle between T and X.
+ * Per light, with s its transmittance at p (1 without shadow maps):
+ *   diffuse  = Kd sin(T,L)
+ *   specular = Ks max(0, sin(T,L) sin(T,E) - (T.L)(T.E))^p
+ * The specular term is cos(theta_L + theta_E - pi), theta_X the angle from T
+ * to X: 1 exactly when E lies on the mirror cone T.E = -T.L, the directions
+ * a thin cylinder reflects the light into (the highlight of straight hair
+ * is where the light would bounce off the strands to the eye). With the
+ * light at the eye (E = L) it is max(0, -cos 2 theta_L): a glint only where
+ * the strand is across the light, none at 45 degrees or along it.
+ *   colour = base ambient + sum over lights of color s (base diffuse + specular)
+ * base is the hair colour (the owner cluster's, else base_color, or the
+ * colour map); the specular highlight takes the light's colour only. */
+typedef struct hair_light {
+    float dir[3];               /* toward the light (need not be unit, not zero) */
+    float color[3];             /* RGB intensity, each finite and >= 0; default 1, 1, 1 */
+    const float *transmittance; /* this light's shadow: one float per strand vertex
+                                   (hair_shadow_transmittance of its own maps), or
+                                   NULL: unshadowed */
+} hair_light;
+
 typedef struct hair_shade_desc {
     uint32_t struct_size;
     float eye[3];         /* camera position, cm; default (0, 0, 60) */
-    float light_dir[3];   /* toward a directional light (need not be unit, not
-                             zero); default (0.3, 0.8, 0.52) */
-    float light_color[3]; /* default 1, 1, 1 */
     float ambient;        /* default 0.15 */
     float diffuse;        /* Kd, default 0.75 */
     float specular;       /* Ks, default 0.35 */
     uint32_t shininess;   /* integer exponent p, default 40, <= 100000 */
     float base_color[3];  /* hair colour where no cluster has one; default brown */
+    uint32_t light_count; /* lights used, 1..HAIR_MAX_LIGHTS; default 1 */
+    hair_light lights[HAIR_MAX_LIGHTS]; /* default: lights[0] toward (0.3, 0.8, 0.52),
+                                           white, unshadowed; the others white */
     const float *color_map;   /* optional RGB over scalp space, row 0 at v = 0: */
     uint32_t color_map_width; /* width x height x 3 floats, sampled at each */
     uint32_t color_map_height; /* strand's root (u, v) instead of cluster colours */
 } hair_shade_desc;
 
 HAIR_API void hair_shade_desc_init(hair_shade_desc *d);
-/* rgb: 3 floats per vertex of the strand buffer; transmittance: one float
- * per vertex or NULL. Errors (no message: the model is only read):
- * HAIR_E_ARGUMENT (ctx, d or rgb NULL, d->struct_size not
- * sizeof(hair_shade_desc), a value not finite, light_dir zero, shininess
+/* rgb: 3 floats per vertex of the strand buffer; a light's transmittance,
+ * when given, one float per vertex. Errors (no message: the model is only
+ * read): HAIR_E_ARGUMENT (ctx, d or rgb NULL, d->struct_size not
+ * sizeof(hair_shade_desc), a value not finite, light_count outside
+ * 1..HAIR_MAX_LIGHTS, a light's dir zero or a colour below 0, shininess
  * > 100000), HAIR_E_CAPACITY (rgb_floats < 3 x strands x
  * vertices_per_strand). */
-HAIR_API hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, const float *transmittance, float *rgb, uint32_t rgb_floats);
+HAIR_API hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, float *rgb, uint32_t rgb_floats);
 
 /* Opacity shadow maps (Kim & Neumann 2001), or deep opacity maps (Yuksel &
  * Keyser 2008) with deep = 1, in caller memory (hair_shadow); one per
- * light. */
+ * light.
+ *
+ * The opacity is a property of the hair, not of how finely it is drawn:
+ * each drawn strand vertex deposits opacity_per_cm times the length of
+ * strand it stands for (half the polyline from the drawn vertex before it
+ * to the one after it, measured on the full strand), so the maps do not
+ * change with the strands' segment count or the level of detail's
+ * segment_step, and short strands deposit no more per centimetre than long
+ * ones. With a level of detail that draws fewer strands (max_strands), the
+ * drawn strands stand for the others: their deposit is scaled by strands /
+ * drawn strands, so the hair is as dark with 1,000 strands drawn as with
+ * all of them, only coarser. */
 typedef struct hair_shadow_desc {
     uint32_t struct_size;
     uint32_t maps;          /* slices along the light; default 40, 1..1024 */
     uint32_t width, height; /* default 200 x 200, 2..8192 each */
     float kappa;            /* transmittance = exp(-kappa opacity); default 1, >= 0 */
-    float vertex_opacity;   /* opacity each strand vertex adds; default 0.02, >= 0 */
+    float opacity_per_cm;   /* opacity one cm of strand adds; default 0.04, >= 0 */
     int32_t deep;           /* 1: layers start at the first hair per pixel */
     float layer_spacing;    /* deep: cm between layers; default 1, > 0 */
 } hair_shadow_desc;
@@ -1187,17 +1247,19 @@ HAIR_API size_t hair_shadow_size(const hair_shadow_desc *desc);
  * NULL, a bad desc: hair_shadow_desc_error says why), HAIR_E_MEMORY (bytes
  * < hair_shadow_size). */
 HAIR_API hair_result hair_shadow_init(const hair_shadow_desc *desc, void *mem, size_t bytes, hair_shadow **out);
-/* Builds the maps for the strands as they are and a directional light
- * (toward the light); does nothing when the model, its strands (their
- * update serial) and the light are the ones of the last build. Errors:
- * HAIR_E_ARGUMENT (s not shadow maps (then no message), ctx or light_dir
- * NULL, light_dir not finite or zero). */
-HAIR_API hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3]);
+/* Builds the maps for the strands as they are, drawn at a level of detail
+ * (lod NULL: every strand and vertex; its alpha plays no part), and a
+ * directional light (toward the light); does nothing when the model, its
+ * strands (their update serial), the level of detail and the light are
+ * the ones of the last build. Errors: HAIR_E_ARGUMENT (s not shadow maps
+ * (then no message), ctx or light_dir NULL, light_dir not finite or
+ * zero). */
+HAIR_API hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3], const hair_lod *lod);
 /* The opacity in front of a point (0 outside the maps or before a build). */
 HAIR_API float hair_shadow_opacity(const hair_shadow *s, const float p[3]);
-/* exp(-kappa opacity) for every strand vertex (cap floats). Errors (no
- * message): HAIR_E_ARGUMENT (s not shadow maps, ctx or out NULL),
- * HAIR_E_STATE (not built), HAIR_E_CAPACITY (cap < strands x
+/* exp(-kappa opacity) for every strand vertex (cap floats), drawn or not.
+ * Errors (no message): HAIR_E_ARGUMENT (s not shadow maps, ctx or out
+ * NULL), HAIR_E_STATE (not built), HAIR_E_CAPACITY (cap < strands x
  * vertices_per_strand). */
 HAIR_API hair_result hair_shadow_transmittance(const hair_shadow *s, const hair_ctx *ctx, float *out, uint32_t cap);
 /* The message of the last failed build ("" when none). */
@@ -1219,7 +1281,16 @@ HAIR_API hair_result hair_order_segments(const hair_ctx *ctx, const float eye[3]
  * then strands as antialiased alpha-blended lines in visibility order,
  * into float RGBA (row 0 at the top) in caller memory. Every draw checks
  * all its input before it draws anything; its errors leave the reason in
- * hair_raster_message (none when r is not a raster). */
+ * hair_raster_message (none when r is not a raster).
+ *
+ * A strand segment is a line one pixel wide: along its major axis (x, or y
+ * when steeper than 45 degrees) it covers the pixel columns whose centres
+ * lie in [start, end) (half-open, so a polyline's joints are covered once
+ * and a polyline draws as its straight line would), each column the
+ * length 1 / cos(slope) across, shared among the 2 or 3 pixels it overlaps
+ * in proportion (a box filter); a pixel is blended over with alpha = the
+ * level of detail's alpha times its coverage. Colours and depth are
+ * interpolated along the segment. */
 typedef struct hair_camera {
     uint32_t struct_size;
     float eye[3], target[3], up[3]; /* default eye (0,0,60), target 0, up +y */
@@ -1241,12 +1312,15 @@ HAIR_API void hair_raster_clear(hair_raster *r, const float rgba[4]);
  * finite, an index not below vertex_count, a position not finite). */
 HAIR_API hair_result hair_raster_triangles(hair_raster *r, const hair_camera *cam, const float *positions, uint32_t vertex_count,
                                            const uint32_t *indices, uint32_t triangle_count, const float rgb[3], const float light_dir[3]);
-/* The strands as lines, depth tested against the triangles, not written.
- * rgb: rgb_floats floats, 3 per strand vertex (as hair_shade writes them);
- * order: segment ids from hair_order_segments. Errors: HAIR_E_ARGUMENT (r
- * not a raster, ctx or rgb NULL, order NULL with segment_count > 0, a bad
- * camera, lod->alpha outside [0, 1], an id not a segment of the strands),
- * HAIR_E_CAPACITY (rgb_floats short of 3 per strand vertex). */
+/* The strands as lines, depth tested against the triangles, not written,
+ * on the calling thread. rgb: rgb_floats floats, 3 per strand vertex (as
+ * hair_shade writes them); order: segment ids from hair_order_segments.
+ * An id of a segment the level of detail does not draw (a strand it leaves
+ * out, a vertex off its step: hair_order_segments never gives them) is
+ * skipped. Errors: HAIR_E_ARGUMENT (r not a raster, ctx or rgb NULL, order
+ * NULL with segment_count > 0, a bad camera, lod->alpha outside [0, 1], an
+ * id not a segment of the strands), HAIR_E_CAPACITY (rgb_floats short of 3
+ * per strand vertex). */
 HAIR_API hair_result hair_raster_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, uint32_t rgb_floats,
                                          const uint32_t *order, uint32_t segment_count, const hair_lod *lod);
 /* width x height x 4 floats, row 0 at the top; NULL when r is not a raster. */
@@ -1254,44 +1328,96 @@ HAIR_API const float *hair_raster_pixels(const hair_raster *r);
 /* The message of the last failed call on r ("" when none). */
 HAIR_API const char *hair_raster_message(const hair_raster *r);
 
+/* ---- the strands drawn by a job system: tiles ----------------------------
+ *
+ * The picture is cut into tiles of HAIR_RASTER_TILE x HAIR_RASTER_TILE
+ * pixels (the last row and column of tiles may be smaller).
+ *   hair_raster_bin_strands  one thread: projects the segments hair_raster_strands
+ *                            would draw into `bins` (caller memory) and lists,
+ *                            for each tile, those that touch it, in order
+ *   hair_raster_draw_tiles   any threads, disjoint ranges of [0, tiles): draws
+ *                            those tiles' segments
+ * Every pixel blends the same segments in the same order with the same
+ * arithmetic whatever the split, so the picture is bit for bit the one of
+ * hair_raster_strands. Threads: hair_raster_draw_tiles is, with
+ * hair_update_range, the exception to "non-const needs the object to
+ * itself": several threads draw disjoint tiles of one raster at once
+ * (nothing else may use the raster meanwhile). It reads rgb, and bins,
+ * which must stay as they are until the tiles are drawn. */
+#define HAIR_RASTER_TILE 64
+
+/* Bytes of bins for any order of the model's strands as they are: 88 a
+ * segment (strands x segments) and 64 more; 0 for a NULL ctx. */
+HAIR_API size_t hair_raster_bins_size(const hair_ctx *ctx);
+/* The arguments of hair_raster_strands, checked as it checks them, then
+ * bins (any alignment, bins_bytes >= hair_raster_bins_size); *tiles
+ * receives the number of tiles. Nothing is drawn. Errors, with the reason
+ * in hair_raster_message(r): those of hair_raster_strands (HAIR_E_ARGUMENT,
+ * HAIR_E_CAPACITY), HAIR_E_ARGUMENT (tiles NULL, a segment the order names
+ * twice: hair_raster_strands would draw it twice, the tiles cannot),
+ * HAIR_E_MEMORY (bins NULL or too small); then r holds no binned strands. */
+HAIR_API hair_result hair_raster_bin_strands(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const float *rgb, uint32_t rgb_floats,
+                                             const uint32_t *order, uint32_t segment_count, const hair_lod *lod, void *bins, size_t bins_bytes,
+                                             uint32_t *tiles);
+/* Draws tiles [first, first + count) of the last hair_raster_bin_strands on
+ * r. Errors (no message: several threads may call it at once):
+ * HAIR_E_ARGUMENT (r not a raster), HAIR_E_STATE (r has no binned strands),
+ * HAIR_E_CAPACITY (the range goes past the last tile). */
+HAIR_API hair_result hair_raster_draw_tiles(hair_raster *r, uint32_t first, uint32_t count);
+
 /* ---- the preview in one call: shadow -> shade -> order -> draw ---------- */
 
 /* Passes of hair_preview_render (hair_preview_desc.passes). */
-#define HAIR_PREVIEW_SHADOWS 1u /* shadow maps for light_dir (hair_shadow_build: kept while the
-                                   strands and the light are unchanged), transmittance per vertex */
+#define HAIR_PREVIEW_SHADOWS 1u /* shadow maps for each light that has them (hair_shadow_build: kept while
+                                   the strands, the level of detail and the light are unchanged),
+                                   transmittance per vertex */
 #define HAIR_PREVIEW_SHADE 2u   /* Kajiya-Kay colour per vertex (hair_shade), times the transmittance */
 #define HAIR_PREVIEW_ORDER 4u   /* segments far to near from the camera (hair_order_segments) */
 #define HAIR_PREVIEW_DRAW 8u    /* the raster cleared to background, the mesh, then the strands */
 #define HAIR_PREVIEW_ALL 15u
 
-/* What to draw and how. The light is one directional light (the key
- * light); further lights will be fields appended after the last one, so a
- * desc from hair_preview_desc_init keeps its meaning. */
+/* A fill light of the preview: a light of the shading with shadow maps of
+ * its own, which the preview builds. */
+typedef struct hair_preview_light {
+    float dir[3];        /* toward the light, not zero */
+    float color[3];      /* RGB intensity, each >= 0 */
+    hair_shadow *shadow; /* its shadow maps (built here), or NULL: unshadowed */
+} hair_preview_light;
+
+/* What to draw and how. The key light is light_dir, light_color and
+ * shadow; fills follow at the end (a desc of an older, shorter struct_size
+ * has none). */
 typedef struct hair_preview_desc {
     uint32_t struct_size;
     uint32_t passes;              /* HAIR_PREVIEW_* bits; default (and 0) HAIR_PREVIEW_ALL */
-    float light_dir[3];           /* toward the light, for the shadows, the hair and the mesh;
+    float light_dir[3];           /* toward the key light, for the shadows, the hair and the mesh;
                                      default (0.3, 0.8, 0.52), not zero */
     uint32_t order_bins;          /* depth bins of the visibility order; default (and 0) 2048, 1..2^24 */
     float background[4];          /* RGBA the raster is cleared to; default (0.92, 0.92, 0.94, 1) */
     float mesh_color[3];          /* of the mesh; default (0.86, 0.66, 0.55) */
     uint32_t mesh_vertex_count;
-    hair_shadow *shadow;          /* the light's shadow maps (built here), or NULL: no shadows */
-    const hair_shade_desc *shade; /* shading; NULL = hair_shade_desc_init's. Its eye and light_dir
-                                     are replaced by the camera's eye and light_dir above */
-    const hair_lod *lod;          /* which strands and segments, how opaque; NULL = hair_lod_init's */
-    const float *mesh_positions;  /* optional triangles drawn first with the z-buffer (a head):
-                                     3 floats per vertex, */
+    hair_shadow *shadow;          /* the key light's shadow maps (built here), or NULL: no shadows */
+    const hair_shade_desc *shade; /* shading; NULL = hair_shade_desc_init's. Its eye and lights
+                                     are replaced by the camera's eye and the lights here */
+    const hair_lod *lod;          /* which strands and segments, how opaque; NULL = hair_lod_init's;
+                                     the shadow maps are built at the same level of detail */
+    const float *mesh_positions;  /* optional triangles drawn first with the z-buffer (a head),
+                                     lit by the key light: 3 floats per vertex, */
     const uint32_t *mesh_indices; /* 3 indices per triangle */
     uint32_t mesh_triangle_count; /* 0 = no mesh */
     uint32_t reserved;
+    float light_color[3];         /* the key light's RGB intensity; default (1, 1, 1), >= 0 */
+    uint32_t fill_count;          /* fill lights used, 0..HAIR_MAX_FILL_LIGHTS; default 0 */
+    hair_preview_light fill[HAIR_MAX_FILL_LIGHTS]; /* the hair's other lights (the mesh has the key's only) */
 } hair_preview_desc;
 
 HAIR_API void hair_preview_desc_init(hair_preview_desc *d);
 
 /* Bytes of scratch hair_preview_render needs for the model's strands as
- * they are (after hair_update: about 20 bytes per strand vertex), or 0 for
- * a NULL ctx or an invalid desc. */
+ * they are (after hair_update: about 20 bytes per strand vertex, 4 more per
+ * vertex for each fill light, and 88 per segment for the draw's tiles), or
+ * 0 for a NULL ctx or an invalid desc. It does not change with the shadow
+ * maps attached. */
 HAIR_API size_t hair_preview_scratch_size(const hair_ctx *ctx, const hair_preview_desc *desc);
 
 /* The software preview of the model as `hair render` makes it: the passes
@@ -1318,6 +1444,19 @@ HAIR_API size_t hair_preview_scratch_size(const hair_ctx *ctx, const hair_previe
  * own. */
 HAIR_API hair_result hair_preview_render(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const hair_preview_desc *desc,
                                          void *scratch, size_t scratch_bytes, uint32_t *segments);
+
+/* The same preview with the strands' drawing spread over threads, as a job
+ * system does it: hair_preview_begin makes the picture as
+ * hair_preview_render does (same arguments) up to the strands, which it
+ * only bins into tiles (hair_raster_bin_strands, in scratch); *tiles (may
+ * be NULL) receives their number (0 when passes has no HAIR_PREVIEW_DRAW).
+ * Then hair_raster_draw_tiles(r, first, count) on any threads, disjoint
+ * ranges of [0, tiles), draws them; the picture is bit for bit
+ * hair_preview_render's. scratch stays as it is until then. Errors: those
+ * of hair_preview_render (HAIR_E_ARGUMENT, HAIR_E_MEMORY, HAIR_E_STATE and
+ * hair_shadow_build's), with the reason in hair_raster_message(r). */
+HAIR_API hair_result hair_preview_begin(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, const hair_preview_desc *desc,
+                                        void *scratch, size_t scratch_bytes, uint32_t *segments, uint32_t *tiles);
 
 /* ====================================================================== */
 /* 13. example: the paper's Table 1 load                                  */
