@@ -26,9 +26,12 @@ picture of each step is written too: libhair's software preview
 visibility order over the built-in head), seen from the front and from the
 back, the clusters the step changed coloured (Cluster.color, on a copy of the
 model made through its model file, so the model itself is not changed).
-The PNG writer is libhair's own (zlib, no Pillow).
+The PNG writer is libhair's own (zlib, no Pillow). With --models that
+coloured copy of each step is written as a model file too
+(figure1_stepN.hairmodel), for `hair render` (make pictures draws them into
+docs/images).
 
-    python3 figure1.py [--out DIR] [--png] [--size 320]
+    python3 figure1.py [--out DIR] [--png] [--models] [--size 320]
 """
 
 import argparse
@@ -116,12 +119,19 @@ def step4_bangs(model, children=8):
 HIGHLIGHT = (0.75, 0.25, 0.1)  # the clusters a step changed: copper instead of brown
 
 
+def highlighted(model, highlight=()):
+    """A copy of the model (through its model file, so the model itself is not
+    changed) with the clusters in `highlight` coloured HIGHLIGHT."""
+    shown = libhair.Model.from_bytes(model.to_bytes())
+    for c in highlight:
+        shown.cluster(c.id).color = HIGHLIGHT
+    return shown
+
+
 def views_png(model, path, highlight=(), size=320, head=None):
     """The model from the front and from the back, side by side, as a PNG;
     the clusters in `highlight` drawn in HIGHLIGHT."""
-    shown = libhair.Model.from_bytes(model.to_bytes())  # a copy: the colours stay out of the model
-    for c in highlight:
-        shown.cluster(c.id).color = HIGHLIGHT
+    shown = highlighted(model, highlight)
     front = libhair.Camera(eye=(28.0, 8.0, 48.0), target=(0.0, -6.0, 0.0))
     back = libhair.Camera(eye=(-28.0, 8.0, -48.0), target=(0.0, -6.0, 0.0))
     pictures = [shown.render(size, size, camera=cam, head=head) for cam in (front, back)]
@@ -132,6 +142,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)), help="folder for the .npy (and .png) files")
     ap.add_argument("--png", action="store_true", help="also write a picture of each step (front and back)")
+    ap.add_argument("--models", action="store_true", help="also write each step, its changed clusters coloured, as a model file")
     ap.add_argument("--size", type=int, default=320, help="height of the pictures in pixels")
     ap.add_argument("--strands", type=int, default=10000)
     args = ap.parse_args()
@@ -173,6 +184,8 @@ def save(model, args, name, highlight=()):
           f"{model.strands.shape[0]} strands of {st.segments} segments -> {path}")
     if args.png:
         views_png(model, os.path.join(args.out, name + ".png"), highlight, args.size, args.head)
+    if args.models:
+        highlighted(model, highlight).save(os.path.join(args.out, name + ".hairmodel"))
 
 
 if __name__ == "__main__":

@@ -36,6 +36,28 @@ def test_figure1(tmp_path):
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and png[16:24] == (96).to_bytes(4, "big") + (48).to_bytes(4, "big")  # front | back
 
 
+def test_figure1_models(tmp_path):
+    run("examples/figure1.py", "--out", str(tmp_path), "--strands", "2000", "--models")
+    step2 = libhair.Model.load(tmp_path / "figure1_step2.hairmodel")
+    step4 = libhair.Model.load(tmp_path / "figure1_step4.hairmodel")
+    assert step2.stats.clusters == 42 and step4.stats.clusters == 74
+    # the clusters each step changed carry the highlight colour, the rest none
+    coloured = [c for c in step2.roots if c.color is not None]
+    assert len(coloured) == 1 and np.allclose(coloured[0].color, (0.75, 0.25, 0.1))
+
+
+def test_ponytail_edit(tmp_path):
+    out = run("examples/ponytail_edit.py", "--out", str(tmp_path), "--png", "--size", "40")
+    assert "29 roots bound to" in out and "the binding released" in out
+    before = libhair.Model.load(tmp_path / "ponytail_before.hairmodel")
+    after = libhair.Model.load(tmp_path / "ponytail_after.hairmodel")
+    before.update()
+    after.update()
+    moved = np.linalg.norm(after.strands - before.strands, axis=2)
+    assert moved.max() > 5 and np.median(moved[:, 0]) == 0  # the tail swings; the roots stay on the scalp
+    assert (tmp_path / "ponytail_after.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
 def test_head_and_render(tmp_path):
     out = run("examples/head_and_render.py", "--out", str(tmp_path), "--size", "64", "--strands", "2000", "--resolution", "24")
     assert "head: " in out and "closed" in out and "64 x 64" in out
