@@ -73,9 +73,9 @@ else
     printf '%s\n' "$out" | sed 's/^/    /'
 fi
 mutation "no shadows" preview.c 's|sd.lights\[i\].transmittance = lights.light\[i\].shadow ? l->transmittance\[i\] : 0;|sd.lights[i].transmittance = 0;|'
-mutation "diffuse -20%" shade.c 's|dif = d->diffuse \* sl\[j\] \* s|dif = 0.8f * d->diffuse * sl[j] * s|'
+mutation "diffuse -20%" shade.c 's|dif\[j\] = kd \* sl \* tr\[j\];|dif[j] = 0.8f * kd * sl * tr[j];|'
 mutation "kappa x 2" shadow.c 's|hair_expf_neg(s->desc.kappa \*|hair_expf_neg(2.0f * s->desc.kappa *|'
 mutation "half the strands" order.c 's|return !lod \|\| !lod->max_strands \|\| ctx->out_sample\[strand\] < lod->max_strands;|return (strand \& 1) == 0 \&\& (!lod \|\| !lod->max_strands \|\| ctx->out_sample[strand] < lod->max_strands);|'
-mutation "specular sign (the retro-reflective sum)" shade.c 's|m = s \* f.se\[j\] - cl \* f.ce\[j\];|m = s * f.se[j] + cl * f.ce[j];|'
+mutation "specular sign (the retro-reflective sum)" shade.c 's|m = sl \* se - cl \* ce;|m = sl * se + cl * ce;|'
 echo "picture mutations: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -22,8 +22,9 @@
  * The strands can be drawn in one pass (hair_raster_strands) or binned into
  * tiles first and drawn tile by tile, on any threads (hair_raster_bin_strands,
  * hair_raster_draw_tiles): a tile clips every line to itself and computes
- * each column from the segment's ends alone, never from the column before,
- * so a pixel gets the same bits whichever tile or pass draws it.
+ * each column from the segment's setup and the column's index alone, never
+ * from the column before, so a pixel gets the same bits whichever tile or
+ * pass draws it.
  */
 #include "order.h"
 #include "raster.h"
@@ -368,8 +369,8 @@ static void segment_box(const hair__segment *s, int *x0, int *y0, int *x1, int *
     *y1 = steep ? s->hi : k1;
 }
 
-/* A strand's drawn vertices (every step-th and the tip) in view space and
- * on the screen; `near` says which lie in front of the near plane. */
+/* A strand's drawn vertices (every step-th and the tip) in view space (q,
+ * for the near plane's clip) and on the screen (s). */
 typedef struct strand_screen {
     float q[HAIR_MAX_SEGMENTS + 1][3], s[HAIR_MAX_SEGMENTS + 1][3];
 } strand_screen;

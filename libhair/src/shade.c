@@ -94,63 +94,68 @@ static hair_result check_desc(const hair_shade_desc *d)
 }
 
 /* x^p for every vertex by repeated squaring, the same steps for all (x is
- * consumed). */
-static void power(float *x, float *out, uint32_t n, uint32_t p)
+ * consumed). A value below 1e-18 is flushed to 0 after each step: on the
+ * mirror cone most vertices' bases are small, and their powers would go
+ * subnormal, which costs a hundred times a normal multiply on common CPUs;
+ * what is flushed is below 1e-18 of the highlight, nothing a picture
+ * shows. */
+static void power(float *restrict x, float *restrict out, uint32_t n, uint32_t p)
 {
     uint32_t j;
     for (j = 0; j < n; j++) out[j] = 1.0f;
     for (; p; p >>= 1) {
         if (p & 1u)
-            for (j = 0; j < n; j++) out[j] *= x[j];
-        for (j = 0; j < n; j++) x[j] *= x[j];
+            for (j = 0; j < n; j++) {
+                const float o = out[j] * x[j];
+                out[j] = o < 1e-18f ? 0.0f : o;
+            }
+        for (j = 0; j < n; j++) {
+            const float q = x[j] * x[j];
+            x[j] = q < 1e-18f ? 0.0f : q;
+        }
     }
 }
 
-/* Unit tangents by central differences along the polyline (one-sided at
- * the ends) and unit directions to the eye, in structure-of-arrays form so
- * the per-vertex arithmetic (square roots and divisions included)
- * vectorises; then T.E and sin(T,E), which no light changes. */
+/* A strand's positions out of their xyz triples and its tangents by
+ * central differences along the polyline (one-sided at the ends), in
+ * structure-of-arrays form so the per-vertex arithmetic (square roots and
+ * divisions included) vectorises: strided reads would halve the vectors. */
 typedef struct strand_frame {
+    float px[HAIR_MAX_SEGMENTS + 1], py[HAIR_MAX_SEGMENTS + 1], pz[HAIR_MAX_SEGMENTS + 1];
     float tx[HAIR_MAX_SEGMENTS + 1], ty[HAIR_MAX_SEGMENTS + 1], tz[HAIR_MAX_SEGMENTS + 1];
-    float ce[HAIR_MAX_SEGMENTS + 1], se[HAIR_MAX_SEGMENTS + 1];
 } strand_frame;
 
-static void strand_frame_of(const float *p, uint32_t vps, const float eye[3], strand_frame *f)
+static void strand_frame_of(const float *p, uint32_t vps, strand_frame *f)
 {
     uint32_t j;
-    f->tx[0] = p[3] - p[0];
-    f->ty[0] = p[4] - p[1];
-    f->tz[0] = p[5] - p[2];
-    for (j = 1; j + 1 < vps; j++) {
-        f->tx[j] = p[3 * j + 3] - p[3 * j - 3];
-        f->ty[j] = p[3 * j + 4] - p[3 * j - 2];
-        f->tz[j] = p[3 * j + 5] - p[3 * j - 1];
-    }
-    f->tx[vps - 1] = p[3 * vps - 3] - p[3 * vps - 6];
-    f->ty[vps - 1] = p[3 * vps - 2] - p[3 * vps - 5];
-    f->tz[vps - 1] = p[3 * vps - 1] - p[3 * vps - 4];
     for (j = 0; j < vps; j++) {
-        float tx = f->tx[j], ty = f->ty[j], tz = f->tz[j];
-        float ex = eye[0] - p[3 * j], ey = eye[1] - p[3 * j + 1], ez = eye[2] - p[3 * j + 2];
-        /* the tiny term keeps a zero-length tangent finite without a branch */
-        float it = 1.0f / sqrtf(tx * tx + ty * ty + tz * tz + 1e-30f), ie = 1.0f / sqrtf(ex * ex + ey * ey + ez * ez + 1e-30f);
-        float ce = (tx * ex + ty * ey + tz * ez) * it * ie, se = 1.0f - ce * ce;
-        f->tx[j] = tx * it;
-        f->ty[j] = ty * it;
-        f->tz[j] = tz * it;
-        f->ce[j] = ce;
-        f->se[j] = sqrtf(se > 0 ? se : 0.0f);
+        f->px[j] = p[3 * j];
+        f->py[j] = p[3 * j + 1];
+        f->pz[j] = p[3 * j + 2];
     }
+    f->tx[0] = f->px[1] - f->px[0];
+    f->ty[0] = f->py[1] - f->py[0];
+    f->tz[0] = f->pz[1] - f->pz[0];
+    for (j = 1; j + 1 < vps; j++) {
+        f->tx[j] = f->px[j + 1] - f->px[j - 1];
+        f->ty[j] = f->py[j + 1] - f->py[j - 1];
+        f->tz[j] = f->pz[j + 1] - f->pz[j - 1];
+    }
+    f->tx[vps - 1] = f->px[vps - 1] - f->px[vps - 2];
+    f->ty[vps - 1] = f->py[vps - 1] - f->py[vps - 2];
+    f->tz[vps - 1] = f->pz[vps - 1] - f->pz[vps - 2];
 }
 
 hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, float *rgb, uint32_t rgb_floats)
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
     strand_frame f;
-    /* per vertex: the lights' diffuse and specular sums per channel */
+    /* per vertex: the lights' diffuse and specular sums per channel, when
+     * there is more than one light */
     float dr[HAIR_MAX_SEGMENTS + 1], dg[HAIR_MAX_SEGMENTS + 1], db[HAIR_MAX_SEGMENTS + 1];
     float sr[HAIR_MAX_SEGMENTS + 1], sg[HAIR_MAX_SEGMENTS + 1], sb[HAIR_MAX_SEGMENTS + 1];
-    float sl[HAIR_MAX_SEGMENTS + 1], sp[HAIR_MAX_SEGMENTS + 1], pw[HAIR_MAX_SEGMENTS + 1];
+    float dif[HAIR_MAX_SEGMENTS + 1], sp[HAIR_MAX_SEGMENTS + 1], pw[HAIR_MAX_SEGMENTS + 1];
+    float ones[HAIR_MAX_SEGMENTS + 1]; /* the transmittance of an unshadowed light */
     float L[HAIR_MAX_LIGHTS][3];
     uint32_t i, j, k;
     if (!ctx || !rgb || check_desc(d)) return HAIR_E_ARGUMENT;
@@ -159,37 +164,69 @@ hair_result hair_shade(const hair_ctx *ctx, const hair_shade_desc *d, float *rgb
         memcpy(L[k], d->lights[k].dir, sizeof L[k]);
         hair__normalize3(L[k]);
     }
+    for (j = 0; j < vps; j++) ones[j] = 1.0f;
     for (i = 0; i < ctx->owned; i++) {
         const float *p = ctx->positions + (size_t)i * vps * 3;
         float *out = rgb + (size_t)i * vps * 3, base[3];
         strand_color(ctx, d, i, base);
-        strand_frame_of(p, vps, d->eye, &f);
-        for (j = 0; j < vps; j++) dr[j] = dg[j] = db[j] = sr[j] = sg[j] = sb[j] = 0.0f;
+        strand_frame_of(p, vps, &f);
         for (k = 0; k < d->light_count; k++) {
             const hair_light *l = &d->lights[k];
-            const float *tr = l->transmittance ? l->transmittance + (size_t)i * vps : 0;
+            const float *tr = l->transmittance ? l->transmittance + (size_t)i * vps : ones;
+            const float lx = L[k][0], ly = L[k][1], lz = L[k][2], kd = d->diffuse, ks = d->specular, am = d->ambient;
+            const float cr = l->color[0], cg = l->color[1], cb = l->color[2];
+            /* one loop for everything of a vertex (each light computes T.E
+             * again: that is cheaper than a pass more over the strand) */
             for (j = 0; j < vps; j++) {
-                float cl = f.tx[j] * L[k][0] + f.ty[j] * L[k][1] + f.tz[j] * L[k][2], s = 1.0f - cl * cl, m;
-                s = sqrtf(s > 0 ? s : 0.0f);
-                m = s * f.se[j] - cl * f.ce[j]; /* cos(theta_L + theta_E - pi): 1 on the mirror cone */
-                sl[j] = s;
+                const float tx = f.tx[j], ty = f.ty[j], tz = f.tz[j];
+                const float ex = d->eye[0] - f.px[j], ey = d->eye[1] - f.py[j], ez = d->eye[2] - f.pz[j];
+                /* the tiny term keeps a zero-length tangent finite without a branch */
+                const float it = 1.0f / sqrtf(tx * tx + ty * ty + tz * tz + 1e-30f), ie = 1.0f / sqrtf(ex * ex + ey * ey + ez * ez + 1e-30f);
+                const float cl = (tx * lx + ty * ly + tz * lz) * it, ce = (tx * ex + ty * ey + tz * ez) * it * ie;
+                float sl = 1.0f - cl * cl, se = 1.0f - ce * ce, m;
+                sl = sqrtf(sl > 0 ? sl : 0.0f);
+                se = sqrtf(se > 0 ? se : 0.0f);
+                m = sl * se - cl * ce; /* cos(theta_L + theta_E - pi): 1 on the mirror cone */
+                dif[j] = kd * sl * tr[j];
                 sp[j] = m > 0 ? m : 0.0f;
             }
             power(sp, pw, vps, d->shininess);
-            for (j = 0; j < vps; j++) {
-                float s = tr ? tr[j] : 1.0f, dif = d->diffuse * sl[j] * s, spec = d->specular * pw[j] * s;
-                dr[j] += l->color[0] * dif;
-                dg[j] += l->color[1] * dif;
-                db[j] += l->color[2] * dif;
-                sr[j] += l->color[0] * spec;
-                sg[j] += l->color[1] * spec;
-                sb[j] += l->color[2] * spec;
-            }
-        }
-        for (j = 0; j < vps; j++) {
-            out[3 * j] = base[0] * (d->ambient + dr[j]) + sr[j];
-            out[3 * j + 1] = base[1] * (d->ambient + dg[j]) + sg[j];
-            out[3 * j + 2] = base[2] * (d->ambient + db[j]) + sb[j];
+            /* the first light starts the sums, the last writes the colours;
+             * the same operations in the same order however many there are */
+            if (k + 1 == d->light_count && k == 0)
+                for (j = 0; j < vps; j++) {
+                    const float spec = ks * pw[j] * tr[j];
+                    out[3 * j] = base[0] * (am + cr * dif[j]) + cr * spec;
+                    out[3 * j + 1] = base[1] * (am + cg * dif[j]) + cg * spec;
+                    out[3 * j + 2] = base[2] * (am + cb * dif[j]) + cb * spec;
+                }
+            else if (k + 1 == d->light_count)
+                for (j = 0; j < vps; j++) {
+                    const float spec = ks * pw[j] * tr[j];
+                    out[3 * j] = base[0] * (am + (dr[j] + cr * dif[j])) + (sr[j] + cr * spec);
+                    out[3 * j + 1] = base[1] * (am + (dg[j] + cg * dif[j])) + (sg[j] + cg * spec);
+                    out[3 * j + 2] = base[2] * (am + (db[j] + cb * dif[j])) + (sb[j] + cb * spec);
+                }
+            else if (k == 0)
+                for (j = 0; j < vps; j++) {
+                    const float spec = ks * pw[j] * tr[j];
+                    dr[j] = cr * dif[j];
+                    dg[j] = cg * dif[j];
+                    db[j] = cb * dif[j];
+                    sr[j] = cr * spec;
+                    sg[j] = cg * spec;
+                    sb[j] = cb * spec;
+                }
+            else
+                for (j = 0; j < vps; j++) {
+                    const float spec = ks * pw[j] * tr[j];
+                    dr[j] += cr * dif[j];
+                    dg[j] += cg * dif[j];
+                    db[j] += cb * dif[j];
+                    sr[j] += cr * spec;
+                    sg[j] += cg * spec;
+                    sb[j] += cb * spec;
+                }
         }
     }
     return HAIR_OK;

@@ -158,25 +158,16 @@ const char *hair_shadow_message(const hair_shadow *s)
     return s && s->magic == HAIR__SHADOW_MAGIC ? s->message : "not a hair_shadow";
 }
 
-/* The length of strand each drawn vertex of one strand stands for: half
- * the full polyline to the drawn vertex before it and half to the one after
- * (drawn: every step-th vertex and the tip, as order.c draws them). */
-static void vertex_lengths(const float *p, uint32_t S, uint32_t step, float *len)
+/* The length of the full polyline of strand p from vertex j0 to j1. */
+static float run_length(const float *p, uint32_t j0, uint32_t j1)
 {
-    float run = 0.0f; /* full polyline length from the previous drawn vertex */
-    uint32_t j, prev = 0;
-    len[0] = 0.0f;
-    for (j = 1; j <= S; j++) {
-        const float *a = p + 3 * (j - 1), *b = p + 3 * j;
-        float dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+    float run = 0.0f;
+    uint32_t j;
+    for (j = j0; j < j1; j++) {
+        const float dx = p[3 * j + 3] - p[3 * j], dy = p[3 * j + 4] - p[3 * j + 1], dz = p[3 * j + 5] - p[3 * j + 2];
         run += sqrtf(dx * dx + dy * dy + dz * dz);
-        if (j % step == 0 || j == S) {
-            len[prev] += 0.5f * run;
-            len[j] = 0.5f * run;
-            prev = j;
-            run = 0.0f;
-        }
     }
+    return run;
 }
 
 /* The first hair depth through every pixel (deep opacity maps), spread by
@@ -210,7 +201,7 @@ static void first_depths(hair_shadow *s, const hair_ctx *ctx, size_t nv)
 }
 
 /* Opacity a into the slice behind point p, bilinearly over the pixels. */
-static void splat(hair_shadow *s, const float p[3], float a)
+static inline void splat(hair_shadow *s, const float p[3], float a)
 {
     const uint32_t W = s->desc.width;
     float q[3], x, y, fx, fy, sl;
@@ -233,7 +224,7 @@ static void splat(hair_shadow *s, const float p[3], float a)
 hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float light_dir[3], const hair_lod *lod)
 {
     const uint32_t S = ctx ? ctx->strands.segments : 0, vps = S + 1, step = hair__lod_step(lod), lod_strands = lod ? lod->max_strands : 0;
-    float len[HAIR_MAX_SEGMENTS + 1], per_cm;
+    float per_cm;
     size_t px, v, nv;
     uint32_t W, H, N, k, i, j, drawn = 0;
     if (!s || s->magic != HAIR__SHADOW_MAGIC) return HAIR_E_ARGUMENT;
@@ -283,12 +274,17 @@ hair_result hair_shadow_build(hair_shadow *s, const hair_ctx *ctx, const float l
     /* splat every drawn vertex into the slice behind it */
     for (i = 0; i < ctx->owned; i++) {
         const float *p = ctx->positions + (size_t)i * vps * 3;
+        float before = 0.0f; /* half the run from the drawn vertex before */
         if (!hair__lod_keep(ctx, lod, i)) continue;
-        vertex_lengths(p, S, step, len);
-        for (j = 0;; j = j + step < S ? j + step : S) {
-            splat(s, p + 3 * j, per_cm * len[j]);
-            if (j == S) break;
+        /* each drawn vertex (every step-th and the tip, as order.c draws
+         * them) stands for half the full polyline to the drawn vertex
+         * before it and half to the one after */
+        for (j = 0; j < S; j += step) {
+            const float after = 0.5f * run_length(p, j, j + step < S ? j + step : S);
+            splat(s, p + 3 * j, per_cm * (before + after));
+            before = after;
         }
+        splat(s, p + 3 * S, per_cm * before); /* the tip, drawn whatever the step */
     }
     /* prefix sum over slices: map k holds everything in front of plane k */
     for (k = 1; k < N; k++) {
