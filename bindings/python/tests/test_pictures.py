@@ -2,7 +2,8 @@
 (tools/gen/make_pictures.sh) draws them again with this build's `hair render`
 and the bindings' example scripts, and every one must match the one checked
 in, pixel by pixel within the bound a deterministic renderer allows (the
-render test's: no byte off by more than one level, RMS below 1e-4)."""
+render test's: no byte off by more than one level, RMS below 1e-4). Other
+pictures in docs/images (the fit's) are not make pictures' to check."""
 
 import os
 import pathlib
@@ -27,7 +28,14 @@ def test_pictures_are_current(build_dir, tmp_path, decode_png):
     assert r.returncode == 0, r.stdout + r.stderr
     made = sorted(p.name for p in tmp_path.glob("*.png"))
     checked_in = sorted(p.name for p in IMAGES.glob("*.png"))
-    assert made == checked_in, "docs/images holds other pictures than make pictures makes"
+    assert set(made) <= set(checked_in), "make pictures made pictures that are not checked in"
+    # docs/images holds others' pictures too (the fit's, drawn by hair fit
+    # --picture); of the families make pictures draws (style-, figure1-, ...)
+    # it must hold no more than it draws, so a style gone from the gallery
+    # takes its picture with it.
+    families = {name.split("-")[0] for name in made}
+    left = [name for name in checked_in if name.split("-")[0] in families and name not in made]
+    assert not left, "docs/images holds pictures make pictures no longer makes: " + ", ".join(left)
     stale = []
     for name in made:
         new = decode_png((tmp_path / name).read_bytes()).astype(np.int32)
