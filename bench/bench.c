@@ -22,7 +22,9 @@
  *                 the preview's passes on the Table 1 load (paper §6)
  * preview_draw    the strands of the Table 1 load drawn at 512 x 512 on one
  *                 thread (bin + tiles), beside the Wu lines of the renderer
- *                 before in the same run; preview_draw_threads the tiles on
+ *                 before in the same run (the clock's medians and the
+ *                 thread's CPU time's, which a loaded machine inflates
+ *                 less); preview_draw_threads the tiles on
  *                 every core (and whether the picture is bit for bit the
  *                 one thread's); preview_rms the picture against the 4 x 4-
  *                 supersampled reference
@@ -423,7 +425,7 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
     float *rgb, *old, *mt, *ref, *depth, dir[3];
     uint32_t *order, count = 0, tiles = 0, i;
     void *sort;
-    double t_old[64], t_one[64], t_bin[64], t_mt[64], rms, old_rms;
+    double t_old[64], t_one[64], t_bin[64], t_mt[64], c_old[64], c_one[64], rms, old_rms;
     int k, identical = 1;
     hair_strands_get_view(ctx, &v);
     rgb = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
@@ -446,12 +448,16 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
     for (i = 0; i < px; i++) depth[i] = 3.4e38f;
     pool_start(&tp, threads);
     for (k = 0; k < runs; k++) {
-        double t0;
+        double t0, c0;
         for (i = 0; i < px; i++) memcpy(old + 4 * i, pd->background, sizeof(float) * 4);
+        c0 = timing_thread_cpu();
         t0 = timing_now();
         reference_wu(old, depth, 512, 512, cam, &v, rgb, order, count, pd->lod);
         t_old[k] = timing_now() - t0;
+        c_old[k] = timing_thread_cpu() - c0;
+        c0 = timing_thread_cpu();
         t_one[k] = preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
+        c_one[k] = timing_thread_cpu() - c0;
         memcpy(ref, hair_raster_pixels(r), sizeof(float) * 4 * px);
         t0 = timing_now();
         pd->passes = HAIR_PREVIEW_DRAW;
@@ -470,9 +476,11 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
     rms = reference_rms(mt, ref, 512, 512);
     old_rms = reference_rms(old, ref, 512, 512);
     printf("{\"bench\":\"preview_draw\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,"
-           "\"bin_median_ms\":%.3f,\"old_wu_median_ms\":%.3f,\"speedup_vs_old\":%.2f,\"target_ms\":20}\n",
+           "\"bin_median_ms\":%.3f,\"old_wu_median_ms\":%.3f,\"speedup_vs_old\":%.2f,\"cpu_median_ms\":%.3f,\"old_wu_cpu_median_ms\":%.3f,"
+           "\"target_ms\":20}\n",
            count, (double)pd->lod->alpha, runs, 1e3 * timing_median(t_one, runs), 1e3 * timing_min(t_one, runs), 1e3 * timing_median(t_bin, runs),
-           1e3 * timing_median(t_old, runs), timing_median(t_old, runs) / timing_median(t_one, runs));
+           1e3 * timing_median(t_old, runs), timing_median(t_old, runs) / timing_median(t_one, runs), 1e3 * timing_median(c_one, runs),
+           1e3 * timing_median(c_old, runs));
     printf("{\"bench\":\"preview_draw_threads\",\"threads\":%d,\"tiles\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"one_thread_median_ms\":%.3f,"
            "\"speedup\":%.2f,\"bit_identical\":%s}\n",
            threads, tiles, runs, 1e3 * timing_median(t_mt, runs), 1e3 * timing_min(t_mt, runs), 1e3 * timing_median(t_one, runs),

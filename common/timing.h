@@ -7,6 +7,9 @@
 
 /* Seconds since an arbitrary start, monotonic. */
 double timing_now(void);
+/* CPU seconds the calling thread has used: a figure a loaded machine
+ * inflates less than the clock (no waiting for a core in it). */
+double timing_thread_cpu(void);
 /* The median of v[0..n) (n >= 1); sorts v in place. */
 double timing_median(double *v, int n);
 /* The smallest of v[0..n) (n >= 1). */
