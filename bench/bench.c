@@ -29,152 +29,15 @@
  *                 one thread's); preview_rms the picture against the 4 x 4-
  *                 supersampled reference
  */
-#define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
 #include <hair/hair.h>
 #include "../common/timing.h"
 #include "raster_reference.h"
+#include "update_pool.h"
 
 #include <pthread.h>
-#include <sched.h>
-#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static hair_ctx *new_ctx(void **mem)
-{
-    hair_ctx_desc d;
-    hair_ctx *ctx;
-    size_t bytes;
-    hair_ctx_desc_init(&d);
-    bytes = hair_ctx_size(&d);
-    *mem = malloc(bytes);
-    if (!*mem || hair_ctx_init(&d, *mem, bytes, &ctx) != HAIR_OK) {
-        fprintf(stderr, "hair-bench: cannot make a context\n");
-        exit(1);
-    }
-    return ctx;
-}
-
-static void must(hair_ctx *ctx, hair_result r, const char *what)
-{
-    if (r != HAIR_OK) {
-        fprintf(stderr, "hair-bench: %s: %s: %s\n", what, hair_result_str(r), hair_ctx_message(ctx));
-        exit(1);
-    }
-}
-
-/* ---- a persistent worker pool, as an engine's job system would have ---- */
-
-/* Worker `index` of `threads` does its share of a job. */
-typedef void (*pool_job)(void *arg, int index, int threads);
-
-typedef struct pool {
-    pool_job job;
-    void *arg;
-    int threads;
-    pthread_barrier_t start, done;
-    pthread_t th[16];
-    int quit;
-} pool;
-
-typedef struct worker_arg {
-    pool *p;
-    int index;
-} worker_arg;
-
-static worker_arg args[16];
-
-/* Each worker on its own core, so figures do not depend on where the
- * scheduler happens to put threads (seen to vary 2.1-3.2 ms unpinned). */
-static void pin_to_cpu(int cpu)
-{
-    cpu_set_t set;
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    CPU_ZERO(&set);
-    CPU_SET(n > 0 ? cpu % (int)n : 0, &set);
-    pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-}
-
-static void *worker(void *a)
-{
-    worker_arg *w = (worker_arg *)a;
-    pool *p = w->p;
-    pin_to_cpu(w->index);
-    for (;;) {
-        pthread_barrier_wait(&p->start);
-        if (p->quit) return NULL;
-        p->job(p->arg, w->index, p->threads);
-        pthread_barrier_wait(&p->done);
-    }
-}
-
-static void pool_start(pool *p, int threads)
-{
-    int i;
-    p->threads = threads;
-    p->quit = 0;
-    pthread_barrier_init(&p->start, NULL, (unsigned)threads + 1);
-    pthread_barrier_init(&p->done, NULL, (unsigned)threads + 1);
-    for (i = 0; i < threads; i++) {
-        args[i].p = p;
-        args[i].index = i;
-        pthread_create(&p->th[i], NULL, worker, &args[i]);
-    }
-}
-
-/* The job on every worker; returns when all are done. */
-static void pool_run(pool *p, pool_job job, void *arg)
-{
-    p->job = job;
-    p->arg = arg;
-    pthread_barrier_wait(&p->start);
-    pthread_barrier_wait(&p->done);
-}
-
-static void pool_stop(pool *p)
-{
-    int i;
-    p->quit = 1;
-    pthread_barrier_wait(&p->start);
-    for (i = 0; i < p->threads; i++) pthread_join(p->th[i], NULL);
-    pthread_barrier_destroy(&p->start);
-    pthread_barrier_destroy(&p->done);
-}
-
-/* The update's ranges: worker i of n takes the i-th n-th of the strands. */
-typedef struct update_job {
-    hair_ctx *ctx;
-    uint32_t count;
-} update_job;
-
-static void update_share(void *arg, int index, int threads)
-{
-    const update_job *u = (const update_job *)arg;
-    const uint32_t first = (uint32_t)((uint64_t)u->count * (uint64_t)index / (uint64_t)threads);
-    const uint32_t end = (uint32_t)((uint64_t)u->count * (uint64_t)(index + 1) / (uint64_t)threads);
-    if (hair_update_range(u->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
-}
-
-/* hair_update on the pool's threads (or the calling one without a pool);
- * returns the seconds prepare took. */
-static double update_on(hair_ctx *ctx, pool *p)
-{
-    double t0 = timing_now(), t1;
-    uint32_t n;
-    must(ctx, hair_update_prepare(ctx, &n), "prepare");
-    t1 = timing_now();
-    if (p) {
-        update_job u;
-        u.ctx = ctx;
-        u.count = n;
-        pool_run(p, update_share, &u);
-    } else {
-        must(ctx, hair_update_range(ctx, 0, n), "update_range");
-    }
-    must(ctx, hair_update_finish(ctx), "finish");
-    return t1 - t0;
-}
 
 /* One full update; returns seconds, and the prepare part in *prep. */
 static double full_update(hair_ctx *ctx, pool *p, double *prep)
@@ -182,7 +45,7 @@ static double full_update(hair_ctx *ctx, pool *p, double *prep)
     double t0, t1;
     hair_strands_invalidate(ctx);
     t0 = timing_now();
-    t1 = update_on(ctx, p);
+    t1 = update_on(ctx, p, NULL);
     if (prep) *prep = t1;
     return timing_now() - t0;
 }
@@ -212,7 +75,7 @@ static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
     pool p;
     int i;
     hair_model_get_stats(ctx, &st);
-    if (threads > 1) pool_start(&p, threads);
+    if (threads > 1) pool_start(&p, ctx, threads);
     full_update(ctx, threads > 1 ? &p : NULL, NULL); /* warm caches */
     for (i = 0; i < runs; i++) t[i] = full_update(ctx, threads > 1 ? &p : NULL, &prep[i]);
     if (threads > 1) pool_stop(&p);
@@ -332,7 +195,7 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
         t0 = timing_now();
         must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
         t_apply[i] = timing_now() - t0;
-        update_on(ctx, p);
+        update_on(ctx, p, NULL);
         t[i] = timing_now() - t0;
     }
     hair_model_get_stats(ctx, &st);
@@ -371,7 +234,7 @@ static void bench_edits(hair_ctx *ctx, int runs)
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
     for (threads = 1; threads <= 2; threads++) {
         pool *pp = threads > 1 ? &p : NULL;
-        if (pp) pool_start(pp, threads);
+        if (pp) pool_start(pp, ctx, threads);
         bench_edit(ctx, binder, "root_with_descendants", pp, runs);
         must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
         bench_edit(ctx, binder, "all_roots_through_binder", pp, runs);
@@ -446,7 +309,7 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
     pd->shadow = NULL; /* the draw pass alone: the scratch's colours without shadows */
     preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_SHADE | HAIR_PREVIEW_ORDER, scratch, scratch_bytes, NULL);
     for (i = 0; i < px; i++) depth[i] = 3.4e38f;
-    pool_start(&tp, threads);
+    pool_start(&tp, NULL, threads);
     for (k = 0; k < runs; k++) {
         double t0, c0;
         for (i = 0; i < px; i++) memcpy(old + 4 * i, pd->background, sizeof(float) * 4);
@@ -503,7 +366,7 @@ static void bench_render(hair_ctx *ctx, int runs)
     void *shadow_mem, *scratch, *raster_mem;
     uint32_t count = 0;
     size_t nv, scratch_bytes;
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    const int cores = online_cpus();
     int i;
     hair_strands_get_view(ctx, &v);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
@@ -544,7 +407,7 @@ static void bench_render(hair_ctx *ctx, int runs)
            "\"total_median_ms\":%.3f,\"target_ms\":15,\"paper_ms\":5880,\"ratio_to_paper\":%.0f}\n",
            nv, runs, 1e3 * timing_median(tb, runs), 1e3 * timing_median(tt, runs), 1e3 * (timing_median(tb, runs) + timing_median(tt, runs)),
            5.88 / (timing_median(tb, runs) + timing_median(tt, runs)));
-    bench_preview_draw(ctx, r, &cam, &pd, scratch, scratch_bytes, runs, cores > 1 ? (int)(cores < 16 ? cores : 16) : 2);
+    bench_preview_draw(ctx, r, &cam, &pd, scratch, scratch_bytes, runs, cores > 1 ? (cores < 16 ? cores : 16) : 2);
     free(shadow_mem);
     free(scratch);
     free(raster_mem);
