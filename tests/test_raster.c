@@ -82,16 +82,23 @@ static hair_raster *draw_line(hair_ctx *ctx, float roll, uint32_t step, void **m
     return r;
 }
 
+/* The camera rolls of the line tests: 30 and 69 degrees from vertical
+ * (steep, then shallow), the line drawn up the picture, toward smaller
+ * screen coordinates along its major axis; and the same rolled by pi, the
+ * line drawn down it, toward larger ones (segment_setup's other branch). */
+#define LINE_ROLLS 4
+static const float line_rolls[LINE_ROLLS] = {0.52f, 1.2f, 0.52f + 3.14159265f, 1.2f + 3.14159265f};
+
 /* A straight line drawn as one segment and as 40 collinear ones gives the
  * same picture within 1/255 a pixel: the joints add nothing (half-open
- * segments), at a shallow and at a steep slope. */
+ * segments), at a shallow and at a steep slope, drawn either way. */
 static void raster_polyline_is_its_line(void)
 {
     hair_ctx *ctx = one_line(40);
-    const float rolls[2] = {0.52f, 1.2f}; /* 30 and 69 degrees from vertical: steep, then shallow */
+    const float *rolls = line_rolls;
     int k;
     CHECK(ctx);
-    for (k = 0; k < 2; k++) {
+    for (k = 0; k < LINE_ROLLS; k++) {
         void *m1, *m40;
         hair_raster *one = draw_line(ctx, rolls[k], 40, &m1), *many = draw_line(ctx, rolls[k], 1, &m40);
         double worst = 0, ink = 0;
@@ -137,17 +144,18 @@ static double column_spread(const double sums[128])
     return hi / mean - 1 > 1 - lo / mean ? hi / mean - 1 : 1 - lo / mean;
 }
 
-/* The coverage measured along a 40-segment line is uniform within 5%: each
+/* The coverage measured along a 40-segment line is uniform within 5%, at
+ * both slopes, drawn either way: each
  * column of it sums to the line's 1 / cos(slope), joints included. Wu's
  * lines with both ends drawn (the renderer before) put a bead at every
  * joint and fail the same measure. */
 static void raster_coverage_is_uniform(void)
 {
     hair_ctx *ctx = one_line(40);
-    const float rolls[2] = {0.52f, 1.2f};
+    const float *rolls = line_rolls;
     int k;
     CHECK(ctx);
-    for (k = 0; k < 2; k++) {
+    for (k = 0; k < LINE_ROLLS; k++) {
         hair_camera cam;
         hair_strands_view v;
         hair_lod lod;
@@ -156,7 +164,7 @@ static void raster_coverage_is_uniform(void)
         double sums[128], spread, old_spread;
         float *old = calloc(4 * 128 * 128, sizeof(float)), depth[128 * 128], rgb[3 * 41];
         uint32_t order[40], j;
-        const int steep = k == 0;
+        const int steep = k % 2 == 0;
         CHECK(r && old);
         column_sums(hair_raster_pixels(r), steep, sums);
         spread = column_spread(sums);
