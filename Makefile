@@ -73,7 +73,7 @@ help:
 	@echo "                  no staging install): for packagers and engines"
 	@echo "  make test-core  make check, after installing missing packages (deps, pydeps), plus make install into a staging directory"
 	@echo "  make test-demo  the sculpting demo's tests under Xvfb, and its device layer's tests and fuzz slices"
-	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates under TSan"
+	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates and a preview's tiles under TSan"
 	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
 	@echo "  make bench      build $(BUILD)/hair-bench, hair-bench-brush, hair-bench-cpt, hair-bench-fit and hair-bench-devices and run them"
 	@echo "                  (one JSON object per line)"
