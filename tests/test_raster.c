@@ -371,6 +371,44 @@ static void raster_tiles_are_bit_identical(void)
     scene_free(&s);
 }
 
+/* Segments over more than 4 tiles are not listed in their tiles but on the
+ * wide list every tile reads (raster.c): a level of detail that draws each
+ * strand as one segment, root to tip, at 400 x 300 (7 x 5 tiles) makes
+ * many of them, and the tiles, on one thread and on 4, still draw the one
+ * pass's bits. (The scene above, with short segments, has none.) */
+static void raster_wide_segments_in_tiles(void)
+{
+    const size_t px = 4 * 400 * 300 * sizeof(float);
+    scene s;
+    hair_raster *one, *tiled, *threads;
+    void *m1, *m2, *m3, *bins2;
+    uint32_t tiles = 0, i;
+    double ink = 0;
+    CHECK(scene_make(&s, 3000, 24) == 0);
+    one = scene_raster(&s, 400, 300, &m1);
+    tiled = scene_raster(&s, 400, 300, &m2);
+    threads = scene_raster(&s, 400, 300, &m3);
+    bins2 = malloc(hair_raster_bins_size(s.ctx));
+    CHECK(one && tiled && threads && bins2);
+    CHECK_OK(hair_raster_strands(one, &s.cam, s.ctx, s.rgb, 3 * s.vertices, s.order, s.count, &s.lod));
+    CHECK_OK(hair_raster_bin_strands(tiled, &s.cam, s.ctx, s.rgb, 3 * s.vertices, s.order, s.count, &s.lod, s.bins,
+                                     hair_raster_bins_size(s.ctx), &tiles));
+    CHECK(tiles == 7 * 5);
+    CHECK_OK(hair_raster_draw_tiles(tiled, 0, tiles));
+    CHECK_OK(hair_raster_bin_strands(threads, &s.cam, s.ctx, s.rgb, 3 * s.vertices, s.order, s.count, &s.lod, bins2,
+                                     hair_raster_bins_size(s.ctx), &tiles));
+    CHECK_OK(draw_tiles_on_threads(threads, tiles));
+    for (i = 0; i < 400 * 300; i++) ink += fabs((double)hair_raster_pixels(one)[4 * i] - s.pd.background[0]);
+    CHECK_MSG(ink > 1000, "the strands are not in the picture (%.1f)", ink);
+    CHECK_MSG(memcmp(hair_raster_pixels(one), hair_raster_pixels(tiled), px) == 0, "wide segments: the tiles differ from the one pass");
+    CHECK_MSG(memcmp(hair_raster_pixels(one), hair_raster_pixels(threads), px) == 0, "wide segments: the tiles on 4 threads differ");
+    free(bins2);
+    free(m1);
+    free(m2);
+    free(m3);
+    scene_free(&s);
+}
+
 /* The preview's lines against the 4 x 4-supersampled brute-force picture
  * of the same scene (no quad: the references test depth against an empty
  * z-buffer), 6,000 strands of 24 segments at 256 x 192 over the
@@ -425,6 +463,7 @@ const test_case raster_tests[] = {
     {"raster_polyline_is_its_line", raster_polyline_is_its_line},
     {"raster_coverage_is_uniform", raster_coverage_is_uniform},
     {"raster_tiles_are_bit_identical", raster_tiles_are_bit_identical},
+    {"raster_wide_segments_in_tiles", raster_wide_segments_in_tiles},
     {"raster_matches_supersampled", raster_matches_supersampled},
     {NULL, NULL},
 };
