@@ -26,10 +26,11 @@ DIR=${2:-docs/images}
 PYTHON=${PYTHON:-python3}
 hair="$BUILD/hair"
 size=200x200
-# far enough back for the longest hair of a style, whole
-whole="--eye 30,0,58 --target 0,-13,0 --fov 52"
-# Figure 1 straight from the front and the back, as the paper's pictures
-straight="--eye 0,0,66 --target 0,-13,0 --fov 52"
+# far enough back for the longest hair of a style (the braid's), whole
+whole="--eye 30,0,58 --target 0,-7,0 --fov 40"
+# Figure 1 straight from the front and the back, as the paper's pictures,
+# the back's hair (nearer the eye there) whole too
+straight="--eye 0,-4,70 --target 0,-18,0 --fov 56"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$DIR"

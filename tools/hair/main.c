@@ -9,6 +9,7 @@ static int cmd_styles(int argc, char **argv);
 static const hair_command commands[] = {
     {"render", "MODEL -o OUT.png|OUT.exr [--size WxH] [--eye X,Y,Z] [--target X,Y,Z] [--fov DEG] [--light X,Y,Z] [--light-color R,G,B] "
                "[--fill X,Y,Z] [--fill-color R,G,B] [--no-shadows] [--deep] [--alpha A] [--strands N] [--segment-step K] [--no-head] "
+               "[--head HEAD.obj [--head-scale S] [--head-translate X,Y,Z] [--scalp-center X,Y,Z]] [--avoid|--no-avoid] "
                "[--threads N] [--front-back]",
      cmd_render},
     /* files: model save, exports, checks of model and reference-strand files */
@@ -39,7 +40,9 @@ static int cmd_styles(int argc, char **argv)
 static void usage(FILE *f)
 {
     size_t i;
-    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:STYLE (default, curly, ponytail, spikes, bangs, twists) or a model file\n");
+    fprintf(f, "usage: hair COMMAND [ARGS]\n  MODEL is builtin:STYLE or a model file; the styles:");
+    for (i = 0; i < HAIR_STYLE_COUNT; i++) fprintf(f, " %s", hair_style_name((int32_t)i));
+    fprintf(f, "\n");
     for (i = 0; i < sizeof commands / sizeof commands[0]; i++) fprintf(f, "  hair %s %s\n", commands[i].name, commands[i].usage);
 }
 
