@@ -4,11 +4,15 @@
  * the hair region (pixels where BEFORE differs from the head alone) is not
  * empty; the twist (or WHAT: "the pen stroke") changes it; undo gives the
  * first picture back (exactly,
- * or within a small mean difference for GL nondeterminism).
- *   compare_shots --fill BEFORE.exr FILL.exr
- * a fill light (FILL: the BEFORE picture with one) only adds light: many
- * pixels lighter, next to none darker. Prints one line per check and
- * "N passed, N failed".
+ * or within a small mean difference for GL nondeterminism). Prints one
+ * line per check and "N passed, N failed".
+ *   compare_shots --same A.exr B.exr WHAT
+ * checks that two pictures are the same (as undo's check: exactly, or
+ * within GL's nondeterminism): the still view after the level of detail
+ * against the full model drawn whole.
+ *   compare_shots --fill HEAD.exr BEFORE.exr FILL.exr
+ * a fill light (FILL: the BEFORE picture with one) only adds light: a
+ * quarter of the hair region or more lighter, next to no pixel darker.
  */
 #include "../../common/image.h"
 
@@ -67,28 +71,45 @@ static void check(int ok, const char *what, double m, double fr)
     else failed++;
 }
 
-/* FILL is BEFORE with a fill light turned on. */
-static int fill_check(const char *before, const char *fill)
+/* FILL is BEFORE with a fill light turned on; HEAD the head alone. The
+ * fill lights the head too, so the hair's own share is counted over the
+ * hair region only (pixels where BEFORE differs from HEAD). */
+static int fill_check(const char *head, const char *before, const char *fill)
 {
-    int w[2], h[2], i, n, same;
-    long darker = 0, lighter = 0;
+    const char *path[3];
+    float *img[3];
+    int w[3], h[3], i, k, n, same;
+    long darker = 0, hair = 0, hair_lighter = 0;
     double m, fr;
-    float *a = load(before, &w[0], &h[0]), *b = load(fill, &w[1], &h[1]);
-    if (!a || !b || w[0] != w[1] || h[0] != h[1]) {
-        printf("FAIL %s, %s: missing, unreadable or of other sizes\n0 passed, 1 failed\n", before, fill);
-        return 1;
+    path[0] = head;
+    path[1] = before;
+    path[2] = fill;
+    for (k = 0; k < 3; k++) {
+        img[k] = load(path[k], &w[k], &h[k]);
+        if (!img[k] || w[k] != w[0] || h[k] != h[0]) {
+            printf("FAIL %s: missing, unreadable or of another size\n0 passed, 1 failed\n", path[k]);
+            return 1;
+        }
     }
     n = w[0] * h[0];
     for (i = 0; i < n; i++) {
-        float d = (b[4 * i] + b[4 * i + 1] + b[4 * i + 2]) - (a[4 * i] + a[4 * i + 1] + a[4 * i + 2]);
+        float d = 0, in_hair = 0;
+        int c;
+        for (c = 0; c < 3; c++) {
+            d += img[2][4 * i + c] - img[1][4 * i + c];
+            in_hair = fmaxf(in_hair, fabsf(img[1][4 * i + c] - img[0][4 * i + c]));
+        }
         darker += d < -0.02f;
-        lighter += d > 0.02f;
+        if (in_hair > 0.02f) {
+            hair++;
+            hair_lighter += d > 0.02f;
+        }
     }
-    diff(a, b, n, &m, &fr, &same);
-    check(fr > 0.01 && lighter > 20 * (darker + 1), "the fill light lights the hair, and darkens nothing", m, fr);
+    diff(img[1], img[2], n, &m, &fr, &same);
+    check(hair > 0 && hair_lighter > hair / 4, "the fill light lights a quarter of the hair or more", m, (double)hair_lighter / (double)(hair ? hair : 1));
+    check(darker * 1000 < n, "the fill light darkens next to nothing", m, (double)darker / n);
     printf("%d passed, %d failed\n", passed, failed);
-    free(a);
-    free(b);
+    for (k = 0; k < 3; k++) free(img[k]);
     return failed ? 1 : 0;
 }
 
@@ -98,9 +119,25 @@ int main(int argc, char **argv)
     int w[4], h[4], i, n, same;
     double m, fr;
     char changes[160];
-    if (argc == 4 && !strcmp(argv[1], "--fill")) return fill_check(argv[2], argv[3]);
+    if (argc == 5 && !strcmp(argv[1], "--fill")) return fill_check(argv[2], argv[3], argv[4]);
+    if (argc == 5 && !strcmp(argv[1], "--same")) {
+        for (i = 0; i < 2; i++) {
+            img[i] = load(argv[i + 2], &w[i], &h[i]);
+            if (!img[i] || w[i] != w[0] || h[i] != h[0]) {
+                printf("FAIL %s: missing, unreadable or of another size\n0 passed, 1 failed\n", argv[i + 2]);
+                return 1;
+            }
+        }
+        diff(img[0], img[1], w[0] * h[0], &m, &fr, &same);
+        snprintf(changes, sizeof changes, "%s (%s)", argv[4], same ? "exactly" : "within tolerance");
+        check(same || (m < 2e-4 && fr < 0.001), changes, m, fr);
+        printf("%d passed, %d failed\n", passed, failed);
+        free(img[0]);
+        free(img[1]);
+        return failed ? 1 : 0;
+    }
     if (argc != 5 && argc != 6) {
-        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT] | --fill BEFORE.exr FILL.exr\n");
+        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT] | --same A.exr B.exr WHAT | --fill HEAD.exr BEFORE.exr FILL.exr\n");
         return 2;
     }
     for (i = 0; i < 4; i++) {
