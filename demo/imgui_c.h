@@ -14,6 +14,8 @@
 #include <cimgui_impl.h>
 /* where ImGui keeps window positions (NULL: nowhere) */
 static inline void demo_imgui_set_ini(const char *path) { igGetIO()->IniFilename = path; }
+static inline bool demo_imgui_shift(void) { return igGetIO()->KeyShift; }
+static inline bool demo_imgui_ctrl(void) { return igGetIO()->KeyCtrl; }
 static inline void demo_imgui_set_key(int key, bool down)
 {
     if (key >= 0 && key < (int)(sizeof igGetIO()->KeysDown / sizeof igGetIO()->KeysDown[0])) igGetIO()->KeysDown[key] = down;
@@ -54,6 +56,8 @@ static inline bool demo_imgui_want_text_input(void) { return igGetIO()->WantText
 #define demo_imgui_add_wheel ImGuiShim_AddMouseWheel
 #define demo_imgui_mouse_wheel ImGuiShim_GetMouseWheel
 #define demo_imgui_want_text_input ImGuiShim_WantTextInput
+#define demo_imgui_shift ImGuiShim_KeyShift
+#define demo_imgui_ctrl ImGuiShim_KeyCtrl
 #endif
 
 #endif

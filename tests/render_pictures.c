@@ -1,6 +1,6 @@
 /*
  * The regression pictures of the renderer (paper §6; see render_pictures.h):
- * the default style, curls copied over the crown, short spikes, and the
+ * the default style, the gallery's curly style, short spikes, and the
  * default under a key and a fill light, each rendered at 128 x 128 with a
  * sphere for a head, opacity shadow maps for every light, Kajiya-Kay
  * shading and the visibility order, in one hair_preview_render.
@@ -22,23 +22,19 @@ int render_picture_style(hair_ctx *ctx, int which)
 {
     hair_example_desc ex;
     hair_cluster c;
-    int n = 0;
     hair_example_desc_init(&ex);
     ex.strands = 4000;
     ex.segments = 24;
+    if (which == 1) { /* the gallery's curly: two levels of curls, 3 to 5 turns below 1.5 to 2.5, at the segments they are made for */
+        ex.style = HAIR_STYLE_CURLY;
+        ex.segments = 40;
+    }
     if (which == 2) { /* spikes: roots are the leaves, straight out from the head */
         ex.seed = 3;
         ex.children = 0;
     }
     if (hair_example_build(ctx, &ex)) return -1;
-    for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c), n++) {
-        if (which == 1 && n % 2 == 0) {
-            hair_curl_desc cd;
-            hair_curl_desc_init(&cd);
-            cd.turns = 1.5f;
-            cd.ramp = 0.2f;
-            if (hair_cluster_curl(ctx, c, &cd)) return -1;
-        }
+    for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) {
         if (which == 2) { /* spikes: every root scaled toward its root point */
             hair_gc g;
             uint32_t k;

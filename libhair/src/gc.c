@@ -23,6 +23,7 @@
  * tabulating it are those hair__gc_frames makes, bit for bit.
  */
 #include "gc.h"
+#include "geom.h"
 #include "trig.h"
 #include "vec.h"
 
@@ -226,7 +227,7 @@ void hair__gc_table_weights(hair_ctx *ctx)
  *  3. the normal at the rows between: the substep row before carried to it
  *     by one double reflection. Every such row is independent of the others;
  *  4. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
-void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
+static void tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out, int with_twist)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t n = ctx->table_samples, K = ctx->K, count = hair__frame_count(K);
@@ -289,13 +290,31 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *fr
         B[3] = 0;
         sn = g->scale_n[ci] + a * (g->scale_n[ci + 1] - g->scale_n[ci]);
         sb = g->scale_b[ci] + a * (g->scale_b[ci + 1] - g->scale_b[ci]);
-        w = g->twist[ci] + a * (g->twist[ci + 1] - g->twist[ci]);
+        w = with_twist ? g->twist[ci] + a * (g->twist[ci + 1] - g->twist[ci]) : 0.0f;
         if (w == 0) { sw = 0; cw = 1; }
         else hair__sincos(w, &sw, &cw);
         for (k = 0; k < 4; k++) {
             e[4 + k] = (cw * sn) * N[k] + (sw * sb) * B[k];
             e[8 + k] = (-sw * sn) * N[k] + (cw * sb) * B[k];
         }
+    }
+}
+
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
+{
+    tabulate(ctx, slot, tab, frames_out, 1);
+}
+
+/* The rows without the twist (U = S_N N, V = S_B B), 1/|U|^2 and 1/|V|^2
+ * in their fourth lanes: the axes a curl turns about (curl.c). */
+void hair__gc_tabulate_axes(const hair_ctx *ctx, uint32_t slot, float *tab)
+{
+    uint32_t j;
+    tabulate(ctx, slot, tab, NULL, 0);
+    for (j = 0; j < ctx->table_samples; j++) {
+        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE;
+        e[7] = 1.0f / dot4(e + 4, e + 4);
+        e[11] = 1.0f / dot4(e + 8, e + 8);
     }
 }
 
@@ -349,6 +368,11 @@ hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, cons
             return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is parallel to the skeleton's first tangent", what);
     }
     return HAIR_OK;
+}
+
+void hair__gc_keep_out(const hair_ctx *ctx, hair_gc *g)
+{
+    if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, g->points[1], ctx->K - 1, 3);
 }
 
 void hair_gc_init(hair_gc *gc)

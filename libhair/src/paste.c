@@ -9,6 +9,7 @@
  * its own descendants or its ancestors (which would delete the source).
  */
 #include "edit.h"
+#include "curl.h"
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
@@ -22,21 +23,6 @@ static uint32_t count_below(hair_ctx *ctx, uint32_t slot)
     hair__walk_begin(ctx, &w, ctx->stack);
     hair__walk_subtree(ctx, &w, slot);
     return w.count;
-}
-
-/* A's descendants in breadth-first order (parents before children) into
- * ctx->bound_slots, each bound to A: control points, then normal tip. */
-static void bind_source(hair_ctx *ctx, uint32_t a)
-{
-    const uint32_t K = ctx->K;
-    float samples[3 * HAIR__CLOSEST_MAX_SAMPLES];
-    hair__walk w;
-    uint32_t i;
-    hair__walk_begin(ctx, &w, ctx->bound_slots);
-    hair__walk_subtree(ctx, &w, a);
-    ctx->bound_count = w.count;
-    hair__curve_samples(&ctx->gcs[a].points[0][0], K, samples);
-    for (i = 0; i < ctx->bound_count; i++) hair__bind_cluster(ctx, a, samples, ctx->bound_slots[i], ctx->bound + (size_t)i * (K + 1));
 }
 
 static float mean_radius(const hair_gc *g, uint32_t K)
@@ -80,13 +66,15 @@ static void recreate(hair_ctx *ctx, uint32_t a, uint32_t b, uint32_t i, float wo
     /* GC: the source's, moved onto B by update (root on the scalp, eq. 5),
      * contours scaled */
     *g = ctx->gcs[src];
+    ctx->nodes[s].curl = ctx->nodes[src].curl; /* style parameters, copied */
+    ctx->nodes[s].frizz = ctx->nodes[src].frizz;
     hair__follow(ctx, b, bd, 0, 0, g);
     hair__scalp_eval(ctx, sc->center[0], sc->center[1], g->points[0], 0, 0);
     for (k = 0; k < K; k++) {
         g->radius[k] *= world_ratio;
         for (j = 0; j < HAIR__CS; j++) g->offsets[k][j] *= world_ratio;
     }
-    ctx->nodes[s].frizz = ctx->nodes[src].frizz; /* a style parameter, copied */
+    hair__gc_keep_out(ctx, g); /* §5.4: pasted skeletons too */
     hair__link_child(ctx, parent, s);
     hair__gc_frames(ctx, s);
 }
@@ -118,8 +106,24 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_cluster_paste: %u copies of %u clusters do not fit (%u of %u in use, %u freed)", count,
                           below_a, ctx->live, ctx->desc.max_clusters, freed);
 
+    {
+        /* the copies carry the source's curls under each target's: their
+         * strands must still sample every turn (curl.c) */
+        const float limit = (float)ctx->strands.segments / HAIR__CURL_SEGMENTS_PER_TURN;
+        for (i = 0; i < count; i++) {
+            /* summed from the root down, the target's ancestors then the
+             * source's curl (the target's after pasting) and its sub-tree's */
+            const float above = hair__curl_rate_to(ctx, ctx->nodes[hair__slot_of(ctx, targets[i])].parent);
+            const float rate = hair__curl_worst_below(ctx, a, above + hair__curl_rate(&ctx->nodes[a].curl));
+            if (rate > limit)
+                return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                                  "hair_cluster_paste: under targets[%u] the source's curls wind %g turns per unit of length, more than the %u segments "
+                                  "of a strand hold (%g)",
+                                  i, (double)rate, ctx->strands.segments, (double)limit);
+        }
+    }
     hair__journal_open(ctx, HAIR__REC_TOPOLOGY);
-    bind_source(ctx, a);
+    hair__bind_descendants(ctx, a);
     /* every target's old sub-tree is freed before any copy is made, so no
      * step needs more clusters than the end (checked above) */
     for (i = 0; i < count; i++) {
@@ -132,6 +136,7 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
             gb->scale_b[k] = ga->scale_b[k];
             gb->twist[k] = ga->twist[k];
         }
+        ctx->nodes[b].curl = ctx->nodes[a].curl; /* the curl is the style too (curl.c) */
         ctx->nodes[b].frizz = ctx->nodes[a].frizz;
         hair__gc_frames(ctx, b);
         hair__free_descendants(ctx, b);

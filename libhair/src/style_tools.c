@@ -4,6 +4,7 @@
  * edit an artist makes through the public editing calls (§5.1).
  */
 #include "style.h"
+#include "curl.h"
 #include "tree.h"
 #include "vec.h"
 
@@ -29,6 +30,14 @@ hair_result hair__style_curl(hair_ctx *ctx, hair_cluster c, float turns, float r
     d.ramp = ramp;
     d.radius = radius;
     return hair_cluster_curl(ctx, c, &d);
+}
+
+float hair__style_loosen(const hair_ctx *ctx, float turns_per_length)
+{
+    /* 2% below the limit, so no rounding in the branch's sum of rates
+     * (curl.c) can push a curl over it */
+    const float most = 0.98f * (float)ctx->strands.segments / HAIR__CURL_SEGMENTS_PER_TURN;
+    return turns_per_length <= most ? 1.0f : most / turns_per_length;
 }
 
 hair_result hair__style_taper(hair_ctx *ctx, hair_cluster c, float tip)

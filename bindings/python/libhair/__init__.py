@@ -69,7 +69,7 @@ from .files import (
     strands_file_info,
     write_atomic,
 )
-from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
+from .values import GC, Curl, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
 # fit: hair made elsewhere as an editable hair tree
 from .fit import FitReport, fit
 
@@ -101,6 +101,7 @@ __all__ = [
     "UndoState",
     "GC",
     "ScalpContour",
+    "Curl",
     "Frame",
     "StrandInfo",
     "StrandSettings",
