@@ -39,7 +39,7 @@ else
     bad "scripted session runs"
     printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
 fi
-for f in head.exr before.exr twist.exr undo.exr final.png model.hairmodel strands.obj; do
+for f in head.exr before.exr twist.exr undo.exr fill.exr final.png model.hairmodel strands.obj; do
     if [ -s "$out/$f" ]; then ok "wrote $f"; else bad "wrote $f"; fi
 done
 if [ -s "$out/strands.obj" ] && [ "$(grep -c '^l ' "$out/strands.obj")" = 5000 ]; then ok "OBJ export has 5000 polylines"; else bad "OBJ export has 5000 polylines"; fi
@@ -56,6 +56,7 @@ tally() {
 }
 shots() { tally "$cmp" "$@"; }
 shots "$out/head.exr" "$out/before.exr" "$out/twist.exr" "$out/undo.exr"
+shots --fill "$out/head.exr" "$out/before.exr" "$out/fill.exr"
 
 # never lose work: an autosave of unsaved changes is recovered by the next
 # session as the same model, still marked unsaved
@@ -281,7 +282,7 @@ fi
 # a preferences file with another program's line and a bad one: the good
 # lines load, the other line is kept on saving, the bad one is named
 mkdir -p "$out/prefs-in" "$out/prefs-out"
-printf 'sculpt.later_setting = 0.3\npen.position = tablet\nrender.alpha = 0.3\nwindow.geometry = 10 20 1100 700\n' > "$out/prefs-in/preferences"
+printf 'sculpt.later_setting = 0.3\npen.position = tablet\nrender.alpha = 0.3\nwindow.geometry = 10 20 1100 700\nrender.fill = 1\nrender.fill_light = -0.5 0.25 0.5\nrender.fill_colour = 0.2 0.3 0.4\n' > "$out/prefs-in/preferences"
 printf 'device prefs load %s/prefs-in\ndevice prefs save %s/prefs-out\n' "$out" "$out" > "$out/prefs.script"
 if timeout 30 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/prefs.script" >/dev/null 2>&1 &&
    grep -q '^sculpt.later_setting = 0.3$' "$out/prefs-out/preferences" && grep -q '^pen.position = tablet$' "$out/prefs-out/preferences"; then
@@ -291,10 +292,12 @@ else
 fi
 # the demo's own: render settings, the window, the panels, read and written back
 if grep -q '^render.alpha = 0.3$' "$out/prefs-out/preferences" && grep -q '^window.geometry = 10 20 1100 700$' "$out/prefs-out/preferences" &&
-   grep -q '^render.path = buffers$' "$out/prefs-out/preferences" && grep -q '^lod.budget_ms = 100$' "$out/prefs-out/preferences"; then
-    ok "preferences: render settings and the window's place are read and written back"
+   grep -q '^render.path = buffers$' "$out/prefs-out/preferences" && grep -q '^lod.budget_ms = 100$' "$out/prefs-out/preferences" &&
+   grep -q '^render.fill = 1$' "$out/prefs-out/preferences" && grep -q '^render.fill_light = -0.5 0.25 0.5$' "$out/prefs-out/preferences" &&
+   grep -q '^render.fill_colour = 0.2 0.3 0.4$' "$out/prefs-out/preferences" && grep -q '^render.light_colour = 1 1 1$' "$out/prefs-out/preferences"; then
+    ok "preferences: render settings (the fill light's too) and the window's place are read and written back"
 else
-    bad "preferences: render settings and the window's place are read and written back"
+    bad "preferences: render settings (the fill light's too) and the window's place are read and written back"
     sed 's/^/    /' "$out/prefs-out/preferences"
 fi
 printf 'spacemouse.gamma = 1.5\nspacemouse.gamma = 9\n' > "$out/prefs-in/preferences"
