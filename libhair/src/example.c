@@ -54,10 +54,15 @@ static hair_result add_root(hair_ctx *ctx, int32_t style, float u, float v, floa
     r = hair_cluster_create_root(ctx, &rd, &c);
     if (r) return r;
     hair_cluster_get_gc(ctx, c, &g);
-    /* the skeleton keeps most of its contour's radius off the head, so the
-     * strands on its inner side lie on the head rather than in it */
-    hair__style_hang(ctx, &g, length, 1.3f + 0.4f * hair__rng_unit(&ctx->rng),
-                     HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0], gravity);
+    {
+        /* the skeleton keeps most of its contour's radius off the head, so
+         * the strands on its inner side lie on the head rather than in it;
+         * the draws are made one statement each, in a fixed order (the
+         * order of a call's arguments is up to the compiler) */
+        const float clearance = HAIR__HEAD_RADIUS + (0.7f + 0.3f * hair__rng_unit(&ctx->rng)) * g.radius[0];
+        const float bend = 1.3f + 0.4f * hair__rng_unit(&ctx->rng);
+        hair__style_hang(ctx, &g, length, bend, clearance, gravity);
+    }
     if (style != HAIR_STYLE_DEFAULT) hair__style_root(ctx, style, &g, u, v);
     return hair_cluster_set_gc(ctx, c, &g);
 }
