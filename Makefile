@@ -27,8 +27,10 @@ BASE_CFLAGS := -std=c99 $(WARN) -Ilibhair/include $(CPPFLAGS) $(CFLAGS)
 # How libhair's floating point is compiled, wherever its sources are: no
 # FMA contraction, so results do not change between compilers and targets;
 # -fno-math-errno lets sqrtf compile to one instruction (libhair calls no
-# libm function).
-LIB_FP      := -ffp-contract=off -fno-math-errno
+# libm function); -fno-trapping-math (clang's default) lets gcc vectorise
+# loops with selects. None of them changes a value: every result stays IEEE
+# single precision, rounded as written.
+LIB_FP      := -ffp-contract=off -fno-math-errno -fno-trapping-math
 LIB_CFLAGS  := $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -fPIC -fvisibility=hidden
 # The programs around the library (tests, bench, tools, demo): POSIX, stdio.
 APP_CFLAGS  := $(BASE_CFLAGS) -O2 -D_DEFAULT_SOURCE

@@ -138,7 +138,7 @@ struct hair_ctx {
     uint32_t resample_runs[3 * HAIR_MAX_CONTROL_POINTS]; /* first point, first and end vertex */
     uint32_t resample_run_count;
     uint32_t resample_segments; /* the segment count the weights are for */
-    float *table_weights; /* table_samples rows of HAIR__TW_ROW (gc.c) */
+    float *table_weights; /* HAIR__TW_ROW arrays of table_samples floats (gc.c) */
 
     /* undo journal (journal.c) */
     unsigned char *journal;

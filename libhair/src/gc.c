@@ -18,12 +18,15 @@
  * V(t) = -sin W S_N N + cos W S_B B (each padded to 4 floats), so that eq. 4 becomes
  * C + r R (cos(theta) U + sin(theta) V) with one lerp of the table.
  *
- * The stored frames' substeps are rows of that table, made by the same
- * code (row_point, hair__rmf_chain), so a leaf's frames remade while
- * tabulating it are those hair__gc_frames makes, bit for bit.
+ * The stored frames' substeps are every other row of that table: a table
+ * reads them from the frames (which hold exactly what its own code would
+ * make of them: rows4_points, hair__rmf_chain), and a leaf's frames remade
+ * while tabulating it are those hair__gc_frames makes, bit for bit. The
+ * table is made four rows at a time on 4-float vectors (v4.h, see rows4).
  */
 #include "gc.h"
 #include "trig.h"
+#include "v4.h"
 #include "vec.h"
 
 float hair__contour_radius(float radius, const float *offsets, float theta)
@@ -52,15 +55,42 @@ static float along(const float *v, uint32_t K, float t)
     return v[i] + a * (v[i + 1] - v[i]);
 }
 
-static float dot4(const float a[4], const float b[4])
+/* A substep of the stored frames is every other row of the GC's table
+ * (see the top of the file). */
+typedef char hair__substeps_are_every_other_row[HAIR__TABLE_PER_INTERVAL == 2 * HAIR__RMF_SUBSTEPS ? 1 : -1];
+typedef char hair__four_substeps_an_interval[HAIR__RMF_SUBSTEPS == 4 ? 1 : -1];
+
+/* The table is made four rows at a time, one 4-float vector per
+ * coordinate (lane r is the r-th row), so that every operation is one SIMD
+ * instruction on 4 rows: each control interval has 4 substep rows (j = 8i,
+ * 8i+2, 8i+4, 8i+6) and 4 rows between them (8i+1, ..., 8i+7); the tip row
+ * 8(K-1) is a group of its own. Every lane computes what the row's own
+ * scalar formula would, in the same order. The shared weights are kept in
+ * storage order: substep row j = 2q at q, row j = 2h+1 between at count + h
+ * (count = hair__frame_count(K)), so that each group's weights are 4
+ * consecutive floats. */
+typedef struct rows4 {
+    hair__v4 x[3]; /* C */
+    hair__v4 t[3]; /* unit tangent, then U */
+    hair__v4 n[3]; /* normal, then V */
+} rows4;
+
+/* Fields of ctx->table_weights, each an array over the rows in storage
+ * order (hair__gc_table_weights). */
+enum { TW_W = 0, TW_D = 4, TW_A = 8, TW_SEG = 9 };
+
+/* The row of storage index s. */
+static uint32_t row_of(uint32_t s, uint32_t count)
 {
-    return (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
+    return s < count ? 2 * s : 2 * (s - count) + 1;
 }
 
-/* A substep of the stored frames is every HAIR__ROWS_PER_SUBSTEP-th row of
- * the GC's table (see the top of the file). */
-#define HAIR__ROWS_PER_SUBSTEP (HAIR__TABLE_PER_INTERVAL / HAIR__RMF_SUBSTEPS)
-typedef char hair__substeps_are_table_rows[HAIR__TABLE_PER_INTERVAL % HAIR__RMF_SUBSTEPS == 0 ? 1 : -1];
+/* The first of the 4 control points whose weights are nonzero in
+ * interval i (the window is clamped into the curve at its ends). */
+static uint32_t window_first(uint32_t K, uint32_t i)
+{
+    return i == 0 ? 0 : (i - 1 > K - 4 ? K - 4 : i - 1);
+}
 
 /* The control points as 4-float vectors (the fourth lane 0). */
 static void gather_points(const hair_gc *g, uint32_t K, float P[][4])
@@ -74,46 +104,88 @@ static void gather_points(const hair_gc *g, uint32_t K, float P[][4])
     }
 }
 
-/* Point (x) and unit tangent (tan) of table row j from the shared
+/* Points and unit tangents of the 4 rows of interval i from storage index
+ * s on (the first `valid` lanes are rows of the table), from the shared
  * Catmull-Rom weights. Where the derivative vanishes the tangent is the
  * direction of the row's control interval, which a valid GC never has of
  * length 0. */
-static void row_point(const hair_ctx *ctx, float P[][4], uint32_t j, float x[4], float tan[4])
+static void rows4_points(const hair_ctx *ctx, float (*P)[4], uint32_t i, uint32_t s, int valid, rows4 *r)
 {
-    const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
-    float(*p)[4] = P + (uint32_t)row[0];
-    float T[4], len;
-    int k;
-    for (k = 0; k < 4; k++) {
-        x[k] = (row[1] * p[0][k] + row[2] * p[1][k]) + (row[3] * p[2][k] + row[4] * p[3][k]);
-        T[k] = (row[5] * p[0][k] + row[6] * p[1][k]) + (row[7] * p[2][k] + row[8] * p[3][k]);
+    const uint32_t n = ctx->table_samples, first = window_first(ctx->K, i);
+    const float *tw = ctx->table_weights + s;
+    const hair__v4 w0 = hair__v4_load(tw + (TW_W + 0) * n), w1 = hair__v4_load(tw + (TW_W + 1) * n);
+    const hair__v4 w2 = hair__v4_load(tw + (TW_W + 2) * n), w3 = hair__v4_load(tw + (TW_W + 3) * n);
+    const hair__v4 d0 = hair__v4_load(tw + (TW_D + 0) * n), d1 = hair__v4_load(tw + (TW_D + 1) * n);
+    const hair__v4 d2 = hair__v4_load(tw + (TW_D + 2) * n), d3 = hair__v4_load(tw + (TW_D + 3) * n);
+    hair__v4 len, inv;
+    int c, l;
+    for (c = 0; c < 3; c++) {
+        const hair__v4 p0 = hair__v4_set1(P[first][c]), p1 = hair__v4_set1(P[first + 1][c]);
+        const hair__v4 p2 = hair__v4_set1(P[first + 2][c]), p3 = hair__v4_set1(P[first + 3][c]);
+        r->x[c] = hair__v4_add(hair__v4_add(hair__v4_mul(w0, p0), hair__v4_mul(w1, p1)), hair__v4_add(hair__v4_mul(w2, p2), hair__v4_mul(w3, p3)));
+        r->t[c] = hair__v4_add(hair__v4_add(hair__v4_mul(d0, p0), hair__v4_mul(d1, p1)), hair__v4_add(hair__v4_mul(d2, p2), hair__v4_mul(d3, p3)));
     }
-    len = sqrtf(dot4(T, T));
-    if (!(len > 1e-12f)) {
-        const uint32_t ci = (uint32_t)row[9];
-        for (k = 0; k < 4; k++) T[k] = P[ci + 1][k] - P[ci][k];
-        len = sqrtf(dot4(T, T));
+    len = hair__v4_sqrt(hair__v4_add(hair__v4_add(hair__v4_mul(r->t[0], r->t[0]), hair__v4_mul(r->t[1], r->t[1])), hair__v4_mul(r->t[2], r->t[2])));
+    for (l = 0; l < valid; l++) {
+        if (!(hair__v4_get(len, l) > 1e-12f)) {
+            const uint32_t ci = (uint32_t)ctx->table_weights[TW_SEG * n + s + (uint32_t)l];
+            float t[3][4], L[4];
+            for (c = 0; c < 3; c++) {
+                hair__v4_store(t[c], r->t[c]);
+                t[c][l] = P[ci + 1][c] - P[ci][c];
+            }
+            hair__v4_store(L, len);
+            L[l] = sqrtf((t[0][l] * t[0][l] + t[1][l] * t[1][l]) + t[2][l] * t[2][l]);
+            for (c = 0; c < 3; c++) r->t[c] = hair__v4_load(t[c]);
+            len = hair__v4_load(L);
+        }
     }
-    {
-        const float inv = 1.0f / len;
-        for (k = 0; k < 4; k++) tan[k] = T[k] * inv;
+    inv = hair__v4_div(hair__v4_set1(1.0f), len);
+    for (c = 0; c < 3; c++) r->t[c] = hair__v4_mul(r->t[c], inv);
+}
+
+/* Point and tangent of the rows of r into the stored frames' layout, one
+ * frame of HAIR__FRAME_FLOATS a row from f on (`valid` rows). Each row is
+ * written as 4-float vectors from its point on, in order, so the spare
+ * lanes land on the next field, which is written after them; the normal
+ * (f + 6) is the caller's to write. */
+static void rows4_store_frames(const rows4 *r, float *f, int valid)
+{
+    hair__v4 x[4], t[4];
+    int l;
+    x[0] = r->x[0], x[1] = r->x[1], x[2] = r->x[2], x[3] = hair__v4_set1(0);
+    t[0] = r->t[0], t[1] = r->t[1], t[2] = r->t[2], t[3] = x[3];
+    hair__v4_transpose(x);
+    hair__v4_transpose(t);
+    for (l = 0; l < valid; l++) {
+        hair__v4_store(f + l * HAIR__FRAME_FLOATS, x[l]);
+        hair__v4_store(f + l * HAIR__FRAME_FLOATS + 3, t[l]);
     }
+}
+
+/* The stored frames of slot's GC as its skeleton P is now: the substep
+ * rows' points and tangents, then the rotation-minimizing chain of normals
+ * from normal0. */
+static void frames_of_points(const hair_ctx *ctx, const hair_gc *g, float (*P)[4], float *frames)
+{
+    const uint32_t K = ctx->K, count = hair__frame_count(K);
+    rows4 r;
+    uint32_t i;
+    for (i = 0; i + 1 < K; i++) {
+        rows4_points(ctx, P, i, HAIR__RMF_SUBSTEPS * i, 4, &r);
+        rows4_store_frames(&r, frames + (size_t)HAIR__RMF_SUBSTEPS * i * HAIR__FRAME_FLOATS, 4);
+    }
+    rows4_points(ctx, P, K - 2, count - 1, 1, &r);
+    rows4_store_frames(&r, frames + (size_t)(count - 1) * HAIR__FRAME_FLOATS, 1);
+    hair__rmf_chain(frames, HAIR__FRAME_FLOATS, count, 3, 6, g->normal0);
 }
 
 void hair__gc_compute_frames(const hair_ctx *ctx, uint32_t slot, float *frames)
 {
     const hair_gc *g = &ctx->gcs[slot];
-    const uint32_t K = ctx->K, count = hair__frame_count(K);
     float P[HAIR_MAX_CONTROL_POINTS][4];
-    uint32_t q;
-    gather_points(g, K, P);
-    for (q = 0; q < count; q++) {
-        float x[4], t[4], *f = frames + (size_t)q * HAIR__FRAME_FLOATS;
-        row_point(ctx, P, q * HAIR__ROWS_PER_SUBSTEP, x, t);
-        memcpy(f, x, 3 * sizeof(float));
-        memcpy(f + 3, t, 3 * sizeof(float));
-    }
-    hair__rmf_chain(frames, HAIR__FRAME_FLOATS, count, 3, 6, g->normal0);
+    gather_points(g, ctx->K, P);
+    frames_of_points(ctx, g, P, frames);
 }
 
 void hair__gc_frames(hair_ctx *ctx, uint32_t slot)
@@ -192,110 +264,186 @@ void hair__gc_eval(const hair_ctx *ctx, uint32_t slot, float r, float theta, flo
     hair__gc_place(ctx, slot, t, on, ob, out);
 }
 
-/* The Catmull-Rom weights of every table sample are the same for all
- * clusters (uniform t), so they are computed once per context. */
+/* The Catmull-Rom weights of every table row are the same for all
+ * clusters (uniform t), so they are computed once per context, as arrays
+ * over the rows in storage order (see rows4): the weights of the row's
+ * window of 4 control points (TW_W) and their derivatives per unit of t
+ * (TW_D), the row's fraction of its control interval (TW_A) and the
+ * interval (TW_SEG). */
 void hair__gc_table_weights(hair_ctx *ctx)
 {
-    const uint32_t K = ctx->K, n = ctx->table_samples;
-    float w[HAIR_MAX_CONTROL_POINTS], dw[HAIR_MAX_CONTROL_POINTS];
-    uint32_t j, m;
-    for (j = 0; j < n; j++) {
-        float u = (float)(K - 1) * (float)j / (float)(n - 1), *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
+    const uint32_t K = ctx->K, n = ctx->table_samples, count = hair__frame_count(K);
+    float w[HAIR_MAX_CONTROL_POINTS], dw[HAIR_MAX_CONTROL_POINTS], *tw = ctx->table_weights;
+    uint32_t s, m;
+    for (s = 0; s < n; s++) {
+        const uint32_t j = row_of(s, count);
+        float u = (float)(K - 1) * (float)j / (float)(n - 1);
         uint32_t seg = (uint32_t)u, first;
         if (seg > K - 2) seg = K - 2;
-        first = seg == 0 ? 0 : (seg - 1 > K - 4 ? K - 4 : seg - 1);
+        first = window_first(K, seg);
         hair__catmull_dense(K, u, 0, w, dw);
-        row[0] = (float)first;
         for (m = 0; m < 4; m++) {
-            row[1 + m] = w[first + m];
-            row[5 + m] = dw[first + m] * (float)(K - 1); /* per unit of t */
+            tw[(TW_W + m) * n + s] = w[first + m];
+            tw[(TW_D + m) * n + s] = dw[first + m] * (float)(K - 1); /* per unit of t */
         }
-        row[9] = (float)seg;
-        row[10] = u - (float)seg;
-        row[11] = 0;
+        tw[TW_A * n + s] = u - (float)seg;
+        tw[TW_SEG * n + s] = (float)seg;
     }
 }
 
-/* Tabulates C, U, V at every sample in passes over 4-float vectors (the
- * fourth lane is 0) that compilers map to SIMD registers:
- *  1. positions and unit tangents from the shared Catmull-Rom weights;
- *  2. the normal at the rows that are substeps of the stored frames: read
- *     from them or, for a leaf an edit moved (frames stale), made by the
- *     rotation-minimizing chain run on the table's own rows, and written to
- *     frames_out when the caller owns them;
- *  3. the normal at the rows between: the substep row before carried to it
- *     by one double reflection. Every such row is independent of the others;
- *  4. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B. */
+/* Point, tangent and normal of 4 consecutive substeps of the stored frames
+ * at f (the frame after them must exist: each field is read as 4 floats). */
+static void rows4_from_frames(const float *f, rows4 *r)
+{
+    hair__v4 v[4];
+    int g, l, c;
+    for (g = 0; g < 3; g++) {
+        hair__v4 *dst = g == 0 ? r->x : (g == 1 ? r->t : r->n);
+        for (l = 0; l < 4; l++) v[l] = hair__v4_load(f + l * HAIR__FRAME_FLOATS + 3 * g);
+        hair__v4_transpose(v);
+        for (c = 0; c < 3; c++) dst[c] = v[c];
+    }
+}
+
+/* The normals of the rows between substeps (o): the substep row before each
+ * (e) carried to it by one double reflection. */
+static void rows4_reflect(const rows4 *e, rows4 *o)
+{
+    const hair__v4 eps = hair__v4_set1(1e-20f), one = hair__v4_set1(1.0f), two = hair__v4_set1(2.0f), zero = hair__v4_set1(0);
+    hair__v4 v[3], u[3], r[3], c, d;
+    int k;
+    for (k = 0; k < 3; k++) {
+        v[k] = hair__v4_sub(o->x[k], e->x[k]);
+        r[k] = e->n[k];
+    }
+    c = hair__v4_add(hair__v4_add(hair__v4_mul(v[0], v[0]), hair__v4_mul(v[1], v[1])), hair__v4_mul(v[2], v[2]));
+    d = hair__v4_div(two, hair__v4_gt_select(c, eps, c, one));
+    c = hair__v4_gt_select(c, eps, d, zero);
+    d = hair__v4_mul(c, hair__v4_add(hair__v4_add(hair__v4_mul(v[0], r[0]), hair__v4_mul(v[1], r[1])), hair__v4_mul(v[2], r[2])));
+    for (k = 0; k < 3; k++) r[k] = hair__v4_sub(r[k], hair__v4_mul(d, v[k]));
+    d = hair__v4_mul(c, hair__v4_add(hair__v4_add(hair__v4_mul(v[0], e->t[0]), hair__v4_mul(v[1], e->t[1])), hair__v4_mul(v[2], e->t[2])));
+    for (k = 0; k < 3; k++) u[k] = hair__v4_sub(o->t[k], hair__v4_sub(e->t[k], hair__v4_mul(d, v[k])));
+    c = hair__v4_add(hair__v4_add(hair__v4_mul(u[0], u[0]), hair__v4_mul(u[1], u[1])), hair__v4_mul(u[2], u[2]));
+    d = hair__v4_div(two, hair__v4_gt_select(c, eps, c, one));
+    c = hair__v4_gt_select(c, eps, d, zero);
+    d = hair__v4_mul(c, hair__v4_add(hair__v4_add(hair__v4_mul(u[0], r[0]), hair__v4_mul(u[1], r[1])), hair__v4_mul(u[2], r[2])));
+    for (k = 0; k < 3; k++) o->n[k] = hair__v4_sub(r[k], hair__v4_mul(d, u[k]));
+}
+
+/* Scale and twist of the rows of a group (fractions a of interval i):
+ * linear in t between control points; the twist's sine and cosine. */
+static void rows4_terms(const hair_gc *g, uint32_t i, hair__v4 a, int valid, int twisted, hair__v4 *sn, hair__v4 *sb, hair__v4 *sw, hair__v4 *cw)
+{
+    *sn = hair__v4_add(hair__v4_set1(g->scale_n[i]), hair__v4_mul(a, hair__v4_set1(g->scale_n[i + 1] - g->scale_n[i])));
+    *sb = hair__v4_add(hair__v4_set1(g->scale_b[i]), hair__v4_mul(a, hair__v4_set1(g->scale_b[i + 1] - g->scale_b[i])));
+    if (twisted) {
+        const hair__v4 w = hair__v4_add(hair__v4_set1(g->twist[i]), hair__v4_mul(a, hair__v4_set1(g->twist[i + 1] - g->twist[i])));
+        float s[4] = {0, 0, 0, 0}, c[4] = {1, 1, 1, 1};
+        int l;
+        for (l = 0; l < valid; l++) {
+            const float wl = hair__v4_get(w, l);
+            if (wl != 0) hair__sincos(wl, &s[l], &c[l]);
+        }
+        *sw = hair__v4_load(s);
+        *cw = hair__v4_load(c);
+    } else {
+        *sw = hair__v4_set1(0);
+        *cw = hair__v4_set1(1);
+    }
+}
+
+/* U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B, with
+ * B = T x N, in place of T and N. */
+static void rows4_uv(rows4 *r, hair__v4 sn, hair__v4 sb, hair__v4 sw, hair__v4 cw)
+{
+    const hair__v4 *t = r->t, *n = r->n;
+    const hair__v4 b0 = hair__v4_sub(hair__v4_mul(t[1], n[2]), hair__v4_mul(t[2], n[1]));
+    const hair__v4 b1 = hair__v4_sub(hair__v4_mul(t[2], n[0]), hair__v4_mul(t[0], n[2]));
+    const hair__v4 b2 = hair__v4_sub(hair__v4_mul(t[0], n[1]), hair__v4_mul(t[1], n[0]));
+    const hair__v4 un = hair__v4_mul(cw, sn), ub = hair__v4_mul(sw, sb), vn = hair__v4_mul(hair__v4_neg(sw), sn), vb = hair__v4_mul(cw, sb);
+    const hair__v4 n0 = n[0], n1 = n[1], n2 = n[2];
+    r->t[0] = hair__v4_add(hair__v4_mul(un, n0), hair__v4_mul(ub, b0));
+    r->t[1] = hair__v4_add(hair__v4_mul(un, n1), hair__v4_mul(ub, b1));
+    r->t[2] = hair__v4_add(hair__v4_mul(un, n2), hair__v4_mul(ub, b2));
+    r->n[0] = hair__v4_add(hair__v4_mul(vn, n0), hair__v4_mul(vb, b0));
+    r->n[1] = hair__v4_add(hair__v4_mul(vn, n1), hair__v4_mul(vb, b1));
+    r->n[2] = hair__v4_add(hair__v4_mul(vn, n2), hair__v4_mul(vb, b2));
+}
+
+/* The rows of r as the strand loop reads them: row j0 + step l gets C, U,
+ * V of lane l, each as a 4-float vector with the fourth lane 0. */
+static void rows4_store(const rows4 *r, float *tab, uint32_t j0, uint32_t step, int valid)
+{
+    const hair__v4 zero = hair__v4_set1(0);
+    hair__v4 x[4], u[4], v[4];
+    int l;
+    x[0] = r->x[0], x[1] = r->x[1], x[2] = r->x[2], x[3] = zero;
+    u[0] = r->t[0], u[1] = r->t[1], u[2] = r->t[2], u[3] = zero;
+    v[0] = r->n[0], v[1] = r->n[1], v[2] = r->n[2], v[3] = zero;
+    hair__v4_transpose(x);
+    hair__v4_transpose(u);
+    hair__v4_transpose(v);
+    for (l = 0; l < valid; l++) {
+        float *e = tab + (size_t)(j0 + step * (uint32_t)l) * HAIR__TABLE_STRIDE;
+        hair__v4_store(e, x[l]);
+        hair__v4_store(e + 4, u[l]);
+        hair__v4_store(e + 8, v[l]);
+    }
+}
+
+/* Tabulates C, U, V at every row (see the top of the file), four rows at a
+ * time (see rows4):
+ *  1. the substep rows come from the stored frames or, for a leaf an edit
+ *     moved (frames stale), from frames made now by hair__gc_compute_frames'
+ *     own code and written to frames_out when the caller owns them;
+ *  2. points and unit tangents of the rows between, from the shared
+ *     Catmull-Rom weights, and their normals: the substep row before each
+ *     carried to it by one double reflection;
+ *  3. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B;
+ *  4. the rows written out as 4-float vectors (fourth lane 0) for the
+ *     strand loop (strand.c). */
 void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t n = ctx->table_samples, K = ctx->K, count = hair__frame_count(K);
-    const size_t sub_stride = (size_t)HAIR__ROWS_PER_SUBSTEP * HAIR__TABLE_STRIDE;
-    float P[HAIR_MAX_CONTROL_POINTS][4];
-    uint32_t j, q;
-    int k;
+    const float *A = ctx->table_weights + (size_t)TW_A * n;
+    float P[HAIR_MAX_CONTROL_POINTS][4], scratch[HAIR__FRAMES_MAX_FLOATS];
+    const float *frames;
+    hair__v4 sn, sb, sw, cw;
+    uint32_t i;
+    int twisted = 0;
+    rows4 e, o;
     gather_points(g, K, P);
-    for (j = 0; j < n; j++) {
-        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE;
-        row_point(ctx, P, j, e, e + 4);
-    }
     if (ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE) {
-        hair__rmf_chain(tab, sub_stride, count, 4, 8, g->normal0);
-        for (q = 0; q < count; q++) {
-            float *e = tab + q * sub_stride;
-            e[11] = 0;
-            if (frames_out) {
-                float *f = frames_out + (size_t)q * HAIR__FRAME_FLOATS;
-                memcpy(f, e, 3 * sizeof(float));
-                memcpy(f + 3, e + 4, 3 * sizeof(float));
-                memcpy(f + 6, e + 8, 3 * sizeof(float));
-            }
-        }
+        float *made = frames_out ? frames_out : scratch;
+        frames_of_points(ctx, g, P, made);
+        frames = made;
     } else {
-        const float *frames = hair__frames_of(ctx, slot);
-        for (q = 0; q < count; q++) {
-            float *e = tab + q * sub_stride;
-            memcpy(e + 8, frames + (size_t)q * HAIR__FRAME_FLOATS + 6, 3 * sizeof(float));
-            e[11] = 0;
-        }
+        frames = hair__frames_of(ctx, slot);
     }
-    for (j = 0; j < n; j++) {
-        const float *f = tab + (size_t)(j - j % HAIR__ROWS_PER_SUBSTEP) * HAIR__TABLE_STRIDE;
-        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, r[4], v1[4], v2[4], c, d;
-        if (j % HAIR__ROWS_PER_SUBSTEP == 0) continue;
-        for (k = 0; k < 4; k++) {
-            r[k] = f[8 + k];
-            v1[k] = e[k] - f[k];
-        }
-        c = dot4(v1, v1);
-        c = c > 1e-20f ? 2.0f / c : 0.0f;
-        d = c * dot4(v1, r);
-        for (k = 0; k < 4; k++) r[k] -= d * v1[k];
-        d = c * dot4(v1, f + 4);
-        for (k = 0; k < 4; k++) v2[k] = e[4 + k] - (f[4 + k] - d * v1[k]);
-        c = dot4(v2, v2);
-        c = c > 1e-20f ? 2.0f / c : 0.0f;
-        d = c * dot4(v2, r);
-        for (k = 0; k < 4; k++) e[8 + k] = r[k] - d * v2[k];
+    for (i = 0; i < K; i++) twisted |= g->twist[i] != 0;
+    for (i = 0; i + 1 < K; i++) {
+        const uint32_t q = HAIR__RMF_SUBSTEPS * i;
+        rows4_from_frames(frames + (size_t)q * HAIR__FRAME_FLOATS, &e);
+        rows4_points(ctx, P, i, count + q, 4, &o);
+        rows4_reflect(&e, &o);
+        rows4_terms(g, i, hair__v4_load(A + q), 4, twisted, &sn, &sb, &sw, &cw);
+        rows4_uv(&e, sn, sb, sw, cw);
+        rows4_terms(g, i, hair__v4_load(A + count + q), 4, twisted, &sn, &sb, &sw, &cw);
+        rows4_uv(&o, sn, sb, sw, cw);
+        rows4_store(&e, tab, 2 * q, 2, 4);
+        rows4_store(&o, tab, 2 * q + 1, 2, 4);
     }
-    for (j = 0; j < n; j++) {
-        const float *row = ctx->table_weights + (size_t)j * HAIR__TW_ROW;
-        float *e = tab + (size_t)j * HAIR__TABLE_STRIDE, N[4], B[4], sn, sb, sw, cw, w, a = row[10];
-        uint32_t ci = (uint32_t)row[9];
-        for (k = 0; k < 4; k++) N[k] = e[8 + k];
-        B[0] = e[5] * N[2] - e[6] * N[1];
-        B[1] = e[6] * N[0] - e[4] * N[2];
-        B[2] = e[4] * N[1] - e[5] * N[0];
-        B[3] = 0;
-        sn = g->scale_n[ci] + a * (g->scale_n[ci + 1] - g->scale_n[ci]);
-        sb = g->scale_b[ci] + a * (g->scale_b[ci + 1] - g->scale_b[ci]);
-        w = g->twist[ci] + a * (g->twist[ci + 1] - g->twist[ci]);
-        if (w == 0) { sw = 0; cw = 1; }
-        else hair__sincos(w, &sw, &cw);
-        for (k = 0; k < 4; k++) {
-            e[4 + k] = (cw * sn) * N[k] + (sw * sb) * B[k];
-            e[8 + k] = (-sw * sn) * N[k] + (cw * sb) * B[k];
-        }
+    {
+        /* the tip row: a group of one (the tip frame copied so that its
+         * fields can be read 4 floats at a time) */
+        float tip[4 * HAIR__FRAME_FLOATS + 4];
+        memset(tip, 0, sizeof tip);
+        memcpy(tip, frames + (size_t)(count - 1) * HAIR__FRAME_FLOATS, HAIR__FRAME_FLOATS * sizeof(float));
+        rows4_from_frames(tip, &e);
+        rows4_terms(g, K - 2, hair__v4_set1(A[count - 1]), 1, twisted, &sn, &sb, &sw, &cw);
+        rows4_uv(&e, sn, sb, sw, cw);
+        rows4_store(&e, tab, n - 1, 1, 1);
     }
 }
 

@@ -14,8 +14,9 @@
  * HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE floats. */
 #define HAIR__TABLE_PER_INTERVAL 8
 #define HAIR__TABLE_MAX_SAMPLES (HAIR__TABLE_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Per table sample: Catmull-Rom window start, 4 weights for C(t), 4 for
- * C'(t), control interval and fraction for the linear terms (gc.c). */
+/* Fields of the shared table weights, each an array over the table's
+ * rows: 4 Catmull-Rom weights for C(t), 4 for C'(t), the row's fraction of
+ * its control interval and the interval (gc.c). */
 #define HAIR__TW_ROW 12
 /* Floats of one table sample: C(t), U(t), V(t), each padded to 4 so the
  * strand loop works on 4-float vectors (see gc.c, strand.c). */

@@ -7,8 +7,8 @@
  *
  * and its polyline is the uniform Catmull-Rom spline through them sampled
  * at S+1 evenly spaced parameters. Every strand resamples at the same
- * parameters, so the spline weights are one (S+1) x 4 table shared by all
- * strands, made once per segment count; eq. 4 is evaluated from the leaf's
+ * parameters, so the spline weights are one table shared by all strands,
+ * made once per segment count; eq. 4 is evaluated from the leaf's
  * tabulated GC (gc.c) with one lerp. Only the strands of dirty leaves are
  * regenerated.
  *
@@ -33,6 +33,7 @@
 #include "journal.h"
 #include "owner.h"
 #include "tree.h"
+#include "v4.h"
 
 /* Per output vertex j, the 4 weights of its Catmull-Rom window, each
  * repeated 4 times (a row of 16 floats, loaded straight into vector
@@ -63,40 +64,41 @@ void hair__strands_resample_weights(hair_ctx *ctx)
     ctx->resample_segments = S;
 }
 
-/* Generates output strand `index` into out (vertices_per_strand * 3 floats)
- * from its owner's table. */
-static void strand_generate(const hair_ctx *ctx, uint32_t index, const float *tab, float *out)
+/* The spline control points of output strand `index` from its owner's
+ * table, as 4-float vectors (fourth lane 0). */
+static void strand_control_points(const hair_ctx *ctx, uint32_t index, const float *tab, hair__v4 *P)
 {
-    const uint32_t K = ctx->K, S = ctx->strands.segments, T = ctx->table_samples;
-    const uint32_t slot = ctx->out_owner[index];
-    const hair_gc *g = &ctx->gcs[slot];
-    const float r = ctx->out_r[index], cs = ctx->out_cos[index], sn = ctx->out_sin[index];
+    const uint32_t K = ctx->K, T = ctx->table_samples;
+    const hair_gc *g = &ctx->gcs[ctx->out_owner[index]];
+    const float r = ctx->out_r[index];
+    const hair__v4 cs = hair__v4_set1(ctx->out_cos[index]), sn = hair__v4_set1(ctx->out_sin[index]);
     const float eta_scale = ctx->out_eta[index] * (float)(T - 1) / (float)(K - 1);
-    float P[HAIR_MAX_CONTROL_POINTS][4], Rk[HAIR_MAX_CONTROL_POINTS];
-    uint32_t k, j, c, seg, run;
-    float f;
+    const float *root = ctx->out_root + 3 * (size_t)index;
+    float Rk[HAIR_MAX_CONTROL_POINTS];
+    uint32_t k;
 
     /* r R_k(theta_h) of every contour: the same theta sample for all k */
     {
-        float u = ctx->out_theta[index] * (HAIR__CS / HAIR__TWO_PI);
-        seg = (uint32_t)u;
+        const float u = ctx->out_theta[index] * (HAIR__CS / HAIR__TWO_PI);
+        uint32_t seg = (uint32_t)u, next;
+        float f;
         if (seg >= HAIR__CS) seg = HAIR__CS - 1;
+        next = (seg + 1) & (HAIR__CS - 1);
         f = u - (float)seg;
         for (k = 0; k < K; k++) {
             const float *o = g->offsets[k];
-            Rk[k] = r * (g->radius[k] + o[seg] + f * (o[(seg + 1) & (HAIR__CS - 1)] - o[seg]));
+            Rk[k] = r * (g->radius[k] + o[seg] + f * (o[next] - o[seg]));
         }
     }
 
-    P[0][0] = ctx->out_root[3 * index];
-    P[0][1] = ctx->out_root[3 * index + 1];
-    P[0][2] = ctx->out_root[3 * index + 2];
-    P[0][3] = 0;
+    P[0] = hair__v4_set(root[0], root[1], root[2], 0);
     for (k = 1; k < K; k++) {
         /* table position of t = eta t_k */
-        float u = eta_scale * (float)k, a, b, rR;
+        const float u = eta_scale * (float)k;
         uint32_t i = (uint32_t)u, ci;
         const float *e0, *e1;
+        float a, b, rR;
+        hair__v4 av, C, U, V;
         if (i > T - 2) i = T - 2;
         a = u - (float)i;
         e0 = tab + (size_t)i * HAIR__TABLE_STRIDE;
@@ -105,31 +107,39 @@ static void strand_generate(const hair_ctx *ctx, uint32_t index, const float *ta
         ci = i / HAIR__TABLE_PER_INTERVAL;
         b = ((float)(i - ci * HAIR__TABLE_PER_INTERVAL) + a) * (1.0f / HAIR__TABLE_PER_INTERVAL);
         rR = Rk[ci] + b * (Rk[ci + 1] - Rk[ci]);
-        for (c = 0; c < 4; c++) {
-            float C = e0[c] + a * (e1[c] - e0[c]);
-            float U = e0[4 + c] + a * (e1[4 + c] - e0[4 + c]);
-            float V = e0[8 + c] + a * (e1[8 + c] - e0[8 + c]);
-            P[k][c] = C + rR * (cs * U + sn * V);
-        }
+        av = hair__v4_set1(a);
+        C = hair__v4_lerp(hair__v4_load(e0), hair__v4_load(e1), av);
+        U = hair__v4_lerp(hair__v4_load(e0 + 4), hair__v4_load(e1 + 4), av);
+        V = hair__v4_lerp(hair__v4_load(e0 + 8), hair__v4_load(e1 + 8), av);
+        P[k] = hair__v4_add(C, hair__v4_mul(hair__v4_set1(rR), hair__v4_add(hair__v4_mul(cs, U), hair__v4_mul(sn, V))));
     }
+}
 
-    /* Catmull-Rom resampling, one window of 4 control points at a time.
-     * Each vertex is stored as 4 floats, the last lane overwritten by the
-     * next vertex; the strand's last vertex as 3, so a strand never writes
-     * past its own end. */
-    for (run = 0; run < ctx->resample_run_count; run++) {
-        const float(*p)[4] = (const float(*)[4])P[ctx->resample_runs[3 * run]];
-        uint32_t end = ctx->resample_runs[3 * run + 2];
-        if (end > S) end = S;
-        for (j = ctx->resample_runs[3 * run + 1]; j < end; j++) {
-            const float *w = ctx->resample + (size_t)j * 16;
-            float v[4];
-            for (c = 0; c < 4; c++) v[c] = (w[c] * p[0][c] + w[4 + c] * p[1][c]) + (w[8 + c] * p[2][c] + w[12 + c] * p[3][c]);
-            memcpy(out + 3 * j, v, sizeof v);
+/* Catmull-Rom resampling of one strand's control points P into out, one
+ * window of 4 control points at a time (kept in registers while its run of
+ * vertices is made). Each vertex is stored as 4 floats, the last lane
+ * overwritten by the next vertex; the strand's last vertex, which
+ * interpolates the last control point exactly, as 3, so a strand never
+ * writes past its own end. */
+static void strand_resample(const hair_ctx *ctx, const hair__v4 *P, float *out)
+{
+    const uint32_t K = ctx->K, S = ctx->strands.segments, runs = ctx->resample_run_count;
+    const uint32_t *run = ctx->resample_runs;
+    const float *weights = ctx->resample;
+    float tip[4];
+    uint32_t r, j;
+    for (r = 0; r < runs; r++, run += 3) {
+        const hair__v4 p0 = P[run[0]], p1 = P[run[0] + 1], p2 = P[run[0] + 2], p3 = P[run[0] + 3];
+        const uint32_t end = run[2] > S ? S : run[2];
+        for (j = run[1]; j < end; j++) {
+            const float *w = weights + (size_t)j * 16;
+            const hair__v4 x = hair__v4_add(hair__v4_add(hair__v4_mul(hair__v4_load(w), p0), hair__v4_mul(hair__v4_load(w + 4), p1)),
+                                            hair__v4_add(hair__v4_mul(hair__v4_load(w + 8), p2), hair__v4_mul(hair__v4_load(w + 12), p3)));
+            hair__v4_store(out + 3 * j, x);
         }
     }
-    /* the tip interpolates the last control point exactly */
-    memcpy(out + 3 * S, P[K - 1], 3 * sizeof(float));
+    hair__v4_store(tip, P[K - 1]);
+    memcpy(out + 3 * S, tip, 3 * sizeof(float));
 }
 
 /* ---- configuration ---------------------------------------------------------- */
@@ -237,6 +247,7 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
 {
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
     float tab[HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
+    hair__v4 P[HAIR_MAX_CONTROL_POINTS];
     uint32_t i, end;
     /* no message: concurrent calls must not write shared state */
     if (!ctx || !ctx->update_open) return ctx ? HAIR_E_STATE : HAIR_E_ARGUMENT;
@@ -259,11 +270,13 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (; i < run_end; i++) {
                 float *out = ctx->positions + (size_t)i * vps * 3;
-                strand_generate(ctx, i, tab, out);
+                strand_control_points(ctx, i, tab, P);
+                strand_resample(ctx, P, out);
                 /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
                  * CPT is only read, so ranges may run at once */
                 if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
             }
+            i = run_end;
         }
         i = run_end;
     }
