@@ -252,8 +252,12 @@ bench-demo: deps $(BUILD)/hair-demo
 TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/reference.c tests/geom.c tests/render_pictures.c $(API_SEQ_SRC)
 TEST_HDR := $(wildcard tests/*.h) tests/fuzz/api_sequence.h
 
-$(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
-	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
+# The tests include the bench's scalar reference update (tests/test_bench.c
+# checks that it makes the library's strands).
+TEST_BENCH := bench/reference_update.c
+
+$(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(TEST_BENCH) bench/reference_update.h $(BUILD)/libhair.a
+	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(TEST_BENCH) $(BUILD)/libhair.a -lm -lpthread
 
 # The same tests against the library sources, under ASan+UBSan, in the
 # debug layout: guard words between the context's pools (HAIR_DEBUG_GUARDS),
@@ -264,10 +268,10 @@ $(BUILD)/asan/guarded_calls.h: libhair/include/hair/hair.h tests/gen-guarded-cal
 	@mkdir -p $(dir $@)
 	sh tests/gen-guarded-calls.sh libhair/include/hair/hair.h > $@.tmp && mv $@.tmp $@
 
-$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/asan/guarded_calls.h
+$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(TEST_BENCH) $(LIB_SRC) $(LIB_HDR) $(BUILD)/asan/guarded_calls.h
 	@mkdir -p $(dir $@)
 	$(CC) $(TEST_CFLAGS) -O1 $(LIB_FP) $(SAN_FLAGS) -DHAIR_DEBUG_GUARDS -I$(BUILD)/asan $(LDFLAGS) \
-	  -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
+	  -o $@ $(TEST_SRC) $(TEST_BENCH) $(LIB_SRC) -lm -lpthread
 
 # The threaded update (drag steps on 4 threads) against the library
 # sources, under ThreadSanitizer.
@@ -333,8 +337,18 @@ test: deps pydeps $(CORE_PROGRAMS) $(DEMO_PROGRAMS)
 
 # ---- bench ----------------------------------------------------------------
 
-$(BUILD)/hair-bench: bench/bench.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
+BENCH_SRC := bench/bench.c bench/bench_update.c bench/bench_util.c
+BENCH_HDR := $(wildcard bench/*.h)
+
+# The scalar reference update is compiled as the library is (its
+# optimisation, target and floating-point flags), so that the ratio of the
+# two measures the library's design, not the compiler's.
+$(BUILD)/bench/reference_update.o: bench/reference_update.c bench/reference_update.h libhair/include/hair/hair.h
+	@mkdir -p $(dir $@)
+	$(CC) $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -c $< -o $@
+
+$(BUILD)/hair-bench: $(BENCH_SRC) $(BENCH_HDR) $(BUILD)/bench/reference_update.o $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ $(BENCH_SRC) $(COMMON_TIMING) $(BUILD)/bench/reference_update.o $(BUILD)/libhair.a -lpthread -lm
 
 # CPT build, lookup and avoidance figures (paper §5.4)
 $(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a

@@ -1,49 +1,34 @@
 /*
- * libhair benchmarks. One JSON object per line, the paper's figure beside
- * ours (Table 1: PIII 700 MHz, 10,000 strands x 40 segments) and the
- * machine's own limit where one applies.
+ * hair-bench: libhair's figures beside the paper's Table 1 (PIII 700 MHz,
+ * 10,000 strands x 40 segments) and beside references timed in the same
+ * run on the same machine (the scalar reference update, the store bound),
+ * so that figures compare across machines and noisy hours.
  *
- *   hair-bench [--runs N] [--quick]
+ *   hair-bench [CASE...] [--strands N] [--segments S] [--threads T]
+ *              [--style NAME] [--runs R] [--json] [--quick]
+ *   hair-bench --list      the cases
+ *   hair-bench --sweep     the update over strands, segments and threads
  *
- * update          full regeneration of every strand of the Table 1 model
- *                 (tabulate the GC of each leaf, then eq. 4 + Catmull-Rom
- *                 resampling per strand), on 1 and 2 threads; the store
- *                 bound is a memset of the same bytes in the same run
- * update_one_leaf the incremental case of an edit: one leaf dirty
- * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
- * build_example   the whole Table 1 model from a seed, in every style of
- *                 the gallery
- * edit_step       one drag step (update of the bound followers, then
- *                 regeneration of the dirty strands on 1 and 2 threads): a
- *                 root cluster with its descendants, and all root clusters
- *                 through one binder
- * edit_begin      binding the followers when a drag starts
+ * Without a CASE every case runs. Figures are medians of R runs (15 by
+ * default) and the minimum; --threads is the most threads (default: the
+ * online CPUs), cases run on 1 and on that many. Threads are pinned to
+ * CPUs. One JSON object per line with --json, else readable lines.
  */
-#define _GNU_SOURCE /* pthread_setaffinity_np, CPU_SET: the bench only */
-#include <hair/hair.h>
+#include "bench_update.h"
+#include "bench_util.h"
 #include "../common/timing.h"
 
-#include <pthread.h>
-#include <sched.h>
-#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static hair_ctx *new_ctx(void **mem)
-{
-    hair_ctx_desc d;
-    hair_ctx *ctx;
-    size_t bytes;
-    hair_ctx_desc_init(&d);
-    bytes = hair_ctx_size(&d);
-    *mem = malloc(bytes);
-    if (!*mem || hair_ctx_init(&d, *mem, bytes, &ctx) != HAIR_OK) {
-        fprintf(stderr, "hair-bench: cannot make a context\n");
-        exit(1);
-    }
-    return ctx;
-}
+#define MAX_RUNS 64
+
+typedef struct bench_opts {
+    bench_load load;
+    int threads, runs;
+    int style_given; /* --style: build_example in that style only */
+} bench_opts;
 
 static void must(hair_ctx *ctx, hair_result r, const char *what)
 {
@@ -53,233 +38,161 @@ static void must(hair_ctx *ctx, hair_result r, const char *what)
     }
 }
 
-/* ---- a persistent worker pool, as an engine's job system would have ---- */
+/* ---- the update on a pool of threads, as an engine's job system runs it ---- */
 
-typedef struct pool {
+typedef struct range_job {
     hair_ctx *ctx;
-    int threads;
     uint32_t count;
-    pthread_barrier_t start, done;
-    pthread_t th[16];
-    int quit;
-} pool;
+} range_job;
 
-typedef struct worker_arg {
-    pool *p;
-    int index;
-} worker_arg;
-
-static worker_arg args[16];
-
-/* Each worker on its own core, so figures do not depend on where the
- * scheduler happens to put threads (seen to vary 2.1-3.2 ms unpinned). */
-static void pin_to_cpu(int cpu)
+static void range_share(void *user, int index, int threads)
 {
-    cpu_set_t set;
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    CPU_ZERO(&set);
-    CPU_SET(n > 0 ? cpu % (int)n : 0, &set);
-    pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+    range_job *j = (range_job *)user;
+    uint32_t first, end;
+    bench_share(j->count, index, threads, &first, &end);
+    if (hair_update_range(j->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_range failed\n");
 }
 
-static void *worker(void *a)
+static void update_on(hair_ctx *ctx, bench_pool *p)
 {
-    worker_arg *w = (worker_arg *)a;
-    pool *p = w->p;
-    pin_to_cpu(w->index);
-    for (;;) {
-        uint32_t first, end;
-        pthread_barrier_wait(&p->start);
-        if (p->quit) return NULL;
-        first = (uint32_t)((uint64_t)p->count * (uint64_t)w->index / (uint64_t)p->threads);
-        end = (uint32_t)((uint64_t)p->count * (uint64_t)(w->index + 1) / (uint64_t)p->threads);
-        if (hair_update_range(p->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
-        pthread_barrier_wait(&p->done);
-    }
+    range_job j;
+    j.ctx = ctx;
+    must(ctx, hair_update_prepare(ctx, &j.count), "hair_update_prepare");
+    bench_pool_run(p, range_share, &j);
+    must(ctx, hair_update_finish(ctx), "hair_update_finish");
 }
 
-static void pool_start(pool *p, hair_ctx *ctx, int threads)
-{
-    int i;
-    p->ctx = ctx;
-    p->threads = threads;
-    p->quit = 0;
-    pthread_barrier_init(&p->start, NULL, (unsigned)threads + 1);
-    pthread_barrier_init(&p->done, NULL, (unsigned)threads + 1);
-    for (i = 0; i < threads; i++) {
-        args[i].p = p;
-        args[i].index = i;
-        pthread_create(&p->th[i], NULL, worker, &args[i]);
-    }
-}
+/* ---- update_one_leaf: the incremental update after editing one leaf ---- */
 
-static void pool_stop(pool *p)
-{
-    int i;
-    p->quit = 1;
-    pthread_barrier_wait(&p->start);
-    for (i = 0; i < p->threads; i++) pthread_join(p->th[i], NULL);
-    pthread_barrier_destroy(&p->start);
-    pthread_barrier_destroy(&p->done);
-}
-
-/* hair_update on the pool's threads (or the calling one without a pool);
- * returns the seconds prepare took. */
-static double update_on(hair_ctx *ctx, pool *p)
-{
-    double t0 = timing_now(), t1;
-    uint32_t n;
-    must(ctx, hair_update_prepare(ctx, &n), "prepare");
-    t1 = timing_now();
-    if (p) {
-        p->count = n;
-        pthread_barrier_wait(&p->start);
-        pthread_barrier_wait(&p->done);
-    } else {
-        must(ctx, hair_update_range(ctx, 0, n), "update_range");
-    }
-    must(ctx, hair_update_finish(ctx), "finish");
-    return t1 - t0;
-}
-
-/* One full update; returns seconds, and the prepare part in *prep. */
-static double full_update(hair_ctx *ctx, pool *p, double *prep)
-{
-    double t0, t1;
-    hair_strands_invalidate(ctx);
-    t0 = timing_now();
-    t1 = update_on(ctx, p);
-    if (prep) *prep = t1;
-    return timing_now() - t0;
-}
-
-static double memset_seconds(size_t bytes, int runs)
-{
-    unsigned char *buf = malloc(bytes);
-    double t[64], t0;
-    int i;
-    if (!buf) return 0;
-    memset(buf, 1, bytes);
-    for (i = 0; i < runs; i++) {
-        t0 = timing_now();
-        memset(buf, i & 0xFF, bytes);
-        __asm__ __volatile__("" : : "r"(buf) : "memory");
-        t[i] = timing_now() - t0;
-    }
-    free(buf);
-    return timing_median(t, runs);
-}
-
-static void bench_update(hair_ctx *ctx, int threads, int runs, double store_s)
-{
-    hair_strands_view v;
-    hair_model_stats st;
-    double t[64], prep[64], med, best, bytes;
-    pool p;
-    int i;
-    hair_model_get_stats(ctx, &st);
-    if (threads > 1) pool_start(&p, ctx, threads);
-    full_update(ctx, threads > 1 ? &p : NULL, NULL); /* warm caches */
-    for (i = 0; i < runs; i++) t[i] = full_update(ctx, threads > 1 ? &p : NULL, &prep[i]);
-    if (threads > 1) pool_stop(&p);
-    hair_strands_get_view(ctx, &v);
-    med = timing_median(t, runs);
-    best = timing_min(t, runs);
-    bytes = (double)v.strand_count * v.vertices_per_strand * 3 * sizeof(float);
-    printf("{\"bench\":\"update\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
-           "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"prepare_ms\":%.3f,"
-           "\"strands_per_s\":%.0f,\"paper_strands_per_s\":5000,\"ratio_to_paper\":%.0f,"
-           "\"bytes_written\":%.0f,\"bytes_per_strand\":%.0f,\"spline_evals_per_strand\":%u,"
-           "\"resample_macs_per_strand\":%u,\"store_bound_strands_per_s\":%.0f,\"fraction_of_store_bound\":%.3f}\n",
-           v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * timing_median(prep, runs),
-           v.strand_count / med, v.strand_count / med / 5000.0, bytes, bytes / v.strand_count, 8u,
-           v.vertices_per_strand * 4u * 3u, store_s > 0 ? v.strand_count / store_s : 0.0,
-           store_s > 0 ? store_s / med : 0.0);
-}
-
-static void bench_one_leaf(hair_ctx *ctx, int runs)
+static void case_one_leaf(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strand_info info;
+    hair_cluster_info ci;
     hair_gc g;
-    double t[64];
-    uint32_t n = 0;
+    bench_record r;
+    double t[MAX_RUNS];
     int i;
-    must(ctx, hair_strand_get_info(ctx, 0, &info), "strand info");
-    must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "get_gc");
-    for (i = 0; i < runs; i++) {
+    must(ctx, hair_strand_get_info(ctx, 0, &info), "hair_strand_get_info");
+    must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "hair_cluster_get_gc");
+    for (i = 0; i < o->runs; i++) {
         double t0;
-        hair_cluster_info ci;
         g.points[g.control_points - 1][0] += (i & 1) ? 0.5f : -0.5f;
         t0 = timing_now();
-        must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "set_gc");
-        must(ctx, hair_update(ctx), "update");
+        must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "hair_cluster_set_gc");
+        must(ctx, hair_update(ctx), "hair_update");
         t[i] = timing_now() - t0;
-        hair_cluster_get_info(ctx, info.owner, &ci);
-        n = ci.strand_count;
     }
-    printf("{\"bench\":\"update_one_leaf\",\"strands_regenerated\":%u,\"runs\":%d,\"median_us\":%.2f,\"min_us\":%.2f}\n", n, runs,
-           1e6 * timing_median(t, runs), 1e6 * timing_min(t, runs));
+    hair_cluster_get_info(ctx, info.owner, &ci);
+    bench_record_start(&r, "update_one_leaf");
+    bench_int(&r, "strands_regenerated", ci.strand_count);
+    bench_int(&r, "runs", o->runs);
+    bench_num(&r, "median_us", 1e6 * timing_median(t, o->runs), 2);
+    bench_num(&r, "min_us", 1e6 * timing_min(t, o->runs), 2);
+    bench_print(&r);
 }
 
-static void bench_owners(hair_ctx *ctx, int runs)
+/* ---- assign_owners: FINDOWNEROFHAIRSTRAND for every root, and the update ---- */
+
+static void case_owners(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strand_desc sd;
     hair_model_stats st;
-    double t[64];
+    bench_record r;
+    double t[MAX_RUNS];
     int i;
     hair_strands_get_desc(ctx, &sd);
-    for (i = 0; i < runs; i++) {
+    for (i = 0; i < o->runs; i++) {
         double t0;
         /* tip variation changes eta only, but the call reassigns owners and
          * regenerates, which is what a subdivision costs */
         sd.tip_variation = (i & 1) ? 0.2f : 0.21f;
         t0 = timing_now();
-        must(ctx, hair_strands_configure(ctx, &sd), "configure");
-        must(ctx, hair_update(ctx), "update");
+        must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
+        must(ctx, hair_update(ctx), "hair_update");
         t[i] = timing_now() - t0;
     }
+    sd.tip_variation = 0.2f;
+    must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
+    must(ctx, hair_update(ctx), "hair_update");
     hair_model_get_stats(ctx, &st);
-    printf("{\"bench\":\"assign_owners_and_update\",\"strands\":%u,\"clusters\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           st.strands, st.clusters, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs));
+    bench_record_start(&r, "assign_owners_and_update");
+    bench_int(&r, "strands", st.strands);
+    bench_int(&r, "clusters", st.clusters);
+    bench_int(&r, "runs", o->runs);
+    bench_num(&r, "median_ms", 1e3 * timing_median(t, o->runs), 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, o->runs), 3);
+    bench_print(&r);
 }
 
-/* The example in every style of the gallery: building it (the style's
- * edits included) and its first update. */
-static void bench_build(hair_ctx *ctx, int runs)
+/* ---- build_example: the model from a seed in a style, and its first update ---- */
+
+static void case_build(hair_ctx *ctx, const bench_opts *o)
 {
     hair_example_desc ex;
     hair_model_stats st;
-    double t[64];
-    int i;
     int32_t style;
     hair_example_desc_init(&ex);
+    ex.strands = o->load.strands;
+    ex.segments = o->load.segments;
     for (style = 0; style < HAIR_STYLE_COUNT; style++) {
+        bench_record r;
+        double t[MAX_RUNS];
+        const int runs = o->runs < 9 ? o->runs : 9;
+        int i;
+        if (o->style_given && style != o->load.style) continue;
         ex.style = style;
         for (i = 0; i < runs; i++) {
-            double t0 = timing_now();
-            must(ctx, hair_example_build(ctx, &ex), "example_build");
-            must(ctx, hair_update(ctx), "update");
+            const double t0 = timing_now();
+            must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
+            must(ctx, hair_update(ctx), "hair_update");
             t[i] = timing_now() - t0;
         }
         hair_model_get_stats(ctx, &st);
-        printf("{\"bench\":\"build_example\",\"style\":\"%s\",\"clusters\":%u,\"leaves\":%u,\"strands\":%u,\"runs\":%d,"
-               "\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-               hair_style_name(style), st.clusters, st.leaves, ex.strands, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs));
+        bench_record_start(&r, "build_example");
+        bench_str(&r, "style", hair_style_name(style));
+        bench_int(&r, "clusters", st.clusters);
+        bench_int(&r, "leaves", st.leaves);
+        bench_int(&r, "strands", ex.strands);
+        bench_int(&r, "runs", runs);
+        bench_num(&r, "median_ms", 1e3 * timing_median(t, runs), 3);
+        bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+        bench_print(&r);
     }
-    ex.style = HAIR_STYLE_DEFAULT;
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    must(ctx, hair_update(ctx), "update");
+    ex.style = o->load.style;
+    must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
+    must(ctx, hair_update(ctx), "hair_update");
 }
 
-/* Drag steps of an edit on `c`: begin, then runs x (apply + update), the
- * update on the pool's threads (the calling thread alone without one). */
-static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p, int runs)
+/* ---- edit_step: drag steps (bind/update of the followers, then the dirty strands) ---- */
+
+/* The clusters that move with c: its descendants and those temporarily
+ * bound to it, with theirs. */
+static uint32_t count_followers(hair_ctx *ctx, hair_cluster c)
+{
+    hair_cluster_info info;
+    hair_cluster k;
+    uint32_t *stack = malloc(sizeof(uint32_t) * 65536), top = 0, n = 0;
+    if (!stack) return 0;
+    for (k = hair_cluster_first_child(ctx, c); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
+    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k))
+        if (hair_cluster_temporary_binder(ctx, k).id == c.id) stack[top++] = k.id;
+    while (top) {
+        hair_cluster s;
+        s.id = stack[--top];
+        n++;
+        hair_cluster_get_info(ctx, s, &info);
+        for (k = info.first_child; k.id && top < 65536; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
+    }
+    free(stack);
+    return n;
+}
+
+static void edit_steps(hair_ctx *ctx, hair_cluster c, const char *what, bench_pool *p, int runs)
 {
     hair_edit_desc ed;
     hair_undo_state us;
-    hair_model_stats st;
-    double t[64], t_apply[64], begin_t[64], t0;
-    uint32_t followers = 0;
+    bench_record r;
+    double t[MAX_RUNS], t_apply[MAX_RUNS], begin_t[MAX_RUNS], t0;
     int i;
     hair_edit_desc_init(&ed);
     ed.control_point = 4;
@@ -289,70 +202,60 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
          * the same cluster reuses the binding and costs nothing here */
         hair_undo_clear(ctx);
         t0 = timing_now();
-        must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
+        must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
         begin_t[i] = timing_now() - t0;
-        must(ctx, hair_edit_cancel(ctx), "edit_cancel");
+        must(ctx, hair_edit_cancel(ctx), "hair_edit_cancel");
     }
-    must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
+    must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
     for (i = 0; i < runs; i++) {
         t0 = timing_now();
-        must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
+        must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "hair_edit_move");
         t_apply[i] = timing_now() - t0;
         update_on(ctx, p);
         t[i] = timing_now() - t0;
     }
-    hair_model_get_stats(ctx, &st);
-    must(ctx, hair_edit_end(ctx), "edit_end");
+    must(ctx, hair_edit_end(ctx), "hair_edit_end");
     hair_undo_get_state(ctx, &us);
-    {
-        /* count the clusters that moved: the followers */
-        hair_cluster_info info;
-        hair_cluster k;
-        uint32_t stack[4096], top = 0;
-        for (k = hair_cluster_first_child(ctx, c); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
-        for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k))
-            if (hair_cluster_temporary_binder(ctx, k).id == c.id) stack[top++] = k.id;
-        while (top) {
-            hair_cluster s;
-            s.id = stack[--top];
-            followers++;
-            hair_cluster_get_info(ctx, s, &info);
-            for (k = info.first_child; k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
-        }
-    }
-    printf("{\"bench\":\"edit_step\",\"edit\":\"%s\",\"followers\":%u,\"update_threads\":%d,\"runs\":%d,\"median_ms\":%.3f,"
-           "\"min_ms\":%.3f,\"apply_median_ms\":%.3f,\"begin_median_ms\":%.3f,\"target_ms\":2,\"undo_record_bytes\":%u}\n",
-           what, followers, p ? p->threads : 1, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs), 1e3 * timing_median(t_apply, runs),
-           1e3 * timing_median(begin_t, runs), us.bytes_used);
-    must(ctx, hair_undo(ctx), "undo");
-    must(ctx, hair_update(ctx), "update");
+    bench_record_start(&r, "edit_step");
+    bench_str(&r, "edit", what);
+    bench_int(&r, "followers", count_followers(ctx, c));
+    bench_int(&r, "update_threads", bench_pool_threads(p));
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "median_ms", 1e3 * timing_median(t, runs), 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+    bench_num(&r, "apply_median_ms", 1e3 * timing_median(t_apply, runs), 3);
+    bench_num(&r, "begin_median_ms", 1e3 * timing_median(begin_t, runs), 3);
+    bench_num(&r, "target_ms", 2, 0);
+    bench_int(&r, "undo_record_bytes", us.bytes_used);
+    bench_print(&r);
+    must(ctx, hair_undo(ctx), "hair_undo");
+    must(ctx, hair_update(ctx), "hair_update");
 }
 
-static void bench_edits(hair_ctx *ctx, int runs)
+static void case_edits(hair_ctx *ctx, const bench_opts *o)
 {
     hair_cluster binder = hair_cluster_first_root(ctx), roots[512], k;
+    const int threads[2] = {1, o->threads};
     uint32_t n = 0;
-    pool p;
-    int threads;
+    int t;
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
-    for (threads = 1; threads <= 2; threads++) {
-        pool *pp = threads > 1 ? &p : NULL;
-        if (pp) pool_start(pp, ctx, threads);
-        bench_edit(ctx, binder, "root_with_descendants", pp, runs);
-        must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
-        bench_edit(ctx, binder, "all_roots_through_binder", pp, runs);
-        must(ctx, hair_cluster_release_temporary(ctx, binder), "release_temporary");
-        if (pp) pool_stop(pp);
+    for (t = 0; t < (o->threads > 1 ? 2 : 1); t++) {
+        bench_pool *p = bench_pool_start(threads[t]);
+        edit_steps(ctx, binder, "root_with_descendants", p, o->runs);
+        must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "hair_cluster_bind_temporary");
+        edit_steps(ctx, binder, "all_roots_through_binder", p, o->runs);
+        must(ctx, hair_cluster_release_temporary(ctx, binder), "hair_cluster_release_temporary");
+        bench_pool_stop(p);
     }
 }
 
-/* ---- rendering passes (§6) on the Table 1 load ------------------------------ */
+/* ---- render: the §6 passes on the load ---- */
 
 /* One pass of the preview (HAIR_PREVIEW_*), timed; exits on failure. */
 static double preview_pass(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, hair_preview_desc *pd, uint32_t pass, void *scratch,
                            size_t bytes, uint32_t *count)
 {
-    double t0 = timing_now();
+    const double t0 = timing_now();
     pd->passes = pass;
     if (hair_preview_render(r, cam, ctx, pd, scratch, bytes, count) != HAIR_OK) {
         fprintf(stderr, "hair-bench: preview pass %u: %s\n", pass, hair_raster_message(r));
@@ -361,7 +264,24 @@ static double preview_pass(hair_raster *r, const hair_camera *cam, const hair_ct
     return timing_now() - t0;
 }
 
-static void bench_render(hair_ctx *ctx, int runs)
+static void print_pass(const char *bench, const char *count_key, double count, int runs, double *t, double target_ms, double paper_ms)
+{
+    bench_record r;
+    const double med = timing_median(t, runs);
+    bench_record_start(&r, bench);
+    bench_num(&r, count_key, count, 0);
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "median_ms", 1e3 * med, 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+    if (target_ms > 0) bench_num(&r, "target_ms", target_ms, 0);
+    if (paper_ms > 0) {
+        bench_num(&r, "paper_ms", paper_ms, 0);
+        bench_num(&r, "ratio_to_paper", paper_ms / (1e3 * med), 0);
+    }
+    bench_print(&r);
+}
+
+static void case_render(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strands_view v;
     hair_shadow_desc shd;
@@ -370,7 +290,7 @@ static void bench_render(hair_ctx *ctx, int runs)
     hair_camera cam;
     hair_raster *r;
     const float bg[4] = {0, 0, 0, 0};
-    double ts[64], to[64], tb[64], tt[64], tr[64];
+    double ts[MAX_RUNS], to[MAX_RUNS], tb[MAX_RUNS], tt[MAX_RUNS], tl[MAX_RUNS], tr[MAX_RUNS];
     void *shadow_mem, *scratch, *raster_mem;
     uint32_t count = 0;
     size_t nv, scratch_bytes;
@@ -389,71 +309,142 @@ static void bench_render(hair_ctx *ctx, int runs)
     scratch = malloc(scratch_bytes);
     raster_mem = malloc(hair_raster_size(512, 512));
     if (!shadow_mem || !scratch || !raster_mem) exit(1);
-    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "shadow_init");
-    must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "raster_init");
+    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "hair_shadow_init");
+    must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "hair_raster_init");
     /* each pass of the preview timed on its own, on one scratch (the later
      * passes read what the earlier ones left there); the shadow maps' build
      * timed apart from the per-vertex lookup by building them first: the
      * preview's own build then finds them cached */
-    for (i = 0; i < runs; i++) {
+    for (i = 0; i < o->runs; i++) {
         double t0;
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
-        must(ctx, hair_update(ctx), "update");
+        must(ctx, hair_update(ctx), "hair_update");
         t0 = timing_now();
-        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "shadow_build");
+        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "hair_shadow_build");
         tb[i] = timing_now() - t0;
         tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
+        tl[i] = tb[i] + tt[i];
         ts[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADE, scratch, scratch_bytes, NULL);
         to[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_ORDER, scratch, scratch_bytes, &count);
         tr[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
     }
-    printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",
-           nv, runs, 1e3 * timing_median(ts, runs), 1e3 * timing_min(ts, runs), 1.2 / timing_median(ts, runs));
-    printf("{\"bench\":\"visibility_order\",\"segments\":%u,\"bins\":1024,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":3,\"paper_ms\":430,\"ratio_to_paper\":%.0f}\n",
-           count, runs, 1e3 * timing_median(to, runs), 1e3 * timing_min(to, runs), 0.43 / timing_median(to, runs));
-    printf("{\"bench\":\"opacity_shadow_maps\",\"maps\":40,\"size\":200,\"vertices\":%zu,\"runs\":%d,\"build_median_ms\":%.3f,\"lookup_median_ms\":%.3f,"
-           "\"total_median_ms\":%.3f,\"target_ms\":15,\"paper_ms\":5880,\"ratio_to_paper\":%.0f}\n",
-           nv, runs, 1e3 * timing_median(tb, runs), 1e3 * timing_median(tt, runs), 1e3 * (timing_median(tb, runs) + timing_median(tt, runs)),
-           5.88 / (timing_median(tb, runs) + timing_median(tt, runs)));
-    printf("{\"bench\":\"preview_render\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           count, (double)lod.alpha, runs, 1e3 * timing_median(tr, runs), 1e3 * timing_min(tr, runs));
+    print_pass("shade", "vertices", (double)nv, o->runs, ts, 4, 1200);
+    print_pass("visibility_order", "segments", count, o->runs, to, 3, 430);
+    print_pass("opacity_shadow_maps", "vertices", (double)nv, o->runs, tl, 15, 5880);
+    print_pass("shadow_map_build", "vertices", (double)nv, o->runs, tb, 0, 0);
+    print_pass("shadow_map_lookup", "vertices", (double)nv, o->runs, tt, 0, 0);
+    print_pass("preview_render", "segments", count, o->runs, tr, 0, 0);
     free(shadow_mem);
     free(scratch);
     free(raster_mem);
 }
 
+/* ---- the cases ---- */
+
+typedef struct bench_case {
+    const char *name, *what;
+} bench_case;
+
+static const bench_case cases[] = {
+    {"update", "every strand regenerated (GC tables included), 1 and T threads, beside the scalar reference update and the store bound"},
+    {"update_one_leaf", "the incremental update after editing one leaf"},
+    {"assign_owners", "FINDOWNEROFHAIRSTRAND for every root after a change of the strand set, and the update"},
+    {"edit_step", "drag steps: a root and its descendants, and all roots through one binder; update on 1 and T threads; binding at drag start"},
+    {"render", "shading, visibility ordering, opacity shadow maps, software preview of the strands"},
+    {"build_example", "the example model from a seed in every style of the gallery, and its first update"},
+};
+#define CASE_COUNT (int)(sizeof cases / sizeof cases[0])
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: hair-bench [CASE...] [--strands N] [--segments S] [--threads T] [--style NAME] [--runs R] [--json] [--quick]\n"
+               "       hair-bench --list | --sweep [--threads T] [--runs R] [--json]\n");
+}
+
+static int case_index(const char *name)
+{
+    int i;
+    for (i = 0; i < CASE_COUNT; i++)
+        if (!strcmp(cases[i].name, name)) return i;
+    return -1;
+}
+
+static long number_arg(int argc, char **argv, int *i, long lo, long hi)
+{
+    char *end;
+    long v;
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "hair-bench: %s needs a value\n", argv[*i]);
+        exit(2);
+    }
+    v = strtol(argv[*i + 1], &end, 10);
+    if (*end || v < lo || v > hi) {
+        fprintf(stderr, "hair-bench: %s %s: expected a whole number in %ld..%ld\n", argv[*i], argv[*i + 1], lo, hi);
+        exit(2);
+    }
+    (*i)++;
+    return v;
+}
+
 int main(int argc, char **argv)
 {
-    hair_example_desc ex;
-    hair_strands_view v;
-    void *mem;
-    hair_ctx *ctx;
-    int runs = 15, i;
-    double store;
+    bench_opts o;
+    int selected[CASE_COUNT], any = 0, sweep = 0, i, rc = 0;
+    memset(selected, 0, sizeof selected);
+    o.load.strands = 10000;
+    o.load.segments = 40;
+    o.load.style = HAIR_STYLE_DEFAULT;
+    o.threads = bench_cpus();
+    o.runs = 15;
+    o.style_given = 0;
     for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--quick")) runs = 5;
-        else {
-            fprintf(stderr, "usage: hair-bench [--runs N] [--quick]\n");
+        const char *a = argv[i];
+        if (!strcmp(a, "--strands")) o.load.strands = (uint32_t)number_arg(argc, argv, &i, 1, 1 << 22);
+        else if (!strcmp(a, "--segments")) o.load.segments = (uint32_t)number_arg(argc, argv, &i, 1, HAIR_MAX_SEGMENTS);
+        else if (!strcmp(a, "--threads")) o.threads = (int)number_arg(argc, argv, &i, 1, 64);
+        else if (!strcmp(a, "--runs")) o.runs = (int)number_arg(argc, argv, &i, 1, MAX_RUNS);
+        else if (!strcmp(a, "--quick")) o.runs = 5;
+        else if (!strcmp(a, "--json")) bench_json = 1;
+        else if (!strcmp(a, "--sweep")) sweep = 1;
+        else if (!strcmp(a, "--style")) {
+            if (i + 1 >= argc || (o.load.style = hair_style_from_name(argv[i + 1])) < 0) {
+                fprintf(stderr, "hair-bench: --style %s: not a style (", i + 1 < argc ? argv[i + 1] : "");
+                for (o.load.style = 0; o.load.style < HAIR_STYLE_COUNT; o.load.style++)
+                    fprintf(stderr, "%s%s", o.load.style ? ", " : "", hair_style_name(o.load.style));
+                fprintf(stderr, ")\n");
+                return 2;
+            }
+            o.style_given = 1;
+            i++;
+        } else if (!strcmp(a, "--list")) {
+            for (i = 0; i < CASE_COUNT; i++) printf("%-16s %s\n", cases[i].name, cases[i].what);
+            return 0;
+        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (case_index(a) >= 0) {
+            selected[case_index(a)] = any = 1;
+        } else {
+            fprintf(stderr, "hair-bench: %s: not a case or option (hair-bench --list)\n", a);
+            usage(stderr);
             return 2;
         }
     }
-    if (runs < 5) runs = 5;
-    if (runs > 64) runs = 64;
-    pin_to_cpu(0);
-    ctx = new_ctx(&mem);
-    hair_example_desc_init(&ex);
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    must(ctx, hair_update(ctx), "update");
-    hair_strands_get_view(ctx, &v);
-    store = memset_seconds((size_t)v.strand_count * v.vertices_per_strand * 3 * sizeof(float), runs);
-    bench_update(ctx, 1, runs, store);
-    bench_update(ctx, 2, runs, store);
-    bench_one_leaf(ctx, runs);
-    bench_owners(ctx, runs);
-    bench_edits(ctx, runs);
-    bench_render(ctx, runs);
-    bench_build(ctx, runs < 9 ? runs : 9);
-    free(mem);
-    return 0;
+    bench_pin(0);
+    if (sweep) return bench_update_sweep(&o.load, o.threads, o.runs);
+    for (i = 0; i < CASE_COUNT; i++)
+        if (!any) selected[i] = 1;
+    if (selected[case_index("update")]) rc |= bench_update_case(&o.load, o.threads, o.runs);
+    {
+        void *mem;
+        hair_ctx *ctx = bench_model(&o.load, &mem);
+        if (!ctx) return 1;
+        if (selected[case_index("update_one_leaf")]) case_one_leaf(ctx, &o);
+        if (selected[case_index("assign_owners")]) case_owners(ctx, &o);
+        if (selected[case_index("edit_step")]) case_edits(ctx, &o);
+        if (selected[case_index("render")]) case_render(ctx, &o);
+        if (selected[case_index("build_example")]) case_build(ctx, &o);
+        free(mem);
+    }
+    return rc;
 }

@@ -1,0 +1,47 @@
+/*
+ * The scalar reference update: the same strands libhair's update makes
+ * (paper §4.3: eq. 5 at the root, eq. 4 at the other spline control points,
+ * Catmull-Rom resampling), written the straightforward way, one strand and
+ * one point at a time, so that the bench can report the library's update as
+ * a ratio to it, timed in the same run on the same machine.
+ *
+ * ref_model_load reads the model through the public API only (the GCs of
+ * the leaves, each strand's owner, r, theta, eta and root) and makes each
+ * leaf's rotation-minimizing frames once, as the library keeps them stored
+ * between updates; ref_update is the part that is timed. Its strands match
+ * the library's within REF_TOLERANCE_CM (the library tabulates each GC at 8
+ * samples a control interval, the reference evaluates eq. 4 exactly):
+ * tests/test_bench.c checks it.
+ */
+#ifndef HAIR_BENCH_REFERENCE_UPDATE_H
+#define HAIR_BENCH_REFERENCE_UPDATE_H
+
+#include <hair/hair.h>
+
+/* Largest distance between a reference vertex and the library's. */
+#define REF_TOLERANCE_CM 0.03
+
+/* One leaf's GC as the reference evaluates it. */
+typedef struct ref_leaf {
+    hair_gc gc;
+    /* rotation-minimizing frames at REF_SUBSTEPS per control interval:
+     * point, unit tangent, normal */
+    float frames[(HAIR_MAX_CONTROL_POINTS - 1) * 4 + 1][9];
+} ref_leaf;
+
+typedef struct ref_model {
+    uint32_t K, segments, strand_count, leaf_count;
+    ref_leaf *leaves;
+    uint32_t *leaf_of; /* per strand */
+    float *r, *theta, *eta, *root; /* per strand; root 3 floats */
+} ref_model;
+
+/* Reads ctx's strands (after an update) into m; 0 on success, -1 when
+ * memory runs out. */
+int ref_model_load(ref_model *m, const hair_ctx *ctx);
+void ref_model_free(ref_model *m);
+/* Strands [first, first + count) into out, laid out as the library's
+ * buffer ((segments + 1) xyz vertices a strand, out pointing at strand 0). */
+void ref_update(const ref_model *m, uint32_t first, uint32_t count, float *out);
+
+#endif
