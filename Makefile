@@ -351,8 +351,8 @@ $(BUILD)/hair-bench: $(BENCH_SRC) $(BENCH_HDR) $(BUILD)/bench/reference_update.o
 	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ $(BENCH_SRC) $(COMMON_TIMING) $(BUILD)/bench/reference_update.o $(BUILD)/libhair.a -lpthread -lm
 
 # CPT build, lookup and avoidance figures (paper §5.4)
-$(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c $(COMMON_TIMING) $(BUILD)/libhair.a
+$(BUILD)/hair-bench-cpt: bench/bench_cpt.c bench/bench_util.c bench/bench_util.h $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c bench/bench_util.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
 
 # the demo's report parsing rates, and what looking for devices costs
 $(BUILD)/hair-bench-devices: bench/bench_devices.c $(DEVICES_SRC) $(DEVICES_HDR) $(BUILD)/demo/options

@@ -4,10 +4,16 @@
  * points near the head, one at a time and in one call; the memory ceiling of
  * those points; random points inside one small region of the grid, in cache;
  * the 410k vertices of the built-in style in strand order), and the strand
- * update with penetration avoidance on and off. One JSON object per line;
- * medians and best of several runs.
+ * update with penetration avoidance on and off. Each lookup figure is timed
+ * in the same runs, in turn, as the memory ceiling of the same points (the
+ * locate and the loads of the cells' nodes alone, from a grid of the same
+ * size and layout), and reported as a fraction of it. One JSON object per
+ * line (--json, else readable lines); medians and best of several runs.
+ *
+ *   hair-bench-cpt [build|lookup|update] [--json]
  */
 #include <hair/hair.h>
+#include "bench_util.h"
 #include "../common/timing.h"
 
 #include <stdio.h>
@@ -79,21 +85,26 @@ static void bench_build(const char *name, const hair_mesh *m, int runs)
     hair_cpt *c = new_cpt(128, &mem);
     hair_cpt_stats st;
     hair_mesh_info in;
+    bench_record r;
     double t[9];
-    int r;
-    for (r = 0; r < runs; r++) {
+    int i;
+    for (i = 0; i < runs; i++) {
         double t0 = timing_now();
         hair_cpt_build(c, m, NULL, NULL);
-        t[r] = timing_now() - t0;
+        t[i] = timing_now() - t0;
     }
     hair_cpt_get_stats(c, &st);
     hair_mesh_get_info(m, &in);
-    {
-        double med = timing_median(t, runs);
-        printf("{\"bench\":\"cpt_build\",\"mesh\":\"%s\",\"triangles\":%u,\"grid\":128,\"band_nodes\":%u,\"runs\":%d,\"ms\":%.1f,\"min_ms\":%.1f,"
-               "\"target_ms\":1000,\"paper\":\"precomputed once per head\"}\n",
-               name, in.triangle_count, st.band_nodes, runs, 1e3 * med, 1e3 * t[0]);
-    }
+    bench_record_start(&r, "cpt_build");
+    bench_str(&r, "mesh", name);
+    bench_int(&r, "triangles", in.triangle_count);
+    bench_int(&r, "grid", 128);
+    bench_int(&r, "band_nodes", st.band_nodes);
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "median_ms", 1e3 * timing_median(t, runs), 1);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 1);
+    bench_num(&r, "target_ms", 1000, 0);
+    bench_print(&r);
     free(mem);
 }
 
@@ -113,114 +124,109 @@ static float *random_points(uint32_t n, const float lo[3], const float hi[3], ui
     return pts;
 }
 
-/* Seconds per pass (median and best of LOOKUP_RUNS) of hair_cpt_query on
- * every point; *checksum sums what it read so nothing is optimised out. */
-static double time_single(const hair_cpt *c, const float *pts, uint32_t n, double *best, double *checksum, uint32_t *inside)
+/* Seconds of one pass of hair_cpt_query over every point; *checksum sums
+ * what it read so nothing is optimised out. */
+static double pass_single(const hair_cpt *c, const float *pts, uint32_t n, double *checksum, uint32_t *inside)
 {
-    double t[LOOKUP_RUNS];
-    uint32_t i;
-    int r;
-    *checksum = 0;
-    for (r = 0; r < LOOKUP_RUNS; r++) {
-        double t0 = timing_now();
-        float acc = 0;
-        uint32_t in_grid = 0;
-        for (i = 0; i < n; i++) {
-            float d, g[3];
-            in_grid += (uint32_t)hair_cpt_query(c, pts + 3 * (size_t)i, &d, g);
-            acc += d + g[0];
-        }
-        t[r] = timing_now() - t0;
-        *checksum += acc;
-        *inside = in_grid;
+    const double t0 = timing_now();
+    float acc = 0;
+    uint32_t i, in_grid = 0;
+    for (i = 0; i < n; i++) {
+        float d, g[3];
+        in_grid += (uint32_t)hair_cpt_query(c, pts + 3 * (size_t)i, &d, g);
+        acc += d + g[0];
     }
-    *best = t[0];
-    {
-        int k;
-        for (k = 1; k < LOOKUP_RUNS; k++)
-            if (t[k] < *best) *best = t[k];
-    }
-    return timing_median(t, LOOKUP_RUNS);
+    *checksum += acc;
+    *inside = in_grid;
+    return timing_now() - t0;
 }
 
-/* The same through one hair_cpt_query_points call per pass, D and grad out. */
-static double time_points(const hair_cpt *c, const float *pts, uint32_t n, double *best, double *checksum, uint32_t *inside)
+/* The same through one hair_cpt_query_points call, D and grad out. */
+static double pass_points(const hair_cpt *c, const float *pts, uint32_t n, float *d, float *g, double *checksum, uint32_t *inside)
 {
-    float *d = malloc(sizeof(float) * (size_t)n), *g = malloc(sizeof(float) * 3 * (size_t)n);
-    double t[LOOKUP_RUNS];
+    const double t0 = timing_now();
+    double t;
     uint32_t i;
-    int r, k;
-    memset(d, 0, sizeof(float) * (size_t)n); /* fault the pages in outside the timing */
-    memset(g, 0, sizeof(float) * 3 * (size_t)n);
-    *checksum = 0;
-    for (r = 0; r < LOOKUP_RUNS; r++) {
-        double t0 = timing_now();
-        hair_cpt_query_points(c, pts, n, 3, d, g, inside);
-        t[r] = timing_now() - t0;
-        for (i = 0; i < n; i += 97) *checksum += d[i] + g[3 * (size_t)i];
-    }
-    *best = t[0];
-    for (k = 1; k < LOOKUP_RUNS; k++)
-        if (t[k] < *best) *best = t[k];
-    free(d);
-    free(g);
-    return timing_median(t, LOOKUP_RUNS);
+    hair_cpt_query_points(c, pts, n, 3, d, g, inside);
+    t = timing_now() - t0;
+    for (i = 0; i < n; i += 97) *checksum += d[i] + g[3 * (size_t)i];
+    return t;
 }
 
 /* The memory system's own figure for these points: the same locate as
  * cpt.c's cell_locate, then only loads, no interpolation, from a grid of
- * the same size and layout (nx ny nz nodes of 4 floats, 64-byte aligned).
- * loads = 1: one float of the cell's first node, one cache line a point;
- * loads = 8: the first and last float of each of the cell's 4 node pairs,
- * exactly the lines a trilinear lookup touches (4 to 8, 5 on average). */
-static double time_ceiling(const hair_cpt_stats *st, const float *grid, const float *pts, uint32_t n, int loads, double *best,
-                           double *checksum)
+ * the same size and layout (one float a node, 64-byte aligned).
+ * loads = 1: the cell's first node, one cache line a point; loads = 8: the
+ * cell's 8 nodes, 4 pairs of adjacent floats, exactly the lines a trilinear
+ * lookup touches (4, or 5 when a pair straddles a line). */
+static double pass_ceiling(const hair_cpt_stats *st, const float *grid, const float *pts, uint32_t n, int loads, double *checksum)
 {
     const float o[3] = {st->bounds_min[0], st->bounds_min[1], st->bounds_min[2]};
     const float inv[3] = {1.0f / st->voxel[0], 1.0f / st->voxel[1], 1.0f / st->voxel[2]};
     const float hi[3] = {(float)(st->nx - 1), (float)(st->ny - 1), (float)(st->nz - 1)};
-    const size_t sy = 4 * (size_t)st->nx, sz = sy * st->ny;
-    double t[LOOKUP_RUNS];
+    const size_t sy = st->nx, sz = sy * st->ny;
+    const double t0 = timing_now();
+    float acc = 0;
     uint32_t i;
-    int r, k;
-    *checksum = 0;
-    for (r = 0; r < LOOKUP_RUNS; r++) {
-        double t0 = timing_now();
-        float acc = 0;
-        for (i = 0; i < n; i++) {
-            const float *p = pts + 3 * (size_t)i, *n0;
-            float fx = (p[0] - o[0]) * inv[0], fy = (p[1] - o[1]) * inv[1], fz = (p[2] - o[2]) * inv[2];
-            uint32_t ix, iy, iz;
-            if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= hi[0] && fy <= hi[1] && fz <= hi[2])) continue;
-            ix = (uint32_t)fx;
-            iy = (uint32_t)fy;
-            iz = (uint32_t)fz;
-            if (ix > st->nx - 2) ix = st->nx - 2;
-            if (iy > st->ny - 2) iy = st->ny - 2;
-            if (iz > st->nz - 2) iz = st->nz - 2;
-            n0 = grid + 4 * (((size_t)iz * st->ny + iy) * st->nx + ix);
-            if (loads == 1) acc += n0[0];
-            else acc += n0[0] + n0[7] + n0[sy] + n0[sy + 7] + n0[sz] + n0[sz + 7] + n0[sz + sy] + n0[sz + sy + 7];
-        }
-        t[r] = timing_now() - t0;
-        *checksum += acc;
+    for (i = 0; i < n; i++) {
+        const float *p = pts + 3 * (size_t)i, *n0;
+        float fx = (p[0] - o[0]) * inv[0], fy = (p[1] - o[1]) * inv[1], fz = (p[2] - o[2]) * inv[2];
+        uint32_t ix, iy, iz;
+        if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= hi[0] && fy <= hi[1] && fz <= hi[2])) continue;
+        ix = (uint32_t)fx;
+        iy = (uint32_t)fy;
+        iz = (uint32_t)fz;
+        if (ix > st->nx - 2) ix = st->nx - 2;
+        if (iy > st->ny - 2) iy = st->ny - 2;
+        if (iz > st->nz - 2) iz = st->nz - 2;
+        n0 = grid + (((size_t)iz * st->ny + iy) * st->nx + ix);
+        if (loads == 1) acc += n0[0];
+        else acc += n0[0] + n0[1] + n0[sy] + n0[sy + 1] + n0[sz] + n0[sz + 1] + n0[sz + sy] + n0[sz + sy + 1];
     }
-    *best = t[0];
-    for (k = 1; k < LOOKUP_RUNS; k++)
-        if (t[k] < *best) *best = t[k];
-    return timing_median(t, LOOKUP_RUNS);
+    *checksum += acc;
+    return timing_now() - t0;
+}
+
+/* A lookup figure: points a second over `counted` points, median and best
+ * of the runs, beside the ceiling's (the same points, the same runs). */
+static void print_lookup(const char *bench, const char *pattern, uint32_t points, uint32_t inside, uint32_t counted, double *t, double *ceiling,
+                         int runs, double checksum)
+{
+    bench_record r;
+    const double med = timing_median(t, runs);
+    bench_record_start(&r, bench);
+    bench_str(&r, "pattern", pattern);
+    bench_int(&r, "points", points);
+    bench_int(&r, "inside_grid", inside);
+    bench_int(&r, "grid", 128);
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "lookups_per_s", counted / med, 0);
+    bench_num(&r, "best_lookups_per_s", counted / timing_min(t, runs), 0);
+    bench_num(&r, "ms", 1e3 * med, 3);
+    if (ceiling) {
+        const double cmed = timing_median(ceiling, runs);
+        bench_num(&r, "ceiling_lookups_per_s", counted / cmed, 0);
+        bench_num(&r, "fraction_of_ceiling", cmed / med, 3);
+        bench_num(&r, "target_fraction", 0.8, 1);
+    } else {
+        bench_num(&r, "target", 1e8, 0);
+    }
+    bench_num(&r, "checksum", checksum, 6);
+    bench_print(&r);
 }
 
 static void bench_lookup(const hair_mesh *m)
 {
     const uint32_t N = 1u << 20;
-    void *mem;
+    void *mem, *g = NULL;
     hair_cpt *c = new_cpt(128, &mem);
     hair_cpt_stats st;
     hair_mesh_info in;
-    float *pts, lo[3], hi[3];
-    double med, best, sum;
+    float *pts, lo[3], hi[3], *d = malloc(sizeof(float) * N), *gr = malloc(sizeof(float) * 3 * N);
+    double ts[LOOKUP_RUNS], tp[LOOKUP_RUNS], c1[LOOKUP_RUNS], c8[LOOKUP_RUNS], sum = 0, sum1 = 0, sum8 = 0;
+    size_t bytes;
     uint32_t k, in_grid = 0;
+    int r;
     hair_cpt_build(c, m, NULL, NULL);
     hair_cpt_get_stats(c, &st);
     hair_mesh_get_info(m, &in);
@@ -229,56 +235,49 @@ static void bench_lookup(const hair_mesh *m)
         hi[k] = in.bounds_max[k] + 1.0f;
     }
     pts = random_points(N, lo, hi, 12345);
-
-    /* random points near the head, one hair_cpt_query each: every lookup
-     * misses the caches (32 MB grid), 4 node pairs = 5 cache lines */
-    med = time_single(c, pts, N, &best, &sum, &in_grid);
-    printf("{\"bench\":\"cpt_lookup\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"pattern\":\"random\",\"runs\":%d,\"lookups_per_s\":%.0f,"
-           "\"best_lookups_per_s\":%.0f,\"target\":100000000,\"bytes_per_lookup\":128,\"checksum\":%.6g}\n",
-           N, in_grid, LOOKUP_RUNS, N / med, N / best, sum);
-    /* the same points through hair_cpt_query_points, one call */
-    med = time_points(c, pts, N, &best, &sum, &in_grid);
-    printf("{\"bench\":\"cpt_lookup_points\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"pattern\":\"random\",\"runs\":%d,\"lookups_per_s\":%.0f,"
-           "\"best_lookups_per_s\":%.0f,\"target\":100000000,\"checksum\":%.6g}\n",
-           N, in_grid, LOOKUP_RUNS, N / med, N / best, sum);
-    /* what the memory system allows these points at all */
+    memset(d, 0, sizeof(float) * N); /* fault the pages in outside the timing */
+    memset(gr, 0, sizeof(float) * 3 * N);
+    /* a grid of the transform's size and layout for the ceiling */
+    bytes = (size_t)st.nx * st.ny * st.nz * sizeof(float);
+    if (posix_memalign(&g, 64, bytes) != 0) exit(1);
     {
-        size_t bytes = (size_t)st.nx * st.ny * st.nz * 4 * sizeof(float);
-        void *g = NULL;
-        int loads;
-        if (posix_memalign(&g, 64, bytes) == 0) {
-            size_t i;
-            for (i = 0; i < bytes / sizeof(float); i++) ((float *)g)[i] = (float)(i & 1023);
-            for (loads = 1; loads <= 8; loads += 7) {
-                med = time_ceiling(&st, g, pts, N, loads, &best, &sum);
-                printf("{\"bench\":\"cpt_lookup_ceiling\",\"points\":%u,\"grid\":128,\"grid_bytes\":%zu,\"pattern\":\"random\",\"loads_per_point\":%d,"
-                       "\"interpolation\":false,\"runs\":%d,\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,\"target\":100000000,\"checksum\":%.6g}\n",
-                       N, bytes, loads, LOOKUP_RUNS, N / med, N / best, sum);
-            }
-            free(g);
-        }
+        size_t i;
+        for (i = 0; i < bytes / sizeof(float); i++) ((float *)g)[i] = (float)(i & 1023);
     }
+    /* random points near the head: every lookup misses the caches (an 8 MB
+     * grid), one at a time, in one call, and the ceiling, in turn */
+    for (r = 0; r < LOOKUP_RUNS; r++) {
+        ts[r] = pass_single(c, pts, N, &sum, &in_grid);
+        tp[r] = pass_points(c, pts, N, d, gr, &sum, &in_grid);
+        c1[r] = pass_ceiling(&st, g, pts, N, 1, &sum1);
+        c8[r] = pass_ceiling(&st, g, pts, N, 8, &sum8);
+    }
+    print_lookup("cpt_lookup", "random", N, in_grid, in_grid, ts, c8, LOOKUP_RUNS, sum);
+    print_lookup("cpt_lookup_points", "random", N, in_grid, in_grid, tp, c8, LOOKUP_RUNS, sum);
+    print_lookup("cpt_lookup_ceiling", "random, 1 load a point", N, in_grid, in_grid, c1, NULL, LOOKUP_RUNS, sum1);
+    print_lookup("cpt_lookup_ceiling", "random, the cell's 8 loads", N, in_grid, in_grid, c8, NULL, LOOKUP_RUNS, sum8);
     free(pts);
     /* the arithmetic's own figure: random points in an 8-voxel cube, whose
-     * 9^3 nodes (12 KB) stay in L1 */
+     * 9^3 nodes stay in L1 */
     {
         float clo[3], chi[3];
-        double med1, best1, sum1;
         for (k = 0; k < 3; k++) {
             clo[k] = 0.5f * (st.bounds_min[k] + st.bounds_max[k]);
             chi[k] = clo[k] + 8 * st.voxel[k];
         }
         pts = random_points(N, clo, chi, 777);
-        med1 = time_single(c, pts, N, &best1, &sum1, &in_grid);
-        med = time_points(c, pts, N, &best, &sum, &in_grid);
-        printf("{\"bench\":\"cpt_lookup_in_cache\",\"points\":%u,\"inside_grid\":%u,\"grid\":128,\"pattern\":\"random in 8^3 voxels\",\"runs\":%d,"
-               "\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,\"single_lookups_per_s\":%.0f,\"single_best_lookups_per_s\":%.0f,\"target\":100000000,"
-               "\"checksum\":%.6g}\n",
-               N, in_grid, LOOKUP_RUNS, N / med, N / best, N / med1, N / best1, sum + sum1);
+        sum = 0;
+        for (r = 0; r < LOOKUP_RUNS; r++) {
+            ts[r] = pass_single(c, pts, N, &sum, &in_grid);
+            tp[r] = pass_points(c, pts, N, d, gr, &sum, &in_grid);
+        }
+        print_lookup("cpt_lookup_in_cache", "random in 8^3 voxels, hair_cpt_query_points", N, in_grid, in_grid, tp, NULL, LOOKUP_RUNS, sum);
+        print_lookup("cpt_lookup_in_cache", "random in 8^3 voxels, hair_cpt_query", N, in_grid, in_grid, ts, NULL, LOOKUP_RUNS, sum);
         free(pts);
     }
     /* the realistic case: every vertex of the built-in style, in strand order
-     * (what penetration avoidance looks up), through hair_cpt_query_points */
+     * (what penetration avoidance looks up); counted over the vertices
+     * inside the grid only (those outside cost a bounds test) */
     {
         hair_ctx_desc cd;
         hair_example_desc ex;
@@ -286,7 +285,6 @@ static void bench_lookup(const hair_mesh *m)
         hair_strands_view v;
         void *cmem;
         uint32_t nv;
-        double med1, best1, sum1;
         hair_ctx_desc_init(&cd);
         cmem = malloc(hair_ctx_size(&cd));
         hair_ctx_init(&cd, cmem, hair_ctx_size(&cd), &ctx);
@@ -295,14 +293,19 @@ static void bench_lookup(const hair_mesh *m)
         hair_update(ctx);
         hair_strands_get_view(ctx, &v);
         nv = v.strand_count * v.vertices_per_strand;
-        med = time_points(c, v.positions, nv, &best, &sum, &in_grid);
-        med1 = time_single(c, v.positions, nv, &best1, &sum1, &in_grid);
-        printf("{\"bench\":\"cpt_lookup_strands\",\"points\":%u,\"inside_grid\":%u,\"strands\":%u,\"grid\":128,\"pattern\":\"strand order\",\"runs\":%d,"
-               "\"lookups_per_s\":%.0f,\"best_lookups_per_s\":%.0f,\"single_lookups_per_s\":%.0f,\"single_best_lookups_per_s\":%.0f,\"target\":100000000,"
-               "\"ms\":%.3f,\"checksum\":%.6g}\n",
-               nv, in_grid, v.strand_count, LOOKUP_RUNS, nv / med, nv / best, nv / med1, nv / best1, 1e3 * med, sum + sum1);
+        sum = sum8 = 0;
+        for (r = 0; r < LOOKUP_RUNS; r++) {
+            tp[r] = pass_points(c, v.positions, nv, d, gr, &sum, &in_grid);
+            ts[r] = pass_single(c, v.positions, nv, &sum, &in_grid);
+            c8[r] = pass_ceiling(&st, g, v.positions, nv, 8, &sum8);
+        }
+        print_lookup("cpt_lookup_strands", "strand order, hair_cpt_query_points", nv, in_grid, in_grid, tp, c8, LOOKUP_RUNS, sum);
+        print_lookup("cpt_lookup_strands", "strand order, hair_cpt_query", nv, in_grid, in_grid, ts, c8, LOOKUP_RUNS, sum);
         free(cmem);
     }
+    free(g);
+    free(d);
+    free(gr);
     free(mem);
 }
 
@@ -349,26 +352,54 @@ static void bench_update(const hair_mesh *m)
         for (i = 0; i < v.strand_count; i++) moved += hair_cpt_push_out(c, copy + 3 * ((size_t)i * v.vertices_per_strand + 1), v.vertices_per_strand - 1, 3);
         free(copy);
     }
-    printf("{\"bench\":\"update_avoidance\",\"strands\":%u,\"segments\":%u,\"grid\":128,\"runs\":7,\"on\":%.3f,\"off\":%.3f,\"unit\":\"ms\","
-           "\"on_strands_per_s\":%.0f,\"vertices_pushed\":%u,\"lookups\":%u}\n",
-           v.strand_count, v.vertices_per_strand - 1, 1e3 * timing_median(on, 7), 1e3 * timing_median(off, 7), v.strand_count / timing_median(on, 7), moved,
-           v.strand_count * (v.vertices_per_strand - 1));
+    {
+        bench_record rec;
+        bench_record_start(&rec, "update_avoidance");
+        bench_int(&rec, "strands", v.strand_count);
+        bench_int(&rec, "segments", v.vertices_per_strand - 1);
+        bench_int(&rec, "grid", 128);
+        bench_int(&rec, "runs", 7);
+        bench_num(&rec, "on_median_ms", 1e3 * timing_median(on, 7), 3);
+        bench_num(&rec, "off_median_ms", 1e3 * timing_median(off, 7), 3);
+        bench_num(&rec, "on_strands_per_s", v.strand_count / timing_median(on, 7), 0);
+        bench_int(&rec, "vertices_pushed", moved);
+        bench_int(&rec, "lookups", (long long)v.strand_count * (v.vertices_per_strand - 1));
+        bench_print(&rec);
+    }
     free(mem);
     free(cmem);
 }
 
-/* hair-bench-cpt [build|lookup|update]: all three groups, or the one named */
+/* hair-bench-cpt [build|lookup|update] [--json]: all three groups, or the
+ * one named */
 int main(int argc, char **argv)
 {
     void *b1, *b2 = NULL;
-    const char *only = argc > 1 ? argv[1] : NULL;
+    const char *only = NULL;
     hair_mesh *head = builtin(&b1), *lps;
+    int i;
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--json")) bench_json = 1;
+        else if (!strcmp(argv[i], "build") || !strcmp(argv[i], "lookup") || !strcmp(argv[i], "update")) only = argv[i];
+        else {
+            fprintf(stderr, "usage: hair-bench-cpt [build|lookup|update] [--json]\n");
+            return 2;
+        }
+    }
     if (!head) return 1;
+    bench_pin(0);
     if (!only || !strcmp(only, "build")) {
         lps = lee_perry_smith(&b2);
         bench_build("builtin_head", head, 5);
-        if (lps) bench_build("lee_perry_smith", lps, 5);
-        else printf("{\"bench\":\"cpt_build\",\"mesh\":\"lee_perry_smith\",\"skipped\":\"no shared data\"}\n");
+        if (lps) {
+            bench_build("lee_perry_smith", lps, 5);
+        } else {
+            bench_record r;
+            bench_record_start(&r, "cpt_build");
+            bench_str(&r, "mesh", "lee_perry_smith");
+            bench_str(&r, "skipped", "no shared data");
+            bench_print(&r);
+        }
     }
     if (!only || !strcmp(only, "lookup")) bench_lookup(head);
     if (!only || !strcmp(only, "update")) bench_update(head);

@@ -50,6 +50,7 @@ void bench_num(bench_record *r, const char *key, double value, int digits)
 {
     char v[64];
     if (value != value || value > 1e300 || value < -1e300) snprintf(v, sizeof v, "null");
+    else if (value > 1e15 || value < -1e15) snprintf(v, sizeof v, "%.6e", value);
     else snprintf(v, sizeof v, "%.*f", digits, value);
     add_field(r, key, v, 0);
 }

@@ -350,6 +350,83 @@ static void cpt_trilinear_bound(void)
     free(mb);
 }
 
+/* The gradient is the derivative of the trilinear D (since the grid keeps
+ * D only): central differences of D inside a cell give it back, and near
+ * the head, where D is the distance to a smooth surface, it points along
+ * the exact distance's gradient (by central differences of the brute-force
+ * distance) and is about unit length. */
+static void cpt_gradient_is_dd(void)
+{
+    void *mb, *cb;
+    hair_mesh *m = test_mesh_default_head(&mb);
+    hair_cpt *c;
+    hair_cpt_stats s;
+    uint64_t seed = 555;
+    double worst_fd = 0, worst_len = 0, sum_angle = 0;
+    uint32_t near = 0, wide = 0;
+    int i;
+    CHECK(m);
+    c = cpt_new(m, 64, 2.0f, &cb);
+    CHECK(c);
+    hair_cpt_get_stats(c, &s);
+    for (i = 0; i < 1500; i++) {
+        float p[3], d, g[3], cell[3];
+        double q[3], e[3], len = 0, dot = 0, glen = 0;
+        int k;
+        for (k = 0; k < 3; k++) {
+            /* a point away from the cell's faces, so +-h stays in the cell */
+            float f = test_rand_in(&seed, 0.1f, 0.9f);
+            cell[k] = (float)(uint32_t)test_rand_in(&seed, 1, (float)(k == 0 ? s.nx : k == 1 ? s.ny : s.nz) - 2);
+            p[k] = s.bounds_min[k] + s.voxel[k] * (cell[k] + f);
+        }
+        CHECK(hair_cpt_query(c, p, &d, g));
+        for (k = 0; k < 3; k++) {
+            const float h = 0.05f * s.voxel[k];
+            float a[3], b[3], da, db;
+            memcpy(a, p, sizeof a);
+            memcpy(b, p, sizeof b);
+            a[k] -= h;
+            b[k] += h;
+            hair_cpt_query(c, a, &da, NULL);
+            hair_cpt_query(c, b, &db, NULL);
+            e[k] = fabs((db - da) / (2 * h) - g[k]);
+            if (e[k] > worst_fd) worst_fd = e[k];
+        }
+        if (fabs(d) > 2 * s.voxel[0] || fabs(d) < 0.5 * s.voxel[0]) continue;
+        /* near the surface: against the exact distance's gradient */
+        for (k = 0; k < 3; k++) {
+            double a[3], b[3];
+            const double h = 1e-3;
+            a[0] = b[0] = p[0], a[1] = b[1] = p[1], a[2] = b[2] = p[2];
+            a[k] -= h;
+            b[k] += h;
+            q[k] = (test_mesh_distance(m, b) - test_mesh_distance(m, a)) / (2 * h);
+            len += q[k] * q[k];
+            glen += (double)g[k] * g[k];
+            dot += q[k] * g[k];
+        }
+        len = sqrt(len);
+        glen = sqrt(glen);
+        if (len < 0.9) continue; /* a kink of the exact distance */
+        near++;
+        {
+            double cosang = dot / (len * glen), ang = acos(cosang > 1 ? 1 : cosang);
+            sum_angle += ang;
+            if (ang > 0.35) wide++;
+        }
+        if (fabs(glen - 1) > worst_len) worst_len = fabs(glen - 1);
+    }
+    printf("cpt: gradient = dD: central differences within %.2e; %u points near the head: mean angle to the exact gradient %.3f rad, "
+           "%u above 0.35 rad, length within %.3f of 1\n",
+           worst_fd, near, near ? sum_angle / near : 0, wide, worst_len);
+    CHECK(worst_fd < 2e-3);
+    CHECK(near > 100);
+    CHECK(sum_angle / near < 0.08);
+    CHECK(wide * 20 <= near);
+    free(cb);
+    free(mb);
+}
+
 /* Eq. 6: a point inside (D < 0) moves to p - D(p) grad D(p), the gradient
  * normalised (and 0.1% further, to get past the surface), again while D
  * stays negative. Points outside do not move. Where that one step lands
@@ -726,6 +803,7 @@ const test_case cpt_tests[] = {
     {"cpt_shared_heads", cpt_shared_heads},
     {"cpt_open_neck", cpt_open_neck},
     {"cpt_trilinear_bound", cpt_trilinear_bound},
+    {"cpt_gradient_is_dd", cpt_gradient_is_dd},
     {"cpt_push_out", cpt_push_out},
     {"cpt_bad_input", cpt_bad_input},
     {"cpt_collision", cpt_collision},

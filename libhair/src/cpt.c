@@ -23,9 +23,15 @@
  *     backward raster sweep over the 26-neighbourhood (vector distance
  *     propagation, Danielsson 1980), each node inheriting its neighbour's
  *     closest point and sign when that point is nearer;
- *  4. D = sign |p - cp| and grad = sign (p - cp) / |p - cp| at every node.
- * Queries interpolate D and grad trilinearly from the 8 nodes around p:
- * one cell, 8 loads of 4 floats, no branch but the bounds test.
+ *  4. D = sign |p - cp| at every node, one float a node, written over the
+ *     start of the build's scratch: the grid queries read is 4 bytes a node
+ *     (8 MB at 128^3), a cell's 8 nodes 4 pairs of adjacent floats.
+ * Queries interpolate D trilinearly from the 8 nodes around p, and the
+ * gradient is that interpolant's own derivative (in each cell, the
+ * trilinear D's partial derivatives): one cell, 4 loads of 8 bytes, no
+ * branch but the bounds test. (Until this layout the nodes also stored the
+ * unit gradient sign (p - cp) / |p - cp|, interpolated like D: 16 bytes a
+ * node, 4 to 8 cache lines a lookup instead of 4 to 5.)
  */
 #include "geom.h"
 #include "curve.h"
@@ -413,18 +419,19 @@ hair_result hair_cpt_build(hair_cpt *c, const hair_mesh *m, hair_progress_fn pro
     sweep(c, -1);
     if (progress_cancel(progress, user, 0.94f)) goto cancelled;
 
-    /* 4. D and the gradient */
+    /* 4. D, written over the start of the scratch: node idx's D goes to
+     * nodes[idx], which is in the scratch of node idx / 4, read already
+     * (and node 0 reads its own before writing it) */
     c->stats.inside_nodes = 0;
     for (k = 0; k < c->n[2]; k++)
         for (j = 0; j < c->n[1]; j++)
             for (i = 0; i < c->n[0]; i++) {
-                float p[3], *nd, d, s, g[3];
+                float p[3], *nd, s;
                 idx = ((size_t)k * c->n[1] + j) * c->n[0] + i;
                 nd = c->nodes + 4 * idx;
                 t = c->tri[idx];
                 if (t == HAIR__NONE) { /* the mesh lies outside the grid */
-                    nd[0] = HAIR_CPT_FAR;
-                    nd[1] = nd[2] = nd[3] = 0;
+                    c->nodes[idx] = HAIR_CPT_FAR;
                     continue;
                 }
                 node_pos(c, i, j, k, p);
@@ -465,19 +472,7 @@ hair_result hair_cpt_build(hair_cpt *c, const hair_mesh *m, hair_progress_fn pro
                     t = tt | (in ? INSIDE_BIT : 0);
                 }
                 s = (t & INSIDE_BIT) ? -1.0f : 1.0f;
-                d = sqrtf(nd[0]);
-                g[0] = p[0] - nd[1];
-                g[1] = p[1] - nd[2];
-                g[2] = p[2] - nd[3];
-                if (d > 1e-6f * band_w) {
-                    g[0] *= s / d;
-                    g[1] *= s / d;
-                    g[2] *= s / d;
-                } else {
-                    face_normal(m, t & TRI_MASK, g);
-                }
-                nd[0] = s * d;
-                memcpy(nd + 1, g, sizeof g);
+                c->nodes[idx] = s * sqrtf(nd[0]);
                 if (s < 0) c->stats.inside_nodes++;
             }
     c->built = 1;
@@ -511,28 +506,28 @@ static inline int cell_locate(const hair_cpt *c, const float p[3], const float *
     t[0] = fx - (float)(int32_t)ix;
     t[1] = fy - (float)(int32_t)iy;
     t[2] = fz - (float)(int32_t)iz;
-    *n0 = c->nodes + 4 * (((size_t)iz * c->n[1] + iy) * c->n[0] + ix);
+    *n0 = c->nodes + (((size_t)iz * c->n[1] + iy) * c->n[0] + ix);
     return 1;
 }
 
-/* Trilinear D and gradient from the 8 nodes of a located cell into r[4]:
- * lerps along x, then y, then z, each over the 4 floats of a node at once,
- * which the compiler makes one vector subtract, multiply and add (r must be
- * memory the caller indexes, not 4 scalars, for it to see the vector). */
+/* Trilinear D of a located cell and its gradient, the derivative of the
+ * same interpolant, into r = (D, dD/dx, dD/dy, dD/dz): lerps along x, then
+ * y, then z; d/dx lerps the x differences along y and z, d/dy the y
+ * differences of the x lerps along z, d/dz is the last difference. */
 static inline void cell_interp(const hair_cpt *c, const float *n0, const float t[3], float r[4])
 {
-    const size_t sy = 4 * (size_t)c->n[0];
-    const float *n1 = n0 + sy, *n2 = n0 + sy * c->n[1], *n3 = n2 + sy;
+    const size_t sy = c->n[0], sz = sy * c->n[1];
+    const float *n1 = n0 + sy, *n2 = n0 + sz, *n3 = n2 + sy;
     const float tx = t[0], ty = t[1], tz = t[2];
-    int q;
-    for (q = 0; q < 4; q++) {
-        float x00 = n0[q] + tx * (n0[4 + q] - n0[q]);
-        float x10 = n1[q] + tx * (n1[4 + q] - n1[q]);
-        float x01 = n2[q] + tx * (n2[4 + q] - n2[q]);
-        float x11 = n3[q] + tx * (n3[4 + q] - n3[q]);
-        float a = x00 + ty * (x10 - x00), b = x01 + ty * (x11 - x01);
-        r[q] = a + tz * (b - a);
-    }
+    const float d00 = n0[1] - n0[0], d10 = n1[1] - n1[0], d01 = n2[1] - n2[0], d11 = n3[1] - n3[0];
+    const float x00 = n0[0] + tx * d00, x10 = n1[0] + tx * d10, x01 = n2[0] + tx * d01, x11 = n3[0] + tx * d11;
+    const float y0 = x10 - x00, y1 = x11 - x01;
+    const float a = x00 + ty * y0, b = x01 + ty * y1;
+    const float e0 = d00 + ty * (d10 - d00), e1 = d01 + ty * (d11 - d01);
+    r[0] = a + tz * (b - a);
+    r[1] = (e0 + tz * (e1 - e0)) * c->inv_spacing[0];
+    r[2] = (y0 + tz * (y1 - y0)) * c->inv_spacing[1];
+    r[3] = (b - a) * c->inv_spacing[2];
 }
 
 static void far_value(float *d, float grad[3])
@@ -571,10 +566,10 @@ int32_t hair_cpt_query(const hair_cpt *c, const float p[3], float *d, float grad
 #endif
 
 /* A prefetch is a hint: without one the results are the same, only slower
- * on random points. Each of a cell's 4 node pairs spans 32 bytes, one or two
- * cache lines. */
+ * on random points. Each of a cell's 4 node pairs spans 8 bytes, one cache
+ * line or (one time in 16) two. */
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(HAIR_CPT_NO_PREFETCH)
-#define PREFETCH_PAIR(a) (__builtin_prefetch(a), __builtin_prefetch((a) + 7))
+#define PREFETCH_PAIR(a) (__builtin_prefetch(a), __builtin_prefetch((a) + 1))
 #else
 #define PREFETCH_PAIR(a) ((void)(a))
 #endif
@@ -583,7 +578,7 @@ int32_t hair_cpt_query(const hair_cpt *c, const float p[3], float *d, float grad
  * many are inside. */
 static inline uint32_t locate_block(const hair_cpt *c, const float *points, size_t stride, uint32_t nb, const float **n0, float *t)
 {
-    const size_t sy = 4 * (size_t)c->n[0], sz = sy * c->n[1];
+    const size_t sy = c->n[0], sz = sy * c->n[1];
     uint32_t j, n_in = 0;
     for (j = 0; j < nb; j++) {
         if (cell_locate(c, points + j * stride, &n0[j], t + 3 * j)) {

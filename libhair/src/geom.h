@@ -64,7 +64,7 @@ struct hair_cpt {
     size_t node_count;
     float origin[3], spacing[3], inv_spacing[3];
     float hi[3]; /* the last cell's far corner in grid units, n - 1 */
-    float *nodes;   /* 4 per node: D, then the gradient (during the build: d^2, closest point) */
+    float *nodes;   /* built: D, one per node; during the build 4 per node: d^2, closest point */
     uint32_t *tri;  /* per node, build scratch: closest triangle + flags */
     int32_t built;
     hair_cpt_stats stats;

@@ -191,7 +191,7 @@ class Collider:
     # ---- queries --------------------------------------------------------------------
 
     def query(self, points: Any) -> Tuple[Any, np.ndarray]:
-        """(D, grad D) by trilinear interpolation: points (N, 3) -> ((N,), (N, 3)) float32.
+        """(D, grad D): D by trilinear interpolation, grad D its derivative: points (N, 3) -> ((N,), (N, 3)) float32.
 
         D is negative inside the head, in cm; points outside the grid get
         CPT_FAR and a zero gradient. One point (3,) gives (float, (3,)).

@@ -1024,9 +1024,10 @@ typedef int32_t (*hair_progress_fn)(void *user, float fraction);
  * is in hair_cpt_message(). */
 HAIR_API hair_result hair_cpt_build(hair_cpt *cpt, const hair_mesh *mesh, hair_progress_fn progress, void *user);
 
-/* D(p) and its gradient by trilinear interpolation of the 8 nodes around p,
- * in O(1); grad (may be NULL) is the interpolated gradient (unit at the
- * nodes, shorter where the closest point jumps). Points outside the grid, or
+/* D(p) by trilinear interpolation of the 8 nodes around p, in O(1); grad
+ * (may be NULL) is the gradient of that interpolant (its derivative in the
+ * cell: about unit length where D is smooth, shorter across a kink of D,
+ * where closest points jump, and discontinuous at cell faces). Points outside the grid, or
  * any point before a build, get D = HAIR_CPT_FAR and a zero gradient.
  * Returns 1 when p is inside the grid, else 0. */
 HAIR_API int32_t hair_cpt_query(const hair_cpt *cpt, const float p[3], float *d, float grad[3]);
