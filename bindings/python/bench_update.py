@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Strands per second of a full update through Python, beside the C bench.
 
-Runs build/hair-bench --quick before and after the Python timings and reads
-its first "update" line (one thread), keeping the faster of the two C runs so
-that machine noise does not flatter Python. From Python it times the same
+Runs build/hair-bench update --threads 1 --quick --json before and after the
+Python timings and reads its "update" line, keeping the faster of the two C
+runs so that machine noise does not flatter Python, and compares with its warm
+figures (update after update, as timed here). From Python it times the same
 work on the same example model (the paper's Table 1 load: 10,000 strands x
 40 segments, 1,080 leaves): hair_strands_invalidate, then hair_update_prepare
 + hair_update_range + hair_update_finish timed, after one warm-up run, median
@@ -35,8 +36,8 @@ from libhair import _ffi
 
 
 def c_bench_update(path):
-    """The first "update" line of hair-bench --quick (threads 1), as a dict."""
-    out = subprocess.run([path, "--quick"], capture_output=True, text=True, check=True).stdout
+    """The "update" line of hair-bench update --threads 1 --quick --json, as a dict."""
+    out = subprocess.run([path, "update", "--threads", "1", "--quick", "--json"], capture_output=True, text=True, check=True).stdout
     for line in out.splitlines():
         rec = json.loads(line)
         if rec.get("bench") == "update" and rec.get("threads") == 1:
@@ -103,7 +104,9 @@ def main():
     model = libhair.Model.example(seed=1)
     strands = model.strand_count
     measured = [(name, timer(model, runs)) for name, timer in (("python_update", time_raw), ("python_model_update", time_model))]
-    c = max(c_before, c_bench_update(bench), key=lambda r: r["strands_per_s"])
+    # the Python timings run update after update, as the C bench's warm
+    # figures do (the output still in cache): compare with those
+    c = max(c_before, c_bench_update(bench), key=lambda r: r["warm_strands_per_s"])
     for name, times in measured:
         med = statistics.median(times)
         rec = {
@@ -114,9 +117,9 @@ def main():
             "median_ms": round(1e3 * med, 3),
             "min_ms": round(1e3 * min(times), 3),
             "strands_per_s": round(strands / med),
-            "c_strands_per_s": c["strands_per_s"],
-            "c_median_ms": c["median_ms"],
-            "ratio_to_c": round(strands / med / c["strands_per_s"], 3),
+            "c_strands_per_s": c["warm_strands_per_s"],
+            "c_median_ms": c["warm_median_ms"],
+            "ratio_to_c": round(strands / med / c["warm_strands_per_s"], 3),
             "paper_strands_per_s": 5000,
             "ratio_to_paper": round(strands / med / 5000),
         }

@@ -11,8 +11,9 @@
 /* ---- public struct layouts are fixed (checked again by the bindings) ---- */
 
 #define HAIR__STATIC_ASSERT(name, cond) typedef char hair__assert_##name[(cond) ? 1 : -1]
-HAIR__STATIC_ASSERT(ctx_desc_size, sizeof(hair_ctx_desc) == 32);
+HAIR__STATIC_ASSERT(ctx_desc_size, sizeof(hair_ctx_desc) == 40);
 HAIR__STATIC_ASSERT(ctx_desc_seed, offsetof(hair_ctx_desc, seed) == 24);
+HAIR__STATIC_ASSERT(ctx_desc_flags, offsetof(hair_ctx_desc, flags) == 32);
 HAIR__STATIC_ASSERT(cluster_size, sizeof(hair_cluster) == 4);
 HAIR__STATIC_ASSERT(scalp_contour_size, sizeof(hair_scalp_contour) == 4 * (4 + HAIR_CONTOUR_SAMPLES));
 HAIR__STATIC_ASSERT(gc_size, sizeof(hair_gc) == 8 + 4 * (16 * 3 + 16 + 16 * 32 + 16 * 3 + 3));
@@ -108,6 +109,8 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, control_points),
     HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, undo_bytes),
     HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, seed),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, flags),
+    HAIR__F(HAIR_STRUCT_CTX_DESC, hair_ctx_desc, reserved),
     HAIR__F(HAIR_STRUCT_GC, hair_gc, struct_size),
     HAIR__F(HAIR_STRUCT_GC, hair_gc, control_points),
     HAIR__F(HAIR_STRUCT_GC, hair_gc, points),

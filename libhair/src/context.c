@@ -43,6 +43,8 @@ static const char *resolve_desc(const hair_ctx_desc *in, hair_ctx_desc *d)
         return "desc.control_points is outside 4..16";
     if (!d->undo_bytes) d->undo_bytes = 4u << 20;
     if (d->undo_bytes > (1u << 30) && d->undo_bytes != HAIR_UNDO_DISABLED) return "desc.undo_bytes is above 1 GiB";
+    if (d->flags & ~HAIR_CTX_RUNTIME) return "desc.flags has bits that are not HAIR_CTX_*";
+    if (d->reserved) return "desc.reserved must be 0";
     return 0;
 }
 
@@ -56,6 +58,9 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     unsigned char *base = (unsigned char *)ctx;
     size_t C = d->max_clusters, S = d->max_strands, K = d->control_points;
     size_t V = d->max_segments + 1;
+    /* an engine's runtime context edits nothing with bind/update: no
+     * followers' bindings, no paste (edit.c, paste.c refuse) */
+    const size_t edits = (d->flags & HAIR_CTX_RUNTIME) ? 0 : C;
 #ifdef HAIR_DEBUG_GUARDS
 #define HAIR__GUARD(after)                                                \
     do {                                                                  \
@@ -85,9 +90,9 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(visit, uint32_t, C);
     HAIR__CARVE(frames_todo, uint32_t, C);
     HAIR__CARVE(frames_made, unsigned char, C);
-    HAIR__CARVE(bound_slots, uint32_t, C);
+    HAIR__CARVE(bound_slots, uint32_t, edits);
     HAIR__CARVE(slot_map, uint32_t, C);
-    HAIR__CARVE(bound, hair__bound, C * (K + 1));
+    HAIR__CARVE(bound, hair__bound, edits * (K + 1));
     HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);

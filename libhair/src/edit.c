@@ -213,6 +213,8 @@ hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc 
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_edit_begin")) != HAIR_OK) return r;
+    if (ctx->desc.flags & HAIR_CTX_RUNTIME)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_begin: the context was made with HAIR_CTX_RUNTIME, which holds no edit bindings");
     if ((r = hair__check_cluster(ctx, c, &slot)) != HAIR_OK) return r;
     if (!desc || desc->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: desc is NULL or not initialised");
     hair_edit_desc_init(&d);

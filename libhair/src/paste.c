@@ -96,6 +96,8 @@ hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cl
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_cluster_paste")) != HAIR_OK) return r;
+    if (ctx->desc.flags & HAIR_CTX_RUNTIME)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_cluster_paste: the context was made with HAIR_CTX_RUNTIME, which holds no paste bindings");
     if ((r = hair__check_cluster(ctx, source, &a)) != HAIR_OK) return r;
     if (!targets || !count) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: no targets");
     if (count > ctx->desc.max_clusters) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_cluster_paste: count = %u is too large", count);

@@ -29,7 +29,7 @@ from typing import Dict, FrozenSet, List, Mapping, Optional, Sequence, Tuple, Ty
 from . import _library
 
 # The ABI version of hair.h these declarations were made from.
-ABI_VERSION = 2
+ABI_VERSION = 3
 
 # ---- constants, by section ---------------------------------------------------------
 
@@ -46,6 +46,7 @@ MAX_SCALP_GRID = 32
 MAX_DEPTH = 32
 MAX_CHILDREN = 256
 UNDO_DISABLED = 0xFFFFFFFF
+CTX_RUNTIME = 1
 
 # abi
 HAIR_STRUCT_CTX_DESC = 1
@@ -183,6 +184,8 @@ class hair_ctx_desc(Structure):
         ("control_points", c_uint32),
         ("undo_bytes", c_uint32),
         ("seed", c_uint64),
+        ("flags", c_uint32),
+        ("reserved", c_uint32),
     ]
 
 
@@ -626,6 +629,7 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ("hair_ctx_desc_error", c_char_p, [POINTER(hair_ctx_desc)]),
     ("hair_ctx_init", c_int32, [POINTER(hair_ctx_desc), c_void_p, c_size_t, POINTER(c_void_p)]),
     ("hair_ctx_get_desc", None, [c_void_p, POINTER(hair_ctx_desc)]),
+    ("hair_ctx_desc_for_model", c_int32, [c_void_p, c_size_t, POINTER(hair_ctx_desc), c_char_p, c_size_t]),
     ("hair_ctx_message", c_char_p, [c_void_p]),
     ("hair_model_clear", None, [c_void_p]),
     ("hair_model_hash", c_uint64, [c_void_p]),

@@ -70,6 +70,10 @@
  *      into the context. Added hair_preview_desc (struct id 45),
  *      HAIR_PREVIEW_*, hair_preview_desc_init, hair_preview_scratch_size
  *      and hair_preview_render.
+ *   3  hair_ctx_desc grows flags (HAIR_CTX_RUNTIME: an engine's context,
+ *      without edit bindings) and reserved, 40 bytes; added
+ *      hair_ctx_desc_for_model. hair_cpt_query's gradient is the
+ *      derivative of the trilinear D (it interpolated stored gradients).
  */
 #ifndef HAIR_HAIR_H
 #define HAIR_HAIR_H
@@ -100,7 +104,7 @@ extern "C" {
 #define HAIR_VERSION_MINOR 1
 #define HAIR_VERSION_PATCH 0
 #define HAIR_VERSION ((HAIR_VERSION_MAJOR << 16) | (HAIR_VERSION_MINOR << 8) | HAIR_VERSION_PATCH)
-#define HAIR_ABI_VERSION 2
+#define HAIR_ABI_VERSION 3
 
 /* Fixed sizes of the model (paper §4.1: N = 32 contour samples). */
 #define HAIR_CONTOUR_SAMPLES 32
@@ -155,9 +159,18 @@ typedef struct hair_ctx_desc {
     uint32_t undo_bytes;     /* undo journal; default 4 MiB, HAIR_UNDO_DISABLED
                                 for none, else <= 1 GiB */
     uint64_t seed;           /* seed of the context's random generator; default 1 */
+    uint32_t flags;          /* HAIR_CTX_*; default 0 */
+    uint32_t reserved;       /* 0 */
 } hair_ctx_desc;
 
 #define HAIR_UNDO_DISABLED 0xFFFFFFFFu
+/* hair_ctx_desc.flags: a context for an engine's runtime, which loads
+ * models and regenerates their strands (also after hair_cluster_set_gc)
+ * but never edits with bind/update: it holds no memory for an edit's
+ * followers or for pasting (hair_edit_begin and hair_cluster_paste fail
+ * with HAIR_E_STATE, and so do the gallery's styles but the default).
+ * hair_ctx_desc_for_model sizes such a context to a model file. */
+#define HAIR_CTX_RUNTIME 1u
 
 /* Zeroes *desc and sets desc->struct_size. */
 HAIR_API void hair_ctx_desc_init(hair_ctx_desc *desc);
@@ -182,6 +195,16 @@ HAIR_API hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t 
 
 /* The resolved configuration (defaults filled in). */
 HAIR_API void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out);
+
+/* The smallest context that loads the model file in buf (a .hairmodel,
+ * see hair_model_load) and makes its strands, for an engine: the file's
+ * control points, max_clusters, strands and segments exactly, no undo
+ * journal, HAIR_CTX_RUNTIME, the file's seed. hair_ctx_size(out) is then
+ * the bytes to give hair_ctx_init. The file is validated as
+ * hair_model_probe does, its first fault in message (message_cap bytes,
+ * may be NULL). Errors: HAIR_E_ARGUMENT (buf or out NULL), HAIR_E_FORMAT
+ * (not a valid model file). */
+HAIR_API hair_result hair_ctx_desc_for_model(const void *buf, size_t len, hair_ctx_desc *out, char *message, size_t message_cap);
 
 /* The message of the last failed call that changed ctx ("" when none).
  * Valid until the next such call. */
