@@ -54,6 +54,9 @@ API_SEQ_SRC := tests/fuzz/api_sequence.c
 
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
+# clang: the library built by a second compiler must make the same strands
+# (tests/check-compilers.sh); make fuzz uses it too
+DEB_PACKAGES += clang
 # the demo (make demo/run/test): GLFW, Dear ImGui with its backends, libepoxy, Xvfb and Mesa for headless runs
 DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
 # the demo's 3D mice and pen tablets (HIDAPI=0 builds without)
@@ -321,7 +324,7 @@ $(BUILD)/fuzz-slice/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/slice_main.c tests/fu
 
 DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/device-tests $(BUILD)/asan/device-tests \
                  $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ))
-RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" sh tests/run-all.sh
+RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" LIB_FLAGS="$(OPT) $(LIB_FP)" sh tests/run-all.sh
 
 check: $(CORE_PROGRAMS)
 	@$(RUN_TESTS) library tools bindings

@@ -3,6 +3,7 @@
 # prints the total as the closing line "N passed, N failed, N skipped". Each
 # suite prints its own closing line. Groups:
 #   library   header, symbol, table and layer checks, the example, TSan,
+#             the strands' bits across compilers, the bench as a tool,
 #             the C tests, the C tests under ASan+UBSan
 #   tools     the hair tool's file commands, on hair made by others too,
 #             and its unit tests
@@ -121,6 +122,8 @@ for group in "$@"; do
         check "libhair/src follows the layers of docs/architecture.md" sh tests/check-layers.sh "$BUILD"
         check "example program runs" "$BUILD/example-basic"
         check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
+        check "strands are the same bits with gcc, clang and scalar vector lanes" sh tests/check-compilers.sh "$BUILD" "$CC"
+        check "hair-bench: cases, JSON lines with same-run references, errors" sh tests/check-bench.sh "$BUILD" "$PYTHON"
         echo "== C tests"
         suite "C tests" "$BUILD/hair-tests"
         echo "== C tests under ASan+UBSan"
