@@ -62,7 +62,7 @@ DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dr
 # the demo's 3D mice and pen tablets (HIDAPI=0 builds without)
 DEB_PACKAGES += libhidapi-dev
 
-.PHONY: all lib tools demo run install uninstall check test test-core test-demo bench bench-python bench-demo \
+.PHONY: all lib tools demo examples run install uninstall check test test-core test-demo bench bench-plot bench-python bench-demo \
         fuzz tables render-references deps pydeps help clean FORCE
 
 all: lib
@@ -73,6 +73,7 @@ help:
 	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
 	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim;"
 	@echo "                  HIDAPI=0 builds it without hidapi: no 3D mice or pen tablets but replayed ones)"
+	@echo "  make examples   build $(BUILD)/example-basic and $(BUILD)/hair-engine, the engine example (examples/engine)"
 	@echo "  make run        build and open the sculpting demo ($(BUILD)/hair-demo) on the built-in style"
 	@echo "  make check      build and test the library, the tool and the bindings; installs nothing (no apt, no pip,"
 	@echo "                  no staging install): for packagers and engines"
@@ -285,6 +286,18 @@ $(BUILD)/tsan/update-threads: tests/tsan/update_threads.c $(LIB_SRC) $(LIB_HDR)
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 	$(CC) $(BASE_CFLAGS) -O2 $(LDFLAGS) -o $@ $< $(BUILD)/libhair.a
 
+# The engine example (examples/engine/README.md): a runtime context, a job
+# system, level of detail, strands streamed into an OpenGL 3.3 core vertex
+# buffer (GLFW + libepoxy, as the demo).
+ENGINE_SRC := $(wildcard examples/engine/*.c) $(COMMON_IMAGE) $(COMMON_TIMING)
+ENGINE_HDR := $(wildcard examples/engine/*.h) $(COMMON_HDR)
+
+$(BUILD)/hair-engine: $(ENGINE_SRC) $(ENGINE_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(shell pkg-config --cflags glfw3 epoxy) $(LDFLAGS) -o $@ $(ENGINE_SRC) $(BUILD)/libhair.a \
+	  $(shell pkg-config --libs glfw3 epoxy) -lGL $(IMAGE_LIBS) -pthread
+
+examples: deps $(BUILD)/example-basic $(BUILD)/hair-engine
+
 $(BUILD)/tools-tests: tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_HDR)
 	$(CC) $(APP_CFLAGS) -O1 -g -Wno-missing-prototypes $(LDFLAGS) -o $@ tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(IMAGE_LIBS)
 
@@ -323,7 +336,7 @@ $(BUILD)/fuzz-slice/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/slice_main.c tests/fu
 	$(CC) $(DEVICE_CFLAGS) -O1 $(SAN_FLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/slice_main.c $(DEVICES_SRC) -lm
 
 DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/device-tests $(BUILD)/asan/device-tests \
-                 $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ))
+                 $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ)) $(BUILD)/hair-engine $(BUILD)/hair
 RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" LIB_FLAGS="$(OPT) $(LIB_FP)" sh tests/run-all.sh
 
 check: $(CORE_PROGRAMS)

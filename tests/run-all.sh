@@ -10,7 +10,7 @@
 #   bindings  pytest on bindings/python
 #   install   make install into a staging directory, then pkg-config
 #   demo      the sculpting demo under Xvfb, its device layer's tests and
-#             fuzz slices
+#             fuzz slices, the engine example headless and under Xvfb
 # `make check` runs library, tools and bindings; `make test-core` adds
 # install; `make test-demo` runs demo; `make test` runs them all.
 # A test whose inputs are absent (../shared/data, Xvfb, pytest) is skipped,
@@ -156,6 +156,8 @@ for group in "$@"; do
     demo)
         echo "== demo (Xvfb, software GL)"
         suite "demo" sh tests/demo/run-demo-test.sh "$BUILD"
+        echo "== engine example (headless, and Xvfb)"
+        suite "engine example" sh tests/demo/run-engine-test.sh "$BUILD" "$PYTHON"
         # the demo's device layer (demo/devices): fixtures replayed,
         # malformed reports, settings; a bounded slice of each device fuzz target
         echo "== device tests"
