@@ -54,6 +54,8 @@ API_SEQ_SRC := tests/fuzz/api_sequence.c
 
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
+# python3-venv: make bench-plot's virtual environment (matplotlib)
+DEB_PACKAGES += python3-venv
 # clang: the library built by a second compiler must make the same strands
 # (tests/check-compilers.sh); make fuzz uses it too
 DEB_PACKAGES += clang
@@ -81,7 +83,8 @@ help:
 	@echo "  make test-demo  the sculpting demo's tests under Xvfb, and its device layer's tests and fuzz slices"
 	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates under TSan"
 	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
-	@echo "  make bench      build $(BUILD)/hair-bench, $(BUILD)/hair-bench-cpt and $(BUILD)/hair-bench-devices and run them (one JSON object per line)"
+	@echo "  make bench      build $(BUILD)/hair-bench, $(BUILD)/hair-bench-cpt and $(BUILD)/hair-bench-devices and run them (hair-bench --list: the cases)"
+	@echo "  make bench-plot hair-bench --sweep (strands 1k-200k, segments 8-128, threads 1..cores) plotted into docs/images (matplotlib in a venv)"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
 	@echo "  make fuzz       build each tests/fuzz/fuzz_*.c with libFuzzer (installs clang) and run it FUZZ_SECONDS=$(FUZZ_SECONDS)"
@@ -378,6 +381,20 @@ bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-devices
 	$(BUILD)/hair-bench
 	$(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench-devices
+
+# The update swept over strands, segments and threads, plotted with
+# matplotlib from a virtual environment made here (python3-venv), into
+# docs/images (the README shows them). SWEEP_RUNS runs a point.
+SWEEP_RUNS ?= 7
+BENCH_VENV := $(BUILD)/bench-venv
+$(BENCH_VENV)/ready:
+	$(PYTHON) -m venv $(BENCH_VENV)
+	$(BENCH_VENV)/bin/python -m pip install -q --disable-pip-version-check matplotlib
+	@touch $@
+
+bench-plot: deps $(BUILD)/hair-bench $(BENCH_VENV)/ready
+	$(BUILD)/hair-bench --sweep --json --runs $(SWEEP_RUNS) > $(BUILD)/sweep.json
+	$(BENCH_VENV)/bin/python bench/plot_sweep.py $(BUILD)/sweep.json docs/images
 
 bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench

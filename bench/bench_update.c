@@ -31,8 +31,8 @@ hair_ctx *bench_model(const bench_load *load, void **mem)
     hair_result r;
     size_t bytes;
     hair_ctx_desc_init(&d);
-    d.max_strands = load->strands > 20000 ? load->strands : 20000;
-    d.max_segments = load->segments > 64 ? load->segments : 64;
+    d.max_strands = load->strands;
+    d.max_segments = load->segments;
     bytes = hair_ctx_size(&d);
     *mem = malloc(bytes);
     if (!*mem || hair_ctx_init(&d, *mem, bytes, &ctx) != HAIR_OK) {
