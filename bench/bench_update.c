@@ -249,22 +249,8 @@ static int update_at(const char *sweep, const bench_load *load, int threads, int
 
 int bench_update_case(const bench_load *load, int threads, int runs)
 {
-    void *mem;
-    hair_ctx *ctx = bench_model(load, &mem);
-    ref_model ref;
-    update_figures f;
-    int rc = 1;
-    if (!ctx) return 1;
-    if (ref_model_load(&ref, ctx) == 0) {
-        rc = measure(ctx, &ref, 1, runs, &f);
-        if (!rc) print_update("update", NULL, ctx, load, 1, runs, &f);
-        if (!rc && threads > 1) {
-            rc = measure(ctx, &ref, threads, runs, &f);
-            if (!rc) print_update("update", NULL, ctx, load, threads, runs, &f);
-        }
-        ref_model_free(&ref);
-    }
-    free(mem);
+    int rc = update_at(NULL, load, 1, runs);
+    if (!rc && threads > 1) rc = update_at(NULL, load, threads, runs);
     return rc;
 }
 

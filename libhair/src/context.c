@@ -4,8 +4,10 @@
  * block (docs/architecture.md, "Memory"), and hair_ctx_init, which carves
  * the pools and brings every module to its initial state: an empty tree,
  * the default scalp, the default strand settings and the weight tables of
- * strand resampling and GC tabulation (§8). It sits at the top of the
- * layers because it calls into all of them.
+ * strand resampling and GC tabulation (§8); and hair_ctx_desc_for_model,
+ * the smallest configuration for a model file (an engine's runtime
+ * context). It sits at the top of the layers because it calls into all of
+ * them.
  */
 #include "context.h"
 #include "gc.h"
@@ -232,5 +234,25 @@ hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, ha
 void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out)
 {
     if (ctx && out) *out = ctx->desc;
+}
+
+/* The smallest context for a model file (an engine's runtime context):
+ * what hair_model_probe says the file needs. */
+hair_result hair_ctx_desc_for_model(const void *buf, size_t len, hair_ctx_desc *out, char *message, size_t message_cap)
+{
+    hair_model_file_info info;
+    hair_result r;
+    if (!out) return HAIR_E_ARGUMENT;
+    hair_ctx_desc_init(out);
+    hair_model_file_info_init(&info);
+    if ((r = hair_model_probe(buf, len, &info, message, message_cap)) != HAIR_OK) return r;
+    out->max_clusters = info.min_max_clusters ? info.min_max_clusters : 1;
+    out->max_strands = info.strands ? info.strands : 1;
+    out->max_segments = info.segments ? info.segments : 1;
+    out->control_points = info.control_points;
+    out->undo_bytes = HAIR_UNDO_DISABLED;
+    out->seed = info.seed ? info.seed : 1;
+    out->flags = HAIR_CTX_RUNTIME;
+    return HAIR_OK;
 }
 

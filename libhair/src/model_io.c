@@ -575,24 +575,6 @@ hair_result hair_model_probe(const void *buf, size_t len, hair_model_file_info *
     return r;
 }
 
-hair_result hair_ctx_desc_for_model(const void *buf, size_t len, hair_ctx_desc *out, char *message, size_t message_cap)
-{
-    hair_model_file_info info;
-    hair_result r;
-    if (!out) return HAIR_E_ARGUMENT;
-    hair_ctx_desc_init(out);
-    hair_model_file_info_init(&info);
-    if ((r = hair_model_probe(buf, len, &info, message, message_cap)) != HAIR_OK) return r;
-    out->max_clusters = info.min_max_clusters ? info.min_max_clusters : 1;
-    out->max_strands = info.strands ? info.strands : 1;
-    out->max_segments = info.segments ? info.segments : 1;
-    out->control_points = info.control_points;
-    out->undo_bytes = HAIR_UNDO_DISABLED;
-    out->seed = info.seed ? info.seed : 1;
-    out->flags = HAIR_CTX_RUNTIME;
-    return HAIR_OK;
-}
-
 /* Rebuilds the model from a validated file. */
 static void apply(hair_ctx *ctx, const mf_parse *m)
 {

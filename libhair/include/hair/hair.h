@@ -596,7 +596,7 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *   hair_update_range     any threads, disjoint ranges of [0, strand_count):
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
- *                         under 8 KiB) and regenerates its strands in the
+ *                         under 10 KiB) and regenerates its strands in the
  *                         range. It also remakes the reference frames of
  *                         the clusters an edit step moved (a leaf's in the
  *                         range holding its first strand, the others' spread
