@@ -23,9 +23,10 @@ static void normalize(float v[3])
 {
     float len = sqrtf(dot(v, v));
     if (len > 0) {
-        v[0] /= len;
-        v[1] /= len;
-        v[2] /= len;
+        const float inv = 1 / len;
+        v[0] *= inv;
+        v[1] *= inv;
+        v[2] *= inv;
     }
 }
 

@@ -23,9 +23,9 @@
  * with HAIR_COLLIDE_STRANDS every generated vertex but the root is pushed
  * out of the head by eq. 6 (§5.4) in the same range that made it.
  *
- * The inner loops work on 4-float vectors (x, y, z, pad) that compilers map
- * to SIMD registers without reassociating any sum, so results stay
- * bit-identical whatever the vector width.
+ * The inner loops work on 4-float vectors (x, y, z, 0) of v4.h, one SIMD
+ * instruction an operation, no sum reassociated, so results stay
+ * bit-identical whatever the compiler or the vector width.
  */
 #include "strand.h"
 #include "geom.h"
