@@ -38,28 +38,10 @@ static void must(hair_ctx *ctx, hair_result r, const char *what)
     }
 }
 
-/* ---- the update on a pool of threads, as an engine's job system runs it ---- */
-
-typedef struct range_job {
-    hair_ctx *ctx;
-    uint32_t count;
-} range_job;
-
-static void range_share(void *user, int index, int threads)
-{
-    range_job *j = (range_job *)user;
-    uint32_t first, end;
-    bench_share(j->count, index, threads, &first, &end);
-    if (hair_update_range(j->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_range failed\n");
-}
-
+/* The update on a pool of threads, as an engine's job system runs it. */
 static void update_on(hair_ctx *ctx, bench_pool *p)
 {
-    range_job j;
-    j.ctx = ctx;
-    must(ctx, hair_update_prepare(ctx, &j.count), "hair_update_prepare");
-    bench_pool_run(p, range_share, &j);
-    must(ctx, hair_update_finish(ctx), "hair_update_finish");
+    if (bench_update_on(ctx, p) != HAIR_OK) exit(1);
 }
 
 /* ---- update_one_leaf: the incremental update after editing one leaf ---- */

@@ -54,20 +54,41 @@ hair_ctx *bench_model(const bench_load *load, void **mem)
 
 /* ---- the three things timed ---- */
 
-typedef struct update_job {
+typedef struct range_job {
     hair_ctx *ctx;
     uint32_t count;
+    hair_result result;
+} range_job;
+
+static void range_share(void *user, int index, int threads)
+{
+    range_job *j = (range_job *)user;
+    uint32_t first, end;
+    bench_share(j->count, index, threads, &first, &end);
+    if (hair_update_range(j->ctx, first, end - first) != HAIR_OK) j->result = HAIR_E_STATE;
+}
+
+hair_result bench_update_on(hair_ctx *ctx, bench_pool *p)
+{
+    range_job j;
+    hair_result r;
+    j.ctx = ctx;
+    j.result = HAIR_OK;
+    if ((r = hair_update_prepare(ctx, &j.count)) != HAIR_OK) {
+        fprintf(stderr, "hair-bench: hair_update_prepare: %s\n", hair_ctx_message(ctx));
+        return r;
+    }
+    bench_pool_run(p, range_share, &j);
+    if (j.result != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_range failed\n");
+    if ((r = hair_update_finish(ctx)) != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_finish: %s\n", hair_ctx_message(ctx));
+    return j.result != HAIR_OK ? j.result : r;
+}
+
+typedef struct update_job {
+    hair_ctx *ctx;
     const ref_model *ref;
     float *ref_out;
 } update_job;
-
-static void library_share(void *user, int index, int threads)
-{
-    update_job *u = (update_job *)user;
-    uint32_t first, end;
-    bench_share(u->count, index, threads, &first, &end);
-    if (hair_update_range(u->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_range failed\n");
-}
 
 static void reference_share(void *user, int index, int threads)
 {
@@ -83,9 +104,7 @@ static double library_seconds(update_job *u, bench_pool *p)
     double t0;
     hair_strands_invalidate(u->ctx);
     t0 = timing_now();
-    if (hair_update_prepare(u->ctx, &u->count) != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_prepare failed\n");
-    bench_pool_run(p, library_share, u);
-    hair_update_finish(u->ctx);
+    bench_update_on(u->ctx, p);
     return timing_now() - t0;
 }
 

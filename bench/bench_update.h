@@ -8,6 +8,8 @@
 
 #include <hair/hair.h>
 
+#include "bench_util.h"
+
 typedef struct bench_load {
     uint32_t strands, segments;
     int32_t style;
@@ -16,6 +18,11 @@ typedef struct bench_load {
 /* A context holding the example model at load, updated; NULL on failure
  * (the message on stderr). mem receives the block to free. */
 hair_ctx *bench_model(const bench_load *load, void **mem);
+
+/* hair_update_prepare, hair_update_range on p's threads (each its share of
+ * the strands), hair_update_finish, as an engine's job system runs them;
+ * a failure is reported on stderr and returned. */
+hair_result bench_update_on(hair_ctx *ctx, bench_pool *p);
 
 /* The update at load on 1 thread and on `threads` (when above 1): one
  * record each. Returns 0, or 1 on failure. */
