@@ -43,8 +43,8 @@ LIB_OBJ  := $(patsubst libhair/src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 LIB_HDR  := libhair/include/hair/hair.h libhair/src/trig_tables.inc $(wildcard libhair/src/*.h)
 
 # common/: files the tool, the demo and the benches share (atomic writes,
-# PNG and EXR images, timing)
-COMMON_FILES  := common/atomic_file.c
+# the fit-error colours, PNG and EXR images, timing)
+COMMON_FILES  := common/atomic_file.c common/error_ramp.c
 COMMON_IMAGE  := common/image_png.c common/image_exr.c
 COMMON_TIMING := common/timing.c
 COMMON_HDR    := $(wildcard common/*.h)
@@ -83,7 +83,8 @@ help:
 	@echo "  make test-demo  the sculpting demo's tests under Xvfb, and its device layer's tests and fuzz slices"
 	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates under TSan"
 	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
-	@echo "  make bench      build $(BUILD)/hair-bench, $(BUILD)/hair-bench-cpt and $(BUILD)/hair-bench-devices and run them (hair-bench --list: the cases)"
+	@echo "  make bench      build $(BUILD)/hair-bench, hair-bench-brush, hair-bench-cpt, hair-bench-fit and hair-bench-devices and run them"
+	@echo "                  (one JSON object per line; hair-bench --list: the update bench's cases)"
 	@echo "  make bench-plot hair-bench --sweep (strands 1k-200k, segments 8-128, threads 1..cores) plotted into docs/images (matplotlib in a venv)"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo at the paper's setting under Xvfb (JSON lines; BENCH_STRANDS=40000 for 1.2 M segments)"
@@ -317,7 +318,7 @@ render-references: $(BUILD)/gen-render-references
 	$(BUILD)/gen-render-references tests/data/render
 
 CORE_PROGRAMS := lib $(BUILD)/hair-tests $(BUILD)/asan/hair-tests $(BUILD)/tsan/update-threads $(BUILD)/example-basic \
-                 $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair $(BUILD)/tools-tests
+                 $(BUILD)/hair-bench $(BUILD)/hair-bench-brush $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair $(BUILD)/tools-tests
 # The demo's device layer (demo/devices): its tests (tests/devices, the
 # fixtures in tests/data/devices), plain and under ASan+UBSan, and a bounded
 # slice of each device fuzz target (its seeds and 20,000 fixed mutations,
@@ -356,7 +357,7 @@ test: deps pydeps $(CORE_PROGRAMS) $(DEMO_PROGRAMS)
 
 # ---- bench ----------------------------------------------------------------
 
-BENCH_SRC := bench/bench.c bench/bench_update.c bench/bench_util.c
+BENCH_COMMON := bench/bench_update.c bench/bench_util.c
 BENCH_HDR := $(wildcard bench/*.h)
 
 # The scalar reference update is compiled as the library is (its
@@ -366,20 +367,33 @@ $(BUILD)/bench/reference_update.o: bench/reference_update.c bench/reference_upda
 	@mkdir -p $(dir $@)
 	$(CC) $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -c $< -o $@
 
-$(BUILD)/hair-bench: $(BENCH_SRC) $(BENCH_HDR) $(BUILD)/bench/reference_update.o $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ $(BENCH_SRC) $(COMMON_TIMING) $(BUILD)/bench/reference_update.o $(BUILD)/libhair.a -lpthread -lm
+BENCH_DEPS := $(BENCH_COMMON) $(BENCH_HDR) $(BUILD)/bench/reference_update.o $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+BENCH_LINK := $(BENCH_COMMON) $(COMMON_TIMING) $(BUILD)/bench/reference_update.o $(BUILD)/libhair.a -lpthread -lm
+
+$(BUILD)/hair-bench: bench/bench.c $(BENCH_DEPS)
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench.c $(BENCH_LINK)
+
+# brush strokes and frizz, each sample's update beside the full update
+$(BUILD)/hair-bench-brush: bench/bench_brush.c $(BENCH_DEPS)
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_brush.c $(BENCH_LINK)
 
 # CPT build, lookup and avoidance figures (paper §5.4)
 $(BUILD)/hair-bench-cpt: bench/bench_cpt.c bench/bench_util.c bench/bench_util.h $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
 	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c bench/bench_util.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
 
+# fitting hair trees to the shared hair files (hair_fit, §8): time and error per file
+$(BUILD)/hair-bench-fit: bench/bench_fit.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_fit.c $(COMMON_TIMING) $(BUILD)/libhair.a
+
 # the demo's report parsing rates, and what looking for devices costs
 $(BUILD)/hair-bench-devices: bench/bench_devices.c $(DEVICES_SRC) $(DEVICES_HDR) $(BUILD)/demo/options
 	$(CC) $(DEVICE_CFLAGS) $(HIDAPI_CFLAGS) $(LDFLAGS) -o $@ bench/bench_devices.c $(DEVICES_SRC) $(HIDAPI_LIBS) -lm
 
-bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-devices
+bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-brush $(BUILD)/hair-bench-cpt $(BUILD)/hair-bench-fit $(BUILD)/hair-bench-devices
 	$(BUILD)/hair-bench
+	$(BUILD)/hair-bench-brush
 	$(BUILD)/hair-bench-cpt
+	$(BUILD)/hair-bench-fit
 	$(BUILD)/hair-bench-devices
 
 # The update swept over strands, segments and threads, plotted with

@@ -30,18 +30,10 @@ typedef struct bench_opts {
     int style_given; /* --style: build_example in that style only */
 } bench_opts;
 
-static void must(hair_ctx *ctx, hair_result r, const char *what)
-{
-    if (r != HAIR_OK) {
-        fprintf(stderr, "hair-bench: %s: %s: %s\n", what, hair_result_str(r), hair_ctx_message(ctx));
-        exit(1);
-    }
-}
-
 /* The update on a pool of threads, as an engine's job system runs it. */
 static void update_on(hair_ctx *ctx, bench_pool *p)
 {
-    if (bench_update_on(ctx, p) != HAIR_OK) exit(1);
+    if (bench_update_on(ctx, p, NULL) != HAIR_OK) exit(1);
 }
 
 /* ---- update_one_leaf: the incremental update after editing one leaf ---- */
@@ -54,14 +46,14 @@ static void case_one_leaf(hair_ctx *ctx, const bench_opts *o)
     bench_record r;
     double t[MAX_RUNS];
     int i;
-    must(ctx, hair_strand_get_info(ctx, 0, &info), "hair_strand_get_info");
-    must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "hair_cluster_get_gc");
+    bench_must(ctx, hair_strand_get_info(ctx, 0, &info), "hair_strand_get_info");
+    bench_must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "hair_cluster_get_gc");
     for (i = 0; i < o->runs; i++) {
         double t0;
         g.points[g.control_points - 1][0] += (i & 1) ? 0.5f : -0.5f;
         t0 = timing_now();
-        must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "hair_cluster_set_gc");
-        must(ctx, hair_update(ctx), "hair_update");
+        bench_must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "hair_cluster_set_gc");
+        bench_must(ctx, hair_update(ctx), "hair_update");
         t[i] = timing_now() - t0;
     }
     hair_cluster_get_info(ctx, info.owner, &ci);
@@ -89,13 +81,13 @@ static void case_owners(hair_ctx *ctx, const bench_opts *o)
          * regenerates, which is what a subdivision costs */
         sd.tip_variation = (i & 1) ? 0.2f : 0.21f;
         t0 = timing_now();
-        must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
-        must(ctx, hair_update(ctx), "hair_update");
+        bench_must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
+        bench_must(ctx, hair_update(ctx), "hair_update");
         t[i] = timing_now() - t0;
     }
     sd.tip_variation = 0.2f;
-    must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
-    must(ctx, hair_update(ctx), "hair_update");
+    bench_must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
+    bench_must(ctx, hair_update(ctx), "hair_update");
     hair_model_get_stats(ctx, &st);
     bench_record_start(&r, "assign_owners_and_update");
     bench_int(&r, "strands", st.strands);
@@ -125,8 +117,8 @@ static void case_build(hair_ctx *ctx, const bench_opts *o)
         ex.style = style;
         for (i = 0; i < runs; i++) {
             const double t0 = timing_now();
-            must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
-            must(ctx, hair_update(ctx), "hair_update");
+            bench_must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
+            bench_must(ctx, hair_update(ctx), "hair_update");
             t[i] = timing_now() - t0;
         }
         hair_model_get_stats(ctx, &st);
@@ -141,8 +133,8 @@ static void case_build(hair_ctx *ctx, const bench_opts *o)
         bench_print(&r);
     }
     ex.style = o->load.style;
-    must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
-    must(ctx, hair_update(ctx), "hair_update");
+    bench_must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
+    bench_must(ctx, hair_update(ctx), "hair_update");
 }
 
 /* ---- edit_step: drag steps (bind/update of the followers, then the dirty strands) ---- */
@@ -184,19 +176,19 @@ static void edit_steps(hair_ctx *ctx, hair_cluster c, const char *what, bench_po
          * the same cluster reuses the binding and costs nothing here */
         hair_undo_clear(ctx);
         t0 = timing_now();
-        must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
+        bench_must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
         begin_t[i] = timing_now() - t0;
-        must(ctx, hair_edit_cancel(ctx), "hair_edit_cancel");
+        bench_must(ctx, hair_edit_cancel(ctx), "hair_edit_cancel");
     }
-    must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
+    bench_must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
     for (i = 0; i < runs; i++) {
         t0 = timing_now();
-        must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "hair_edit_move");
+        bench_must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "hair_edit_move");
         t_apply[i] = timing_now() - t0;
         update_on(ctx, p);
         t[i] = timing_now() - t0;
     }
-    must(ctx, hair_edit_end(ctx), "hair_edit_end");
+    bench_must(ctx, hair_edit_end(ctx), "hair_edit_end");
     hair_undo_get_state(ctx, &us);
     bench_record_start(&r, "edit_step");
     bench_str(&r, "edit", what);
@@ -210,8 +202,8 @@ static void edit_steps(hair_ctx *ctx, hair_cluster c, const char *what, bench_po
     bench_num(&r, "target_ms", 2, 0);
     bench_int(&r, "undo_record_bytes", us.bytes_used);
     bench_print(&r);
-    must(ctx, hair_undo(ctx), "hair_undo");
-    must(ctx, hair_update(ctx), "hair_update");
+    bench_must(ctx, hair_undo(ctx), "hair_undo");
+    bench_must(ctx, hair_update(ctx), "hair_update");
 }
 
 static void case_edits(hair_ctx *ctx, const bench_opts *o)
@@ -224,9 +216,9 @@ static void case_edits(hair_ctx *ctx, const bench_opts *o)
     for (t = 0; t < (o->threads > 1 ? 2 : 1); t++) {
         bench_pool *p = bench_pool_start(threads[t]);
         edit_steps(ctx, binder, "root_with_descendants", p, o->runs);
-        must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "hair_cluster_bind_temporary");
+        bench_must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "hair_cluster_bind_temporary");
         edit_steps(ctx, binder, "all_roots_through_binder", p, o->runs);
-        must(ctx, hair_cluster_release_temporary(ctx, binder), "hair_cluster_release_temporary");
+        bench_must(ctx, hair_cluster_release_temporary(ctx, binder), "hair_cluster_release_temporary");
         bench_pool_stop(p);
     }
 }
@@ -291,8 +283,8 @@ static void case_render(hair_ctx *ctx, const bench_opts *o)
     scratch = malloc(scratch_bytes);
     raster_mem = malloc(hair_raster_size(512, 512));
     if (!shadow_mem || !scratch || !raster_mem) exit(1);
-    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "hair_shadow_init");
-    must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "hair_raster_init");
+    bench_must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "hair_shadow_init");
+    bench_must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "hair_raster_init");
     /* each pass of the preview timed on its own, on one scratch (the later
      * passes read what the earlier ones left there); the shadow maps' build
      * timed apart from the per-vertex lookup by building them first: the
@@ -300,9 +292,9 @@ static void case_render(hair_ctx *ctx, const bench_opts *o)
     for (i = 0; i < o->runs; i++) {
         double t0;
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
-        must(ctx, hair_update(ctx), "hair_update");
+        bench_must(ctx, hair_update(ctx), "hair_update");
         t0 = timing_now();
-        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "hair_shadow_build");
+        bench_must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "hair_shadow_build");
         tb[i] = timing_now() - t0;
         tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
         tl[i] = tb[i] + tt[i];

@@ -68,7 +68,15 @@ static void range_share(void *user, int index, int threads)
     if (hair_update_range(j->ctx, first, end - first) != HAIR_OK) j->result = HAIR_E_STATE;
 }
 
-hair_result bench_update_on(hair_ctx *ctx, bench_pool *p)
+void bench_must(hair_ctx *ctx, hair_result r, const char *what)
+{
+    if (r != HAIR_OK) {
+        fprintf(stderr, "hair-bench: %s: %s: %s\n", what, hair_result_str(r), hair_ctx_message(ctx));
+        exit(1);
+    }
+}
+
+hair_result bench_update_on(hair_ctx *ctx, bench_pool *p, uint32_t *pending)
 {
     range_job j;
     hair_result r;
@@ -78,6 +86,7 @@ hair_result bench_update_on(hair_ctx *ctx, bench_pool *p)
         fprintf(stderr, "hair-bench: hair_update_prepare: %s\n", hair_ctx_message(ctx));
         return r;
     }
+    if (pending) *pending = hair_update_pending(ctx);
     bench_pool_run(p, range_share, &j);
     if (j.result != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_range failed\n");
     if ((r = hair_update_finish(ctx)) != HAIR_OK) fprintf(stderr, "hair-bench: hair_update_finish: %s\n", hair_ctx_message(ctx));
@@ -104,7 +113,7 @@ static double library_seconds(update_job *u, bench_pool *p)
     double t0;
     hair_strands_invalidate(u->ctx);
     t0 = timing_now();
-    bench_update_on(u->ctx, p);
+    bench_update_on(u->ctx, p, NULL);
     return timing_now() - t0;
 }
 

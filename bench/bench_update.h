@@ -19,10 +19,15 @@ typedef struct bench_load {
  * (the message on stderr). mem receives the block to free. */
 hair_ctx *bench_model(const bench_load *load, void **mem);
 
+/* Exits with the call's message (naming `what`) when r is not HAIR_OK. */
+void bench_must(hair_ctx *ctx, hair_result r, const char *what);
+
 /* hair_update_prepare, hair_update_range on p's threads (each its share of
  * the strands), hair_update_finish, as an engine's job system runs them;
- * a failure is reported on stderr and returned. */
-hair_result bench_update_on(hair_ctx *ctx, bench_pool *p);
+ * a failure is reported on stderr and returned. *pending (may be NULL)
+ * receives hair_update_pending after prepare: the strands and frames the
+ * ranges make. */
+hair_result bench_update_on(hair_ctx *ctx, bench_pool *p, uint32_t *pending);
 
 /* The update at load on 1 thread and on `threads` (when above 1): one
  * record each. Returns 0, or 1 on failure. */

@@ -81,6 +81,7 @@ static void runtime_context_refuses_edits(void)
     hair_ctx *full, *rt;
     hair_ctx_desc d;
     hair_edit_desc ed;
+    hair_brush_desc bd;
     hair_cluster root, other;
     size_t bytes;
     void *file = saved_example(&full, &bytes);
@@ -95,6 +96,10 @@ static void runtime_context_refuses_edits(void)
     CHECK(strstr(hair_ctx_message(rt), "HAIR_CTX_RUNTIME"));
     other = hair_cluster_next_sibling(rt, root);
     CHECK(hair_cluster_paste(rt, root, &other, 1) == HAIR_E_STATE);
+    CHECK(strstr(hair_ctx_message(rt), "HAIR_CTX_RUNTIME"));
+    /* a brush stroke binds followers too: the context has no room for them */
+    hair_brush_desc_init(&bd);
+    CHECK(hair_brush_begin(rt, &bd) == HAIR_E_STATE);
     CHECK(strstr(hair_ctx_message(rt), "HAIR_CTX_RUNTIME"));
     CHECK(!hair_edit_is_open(rt));
     /* and nothing else changed: no undo step either */

@@ -32,6 +32,12 @@ HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
+HAIR__STATIC_ASSERT(frizz_size, sizeof(hair_frizz) == 20);
+HAIR__STATIC_ASSERT(brush_desc_frizz, offsetof(hair_brush_desc, frizz) == 32);
+HAIR__STATIC_ASSERT(brush_desc_size, sizeof(hair_brush_desc) == 52);
+HAIR__STATIC_ASSERT(brush_sample_camera, offsetof(hair_brush_sample, camera) == 56);
+HAIR__STATIC_ASSERT(brush_sample_size, sizeof(hair_brush_sample) == (sizeof(void *) == 8 ? 64 : 60));
+HAIR__STATIC_ASSERT(brush_state_size, sizeof(hair_brush_state) == 48);
 /* io (model_io.c) */
 HAIR__STATIC_ASSERT(model_file_info_size, sizeof(hair_model_file_info) == 56);
 HAIR__STATIC_ASSERT(model_file_info_seed, offsetof(hair_model_file_info, seed) == 40);
@@ -45,6 +51,12 @@ HAIR__STATIC_ASSERT(shadow_desc_size, sizeof(hair_shadow_desc) == 32);
 HAIR__STATIC_ASSERT(camera_size, sizeof(hair_camera) == 48);
 HAIR__STATIC_ASSERT(preview_desc_shadow, offsetof(hair_preview_desc, shadow) == 56);
 HAIR__STATIC_ASSERT(preview_desc_size, sizeof(hair_preview_desc) == (sizeof(void *) == 8 ? 104 : 84));
+/* fit (fit*.c, roots.c) */
+HAIR__STATIC_ASSERT(strand_root_size, sizeof(hair_strand_root) == 24);
+HAIR__STATIC_ASSERT(fit_desc_seed, offsetof(hair_fit_desc, seed) == 40 && sizeof(hair_fit_desc) == 48);
+HAIR__STATIC_ASSERT(fit_strand_size, sizeof(hair_fit_strand) == 32);
+HAIR__STATIC_ASSERT(fit_cluster_size, sizeof(hair_fit_cluster) == 28);
+HAIR__STATIC_ASSERT(fit_report_arrays, offsetof(hair_fit_report, strand_reports) == 104);
 /* mesh, cpt, scalp fitting */
 HAIR__STATIC_ASSERT(mesh_load_desc_size, sizeof(hair_mesh_load_desc) == 64);
 HAIR__STATIC_ASSERT(mesh_info_positions, offsetof(hair_mesh_info, positions) == 56);
@@ -74,6 +86,10 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CURL_DESC: return (uint32_t)sizeof(hair_curl_desc);
     case HAIR_STRUCT_UNDO_STATE: return (uint32_t)sizeof(hair_undo_state);
     case HAIR_STRUCT_PICK: return (uint32_t)sizeof(hair_pick);
+    case HAIR_STRUCT_FRIZZ: return (uint32_t)sizeof(hair_frizz);
+    case HAIR_STRUCT_BRUSH_DESC: return (uint32_t)sizeof(hair_brush_desc);
+    case HAIR_STRUCT_BRUSH_SAMPLE: return (uint32_t)sizeof(hair_brush_sample);
+    case HAIR_STRUCT_BRUSH_STATE: return (uint32_t)sizeof(hair_brush_state);
     case HAIR_STRUCT_MODEL_FILE_INFO: return (uint32_t)sizeof(hair_model_file_info);
     case HAIR_STRUCT_EXPORT_DESC: return (uint32_t)sizeof(hair_export_desc);
     case HAIR_STRUCT_IMPORT_DESC: return (uint32_t)sizeof(hair_import_desc);
@@ -90,6 +106,11 @@ uint32_t hair_abi_struct_size(int32_t id)
     case HAIR_STRUCT_CPT_STATS: return (uint32_t)sizeof(hair_cpt_stats);
     case HAIR_STRUCT_SCALP_FIT_DESC: return (uint32_t)sizeof(hair_scalp_fit_desc);
     case HAIR_STRUCT_PREVIEW_DESC: return (uint32_t)sizeof(hair_preview_desc);
+    case HAIR_STRUCT_STRAND_ROOT: return (uint32_t)sizeof(hair_strand_root);
+    case HAIR_STRUCT_FIT_DESC: return (uint32_t)sizeof(hair_fit_desc);
+    case HAIR_STRUCT_FIT_STRAND: return (uint32_t)sizeof(hair_fit_strand);
+    case HAIR_STRUCT_FIT_CLUSTER: return (uint32_t)sizeof(hair_fit_cluster);
+    case HAIR_STRUCT_FIT_REPORT: return (uint32_t)sizeof(hair_fit_report);
     default: return 0;
     }
 }
@@ -191,6 +212,44 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, phase),
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, ramp),
     HAIR__F(HAIR_STRUCT_CURL_DESC, hair_curl_desc, radius),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, struct_size),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, amplitude),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, frequency),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, ramp),
+    HAIR__F(HAIR_STRUCT_FRIZZ, hair_frizz, seed),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, tool),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, depth),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, strength),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, falloff),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, move_root),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, root_stiffness),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, cut_line),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.amplitude),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.frequency),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.ramp),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.seed),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, flags),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, point),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, dir),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, radius),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, pressure),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, drag),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, camera),
+    HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, viewport_height),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, struct_size),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, open),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, tool),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, hit),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, center),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, radius),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, samples),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, clusters),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, stroke_clusters),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, followers),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, struct_size),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, undo_steps),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, redo_steps),
@@ -246,6 +305,64 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_indices),
     HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, mesh_triangle_count),
     HAIR__F(HAIR_STRUCT_PREVIEW_DESC, hair_preview_desc, reserved),
+    /* fit */
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, uv),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, eta),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, r),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, theta),
+    HAIR__F(HAIR_STRUCT_STRAND_ROOT, hair_strand_root, owner),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, struct_size),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, control_points),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, segments),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, strands_per_leaf),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, roots),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, children),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, min_depth),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, scalp_grid),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, tolerance),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, max_root_distance),
+    HAIR__F(HAIR_STRUCT_FIT_DESC, hair_fit_desc, seed),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, status),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, sample),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, leaf),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, length),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, root_distance),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, mean),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, p95),
+    HAIR__F(HAIR_STRUCT_FIT_STRAND, hair_fit_strand, max),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, cluster),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, depth),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, strands),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, mean_length),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, mean),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, p95),
+    HAIR__F(HAIR_STRUCT_FIT_CLUSTER, hair_fit_cluster, max),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, struct_size),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, strands),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, fitted),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, left_out),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, clusters),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, roots),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, leaves),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max_depth),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, owner_mismatches),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, control_points),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, segments),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, tolerance),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, mean_length),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, mean),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, p95),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, mean_rel),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, p95_rel),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, max_rel),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, root_distance_mean),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, root_distance_max),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, reserved),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, strand_reports),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_cap),
+    HAIR__F(HAIR_STRUCT_FIT_REPORT, hair_fit_report, cluster_reports_written),
     /* mesh, cpt, scalp fitting */
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, struct_size),
     HAIR__F(HAIR_STRUCT_MESH_LOAD_DESC, hair_mesh_load_desc, orientation),

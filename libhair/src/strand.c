@@ -19,6 +19,9 @@
  * holding each one's even share of [0, owned). Each is written by one range
  * and read by none during the update; finish makes any left.
  *
+ * A leaf with a frizz (its own or an ancestor's, frizz.c) has it added to
+ * each strand's vertices right after the strand is made.
+ *
  * hair_collision_set attaches a head's closest point transform (cpt.c):
  * with HAIR_COLLIDE_STRANDS every generated vertex but the root is pushed
  * out of the head by eq. 6 (§5.4) in the same range that made it.
@@ -28,6 +31,7 @@
  * bit-identical whatever the compiler or the vector width.
  */
 #include "strand.h"
+#include "frizz.h"
 #include "geom.h"
 #include "gc.h"
 #include "journal.h"
@@ -166,6 +170,9 @@ hair_result hair_strands_configure(hair_ctx *ctx, const hair_strand_desc *desc)
     d.struct_size = (uint32_t)sizeof d;
     if (d.count > ctx->desc.max_strands)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY, "hair_strands_configure: count = %u exceeds max_strands = %u", d.count, ctx->desc.max_strands);
+    if (ctx->root_count && d.count > ctx->root_count)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: count = %u, but the model's strands have %u explicit roots (hair_strands_set_roots)",
+                          d.count, ctx->root_count);
     if (d.segments < 1 || d.segments > ctx->desc.max_segments)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_strands_configure: segments = %u must be in 1..%u", d.segments, ctx->desc.max_segments);
     if (!hair__finite(d.tip_variation) || d.tip_variation < 0 || d.tip_variation > 1)
@@ -248,6 +255,7 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
     const uint32_t vps = ctx ? ctx->strands.segments + 1 : 0;
     float tab[HAIR__TABLE_MAX_SAMPLES * HAIR__TABLE_STRIDE];
     hair__v4 P[HAIR_MAX_CONTROL_POINTS];
+    hair__frizz_table frizz_table;
     uint32_t i, end;
     /* no message: concurrent calls must not write shared state */
     if (!ctx || !ctx->update_open) return ctx ? HAIR_E_STATE : HAIR_E_ARGUMENT;
@@ -266,12 +274,16 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
             /* the range holding the leaf's first strand brings its stale
              * frames up to date (one writer, no one else reads them) */
             float *frames_out = i == nd->first_strand ? ctx->frames + (size_t)owner * hair__frame_count(ctx->K) * HAIR__FRAME_FLOATS : NULL;
+            const hair__frizz *frizz = hair__frizz_of(ctx, owner);
+            if (frizz && !(frizz->amplitude > 0)) frizz = NULL;
+            if (frizz) hair__frizz_prepare(frizz, vps, &frizz_table);
             hair__gc_tabulate(ctx, owner, tab, frames_out);
             if (frames_out && (nd->flags & HAIR__NODE_FRAMES_STALE)) ctx->frames_made[owner] = 1;
             for (; i < run_end; i++) {
                 float *out = ctx->positions + (size_t)i * vps * 3;
                 strand_control_points(ctx, i, tab, P);
                 strand_resample(ctx, P, out);
+                if (frizz) hair__frizz_apply(frizz, &frizz_table, ctx->out_sample[i], out);
                 /* §5.4, eq. 6 on vertices 1..S: pushed out of the head; the
                  * CPT is only read, so ranges may run at once */
                 if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);

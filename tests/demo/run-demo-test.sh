@@ -2,7 +2,9 @@
 # The demo under Xvfb (Mesa's software GL): runs tests/demo/basic.script
 # headless, then checks its screenshots with compare-shots (hair region not
 # empty, a twist changes it, undo gives the first picture back) and the
-# files it wrote; then tests/demo/devices.script, which replays recorded pen
+# files it wrote; then tests/demo/brush.script, a stroke of every brush
+# tool, each changing the picture and undone in one step bit for bit; then
+# tests/demo/devices.script, which replays recorded pen
 # and 3D-mouse streams (tests/demo/*.hid) into the demo, and checks what
 # they did to the model, each undone in one step bit for bit. Usage:
 # run-demo-test.sh BUILD_DIR. Prints "N passed, N failed, N skipped";
@@ -84,8 +86,115 @@ if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/galle
 else
     bad "gallery styles load"
 fi
+# import as editable hair: strands of another tool (here a style's own,
+# as cyHair) fitted a slice per frame; Cancel leaves the model as it was
+# (byte-identical when saved); the fitted model is then edited, undone,
+# coloured by fit error, saved and opened like any other
+cat > "$out/fit.script" <<EOF
+load builtin:curly
+strands 1200 16
+export $out/fit-input.hair
+save $out/before-fit.hairmodel
+fit-start $out/fit-input.hair 1 0 0
+expect fitting 1
+frames 2
+screenshot-ui $out/fit-progress.png
+fit-cancel
+expect fitting 0
+expect modified 0
+save $out/after-cancel.hairmodel
+fit $out/fit-input.hair 1 0 0
+expect fitting 0
+expect fitted 1200
+expect modified 1
+screenshot $out/fitted.png
+fit-view strand
+screenshot $out/fit-strand.png
+fit-view leaf
+screenshot $out/fit-leaf.png
+save $out/fitted.hairmodel
+select root 0
+move 0 -4 0
+screenshot $out/fit-moved.png
+undo
+save $out/fitted-undone.hairmodel
+open $out/fitted.hairmodel
+expect fitted 0
+export $out/fitted.tfx
+fit $out/fit-input.hair 1 0 0 1
+expect fitted 1200
+EOF
+if log=$(timeout 300 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/fit.script" 2>&1); then
+    ok "import as editable hair: fit across frames, cancel, fit, colour by error, move, undo, save, open, export"
+else
+    bad "import as editable hair session"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+if cmp -s "$out/before-fit.hairmodel" "$out/after-cancel.hairmodel"; then ok "a cancelled fit leaves the model byte-identical"; else bad "a cancelled fit leaves the model byte-identical"; fi
+if [ -s "$out/fitted.hairmodel" ] && cmp -s "$out/fitted.hairmodel" "$out/fitted-undone.hairmodel"; then
+    ok "moving a fitted root cluster and undoing it gives the fitted model back byte for byte"
+else
+    bad "move + undo on the fitted model is byte-exact"
+fi
+if [ -s "$out/fit-moved.png" ] && ! cmp -s "$out/fitted.png" "$out/fit-moved.png"; then ok "moving a fitted root cluster changes the picture"; else bad "moving a fitted root cluster changes the picture"; fi
+if [ -s "$out/fit-strand.png" ] && [ -s "$out/fit-leaf.png" ] && ! cmp -s "$out/fitted.png" "$out/fit-strand.png" &&
+   ! cmp -s "$out/fit-strand.png" "$out/fit-leaf.png"; then
+    ok "colour by fit error (per strand, per leaf) changes the picture"
+else
+    bad "colour by fit error changes the picture"
+fi
+# the fitted model has 16 control points: a fresh session (8) opens it in a
+# context made for it, saves it byte-identical, and still builds the gallery
+printf 'open %s/fitted.hairmodel\nexpect modified 0\nsave %s/reopened.hairmodel\nload builtin:default\nexpect clusters 1290\nopen %s/before-fit.hairmodel\n' \
+    "$out" "$out" "$out" > "$out/fitopen.script"
+if timeout 60 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/fitopen.script" >/dev/null 2>&1 && cmp -s "$out/fitted.hairmodel" "$out/reopened.hairmodel"; then
+    ok "a fitted model with other control points opens in a new session, saves byte-identical"
+else
+    bad "a fitted model with other control points opens in a new session"
+fi
+if [ -s "$out/fitted.tfx" ] && [ -s "$out/fit-progress.png" ]; then ok "the fitted model exports (.tfx); the progress dialog renders"; else bad "fitted export / progress screenshot"; fi
+printf 'fit %s/no-such-file.tfx\n' "$out" > "$out/fitbad.script"
+fails_with "import as editable hair of a missing file fails, naming it" "$out/fitbad.script" "cannot read $out/no-such-file.tfx"
+printf 'load builtin:curly\nexport %s/busy.hair\nfit-start %s/busy.hair 1 0 0\nselect root 0\nmove 0 1 0\n' "$out" "$out" > "$out/fitbusy.script"
+fails_with "no edit while a fit runs (its model replaces this one)" "$out/fitbusy.script" "an import as editable hair is running"
+printf 'not a strand file\n' > "$out/junk.tfx"
+printf 'load builtin:default\nfit %s/junk.tfx\n' "$out" > "$out/fitjunk.script"
+fails_with "import as editable hair of a file in no known format fails, naming it" "$out/fitjunk.script" "junk.tfx"
 printf 'load builtin:perm\n' > "$out/nostyle.script"
 fails_with "an unknown built-in style fails the run, naming the styles" "$out/nostyle.script" "no such built-in style (default, curly"
+# brushes on the hair tree: a stroke of each tool from the script, one
+# undo step each, bit for bit; a pen stroke in brush mode (tests/demo/brush.script)
+sed "s#OUT#$out#g" tests/demo/brush.script > "$out/brush.script"
+if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/brush.script" 2>&1); then
+    ok "brush session runs (comb, length, cut, puff, smooth, clump, frizz, a cut along a line, the pen in brush mode)"
+else
+    bad "brush session runs"
+    printf '%s\n' "$log" | tail -n 20 | sed 's/^/    /'
+fi
+for t in comb length cut puff clump frizz; do
+    shots "$out/brush-head.exr" "$out/brush-before.exr" "$out/brush-$t.exr" "$out/brush-before.exr" "the $t brush"
+done
+shots "$out/brush-head.exr" "$out/brush-kinked.exr" "$out/brush-smooth.exr" "$out/brush-smooth-undo.exr" "the smooth brush"
+for t in comb length cut puff clump frizz line pen; do
+    if [ -s "$out/brush-before.hairmodel" ] && cmp -s "$out/brush-before.hairmodel" "$out/brush-$t-undo.hairmodel"; then
+        ok "one undo after the $t stroke restores the model bit for bit"
+    else
+        bad "one undo after the $t stroke restores the model bit for bit"
+    fi
+done
+if [ -s "$out/brush-kinked.hairmodel" ] && cmp -s "$out/brush-kinked.hairmodel" "$out/brush-smooth-undo.hairmodel"; then
+    ok "one undo after the smooth stroke restores the model bit for bit"
+else
+    bad "one undo after the smooth stroke restores the model bit for bit"
+fi
+differ() { # NAME A B: two models that must not be the same
+    if [ -s "$out/$2" ] && [ -s "$out/$3" ] && ! cmp -s "$out/$2" "$out/$3"; then ok "$1"; else bad "$1"; fi
+}
+differ "a cut along a line drawn in the view changes the model" brush-line.hairmodel brush-before.hairmodel
+differ "the pen's stroke in brush mode changes the model" brush-pen.hairmodel brush-before.hairmodel
+differ "frizz is saved with the model" brush-frizz.hairmodel brush-before.hairmodel
+printf 'load builtin:default\nbrush perm 0 40 1 10 10 20 20 4\n' > "$out/badbrush.script"
+fails_with "an unknown brush tool fails the run, naming the tools" "$out/badbrush.script" "brush perm: no such tool (comb, length"
 # 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)
 sed "s#OUT#$out#g" tests/demo/devices.script > "$out/devices.script"
 if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/devices.script" 2>&1); then
@@ -103,9 +212,6 @@ same_model "one undo after the 3D-mouse twist restores the model bit for bit" "$
 same_model "two 3D-mouse gestures (each back to the centre) are two undo steps" "$out/dev-two-twists-undo.hairmodel"
 same_model "a stroke cut off by unplugging is one undo step" "$out/dev-unplug-undo.hairmodel"
 same_model "one undo after the stroke scaling the radius only too" "$out/dev-pen-radius-undo.hairmodel"
-differ() { # NAME A B: two edited models that must not be the same
-    if [ -s "$out/$2" ] && [ -s "$out/$3" ] && ! cmp -s "$out/$2" "$out/$3"; then ok "$1"; else bad "$1"; fi
-}
 differ "pressure scales the pen's edit strength (strength only vs no scaling)" dev-pen-strength.hairmodel dev-pen-flat.hairmodel
 differ "pressure scales the pen's edit radius (radius only vs no scaling)" dev-pen-radius.hairmodel dev-pen-flat.hairmodel
 differ "strength and radius together edit otherwise than the strength alone" dev-pen.hairmodel dev-pen-strength.hairmodel

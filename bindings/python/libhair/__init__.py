@@ -53,6 +53,8 @@ from .image import encode_png, write_png
 from .mesh import Mesh, MeshInfo
 from .render import LOD, Camera, Raster, Shadow
 from .model import STYLES, Cluster, Edit, Model, Scalp
+# brush strokes on the hair tree, frizz
+from .brush import Brush, BrushState, Frizz
 # files: model save/load, exports, imports
 from ._ffi import MODEL_FORMAT_VERSION
 from .files import (
@@ -68,10 +70,14 @@ from .files import (
     write_atomic,
 )
 from .values import GC, Frame, ModelConfig, ModelStats, Pick, ScalpContour, StrandInfo, StrandSettings, UndoState
+# fit: hair made elsewhere as an editable hair tree
+from .fit import FitReport, fit
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "fit",
+    "FitReport",
     "STYLES",
     "FormatError",
     "ReferenceStrands",
@@ -88,6 +94,9 @@ __all__ = [
     "Cluster",
     "Scalp",
     "Edit",
+    "Brush",
+    "BrushState",
+    "Frizz",
     "Pick",
     "UndoState",
     "GC",

@@ -10,10 +10,10 @@
  *    4. scalp     the scalp patch, and fitting it to a head mesh (§4.2)
  *    5. tree      clusters: generalized cylinders in a hair tree, their names
  *                 and colours (§3, §4.1, §4.4, appendix A)
- *    6. strands   root sampling, owners, the update, the strand buffer
- *                 (§4.3, §4.4, appendix B)
- *    7. edit      edits with bind/update, curl, temporary binding, copy/paste
- *                 (§5.1, §5.2, appendix C)
+ *    6. strands   root sampling (or a model's explicit roots), owners, the
+ *                 update, the strand buffer (§4.3, §4.4, appendix B)
+ *    7. edit      edits with bind/update, curl, temporary binding, copy/paste,
+ *                 frizz and brush strokes (§5.1, §5.2, appendix C)
  *    8. undo      the undo journal
  *    9. select    picking and selection (§5.3)
  *   10. mesh      head meshes in caller memory (§5.4)
@@ -22,6 +22,7 @@
  *                 software preview (§6)
  *   13. example   the built-in styles: the paper's Table 1 load and figures
  *   14. io        model files, exports, imports
+ *   15. fit       hair made elsewhere fitted into an editable hair tree (§8)
  *
  * Conventions:
  *  - libhair never allocates. Each object (context, mesh, closest point
@@ -37,8 +38,9 @@
  *    object; calls that only read a context (const) take a message buffer
  *    where they have more to say than the code.
  *  - "Busy": a call that changes the model returns HAIR_E_STATE while an
- *    update is open (hair_update_prepare .. hair_update_finish) or an edit
- *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel).
+ *    update is open (hair_update_prepare .. hair_update_finish), an edit
+ *    is open (hair_edit_begin .. hair_edit_end or hair_edit_cancel) or a
+ *    brush stroke is (hair_brush_begin .. hair_brush_end or _cancel).
  *  - Clusters are 32-bit handles: slot index + generation. Handle id 0 is
  *    never valid; a stale handle is detected (HAIR_E_HANDLE), never
  *    followed.
@@ -71,7 +73,7 @@
  *      HAIR_PREVIEW_*, hair_preview_desc_init, hair_preview_scratch_size
  *      and hair_preview_render.
  *   3  hair_ctx_desc grows flags (HAIR_CTX_RUNTIME: an engine's context,
- *      without edit bindings) and reserved, 40 bytes; added
+ *      without edit or brush bindings) and reserved, 40 bytes; added
  *      hair_ctx_desc_for_model. hair_cpt_query's gradient is the
  *      derivative of the trilinear D (it interpolated stored gradients).
  */
@@ -167,8 +169,9 @@ typedef struct hair_ctx_desc {
 /* hair_ctx_desc.flags: a context for an engine's runtime, which loads
  * models and regenerates their strands (also after hair_cluster_set_gc)
  * but never edits with bind/update: it holds no memory for an edit's
- * followers or for pasting (hair_edit_begin and hair_cluster_paste fail
- * with HAIR_E_STATE, and so do the gallery's styles but the default).
+ * followers, for pasting or for a brush stroke's followers
+ * (hair_edit_begin, hair_cluster_paste and hair_brush_begin fail with
+ * HAIR_E_STATE, and so do the gallery's styles but the default).
  * hair_ctx_desc_for_model sizes such a context to a model file. */
 #define HAIR_CTX_RUNTIME 1u
 
@@ -239,7 +242,7 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 
 /* One id per public struct, for hair_abi_struct_size and
  * hair_abi_struct_offset. Ids are permanent: a struct keeps its id for
- * ever, a new struct takes the next id after the highest (46 next), and an
+ * ever, a new struct takes the next id after the highest (55 next), and an
  * id is never reused (21..31 and 37..39 are unused and stay so). */
 #define HAIR_STRUCT_CTX_DESC 1         /* core */
 #define HAIR_STRUCT_GC 2               /* tree */
@@ -272,6 +275,15 @@ HAIR_API void hair_model_get_stats(const hair_ctx *ctx, hair_model_stats *out);
 #define HAIR_STRUCT_CPT_STATS 43       /* cpt */
 #define HAIR_STRUCT_SCALP_FIT_DESC 44  /* scalp */
 #define HAIR_STRUCT_PREVIEW_DESC 45    /* render */
+#define HAIR_STRUCT_STRAND_ROOT 46     /* fit */
+#define HAIR_STRUCT_FIT_DESC 47        /* fit */
+#define HAIR_STRUCT_FIT_STRAND 48      /* fit */
+#define HAIR_STRUCT_FIT_CLUSTER 49     /* fit */
+#define HAIR_STRUCT_FIT_REPORT 50      /* fit */
+#define HAIR_STRUCT_FRIZZ 51           /* edit */
+#define HAIR_STRUCT_BRUSH_DESC 52      /* edit */
+#define HAIR_STRUCT_BRUSH_SAMPLE 53    /* edit */
+#define HAIR_STRUCT_BRUSH_STATE 54     /* edit */
 
 /* sizeof the struct of that id as the library was compiled; 0 for an
  * unknown id. */
@@ -596,7 +608,8 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *   hair_update_range     any threads, disjoint ranges of [0, strand_count):
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
- *                         under 10 KiB) and regenerates its strands in the
+ *                         with a frizzed leaf's noise table: under 14 KiB)
+ *                         and regenerates its strands (their frizz added) in the
  *                         range. It also remakes the reference frames of
  *                         the clusters an edit step moved (a leaf's in the
  *                         range holding its first strand, the others' spread
@@ -667,6 +680,37 @@ HAIR_API hair_result hair_strand_get_info(const hair_ctx *ctx, uint32_t index, h
  * HAIR_E_ARGUMENT (ctx NULL, u or v not finite), HAIR_E_NOT_FOUND (the
  * point is bald). */
 HAIR_API hair_result hair_strands_find_owner(const hair_ctx *ctx, float u, float v, hair_cluster *owner, float *r, float *theta);
+
+/* ---- explicit strand roots (a fitted model's own, §8) ---------------- */
+
+/* A model can carry its strands' roots instead of sampling them (§4.3):
+ * strand i has root i. Ownership is FINDOWNEROFHAIRSTRAND as for sampled
+ * roots (appendix B); while a strand's owner is the leaf named in its root,
+ * it takes the root's (r, theta) in that leaf's GC instead of appendix B's
+ * (r_h, theta_h), and always the root's eta. The roots are part of the model
+ * (hashed, saved in model files) but not of the undo history, like the
+ * strand settings. */
+typedef struct hair_strand_root {
+    float uv[2];        /* scalp (u, v) in [0,1]^2 */
+    float eta;          /* tip length factor (§4.3), (0, 1] */
+    float r;            /* (r, theta) in the GC of owner, eq. 4: r in [0, 1e6], */
+    float theta;        /* theta any finite angle (kept reduced into [0, 2 pi)) */
+    hair_cluster owner; /* the leaf (r, theta) belong to; id 0: appendix B's */
+} hair_strand_root;
+
+/* uv (0.5, 0.5), eta 1, r 0, theta 0, no owner. */
+HAIR_API void hair_strand_root_init(hair_strand_root *root);
+
+/* Replaces the sampled roots with count explicit ones and sets the strand
+ * count to count (hair_strands_configure may lower it again: the first
+ * count roots); count 0 returns to sampled roots at the current count.
+ * Errors: HAIR_E_ARGUMENT naming the root and field, HAIR_E_CAPACITY
+ * (count > max_strands), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_strands_set_roots(hair_ctx *ctx, const hair_strand_root *roots, uint32_t count);
+/* The number of explicit roots, 0 for sampled ones. */
+HAIR_API uint32_t hair_strands_root_count(const hair_ctx *ctx);
+/* Copies roots first .. first+count-1 into out. Errors: HAIR_E_ARGUMENT. */
+HAIR_API hair_result hair_strands_get_roots(const hair_ctx *ctx, uint32_t first, uint32_t count, hair_strand_root *out);
 
 /* ====================================================================== */
 /* 7. edit (paper §5.1, §5.2, appendix C)                                 */
@@ -790,8 +834,9 @@ HAIR_API hair_cluster hair_cluster_temporary_binder(const hair_ctx *ctx, hair_cl
 /* Copy/paste of a sub-tree style (§5.2): each target's descendants are
  * replaced by the source's, bound to the source and re-created under the
  * target; their contours (world and scalp) are scaled by the ratio of the
- * target's to the source's contour size; the source's scale and twist are
- * duplicated onto the target. A target may not be the source or below it.
+ * target's to the source's contour size; the source's scale, twist and
+ * frizz are duplicated onto the target (and each copy gets the frizz of
+ * the cluster it copies). A target may not be the source or below it.
  * One undo step for all targets. Errors: HAIR_E_ARGUMENT (ctx NULL, no
  * targets, a target the source, above or below it, or two targets on one
  * branch), HAIR_E_HANDLE (the source or a target stale), HAIR_E_CAPACITY
@@ -799,19 +844,214 @@ HAIR_API hair_cluster hair_cluster_temporary_binder(const hair_ctx *ctx, hair_cl
  * (busy). */
 HAIR_API hair_result hair_cluster_paste(hair_ctx *ctx, hair_cluster source, const hair_cluster *targets, uint32_t count);
 
+/* ---- frizz: noise on the strands, per cluster ---------------------------- */
+
+/* Frizz (hair_cluster_set_frizz, the frizz brush): every strand below a
+ * cluster is displaced, at strand generation, by smooth value noise across
+ * it of `amplitude` cm times the ramp max(0, (t - ramp) / (1 - ramp)) along
+ * it (0 at the root, which stays on the scalp), with `frequency` waves over
+ * the strand; each strand's noise comes from the seed and its root sample
+ * (hair_strand_info.sample), so it is the same on every update and every
+ * machine and follows a strand through a reassignment. A cluster without a
+ * frizz of its own inherits its nearest ancestor's: frizz on a root cluster
+ * frizzes all its strands, one on a leaf overrides it there. */
+typedef struct hair_frizz {
+    uint32_t struct_size;
+    float amplitude; /* cm at the tip; [0, 100] */
+    float frequency; /* waves over a strand; default 6, (0, 64] */
+    float ramp;      /* t where the frizz begins, rising linearly to the tip;
+                        default 0.2, [0, 1) */
+    uint32_t seed;   /* default 1 */
+} hair_frizz;
+
+HAIR_API void hair_frizz_init(hair_frizz *f);
+
+/* Gives c a frizz of its own (amplitude 0: no frizz below c, whatever its
+ * ancestors have); NULL removes it, so that c inherits its ancestors'
+ * again. Only the leaves at and below c are regenerated by the next
+ * update. One undo step (none when nothing changes). Errors:
+ * HAIR_E_ARGUMENT (ctx NULL, f not initialised, a field out of its range),
+ * HAIR_E_HANDLE (c stale), HAIR_E_STATE (busy). */
+HAIR_API hair_result hair_cluster_set_frizz(hair_ctx *ctx, hair_cluster c, const hair_frizz *f);
+/* c's own frizz (inherited = 0) or the one its strands get (inherited = 1:
+ * its own, else its nearest ancestor's). Errors: HAIR_E_ARGUMENT (out
+ * NULL), HAIR_E_HANDLE (ctx NULL or c stale), HAIR_E_NOT_FOUND (none: out
+ * holds hair_frizz_init's values with amplitude 0). */
+HAIR_API hair_result hair_cluster_get_frizz(const hair_ctx *ctx, hair_cluster c, int32_t inherited, hair_frizz *out);
+
+/* ---- brushes: strokes over the hair tree at any depth -------------------- */
+
+/* A brush stroke (hair_brush_begin, any number of hair_brush_step, then
+ * hair_brush_end) changes the clusters of one depth of the hair tree whose
+ * skeletons pass under the brush: at depth 0 whole root clusters, at the
+ * leaves fine locks. Their descendants (and clusters temporarily bound to
+ * them) follow by bind/update as in an edit (§5.1): bound to a brushed
+ * cluster the first time the stroke touches it, placed again on it after
+ * every step. The whole stroke is one undo step; hair_brush_cancel puts the
+ * model back bit for bit. Every tool is driven by the brush's travel: a
+ * sample that moves the brush by its own radius applies `strength` once
+ * (comb moves the hair by the drag itself), so a stroke does the same at any
+ * sampling rate; a sample that does not move does nothing. Tools:
+ *   COMB    control points move along the drag, weighted by the falloff
+ *           from the brush centre and, over the first root_stiffness of
+ *           the skeleton, from the root (the root stays); then each
+ *           skeleton's segment lengths are restored from the root out, so
+ *           hair does not stretch (skeleton length kept within 1%)
+ *   LENGTH  skeletons under the brush grow (strength > 0) or shrink,
+ *           keeping their shape: 25% per radius travelled at strength 1
+ *   CUT     every cluster whose skeleton enters the brush is trimmed where
+ *           it enters, its control points fitted again on the shorter
+ *           curve (least squares, root and new tip exact) so the shape is
+ *           kept; the leaves below that still reach in are trimmed too.
+ *           With cut_line, samples are rays from one eye and each sample
+ *           cuts along the plane between its ray and the last one (a line
+ *           drawn in the view): every cluster crossing it there is trimmed
+ *           so that no strand reaches past it. Strength and pressure are
+ *           not used
+ *   PUFF    control points near the root rise along the scalp's normal,
+ *           half the radius per radius travelled at the root and falling as
+ *           (1 - t)^2 (flatten toward it with strength < 0), then lengths
+ *           restored
+ *   SMOOTH  Laplacian smoothing of control points along each skeleton
+ *           (each toward the mean of its neighbours, all the way over one
+ *           radius travelled at strength 1), then lengths restored
+ *   CLUMP   S_N and S_B scaled down toward the tip, halved at the tip per
+ *           radius travelled at strength 1, so the children and strands of
+ *           the clusters gather (spread with strength < 0)
+ *   FRIZZ   the clusters' own frizz moves toward desc.frizz (amplitude
+ *           toward 0 with strength < 0); followers are not moved
+ * Control point 0 of every cluster stays where it is on the scalp. */
+#define HAIR_BRUSH_COMB 1
+#define HAIR_BRUSH_LENGTH 2
+#define HAIR_BRUSH_CUT 3
+#define HAIR_BRUSH_PUFF 4
+#define HAIR_BRUSH_SMOOTH 5
+#define HAIR_BRUSH_CLUMP 6
+#define HAIR_BRUSH_FRIZZ 7
+#define HAIR_BRUSH_TOOL_COUNT 8 /* tools are 1 .. HAIR_BRUSH_TOOL_COUNT - 1 */
+
+/* hair_brush_desc.depth: the leaves, at whatever depth each is. */
+#define HAIR_BRUSH_LEAVES 0xFFFFFFFFu
+
+/* Falloff curves (hair_brush_desc.falloff) of x = distance / radius:
+ * weight 1 at the centre, 0 at the rim and outside. */
+#define HAIR_FALLOFF_SMOOTH 0   /* 1 - 3x^2 + 2x^3 */
+#define HAIR_FALLOFF_LINEAR 1   /* 1 - x */
+#define HAIR_FALLOFF_SPHERE 2   /* sqrt(1 - x^2) */
+#define HAIR_FALLOFF_SHARP 3    /* (1 - x)^2 */
+#define HAIR_FALLOFF_CONSTANT 4 /* 1 inside */
+#define HAIR_FALLOFF_COUNT 5
+
+/* What a stroke does. Fields appended later (symmetry) keep a desc made by
+ * hair_brush_desc_init meaning what it did. */
+typedef struct hair_brush_desc {
+    uint32_t struct_size;
+    int32_t tool;         /* HAIR_BRUSH_*; default HAIR_BRUSH_COMB */
+    uint32_t depth;       /* the clusters of this depth, and the leaves
+                             shallower than it (the tree cut at that depth);
+                             HAIR_BRUSH_LEAVES every leaf; default 0 */
+    float strength;       /* [-1, 1]; default 0.5; < 0 inverts the tool
+                             (comb, cut: not allowed) */
+    int32_t falloff;      /* HAIR_FALLOFF_*; default HAIR_FALLOFF_SMOOTH */
+    int32_t move_root;    /* 1 (comb): control point 0 moves too, sliding over
+                             the scalp; refused for now (HAIR_E_ARGUMENT):
+                             roots stay; default 0 */
+    float root_stiffness; /* comb: the weight rises from 0 at the root to 1
+                             at this t; default 0.25, [0, 1] */
+    int32_t cut_line;     /* cut: 1 cuts along the line the samples draw in
+                             the view; default 0 (the brush's sphere) */
+    hair_frizz frizz;     /* frizz: what the brush paints toward (its
+                             amplitude, frequency, ramp and seed) */
+} hair_brush_desc;
+
+HAIR_API void hair_brush_desc_init(hair_brush_desc *d);
+
+/* hair_brush_sample.flags */
+#define HAIR_BRUSH_RAY 1u /* point and dir are a ray from the eye: the brush
+                             sits where it first meets a brushed skeleton */
+
+/* One sample of a stroke: where the brush is, how big, how hard, how far it
+ * moved. */
+typedef struct hair_brush_sample {
+    uint32_t struct_size;
+    uint32_t flags;             /* HAIR_BRUSH_RAY */
+    float point[3];             /* the brush centre (cm), or the ray's origin */
+    float dir[3];               /* the ray's direction (HAIR_BRUSH_RAY; not zero) */
+    float radius;               /* cm; pixels when camera is set; default 2, (0, 1e4] */
+    float pressure;             /* scales strength; default 1, [0, 1] */
+    float drag[3];              /* cm the brush moved since the last sample (world);
+                                   |x| <= 1e4 */
+    uint32_t viewport_height;   /* pixels, with camera */
+    const struct hair_camera *camera; /* with viewport_height: radius in pixels, at the
+                                   brush centre's depth in that view (NULL: cm) */
+} hair_brush_sample;
+
+HAIR_API void hair_brush_sample_init(hair_brush_sample *s);
+
+/* Where the stroke stands. */
+typedef struct hair_brush_state {
+    uint32_t struct_size;
+    int32_t open;              /* a stroke is open */
+    int32_t tool;              /* its tool */
+    int32_t hit;               /* the last sample found skeletons of the depth under
+                                  it (for a ray: met one), or cut something */
+    float center[3];           /* where the last sample put the brush, cm */
+    float radius;              /* its radius there, cm */
+    uint32_t samples;          /* samples of the stroke */
+    uint32_t clusters;         /* clusters the last sample changed */
+    uint32_t stroke_clusters;  /* clusters the stroke has brushed */
+    uint32_t followers;        /* clusters following them */
+} hair_brush_state;
+
+/* Opens a stroke; nothing changes until a step. Errors: HAIR_E_ARGUMENT
+ * (ctx NULL, desc NULL or not initialised, a field out of its range,
+ * naming it), HAIR_E_STATE (busy: an edit, a stroke or an update open). */
+HAIR_API hair_result hair_brush_begin(hair_ctx *ctx, const hair_brush_desc *desc);
+/* One sample: the tool applied to the clusters under the brush, their
+ * followers moved. A sample finding no skeleton of the depth under it (a
+ * ray that misses one) changes nothing and succeeds (hair_brush_state.hit
+ * = 0).
+ * The strands of what changed are regenerated by the next hair_update.
+ * Errors: HAIR_E_ARGUMENT (ctx NULL, s NULL or not initialised, a field out
+ * of its range, a camera without viewport_height), HAIR_E_STATE (no stroke
+ * is open, or an update is). */
+HAIR_API hair_result hair_brush_step(hair_ctx *ctx, const hair_brush_sample *s);
+/* Closes the stroke as one undo step (none when it changed nothing).
+ * Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (no stroke is open). */
+HAIR_API hair_result hair_brush_end(hair_ctx *ctx);
+/* Puts the model back as it was at hair_brush_begin, bit for bit. That
+ * needs the undo journal: a stroke that outgrew it (or a context with
+ * HAIR_UNDO_DISABLED) stands, closed as hair_brush_end would with the
+ * history cleared, and HAIR_E_CAPACITY says so. Errors: HAIR_E_ARGUMENT
+ * (ctx NULL), HAIR_E_STATE (no stroke is open), HAIR_E_CAPACITY. */
+HAIR_API hair_result hair_brush_cancel(hair_ctx *ctx);
+HAIR_API int32_t hair_brush_is_open(const hair_ctx *ctx);
+HAIR_API void hair_brush_get_state(const hair_ctx *ctx, hair_brush_state *out);
+/* Where a sample would put the brush of a stroke desc describes, without a
+ * stroke (to show it before one): its centre and radius in cm. Errors:
+ * HAIR_E_ARGUMENT (a pointer NULL, desc or s not initialised or out of
+ * range), HAIR_E_NOT_FOUND (a ray that meets no skeleton of desc's depth). */
+HAIR_API hair_result hair_brush_locate(const hair_ctx *ctx, const hair_brush_desc *desc, const hair_brush_sample *s, float center[3], float *radius);
+/* "comb", "length", "cut", "puff", "smooth", "clump", "frizz"; NULL for
+ * another value. */
+HAIR_API const char *hair_brush_tool_name(int32_t tool);
+/* The tool of that name, or 0. */
+HAIR_API int32_t hair_brush_tool_from_name(const char *name);
+
 /* ====================================================================== */
 /* 8. undo                                                                */
 /* ====================================================================== */
 
 /* Every change of the model (creating, subdividing, deleting, setting a
  * GC, a name or a colour, an edit from begin to end, curl, paste,
- * temporary binding and release, hair_strands_configure) is one undo step,
- * journaled in the context's memory (desc.undo_bytes), the oldest step
- * dropped when full. Undo restores the model byte for byte, handles and
+ * temporary binding and release, hair_strands_configure, frizz, a brush
+ * stroke from begin to end) is one undo step, journaled in the context's
+ * memory (desc.undo_bytes), the oldest step dropped when full. Undo restores the model byte for byte, handles and
  * strand settings included; redo re-applies. A new change after undoing
  * drops what could have been redone; a call that changes nothing (a
- * cancelled edit, an edit that ends where it began, releasing with nothing
- * bound, setting a value to what it is) is no step and keeps the redo
+ * cancelled edit or stroke, an edit that ends where it began, a stroke
+ * that found nothing, releasing with nothing bound, setting a value to
+ * what it is) is no step and keeps the redo
  * steps. Loading a model, building an example and hair_model_clear start a
  * new history; the scalp (hair_scalp_set_grid, hair_scalp_fit) is not part
  * of it. Errors: HAIR_E_ARGUMENT (ctx NULL), HAIR_E_STATE (busy, or nothing
@@ -1430,6 +1670,11 @@ HAIR_API hair_result hair_model_load(hair_ctx *ctx, const void *buf, size_t len)
 #define HAIR_FORMAT_USDA 3  /* USD ASCII .usda, one BasisCurves prim */
 #define HAIR_FORMAT_TFX 4   /* AMD TressFX .tfx (export: 4.0 binary) */
 #define HAIR_FORMAT_OBJ 5   /* Wavefront OBJ polylines (l elements) */
+#define HAIR_FORMAT_USC 6   /* USC-HairSalon .data (import only): int32 strand
+                               count, then per strand an int32 vertex count and
+                               that many float32 x, y, z; no signature, so
+                               hair_import_detect takes it when the counts
+                               account for every byte */
 
 /* A static name for a HAIR_FORMAT_* ("cyHair .hair"; "unknown"). */
 HAIR_API const char *hair_format_name(int32_t format);
@@ -1564,6 +1809,164 @@ HAIR_API hair_result hair_import_probe(const void *buf, size_t len, const hair_i
  * positions or first_point), HAIR_E_CAPACITY. */
 HAIR_API hair_result hair_import(const void *buf, size_t len, const hair_import_desc *desc, hair_ref_strands *out, hair_import_info *info,
                                  char *message, size_t message_cap);
+
+/* ====================================================================== */
+/* 15. fit: hair made elsewhere as an editable hair tree (paper §8)       */
+/* ====================================================================== */
+
+/* The paper (§8) names the step of using the multiresolution model as the
+ * back end of hair made with other tools. hair_fit turns strands (a
+ * hair_ref_strands from hair_import, or the caller's own) into a model
+ * whose regenerated strands reproduce them: a scalp (the head mesh's, or
+ * one fitted to the roots), the strands' own roots on it, and a hair tree
+ * clustered top down whose every GC is fitted to the strands below it, so
+ * that the paper's tools edit it at every level like a native model.
+ *
+ * Threads: a fit job lives in its caller memory and touches nothing else
+ * until hair_fit_finish, so independent jobs run on as many threads as the
+ * caller likes; one job is used by one thread at a time, and
+ * hair_fit_finish needs the context to itself, as every call that changes
+ * it. */
+
+/* ---- fitting ------------------------------------------------------------- */
+
+/* Why a strand was left out of the model (hair_fit_strand.status). */
+#define HAIR_FIT_OK 0
+#define HAIR_FIT_ONE_VERTEX 1      /* a single vertex (a bald root) */
+#define HAIR_FIT_ZERO_LENGTH 2     /* every vertex at the root (repeated vertices) */
+#define HAIR_FIT_NOT_FINITE 3      /* a NaN or infinite coordinate */
+#define HAIR_FIT_FAR_FROM_SCALP 4  /* the root is farther than max_root_distance from the scalp */
+#define HAIR_FIT_STATUS_COUNT 5
+
+/* Zero = the default given beside the field. */
+typedef struct hair_fit_desc {
+    uint32_t struct_size;
+    uint32_t control_points;   /* K of every GC; 0 = the strands' most vertices, in 4..16 */
+    uint32_t segments;         /* segments of the regenerated strands; 0 = the strands'
+                                  most vertices - 1, at least K - 1; <= 256 */
+    uint32_t strands_per_leaf; /* the tree has at most (fitted strands) / this leaves;
+                                  default 8, 1..65536 */
+    uint32_t roots;            /* root clusters; 0 = the cube root of the strand count
+                                  (10..30 for a full head of guides), 1..64 */
+    uint32_t children;         /* clusters one split makes; default 4, 2..64 */
+    uint32_t min_depth;        /* clusters are split down to this depth where the
+                                  strands and the leaf budget allow, whatever their
+                                  error (root clusters stay handles); default 2, 0..16 */
+    uint32_t scalp_grid;       /* control points a side of the scalp; 0 = 16, or 32
+                                  for roots around more than 100 degrees of
+                                  their sphere; 4..HAIR_MAX_SCALP_GRID */
+    float tolerance;           /* cm: a cluster whose strands' mean error is below
+                                  this (and none above 4x it) is not split;
+                                  0 = 1% of the mean strand length */
+    float max_root_distance;   /* cm: strands whose root lies farther from the scalp
+                                  are left out; 0 = 10% of the median strand length */
+    uint64_t seed;             /* of the clustering's random choices; default 1 */
+} hair_fit_desc;
+
+HAIR_API void hair_fit_desc_init(hair_fit_desc *d);
+
+/* One input strand in the report. */
+typedef struct hair_fit_strand {
+    uint32_t status;      /* HAIR_FIT_* */
+    uint32_t sample;      /* the model's strand (hair_strand_info.sample and the
+                             explicit root's index); UINT32_MAX when left out */
+    hair_cluster leaf;    /* the leaf it was fitted in; id 0 when left out */
+    float length;         /* cm, along the polyline */
+    float root_distance;  /* cm, from its root to the scalp */
+    float mean, p95, max; /* cm: distances between its vertices and the regenerated
+                             strand's, both resampled by arc length to its vertex
+                             count: their mean, 95th percentile and largest */
+} hair_fit_strand;
+
+/* One cluster in the report (pre-order: each root, then its sub-tree). */
+typedef struct hair_fit_cluster {
+    hair_cluster cluster;
+    uint32_t depth;
+    uint32_t strands;     /* fitted strands owned by the leaves at or below it */
+    float mean_length;    /* cm, of those strands */
+    float mean, p95, max; /* cm: mean and 95th percentile of the strands' mean
+                             errors, the largest vertex distance of any */
+} hair_fit_cluster;
+
+/* The fit's error report: the strands regenerated by the fitted model (one
+ * hair_update) against the input. The caller may hand arrays for the
+ * per-strand (strand_reports: one entry per input strand) and per-cluster
+ * (cluster_reports: up to cluster_reports_cap) figures, or NULL. */
+typedef struct hair_fit_report {
+    uint32_t struct_size;
+    uint32_t strands;          /* input strands */
+    uint32_t fitted;           /* strands in the model */
+    uint32_t left_out[HAIR_FIT_STATUS_COUNT]; /* strands left out, by status */
+    uint32_t clusters, roots, leaves, max_depth;
+    uint32_t owner_mismatches; /* fitted strands the model gives to another leaf
+                                  than the fit's (0 unless libhair has a bug) */
+    uint32_t control_points, segments;
+    float tolerance;           /* cm, as used */
+    float mean_length;         /* cm, of the fitted strands */
+    float mean, p95, max;      /* cm: mean and 95th percentile of the fitted strands'
+                                  mean errors, the largest vertex distance of any */
+    float mean_rel, p95_rel, max_rel; /* the same divided by mean_length */
+    float root_distance_mean, root_distance_max; /* cm, of the fitted strands */
+    uint32_t reserved;
+    hair_fit_strand *strand_reports;   /* optional, strands entries */
+    hair_fit_cluster *cluster_reports; /* optional, cluster_reports_cap entries */
+    uint32_t cluster_reports_cap;
+    uint32_t cluster_reports_written;  /* set by the fit */
+} hair_fit_report;
+
+HAIR_API void hair_fit_report_init(hair_fit_report *r);
+
+/* Bytes of working memory a fit of these strands needs (0 when strands or
+ * desc is not valid). The strands are read for their counts. With needs
+ * not NULL, its control_points, max_strands, max_clusters and max_segments
+ * are set to what a context must hold to receive the fitted model (its
+ * other fields are left as they are), so a caller can size the context
+ * up front. */
+HAIR_API size_t hair_fit_size(const hair_ref_strands *strands, const hair_fit_desc *desc, hair_ctx_desc *needs);
+
+/* An opaque fit in progress, in caller memory. Nothing in a context
+ * changes before hair_fit_finish: a fit is cancelled by not finishing it
+ * (there is nothing to free). The strands and the head must stay
+ * unchanged until then. */
+typedef struct hair_fit_job hair_fit_job;
+
+/* Starts a fit of strands (positions in cm, y up: hair_import's scale and
+ * up_axis make them so) onto head (may be NULL: the scalp is fitted to the
+ * roots, spanning their region with (u, v) distances proportional to
+ * distances on it) in mem (bytes >= hair_fit_size; any alignment). Every
+ * argument is checked here. Errors: HAIR_E_ARGUMENT (NULL, bad desc,
+ * strands inconsistent), HAIR_E_MEMORY, HAIR_E_CAPACITY (more than
+ * 1 << 22 strands). */
+HAIR_API hair_result hair_fit_begin(const hair_ref_strands *strands, const hair_mesh *head, const hair_fit_desc *desc, void *mem, size_t bytes,
+                                    hair_fit_job **out);
+/* Does about `work` units of the fit (a unit is about one strand through
+ * one stage: a microsecond or two) and returns; *progress (may be NULL)
+ * receives the fraction done, 1 when hair_fit_finish may be called. An
+ * application calls it once a frame to fit across frames. Errors:
+ * HAIR_E_ARGUMENT, HAIR_E_STATE (no strand left to fit: every one was left
+ * out; the message says why), and the same error again on every later
+ * call. */
+HAIR_API hair_result hair_fit_step(hair_fit_job *fit, uint32_t work, float *progress);
+/* Replaces ctx's model with the fitted one (scalp, explicit roots, tree,
+ * strand settings; the undo history is cleared, as by hair_model_load),
+ * regenerates the strands (hair_update) and fills report (may be NULL).
+ * Everything is checked before anything changes; the message goes into
+ * ctx. Errors: HAIR_E_ARGUMENT (NULL, report not initialised, ctx has
+ * other control points than the fit), HAIR_E_CAPACITY (ctx holds fewer
+ * strands, clusters or segments than hair_fit_size's needs), HAIR_E_STATE
+ * (ctx busy, or the fit not done or failed). */
+HAIR_API hair_result hair_fit_finish(hair_ctx *ctx, hair_fit_job *fit, hair_fit_report *report);
+/* The message of the fit's last failure ("" when none). */
+HAIR_API const char *hair_fit_message(const hair_fit_job *fit);
+
+/* hair_fit_begin, steps until done, hair_fit_finish, every message in ctx.
+ * Errors: those of the three (HAIR_E_ARGUMENT, HAIR_E_MEMORY when bytes <
+ * hair_fit_size, HAIR_E_CAPACITY, HAIR_E_STATE when no strand can be
+ * fitted or ctx is busy). */
+HAIR_API hair_result hair_fit(hair_ctx *ctx, const hair_ref_strands *strands, const hair_mesh *head, const hair_fit_desc *desc, void *mem, size_t bytes,
+                              hair_fit_report *report);
+
+/* ---- end of fit ------------------------------------------------------- */
 
 #ifdef __cplusplus
 }
