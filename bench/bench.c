@@ -320,7 +320,7 @@ typedef struct bench_case {
 } bench_case;
 
 static const bench_case cases[] = {
-    {"update", "every strand regenerated (GC tables included), 1 and T threads, beside the scalar reference update and the store bound"},
+    {"update", "every strand regenerated (GC tables included), 1 and T threads, beside the scalar reference update and the store bound; the default style and the curly one (or --style)"},
     {"update_one_leaf", "the incremental update after editing one leaf"},
     {"assign_owners", "FINDOWNEROFHAIRSTRAND for every root after a change of the strand set, and the update"},
     {"edit_step", "drag steps: a root and its descendants, and all roots through one binder; update on 1 and T threads; binding at drag start"},
@@ -408,7 +408,15 @@ int main(int argc, char **argv)
     if (sweep) return bench_update_sweep(&o.load, o.threads, o.runs);
     for (i = 0; i < CASE_COUNT; i++)
         if (!any) selected[i] = 1;
-    if (selected[case_index("update")]) rc |= bench_update_case(&o.load, o.threads, o.runs);
+    if (selected[case_index("update")]) {
+        rc |= bench_update_case(&o.load, o.threads, o.runs);
+        if (!o.style_given) {
+            /* and the curly style: every strand wound by two curls (curl.c) */
+            bench_load curly = o.load;
+            curly.style = HAIR_STYLE_CURLY;
+            rc |= bench_update_case(&curly, o.threads, o.runs);
+        }
+    }
     {
         void *mem;
         hair_ctx *ctx = bench_model(&o.load, &mem);

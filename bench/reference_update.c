@@ -1,8 +1,8 @@
 /*
  * The scalar reference update (see reference_update.h): eq. 4 at each
- * strand's spline control points and Catmull-Rom resampling, evaluated
- * directly, one point at a time, with nothing shared between strands but
- * the leaf's stored frames. Compiled with the library's flags, so that the
+ * strand's spline control points, Catmull-Rom resampling and the curls at
+ * each vertex, evaluated directly, one point at a time, with nothing
+ * shared between strands but each GC's stored frames. Compiled with the library's flags, so that the
  * ratio of the two measures the library's design, not the compiler's.
  */
 #include "reference_update.h"
@@ -118,34 +118,82 @@ static float contour_radius(float radius, const float *offsets, float theta)
     return radius + offsets[j] + f * (offsets[(j + 1) % HAIR_CONTOUR_SAMPLES] - offsets[j]);
 }
 
-/* Equation 4: V(r, theta, t) = C(t) + r R(theta, t) {cos(th) S_N(t) N(t) +
- * sin(th) S_B(t) B(t)}, th = theta + W(t); the frame is the stored substep
- * before t carried to t by one double reflection. */
-static void gc_point(const ref_leaf *leaf, int K, float r, float theta, float t, float out[3])
+/* The GC's skeleton point C(t) and frame T, N, B at t in [0, 1]: the
+ * stored substep before t carried to t by one double reflection. */
+static void frame_at(const ref_shape *leaf, int K, float t, float C[3], float T[3], float N[3], float B[3])
 {
-    const hair_gc *g = &leaf->gc;
     const int steps = (K - 1) * REF_SUBSTEPS;
-    float C[3], T[3], N[3], B[3], u = t * (float)(K - 1), s, R, sn, sb, w, sw, cw;
-    int i, q, c;
-    curve_eval((const float(*)[3])g->points, K, u, C, T);
+    int q;
+    curve_eval((const float(*)[3])leaf->gc.points, K, t * (float)(K - 1), C, T);
     normalize(T);
     q = (int)(t * (float)steps);
     if (q > steps) q = steps;
-    memcpy(N, leaf->frames[q] + 6, sizeof N);
+    memcpy(N, leaf->frames[q] + 6, 3 * sizeof(float));
     double_reflect(leaf->frames[q], leaf->frames[q] + 3, C, T, N);
     orthonormalize(T, N);
     B[0] = T[1] * N[2] - T[2] * N[1];
     B[1] = T[2] * N[0] - T[0] * N[2];
     B[2] = T[0] * N[1] - T[1] * N[0];
+}
+
+/* A term linear in t between control points (S_N, S_B, W). */
+static float along(const float *v, int K, float t)
+{
+    const float u = t * (float)(K - 1);
+    int i = (int)u;
+    if (i > K - 2) i = K - 2;
+    return (1 - (u - (float)i)) * v[i] + (u - (float)i) * v[i + 1];
+}
+
+/* Equation 4: V(r, theta, t) = C(t) + r R(theta, t) {cos(th) S_N(t) N(t) +
+ * sin(th) S_B(t) B(t)}, th = theta + W(t). */
+static void gc_point(const ref_shape *leaf, int K, float r, float theta, float t, float out[3])
+{
+    const hair_gc *g = &leaf->gc;
+    float C[3], T[3], N[3], B[3], u = t * (float)(K - 1), s, R, sn, sb, sw, cw;
+    int i, c;
+    frame_at(leaf, K, t, C, T, N, B);
     i = (int)u;
     if (i > K - 2) i = K - 2;
     s = u - (float)i;
     R = (1 - s) * contour_radius(g->radius[i], g->offsets[i], theta) + s * contour_radius(g->radius[i + 1], g->offsets[i + 1], theta);
-    sn = (1 - s) * g->scale_n[i] + s * g->scale_n[i + 1];
-    sb = (1 - s) * g->scale_b[i] + s * g->scale_b[i + 1];
-    w = (1 - s) * g->twist[i] + s * g->twist[i + 1];
-    hair_sincosf(theta + w, &sw, &cw);
+    sn = along(g->scale_n, K, t);
+    sb = along(g->scale_b, K, t);
+    hair_sincosf(theta + along(g->twist, K, t), &sw, &cw);
     for (c = 0; c < 3; c++) out[c] = C[c] + r * R * (cw * sn * N[c] + sw * sb * B[c]);
+}
+
+/* A curl (hair_cluster_curl) at t, applied to point p of a strand it winds:
+ * p's components along the curled cluster's S_N N and S_B B about C(t)
+ * turned by Omega(t) = 2 pi turns max(0, (t - ramp) / (1 - ramp)), plus the
+ * helix its axis winds, radius b(t) at angle phase + Omega (b rising
+ * smoothly over the first control interval). */
+static void curl_point(const ref_curl *cu, int K, float t, float p[3])
+{
+    const hair_curl_desc *d = &cu->curl;
+    const float tc = t < 0 ? 0 : (t > 1 ? 1 : t), ramped = (t - d->ramp) / (1 - d->ramp);
+    const float omega = ramped > 0 ? 2 * REF_PI * d->turns * ramped : 0;
+    float C[3], T[3], N[3], B[3], U[3], V[3], dp[3], sn, sb, x, y, co, si;
+    int c;
+    frame_at(&cu->shape, K, tc, C, T, N, B);
+    sn = along(cu->shape.gc.scale_n, K, tc);
+    sb = along(cu->shape.gc.scale_b, K, tc);
+    for (c = 0; c < 3; c++) {
+        U[c] = sn * N[c];
+        V[c] = sb * B[c];
+        dp[c] = p[c] - C[c];
+    }
+    x = dot(dp, U) / (sn * sn);
+    y = dot(dp, V) / (sb * sb);
+    hair_sincosf(omega, &si, &co);
+    for (c = 0; c < 3; c++) p[c] += ((co - 1) * x - si * y) * U[c] + (si * x + (co - 1) * y) * V[c];
+    if (d->radius > 0 && t > 0) {
+        float b = t * (float)(K - 1), hs, hc;
+        if (b > 1) b = 1;
+        b = b * b * (3 - 2 * b) * d->radius;
+        hair_sincosf(d->phase + omega, &hs, &hc);
+        for (c = 0; c < 3; c++) p[c] += b * (hc * N[c] + hs * B[c]);
+    }
 }
 
 void ref_update(const ref_model *m, uint32_t first, uint32_t count, float *out)
@@ -155,16 +203,20 @@ void ref_update(const ref_model *m, uint32_t first, uint32_t count, float *out)
     for (s = first; s < first + count; s++) {
         const ref_leaf *leaf = &m->leaves[m->leaf_of[s]];
         float P[HAIR_MAX_CONTROL_POINTS][3], *o = out + (size_t)s * (S + 1) * 3;
-        int k, j;
+        int k, j, c;
         memcpy(P[0], m->root + 3 * (size_t)s, sizeof P[0]);
-        for (k = 1; k < K; k++) gc_point(leaf, K, m->r[s], m->theta[s], m->eta[s] * (float)k / (float)(K - 1), P[k]);
+        for (k = 1; k < K; k++) gc_point(&leaf->shape, K, m->r[s], m->theta[s], m->eta[s] * (float)k / (float)(K - 1), P[k]);
         for (j = 0; j <= S; j++) curve_eval((const float(*)[3])P, K, (float)j * (float)(K - 1) / (float)S, o + 3 * j, NULL);
+        /* the curls of the leaf and its ancestors, innermost first, at each
+         * vertex's own t; the root stays */
+        for (c = 0; c < leaf->curl_count; c++)
+            for (j = 1; j <= S; j++) curl_point(&m->curls[leaf->curl_of[c]], K, m->eta[s] * (float)j / (float)S, o + 3 * j);
     }
 }
 
-/* The leaf's frames at its substeps, from normal0 at t = 0 (done once, as
- * the library stores them between updates). */
-static void leaf_frames(ref_leaf *leaf, int K)
+/* A GC's frames at its substeps, from normal0 at t = 0 (done once, as the
+ * library stores them between updates). */
+static void shape_frames(ref_shape *leaf, int K)
 {
     const int steps = (K - 1) * REF_SUBSTEPS;
     int q;
@@ -185,6 +237,7 @@ static void leaf_frames(ref_leaf *leaf, int K)
 void ref_model_free(ref_model *m)
 {
     free(m->leaves);
+    free(m->curls);
     free(m->leaf_of);
     free(m->r);
     free(m->theta);
@@ -193,24 +246,54 @@ void ref_model_free(ref_model *m)
     memset(m, 0, sizeof *m);
 }
 
+/* Lists in leaf the curls of cluster c and its ancestors, innermost
+ * first, each curled cluster read once into m->curls (room for `cap`). */
+static void leaf_curls(ref_model *m, const hair_ctx *ctx, hair_cluster c, ref_leaf *leaf, uint32_t cap)
+{
+    int depth;
+    leaf->curl_count = 0;
+    for (depth = 0; c.id && depth < HAIR_MAX_DEPTH; depth++) {
+        hair_curl_desc cu;
+        hair_cluster_info info;
+        uint32_t i;
+        hair_cluster_get_curl(ctx, c, &cu);
+        if (cu.turns != 0 || cu.radius > 0) {
+            for (i = 0; i < m->curl_count && m->curls[i].cluster != c.id; i++) continue;
+            if (i == m->curl_count && i < cap) {
+                ref_curl *rc = &m->curls[m->curl_count++];
+                rc->curl = cu;
+                rc->cluster = c.id;
+                hair_cluster_get_gc(ctx, c, &rc->shape.gc);
+                shape_frames(&rc->shape, (int)m->K);
+            }
+            if (i < m->curl_count) leaf->curl_of[leaf->curl_count++] = i;
+        }
+        hair_cluster_get_info(ctx, c, &info);
+        c = info.parent;
+    }
+}
+
 int ref_model_load(ref_model *m, const hair_ctx *ctx)
 {
     hair_strands_view v;
     hair_ctx_desc d;
+    hair_model_stats st;
     uint32_t s, last_owner = 0;
     memset(m, 0, sizeof *m);
     hair_strands_get_view(ctx, &v);
     hair_ctx_get_desc(ctx, &d);
+    hair_model_get_stats(ctx, &st);
     m->K = d.control_points;
     m->segments = v.vertices_per_strand - 1;
     m->strand_count = v.strand_count;
     m->leaves = malloc(sizeof *m->leaves * (v.strand_count ? v.strand_count : 1));
+    m->curls = malloc(sizeof *m->curls * (st.clusters + 1));
     m->leaf_of = malloc(sizeof *m->leaf_of * (v.strand_count + 1));
     m->r = malloc(sizeof(float) * (v.strand_count + 1));
     m->theta = malloc(sizeof(float) * (v.strand_count + 1));
     m->eta = malloc(sizeof(float) * (v.strand_count + 1));
     m->root = malloc(sizeof(float) * 3 * (v.strand_count + 1));
-    if (!m->leaves || !m->leaf_of || !m->r || !m->theta || !m->eta || !m->root) {
+    if (!m->leaves || !m->curls || !m->leaf_of || !m->r || !m->theta || !m->eta || !m->root) {
         ref_model_free(m);
         return -1;
     }
@@ -220,8 +303,9 @@ int ref_model_load(ref_model *m, const hair_ctx *ctx)
         /* strands come sorted by owner: a new owner starts a new leaf */
         if (s == 0 || info.owner.id != last_owner) {
             ref_leaf *leaf = &m->leaves[m->leaf_count++];
-            hair_cluster_get_gc(ctx, info.owner, &leaf->gc);
-            leaf_frames(leaf, (int)m->K);
+            hair_cluster_get_gc(ctx, info.owner, &leaf->shape.gc);
+            shape_frames(&leaf->shape, (int)m->K);
+            leaf_curls(m, ctx, info.owner, leaf, st.clusters + 1);
             last_owner = info.owner.id;
         }
         m->leaf_of[s] = m->leaf_count - 1;

@@ -1,37 +1,59 @@
 /*
  * The scalar reference update: the same strands libhair's update makes
  * (paper §4.3: eq. 5 at the root, eq. 4 at the other spline control points,
- * Catmull-Rom resampling), written the straightforward way, one strand and
- * one point at a time, so that the bench can report the library's update as
- * a ratio to it, timed in the same run on the same machine.
+ * Catmull-Rom resampling, then the curls that wind the strands at each
+ * vertex's own t), written the straightforward way, one strand and one
+ * point at a time, so that the bench can report the library's update as a
+ * ratio to it, timed in the same run on the same machine. Frizz is not in
+ * it (no built-in style has any).
  *
  * ref_model_load reads the model through the public API only (the GCs of
- * the leaves, each strand's owner, r, theta, eta and root) and makes each
- * leaf's rotation-minimizing frames once, as the library keeps them stored
+ * the leaves, each strand's owner, r, theta, eta and root, the curls of the
+ * leaves and their ancestors) and makes each GC's rotation-minimizing
+ * frames once, as the library keeps them stored
  * between updates; ref_update is the part that is timed. Its strands match
- * the library's within REF_TOLERANCE_CM (the library tabulates each GC at 8
- * samples a control interval, the reference evaluates eq. 4 exactly):
- * tests/test_bench.c checks it.
+ * the library's within REF_TOLERANCE_CM, REF_CURLED_TOLERANCE_CM when
+ * curled (the library tabulates each GC at 8 samples a control interval,
+ * the reference evaluates eq. 4 and the curls exactly): tests/test_bench.c
+ * checks it.
  */
 #ifndef HAIR_BENCH_REFERENCE_UPDATE_H
 #define HAIR_BENCH_REFERENCE_UPDATE_H
 
 #include <hair/hair.h>
 
-/* Largest distance between a reference vertex and the library's. */
+/* Largest distance between a reference vertex and the library's; under
+ * curls, whose axes the library reads from a table too, twice as much. */
 #define REF_TOLERANCE_CM 0.03
+#define REF_CURLED_TOLERANCE_CM 0.06
 
-/* One leaf's GC as the reference evaluates it. */
-typedef struct ref_leaf {
+/* One cluster's GC as the reference evaluates it. */
+typedef struct ref_shape {
     hair_gc gc;
     /* rotation-minimizing frames at REF_SUBSTEPS per control interval:
      * point, unit tangent, normal */
     float frames[(HAIR_MAX_CONTROL_POINTS - 1) * 4 + 1][9];
+} ref_shape;
+
+/* A curled cluster: its GC and its curl. */
+typedef struct ref_curl {
+    ref_shape shape;
+    hair_curl_desc curl;
+    uint32_t cluster; /* its handle's id */
+} ref_curl;
+
+/* A leaf: its GC, and the curls that wind its strands, innermost first
+ * (indices into ref_model.curls). */
+typedef struct ref_leaf {
+    ref_shape shape;
+    int curl_count;
+    uint32_t curl_of[HAIR_MAX_DEPTH];
 } ref_leaf;
 
 typedef struct ref_model {
-    uint32_t K, segments, strand_count, leaf_count;
+    uint32_t K, segments, strand_count, leaf_count, curl_count;
     ref_leaf *leaves;
+    ref_curl *curls;
     uint32_t *leaf_of; /* per strand */
     float *r, *theta, *eta, *root; /* per strand; root 3 floats */
 } ref_model;

@@ -31,10 +31,14 @@ static hair_ctx *styled(int32_t style, uint32_t segments)
 }
 
 /* The reference's strands are the library's, within REF_TOLERANCE_CM on
- * the Table 1 style (the library reads eq. 4 from a table of 8 samples a
- * control interval, the reference evaluates it); and in every style its
- * control points are eq. 4 as the library evaluates it exactly
- * (hair_cluster_eval), so what the ratio compares is the same update. */
+ * the Table 1 style and REF_CURLED_TOLERANCE_CM on the curly one, the two
+ * the bench times by default
+ * (the library reads eq. 4 and the curls' axes from tables of 8 samples a
+ * control interval, the reference evaluates them); and in every style its
+ * control points are eq. 4 with the curls as the library evaluates them
+ * exactly (hair_cluster_eval), so what the ratio compares is the same
+ * update. Without its curls the reference's curly control points are 6.7 cm
+ * off. */
 static void reference_makes_the_library_strands(void)
 {
     int32_t style;
@@ -74,8 +78,10 @@ static void reference_makes_the_library_strands(void)
         }
         printf("  bench reference, %s: %.3g cm from the library's strands, control points %.2g cm from eq. 4\n", hair_style_name(style), table, exact);
         CHECK_MSG(exact < 2e-4, "%s: the reference's control points are %.3g cm from eq. 4", hair_style_name(style), exact);
-        if (style == HAIR_STYLE_DEFAULT)
-            CHECK_MSG(table < REF_TOLERANCE_CM, "the reference's strands are %.4g cm from the library's (tolerance %g)", table, REF_TOLERANCE_CM);
+        if (style == HAIR_STYLE_DEFAULT || style == HAIR_STYLE_CURLY) {
+            const double tolerance = style == HAIR_STYLE_CURLY ? REF_CURLED_TOLERANCE_CM : REF_TOLERANCE_CM;
+            CHECK_MSG(table < tolerance, "%s: the reference's strands are %.4g cm from the library's (tolerance %g)", hair_style_name(style), table, tolerance);
+        }
         free(out);
         ref_model_free(&ref);
         test_ctx_free(ctx);

@@ -16,7 +16,9 @@
  * "caching schemes"): at HAIR__TABLE_PER_INTERVAL samples per control
  * interval we store C(t), U(t) = cos W S_N N + sin W S_B B and
  * V(t) = -sin W S_N N + cos W S_B B (each padded to 4 floats), so that eq. 4 becomes
- * C + r R (cos(theta) U + sin(theta) V) with one lerp of the table.
+ * C + r R (cos(theta) U + sin(theta) V) with one lerp of the table. A
+ * curled cluster's axes are tabulated the same way without the twist
+ * (hair__gc_tabulate_axes, read by the strand pass's curls, curl.c).
  *
  * The stored frames' substeps are every other row of that table: a table
  * reads them from the frames (which hold exactly what its own code would
@@ -25,6 +27,7 @@
  * table is made four rows at a time on 4-float vectors (v4.h, see rows4).
  */
 #include "gc.h"
+#include "geom.h"
 #include "trig.h"
 #include "v4.h"
 #include "vec.h"
@@ -370,16 +373,24 @@ static void rows4_uv(rows4 *r, hair__v4 sn, hair__v4 sb, hair__v4 sw, hair__v4 c
     r->n[2] = hair__v4_add(hair__v4_mul(vn, n2), hair__v4_mul(vb, b2));
 }
 
+/* 1 / |a|^2 of the 3-vectors a, one per lane, summed ((x x + y y) + z z). */
+static hair__v4 inv_square4(const hair__v4 *a)
+{
+    const hair__v4 sq = hair__v4_add(hair__v4_add(hair__v4_mul(a[0], a[0]), hair__v4_mul(a[1], a[1])), hair__v4_mul(a[2], a[2]));
+    return hair__v4_div(hair__v4_set1(1), sq);
+}
+
 /* The rows of r as the strand loop reads them: row j0 + step l gets C, U,
- * V of lane l, each as a 4-float vector with the fourth lane 0. */
-static void rows4_store(const rows4 *r, float *tab, uint32_t j0, uint32_t step, int valid)
+ * V of lane l, each as a 4-float vector with the fourth lane 0, or with
+ * axes: U's and V's fourth lanes 1/|U|^2 and 1/|V|^2 (curl.c). */
+static void rows4_store(const rows4 *r, float *tab, uint32_t j0, uint32_t step, int valid, int axes)
 {
     const hair__v4 zero = hair__v4_set1(0);
     hair__v4 x[4], u[4], v[4];
     int l;
     x[0] = r->x[0], x[1] = r->x[1], x[2] = r->x[2], x[3] = zero;
-    u[0] = r->t[0], u[1] = r->t[1], u[2] = r->t[2], u[3] = zero;
-    v[0] = r->n[0], v[1] = r->n[1], v[2] = r->n[2], v[3] = zero;
+    u[0] = r->t[0], u[1] = r->t[1], u[2] = r->t[2], u[3] = axes ? inv_square4(r->t) : zero;
+    v[0] = r->n[0], v[1] = r->n[1], v[2] = r->n[2], v[3] = axes ? inv_square4(r->n) : zero;
     hair__v4_transpose(x);
     hair__v4_transpose(u);
     hair__v4_transpose(v);
@@ -401,8 +412,10 @@ static void rows4_store(const rows4 *r, float *tab, uint32_t j0, uint32_t step, 
  *     carried to it by one double reflection;
  *  3. U = cos W S_N N + sin W S_B B and V = -sin W S_N N + cos W S_B B;
  *  4. the rows written out as 4-float vectors (fourth lane 0) for the
- *     strand loop (strand.c). */
-void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
+ *     strand loop (strand.c).
+ * axes: without the twist (U = S_N N, V = S_B B), 1/|U|^2 and 1/|V|^2 in
+ * the fourth lanes, the axes a curl turns about (curl.c). */
+static void tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out, int axes)
 {
     const hair_gc *g = &ctx->gcs[slot];
     const uint32_t n = ctx->table_samples, K = ctx->K, count = hair__frame_count(K);
@@ -421,7 +434,7 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *fr
     } else {
         frames = hair__frames_of(ctx, slot);
     }
-    for (i = 0; i < K; i++) twisted |= g->twist[i] != 0;
+    for (i = 0; i < K && !axes; i++) twisted |= g->twist[i] != 0;
     for (i = 0; i + 1 < K; i++) {
         const uint32_t q = HAIR__RMF_SUBSTEPS * i;
         rows4_from_frames(frames + (size_t)q * HAIR__FRAME_FLOATS, &e);
@@ -431,8 +444,8 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *fr
         rows4_uv(&e, sn, sb, sw, cw);
         rows4_terms(g, i, hair__v4_load(A + count + q), 4, twisted, &sn, &sb, &sw, &cw);
         rows4_uv(&o, sn, sb, sw, cw);
-        rows4_store(&e, tab, 2 * q, 2, 4);
-        rows4_store(&o, tab, 2 * q + 1, 2, 4);
+        rows4_store(&e, tab, 2 * q, 2, 4, axes);
+        rows4_store(&o, tab, 2 * q + 1, 2, 4, axes);
     }
     {
         /* the tip row: a group of one (the tip frame copied so that its
@@ -443,8 +456,18 @@ void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *fr
         rows4_from_frames(tip, &e);
         rows4_terms(g, K - 2, hair__v4_set1(A[count - 1]), 1, twisted, &sn, &sb, &sw, &cw);
         rows4_uv(&e, sn, sb, sw, cw);
-        rows4_store(&e, tab, n - 1, 1, 1);
+        rows4_store(&e, tab, n - 1, 1, 1, axes);
     }
+}
+
+void hair__gc_tabulate(const hair_ctx *ctx, uint32_t slot, float *tab, float *frames_out)
+{
+    tabulate(ctx, slot, tab, frames_out, 0);
+}
+
+void hair__gc_tabulate_axes(const hair_ctx *ctx, uint32_t slot, float *tab)
+{
+    tabulate(ctx, slot, tab, NULL, 1);
 }
 
 hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, const char *what)
@@ -497,6 +520,11 @@ hair_result hair__gc_validate(hair_ctx *ctx, const hair_gc *gc, uint32_t K, cons
             return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "%s: normal0 is parallel to the skeleton's first tangent", what);
     }
     return HAIR_OK;
+}
+
+void hair__gc_keep_out(const hair_ctx *ctx, hair_gc *g)
+{
+    if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, g->points[1], ctx->K - 1, 3);
 }
 
 void hair_gc_init(hair_gc *gc)

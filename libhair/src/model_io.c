@@ -16,6 +16,7 @@
  */
 #include "bytes.h"
 #include "context.h"
+#include "curl.h"
 #include "frizz.h"
 #include "gc.h"
 #include "journal.h"
@@ -34,6 +35,8 @@
 #define TAG_SLOT TAG('S', 'L', 'O', 'T')
 #define TAG_END TAG('E', 'N', 'D', ' ')
 #define TAG_NAME TAG('n', 'a', 'm', 'e') /* ancillary: older readers skip it */
+#define TAG_CURL TAG('C', 'U', 'R', 'L') /* required when present: older readers refuse it */
+#define MF_CURL_ENTRY 20u /* slot, turns, phase, ramp, radius */
 #define TAG_ROOT TAG('R', 'O', 'O', 'T') /* explicit strand roots (roots.c): only when the model has them */
 #define TAG_FRIZ TAG('F', 'R', 'I', 'Z') /* required when present: older readers refuse it */
 #define MF_FRIZ_ENTRY 20u /* slot, amplitude, frequency, ramp, seed */
@@ -139,6 +142,7 @@ typedef struct mf_parse {
     uint64_t model_hash, seed;
     hair_strand_desc strands;
     size_t name_at, name_size; /* the 'name' chunk's payload, size 0 when absent */
+    size_t curl_at, curl_size; /* the 'CURL' chunk's payload, 0 when absent */
     size_t root_at, root_size; /* the ROOT chunk's payload, root_at 0 when absent */
     size_t frizz_at, frizz_size; /* the 'FRIZ' chunk's payload, 0 when absent */
     uint32_t bits[2048]; /* 65536 slots: seen in NODE or in the free list */
@@ -240,6 +244,10 @@ static hair_result mf_chunks(mf_parse *m)
             if (m->name_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second name chunk", (unsigned)at);
             m->name_at = at + MF_CHUNK;
             m->name_size = size;
+        } else if (tag == TAG_CURL) {
+            if (m->curl_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second CURL chunk", (unsigned)at);
+            m->curl_at = at + MF_CHUNK;
+            m->curl_size = size;
         } else if (tag == TAG_ROOT) {
             if (m->root_at) return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: a second ROOT chunk", (unsigned)at);
             m->root_at = at + MF_CHUNK;
@@ -537,6 +545,70 @@ static hair_result mf_names(mf_parse *m)
     return HAIR_OK;
 }
 
+/* The 'CURL' chunk: count, then per entry a node's slot and its curl
+ * (turns, phase, ramp, radius), in the nodes' pre-order. Walks the nodes
+ * alongside, so that every leaf's branch can be checked against the
+ * strands' segments (curl.c: 4 segments a turn). */
+static hair_result mf_curls(mf_parse *m)
+{
+    size_t o = m->curl_at, end = m->curl_at + m->curl_size, ro;
+    uint32_t count, i, next = 0, depth = 0, path[HAIR_MAX_DEPTH];
+    float rate[HAIR_MAX_DEPTH];
+    if (!m->curl_at) return HAIR_OK;
+    if (m->curl_size < 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: CURL chunk of %u bytes, at least 4 expected", (unsigned)o,
+                          (unsigned)m->curl_size);
+    count = hair__get_u32(m->p + o);
+    if ((uint64_t)count * MF_CURL_ENTRY != m->curl_size - 4)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: CURL.count = %u needs %u bytes of entries, the chunk has %u", (unsigned)o,
+                          count, (unsigned)((uint64_t)count * MF_CURL_ENTRY), (unsigned)(m->curl_size - 4));
+    o += 4;
+    ro = m->at[CH_NODE] + 8;
+    for (i = 0; i < m->nodes; i++, ro += m->record_bytes) {
+        const uint32_t slot = hair__get_u32(m->p + ro), parent = hair__get_u32(m->p + ro + 4);
+        float own = 0, below;
+        if (parent == HAIR__NONE) depth = 0;
+        else
+            while (depth && path[depth - 1] != parent) depth--;
+        below = depth ? rate[depth - 1] : 0.0f;
+        if (next < count && hair__get_u32(m->p + o) == slot) {
+            const float turns = f32_at(m, o + 4), phase = f32_at(m, o + 8), ramp = f32_at(m, o + 12), radius = f32_at(m, o + 16);
+            if (!hair__finite(turns) || turns > 100 || turns < -100)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u turns = %g must be finite, |turns| <= 100", (unsigned)(o + 4),
+                                  next, (double)turns);
+            if (!hair__finite(phase) || phase > 1e3f || phase < -1e3f)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u phase = %g must be finite, |phase| <= 1e3", (unsigned)(o + 8),
+                                  next, (double)phase);
+            if (!hair__finite(ramp) || ramp < 0 || !(ramp < 1))
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u ramp = %g must be in [0, 1)", (unsigned)(o + 12), next,
+                                  (double)ramp);
+            if (!hair__finite(radius) || radius < 0 || radius > 1e3f)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u radius = %g must be in [0, 1e3] cm", (unsigned)(o + 16), next,
+                                  (double)radius);
+            if (turns == 0 && radius == 0)
+                return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u of slot %u winds nothing (turns and radius 0)", (unsigned)o, next,
+                                  slot);
+            own = (turns < 0 ? -turns : turns) / (1.0f - ramp);
+            next++;
+            o += MF_CURL_ENTRY;
+        }
+        rate[depth] = below + own;
+        path[depth++] = slot;
+        /* a leaf: its branch's turns must fit the strands' segments */
+        if ((i + 1 == m->nodes || hair__get_u32(m->p + ro + m->record_bytes + 4) != slot) &&
+            rate[depth - 1] * HAIR__CURL_SEGMENTS_PER_TURN > (float)m->strands.segments)
+            return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT,
+                              "model file: offset %u: the curls on the branch of node %u (slot %u) wind %g turns per unit of length, more than STRD.segments = "
+                              "%u hold at %d a turn",
+                              (unsigned)m->curl_at, i, slot, (double)rate[depth - 1], m->strands.segments, HAIR__CURL_SEGMENTS_PER_TURN);
+    }
+    if (next < count)
+        return hair__fail(m->msg, m->msg_cap, HAIR_E_FORMAT, "model file: offset %u: curl %u slot = %u is not a cluster, named twice or out of the nodes' pre-order",
+                          (unsigned)o, next, hair__get_u32(m->p + o));
+    (void)end;
+    return HAIR_OK;
+}
+
 /* The 'FRIZ' chunk: count, then per entry a node's slot and its own frizz
  * (amplitude, frequency, ramp, seed), in the nodes' pre-order. */
 static hair_result mf_frizz(mf_parse *m)
@@ -589,6 +661,7 @@ static hair_result mf_parse_all(mf_parse *m, const void *buf, size_t len, char *
     if ((r = mf_slots(m)) != HAIR_OK) return r;
     if ((r = mf_binders(m)) != HAIR_OK) return r;
     if ((r = mf_names(m)) != HAIR_OK) return r;
+    if ((r = mf_curls(m)) != HAIR_OK) return r;
     if (m->root_at) {
         char why[160];
         size_t off;
@@ -742,6 +815,19 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
         }
     }
 
+    /* curls, in the nodes' pre-order */
+    if (m->curl_at) {
+        uint32_t count = hair__get_u32(p + m->curl_at);
+        o = m->curl_at + 4;
+        for (i = 0; i < count; i++, o += MF_CURL_ENTRY) {
+            hair__curl *cu = &ctx->nodes[hair__get_u32(p + o)].curl;
+            cu->turns = hair__get_f32(p + o + 4);
+            cu->phase = hair__get_f32(p + o + 8);
+            cu->ramp = hair__get_f32(p + o + 12);
+            cu->radius = hair__get_f32(p + o + 16);
+        }
+    }
+
     /* frizz, in the nodes' pre-order */
     if (m->frizz_at) {
         uint32_t count = hair__get_u32(p + m->frizz_at);
@@ -776,6 +862,7 @@ static void apply(hair_ctx *ctx, const mf_parse *m)
     ctx->owned = 0;
     ctx->roots_dirty = 1;
     ctx->owners_dirty = 1;
+    ctx->owners_full = 1;
     hair__journal_reset(ctx);
     ctx->journal_lost = 0;
 }
@@ -894,6 +981,29 @@ static void write_names(const hair_ctx *ctx, hair__wr *w)
         hair__wr_u32(w, len);
         hair__wr_bytes(w, ctx->nodes[s].name, len);
         hair__wr_zeros(w, (4u - (len & 3u)) & 3u);
+    }
+    chunk_end(w, at);
+}
+
+/* The 'CURL' chunk, only when some cluster is curled (curl.c): files of
+ * models without curls stay byte for byte what they were. */
+static void write_curls(const hair_ctx *ctx, hair__wr *w)
+{
+    uint32_t s, n = 0, count = 0;
+    size_t at;
+    for (s = ctx->first_root; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++)
+        if (hair__curl_active(&ctx->nodes[s].curl)) count++;
+    if (!count) return;
+    at = chunk_begin(w, TAG_CURL);
+    hair__wr_u32(w, count);
+    for (s = ctx->first_root, n = 0; s != HAIR__NONE && n < ctx->desc.max_clusters; s = preorder_next(ctx, s), n++) {
+        const hair__curl *cu = &ctx->nodes[s].curl;
+        if (!hair__curl_active(cu)) continue;
+        hair__wr_u32(w, s);
+        hair__wr_f32(w, cu->turns);
+        hair__wr_f32(w, cu->phase);
+        hair__wr_f32(w, cu->ramp);
+        hair__wr_f32(w, cu->radius);
     }
     chunk_end(w, at);
 }
@@ -1021,6 +1131,7 @@ static void write_model(const hair_ctx *ctx, hair__wr *w)
     chunk_end(w, at);
 
     write_names(ctx, w);
+    write_curls(ctx, w);
     write_frizz(ctx, w);
 
     if (ctx->root_count) { /* only models with explicit roots: others' files stay as they were */

@@ -21,7 +21,7 @@ import numpy as np
 from . import _ffi
 from ._ffi import lib
 from .errors import ArgumentError, StaleHandleError, StateError
-from .values import GC, Frame, ScalpContour, as_array, as_float, as_u32
+from .values import GC, Curl, Frame, ScalpContour, as_array, as_float, as_u32
 
 if TYPE_CHECKING:  # pragma: no cover
     from .brush import Frizz
@@ -304,10 +304,44 @@ class Cluster:
 
     @property
     def scalp_contour(self) -> ScalpContour:
-        """The cluster's contour on the scalp, in (u, v) units."""
+        """The cluster's contour on the scalp, in (u, v) units.
+
+        Set a ScalpContour (a drawn outline, §4.4 Figure 10b) to place and
+        reshape it: one undo step. The skeleton is re-rooted at S(u_c, v_c),
+        its world contours take the outline's shape, the descendants move and
+        scale with the centre and the radius, the owners are found again.
+        The whole contour must lie in [0,1]^2; raises ArgumentError naming
+        the point or field otherwise, and changes nothing.
+        """
         c = _ffi.hair_scalp_contour()
         self._query(lib.hair_cluster_get_scalp_contour, byref(c))
         return ScalpContour.from_struct(c)
+
+    @scalp_contour.setter
+    def scalp_contour(self, value: ScalpContour) -> None:
+        if not isinstance(value, ScalpContour):
+            raise ArgumentError(f"scalp_contour takes a libhair.ScalpContour, got {type(value).__name__}")
+        c = _ffi.hair_scalp_contour()
+        lib.hair_scalp_contour_init(byref(c))
+        value.fill(c)
+        self._model()._call(lib.hair_cluster_set_scalp_contour, self._h, byref(c))
+
+    def edit_contour(self, translate: Sequence[float] = (0.0, 0.0), scale: float = 1.0, rotate: float = 0.0) -> None:
+        """Moves the scalp contour by translate (du, dv), then scales it and
+        turns it (radians, u toward v) about its centre: one undo step.
+
+        What grows from it follows (skeleton re-rooted, world contours
+        reshaped, descendants moved by the same map of scalp space), as for
+        setting scalp_contour. Raises ArgumentError when the contour would
+        leave the scalp [0,1]^2 or a value is not finite or out of range.
+        """
+        e = _ffi.hair_contour_edit()
+        lib.hair_contour_edit_init(byref(e))
+        t = as_array("translate", translate, (2,))
+        e.translate[0], e.translate[1] = float(t[0]), float(t[1])
+        e.scale = as_float("scale", scale)
+        e.rotate = as_float("rotate", rotate)
+        self._model()._call(lib.hair_cluster_edit_contour, self._h, byref(e))
 
     @property
     def color(self) -> Optional[np.ndarray]:
@@ -434,12 +468,16 @@ class Cluster:
         return Edit(self, m._K - 1 if control_point is None else control_point, falloff, whole, move_root)
 
     def curl(self, turns: float = 2.0, phase: float = 0.0, ramp: float = 0.0, radius: float = 0.0) -> None:
-        """Makes this cluster curly through its twist (Figure 1, step 2): one undo step.
+        """Makes this cluster curly (eq. 4's twist, Figure 1 step 2): one undo step.
 
-        W(t) = phase + 2 pi turns max(0, (t - ramp) / (1 - ramp)), so its
-        children spiral around its axis. turns: |turns| <= 100; ramp in [0, 1):
-        where the curl starts; radius (cm): also wind a leaf's skeleton into a
-        helix of that radius.
+        Everything it winds (its strands, its descendants' skeletons and
+        strands) turns about its axis by Omega(t) = 2 pi turns max(0, (t -
+        ramp) / (1 - ramp)) at each point's own t, so it winds exactly
+        `turns` turns; the GCs are unchanged (curl_params reads it back,
+        turns=0 removes it). turns: |turns| <= 100, and a branch's curls may
+        wind at most segments / 4 turns per unit of length; ramp in [0, 1):
+        where the curl starts; radius (cm): also wind the skeleton into a
+        helix of that radius, starting at angle phase.
         """
         d = _ffi.hair_curl_desc()
         lib.hair_curl_desc_init(byref(d))
@@ -448,6 +486,13 @@ class Cluster:
         d.ramp = as_float("ramp", ramp)
         d.radius = as_float("radius", radius)
         self._model()._call(lib.hair_cluster_curl, self._h, byref(d))
+
+    @property
+    def curl_params(self) -> Curl:
+        """This cluster's curl (turns, phase, ramp, radius); all 0 for none."""
+        d = _ffi.hair_curl_desc()
+        self._query(lib.hair_cluster_get_curl, byref(d))
+        return Curl(float(d.turns), float(d.phase), float(d.ramp), float(d.radius))
 
     @property
     def frizz(self) -> Optional["Frizz"]:
