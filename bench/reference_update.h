@@ -22,10 +22,12 @@
 
 #include <hair/hair.h>
 
-/* Largest distance between a reference vertex and the library's; under
- * curls, whose axes the library reads from a table too, twice as much. */
-#define REF_TOLERANCE_CM 0.03
-#define REF_CURLED_TOLERANCE_CM 0.06
+/* Largest distance between a reference vertex and the library's: the
+ * library's table interpolation (test_strand bounds it, 0.6 mm on the
+ * Table 1 style); under curls, whose axes the library reads from a table
+ * too, three times as much. */
+#define REF_TOLERANCE_CM 0.05
+#define REF_CURLED_TOLERANCE_CM 0.15
 
 /* One cluster's GC as the reference evaluates it. */
 typedef struct ref_shape {

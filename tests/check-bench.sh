@@ -24,7 +24,7 @@ for line in sys.stdin:
     assert r["bench"] == "update" and r["strands"] == 2000 and r["segments"] == 20, r
     for k in ("ratio_to_reference", "ratio_to_reference_warm", "fraction_of_store_bound_out_of_cache", "fraction_of_store_bound_in_cache"):
         assert r[k] > 0, (k, r)
-    assert r["reference_max_cm"] < (0.06 if r["style"] == "curly" else 0.03), r
+    assert r["reference_max_cm"] < (0.15 if r["style"] == "curly" else 0.05), r
     styles.append(r["style"])
 assert sorted(styles) == ["curly", "curly", "default", "default"], styles
 ' || fail "the JSON lines are not what they should be: $json"

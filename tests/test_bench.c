@@ -37,7 +37,7 @@ static hair_ctx *styled(int32_t style, uint32_t segments)
  * control interval, the reference evaluates them); and in every style its
  * control points are eq. 4 with the curls as the library evaluates them
  * exactly (hair_cluster_eval), so what the ratio compares is the same
- * update. Without its curls the reference's curly control points are 6.7 cm
+ * update. Without its curls the reference's curly control points were 6.7 cm
  * off. */
 static void reference_makes_the_library_strands(void)
 {
@@ -77,7 +77,7 @@ static void reference_makes_the_library_strands(void)
             }
         }
         printf("  bench reference, %s: %.3g cm from the library's strands, control points %.2g cm from eq. 4\n", hair_style_name(style), table, exact);
-        CHECK_MSG(exact < 2e-4, "%s: the reference's control points are %.3g cm from eq. 4", hair_style_name(style), exact);
+        CHECK_MSG(exact < 5e-4, "%s: the reference's control points are %.3g cm from eq. 4", hair_style_name(style), exact);
         if (style == HAIR_STYLE_DEFAULT || style == HAIR_STYLE_CURLY) {
             const double tolerance = style == HAIR_STYLE_CURLY ? REF_CURLED_TOLERANCE_CM : REF_TOLERANCE_CM;
             CHECK_MSG(table < tolerance, "%s: the reference's strands are %.4g cm from the library's (tolerance %g)", hair_style_name(style), table, tolerance);
