@@ -339,7 +339,14 @@ static void rows4_terms(const hair_gc *g, uint32_t i, hair__v4 a, int valid, int
 {
     *sn = hair__v4_add(hair__v4_set1(g->scale_n[i]), hair__v4_mul(a, hair__v4_set1(g->scale_n[i + 1] - g->scale_n[i])));
     *sb = hair__v4_add(hair__v4_set1(g->scale_b[i]), hair__v4_mul(a, hair__v4_set1(g->scale_b[i + 1] - g->scale_b[i])));
-    if (twisted) {
+    if (twisted && g->twist[i] == g->twist[i + 1]) {
+        /* a twist constant over the interval (a style's turn of the
+         * contour): every lane's W is twist[i] exactly, one sine does */
+        float s = 0, c = 1;
+        if (g->twist[i] != 0) hair__sincos(g->twist[i], &s, &c);
+        *sw = hair__v4_set1(s);
+        *cw = hair__v4_set1(c);
+    } else if (twisted) {
         const hair__v4 w = hair__v4_add(hair__v4_set1(g->twist[i]), hair__v4_mul(a, hair__v4_set1(g->twist[i + 1] - g->twist[i])));
         float s[4] = {0, 0, 0, 0}, c[4] = {1, 1, 1, 1};
         int l;
