@@ -100,10 +100,11 @@ fails_with "a contour moved off the scalp is refused, naming the point" "$out/of
 # import as editable hair: strands of another tool (here a style's own,
 # as cyHair) fitted a slice per frame; Cancel leaves the model as it was
 # (byte-identical when saved); the fitted model is then edited, undone,
-# coloured by fit error, saved and opened like any other
+# coloured by fit error, saved and opened like any other (the curly style at
+# 40 segments: fewer cannot draw its curls, and the strands are refused)
 cat > "$out/fit.script" <<EOF
 load builtin:curly
-strands 1200 16
+strands 1200 40
 export $out/fit-input.hair
 save $out/before-fit.hairmodel
 fit-start $out/fit-input.hair 1 0 0

@@ -91,7 +91,10 @@ def test_bind_inverts_eval(small):
 
 
 def test_curl(small):
-    root = small.roots[2]
+    # appendix A's straight root with children: the angle about its axis is
+    # the curl's turn exactly (the styles' roots hang, curved along the head)
+    root = small.create_root((0.5, 0.45), 0.1, length=20.0, straight=True)
+    root.subdivide(4)
     h = small.hash
     twist = root.gc.twist
     kid = root.children[0]
@@ -100,11 +103,13 @@ def test_curl(small):
     root.curl(turns=3, phase=0.5, ramp=0.25)
     assert root.curl_params == libhair.Curl(3.0, 0.5, 0.25, 0.0)
     assert np.array_equal(root.gc.twist, twist)  # kept with the cluster, not sampled into W
-    # the child is seen turned about the root's axis by 2 pi 3 (t - 0.25) / 0.75
+    # the child is seen turned about the root's axis by 2 pi 3 (t' - 0.25) / 0.75,
+    # t' where the child's point lies along the (hanging, curved) root
     for t, b in zip(ts, before):
-        f = root.frame(t)
+        tr = min(max(root.bind(b)[2], 0.0), 1.0)  # the curl holds past the tip
+        f = root.frame(tr)
         a0, a1 = (np.arctan2((p - f.position) @ f.binormal, (p - f.position) @ f.normal) for p in (b, kid.eval(0, 0, t)))
-        want = 2 * np.pi * 3 * (t - 0.25) / 0.75
+        want = 2 * np.pi * 3 * (tr - 0.25) / 0.75
         assert abs((a1 - a0 - want + np.pi) % (2 * np.pi) - np.pi) < 2e-3
     small.undo()
     assert small.hash == h
@@ -245,7 +250,8 @@ def test_scalp_contour_settable(small):
     small.undo()
     assert small.hash == h
     # edit_contour: moved, scaled and turned about the centre
-    root.edit_contour(translate=(0.02, 0.01), scale=0.9, rotate=0.3)
+    # (a small turn: the root's descendants reach far over the scalp)
+    root.edit_contour(translate=(0.02, 0.01), scale=0.9, rotate=0.05)
     assert np.allclose(root.scalp_contour.center, old.center + np.float32([0.02, 0.01]), atol=1e-6)
     small.undo()
     assert small.hash == h
