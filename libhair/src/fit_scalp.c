@@ -582,30 +582,13 @@ void hair__fit_scalp_grid(hair_fit_job *f)
 
 void hair__fit_scalp_uv(const hair_fit_job *f, const float root[3], float uv[2], float *distance)
 {
-    float xy[2], p[3], du[3], dv[3];
-    int it, c;
+    float xy[2], start[2], p[3];
+    int c;
     map_point(f, root, xy);
-    map_to_uv(f, xy, uv);
-    for (c = 0; c < 2; c++) uv[c] = uv[c] < 0 ? 0 : (uv[c] > 1 ? 1 : uv[c]);
-    /* the closest point of the patch: Gauss-Newton on |S(u,v) - root|^2 */
-    for (it = 0; it < 12; it++) {
-        float r[3], a, b, cc, e, g, det, su, sv;
-        hair__patch_eval(f->scalp, f->grid, f->grid, uv[0], uv[1], p, du, dv);
-        for (c = 0; c < 3; c++) r[c] = root[c] - p[c];
-        a = hair__dot3(du, du);
-        b = hair__dot3(du, dv);
-        cc = hair__dot3(dv, dv);
-        e = hair__dot3(du, r);
-        g = hair__dot3(dv, r);
-        det = a * cc - b * b;
-        if (!(det > 1e-30f)) break;
-        su = (cc * e - b * g) / det;
-        sv = (a * g - b * e) / det;
-        uv[0] += su;
-        uv[1] += sv;
-        for (c = 0; c < 2; c++) uv[c] = uv[c] < 0 ? 0 : (uv[c] > 1 ? 1 : uv[c]);
-        if (su * su + sv * sv < 1e-14f) break;
-    }
+    map_to_uv(f, xy, start);
+    for (c = 0; c < 2; c++) start[c] = start[c] < 0 ? 0 : (start[c] > 1 ? 1 : start[c]);
+    /* the closest point of the patch, from where the map puts the root */
+    hair__patch_project(f->scalp, f->grid, f->grid, root, start, uv);
     hair__patch_eval(f->scalp, f->grid, f->grid, uv[0], uv[1], p, 0, 0);
     *distance = sqrtf(hair__dist2(p, root));
 }

@@ -158,16 +158,20 @@ hair_result hair_scalp_get_grid(const hair_ctx *ctx, uint32_t *cols, uint32_t *r
     return HAIR_OK;
 }
 
-/* The (u,v) of [0,1]^2 whose S(u,v) is nearest to p: Gauss-Newton steps
- * on |S(u,v) - p|^2 from `start` (the contour's centre before a drag
- * step: the nearest minimum to it), each clamped into [0,1]^2. */
 void hair__scalp_project(const hair_ctx *ctx, const float p[3], const float start[2], float uv[2])
+{
+    hair__patch_project(ctx->scalp_points, ctx->scalp_cols, ctx->scalp_rows, p, start, uv);
+}
+
+/* Gauss-Newton steps on |S(u,v) - p|^2 from `start` (the nearest minimum to
+ * it), each clamped into [0,1]^2. */
+void hair__patch_project(const float *points, uint32_t cols, uint32_t rows, const float p[3], const float start[2], float uv[2])
 {
     float u = start[0], v = start[1];
     int it;
     for (it = 0; it < 16; it++) {
         float S[3], a[3], b[3], r[3], aa, ab, bb, ra, rb, det, du, dv;
-        hair__scalp_eval(ctx, u, v, S, a, b);
+        hair__patch_eval(points, cols, rows, u, v, S, a, b);
         r[0] = p[0] - S[0];
         r[1] = p[1] - S[1];
         r[2] = p[2] - S[2];

@@ -436,7 +436,6 @@ hair_result hair_update_range(hair_ctx *ctx, uint32_t first, uint32_t count)
                  * CPT is only read, so ranges may run at once */
                 if (ctx->collision_flags & HAIR_COLLIDE_STRANDS) hair_cpt_push_out(ctx->collider, out + 3, vps - 1, 3);
             }
-            i = run_end;
         }
         i = run_end;
     }
