@@ -20,21 +20,21 @@
 #include "vec.h"
 
 #define FIT__NONE 0xFFFFFFFFu
+/* A root this far from the scalp, over the median strand length, is
+ * counted as far in the report (hair_fit_report.far_roots). */
+#define FIT__FAR_ROOT 0.1f
 #define FIT__MAX_STRANDS (1u << 22)
 /* The largest k of a split, and of the root clusters. */
 #define FIT__MAX_SPLIT 64u
 /* A skeleton's dense table: rows per control interval. */
 #define FIT__ROWS 16u
 #define FIT__MAX_ROWS (FIT__ROWS * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Samples along a strand where it meets the skeleton's planes. */
+/* Samples per control interval of a strand resampled by arc length, once
+ * (fit_strands.c): its least-squares control points, where it meets the
+ * skeleton's planes, the cluster's mean curve and the error estimate all
+ * read them. */
 #define FIT__SAMPLES 4u
 #define FIT__MAX_SAMPLES (FIT__SAMPLES * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Samples of a strand and its regeneration in the fit's error estimate. */
-#define FIT__ERROR_PER_INTERVAL 4u
-#define FIT__MAX_ERROR_SAMPLES (FIT__ERROR_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
-/* Samples of a cluster's mean curve for the skeleton's least squares. */
-#define FIT__MEAN_PER_INTERVAL 4u
-#define FIT__MAX_MEAN (FIT__MEAN_PER_INTERVAL * (HAIR_MAX_CONTROL_POINTS - 1) + 1)
 
 /* ---- fit_strands.c: the input, read where it lies ------------------------ */
 
@@ -84,8 +84,9 @@ typedef struct hair__fit_node {
 #define FIT__PH_UV 2
 #define FIT__PH_ROOTS 3
 #define FIT__PH_BUILD 4
-#define FIT__PH_DONE 5
-#define FIT__PH_FAILED 6
+#define FIT__PH_REFINE 5
+#define FIT__PH_DONE 6
+#define FIT__PH_FAILED 7
 
 /* A split under way: k-means iterations are steps of their own. */
 typedef struct hair__fit_split {
@@ -94,7 +95,18 @@ typedef struct hair__fit_split {
     uint32_t iteration;
     uint32_t first, count; /* the strands split (members[first ..]) */
     uint32_t depth;        /* of the clusters it makes */
+    uint32_t mode;         /* FIT__SPLIT_* */
 } hair__fit_split;
+
+/* How a split groups the strands: k-means on their shapes (each strand's
+ * least-squares control points, its root weighted in); the k - 1 strands of
+ * largest error each alone and the rest together; k-means on the roots'
+ * (u, v) alone. */
+#define FIT__SPLIT_SHAPE 0u
+#define FIT__SPLIT_OUTLIERS 1u
+#define FIT__SPLIT_UV 2u
+/* The ways each leaf's split is tried (fit.c). */
+#define FIT__CANDIDATES 2u
 
 struct hair_fit_job {
     uint32_t magic;
@@ -119,6 +131,7 @@ struct hair_fit_job {
     uint32_t count;            /* strands kept */
     hair__fit_strand *strands;      /* count of them */
     float *features;           /* dims per kept strand: least-squares control points */
+    float *sampled;            /* 3 x samples per kept strand: resampled by arc length */
     uint32_t *members;         /* strand indices, each node's a range */
     uint32_t *labels;          /* per strand during a split */
     uint32_t *scratch_u32;     /* per strand */
@@ -148,16 +161,20 @@ struct hair_fit_job {
     float *centroids;          /* FIT__MAX_SPLIT * dims */
     uint32_t *sizes;           /* FIT__MAX_SPLIT */
     uint32_t work_units_done;
+    /* the split of one leaf tried in each way, the best kept (fit.c) */
+    int32_t cand_open;
+    uint32_t cand_node, cand_k, cand_outliers, cand_index, cand_before, cand_best_made;
+    float cand_best_gain;
+    hair__fit_node *cand_nodes;        /* FIT__MAX_SPLIT: the best's children */
+    uint32_t *cand_members;            /* the leaf's members in the best's order */
+    hair__fit_strand *cand_strands;    /* their values in the best's children */
 
-    /* the skeleton least squares, the same for every cluster: the weights of
-     * the mean curve's samples and the solve (fit_gc.c) */
-    uint32_t mean_samples;
-    float *lsq;                /* (K-1) x mean_samples: P[1..K-1] = lsq * (mean - w0 P0) */
-    float *lsq_w0;             /* mean_samples: weight of P0 at each sample */
-    float *strand_lsq;         /* (K-1) x FIT__MAX_SAMPLES: a strand's own control points */
-    uint32_t strand_samples;
-    uint32_t error_samples;
-    float error_weights[5 * FIT__MAX_ERROR_SAMPLES];
+    /* a curve's least squares through its samples, the same for a strand
+     * and a cluster's mean curve (fit_gc.c) */
+    uint32_t samples;          /* per strand: FIT__SAMPLES (K - 1) + 1 */
+    float *lsq;                /* (K-1) x samples: P[1..K-1] = lsq * (y - w0 P0) */
+    float *lsq_w0;             /* samples: weight of P0 at each sample */
+    float error_weights[5 * FIT__MAX_SAMPLES];
     /* scratch of one GC fit, sized for the largest cluster */
     float *rows;               /* a skeleton's dense table: FIT__MAX_ROWS x 9 */
     float *obs;                /* per strand (K-1) x 2 offsets */
@@ -193,10 +210,9 @@ void hair__fit_scalp_uv(const hair_fit_job *f, const float root[3], float uv[2],
 
 /* ---- fit_cluster.c ------------------------------------------------------------ */
 
-/* Starts a split of members[first .. first+count) into k clusters: by
- * k-means on their shapes, or, with outliers, the k - 1 strands of largest
- * error each into a cluster of its own and the rest into one. */
-void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint32_t count, uint32_t k, uint32_t depth, int outliers);
+/* Starts a split of members[first .. first+count) into k clusters the way
+ * mode says (FIT__SPLIT_*). */
+void hair__fit_split_begin(hair_fit_job *f, uint32_t node, uint32_t first, uint32_t count, uint32_t k, uint32_t depth, uint32_t mode);
 /* How many of node's strands a split should set apart as outliers (their
  * error dominating the node's), at most k - 1; 0 for a k-means split. */
 uint32_t hair__fit_outliers(hair_fit_job *f, uint32_t node, uint32_t k);
@@ -210,10 +226,12 @@ uint32_t hair__fit_find_leaf(const hair_fit_job *f, float u, float v);
 
 /* Precomputes the least-squares solves shared by every cluster. */
 void hair__fit_gc_setup(hair_fit_job *f);
-/* A strand's own least-squares control points (its feature vector). */
-void hair__fit_strand_features(const hair_fit_job *f, const hair__fit_line *l, float length, float *out);
-/* Fits node's GC to its strands (and their eta, r, theta, err). */
-void hair__fit_gc_fit(hair_fit_job *f, uint32_t node);
+/* A strand's own least-squares control points (its feature vector) from
+ * its samples. */
+void hair__fit_strand_features(const hair_fit_job *f, const float *sampled, float *out);
+/* Fits node's GC to its strands (and their eta, r, theta, err): quickly
+ * (a cluster on the tree's way down), or in full (a leaf of the result). */
+void hair__fit_gc_fit(hair_fit_job *f, uint32_t node, int full);
 
 /* The k-th smallest of a[0..n) (reorders a). */
 float hair__fit_select(float *a, uint32_t n, uint32_t k);
@@ -223,7 +241,13 @@ float hair__fit_select(float *a, uint32_t n, uint32_t k);
 /* The report of the fitted model in ctx (updated). */
 void hair__fit_report(hair_fit_job *f, hair_ctx *ctx, const uint32_t *slot_of_node, hair_fit_report *report);
 
-/* The input line of kept strand s. */
+/* The samples of kept strand s. */
+static inline const float *hair__fit_sampled(const hair_fit_job *f, uint32_t s)
+{
+    return f->sampled + 3 * (size_t)s * f->samples;
+}
+
+/* The input line of input strand i. */
 static inline hair__fit_line hair__fit_line_of(const hair_fit_job *f, uint32_t input)
 {
     hair__fit_line l;
