@@ -13,10 +13,17 @@
  * default) and the minimum; --threads is the most threads (default: the
  * online CPUs), cases run on 1 and on that many. Threads are pinned to
  * CPUs. One JSON object per line with --json, else readable lines.
+ * The render case's preview_draw times the strands drawn at 512 x 512 on one
+ * thread (bin + tiles) beside the Wu lines of the renderer before in the
+ * same run (the clock's medians and the thread's CPU time's, which a loaded
+ * machine inflates less); preview_draw_threads the tiles on T threads (and
+ * whether the picture is bit for bit the one thread's); preview_rms the
+ * picture against the 4 x 4-supersampled reference.
  */
 #include "bench_update.h"
 #include "bench_util.h"
 #include "../common/timing.h"
+#include "raster_reference.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -255,6 +262,124 @@ static void print_pass(const char *bench, const char *count_key, double count, i
     bench_print(&r);
 }
 
+/* The tiles of a raster on the pool, as an engine's job system would draw
+ * them: worker i of n draws every n-th tile from the i-th. */
+typedef struct tiles_job {
+    hair_raster *r;
+    uint32_t tiles;
+} tiles_job;
+
+static void tiles_share(void *arg, int index, int threads)
+{
+    const tiles_job *j = (const tiles_job *)arg;
+    uint32_t t;
+    for (t = (uint32_t)index; t < j->tiles; t += (uint32_t)threads)
+        if (hair_raster_draw_tiles(j->r, t, 1) != HAIR_OK) fprintf(stderr, "hair-bench: draw_tiles failed\n");
+}
+
+/* The preview's draw pass three ways in one run: Wu's lines of the
+ * renderer before (tests/raster_reference.c), the tiled draw on one
+ * thread (bin + tiles, as hair_preview_render), and its tiles on `threads`
+ * workers; and the picture against the 4 x 4-supersampled reference. */
+static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera *cam, hair_preview_desc *pd, void *scratch,
+                               size_t scratch_bytes, int runs, int threads)
+{
+    const size_t px = 512 * 512;
+    hair_strands_view v;
+    hair_shade_desc sd;
+    bench_pool *tp;
+    tiles_job tj;
+    float *rgb, *old, *mt, *ref, *depth, dir[3];
+    uint32_t *order, count = 0, tiles = 0, i;
+    void *sort;
+    double t_old[MAX_RUNS], t_one[MAX_RUNS], t_bin[MAX_RUNS], t_mt[MAX_RUNS], c_old[MAX_RUNS], c_one[MAX_RUNS], rms, old_rms;
+    int k, identical = 1;
+    hair_strands_get_view(ctx, &v);
+    rgb = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
+    order = malloc(sizeof(uint32_t) * v.strand_count * v.vertices_per_strand);
+    old = malloc(sizeof(float) * 4 * px);
+    mt = malloc(sizeof(float) * 4 * px);
+    ref = malloc(sizeof(float) * 4 * px);
+    depth = malloc(sizeof(float) * px);
+    sort = malloc(hair_order_scratch_size(pd->order_bins));
+    if (!rgb || !order || !old || !mt || !ref || !depth || !sort) exit(1);
+    /* the colours and order the preview's scratch holds, for the old draw */
+    hair_shade_desc_init(&sd);
+    memcpy(sd.eye, cam->eye, sizeof sd.eye);
+    bench_must(ctx, hair_shade(ctx, &sd, rgb, 3 * v.strand_count * v.vertices_per_strand), "shade");
+    for (k = 0; k < 3; k++) dir[k] = cam->target[k] - cam->eye[k];
+    bench_must(ctx, hair_order_segments(ctx, cam->eye, dir, pd->order_bins, pd->lod, order, v.strand_count * v.vertices_per_strand, &count, sort,
+                                  hair_order_scratch_size(pd->order_bins)), "order");
+    pd->shadow = NULL; /* the draw pass alone: the scratch's colours without shadows */
+    preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_SHADE | HAIR_PREVIEW_ORDER, scratch, scratch_bytes, NULL);
+    for (i = 0; i < px; i++) depth[i] = 3.4e38f;
+    tp = bench_pool_start(threads);
+    for (k = 0; k < runs; k++) {
+        double t0, c0;
+        for (i = 0; i < px; i++) memcpy(old + 4 * i, pd->background, sizeof(float) * 4);
+        c0 = timing_thread_cpu();
+        t0 = timing_now();
+        reference_wu(old, depth, 512, 512, cam, &v, rgb, order, count, pd->lod);
+        t_old[k] = timing_now() - t0;
+        c_old[k] = timing_thread_cpu() - c0;
+        c0 = timing_thread_cpu();
+        t_one[k] = preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
+        c_one[k] = timing_thread_cpu() - c0;
+        memcpy(ref, hair_raster_pixels(r), sizeof(float) * 4 * px);
+        t0 = timing_now();
+        pd->passes = HAIR_PREVIEW_DRAW;
+        if (hair_preview_begin(r, cam, ctx, pd, scratch, scratch_bytes, NULL, &tiles) != HAIR_OK) exit(1);
+        t_bin[k] = timing_now() - t0;
+        tj.r = r;
+        tj.tiles = tiles;
+        bench_pool_run(tp, tiles_share, &tj);
+        t_mt[k] = timing_now() - t0;
+        identical &= !memcmp(ref, hair_raster_pixels(r), sizeof(float) * 4 * px);
+    }
+    bench_pool_stop(tp);
+    memcpy(mt, hair_raster_pixels(r), sizeof(float) * 4 * px);
+    for (i = 0; i < px; i++) memcpy(ref + 4 * i, pd->background, sizeof(float) * 4);
+    reference_supersampled(ref, depth, 512, 512, cam, &v, rgb, order, count, pd->lod);
+    rms = reference_rms(mt, ref, 512, 512);
+    old_rms = reference_rms(old, ref, 512, 512);
+    {
+        bench_record rd;
+        bench_record_start(&rd, "preview_draw");
+        bench_int(&rd, "width", 512);
+        bench_int(&rd, "height", 512);
+        bench_int(&rd, "segments", count);
+        bench_num(&rd, "alpha", (double)pd->lod->alpha, 2);
+        bench_int(&rd, "runs", runs);
+        bench_num(&rd, "median_ms", 1e3 * timing_median(t_one, runs), 3);
+        bench_num(&rd, "min_ms", 1e3 * timing_min(t_one, runs), 3);
+        bench_num(&rd, "bin_median_ms", 1e3 * timing_median(t_bin, runs), 3);
+        bench_num(&rd, "old_wu_median_ms", 1e3 * timing_median(t_old, runs), 3);
+        bench_num(&rd, "speedup_vs_old", timing_median(t_old, runs) / timing_median(t_one, runs), 2);
+        bench_num(&rd, "cpu_median_ms", 1e3 * timing_median(c_one, runs), 3);
+        bench_num(&rd, "old_wu_cpu_median_ms", 1e3 * timing_median(c_old, runs), 3);
+        bench_int(&rd, "target_ms", 20);
+        bench_print(&rd);
+        bench_record_start(&rd, "preview_draw_threads");
+        bench_int(&rd, "threads", threads);
+        bench_int(&rd, "tiles", tiles);
+        bench_int(&rd, "runs", runs);
+        bench_num(&rd, "median_ms", 1e3 * timing_median(t_mt, runs), 3);
+        bench_num(&rd, "min_ms", 1e3 * timing_min(t_mt, runs), 3);
+        bench_num(&rd, "one_thread_median_ms", 1e3 * timing_median(t_one, runs), 3);
+        bench_num(&rd, "speedup", timing_median(t_one, runs) / timing_median(t_mt, runs), 2);
+        bench_int(&rd, "bit_identical", identical);
+        bench_print(&rd);
+        bench_record_start(&rd, "preview_rms");
+        bench_int(&rd, "width", 512);
+        bench_int(&rd, "height", 512);
+        bench_str(&rd, "reference", "4x4 supersampled");
+        bench_num(&rd, "rms", rms, 5);
+        bench_num(&rd, "old_wu_rms", old_rms, 5);
+        bench_print(&rd);
+    }
+    free(rgb); free(order); free(old); free(mt); free(ref); free(depth); free(sort);
+}
+
 static void case_render(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strands_view v;
@@ -264,7 +389,7 @@ static void case_render(hair_ctx *ctx, const bench_opts *o)
     hair_camera cam;
     hair_raster *r;
     const float bg[4] = {0, 0, 0, 0};
-    double ts[MAX_RUNS], to[MAX_RUNS], tb[MAX_RUNS], tt[MAX_RUNS], tl[MAX_RUNS], tr[MAX_RUNS];
+    double ts[MAX_RUNS], to[MAX_RUNS], tb[MAX_RUNS], tt[MAX_RUNS], tl[MAX_RUNS];
     void *shadow_mem, *scratch, *raster_mem;
     uint32_t count = 0;
     size_t nv, scratch_bytes;
@@ -294,20 +419,19 @@ static void case_render(hair_ctx *ctx, const bench_opts *o)
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
         bench_must(ctx, hair_update(ctx), "hair_update");
         t0 = timing_now();
-        bench_must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir), "hair_shadow_build");
+        bench_must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir, pd.lod), "hair_shadow_build");
         tb[i] = timing_now() - t0;
         tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
         tl[i] = tb[i] + tt[i];
         ts[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADE, scratch, scratch_bytes, NULL);
         to[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_ORDER, scratch, scratch_bytes, &count);
-        tr[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_DRAW, scratch, scratch_bytes, NULL);
     }
     print_pass("shade", "vertices", (double)nv, o->runs, ts, 4, 1200);
     print_pass("visibility_order", "segments", count, o->runs, to, 3, 430);
     print_pass("opacity_shadow_maps", "vertices", (double)nv, o->runs, tl, 15, 5880);
     print_pass("shadow_map_build", "vertices", (double)nv, o->runs, tb, 0, 0);
     print_pass("shadow_map_lookup", "vertices", (double)nv, o->runs, tt, 0, 0);
-    print_pass("preview_render", "segments", count, o->runs, tr, 0, 0);
+    bench_preview_draw(ctx, r, &cam, &pd, scratch, scratch_bytes, o->runs, o->threads > 1 ? o->threads : 2);
     free(shadow_mem);
     free(scratch);
     free(raster_mem);

@@ -2,7 +2,8 @@
  * The demo's OpenGL 2.1 renderer (paper §6): the head lit, then the strands
  * as GL_LINES with GL_LINE_SMOOTH and alpha blending, drawn far to near in
  * libhair's visibility order with depth writes off, coloured per vertex by
- * libhair's Kajiya-Kay shading times the opacity-shadow-map transmittance.
+ * libhair's Kajiya-Kay shading under a key and an optional fill light, each
+ * times the transmittance of its own opacity shadow maps.
  * Three ways to send them: immediate mode (glBegin/glEnd, the paper's
  * path), client vertex arrays, or vertex buffer objects (the default: the
  * positions are uploaded when the strands change, the colours when the
@@ -12,10 +13,11 @@
  * interacts, a strand prefix and segment step that hold the frame budget,
  * drawn whole into the shown picture; when the input stops, larger levels
  * up to the full model, drawn in slices into the other picture and shown
- * when complete (view_target.c). Each pass is cached: the shadow maps are
- * rebuilt only when the strands or the light change (and not while
- * interacting: the last ones still shade the strands well), the shading
- * when the strands or the view change, the order per level.
+ * when complete (view_target.c). Each pass is cached: a light's shadow
+ * maps are rebuilt only when the strands, the full model's level of detail
+ * or that light change (and not while interacting: the last ones still
+ * shade the strands well), the shading when the strands, the view or the
+ * lights change, the order per level.
  */
 #define GLFW_INCLUDE_NONE
 #include "render_gl.h"
@@ -44,26 +46,42 @@ typedef struct scene_key {
 
 /* What the head's picture depends on. */
 typedef struct head_key {
-    float eye[3], target[3], light[3], fov;
+    float eye[3], target[3], light[3], light_color[3], fill_dir[3], fill_color[3], fov;
+    int fill;
     int view_w, view_h, show_head;
     uint32_t head_version;
     unsigned generation;
 } head_key;
 
+/* One light's shadow maps and the transmittance they give every strand
+ * vertex, with what they were built for. */
+typedef struct light_shadow {
+    void *mem;
+    hair_shadow *maps;
+    float *trans;
+    size_t trans_cap;
+    int valid;
+    uint32_t serial, count; /* the strands' update serial, their vertices */
+    float dir[3];
+    lod_level level;        /* the full model's strands and step */
+} light_shadow;
+
+#define KEY 0
+#define FILL 1
+
 typedef struct render_cache {
-    float *rgb, *trans;
+    float *rgb;
     uint8_t *rgba;          /* the colours drawn: shading x transmittance, alpha, the twist tint */
     uint32_t *order, *pairs; /* the level's segments far to near, and their vertex pairs */
-    size_t rgb_cap, trans_cap, rgba_cap, order_cap, pairs_cap;
+    size_t rgb_cap, rgba_cap, order_cap, pairs_cap;
     void *scratch;
     size_t scratch_bytes;
-    void *shadow_mem;
-    hair_shadow *shadow;
+    light_shadow light[2]; /* KEY, FILL */
     /* keys of what the caches were computed for */
-    int valid_shade, valid_trans, valid_order, valid_rgba;
-    uint32_t serial_shade, serial_trans, serial_order, serial_rgba, trans_count;
-    float eye_shade[3], eye_order[3], light_trans[3], light_shade[3], color_shade[3];
-    int shadows_shade, fit_view_shade;
+    int valid_shade, valid_order, valid_rgba;
+    uint32_t serial_shade, serial_order, serial_rgba;
+    render_settings rs_shade; /* the settings the colours were shaded with */
+    float eye_shade[3], eye_order[3];
     unsigned shade_generation, rgba_generation;
     lod_level order_level;
     uint32_t order_count;
@@ -99,28 +117,37 @@ int render_init(app *a)
 {
     hair_shadow_desc sd;
     size_t bytes;
+    int k;
     render_cache *rc = calloc(1, sizeof *rc);
     if (!rc) return -1;
     a->rc = rc;
     rc->scratch_bytes = hair_order_scratch_size(4096);
     rc->scratch = malloc(rc->scratch_bytes);
+    if (!rc->scratch) return -1;
     hair_shadow_desc_init(&sd);
     bytes = hair_shadow_size(&sd);
-    rc->shadow_mem = malloc(bytes);
-    if (!rc->scratch || !rc->shadow_mem || hair_shadow_init(&sd, rc->shadow_mem, bytes, &rc->shadow) != HAIR_OK) return -1;
+    for (k = 0; k < 2; k++) {
+        rc->light[k].mem = malloc(bytes);
+        if (!rc->light[k].mem || hair_shadow_init(&sd, rc->light[k].mem, bytes, &rc->light[k].maps) != HAIR_OK) return -1;
+    }
     return view_target_init(a);
 }
 
 void render_shutdown(app *a)
 {
     render_cache *rc = a->rc;
+    int k;
     if (!rc) return;
     if (rc->vbo_pos) glDeleteBuffers(1, &rc->vbo_pos);
     if (rc->vbo_col) glDeleteBuffers(1, &rc->vbo_col);
     if (rc->vbo_idx) glDeleteBuffers(1, &rc->vbo_idx);
     view_target_shutdown(a);
     render_overlays_free(a);
-    free(rc->rgb); free(rc->trans); free(rc->rgba); free(rc->order); free(rc->pairs); free(rc->scratch); free(rc->shadow_mem);
+    for (k = 0; k < 2; k++) {
+        free(rc->light[k].mem);
+        free(rc->light[k].trans);
+    }
+    free(rc->rgb); free(rc->rgba); free(rc->order); free(rc->pairs); free(rc->scratch);
     free(rc);
     a->rc = NULL;
 }
@@ -130,11 +157,30 @@ void render_invalidate(app *a)
     render_cache *rc = a->rc;
     a->version++;
     if (!rc) return;
-    rc->valid_shade = rc->valid_trans = rc->valid_order = rc->valid_rgba = rc->vbo_pos_valid = rc->shown_valid = rc->head_valid = 0;
+    rc->valid_shade = rc->valid_order = rc->valid_rgba = rc->vbo_pos_valid = rc->shown_valid = rc->head_valid = 0;
+    rc->light[KEY].valid = rc->light[FILL].valid = 0;
     render_overlays_invalidate(a);
 }
 
 static int same3(const float *x, const float *y) { return x[0] == y[0] && x[1] == y[1] && x[2] == y[2]; }
+
+/* The settings the shading reads are the same (the fit's error view
+ * recolours the shaded strands). */
+static int same_lighting(const render_settings *x, const render_settings *y)
+{
+    return same3(x->light, y->light) && same3(x->light_color, y->light_color) && x->fill == y->fill && same3(x->fill_dir, y->fill_dir) &&
+           same3(x->fill_color, y->fill_color) && same3(x->color, y->color) && x->shadows == y->shadows &&
+           x->fit_error_view == y->fit_error_view;
+}
+
+/* The full model: the Render panel's own strands and step. */
+static lod_level full_level(const app *a, uint32_t strand_count)
+{
+    lod_level f;
+    f.strands = a->rs.lod_strands > 0 && (uint32_t)a->rs.lod_strands < strand_count ? (uint32_t)a->rs.lod_strands : strand_count;
+    f.step = a->rs.segment_step > 0 ? (uint32_t)a->rs.segment_step : 1;
+    return f;
+}
 
 /* The strand update (every frame, before the panels: picking and the
  * overlays read the strands). */
@@ -177,9 +223,46 @@ static void make_key(const app *a, scene_key *k)
     }
 }
 
+/* One light's shadow maps, for the full model's strands and step (the
+ * drawn strands stand for the others, hair_shadow_build), and their
+ * transmittance. stale_ok: maps of moved strands may stand in. Returns
+ * 0 when the maps are current, 1 when stale ones stand in, -1 when the
+ * build failed. */
+static int shadow_pass(app *a, light_shadow *ls, const float toward[3], int stale_ok)
+{
+    hair_strands_view v;
+    hair_lod lod;
+    uint32_t serial = hair_strands_serial(a->ctx);
+    size_t nv;
+    lod_level full;
+    int same;
+    hair_strands_get_view(a->ctx, &v);
+    nv = (size_t)v.strand_count * v.vertices_per_strand;
+    full = full_level(a, v.strand_count);
+    same = ls->valid && same3(ls->dir, toward) && ls->level.strands == full.strands && ls->level.step == full.step;
+    if (same && ls->serial == serial) return 0;
+    if (same && stale_ok && ls->count == nv) return 1;
+    hair_lod_init(&lod);
+    lod.max_strands = full.strands;
+    lod.segment_step = full.step;
+    if (grow((void **)&ls->trans, &ls->trans_cap, nv, sizeof(float)) || hair_shadow_build(ls->maps, a->ctx, toward, &lod) != HAIR_OK ||
+        hair_shadow_transmittance(ls->maps, a->ctx, ls->trans, (uint32_t)nv) != HAIR_OK) {
+        app_status(a, "shadows failed: %s", hair_shadow_message(ls->maps));
+        ls->valid = 0;
+        return -1;
+    }
+    ls->valid = 1;
+    ls->serial = serial;
+    ls->count = (uint32_t)nv;
+    memcpy(ls->dir, toward, sizeof ls->dir);
+    ls->level = full;
+    a->rc->valid_shade = 0;
+    return 0;
+}
+
 /* Shadows, shading and the colours drawn, for the strands as they are.
  * stale_ok: the last shadow maps may stand in for the moved strands'.
- * Returns 1 when the transmittance used is not the strands' own. */
+ * Returns 1 when a transmittance used is not the strands' own. */
 static int shade_pass(app *a, int stale_ok, float alpha)
 {
     render_cache *rc = a->rc;
@@ -188,51 +271,49 @@ static int shade_pass(app *a, int stale_ok, float alpha)
     size_t nv;
     float eye[3];
     double t0 = app_now(), t1;
+    int k, stale = 0;
     hair_strands_get_view(a->ctx, &v);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
-    if (grow((void **)&rc->rgb, &rc->rgb_cap, nv ? nv : 1, 3 * sizeof(float)) ||
-        grow((void **)&rc->trans, &rc->trans_cap, nv ? nv : 1, sizeof(float)) ||
-        grow((void **)&rc->rgba, &rc->rgba_cap, nv ? nv : 1, 4))
+    if (grow((void **)&rc->rgb, &rc->rgb_cap, nv ? nv : 1, 3 * sizeof(float)) || grow((void **)&rc->rgba, &rc->rgba_cap, nv ? nv : 1, 4))
         return 0;
     camera_eye(&a->cam, eye);
-    /* shadows: rebuilt when the strands or the light changed; while the
-     * artist interacts the last maps still shade the moved strands well */
-    if (a->rs.shadows && nv) {
-        int stale = !rc->valid_trans || rc->serial_trans != serial || !same3(rc->light_trans, a->rs.light);
-        int usable = rc->valid_trans && rc->trans_count == nv && same3(rc->light_trans, a->rs.light);
-        if (stale && !(stale_ok && usable)) {
-            if (hair_shadow_build(rc->shadow, a->ctx, a->rs.light) != HAIR_OK ||
-                hair_shadow_transmittance(rc->shadow, a->ctx, rc->trans, (uint32_t)nv) != HAIR_OK) {
-                app_status(a, "shadows failed");
+    /* each light's shadows: rebuilt when the strands, the full model or
+     * the light changed; while the artist interacts the last maps still
+     * shade the moved strands well */
+    if (a->rs.shadows && nv)
+        for (k = 0; k < (a->rs.fill ? 2 : 1); k++) {
+            int r = shadow_pass(a, &rc->light[k], k == KEY ? a->rs.light : a->rs.fill_dir, stale_ok);
+            if (r < 0) {
                 a->rs.shadows = 0;
-            } else {
-                rc->valid_trans = 1;
-                rc->serial_trans = serial;
-                rc->trans_count = (uint32_t)nv;
-                memcpy(rc->light_trans, a->rs.light, sizeof rc->light_trans);
-                rc->valid_shade = 0;
+                break;
             }
+            stale |= r;
         }
-    }
     t1 = app_now();
     a->stats.shadow = (t1 - t0) * 1e3;
-    if (nv && (!rc->valid_shade || rc->serial_shade != serial || !same3(rc->eye_shade, eye) || !same3(rc->light_shade, a->rs.light) ||
-               !same3(rc->color_shade, a->rs.color) || rc->shadows_shade != a->rs.shadows || rc->fit_view_shade != a->rs.fit_error_view)) {
+    if (nv && (!rc->valid_shade || rc->serial_shade != serial || !same3(rc->eye_shade, eye) || !same_lighting(&rc->rs_shade, &a->rs))) {
         hair_shade_desc sd;
         hair_shade_desc_init(&sd);
         memcpy(sd.eye, eye, sizeof sd.eye);
-        memcpy(sd.light_dir, a->rs.light, sizeof sd.light_dir);
         memcpy(sd.base_color, a->rs.color, sizeof sd.base_color);
-        if (hair_shade(a->ctx, &sd, a->rs.shadows && rc->valid_trans ? rc->trans : NULL, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
+        memcpy(sd.lights[KEY].dir, a->rs.light, sizeof sd.lights[KEY].dir);
+        memcpy(sd.lights[KEY].color, a->rs.light_color, sizeof sd.lights[KEY].color);
+        sd.lights[KEY].transmittance = a->rs.shadows && rc->light[KEY].valid ? rc->light[KEY].trans : NULL;
+        if (a->rs.fill) {
+            sd.light_count = 2;
+            memcpy(sd.lights[FILL].dir, a->rs.fill_dir, sizeof sd.lights[FILL].dir);
+            memcpy(sd.lights[FILL].color, a->rs.fill_color, sizeof sd.lights[FILL].color);
+            sd.lights[FILL].transmittance = a->rs.shadows && rc->light[FILL].valid ? rc->light[FILL].trans : NULL;
+        }
+        if (hair_shade(a->ctx, &sd, rc->rgb, (uint32_t)(3 * nv)) == HAIR_OK) {
             app_fit_colour(a, rc->rgb, v.strand_count, v.vertices_per_strand);
-            rc->fit_view_shade = a->rs.fit_error_view;
             rc->valid_shade = 1;
             rc->serial_shade = serial;
             memcpy(rc->eye_shade, eye, sizeof eye);
-            memcpy(rc->light_shade, a->rs.light, sizeof eye);
-            memcpy(rc->color_shade, a->rs.color, sizeof eye);
-            rc->shadows_shade = a->rs.shadows;
+            rc->rs_shade = a->rs;
             rc->shade_generation++;
+        } else {
+            app_status(a, "shading: a light is zero or a colour negative");
         }
     }
     /* the colours drawn: bytes, with the line opacity and the twist tint */
@@ -291,7 +372,7 @@ static int shade_pass(app *a, int stale_ok, float alpha)
         }
     }
     a->stats.shade = (app_now() - t1) * 1e3;
-    return a->rs.shadows && rc->valid_trans && rc->serial_trans != serial;
+    return a->rs.shadows && stale;
 }
 
 /* The level's segments far to near (§6, visibility ordering by depth
@@ -340,18 +421,34 @@ static void order_pass(app *a, lod_level level)
     a->stats.order = (app_now() - t0) * 1e3;
 }
 
+/* GL's light n: directional, toward dir, diffuse 0.75 of its colour. */
+static void head_light(GLenum n, const float dir[3], const float color[3], float ambient)
+{
+    GLfloat pos[4], amb[4], dif[4];
+    int c;
+    for (c = 0; c < 3; c++) {
+        pos[c] = dir[c];
+        amb[c] = ambient;
+        dif[c] = 0.75f * color[c];
+    }
+    pos[3] = 0;
+    amb[3] = dif[3] = 1;
+    glEnable(n);
+    glLightfv(n, GL_POSITION, pos);
+    glLightfv(n, GL_AMBIENT, amb);
+    glLightfv(n, GL_DIFFUSE, dif);
+}
+
+/* The head lit as the hair is: the key light, and the fill when on. */
 static void draw_head(app *a)
 {
     hair_mesh_info mi;
-    GLfloat pos[4], amb[4] = {0.35f, 0.35f, 0.35f, 1}, dif[4] = {0.75f, 0.75f, 0.75f, 1}, skin[4] = {0.86f, 0.66f, 0.55f, 1};
+    GLfloat skin[4] = {0.86f, 0.66f, 0.55f, 1};
     hair_mesh_get_info(a->head, &mi);
     if (!mi.triangle_count) return;
-    pos[0] = a->rs.light[0]; pos[1] = a->rs.light[1]; pos[2] = a->rs.light[2]; pos[3] = 0;
     glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glLightfv(GL_LIGHT0, GL_AMBIENT, amb);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, dif);
+    head_light(GL_LIGHT0, a->rs.light, a->rs.light_color, 0.35f);
+    if (a->rs.fill) head_light(GL_LIGHT1, a->rs.fill_dir, a->rs.fill_color, 0);
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, skin);
     glEnable(GL_NORMALIZE);
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -361,6 +458,7 @@ static void draw_head(app *a)
     glDrawElements(GL_TRIANGLES, (GLsizei)(3 * mi.triangle_count), GL_UNSIGNED_INT, mi.indices);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
+    glDisable(GL_LIGHT1);
     glDisable(GL_LIGHTING);
 }
 
@@ -457,6 +555,12 @@ static void begin_picture(app *a, int which)
     camera_eye(&a->cam, hk.eye);
     memcpy(hk.target, a->cam.target, sizeof hk.target);
     memcpy(hk.light, a->rs.light, sizeof hk.light);
+    memcpy(hk.light_color, a->rs.light_color, sizeof hk.light_color);
+    hk.fill = a->rs.fill;
+    if (hk.fill) {
+        memcpy(hk.fill_dir, a->rs.fill_dir, sizeof hk.fill_dir);
+        memcpy(hk.fill_color, a->rs.fill_color, sizeof hk.fill_color);
+    }
     hk.fov = a->cam.fov_y;
     hk.view_w = a->view_w;
     hk.view_h = a->view_h;
@@ -507,15 +611,6 @@ static float level_alpha(const app *a, lod_level level, lod_level full)
     float al = a->rs.alpha;
     if (level.strands && level.strands < full.strands) al *= sqrtf((float)full.strands / (float)level.strands);
     return al > 1 ? 1 : al;
-}
-
-/* The full model: the Render panel's own strands and step. */
-static lod_level full_level(const app *a, uint32_t strand_count)
-{
-    lod_level f;
-    f.strands = a->rs.lod_strands > 0 && (uint32_t)a->rs.lod_strands < strand_count ? (uint32_t)a->rs.lod_strands : strand_count;
-    f.step = a->rs.segment_step > 0 ? (uint32_t)a->rs.segment_step : 1;
-    return f;
 }
 
 void render_draw(app *a)

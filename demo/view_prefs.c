@@ -38,6 +38,10 @@ static const pref_key keys[] = {
     {"render.segment_step", INTS, 1, AT(rs.segment_step), 1, 8, NULL, 0},
     {"render.shadows", INTS, 1, AT(rs.shadows), 0, 1, NULL, 0},
     {"render.light", FLOATS, 3, AT(rs.light), -1, 1, NULL, 0},
+    {"render.light_colour", FLOATS, 3, AT(rs.light_color), 0, 4, NULL, 0},
+    {"render.fill", INTS, 1, AT(rs.fill), 0, 1, NULL, 0},
+    {"render.fill_light", FLOATS, 3, AT(rs.fill_dir), -1, 1, NULL, 0},
+    {"render.fill_colour", FLOATS, 3, AT(rs.fill_color), 0, 4, NULL, 0},
     {"render.colour", FLOATS, 3, AT(rs.color), 0, 1, NULL, 0},
     {"render.path", NAMES, 1, AT(rs.draw_path), 0, 0, path_names, 3},
     /* hair, head, skeletons, contours, antialiased lines */

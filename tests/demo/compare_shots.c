@@ -10,6 +10,9 @@
  * checks that two pictures are the same (as undo's check: exactly, or
  * within GL's nondeterminism): the still view after the level of detail
  * against the full model drawn whole.
+ *   compare_shots --fill HEAD.exr BEFORE.exr FILL.exr
+ * a fill light (FILL: the BEFORE picture with one) only adds light: a
+ * quarter of the hair region or more lighter, next to no pixel darker.
  */
 #include "../../common/image.h"
 
@@ -68,12 +71,55 @@ static void check(int ok, const char *what, double m, double fr)
     else failed++;
 }
 
+/* FILL is BEFORE with a fill light turned on; HEAD the head alone. The
+ * fill lights the head too, so the hair's own share is counted over the
+ * hair region only (pixels where BEFORE differs from HEAD). */
+static int fill_check(const char *head, const char *before, const char *fill)
+{
+    const char *path[3];
+    float *img[3];
+    int w[3], h[3], i, k, n, same;
+    long darker = 0, hair = 0, hair_lighter = 0;
+    double m, fr;
+    path[0] = head;
+    path[1] = before;
+    path[2] = fill;
+    for (k = 0; k < 3; k++) {
+        img[k] = load(path[k], &w[k], &h[k]);
+        if (!img[k] || w[k] != w[0] || h[k] != h[0]) {
+            printf("FAIL %s: missing, unreadable or of another size\n0 passed, 1 failed\n", path[k]);
+            return 1;
+        }
+    }
+    n = w[0] * h[0];
+    for (i = 0; i < n; i++) {
+        float d = 0, in_hair = 0;
+        int c;
+        for (c = 0; c < 3; c++) {
+            d += img[2][4 * i + c] - img[1][4 * i + c];
+            in_hair = fmaxf(in_hair, fabsf(img[1][4 * i + c] - img[0][4 * i + c]));
+        }
+        darker += d < -0.02f;
+        if (in_hair > 0.02f) {
+            hair++;
+            hair_lighter += d > 0.02f;
+        }
+    }
+    diff(img[1], img[2], n, &m, &fr, &same);
+    check(hair > 0 && hair_lighter > hair / 4, "the fill light lights a quarter of the hair or more", m, (double)hair_lighter / (double)(hair ? hair : 1));
+    check(darker * 1000 < n, "the fill light darkens next to nothing", m, (double)darker / n);
+    printf("%d passed, %d failed\n", passed, failed);
+    for (k = 0; k < 3; k++) free(img[k]);
+    return failed ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
     float *img[4];
     int w[4], h[4], i, n, same;
     double m, fr;
     char changes[160];
+    if (argc == 5 && !strcmp(argv[1], "--fill")) return fill_check(argv[2], argv[3], argv[4]);
     if (argc == 5 && !strcmp(argv[1], "--same")) {
         for (i = 0; i < 2; i++) {
             img[i] = load(argv[i + 2], &w[i], &h[i]);
@@ -91,7 +137,7 @@ int main(int argc, char **argv)
         return failed ? 1 : 0;
     }
     if (argc != 5 && argc != 6) {
-        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT]\n");
+        fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT] | --same A.exr B.exr WHAT | --fill HEAD.exr BEFORE.exr FILL.exr\n");
         return 2;
     }
     for (i = 0; i < 4; i++) {
