@@ -27,8 +27,10 @@ BASE_CFLAGS := -std=c99 $(WARN) -Ilibhair/include $(CPPFLAGS) $(CFLAGS)
 # How libhair's floating point is compiled, wherever its sources are: no
 # FMA contraction, so results do not change between compilers and targets;
 # -fno-math-errno lets sqrtf compile to one instruction (libhair calls no
-# libm function).
-LIB_FP      := -ffp-contract=off -fno-math-errno
+# libm function); -fno-trapping-math (clang's default) lets gcc vectorise
+# loops with selects. None of them changes a value: every result stays IEEE
+# single precision, rounded as written.
+LIB_FP      := -ffp-contract=off -fno-math-errno -fno-trapping-math
 LIB_CFLAGS  := $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -fPIC -fvisibility=hidden
 # The programs around the library (tests, bench, tools, demo): POSIX, stdio.
 APP_CFLAGS  := $(BASE_CFLAGS) -O2 -D_DEFAULT_SOURCE
@@ -53,6 +55,11 @@ API_SEQ_SRC := tests/fuzz/api_sequence.c
 
 # Debian packages the build and tests need; installed when missing (as root).
 DEB_PACKAGES := gcc g++ make libc6-dev binutils pkg-config libpng-dev libopenexr-dev
+# python3-venv: make bench-plot's virtual environment (matplotlib)
+DEB_PACKAGES += python3-venv
+# clang: the library built by a second compiler must make the same strands
+# (tests/check-compilers.sh); make fuzz uses it too
+DEB_PACKAGES += clang
 # the demo (make demo/run/test): GLFW, Dear ImGui with its backends, libepoxy, Xvfb and Mesa for headless runs
 DEB_PACKAGES += libglfw3-dev libimgui-dev libepoxy-dev xvfb xauth libgl1-mesa-dri
 # the demo's window test drives its real menus with xdotool
@@ -60,7 +67,7 @@ DEB_PACKAGES += xdotool
 # the demo's 3D mice and pen tablets (HIDAPI=0 builds without)
 DEB_PACKAGES += libhidapi-dev
 
-.PHONY: all lib tools demo run install uninstall check test test-core test-demo bench bench-python bench-demo \
+.PHONY: all lib tools demo examples run install uninstall check test test-core test-demo bench bench-plot bench-python bench-demo \
         fuzz tables render-references pictures deps pydeps help clean FORCE
 
 all: lib
@@ -71,6 +78,7 @@ help:
 	@echo "  make tools      build $(BUILD)/hair, the command-line tool (hair render, export, info, validate)"
 	@echo "  make demo       build $(BUILD)/hair-demo (CIMGUI=DIR links a real cimgui instead of the shim;"
 	@echo "                  HIDAPI=0 builds it without hidapi: no 3D mice or pen tablets but replayed ones)"
+	@echo "  make examples   build $(BUILD)/example-basic and $(BUILD)/hair-engine, the engine example (examples/engine)"
 	@echo "  make run        build and open the sculpting demo ($(BUILD)/hair-demo): the default style on the scanned head"
 	@echo "  make check      build and test the library, the tool and the bindings; installs nothing (no apt, no pip,"
 	@echo "                  no staging install): for packagers and engines"
@@ -79,7 +87,8 @@ help:
 	@echo "  make test       everything: test-core and test-demo; the C tests under ASan+UBSan, threaded updates and a preview's tiles under TSan"
 	@echo "                  (HAIR_TEST_NO_SKIP=1: a test that would skip fails instead, as in CI)"
 	@echo "  make bench      build $(BUILD)/hair-bench, hair-bench-brush, hair-bench-cpt, hair-bench-fit and hair-bench-devices and run them"
-	@echo "                  (one JSON object per line)"
+	@echo "                  (one JSON object per line; hair-bench --list: the update bench's cases)"
+	@echo "  make bench-plot hair-bench --sweep (strands 1k-200k, segments 8-128, threads 1..cores) plotted into docs/images (matplotlib in a venv)"
 	@echo "  make bench-python  full update through the Python bindings beside the C bench (JSON lines)"
 	@echo "  make bench-demo frames per second of the demo under Xvfb (JSON lines): the paper's setting (BENCH_STRANDS=40000 for"
 	@echo "                  1.2 M segments), and a drag of the default model with the level of detail on and off"
@@ -261,8 +270,12 @@ TEST_SRC := $(wildcard tests/test_*.c) tests/main.c tests/support.c tests/refere
             tests/raster_reference.c $(API_SEQ_SRC)
 TEST_HDR := $(wildcard tests/*.h) tests/fuzz/api_sequence.h
 
-$(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(BUILD)/libhair.a
-	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(BUILD)/libhair.a -lm -lpthread
+# The tests include the bench's scalar reference update (tests/test_bench.c
+# checks that it makes the library's strands).
+TEST_BENCH := bench/reference_update.c
+
+$(BUILD)/hair-tests: $(TEST_SRC) $(TEST_HDR) $(TEST_BENCH) bench/reference_update.h $(BUILD)/libhair.a
+	$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $(TEST_SRC) $(TEST_BENCH) $(BUILD)/libhair.a -lm -lpthread
 
 # The same tests against the library sources, under ASan+UBSan, in the
 # debug layout: guard words between the context's pools (HAIR_DEBUG_GUARDS),
@@ -273,10 +286,10 @@ $(BUILD)/asan/guarded_calls.h: libhair/include/hair/hair.h tests/gen-guarded-cal
 	@mkdir -p $(dir $@)
 	sh tests/gen-guarded-calls.sh libhair/include/hair/hair.h > $@.tmp && mv $@.tmp $@
 
-$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/asan/guarded_calls.h
+$(BUILD)/asan/hair-tests: $(TEST_SRC) $(TEST_HDR) $(TEST_BENCH) $(LIB_SRC) $(LIB_HDR) $(BUILD)/asan/guarded_calls.h
 	@mkdir -p $(dir $@)
 	$(CC) $(TEST_CFLAGS) -O1 $(LIB_FP) $(SAN_FLAGS) -DHAIR_DEBUG_GUARDS -I$(BUILD)/asan $(LDFLAGS) \
-	  -o $@ $(TEST_SRC) $(LIB_SRC) -lm -lpthread
+	  -o $@ $(TEST_SRC) $(TEST_BENCH) $(LIB_SRC) -lm -lpthread
 
 # The threaded update (drag steps on 4 threads) against the library
 # sources, under ThreadSanitizer.
@@ -291,6 +304,18 @@ $(BUILD)/tsan/raster-tiles: tests/tsan/raster_tiles.c $(LIB_SRC) $(LIB_HDR)
 
 $(BUILD)/example-basic: examples/basic.c $(BUILD)/libhair.a
 	$(CC) $(BASE_CFLAGS) -O2 $(LDFLAGS) -o $@ $< $(BUILD)/libhair.a
+
+# The engine example (examples/engine/README.md): a runtime context, a job
+# system, level of detail, strands streamed into an OpenGL 3.3 core vertex
+# buffer (GLFW + libepoxy, as the demo).
+ENGINE_SRC := $(wildcard examples/engine/*.c) $(COMMON_IMAGE) $(COMMON_TIMING)
+ENGINE_HDR := $(wildcard examples/engine/*.h) $(COMMON_HDR)
+
+$(BUILD)/hair-engine: $(ENGINE_SRC) $(ENGINE_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(shell pkg-config --cflags glfw3 epoxy) $(LDFLAGS) -o $@ $(ENGINE_SRC) $(BUILD)/libhair.a \
+	  $(shell pkg-config --libs glfw3 epoxy) -lGL $(IMAGE_LIBS) -pthread
+
+examples: deps $(BUILD)/example-basic $(BUILD)/hair-engine
 
 $(BUILD)/tools-tests: tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(COMMON_HDR)
 	$(CC) $(APP_CFLAGS) -O1 -g -Wno-missing-prototypes $(LDFLAGS) -o $@ tests/tools/test_tools.c $(COMMON_FILES) $(COMMON_IMAGE) $(IMAGE_LIBS)
@@ -343,8 +368,8 @@ $(BUILD)/fuzz-slice/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/slice_main.c tests/fu
 	$(CC) $(DEVICE_CFLAGS) -O1 $(SAN_FLAGS) $(LDFLAGS) -o $@ $< tests/fuzz/slice_main.c $(DEVICES_SRC) -lm
 
 DEMO_PROGRAMS := $(BUILD)/hair-demo $(BUILD)/demo/compare-shots $(BUILD)/demo/test-view-lod $(BUILD)/device-tests $(BUILD)/asan/device-tests \
-                 $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ))
-RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" LIB_CFLAGS="$(LIB_CFLAGS)" sh tests/run-all.sh
+                 $(patsubst %,$(BUILD)/fuzz-slice/fuzz_%,$(DEVICE_FUZZ)) $(BUILD)/hair-engine $(BUILD)/hair
+RUN_TESTS = BUILD=$(BUILD) CC="$(CC)" CXX="$(CXX)" PYTHON="$(PYTHON)" LIB_FLAGS="$(OPT) $(LIB_FP)" LIB_CFLAGS="$(LIB_CFLAGS)" sh tests/run-all.sh
 
 check: $(CORE_PROGRAMS)
 	@$(RUN_TESTS) library tools bindings
@@ -360,19 +385,30 @@ test: deps pydeps $(CORE_PROGRAMS) $(DEMO_PROGRAMS)
 
 # ---- bench ----------------------------------------------------------------
 
-BENCH_POOL := bench/update_pool.c bench/update_pool.h
+BENCH_COMMON := bench/bench_update.c bench/bench_util.c
+BENCH_HDR := $(wildcard bench/*.h)
+
+# The scalar reference update is compiled as the library is (its
+# optimisation, target and floating-point flags), so that the ratio of the
+# two measures the library's design, not the compiler's.
+$(BUILD)/bench/reference_update.o: bench/reference_update.c bench/reference_update.h libhair/include/hair/hair.h
+	@mkdir -p $(dir $@)
+	$(CC) $(BASE_CFLAGS) $(OPT) $(ARCH) $(LIB_FP) -c $< -o $@
+
+BENCH_DEPS := $(BENCH_COMMON) $(BENCH_HDR) $(BUILD)/bench/reference_update.o $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+BENCH_LINK := $(BENCH_COMMON) $(COMMON_TIMING) $(BUILD)/bench/reference_update.o $(BUILD)/libhair.a -lpthread -lm
 
 # (the preview's draw beside tests/raster_reference.c's renderers)
-$(BUILD)/hair-bench: bench/bench.c $(BENCH_POOL) $(COMMON_TIMING) $(COMMON_HDR) tests/raster_reference.c tests/raster_reference.h $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) -Itests $(LDFLAGS) -o $@ bench/bench.c bench/update_pool.c tests/raster_reference.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread -lm
+$(BUILD)/hair-bench: bench/bench.c $(BENCH_DEPS) tests/raster_reference.c tests/raster_reference.h
+	$(CC) $(APP_CFLAGS) -Itests $(LDFLAGS) -o $@ bench/bench.c tests/raster_reference.c $(BENCH_LINK)
 
-# every brush tool's stroke sample beside the full update
-$(BUILD)/hair-bench-brush: bench/bench_brush.c $(BENCH_POOL) $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_brush.c bench/update_pool.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread -lm
+# brush strokes and frizz, each sample's update beside the full update
+$(BUILD)/hair-bench-brush: bench/bench_brush.c $(BENCH_DEPS)
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_brush.c $(BENCH_LINK)
 
 # CPT build, lookup and avoidance figures (paper §5.4)
-$(BUILD)/hair-bench-cpt: bench/bench_cpt.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
-	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c $(COMMON_TIMING) $(BUILD)/libhair.a
+$(BUILD)/hair-bench-cpt: bench/bench_cpt.c bench/bench_util.c bench/bench_util.h $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
+	$(CC) $(APP_CFLAGS) $(LDFLAGS) -o $@ bench/bench_cpt.c bench/bench_util.c $(COMMON_TIMING) $(BUILD)/libhair.a -lpthread
 
 # fitting hair trees to the shared hair files (hair_fit, §8): time and error per file
 $(BUILD)/hair-bench-fit: bench/bench_fit.c $(COMMON_TIMING) $(COMMON_HDR) $(BUILD)/libhair.a
@@ -388,6 +424,20 @@ bench: $(BUILD)/hair-bench $(BUILD)/hair-bench-brush $(BUILD)/hair-bench-cpt $(B
 	$(BUILD)/hair-bench-cpt
 	$(BUILD)/hair-bench-fit
 	$(BUILD)/hair-bench-devices
+
+# The update swept over strands, segments and threads, plotted with
+# matplotlib from a virtual environment made here (python3-venv), into
+# docs/images (the README shows them). SWEEP_RUNS runs a point.
+SWEEP_RUNS ?= 7
+BENCH_VENV := $(BUILD)/bench-venv
+$(BENCH_VENV)/ready:
+	$(PYTHON) -m venv $(BENCH_VENV)
+	$(BENCH_VENV)/bin/python -m pip install -q --disable-pip-version-check matplotlib
+	@touch $@
+
+bench-plot: deps $(BUILD)/hair-bench $(BENCH_VENV)/ready
+	$(BUILD)/hair-bench --sweep --json --runs $(SWEEP_RUNS) > $(BUILD)/sweep.json
+	$(BENCH_VENV)/bin/python bench/plot_sweep.py $(BUILD)/sweep.json docs/images
 
 bench-python: pydeps $(BUILD)/libhair.so $(BUILD)/hair-bench
 	LIBHAIR_LIBRARY=$(abspath $(BUILD))/libhair.so $(PYTHON) bindings/python/bench_update.py --c-bench $(BUILD)/hair-bench

@@ -1,188 +1,179 @@
 /*
- * libhair benchmarks. One JSON object per line, the paper's figure beside
- * ours (Table 1: PIII 700 MHz, 10,000 strands x 40 segments) and the
- * machine's own limit where one applies.
+ * hair-bench: libhair's figures beside the paper's Table 1 (PIII 700 MHz,
+ * 10,000 strands x 40 segments) and beside references timed in the same
+ * run on the same machine (the scalar reference update, the store bound),
+ * so that figures compare across machines and noisy hours.
  *
- *   hair-bench [--runs N] [--quick]
+ *   hair-bench [CASE...] [--strands N] [--segments S] [--threads T]
+ *              [--style NAME] [--runs R] [--json] [--quick]
+ *   hair-bench --list      the cases
+ *   hair-bench --sweep     the update over strands, segments and threads
  *
- * update          full regeneration of every strand of the Table 1 model
- *                 (tabulate the GC of each leaf, then eq. 4 + Catmull-Rom
- *                 resampling per strand), on 1 and 2 threads; the store
- *                 bound is a memset of the same bytes in the same run
- * update_one_leaf the incremental case of an edit: one leaf dirty
- * assign_owners   FINDOWNEROFHAIRSTRAND for every root, after a subdivision
- * build_example   the whole Table 1 model from a seed, in every style of
- *                 the gallery
- * edit_step       one drag step (update of the bound followers, then
- *                 regeneration of the dirty strands on 1 and 2 threads): a
- *                 root cluster with its descendants, and all root clusters
- *                 through one binder
- * edit_begin      binding the followers when a drag starts
- * density_stroke  one sample of a density stroke (a dab painting a bald path
- *                 across the crown, then the update it causes: the roots near
- *                 the dab thinned again, the owners of those found, the
- *                 leaves that gained or lost strands regenerated), on 1 and
- *                 2 threads, beside a full regeneration of the same model in
- *                 the same run
- * shade, visibility_order, opacity_shadow_maps
- *                 the preview's passes on the Table 1 load (paper §6)
- * preview_draw    the strands of the Table 1 load drawn at 512 x 512 on one
- *                 thread (bin + tiles), beside the Wu lines of the renderer
- *                 before in the same run (the clock's medians and the
- *                 thread's CPU time's, which a loaded machine inflates
- *                 less); preview_draw_threads the tiles on
- *                 every core (and whether the picture is bit for bit the
- *                 one thread's); preview_rms the picture against the 4 x 4-
- *                 supersampled reference
+ * Without a CASE every case runs. Figures are medians of R runs (15 by
+ * default) and the minimum; --threads is the most threads (default: the
+ * online CPUs), cases run on 1 and on that many. Threads are pinned to
+ * CPUs. One JSON object per line with --json, else readable lines.
+ * The render case's preview_draw times the strands drawn at 512 x 512 on one
+ * thread (bin + tiles) beside the Wu lines of the renderer before in the
+ * same run (the clock's medians and the thread's CPU time's, which a loaded
+ * machine inflates less); preview_draw_threads the tiles on T threads (and
+ * whether the picture is bit for bit the one thread's); preview_rms the
+ * picture against the 4 x 4-supersampled reference.
  */
-#include <hair/hair.h>
+#include "bench_update.h"
+#include "bench_util.h"
 #include "../common/timing.h"
 #include "raster_reference.h"
-#include "update_pool.h"
 
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* One full update; returns seconds, and the prepare part in *prep. */
-static double full_update(hair_ctx *ctx, pool *p, double *prep)
+#define MAX_RUNS 64
+
+typedef struct bench_opts {
+    bench_load load;
+    int threads, runs;
+    int style_given; /* --style: build_example in that style only */
+} bench_opts;
+
+/* The update on a pool of threads, as an engine's job system runs it. */
+static void update_on(hair_ctx *ctx, bench_pool *p)
 {
-    double t0, t1;
-    hair_strands_invalidate(ctx);
-    t0 = timing_now();
-    t1 = update_on(ctx, p, NULL);
-    if (prep) *prep = t1;
-    return timing_now() - t0;
+    if (bench_update_on(ctx, p, NULL) != HAIR_OK) exit(1);
 }
 
-static double memset_seconds(size_t bytes, int runs)
-{
-    unsigned char *buf = malloc(bytes);
-    double t[64], t0;
-    int i;
-    if (!buf) return 0;
-    memset(buf, 1, bytes);
-    for (i = 0; i < runs; i++) {
-        t0 = timing_now();
-        memset(buf, i & 0xFF, bytes);
-        __asm__ __volatile__("" : : "r"(buf) : "memory");
-        t[i] = timing_now() - t0;
-    }
-    free(buf);
-    return timing_median(t, runs);
-}
+/* ---- update_one_leaf: the incremental update after editing one leaf ---- */
 
-static void bench_update(hair_ctx *ctx, const char *style, int threads, int runs, double store_s)
-{
-    hair_strands_view v;
-    hair_model_stats st;
-    double t[64], prep[64], med, best, bytes;
-    pool p;
-    int i;
-    hair_model_get_stats(ctx, &st);
-    if (threads > 1) pool_start(&p, ctx, threads);
-    full_update(ctx, threads > 1 ? &p : NULL, NULL); /* warm caches */
-    for (i = 0; i < runs; i++) t[i] = full_update(ctx, threads > 1 ? &p : NULL, &prep[i]);
-    if (threads > 1) pool_stop(&p);
-    hair_strands_get_view(ctx, &v);
-    med = timing_median(t, runs);
-    best = timing_min(t, runs);
-    bytes = (double)v.strand_count * v.vertices_per_strand * 3 * sizeof(float);
-    printf("{\"bench\":\"update\",\"style\":\"%s\",\"strands\":%u,\"segments\":%u,\"leaves\":%u,\"threads\":%d,"
-           "\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"prepare_ms\":%.3f,"
-           "\"strands_per_s\":%.0f,\"paper_strands_per_s\":5000,\"ratio_to_paper\":%.0f,"
-           "\"bytes_written\":%.0f,\"bytes_per_strand\":%.0f,\"spline_evals_per_strand\":%u,"
-           "\"resample_macs_per_strand\":%u,\"store_bound_strands_per_s\":%.0f,\"fraction_of_store_bound\":%.3f}\n",
-           style, v.strand_count, st.segments, st.leaves, threads, runs, 1e3 * med, 1e3 * best, 1e3 * timing_median(prep, runs),
-           v.strand_count / med, v.strand_count / med / 5000.0, bytes, bytes / v.strand_count, 8u,
-           v.vertices_per_strand * 4u * 3u, store_s > 0 ? v.strand_count / store_s : 0.0,
-           store_s > 0 ? store_s / med : 0.0);
-}
-
-static void bench_one_leaf(hair_ctx *ctx, int runs)
+static void case_one_leaf(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strand_info info;
+    hair_cluster_info ci;
     hair_gc g;
-    double t[64];
-    uint32_t n = 0;
+    bench_record r;
+    double t[MAX_RUNS];
     int i;
-    must(ctx, hair_strand_get_info(ctx, 0, &info), "strand info");
-    must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "get_gc");
-    for (i = 0; i < runs; i++) {
+    bench_must(ctx, hair_strand_get_info(ctx, 0, &info), "hair_strand_get_info");
+    bench_must(ctx, hair_cluster_get_gc(ctx, info.owner, &g), "hair_cluster_get_gc");
+    for (i = 0; i < o->runs; i++) {
         double t0;
-        hair_cluster_info ci;
         g.points[g.control_points - 1][0] += (i & 1) ? 0.5f : -0.5f;
         t0 = timing_now();
-        must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "set_gc");
-        must(ctx, hair_update(ctx), "update");
+        bench_must(ctx, hair_cluster_set_gc(ctx, info.owner, &g), "hair_cluster_set_gc");
+        bench_must(ctx, hair_update(ctx), "hair_update");
         t[i] = timing_now() - t0;
-        hair_cluster_get_info(ctx, info.owner, &ci);
-        n = ci.strand_count;
     }
-    printf("{\"bench\":\"update_one_leaf\",\"strands_regenerated\":%u,\"runs\":%d,\"median_us\":%.2f,\"min_us\":%.2f}\n", n, runs,
-           1e6 * timing_median(t, runs), 1e6 * timing_min(t, runs));
+    hair_cluster_get_info(ctx, info.owner, &ci);
+    bench_record_start(&r, "update_one_leaf");
+    bench_int(&r, "strands_regenerated", ci.strand_count);
+    bench_int(&r, "runs", o->runs);
+    bench_num(&r, "median_us", 1e6 * timing_median(t, o->runs), 2);
+    bench_num(&r, "min_us", 1e6 * timing_min(t, o->runs), 2);
+    bench_print(&r);
 }
 
-static void bench_owners(hair_ctx *ctx, int runs)
+/* ---- assign_owners: FINDOWNEROFHAIRSTRAND for every root, and the update ---- */
+
+static void case_owners(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strand_desc sd;
     hair_model_stats st;
-    double t[64];
+    bench_record r;
+    double t[MAX_RUNS];
     int i;
     hair_strands_get_desc(ctx, &sd);
-    for (i = 0; i < runs; i++) {
+    for (i = 0; i < o->runs; i++) {
         double t0;
         /* tip variation changes eta only, but the call reassigns owners and
          * regenerates, which is what a subdivision costs */
         sd.tip_variation = (i & 1) ? 0.2f : 0.21f;
         t0 = timing_now();
-        must(ctx, hair_strands_configure(ctx, &sd), "configure");
-        must(ctx, hair_update(ctx), "update");
+        bench_must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
+        bench_must(ctx, hair_update(ctx), "hair_update");
         t[i] = timing_now() - t0;
     }
+    sd.tip_variation = 0.2f;
+    bench_must(ctx, hair_strands_configure(ctx, &sd), "hair_strands_configure");
+    bench_must(ctx, hair_update(ctx), "hair_update");
     hair_model_get_stats(ctx, &st);
-    printf("{\"bench\":\"assign_owners_and_update\",\"strands\":%u,\"clusters\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-           st.strands, st.clusters, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs));
+    bench_record_start(&r, "assign_owners_and_update");
+    bench_int(&r, "strands", st.strands);
+    bench_int(&r, "clusters", st.clusters);
+    bench_int(&r, "runs", o->runs);
+    bench_num(&r, "median_ms", 1e3 * timing_median(t, o->runs), 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, o->runs), 3);
+    bench_print(&r);
 }
 
-/* The example in every style of the gallery: building it (the style's
- * edits included) and its first update. */
-static void bench_build(hair_ctx *ctx, int runs)
+/* ---- build_example: the model from a seed in a style, and its first update ---- */
+
+static void case_build(hair_ctx *ctx, const bench_opts *o)
 {
     hair_example_desc ex;
     hair_model_stats st;
-    double t[64];
-    int i;
     int32_t style;
     hair_example_desc_init(&ex);
+    ex.strands = o->load.strands;
+    ex.segments = o->load.segments;
     for (style = 0; style < HAIR_STYLE_COUNT; style++) {
+        bench_record r;
+        double t[MAX_RUNS];
+        const int runs = o->runs < 9 ? o->runs : 9;
+        int i;
+        if (o->style_given && style != o->load.style) continue;
         ex.style = style;
         for (i = 0; i < runs; i++) {
-            double t0 = timing_now();
-            must(ctx, hair_example_build(ctx, &ex), "example_build");
-            must(ctx, hair_update(ctx), "update");
+            const double t0 = timing_now();
+            bench_must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
+            bench_must(ctx, hair_update(ctx), "hair_update");
             t[i] = timing_now() - t0;
         }
         hair_model_get_stats(ctx, &st);
-        printf("{\"bench\":\"build_example\",\"style\":\"%s\",\"clusters\":%u,\"leaves\":%u,\"strands\":%u,\"runs\":%d,"
-               "\"median_ms\":%.3f,\"min_ms\":%.3f}\n",
-               hair_style_name(style), st.clusters, st.leaves, ex.strands, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs));
+        bench_record_start(&r, "build_example");
+        bench_str(&r, "style", hair_style_name(style));
+        bench_int(&r, "clusters", st.clusters);
+        bench_int(&r, "leaves", st.leaves);
+        bench_int(&r, "strands", ex.strands);
+        bench_int(&r, "runs", runs);
+        bench_num(&r, "median_ms", 1e3 * timing_median(t, runs), 3);
+        bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+        bench_print(&r);
     }
-    ex.style = HAIR_STYLE_DEFAULT;
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    must(ctx, hair_update(ctx), "update");
+    ex.style = o->load.style;
+    bench_must(ctx, hair_example_build(ctx, &ex), "hair_example_build");
+    bench_must(ctx, hair_update(ctx), "hair_update");
 }
 
-/* Drag steps of an edit on `c`: begin, then runs x (apply + update), the
- * update on the pool's threads (the calling thread alone without one). */
-static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p, int runs)
+/* ---- edit_step: drag steps (bind/update of the followers, then the dirty strands) ---- */
+
+/* The clusters that move with c: its descendants and those temporarily
+ * bound to it, with theirs. */
+static uint32_t count_followers(hair_ctx *ctx, hair_cluster c)
+{
+    hair_cluster_info info;
+    hair_cluster k;
+    uint32_t *stack = malloc(sizeof(uint32_t) * 65536), top = 0, n = 0;
+    if (!stack) return 0;
+    for (k = hair_cluster_first_child(ctx, c); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
+    for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k))
+        if (hair_cluster_temporary_binder(ctx, k).id == c.id) stack[top++] = k.id;
+    while (top) {
+        hair_cluster s;
+        s.id = stack[--top];
+        n++;
+        hair_cluster_get_info(ctx, s, &info);
+        for (k = info.first_child; k.id && top < 65536; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
+    }
+    free(stack);
+    return n;
+}
+
+static void edit_steps(hair_ctx *ctx, hair_cluster c, const char *what, bench_pool *p, int runs)
 {
     hair_edit_desc ed;
     hair_undo_state us;
-    hair_model_stats st;
-    double t[64], t_apply[64], begin_t[64], t0;
-    uint32_t followers = 0;
+    bench_record r;
+    double t[MAX_RUNS], t_apply[MAX_RUNS], begin_t[MAX_RUNS], t0;
     int i;
     hair_edit_desc_init(&ed);
     ed.control_point = 4;
@@ -192,93 +183,100 @@ static void bench_edit(hair_ctx *ctx, hair_cluster c, const char *what, pool *p,
          * the same cluster reuses the binding and costs nothing here */
         hair_undo_clear(ctx);
         t0 = timing_now();
-        must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
+        bench_must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
         begin_t[i] = timing_now() - t0;
-        must(ctx, hair_edit_cancel(ctx), "edit_cancel");
+        bench_must(ctx, hair_edit_cancel(ctx), "hair_edit_cancel");
     }
-    must(ctx, hair_edit_begin(ctx, c, &ed), "edit_begin");
+    bench_must(ctx, hair_edit_begin(ctx, c, &ed), "hair_edit_begin");
     for (i = 0; i < runs; i++) {
         t0 = timing_now();
-        must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "edit_move");
+        bench_must(ctx, hair_edit_move(ctx, 0.1f * (float)(i % 7), -0.05f * (float)(i % 5), 0.02f * (float)i), "hair_edit_move");
         t_apply[i] = timing_now() - t0;
-        update_on(ctx, p, NULL);
+        update_on(ctx, p);
         t[i] = timing_now() - t0;
     }
-    hair_model_get_stats(ctx, &st);
-    must(ctx, hair_edit_end(ctx), "edit_end");
+    bench_must(ctx, hair_edit_end(ctx), "hair_edit_end");
     hair_undo_get_state(ctx, &us);
-    {
-        /* count the clusters that moved: the followers */
-        hair_cluster_info info;
-        hair_cluster k;
-        uint32_t stack[4096], top = 0;
-        for (k = hair_cluster_first_child(ctx, c); k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
-        for (k = hair_cluster_first_root(ctx); k.id; k = hair_cluster_next_sibling(ctx, k))
-            if (hair_cluster_temporary_binder(ctx, k).id == c.id) stack[top++] = k.id;
-        while (top) {
-            hair_cluster s;
-            s.id = stack[--top];
-            followers++;
-            hair_cluster_get_info(ctx, s, &info);
-            for (k = info.first_child; k.id; k = hair_cluster_next_sibling(ctx, k)) stack[top++] = k.id;
-        }
-    }
-    printf("{\"bench\":\"edit_step\",\"edit\":\"%s\",\"followers\":%u,\"update_threads\":%d,\"runs\":%d,\"median_ms\":%.3f,"
-           "\"min_ms\":%.3f,\"apply_median_ms\":%.3f,\"begin_median_ms\":%.3f,\"target_ms\":2,\"undo_record_bytes\":%u}\n",
-           what, followers, p ? p->threads : 1, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs), 1e3 * timing_median(t_apply, runs),
-           1e3 * timing_median(begin_t, runs), us.bytes_used);
-    must(ctx, hair_undo(ctx), "undo");
-    must(ctx, hair_update(ctx), "update");
+    bench_record_start(&r, "edit_step");
+    bench_str(&r, "edit", what);
+    bench_int(&r, "followers", count_followers(ctx, c));
+    bench_int(&r, "update_threads", bench_pool_threads(p));
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "median_ms", 1e3 * timing_median(t, runs), 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+    bench_num(&r, "apply_median_ms", 1e3 * timing_median(t_apply, runs), 3);
+    bench_num(&r, "begin_median_ms", 1e3 * timing_median(begin_t, runs), 3);
+    bench_num(&r, "target_ms", 2, 0);
+    bench_int(&r, "undo_record_bytes", us.bytes_used);
+    bench_print(&r);
+    bench_must(ctx, hair_undo(ctx), "hair_undo");
+    bench_must(ctx, hair_update(ctx), "hair_update");
 }
 
-static void bench_edits(hair_ctx *ctx, int runs)
+static void case_edits(hair_ctx *ctx, const bench_opts *o)
 {
     hair_cluster binder = hair_cluster_first_root(ctx), roots[512], k;
+    const int threads[2] = {1, o->threads};
     uint32_t n = 0;
-    pool p;
-    int threads;
+    int t;
     for (k = hair_cluster_next_sibling(ctx, binder); k.id && n < 512; k = hair_cluster_next_sibling(ctx, k)) roots[n++] = k;
-    for (threads = 1; threads <= 2; threads++) {
-        pool *pp = threads > 1 ? &p : NULL;
-        if (pp) pool_start(pp, ctx, threads);
-        bench_edit(ctx, binder, "root_with_descendants", pp, runs);
-        must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "bind_temporary");
-        bench_edit(ctx, binder, "all_roots_through_binder", pp, runs);
-        must(ctx, hair_cluster_release_temporary(ctx, binder), "release_temporary");
-        if (pp) pool_stop(pp);
+    for (t = 0; t < (o->threads > 1 ? 2 : 1); t++) {
+        bench_pool *p = bench_pool_start(threads[t]);
+        edit_steps(ctx, binder, "root_with_descendants", p, o->runs);
+        bench_must(ctx, hair_cluster_bind_temporary(ctx, binder, roots, n), "hair_cluster_bind_temporary");
+        edit_steps(ctx, binder, "all_roots_through_binder", p, o->runs);
+        bench_must(ctx, hair_cluster_release_temporary(ctx, binder), "hair_cluster_release_temporary");
+        bench_pool_stop(p);
     }
 }
 
-/* Samples of one density stroke, each a dab and the update it causes, the
- * update on the pool's threads (the calling thread alone without one);
- * the reference is the full regeneration of the same model, timed in the
- * same run on the same threads. The stroke is cancelled at the end. */
-static void bench_density_stroke(hair_ctx *ctx, pool *p, int runs)
+/* ---- density_stroke: one sample of a density stroke ---- */
+
+/* Every strand regenerated on the pool's threads: the full update the
+ * density stroke's sample is set beside. */
+static double full_update_seconds(hair_ctx *ctx, bench_pool *p)
+{
+    double t0;
+    hair_strands_invalidate(ctx);
+    t0 = timing_now();
+    update_on(ctx, p);
+    return timing_now() - t0;
+}
+
+/* Samples of one density stroke, each a dab painting a bald path across
+ * the crown and the update it causes (the roots near the dab thinned
+ * again, their owners found, the leaves that gained or lost strands
+ * regenerated), the update on the pool's threads (the calling thread alone
+ * without one); the reference is the full regeneration of the same model,
+ * timed in the same run on the same threads. The stroke is cancelled at
+ * the end. */
+static void density_stroke(hair_ctx *ctx, bench_pool *p, int runs)
 {
     hair_density_stroke_desc sd;
     hair_strands_view v;
-    double t[64], t_dab[64], full[64], t0;
-    uint32_t pending[64], sorted[64];
+    bench_record r;
+    double t[MAX_RUNS], t_dab[MAX_RUNS], full[MAX_RUNS], t0;
+    uint32_t pending[MAX_RUNS], sorted[MAX_RUNS];
     int i, j;
-    for (i = 0; i < runs; i++) full[i] = full_update(ctx, p, NULL);
+    for (i = 0; i < runs; i++) full[i] = full_update_seconds(ctx, p);
     hair_density_stroke_desc_init(&sd);
     sd.radius = 0.05f;
     sd.value = 0.0f;
     sd.strength = 1.0f;
-    must(ctx, hair_density_stroke_begin(ctx, &sd), "density_stroke_begin");
+    bench_must(ctx, hair_density_stroke_begin(ctx, &sd), "hair_density_stroke_begin");
     for (i = 0; i < runs; i++) {
         /* across the crown, a fifth of the radius a sample (as the demo
          * dabs a quarter), so each dab paints new cells */
         float u = 0.25f + 0.01f * (float)i;
         t0 = timing_now();
-        must(ctx, hair_density_stroke_step(ctx, u, 0.4f, 1.0f), "density_stroke_step");
+        bench_must(ctx, hair_density_stroke_step(ctx, u, 0.4f, 1.0f), "hair_density_stroke_step");
         t_dab[i] = timing_now() - t0;
-        update_on(ctx, p, &pending[i]);
+        if (bench_update_on(ctx, p, &pending[i]) != HAIR_OK) exit(1);
         t[i] = timing_now() - t0;
     }
     hair_strands_get_view(ctx, &v);
-    must(ctx, hair_density_stroke_cancel(ctx), "density_stroke_cancel");
-    must(ctx, hair_update(ctx), "update");
+    bench_must(ctx, hair_density_stroke_cancel(ctx), "hair_density_stroke_cancel");
+    bench_must(ctx, hair_update(ctx), "hair_update");
     /* the median of the strands each sample regenerated */
     memcpy(sorted, pending, sizeof(uint32_t) * (size_t)runs);
     for (i = 1; i < runs; i++)
@@ -287,35 +285,60 @@ static void bench_density_stroke(hair_ctx *ctx, pool *p, int runs)
             sorted[j] = sorted[j - 1];
             sorted[j - 1] = x;
         }
-    printf("{\"bench\":\"density_stroke\",\"strands\":%u,\"radius\":%.2f,\"update_threads\":%d,\"runs\":%d,\"median_ms\":%.3f,"
-           "\"min_ms\":%.3f,\"dab_median_ms\":%.4f,\"strands_regenerated_median\":%u,\"full_update_median_ms\":%.3f,"
-           "\"ratio_to_full_update\":%.3f,\"target_ms\":2}\n",
-           v.strand_count, (double)sd.radius, p ? p->threads : 1, runs, 1e3 * timing_median(t, runs), 1e3 * timing_min(t, runs),
-           1e3 * timing_median(t_dab, runs), sorted[runs / 2], 1e3 * timing_median(full, runs), timing_median(t, runs) / timing_median(full, runs));
+    bench_record_start(&r, "density_stroke");
+    bench_int(&r, "strands", v.strand_count);
+    bench_num(&r, "radius", (double)sd.radius, 2);
+    bench_int(&r, "update_threads", p ? bench_pool_threads(p) : 1);
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "median_ms", 1e3 * timing_median(t, runs), 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+    bench_num(&r, "dab_median_ms", 1e3 * timing_median(t_dab, runs), 4);
+    bench_int(&r, "strands_regenerated_median", sorted[runs / 2]);
+    bench_num(&r, "full_update_median_ms", 1e3 * timing_median(full, runs), 3);
+    bench_num(&r, "ratio_to_full_update", timing_median(t, runs) / timing_median(full, runs), 3);
+    bench_int(&r, "target_ms", 2);
+    bench_print(&r);
 }
 
-static void bench_density_strokes(hair_ctx *ctx, int runs)
+static void case_density(hair_ctx *ctx, const bench_opts *o)
 {
-    pool p;
-    bench_density_stroke(ctx, NULL, runs);
-    pool_start(&p, ctx, 2);
-    bench_density_stroke(ctx, &p, runs);
-    pool_stop(&p);
+    bench_pool *p;
+    density_stroke(ctx, NULL, o->runs);
+    p = bench_pool_start(o->threads > 1 ? o->threads : 2);
+    density_stroke(ctx, p, o->runs);
+    bench_pool_stop(p);
 }
 
-/* ---- rendering passes (§6) on the Table 1 load ------------------------------ */
+/* ---- render: the §6 passes on the load ---- */
 
 /* One pass of the preview (HAIR_PREVIEW_*), timed; exits on failure. */
 static double preview_pass(hair_raster *r, const hair_camera *cam, const hair_ctx *ctx, hair_preview_desc *pd, uint32_t pass, void *scratch,
                            size_t bytes, uint32_t *count)
 {
-    double t0 = timing_now();
+    const double t0 = timing_now();
     pd->passes = pass;
     if (hair_preview_render(r, cam, ctx, pd, scratch, bytes, count) != HAIR_OK) {
         fprintf(stderr, "hair-bench: preview pass %u: %s\n", pass, hair_raster_message(r));
         exit(1);
     }
     return timing_now() - t0;
+}
+
+static void print_pass(const char *bench, const char *count_key, double count, int runs, double *t, double target_ms, double paper_ms)
+{
+    bench_record r;
+    const double med = timing_median(t, runs);
+    bench_record_start(&r, bench);
+    bench_num(&r, count_key, count, 0);
+    bench_int(&r, "runs", runs);
+    bench_num(&r, "median_ms", 1e3 * med, 3);
+    bench_num(&r, "min_ms", 1e3 * timing_min(t, runs), 3);
+    if (target_ms > 0) bench_num(&r, "target_ms", target_ms, 0);
+    if (paper_ms > 0) {
+        bench_num(&r, "paper_ms", paper_ms, 0);
+        bench_num(&r, "ratio_to_paper", paper_ms / (1e3 * med), 0);
+    }
+    bench_print(&r);
 }
 
 /* The tiles of a raster on the pool, as an engine's job system would draw
@@ -343,12 +366,12 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
     const size_t px = 512 * 512;
     hair_strands_view v;
     hair_shade_desc sd;
-    pool tp;
+    bench_pool *tp;
     tiles_job tj;
     float *rgb, *old, *mt, *ref, *depth, dir[3];
     uint32_t *order, count = 0, tiles = 0, i;
     void *sort;
-    double t_old[64], t_one[64], t_bin[64], t_mt[64], c_old[64], c_one[64], rms, old_rms;
+    double t_old[MAX_RUNS], t_one[MAX_RUNS], t_bin[MAX_RUNS], t_mt[MAX_RUNS], c_old[MAX_RUNS], c_one[MAX_RUNS], rms, old_rms;
     int k, identical = 1;
     hair_strands_get_view(ctx, &v);
     rgb = malloc(sizeof(float) * 3 * v.strand_count * v.vertices_per_strand);
@@ -362,14 +385,14 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
     /* the colours and order the preview's scratch holds, for the old draw */
     hair_shade_desc_init(&sd);
     memcpy(sd.eye, cam->eye, sizeof sd.eye);
-    must(ctx, hair_shade(ctx, &sd, rgb, 3 * v.strand_count * v.vertices_per_strand), "shade");
+    bench_must(ctx, hair_shade(ctx, &sd, rgb, 3 * v.strand_count * v.vertices_per_strand), "shade");
     for (k = 0; k < 3; k++) dir[k] = cam->target[k] - cam->eye[k];
-    must(ctx, hair_order_segments(ctx, cam->eye, dir, pd->order_bins, pd->lod, order, v.strand_count * v.vertices_per_strand, &count, sort,
+    bench_must(ctx, hair_order_segments(ctx, cam->eye, dir, pd->order_bins, pd->lod, order, v.strand_count * v.vertices_per_strand, &count, sort,
                                   hair_order_scratch_size(pd->order_bins)), "order");
     pd->shadow = NULL; /* the draw pass alone: the scratch's colours without shadows */
     preview_pass(r, cam, ctx, pd, HAIR_PREVIEW_SHADE | HAIR_PREVIEW_ORDER, scratch, scratch_bytes, NULL);
     for (i = 0; i < px; i++) depth[i] = 3.4e38f;
-    pool_start(&tp, NULL, threads);
+    tp = bench_pool_start(threads);
     for (k = 0; k < runs; k++) {
         double t0, c0;
         for (i = 0; i < px; i++) memcpy(old + 4 * i, pd->background, sizeof(float) * 4);
@@ -388,32 +411,55 @@ static void bench_preview_draw(hair_ctx *ctx, hair_raster *r, const hair_camera 
         t_bin[k] = timing_now() - t0;
         tj.r = r;
         tj.tiles = tiles;
-        pool_run(&tp, tiles_share, &tj);
+        bench_pool_run(tp, tiles_share, &tj);
         t_mt[k] = timing_now() - t0;
         identical &= !memcmp(ref, hair_raster_pixels(r), sizeof(float) * 4 * px);
     }
-    pool_stop(&tp);
+    bench_pool_stop(tp);
     memcpy(mt, hair_raster_pixels(r), sizeof(float) * 4 * px);
     for (i = 0; i < px; i++) memcpy(ref + 4 * i, pd->background, sizeof(float) * 4);
     reference_supersampled(ref, depth, 512, 512, cam, &v, rgb, order, count, pd->lod);
     rms = reference_rms(mt, ref, 512, 512);
     old_rms = reference_rms(old, ref, 512, 512);
-    printf("{\"bench\":\"preview_draw\",\"width\":512,\"height\":512,\"segments\":%u,\"alpha\":%.2f,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,"
-           "\"bin_median_ms\":%.3f,\"old_wu_median_ms\":%.3f,\"speedup_vs_old\":%.2f,\"cpu_median_ms\":%.3f,\"old_wu_cpu_median_ms\":%.3f,"
-           "\"target_ms\":20}\n",
-           count, (double)pd->lod->alpha, runs, 1e3 * timing_median(t_one, runs), 1e3 * timing_min(t_one, runs), 1e3 * timing_median(t_bin, runs),
-           1e3 * timing_median(t_old, runs), timing_median(t_old, runs) / timing_median(t_one, runs), 1e3 * timing_median(c_one, runs),
-           1e3 * timing_median(c_old, runs));
-    printf("{\"bench\":\"preview_draw_threads\",\"threads\":%d,\"tiles\":%u,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"one_thread_median_ms\":%.3f,"
-           "\"speedup\":%.2f,\"bit_identical\":%s}\n",
-           threads, tiles, runs, 1e3 * timing_median(t_mt, runs), 1e3 * timing_min(t_mt, runs), 1e3 * timing_median(t_one, runs),
-           timing_median(t_one, runs) / timing_median(t_mt, runs), identical ? "true" : "false");
-    printf("{\"bench\":\"preview_rms\",\"width\":512,\"height\":512,\"reference\":\"4x4 supersampled\",\"rms\":%.5f,\"old_wu_rms\":%.5f}\n", rms,
-           old_rms);
+    {
+        bench_record rd;
+        bench_record_start(&rd, "preview_draw");
+        bench_int(&rd, "width", 512);
+        bench_int(&rd, "height", 512);
+        bench_int(&rd, "segments", count);
+        bench_num(&rd, "alpha", (double)pd->lod->alpha, 2);
+        bench_int(&rd, "runs", runs);
+        bench_num(&rd, "median_ms", 1e3 * timing_median(t_one, runs), 3);
+        bench_num(&rd, "min_ms", 1e3 * timing_min(t_one, runs), 3);
+        bench_num(&rd, "bin_median_ms", 1e3 * timing_median(t_bin, runs), 3);
+        bench_num(&rd, "old_wu_median_ms", 1e3 * timing_median(t_old, runs), 3);
+        bench_num(&rd, "speedup_vs_old", timing_median(t_old, runs) / timing_median(t_one, runs), 2);
+        bench_num(&rd, "cpu_median_ms", 1e3 * timing_median(c_one, runs), 3);
+        bench_num(&rd, "old_wu_cpu_median_ms", 1e3 * timing_median(c_old, runs), 3);
+        bench_int(&rd, "target_ms", 20);
+        bench_print(&rd);
+        bench_record_start(&rd, "preview_draw_threads");
+        bench_int(&rd, "threads", threads);
+        bench_int(&rd, "tiles", tiles);
+        bench_int(&rd, "runs", runs);
+        bench_num(&rd, "median_ms", 1e3 * timing_median(t_mt, runs), 3);
+        bench_num(&rd, "min_ms", 1e3 * timing_min(t_mt, runs), 3);
+        bench_num(&rd, "one_thread_median_ms", 1e3 * timing_median(t_one, runs), 3);
+        bench_num(&rd, "speedup", timing_median(t_one, runs) / timing_median(t_mt, runs), 2);
+        bench_int(&rd, "bit_identical", identical);
+        bench_print(&rd);
+        bench_record_start(&rd, "preview_rms");
+        bench_int(&rd, "width", 512);
+        bench_int(&rd, "height", 512);
+        bench_str(&rd, "reference", "4x4 supersampled");
+        bench_num(&rd, "rms", rms, 5);
+        bench_num(&rd, "old_wu_rms", old_rms, 5);
+        bench_print(&rd);
+    }
     free(rgb); free(order); free(old); free(mt); free(ref); free(depth); free(sort);
 }
 
-static void bench_render(hair_ctx *ctx, int runs)
+static void case_render(hair_ctx *ctx, const bench_opts *o)
 {
     hair_strands_view v;
     hair_shadow_desc shd;
@@ -422,11 +468,10 @@ static void bench_render(hair_ctx *ctx, int runs)
     hair_camera cam;
     hair_raster *r;
     const float bg[4] = {0, 0, 0, 0};
-    double ts[64], to[64], tb[64], tt[64];
+    double ts[MAX_RUNS], to[MAX_RUNS], tb[MAX_RUNS], tt[MAX_RUNS], tl[MAX_RUNS];
     void *shadow_mem, *scratch, *raster_mem;
     uint32_t count = 0;
     size_t nv, scratch_bytes;
-    const int cores = online_cpus();
     int i;
     hair_strands_get_view(ctx, &v);
     nv = (size_t)v.strand_count * v.vertices_per_strand;
@@ -442,77 +487,151 @@ static void bench_render(hair_ctx *ctx, int runs)
     scratch = malloc(scratch_bytes);
     raster_mem = malloc(hair_raster_size(512, 512));
     if (!shadow_mem || !scratch || !raster_mem) exit(1);
-    must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "shadow_init");
-    must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "raster_init");
+    bench_must(ctx, hair_shadow_init(&shd, shadow_mem, hair_shadow_size(&shd), &pd.shadow), "hair_shadow_init");
+    bench_must(ctx, hair_raster_init(512, 512, raster_mem, hair_raster_size(512, 512), &r), "hair_raster_init");
     /* each pass of the preview timed on its own, on one scratch (the later
      * passes read what the earlier ones left there); the shadow maps' build
      * timed apart from the per-vertex lookup by building them first: the
      * preview's own build then finds them cached */
-    for (i = 0; i < runs; i++) {
+    for (i = 0; i < o->runs; i++) {
         double t0;
         hair_strands_invalidate(ctx); /* new geometry: the shadow cache must rebuild */
-        must(ctx, hair_update(ctx), "update");
+        bench_must(ctx, hair_update(ctx), "hair_update");
         t0 = timing_now();
-        must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir, pd.lod), "shadow_build");
+        bench_must(ctx, hair_shadow_build(pd.shadow, ctx, pd.light_dir, pd.lod), "hair_shadow_build");
         tb[i] = timing_now() - t0;
         tt[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADOWS, scratch, scratch_bytes, NULL);
+        tl[i] = tb[i] + tt[i];
         ts[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_SHADE, scratch, scratch_bytes, NULL);
         to[i] = preview_pass(r, &cam, ctx, &pd, HAIR_PREVIEW_ORDER, scratch, scratch_bytes, &count);
     }
-    printf("{\"bench\":\"shade\",\"vertices\":%zu,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":4,\"paper_ms\":1200,\"ratio_to_paper\":%.0f}\n",
-           nv, runs, 1e3 * timing_median(ts, runs), 1e3 * timing_min(ts, runs), 1.2 / timing_median(ts, runs));
-    printf("{\"bench\":\"visibility_order\",\"segments\":%u,\"bins\":1024,\"runs\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"target_ms\":3,\"paper_ms\":430,\"ratio_to_paper\":%.0f}\n",
-           count, runs, 1e3 * timing_median(to, runs), 1e3 * timing_min(to, runs), 0.43 / timing_median(to, runs));
-    printf("{\"bench\":\"opacity_shadow_maps\",\"maps\":40,\"size\":200,\"vertices\":%zu,\"runs\":%d,\"build_median_ms\":%.3f,\"lookup_median_ms\":%.3f,"
-           "\"total_median_ms\":%.3f,\"target_ms\":15,\"paper_ms\":5880,\"ratio_to_paper\":%.0f}\n",
-           nv, runs, 1e3 * timing_median(tb, runs), 1e3 * timing_median(tt, runs), 1e3 * (timing_median(tb, runs) + timing_median(tt, runs)),
-           5.88 / (timing_median(tb, runs) + timing_median(tt, runs)));
-    bench_preview_draw(ctx, r, &cam, &pd, scratch, scratch_bytes, runs, cores > 1 ? (cores < 16 ? cores : 16) : 2);
+    print_pass("shade", "vertices", (double)nv, o->runs, ts, 4, 1200);
+    print_pass("visibility_order", "segments", count, o->runs, to, 3, 430);
+    print_pass("opacity_shadow_maps", "vertices", (double)nv, o->runs, tl, 15, 5880);
+    print_pass("shadow_map_build", "vertices", (double)nv, o->runs, tb, 0, 0);
+    print_pass("shadow_map_lookup", "vertices", (double)nv, o->runs, tt, 0, 0);
+    bench_preview_draw(ctx, r, &cam, &pd, scratch, scratch_bytes, o->runs, o->threads > 1 ? o->threads : 2);
     free(shadow_mem);
     free(scratch);
     free(raster_mem);
 }
 
+/* ---- the cases ---- */
+
+typedef struct bench_case {
+    const char *name, *what;
+} bench_case;
+
+static const bench_case cases[] = {
+    {"update", "every strand regenerated (GC tables included), 1 and T threads, beside the scalar reference update and the store bound; the default style and the curly one (or --style)"},
+    {"update_one_leaf", "the incremental update after editing one leaf"},
+    {"assign_owners", "FINDOWNEROFHAIRSTRAND for every root after a change of the strand set, and the update"},
+    {"edit_step", "drag steps: a root and its descendants, and all roots through one binder; update on 1 and T threads; binding at drag start"},
+    {"density_stroke", "one sample of a density stroke (a dab and the update it causes), 1 and T threads, beside the full update"},
+    {"render", "shading, visibility ordering, opacity shadow maps, software preview of the strands"},
+    {"build_example", "the example model from a seed in every style of the gallery, and its first update"},
+};
+#define CASE_COUNT (int)(sizeof cases / sizeof cases[0])
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: hair-bench [CASE...] [--strands N] [--segments S] [--threads T] [--style NAME] [--runs R] [--json] [--quick]\n"
+               "       hair-bench --list | --sweep [--threads T] [--runs R] [--json]\n");
+}
+
+static int case_index(const char *name)
+{
+    int i;
+    for (i = 0; i < CASE_COUNT; i++)
+        if (!strcmp(cases[i].name, name)) return i;
+    return -1;
+}
+
+static long number_arg(int argc, char **argv, int *i, long lo, long hi)
+{
+    char *end;
+    long v;
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "hair-bench: %s needs a value\n", argv[*i]);
+        exit(2);
+    }
+    v = strtol(argv[*i + 1], &end, 10);
+    if (*end || v < lo || v > hi) {
+        fprintf(stderr, "hair-bench: %s %s: expected a whole number in %ld..%ld\n", argv[*i], argv[*i + 1], lo, hi);
+        exit(2);
+    }
+    (*i)++;
+    return v;
+}
+
 int main(int argc, char **argv)
 {
-    hair_example_desc ex;
-    hair_strands_view v;
-    void *mem;
-    hair_ctx *ctx;
-    int runs = 15, i;
-    double store;
+    bench_opts o;
+    int selected[CASE_COUNT], any = 0, sweep = 0, i, rc = 0;
+    memset(selected, 0, sizeof selected);
+    o.load.strands = 10000;
+    o.load.segments = 40;
+    o.load.style = HAIR_STYLE_DEFAULT;
+    o.threads = bench_cpus();
+    o.runs = 15;
+    o.style_given = 0;
     for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--quick")) runs = 5;
-        else {
-            fprintf(stderr, "usage: hair-bench [--runs N] [--quick]\n");
+        const char *a = argv[i];
+        if (!strcmp(a, "--strands")) o.load.strands = (uint32_t)number_arg(argc, argv, &i, 1, 1 << 22);
+        else if (!strcmp(a, "--segments")) o.load.segments = (uint32_t)number_arg(argc, argv, &i, 1, HAIR_MAX_SEGMENTS);
+        else if (!strcmp(a, "--threads")) o.threads = (int)number_arg(argc, argv, &i, 1, 64);
+        else if (!strcmp(a, "--runs")) o.runs = (int)number_arg(argc, argv, &i, 1, MAX_RUNS);
+        else if (!strcmp(a, "--quick")) o.runs = 5;
+        else if (!strcmp(a, "--json")) bench_json = 1;
+        else if (!strcmp(a, "--sweep")) sweep = 1;
+        else if (!strcmp(a, "--style")) {
+            if (i + 1 >= argc || (o.load.style = hair_style_from_name(argv[i + 1])) < 0) {
+                fprintf(stderr, "hair-bench: --style %s: not a style (", i + 1 < argc ? argv[i + 1] : "");
+                for (o.load.style = 0; o.load.style < HAIR_STYLE_COUNT; o.load.style++)
+                    fprintf(stderr, "%s%s", o.load.style ? ", " : "", hair_style_name(o.load.style));
+                fprintf(stderr, ")\n");
+                return 2;
+            }
+            o.style_given = 1;
+            i++;
+        } else if (!strcmp(a, "--list")) {
+            for (i = 0; i < CASE_COUNT; i++) printf("%-16s %s\n", cases[i].name, cases[i].what);
+            return 0;
+        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (case_index(a) >= 0) {
+            selected[case_index(a)] = any = 1;
+        } else {
+            fprintf(stderr, "hair-bench: %s: not a case or option (hair-bench --list)\n", a);
+            usage(stderr);
             return 2;
         }
     }
-    if (runs < 5) runs = 5;
-    if (runs > 64) runs = 64;
-    pin_to_cpu(0);
-    ctx = new_ctx(&mem);
-    hair_example_desc_init(&ex);
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    must(ctx, hair_update(ctx), "update");
-    hair_strands_get_view(ctx, &v);
-    store = memset_seconds((size_t)v.strand_count * v.vertices_per_strand * 3 * sizeof(float), runs);
-    bench_update(ctx, "default", 1, runs, store);
-    bench_update(ctx, "default", 2, runs, store);
-    /* the curly style: every strand wound by two curls (curl.c) */
-    ex.style = HAIR_STYLE_CURLY;
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    bench_update(ctx, "curly", 1, runs, store);
-    ex.style = HAIR_STYLE_DEFAULT;
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    must(ctx, hair_update(ctx), "update");
-    bench_one_leaf(ctx, runs);
-    bench_owners(ctx, runs);
-    bench_edits(ctx, runs);
-    bench_density_strokes(ctx, runs);
-    bench_render(ctx, runs);
-    bench_build(ctx, runs < 9 ? runs : 9);
-    free(mem);
-    return 0;
+    bench_pin(0);
+    if (sweep) return bench_update_sweep(&o.load, o.threads, o.runs);
+    for (i = 0; i < CASE_COUNT; i++)
+        if (!any) selected[i] = 1;
+    if (selected[case_index("update")]) {
+        rc |= bench_update_case(&o.load, o.threads, o.runs);
+        if (!o.style_given) {
+            /* and the curly style: every strand wound by two curls (curl.c) */
+            bench_load curly = o.load;
+            curly.style = HAIR_STYLE_CURLY;
+            rc |= bench_update_case(&curly, o.threads, o.runs);
+        }
+    }
+    {
+        void *mem;
+        hair_ctx *ctx = bench_model(&o.load, &mem);
+        if (!ctx) return 1;
+        if (selected[case_index("update_one_leaf")]) case_one_leaf(ctx, &o);
+        if (selected[case_index("assign_owners")]) case_owners(ctx, &o);
+        if (selected[case_index("edit_step")]) case_edits(ctx, &o);
+        if (selected[case_index("density_stroke")]) case_density(ctx, &o);
+        if (selected[case_index("render")]) case_render(ctx, &o);
+        if (selected[case_index("build_example")]) case_build(ctx, &o);
+        free(mem);
+    }
+    return rc;
 }

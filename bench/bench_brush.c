@@ -13,9 +13,9 @@
  * frizz_update    the full update with no frizz and with frizz on every
  *                 root cluster (every strand frizzed), run in turn
  */
-#include <hair/hair.h>
+#include "bench_update.h"
+#include "bench_util.h"
 #include "../common/timing.h"
-#include "update_pool.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -69,7 +69,7 @@ typedef struct stroke_figures {
     uint32_t brushed, followers;
 } stroke_figures;
 
-static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, const float (*path)[3], int n, stroke_figures *f)
+static void stroke(hair_ctx *ctx, bench_pool *p, int32_t tool, uint32_t depth, const float (*path)[3], int n, stroke_figures *f)
 {
     double sample[MAX_SAMPLES], step[MAX_SAMPLES], update[MAX_SAMPLES];
     hair_brush_desc d;
@@ -81,7 +81,7 @@ static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, const f
     d.depth = depth;
     d.strength = 0.6f;
     d.frizz.amplitude = 0.5f;
-    must(ctx, hair_brush_begin(ctx, &d), "brush_begin");
+    bench_must(ctx, hair_brush_begin(ctx, &d), "brush_begin");
     for (i = 0; i < n; i++) {
         hair_brush_sample s;
         uint32_t pending = 0;
@@ -93,9 +93,9 @@ static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, const f
         }
         s.radius = 3;
         t0 = timing_now();
-        must(ctx, hair_brush_step(ctx, &s), "brush_step");
+        bench_must(ctx, hair_brush_step(ctx, &s), "brush_step");
         t1 = timing_now();
-        update_on(ctx, p, &pending);
+        bench_update_on(ctx, p, &pending);
         sample[i] = timing_now() - t0;
         step[i] = t1 - t0;
         update[i] = sample[i] - step[i];
@@ -114,27 +114,26 @@ static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, const f
     f->sample_ms = 1e3 * timing_median(sample, n);
     f->step_ms = 1e3 * timing_median(step, n);
     f->update_ms = 1e3 * timing_median(update, n);
-    must(ctx, hair_brush_cancel(ctx), "brush_cancel");
-    update_on(ctx, p, NULL);
+    bench_must(ctx, hair_brush_cancel(ctx), "brush_cancel");
+    bench_update_on(ctx, p, NULL);
 }
 
 /* The full update of every strand on p's threads, seconds. */
-static double full_update(hair_ctx *ctx, pool *p)
+static double full_update(hair_ctx *ctx, bench_pool *p)
 {
     double t0;
     hair_strands_invalidate(ctx);
     t0 = timing_now();
-    update_on(ctx, p, NULL);
+    bench_update_on(ctx, p, NULL);
     return timing_now() - t0;
 }
 
 static void bench_strokes(hair_ctx *ctx, int threads, const float (*path)[3], int n, int runs)
 {
     static const uint32_t depths[2] = {0, HAIR_BRUSH_LEAVES};
-    pool pl, *p = threads > 1 ? &pl : NULL;
+    bench_pool *p = bench_pool_start(threads);
     int32_t tool;
     int dk, r;
-    if (p) pool_start(p, ctx, threads);
     for (tool = 1; tool < HAIR_BRUSH_TOOL_COUNT; tool++)
         for (dk = 0; dk < 2; dk++) {
             double sample[MAX_RUNS], step[MAX_RUNS], update[MAX_RUNS], worst[MAX_RUNS], ref[MAX_RUNS];
@@ -157,7 +156,7 @@ static void bench_strokes(hair_ctx *ctx, int threads, const float (*path)[3], in
                    f.followers, timing_median(ref, runs));
             fflush(stdout);
         }
-    if (p) pool_stop(p);
+    bench_pool_stop(p);
 }
 
 /* The update with no frizz and with frizz on every root (every strand
@@ -166,22 +165,21 @@ static void bench_frizz(hair_ctx *ctx, int runs)
 {
     int threads, r;
     for (threads = 1; threads <= 2; threads++) {
-        pool pl, *p = threads > 1 ? &pl : NULL;
+        bench_pool *p = bench_pool_start(threads);
         double plain[MAX_RUNS], frizzed[MAX_RUNS];
         hair_frizz f;
         hair_cluster c;
-        if (p) pool_start(p, ctx, threads);
         hair_frizz_init(&f);
         f.amplitude = 0.5f;
         for (r = 0; r < runs; r++) {
-            for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) must(ctx, hair_cluster_set_frizz(ctx, c, NULL), "frizz");
+            for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) bench_must(ctx, hair_cluster_set_frizz(ctx, c, NULL), "frizz");
             full_update(ctx, p);
             plain[r] = 1e3 * full_update(ctx, p);
-            for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) must(ctx, hair_cluster_set_frizz(ctx, c, &f), "frizz");
+            for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) bench_must(ctx, hair_cluster_set_frizz(ctx, c, &f), "frizz");
             full_update(ctx, p);
             frizzed[r] = 1e3 * full_update(ctx, p);
         }
-        for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) must(ctx, hair_cluster_set_frizz(ctx, c, NULL), "frizz");
+        for (c = hair_cluster_first_root(ctx); c.id; c = hair_cluster_next_sibling(ctx, c)) bench_must(ctx, hair_cluster_set_frizz(ctx, c, NULL), "frizz");
         hair_undo_clear(ctx);
         full_update(ctx, p);
         printf("{\"bench\":\"frizz_update\",\"threads\":%d,\"runs\":%d,\"no_frizz_median_ms\":%.3f,\"all_frizzed_median_ms\":%.3f,"
@@ -189,14 +187,14 @@ static void bench_frizz(hair_ctx *ctx, int runs)
                threads, runs, timing_median(plain, runs), timing_median(frizzed, runs), timing_min(plain, runs), timing_min(frizzed, runs),
                timing_median(frizzed, runs) / timing_median(plain, runs));
         fflush(stdout);
-        if (p) pool_stop(p);
+        bench_pool_stop(p);
     }
 }
 
 int main(int argc, char **argv)
 {
     static float path[MAX_SAMPLES][3];
-    hair_example_desc ex;
+    bench_load load;
     void *mem;
     hair_ctx *ctx;
     int samples = 60, runs = 5, i, n;
@@ -213,11 +211,11 @@ int main(int argc, char **argv)
     if (samples > MAX_SAMPLES) samples = MAX_SAMPLES;
     if (runs < 1) runs = 1;
     if (runs > MAX_RUNS) runs = MAX_RUNS;
-    pin_to_cpu(0);
-    ctx = new_ctx(&mem);
-    hair_example_desc_init(&ex);
-    must(ctx, hair_example_build(ctx, &ex), "example_build");
-    must(ctx, hair_update(ctx), "update");
+    bench_pin(0);
+    load.strands = 10000;
+    load.segments = 40;
+    load.style = HAIR_STYLE_DEFAULT;
+    if (!(ctx = bench_model(&load, &mem))) return 1;
     n = make_path(ctx, path, samples);
     if (n < 4) {
         fprintf(stderr, "hair-bench-brush: no path through the hair\n");

@@ -3,10 +3,11 @@
  * defaults and checked), the layout of every pool inside the caller's
  * block (docs/architecture.md, "Memory"), and hair_ctx_init, which carves
  * the pools and brings every module to its initial state: an empty tree,
- * the default scalp, no density map or partings, the default strand
- * settings and the weight tables of
- * strand resampling and GC tabulation (§8). It sits at the top of the
- * layers because it calls into all of them.
+ * the default scalp, no density map or partings, the default strand settings and the weight tables of
+ * strand resampling and GC tabulation (§8); and hair_ctx_desc_for_model,
+ * the smallest configuration for a model file (an engine's runtime
+ * context). It sits at the top of the layers because it calls into all of
+ * them.
  */
 #include "context.h"
 #include "density.h"
@@ -46,6 +47,8 @@ static const char *resolve_desc(const hair_ctx_desc *in, hair_ctx_desc *d)
         return "desc.control_points is outside 4..16";
     if (!d->undo_bytes) d->undo_bytes = 4u << 20;
     if (d->undo_bytes > (1u << 30) && d->undo_bytes != HAIR_UNDO_DISABLED) return "desc.undo_bytes is above 1 GiB";
+    if (d->flags & ~HAIR_CTX_RUNTIME) return "desc.flags has bits that are not HAIR_CTX_*";
+    if (d->reserved) return "desc.reserved must be 0";
     return 0;
 }
 
@@ -59,6 +62,10 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     unsigned char *base = (unsigned char *)ctx;
     size_t C = d->max_clusters, S = d->max_strands, K = d->control_points;
     size_t V = d->max_segments + 1;
+    /* an engine's runtime context edits nothing with bind/update or
+     * brushes: no followers' bindings, no paste, no stroke's clusters
+     * (edit.c, paste.c, brush.c refuse) */
+    const size_t edits = (d->flags & HAIR_CTX_RUNTIME) ? 0 : C;
 #ifdef HAIR_DEBUG_GUARDS
 #define HAIR__GUARD(after)                                                \
     do {                                                                  \
@@ -88,11 +95,11 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(visit, uint32_t, C);
     HAIR__CARVE(frames_todo, uint32_t, C);
     HAIR__CARVE(frames_made, unsigned char, C);
-    HAIR__CARVE(bound_slots, uint32_t, C);
+    HAIR__CARVE(bound_slots, uint32_t, edits);
     HAIR__CARVE(slot_map, uint32_t, C);
-    HAIR__CARVE(bound, hair__bound, C * (K + 1));
-    HAIR__CARVE(brush_slots, uint32_t, C);
-    HAIR__CARVE(brush_bound_at, uint32_t, C + 1);
+    HAIR__CARVE(bound, hair__bound, edits * (K + 1));
+    HAIR__CARVE(brush_slots, uint32_t, edits);
+    HAIR__CARVE(brush_bound_at, uint32_t, edits ? edits + 1 : 0);
     HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);
@@ -117,8 +124,10 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(resample, float, V * 16);
     HAIR__CARVE(table_weights, float, (size_t)hair__table_samples((uint32_t)K) * HAIR__TW_ROW);
     HAIR__CARVE(density, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
-    HAIR__CARVE(density_start, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
-    HAIR__CARVE(density_weight, float, HAIR__DENSITY_N * HAIR__DENSITY_N);
+    /* a density stroke's start and weights: none in a runtime context,
+     * which paints nothing (the map itself is model state) */
+    HAIR__CARVE(density_start, float, edits ? HAIR__DENSITY_N * HAIR__DENSITY_N : 0);
+    HAIR__CARVE(density_weight, float, edits ? HAIR__DENSITY_N * HAIR__DENSITY_N : 0);
     HAIR__CARVE(partings, hair__parting, HAIR_MAX_PARTINGS);
 #undef HAIR__CARVE
 #undef HAIR__GUARD
@@ -244,5 +253,25 @@ hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, ha
 void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out)
 {
     if (ctx && out) *out = ctx->desc;
+}
+
+/* The smallest context for a model file (an engine's runtime context):
+ * what hair_model_probe says the file needs. */
+hair_result hair_ctx_desc_for_model(const void *buf, size_t len, hair_ctx_desc *out, char *message, size_t message_cap)
+{
+    hair_model_file_info info;
+    hair_result r;
+    if (!out) return HAIR_E_ARGUMENT;
+    hair_ctx_desc_init(out);
+    hair_model_file_info_init(&info);
+    if ((r = hair_model_probe(buf, len, &info, message, message_cap)) != HAIR_OK) return r;
+    out->max_clusters = info.min_max_clusters ? info.min_max_clusters : 1;
+    out->max_strands = info.strands ? info.strands : 1;
+    out->max_segments = info.segments ? info.segments : 1;
+    out->control_points = info.control_points;
+    out->undo_bytes = HAIR_UNDO_DISABLED;
+    out->seed = info.seed ? info.seed : 1;
+    out->flags = HAIR_CTX_RUNTIME;
+    return HAIR_OK;
 }
 

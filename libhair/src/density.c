@@ -163,6 +163,8 @@ hair_result hair_density_stroke_begin(hair_ctx *ctx, const hair_density_stroke_d
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_density_stroke_begin")) != HAIR_OK) return r;
+    if (ctx->desc.flags & HAIR_CTX_RUNTIME)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_density_stroke_begin: the context was made with HAIR_CTX_RUNTIME, which holds no stroke state");
     if (!desc || desc->struct_size < 8)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_density_stroke_begin: desc is NULL or not initialised (hair_density_stroke_desc_init)");
     hair_density_stroke_desc_init(&d);
