@@ -26,17 +26,17 @@ HAIR__STATIC_ASSERT(strands_view_positions, offsetof(hair_strands_view, position
 HAIR__STATIC_ASSERT(strand_info_size, sizeof(hair_strand_info) == 32);
 HAIR__STATIC_ASSERT(example_desc_seed, offsetof(hair_example_desc, seed) == 8);
 HAIR__STATIC_ASSERT(model_stats_size, sizeof(hair_model_stats) == 36);
-HAIR__STATIC_ASSERT(edit_desc_size, sizeof(hair_edit_desc) == 20);
+HAIR__STATIC_ASSERT(edit_desc_size, sizeof(hair_edit_desc) == 24);
 HAIR__STATIC_ASSERT(edit_params_size, sizeof(hair_edit_params) == 32);
 HAIR__STATIC_ASSERT(curl_desc_size, sizeof(hair_curl_desc) == 20);
 HAIR__STATIC_ASSERT(undo_state_size, sizeof(hair_undo_state) == 24);
 HAIR__STATIC_ASSERT(pick_size, sizeof(hair_pick) == 20);
 HAIR__STATIC_ASSERT(frizz_size, sizeof(hair_frizz) == 20);
 HAIR__STATIC_ASSERT(brush_desc_frizz, offsetof(hair_brush_desc, frizz) == 32);
-HAIR__STATIC_ASSERT(brush_desc_size, sizeof(hair_brush_desc) == 52);
+HAIR__STATIC_ASSERT(brush_desc_size, sizeof(hair_brush_desc) == 56);
 HAIR__STATIC_ASSERT(brush_sample_camera, offsetof(hair_brush_sample, camera) == 56);
 HAIR__STATIC_ASSERT(brush_sample_size, sizeof(hair_brush_sample) == (sizeof(void *) == 8 ? 64 : 60));
-HAIR__STATIC_ASSERT(brush_state_size, sizeof(hair_brush_state) == 48);
+HAIR__STATIC_ASSERT(brush_state_size, sizeof(hair_brush_state) == 52);
 /* io (model_io.c) */
 HAIR__STATIC_ASSERT(model_file_info_size, sizeof(hair_model_file_info) == 56);
 HAIR__STATIC_ASSERT(model_file_info_seed, offsetof(hair_model_file_info, seed) == 40);
@@ -198,6 +198,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, falloff),
     HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, whole),
     HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, move_root),
+    HAIR__F(HAIR_STRUCT_EDIT_DESC, hair_edit_desc, symmetry),
     HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, struct_size),
     HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, translate),
     HAIR__F(HAIR_STRUCT_EDIT_PARAMS, hair_edit_params, scale_n),
@@ -228,6 +229,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.frequency),
     HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.ramp),
     HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, frizz.seed),
+    HAIR__F(HAIR_STRUCT_BRUSH_DESC, hair_brush_desc, symmetry),
     HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, struct_size),
     HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, flags),
     HAIR__F(HAIR_STRUCT_BRUSH_SAMPLE, hair_brush_sample, point),
@@ -247,6 +249,7 @@ static const hair__field hair__fields[] = {
     HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, clusters),
     HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, stroke_clusters),
     HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, followers),
+    HAIR__F(HAIR_STRUCT_BRUSH_STATE, hair_brush_state, unmirrored),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, struct_size),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, undo_steps),
     HAIR__F(HAIR_STRUCT_UNDO_STATE, hair_undo_state, redo_steps),

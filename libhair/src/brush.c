@@ -26,6 +26,13 @@
  * brush between two control points moves both, and the curve there moves
  * as far as the brush asks (the Catmull-Rom weights of the two sum to
  * about 1 between them).
+ *
+ * With symmetry (brush_mirror.c, symmetry.c) each brushed cluster and its
+ * mirror are changed together, as a pair, when the first of the two comes
+ * under the brush: each takes the sample with its own weights and the
+ * reflected sample with the other's, the weights of the cluster on the
+ * side u < 1/2 first on both, so that the pair stays mirror images
+ * (hair.h "symmetry").
  */
 #include "brush.h"
 #include "curve.h"
@@ -131,6 +138,8 @@ static hair_result read_desc(char *msg, size_t cap, const hair_brush_desc *in, h
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: move_root = 1: brushes keep control point 0 on the scalp (roots cannot slide over it yet)", what);
     if (d->cut_line != 0 && d->cut_line != 1)
         return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: cut_line = %d must be 0 or 1", what, (int)d->cut_line);
+    if (d->symmetry != 0 && d->symmetry != 1)
+        return hair__fail(msg, cap, HAIR_E_ARGUMENT, "%s: symmetry = %d must be 0 or 1", what, (int)d->symmetry);
     return hair__frizz_check(msg, cap, &d->frizz, what);
 }
 
@@ -207,6 +216,13 @@ static int in_depth(const hair_ctx *ctx, uint32_t slot, uint32_t depth)
     const hair__node *nd = &ctx->nodes[slot];
     if (!(nd->flags & HAIR__NODE_ALIVE)) return 0;
     return nd->depth == depth || (nd->depth < depth && nd->first_child == HAIR__NONE);
+}
+
+/* A cluster the stroke may brush: of its depth, and not following one it
+ * brushed. */
+static int brushable(const hair_ctx *ctx, uint32_t slot, uint32_t depth)
+{
+    return in_depth(ctx, slot, depth) && !(ctx->nodes[slot].flags & HAIR__NODE_BRUSH_FOLLOWS);
 }
 
 /* A sphere holding slot's skeleton: its control points' mean and farthest
@@ -414,38 +430,106 @@ static int valid(hair_ctx *ctx, const hair_gc *g)
 
 /* ---- the tools' steps ------------------------------------------------------------------ */
 
+/* The shaping tool's change of g, slot's GC, for one sample; 1 when it
+ * changed something. */
+static int shape_gc(const hair_ctx *ctx, uint32_t slot, const hair__brush_at *at, const hair__brush_weights *w, hair_gc *g)
+{
+    const hair_brush_desc *d = &ctx->brush_desc;
+    switch (d->tool) {
+    case HAIR_BRUSH_COMB: return hair__brush_comb(ctx, d, at, w, g);
+    case HAIR_BRUSH_LENGTH: return hair__brush_length(ctx, at, w, g);
+    case HAIR_BRUSH_PUFF: return hair__brush_puff(ctx, slot, d, at, w, g);
+    case HAIR_BRUSH_SMOOTH: return hair__brush_smooth(ctx, d, at, w, g);
+    case HAIR_BRUSH_CLUMP: return hair__brush_clump(ctx, at, w, g);
+    default: return 0;
+    }
+}
+
+/* Applies the tool to slot for the sample a with weights wa, then (with
+ * symmetry) for b with wb; a NULL sample is left out. Returns 1 when slot
+ * changed. */
+static uint32_t shape_slot(hair_ctx *ctx, uint32_t slot, const hair__brush_at *a, const hair__brush_weights *wa, const hair__brush_at *b,
+                           const hair__brush_weights *wb)
+{
+    const hair_brush_desc *d = &ctx->brush_desc;
+    const hair__brush_at *at[2];
+    const hair__brush_weights *w[2];
+    hair_gc g;
+    int did = 0, i;
+    at[0] = a, at[1] = b, w[0] = wa, w[1] = wb;
+    if (d->tool == HAIR_BRUSH_FRIZZ) {
+        hair__frizz fz;
+        for (i = 0; i < 2; i++)
+            if (at[i] && hair__brush_frizz(ctx, slot, d, at[i], w[i], &fz)) {
+                adopt(ctx, slot);
+                hair__frizz_set(ctx, slot, &fz);
+                did = 1;
+            }
+        return (uint32_t)did;
+    }
+    g = ctx->gcs[slot];
+    for (i = 0; i < 2; i++)
+        if (at[i]) did |= shape_gc(ctx, slot, at[i], w[i], &g);
+    if (!did || !valid(ctx, &g)) return 0;
+    commit(ctx, adopt(ctx, slot), &g);
+    return 1;
+}
+
+/* With symmetry: slot, under the brush with weights w, and its mirror
+ * changed as a pair (see the top); slot alone, listed, when it has no
+ * mirror the stroke may brush. */
+static uint32_t shape_mirrored(hair_ctx *ctx, uint32_t slot, const hair__brush_at *at, const hair__brush_weights *w)
+{
+    const hair_brush_desc *d = &ctx->brush_desc;
+    const uint32_t stamp = ctx->brush_state.samples;
+    uint32_t m = hair__brush_mirror(ctx, slot), n;
+    hair__brush_weights wm;
+    hair__brush_at mat;
+    uint32_t follower; /* brushing slot bound m to it (a temporary binding) */
+    ctx->brush_mirror_done[slot] = stamp;
+    if (m != HAIR__NONE && m != slot && !brushable(ctx, m, d->depth)) m = HAIR__NONE;
+    if (m == HAIR__NONE) {
+        hair__brush_unmirrored_add(ctx, slot);
+        return shape_slot(ctx, slot, at, w, NULL, NULL);
+    }
+    if (m == slot) {
+        hair__brush_mirror_at(ctx, at, 1, &mat);
+        return shape_slot(ctx, slot, &mat, w, NULL, NULL);
+    }
+    ctx->brush_mirror_done[m] = stamp;
+    weigh(ctx, m, d->falloff, at, &wm);
+    hair__brush_mirror_at(ctx, at, 0, &mat);
+    /* slot takes the sample with w and its reflection with wm, m the
+     * sample with wm and the reflection with w; on both, the weights of the
+     * cluster on the side u < 1/2 first */
+    if (!(wm.most > 0)) {
+        n = shape_slot(ctx, slot, at, w, NULL, NULL);
+        follower = ctx->nodes[m].flags & HAIR__NODE_BRUSH_FOLLOWS;
+        return follower ? n : n + shape_slot(ctx, m, &mat, w, NULL, NULL);
+    }
+    if (ctx->scalp_contours[slot].center[0] <= ctx->scalp_contours[m].center[0]) {
+        n = shape_slot(ctx, slot, at, w, &mat, &wm);
+        follower = ctx->nodes[m].flags & HAIR__NODE_BRUSH_FOLLOWS;
+        return follower ? n : n + shape_slot(ctx, m, &mat, w, at, &wm);
+    }
+    n = shape_slot(ctx, slot, &mat, &wm, at, w);
+    follower = ctx->nodes[m].flags & HAIR__NODE_BRUSH_FOLLOWS;
+    return follower ? n : n + shape_slot(ctx, m, at, &wm, &mat, w);
+}
+
 static uint32_t shape_step(hair_ctx *ctx, const hair__brush_at *at, int *found)
 {
     const hair_brush_desc *d = &ctx->brush_desc;
     uint32_t slot, changed = 0;
     for (slot = 0; slot < ctx->desc.max_clusters; slot++) {
         hair__brush_weights w;
-        hair_gc g;
-        hair__frizz fz;
-        int did = 0;
-        if (!in_depth(ctx, slot, d->depth) || (ctx->nodes[slot].flags & HAIR__NODE_BRUSH_FOLLOWS)) continue;
+        if (!brushable(ctx, slot, d->depth)) continue;
+        /* changed already this sample as the mirror of another */
+        if (d->symmetry && ctx->brush_mirror_done[slot] == ctx->brush_state.samples) continue;
         weigh(ctx, slot, d->falloff, at, &w);
         if (!(w.most > 0)) continue;
         *found = 1;
-        if (d->tool == HAIR_BRUSH_FRIZZ) {
-            if (!hair__brush_frizz(ctx, slot, d, at, &w, &fz)) continue;
-            adopt(ctx, slot);
-            hair__frizz_set(ctx, slot, &fz);
-            changed++;
-            continue;
-        }
-        g = ctx->gcs[slot];
-        switch (d->tool) {
-        case HAIR_BRUSH_COMB: did = hair__brush_comb(ctx, d, at, &w, &g); break;
-        case HAIR_BRUSH_LENGTH: did = hair__brush_length(ctx, at, &w, &g); break;
-        case HAIR_BRUSH_PUFF: did = hair__brush_puff(ctx, slot, d, at, &w, &g); break;
-        case HAIR_BRUSH_SMOOTH: did = hair__brush_smooth(ctx, d, at, &w, &g); break;
-        case HAIR_BRUSH_CLUMP: did = hair__brush_clump(ctx, at, &w, &g); break;
-        default: break;
-        }
-        if (!did || !valid(ctx, &g)) continue;
-        commit(ctx, adopt(ctx, slot), &g);
-        changed++;
+        changed += d->symmetry ? shape_mirrored(ctx, slot, at, &w) : shape_slot(ctx, slot, at, &w, NULL, NULL);
     }
     return changed;
 }
@@ -569,7 +653,10 @@ static int subtree_near(hair_ctx *ctx, uint32_t slot, const hair__cut_region *rg
     return 0;
 }
 
-static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg, int *found)
+/* One cut region's trims. With symmetry, the sample's region (mirrored 0)
+ * lists the clusters it cuts that have no mirror, and the reflected one
+ * (mirrored 1) cuts only clusters that have one. */
+static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg, int mirrored, int *found)
 {
     const hair_brush_desc *d = &ctx->brush_desc;
     uint32_t slot, changed = 0;
@@ -578,8 +665,9 @@ static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg, int *found)
         hair_gc g;
         int self;
         uint32_t i, n;
-        if (!in_depth(ctx, slot, d->depth) || (ctx->nodes[slot].flags & HAIR__NODE_BRUSH_FOLLOWS)) continue;
+        if (!brushable(ctx, slot, d->depth)) continue;
         if (!subtree_near(ctx, slot, rg)) continue;
+        if (mirrored && hair__brush_mirror(ctx, slot) == HAIR__NONE) continue;
         self = trim_slot(ctx, slot, rg, leaf, &g);
         if (self) *found = 1;
         /* a cluster whose sub-tree may reach the cut has its leaves
@@ -594,8 +682,19 @@ static uint32_t cut_step(hair_ctx *ctx, const hair__cut_region *rg, int *found)
         n = trim_followers(ctx, i, rg);
         if (n) *found = 1;
         changed += n;
+        if (d->symmetry && !mirrored && (self || n) && hair__brush_mirror(ctx, slot) == HAIR__NONE) hair__brush_unmirrored_add(ctx, slot);
     }
     return changed;
+}
+
+/* A cut sample: its region, and with symmetry the region reflected. */
+static uint32_t cut_sample(hair_ctx *ctx, const hair__cut_region *rg, int *found)
+{
+    hair__cut_region mirrored;
+    uint32_t n = cut_step(ctx, rg, 0, found);
+    if (!ctx->brush_desc.symmetry) return n;
+    hair__brush_mirror_region(ctx, rg, &mirrored);
+    return n + cut_step(ctx, &mirrored, 1, found);
 }
 
 /* ---- the stroke ------------------------------------------------------------------------- */
@@ -616,6 +715,7 @@ hair_result hair_brush_begin(hair_ctx *ctx, const hair_brush_desc *desc)
     memset(&ctx->brush_state, 0, sizeof ctx->brush_state);
     ctx->brush_state.struct_size = (uint32_t)sizeof ctx->brush_state;
     ctx->brush_state.tool = d.tool;
+    hair__brush_mirror_reset(ctx);
     return HAIR_OK;
 }
 
@@ -662,7 +762,7 @@ hair_result hair_brush_step(hair_ctx *ctx, const hair_brush_sample *sample)
             return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_brush_step: a cut along a line takes rays (sample.flags HAIR_BRUSH_RAY)");
         memcpy(st->center, s.point, sizeof st->center);
         st->radius = 0;
-        if (line_region(ctx, &s, &rg)) changed = cut_step(ctx, &rg, &st->hit);
+        if (line_region(ctx, &s, &rg)) changed = cut_sample(ctx, &rg, &st->hit);
     } else if (resolve(ctx, &ctx->brush_desc, &s, &at)) {
         memcpy(st->center, at.center, sizeof st->center);
         st->radius = at.radius;
@@ -671,7 +771,7 @@ hair_result hair_brush_step(hair_ctx *ctx, const hair_brush_sample *sample)
             memset(&rg, 0, sizeof rg);
             memcpy(rg.center, at.center, sizeof rg.center);
             rg.radius = at.radius;
-            changed = cut_step(ctx, &rg, &st->hit);
+            changed = cut_sample(ctx, &rg, &st->hit);
         } else {
             changed = shape_step(ctx, &at, &st->hit);
         }
@@ -689,6 +789,7 @@ static void close_stroke(hair_ctx *ctx)
     for (i = 0; i < followers; i++) ctx->nodes[ctx->bound_slots[i]].flags &= ~HAIR__NODE_BRUSH_FOLLOWS;
     ctx->brush_open = 0;
     ctx->bound_count = 0; /* ctx->bound holds the stroke's bindings, not an edit's */
+    ctx->mirror_bound_count = 0;
 }
 
 hair_result hair_brush_end(hair_ctx *ctx)
@@ -697,6 +798,7 @@ hair_result hair_brush_end(hair_ctx *ctx)
     if (!ctx->brush_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_brush_end: no stroke is open");
     close_stroke(ctx);
     hair__journal_close(ctx);
+    ctx->brush_unmirrored_serial = ctx->change_serial;
     return HAIR_OK;
 }
 
@@ -705,8 +807,12 @@ hair_result hair_brush_cancel(hair_ctx *ctx)
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->brush_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_brush_cancel: no stroke is open");
     close_stroke(ctx);
-    if (hair__journal_revert(ctx)) return HAIR_OK;
+    if (hair__journal_revert(ctx)) {
+        ctx->brush_unmirrored_serial = ctx->change_serial;
+        return HAIR_OK;
+    }
     hair__journal_close(ctx);
+    ctx->brush_unmirrored_serial = ctx->change_serial;
     return hair__fail(HAIR__MSG(ctx), HAIR_E_CAPACITY,
                       "hair_brush_cancel: the stroke outgrew the undo journal (undo_bytes = %u) and cannot be put back: it stands, the history is cleared",
                       (unsigned)ctx->journal_bytes);
@@ -728,6 +834,7 @@ void hair_brush_get_state(const hair_ctx *ctx, hair_brush_state *out)
     out->open = 1;
     out->stroke_clusters = ctx->brush_count;
     out->followers = ctx->brush_bound_at[ctx->brush_count];
+    out->unmirrored = ctx->brush_unmirrored_count;
 }
 
 hair_result hair_brush_locate(const hair_ctx *ctx, const hair_brush_desc *desc, const hair_brush_sample *sample, float center[3], float *radius)

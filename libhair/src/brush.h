@@ -76,4 +76,21 @@ void hair__brush_trim(const hair_ctx *ctx, const hair_gc *g, float t, hair_gc *o
  * margin for the strands' splines). */
 float hair__brush_spline_overshoot(const hair_gc *g, uint32_t K);
 
+/* ---- brush_mirror.c: mirrored strokes (hair_brush_desc.symmetry) ----------- */
+
+/* Forgets the last stroke's mirrors and its unmirrored list. */
+void hair__brush_mirror_reset(hair_ctx *ctx);
+/* slot's mirror (symmetry.c), looked up once a stroke: another slot, slot
+ * itself, or HAIR__NONE (none, or listed as unmirrored already). */
+uint32_t hair__brush_mirror(hair_ctx *ctx, uint32_t slot);
+/* Lists slot as brushed without a mirror (once); it is brushed alone from
+ * then on. */
+void hair__brush_unmirrored_add(hair_ctx *ctx, uint32_t slot);
+/* The sample as the mirror takes it: centre and drag reflected through the
+ * sagittal plane; for a cluster that is its own mirror (self), the drag's
+ * part along the plane. */
+void hair__brush_mirror_at(const hair_ctx *ctx, const hair__brush_at *at, int self, hair__brush_at *out);
+/* The cut region reflected through the sagittal plane. */
+void hair__brush_mirror_region(const hair_ctx *ctx, const hair__cut_region *rg, hair__cut_region *out);
+
 #endif /* HAIR_BRUSH_H */

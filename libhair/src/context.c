@@ -90,6 +90,9 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(bound, hair__bound, C * (K + 1));
     HAIR__CARVE(brush_slots, uint32_t, C);
     HAIR__CARVE(brush_bound_at, uint32_t, C + 1);
+    HAIR__CARVE(brush_mirror, uint32_t, C);
+    HAIR__CARVE(brush_mirror_done, uint32_t, C);
+    HAIR__CARVE(brush_unmirrored, uint32_t, C);
     HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);

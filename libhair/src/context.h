@@ -173,7 +173,15 @@ struct hair_ctx {
     uint32_t bound_count;     /* clusters bound to it */
     uint32_t change_serial;   /* bumped by every change of the model */
     uint32_t bind_cache_id;   /* handle whose followers ctx->bound holds, valid */
+    uint32_t bind_cache_mirror; /* with the followers of this mirror after them (0: none) */
     uint32_t bind_cache_serial; /* while change_serial still equals this */
+    /* a mirrored edit (hair_edit_desc.symmetry): the mirror's slot
+     * (HAIR__NONE: none, edit_slot: its own), its begin state, and its
+     * followers bound after the edited cluster's, bound_count on */
+    uint32_t edit_mirror;
+    hair_gc edit_mirror_gc0;
+    hair_gc mirror_cross_section;
+    uint32_t mirror_bound_count;
     uint32_t *bound_slots;    /* max_clusters */
     hair__bound *bound;       /* max_clusters * (K + 1): control points, then the tip of normal0 */
 
@@ -188,6 +196,14 @@ struct hair_ctx {
     uint32_t *brush_bound_at; /* max_clusters + 1 */
     float brush_ray[6];       /* the last sample's ray (a cut along a line) */
     int32_t brush_has_ray;
+    /* a mirrored stroke (brush.c): each slot's mirror once looked up
+     * (0 not yet, 1 none, else slot + 2), the sample that last changed it
+     * as a pair, and the brushed clusters found without a mirror */
+    uint32_t *brush_mirror;      /* max_clusters */
+    uint32_t *brush_mirror_done; /* max_clusters */
+    uint32_t *brush_unmirrored;  /* max_clusters */
+    uint32_t brush_unmirrored_count;
+    uint32_t brush_unmirrored_serial; /* change_serial when the stroke closed */
 
     int32_t owners_dirty; /* tree or strand set changed: reassign */
     int32_t roots_dirty;  /* scalp or count changed: resample roots */

@@ -23,11 +23,17 @@
  * scales and twist (a move), each bound point's offset in V's frame is
  * the one computed at binding, and the followers' own frames are left to
  * the update's ranges (strand.c), which remake them in parallel.
+ *
+ * A mirrored edit (hair_edit_desc.symmetry, symmetry.c) edits the mirror
+ * cluster in the same record: its followers are bound after the edited
+ * cluster's (ctx->bound from bound_count on), and every step gives it the
+ * step reflected through the sagittal plane from its own begin state.
  */
 #include "edit.h"
 #include "curve.h"
 #include "gc.h"
 #include "journal.h"
+#include "symmetry.h"
 #include "tree.h"
 #include "trig.h"
 #include "vec.h"
@@ -149,12 +155,20 @@ void hair__follower_rebind(hair_ctx *ctx, uint32_t to, const float *samples, uin
 }
 
 /* Binds every cluster that follows slot (descendants and temporarily bound
- * clusters with their descendants) into ctx->bound. */
-static void bind_followers(hair_ctx *ctx, uint32_t slot)
+ * clusters with their descendants) into ctx->bound, and then those of
+ * `mirror` unless it is HAIR__NONE or slot itself (the two sets are
+ * disjoint: hair_edit_begin refuses a mirror that follows slot or that slot
+ * follows). */
+static void bind_followers(hair_ctx *ctx, uint32_t slot, uint32_t mirror)
 {
     ctx->bound_count = hair__followers_list(ctx, slot, 0);
     hair__followers_bind(ctx, slot, 0, ctx->bound_count);
     ctx->bind_cross_section = ctx->gcs[slot];
+    ctx->mirror_bound_count = 0;
+    if (mirror == HAIR__NONE || mirror == slot) return;
+    ctx->mirror_bound_count = hair__followers_list(ctx, mirror, ctx->bound_count);
+    hair__followers_bind(ctx, mirror, ctx->bound_count, ctx->mirror_bound_count);
+    ctx->mirror_cross_section = ctx->gcs[mirror];
 }
 
 void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g)
@@ -199,12 +213,6 @@ void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t 
     if (count) ctx->frames_stale = 1;
 }
 
-/* Moves the bound clusters to follow slot's current GC (an edit step);
- * their control point 0 too when move_roots. */
-static void update_followers(hair_ctx *ctx, uint32_t slot, int move_roots)
-{
-    hair__followers_update(ctx, slot, 0, ctx->bound_count, move_roots, same_cross_section(&ctx->gcs[slot], &ctx->bind_cross_section, ctx->K));
-}
 
 /* ---- edits ---------------------------------------------------------------- */
 
@@ -229,10 +237,30 @@ int32_t hair_edit_is_open(const hair_ctx *ctx)
     return ctx ? ctx->edit_open : 0;
 }
 
+/* The mirror of the cluster in slot for a mirrored edit (symmetry.c):
+ * HAIR_E_NOT_FOUND when it has none, HAIR_E_ARGUMENT when one follows the
+ * other. */
+static hair_result edit_mirror_of(hair_ctx *ctx, uint32_t slot, uint32_t *mirror)
+{
+    const hair__scalp_contour *sc = &ctx->scalp_contours[slot];
+    const uint32_t id = hair__handle_of(ctx, slot).id;
+    uint32_t m = hair__mirror_of(ctx, slot);
+    if (m == HAIR__NONE)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_NOT_FOUND,
+                          "hair_edit_begin: symmetry: cluster 0x%x has no mirror (no cluster of depth %u has its scalp centre near (%g, %g), the mirror of (%g, %g))",
+                          id, ctx->nodes[slot].depth, (double)(1 - sc->center[0]), (double)sc->center[1], (double)sc->center[0], (double)sc->center[1]);
+    if (m != slot && (follows(ctx, m, slot) || follows(ctx, slot, m)))
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT,
+                          "hair_edit_begin: symmetry: cluster 0x%x and its mirror 0x%x are temporarily bound, one following the other: the edit would move one twice",
+                          id, hair__handle_of(ctx, m).id);
+    *mirror = m;
+    return HAIR_OK;
+}
+
 hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc *desc)
 {
     hair_edit_desc d;
-    uint32_t slot;
+    uint32_t slot, mirror = HAIR__NONE, mirror_id = 0;
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_edit_begin")) != HAIR_OK) return r;
@@ -245,19 +273,27 @@ hair_result hair_edit_begin(hair_ctx *ctx, hair_cluster c, const hair_edit_desc 
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: control_point = %u must be below %u", d.control_point, ctx->K);
     if (!hair__finite(d.falloff) || d.falloff < 0 || d.falloff > 16)
         return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: falloff = %g must be in [0, 16]", (double)d.falloff);
+    if (d.symmetry != 0 && d.symmetry != 1)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_begin: symmetry = %d must be 0 or 1", (int)d.symmetry);
+    if (d.symmetry && (r = edit_mirror_of(ctx, slot, &mirror)) != HAIR_OK) return r;
+    if (mirror != HAIR__NONE && mirror != slot) mirror_id = hair__handle_of(ctx, mirror).id;
     /* The followers' binding from the last edit of this cluster still
      * holds if nothing changed since: reusing it makes an edit and its
      * inverse return every follower exactly, where binding again could pick
      * another closest point on a curved skeleton and drift (§8). */
     /* binding reads the edited cluster's frames at every follower point */
     if (ctx->nodes[slot].flags & HAIR__NODE_FRAMES_STALE) hair__gc_frames(ctx, slot);
-    if (!(ctx->bind_cache_id == c.id && ctx->bind_cache_serial == ctx->change_serial)) bind_followers(ctx, slot);
+    if (mirror_id && (ctx->nodes[mirror].flags & HAIR__NODE_FRAMES_STALE)) hair__gc_frames(ctx, mirror);
+    if (!(ctx->bind_cache_id == c.id && ctx->bind_cache_mirror == mirror_id && ctx->bind_cache_serial == ctx->change_serial))
+        bind_followers(ctx, slot, mirror);
     hair__journal_open(ctx, 0);
     ctx->edit_open = 1;
     ctx->edit_slot = slot;
     ctx->edit_point = d.control_point;
     ctx->edit_desc = d;
     ctx->edit_gc0 = ctx->gcs[slot];
+    ctx->edit_mirror = mirror;
+    if (mirror_id) ctx->edit_mirror_gc0 = ctx->gcs[mirror];
     return HAIR_OK;
 }
 
@@ -291,48 +327,94 @@ static hair_result check_params(hair_ctx *ctx, const hair_edit_params *p)
 }
 
 /* Writes a new GC for the edited (or curled) cluster and moves its
- * followers (their roots too when move_roots). g has been validated. */
-static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_roots)
+ * followers, entries [at, at + count) of ctx->bound bound when it had the
+ * cross-section `bound_to` (their roots too when move_roots). g has been
+ * validated. */
+static void commit_range(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_roots, uint32_t at, uint32_t count, const hair_gc *bound_to)
 {
     hair__touch(ctx, slot);
     ctx->gcs[slot] = *g;
     /* §5.4, eq. 6 on control points k >= 1: skeletons kept out of the head */
     if (ctx->collision_flags & HAIR_COLLIDE_SKELETONS) hair_cpt_push_out(ctx->collider, ctx->gcs[slot].points[1], ctx->K - 1, 3);
     hair__gc_frames(ctx, slot);
-    update_followers(ctx, slot, move_roots);
+    hair__followers_update(ctx, slot, at, count, move_roots, same_cross_section(&ctx->gcs[slot], bound_to, ctx->K));
     /* only what moved regenerates: the cluster and its followers (a
      * temporarily bound descendant and its sub-tree stay where they are) */
     ctx->nodes[slot].flags |= HAIR__NODE_DIRTY;
 }
 
+/* The edited cluster's new GC and its followers (an edit step, curl). */
+static void commit(hair_ctx *ctx, uint32_t slot, const hair_gc *g, int move_roots)
+{
+    commit_range(ctx, slot, g, move_roots, 0, ctx->bound_count, &ctx->bind_cross_section);
+}
+
+/* gc0 with the step p applied around the picked control point. */
+static void step_gc(const hair_ctx *ctx, const hair_gc *gc0, const hair_edit_params *p, hair_gc *g)
+{
+    uint32_t j, i;
+    *g = *gc0;
+    for (j = 0; j < ctx->K; j++) {
+        float w = falloff_weight(&ctx->edit_desc, j), rs = 1.0f + w * (p->radius_scale - 1.0f);
+        if (j > 0 || ctx->edit_desc.move_root) {
+            g->points[j][0] += w * p->translate[0];
+            g->points[j][1] += w * p->translate[1];
+            g->points[j][2] += w * p->translate[2];
+        }
+        g->scale_n[j] *= 1.0f + w * (p->scale_n - 1.0f);
+        g->scale_b[j] *= 1.0f + w * (p->scale_b - 1.0f);
+        g->radius[j] *= rs;
+        for (i = 0; i < HAIR__CS; i++) g->offsets[j][i] *= rs;
+        g->twist[j] += w * p->twist;
+    }
+}
+
+/* The step the mirror takes (hair.h "symmetry"): the translation reflected
+ * through the sagittal plane and the twist negated; for a cluster that is
+ * its own mirror, the half of the step and its reflection: the move along
+ * the plane, no twist. */
+static void mirror_step(const hair_ctx *ctx, const hair_edit_params *p, int self, hair_edit_params *out)
+{
+    hair__plane pl;
+    hair__sagittal_plane(ctx, &pl);
+    *out = *p;
+    if (self) {
+        hair__plane_part(&pl, p->translate, out->translate);
+        out->twist = 0;
+    } else {
+        hair__mirror_vector(&pl, p->translate, out->translate);
+        out->twist = -p->twist;
+    }
+}
+
 hair_result hair_edit_apply(hair_ctx *ctx, const hair_edit_params *params)
 {
-    hair_edit_params p;
-    hair_gc g;
+    hair_edit_params p, pm;
+    hair_gc g, gm;
     hair_result r;
-    uint32_t j, i;
+    uint32_t m;
     if (!ctx) return HAIR_E_ARGUMENT;
     if (!ctx->edit_open) return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_edit_apply: no edit is open (hair_edit_begin first)");
     if (!params || params->struct_size < 8) return hair__fail(HAIR__MSG(ctx), HAIR_E_ARGUMENT, "hair_edit_apply: params is NULL or not initialised");
     hair_edit_params_init(&p);
     memcpy(&p, params, params->struct_size < sizeof p ? params->struct_size : sizeof p);
     if ((r = check_params(ctx, &p)) != HAIR_OK) return r;
-    g = ctx->edit_gc0;
-    for (j = 0; j < ctx->K; j++) {
-        float w = falloff_weight(&ctx->edit_desc, j), rs = 1.0f + w * (p.radius_scale - 1.0f);
-        if (j > 0 || ctx->edit_desc.move_root) {
-            g.points[j][0] += w * p.translate[0];
-            g.points[j][1] += w * p.translate[1];
-            g.points[j][2] += w * p.translate[2];
-        }
-        g.scale_n[j] *= 1.0f + w * (p.scale_n - 1.0f);
-        g.scale_b[j] *= 1.0f + w * (p.scale_b - 1.0f);
-        g.radius[j] *= rs;
-        for (i = 0; i < HAIR__CS; i++) g.offsets[j][i] *= rs;
-        g.twist[j] += w * p.twist;
+    m = ctx->edit_mirror;
+    if (m == ctx->edit_slot) {
+        mirror_step(ctx, &p, 1, &pm);
+        p = pm;
     }
+    step_gc(ctx, &ctx->edit_gc0, &p, &g);
     if ((r = hair__gc_validate(ctx, &g, ctx->K, "hair_edit_apply")) != HAIR_OK) return r;
+    if (m != HAIR__NONE && m != ctx->edit_slot) {
+        /* both sides checked before either moves */
+        mirror_step(ctx, &p, 0, &pm);
+        step_gc(ctx, &ctx->edit_mirror_gc0, &pm, &gm);
+        if ((r = hair__gc_validate(ctx, &gm, ctx->K, "hair_edit_apply (the mirror)")) != HAIR_OK) return r;
+    }
     commit(ctx, ctx->edit_slot, &g, ctx->edit_desc.move_root);
+    if (m != HAIR__NONE && m != ctx->edit_slot)
+        commit_range(ctx, m, &gm, ctx->edit_desc.move_root, ctx->bound_count, ctx->mirror_bound_count, &ctx->mirror_cross_section);
     return HAIR_OK;
 }
 
@@ -368,7 +450,9 @@ hair_result hair_edit_twist(hair_ctx *ctx, float angle)
  * good for the next edit of the same cluster until anything else changes. */
 static void remember_binding(hair_ctx *ctx)
 {
+    const uint32_t m = ctx->edit_mirror;
     ctx->bind_cache_id = hair__handle_of(ctx, ctx->edit_slot).id;
+    ctx->bind_cache_mirror = m != HAIR__NONE && m != ctx->edit_slot ? hair__handle_of(ctx, m).id : 0;
     ctx->bind_cache_serial = ctx->change_serial;
 }
 
@@ -465,7 +549,7 @@ hair_result hair_cluster_curl(hair_ctx *ctx, hair_cluster c, const hair_curl_des
     }
     if ((r = hair__gc_validate(ctx, &g, K, "hair_cluster_curl")) != HAIR_OK) return r;
     hair__journal_open(ctx, 0);
-    bind_followers(ctx, slot);
+    bind_followers(ctx, slot, HAIR__NONE);
     commit(ctx, slot, &g, 0);
     hair__journal_close(ctx);
     return HAIR_OK;
