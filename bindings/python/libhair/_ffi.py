@@ -364,6 +364,7 @@ class hair_edit_desc(Structure):
         ("falloff", c_float),
         ("whole", c_int32),
         ("move_root", c_int32),
+        ("symmetry", c_int32),
     ]
 
 
@@ -409,6 +410,7 @@ class hair_brush_desc(Structure):
         ("root_stiffness", c_float),
         ("cut_line", c_int32),
         ("frizz", hair_frizz),
+        ("symmetry", c_int32),
     ]
 
 
@@ -438,6 +440,7 @@ class hair_brush_state(Structure):
         ("clusters", c_uint32),
         ("stroke_clusters", c_uint32),
         ("followers", c_uint32),
+        ("unmirrored", c_uint32),
     ]
 
 
@@ -917,6 +920,9 @@ FUNCTIONS: List[Tuple[str, object, Sequence[object]]] = [
     ]),
     ("hair_brush_tool_name", c_char_p, [c_int32]),
     ("hair_brush_tool_from_name", c_int32, [c_char_p]),
+    ("hair_scalp_mirror_plane", c_int32, [c_void_p, POINTER(c_float)]),
+    ("hair_cluster_mirror", c_int32, [c_void_p, hair_cluster, POINTER(hair_cluster)]),
+    ("hair_brush_unmirrored", c_uint32, [c_void_p, POINTER(hair_cluster), c_uint32]),
     # undo
     ("hair_undo", c_int32, [c_void_p]),
     ("hair_redo", c_int32, [c_void_p]),

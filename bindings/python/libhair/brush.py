@@ -18,6 +18,11 @@ describes each). Every tool but comb is driven by how far the brush travels:
 one radius travelled applies `strength` once, so a stroke does the same at
 any sampling rate, and a sample that does not move does nothing.
 
+With symmetry=True every sample is mirrored across the head's sagittal plane
+onto the mirror clusters (Cluster.mirror); the clusters brushed that have no
+mirror are listed by Brush.unmirrored (and Model.brush_unmirrored after the
+stroke), never guessed.
+
 Units: centimetres (or pixels of a camera's view for the radius), y up.
 """
 
@@ -83,8 +88,8 @@ class Frizz:
 class BrushState:
     """Where a stroke stands (hair_brush_state): whether the last sample found
     hair under it, where it put the brush (cm) and how big, the samples so far,
-    the clusters the last sample changed, those the stroke brushed and those
-    following them."""
+    the clusters the last sample changed, those the stroke brushed, those
+    following them, and (symmetry) those brushed without a mirror."""
 
     open: bool
     tool: str
@@ -95,6 +100,7 @@ class BrushState:
     clusters: int
     stroke_clusters: int
     followers: int
+    unmirrored: int = 0
 
 
 def tool_number(tool: Union[str, int]) -> int:
@@ -136,6 +142,7 @@ class Brush:
         frizz: Optional[Frizz] = None,
         camera: Optional["Camera"] = None,
         viewport_height: int = 0,
+        symmetry: bool = False,
     ):
         d = _ffi.hair_brush_desc()
         lib.hair_brush_desc_init(byref(d))
@@ -148,6 +155,7 @@ class Brush:
         d.move_root = 1 if move_root else 0
         d.root_stiffness = as_float("root_stiffness", root_stiffness, finite=True)
         d.cut_line = 1 if cut_line else 0
+        d.symmetry = 1 if symmetry else 0
         if frizz is not None:
             if not isinstance(frizz, Frizz):
                 raise ArgumentError(f"frizz must be a libhair.Frizz, got {type(frizz).__name__}")
@@ -268,7 +276,14 @@ class Brush:
             int(st.clusters),
             int(st.stroke_clusters),
             int(st.followers),
+            int(st.unmirrored),
         )
+
+    @property
+    def unmirrored(self) -> "list":
+        """The clusters this stroke brushed that have no mirror (symmetry),
+        each once, first found first."""
+        return self._model.brush_unmirrored()
 
     @property
     def is_open(self) -> bool:

@@ -765,7 +765,8 @@ class Model:
         "leaves"; radius in cm (or pixels with camera= and viewport_height=);
         strength in [-1, 1] (negative inverts length, puff, clump and frizz).
         options: falloff ("smooth", "linear", "sphere", "sharp",
-        "constant"), root_stiffness, cut_line, frizz (a
+        "constant"), root_stiffness, cut_line, symmetry (mirror every
+        sample onto the mirror clusters across the head), frizz (a
         libhair.Frizz the frizz brush paints toward), camera (libhair.Camera),
         viewport_height. Raises ArgumentError (naming the field) or
         StateError (an edit, a stroke or an update is open).
@@ -776,6 +777,25 @@ class Model:
         from .brush import Brush
 
         return Brush(self, tool, depth=depth, radius=radius, strength=strength, **options)
+
+    def brush_unmirrored(self) -> List["Cluster"]:
+        """The clusters the open or the last brush stroke brushed that have no
+        mirror (hair_brush_unmirrored); [] without symmetry, and after any
+        change of the model since that stroke."""
+        with self._lock:
+            n = lib.hair_brush_unmirrored(self._ctx, None, 0)
+            out = (_ffi.hair_cluster * max(n, 1))()
+            n = min(n, lib.hair_brush_unmirrored(self._ctx, out, n))
+        return [Cluster(self, h.id) for h in out[:n]]
+
+    def mirror_plane(self) -> np.ndarray:
+        """The head's sagittal plane (hair_scalp_mirror_plane) as (nx, ny, nz, d):
+        the points p with n . p = d, from the scalp's frame (u across the head);
+        x = 0 on the default scalp."""
+        plane = (c_float * 4)()
+        with self._lock:
+            lib.hair_scalp_mirror_plane(self._ctx, plane)
+        return np.array(plane, np.float32)
 
     @property
     def brush_open(self) -> bool:

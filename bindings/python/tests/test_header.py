@@ -12,6 +12,7 @@ SECTION_OF = [
       "hair_model_get_stats"), "core"),
     (("hair_abi_struct_",), "abi"),
     (("hair_sin", "hair_cos", "hair_acos", "hair_atan2", "hair_expf"), "trig"),
+    (("hair_scalp_mirror_plane", "hair_cluster_mirror"), "edit"),  # symmetry, beside the edits it serves
     (("hair_scalp_contour_init",), "tree"),
     (("hair_scalp_",), "scalp"),
     (("hair_cluster_bind", "hair_cluster_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
