@@ -67,6 +67,7 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         ed.falloff = frand(seed, 0, 4);
         ed.whole = lcg(seed) % 4 == 0;
         ed.move_root = lcg(seed) % 8 == 0;
+        ed.symmetry = lcg(seed) % 3 == 0;
         if (hair_edit_begin(ctx, c, &ed) != HAIR_OK) return 0;
         for (i = 0; i < steps; i++) {
             hair_edit_params_init(&p);
@@ -112,6 +113,7 @@ static int random_change(hair_ctx *ctx, uint32_t *seed)
         bd.strength = frand(seed, 0.2f, 1);
         if (lcg(seed) % 3 == 0 && bd.tool != HAIR_BRUSH_COMB && bd.tool != HAIR_BRUSH_CUT && bd.tool != HAIR_BRUSH_SMOOTH) bd.strength = -bd.strength;
         bd.cut_line = 0;
+        bd.symmetry = lcg(seed) % 2;
         hair_cluster_eval(ctx, c, 0, 0, frand(seed, 0.1f, 1), at);
         if (hair_brush_begin(ctx, &bd) != HAIR_OK) return 0;
         for (i = 0; i < samples; i++) {
@@ -178,6 +180,19 @@ static void undo_random_sequence_exact(void)
     ex.strands = 3000;
     ex.segments = 12;
     CHECK_OK(hair_example_build(ctx, &ex));
+    /* two roots that are each other's mirror and one on the plane, so that
+     * mirrored edits and strokes (symmetry) have pairs to work on */
+    {
+        hair_subdivide_desc sd;
+        hair_cluster pair[3];
+        hair_subdivide_desc_init(&sd);
+        sd.count = 3;
+        pair[0] = test_root_at(ctx, 0.3f, 0.35f, 0.08f, 18);
+        pair[1] = test_root_at(ctx, 0.7f, 0.35f, 0.08f, 18);
+        pair[2] = test_root_at(ctx, 0.5f, 0.8f, 0.08f, 18);
+        for (i = 0; i < 3; i++) CHECK_OK(hair_cluster_subdivide(ctx, pair[i], &sd, NULL, 0));
+        hair_undo_clear(ctx);
+    }
     CHECK_OK(hair_update(ctx));
     hair_strands_get_view(ctx, &v);
     bytes = sizeof(float) * 3 * v.strand_count * v.vertices_per_strand;

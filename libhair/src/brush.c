@@ -489,8 +489,10 @@ static uint32_t shape_mirrored(hair_ctx *ctx, uint32_t slot, const hair__brush_a
     ctx->brush_mirror_done[slot] = stamp;
     if (m != HAIR__NONE && m != slot && !brushable(ctx, m, d->depth)) m = HAIR__NONE;
     if (m == HAIR__NONE) {
+        /* listed once it has been changed on its side alone */
+        if (!(n = shape_slot(ctx, slot, at, w, NULL, NULL))) return 0;
         hair__brush_unmirrored_add(ctx, slot);
-        return shape_slot(ctx, slot, at, w, NULL, NULL);
+        return n;
     }
     if (m == slot) {
         hair__brush_mirror_at(ctx, at, 1, &mat);

@@ -373,13 +373,21 @@ static hair_result op_create(seq *s)
     hair_cluster c = {0};
     hair_result r;
     uint32_t i;
+    uint8_t shape;
     hair_root_desc_init(&d);
     d.contour.center[0] = number(s, 0, 1);
     d.contour.center[1] = number(s, 0, 1);
     d.contour.radius = number(s, 0.02f, 0.3f);
     d.length = number(s, 1, 40);
-    if (byte(s) & 1)
+    shape = byte(s);
+    if (shape & 1)
         for (i = 0; i < HAIR_CONTOUR_SAMPLES; i++) d.contour.offsets[i] = number(s, -0.02f, 0.02f);
+    if (shape & 2) {
+        /* on a grid of eighths, so that roots meet their mirrors (1 - u, v)
+         * and the plane u = 1/2 often enough for symmetry to work on */
+        d.contour.center[0] = (float)(int)(d.contour.center[0] * 8 + 0.5f) / 8;
+        d.contour.center[1] = (float)(int)(d.contour.center[1] * 8 + 0.5f) / 8;
+    }
     s->call = "hair_cluster_create_root";
     r = hair_cluster_create_root(s->ctx, &d, &c);
     if ((r == HAIR_OK) != (c.id != 0)) fail(s, "returned %s and handle 0x%x", hair_result_str(r), c.id);
@@ -417,6 +425,13 @@ static hair_result op_edit_begin(seq *s)
     d.falloff = number(s, 0, 6);
     d.whole = (b >> 5) & 1;
     d.move_root = SEQ_MOVE_ROOT_EDITS && (b & 0xC0) == 0xC0;
+    d.symmetry = (b & 0xC0) == 0x80;
+    if (d.symmetry) {
+        /* mirrors pair one to one */
+        hair_cluster m, back;
+        if (hair_cluster_mirror(s->ctx, c, &m) == HAIR_OK && (hair_cluster_mirror(s->ctx, m, &back) != HAIR_OK || back.id != c.id))
+            fail(s, "the mirror 0x%x of 0x%x has another mirror (0x%x)", m.id, c.id, back.id);
+    }
     s->call = "hair_edit_begin";
     return hair_edit_begin(s->ctx, c, &d);
 }
@@ -713,6 +728,7 @@ static hair_result op_brush_begin(seq *s)
     d.tool = b % 9;
     d.depth = c < 200 ? c % 4u : HAIR_BRUSH_LEAVES;
     d.cut_line = (b >> 4) & 1;
+    d.symmetry = (b >> 5) & 1;
     d.strength = number(s, -1, 1);
     d.falloff = byte(s) % 6;
     d.root_stiffness = number(s, 0, 1);
@@ -769,6 +785,10 @@ static hair_result brush_sample(seq *s)
     r = hair_brush_step(s->ctx, &p);
     hair_brush_get_state(s->ctx, &st);
     if (r == HAIR_OK && st.clusters) s->st.brushed++;
+    /* the unmirrored list: bounded by what the stroke brushed, as counted */
+    if (st.open && (hair_brush_unmirrored(s->ctx, NULL, 0) != st.unmirrored || st.unmirrored > st.stroke_clusters))
+        fail(s, "%u clusters listed unmirrored, the state says %u of %u brushed", hair_brush_unmirrored(s->ctx, NULL, 0), st.unmirrored,
+             st.stroke_clusters);
     return r;
 }
 
