@@ -155,6 +155,13 @@ int app_edit_begin(app *a)
     d.control_point = a->sel_cp;
     d.falloff = a->falloff;
     d.whole = a->whole;
+    if (a->symmetry) {
+        /* a cluster without a mirror is edited on its side alone, said so
+         * rather than refused mid-drag */
+        hair_cluster m;
+        if (hair_cluster_mirror(a->ctx, a->sel, &m) == HAIR_OK) d.symmetry = 1;
+        else app_status(a, "symmetry: cluster %u has no mirror across the head: edited on its side alone", a->sel.id);
+    }
     if (hair_edit_begin(a->ctx, a->sel, &d) != HAIR_OK) return fail(a, "edit");
     return 0;
 }
@@ -304,6 +311,22 @@ int app_configure_strands(app *a, uint32_t count, uint32_t segments)
     if (hair_strands_configure(a->ctx, &d) != HAIR_OK) return fail(a, "strands");
     app_after_change(a);
     app_status(a, "%u strands x %u segments", d.count, d.segments);
+    return 0;
+}
+
+int app_create_root_at(app *a, float u, float v, float radius, float length)
+{
+    hair_root_desc d;
+    hair_cluster c;
+    hair_root_desc_init(&d);
+    d.contour.center[0] = u;
+    d.contour.center[1] = v;
+    d.contour.radius = radius;
+    d.length = length;
+    if (hair_cluster_create_root(a->ctx, &d, &c) != HAIR_OK) return fail(a, "new root");
+    app_select(a, c, a->sel_cp);
+    app_after_change(a);
+    app_status(a, "new root cluster %u at (%.2f, %.2f), radius %.3f", c.id, u, v, radius);
     return 0;
 }
 

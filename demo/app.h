@@ -104,6 +104,8 @@ typedef struct app {
     float curl_turns, curl_radius;
     hair_cluster copy_source;
     hair_cluster binder;
+    int symmetry;          /* edits and brush strokes mirrored across the head
+                              onto the mirror clusters (hair_*_desc.symmetry) */
     int dragging;          /* an edit is open from a mouse drag */
     float drag_start[2];
     brush_settings brush;
@@ -231,6 +233,8 @@ int app_undo(app *a);
 int app_redo(app *a);
 int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
+/* a circular root contour at scalp (u, v) (the script's `root`) */
+int app_create_root_at(app *a, float u, float v, float radius, float length);
 int app_pick(app *a, float px, float py);
 const char *app_cluster_name(const app *a, hair_cluster c, char *buf, size_t cap);
 int app_rename(app *a, hair_cluster c, const char *name); /* the selected cluster's name, saved with the model */

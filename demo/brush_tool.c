@@ -22,6 +22,7 @@ static void brush_desc(const app *a, hair_brush_desc *d)
     d->strength = a->brush.strength;
     d->cut_line = a->brush.tool == HAIR_BRUSH_CUT && a->brush.cut_line;
     d->frizz.amplitude = a->brush.frizz;
+    d->symmetry = a->symmetry != 0;
 }
 
 /* A sample at window position (px, py): the ray through it, the radius in
@@ -112,8 +113,12 @@ int app_brush_end(app *a)
         return -1;
     }
     app_after_change(a);
-    app_status(a, "%s brush: %u clusters brushed, %u following, %u samples: one undo step", hair_brush_tool_name(a->brush.tool), st.stroke_clusters,
-               st.followers, st.samples);
+    if (st.unmirrored)
+        app_status(a, "%s brush: %u clusters brushed (%u of them without a mirror, brushed on their side alone), %u following, %u samples: one undo step",
+                   hair_brush_tool_name(a->brush.tool), st.stroke_clusters, st.unmirrored, st.followers, st.samples);
+    else
+        app_status(a, "%s brush: %u clusters brushed, %u following, %u samples: one undo step", hair_brush_tool_name(a->brush.tool), st.stroke_clusters,
+                   st.followers, st.samples);
     return 0;
 }
 

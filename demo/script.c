@@ -12,6 +12,8 @@
  *            to (x1, y1): TOOL comb|length|cut|puff|smooth|clump|frizz, DEPTH a depth or "leaves", RADIUS pixels)
  *   brush-mode 0|1 (the 3D view's mouse and the pen brush)
  *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | frizz CM   (the Brush panel)
+ *   symmetry on|off|1|0 (edits and strokes mirrored across the head, as the panels' toggle)
+ *   root U V RADIUS [LENGTH]   (a root cluster with a circular scalp contour)
  *   strands COUNT SEGMENTS   alpha A   lod STRANDS   step N   shadows 0|1   light X Y Z
  *   color R G B   arrays 0|1   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   camera YAW PITCH DIST   frames N   screenshot FILE.exr|FILE.png   screenshot-ui FILE (with the panels)
@@ -191,6 +193,14 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         return app_brush_stroke(a, tool, depth, F(3), F(4), from, to, U(9));
     }
     if (!strcmp(c, "brush-mode")) return flag(a, &bad, argc, argv, &a->brush.on);
+    if (!strcmp(c, "symmetry")) { /* on|off, or 1|0 as the other switches */
+        if (argc == 2 && (!strcmp(argv[1], "on") || !strcmp(argv[1], "off"))) {
+            a->symmetry = !strcmp(argv[1], "on");
+            return 0;
+        }
+        return flag(a, &bad, argc, argv, &a->symmetry);
+    }
+    if (!strcmp(c, "root")) return want(a, c, argc, 3) ? -1 : app_create_root_at(a, F(1), F(2), F(3), argc > 4 ? F(4) : 20.0f);
     if (!strcmp(c, "brush-option")) { /* what the Brush panel sets */
         int32_t tool;
         if (want(a, c, argc, 2)) return -1;

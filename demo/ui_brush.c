@@ -3,7 +3,8 @@
  * brush_tool.c): the tool, the depth it works at (a depth of the tree, or
  * the leaves), its radius on screen (drawn as a circle on the hair), its
  * strength (negative inverts length, puff, clump and frizz), and the cut's
- * line mode. The pen's pressure scales the strength (and the radius, by
+ * line mode, and symmetry (strokes mirrored onto the mirror clusters
+ * across the head, shared with the edit tools). The pen's pressure scales the strength (and the radius, by
  * the device settings).
  */
 #include "app.h"
@@ -54,6 +55,10 @@ void ui_brush(app *a)
             if (igCheckbox("cut along the line drawn", &cl)) a->brush.cut_line = cl;
         }
         if (a->brush.tool == HAIR_BRUSH_FRIZZ) igSliderFloat("frizz", &a->brush.frizz, 0, 3, "%.2f cm", 0);
+        {
+            bool sym = a->symmetry != 0;
+            if (igCheckbox("symmetry: mirror across the head", &sym)) a->symmetry = sym;
+        }
         if (a->brush_shown) igText("on the hair: %.2f cm across", 2 * a->brush_radius_cm);
     }
     igEnd();

@@ -64,6 +64,11 @@ void ui_tools(app *a)
             if (igCheckbox("whole skeleton", &w)) a->whole = w;
         }
         {
+            /* the same toggle as the Brush panel's */
+            bool sym = a->symmetry != 0;
+            if (igCheckbox("symmetry: mirror across the head", &sym)) a->symmetry = sym;
+        }
+        {
             /* §5.4: keep strands and dragged skeletons out of the head */
             bool hs = (a->collide_flags & HAIR_COLLIDE_STRANDS) != 0, ks = (a->collide_flags & HAIR_COLLIDE_SKELETONS) != 0;
             bool ch = igCheckbox("avoid head: strands", &hs);

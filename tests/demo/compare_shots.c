@@ -6,12 +6,18 @@
  * first picture back (exactly,
  * or within a small mean difference for GL nondeterminism). Prints one
  * line per check and "N passed, N failed".
+ *   compare_shots --halves BEFORE.exr AFTER.exr both|left|right
+ * which halves of the picture (left and right of the middle column) the
+ * change from BEFORE to AFTER touched: both, or the one named alone (the
+ * other the same picture), as a stroke with and without symmetry does on a
+ * head seen from the front.
  */
 #include "../../common/image.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static float *load(const char *path, int *w, int *h)
 {
@@ -63,12 +69,59 @@ static void check(int ok, const char *what, double m, double fr)
     else failed++;
 }
 
+/* The fraction of pixels of columns [x0, x1) that differ by more than
+ * 0.02 in some channel. */
+static double changed_in(const float *a, const float *b, int w, int h, int x0, int x1)
+{
+    long changed = 0;
+    int x, y, c;
+    for (y = 0; y < h; y++)
+        for (x = x0; x < x1; x++)
+            for (c = 0; c < 3; c++)
+                if (fabsf(a[4 * (y * w + x) + c] - b[4 * (y * w + x) + c]) > 0.02f) {
+                    changed++;
+                    break;
+                }
+    return (double)changed / ((double)(x1 - x0) * h);
+}
+
+static int halves(int argc, char **argv)
+{
+    float *a, *b;
+    int wa, ha, wb, hb, want_l, want_r;
+    double l, r;
+    char what[200];
+    if (argc != 5 || (strcmp(argv[4], "both") && strcmp(argv[4], "left") && strcmp(argv[4], "right"))) {
+        fprintf(stderr, "usage: compare_shots --halves BEFORE.exr AFTER.exr both|left|right\n");
+        return 2;
+    }
+    a = load(argv[2], &wa, &ha);
+    b = load(argv[3], &wb, &hb);
+    if (!a || !b || wa != wb || ha != hb) {
+        printf("FAIL %s, %s: missing, unreadable or of other sizes\n0 passed, 1 failed\n", argv[2], argv[3]);
+        return 1;
+    }
+    l = changed_in(a, b, wa, ha, 0, wa / 2);
+    r = changed_in(a, b, wa, ha, wa / 2, wa);
+    want_l = strcmp(argv[4], "right") != 0;
+    want_r = strcmp(argv[4], "left") != 0;
+    snprintf(what, sizeof what, "the left half %s", want_l ? "changes" : "stays");
+    check(want_l ? l > 0.002 : l == 0, what, 0, l);
+    snprintf(what, sizeof what, "the right half %s", want_r ? "changes" : "stays");
+    check(want_r ? r > 0.002 : r == 0, what, 0, r);
+    printf("%d passed, %d failed\n", passed, failed);
+    free(a);
+    free(b);
+    return failed ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
     float *img[4];
     int w[4], h[4], i, n, same;
     double m, fr;
     char changes[160];
+    if (argc > 1 && !strcmp(argv[1], "--halves")) return halves(argc, argv);
     if (argc != 5 && argc != 6) {
         fprintf(stderr, "usage: compare_shots HEAD.exr BEFORE.exr TWIST.exr UNDO.exr [WHAT]\n");
         return 2;

@@ -195,6 +195,26 @@ differ "the pen's stroke in brush mode changes the model" brush-pen.hairmodel br
 differ "frizz is saved with the model" brush-frizz.hairmodel brush-before.hairmodel
 printf 'load builtin:default\nbrush perm 0 40 1 10 10 20 20 4\n' > "$out/badbrush.script"
 fails_with "an unknown brush tool fails the run, naming the tools" "$out/badbrush.script" "brush perm: no such tool (comb, length"
+# symmetry: a comb stroke on one of two mirrored roots changes one side of
+# the picture without symmetry and both with it; one undo each, bit for bit
+# (tests/demo/symmetry.script)
+sed "s#OUT#$out#g" tests/demo/symmetry.script > "$out/symmetry.script"
+if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/symmetry.script" 2>&1); then
+    ok "symmetry session runs (a stroke with symmetry off and on)"
+else
+    bad "symmetry session runs"
+    printf '%s\n' "$log" | tail -5
+fi
+shots --halves "$out/sym-before.exr" "$out/sym-off.exr" left
+shots --halves "$out/sym-before.exr" "$out/sym-on.exr" both
+for t in off on; do
+    if [ -s "$out/sym-before.hairmodel" ] && cmp -s "$out/sym-before.hairmodel" "$out/sym-$t-undo.hairmodel"; then
+        ok "one undo after the stroke with symmetry $t restores the model bit for bit"
+    else
+        bad "one undo after the stroke with symmetry $t restores the model bit for bit"
+    fi
+done
+differ "the mirrored stroke changes the model" sym-on.hairmodel sym-before.hairmodel
 # 3D mice and pen tablets: recorded streams replayed (tests/demo/*.hid)
 sed "s#OUT#$out#g" tests/demo/devices.script > "$out/devices.script"
 if log=$(timeout 120 xvfb-run -a -s "-screen 0 800x600x24" "$demo" --script "$out/devices.script" 2>&1); then
