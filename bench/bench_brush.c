@@ -69,7 +69,7 @@ typedef struct stroke_figures {
     uint32_t brushed, followers;
 } stroke_figures;
 
-static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, const float (*path)[3], int n, stroke_figures *f)
+static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, int symmetry, const float (*path)[3], int n, stroke_figures *f)
 {
     double sample[MAX_SAMPLES], step[MAX_SAMPLES], update[MAX_SAMPLES];
     hair_brush_desc d;
@@ -81,6 +81,7 @@ static void stroke(hair_ctx *ctx, pool *p, int32_t tool, uint32_t depth, const f
     d.depth = depth;
     d.strength = 0.6f;
     d.frizz.amplitude = 0.5f;
+    d.symmetry = symmetry;
     must(ctx, hair_brush_begin(ctx, &d), "brush_begin");
     for (i = 0; i < n; i++) {
         hair_brush_sample s;
@@ -142,7 +143,7 @@ static void bench_strokes(hair_ctx *ctx, int threads, const float (*path)[3], in
             for (r = 0; r < runs; r++) {
                 /* the reference first, in the same run, on the same threads */
                 ref[r] = 1e3 * full_update(ctx, p);
-                stroke(ctx, p, tool, depths[dk], path, n, &f);
+                stroke(ctx, p, tool, depths[dk], 0, path, n, &f);
                 sample[r] = f.sample_ms;
                 step[r] = f.step_ms;
                 update[r] = f.update_ms;
@@ -158,6 +159,36 @@ static void bench_strokes(hair_ctx *ctx, int threads, const float (*path)[3], in
             fflush(stdout);
         }
     if (p) pool_stop(p);
+}
+
+/* The comb's sample with symmetry beside the same stroke without, in the
+ * same run: the mirror looked up for each cluster the stroke first brushes
+ * (the example model's roots lie on a jittered grid, so most have none and
+ * are brushed alone and listed). */
+static void bench_symmetry(hair_ctx *ctx, const float (*path)[3], int n, int runs)
+{
+    static const uint32_t depths[2] = {0, HAIR_BRUSH_LEAVES};
+    pool pl;
+    int dk, r;
+    pool_start(&pl, ctx, 2);
+    for (dk = 0; dk < 2; dk++) {
+        double plain[MAX_RUNS], mirrored[MAX_RUNS];
+        stroke_figures f;
+        uint32_t listed = 0;
+        for (r = 0; r < runs; r++) {
+            stroke(ctx, &pl, HAIR_BRUSH_COMB, depths[dk], 0, path, n, &f);
+            plain[r] = f.sample_ms;
+            stroke(ctx, &pl, HAIR_BRUSH_COMB, depths[dk], 1, path, n, &f);
+            mirrored[r] = f.sample_ms;
+            listed = hair_brush_unmirrored(ctx, NULL, 0);
+        }
+        printf("{\"bench\":\"brush_step_symmetry\",\"tool\":\"comb\",\"depth\":\"%s\",\"update_threads\":2,\"samples\":%d,\"runs\":%d,"
+               "\"plain_median_ms\":%.3f,\"symmetry_median_ms\":%.3f,\"ratio\":%.3f,\"brushed\":%u,\"unmirrored\":%u,\"target_ms\":2}\n",
+               dk ? "leaves" : "0", n, runs, timing_median(plain, runs), timing_median(mirrored, runs),
+               timing_median(mirrored, runs) / timing_median(plain, runs), f.brushed, listed);
+        fflush(stdout);
+    }
+    pool_stop(&pl);
 }
 
 /* The update with no frizz and with frizz on every root (every strand
@@ -225,6 +256,7 @@ int main(int argc, char **argv)
     }
     bench_strokes(ctx, 2, (const float(*)[3])path, n, runs);
     bench_strokes(ctx, 1, (const float(*)[3])path, n, runs);
+    bench_symmetry(ctx, (const float(*)[3])path, n, runs);
     bench_frizz(ctx, runs < 5 ? 5 : runs);
     free(mem);
     return 0;
