@@ -69,19 +69,24 @@ static void check(int ok, const char *what, double m, double fr)
     else failed++;
 }
 
-/* The fraction of pixels of columns [x0, x1) that differ by more than
- * 0.02 in some channel. */
-static double changed_in(const float *a, const float *b, int w, int h, int x0, int x1)
+/* diff() over the columns [x0, x1): the mean difference and the fraction
+ * of pixels that differ by more than 0.02 in some channel. */
+static double changed_in(const float *a, const float *b, int w, int h, int x0, int x1, double *mean)
 {
+    double s = 0;
     long changed = 0;
     int x, y, c;
     for (y = 0; y < h; y++)
-        for (x = x0; x < x1; x++)
-            for (c = 0; c < 3; c++)
-                if (fabsf(a[4 * (y * w + x) + c] - b[4 * (y * w + x) + c]) > 0.02f) {
-                    changed++;
-                    break;
-                }
+        for (x = x0; x < x1; x++) {
+            int ch = 0;
+            for (c = 0; c < 3; c++) {
+                const float d = fabsf(a[4 * (y * w + x) + c] - b[4 * (y * w + x) + c]);
+                s += d;
+                if (d > 0.02f) ch = 1;
+            }
+            changed += ch;
+        }
+    *mean = s / (3.0 * (x1 - x0) * h);
     return (double)changed / ((double)(x1 - x0) * h);
 }
 
@@ -89,7 +94,7 @@ static int halves(int argc, char **argv)
 {
     float *a, *b;
     int wa, ha, wb, hb, want_l, want_r;
-    double l, r;
+    double l, r, ml, mr;
     char what[200];
     if (argc != 5 || (strcmp(argv[4], "both") && strcmp(argv[4], "left") && strcmp(argv[4], "right"))) {
         fprintf(stderr, "usage: compare_shots --halves BEFORE.exr AFTER.exr both|left|right\n");
@@ -101,14 +106,16 @@ static int halves(int argc, char **argv)
         printf("FAIL %s, %s: missing, unreadable or of other sizes\n0 passed, 1 failed\n", argv[2], argv[3]);
         return 1;
     }
-    l = changed_in(a, b, wa, ha, 0, wa / 2);
-    r = changed_in(a, b, wa, ha, wa / 2, wa);
+    l = changed_in(a, b, wa, ha, 0, wa / 2, &ml);
+    r = changed_in(a, b, wa, ha, wa / 2, wa, &mr);
     want_l = strcmp(argv[4], "right") != 0;
     want_r = strcmp(argv[4], "left") != 0;
     snprintf(what, sizeof what, "the left half %s", want_l ? "changes" : "stays");
-    check(want_l ? l > 0.002 : l == 0, what, 0, l);
+    /* stays: nothing a viewer would see (the strands drawn in another order
+     * may move a value by a rounding step) */
+    check(want_l ? l > 0.002 : l < 0.0005 && ml < 1e-4, what, ml, l);
     snprintf(what, sizeof what, "the right half %s", want_r ? "changes" : "stays");
-    check(want_r ? r > 0.002 : r == 0, what, 0, r);
+    check(want_r ? r > 0.002 : r < 0.0005 && mr < 1e-4, what, mr, r);
     printf("%d passed, %d failed\n", passed, failed);
     free(a);
     free(b);

@@ -1073,9 +1073,9 @@ HAIR_API hair_result hair_scalp_mirror_plane(const hair_ctx *ctx, float plane[4]
  *    the brush with its mirror under it too gets both, the one from the
  *    side u < 1/2 first on both sides, so the two stay mirror images; one
  *    that is its own mirror takes the sample once with the drag's part
- *    along the plane. The cut mirrors its region instead: the mirrored
- *    sphere or wedge cuts the clusters that have a mirror, the way the
- *    sample's cuts the others;
+ *    along the plane. The cut mirrors its region instead: the sample's
+ *    sphere or wedge cuts as without symmetry, and its reflection through
+ *    the plane cuts the clusters that have a mirror;
  *  - clusters the stroke brushed that have no mirror (or whose mirror is
  *    not of the brushed depth, or follows a brushed cluster) are changed on
  *    their side alone and counted in hair_brush_state.unmirrored;
