@@ -4,6 +4,8 @@
  * symmetric model, clusters without a mirror reported, and every mirrored
  * change one undo step, undone and cancelled byte for byte. */
 #include "test.h"
+#include "scalp.h"
+#include "tree.h"
 
 /* CHECK in a function that returns an error figure: a failure returns one
  * no tolerance accepts. */
@@ -57,7 +59,32 @@ static void set_mirror_of(hair_ctx *ctx, hair_cluster from, hair_cluster to)
     CHECK_OK(hair_cluster_set_gc(ctx, to, &m));
 }
 
+/* Gives `to` the scalp contour of `from` mirrored ((u, v) -> (1 - u, v),
+ * theta -> pi - theta), which no public call sets: subdivision places
+ * children at random, so this makes R's children the mirrors of L's. */
+static void mirror_scalp_contour(hair_ctx *ctx, hair_cluster from, hair_cluster to)
+{
+    const hair__scalp_contour *a = &ctx->scalp_contours[hair__slot_of(ctx, from)];
+    hair__scalp_contour *b = &ctx->scalp_contours[hair__slot_of(ctx, to)];
+    uint32_t i;
+    b->center[0] = 1 - a->center[0];
+    b->center[1] = a->center[1];
+    b->radius = a->radius;
+    for (i = 0; i < HAIR__CS; i++) b->offsets[i] = a->offsets[(HAIR__CS + HAIR__CS / 2 - i) % HAIR__CS];
+    hair__scalp_contour_box(b);
+    ctx->owners_dirty = 1;
+}
+
+static void sym_model_make_with(sym_model *m, int mirrored_children);
+
 static void sym_model_make(sym_model *m)
+{
+    sym_model_make_with(m, 0);
+}
+
+/* With mirrored_children, R's children are the mirrors of L's on the
+ * scalp too, so that they are found as mirrors at depth 1. */
+static void sym_model_make_with(sym_model *m, int mirrored_children)
 {
     hair_strand_desc sd;
     int i;
@@ -93,6 +120,8 @@ static void sym_model_make(sym_model *m)
     }
     set_mirror_of(m->ctx, m->l, m->r);
     for (i = 0; i < 4; i++) set_mirror_of(m->ctx, m->lk[i], m->rk[i]);
+    if (mirrored_children)
+        for (i = 0; i < 4; i++) mirror_scalp_contour(m->ctx, m->lk[i], m->rk[i]);
     hair_undo_clear(m->ctx);
 }
 
@@ -447,11 +476,60 @@ static void symmetry_brush_reports_unmirrored(void)
     test_ctx_free(m.ctx);
 }
 
+/* At depth 1, with the children mirrored on the scalp: each child of L
+ * finds its mirror among R's, and a mirrored edit of one and a mirrored
+ * stroke at the leaves give mirror images, none reported. */
+static void symmetry_leaves_mirror(void)
+{
+    sym_model m;
+    hair_cluster x;
+    hair_edit_desc ed;
+    float a[3], b[3];
+    hair_gc rk0[4], rk1;
+    uint64_t h0;
+    double err;
+    int i, moved;
+    sym_model_make_with(&m, 1);
+    for (i = 0; i < 4; i++) hair_cluster_get_gc(m.ctx, m.rk[i], &rk0[i]);
+    rk1 = rk0[1];
+    for (i = 0; i < 4; i++) {
+        CHECK_OK(hair_cluster_mirror(m.ctx, m.lk[i], &x));
+        CHECK_MSG(x.id == m.rk[i].id, "child %d of L: mirror 0x%x, not R's child 0x%x", i, x.id, m.rk[i].id);
+    }
+    h0 = hair_model_hash(m.ctx);
+    hair_edit_desc_init(&ed);
+    ed.symmetry = 1;
+    ed.control_point = 6;
+    CHECK_OK(hair_edit_begin(m.ctx, m.lk[1], &ed));
+    CHECK_OK(hair_edit_move(m.ctx, 1.5f, -1.0f, 2.0f));
+    CHECK_OK(hair_edit_end(m.ctx));
+    err = model_mirror_error(&m);
+    CHECK_MSG(err < 1e-4, "mirrored edit of a leaf: off by %g cm", err);
+    CHECK(moved_from(m.ctx, m.rk[1], &rk1) > 1.0);
+    CHECK_OK(hair_undo(m.ctx));
+    CHECK(hair_model_hash(m.ctx) == h0);
+    on_skeleton(m.ctx, m.l, 0.6f, a);
+    memcpy(b, a, sizeof b);
+    b[0] += 2.5f;
+    b[2] -= 1.5f;
+    stroke(m.ctx, HAIR_BRUSH_COMB, HAIR_BRUSH_LEAVES, 0.8f, 1, a, b, 4.0f, 6);
+    err = model_mirror_error(&m);
+    CHECK_MSG(err < 1e-4, "mirrored stroke at the leaves: off by %g cm", err);
+    for (i = 0, moved = 0; i < 4; i++) moved += moved_from(m.ctx, m.rk[i], &rk0[i]) > 0.05;
+    CHECK_MSG(moved > 0, "no child of R moved");
+    CHECK(hair_brush_unmirrored(m.ctx, NULL, 0) == 0);
+    CHECK_OK(hair_undo(m.ctx));
+    CHECK(hair_model_hash(m.ctx) == h0);
+    printf("  at depth 1 the children pair up; a mirrored leaf edit and stroke at the leaves: mirror images to %.2g cm, %d of R's children moved, none reported\n", err, moved);
+    test_ctx_free(m.ctx);
+}
+
 const test_case symmetry_tests[] = {
     {"symmetry_plane_and_mirrors", symmetry_plane_and_mirrors},
     {"symmetry_edit_mirrors_and_undoes", symmetry_edit_mirrors_and_undoes},
     {"symmetry_edit_self_unmirrored_and_refused", symmetry_edit_self_unmirrored_and_refused},
     {"symmetry_brush_mirrors_and_undoes", symmetry_brush_mirrors_and_undoes},
     {"symmetry_brush_reports_unmirrored", symmetry_brush_reports_unmirrored},
+    {"symmetry_leaves_mirror", symmetry_leaves_mirror},
     {NULL, NULL},
 };
