@@ -64,9 +64,12 @@ void ui_tools(app *a)
             if (igCheckbox("whole skeleton", &w)) a->whole = w;
         }
         {
-            /* the same toggle as the Brush panel's */
+            /* the same toggle as the Brush panel's, on the line above so
+             * that the panel keeps its height */
             bool sym = a->symmetry != 0;
-            if (igCheckbox("symmetry: mirror across the head", &sym)) a->symmetry = sym;
+            igSameLine(0, -1);
+            if (igCheckbox("symmetry", &sym)) a->symmetry = sym;
+            if (igIsItemHovered(0)) igSetTooltip("edits mirrored across the head onto the mirror clusters");
         }
         {
             /* §5.4: keep strands and dragged skeletons out of the head */
