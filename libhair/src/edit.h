@@ -18,6 +18,10 @@
  * it had at binding, so the stored offsets of eq. 4 still hold. */
 void hair__bind_cluster(const hair_ctx *ctx, uint32_t to, const float *samples, uint32_t slot, hair__bound *b);
 void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int move_root, int offsets_hold, hair_gc *g);
+/* Every descendant of slot, breadth first (parents before children), into
+ * ctx->bound_slots (a bounded walk, tree.c), each bound to slot into
+ * ctx->bound: what paste copies and what a scalp-contour edit carries. */
+void hair__bind_descendants(hair_ctx *ctx, uint32_t slot);
 
 /* The followers of a cluster, in ranges of ctx->bound_slots and ctx->bound
  * (entry i of one is entry i of the other), so that an edit (one range from
@@ -31,10 +35,21 @@ void hair__follow(const hair_ctx *ctx, uint32_t to, const hair__bound *b, int mo
  *    (samples: slot's closest-point samples);
  *  - hair__followers_update puts them on slot's GC as it is now, touching
  *    each for the journal and marking it for the update (frames stale,
- *    dirty), eq. 6 applied to its skeleton with HAIR_COLLIDE_SKELETONS. */
+ *    dirty), eq. 6 applied to its skeleton with HAIR_COLLIDE_SKELETONS;
+ *    with move_roots their control point 0 too, slid onto the scalp and
+ *    their scalp contours moved under it. */
 uint32_t hair__followers_list(hair_ctx *ctx, uint32_t slot, uint32_t at);
 void hair__followers_bind(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count);
 void hair__follower_rebind(hair_ctx *ctx, uint32_t to, const float *samples, uint32_t i);
 void hair__followers_update(hair_ctx *ctx, uint32_t slot, uint32_t at, uint32_t count, int move_roots, int offsets_hold);
+
+/* A root dragged in 3D slides over the scalp (hair grows from it, eq. 5,
+ * §4.2): hair__root_on_scalp moves p, control point 0 of slot moved by an
+ * edit with move_root, to the scalp point nearest to it (searched from
+ * slot's contour centre) and gives its (u, v); hair__move_contour moves
+ * slot's scalp contour, its shape kept, to centre uv (slot touched for the
+ * journal already; the strands' owners follow at the next update). */
+void hair__root_on_scalp(const hair_ctx *ctx, uint32_t slot, float p[3], float uv[2]);
+void hair__move_contour(hair_ctx *ctx, uint32_t slot, const float uv[2]);
 
 #endif /* HAIR_EDIT_H */

@@ -11,8 +11,13 @@
 
 /* S(u,v) and its partial derivatives (any output may be NULL). */
 void hair__scalp_eval(const hair_ctx *ctx, float u, float v, float pos[3], float du[3], float dv[3]);
-/* The same patch over any control grid (the fitter's own scalp too). */
+/* The (u,v) in [0,1]^2 of the scalp point nearest to p, searched from
+ * start (a nearby (u,v)). */
+void hair__scalp_project(const hair_ctx *ctx, const float p[3], const float start[2], float uv[2]);
+/* The same patch over any control grid (the fitter's own scalp too), and
+ * the point of it nearest to p. */
 void hair__patch_eval(const float *points, uint32_t cols, uint32_t rows, float u, float v, float pos[3], float du[3], float dv[3]);
+void hair__patch_project(const float *points, uint32_t cols, uint32_t rows, const float p[3], const float start[2], float uv[2]);
 /* The default grid: a cap of a 9 cm sphere over the built-in head's cranium. */
 #define HAIR__DEFAULT_SCALP_GRID 9
 void hair__scalp_default(hair_ctx *ctx);
@@ -41,6 +46,9 @@ static inline int hair__contour_contains(const hair__scalp_contour *c, float u, 
     hair__contour_polar(c, u, v, &d, &th);
     return d <= hair__scalp_contour_radius(c, th);
 }
+/* The world contour appendix A makes of a scalp contour at its root: the
+ * radius R''(theta_i) of each sample, cm. */
+void hair__scalp_world_radii(const hair_ctx *ctx, const hair__scalp_contour *sc, float dist[HAIR__CS]);
 /* World GC of a root cluster from its scalp contour (appendix A). */
 void hair__gc_from_scalp(const hair_ctx *ctx, const hair__scalp_contour *sc, float length, hair_gc *gc);
 

@@ -171,7 +171,7 @@ static hair_result design_twists(hair_ctx *ctx, hair_cluster rope)
     hair_cluster lock[3];
     hair_result r;
     if ((r = ropes(ctx, rope, 1.0f, 4, 1.2f, lock)) != HAIR_OK) return r;
-    return hair__style_curl(ctx, rope, 2.5f, 0.05f, 0);
+    return hair__style_curl(ctx, rope, 2.5f * hair__style_loosen(ctx, 2.5f / 0.95f), 0.05f, 0);
 }
 
 static hair_result design_braid(hair_ctx *ctx, hair_cluster rope)

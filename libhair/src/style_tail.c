@@ -143,11 +143,11 @@ hair_result hair__tail_finish(hair_ctx *ctx, int32_t style, const hair__head *h)
     hair_result r;
     tie_point(h, tie);
     if (style == HAIR_STYLE_CURLY_PONYTAIL) {
-        const float ramp = (float)m / (float)(ctx->K - 1);
+        const float ramp = (float)m / (float)(ctx->K - 1), loosen = hair__style_loosen(ctx, 4.5f / (1.0f - ramp));
         /* curling makes and deletes no cluster: the slots can be walked */
         for (s = 0; s < ctx->desc.max_clusters; s++)
             if ((ctx->nodes[s].flags & HAIR__NODE_ALIVE) && ctx->nodes[s].depth == 1 &&
-                (r = hair__style_curl(ctx, hair__handle_of(ctx, s), 3.0f + 1.5f * hair__rng_unit(&ctx->rng), ramp, 0)) != HAIR_OK)
+                (r = hair__style_curl(ctx, hair__handle_of(ctx, s), loosen * (3.0f + 1.5f * hair__rng_unit(&ctx->rng)), ramp, 0)) != HAIR_OK)
                 return r;
     }
     if ((r = hair__style_pinch_leaves(ctx, 0.5f, m)) != HAIR_OK) return r;

@@ -91,19 +91,35 @@ def test_bind_inverts_eval(small):
 
 
 def test_curl(small):
-    root = small.roots[2]
+    # appendix A's straight root with children: the angle about its axis is
+    # the curl's turn exactly (the styles' roots hang, curved along the head)
+    root = small.create_root((0.5, 0.45), 0.1, length=20.0, straight=True)
+    root.subdivide(4)
     h = small.hash
+    twist = root.gc.twist
+    kid = root.children[0]
+    ts = (0.5, 0.8, 1.0)
+    before = [kid.eval(0, 0, t) for t in ts]
     root.curl(turns=3, phase=0.5, ramp=0.25)
-    w = root.gc.twist
-    t = np.arange(8) / 7
-    want = 0.5 + 2 * np.pi * 3 * np.maximum(0, (t - 0.25) / 0.75)
-    assert np.allclose(w, want, atol=1e-4)
+    assert root.curl_params == libhair.Curl(3.0, 0.5, 0.25, 0.0)
+    assert np.array_equal(root.gc.twist, twist)  # kept with the cluster, not sampled into W
+    # the child is seen turned about the root's axis by 2 pi 3 (t' - 0.25) / 0.75,
+    # t' where the child's point lies along the (hanging, curved) root
+    for t, b in zip(ts, before):
+        tr = min(max(root.bind(b)[2], 0.0), 1.0)  # the curl holds past the tip
+        f = root.frame(tr)
+        a0, a1 = (np.arctan2((p - f.position) @ f.binormal, (p - f.position) @ f.normal) for p in (b, kid.eval(0, 0, t)))
+        want = 2 * np.pi * 3 * (tr - 0.25) / 0.75
+        assert abs((a1 - a0 - want + np.pi) % (2 * np.pi) - np.pi) < 2e-3
     small.undo()
     assert small.hash == h
+    assert root.curl_params == libhair.Curl(0.0, 0.0, 0.0, 0.0)
     with pytest.raises(libhair.ArgumentError, match="turns = 1000"):
         root.curl(turns=1000)
     with pytest.raises(libhair.ArgumentError, match="ramp"):
         root.curl(ramp=1.0)
+    with pytest.raises(libhair.ArgumentError, match="segments"):
+        root.curl(turns=40)  # 40 segments hold 10 turns
 
 
 def test_paste_copies_the_subtree_style(small):
@@ -208,3 +224,42 @@ def test_select_rect_and_lasso(small):
         small.select_lasso([(0, 0), (1, 1)])
     with pytest.raises(libhair.ArgumentError, match="v1 = nan"):
         small.select_rect(0, 0, 1, float("nan"))
+
+
+def test_scalp_contour_settable(small):
+    """Setting cluster.scalp_contour places and reshapes it (§4.4 Figure 10b):
+    the root follows onto S(u_c, v_c), the children move with it, one undo
+    step; a contour leaving the scalp is refused by name, nothing changed."""
+    root = min(small.roots, key=lambda r: np.linalg.norm(r.scalp_contour.center - 0.5))  # away from the border
+    kid = root.children[0]
+    h = small.hash
+    old, kid_old = root.scalp_contour, kid.scalp_contour
+    new = libhair.ScalpContour(center=old.center + np.float32([0.03, -0.02]), radius=old.radius * 0.8, offsets=old.offsets * 0.8)
+    steps = small.undo_state.undo_steps
+    root.scalp_contour = new
+    got = root.scalp_contour
+    assert np.allclose(got.center, new.center) and np.isclose(got.radius, new.radius) and np.allclose(got.offsets, new.offsets)
+    assert small.undo_state.undo_steps == steps + 1
+    pos, _normal = small.scalp.eval(*got.center)
+    assert np.allclose(root.gc.points[0], pos, atol=1e-4)
+    # the child moved and scaled about the centre as its parent's contour did
+    want = new.center + 0.8 * (kid_old.center - old.center)
+    assert np.allclose(kid.scalp_contour.center, want, atol=1e-5)
+    small.update()
+    assert small.find_owner(*got.center)[0].parent.parent == root  # a leaf of its sub-tree owns the strands there
+    small.undo()
+    assert small.hash == h
+    # edit_contour: moved, scaled and turned about the centre
+    # (a small turn: the root's descendants reach far over the scalp)
+    root.edit_contour(translate=(0.02, 0.01), scale=0.9, rotate=0.05)
+    assert np.allclose(root.scalp_contour.center, old.center + np.float32([0.02, 0.01]), atol=1e-6)
+    small.undo()
+    assert small.hash == h
+    with pytest.raises(libhair.ArgumentError, match="leaves the scalp"):
+        root.edit_contour(translate=(0, 0.4))
+    bad = libhair.ScalpContour(center=np.float32([0.5, float("nan")]), radius=0.1)
+    with pytest.raises(libhair.ArgumentError, match="contour.center"):
+        root.scalp_contour = bad
+    with pytest.raises(libhair.ArgumentError, match="ScalpContour"):
+        root.scalp_contour = (0.5, 0.5)
+    assert small.hash == h

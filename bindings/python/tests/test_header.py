@@ -13,9 +13,9 @@ SECTION_OF = [
     (("hair_abi_struct_",), "abi"),
     (("hair_sin", "hair_cos", "hair_acos", "hair_atan2", "hair_expf"), "trig"),
     (("hair_scalp_mirror_plane", "hair_cluster_mirror"), "edit"),  # symmetry, beside the edits it serves
-    (("hair_scalp_contour_init",), "tree"),
+    (("hair_scalp_contour_init", "hair_contour_edit_init"), "tree"),
     (("hair_scalp_",), "scalp"),
-    (("hair_cluster_bind", "hair_cluster_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
+    (("hair_cluster_bind", "hair_cluster_curl", "hair_cluster_get_curl", "hair_curl_", "hair_cluster_release_temporary", "hair_cluster_temporary_binder",
       "hair_cluster_paste", "hair_edit_", "hair_cluster_set_frizz", "hair_cluster_get_frizz", "hair_frizz_", "hair_brush_"), "edit"),
     (("hair_cluster_visible", "hair_select_"), "select"),
     (("hair_cluster_", "hair_gc_", "hair_root_desc_", "hair_subdivide_desc_"), "tree"),
