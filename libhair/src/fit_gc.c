@@ -41,17 +41,36 @@
  *    r scaled so that the outermost strand has r = 1 (the contour is the
  *    cluster's boundary).
  * A strand the fit places worse than the skeleton itself gets r = 0.
+ *
+ * Quick and full fits. Every cluster the tree passes through on its way
+ * down is fitted quickly (one round, kappa = 1), enough to score the splits
+ * made from it and as the handle an artist edits; the leaves, whose GCs
+ * make the strands, are fitted again in full (the rounds above with the
+ * kappa search), and then each strand's (r, theta, eta) is refined on its
+ * own error: the placement above matches offsets at the control points,
+ * the refinement the strand the model makes from them (coordinate steps,
+ * each kept when it lowers the error).
  */
 #include "fit.h"
 
 #define NS HAIR_CONTOUR_SAMPLES
 #define ROUNDS 3
+/* the refinement's passes and first steps: theta, r (a factor), eta */
+#define REFINE_PASSES 4
+#define REFINE_THETA (HAIR__TWO_PI / 64)
+#define REFINE_R 0.1f
+#define REFINE_ETA 0.05f
+#define REFINE_SHRINK 0.6f
 #define THETA_CANDIDATES 32
 #define KAPPAS 7
 /* regularisation, relative to the data's own weight: contours smooth
- * around theta and along t, ratios of the scales near 1 */
-#define LAMBDA_THETA 1e-2f
-#define LAMBDA_T 5e-2f
+ * around theta and along t, ratios of the scales near 1. Lighter than the
+ * first choice (1e-2, 5e-2): a leaf of eight guide strands needs its
+ * contour to follow each of them from one control point to the next, and
+ * on the shared hair files the mean error fell on 12 of 13 (by 6% of
+ * itself on average), the contours still smooth */
+#define LAMBDA_THETA 3e-3f
+#define LAMBDA_T 1e-2f
 #define LAMBDA_KAPPA 0.05f
 /* the root's weight among a strand's control points in the clustering's
  * distances (the scalp position weighted in) */
@@ -134,18 +153,15 @@ static void lsq_operator(uint32_t K, uint32_t count, float *out, float *w0)
 void hair__fit_gc_setup(hair_fit_job *f)
 {
     const uint32_t K = f->K;
-    f->mean_samples = FIT__MEAN_PER_INTERVAL * (K - 1) + 1;
-    f->strand_samples = FIT__SAMPLES * (K - 1) + 1;
-    lsq_operator(K, f->mean_samples, f->lsq, f->lsq_w0);
-    lsq_operator(K, f->strand_samples, f->strand_lsq, f->lsq_w0 + f->mean_samples);
+    f->samples = FIT__SAMPLES * (K - 1) + 1;
+    lsq_operator(K, f->samples, f->lsq, f->lsq_w0);
     /* the Catmull-Rom weights of the error estimate's samples: first
      * control point of the window, then its 4 weights */
     {
         uint32_t j, m;
         float w[HAIR_MAX_CONTROL_POINTS];
-        f->error_samples = FIT__ERROR_PER_INTERVAL * (K - 1) + 1;
-        for (j = 0; j < f->error_samples; j++) {
-            float u = (float)(K - 1) * (float)j / (float)(f->error_samples - 1), *row = f->error_weights + 5 * j;
+        for (j = 0; j < f->samples; j++) {
+            float u = (float)(K - 1) * (float)j / (float)(f->samples - 1), *row = f->error_weights + 5 * j;
             uint32_t seg = (uint32_t)u, first;
             if (seg > K - 2) seg = K - 2;
             first = seg == 0 ? 0 : (seg - 1 > K - 4 ? K - 4 : seg - 1);
@@ -170,12 +186,10 @@ static void apply_lsq(const float *op, const float *w0, uint32_t K, uint32_t cou
     }
 }
 
-void hair__fit_strand_features(const hair_fit_job *f, const hair__fit_line *l, float length, float *out)
+void hair__fit_strand_features(const hair_fit_job *f, const float *y, float *out)
 {
-    float y[FIT__MAX_SAMPLES * 3];
-    hair__fit_resample(l, length, f->strand_samples, y);
-    memcpy(out, l->p, 3 * sizeof(float));
-    apply_lsq(f->strand_lsq, f->lsq_w0 + f->mean_samples, f->K, f->strand_samples, y, (float(*)[3])out);
+    memcpy(out, y, 3 * sizeof(float));
+    apply_lsq(f->lsq, f->lsq_w0, f->K, f->samples, y, (float(*)[3])out);
     {
         int c;
         for (c = 0; c < 3; c++) out[c] *= ROOT_WEIGHT;
@@ -230,13 +244,13 @@ static void table_frame(const table *t, float tau, float X[3], float N[3], float
 
 /* ---- the strands' mean curve and the skeleton ----------------------------------- */
 
-/* The last nonzero segment's direction of a strand (where it goes on). */
-static void end_direction(const hair__fit_line *l, float d[3])
+/* The direction a strand's samples end in (where it goes on). */
+static void end_direction(const float *x, uint32_t J, float d[3])
 {
     uint32_t j;
-    for (j = l->n - 1; j > 0; j--) {
+    for (j = J - 1; j > 0; j--) {
         int c;
-        for (c = 0; c < 3; c++) d[c] = l->p[3 * j + c] - l->p[3 * (j - 1) + c];
+        for (c = 0; c < 3; c++) d[c] = x[3 * j + c] - x[3 * (j - 1) + c];
         if (hair__normalize3(d) > 0) return;
     }
     d[0] = 0;
@@ -246,28 +260,33 @@ static void end_direction(const hair__fit_line *l, float d[3])
 
 static void skeleton(hair_fit_job *f, const hair__fit_node *nd, float Lc, float P[][3])
 {
-    const uint32_t M = f->mean_samples, K = f->K;
-    float mean[FIT__MAX_MEAN * 3];
-    double acc[FIT__MAX_MEAN * 3];
+    const uint32_t J = f->samples, K = f->K;
+    float mean[FIT__MAX_SAMPLES * 3];
+    double acc[FIT__MAX_SAMPLES * 3];
     uint32_t i, j;
     int c;
-    memset(acc, 0, sizeof(double) * 3 * M);
+    memset(acc, 0, sizeof(double) * 3 * J);
     for (i = 0; i < nd->count; i++) {
-        const hair__fit_strand *st = &f->strands[f->members[nd->first + i]];
-        hair__fit_line l = hair__fit_line_of(f, st->input);
-        uint32_t seg = 0;
-        float at = 0, q[3], dir[3];
-        end_direction(&l, dir);
-        for (j = 0; j < M; j++) {
-            float s = Lc * (float)j / (float)(M - 1);
-            hair__fit_walk(&l, s, &seg, &at, q);
-            if (s > st->length)
-                for (c = 0; c < 3; c++) q[c] += (s - st->length) * dir[c];
-            for (c = 0; c < 3; c++) acc[3 * j + c] += q[c];
+        const uint32_t s = f->members[nd->first + i];
+        const float *x = hair__fit_sampled(f, s), per = (float)(J - 1) / f->strands[s].length;
+        float dir[3];
+        end_direction(x, J, dir);
+        for (j = 0; j < J; j++) {
+            /* the point at arc length Lc j / (J - 1), between two samples,
+             * or on straight past the tip */
+            const float at = Lc * (float)j / (float)(J - 1) * per;
+            uint32_t q = (uint32_t)at;
+            if (q >= J - 1) {
+                const float past = (at - (float)(J - 1)) / per;
+                for (c = 0; c < 3; c++) acc[3 * j + c] += x[3 * (J - 1) + c] + past * dir[c];
+            } else {
+                const float a = at - (float)q;
+                for (c = 0; c < 3; c++) acc[3 * j + c] += x[3 * q + c] + a * (x[3 * q + 3 + c] - x[3 * q + c]);
+            }
         }
     }
-    for (j = 0; j < 3 * M; j++) mean[j] = (float)(acc[j] / nd->count);
-    apply_lsq(f->lsq, f->lsq_w0, K, M, mean, P);
+    for (j = 0; j < 3 * J; j++) mean[j] = (float)(acc[j] / nd->count);
+    apply_lsq(f->lsq, f->lsq_w0, K, J, mean, P);
 }
 
 /* Keeps consecutive control points apart (a GC needs them distinct). */
@@ -329,17 +348,16 @@ static float bind_tau(const table *t, const float x[3], uint32_t *q)
 
 /* The strand's offsets where it crosses the planes at the control points
  * (obs, valid) and its eta. */
-static float crossings(const hair_fit_job *f, const table *t, const hair__fit_strand *st, float lc, float *obs, unsigned char *valid)
+static float crossings(const hair_fit_job *f, const table *t, const hair__fit_strand *st, const float *sampled, float lc, float *obs, unsigned char *valid)
 {
-    const uint32_t K = f->K, J = f->strand_samples;
-    hair__fit_line l = hair__fit_line_of(f, st->input);
-    uint32_t seg = 0, q = 0, j, i = 1;
-    float at = 0, prev[3], prev_tau = 0, x[3], tau = 0, eta;
+    const uint32_t K = f->K, J = f->samples;
+    uint32_t q = 0, j, i = 1;
+    float prev[3], prev_tau = 0, x[3], tau = 0, eta;
     int c;
     memset(valid, 0, K - 1);
-    memcpy(prev, l.p, sizeof prev);
+    memcpy(prev, sampled, sizeof prev);
     for (j = 0; j < J; j++) {
-        hair__fit_walk(&l, st->length * (float)j / (float)(J - 1), &seg, &at, x);
+        memcpy(x, sampled + 3 * j, sizeof x);
         tau = j ? bind_tau(t, x, &q) : 0.0f;
         /* a strand leaving the skeleton's way crosses its planes slowly or
          * not at all: it advances at least PROGRESS of its arc length, its
@@ -685,32 +703,51 @@ static void fit_strand_place(hair_fit_job *f, uint32_t s, const section *sc, con
 
 /* ---- regeneration and its error (the decisions' estimate) ----------------------------- */
 
-/* Control points of strand (r, theta, eta) in the GC: eq. 4 at eta t_k,
- * the root given (eq. 5). */
-static void strand_controls(const hair_fit_job *f, const table *t, const section *sc, const float root[3], float r, float theta, float eta,
-                            float P[][3])
+/* What a strand's control points take from the GC at eta t_k whatever its
+ * (r, theta): the skeleton's point and frame, the control interval and the
+ * scales and twist there (the refinement steps theta and r twice as often
+ * as eta, and these are most of the work). */
+typedef struct strand_frames {
+    float X[HAIR_MAX_CONTROL_POINTS][3], N[HAIR_MAX_CONTROL_POINTS][3], B[HAIR_MAX_CONTROL_POINTS][3];
+    float a[HAIR_MAX_CONTROL_POINTS], sn[HAIR_MAX_CONTROL_POINTS], sb[HAIR_MAX_CONTROL_POINTS], W[HAIR_MAX_CONTROL_POINTS];
+    uint32_t i[HAIR_MAX_CONTROL_POINTS];
+} strand_frames;
+
+static void strand_frames_at(const hair_fit_job *f, const table *t, const section *sc, float eta, strand_frames *fr)
+{
+    const uint32_t K = f->K;
+    uint32_t k;
+    for (k = 1; k < K; k++) {
+        float tau = eta * (float)k / (float)(K - 1), u = tau * (float)(K - 1), a;
+        uint32_t i = (uint32_t)u;
+        if (i > K - 2) i = K - 2;
+        a = u - (float)i;
+        table_frame(t, tau, fr->X[k], fr->N[k], fr->B[k]);
+        /* scale and twist linear in t (§4.1), as the strands' tables */
+        fr->i[k] = i;
+        fr->a[k] = a;
+        fr->sn[k] = sqrtf(sc->kap[i]) + a * (sqrtf(sc->kap[i + 1]) - sqrtf(sc->kap[i]));
+        fr->sb[k] = 1 / sqrtf(sc->kap[i]) + a * (1 / sqrtf(sc->kap[i + 1]) - 1 / sqrtf(sc->kap[i]));
+        fr->W[k] = sc->W[i] + a * (sc->W[i + 1] - sc->W[i]);
+    }
+}
+
+/* Control points of strand (r, theta) in the GC at the frames of its eta:
+ * eq. 4 at eta t_k, the root given (eq. 5). */
+static void strand_controls(const hair_fit_job *f, const strand_frames *fr, const section *sc, const float root[3], float r, float theta, float P[][3])
 {
     const uint32_t K = f->K;
     uint32_t k;
     memcpy(P[0], root, 3 * sizeof(float));
     for (k = 1; k < K; k++) {
-        float tau = eta * (float)k / (float)(K - 1), X[3], N[3], B[3], u = tau * (float)(K - 1), a, o0[2];
-        uint32_t i = (uint32_t)u;
+        const uint32_t i = fr->i[k];
+        /* the contour linear in t too */
+        float R0 = r * contour_at(sc->R[i], theta), R1 = r * contour_at(sc->R[i + 1], theta), rr = R0 + fr->a[k] * (R1 - R0), s_, c_, o0[2];
         int c;
-        if (i > K - 2) i = K - 2;
-        a = u - (float)i;
-        table_frame(t, tau, X, N, B);
-        /* contour, scale and twist linear in t (§4.1), as the strands' tables */
-        {
-            float R0 = r * contour_at(sc->R[i], theta), R1 = r * contour_at(sc->R[i + 1], theta), rr = R0 + a * (R1 - R0);
-            float sn = sqrtf(sc->kap[i]) + a * (sqrtf(sc->kap[i + 1]) - sqrtf(sc->kap[i]));
-            float sb = 1 / sqrtf(sc->kap[i]) + a * (1 / sqrtf(sc->kap[i + 1]) - 1 / sqrtf(sc->kap[i]));
-            float W = sc->W[i] + a * (sc->W[i + 1] - sc->W[i]), s_, c_;
-            hair__sincos(theta + W, &s_, &c_);
-            o0[0] = rr * sn * c_;
-            o0[1] = rr * sb * s_;
-        }
-        for (c = 0; c < 3; c++) P[k][c] = X[c] + o0[0] * N[c] + o0[1] * B[c];
+        hair__sincos(theta + fr->W[k], &s_, &c_);
+        o0[0] = rr * fr->sn[k] * c_;
+        o0[1] = rr * fr->sb[k] * s_;
+        for (c = 0; c < 3; c++) P[k][c] = fr->X[k][c] + o0[0] * fr->N[k][c] + o0[1] * fr->B[k][c];
     }
 }
 
@@ -719,8 +756,8 @@ static void strand_controls(const hair_fit_job *f, const table *t, const section
  * count of evenly spaced parameters and resampled by arc length. */
 static float strand_error(const hair_fit_job *f, const float *x, const float P[][3])
 {
-    const uint32_t E = f->error_samples;
-    float curve[FIT__MAX_ERROR_SAMPLES * 3], len = 0, sum = 0, at = 0;
+    const uint32_t E = f->samples;
+    float curve[FIT__MAX_SAMPLES * 3], len = 0, sum = 0, at = 0;
     hair__fit_line g;
     uint32_t j, seg = 0;
     int c;
@@ -740,6 +777,41 @@ static float strand_error(const hair_fit_job *f, const float *x, const float P[]
     return sum / (float)E;
 }
 
+
+/* Refines strand (r, theta, eta), whose error is e and whose frames at
+ * eta are fr, on its own error: returns the error reached (fr is left at
+ * the eta reached). */
+static float refine_strand(const hair_fit_job *f, const table *t, const section *sc, const float *x, const float root[3], float e, float *r, float *theta,
+                           float *eta, strand_frames *fr)
+{
+    float step[3] = {REFINE_THETA, REFINE_R, REFINE_ETA};
+    uint32_t pass, par;
+    strand_frames moved;
+    for (pass = 0; pass < REFINE_PASSES; pass++) {
+        for (par = 0; par < 3; par++) {
+            int dir;
+            for (dir = -1; dir <= 1; dir += 2) {
+                float P[HAIR_MAX_CONTROL_POINTS][3], th = *theta, rr = *r, et = *eta, e2;
+                if (par == 0) th = hair__angle_2pi(th + (float)dir * step[0]);
+                else if (par == 1) rr = rr > 0 ? rr * (1 + (float)dir * step[1]) : (dir > 0 ? step[1] : 0);
+                else et = et + (float)dir * step[2] > 1 ? 1 : (et + (float)dir * step[2] < 1e-3f ? 1e-3f : et + (float)dir * step[2]);
+                if (par == 2) strand_frames_at(f, t, sc, et, &moved);
+                strand_controls(f, par == 2 ? &moved : fr, sc, root, rr, th, (float(*)[3])P);
+                e2 = strand_error(f, x, (const float(*)[3])P);
+                if (e2 < e) {
+                    e = e2;
+                    *theta = th;
+                    *r = rr;
+                    *eta = et;
+                    if (par == 2) *fr = moved;
+                    break;
+                }
+            }
+        }
+        for (par = 0; par < 3; par++) step[par] *= REFINE_SHRINK;
+    }
+    return e;
+}
 
 /* ---- the fit ------------------------------------------------------------------------------ */
 
@@ -763,7 +835,7 @@ static void frame_normal(const hair_fit_job *f, const hair__fit_node *nd, float 
     hair__perpendicular(T, q, normal0);
 }
 
-void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
+void hair__fit_gc_fit(hair_fit_job *f, uint32_t node, int full)
 {
     hair__fit_node *nd = &f->nodes[node];
     const uint32_t K = f->K, m = nd->count;
@@ -772,6 +844,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
     table t;
     section sc;
     uint32_t s, i, j, pass, round;
+    const uint32_t rounds = full ? ROUNDS : 1;
     int c;
     t.r = (float(*)[9])f->rows;
     for (s = 0; s < m; s++) {
@@ -786,7 +859,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
         make_table(P, K, normal0, &t);
         for (s = 0; s < m; s++) {
             hair__fit_strand *st = &f->strands[f->members[nd->first + s]];
-            st->eta = crossings(f, &t, st, Lc, f->obs + 2 * (size_t)s * (K - 1), f->obs_valid + (size_t)s * (K - 1));
+            st->eta = crossings(f, &t, st, hair__fit_sampled(f, f->members[nd->first + s]), Lc, f->obs + 2 * (size_t)s * (K - 1), f->obs_valid + (size_t)s * (K - 1));
         }
         if (pass) break;
         /* the skeleton through the strands' mean crossing at each control
@@ -864,7 +937,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
             if (!n) continue;
             /* the ratio of the scales is searched in the first and the last
              * round, the twist follows the strands in every round */
-            fit_twist(f, nd, theta, i, &sc, have, prevW, round == 0 || round == ROUNDS);
+            fit_twist(f, nd, theta, i, &sc, have, prevW, full && (round == 0 || round == rounds));
             prevW = sc.W[i];
             have = 1;
         }
@@ -883,7 +956,7 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
         for (i = 1; i < K; i++)
             for (j = 0; j < NS; j++)
                 if (!(sc.R[i][j] > 1e-4f * typical)) sc.R[i][j] = 1e-4f * typical;
-        if (round == ROUNDS) break;
+        if (round == rounds) break;
         for (i = 1; i < K; i++)
             for (j = 0; j < THETA_CANDIDATES; j++)
                 pred[i][j] = predicted_angle((float)j * (HAIR__TWO_PI / THETA_CANDIDATES), sc.W[i], sqrtf(sc.kap[i]));
@@ -912,17 +985,19 @@ void hair__fit_gc_fit(hair_fit_job *f, uint32_t node)
     rmax = 0;
     for (s = 0; s < m; s++) {
         hair__fit_strand *st = &f->strands[f->members[nd->first + s]];
-        float Pc[HAIR_MAX_CONTROL_POINTS][3], e, e0, x[FIT__MAX_ERROR_SAMPLES * 3];
-        hair__fit_line l = hair__fit_line_of(f, st->input);
-        hair__fit_resample(&l, st->length, f->error_samples, x);
-        strand_controls(f, &t, &sc, st->scalp, r[s], theta[s], st->eta, Pc);
+        const float *x = hair__fit_sampled(f, f->members[nd->first + s]);
+        float Pc[HAIR_MAX_CONTROL_POINTS][3], e, e0;
+        strand_frames fr;
+        strand_frames_at(f, &t, &sc, st->eta, &fr);
+        strand_controls(f, &fr, &sc, st->scalp, r[s], theta[s], Pc);
         e = strand_error(f, x, (const float(*)[3])Pc);
-        strand_controls(f, &t, &sc, st->scalp, 0, theta[s], st->eta, Pc);
+        strand_controls(f, &fr, &sc, st->scalp, 0, theta[s], Pc);
         e0 = strand_error(f, x, (const float(*)[3])Pc);
         if (e0 < e) {
             e = e0;
             r[s] = 0;
         }
+        if (full) e = refine_strand(f, &t, &sc, x, st->scalp, e, &r[s], &theta[s], &st->eta, &fr);
         st->r = r[s];
         st->theta = theta[s];
         st->err = e;
