@@ -54,20 +54,32 @@ void pin_to_cpu(int cpu)
     pthread_setaffinity_np(pthread_self(), sizeof set, &set);
 }
 
+int online_cpus(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n > 0 ? (int)n : 1;
+}
+
 static void *worker(void *a)
 {
     worker_arg *w = (worker_arg *)a;
     pool *p = w->p;
     pin_to_cpu(w->index);
     for (;;) {
-        uint32_t first, end;
         pthread_barrier_wait(&p->start);
         if (p->quit) return NULL;
-        first = (uint32_t)((uint64_t)p->count * (uint64_t)w->index / (uint64_t)p->threads);
-        end = (uint32_t)((uint64_t)p->count * (uint64_t)(w->index + 1) / (uint64_t)p->threads);
-        if (hair_update_range(p->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
+        p->job(p->arg, w->index, p->threads);
         pthread_barrier_wait(&p->done);
     }
+}
+
+/* The update's ranges: worker i of n takes the i-th n-th of the strands. */
+static void update_share(void *arg, int index, int threads)
+{
+    const pool *p = (const pool *)arg;
+    const uint32_t first = (uint32_t)((uint64_t)p->count * (uint64_t)index / (uint64_t)threads);
+    const uint32_t end = (uint32_t)((uint64_t)p->count * (uint64_t)(index + 1) / (uint64_t)threads);
+    if (hair_update_range(p->ctx, first, end - first) != HAIR_OK) fprintf(stderr, "hair-bench: update_range failed\n");
 }
 
 void pool_start(pool *p, hair_ctx *ctx, int threads)
@@ -83,6 +95,14 @@ void pool_start(pool *p, hair_ctx *ctx, int threads)
         args[i].index = i;
         pthread_create(&p->th[i], NULL, worker, &args[i]);
     }
+}
+
+void pool_run(pool *p, pool_job job, void *arg)
+{
+    p->job = job;
+    p->arg = arg;
+    pthread_barrier_wait(&p->start);
+    pthread_barrier_wait(&p->done);
 }
 
 void pool_stop(pool *p)
@@ -104,8 +124,7 @@ double update_on(hair_ctx *ctx, pool *p, uint32_t *pending)
     if (pending) *pending = hair_update_pending(ctx);
     if (p) {
         p->count = n;
-        pthread_barrier_wait(&p->start);
-        pthread_barrier_wait(&p->done);
+        pool_run(p, update_share, p);
     } else {
         must(ctx, hair_update_range(ctx, 0, n), "update_range");
     }

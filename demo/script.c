@@ -19,8 +19,8 @@
  *   brush-option tool NAME | depth N|leaves | radius PX | strength S | cut-line 0|1 | move-root 0|1 | frizz CM   (the Brush panel)
  *   symmetry on|off|1|0 (edits and strokes mirrored across the head, as the panels' toggle)
  *   root U V RADIUS [LENGTH]   (a root cluster with a circular scalp contour)
- *   strands COUNT SEGMENTS   alpha A   lod STRANDS (the full model's)   step N   shadows 0|1   light X Y Z
- *   color R G B   arrays 0|1   path immediate|arrays|buffers   smooth 0|1   show hair|head|skeletons|contours 0|1
+ *   strands COUNT SEGMENTS   alpha A   lod STRANDS (the full model's)   step N   shadows 0|1   light X Y Z   light_color R G B
+ *   fill X Y Z (turns the fill light on) | fill 0|1   fill_color R G B   color R G B   arrays 0|1   path immediate|arrays|buffers   smooth 0|1   show hair|head|skeletons|contours 0|1
  *   lod on|off   budget MS   (the level of detail while interacting; scripts start with it off)
  *   camera YAW PITCH DIST   view front|back|left|right|top   frame selection|head
  *   frames N   converge (frames until the view is the full model)
@@ -395,10 +395,14 @@ int script_exec_line(app *a, const char *line, void (*frame)(app *, int))
         return 0;
     }
     if (!strcmp(c, "smooth")) return flag(a, &bad, argc, argv, &a->rs.smooth);
-    if (!strcmp(c, "light") || !strcmp(c, "color")) {
+    if (!strcmp(c, "fill") && argc == 2) return flag(a, &bad, argc, argv, &a->rs.fill);
+    if (!strcmp(c, "light") || !strcmp(c, "color") || !strcmp(c, "light_color") || !strcmp(c, "fill") || !strcmp(c, "fill_color")) {
+        float *dst = !strcmp(c, "light") ? a->rs.light : !strcmp(c, "color") ? a->rs.color : !strcmp(c, "light_color") ? a->rs.light_color
+                     : !strcmp(c, "fill") ? a->rs.fill_dir : a->rs.fill_color;
         if (want(a, c, argc, 3)) return -1;
         f[0] = F(1); f[1] = F(2); f[2] = F(3);
-        memcpy(c[0] == 'l' ? a->rs.light : a->rs.color, f, sizeof f);
+        memcpy(dst, f, sizeof f);
+        if (!strcmp(c, "fill")) a->rs.fill = 1;
         return 0;
     }
     if (!strcmp(c, "show")) {

@@ -2,7 +2,8 @@
  * The render panel (paper §6): opacity, the full model's strands and
  * segment step, strand count and segments, the level of detail while
  * interacting (its frame budget, and what the view draws now), shadows,
- * light, colour, the drawing path, overlays, and the frame time by stage.
+ * the key and fill lights with their colours, the hair colour, the drawing
+ * path, overlays, and the frame time by stage.
  */
 #include "ui.h"
 
@@ -58,8 +59,14 @@ void ui_render(app *a)
         igSliderFloat("frame budget", &a->lod.budget_ms, 20, 500, "%.0f ms", ImGuiSliderFlags_Logarithmic);
         lod_state(a);
         igSeparator();
-        toggle("shadows (opacity maps)", &a->rs.shadows);
-        igSliderFloat3("light", a->rs.light, -1, 1, "%.2f", 0);
+        toggle("shadows (opacity maps)", &a->rs.shadows); /* one set per light */
+        igSliderFloat3("key light", a->rs.light, -1, 1, "%.2f", 0);
+        igColorEdit3("key colour", a->rs.light_color, 0);
+        toggle("fill light", &a->rs.fill);
+        if (a->rs.fill) {
+            igSliderFloat3("fill light", a->rs.fill_dir, -1, 1, "%.2f", 0);
+            igColorEdit3("fill colour", a->rs.fill_color, 0);
+        }
         igColorEdit3("hair colour", a->rs.color, 0);
         igTextUnformatted("draw the strands from:", NULL);
         igRadioButton_IntPtr("vertex buffers", &path, DRAW_BUFFERS);
