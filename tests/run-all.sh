@@ -3,6 +3,7 @@
 # prints the total as the closing line "N passed, N failed, N skipped". Each
 # suite prints its own closing line. Groups:
 #   library   header, symbol, table and layer checks, the example, TSan,
+#             the strands' bits across compilers, the bench as a tool,
 #             the picture mutations, the C tests, the C tests under
 #             ASan+UBSan
 #   tools     the hair tool's file commands, on hair made by others too,
@@ -10,7 +11,7 @@
 #   bindings  pytest on bindings/python
 #   install   make install into a staging directory, then pkg-config
 #   demo      the sculpting demo under Xvfb, its device layer's tests and
-#             fuzz slices
+#             fuzz slices, the engine example headless and under Xvfb
 # `make check` runs library, tools and bindings; `make test-core` adds
 # install; `make test-demo` runs demo; `make test` runs them all.
 # A test whose inputs are absent (../shared/data, Xvfb, pytest) is skipped,
@@ -122,6 +123,8 @@ for group in "$@"; do
         check "libhair/src follows the layers of docs/architecture.md" sh tests/check-layers.sh "$BUILD"
         check "example program runs" "$BUILD/example-basic"
         check "drag steps updated on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/update-threads"
+        check "strands are the same bits with gcc, clang and scalar vector lanes" sh tests/check-compilers.sh "$BUILD" "$CC"
+        check "hair-bench: cases, JSON lines with same-run references, errors" sh tests/check-bench.sh "$BUILD" "$PYTHON"
         check "a preview's tiles drawn on 4 threads: race-free (TSan), equal to 1 thread" "$BUILD/tsan/raster-tiles"
         # the render test's pictures against a broken renderer (one line
         # each, with the difference it made): passes when every mutant fails
@@ -166,6 +169,8 @@ for group in "$@"; do
     demo)
         echo "== demo (Xvfb, software GL)"
         suite "demo" sh tests/demo/run-demo-test.sh "$BUILD"
+        echo "== engine example (headless, and Xvfb)"
+        suite "engine example" sh tests/demo/run-engine-test.sh "$BUILD" "$PYTHON"
         # the demo's device layer (demo/devices): fixtures replayed,
         # malformed reports, settings; a bounded slice of each device fuzz target
         echo "== device tests"

@@ -710,6 +710,8 @@ hair_result hair_brush_begin(hair_ctx *ctx, const hair_brush_desc *desc)
     hair_result r;
     if (!ctx) return HAIR_E_ARGUMENT;
     if ((r = hair__check_idle(ctx, "hair_brush_begin")) != HAIR_OK) return r;
+    if (ctx->desc.flags & HAIR_CTX_RUNTIME)
+        return hair__fail(HAIR__MSG(ctx), HAIR_E_STATE, "hair_brush_begin: the context was made with HAIR_CTX_RUNTIME, which holds no brush bindings");
     if ((r = read_desc(HAIR__MSG(ctx), desc, &d, "hair_brush_begin")) != HAIR_OK) return r;
     hair__journal_open(ctx, 0);
     ctx->brush_open = 1;

@@ -4,8 +4,10 @@
  * block (docs/architecture.md, "Memory"), and hair_ctx_init, which carves
  * the pools and brings every module to its initial state: an empty tree,
  * the default scalp, the default strand settings and the weight tables of
- * strand resampling and GC tabulation (§8). It sits at the top of the
- * layers because it calls into all of them.
+ * strand resampling and GC tabulation (§8); and hair_ctx_desc_for_model,
+ * the smallest configuration for a model file (an engine's runtime
+ * context). It sits at the top of the layers because it calls into all of
+ * them.
  */
 #include "context.h"
 #include "gc.h"
@@ -43,6 +45,8 @@ static const char *resolve_desc(const hair_ctx_desc *in, hair_ctx_desc *d)
         return "desc.control_points is outside 4..16";
     if (!d->undo_bytes) d->undo_bytes = 4u << 20;
     if (d->undo_bytes > (1u << 30) && d->undo_bytes != HAIR_UNDO_DISABLED) return "desc.undo_bytes is above 1 GiB";
+    if (d->flags & ~HAIR_CTX_RUNTIME) return "desc.flags has bits that are not HAIR_CTX_*";
+    if (d->reserved) return "desc.reserved must be 0";
     return 0;
 }
 
@@ -56,6 +60,10 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     unsigned char *base = (unsigned char *)ctx;
     size_t C = d->max_clusters, S = d->max_strands, K = d->control_points;
     size_t V = d->max_segments + 1;
+    /* an engine's runtime context edits nothing with bind/update or
+     * brushes: no followers' bindings, no paste, no stroke's clusters
+     * (edit.c, paste.c, brush.c refuse) */
+    const size_t edits = (d->flags & HAIR_CTX_RUNTIME) ? 0 : C;
 #ifdef HAIR_DEBUG_GUARDS
 #define HAIR__GUARD(after)                                                \
     do {                                                                  \
@@ -85,14 +93,14 @@ static size_t layout(const hair_ctx_desc *d, hair_ctx *ctx)
     HAIR__CARVE(visit, uint32_t, C);
     HAIR__CARVE(frames_todo, uint32_t, C);
     HAIR__CARVE(frames_made, unsigned char, C);
-    HAIR__CARVE(bound_slots, uint32_t, C);
+    HAIR__CARVE(bound_slots, uint32_t, edits);
     HAIR__CARVE(slot_map, uint32_t, C);
-    HAIR__CARVE(bound, hair__bound, C * (K + 1));
-    HAIR__CARVE(brush_slots, uint32_t, C);
-    HAIR__CARVE(brush_bound_at, uint32_t, C + 1);
-    HAIR__CARVE(brush_mirror, uint32_t, C);
-    HAIR__CARVE(brush_mirror_done, uint32_t, C);
-    HAIR__CARVE(brush_unmirrored, uint32_t, C);
+    HAIR__CARVE(bound, hair__bound, edits * (K + 1));
+    HAIR__CARVE(brush_slots, uint32_t, edits);
+    HAIR__CARVE(brush_bound_at, uint32_t, edits ? edits + 1 : 0);
+    HAIR__CARVE(brush_mirror, uint32_t, edits);
+    HAIR__CARVE(brush_mirror_done, uint32_t, edits);
+    HAIR__CARVE(brush_unmirrored, uint32_t, edits);
     HAIR__CARVE(journal, unsigned char, d->undo_bytes == HAIR_UNDO_DISABLED ? 0 : d->undo_bytes);
     HAIR__CARVE(sample_uv, float, S * 2);
     HAIR__CARVE(sample_root, float, S * 3);
@@ -238,5 +246,25 @@ hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t bytes, ha
 void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out)
 {
     if (ctx && out) *out = ctx->desc;
+}
+
+/* The smallest context for a model file (an engine's runtime context):
+ * what hair_model_probe says the file needs. */
+hair_result hair_ctx_desc_for_model(const void *buf, size_t len, hair_ctx_desc *out, char *message, size_t message_cap)
+{
+    hair_model_file_info info;
+    hair_result r;
+    if (!out) return HAIR_E_ARGUMENT;
+    hair_ctx_desc_init(out);
+    hair_model_file_info_init(&info);
+    if ((r = hair_model_probe(buf, len, &info, message, message_cap)) != HAIR_OK) return r;
+    out->max_clusters = info.min_max_clusters ? info.min_max_clusters : 1;
+    out->max_strands = info.strands ? info.strands : 1;
+    out->max_segments = info.segments ? info.segments : 1;
+    out->control_points = info.control_points;
+    out->undo_bytes = HAIR_UNDO_DISABLED;
+    out->seed = info.seed ? info.seed : 1;
+    out->flags = HAIR_CTX_RUNTIME;
+    return HAIR_OK;
 }
 

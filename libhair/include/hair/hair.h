@@ -73,7 +73,11 @@
  *      into the context. Added hair_preview_desc (struct id 45),
  *      HAIR_PREVIEW_*, hair_preview_desc_init, hair_preview_scratch_size
  *      and hair_preview_render.
- *   3  Shading takes up to HAIR_MAX_LIGHTS lights, each with its colour and
+ *   3  hair_ctx_desc grows flags (HAIR_CTX_RUNTIME: an engine's context,
+ *      without edit or brush bindings) and reserved, 40 bytes; added
+ *      hair_ctx_desc_for_model. hair_cpt_query's gradient is the
+ *      derivative of the trilinear D (it interpolated stored gradients).
+ *      Shading takes up to HAIR_MAX_LIGHTS lights, each with its colour and
  *      its own transmittance: hair_shade_desc holds light_count and
  *      lights[] (hair_light, struct id 56) instead of light_dir and
  *      light_color, its fields in a new order, and hair_shade(ctx, d, rgb,
@@ -173,9 +177,19 @@ typedef struct hair_ctx_desc {
     uint32_t undo_bytes;     /* undo journal; default 4 MiB, HAIR_UNDO_DISABLED
                                 for none, else <= 1 GiB */
     uint64_t seed;           /* seed of the context's random generator; default 1 */
+    uint32_t flags;          /* HAIR_CTX_*; default 0 */
+    uint32_t reserved;       /* 0 */
 } hair_ctx_desc;
 
 #define HAIR_UNDO_DISABLED 0xFFFFFFFFu
+/* hair_ctx_desc.flags: a context for an engine's runtime, which loads
+ * models and regenerates their strands (also after hair_cluster_set_gc)
+ * but never edits with bind/update: it holds no memory for an edit's
+ * followers, for pasting or for a brush stroke's followers
+ * (hair_edit_begin, hair_cluster_paste and hair_brush_begin fail with
+ * HAIR_E_STATE, and so do the gallery's styles but the default).
+ * hair_ctx_desc_for_model sizes such a context to a model file. */
+#define HAIR_CTX_RUNTIME 1u
 
 /* Zeroes *desc and sets desc->struct_size. */
 HAIR_API void hair_ctx_desc_init(hair_ctx_desc *desc);
@@ -200,6 +214,16 @@ HAIR_API hair_result hair_ctx_init(const hair_ctx_desc *desc, void *mem, size_t 
 
 /* The resolved configuration (defaults filled in). */
 HAIR_API void hair_ctx_get_desc(const hair_ctx *ctx, hair_ctx_desc *out);
+
+/* The smallest context that loads the model file in buf (a .hairmodel,
+ * see hair_model_load) and makes its strands, for an engine: the file's
+ * control points, max_clusters, strands and segments exactly, no undo
+ * journal, HAIR_CTX_RUNTIME, the file's seed. hair_ctx_size(out) is then
+ * the bytes to give hair_ctx_init. The file is validated as
+ * hair_model_probe does, its first fault in message (message_cap bytes,
+ * may be NULL). Errors: HAIR_E_ARGUMENT (buf or out NULL), HAIR_E_FORMAT
+ * (not a valid model file). */
+HAIR_API hair_result hair_ctx_desc_for_model(const void *buf, size_t len, hair_ctx_desc *out, char *message, size_t message_cap);
 
 /* The message of the last failed call that changed ctx ("" when none).
  * Valid until the next such call. */
@@ -663,7 +687,7 @@ HAIR_API void hair_strands_invalidate(hair_ctx *ctx);
  *                         for each dirty leaf with strands in the range,
  *                         tabulates its GC (on the calling thread's stack,
  *                         with the axes of the curls winding it and a
- *                         frizzed leaf's noise: under 25 KiB) and
+ *                         frizzed leaf's noise: under 26 KiB) and
  *                         regenerates its strands (curled, their frizz
  *                         added) in the range. It also remakes the reference frames of
  *                         the clusters an edit step moved (a leaf's in the
@@ -1441,9 +1465,10 @@ typedef int32_t (*hair_progress_fn)(void *user, float fraction);
  * is in hair_cpt_message(). */
 HAIR_API hair_result hair_cpt_build(hair_cpt *cpt, const hair_mesh *mesh, hair_progress_fn progress, void *user);
 
-/* D(p) and its gradient by trilinear interpolation of the 8 nodes around p,
- * in O(1); grad (may be NULL) is the interpolated gradient (unit at the
- * nodes, shorter where the closest point jumps). Points outside the grid, or
+/* D(p) by trilinear interpolation of the 8 nodes around p, in O(1); grad
+ * (may be NULL) is the gradient of that interpolant (its derivative in the
+ * cell: about unit length where D is smooth, shorter across a kink of D,
+ * where closest points jump, and discontinuous at cell faces). Points outside the grid, or
  * any point before a build, get D = HAIR_CPT_FAR and a zero gradient.
  * Returns 1 when p is inside the grid, else 0. */
 HAIR_API int32_t hair_cpt_query(const hair_cpt *cpt, const float p[3], float *d, float grad[3]);
