@@ -184,6 +184,8 @@ typedef struct app {
     hair_cluster binder;
     int scalp_tool;                    /* SCALP_* */
     hair_density_stroke_desc density;  /* the density brush: radius, value, strength, falloff */
+    int symmetry;          /* edits and brush strokes mirrored across the head
+                              onto the mirror clusters (hair_*_desc.symmetry) */
     /* clusters picked by a rectangle or lasso in the scalp panel (§5.3);
      * sel is the first of them */
     hair_cluster picked[APP_MAX_PICKED];
@@ -373,6 +375,8 @@ int app_undo(app *a);
 int app_redo(app *a);
 int app_configure_strands(app *a, uint32_t count, uint32_t segments);
 int app_create_root_from_outline(app *a, const float *uv, uint32_t n, float length);
+/* a circular root contour at scalp (u, v) (the script's `root`) */
+int app_create_root_at(app *a, float u, float v, float radius, float length);
 /* scalp contours (§4.2 Figure 5, §4.4 Figure 10b): the selected cluster's
  * moved by (du, dv), scaled and turned about its centre, one undo step;
  * a drawn outline (n points) made its contour; a drag in the panel as

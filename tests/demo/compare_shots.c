@@ -6,6 +6,11 @@
  * first picture back (exactly,
  * or within a small mean difference for GL nondeterminism). Prints one
  * line per check and "N passed, N failed".
+ *   compare_shots --halves BEFORE.exr AFTER.exr both|left|right
+ * which halves of the picture (left and right of the middle column) the
+ * change from BEFORE to AFTER touched: both, or the one named alone (the
+ * other the same picture), as a stroke with and without symmetry does on a
+ * head seen from the front.
  *   compare_shots --same A.exr B.exr WHAT
  * checks that two pictures are the same (as undo's check: exactly, or
  * within GL's nondeterminism): the still view after the level of detail
@@ -71,6 +76,59 @@ static void check(int ok, const char *what, double m, double fr)
     else failed++;
 }
 
+/* diff() over the columns [x0, x1): the mean difference and the fraction
+ * of pixels that differ by more than 0.02 in some channel. */
+static double changed_in(const float *a, const float *b, int w, int h, int x0, int x1, double *mean)
+{
+    double s = 0;
+    long changed = 0;
+    int x, y, c;
+    for (y = 0; y < h; y++)
+        for (x = x0; x < x1; x++) {
+            int ch = 0;
+            for (c = 0; c < 3; c++) {
+                const float d = fabsf(a[4 * (y * w + x) + c] - b[4 * (y * w + x) + c]);
+                s += d;
+                if (d > 0.02f) ch = 1;
+            }
+            changed += ch;
+        }
+    *mean = s / (3.0 * (x1 - x0) * h);
+    return (double)changed / ((double)(x1 - x0) * h);
+}
+
+static int halves(int argc, char **argv)
+{
+    float *a, *b;
+    int wa, ha, wb, hb, want_l, want_r;
+    double l, r, ml, mr;
+    char what[200];
+    if (argc != 5 || (strcmp(argv[4], "both") && strcmp(argv[4], "left") && strcmp(argv[4], "right"))) {
+        fprintf(stderr, "usage: compare_shots --halves BEFORE.exr AFTER.exr both|left|right\n");
+        return 2;
+    }
+    a = load(argv[2], &wa, &ha);
+    b = load(argv[3], &wb, &hb);
+    if (!a || !b || wa != wb || ha != hb) {
+        printf("FAIL %s, %s: missing, unreadable or of other sizes\n0 passed, 1 failed\n", argv[2], argv[3]);
+        return 1;
+    }
+    l = changed_in(a, b, wa, ha, 0, wa / 2, &ml);
+    r = changed_in(a, b, wa, ha, wa / 2, wa, &mr);
+    want_l = strcmp(argv[4], "right") != 0;
+    want_r = strcmp(argv[4], "left") != 0;
+    snprintf(what, sizeof what, "the left half %s", want_l ? "changes" : "stays");
+    /* stays: nothing a viewer would see (the strands drawn in another order
+     * may move a value by a rounding step) */
+    check(want_l ? l > 0.002 : l < 0.0005 && ml < 1e-4, what, ml, l);
+    snprintf(what, sizeof what, "the right half %s", want_r ? "changes" : "stays");
+    check(want_r ? r > 0.002 : r < 0.0005 && mr < 1e-4, what, mr, r);
+    printf("%d passed, %d failed\n", passed, failed);
+    free(a);
+    free(b);
+    return failed ? 1 : 0;
+}
+
 /* FILL is BEFORE with a fill light turned on; HEAD the head alone. The
  * fill lights the head too, so the hair's own share is counted over the
  * hair region only (pixels where BEFORE differs from HEAD). */
@@ -119,6 +177,7 @@ int main(int argc, char **argv)
     int w[4], h[4], i, n, same;
     double m, fr;
     char changes[160];
+    if (argc > 1 && !strcmp(argv[1], "--halves")) return halves(argc, argv);
     if (argc == 5 && !strcmp(argv[1], "--fill")) return fill_check(argv[2], argv[3], argv[4]);
     if (argc == 5 && !strcmp(argv[1], "--same")) {
         for (i = 0; i < 2; i++) {
