@@ -245,3 +245,26 @@ double test_cluster_roots_off_scalp(const hair_ctx *ctx)
     }
     return worst;
 }
+
+/* A stroke of `steps` samples with world-point centres from `from` to
+ * `to`, each sample's drag the step between centres. */
+hair_result test_brush_stroke(hair_ctx *ctx, const hair_brush_desc *d, const float from[3], const float to[3], int steps, float radius)
+{
+    hair_brush_sample s;
+    hair_result r;
+    int i, c;
+    if ((r = hair_brush_begin(ctx, d)) != HAIR_OK) return r;
+    for (i = 0; i <= steps; i++) {
+        hair_brush_sample_init(&s);
+        for (c = 0; c < 3; c++) {
+            s.point[c] = from[c] + (to[c] - from[c]) * (float)i / (float)steps;
+            s.drag[c] = i ? (to[c] - from[c]) / (float)steps : 0.0f;
+        }
+        s.radius = radius;
+        if ((r = hair_brush_step(ctx, &s)) != HAIR_OK) {
+            hair_brush_cancel(ctx);
+            return r;
+        }
+    }
+    return hair_brush_end(ctx);
+}

@@ -143,6 +143,11 @@ void test_contour_polar(const hair_scalp_contour *c, double u, double v, double 
 typedef void (*test_frame_fn)(void *user, float t, float f[12]);
 double test_rmf_turn(test_frame_fn frame, void *user, int steps);
 
+/* A brush stroke (hair_brush_begin, steps + 1 samples, hair_brush_end):
+ * world-point centres from `from` to `to`, each sample's drag the step
+ * between centres; a failed sample cancels the stroke. */
+hair_result test_brush_stroke(hair_ctx *ctx, const hair_brush_desc *d, const float from[3], const float to[3], int steps, float radius);
+
 /* ---- the tables of tests (tests/suites.h) ------------------------------ */
 
 typedef void (*test_fn)(void);

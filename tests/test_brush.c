@@ -58,29 +58,6 @@ static double skeleton_length(hair_ctx *ctx, hair_cluster c)
     return len;
 }
 
-/* A stroke of `steps` samples with world-point centres from `from` to
- * `to`, each sample's drag the step between centres. */
-static hair_result stroke(hair_ctx *ctx, const hair_brush_desc *d, const float from[3], const float to[3], int steps, float radius)
-{
-    hair_brush_sample s;
-    hair_result r;
-    int i, c;
-    if ((r = hair_brush_begin(ctx, d)) != HAIR_OK) return r;
-    for (i = 0; i <= steps; i++) {
-        hair_brush_sample_init(&s);
-        for (c = 0; c < 3; c++) {
-            s.point[c] = from[c] + (to[c] - from[c]) * (float)i / (float)steps;
-            s.drag[c] = i ? (to[c] - from[c]) / (float)steps : 0.0f;
-        }
-        s.radius = radius;
-        if ((r = hair_brush_step(ctx, &s)) != HAIR_OK) {
-            hair_brush_cancel(ctx);
-            return r;
-        }
-    }
-    return hair_brush_end(ctx);
-}
-
 /* A stroke of `steps` samples over one point, each dragging by `drag`. */
 static hair_result stroke_in_place(hair_ctx *ctx, const hair_brush_desc *d, const float point[3], float radius, const float drag[3], int steps)
 {
@@ -159,7 +136,7 @@ static void comb_case(uint32_t depth, double *worst_brushed, double *worst_follo
     d.tool = HAIR_BRUSH_COMB;
     d.depth = depth;
     d.strength = 1;
-    if (stroke(ctx, &d, from, to, 16, 3) != HAIR_OK || hair_update(ctx) != HAIR_OK) {
+    if (test_brush_stroke(ctx, &d, from, to, 16, 3) != HAIR_OK || hair_update(ctx) != HAIR_OK) {
         free(roots);
         return;
     }
@@ -236,7 +213,7 @@ static void brush_comb_follows_the_drag(void)
     to[0] += 4;
     hair_brush_desc_init(&d);
     d.strength = 1;
-    CHECK_OK(stroke(ctx, &d, from, to, 8, 2.5f));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, 8, 2.5f));
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
     CHECK(!memcmp(g0.points[0], g1.points[0], sizeof g0.points[0]));
     /* the control points around t = 0.6 (k = 4) moved toward +x */
@@ -281,7 +258,7 @@ static void brush_comb_move_root_slides_roots(void)
         hair_brush_desc_init(&d);
         d.strength = 1;
         d.move_root = pass == 0;
-        CHECK_OK(stroke(ctx, &d, from, to, 12, 2.5f));
+        CHECK_OK(test_brush_stroke(ctx, &d, from, to, 12, 2.5f));
         CHECK_OK(hair_update(ctx));
         CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
         CHECK_OK(hair_cluster_get_scalp_contour(ctx, c, &sc1));
@@ -341,7 +318,7 @@ static void brush_on_curled_hair_regenerates_as_a_whole(void)
         d.depth = depths[k & 1];
         d.strength = 1;
         d.move_root = k >> 1;
-        CHECK_OK(stroke(ctx, &d, from, to, 10, 3));
+        CHECK_OK(test_brush_stroke(ctx, &d, from, to, 10, 3));
         CHECK_OK(hair_update(ctx));
         after = copy_strands(ctx, &floats);
         CHECK(after != NULL);
@@ -389,7 +366,7 @@ static void brush_length_grows_and_shrinks(void)
     d.strength = -1;
     memcpy(to, from, sizeof to);
     to[0] += 5;
-    CHECK_OK(stroke(ctx, &d, from, from, 10, 5));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, from, 10, 5));
     CHECK_NEAR(skeleton_length(ctx, c) / len0, 1, 1e-6); /* a brush that does not move does nothing */
     CHECK_OK(stroke_in_place(ctx, &d, from, 5, z_half, 10));
     CHECK_NEAR(skeleton_length(ctx, c) / len0, pow(1 / 1.025, 10), 1e-3);
@@ -557,7 +534,7 @@ static void brush_puff_lifts_near_the_root(void)
     hair_brush_desc_init(&d);
     d.tool = HAIR_BRUSH_PUFF;
     d.strength = 1;
-    CHECK_OK(stroke(ctx, &d, from, to, 12, 3));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, 12, 3));
     CHECK_OK(hair_cluster_get_gc(ctx, c, &g1));
     h1 = (g1.points[1][0] - p0[0]) * n[0] + (g1.points[1][1] - p0[1]) * n[1] + (g1.points[1][2] - p0[2]) * n[2];
     len1 = skeleton_length(ctx, c);
@@ -625,7 +602,7 @@ static void brush_smooth_lowers_curvature(void)
         hair_brush_desc_init(&d);
         d.tool = HAIR_BRUSH_SMOOTH;
         d.strength = 1;
-        CHECK_OK(stroke(ctx, &d, from, to, 20, 8));
+        CHECK_OK(test_brush_stroke(ctx, &d, from, to, 20, 8));
         for (i = 0; i < n; i++) {
             double ch;
             if (depth_of(ctx, list[i])) continue;
@@ -681,11 +658,11 @@ static void brush_clump_narrows_the_tips(void)
     hair_brush_desc_init(&d);
     d.tool = HAIR_BRUSH_CLUMP;
     d.strength = 1;
-    CHECK_OK(stroke(ctx, &d, from, to, 12, 3));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, 12, 3));
     s1 = tip_spread(ctx, c);
     CHECK_OK(hair_undo(ctx));
     d.strength = -1;
-    CHECK_OK(stroke(ctx, &d, from, to, 12, 3));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, 12, 3));
     s2 = tip_spread(ctx, c);
     printf("  clump: the leaves' tips spread %.2f cm about their mean, were %.2f; spread out %.2f\n", s1, s0, s2);
     CHECK(s1 < 0.6 * s0);
@@ -825,14 +802,14 @@ static void brush_frizz_brush_paints_and_calms(void)
     d.tool = HAIR_BRUSH_FRIZZ;
     d.strength = 1;
     d.frizz.amplitude = 1.2f;
-    CHECK_OK(stroke(ctx, &d, from, to, 6, 3));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, 6, 3));
     CHECK_OK(hair_cluster_get_frizz(ctx, c, 0, &f));
     CHECK(f.amplitude > 0.6f && f.amplitude <= 1.2f);
     CHECK_OK(hair_cluster_get_frizz(ctx, leaf, 1, &f));
     CHECK(f.amplitude > 0.6f);
     CHECK(hair_cluster_get_frizz(ctx, leaf, 0, &f) == HAIR_E_NOT_FOUND);
     d.strength = -1;
-    CHECK_OK(stroke(ctx, &d, from, to, 12, 3));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, 12, 3));
     CHECK_OK(hair_cluster_get_frizz(ctx, c, 0, &f));
     CHECK(f.amplitude == 0);
 }
@@ -908,7 +885,7 @@ static void brush_every_stroke_undoes_exactly(void)
             d.tool = tool;
             d.depth = k ? HAIR_BRUSH_LEAVES : 0;
             d.strength = 0.8f;
-            CHECK_OK(stroke(ctx, &d, from, to, 10, 3));
+            CHECK_OK(test_brush_stroke(ctx, &d, from, to, 10, 3));
             hair_undo_get_state(ctx, &us);
             CHECK_MSG(us.undo_steps == 1, "%s: %u undo steps", hair_brush_tool_name(tool), us.undo_steps);
             h1 = hair_model_hash(ctx);

@@ -19,12 +19,24 @@ static void *saved_example(hair_ctx **ctx, size_t *bytes)
     return buf;
 }
 
+/* The runtime context rt holds full's model and makes its strands, bit
+ * for bit. */
+static void check_same_model_and_strands(const hair_ctx *full, const hair_ctx *rt)
+{
+    hair_strands_view a, b;
+    CHECK(hair_model_hash(rt) == hair_model_hash(full));
+    hair_strands_get_view(full, &a);
+    hair_strands_get_view(rt, &b);
+    CHECK(a.strand_count == b.strand_count && a.vertices_per_strand == b.vertices_per_strand);
+    CHECK(memcmp(a.positions, b.positions, sizeof(float) * 3 * a.strand_count * a.vertices_per_strand) == 0);
+}
+
 static void runtime_context_makes_the_same_strands(void)
 {
     hair_ctx *full, *rt;
     hair_ctx_desc d, got;
     hair_model_stats st;
-    hair_strands_view a, b;
+    hair_strands_view b;
     size_t file_bytes, rt_bytes, full_bytes;
     char msg[256];
     void *file = saved_example(&full, &file_bytes);
@@ -52,11 +64,8 @@ static void runtime_context_makes_the_same_strands(void)
     CHECK(got.flags == HAIR_CTX_RUNTIME && got.max_strands == d.max_strands);
     CHECK_OK(hair_model_load(rt, file, file_bytes));
     CHECK_OK(hair_update(rt));
-    CHECK(hair_model_hash(rt) == hair_model_hash(full));
-    hair_strands_get_view(full, &a);
+    check_same_model_and_strands(full, rt);
     hair_strands_get_view(rt, &b);
-    CHECK(a.strand_count == b.strand_count && a.vertices_per_strand == b.vertices_per_strand);
-    CHECK(memcmp(a.positions, b.positions, sizeof(float) * 3 * a.strand_count * a.vertices_per_strand) == 0);
     /* a GC set directly is regenerated as anywhere */
     {
         hair_strand_info info;
@@ -127,7 +136,6 @@ static void runtime_context_keeps_density_and_partings(void)
     hair_ctx *full = test_ctx_example(3), *rt;
     hair_ctx_desc d;
     hair_density_stroke_desc sd;
-    hair_strands_view a, b;
     const float line[6] = {0.6f, 0.05f, 0.6f, 0.5f, 0.62f, 0.9f};
     size_t bytes;
     void *file;
@@ -151,11 +159,7 @@ static void runtime_context_keeps_density_and_partings(void)
     CHECK(rt);
     CHECK_OK(hair_model_load(rt, file, bytes));
     CHECK_OK(hair_update(rt));
-    CHECK(hair_model_hash(rt) == hair_model_hash(full));
-    hair_strands_get_view(full, &a);
-    hair_strands_get_view(rt, &b);
-    CHECK(a.strand_count == b.strand_count && a.vertices_per_strand == b.vertices_per_strand);
-    CHECK(memcmp(a.positions, b.positions, sizeof(float) * 3 * a.strand_count * a.vertices_per_strand) == 0);
+    check_same_model_and_strands(full, rt);
     free(file);
     test_ctx_free(rt);
     test_ctx_free(full);

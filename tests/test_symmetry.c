@@ -319,24 +319,12 @@ static void symmetry_edit_self_unmirrored_and_refused(void)
 static void stroke(hair_ctx *ctx, int32_t tool, uint32_t depth, float strength, int symmetry, const float from[3], const float to[3], float radius, int steps)
 {
     hair_brush_desc d;
-    hair_brush_sample s;
-    int i, c;
     hair_brush_desc_init(&d);
     d.tool = tool;
     d.depth = depth;
     d.strength = strength;
     d.symmetry = symmetry;
-    CHECK_OK(hair_brush_begin(ctx, &d));
-    for (i = 0; i <= steps; i++) {
-        hair_brush_sample_init(&s);
-        for (c = 0; c < 3; c++) {
-            s.point[c] = from[c] + (to[c] - from[c]) * (float)i / (float)steps;
-            s.drag[c] = i ? (to[c] - from[c]) / (float)steps : 0.0f;
-        }
-        s.radius = radius;
-        CHECK_OK(hair_brush_step(ctx, &s));
-    }
-    CHECK_OK(hair_brush_end(ctx));
+    CHECK_OK(test_brush_stroke(ctx, &d, from, to, steps, radius));
 }
 
 /* A point of c's skeleton at t. */

@@ -9,6 +9,7 @@
 #include "fit_picture.h"
 #include "../../common/atomic_file.h"
 #include "../../common/image.h"
+#include "../../common/head_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -130,32 +131,20 @@ static int read_strands(const fit_opts *o, hair_ref_strands *s)
     return 0;
 }
 
-/* The head, in the strands' units and axes. */
+/* The head, in the strands' units and axes (common/head_file.h). */
 static hair_mesh *read_head(const fit_opts *o, void **mem)
 {
-    size_t n, bytes;
-    unsigned char *b = tool_read_file(o->head, &n);
-    uint32_t nv, nt;
     hair_mesh_load_desc md;
     hair_mesh *m;
-    *mem = NULL;
-    if (!b) return NULL;
-    if (hair_mesh_obj_counts((const char *)b, n, &nv, &nt) != HAIR_OK || !(bytes = hair_mesh_size(nv, nt)) || !(*mem = malloc(bytes)) ||
-        hair_mesh_init(nv, nt, *mem, bytes, &m) != HAIR_OK) {
-        fprintf(stderr, "hair fit: %s: not a mesh this tool can hold\n", o->head);
-        free(b);
-        return NULL;
-    }
+    char err[512];
     hair_mesh_load_desc_init(&md);
     md.scale = o->scale;
     md.orientation = o->up == HAIR_UP_Z ? HAIR_MESH_Z_UP : HAIR_MESH_Y_UP;
     md.flags = HAIR_MESH_DROP_DEGENERATE;
-    if (hair_mesh_parse_obj(m, (const char *)b, n, &md) != HAIR_OK) {
-        fprintf(stderr, "hair fit: %s: %s\n", o->head, hair_mesh_message(m));
-        free(b);
+    if (head_file_load(o->head, &md, 0, &m, mem, err, sizeof err)) {
+        fprintf(stderr, "hair fit: %s\n", err);
         return NULL;
     }
-    free(b);
     return m;
 }
 

@@ -2,6 +2,7 @@
  * head mesh from an OBJ file placed in cm; and its closest point transform
  * (paper §5.4), which the built-in styles lie on and the strands avoid. */
 #include "commands.h"
+#include "../../common/head_file.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,31 +28,16 @@ static int load_mesh(const tool_head_desc *d, tool_head *h)
         }
         return 0;
     } else {
+        /* an OBJ head, read and parsed as the demo reads one */
         hair_mesh_load_desc ld;
-        uint32_t nv, nt;
-        size_t len;
-        unsigned char *buf = tool_read_file(d->path, &len);
-        if (!buf) return -1;
-        if (hair_mesh_obj_counts((const char *)buf, len, &nv, &nt) != HAIR_OK || !(bytes = hair_mesh_size(nv, nt))) {
-            fprintf(stderr, "hair: %s: not an OBJ head mesh (or too large)\n", d->path);
-            free(buf);
-            return -1;
-        }
-        h->mesh_mem = malloc(bytes);
+        char err[512];
         hair_mesh_load_desc_init(&ld);
         ld.scale = d->scale;
         memcpy(ld.translate, d->translate, sizeof ld.translate);
-        if (!h->mesh_mem || hair_mesh_init(nv, nt, h->mesh_mem, bytes, &h->mesh) != HAIR_OK) {
-            fprintf(stderr, "hair: %s: out of memory for %u vertices, %u triangles\n", d->path, nv, nt);
-            free(buf);
+        if (head_file_load(d->path, &ld, 0, &h->mesh, &h->mesh_mem, err, sizeof err)) {
+            fprintf(stderr, "hair: %s\n", err);
             return -1;
         }
-        if (hair_mesh_parse_obj(h->mesh, (const char *)buf, len, &ld) != HAIR_OK) {
-            fprintf(stderr, "hair: %s: %s\n", d->path, hair_mesh_message(h->mesh));
-            free(buf);
-            return -1;
-        }
-        free(buf);
         return 0;
     }
 }
